@@ -1,0 +1,119 @@
+//! Typed errors of the library.
+//!
+//! Every fallible operation of tetrapair returns [`Error`]; the binaries turn
+//! these into messages and exit codes. No variant carries a bare message
+//! string where data will do.
+
+use thiserror::Error as ThisError;
+
+/// The error type of the whole library.
+#[derive(Debug, Clone, PartialEq, Eq, ThisError)]
+pub enum Error {
+    /// A formula could not be parsed: `at` is the 1-based column of the
+    /// offending character, `expected` says what the parser wanted there.
+    #[error("parse error at column {at}: expected {expected}")]
+    Parse {
+        /// 1-based column (in characters) where parsing failed.
+        at: usize,
+        /// What the parser expected at that column.
+        expected: String,
+    },
+    /// A variable name that the polynomial ring does not have.
+    #[error("unknown variable `{name}`")]
+    UnknownVariable {
+        /// The name as written.
+        name: String,
+    },
+    /// Division by zero (in a field, or by the zero polynomial).
+    #[error("division by zero")]
+    DivisionByZero,
+    /// An exact division whose divisor does not divide the dividend.
+    #[error("not divisible")]
+    NotDivisible,
+    /// A polynomial ring was asked for more variables than the packed
+    /// monomial representation holds.
+    #[error("too many variables: {requested} (at most {max})")]
+    TooManyVariables {
+        /// How many variables were asked for.
+        requested: usize,
+        /// The maximum supported.
+        max: usize,
+    },
+    /// Two variables of one ring with the same name.
+    #[error("duplicate variable `{name}`")]
+    DuplicateVariable {
+        /// The repeated name.
+        name: String,
+    },
+    /// An exponent beyond what the packed monomials of this ring can hold.
+    #[error("exponent overflow: variable `{var}` would reach degree {degree} (at most {max})")]
+    ExponentOverflow {
+        /// The variable whose degree overflows.
+        var: String,
+        /// The degree that was required.
+        degree: u64,
+        /// The largest degree the ring supports.
+        max: u64,
+    },
+    /// A minimal polynomial that is not irreducible over Q, so Q[t]/(f) is
+    /// not a field. `factor` shows a factor found.
+    #[error("the polynomial {poly} is reducible over Q (factor {factor}); Q[t]/(f) is not a field")]
+    Reducible {
+        /// The polynomial, in canonical text.
+        poly: String,
+        /// A proper factor, in canonical text.
+        factor: String,
+    },
+    /// A number-field construction that needs something it did not get
+    /// (degree 0, a root interval that isolates nothing, ...).
+    #[error("invalid number field: {reason}")]
+    InvalidNumberField {
+        /// What is wrong.
+        reason: NumberFieldProblem,
+    },
+    /// Matrix dimensions that do not fit the operation.
+    #[error("dimension mismatch: {op} needs {expected}, got {got}")]
+    Dimension {
+        /// The operation.
+        op: &'static str,
+        /// What the operation needs.
+        expected: String,
+        /// What it got.
+        got: String,
+    },
+    /// An operation that the input does not support (for example an
+    /// irreducibility test beyond the supported degree).
+    #[error("unsupported: {what}")]
+    Unsupported {
+        /// What is unsupported.
+        what: String,
+    },
+}
+
+/// Why a number field could not be built.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub enum NumberFieldProblem {
+    /// The defining polynomial has degree < 1.
+    DegreeTooSmall,
+    /// The given interval contains no real root of the defining polynomial.
+    NoRootInInterval,
+    /// The given interval contains more than one real root.
+    RootNotIsolated,
+    /// The polynomial has no real root, so no real embedding exists.
+    NoRealRoot,
+}
+
+impl std::fmt::Display for NumberFieldProblem {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        let s = match self {
+            NumberFieldProblem::DegreeTooSmall => "the defining polynomial must have degree at least 1",
+            NumberFieldProblem::NoRootInInterval => "the interval contains no real root",
+            NumberFieldProblem::RootNotIsolated => "the interval contains more than one real root",
+            NumberFieldProblem::NoRealRoot => "the polynomial has no real root",
+        };
+        f.write_str(s)
+    }
+}
+
+/// Shorthand for results of the library.
+pub type Result<T> = std::result::Result<T, Error>;

@@ -1,0 +1,17 @@
+//! # tetrapair
+//!
+//! Exact verification of the kinematics of the equilateral tetrahedral
+//! mechanism (two regular tetrahedral wire frames whose six paired edges stay
+//! coplanar; Tarnai & Makai; Zsombor-Murray & Hyder, 1992).
+//!
+//! Modules in reading order: [`error`], [`field`] (Q on two bignum
+//! backends, number fields with a real embedding), [`poly`] (sparse
+//! multivariate polynomials), [`matrix`] (exact linear algebra).
+#![forbid(unsafe_code)]
+#![warn(missing_docs)]
+
+pub mod error;
+pub mod field;
+pub mod poly;
+
+pub use error::{Error, Result};
