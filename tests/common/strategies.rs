@@ -1,0 +1,38 @@
+//! Proptest strategies as plain bounded functions, and fixed edge cases.
+
+use proptest::prelude::*;
+
+/// Decimal text of an integer of up to `digits` digits, possibly negative.
+pub fn big_int_text(digits: usize) -> impl Strategy<Value = String> {
+    (any::<bool>(), proptest::collection::vec(0u8..10, 1..=digits)).prop_map(|(neg, ds)| {
+        let body: String = ds.iter().map(|d| char::from(b'0' + d)).collect();
+        let body = body.trim_start_matches('0');
+        let body = if body.is_empty() { "0" } else { body };
+        if neg && body != "0" {
+            format!("-{body}")
+        } else {
+            body.to_string()
+        }
+    })
+}
+
+/// Small rationals `n/d` as pairs with `d > 0`.
+pub fn small_ratio() -> impl Strategy<Value = (i64, i64)> {
+    (-50i64..=50, 1i64..=12)
+}
+
+/// The fixed edge cases every law suite runs on: 0, ±1, ±1/2, and
+/// numerators with hundreds of digits.
+pub fn edge_ratios() -> Vec<(String, String)> {
+    let big = "1".repeat(1) + &"7".repeat(210);
+    vec![
+        ("0".into(), "1".into()),
+        ("1".into(), "1".into()),
+        ("-1".into(), "1".into()),
+        ("1".into(), "2".into()),
+        ("-1".into(), "2".into()),
+        (big.clone(), "1".into()),
+        (format!("-{big}"), "3".into()),
+        ("5".into(), big),
+    ]
+}
