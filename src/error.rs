@@ -88,6 +88,12 @@ pub enum Error {
         /// What is unsupported.
         what: String,
     },
+    /// A claim identifier that CLAIMS.md does not have.
+    #[error("unknown claim `{id}` (claims are C01 to C21)")]
+    UnknownClaim {
+        /// The identifier as given.
+        id: String,
+    },
 }
 
 /// Why a number field could not be built.

@@ -6,12 +6,15 @@
 //!
 //! Modules in reading order: [`error`], [`field`] (Q on two bignum
 //! backends, number fields with a real embedding), [`poly`] (sparse
-//! multivariate polynomials), [`matrix`] (exact linear algebra).
+//! multivariate polynomials), [`matrix`] (exact linear algebra), [`proof`] (claims,
+//! obligations, verdicts, proof families), [`report`] (verdict table, JSON).
 #![forbid(unsafe_code)]
 #![warn(missing_docs)]
 
 pub mod error;
 pub mod field;
 pub mod poly;
+pub mod proof;
+pub mod report;
 
 pub use error::{Error, Result};

@@ -1,0 +1,169 @@
+//! Proof families: groups of claims decided by one computation (one
+//! verification binary in `proofs/` each), and the driver that runs them
+//! all into a [`VerifyReport`].
+//!
+//! **Invariant:** the report lists every claim of `data/CLAIMS.md`, once; a
+//! claim no family decides appears as `open` with the reason "not yet
+//! implemented".
+
+use super::claims::all_claims;
+use super::verdict::{ClaimResult, Obligation, Verdict};
+use crate::error::Result;
+use serde::Serialize;
+use std::time::Instant;
+
+/// A derived formula, in canonical text and LaTeX.
+#[derive(Clone, Debug, PartialEq, Eq, Serialize)]
+pub struct Formula {
+    /// A stable name (`coplanarity P1P2|Q3Q4`, `b type I xy`, …).
+    pub name: String,
+    /// Canonical plain text.
+    pub text: String,
+    /// LaTeX.
+    pub latex: String,
+}
+
+/// What one family produced.
+#[derive(Clone, Debug, Serialize)]
+pub struct FamilyOutcome {
+    /// The family's name.
+    pub family: String,
+    /// The claims it decided.
+    pub claims: Vec<ClaimResult>,
+    /// The formulas it derived.
+    pub formulas: Vec<Formula>,
+    /// Wall time of the whole family.
+    pub seconds: f64,
+}
+
+impl FamilyOutcome {
+    /// Whether every obligation of every claim checked.
+    pub fn all_checked(&self) -> bool {
+        self.claims.iter().all(|c| c.all_checked())
+    }
+    /// Number of obligations and number that failed.
+    pub fn obligation_counts(&self) -> (usize, usize) {
+        let all = self.claims.iter().map(|c| c.obligations.len()).sum();
+        let failed = self.claims.iter().flat_map(|c| &c.obligations).filter(|o| !o.checked).count();
+        (all, failed)
+    }
+}
+
+/// A proof family.
+#[derive(Clone, Copy)]
+pub struct Family {
+    /// Name, also the name of its binary in `proofs/`.
+    pub name: &'static str,
+    /// One line on what it proves.
+    pub description: &'static str,
+    /// The claims it decides.
+    pub claims: &'static [&'static str],
+    /// The computation. It returns the claims' results; an `Err` means the
+    /// computation itself broke, and its claims' obligations fail.
+    pub run: fn() -> Result<FamilyOutcome>,
+}
+
+/// Run one family, timing it and turning an error into failed obligations.
+pub fn run_family(f: &Family) -> FamilyOutcome {
+    let start = Instant::now();
+    let outcome = (f.run)();
+    let seconds = start.elapsed().as_secs_f64();
+    match outcome {
+        Ok(mut o) => {
+            o.seconds = seconds;
+            o
+        }
+        Err(e) => FamilyOutcome {
+            family: f.name.to_string(),
+            claims: f
+                .claims
+                .iter()
+                .map(|id| {
+                    let mut c = ClaimResult::open(id, format!("the computation failed: {e}"));
+                    c.obligations.push(Obligation::new(format!("family `{}` runs to completion", f.name), false));
+                    c
+                })
+                .collect(),
+            formulas: Vec::new(),
+            seconds,
+        },
+    }
+}
+
+/// Timing of one family in a report.
+#[derive(Clone, Debug, Serialize)]
+pub struct FamilySummary {
+    /// Family name.
+    pub name: String,
+    /// Wall time.
+    pub seconds: f64,
+    /// Number of obligations.
+    pub obligations: usize,
+    /// Number of obligations that failed.
+    pub failed: usize,
+}
+
+/// The result of running proof families: every claim, every formula.
+#[derive(Clone, Debug, Serialize)]
+pub struct VerifyReport {
+    /// One result per claim of CLAIMS.md, in identifier order.
+    pub claims: Vec<ClaimResult>,
+    /// Every derived formula, in family order.
+    pub formulas: Vec<Formula>,
+    /// Per-family timings.
+    pub families: Vec<FamilySummary>,
+}
+
+impl VerifyReport {
+    /// Assemble a report from family outcomes: every claim of CLAIMS.md
+    /// appears once; undecided ones are `open`.
+    pub fn assemble(outcomes: &[FamilyOutcome]) -> Self {
+        let mut claims = Vec::new();
+        for c in all_claims() {
+            let found = outcomes.iter().flat_map(|o| &o.claims).find(|r| r.id == c.id);
+            claims.push(match found {
+                Some(r) => r.clone(),
+                None => ClaimResult::open(&c.id, "not yet implemented"),
+            });
+        }
+        VerifyReport {
+            claims,
+            formulas: outcomes.iter().flat_map(|o| o.formulas.clone()).collect(),
+            families: outcomes
+                .iter()
+                .map(|o| {
+                    let (n, failed) = o.obligation_counts();
+                    FamilySummary { name: o.family.clone(), seconds: o.seconds, obligations: n, failed }
+                })
+                .collect(),
+        }
+    }
+    /// Whether every obligation of every claim checked.
+    pub fn all_checked(&self) -> bool {
+        self.claims.iter().all(|c| c.all_checked())
+    }
+    /// Number of claims still `open`.
+    pub fn open_count(&self) -> usize {
+        self.claims.iter().filter(|c| c.verdict == Verdict::Open).count()
+    }
+    /// The process exit status: 0 when every obligation checked (and, with
+    /// `strict`, no claim is open), 1 otherwise.
+    pub fn exit_code(&self, strict: bool) -> i32 {
+        if self.all_checked() && (!strict || self.open_count() == 0) {
+            0
+        } else {
+            1
+        }
+    }
+}
+
+/// Run the given families in order, calling `progress` after each.
+pub fn verify(families: &[Family], progress: &mut dyn FnMut(&FamilyOutcome)) -> VerifyReport {
+    let mut outcomes = Vec::new();
+    for f in families {
+        let o = run_family(f);
+        progress(&o);
+        outcomes.push(o);
+    }
+    VerifyReport::assemble(&outcomes)
+}

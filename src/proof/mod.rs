@@ -1,0 +1,11 @@
+//! Proofs: the paper's claims, obligations and verdicts, the proof
+//! families and the driver that runs them.
+
+pub mod claims;
+pub mod family;
+pub mod registry;
+pub mod verdict;
+
+pub use claims::{all_claims, claim, Claim};
+pub use family::{run_family, verify, Family, FamilyOutcome, Formula, VerifyReport};
+pub use verdict::{decide, ClaimResult, Exactness, Obligation, Verdict, Witness};

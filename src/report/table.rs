@@ -1,0 +1,73 @@
+//! The verdict table as plain text: one line per claim, columns claim,
+//! verdict, method, exact/numeric, seconds. Deterministic; with timings off
+//! it is fit for snapshots.
+
+use crate::proof::{FamilyOutcome, VerifyReport};
+use std::fmt::Write;
+
+/// The progress line printed when a family finishes.
+pub fn family_line(o: &FamilyOutcome) -> String {
+    let (n, failed) = o.obligation_counts();
+    let status = if failed == 0 { "ok" } else { "FAILED" };
+    format!(
+        "[{status}] {:<20} {:>3} claims, {:>4} obligations, {failed} failed, {:.3} s",
+        o.family,
+        o.claims.len(),
+        n,
+        o.seconds
+    )
+}
+
+/// The verdict table. `timings` adds the seconds column.
+pub fn verdict_table(r: &VerifyReport, timings: bool) -> String {
+    let mut out = String::new();
+    let method_w = r.claims.iter().map(|c| c.method.chars().count()).max().unwrap_or(6).clamp(6, 48);
+    let _ = write!(out, "{:<5} {:<9} {:<method_w$} {:<7}", "claim", "verdict", "method", "exact");
+    if timings {
+        let _ = write!(out, " {:>9}", "seconds");
+    }
+    out.push('\n');
+    for c in &r.claims {
+        let method: String = c.method.chars().take(method_w).collect();
+        let _ = write!(
+            out,
+            "{:<5} {:<9} {:<method_w$} {:<7}",
+            c.id,
+            c.verdict.to_string(),
+            method,
+            c.exactness.to_string()
+        );
+        if timings {
+            let _ = write!(out, " {:>9.4}", c.seconds);
+        }
+        out.push('\n');
+    }
+    let count = |v: crate::proof::Verdict| r.claims.iter().filter(|c| c.verdict == v).count();
+    use crate::proof::Verdict::*;
+    let failed: usize = r.claims.iter().flat_map(|c| &c.obligations).filter(|o| !o.checked).count();
+    let total: usize = r.claims.iter().map(|c| c.obligations.len()).sum();
+    let _ = writeln!(
+        out,
+        "{} proved, {} corrected, {} refuted, {} open; {} obligations, {} failed",
+        count(Proved),
+        count(Corrected),
+        count(Refuted),
+        count(Open),
+        total,
+        failed
+    );
+    out
+}
+
+/// The findings of each decided claim (and reasons of open ones), one
+/// paragraph per claim.
+pub fn findings(r: &VerifyReport) -> String {
+    let mut out = String::new();
+    for c in &r.claims {
+        let _ = writeln!(out, "{} {}: {}", c.id, c.verdict, c.finding);
+        for o in c.obligations.iter().filter(|o| !o.checked) {
+            let _ = writeln!(out, "    FAILED obligation: {}", o.statement);
+        }
+    }
+    out
+}
