@@ -4,4 +4,5 @@
 #![allow(dead_code)]
 
 pub mod laws;
+pub mod snap;
 pub mod strategies;
