@@ -13,6 +13,7 @@
 
 pub mod error;
 pub mod field;
+pub mod matrix;
 pub mod poly;
 pub mod proof;
 pub mod report;
