@@ -57,7 +57,9 @@ pub enum Error {
     },
     /// A minimal polynomial that is not irreducible over Q, so Q[t]/(f) is
     /// not a field. `factor` shows a factor found.
-    #[error("the polynomial {poly} is reducible over Q (factor {factor}); Q[t]/(f) is not a field")]
+    #[error(
+        "the polynomial {poly} is reducible over Q (factor {factor}); Q[t]/(f) is not a field"
+    )]
     Reducible {
         /// The polynomial, in canonical text.
         poly: String,
@@ -101,15 +103,31 @@ pub enum NumberFieldProblem {
     RootNotIsolated,
     /// The polynomial has no real root, so no real embedding exists.
     NoRealRoot,
+    /// A real root was requested by its index in increasing order, but the
+    /// polynomial has only `count` real roots.
+    RootIndex {
+        /// The requested index (0-based, increasing order).
+        index: usize,
+        /// How many distinct real roots the polynomial has.
+        count: usize,
+    },
 }
 
 impl std::fmt::Display for NumberFieldProblem {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         let s = match self {
-            NumberFieldProblem::DegreeTooSmall => "the defining polynomial must have degree at least 1",
+            NumberFieldProblem::DegreeTooSmall => {
+                "the defining polynomial must have degree at least 1"
+            }
             NumberFieldProblem::NoRootInInterval => "the interval contains no real root",
             NumberFieldProblem::RootNotIsolated => "the interval contains more than one real root",
             NumberFieldProblem::NoRealRoot => "the polynomial has no real root",
+            NumberFieldProblem::RootIndex { index, count } => {
+                return write!(
+                    f,
+                    "real root number {index} requested, but there are only {count}"
+                );
+            }
         };
         f.write_str(s)
     }

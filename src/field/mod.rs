@@ -10,12 +10,12 @@
 //! number-field elements reduced modulo the minimal polynomial, ...), so
 //! that `==` on elements is equality in the ring.
 
-
+mod numfield;
 mod rational_malachite;
 mod rational_num;
+pub mod real;
 
-
-
+pub use numfield::NumberField;
 pub use rational_malachite::QMal;
 pub use rational_num::QNum;
 

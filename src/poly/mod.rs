@@ -2,6 +2,7 @@
 //! variables and a monomial order; division; printing and parsing;
 //! rational functions.
 
+pub mod dense;
 pub mod div;
 pub mod mono;
 pub mod mul;
