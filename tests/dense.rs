@@ -113,12 +113,12 @@ fn sturm_counts_known_answers() {
 #[test]
 fn rational_roots_known_answers() {
     let q = QMal;
-    // 6 t^3 - 5 t^2 - 2 t + 1 = (t - 1)(2t - 1)(3t + 1).
+    // 6 t^3 - 5 t^2 - 2 t + 1 = (t - 1)(2t + 1)(3t - 1).
     let roots: Vec<String> = dense::rational_roots(&q, &p(&q, &[1, -2, -5, 6]))
         .iter()
         .map(|r| q.fmt_elem(r))
         .collect();
-    assert_eq!(roots, ["-1/3", "1/2", "1"]);
+    assert_eq!(roots, ["-1/2", "1/3", "1"]);
     assert!(dense::rational_roots(&q, &p(&q, &[-2, 0, 1])).is_empty());
     let roots: Vec<String> = dense::rational_roots(&q, &p(&q, &[0, 0, 1]))
         .iter()
