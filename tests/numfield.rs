@@ -226,7 +226,7 @@ fn known_answers_quartic() {
     assert_eq!(k0.sign(&k0.gen()), Ordering::Less);
     assert!((k0.to_f64(&k0.gen()) + 2f64.sqrt() + 3f64.sqrt()).abs() < 1e-15);
     let k3 = NumberField::real_root(q, &f, 3, "a").unwrap();
-    assert_eq!(k3.interval().0 <= &q.from_i64(4), true);
+    assert!(k3.interval().0 <= &q.from_i64(4));
     assert_eq!(
         k3.sign(&k3.sub(&k3.gen(), &k3.from_i64(3))),
         Ordering::Greater

@@ -243,27 +243,6 @@ impl<Q: RationalField> RealAlg<Q> {
         q.is_zero(&dense::eval(q, &h, klo)) || dense::count_real_roots(q, &h, klo, khi) > 0
     }
 
-    /// Compare two real algebraic numbers exactly: equality is decided by
-    /// [`RealAlg::equals`]; distinct numbers are separated by bisecting
-    /// both intervals until they are disjoint.
-    pub fn cmp(&self, other: &Self) -> Ordering {
-        if self.equals(other) {
-            return Ordering::Equal;
-        }
-        let q = &self.q;
-        let (mut a, mut b) = (self.clone(), other.clone());
-        loop {
-            if q.cmp(&a.hi, &b.lo) == Ordering::Less {
-                return Ordering::Less;
-            }
-            if q.cmp(&b.hi, &a.lo) == Ordering::Less {
-                return Ordering::Greater;
-            }
-            a.bisect();
-            b.bisect();
-        }
-    }
-
     /// The value `g(α)` as the nearest `f64` (for plots and cross-checks).
     ///
     /// The interval is narrowed until `g` is monotone on it (no root of
@@ -303,6 +282,47 @@ impl<Q: RationalField> RealAlg<Q> {
     /// The number as the nearest `f64`.
     pub fn to_f64(&self) -> f64 {
         self.eval_f64(&[self.q.zero(), self.q.one()])
+    }
+}
+
+/// Equality of real numbers (exact, see [`RealAlg::equals`]); two
+/// representations of one number (different polynomials or intervals) are
+/// equal.
+impl<Q: RationalField> PartialEq for RealAlg<Q> {
+    fn eq(&self, other: &Self) -> bool {
+        self.equals(other)
+    }
+}
+
+impl<Q: RationalField> Eq for RealAlg<Q> {}
+
+impl<Q: RationalField> PartialOrd for RealAlg<Q> {
+    fn partial_cmp(&self, other: &Self) -> Option<Ordering> {
+        Some(self.cmp(other))
+    }
+}
+
+/// The order of the real line, decided exactly.
+impl<Q: RationalField> Ord for RealAlg<Q> {
+    /// Compare two real algebraic numbers exactly: equality is decided by
+    /// [`RealAlg::equals`]; distinct numbers are separated by bisecting
+    /// both intervals until they are disjoint.
+    fn cmp(&self, other: &Self) -> Ordering {
+        if self.equals(other) {
+            return Ordering::Equal;
+        }
+        let q = &self.q;
+        let (mut a, mut b) = (self.clone(), other.clone());
+        loop {
+            if q.cmp(&a.hi, &b.lo) == Ordering::Less {
+                return Ordering::Less;
+            }
+            if q.cmp(&b.hi, &a.lo) == Ordering::Less {
+                return Ordering::Greater;
+            }
+            a.bisect();
+            b.bisect();
+        }
     }
 }
 

@@ -133,13 +133,15 @@ pub fn shift<R: Ring>(r: &R, p: &[R::Elem], c: &R::Elem) -> Vec<R::Elem> {
     acc
 }
 
+/// A quotient and a remainder.
+pub type QuoRem<E> = (Vec<E>, Vec<E>);
+
+/// A gcd `g` with Bézout cofactors `s, t`: `s a + t b = g`.
+pub type Bezout<E> = (Vec<E>, Vec<E>, Vec<E>);
+
 /// Quotient and remainder of `a` by `b`: `a = quo * b + rem` with
 /// `deg rem < deg b`. [`Error::DivisionByZero`] when `b` is zero.
-pub fn div_rem<F: Field>(
-    f: &F,
-    a: &[F::Elem],
-    b: &[F::Elem],
-) -> Result<(Vec<F::Elem>, Vec<F::Elem>)> {
+pub fn div_rem<F: Field>(f: &F, a: &[F::Elem], b: &[F::Elem]) -> Result<QuoRem<F::Elem>> {
     let db = degree(b).ok_or(Error::DivisionByZero)?;
     let inv_lead = f.inv(&b[db])?;
     let mut rem = a.to_vec();
@@ -206,11 +208,7 @@ pub fn gcd<F: Field>(f: &F, a: &[F::Elem], b: &[F::Elem]) -> Vec<F::Elem> {
 
 /// Extended Euclid: `(g, s, t)` with `g = gcd(a, b)` monic and
 /// `s * a + t * b = g`. For `a = b = 0` all three are zero.
-pub fn ext_gcd<F: Field>(
-    f: &F,
-    a: &[F::Elem],
-    b: &[F::Elem],
-) -> (Vec<F::Elem>, Vec<F::Elem>, Vec<F::Elem>) {
+pub fn ext_gcd<F: Field>(f: &F, a: &[F::Elem], b: &[F::Elem]) -> Bezout<F::Elem> {
     let (mut r0, mut r1) = (a.to_vec(), b.to_vec());
     let (mut s0, mut s1) = (vec![f.one()], Vec::new());
     let (mut t0, mut t1) = (Vec::new(), vec![f.one()]);
