@@ -16,6 +16,7 @@ mod rational_num;
 pub mod real;
 
 pub use numfield::NumberField;
+pub use real::RealAlg;
 pub use rational_malachite::QMal;
 pub use rational_num::QNum;
 
