@@ -6,8 +6,12 @@ pub mod div;
 pub mod mono;
 pub mod mul;
 mod ops;
+pub mod parse;
 pub mod print;
+pub mod ratfun;
 mod ring;
 
 pub use mono::{Mono, Order, MAX_VARS};
+pub use parse::{parse, parse_ratfun, parse_ratfun_with, parse_with, ConstFn};
+pub use ratfun::{RatFunc, RatFuncField};
 pub use ring::{is_valid_var_name, Poly, PolyRing};
