@@ -47,6 +47,8 @@ fn precedence_and_associativity() {
     let r = xy();
     assert_eq!(text(&r, "-x^2"), "-x^2");
     assert_eq!(text(&r, "(-x)^2"), "x^2");
+    assert_eq!(text(&r, "-2^2"), "-4");
+    assert_eq!(text(&r, "2*x^2/4"), "1/2*x^2");
     assert_eq!(text(&r, "2^3^2"), "512");
     assert_eq!(text(&r, "x^2^3"), "x^8");
     assert_eq!(text(&r, "12/2/3"), "2");
@@ -58,6 +60,17 @@ fn precedence_and_associativity() {
     assert_eq!(text(&r, "x^0"), "1");
     assert_eq!(text(&r, "0^0"), "1");
     assert_eq!(text(&r, "x*y/2"), "1/2*x*y");
+}
+
+#[test]
+fn large_round_trip() {
+    let r = ring(QNum, &["x", "y", "z1"], Order::Grevlex);
+    let p = parse(&r, "(x + 2*y - 3/7*z1 + 1)^12").unwrap();
+    assert_eq!(p.nterms(), 455);
+    let s = to_text(&r, &p);
+    assert_eq!(parse(&r, &s).unwrap(), p);
+    let m = ring(QMal, &["x", "y", "z1"], Order::Grevlex);
+    assert_eq!(to_text(&m, &parse(&m, &s).unwrap()), s);
 }
 
 #[test]

@@ -89,8 +89,9 @@ trait Sem<F: Field> {
     type V;
     fn constant(&self, c: F::Elem) -> Self::V;
     fn var(&self, i: usize) -> Self::V;
-    fn add(&self, a: &Self::V, b: &Self::V) -> Result<Self::V>;
-    fn sub(&self, a: &Self::V, b: &Self::V) -> Result<Self::V>;
+    /// The signed sum of `parts` (`true` marks a subtracted part), all at
+    /// once so that a long sum costs one sort, not one merge per term.
+    fn sum(&self, parts: Vec<(bool, Self::V)>) -> Result<Self::V>;
     fn neg(&self, a: &Self::V) -> Self::V;
     fn mul(&self, a: &Self::V, b: &Self::V) -> Result<Self::V>;
     /// `a / b`; `at` is the column of the divisor.
@@ -112,11 +113,20 @@ impl<F: Field> Sem<F> for PolySem<'_, F> {
     fn var(&self, i: usize) -> Self::V {
         self.ring.gen(i)
     }
-    fn add(&self, a: &Self::V, b: &Self::V) -> Result<Self::V> {
-        Ok(self.ring.add(a, b))
-    }
-    fn sub(&self, a: &Self::V, b: &Self::V) -> Result<Self::V> {
-        Ok(self.ring.sub(a, b))
+    fn sum(&self, parts: Vec<(bool, Self::V)>) -> Result<Self::V> {
+        if parts.len() == 1 && !parts[0].0 {
+            return Ok(parts.into_iter().next().expect("one part").1);
+        }
+        let k = self.ring.coeff();
+        let terms = parts
+            .into_iter()
+            .flat_map(|(negative, p)| {
+                p.terms
+                    .into_iter()
+                    .map(move |(m, c)| (m, if negative { k.neg(&c) } else { c }))
+            })
+            .collect();
+        Ok(self.ring.from_packed(terms))
     }
     fn neg(&self, a: &Self::V) -> Self::V {
         self.ring.neg(a)
@@ -156,11 +166,22 @@ impl<F: RationalField> Sem<F> for RatSem<'_, F> {
     fn var(&self, i: usize) -> Self::V {
         self.field.from_poly(self.field.ring().gen(i))
     }
-    fn add(&self, a: &Self::V, b: &Self::V) -> Result<Self::V> {
-        self.field.try_add(a, b)
-    }
-    fn sub(&self, a: &Self::V, b: &Self::V) -> Result<Self::V> {
-        self.field.try_sub(a, b)
+    fn sum(&self, parts: Vec<(bool, Self::V)>) -> Result<Self::V> {
+        let mut parts = parts.into_iter();
+        let (negative, first) = parts.next().expect("a sum has a part");
+        let mut acc = if negative {
+            self.field.neg(&first)
+        } else {
+            first
+        };
+        for (negative, p) in parts {
+            acc = if negative {
+                self.field.try_sub(&acc, &p)?
+            } else {
+                self.field.try_add(&acc, &p)?
+            };
+        }
+        Ok(acc)
     }
     fn neg(&self, a: &Self::V) -> Self::V {
         self.field.neg(a)
@@ -282,17 +303,12 @@ impl<'a, F: Field, S: Sem<F>> Parser<'a, F, S> {
     }
 
     fn expr(&mut self) -> Result<S::V> {
-        let mut v = self.term()?;
+        let mut parts = vec![(false, self.term()?)];
         while let Some(op @ ('+' | '-')) = self.peek_op() {
             self.next();
-            let t = self.term()?;
-            v = if op == '+' {
-                self.sem.add(&v, &t)?
-            } else {
-                self.sem.sub(&v, &t)?
-            };
+            parts.push((op == '-', self.term()?));
         }
-        Ok(v)
+        self.sem.sum(parts)
     }
 
     fn term(&mut self) -> Result<S::V> {

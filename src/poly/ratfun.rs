@@ -71,7 +71,11 @@ pub fn pow_checked<R: Ring>(
             return Ok(p.clone());
         }
         if k.is_one(&k.neg(&c)) {
-            return Ok(if e.is_multiple_of(2) { ring.one() } else { p.clone() });
+            return Ok(if e.is_multiple_of(2) {
+                ring.one()
+            } else {
+                p.clone()
+            });
         }
         if e > MAX_CONST_EXP {
             return Err(Error::Unsupported {
