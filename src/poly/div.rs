@@ -4,13 +4,178 @@
 //!
 //! The remainder `r` of `f` by `[g1, …, gs]` satisfies
 //! `f = q1 g1 + … + qs gs + r` with no term of `r` divisible by any leading
-//! monomial `lm(gi)`.
+//! monomial `lm(gi)`; quotients and remainder are canonical polynomials
+//! (terms strictly descending, no zero coefficients).
+//!
+//! Algorithm: the heap division of Johnson / Monagan–Pearce. The running
+//! remainder `f - Σ qi gi` is never formed; instead a heap holds, for every
+//! quotient term `t` of `qi`, the next not yet consumed product `t * gi[j]`,
+//! keyed by its monomial. Each step takes the largest monomial among the
+//! next term of `f` and the heap top, sums every contribution to it, and
+//! either produces a quotient term or a remainder term. The work is
+//! `O(#products · log #quotient terms)` instead of a full subtraction per
+//! step. The simple versions stay as `*_naive` references.
 
+use super::mono::{Layout, Mono, Order};
 use super::ring::{Poly, PolyRing};
 use crate::error::{Error, Result};
 use crate::field::{Field, Ring};
+use std::cmp::Ordering;
 
-/// Quotients and remainder of `f` by the list `gs`, over a field.
+/// One pending product `q_s[qi] * g_s[gi]` with its monomial.
+#[derive(Clone, Copy)]
+struct Entry {
+    mono: Mono,
+    s: u32,
+    qi: u32,
+    gi: u32,
+}
+
+/// A binary max-heap of entries under a runtime monomial order.
+struct MonoHeap {
+    v: Vec<Entry>,
+    lay: Layout,
+    order: Order,
+}
+
+impl MonoHeap {
+    #[inline]
+    fn gt(&self, a: Mono, b: Mono) -> bool {
+        match self.order {
+            Order::Lex => a.0 > b.0,
+            Order::Grevlex => self.lay.cmp(Order::Grevlex, a, b) == Ordering::Greater,
+        }
+    }
+    fn top(&self) -> Option<Mono> {
+        self.v.first().map(|e| e.mono)
+    }
+    fn push(&mut self, e: Entry) {
+        self.v.push(e);
+        let mut i = self.v.len() - 1;
+        while i > 0 {
+            let p = (i - 1) / 2;
+            if self.gt(self.v[i].mono, self.v[p].mono) {
+                self.v.swap(i, p);
+                i = p;
+            } else {
+                break;
+            }
+        }
+    }
+    fn pop(&mut self) -> Option<Entry> {
+        let last = self.v.pop()?;
+        if self.v.is_empty() {
+            return Some(last);
+        }
+        let top = std::mem::replace(&mut self.v[0], last);
+        let n = self.v.len();
+        let mut i = 0;
+        loop {
+            let (l, r) = (2 * i + 1, 2 * i + 2);
+            let mut big = i;
+            if l < n && self.gt(self.v[l].mono, self.v[big].mono) {
+                big = l;
+            }
+            if r < n && self.gt(self.v[r].mono, self.v[big].mono) {
+                big = r;
+            }
+            if big == i {
+                break;
+            }
+            self.v.swap(i, big);
+            i = big;
+        }
+        Some(top)
+    }
+}
+
+/// What the division core does with a head term no leading monomial divides.
+#[derive(Clone, Copy, PartialEq)]
+enum Mode {
+    /// Move it to the remainder (division with remainder).
+    Remainder,
+    /// Give up: the division is not exact.
+    Exact,
+}
+
+type Terms<E> = Vec<(Mono, E)>;
+
+/// The heap division of `f` by `gs` (all nonzero). `lead_quot(s, c)` is the
+/// quotient coefficient for head coefficient `c` and divisor `s`, or `None`
+/// when it does not exist (then the division fails). Returns `None` exactly
+/// when `Mode::Exact` meets a nonzero remainder term or `lead_quot` fails.
+fn heap_divide<R: Ring>(
+    ring: &PolyRing<R>,
+    f: &Poly<R::Elem>,
+    gs: &[Poly<R::Elem>],
+    mode: Mode,
+    mut lead_quot: impl FnMut(usize, &R::Elem) -> Option<R::Elem>,
+) -> Option<(Vec<Terms<R::Elem>>, Terms<R::Elem>)> {
+    let k = ring.coeff();
+    let lay = ring.layout();
+    let mut heap = MonoHeap { v: Vec::new(), lay, order: ring.order() };
+    let mut qs: Vec<Terms<R::Elem>> = vec![Vec::new(); gs.len()];
+    let mut rem = Vec::new();
+    let mut fi = 0;
+    loop {
+        let fm = f.terms.get(fi).map(|t| t.0);
+        let m = match (fm, heap.top()) {
+            (None, None) => break,
+            (Some(a), None) => a,
+            (None, Some(b)) => b,
+            (Some(a), Some(b)) => {
+                if heap.gt(b, a) {
+                    b
+                } else {
+                    a
+                }
+            }
+        };
+        let mut c = if fm == Some(m) {
+            fi += 1;
+            f.terms[fi - 1].1.clone()
+        } else {
+            k.zero()
+        };
+        if heap.top() == Some(m) {
+            let mut acc = k.zero();
+            while heap.top() == Some(m) {
+                let e = heap.pop().expect("nonempty heap");
+                let (s, qi, gi) = (e.s as usize, e.qi as usize, e.gi as usize);
+                k.mul_add_assign(&mut acc, &qs[s][qi].1, &gs[s].terms[gi].1);
+                if let Some((gm, _)) = gs[s].terms.get(gi + 1) {
+                    heap.push(Entry { mono: Mono(qs[s][qi].0 .0 + gm.0), s: e.s, qi: e.qi, gi: e.gi + 1 });
+                }
+            }
+            c = k.sub(&c, &acc);
+        }
+        if k.is_zero(&c) {
+            continue;
+        }
+        match gs.iter().position(|g| lay.divides(g.terms[0].0, m)) {
+            Some(s) => {
+                let qc = lead_quot(s, &c)?;
+                let qm = lay.quotient(m, gs[s].terms[0].0);
+                if let Some((gm, _)) = gs[s].terms.get(1) {
+                    heap.push(Entry { mono: Mono(qm.0 + gm.0), s: s as u32, qi: qs[s].len() as u32, gi: 1 });
+                }
+                qs[s].push((qm, qc));
+            }
+            None => {
+                if mode == Mode::Exact {
+                    return None;
+                }
+                rem.push((m, c));
+            }
+        }
+    }
+    Some((qs, rem))
+}
+
+/// Quotients and remainder of `f` by the list `gs`, over a field: the
+/// multivariate division algorithm (each head term goes to the first `gi`
+/// whose leading monomial divides it, else to the remainder).
+/// [`Error::DivisionByZero`] when some `gi` is zero.
 pub fn div_rem_list<F: Field>(
     ring: &PolyRing<F>,
     f: &Poly<F::Elem>,
@@ -20,8 +185,25 @@ pub fn div_rem_list<F: Field>(
         return Err(Error::DivisionByZero);
     }
     let k = ring.coeff();
+    let invs = gs.iter().map(|g| k.inv(&g.terms[0].1)).collect::<Result<Vec<_>>>()?;
+    let (qs, rem) = heap_divide(ring, f, gs, Mode::Remainder, |s, c| Some(k.mul(c, &invs[s])))
+        .expect("division with remainder always succeeds over a field");
+    Ok((qs.into_iter().map(|terms| Poly { terms }).collect(), Poly { terms: rem }))
+}
+
+/// The naive reference for [`div_rem_list`]: one full subtraction per step.
+/// Same results; kept for differential tests.
+pub fn div_rem_list_naive<F: Field>(
+    ring: &PolyRing<F>,
+    f: &Poly<F::Elem>,
+    gs: &[Poly<F::Elem>],
+) -> Result<(Vec<Poly<F::Elem>>, Poly<F::Elem>)> {
+    if gs.iter().any(|g| g.is_zero()) {
+        return Err(Error::DivisionByZero);
+    }
+    let k = ring.coeff();
     let lay = ring.layout();
-    let leads: Vec<_> = gs.iter().map(|g| (g.terms[0].0, k.inv(&g.terms[0].1).expect("nonzero"))).collect();
+    let leads = gs.iter().map(|g| Ok((g.terms[0].0, k.inv(&g.terms[0].1)?))).collect::<Result<Vec<_>>>()?;
     let mut qs: Vec<Vec<_>> = vec![Vec::new(); gs.len()];
     let mut rem = Vec::new();
     let mut p = f.clone();
@@ -31,7 +213,7 @@ pub fn div_rem_list<F: Field>(
                 let qm = lay.quotient(m, leads[i].0);
                 let qc = k.mul(&c, &leads[i].1);
                 let t = Poly { terms: vec![(qm, qc.clone())] };
-                let prod = super::mul::mul_unchecked(ring, &t, &gs[i]);
+                let prod = super::mul::mul_naive(ring, &t, &gs[i]);
                 p = ring.sub(&p, &prod);
                 qs[i].push((qm, qc));
             }
@@ -62,6 +244,30 @@ pub(crate) fn exact_div<R: Ring>(ring: &PolyRing<R>, a: &Poly<R::Elem>, b: &Poly
         return if a.is_zero() { Some(Poly::zero()) } else { None };
     }
     let k = ring.coeff();
+    let lc = &b.terms[0].1;
+    if b.nterms() == 1 {
+        // Division by a term: divide every term (order is preserved).
+        let lay = ring.layout();
+        let lm = b.terms[0].0;
+        let terms = a
+            .terms
+            .iter()
+            .map(|(m, c)| if lay.divides(lm, *m) { Some((lay.quotient(*m, lm), k.exact_div(c, lc)?)) } else { None })
+            .collect::<Option<Vec<_>>>()?;
+        return Some(Poly { terms });
+    }
+    let (mut qs, _) = heap_divide(ring, a, std::slice::from_ref(b), Mode::Exact, |_, c| k.exact_div(c, lc))?;
+    Some(Poly { terms: qs.pop().expect("one quotient") })
+}
+
+/// The naive reference for exact division (one full subtraction per step).
+/// Same results as [`Ring::exact_div`] on a [`PolyRing`]; kept for
+/// differential tests.
+pub fn exact_div_naive<R: Ring>(ring: &PolyRing<R>, a: &Poly<R::Elem>, b: &Poly<R::Elem>) -> Option<Poly<R::Elem>> {
+    if b.is_zero() {
+        return if a.is_zero() { Some(Poly::zero()) } else { None };
+    }
+    let k = ring.coeff();
     let lay = ring.layout();
     let (lm, lc) = (b.terms[0].0, &b.terms[0].1);
     let mut q = Vec::new();
@@ -73,7 +279,7 @@ pub(crate) fn exact_div<R: Ring>(ring: &PolyRing<R>, a: &Poly<R::Elem>, b: &Poly
         let qc = k.exact_div(&c, lc)?;
         let qm = lay.quotient(m, lm);
         let t = Poly { terms: vec![(qm, qc.clone())] };
-        p = ring.sub(&p, &super::mul::mul_unchecked(ring, &t, b));
+        p = ring.sub(&p, &super::mul::mul_naive(ring, &t, b));
         q.push((qm, qc));
     }
     Some(Poly { terms: q })

@@ -1,18 +1,404 @@
 //! Polynomial multiplication, the hot path of the engine.
 //!
-//! Reference algorithm: accumulate every product of terms in a hash map,
-//! then sort once. Faster representations replace it where benchmarks show
-//! they pay; this one stays as the naive reference for differential tests.
+//! The product `a * b` of two canonical polynomials (terms strictly
+//! descending, no zero coefficients) is returned in the same canonical form.
+//!
+//! Representation, chosen by benchmark (Fateman's `p * (p + 1)`):
+//!
+//! * **Coefficients.** When every coefficient of both factors is a machine
+//!   integer ([`Ring::to_small_int`]) and the a-priori bound
+//!   `max|a| * max|b| * min(#a, #b) < 2^127` holds, the products are
+//!   accumulated exactly in `i128` and converted back once per output term
+//!   with [`Ring::from_i128`]. Otherwise the coefficient ring's own
+//!   `mul_add_assign` accumulates (the generic path).
+//! * **Accumulation.** The variables split into *outer* ones (leading) and
+//!   *inner* ones (trailing) such that the dense Kronecker box of the inner
+//!   variables, `prod (deg_i a + deg_i b + 1)`, fits in cache. Terms are
+//!   grouped by their outer monomial; for every outer monomial of the
+//!   product, all pairs of groups that reach it are multiplied into one dense
+//!   buffer indexed by the Kronecker substitution of the inner exponents,
+//!   which is then scanned in descending order. Under lex this yields the
+//!   terms already sorted; under grevlex one final sort follows. When the
+//!   product is too sparse for dense buffers, a hash map accumulates.
+//!
+//! [`mul_naive`] stays as the reference for differential tests.
 
-use super::mono::Mono;
+use super::mono::{Layout, Mono};
 use super::ring::{Poly, PolyRing};
 use crate::field::Ring;
 use std::collections::HashMap;
+use std::hash::{BuildHasherDefault, Hasher};
+
+/// Largest number of slots of the dense inner buffer (tuned on Fateman).
+const INNER_BUDGET: u64 = 1 << 14;
+/// Below this many term products the plain sort-and-combine path is used.
+const SMALL_PRODUCTS: usize = 64;
 
 /// `a * b` without the overflow check (the caller has run
 /// [`PolyRing::check_mul`]).
 pub(crate) fn mul_unchecked<R: Ring>(ring: &PolyRing<R>, a: &Poly<R::Elem>, b: &Poly<R::Elem>) -> Poly<R::Elem> {
-    mul_naive(ring, a, b)
+    if a.is_zero() || b.is_zero() {
+        return Poly::zero();
+    }
+    // Make `a` the longer factor.
+    let (a, b) = if a.nterms() >= b.nterms() { (a, b) } else { (b, a) };
+    let k = ring.coeff();
+    if b.nterms() == 1 {
+        return mul_term(ring, a, b.terms[0].0, &b.terms[0].1);
+    }
+    let products = a.nterms().saturating_mul(b.nterms());
+    if products <= SMALL_PRODUCTS {
+        let mut terms = Vec::with_capacity(products);
+        for (ma, ca) in a.terms() {
+            for (mb, cb) in b.terms() {
+                terms.push((Mono(ma.0 + mb.0), k.mul(ca, cb)));
+            }
+        }
+        return ring.from_packed(terms);
+    }
+    if let (Some(ia), Some(ib)) = (small_ints(k, a), small_ints(k, b)) {
+        if fits_i128(&ia, &ib) {
+            let kern = IntKernel { ring: k };
+            return multiply(ring, &kern, a, &ia, b, &ib);
+        }
+    }
+    let ca: Vec<R::Elem> = a.terms.iter().map(|(_, c)| c.clone()).collect();
+    let cb: Vec<R::Elem> = b.terms.iter().map(|(_, c)| c.clone()).collect();
+    multiply(ring, &GenKernel { ring: k }, a, &ca, b, &cb)
+}
+
+/// `a * (m, c)`: multiplying by one term keeps the order (monomial orders
+/// are compatible with multiplication).
+fn mul_term<R: Ring>(ring: &PolyRing<R>, a: &Poly<R::Elem>, m: Mono, c: &R::Elem) -> Poly<R::Elem> {
+    let k = ring.coeff();
+    let one = k.is_one(c);
+    let terms = a
+        .terms
+        .iter()
+        .map(|(ma, ca)| (Mono(ma.0 + m.0), if one { ca.clone() } else { k.mul(ca, c) }))
+        .filter(|(_, x)| !k.is_zero(x))
+        .collect();
+    Poly { terms }
+}
+
+/// The coefficients of `p` as machine integers, if they all are.
+fn small_ints<R: Ring>(k: &R, p: &Poly<R::Elem>) -> Option<Vec<i64>> {
+    p.terms.iter().map(|(_, c)| k.to_small_int(c)).collect()
+}
+
+/// Whether every partial sum of products of coefficients of `a` and `b`
+/// is below `2^127` in absolute value: `max|a| * max|b| * min(#a, #b)`.
+/// Each output coefficient is a sum of at most `min(#a, #b)` products.
+fn fits_i128(a: &[i64], b: &[i64]) -> bool {
+    let bits = |v: &[i64]| 64 - v.iter().map(|x| x.unsigned_abs()).max().unwrap_or(0).leading_zeros();
+    let len = a.len().min(b.len()) as u64;
+    let len_bits = 64 - len.leading_zeros();
+    bits(a) + bits(b) + len_bits <= 127
+}
+
+/// The coefficient arithmetic of one product: how an accumulator slot is
+/// zeroed, fed and turned back into a ring element.
+trait Kernel<R: Ring> {
+    /// Input coefficient.
+    type C: Sync;
+    /// Accumulator slot.
+    type S: Clone;
+    fn zero(&self) -> Self::S;
+    fn fma(&self, s: &mut Self::S, a: &Self::C, b: &Self::C);
+    fn is_zero(&self, s: &Self::S) -> bool;
+    /// The element in `s`, leaving `s` zero.
+    fn take(&self, s: &mut Self::S) -> R::Elem;
+}
+
+/// Exact `i128` accumulation of products of `i64` coefficients.
+struct IntKernel<'a, R> {
+    ring: &'a R,
+}
+
+impl<R: Ring> Kernel<R> for IntKernel<'_, R> {
+    type C = i64;
+    type S = i128;
+    #[inline]
+    fn zero(&self) -> i128 {
+        0
+    }
+    #[inline(always)]
+    fn fma(&self, s: &mut i128, a: &i64, b: &i64) {
+        *s += *a as i128 * *b as i128;
+    }
+    #[inline]
+    fn is_zero(&self, s: &i128) -> bool {
+        *s == 0
+    }
+    fn take(&self, s: &mut i128) -> R::Elem {
+        let v = std::mem::take(s);
+        self.ring.from_i128(v)
+    }
+}
+
+/// Accumulation in the coefficient ring itself.
+struct GenKernel<'a, R> {
+    ring: &'a R,
+}
+
+impl<R: Ring> Kernel<R> for GenKernel<'_, R> {
+    type C = R::Elem;
+    type S = R::Elem;
+    fn zero(&self) -> R::Elem {
+        self.ring.zero()
+    }
+    #[inline]
+    fn fma(&self, s: &mut R::Elem, a: &R::Elem, b: &R::Elem) {
+        self.ring.mul_add_assign(s, a, b);
+    }
+    fn is_zero(&self, s: &R::Elem) -> bool {
+        self.ring.is_zero(s)
+    }
+    fn take(&self, s: &mut R::Elem) -> R::Elem {
+        std::mem::replace(s, self.ring.zero())
+    }
+}
+
+/// A group of terms sharing one outer monomial: inner Kronecker offsets and
+/// coefficient indices.
+struct Group {
+    outer: u128,
+    offs: Vec<u32>,
+    idx: Vec<u32>,
+    min: u32,
+    max: u32,
+}
+
+/// The split of the variables into outer and inner ones, and the Kronecker
+/// strides of the inner box.
+struct Split {
+    lay: Layout,
+    /// First inner variable.
+    s: usize,
+    strides: Vec<u64>,
+    dims: Vec<u64>,
+    boxsize: u64,
+    outer_mask: u128,
+}
+
+impl Split {
+    fn new(lay: Layout, deg_a: &[u32], deg_b: &[u32]) -> Split {
+        let n = lay.n;
+        let dims: Vec<u64> = (0..n).map(|i| deg_a[i] as u64 + deg_b[i] as u64 + 1).collect();
+        // Smallest s with prod_{i >= s} dims[i] <= budget.
+        let mut s = n;
+        let mut boxsize = 1u64;
+        while s > 0 && boxsize.saturating_mul(dims[s - 1]) <= INNER_BUDGET {
+            s -= 1;
+            boxsize *= dims[s];
+        }
+        let mut strides = vec![0u64; n];
+        let mut st = 1u64;
+        for i in (s..n).rev() {
+            strides[i] = st;
+            st *= dims[i];
+        }
+        let used = lay.bits as usize * s;
+        let outer_mask = if used == 0 { 0 } else { !0u128 << (128 - used.min(128)) };
+        Split { lay, s, strides, dims, boxsize, outer_mask }
+    }
+    #[inline]
+    fn offset(&self, m: Mono) -> u32 {
+        (self.s..self.lay.n).map(|i| self.lay.exp(m, i) as u64 * self.strides[i]).sum::<u64>() as u32
+    }
+    /// The inner monomial of each box slot.
+    fn inner_monos(&self) -> Vec<u128> {
+        let mut out = Vec::with_capacity(self.boxsize as usize);
+        let mut e = vec![0u32; self.lay.n];
+        for idx in 0..self.boxsize {
+            let mut r = idx;
+            for i in (self.s..self.lay.n).rev() {
+                e[i] = (r % self.dims[i]) as u32;
+                r /= self.dims[i];
+            }
+            out.push(self.lay.pack(&e).0);
+        }
+        out
+    }
+    fn groups<E>(&self, p: &Poly<E>) -> Vec<Group> {
+        let mut keyed: Vec<(u128, u32, u32)> =
+            p.terms.iter().enumerate().map(|(j, (m, _))| (m.0 & self.outer_mask, self.offset(*m), j as u32)).collect();
+        keyed.sort_unstable_by(|x, y| y.0.cmp(&x.0).then(x.1.cmp(&y.1)));
+        let mut groups: Vec<Group> = Vec::new();
+        for (outer, off, j) in keyed {
+            match groups.last_mut() {
+                Some(g) if g.outer == outer => {
+                    g.offs.push(off);
+                    g.idx.push(j);
+                    g.min = g.min.min(off);
+                    g.max = g.max.max(off);
+                }
+                _ => groups.push(Group { outer, offs: vec![off], idx: vec![j], min: off, max: off }),
+            }
+        }
+        groups
+    }
+}
+
+/// Degree of `p` in each variable.
+fn degrees<E>(lay: Layout, p: &Poly<E>) -> Vec<u32> {
+    let mut d = vec![0u32; lay.n];
+    for (m, _) in p.terms() {
+        for (i, di) in d.iter_mut().enumerate() {
+            *di = (*di).max(lay.exp(*m, i));
+        }
+    }
+    d
+}
+
+/// The product with the grouped dense kernel, or the hash kernel when the
+/// product is too sparse for dense buffers.
+fn multiply<R: Ring, K: Kernel<R>>(
+    ring: &PolyRing<R>,
+    kern: &K,
+    a: &Poly<R::Elem>,
+    ca: &[K::C],
+    b: &Poly<R::Elem>,
+    cb: &[K::C],
+) -> Poly<R::Elem> {
+    let lay = ring.layout();
+    let split = Split::new(lay, &degrees(lay, a), &degrees(lay, b));
+    let ga = split.groups(a);
+    let gb = split.groups(b);
+    let products = (a.nterms() * b.nterms()) as u64;
+    let pairs = (ga.len() * gb.len()) as u64;
+    // Dense pays when groups are substantial and buffers are well filled.
+    let dense = pairs.saturating_mul(8) <= products && pairs.saturating_mul(split.boxsize) <= products.saturating_mul(64);
+    let terms = if dense { dense_kernel(kern, &split, &ga, ca, &gb, cb) } else { hash_kernel(kern, a, ca, b, cb) };
+    let mut poly = Poly { terms };
+    if !(dense && ring.order() == super::mono::Order::Lex) {
+        poly.terms.sort_unstable_by(|x, y| ring.cmp_mono(y.0, x.0));
+    }
+    poly
+}
+
+fn dense_kernel<R: Ring, K: Kernel<R>>(
+    kern: &K,
+    split: &Split,
+    ga: &[Group],
+    ca: &[K::C],
+    gb: &[Group],
+    cb: &[K::C],
+) -> Vec<(Mono, R::Elem)> {
+    let inner = split.inner_monos();
+    // Pairs of groups by the outer monomial they reach, descending.
+    let mut pairs: Vec<(u128, u32, u32)> = Vec::with_capacity(ga.len() * gb.len());
+    for (i, x) in ga.iter().enumerate() {
+        for (j, y) in gb.iter().enumerate() {
+            pairs.push((x.outer + y.outer, i as u32, j as u32));
+        }
+    }
+    pairs.sort_unstable_by(|x, y| y.0.cmp(&x.0));
+    let mut buf: Vec<K::S> = vec![kern.zero(); split.boxsize as usize];
+    let mut out = Vec::new();
+    let mut start = 0;
+    while start < pairs.len() {
+        let key = pairs[start].0;
+        let mut end = start;
+        let (mut lo, mut hi) = (u32::MAX, 0u32);
+        while end < pairs.len() && pairs[end].0 == key {
+            let (x, y) = (&ga[pairs[end].1 as usize], &gb[pairs[end].2 as usize]);
+            lo = lo.min(x.min + y.min);
+            hi = hi.max(x.max + y.max);
+            for (&oa, &ia) in x.offs.iter().zip(&x.idx) {
+                let c = &ca[ia as usize];
+                let row = &mut buf[oa as usize..];
+                for (&ob, &ib) in y.offs.iter().zip(&y.idx) {
+                    kern.fma(&mut row[ob as usize], c, &cb[ib as usize]);
+                }
+            }
+            end += 1;
+        }
+        for idx in (lo..=hi).rev() {
+            let slot = &mut buf[idx as usize];
+            if !kern.is_zero(slot) {
+                let c = kern.take(slot);
+                out.push((Mono(key + inner[idx as usize]), c));
+            }
+        }
+        start = end;
+    }
+    out
+}
+
+/// FxHash-style hasher for packed monomials (plumbing: std's SipHash is
+/// several times slower on `u128` keys).
+#[derive(Default)]
+struct MonoHasher(u64);
+
+impl Hasher for MonoHasher {
+    fn finish(&self) -> u64 {
+        self.0
+    }
+    fn write(&mut self, bytes: &[u8]) {
+        for &b in bytes {
+            self.write_u64(b as u64);
+        }
+    }
+    fn write_u64(&mut self, i: u64) {
+        self.0 = (self.0.rotate_left(5) ^ i).wrapping_mul(0x51_7c_c1_b7_27_22_0a_95);
+    }
+    fn write_u128(&mut self, i: u128) {
+        self.write_u64(i as u64);
+        self.write_u64((i >> 64) as u64);
+    }
+}
+
+fn hash_kernel<R: Ring, K: Kernel<R>>(
+    kern: &K,
+    a: &Poly<R::Elem>,
+    ca: &[K::C],
+    b: &Poly<R::Elem>,
+    cb: &[K::C],
+) -> Vec<(Mono, R::Elem)> {
+    let mut acc: HashMap<u128, K::S, BuildHasherDefault<MonoHasher>> = HashMap::default();
+    for ((ma, _), x) in a.terms.iter().zip(ca) {
+        for ((mb, _), y) in b.terms.iter().zip(cb) {
+            let slot = acc.entry(ma.0 + mb.0).or_insert_with(|| kern.zero());
+            kern.fma(slot, x, y);
+        }
+    }
+    acc.into_iter()
+        .filter(|(_, s)| !kern.is_zero(s))
+        .map(|(m, mut s)| (Mono(m), kern.take(&mut s)))
+        .collect()
+}
+
+/// `a^e` without the overflow check (the caller has checked degrees).
+/// A single term is powered directly; otherwise repeated multiplication by
+/// `a` (each step is a long-by-short product, faster than squaring for
+/// sparse multivariate bases), with binary powering for large exponents.
+pub(crate) fn pow_unchecked<R: Ring>(ring: &PolyRing<R>, a: &Poly<R::Elem>, e: u64) -> Poly<R::Elem> {
+    let k = ring.coeff();
+    if e == 0 {
+        return ring.one();
+    }
+    if a.is_zero() {
+        return Poly::zero();
+    }
+    if a.nterms() == 1 {
+        let (m, c) = &a.terms[0];
+        let c = k.pow(c, e);
+        if k.is_zero(&c) {
+            return Poly::zero();
+        }
+        return Poly { terms: vec![(Mono(m.0 * e as u128), c)] };
+    }
+    if e > 64 {
+        let half = pow_unchecked(ring, a, e / 2);
+        let sq = mul_unchecked(ring, &half, &half);
+        return if e % 2 == 1 { mul_unchecked(ring, &sq, a) } else { sq };
+    }
+    let mut acc = a.clone();
+    for _ in 1..e {
+        acc = mul_unchecked(ring, &acc, a);
+    }
+    acc
 }
 
 /// The naive reference product: every pair of terms, hash accumulation.

@@ -321,7 +321,7 @@ impl<R: Ring> PolyRing<R> {
                 return Err(self.overflow(i, d));
             }
         }
-        Ok(Ring::pow(self, a, e))
+        Ok(super::mul::pow_unchecked(self, a, e))
     }
     /// Collect terms given as (monomial, coefficient) in any order.
     pub(crate) fn collect_hash(&self, acc: HashMap<Mono, R::Elem>) -> Poly<R::Elem> {
@@ -364,6 +364,14 @@ impl<R: Ring> Ring for PolyRing<R> {
         match self.try_mul(a, b) {
             Ok(p) => p,
             Err(e) => panic!("polynomial multiplication: {e} (use try_mul for untrusted degrees)"),
+        }
+    }
+    /// The power by [`PolyRing::try_pow`]. Panics on exponent overflow (a
+    /// caller bug, as for [`Ring::mul`]).
+    fn pow(&self, a: &Self::Elem, e: u64) -> Self::Elem {
+        match self.try_pow(a, e) {
+            Ok(p) => p,
+            Err(err) => panic!("polynomial power: {err} (use try_pow for untrusted degrees)"),
         }
     }
     fn exact_div(&self, a: &Self::Elem, b: &Self::Elem) -> Option<Self::Elem> {
