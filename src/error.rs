@@ -57,7 +57,9 @@ pub enum Error {
     },
     /// A minimal polynomial that is not irreducible over Q, so Q[t]/(f) is
     /// not a field. `factor` shows a factor found.
-    #[error("the polynomial {poly} is reducible over Q (factor {factor}); Q[t]/(f) is not a field")]
+    #[error(
+        "the polynomial {poly} is reducible over Q (factor {factor}); Q[t]/(f) is not a field"
+    )]
     Reducible {
         /// The polynomial, in canonical text.
         poly: String,
@@ -94,6 +96,40 @@ pub enum Error {
         /// The identifier as given.
         id: String,
     },
+    /// A computation (a Gröbner basis, say) stopped because it reached a
+    /// limit the caller set, instead of running on for hours.
+    #[error("budget exceeded: {what} reached the limit {limit}")]
+    BudgetExceeded {
+        /// Which resource ran out.
+        what: BudgetKind,
+        /// The limit that was reached (a count, or milliseconds for time).
+        limit: u64,
+    },
+}
+
+/// The resource a [`Error::BudgetExceeded`] ran out of.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum BudgetKind {
+    /// Critical pairs processed.
+    Pairs,
+    /// Polynomials in the basis under construction.
+    BasisSize,
+    /// Terms of one intermediate polynomial.
+    Terms,
+    /// Wall-clock time, in milliseconds.
+    Time,
+}
+
+impl std::fmt::Display for BudgetKind {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        let s = match self {
+            BudgetKind::Pairs => "the number of critical pairs",
+            BudgetKind::BasisSize => "the basis size",
+            BudgetKind::Terms => "the number of terms of a polynomial",
+            BudgetKind::Time => "the wall-clock time (ms)",
+        };
+        f.write_str(s)
+    }
 }
 
 /// Why a number field could not be built.
@@ -112,7 +148,9 @@ pub enum NumberFieldProblem {
 impl std::fmt::Display for NumberFieldProblem {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         let s = match self {
-            NumberFieldProblem::DegreeTooSmall => "the defining polynomial must have degree at least 1",
+            NumberFieldProblem::DegreeTooSmall => {
+                "the defining polynomial must have degree at least 1"
+            }
             NumberFieldProblem::NoRootInInterval => "the interval contains no real root",
             NumberFieldProblem::RootNotIsolated => "the interval contains more than one real root",
             NumberFieldProblem::NoRealRoot => "the polynomial has no real root",

@@ -3,6 +3,7 @@
 //! rational functions.
 
 pub mod div;
+pub mod groebner;
 pub mod mono;
 pub mod mul;
 mod ops;

@@ -22,6 +22,14 @@ pub enum Order {
     /// Graded reverse lexicographic (total degree first, then the smaller
     /// exponent of the last variable wins).
     Grevlex,
+    /// A block (elimination) order: grevlex on the first `first` variables,
+    /// then, to break ties, grevlex on the remaining ones. Any monomial
+    /// involving the first block is larger than every monomial free of it,
+    /// which is what elimination of those variables needs.
+    Block {
+        /// Number of variables in the first block.
+        first: u8,
+    },
 }
 
 /// The packing layout of a ring's monomials.
@@ -96,19 +104,28 @@ impl Layout {
     pub fn cmp(&self, order: Order, a: Mono, b: Mono) -> Ordering {
         match order {
             Order::Lex => a.0.cmp(&b.0),
-            Order::Grevlex => {
-                let (da, db) = (self.degree(a), self.degree(b));
-                if da != db {
-                    return da.cmp(&db);
-                }
-                for i in (0..self.n).rev() {
-                    let (ea, eb) = (self.exp(a, i), self.exp(b, i));
-                    if ea != eb {
-                        return eb.cmp(&ea);
-                    }
-                }
-                Ordering::Equal
+            Order::Grevlex => self.grevlex_range(a, b, 0, self.n),
+            Order::Block { first } => {
+                let k = (first as usize).min(self.n);
+                self.grevlex_range(a, b, 0, k)
+                    .then_with(|| self.grevlex_range(a, b, k, self.n))
             }
         }
+    }
+    /// Grevlex comparison restricted to the variables `lo..hi`.
+    #[inline]
+    fn grevlex_range(&self, a: Mono, b: Mono, lo: usize, hi: usize) -> Ordering {
+        let deg = |m: Mono| (lo..hi).map(|i| self.exp(m, i) as u64).sum::<u64>();
+        let (da, db) = (deg(a), deg(b));
+        if da != db {
+            return da.cmp(&db);
+        }
+        for i in (lo..hi).rev() {
+            let (ea, eb) = (self.exp(a, i), self.exp(b, i));
+            if ea != eb {
+                return eb.cmp(&ea);
+            }
+        }
+        Ordering::Equal
     }
 }
