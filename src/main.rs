@@ -58,12 +58,7 @@ fn main() -> ExitCode {
         Some(Cmd::Verify(a)) => verify(a),
         Some(Cmd::Families) => {
             for f in registry::families() {
-                println!(
-                    "{:<20} {:<24} {}",
-                    f.name,
-                    f.claims.join(","),
-                    f.description
-                );
+                println!("{:<20} {:<24} {}", f.name, f.claims.join(","), f.description);
             }
             0
         }
@@ -86,11 +81,6 @@ fn verify(a: VerifyArgs) -> i32 {
         }
         families.retain(|f| f.claims.iter().any(|c| ids.iter().any(|i| i == c)));
     }
-    let opts = VerifyOptions {
-        format: a.format,
-        quiet: a.quiet,
-        strict: a.strict,
-        no_timings: a.no_timings,
-    };
+    let opts = VerifyOptions { format: a.format, quiet: a.quiet, strict: a.strict, no_timings: a.no_timings };
     run_and_print(&families, &opts).1
 }

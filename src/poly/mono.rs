@@ -107,8 +107,7 @@ impl Layout {
             Order::Grevlex => self.grevlex_range(a, b, 0, self.n),
             Order::Block { first } => {
                 let k = (first as usize).min(self.n);
-                self.grevlex_range(a, b, 0, k)
-                    .then_with(|| self.grevlex_range(a, b, k, self.n))
+                self.grevlex_range(a, b, 0, k).then_with(|| self.grevlex_range(a, b, k, self.n))
             }
         }
     }

@@ -28,24 +28,18 @@ pub fn parse_claims(md: &str) -> Vec<Claim> {
     let mut current: Option<Claim> = None;
     for line in md.lines() {
         let t = line.trim_start();
-        let is_item =
-            t.starts_with("- C") && t.len() > 5 && t[3..5].bytes().all(|b| b.is_ascii_digit());
+        let is_item = t.starts_with("- C") && t.len() > 5 && t[3..5].bytes().all(|b| b.is_ascii_digit());
         if is_item {
             if let Some(c) = current.take() {
                 out.push(c);
             }
             let id = t[2..5].to_string();
             let rest = t[5..].trim_start();
-            let (section, statement) = match rest.strip_prefix('[').and_then(|r| r.split_once(']'))
-            {
+            let (section, statement) = match rest.strip_prefix('[').and_then(|r| r.split_once(']')) {
                 Some((s, st)) => (s.trim().to_string(), st.trim().to_string()),
                 None => (String::new(), rest.to_string()),
             };
-            current = Some(Claim {
-                id,
-                section,
-                statement,
-            });
+            current = Some(Claim { id, section, statement });
         } else if let Some(c) = current.as_mut() {
             if line.starts_with("  ") && !t.is_empty() {
                 c.statement.push(' ');

@@ -44,12 +44,7 @@ impl FamilyOutcome {
     /// Number of obligations and number that failed.
     pub fn obligation_counts(&self) -> (usize, usize) {
         let all = self.claims.iter().map(|c| c.obligations.len()).sum();
-        let failed = self
-            .claims
-            .iter()
-            .flat_map(|c| &c.obligations)
-            .filter(|o| !o.checked)
-            .count();
+        let failed = self.claims.iter().flat_map(|c| &c.obligations).filter(|o| !o.checked).count();
         (all, failed)
     }
 }
@@ -85,10 +80,7 @@ pub fn run_family(f: &Family) -> FamilyOutcome {
                 .iter()
                 .map(|id| {
                     let mut c = ClaimResult::open(id, format!("the computation failed: {e}"));
-                    c.obligations.push(Obligation::new(
-                        format!("family `{}` runs to completion", f.name),
-                        false,
-                    ));
+                    c.obligations.push(Obligation::new(format!("family `{}` runs to completion", f.name), false));
                     c
                 })
                 .collect(),
@@ -128,10 +120,7 @@ impl VerifyReport {
     pub fn assemble(outcomes: &[FamilyOutcome]) -> Self {
         let mut claims = Vec::new();
         for c in all_claims() {
-            let found = outcomes
-                .iter()
-                .flat_map(|o| &o.claims)
-                .find(|r| r.id == c.id);
+            let found = outcomes.iter().flat_map(|o| &o.claims).find(|r| r.id == c.id);
             claims.push(match found {
                 Some(r) => r.clone(),
                 None => ClaimResult::open(&c.id, "not yet implemented"),
@@ -144,12 +133,7 @@ impl VerifyReport {
                 .iter()
                 .map(|o| {
                     let (n, failed) = o.obligation_counts();
-                    FamilySummary {
-                        name: o.family.clone(),
-                        seconds: o.seconds,
-                        obligations: n,
-                        failed,
-                    }
+                    FamilySummary { name: o.family.clone(), seconds: o.seconds, obligations: n, failed }
                 })
                 .collect(),
         }
@@ -160,10 +144,7 @@ impl VerifyReport {
     }
     /// Number of claims still `open`.
     pub fn open_count(&self) -> usize {
-        self.claims
-            .iter()
-            .filter(|c| c.verdict == Verdict::Open)
-            .count()
+        self.claims.iter().filter(|c| c.verdict == Verdict::Open).count()
     }
     /// The process exit status: 0 when every obligation checked (and, with
     /// `strict`, no claim is open), 1 otherwise.

@@ -84,11 +84,7 @@ pub struct Obligation {
 impl Obligation {
     /// An obligation with its outcome.
     pub fn new(statement: impl Into<String>, checked: bool) -> Self {
-        Obligation {
-            statement: statement.into(),
-            checked,
-            witness: None,
-        }
+        Obligation { statement: statement.into(), checked, witness: None }
     }
     /// The same with a witness.
     pub fn with_witness(mut self, w: Witness) -> Self {

@@ -53,11 +53,7 @@ pub fn run_and_print(families: &[Family], opts: &VerifyOptions) -> (VerifyReport
     let _ = writeln!(out, "{text}");
     let code = report.exit_code(opts.strict);
     if code != 0 && opts.format == Format::Text {
-        let reason = if report.all_checked() {
-            "claims still open (--strict)"
-        } else {
-            "obligations failed"
-        };
+        let reason = if report.all_checked() { "claims still open (--strict)" } else { "obligations failed" };
         let _ = writeln!(out, "verify: FAILED: {reason}");
     }
     (report, code)
@@ -93,12 +89,7 @@ pub fn family_main(name: &str) -> i32 {
         eprintln!("no proof family called `{name}`");
         return 2;
     };
-    let opts = VerifyOptions {
-        format: args.format,
-        quiet: args.quiet,
-        strict: false,
-        no_timings: args.no_timings,
-    };
+    let opts = VerifyOptions { format: args.format, quiet: args.quiet, strict: false, no_timings: args.no_timings };
     // A single family's binary reports only its own claims.
     let (report, code) = run_family_only(&f, &opts);
     drop(report);
@@ -122,10 +113,6 @@ fn run_family_only(f: &Family, opts: &VerifyOptions) -> (VerifyReport, i32) {
         ),
     };
     println!("{text}");
-    let code = if report.all_checked() && report.claims.len() == f.claims.len() {
-        0
-    } else {
-        1
-    };
+    let code = if report.all_checked() && report.claims.len() == f.claims.len() { 0 } else { 1 };
     (report, code)
 }

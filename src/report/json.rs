@@ -19,11 +19,8 @@ struct Versioned<'a> {
 
 /// The report as pretty JSON.
 pub fn to_json(r: &VerifyReport) -> String {
-    serde_json::to_string_pretty(&Versioned {
-        schema: SCHEMA_VERSION,
-        report: r,
-    })
-    .expect("report types serialize without error")
+    serde_json::to_string_pretty(&Versioned { schema: SCHEMA_VERSION, report: r })
+        .expect("report types serialize without error")
 }
 
 /// The report as JSON with every `seconds` field set to zero (for

@@ -21,18 +21,8 @@ pub fn family_line(o: &FamilyOutcome) -> String {
 /// The verdict table. `timings` adds the seconds column.
 pub fn verdict_table(r: &VerifyReport, timings: bool) -> String {
     let mut out = String::new();
-    let method_w = r
-        .claims
-        .iter()
-        .map(|c| c.method.chars().count())
-        .max()
-        .unwrap_or(6)
-        .clamp(6, 48);
-    let _ = write!(
-        out,
-        "{:<5} {:<9} {:<method_w$} {:<7}",
-        "claim", "verdict", "method", "exact"
-    );
+    let method_w = r.claims.iter().map(|c| c.method.chars().count()).max().unwrap_or(6).clamp(6, 48);
+    let _ = write!(out, "{:<5} {:<9} {:<method_w$} {:<7}", "claim", "verdict", "method", "exact");
     if timings {
         let _ = write!(out, " {:>9}", "seconds");
     }
@@ -54,12 +44,7 @@ pub fn verdict_table(r: &VerifyReport, timings: bool) -> String {
     }
     let count = |v: crate::proof::Verdict| r.claims.iter().filter(|c| c.verdict == v).count();
     use crate::proof::Verdict::*;
-    let failed: usize = r
-        .claims
-        .iter()
-        .flat_map(|c| &c.obligations)
-        .filter(|o| !o.checked)
-        .count();
+    let failed: usize = r.claims.iter().flat_map(|c| &c.obligations).filter(|o| !o.checked).count();
     let total: usize = r.claims.iter().map(|c| c.obligations.len()).sum();
     let _ = writeln!(
         out,
