@@ -7,34 +7,22 @@ fn claims_md_lists_c01_to_c21_in_order() {
     let ids: Vec<String> = all_claims().into_iter().map(|c| c.id).collect();
     let want: Vec<String> = (1..=21).map(|i| format!("C{i:02}")).collect();
     assert_eq!(ids, want);
-    assert!(all_claims()
-        .iter()
-        .all(|c| !c.statement.is_empty() && !c.section.is_empty()));
+    assert!(all_claims().iter().all(|c| !c.statement.is_empty() && !c.section.is_empty()));
 }
 
 #[test]
 fn claims_copy_matches_shared_paper_when_present() {
     let shared = concat!(env!("CARGO_MANIFEST_DIR"), "/../shared/paper/CLAIMS.md");
     match std::fs::read_to_string(shared) {
-        Ok(text) => assert_eq!(
-            text,
-            tetrapair::proof::claims::CLAIMS_MD,
-            "data/CLAIMS.md is stale"
-        ),
+        Ok(text) => assert_eq!(text, tetrapair::proof::claims::CLAIMS_MD, "data/CLAIMS.md is stale"),
         Err(_) => eprintln!("notice: {shared} not present; copy check skipped"),
     }
 }
 
 #[test]
 fn unknown_claim_is_a_typed_error() {
-    assert!(matches!(
-        claim("C99"),
-        Err(tetrapair::Error::UnknownClaim { .. })
-    ));
-    assert!(matches!(
-        claim("X1"),
-        Err(tetrapair::Error::UnknownClaim { .. })
-    ));
+    assert!(matches!(claim("C99"), Err(tetrapair::Error::UnknownClaim { .. })));
+    assert!(matches!(claim("X1"), Err(tetrapair::Error::UnknownClaim { .. })));
     assert_eq!(claim("c5").unwrap().id, "C05");
 }
 
