@@ -96,6 +96,40 @@ pub enum Error {
         /// The identifier as given.
         id: String,
     },
+    /// A computation (a Gröbner basis, say) stopped because it reached a
+    /// limit the caller set, instead of running on for hours.
+    #[error("budget exceeded: {what} reached the limit {limit}")]
+    BudgetExceeded {
+        /// Which resource ran out.
+        what: BudgetKind,
+        /// The limit that was reached (a count, or milliseconds for time).
+        limit: u64,
+    },
+}
+
+/// The resource a [`Error::BudgetExceeded`] ran out of.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum BudgetKind {
+    /// Critical pairs processed.
+    Pairs,
+    /// Polynomials in the basis under construction.
+    BasisSize,
+    /// Terms of one intermediate polynomial.
+    Terms,
+    /// Wall-clock time, in milliseconds.
+    Time,
+}
+
+impl std::fmt::Display for BudgetKind {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        let s = match self {
+            BudgetKind::Pairs => "the number of critical pairs",
+            BudgetKind::BasisSize => "the basis size",
+            BudgetKind::Terms => "the number of terms of a polynomial",
+            BudgetKind::Time => "the wall-clock time (ms)",
+        };
+        f.write_str(s)
+    }
 }
 
 /// Why a number field could not be built.

@@ -4,6 +4,7 @@
 
 pub mod dense;
 pub mod div;
+pub mod groebner;
 pub mod mono;
 pub mod mul;
 mod ops;
