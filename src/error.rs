@@ -88,6 +88,16 @@ pub enum Error {
         /// What is unsupported.
         what: String,
     },
+    /// A linear system none of whose maximal square subsystems has a
+    /// nonzero determinant (for example a translation that the rotation
+    /// does not determine).
+    #[error("singular system: {equations} equations in {unknowns} unknowns have no nonzero maximal minor")]
+    SingularSystem {
+        /// Number of equations.
+        equations: usize,
+        /// Number of unknowns.
+        unknowns: usize,
+    },
 }
 
 /// Why a number field could not be built.

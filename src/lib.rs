@@ -13,5 +13,6 @@
 pub mod error;
 pub mod field;
 pub mod poly;
+pub mod mechanism;
 
 pub use error::{Error, Result};

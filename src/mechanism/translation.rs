@@ -1,0 +1,242 @@
+//! The translation b of a rigid motion q' = R q + b (Eq. (2)), derived:
+//! for a fixed rotation R = M/n2 the six coplanarity conditions are linear
+//! in b = (b1, b2, b3), A·b = c with polynomial entries in the rotation
+//! parameters. Cramer's rule on a 3×3 subsystem with nonzero determinant
+//! gives b; the other three equations are then checked to vanish
+//! identically.
+//!
+//! Canonical form of a [`Translation`]: b = (B1, B2, B3)/D with D primitive,
+//! positive leading coefficient, and every common factor from the candidate
+//! list (the ring's variables, n2; the full gcd in one variable) cancelled.
+
+use super::constraints::{residuals, ConstraintSystem};
+use super::rotation::Rotation;
+use super::{det3, identity, mat_vec, scale3, Identity, Vec3};
+use crate::error::{Error, Result};
+use crate::field::{RationalField, Ring};
+use crate::poly::div::div_rem;
+use crate::poly::{Poly, PolyRing};
+use std::cmp::Ordering;
+
+/// One row A·b = c of the linear system, reduced by n2 and content.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Row<E> {
+    /// The edge pair whose coplanarity gives this row.
+    pub name: String,
+    /// The coefficients of b1, b2, b3.
+    pub a: Vec3<E>,
+    /// The right-hand side.
+    pub c: Poly<E>,
+}
+
+/// A derived translation b = num / den, with the evidence.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Translation<E> {
+    /// The numerators (B1, B2, B3).
+    pub num: Vec3<E>,
+    /// The common denominator D.
+    pub den: Poly<E>,
+    /// The six rows of the linear system.
+    pub rows: Vec<Row<E>>,
+    /// The rows of the 3×3 subsystem used by Cramer's rule.
+    pub subsystem: [usize; 3],
+    /// Its determinant (before cancellation).
+    pub det: Poly<E>,
+    /// A·B − c·D for each of the six rows: all must be zero.
+    pub checks: Vec<Identity<E>>,
+    /// Whether D is, up to a constant, a product of the irreducible
+    /// candidates (so no further factor can cancel: b is in lowest terms).
+    pub lowest_terms: bool,
+}
+
+impl<E> Translation<E> {
+    /// Whether every row of the system holds identically.
+    pub fn consistent(&self) -> bool {
+        self.checks.iter().all(|c| c.holds())
+    }
+}
+
+/// The six coplanarity rows for the rotation `rot` (of the param ring
+/// `ring`); with `scale` the frames are scaled by that polynomial.
+pub fn linear_system<Q: RationalField>(
+    sys: &ConstraintSystem<Q>,
+    ring: &PolyRing<Q>,
+    rot: &Rotation<Q::Elem>,
+    scale: Option<&Poly<Q::Elem>>,
+) -> Result<Vec<Row<Q::Elem>>> {
+    let base: [Vec3<Q::Elem>; 4] = std::array::from_fn(|i| {
+        let v = super::frames::vertex(super::frames::Frame::Q, i + 1);
+        let mut q: Vec3<Q::Elem> = std::array::from_fn(|c| ring.int(v[c]));
+        if let Some(s) = scale {
+            q = scale3(ring, s, &q);
+        }
+        mat_vec(ring, &rot.m, &q)
+    });
+    let with_b = |k: Option<usize>| -> Result<Vec<Poly<Q::Elem>>> {
+        let pts: [Vec3<Q::Elem>; 4] = std::array::from_fn(|i| {
+            let mut p = base[i].clone();
+            if let Some(k) = k {
+                p[k] = ring.add(&p[k], &rot.n2);
+            }
+            p
+        });
+        let mut r = residuals(sys, ring, &pts, &rot.n2, scale)?;
+        r.truncate(sys.coplanarity.len());
+        Ok(r)
+    };
+    let r0 = with_b(None)?;
+    let rk = [with_b(Some(0))?, with_b(Some(1))?, with_b(Some(2))?];
+    let mut rows = Vec::new();
+    for (i, cond) in sys.coplanarity.iter().enumerate() {
+        let mut polys = vec![ring.sub(&rk[0][i], &r0[i]), ring.sub(&rk[1][i], &r0[i]), ring.sub(&rk[2][i], &r0[i]), ring.neg(&r0[i])];
+        cancel(ring, &mut polys, std::slice::from_ref(&rot.n2));
+        let name = cond.pair.map(|p| p.name()).unwrap_or_default();
+        rows.push(Row { name, a: [polys[0].clone(), polys[1].clone(), polys[2].clone()], c: polys[3].clone() });
+    }
+    Ok(rows)
+}
+
+/// Divide all of `polys` by each candidate as often as it divides all of
+/// them, then by their joint content; in one variable, by their gcd.
+fn cancel<Q: RationalField>(ring: &PolyRing<Q>, polys: &mut [Poly<Q::Elem>], candidates: &[Poly<Q::Elem>]) {
+    for c in candidates {
+        if ring.is_constant(c) {
+            continue;
+        }
+        while polys.iter().any(|p| !p.is_zero()) {
+            let q: Option<Vec<_>> = polys.iter().map(|p| ring.exact_div(p, c)).collect();
+            match q {
+                Some(q) => polys.clone_from_slice(&q),
+                None => break,
+            }
+        }
+    }
+    if ring.nvars() == 1 {
+        let g = polys.iter().fold(Poly::zero(), |g, p| gcd1(ring, &g, p));
+        if !ring.is_constant(&g) {
+            for p in polys.iter_mut() {
+                *p = ring.exact_div(p, &g).expect("gcd divides");
+            }
+        }
+    }
+    let k = ring.coeff();
+    let mut g = k.zero();
+    let mut l = k.one();
+    for p in polys.iter() {
+        for (_, c) in p.terms() {
+            let (n, d) = k.numer_denom(c);
+            g = k.gcd_int(&g, &n);
+            l = k.lcm_int(&l, &d);
+        }
+    }
+    if !k.is_zero(&g) {
+        let inv = k.div(&l, &g).expect("nonzero gcd");
+        for p in polys.iter_mut() {
+            *p = ring.scale(p, &inv);
+        }
+    }
+}
+
+// TODO(lead): replace with crate::poly::gcd once merged.
+/// The monic gcd of two polynomials of a ring in one variable (Euclid).
+fn gcd1<Q: RationalField>(ring: &PolyRing<Q>, a: &Poly<Q::Elem>, b: &Poly<Q::Elem>) -> Poly<Q::Elem> {
+    let (mut a, mut b) = (a.clone(), b.clone());
+    while !b.is_zero() {
+        let (_, r) = div_rem(ring, &a, &b).expect("nonzero divisor");
+        a = b;
+        b = r;
+    }
+    if a.is_zero() {
+        return a;
+    }
+    let lc = ring.leading_coeff(&a);
+    ring.scale(&a, &ring.coeff().inv(&lc).expect("nonzero"))
+}
+
+/// Whether `p` is a constant times a product of the candidates.
+fn decomposes<Q: RationalField>(ring: &PolyRing<Q>, p: &Poly<Q::Elem>, candidates: &[Poly<Q::Elem>]) -> bool {
+    let mut p = p.clone();
+    for c in candidates {
+        if ring.is_constant(c) {
+            continue;
+        }
+        while let Some(q) = ring.exact_div(&p, c) {
+            p = q;
+        }
+    }
+    ring.is_constant(&p) && !p.is_zero()
+}
+
+/// Solve the rows by Cramer's rule on the 3×3 subsystem whose determinant
+/// is nonzero and simplest (decomposing into candidates first, then fewest
+/// terms); cancel, normalise, and check all six rows.
+pub fn solve<Q: RationalField>(
+    ring: &PolyRing<Q>,
+    rows: Vec<Row<Q::Elem>>,
+    candidates: &[Poly<Q::Elem>],
+) -> Result<Translation<Q::Elem>> {
+    let n = rows.len();
+    let mut best: Option<(bool, usize, [usize; 3], Poly<Q::Elem>)> = None;
+    for i in 0..n {
+        for j in i + 1..n {
+            for l in j + 1..n {
+                let m = [rows[i].a.clone(), rows[j].a.clone(), rows[l].a.clone()];
+                let d = det3(ring, &m);
+                if d.is_zero() {
+                    continue;
+                }
+                let key = (!decomposes(ring, &d, candidates), d.nterms());
+                if best.as_ref().is_none_or(|b| key < (b.0, b.1)) {
+                    best = Some((key.0, key.1, [i, j, l], d));
+                }
+            }
+        }
+    }
+    let Some((_, _, idx, det)) = best else {
+        return Err(Error::SingularSystem { equations: n, unknowns: 3 });
+    };
+    let a = [&rows[idx[0]], &rows[idx[1]], &rows[idx[2]]];
+    let mut polys = Vec::new();
+    for k in 0..3 {
+        let m: [Vec3<Q::Elem>; 3] = std::array::from_fn(|r| {
+            let mut row = a[r].a.clone();
+            row[k] = a[r].c.clone();
+            row
+        });
+        polys.push(det3(ring, &m));
+    }
+    polys.push(det.clone());
+    cancel(ring, &mut polys, candidates);
+    let k = ring.coeff();
+    if k.sign(&ring.leading_coeff(&polys[3])) == Ordering::Less {
+        for p in polys.iter_mut() {
+            *p = ring.neg(p);
+        }
+    }
+    let den = polys[3].clone();
+    let num: Vec3<Q::Elem> = [polys[0].clone(), polys[1].clone(), polys[2].clone()];
+    let checks = rows
+        .iter()
+        .map(|row| {
+            let ab = super::dot3(ring, &row.a, &num);
+            let res = ring.sub(&ab, &ring.mul(&row.c, &den));
+            identity(ring, format!("{} linear in b", row.name), res, &den)
+        })
+        .collect();
+    let lowest_terms = decomposes(ring, &den, candidates);
+    Ok(Translation { num, den, rows, subsystem: idx, det, checks, lowest_terms })
+}
+
+/// Derive the translation for a rotation: the linear system, then
+/// [`solve`] with candidates the ring's variables and n2.
+pub fn derive<Q: RationalField>(
+    sys: &ConstraintSystem<Q>,
+    ring: &PolyRing<Q>,
+    rot: &Rotation<Q::Elem>,
+    scale: Option<&Poly<Q::Elem>>,
+) -> Result<Translation<Q::Elem>> {
+    let rows = linear_system(sys, ring, rot, scale)?;
+    let mut candidates: Vec<Poly<Q::Elem>> = (0..ring.nvars()).map(|i| ring.gen(i)).collect();
+    candidates.push(rot.n2.clone());
+    solve(ring, rows, &candidates)
+}
