@@ -4,7 +4,7 @@
 //! on both rational backends.
 
 use std::time::Instant;
-use tetrapair::field::{QMal, QNum, RationalField, Ring};
+use tetrapair::field::{Field, QMal, QNum, RationalField, Ring};
 use tetrapair::mechanism::constraints::{self, Comparison};
 use tetrapair::mechanism::frames::{edge_pairs, vertex, Frame};
 use tetrapair::mechanism::motions::{self, Motion, MotionKind};
@@ -128,7 +128,8 @@ fn frames_and_pairs() {
     assert_eq!(vertex(Frame::Q, 4), [-1, -1, -1]);
     for i in 1..=4 {
         let p = vertex(Frame::P, i);
-        // Every vertex is a cube corner; P has an even number of minus signs... or odd.
+        // Every vertex is a cube corner; P on the corners with coordinate
+        // product 1, Q on those with product -1.
         assert!(p.iter().all(|c| c.abs() == 1));
         assert_eq!(p.iter().product::<i64>(), 1);
         assert_eq!(vertex(Frame::Q, i).iter().product::<i64>(), -1);
@@ -276,7 +277,7 @@ fn derived_texts<Q: RationalField>(k: Q) -> Vec<String> {
     let mut out = Vec::new();
     for plane in ["xy", "yz", "zx"] {
         let (m, t) = motions::type_i(&sys, plane).unwrap();
-        assert!(t.consistent() && t.lowest_terms, "{plane}");
+        assert!(t.consistent() && t.lowest_terms, "{plane}: {} {:?} {}", m.ring.fmt_elem(&t.det), t.subsystem, vec_text(&m.ring, &t.num, &t.den));
         out.push(format!("{}: b = {}", m.name, vec_text(&m.ring, &t.num, &t.den)));
     }
     for e in motions::body_diagonals() {
@@ -295,4 +296,283 @@ fn c10_derived_translation_eq13() {
     for l in &a {
         println!("{l}");
     }
+}
+
+#[test]
+fn c10_eq13_reading_from_eq14_eq15() {
+    let sys = constraints::derive(QMal).unwrap();
+    let (m, t) = motions::type_i(&sys, "xy").unwrap();
+    let p = paper::eq14_15(QMal).unwrap();
+    let r = &p.ring;
+    // M and N in quaternion terms, derived from the printed trig formulas.
+    assert_eq!(format!("{} / ({})", r.fmt_elem(&p.m.0), r.fmt_elem(&p.m.1)), "4*x*y / (w^2 + x^2 + y^2)");
+    assert_eq!(format!("{} / ({})", r.fmt_elem(&p.n_ti.0), r.fmt_elem(&p.n_ti.1)), "4*x^2*y / (w^3 + w*x^2 + w*y^2)");
+    assert_eq!(format!("{} / ({})", r.fmt_elem(&p.n_tj.0), r.fmt_elem(&p.n_tj.1)), "4*x*y^2 / (w^3 + w*x^2 + w*y^2)");
+    let mut matching = Vec::new();
+    for reading in eq13_readings() {
+        let b = p.reading(&reading);
+        let diff = paper::difference(r, &b, &t.num, &t.den);
+        let motion = m.with_translation(reading.name(), b.num.clone(), b.den.clone());
+        let proof = motions::prove(&sys, &motion).unwrap();
+        if diff.iter().all(|d| d.is_zero()) {
+            assert!(proof.holds());
+            matching.push(reading.name());
+        } else {
+            assert!(!proof.holds(), "{}", reading.name());
+            assert!(proof.failures().all(|f| f.witness.is_some()));
+        }
+    }
+    assert_eq!(matching, ["b = (-N*thj, N*thi, -M)"]);
+}
+
+#[test]
+fn c10_all_type_i_families_satisfy_all_twelve() {
+    let sys = constraints::derive(QMal).unwrap();
+    for plane in ["xy", "yz", "zx"] {
+        let (m, _) = motions::type_i(&sys, plane).unwrap();
+        let proof = motions::prove(&sys, &m).unwrap();
+        assert_eq!(proof.checks.len(), 12);
+        assert!(proof.holds(), "{plane}");
+    }
+    // The yz and zx translations are T_k of the xy one (Eq. (8)).
+    let (xy, _) = motions::type_i(&sys, "xy").unwrap();
+    for (plane, k) in [("yz", 1), ("zx", 2)] {
+        let (m, _) = motions::type_i(&sys, plane).unwrap();
+        let c = motions::conjugate(&xy, k);
+        let rv = paper::RatVec { num: c.b_num.clone(), den: c.b_den.clone() };
+        assert!(paper::difference(&m.ring, &rv, &m.b_num, &m.b_den).iter().all(|d| d.is_zero()), "{plane}");
+        assert_eq!(m.rotation.m, c.rotation.m, "{plane}: T_k R T_k^T");
+    }
+}
+
+#[test]
+fn c04_type1_and_type2_families() {
+    let sys = constraints::derive(QMal).unwrap();
+    for axis in 0..3 {
+        let (m, t) = motions::type_1(&sys, axis).unwrap();
+        assert!(t.num.iter().all(|b| b.is_zero()), "b vanishes for type 1");
+        assert!(motions::prove(&sys, &m).unwrap().holds());
+    }
+    for plane in ["xy", "yz", "zx"] {
+        for sign in [1, -1] {
+            let (m, _) = motions::type_2(&sys, plane, sign).unwrap();
+            assert!(motions::prove(&sys, &m).unwrap().holds(), "{}", m.name);
+        }
+    }
+}
+
+fn eq18_outcomes<Q: RationalField>(k: Q) -> Vec<String> {
+    let sys = constraints::derive(k.clone()).unwrap();
+    let mut out = Vec::new();
+    for e in motions::body_diagonals() {
+        let (m, t) = motions::type_3(&sys, e).unwrap();
+        assert!(motions::prove(&sys, &m).unwrap().holds());
+        let (ring, b18) = paper::eq18(k.clone(), e).unwrap();
+        let same = paper::difference(&ring, &b18, &t.num, &t.den).iter().all(|d| d.is_zero());
+        let neg = paper::RatVec { num: b18.num.clone().map(|p| ring.neg(&p)), den: b18.den.clone() };
+        let opposite = paper::difference(&ring, &neg, &t.num, &t.den).iter().all(|d| d.is_zero());
+        let literal = motions::prove(&sys, &m.with_translation("Eq. (18)", b18.num.clone(), b18.den.clone())).unwrap();
+        assert_eq!(literal.holds(), same);
+        if !same {
+            let w = literal.failures().next().unwrap().witness.clone().unwrap();
+            assert!(w.numerator != q(0) && w.denominator != q(0));
+        }
+        out.push(format!("{:?}: printed {} / negated {}", e, same, opposite));
+    }
+    out
+}
+
+#[test]
+fn c11_eq18_per_direction() {
+    let a = eq18_outcomes(QMal);
+    assert_eq!(a, eq18_outcomes(QNum));
+    // Eq. (18) as read holds exactly when ex*ey*ez = -1; otherwise the sign is flipped:
+    // b = -ex*ey*ez * 2 L e / (3 cos θ).
+    for (e, line) in motions::body_diagonals().iter().zip(&a) {
+        let holds = e.iter().product::<i64>() == -1;
+        assert_eq!(line, &format!("{:?}: printed {} / negated {}", e, holds, !holds));
+    }
+}
+
+#[test]
+fn c12_translation_scales_with_the_frame() {
+    let sys = constraints::derive_scaled(QMal).unwrap();
+    let unscaled = constraints::derive(QMal).unwrap();
+    let (xy, t) = motions::type_i(&unscaled, "xy").unwrap();
+    let ring = motions::param_ring(QMal, &["w", "x", "y", "sc"]).unwrap();
+    let emb = |p: &Poly<_>| xy.ring.substitute(p, &ring, &[ring.gen(0), ring.gen(1), ring.gen(2)]).unwrap();
+    let sc = ring.gen(3);
+    let rot = rotation::rotation(&ring, &[ring.gen(0), ring.gen(1), ring.gen(2), ring.zero()]);
+    let derived = translation::derive(&sys, &ring, &rot, Some(&sc)).unwrap();
+    assert!(derived.consistent());
+    // b(sc) = sc * b*.
+    let bstar = paper::RatVec { num: t.num.clone().map(|p| ring.mul(&sc, &emb(&p))), den: emb(&t.den) };
+    assert!(paper::difference(&ring, &bstar, &derived.num, &derived.den).iter().all(|d| d.is_zero()));
+    let motion = Motion {
+        name: "type I xy scaled".into(),
+        kind: MotionKind::TypeI,
+        ring: ring.clone(),
+        quaternion: None,
+        rotation: rot.clone(),
+        b_num: t.num.clone().map(|p| emb(&p)),
+        b_den: emb(&t.den),
+        scale: Some(sc.clone()),
+    };
+    assert!(motions::prove(&sys, &motion).unwrap().holds());
+    // Negative: scaled frames with the unscaled b* (net translation b*:
+    // b = b*/sc, which the motion multiplies by sc) fail, with sc != 1.
+    let wrong = Motion { name: "scaled frames, b unscaled".into(), b_den: ring.mul(&sc, &emb(&t.den)), ..motion };
+    let proof = motions::prove(&sys, &wrong).unwrap();
+    assert!(!proof.holds());
+    for f in proof.failures() {
+        let w = f.witness.as_ref().unwrap();
+        assert_ne!(w.point[3].1, q(1), "the witness has sc != 1");
+    }
+}
+
+// ---------------------------------------------------------------------
+// Properties, C04–C07.
+
+fn summary<Q: RationalField>(m: &Motion<Q>) -> String {
+    let p = properties(m);
+    format!(
+        "{}: bisected {:?} P-bisected {:?} Q-bisected {:?} orthogonal {:?} centroids {} parallel {}",
+        m.name,
+        p.bisected_pairs(),
+        p.p_bisected_pairs(),
+        p.q_bisected_pairs(),
+        p.orthogonal_pairs(),
+        p.centroids_coincide.holds(),
+        p.b_parallel_axis.holds()
+    )
+}
+
+#[test]
+fn c04_c05_type1_properties() {
+    let sys = constraints::derive(QMal).unwrap();
+    let (m, _) = motions::type_1(&sys, 0).unwrap();
+    let p = properties(&m);
+    assert_eq!(p.bisected_pairs(), ["P1P4|Q2Q3", "P2P3|Q1Q4"]);
+    assert!(p.orthogonal_pairs().is_empty());
+    assert!(p.pairs.iter().all(|pp| pp.orthogonal.witness.is_some()), "non-orthogonality witnessed");
+    assert!(p.centroids_coincide.holds());
+}
+
+#[test]
+fn c06_type2_properties() {
+    let sys = constraints::derive(QMal).unwrap();
+    let (m, _) = motions::type_2(&sys, "xy", 1).unwrap();
+    let p = properties(&m);
+    assert_eq!(p.orthogonal_pairs(), ["P1P2|Q3Q4", "P3P4|Q1Q2"]);
+    assert!(p.bisected_pairs().is_empty());
+    assert_eq!(p.q_bisected_pairs(), ["P1P2|Q3Q4"], "Q3Q4 stays bisected");
+    assert_eq!(p.p_bisected_pairs(), ["P3P4|Q1Q2"], "P3P4 stays bisected");
+    assert!(!p.centroids_coincide.holds());
+    assert!(p.centroids_coincide.witness.is_some());
+}
+
+#[test]
+fn c07_type3_properties() {
+    let sys = constraints::derive(QMal).unwrap();
+    for e in motions::body_diagonals() {
+        let (m, _) = motions::type_3(&sys, e).unwrap();
+        let p = properties(&m);
+        assert!(p.orthogonal_pairs().is_empty() && p.p_bisected_pairs().is_empty() && p.q_bisected_pairs().is_empty());
+        assert!(!p.centroids_coincide.holds());
+        assert!(p.b_parallel_axis.holds(), "{e:?}");
+    }
+}
+
+#[test]
+fn properties_agree_across_backends() {
+    let run = |k: &dyn Fn() -> Vec<String>| k();
+    let mal = run(&|| {
+        let sys = constraints::derive(QMal).unwrap();
+        let mut v = vec![summary(&motions::type_i(&sys, "xy").unwrap().0), summary(&motions::type_1(&sys, 2).unwrap().0)];
+        v.push(summary(&motions::type_2(&sys, "zx", -1).unwrap().0));
+        v.push(summary(&motions::type_3(&sys, [1, -1, 1]).unwrap().0));
+        v
+    });
+    let num = run(&|| {
+        let sys = constraints::derive(QNum).unwrap();
+        let mut v = vec![summary(&motions::type_i(&sys, "xy").unwrap().0), summary(&motions::type_1(&sys, 2).unwrap().0)];
+        v.push(summary(&motions::type_2(&sys, "zx", -1).unwrap().0));
+        v.push(summary(&motions::type_3(&sys, [1, -1, 1]).unwrap().0));
+        v
+    });
+    assert_eq!(mal, num);
+    for l in &mal {
+        println!("{l}");
+    }
+}
+
+// ---------------------------------------------------------------------
+// Negative variants.
+
+#[test]
+fn negative_flipped_sign_of_b() {
+    let sys = constraints::derive(QMal).unwrap();
+    let (m, _) = motions::type_i(&sys, "xy").unwrap();
+    for i in 0..3 {
+        let mut b = m.b_num.clone();
+        b[i] = m.ring.neg(&b[i]);
+        let v = m.with_translation(format!("b{} flipped", i + 1), b, m.b_den.clone());
+        let proof = motions::prove(&sys, &v).unwrap();
+        assert!(!proof.holds());
+        let w = proof.failures().next().unwrap().witness.clone().unwrap();
+        assert!(w.numerator != q(0));
+    }
+}
+
+#[test]
+fn negative_perturbed_coefficient_of_b() {
+    let sys = constraints::derive(QNum).unwrap();
+    let (m, _) = motions::type_i(&sys, "xy").unwrap();
+    let mut b = m.b_num.clone();
+    // -4*w*x*y -> -5*w*x*y.
+    b[2] = m.ring.scale(&b[2], &m.ring.coeff().from_ratio(5, 4).unwrap());
+    let proof = motions::prove(&sys, &m.with_translation("b3 perturbed", b, m.b_den.clone())).unwrap();
+    assert!(!proof.holds());
+    assert!(proof.failures().all(|f| f.witness.is_some()));
+}
+
+#[test]
+fn negative_swapped_q_labels_break_the_motion() {
+    let sys = constraints::derive(QMal).unwrap();
+    let (m, _) = motions::type_i(&sys, "xy").unwrap();
+    // The closed form applied with the labels Q1 and Q2 exchanged.
+    let (mut pts, den) = m.moved();
+    pts.swap(0, 1);
+    let res = constraints::residuals(&sys, &m.ring, &pts, &den, None).unwrap();
+    let failing: Vec<_> = res.iter().enumerate().filter(|(_, p)| !p.is_zero()).map(|(i, _)| i).collect();
+    assert!(!failing.is_empty() && failing.iter().all(|&i| i < 6), "only coplanarity fails: {failing:?}");
+    let w = tetrapair::mechanism::find_witness(&m.ring, &res[failing[0]], &den).unwrap();
+    assert!(w.numerator != q(0) && w.denominator != q(0));
+}
+
+// ---------------------------------------------------------------------
+// Timing of the whole set of proofs (both backends report the same text).
+
+#[test]
+fn all_proofs_timed() {
+    let start = Instant::now();
+    let sys = constraints::derive(QMal).unwrap();
+    let mut n = 0;
+    for plane in ["xy", "yz", "zx"] {
+        assert!(motions::prove(&sys, &motions::type_i(&sys, plane).unwrap().0).unwrap().holds());
+        n += 1;
+        for sign in [1, -1] {
+            assert!(motions::prove(&sys, &motions::type_2(&sys, plane, sign).unwrap().0).unwrap().holds());
+            n += 1;
+        }
+    }
+    for axis in 0..3 {
+        assert!(motions::prove(&sys, &motions::type_1(&sys, axis).unwrap().0).unwrap().holds());
+        n += 1;
+    }
+    for e in motions::body_diagonals() {
+        assert!(motions::prove(&sys, &motions::type_3(&sys, e).unwrap().0).unwrap().holds());
+        n += 1;
+    }
+    println!("{n} motion families derived and proved in {:?}", start.elapsed());
 }

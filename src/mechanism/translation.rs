@@ -44,8 +44,10 @@ pub struct Translation<E> {
     pub det: Poly<E>,
     /// A·B − c·D for each of the six rows: all must be zero.
     pub checks: Vec<Identity<E>>,
-    /// Whether D is, up to a constant, a product of the irreducible
-    /// candidates (so no further factor can cancel: b is in lowest terms).
+    /// Whether b is certainly in lowest terms: in one variable the gcd was
+    /// cancelled; otherwise D is, up to a constant, a product of the
+    /// candidates (the variables and n2, irreducible for every family here),
+    /// none of which divides all numerators.
     pub lowest_terms: bool,
 }
 
@@ -223,20 +225,55 @@ pub fn solve<Q: RationalField>(
             identity(ring, format!("{} linear in b", row.name), res, &den)
         })
         .collect();
-    let lowest_terms = decomposes(ring, &den, candidates);
+    // In one variable the full gcd was cancelled.
+    let lowest_terms = ring.nvars() == 1 || decomposes(ring, &den, candidates);
     Ok(Translation { num, den, rows, subsystem: idx, det, checks, lowest_terms })
 }
 
-/// Derive the translation for a rotation: the linear system, then
-/// [`solve`] with candidates the ring's variables and n2.
+/// The cancellation candidates of a parameter ring: n2, then every linear
+/// form Σ cᵢ·vᵢ with cᵢ ∈ {−1, 0, 1}, first nonzero cᵢ = 1 (the variables
+/// among them). All are irreducible; for the families of this crate they
+/// hold every factor of the Cramer determinants.
+pub fn candidates<Q: RationalField>(ring: &PolyRing<Q>, n2: &Poly<Q::Elem>) -> Vec<Poly<Q::Elem>> {
+    let n = ring.nvars();
+    let mut out = vec![n2.clone()];
+    let total = 3usize.pow(n as u32);
+    for code in 1..total {
+        let mut c = code;
+        let coeffs: Vec<i64> = (0..n)
+            .map(|_| {
+                let d = (c % 3) as i64 - 1;
+                c /= 3;
+                d
+            })
+            .collect();
+        if coeffs.iter().find(|&&d| d != 0) != Some(&1) {
+            continue;
+        }
+        let form = coeffs.iter().enumerate().fold(Poly::zero(), |acc, (i, &d)| ring.add(&acc, &ring.scale(&ring.gen(i), &ring.coeff().from_i64(d))));
+        out.push(form);
+    }
+    // Variables first after n2, then forms by number of terms.
+    out[1..].sort_by_key(|p| p.nterms());
+    out
+}
+
+/// Derive the translation for a rotation: the linear system (rows reduced
+/// by the [`candidates`]), then [`solve`] with the same candidates.
 pub fn derive<Q: RationalField>(
     sys: &ConstraintSystem<Q>,
     ring: &PolyRing<Q>,
     rot: &Rotation<Q::Elem>,
     scale: Option<&Poly<Q::Elem>>,
 ) -> Result<Translation<Q::Elem>> {
-    let rows = linear_system(sys, ring, rot, scale)?;
-    let mut candidates: Vec<Poly<Q::Elem>> = (0..ring.nvars()).map(|i| ring.gen(i)).collect();
-    candidates.push(rot.n2.clone());
-    solve(ring, rows, &candidates)
+    let cands = candidates(ring, &rot.n2);
+    let rows = linear_system(sys, ring, rot, scale)?
+        .into_iter()
+        .map(|row| {
+            let mut polys = vec![row.a[0].clone(), row.a[1].clone(), row.a[2].clone(), row.c.clone()];
+            cancel(ring, &mut polys, &cands);
+            Row { name: row.name, a: [polys[0].clone(), polys[1].clone(), polys[2].clone()], c: polys[3].clone() }
+        })
+        .collect();
+    solve(ring, rows, &cands)
 }
