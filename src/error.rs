@@ -105,6 +105,16 @@ pub enum Error {
         /// The limit that was reached (a count, or milliseconds for time).
         limit: u64,
     },
+    /// A linear system none of whose maximal square subsystems has a
+    /// nonzero determinant (for example a translation that the rotation
+    /// does not determine).
+    #[error("singular system: {equations} equations in {unknowns} unknowns have no nonzero maximal minor")]
+    SingularSystem {
+        /// Number of equations.
+        equations: usize,
+        /// Number of unknowns.
+        unknowns: usize,
+    },
 }
 
 /// The resource a [`Error::BudgetExceeded`] ran out of.

@@ -15,6 +15,7 @@ pub mod error;
 pub mod field;
 pub mod matrix;
 pub mod poly;
+pub mod mechanism;
 pub mod proof;
 pub mod report;
 

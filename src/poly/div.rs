@@ -43,7 +43,7 @@ impl MonoHeap {
     fn gt(&self, a: Mono, b: Mono) -> bool {
         match self.order {
             Order::Lex => a.0 > b.0,
-            Order::Grevlex => self.lay.cmp(Order::Grevlex, a, b) == Ordering::Greater,
+            order => self.lay.cmp(order, a, b) == Ordering::Greater,
         }
     }
     fn top(&self) -> Option<Mono> {
