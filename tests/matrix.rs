@@ -8,8 +8,8 @@ use common::strategies::small_ratio;
 use proptest::prelude::*;
 use tetrapair::field::{Field, QMal, QNum, RationalField, Ring};
 use tetrapair::matrix::{
-    combinations, det, det3, det_bareiss, det_cofactor, det_gauss, kernel, minors, rank,
-    rank_domain, rref, solve, vec_text, Matrix, Solution,
+    combinations, det, det3, det_bareiss, det_cofactor, det_expand, det_gauss, kernel, minors,
+    rank, rank_domain, rref, solve, vec_text, Matrix, Solution, EXPAND_LIMIT,
 };
 use tetrapair::poly::{Order, Poly, PolyRing};
 use tetrapair::Error;
@@ -149,6 +149,12 @@ fn det_laws<R: Ring>(r: &R, a: &Matrix<R::Elem>, b: &Matrix<R::Elem>) {
         det_cofactor(r, a).expect("square"),
         da,
         "cofactor = Bareiss; {}",
+        ctx()
+    );
+    assert_eq!(
+        det_expand(r, a).expect("square"),
+        da,
+        "memoised expansion = Bareiss; {}",
         ctx()
     );
     assert_eq!(det(r, a).expect("square"), da, "det = Bareiss; {}", ctx());
@@ -339,6 +345,7 @@ fn known_determinants() {
         det_bareiss(&q, &m),
         det_gauss(&q, &m),
         det_cofactor(&q, &m),
+        det_expand(&q, &m),
     ] {
         assert_eq!(q.fmt_elem(&d.unwrap()), "-3");
     }
@@ -447,6 +454,7 @@ fn vandermonde_polynomial() {
     }
     assert_eq!(det_bareiss(&r, &v).unwrap(), expected);
     assert_eq!(det_cofactor(&r, &v).unwrap(), expected);
+    assert_eq!(det_expand(&r, &v).unwrap(), expected);
     assert_eq!(det(&r, &v).unwrap(), expected);
     assert_eq!(det_bareiss(&r, &v.transpose()).unwrap(), expected);
     assert!(r.is_valid(&det_bareiss(&r, &v).unwrap()));
@@ -586,6 +594,13 @@ fn typed_errors() {
     assert!(is_dimension(det_bareiss(&q, &rect)));
     assert!(is_dimension(det_gauss(&q, &rect)));
     assert!(is_dimension(det_cofactor(&q, &rect)));
+    assert!(is_dimension(det_expand(&q, &rect)));
+    let big = Matrix::<malachite_q::Rational>::zeros(&q, EXPAND_LIMIT + 1, EXPAND_LIMIT + 1);
+    assert!(matches!(
+        det_expand(&q, &big),
+        Err(Error::Unsupported { .. })
+    ));
+    assert_eq!(det(&q, &big).unwrap(), q.zero());
     let ragged = Matrix::from_rows(vec![vec![q.one(), q.one()], vec![q.one()]]);
     assert!(is_dimension(ragged));
     assert!(is_dimension(Matrix::from_vec(2, 2, vec![q.one(); 3])));
@@ -638,6 +653,19 @@ proptest! {
         det_laws(&QMal, &ratios(&QMal, n, n, &a), &ratios(&QMal, n, n, &b));
         det_laws(&QNum, &ratios(&QNum, n, n, &a), &ratios(&QNum, n, n, &b));
         matrix_ring_laws(&QMal, &ratios(&QMal, n, n, &a), &ratios(&QMal, n, n, &b));
+    }
+
+    #[test]
+    fn det_methods_agree_5_to_8(
+        n in 5usize..=8,
+        a in proptest::collection::vec(entry(), 64),
+    ) {
+        let q = QMal;
+        let m = ratios(&q, n, n, &a[..n * n]);
+        let d = det_gauss(&q, &m).unwrap();
+        prop_assert_eq!(&det_bareiss(&q, &m).unwrap(), &d);
+        prop_assert_eq!(&det_expand(&q, &m).unwrap(), &d);
+        prop_assert_eq!(&det(&q, &m).unwrap(), &d);
     }
 
     #[test]
@@ -705,6 +733,7 @@ proptest! {
         let d = det_bareiss(&r, &m).unwrap();
         prop_assert!(r.is_valid(&d));
         prop_assert_eq!(&d, &det_cofactor(&r, &m).unwrap());
+        prop_assert_eq!(&d, &det_expand(&r, &m).unwrap());
         prop_assert_eq!(&d, &det_bareiss(&r, &m.transpose()).unwrap());
     }
 

@@ -64,7 +64,8 @@ pub fn combinations(n: usize, k: usize) -> Vec<Vec<usize>> {
 
 /// All k×k minors of `m`, in the canonical order of the module
 /// documentation, each computed by [`det`] (closed formulas up to 3×3,
-/// fraction-free Bareiss elimination beyond).
+/// division-free memoised expansion up to 6×6, fraction-free Bareiss
+/// elimination beyond).
 ///
 /// For `k > min(nrows, ncols)` there is no k×k submatrix and the result is
 /// `Ok` of an empty list (so "all k×k minors vanish" holds vacuously, as in

@@ -7,10 +7,10 @@
 //! the ring's canonical text ([`Ring::fmt_elem`]); rows separated by `\n`, no
 //! trailing newline. So equal matrices print to equal bytes.
 //!
-//! Procedures live one concern per file: [`det`] (fraction-free Bareiss,
-//! Gauss over a field, cofactor expansion), [`echelon`] (reduced row echelon
+//! Procedures live one concern per file: [`det`](mod@det) (fraction-free Bareiss,
+//! Gauss over a field, cofactor expansion plain and memoised), [`echelon`] (reduced row echelon
 //! form, rank, kernel, linear systems, fraction-free rank over a domain) and
-//! [`minors`] (all k×k minors with their index sets).
+//! [`minors`](mod@minors) (all k×k minors with their index sets).
 //!
 //! ```
 //! use tetrapair::field::{QMal, Ring};
@@ -31,7 +31,7 @@ pub mod det;
 pub mod echelon;
 pub mod minors;
 
-pub use det::{det, det3, det_bareiss, det_cofactor, det_gauss};
+pub use det::{det, det3, det_bareiss, det_cofactor, det_expand, det_gauss, EXPAND_LIMIT};
 pub use echelon::{kernel, rank, rank_domain, rref, solve, Rref, Solution};
 pub use minors::{combinations, minors, Minor};
 
