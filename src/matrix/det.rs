@@ -1,23 +1,24 @@
-//! Determinants of square matrices, three ways.
+//! Determinants of square matrices, four ways.
 //!
 //! - [`det_bareiss`]: fraction-free elimination (Bareiss 1968) over any
-//!   integral domain, dividing exactly with [`Ring::exact_div`]; the method
-//!   for matrices of polynomials, where fractions would mean rational
-//!   functions.
+//!   integral domain, dividing exactly with [`Ring::exact_div`]; no
+//!   fractions, so it serves matrices of polynomials.
 //! - [`det_gauss`]: Gaussian elimination with division, over a field.
 //! - [`det_cofactor`]: Laplace expansion along the first row, the naive
 //!   reference the others are tested against.
-//!
 //! - [`det_expand`]: Laplace expansion with every minor computed once
 //!   (n·2ⁿ⁻¹ products, no division), the fastest method for small
 //!   matrices of polynomials, where exact division is the expensive step.
 //!
 //! [`det`] is the everyday entry point: closed formulas for n ≤ 3,
-//! [`det_expand`] for n ≤ 6, Bareiss beyond. (Measured on 4×4 and 5×5
-//! matrices of dense polynomials in 4–5 variables, division-free expansion
-//! is 10–15× faster than Bareiss; over Q the two are comparable there.) Every function returns
-//! [`Error::Dimension`] for a non-square matrix, and the determinant of the
-//! 0×0 matrix is 1 (the empty product).
+//! [`det_expand`] for n ≤ 6, Bareiss beyond. (Measured with the basic
+//! polynomial arithmetic, test profile: a dense 5×5 matrix of quadratics in
+//! 5 variables takes about 25 ms by expansion and 2.3 s by Bareiss, the
+//! 5×5 Vandermonde matrix 0.15 ms against 10 ms; over Q at 6×6 the two are
+//! within a factor of 2.)
+//!
+//! Every function returns [`Error::Dimension`] for a non-square matrix, and
+//! the determinant of the 0×0 matrix is 1 (the empty product).
 
 use super::Matrix;
 use crate::error::{Error, Result};
