@@ -182,6 +182,10 @@ fn det_laws<R: Ring>(r: &R, a: &Matrix<R::Elem>, b: &Matrix<R::Elem>) {
 /// (AB)ᵀ = BᵀAᵀ, A·I = A.
 fn matrix_ring_laws<R: Ring>(r: &R, a: &Matrix<R::Elem>, b: &Matrix<R::Elem>) {
     let ab = a.mul(r, b).expect("square");
+    assert!(
+        ab.is_valid() && ab.transpose().is_valid(),
+        "products keep the shape invariant"
+    );
     assert_eq!(
         ab.mul(r, a).unwrap(),
         a.mul(r, &b.mul(r, a).unwrap()).unwrap(),
@@ -213,6 +217,16 @@ fn echelon_laws<F: Field>(f: &F, a: &Matrix<F::Elem>) {
     let ctx = || format!("A =\n{}", a.to_text(f));
     let red = rref(f, a);
     let rk = red.rank();
+    assert!(
+        red.matrix().is_valid(),
+        "RREF keeps the shape invariant; {}",
+        ctx()
+    );
+    assert_eq!(
+        (red.matrix().nrows(), red.matrix().ncols()),
+        (a.nrows(), a.ncols()),
+        "RREF keeps the shape"
+    );
     assert!(
         red.pivots().windows(2).all(|w| w[0] < w[1]),
         "pivots increase; {}",
