@@ -8,8 +8,8 @@ use common::strategies::small_ratio;
 use proptest::prelude::*;
 use tetrapair::field::{Field, QMal, QNum, RationalField, Ring};
 use tetrapair::matrix::{
-    combinations, det, det3, det_bareiss, det_cofactor, det_gauss, kernel, minors, rank,
-    rank_domain, rref, solve, vec_text, Matrix, Solution,
+    combinations, det, det3, det_bareiss, det_cofactor, det_expand, det_gauss, kernel, minors,
+    rank, rank_domain, rref, solve, vec_text, Matrix, Solution, EXPAND_LIMIT,
 };
 use tetrapair::poly::{Order, Poly, PolyRing};
 use tetrapair::Error;
@@ -151,6 +151,12 @@ fn det_laws<R: Ring>(r: &R, a: &Matrix<R::Elem>, b: &Matrix<R::Elem>) {
         "cofactor = Bareiss; {}",
         ctx()
     );
+    assert_eq!(
+        det_expand(r, a).expect("square"),
+        da,
+        "memoised expansion = Bareiss; {}",
+        ctx()
+    );
     assert_eq!(det(r, a).expect("square"), da, "det = Bareiss; {}", ctx());
     assert_eq!(
         det_bareiss(r, &Matrix::identity(r, a.nrows())).expect("square"),
@@ -176,6 +182,10 @@ fn det_laws<R: Ring>(r: &R, a: &Matrix<R::Elem>, b: &Matrix<R::Elem>) {
 /// (AB)ᵀ = BᵀAᵀ, A·I = A.
 fn matrix_ring_laws<R: Ring>(r: &R, a: &Matrix<R::Elem>, b: &Matrix<R::Elem>) {
     let ab = a.mul(r, b).expect("square");
+    assert!(
+        ab.is_valid() && ab.transpose().is_valid(),
+        "products keep the shape invariant"
+    );
     assert_eq!(
         ab.mul(r, a).unwrap(),
         a.mul(r, &b.mul(r, a).unwrap()).unwrap(),
@@ -207,6 +217,16 @@ fn echelon_laws<F: Field>(f: &F, a: &Matrix<F::Elem>) {
     let ctx = || format!("A =\n{}", a.to_text(f));
     let red = rref(f, a);
     let rk = red.rank();
+    assert!(
+        red.matrix().is_valid(),
+        "RREF keeps the shape invariant; {}",
+        ctx()
+    );
+    assert_eq!(
+        (red.matrix().nrows(), red.matrix().ncols()),
+        (a.nrows(), a.ncols()),
+        "RREF keeps the shape"
+    );
     assert!(
         red.pivots().windows(2).all(|w| w[0] < w[1]),
         "pivots increase; {}",
@@ -339,6 +359,7 @@ fn known_determinants() {
         det_bareiss(&q, &m),
         det_gauss(&q, &m),
         det_cofactor(&q, &m),
+        det_expand(&q, &m),
     ] {
         assert_eq!(q.fmt_elem(&d.unwrap()), "-3");
     }
@@ -447,6 +468,7 @@ fn vandermonde_polynomial() {
     }
     assert_eq!(det_bareiss(&r, &v).unwrap(), expected);
     assert_eq!(det_cofactor(&r, &v).unwrap(), expected);
+    assert_eq!(det_expand(&r, &v).unwrap(), expected);
     assert_eq!(det(&r, &v).unwrap(), expected);
     assert_eq!(det_bareiss(&r, &v.transpose()).unwrap(), expected);
     assert!(r.is_valid(&det_bareiss(&r, &v).unwrap()));
@@ -586,6 +608,13 @@ fn typed_errors() {
     assert!(is_dimension(det_bareiss(&q, &rect)));
     assert!(is_dimension(det_gauss(&q, &rect)));
     assert!(is_dimension(det_cofactor(&q, &rect)));
+    assert!(is_dimension(det_expand(&q, &rect)));
+    let big = Matrix::<malachite_q::Rational>::zeros(&q, EXPAND_LIMIT + 1, EXPAND_LIMIT + 1);
+    assert!(matches!(
+        det_expand(&q, &big),
+        Err(Error::Unsupported { .. })
+    ));
+    assert_eq!(det(&q, &big).unwrap(), q.zero());
     let ragged = Matrix::from_rows(vec![vec![q.one(), q.one()], vec![q.one()]]);
     assert!(is_dimension(ragged));
     assert!(is_dimension(Matrix::from_vec(2, 2, vec![q.one(); 3])));
@@ -638,6 +667,19 @@ proptest! {
         det_laws(&QMal, &ratios(&QMal, n, n, &a), &ratios(&QMal, n, n, &b));
         det_laws(&QNum, &ratios(&QNum, n, n, &a), &ratios(&QNum, n, n, &b));
         matrix_ring_laws(&QMal, &ratios(&QMal, n, n, &a), &ratios(&QMal, n, n, &b));
+    }
+
+    #[test]
+    fn det_methods_agree_5_to_8(
+        n in 5usize..=8,
+        a in proptest::collection::vec(entry(), 64),
+    ) {
+        let q = QMal;
+        let m = ratios(&q, n, n, &a[..n * n]);
+        let d = det_gauss(&q, &m).unwrap();
+        prop_assert_eq!(&det_bareiss(&q, &m).unwrap(), &d);
+        prop_assert_eq!(&det_expand(&q, &m).unwrap(), &d);
+        prop_assert_eq!(&det(&q, &m).unwrap(), &d);
     }
 
     #[test]
@@ -705,6 +747,7 @@ proptest! {
         let d = det_bareiss(&r, &m).unwrap();
         prop_assert!(r.is_valid(&d));
         prop_assert_eq!(&d, &det_cofactor(&r, &m).unwrap());
+        prop_assert_eq!(&d, &det_expand(&r, &m).unwrap());
         prop_assert_eq!(&d, &det_bareiss(&r, &m.transpose()).unwrap());
     }
 
