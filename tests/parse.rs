@@ -118,6 +118,8 @@ fn errors_with_positions() {
         ("1/0", Error::DivisionByZero),
         ("1/(x - x)", Error::DivisionByZero),
         ("x/(2 - 2)", Error::DivisionByZero),
+        // LaTeX is for reading only.
+        ("\\frac{3}{2} x", perr(1, "an operand")),
     ];
     for (s, want) in cases {
         assert_eq!(parse(&r, s), Err(want), "input {s:?}");

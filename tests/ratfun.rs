@@ -261,6 +261,24 @@ proptest! {
     }
 }
 
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(300))]
+
+    #[test]
+    fn arbitrary_text_never_panics_and_backends_agree(s in "[xy0-9+*/^() -]{0,24}") {
+        let fm = field(QMal, Order::Lex);
+        let fnum = field(QNum, Order::Lex);
+        let a = parse_ratfun(fm.ring(), &s).map(|z| fm.to_text(&z));
+        let b = parse_ratfun(fnum.ring(), &s).map(|z| fnum.to_text(&z));
+        prop_assert_eq!(&a, &b);
+        if let Ok(t) = a {
+            let z = parse_ratfun(fm.ring(), &t).unwrap();
+            prop_assert!(fm.is_valid(&z));
+            prop_assert_eq!(fm.to_text(&z), t);
+        }
+    }
+}
+
 fn f_text<F: RationalField>(f: &RatFuncField<F>, a: &RatFunc<F::Elem>) -> String {
     f.to_text(a)
 }
