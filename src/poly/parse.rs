@@ -394,7 +394,7 @@ impl<'a, F: Field, S: Sem<F>> Parser<'a, F, S> {
             }
             Tok::LParen => {
                 if self.depth >= MAX_DEPTH {
-                    return perr(col, "at most 100 nested parentheses");
+                    return perr(col, &format!("at most {MAX_DEPTH} nested parentheses"));
                 }
                 self.depth += 1;
                 let v = self.expr()?;
