@@ -115,6 +115,25 @@ pub enum Error {
         /// Number of unknowns.
         unknowns: usize,
     },
+    /// An error inside one named entry of a compound input (for example
+    /// the `quaternion W` of `tetrapair check`).
+    #[error("in {entry}: {error}")]
+    Entry {
+        /// Which entry.
+        entry: String,
+        /// The error there.
+        error: Box<Error>,
+    },
+    /// A candidate rotation that is not a proper rotation identically.
+    #[error("improper rotation: {what}")]
+    ImproperRotation {
+        /// Which identity fails.
+        what: String,
+    },
+    /// A nonzero polynomial for which the witness search found no point
+    /// (all sampled points were zeros of a denominator).
+    #[error("no witness point found among the sampled parameter values")]
+    NoWitness,
 }
 
 /// The resource a [`Error::BudgetExceeded`] ran out of.

@@ -30,6 +30,49 @@ enum Cmd {
     Verify(VerifyArgs),
     /// List the proof families and the claims each decides.
     Families,
+    /// Verify a candidate motion of your own, exactly.
+    ///
+    /// Give the rotation as an unnormalised quaternion (--quaternion "W, X,
+    /// Y, Z", R = M(q)/|q|^2) or as a matrix (--rotation "R11, R12, ..., R33",
+    /// checked first: R^T R = I and det R = 1 identically), and the
+    /// translation b (--translation "BX, BY, BZ"). Entries are expressions
+    /// in free parameters (any names) in the engine's syntax: + - * / ^,
+    /// parentheses, rationals, and sqrt(n) for a positive integer n (one
+    /// squarefree radicand per check). Example, Chen's type I motion in the
+    /// xy plane:
+    ///
+    ///   tetrapair check --quaternion "w, x, y, 0"
+    ///     --translation "-4*x*y^2/(w*(w^2+x^2+y^2)), 4*x^2*y/(w*(w^2+x^2+y^2)), -4*x*y/(w^2+x^2+y^2)"
+    ///
+    /// The answer is `proved` (all twelve residuals vanish identically) or
+    /// `refuted` with an exact parameter point, the failing constraint and
+    /// its exact value. Exit status: 0 proved, 1 refuted, 2 bad input.
+    Check(CheckArgs),
+}
+
+#[derive(clap::Args, Debug)]
+struct CheckArgs {
+    /// The rotation as an unnormalised quaternion "W, X, Y, Z".
+    #[arg(long, conflicts_with = "rotation", required_unless_present = "rotation", allow_hyphen_values = true)]
+    quaternion: Option<String>,
+    /// The rotation as a matrix "R11, R12, R13, R21, ..., R33" (rows first).
+    #[arg(long, allow_hyphen_values = true)]
+    rotation: Option<String>,
+    /// The translation "BX, BY, BZ".
+    #[arg(long, allow_hyphen_values = true)]
+    translation: String,
+    /// Output format.
+    #[arg(long, value_enum, default_value_t = Format::Text)]
+    format: Format,
+    /// Rational backend for the arithmetic.
+    #[arg(long, value_enum, default_value_t = BackendArg::Malachite)]
+    backend: BackendArg,
+}
+
+#[derive(Clone, Copy, Debug, clap::ValueEnum)]
+enum BackendArg {
+    Malachite,
+    Num,
 }
 
 #[derive(clap::Args, Debug, Default)]
@@ -56,6 +99,7 @@ fn main() -> ExitCode {
     let code = match cli.cmd {
         None => verify(VerifyArgs::default()),
         Some(Cmd::Verify(a)) => verify(a),
+        Some(Cmd::Check(a)) => check(a),
         Some(Cmd::Families) => {
             for f in registry::families() {
                 println!("{:<20} {:<24} {}", f.name, f.claims.join(","), f.description);
@@ -83,4 +127,95 @@ fn verify(a: VerifyArgs) -> i32 {
     }
     let opts = VerifyOptions { format: a.format, quiet: a.quiet, strict: a.strict, no_timings: a.no_timings };
     run_and_print(&families, &opts).1
+}
+
+/// Split a comma-separated list at top-level commas (not inside
+/// parentheses).
+fn split_list(text: &str) -> Vec<String> {
+    let (mut out, mut cur, mut depth) = (Vec::new(), String::new(), 0i32);
+    for c in text.chars() {
+        match c {
+            '(' => depth += 1,
+            ')' => depth -= 1,
+            _ => {}
+        }
+        if c == ',' && depth == 0 {
+            out.push(cur.trim().to_string());
+            cur.clear();
+        } else {
+            cur.push(c);
+        }
+    }
+    out.push(cur.trim().to_string());
+    out
+}
+
+fn list<const N: usize>(what: &str, text: &str) -> Result<[String; N], String> {
+    let v = split_list(text);
+    let n = v.len();
+    v.try_into()
+        .map_err(|_| format!("{what} needs {N} comma-separated entries, got {n}"))
+}
+
+fn check(a: CheckArgs) -> i32 {
+    use tetrapair::mechanism::check::{check, Backend, CheckInput, RotationInput};
+    let json = a.format == Format::Json;
+    let fail = |msg: String| {
+        eprintln!("tetrapair check: {msg}");
+        if json {
+            println!("{}", serde_json::json!({ "error": msg }));
+        }
+        2
+    };
+    let rotation = match (&a.quaternion, &a.rotation) {
+        (Some(q), _) => match list::<4>("--quaternion", q) {
+            Ok(v) => RotationInput::Quaternion(v),
+            Err(e) => return fail(e),
+        },
+        (None, Some(r)) => match list::<9>("--rotation", r) {
+            Ok(v) => RotationInput::Matrix(v),
+            Err(e) => return fail(e),
+        },
+        (None, None) => return fail("give --quaternion or --rotation".into()),
+    };
+    let translation = match list::<3>("--translation", &a.translation) {
+        Ok(v) => v,
+        Err(e) => return fail(e),
+    };
+    let backend = match a.backend {
+        BackendArg::Malachite => Backend::Malachite,
+        BackendArg::Num => Backend::Num,
+    };
+    let report = match check(&CheckInput { rotation, translation }, backend) {
+        Ok(r) => r,
+        Err(e) => return fail(e.to_string()),
+    };
+    if json {
+        let mut obj = serde_json::json!({
+            "verdict": report.verdict,
+            "field": report.field,
+            "parameters": report.parameters,
+            "constraints": report.constraints,
+        });
+        if let Some(w) = &report.witness {
+            let point: serde_json::Map<String, serde_json::Value> =
+                w.point.iter().map(|(k, v)| (k.clone(), serde_json::Value::String(v.clone()))).collect();
+            obj["witness"] = serde_json::json!({ "point": point, "constraint": w.constraint, "value": w.value });
+        }
+        println!("{}", serde_json::to_string_pretty(&obj).expect("serializable"));
+    } else {
+        println!("verdict: {}", report.verdict);
+        println!("field: {}; parameters: {}", report.field, report.parameters.join(", "));
+        for c in &report.constraints {
+            println!("  {:<12} {}", c.name, if c.zero { "vanishes identically" } else { "NONZERO" });
+        }
+        if let Some(w) = &report.witness {
+            let pt: Vec<String> = w.point.iter().map(|(k, v)| format!("{k} = {v}")).collect();
+            println!("witness: at {} the residual of {} is {}", pt.join(", "), w.constraint, w.value);
+        }
+    }
+    match report.verdict {
+        tetrapair::proof::Verdict::Proved => 0,
+        _ => 1,
+    }
 }

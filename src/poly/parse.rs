@@ -30,7 +30,7 @@
 //! A hook for named constants ([`ConstFn`]) lets number fields read
 //! `sqrt(2)` or the name of a generator: see [`parse_with`].
 
-use super::ratfun::{pow_checked, RatFunc, RatFuncField};
+use super::ratfun::{exact_quotient, pow_checked, RatFunc, RatFuncField};
 use super::ring::{Poly, PolyRing};
 use crate::error::{Error, Result};
 use crate::field::{Field, RationalField, Ring};
@@ -81,6 +81,20 @@ pub fn parse_ratfun_with<F: RationalField>(
 ) -> Result<RatFunc<F::Elem>> {
     let field = RatFuncField::new(ring.clone());
     Parser::new(text, ring, RatSem { field: &field }, consts).run()
+}
+
+/// Parse a quotient of polynomials over any field (number fields
+/// included), as an unreduced pair `(numerator, denominator)` with a
+/// nonzero denominator: the fraction is folded only where that is free (a
+/// constant denominator, or one that divides the numerator exactly). Used
+/// where [`parse_ratfun`]'s rational normal form is not available.
+/// `1/(x - x)` is [`Error::DivisionByZero`].
+pub fn parse_fraction_with<F: Field>(
+    ring: &PolyRing<F>,
+    text: &str,
+    consts: &ConstFn<'_, F::Elem>,
+) -> Result<(Poly<F::Elem>, Poly<F::Elem>)> {
+    Parser::new(text, ring, FracSem { ring }, consts).run()
 }
 
 /// What the parser builds: the operations of polynomials or of rational
@@ -202,6 +216,76 @@ impl<F: RationalField> Sem<F> for RatSem<'_, F> {
     fn is_trivial(&self, a: &Self::V) -> bool {
         let r = self.field.ring();
         r.is_one(a.denominator()) && PolySem { ring: r }.is_trivial(a.numerator())
+    }
+}
+
+struct FracSem<'a, F: Field> {
+    ring: &'a PolyRing<F>,
+}
+
+impl<F: Field> FracSem<'_, F> {
+    /// Fold a fraction where that is free: a constant denominator into the
+    /// numerator, an exact quotient into a polynomial.
+    fn fold(&self, n: Poly<F::Elem>, d: Poly<F::Elem>) -> Result<(Poly<F::Elem>, Poly<F::Elem>)> {
+        let r = self.ring;
+        if d.is_zero() {
+            return Err(Error::DivisionByZero);
+        }
+        if let Some(c) = r.as_constant(&d) {
+            return Ok((r.scale(&n, &r.coeff().inv(&c)?), r.one()));
+        }
+        if let Some(q) = exact_quotient(r, &n, &d) {
+            return Ok((q, r.one()));
+        }
+        Ok((n, d))
+    }
+}
+
+impl<F: Field> Sem<F> for FracSem<'_, F> {
+    type V = (Poly<F::Elem>, Poly<F::Elem>);
+    fn constant(&self, c: F::Elem) -> Self::V {
+        (self.ring.constant(c), self.ring.one())
+    }
+    fn var(&self, i: usize) -> Self::V {
+        (self.ring.gen(i), self.ring.one())
+    }
+    fn sum(&self, parts: Vec<(bool, Self::V)>) -> Result<Self::V> {
+        let r = self.ring;
+        let mut acc: Option<Self::V> = None;
+        for (negative, (n, d)) in parts {
+            let n = if negative { r.neg(&n) } else { n };
+            acc = Some(match acc {
+                None => (n, d),
+                Some((an, ad)) if ad == d => (r.add(&an, &n), d),
+                Some((an, ad)) => {
+                    let num = r.add(&r.try_mul(&an, &d)?, &r.try_mul(&n, &ad)?);
+                    (num, r.try_mul(&ad, &d)?)
+                }
+            });
+        }
+        let (n, d) = acc.expect("a sum has a part");
+        self.fold(n, d)
+    }
+    fn neg(&self, a: &Self::V) -> Self::V {
+        (self.ring.neg(&a.0), a.1.clone())
+    }
+    fn mul(&self, a: &Self::V, b: &Self::V) -> Result<Self::V> {
+        let r = self.ring;
+        self.fold(r.try_mul(&a.0, &b.0)?, r.try_mul(&a.1, &b.1)?)
+    }
+    fn div(&self, a: &Self::V, b: &Self::V, _at: usize) -> Result<Self::V> {
+        let r = self.ring;
+        if b.0.is_zero() {
+            return Err(Error::DivisionByZero);
+        }
+        self.fold(r.try_mul(&a.0, &b.1)?, r.try_mul(&a.1, &b.0)?)
+    }
+    fn pow(&self, a: &Self::V, e: u64) -> Result<Self::V> {
+        let r = self.ring;
+        Ok((pow_checked(r, &a.0, e)?, pow_checked(r, &a.1, e)?))
+    }
+    fn is_trivial(&self, a: &Self::V) -> bool {
+        self.ring.is_one(&a.1) && PolySem { ring: self.ring }.is_trivial(&a.0)
     }
 }
 
