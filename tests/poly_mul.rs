@@ -87,7 +87,8 @@ fn explicit_products() {
     assert_eq!(lex.fmt_elem(&p), "x*z + x + y^2*z + y^2");
     let (xg, yg, zg) = (grl.var("x").unwrap(), grl.var("y").unwrap(), grl.var("z").unwrap());
     let q = grl.mul(&grl.add(&xg, &grl.mul(&yg, &yg)), &grl.add(&zg, &grl.int(1)));
-    assert_eq!(grl.fmt_elem(&q), "y^2*z + x*z + y^2 + x");
+    // Grevlex: among degree 2, y^2 beats x*z (smaller power of the last variable).
+    assert_eq!(grl.fmt_elem(&q), "y^2*z + y^2 + x*z + x");
 }
 
 #[test]

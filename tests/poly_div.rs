@@ -1,0 +1,176 @@
+//! Polynomial division: known answers, the division identity and the
+//! remainder condition, exact division, heap versus naive, malachite versus
+//! num, under lex and grevlex.
+
+use proptest::prelude::*;
+use tetrapair::error::Error;
+use tetrapair::field::{Field, QMal, QNum, Ring};
+use tetrapair::poly::div::{div_rem, div_rem_list, div_rem_list_naive, divide_exact, exact_div_naive};
+use tetrapair::poly::{Order, Poly, PolyRing};
+
+const ORDERS: [Order; 2] = [Order::Lex, Order::Grevlex];
+
+/// A term: exponents in three variables and a coefficient `n / d`.
+type RawTerm = ([u32; 3], i64, i64);
+
+fn ring<F: Field>(k: F, order: Order) -> PolyRing<F> {
+    PolyRing::new(k, &["x", "y", "z"], order).expect("valid variables")
+}
+
+fn build<F: Field>(r: &PolyRing<F>, terms: &[RawTerm]) -> Poly<F::Elem> {
+    let k = r.coeff();
+    let ts = terms.iter().map(|(e, n, d)| (e.to_vec(), k.from_ratio(*n, *d).expect("d > 0"))).collect();
+    r.from_terms(ts).expect("exponents in range")
+}
+
+fn raw_terms(max_exp: u32, len: std::ops::RangeInclusive<usize>, max_coeff: i64) -> impl Strategy<Value = Vec<RawTerm>> {
+    proptest::collection::vec(([0..=max_exp, 0..=max_exp, 0..=max_exp], -max_coeff..=max_coeff, 1..=4i64), len)
+}
+
+/// A polynomial with at least one nonzero term of positive degree.
+fn nonconstant(max_exp: u32, len: usize) -> impl Strategy<Value = Vec<RawTerm>> {
+    (raw_terms(max_exp, 0..=len, 20), [1..=max_exp, 0..=max_exp, 0..=max_exp], 1..=9i64)
+        .prop_map(|(mut v, e, c)| {
+            v.push((e, c, 1));
+            v
+        })
+}
+
+fn p<F: Field>(r: &PolyRing<F>, s: &[(&[u32], i64)]) -> Poly<F::Elem> {
+    r.from_terms(s.iter().map(|(e, c)| (e.to_vec(), r.coeff().from_i64(*c))).collect()).unwrap()
+}
+
+#[test]
+fn known_quotients() {
+    for order in ORDERS {
+        let r = ring(QMal, order);
+        // (x^3 - 1) / (x - 1) = x^2 + x + 1.
+        let f = p(&r, &[(&[3, 0, 0], 1), (&[0, 0, 0], -1)]);
+        let g = p(&r, &[(&[1, 0, 0], 1), (&[0, 0, 0], -1)]);
+        let (q, rem) = div_rem(&r, &f, &g).unwrap();
+        assert_eq!(r.fmt_elem(&q), "x^2 + x + 1");
+        assert!(rem.is_zero());
+        // (x^2 + y) / (x + 1): quotient x - 1, remainder y + 1.
+        let f = p(&r, &[(&[2, 0, 0], 1), (&[0, 1, 0], 1)]);
+        let g = p(&r, &[(&[1, 0, 0], 1), (&[0, 0, 0], 1)]);
+        let (q, rem) = div_rem(&r, &f, &g).unwrap();
+        assert_eq!(r.fmt_elem(&q), "x - 1");
+        assert_eq!(r.fmt_elem(&rem), "y + 1");
+        // Division by 2x: coefficients 1/2.
+        let g = p(&r, &[(&[1, 0, 0], 2)]);
+        let (q, rem) = div_rem(&r, &f, &g).unwrap();
+        assert_eq!(r.fmt_elem(&q), "1/2*x");
+        assert_eq!(r.fmt_elem(&rem), "y");
+    }
+    // Cox–Little–O'Shea: x^2 y + x y^2 + y^2 by [xy - 1, y^2 - 1] in lex
+    // gives quotients x + y, 1 and remainder x + y + 1.
+    let r = ring(QMal, Order::Lex);
+    let f = p(&r, &[(&[2, 1, 0], 1), (&[1, 2, 0], 1), (&[0, 2, 0], 1)]);
+    let g1 = p(&r, &[(&[1, 1, 0], 1), (&[0, 0, 0], -1)]);
+    let g2 = p(&r, &[(&[0, 2, 0], 1), (&[0, 0, 0], -1)]);
+    let (qs, rem) = div_rem_list(&r, &f, &[g1, g2]).unwrap();
+    assert_eq!(r.fmt_elem(&qs[0]), "x + y");
+    assert_eq!(r.fmt_elem(&qs[1]), "1");
+    assert_eq!(r.fmt_elem(&rem), "x + y + 1");
+}
+
+#[test]
+fn errors_are_typed() {
+    let r = ring(QMal, Order::Grevlex);
+    let x = r.var("x").unwrap();
+    assert!(matches!(div_rem(&r, &x, &r.zero()), Err(Error::DivisionByZero)));
+    assert!(matches!(div_rem_list(&r, &x, &[r.one(), r.zero()]), Err(Error::DivisionByZero)));
+    assert!(matches!(divide_exact(&r, &x, &r.zero()), Err(Error::DivisionByZero)));
+    let y = r.var("y").unwrap();
+    assert!(matches!(divide_exact(&r, &x, &y), Err(Error::NotDivisible)));
+    assert_eq!(r.exact_div(&r.zero(), &r.zero()), Some(r.zero()));
+    assert_eq!(r.exact_div(&x, &r.zero()), None);
+    assert_eq!(divide_exact(&r, &r.zero(), &y).unwrap(), r.zero());
+}
+
+#[test]
+fn exact_division_of_large_products() {
+    for order in ORDERS {
+        let r = PolyRing::new(QMal, &["x", "y", "z", "t"], order).unwrap();
+        let mut base = r.one();
+        for v in ["x", "y", "z", "t"] {
+            base = r.add(&base, &r.var(v).unwrap());
+        }
+        let a = r.pow(&base, 6);
+        let b = r.add(&a, &r.one());
+        let ab = r.mul(&a, &b);
+        assert_eq!(r.exact_div(&ab, &b), Some(a.clone()));
+        assert_eq!(r.exact_div(&ab, &a), Some(b.clone()));
+        assert_eq!(r.exact_div(&r.add(&ab, &r.one()), &a), None);
+        // Hundreds of digits.
+        let big = r.constant(QMal.from_decimal_str(&"31".repeat(150)).unwrap());
+        let a2 = r.mul(&a, &big);
+        let prod = r.mul(&a2, &b);
+        assert_eq!(r.exact_div(&prod, &a2), Some(b.clone()));
+        assert_eq!(exact_div_naive(&r, &prod, &a2), Some(b.clone()));
+    }
+}
+
+fn check_division<F: Field>(k: F, order: Order, f: &[RawTerm], gs: &[Vec<RawTerm>]) {
+    let r = ring(k, order);
+    let lay_f = build(&r, f);
+    let gs: Vec<_> = gs.iter().map(|g| build(&r, g)).filter(|g| !g.is_zero()).collect();
+    let (qs, rem) = div_rem_list(&r, &lay_f, &gs).unwrap();
+    assert!(qs.iter().all(|q| r.is_valid(q)) && r.is_valid(&rem));
+    // f = Σ qi gi + r.
+    let mut sum = rem.clone();
+    for (q, g) in qs.iter().zip(&gs) {
+        sum = r.add(&sum, &r.mul(q, g));
+    }
+    assert_eq!(sum, lay_f, "division identity");
+    // No term of r is divisible by any lm(gi).
+    for (m, _) in rem.terms() {
+        for g in &gs {
+            let lm = r.leading_term(g).unwrap().0;
+            let (em, el) = (r.exps(*m), r.exps(lm));
+            assert!(em.iter().zip(&el).any(|(a, b)| a < b), "remainder term divisible by a leading monomial");
+        }
+    }
+    // Heap division equals the naive reference.
+    assert_eq!(div_rem_list_naive(&r, &lay_f, &gs).unwrap(), (qs, rem));
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(64))]
+
+    #[test]
+    fn division_identity(f in raw_terms(5, 0..=30, 30), g1 in nonconstant(3, 4), g2 in nonconstant(3, 4)) {
+        for order in ORDERS {
+            check_division(QMal, order, &f, &[g1.clone(), g2.clone()]);
+            check_division(QNum, order, &f, &[g1.clone()]);
+        }
+    }
+
+    #[test]
+    fn exact_div_of_products(a in raw_terms(4, 0..=25, 1000), b in nonconstant(3, 12)) {
+        for order in ORDERS {
+            let r = ring(QMal, order);
+            let (pa, pb) = (build(&r, &a), build(&r, &b));
+            let ab = r.mul(&pa, &pb);
+            prop_assert_eq!(r.exact_div(&ab, &pb), Some(pa.clone()));
+            prop_assert_eq!(exact_div_naive(&r, &ab, &pb), Some(pa.clone()));
+            // b has positive degree, so it does not divide ab + 1.
+            let off = r.add(&ab, &r.one());
+            prop_assert_eq!(r.exact_div(&off, &pb), None);
+            prop_assert_eq!(exact_div_naive(&r, &off, &pb), None);
+            prop_assert!(matches!(divide_exact(&r, &off, &pb), Err(Error::NotDivisible)));
+        }
+    }
+
+    #[test]
+    fn backends_agree(f in raw_terms(5, 0..=30, 1 << 40), g in nonconstant(3, 5)) {
+        for order in ORDERS {
+            let rm = ring(QMal, order);
+            let rn = ring(QNum, order);
+            let (qm, remm) = div_rem(&rm, &build(&rm, &f), &build(&rm, &g)).unwrap();
+            let (qn, remn) = div_rem(&rn, &build(&rn, &f), &build(&rn, &g)).unwrap();
+            prop_assert_eq!(rm.fmt_elem(&qm), rn.fmt_elem(&qn));
+            prop_assert_eq!(rm.fmt_elem(&remm), rn.fmt_elem(&remn));
+        }
+    }
+}
