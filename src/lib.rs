@@ -12,7 +12,7 @@
 
 pub mod error;
 pub mod field;
-pub mod poly;
 pub mod mechanism;
+pub mod poly;
 
 pub use error::{Error, Result};

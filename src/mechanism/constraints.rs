@@ -15,7 +15,9 @@ use crate::field::{RationalField, Ring};
 use crate::poly::{Order, Poly, PolyRing};
 
 /// The names of the twelve coordinates of the moved Q, in ring order.
-pub const Q_VARS: [&str; 12] = ["x1", "y1", "z1", "x2", "y2", "z2", "x3", "y3", "z3", "x4", "y4", "z4"];
+pub const Q_VARS: [&str; 12] = [
+    "x1", "y1", "z1", "x2", "y2", "z2", "x3", "y3", "z3", "x4", "y4", "z4",
+];
 
 /// The name of the scale variable of the scaled system (Eq. (4), claim C12).
 pub const SCALE_VAR: &str = "sc";
@@ -84,7 +86,12 @@ fn build<Q: RationalField>(coeff: Q, scaled: bool) -> Result<ConstraintSystem<Q>
         names.push(SCALE_VAR);
     }
     let ring = PolyRing::new(coeff, &names, Order::Grevlex)?;
-    let mut sys = ConstraintSystem { ring, coplanarity: Vec::new(), lengths: Vec::new(), scaled };
+    let mut sys = ConstraintSystem {
+        ring,
+        coplanarity: Vec::new(),
+        lengths: Vec::new(),
+        scaled,
+    };
     let r = &sys.ring;
     let mut cop = Vec::new();
     for pair in edge_pairs() {
@@ -92,7 +99,11 @@ fn build<Q: RationalField>(coeff: Q, scaled: bool) -> Result<ConstraintSystem<Q>
         let edge = sub3(r, &sys.p_point(pair.s), &pr);
         let qt = sub3(r, &sys.q_point(pair.t), &pr);
         let qu = sub3(r, &sys.q_point(pair.u), &pr);
-        cop.push(Condition { name: format!("{} coplanar", pair.name()), pair: Some(pair), poly: det_cols(r, &edge, &qt, &qu) });
+        cop.push(Condition {
+            name: format!("{} coplanar", pair.name()),
+            pair: Some(pair),
+            poly: det_cols(r, &edge, &qt, &qu),
+        });
     }
     let len2 = if scaled {
         r.mul(&r.int(EDGE_LENGTH_SQUARED), &r.pow(&r.gen(12), 2))
@@ -103,7 +114,11 @@ fn build<Q: RationalField>(coeff: Q, scaled: bool) -> Result<ConstraintSystem<Q>
     for (t, u) in edges() {
         let d = sub3(r, &sys.q_point(t), &sys.q_point(u));
         let sq = super::dot3(r, &d, &d);
-        lens.push(Condition { name: format!("Q{t}Q{u} length"), pair: None, poly: r.sub(&sq, &len2) });
+        lens.push(Condition {
+            name: format!("Q{t}Q{u} length"),
+            pair: None,
+            poly: r.sub(&sq, &len2),
+        });
     }
     sys.coplanarity = cop;
     sys.lengths = lens;
@@ -146,8 +161,11 @@ pub fn compare<Q: RationalField>(
     printed: &Poly<Q::Elem>,
 ) -> Comparison<Q::Elem> {
     let k = ring.coeff();
-    let (Some((_, ld)), Some((_, lp))) = (ring.leading_term(derived), ring.leading_term(printed)) else {
-        return Comparison::Differs { difference: ring.sub(derived, printed) };
+    let (Some((_, ld)), Some((_, lp))) = (ring.leading_term(derived), ring.leading_term(printed))
+    else {
+        return Comparison::Differs {
+            difference: ring.sub(derived, printed),
+        };
     };
     let c = k.div(ld, lp).expect("leading coefficient is nonzero");
     let difference = ring.sub(derived, &ring.scale(printed, &c));
@@ -158,21 +176,60 @@ pub fn compare<Q: RationalField>(
     }
 }
 
+/// Claim C02: the size of the system and its value at a point.
+#[derive(Clone, Debug)]
+pub struct PointCheck<E> {
+    /// Number of equations (12).
+    pub equations: usize,
+    /// Number of unknowns (12).
+    pub unknowns: usize,
+    /// The value of each condition at the point, as a constant residual.
+    pub checks: Vec<Identity<E>>,
+}
+
+impl<E> PointCheck<E> {
+    /// Whether every condition vanishes at the point.
+    pub fn holds(&self) -> bool {
+        self.checks.iter().all(|c| c.holds())
+    }
+}
+
 /// Claim C02: the number of equations and unknowns, and the value of each
 /// condition at BP (Qi = −Pi, scale 1): all must be zero.
-pub fn check_basic_position<Q: RationalField>(sys: &ConstraintSystem<Q>) -> Result<(usize, usize, Vec<Identity<Q::Elem>>)> {
+pub fn check_basic_position<Q: RationalField>(
+    sys: &ConstraintSystem<Q>,
+) -> Result<PointCheck<Q::Elem>> {
     let k = sys.ring.coeff();
-    let mut point: Vec<Q::Elem> = (1..=4).flat_map(|i| vertex(Frame::Q, i)).map(|c| k.from_i64(c)).collect();
+    let mut point: Vec<Q::Elem> = (1..=4)
+        .flat_map(|i| vertex(Frame::Q, i))
+        .map(|c| k.from_i64(c))
+        .collect();
     if sys.scaled {
         point.push(k.one());
     }
-    let mut out = Vec::new();
+    check_point(sys, &point)
+}
+
+/// The value of every condition at a point (12 coordinates, and the scale
+/// for the scaled system).
+pub fn check_point<Q: RationalField>(
+    sys: &ConstraintSystem<Q>,
+    point: &[Q::Elem],
+) -> Result<PointCheck<Q::Elem>> {
+    let mut checks = Vec::new();
     for c in sys.all() {
-        let v = sys.ring.eval(&c.poly, &point)?;
-        let residual = sys.ring.constant(v);
-        out.push(Identity { name: format!("{} at BP", c.name), residual, witness: None });
+        let v = sys.ring.eval(&c.poly, point)?;
+        checks.push(Identity {
+            name: format!("{} at the point", c.name),
+            residual: sys.ring.constant(v),
+            witness: None,
+        });
     }
-    Ok((sys.coplanarity.len() + sys.lengths.len(), Q_VARS.len(), out))
+    Ok(PointCheck {
+        equations: sys.coplanarity.len() + sys.lengths.len(),
+        unknowns: Q_VARS.len(),
+        checks,
+    })
 }
 
 /// The numerators of all twelve conditions at moved points Qi = Vi/den
@@ -187,18 +244,37 @@ pub fn residuals<Q: RationalField>(
     den: &Poly<Q::Elem>,
     scale: Option<&Poly<Q::Elem>>,
 ) -> Result<Vec<Poly<Q::Elem>>> {
+    residuals_of(sys, sys.all(), target, points, den, scale)
+}
+
+/// [`residuals`] for a chosen subset of the conditions (for example the
+/// six coplanarity conditions, which alone involve the translation).
+pub fn residuals_of<'a, Q: RationalField>(
+    sys: &ConstraintSystem<Q>,
+    conditions: impl IntoIterator<Item = &'a Condition<Q::Elem>>,
+    target: &PolyRing<Q>,
+    points: &[[Poly<Q::Elem>; 3]; 4],
+    den: &Poly<Q::Elem>,
+    scale: Option<&Poly<Q::Elem>>,
+) -> Result<Vec<Poly<Q::Elem>>>
+where
+    Q::Elem: 'a,
+{
     let mut images: Vec<Poly<Q::Elem>> = points.iter().flat_map(|p| p.iter().cloned()).collect();
     if sys.scaled {
         images.push(scale.cloned().unwrap_or_else(|| target.one()));
     }
     let den_pows = [target.mul(den, den), den.clone(), target.one()];
     let mut out = Vec::new();
-    for c in sys.all() {
+    for c in conditions {
         let mut parts: [Vec<(Vec<u32>, Q::Elem)>; 3] = Default::default();
         for (m, coef) in c.poly.terms() {
             let e = sys.ring.exps(*m);
             let d: u32 = e[..12].iter().sum();
-            assert!(d <= 2, "conditions have degree at most 2 in the coordinates");
+            assert!(
+                d <= 2,
+                "conditions have degree at most 2 in the coordinates"
+            );
             parts[d as usize].push((e, coef.clone()));
         }
         let mut acc = Poly::zero();
@@ -252,10 +328,23 @@ pub fn match_printed<Q: RationalField>(
         .iter()
         .map(|(label, p)| {
             let support = q_support(sys, p);
-            let twin = sys.coplanarity.iter().find(|c| c.pair.is_some_and(|e| support == vec![e.t, e.u]));
+            let twin = sys
+                .coplanarity
+                .iter()
+                .find(|c| c.pair.is_some_and(|e| support == vec![e.t, e.u]));
             match twin {
-                Some(c) => PrintedMatch { label: label.clone(), derived: Some(c.name.clone()), comparison: compare(&sys.ring, &c.poly, p) },
-                None => PrintedMatch { label: label.clone(), derived: None, comparison: Comparison::Differs { difference: p.clone() } },
+                Some(c) => PrintedMatch {
+                    label: label.clone(),
+                    derived: Some(c.name.clone()),
+                    comparison: compare(&sys.ring, &c.poly, p),
+                },
+                None => PrintedMatch {
+                    label: label.clone(),
+                    derived: None,
+                    comparison: Comparison::Differs {
+                        difference: p.clone(),
+                    },
+                },
             }
         })
         .collect()
@@ -263,9 +352,16 @@ pub fn match_printed<Q: RationalField>(
 
 /// The system derived with the Q labels permuted: vertex Qi sits at the BP
 /// corner of Q`perm[i-1]` (a negative variant: swapped labels).
-pub fn derive_with_q_labels<Q: RationalField>(coeff: Q, perm: [usize; 4]) -> Result<(ConstraintSystem<Q>, Vec<Q::Elem>)> {
+pub fn derive_with_q_labels<Q: RationalField>(
+    coeff: Q,
+    perm: [usize; 4],
+) -> Result<(ConstraintSystem<Q>, Vec<Q::Elem>)> {
     let sys = derive(coeff)?;
     let k = sys.ring.coeff();
-    let point = perm.iter().flat_map(|&j| vertex(Frame::Q, j)).map(|c| k.from_i64(c)).collect();
+    let point = perm
+        .iter()
+        .flat_map(|&j| vertex(Frame::Q, j))
+        .map(|c| k.from_i64(c))
+        .collect();
     Ok((sys, point))
 }

@@ -28,8 +28,14 @@ pub struct RatVec<E> {
     pub den: Poly<E>,
 }
 
-fn rfree<Q: RationalField>(k: &QuadExt<Q>, f: &Frac<Q::Elem>, target: &PolyRing<Q>) -> Result<RatFn<Q::Elem>> {
-    k.to_rational(f, target)?.ok_or(Error::Unsupported { what: "a printed formula that stays irrational in the quaternion parameters".into() })
+fn rfree<Q: RationalField>(
+    k: &QuadExt<Q>,
+    f: &Frac<Q::Elem>,
+    target: &PolyRing<Q>,
+) -> Result<RatFn<Q::Elem>> {
+    k.to_rational(f, target)?.ok_or(Error::Unsupported {
+        what: "a printed formula that stays irrational in the quaternion parameters".into(),
+    })
 }
 
 /// The printed quantities of the type I solution in the xy plane, in
@@ -56,7 +62,12 @@ pub fn eq14_15<Q: RationalField>(coeff: Q) -> Result<Eq14_15<Q>> {
     let half_tan = k.div(sin, &k.add(&k.int(1), cos))?;
     let n_ti = k.mul(&m, &k.mul(&axis[0], &half_tan));
     let n_tj = k.mul(&m, &k.mul(&axis[1], &half_tan));
-    Ok(Eq14_15 { m: rfree(&k, &m, &ring)?, n_ti: rfree(&k, &n_ti, &ring)?, n_tj: rfree(&k, &n_tj, &ring)?, ring })
+    Ok(Eq14_15 {
+        m: rfree(&k, &m, &ring)?,
+        n_ti: rfree(&k, &n_ti, &ring)?,
+        n_tj: rfree(&k, &n_tj, &ring)?,
+        ring,
+    })
 }
 
 /// A quantity of Eqs. (14)–(15).
@@ -92,7 +103,12 @@ impl Reading {
                 n.to_string()
             }
         };
-        format!("b = ({}, {}, {})", part(self.comps[0]), part(self.comps[1]), part(self.comps[2]))
+        format!(
+            "b = ({}, {}, {})",
+            part(self.comps[0]),
+            part(self.comps[1]),
+            part(self.comps[2])
+        )
     }
 }
 
@@ -100,11 +116,16 @@ impl Reading {
 /// orders of the N terms the scan allows, with every sign pattern.
 pub fn eq13_readings() -> Vec<Reading> {
     let mut out = Vec::new();
-    for (a, b) in [(Atom::NThetaJ, Atom::NThetaI), (Atom::NThetaI, Atom::NThetaJ)] {
+    for (a, b) in [
+        (Atom::NThetaJ, Atom::NThetaI),
+        (Atom::NThetaI, Atom::NThetaJ),
+    ] {
         for s1 in [-1, 1] {
             for s2 in [-1, 1] {
                 for s3 in [-1, 1] {
-                    out.push(Reading { comps: [(s1, a), (s2, b), (s3, Atom::M)] });
+                    out.push(Reading {
+                        comps: [(s1, a), (s2, b), (s3, Atom::M)],
+                    });
                 }
             }
         }
@@ -140,7 +161,10 @@ impl<Q: RationalField> Eq14_15<Q> {
                 Atom::NThetaI => &self.n_ti,
                 Atom::NThetaJ => &self.n_tj,
             };
-            (self.ring.scale(n, &self.ring.coeff().from_i64(s)), d.clone())
+            (
+                self.ring.scale(n, &self.ring.coeff().from_i64(s)),
+                d.clone(),
+            )
         });
         common(&self.ring, &fs)
     }
@@ -153,12 +177,22 @@ pub fn eq18<Q: RationalField>(coeff: Q, e: [i64; 3]) -> Result<(PolyRing<Q>, Rat
     let ring = PolyRing::new(coeff, &["s"], Order::Grevlex)?;
     let l = k.sub(&k.int(1), &t.cos);
     let factor = k.div(&k.mul(&k.int(2), &l), &k.mul(&k.int(3), &t.cos))?;
-    let fs: [RatFn<Q::Elem>; 3] = [0, 1, 2].map(|i| rfree(&k, &k.mul(&factor, &k.int(e[i])), &ring)).into_iter().collect::<Result<Vec<_>>>()?.try_into().expect("three components");
+    let fs: [RatFn<Q::Elem>; 3] = [0, 1, 2]
+        .map(|i| rfree(&k, &k.mul(&factor, &k.int(e[i])), &ring))
+        .into_iter()
+        .collect::<Result<Vec<_>>>()?
+        .try_into()
+        .expect("three components");
     Ok((ring.clone(), common(&ring, &fs)))
 }
 
 /// Whether two translations are equal as rational functions:
 /// B·D' − B'·D, componentwise (all zero when equal).
-pub fn difference<Q: RationalField>(ring: &PolyRing<Q>, a: &RatVec<Q::Elem>, b_num: &Vec3<Q::Elem>, b_den: &Poly<Q::Elem>) -> Vec3<Q::Elem> {
+pub fn difference<Q: RationalField>(
+    ring: &PolyRing<Q>,
+    a: &RatVec<Q::Elem>,
+    b_num: &Vec3<Q::Elem>,
+    b_den: &Poly<Q::Elem>,
+) -> Vec3<Q::Elem> {
     std::array::from_fn(|i| ring.sub(&ring.mul(&a.num[i], b_den), &ring.mul(&b_num[i], &a.den)))
 }

@@ -9,7 +9,7 @@
 //! positive leading coefficient, and every common factor from the candidate
 //! list (the ring's variables, n2; the full gcd in one variable) cancelled.
 
-use super::constraints::{residuals, ConstraintSystem};
+use super::constraints::{residuals_of, ConstraintSystem};
 use super::rotation::Rotation;
 use super::{det3, identity, mat_vec, scale3, Identity, Vec3};
 use crate::error::{Error, Result};
@@ -82,25 +82,36 @@ pub fn linear_system<Q: RationalField>(
             }
             p
         });
-        let mut r = residuals(sys, ring, &pts, &rot.n2, scale)?;
-        r.truncate(sys.coplanarity.len());
-        Ok(r)
+        residuals_of(sys, &sys.coplanarity, ring, &pts, &rot.n2, scale)
     };
     let r0 = with_b(None)?;
     let rk = [with_b(Some(0))?, with_b(Some(1))?, with_b(Some(2))?];
     let mut rows = Vec::new();
     for (i, cond) in sys.coplanarity.iter().enumerate() {
-        let mut polys = vec![ring.sub(&rk[0][i], &r0[i]), ring.sub(&rk[1][i], &r0[i]), ring.sub(&rk[2][i], &r0[i]), ring.neg(&r0[i])];
+        let mut polys = vec![
+            ring.sub(&rk[0][i], &r0[i]),
+            ring.sub(&rk[1][i], &r0[i]),
+            ring.sub(&rk[2][i], &r0[i]),
+            ring.neg(&r0[i]),
+        ];
         cancel(ring, &mut polys, std::slice::from_ref(&rot.n2));
         let name = cond.pair.map(|p| p.name()).unwrap_or_default();
-        rows.push(Row { name, a: [polys[0].clone(), polys[1].clone(), polys[2].clone()], c: polys[3].clone() });
+        rows.push(Row {
+            name,
+            a: [polys[0].clone(), polys[1].clone(), polys[2].clone()],
+            c: polys[3].clone(),
+        });
     }
     Ok(rows)
 }
 
 /// Divide all of `polys` by each candidate as often as it divides all of
 /// them, then by their joint content; in one variable, by their gcd.
-fn cancel<Q: RationalField>(ring: &PolyRing<Q>, polys: &mut [Poly<Q::Elem>], candidates: &[Poly<Q::Elem>]) {
+fn cancel<Q: RationalField>(
+    ring: &PolyRing<Q>,
+    polys: &mut [Poly<Q::Elem>],
+    candidates: &[Poly<Q::Elem>],
+) {
     for c in candidates {
         if ring.is_constant(c) {
             continue;
@@ -141,7 +152,11 @@ fn cancel<Q: RationalField>(ring: &PolyRing<Q>, polys: &mut [Poly<Q::Elem>], can
 
 // TODO(lead): replace with crate::poly::gcd once merged.
 /// The monic gcd of two polynomials of a ring in one variable (Euclid).
-fn gcd1<Q: RationalField>(ring: &PolyRing<Q>, a: &Poly<Q::Elem>, b: &Poly<Q::Elem>) -> Poly<Q::Elem> {
+fn gcd1<Q: RationalField>(
+    ring: &PolyRing<Q>,
+    a: &Poly<Q::Elem>,
+    b: &Poly<Q::Elem>,
+) -> Poly<Q::Elem> {
     let (mut a, mut b) = (a.clone(), b.clone());
     while !b.is_zero() {
         let (_, r) = div_rem(ring, &a, &b).expect("nonzero divisor");
@@ -156,7 +171,11 @@ fn gcd1<Q: RationalField>(ring: &PolyRing<Q>, a: &Poly<Q::Elem>, b: &Poly<Q::Ele
 }
 
 /// Whether `p` is a constant times a product of the candidates.
-fn decomposes<Q: RationalField>(ring: &PolyRing<Q>, p: &Poly<Q::Elem>, candidates: &[Poly<Q::Elem>]) -> bool {
+fn decomposes<Q: RationalField>(
+    ring: &PolyRing<Q>,
+    p: &Poly<Q::Elem>,
+    candidates: &[Poly<Q::Elem>],
+) -> bool {
     let mut p = p.clone();
     for c in candidates {
         if ring.is_constant(c) {
@@ -178,6 +197,8 @@ pub fn solve<Q: RationalField>(
     candidates: &[Poly<Q::Elem>],
 ) -> Result<Translation<Q::Elem>> {
     let n = rows.len();
+    // (does not decompose, number of terms, rows, determinant)
+    #[allow(clippy::type_complexity)]
     let mut best: Option<(bool, usize, [usize; 3], Poly<Q::Elem>)> = None;
     for i in 0..n {
         for j in i + 1..n {
@@ -195,7 +216,10 @@ pub fn solve<Q: RationalField>(
         }
     }
     let Some((_, _, idx, det)) = best else {
-        return Err(Error::SingularSystem { equations: n, unknowns: 3 });
+        return Err(Error::SingularSystem {
+            equations: n,
+            unknowns: 3,
+        });
     };
     let a = [&rows[idx[0]], &rows[idx[1]], &rows[idx[2]]];
     let mut polys = Vec::new();
@@ -227,7 +251,15 @@ pub fn solve<Q: RationalField>(
         .collect();
     // In one variable the full gcd was cancelled.
     let lowest_terms = ring.nvars() == 1 || decomposes(ring, &den, candidates);
-    Ok(Translation { num, den, rows, subsystem: idx, det, checks, lowest_terms })
+    Ok(Translation {
+        num,
+        den,
+        rows,
+        subsystem: idx,
+        det,
+        checks,
+        lowest_terms,
+    })
 }
 
 /// The cancellation candidates of a parameter ring: n2, then every linear
@@ -250,7 +282,12 @@ pub fn candidates<Q: RationalField>(ring: &PolyRing<Q>, n2: &Poly<Q::Elem>) -> V
         if coeffs.iter().find(|&&d| d != 0) != Some(&1) {
             continue;
         }
-        let form = coeffs.iter().enumerate().fold(Poly::zero(), |acc, (i, &d)| ring.add(&acc, &ring.scale(&ring.gen(i), &ring.coeff().from_i64(d))));
+        let form = coeffs
+            .iter()
+            .enumerate()
+            .fold(Poly::zero(), |acc, (i, &d)| {
+                ring.add(&acc, &ring.scale(&ring.gen(i), &ring.coeff().from_i64(d)))
+            });
         out.push(form);
     }
     // Variables first after n2, then forms by number of terms.
@@ -270,9 +307,18 @@ pub fn derive<Q: RationalField>(
     let rows = linear_system(sys, ring, rot, scale)?
         .into_iter()
         .map(|row| {
-            let mut polys = vec![row.a[0].clone(), row.a[1].clone(), row.a[2].clone(), row.c.clone()];
+            let mut polys = vec![
+                row.a[0].clone(),
+                row.a[1].clone(),
+                row.a[2].clone(),
+                row.c.clone(),
+            ];
             cancel(ring, &mut polys, &cands);
-            Row { name: row.name, a: [polys[0].clone(), polys[1].clone(), polys[2].clone()], c: polys[3].clone() }
+            Row {
+                name: row.name,
+                a: [polys[0].clone(), polys[1].clone(), polys[2].clone()],
+                c: polys[3].clone(),
+            }
         })
         .collect();
     solve(ring, rows, &cands)
