@@ -752,3 +752,38 @@ fn all_proofs_timed() {
         start.elapsed()
     );
 }
+
+// ---------------------------------------------------------------------
+// Laws: at random rational parameters, the moved vertices evaluated
+// pointwise satisfy the twelve conditions evaluated pointwise (evaluation
+// agrees with the symbolic substitution), on both backends.
+
+use proptest::prelude::*;
+
+fn pointwise<Q: RationalField>(k: Q, w: i64, x: i64, y: i64) -> Vec<String> {
+    let sys = constraints::derive(k.clone()).unwrap();
+    let (m, _) = motions::type_i(&sys, "xy").unwrap();
+    let pt = [k.from_i64(w), k.from_i64(x), k.from_i64(y)];
+    let (pts, den) = m.moved();
+    let d = m.ring.eval(&den, &pt).unwrap();
+    let coords: Vec<Q::Elem> = pts
+        .iter()
+        .flat_map(|v| {
+            v.iter()
+                .map(|c| k.div(&m.ring.eval(c, &pt).unwrap(), &d).unwrap())
+        })
+        .collect();
+    sys.all()
+        .map(|c| k.fmt_elem(&sys.ring.eval(&c.poly, &coords).unwrap()))
+        .collect()
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(32))]
+    #[test]
+    fn type_i_pointwise(w in 1i64..50, x in -50i64..50, y in -50i64..50) {
+        let a = pointwise(QMal, w, x, y);
+        prop_assert_eq!(&a, &pointwise(QNum, w, x, y));
+        prop_assert!(a.iter().all(|v| v == "0"), "{:?}", a);
+    }
+}
