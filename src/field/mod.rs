@@ -10,8 +10,11 @@
 //! number-field elements reduced modulo the minimal polynomial, ...), so
 //! that `==` on elements is equality in the ring.
 
+
 mod rational_malachite;
 mod rational_num;
+
+
 
 pub use rational_malachite::QMal;
 pub use rational_num::QNum;

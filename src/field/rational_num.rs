@@ -55,11 +55,7 @@ impl Ring for QNum {
     }
     fn exact_div(&self, a: &BigRational, b: &BigRational) -> Option<BigRational> {
         if b.is_zero() {
-            return if a.is_zero() {
-                Some(BigRational::zero())
-            } else {
-                None
-            };
+            return if a.is_zero() { Some(BigRational::zero()) } else { None };
         }
         Some(a / b)
     }

@@ -21,10 +21,7 @@ pub fn div_rem_list<F: Field>(
     }
     let k = ring.coeff();
     let lay = ring.layout();
-    let leads: Vec<_> = gs
-        .iter()
-        .map(|g| (g.terms[0].0, k.inv(&g.terms[0].1).expect("nonzero")))
-        .collect();
+    let leads: Vec<_> = gs.iter().map(|g| (g.terms[0].0, k.inv(&g.terms[0].1).expect("nonzero"))).collect();
     let mut qs: Vec<Vec<_>> = vec![Vec::new(); gs.len()];
     let mut rem = Vec::new();
     let mut p = f.clone();
@@ -33,9 +30,7 @@ pub fn div_rem_list<F: Field>(
             Some(i) => {
                 let qm = lay.quotient(m, leads[i].0);
                 let qc = k.mul(&c, &leads[i].1);
-                let t = Poly {
-                    terms: vec![(qm, qc.clone())],
-                };
+                let t = Poly { terms: vec![(qm, qc.clone())] };
                 let prod = super::mul::mul_unchecked(ring, &t, &gs[i]);
                 p = ring.sub(&p, &prod);
                 qs[i].push((qm, qc));
@@ -46,10 +41,7 @@ pub fn div_rem_list<F: Field>(
             }
         }
     }
-    Ok((
-        qs.into_iter().map(|terms| Poly { terms }).collect(),
-        Poly { terms: rem },
-    ))
+    Ok((qs.into_iter().map(|terms| Poly { terms }).collect(), Poly { terms: rem }))
 }
 
 /// Quotient and remainder of `f` by one polynomial `g`, over a field.
@@ -65,17 +57,9 @@ pub fn div_rem<F: Field>(
 /// Exact quotient `a / b` over any integral domain: `Some(q)` with
 /// `q * b == a`, `None` when `b` does not divide `a` (or `b` is zero and
 /// `a` is not).
-pub(crate) fn exact_div<R: Ring>(
-    ring: &PolyRing<R>,
-    a: &Poly<R::Elem>,
-    b: &Poly<R::Elem>,
-) -> Option<Poly<R::Elem>> {
+pub(crate) fn exact_div<R: Ring>(ring: &PolyRing<R>, a: &Poly<R::Elem>, b: &Poly<R::Elem>) -> Option<Poly<R::Elem>> {
     if b.is_zero() {
-        return if a.is_zero() {
-            Some(Poly::zero())
-        } else {
-            None
-        };
+        return if a.is_zero() { Some(Poly::zero()) } else { None };
     }
     let k = ring.coeff();
     let lay = ring.layout();
@@ -88,9 +72,7 @@ pub(crate) fn exact_div<R: Ring>(
         }
         let qc = k.exact_div(&c, lc)?;
         let qm = lay.quotient(m, lm);
-        let t = Poly {
-            terms: vec![(qm, qc.clone())],
-        };
+        let t = Poly { terms: vec![(qm, qc.clone())] };
         p = ring.sub(&p, &super::mul::mul_unchecked(ring, &t, b));
         q.push((qm, qc));
     }
@@ -99,11 +81,7 @@ pub(crate) fn exact_div<R: Ring>(
 
 /// Exact division as a typed result: [`Error::NotDivisible`] when `b`
 /// does not divide `a`, [`Error::DivisionByZero`] when `b` is zero.
-pub fn divide_exact<R: Ring>(
-    ring: &PolyRing<R>,
-    a: &Poly<R::Elem>,
-    b: &Poly<R::Elem>,
-) -> Result<Poly<R::Elem>> {
+pub fn divide_exact<R: Ring>(ring: &PolyRing<R>, a: &Poly<R::Elem>, b: &Poly<R::Elem>) -> Result<Poly<R::Elem>> {
     if b.is_zero() {
         return Err(Error::DivisionByZero);
     }

@@ -11,20 +11,12 @@ use std::collections::HashMap;
 
 /// `a * b` without the overflow check (the caller has run
 /// [`PolyRing::check_mul`]).
-pub(crate) fn mul_unchecked<R: Ring>(
-    ring: &PolyRing<R>,
-    a: &Poly<R::Elem>,
-    b: &Poly<R::Elem>,
-) -> Poly<R::Elem> {
+pub(crate) fn mul_unchecked<R: Ring>(ring: &PolyRing<R>, a: &Poly<R::Elem>, b: &Poly<R::Elem>) -> Poly<R::Elem> {
     mul_naive(ring, a, b)
 }
 
 /// The naive reference product: every pair of terms, hash accumulation.
-pub fn mul_naive<R: Ring>(
-    ring: &PolyRing<R>,
-    a: &Poly<R::Elem>,
-    b: &Poly<R::Elem>,
-) -> Poly<R::Elem> {
+pub fn mul_naive<R: Ring>(ring: &PolyRing<R>, a: &Poly<R::Elem>, b: &Poly<R::Elem>) -> Poly<R::Elem> {
     if a.is_zero() || b.is_zero() {
         return Poly::zero();
     }

@@ -97,13 +97,9 @@ impl<R: Ring> PolyRing<R> {
         let lay = self.layout();
         let mut by_e: std::collections::BTreeMap<u32, Vec<(Mono, R::Elem)>> = Default::default();
         for (m, c) in p.terms() {
-            by_e.entry(lay.exp(*m, i))
-                .or_default()
-                .push((lay.with_exp(*m, i, 0), c.clone()));
+            by_e.entry(lay.exp(*m, i)).or_default().push((lay.with_exp(*m, i, 0), c.clone()));
         }
-        by_e.into_iter()
-            .map(|(e, t)| (e, self.from_packed(t)))
-            .collect()
+        by_e.into_iter().map(|(e, t)| (e, self.from_packed(t))).collect()
     }
 }
 

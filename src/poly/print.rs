@@ -69,9 +69,7 @@ pub fn to_text<R: Ring>(ring: &PolyRing<R>, p: &Poly<R::Elem>) -> String {
 pub fn latex_var(name: &str) -> String {
     let split = name.find(|c: char| c.is_ascii_digit()).filter(|&i| i > 0);
     match split {
-        Some(i) if name[i..].bytes().all(|b| b.is_ascii_digit()) => {
-            format!("{}_{{{}}}", &name[..i], &name[i..])
-        }
+        Some(i) if name[i..].bytes().all(|b| b.is_ascii_digit()) => format!("{}_{{{}}}", &name[..i], &name[i..]),
         _ => name.replace('_', "\\_"),
     }
 }
@@ -95,11 +93,7 @@ pub fn to_latex<R: Ring>(ring: &PolyRing<R>, p: &Poly<R::Elem>) -> String {
                 .collect();
             let cl = k.fmt_latex(c);
             if vars.is_empty() {
-                return if k.is_atomic(c) {
-                    cl
-                } else {
-                    format!("\\left({cl}\\right)")
-                };
+                return if k.is_atomic(c) { cl } else { format!("\\left({cl}\\right)") };
             }
             let v = vars.join(" ");
             if k.is_one(c) {
