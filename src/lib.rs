@@ -6,15 +6,16 @@
 //!
 //! Modules in reading order: [`error`], [`field`] (Q on two bignum
 //! backends, number fields with a real embedding), [`poly`] (sparse
-//! multivariate polynomials), [`matrix`] (exact linear algebra), [`proof`] (claims,
+//! multivariate polynomials), [`matrix`] (exact linear algebra), [`mechanism`] (frames,
+//! derived constraints, rotations, Chen's closed forms), [`proof`] (claims,
 //! obligations, verdicts, proof families), [`report`] (verdict table, JSON).
 #![forbid(unsafe_code)]
 #![warn(missing_docs)]
 
 pub mod error;
 pub mod field;
-pub mod matrix;
 pub mod poly;
+pub mod matrix;
 pub mod mechanism;
 pub mod proof;
 pub mod report;
