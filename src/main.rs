@@ -2,6 +2,14 @@
 //! family and prints the verdict table.
 
 use clap::{Parser, Subcommand};
+
+/// `println!` that ignores a closed stdout (a pipe into `head`).
+macro_rules! outln {
+    ($($t:tt)*) => {{
+        use std::io::Write;
+        let _ = writeln!(std::io::stdout().lock(), $($t)*);
+    }};
+}
 use std::process::ExitCode;
 use tetrapair::proof::registry;
 use tetrapair::report::console::{run_and_print, Format, VerifyOptions};
@@ -102,7 +110,7 @@ fn main() -> ExitCode {
         Some(Cmd::Check(a)) => check(a),
         Some(Cmd::Families) => {
             for f in registry::families() {
-                println!("{:<20} {:<24} {}", f.name, f.claims.join(","), f.description);
+                outln!("{:<20} {:<24} {}", f.name, f.claims.join(","), f.description);
             }
             0
         }
@@ -118,7 +126,7 @@ fn verify(a: VerifyArgs) -> i32 {
             match tetrapair::proof::claim(c) {
                 Ok(cl) => ids.push(cl.id),
                 Err(e) => {
-                    eprintln!("tetrapair: {e}");
+                    eoutln!("tetrapair: {e}");
                     return 2;
                 }
             }
@@ -161,9 +169,9 @@ fn check(a: CheckArgs) -> i32 {
     use tetrapair::mechanism::check::{check, Backend, CheckInput, RotationInput};
     let json = a.format == Format::Json;
     let fail = |msg: String| {
-        eprintln!("tetrapair check: {msg}");
+        eoutln!("tetrapair check: {msg}");
         if json {
-            println!("{}", serde_json::json!({ "error": msg }));
+            outln!("{}", serde_json::json!({ "error": msg }));
         }
         2
     };
@@ -202,16 +210,16 @@ fn check(a: CheckArgs) -> i32 {
                 w.point.iter().map(|(k, v)| (k.clone(), serde_json::Value::String(v.clone()))).collect();
             obj["witness"] = serde_json::json!({ "point": point, "constraint": w.constraint, "value": w.value });
         }
-        println!("{}", serde_json::to_string_pretty(&obj).expect("serializable"));
+        outln!("{}", serde_json::to_string_pretty(&obj).expect("serializable"));
     } else {
-        println!("verdict: {}", report.verdict);
-        println!("field: {}; parameters: {}", report.field, report.parameters.join(", "));
+        outln!("verdict: {}", report.verdict);
+        outln!("field: {}; parameters: {}", report.field, report.parameters.join(", "));
         for c in &report.constraints {
-            println!("  {:<12} {}", c.name, if c.zero { "vanishes identically" } else { "NONZERO" });
+            outln!("  {:<12} {}", c.name, if c.zero { "vanishes identically" } else { "NONZERO" });
         }
         if let Some(w) = &report.witness {
             let pt: Vec<String> = w.point.iter().map(|(k, v)| format!("{k} = {v}")).collect();
-            println!("witness: at {} the residual of {} is {}", pt.join(", "), w.constraint, w.value);
+            outln!("witness: at {} the residual of {} is {}", pt.join(", "), w.constraint, w.value);
         }
     }
     match report.verdict {

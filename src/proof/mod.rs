@@ -2,6 +2,7 @@
 //! families and the driver that runs them.
 
 pub mod claims;
+pub mod families;
 pub mod family;
 pub mod registry;
 pub mod verdict;

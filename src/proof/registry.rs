@@ -1,11 +1,25 @@
 //! The registry of proof families, in the order `verify` runs them.
 
+use super::families;
 use super::family::Family;
 
 /// Every proof family, in run order. Each has a binary of the same name in
 /// `proofs/`.
 pub fn families() -> Vec<Family> {
-    Vec::new()
+    vec![
+        Family {
+            name: "constraints",
+            description: "derive the twelve constraints from the geometry; compare with Eqs. (1a)-(1f); BP",
+            claims: &["C01", "C02"],
+            run: families::constraints::run,
+        },
+        Family {
+            name: "closed-forms",
+            description: "Chen's closed forms proved identically; Eq. (13) derived; Eq. (18) per direction; motion properties",
+            claims: &["C04", "C05", "C06", "C07", "C08", "C09", "C10", "C11", "C12"],
+            run: families::closed_forms::run,
+        },
+    ]
 }
 
 /// The family called `name`.

@@ -112,7 +112,7 @@ fn run_family_only(f: &Family, opts: &VerifyOptions) -> (VerifyReport, i32) {
             table::findings(&report)
         ),
     };
-    println!("{text}");
+    let _ = writeln!(std::io::stdout().lock(), "{text}");
     let code = if report.all_checked() && report.claims.len() == f.claims.len() { 0 } else { 1 };
     (report, code)
 }

@@ -1,0 +1,44 @@
+//! The proof families: each decides a group of claims by exact
+//! computation and returns its obligations. Verdicts are computed here from
+//! what the computations found (see [`super::verdict::decide`]).
+
+pub mod closed_forms;
+pub mod constraints;
+
+use super::verdict::{Obligation, Witness};
+use crate::field::RationalField;
+use crate::mechanism::{Identity, Witness as MechWitness};
+use std::time::Instant;
+
+/// Run `f`, returning its value and its wall time in seconds.
+pub(crate) fn timed<T>(f: impl FnOnce() -> T) -> (T, f64) {
+    let t = Instant::now();
+    let v = f();
+    (v, t.elapsed().as_secs_f64())
+}
+
+/// A report witness from a mechanism witness.
+pub(crate) fn witness(what: &str, w: &MechWitness) -> Witness {
+    Witness {
+        point: w.point.iter().map(|(n, v)| (n.clone(), v.to_string())).collect(),
+        what: what.to_string(),
+        value: w.value().to_string(),
+    }
+}
+
+/// The obligation "identity `id` holds" (checked iff it does).
+pub(crate) fn holds<Q: RationalField>(id: &Identity<Q::Elem>) -> Obligation {
+    Obligation::new(format!("{} holds identically", id.name), id.holds())
+}
+
+/// The obligation "identity `id` fails, with an exact witness" — a
+/// negative control or a refutation of a printed form. It checks only when
+/// the identity fails *and* a witness was found.
+pub(crate) fn refuted<Q: RationalField>(statement: String, id: &Identity<Q::Elem>) -> Obligation {
+    let ok = !id.holds() && id.witness.is_some();
+    let o = Obligation::new(statement, ok);
+    match &id.witness {
+        Some(w) => o.with_witness(witness(&id.name, w)),
+        None => o,
+    }
+}
