@@ -126,7 +126,7 @@ fn verify(a: VerifyArgs) -> i32 {
             match tetrapair::proof::claim(c) {
                 Ok(cl) => ids.push(cl.id),
                 Err(e) => {
-                    eoutln!("tetrapair: {e}");
+                    eprintln!("tetrapair: {e}");
                     return 2;
                 }
             }
@@ -169,7 +169,7 @@ fn check(a: CheckArgs) -> i32 {
     use tetrapair::mechanism::check::{check, Backend, CheckInput, RotationInput};
     let json = a.format == Format::Json;
     let fail = |msg: String| {
-        eoutln!("tetrapair check: {msg}");
+        eprintln!("tetrapair check: {msg}");
         if json {
             outln!("{}", serde_json::json!({ "error": msg }));
         }
