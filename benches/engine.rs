@@ -22,14 +22,11 @@ fn bench_fateman_on<F: Field>(c: &mut Criterion, k: F, name: &str) {
     for n in [8u64, 12, 16, 20] {
         let mut g = c.benchmark_group(format!("fateman_{name}"));
         if n >= 16 {
-            g.sample_size(10)
-                .measurement_time(Duration::from_secs(if n >= 20 { 8 } else { 4 }));
+            g.sample_size(10).measurement_time(Duration::from_secs(if n >= 20 { 8 } else { 4 }));
         }
         let (r, p) = fateman(k.clone(), n);
         let p1 = r.add(&p, &r.one());
-        g.bench_with_input(BenchmarkId::from_parameter(n), &n, |b, _| {
-            b.iter(|| r.mul(&p, &p1))
-        });
+        g.bench_with_input(BenchmarkId::from_parameter(n), &n, |b, _| b.iter(|| r.mul(&p, &p1)));
         g.finish();
     }
 }
@@ -46,19 +43,13 @@ fn bench_division(c: &mut Criterion) {
         let (r, p) = fateman(QMal, n);
         let p1 = r.add(&p, &r.one());
         let prod = r.mul(&p, &p1);
-        g.bench_with_input(BenchmarkId::new("exact_div_malachite", n), &n, |b, _| {
-            b.iter(|| r.exact_div(&prod, &p1))
-        });
+        g.bench_with_input(BenchmarkId::new("exact_div_malachite", n), &n, |b, _| b.iter(|| r.exact_div(&prod, &p1)));
         let off = r.add(&prod, &r.var("x").expect("declared"));
-        g.bench_with_input(BenchmarkId::new("div_rem_malachite", n), &n, |b, _| {
-            b.iter(|| div_rem(&r, &off, &p))
-        });
+        g.bench_with_input(BenchmarkId::new("div_rem_malachite", n), &n, |b, _| b.iter(|| div_rem(&r, &off, &p)));
         let (rn, pn) = fateman(QNum, n);
         let pn1 = rn.add(&pn, &rn.one());
         let prodn = rn.mul(&pn, &pn1);
-        g.bench_with_input(BenchmarkId::new("exact_div_num", n), &n, |b, _| {
-            b.iter(|| rn.exact_div(&prodn, &pn1))
-        });
+        g.bench_with_input(BenchmarkId::new("exact_div_num", n), &n, |b, _| b.iter(|| rn.exact_div(&prodn, &pn1)));
     }
     g.finish();
 }

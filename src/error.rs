@@ -57,9 +57,7 @@ pub enum Error {
     },
     /// A minimal polynomial that is not irreducible over Q, so Q[t]/(f) is
     /// not a field. `factor` shows a factor found.
-    #[error(
-        "the polynomial {poly} is reducible over Q (factor {factor}); Q[t]/(f) is not a field"
-    )]
+    #[error("the polynomial {poly} is reducible over Q (factor {factor}); Q[t]/(f) is not a field")]
     Reducible {
         /// The polynomial, in canonical text.
         poly: String,
@@ -185,17 +183,12 @@ pub enum NumberFieldProblem {
 impl std::fmt::Display for NumberFieldProblem {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         let s = match self {
-            NumberFieldProblem::DegreeTooSmall => {
-                "the defining polynomial must have degree at least 1"
-            }
+            NumberFieldProblem::DegreeTooSmall => "the defining polynomial must have degree at least 1",
             NumberFieldProblem::NoRootInInterval => "the interval contains no real root",
             NumberFieldProblem::RootNotIsolated => "the interval contains more than one real root",
             NumberFieldProblem::NoRealRoot => "the polynomial has no real root",
             NumberFieldProblem::RootIndex { index, count } => {
-                return write!(
-                    f,
-                    "real root number {index} requested, but there are only {count}"
-                );
+                return write!(f, "real root number {index} requested, but there are only {count}");
             }
         };
         f.write_str(s)

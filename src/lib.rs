@@ -11,12 +11,15 @@
 //! obligations, verdicts, proof families), [`report`] (verdict table, JSON).
 #![forbid(unsafe_code)]
 #![warn(missing_docs)]
+// Ring objects construct their elements (`QMal.from_i64(3)`): the
+// ring-object style of the design takes `&self` in `from_*` on purpose.
+#![allow(clippy::wrong_self_convention)]
 
 pub mod error;
 pub mod field;
-pub mod poly;
 pub mod matrix;
 pub mod mechanism;
+pub mod poly;
 pub mod proof;
 pub mod report;
 

@@ -161,8 +161,7 @@ fn split_list(text: &str) -> Vec<String> {
 fn list<const N: usize>(what: &str, text: &str) -> Result<[String; N], String> {
     let v = split_list(text);
     let n = v.len();
-    v.try_into()
-        .map_err(|_| format!("{what} needs {N} comma-separated entries, got {n}"))
+    v.try_into().map_err(|_| format!("{what} needs {N} comma-separated entries, got {n}"))
 }
 
 fn check(a: CheckArgs) -> i32 {

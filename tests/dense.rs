@@ -43,37 +43,18 @@ fn arithmetic_known_answers() {
     assert_eq!(txt(&q, &dense::add(&q, &a, &b)), "2*t");
     assert_eq!(txt(&q, &dense::sub(&q, &a, &a)), "0");
     let (quo, rem) = dense::div_rem(&q, &p(&q, &[1, 0, 0, 1]), &p(&q, &[0, 2])).unwrap();
-    assert_eq!(
-        (txt(&q, &quo), txt(&q, &rem)),
-        ("1/2*t^2".to_string(), "1".to_string())
-    );
+    assert_eq!((txt(&q, &quo), txt(&q, &rem)), ("1/2*t^2".to_string(), "1".to_string()));
     assert_eq!(dense::div_rem(&q, &a, &[]), Err(Error::DivisionByZero));
-    assert_eq!(
-        dense::exact_div(&q, &p(&q, &[-1, 0, 1]), &a),
-        Some(b.clone())
-    );
+    assert_eq!(dense::exact_div(&q, &p(&q, &[-1, 0, 1]), &a), Some(b.clone()));
     assert_eq!(dense::exact_div(&q, &p(&q, &[1, 0, 1]), &a), None);
     let g = dense::gcd(&q, &p(&q, &[-2, 0, 2]), &p(&q, &[3, 6, 3]));
     assert_eq!(txt(&q, &g), "t + 1");
-    assert_eq!(
-        txt(&q, &dense::derivative(&q, &p(&q, &[7, 1, 0, 4]))),
-        "12*t^2 + 1"
-    );
-    assert_eq!(
-        q.to_small_int(&dense::eval(&q, &p(&q, &[1, 0, -10, 0, 1]), &q.from_i64(3))),
-        Some(-8)
-    );
+    assert_eq!(txt(&q, &dense::derivative(&q, &p(&q, &[7, 1, 0, 4]))), "12*t^2 + 1");
+    assert_eq!(q.to_small_int(&dense::eval(&q, &p(&q, &[1, 0, -10, 0, 1]), &q.from_i64(3))), Some(-8));
     // (t - 1)^2 (t + 2)^3 has squarefree part t^2 + t - 2.
-    let f = dense::mul(
-        &q,
-        &dense::mul(&q, &b, &b),
-        &dense::mul(&q, &p(&q, &[2, 1]), &p(&q, &[4, 4, 1])),
-    );
+    let f = dense::mul(&q, &dense::mul(&q, &b, &b), &dense::mul(&q, &p(&q, &[2, 1]), &p(&q, &[4, 4, 1])));
     assert_eq!(txt(&q, &dense::squarefree_part(&q, &f)), "t^2 + t - 2");
-    assert_eq!(
-        txt(&q, &dense::shift(&q, &p(&q, &[0, 0, 1]), &q.from_i64(1))),
-        "t^2 + 2*t + 1"
-    );
+    assert_eq!(txt(&q, &dense::shift(&q, &p(&q, &[0, 0, 1]), &q.from_i64(1))), "t^2 + 2*t + 1");
 }
 
 #[test]
@@ -83,10 +64,7 @@ fn ext_gcd_bezout() {
     let b = p(&q, &[-2, 0, 1]);
     let (g, s, t) = dense::ext_gcd(&q, &a, &b);
     assert_eq!(txt(&q, &g), "1");
-    assert_eq!(
-        dense::add(&q, &dense::mul(&q, &s, &a), &dense::mul(&q, &t, &b)),
-        g
-    );
+    assert_eq!(dense::add(&q, &dense::mul(&q, &s, &a), &dense::mul(&q, &t, &b)), g);
 }
 
 #[test]
@@ -102,10 +80,7 @@ fn sturm_counts_known_answers() {
     let g = p(&q, &[2, -3, 1]);
     assert_eq!(dense::count_real_roots(&q, &g, &one, &q.from_i64(2)), 1);
     assert_eq!(dense::count_real_roots(&q, &g, &z, &one), 1);
-    assert_eq!(
-        dense::count_real_roots(&q, &p(&q, &[1, 0, 1]), &m4, &four),
-        0
-    );
+    assert_eq!(dense::count_real_roots(&q, &p(&q, &[1, 0, 1]), &m4, &four), 0);
     let b = dense::cauchy_bound(&q, &f);
     assert_eq!(q.fmt_elem(&b), "11");
 }
@@ -114,16 +89,10 @@ fn sturm_counts_known_answers() {
 fn rational_roots_known_answers() {
     let q = QMal;
     // 6 t^3 - 5 t^2 - 2 t + 1 = (t - 1)(2t + 1)(3t - 1).
-    let roots: Vec<String> = dense::rational_roots(&q, &p(&q, &[1, -2, -5, 6]))
-        .iter()
-        .map(|r| q.fmt_elem(r))
-        .collect();
+    let roots: Vec<String> = dense::rational_roots(&q, &p(&q, &[1, -2, -5, 6])).iter().map(|r| q.fmt_elem(r)).collect();
     assert_eq!(roots, ["-1/2", "1/3", "1"]);
     assert!(dense::rational_roots(&q, &p(&q, &[-2, 0, 1])).is_empty());
-    let roots: Vec<String> = dense::rational_roots(&q, &p(&q, &[0, 0, 1]))
-        .iter()
-        .map(|r| q.fmt_elem(r))
-        .collect();
+    let roots: Vec<String> = dense::rational_roots(&q, &p(&q, &[0, 0, 1])).iter().map(|r| q.fmt_elem(r)).collect();
     assert_eq!(roots, ["0"]);
     // A root with a 60-digit numerator: t - 10^60/7 times t^2 + 1.
     let big = q.from_decimal_str(&format!("1{}", "0".repeat(60))).unwrap();
@@ -132,20 +101,14 @@ fn rational_roots_known_answers() {
     assert_eq!(dense::rational_roots(&q, &f), vec![r.clone()]);
     assert_eq!(dense::rational_sqrt(&q, &q.mul(&r, &r)), Some(r));
     assert_eq!(dense::rational_sqrt(&q, &q.from_i64(2)), None);
-    assert_eq!(
-        dense::rational_sqrt(&q, &rat(&q, 9, 4)),
-        Some(rat(&q, 3, 2))
-    );
+    assert_eq!(dense::rational_sqrt(&q, &rat(&q, 9, 4)), Some(rat(&q, 3, 2)));
 }
 
 fn factor_text<Q: RationalField>(q: &Q, f: &[i64]) -> Option<String> {
     match dense::irreducibility(q, &p(q, f)).unwrap() {
         Irreducibility::Irreducible => None,
         Irreducibility::Factor(g) => {
-            assert!(
-                dense::exact_div(q, &p(q, f), &g).is_some(),
-                "factor must divide"
-            );
+            assert!(dense::exact_div(q, &p(q, f), &g).is_some(), "factor must divide");
             let d = dense::degree(&g).unwrap();
             assert!(d >= 1 && d < f.len() - 1, "factor must be proper");
             Some(txt(q, &g))
@@ -171,24 +134,13 @@ fn irreducibility_known_answers() {
     assert!(factor_text(&q, &[1, 0, 2, 0, 1]).is_some());
     assert!(factor_text(&q, &[5, 2, 3, -2, 1]).is_some());
     // Irreducible quartics: t^4 + 1, t^4 - 2, t^4 + t + 1, x^4 - 2x^2 - 2.
-    for f in [
-        [1, 0, 0, 0, 1],
-        [-2, 0, 0, 0, 1],
-        [1, 1, 0, 0, 1],
-        [-2, 0, -2, 0, 1],
-    ] {
+    for f in [[1, 0, 0, 0, 1], [-2, 0, 0, 0, 1], [1, 1, 0, 0, 1], [-2, 0, -2, 0, 1]] {
         assert_eq!(factor_text(&q, &f), None, "{f:?}");
     }
     // Non-monic with a shift: (2t^2 + 1)(3t^2 + t - 1).
     assert!(factor_text(&q, &[-1, 1, 1, 2, 6]).is_some());
-    assert!(matches!(
-        dense::irreducibility(&q, &p(&q, &[1, 0, 0, 0, 0, 1])),
-        Err(Error::Unsupported { .. })
-    ));
-    assert!(matches!(
-        dense::irreducibility(&q, &p(&q, &[3])),
-        Err(Error::Unsupported { .. })
-    ));
+    assert!(matches!(dense::irreducibility(&q, &p(&q, &[1, 0, 0, 0, 0, 1])), Err(Error::Unsupported { .. })));
+    assert!(matches!(dense::irreducibility(&q, &p(&q, &[3])), Err(Error::Unsupported { .. })));
 }
 
 #[test]
@@ -196,12 +148,8 @@ fn real_root_isolation_known_answers() {
     let q = QMal;
     let roots = real_roots(&q, &p(&q, &[1, 0, -10, 0, 1])).unwrap();
     let approx: Vec<f64> = roots.iter().map(|r| r.to_f64()).collect();
-    let want = [
-        -(2f64.sqrt() + 3f64.sqrt()),
-        2f64.sqrt() - 3f64.sqrt(),
-        3f64.sqrt() - 2f64.sqrt(),
-        2f64.sqrt() + 3f64.sqrt(),
-    ];
+    let want =
+        [-(2f64.sqrt() + 3f64.sqrt()), 2f64.sqrt() - 3f64.sqrt(), 3f64.sqrt() - 2f64.sqrt(), 2f64.sqrt() + 3f64.sqrt()];
     for (a, b) in approx.iter().zip(want) {
         assert!((a - b).abs() < 1e-14, "{a} vs {b}");
     }
@@ -221,21 +169,12 @@ fn real_alg_construction_and_signs() {
     let f = p(&q, &[-3, 0, 1]);
     let s3 = RealAlg::new(q, &f, q.from_i64(1), q.from_i64(2)).unwrap();
     assert!(s3.is_valid());
-    assert_eq!(
-        s3.cmp_rational(&rat(&q, 17320508, 10000000)),
-        Ordering::Greater
-    );
-    assert_eq!(
-        s3.cmp_rational(&rat(&q, 17320509, 10000000)),
-        Ordering::Less
-    );
+    assert_eq!(s3.cmp_rational(&rat(&q, 17320508, 10000000)), Ordering::Greater);
+    assert_eq!(s3.cmp_rational(&rat(&q, 17320509, 10000000)), Ordering::Less);
     // sign of t^2 - 3 at √3 is zero; of t - 1 positive; of (t^2-3)(t+5) zero.
     assert_eq!(s3.sign_of(&f), Ordering::Equal);
     assert_eq!(s3.sign_of(&p(&q, &[-1, 1])), Ordering::Greater);
-    assert_eq!(
-        s3.sign_of(&dense::mul(&q, &f, &p(&q, &[5, 1]))),
-        Ordering::Equal
-    );
+    assert_eq!(s3.sign_of(&dense::mul(&q, &f, &p(&q, &[5, 1]))), Ordering::Equal);
     // t^4 - 10 t^2 + 1 shares no root with t^2 - 3.
     assert_eq!(s3.sign_of(&p(&q, &[1, 0, -10, 0, 1])), Ordering::Less);
     let mut r = s3.clone();
@@ -245,22 +184,10 @@ fn real_alg_construction_and_signs() {
     assert!(r.refine(&q.zero()).is_err());
     // Errors.
     let nf = |e: Error| matches!(e, Error::InvalidNumberField { .. });
-    assert!(nf(
-        RealAlg::new(q, &f, q.from_i64(2), q.from_i64(3)).unwrap_err()
-    ));
-    assert!(nf(
-        RealAlg::new(q, &f, q.from_i64(-2), q.from_i64(2)).unwrap_err()
-    ));
-    assert!(nf(
-        RealAlg::new(q, &f, q.from_i64(2), q.from_i64(1)).unwrap_err()
-    ));
-    assert!(nf(RealAlg::new(
-        q,
-        &p(&q, &[4]),
-        q.from_i64(1),
-        q.from_i64(2)
-    )
-    .unwrap_err()));
+    assert!(nf(RealAlg::new(q, &f, q.from_i64(2), q.from_i64(3)).unwrap_err()));
+    assert!(nf(RealAlg::new(q, &f, q.from_i64(-2), q.from_i64(2)).unwrap_err()));
+    assert!(nf(RealAlg::new(q, &f, q.from_i64(2), q.from_i64(1)).unwrap_err()));
+    assert!(nf(RealAlg::new(q, &p(&q, &[4]), q.from_i64(1), q.from_i64(2)).unwrap_err()));
     // Endpoint roots become points.
     let g = p(&q, &[-2, 1]);
     let two = RealAlg::new(q, &g, q.from_i64(1), q.from_i64(2)).unwrap();
@@ -271,10 +198,7 @@ fn real_alg_construction_and_signs() {
     assert_eq!(s3.cmp(&s2), Ordering::Greater);
     let s3b = RealAlg::new(q, &p(&q, &[-9, 0, 0, 0, 1]), q.from_i64(0), q.from_i64(5)).unwrap();
     assert_eq!(s3b.cmp(&s3), Ordering::Equal);
-    assert_eq!(
-        RealAlg::from_rational(q, q.from_i64(2)).cmp(&s3),
-        Ordering::Greater
-    );
+    assert_eq!(RealAlg::from_rational(q, q.from_i64(2)).cmp(&s3), Ordering::Greater);
     assert!((s3.to_f64() - 3f64.sqrt()).abs() == 0.0);
 }
 

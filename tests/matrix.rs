@@ -8,8 +8,8 @@ use common::strategies::small_ratio;
 use proptest::prelude::*;
 use tetrapair::field::{Field, QMal, QNum, RationalField, Ring};
 use tetrapair::matrix::{
-    combinations, det, det3, det_bareiss, det_cofactor, det_expand, det_gauss, kernel, minors,
-    rank, rank_domain, rref, solve, vec_text, Matrix, Solution, EXPAND_LIMIT,
+    combinations, det, det3, det_bareiss, det_cofactor, det_expand, det_gauss, kernel, minors, rank, rank_domain, rref,
+    solve, vec_text, Matrix, Solution, EXPAND_LIMIT,
 };
 use tetrapair::poly::{Order, Poly, PolyRing};
 use tetrapair::Error;
@@ -18,20 +18,13 @@ use tetrapair::Error;
 
 /// A matrix of integers in any ring.
 fn ints<R: Ring>(r: &R, rows: &[&[i64]]) -> Matrix<R::Elem> {
-    Matrix::from_rows(
-        rows.iter()
-            .map(|row| row.iter().map(|&x| r.from_i64(x)).collect())
-            .collect(),
-    )
-    .expect("rectangular")
+    Matrix::from_rows(rows.iter().map(|row| row.iter().map(|&x| r.from_i64(x)).collect()).collect())
+        .expect("rectangular")
 }
 
 /// A matrix of rationals `n/d` from raw row-major data.
 fn ratios<F: Field>(f: &F, rows: usize, cols: usize, data: &[(i64, i64)]) -> Matrix<F::Elem> {
-    let v = data
-        .iter()
-        .map(|&(n, d)| f.from_ratio(n, d).expect("d > 0"))
-        .collect();
+    let v = data.iter().map(|&(n, d)| f.from_ratio(n, d).expect("d > 0")).collect();
     Matrix::from_vec(rows, cols, v).expect("shape")
 }
 
@@ -45,13 +38,8 @@ fn poly_ring() -> PolyRing<QMal> {
 
 /// A polynomial of `poly_ring()` from (exponents of x, y, z, coefficient).
 fn poly(r: &PolyRing<QMal>, terms: &[(u32, u32, u32, i64)]) -> Poly<malachite_q::Rational> {
-    r.from_terms(
-        terms
-            .iter()
-            .map(|&(a, b, c, k)| (vec![a, b, c], QMal.from_i64(k)))
-            .collect(),
-    )
-    .expect("small exponents")
+    r.from_terms(terms.iter().map(|&(a, b, c, k)| (vec![a, b, c], QMal.from_i64(k))).collect())
+        .expect("small exponents")
 }
 
 // ------------------------------------------------------------ strategies
@@ -63,12 +51,8 @@ fn entry() -> impl Strategy<Value = (i64, i64)> {
 }
 
 /// An `r × c` matrix (0 ≤ r ≤ max_r, 0 ≤ c ≤ max_c) as raw data.
-fn raw_matrix(
-    max_r: usize,
-    max_c: usize,
-) -> impl Strategy<Value = (usize, usize, Vec<(i64, i64)>)> {
-    (0..=max_r, 0..=max_c)
-        .prop_flat_map(|(r, c)| (Just(r), Just(c), proptest::collection::vec(entry(), r * c)))
+fn raw_matrix(max_r: usize, max_c: usize) -> impl Strategy<Value = (usize, usize, Vec<(i64, i64)>)> {
+    (0..=max_r, 0..=max_c).prop_flat_map(|(r, c)| (Just(r), Just(c), proptest::collection::vec(entry(), r * c)))
 }
 
 /// Row-major rational entries `(numerator, denominator)`.
@@ -77,11 +61,7 @@ type RawEntries = Vec<(i64, i64)>;
 /// Two square n×n matrices (0 ≤ n ≤ max_n) as raw data.
 fn raw_square_pair(max_n: usize) -> impl Strategy<Value = (usize, RawEntries, RawEntries)> {
     (0..=max_n).prop_flat_map(|n| {
-        (
-            Just(n),
-            proptest::collection::vec(entry(), n * n),
-            proptest::collection::vec(entry(), n * n),
-        )
+        (Just(n), proptest::collection::vec(entry(), n * n), proptest::collection::vec(entry(), n * n))
     })
 }
 
@@ -107,20 +87,11 @@ fn raw_poly() -> impl Strategy<Value = RawPoly> {
 
 fn raw_poly_square(max_n: usize) -> impl Strategy<Value = (usize, Vec<RawPoly>, Vec<RawPoly>)> {
     (0..=max_n).prop_flat_map(|n| {
-        (
-            Just(n),
-            proptest::collection::vec(raw_poly(), n * n),
-            proptest::collection::vec(raw_poly(), n * n),
-        )
+        (Just(n), proptest::collection::vec(raw_poly(), n * n), proptest::collection::vec(raw_poly(), n * n))
     })
 }
 
-fn poly_matrix(
-    r: &PolyRing<QMal>,
-    n: usize,
-    cols: usize,
-    data: &[RawPoly],
-) -> Matrix<Poly<malachite_q::Rational>> {
+fn poly_matrix(r: &PolyRing<QMal>, n: usize, cols: usize, data: &[RawPoly]) -> Matrix<Poly<malachite_q::Rational>> {
     Matrix::from_vec(n, cols, data.iter().map(|t| poly(r, t)).collect()).expect("shape")
 }
 
@@ -133,48 +104,19 @@ fn det_laws<R: Ring>(r: &R, a: &Matrix<R::Elem>, b: &Matrix<R::Elem>) {
     let da = det_bareiss(r, a).expect("square");
     let db = det_bareiss(r, b).expect("square");
     let ab = a.mul(r, b).expect("same size");
-    assert_eq!(
-        det_bareiss(r, &ab).expect("square"),
-        r.mul(&da, &db),
-        "det(AB) = det A det B; {}",
-        ctx()
-    );
-    assert_eq!(
-        det_bareiss(r, &a.transpose()).expect("square"),
-        da,
-        "det(Aᵀ) = det A; {}",
-        ctx()
-    );
-    assert_eq!(
-        det_cofactor(r, a).expect("square"),
-        da,
-        "cofactor = Bareiss; {}",
-        ctx()
-    );
-    assert_eq!(
-        det_expand(r, a).expect("square"),
-        da,
-        "memoised expansion = Bareiss; {}",
-        ctx()
-    );
+    assert_eq!(det_bareiss(r, &ab).expect("square"), r.mul(&da, &db), "det(AB) = det A det B; {}", ctx());
+    assert_eq!(det_bareiss(r, &a.transpose()).expect("square"), da, "det(Aᵀ) = det A; {}", ctx());
+    assert_eq!(det_cofactor(r, a).expect("square"), da, "cofactor = Bareiss; {}", ctx());
+    assert_eq!(det_expand(r, a).expect("square"), da, "memoised expansion = Bareiss; {}", ctx());
     assert_eq!(det(r, a).expect("square"), da, "det = Bareiss; {}", ctx());
-    assert_eq!(
-        det_bareiss(r, &Matrix::identity(r, a.nrows())).expect("square"),
-        r.one(),
-        "det I = 1"
-    );
+    assert_eq!(det_bareiss(r, &Matrix::identity(r, a.nrows())).expect("square"), r.one(), "det I = 1");
     // Swapping two rows flips the sign.
     if a.nrows() >= 2 {
         let mut order: Vec<usize> = (0..a.nrows()).collect();
         order.swap(0, 1);
         let all: Vec<usize> = (0..a.ncols()).collect();
         let swapped = a.submatrix(&order, &all).expect("in range");
-        assert_eq!(
-            det_bareiss(r, &swapped).expect("square"),
-            r.neg(&da),
-            "row swap negates; {}",
-            ctx()
-        );
+        assert_eq!(det_bareiss(r, &swapped).expect("square"), r.neg(&da), "row swap negates; {}", ctx());
     }
 }
 
@@ -182,30 +124,15 @@ fn det_laws<R: Ring>(r: &R, a: &Matrix<R::Elem>, b: &Matrix<R::Elem>) {
 /// (AB)ᵀ = BᵀAᵀ, A·I = A.
 fn matrix_ring_laws<R: Ring>(r: &R, a: &Matrix<R::Elem>, b: &Matrix<R::Elem>) {
     let ab = a.mul(r, b).expect("square");
-    assert!(
-        ab.is_valid() && ab.transpose().is_valid(),
-        "products keep the shape invariant"
-    );
-    assert_eq!(
-        ab.mul(r, a).unwrap(),
-        a.mul(r, &b.mul(r, a).unwrap()).unwrap(),
-        "(AB)A = A(BA)"
-    );
+    assert!(ab.is_valid() && ab.transpose().is_valid(), "products keep the shape invariant");
+    assert_eq!(ab.mul(r, a).unwrap(), a.mul(r, &b.mul(r, a).unwrap()).unwrap(), "(AB)A = A(BA)");
     assert_eq!(
         a.mul(r, &a.add(r, b).unwrap()).unwrap(),
         a.mul(r, a).unwrap().add(r, &ab).unwrap(),
         "A(A + B) = AA + AB"
     );
-    assert_eq!(
-        ab.transpose(),
-        b.transpose().mul(r, &a.transpose()).unwrap(),
-        "(AB)ᵀ = BᵀAᵀ"
-    );
-    assert_eq!(
-        a.mul(r, &Matrix::identity(r, a.ncols())).unwrap(),
-        *a,
-        "AI = A"
-    );
+    assert_eq!(ab.transpose(), b.transpose().mul(r, &a.transpose()).unwrap(), "(AB)ᵀ = BᵀAᵀ");
+    assert_eq!(a.mul(r, &Matrix::identity(r, a.ncols())).unwrap(), *a, "AI = A");
     assert!(a.sub(r, a).unwrap().is_zero(r), "A - A = 0");
     let two = r.from_i64(2);
     assert_eq!(a.scale(r, &two), a.add(r, a).unwrap(), "2A = A + A");
@@ -217,78 +144,34 @@ fn echelon_laws<F: Field>(f: &F, a: &Matrix<F::Elem>) {
     let ctx = || format!("A =\n{}", a.to_text(f));
     let red = rref(f, a);
     let rk = red.rank();
-    assert!(
-        red.matrix().is_valid(),
-        "RREF keeps the shape invariant; {}",
-        ctx()
-    );
-    assert_eq!(
-        (red.matrix().nrows(), red.matrix().ncols()),
-        (a.nrows(), a.ncols()),
-        "RREF keeps the shape"
-    );
-    assert!(
-        red.pivots().windows(2).all(|w| w[0] < w[1]),
-        "pivots increase; {}",
-        ctx()
-    );
+    assert!(red.matrix().is_valid(), "RREF keeps the shape invariant; {}", ctx());
+    assert_eq!((red.matrix().nrows(), red.matrix().ncols()), (a.nrows(), a.ncols()), "RREF keeps the shape");
+    assert!(red.pivots().windows(2).all(|w| w[0] < w[1]), "pivots increase; {}", ctx());
     for (i, &p) in red.pivots().iter().enumerate() {
         assert!(f.is_one(&red.matrix()[(i, p)]), "pivot is 1; {}", ctx());
         for k in 0..a.nrows() {
-            assert!(
-                k == i || f.is_zero(&red.matrix()[(k, p)]),
-                "pivot column clean; {}",
-                ctx()
-            );
+            assert!(k == i || f.is_zero(&red.matrix()[(k, p)]), "pivot column clean; {}", ctx());
         }
         for j in 0..p {
-            assert!(
-                f.is_zero(&red.matrix()[(i, j)]),
-                "zeros before pivot; {}",
-                ctx()
-            );
+            assert!(f.is_zero(&red.matrix()[(i, j)]), "zeros before pivot; {}", ctx());
         }
     }
     for i in rk..a.nrows() {
-        assert!(
-            red.matrix().row(i).unwrap().iter().all(|x| f.is_zero(x)),
-            "zero rows last; {}",
-            ctx()
-        );
+        assert!(red.matrix().row(i).unwrap().iter().all(|x| f.is_zero(x)), "zero rows last; {}", ctx());
     }
     assert_eq!(rref(f, red.matrix()), red, "RREF is idempotent; {}", ctx());
     let ker = kernel(f, a);
     assert_eq!(rk + ker.len(), a.ncols(), "rank + nullity = n; {}", ctx());
     for k in &ker {
         let ak = a.mul_vec(f, k).unwrap();
-        assert!(
-            ak.iter().all(|x| f.is_zero(x)),
-            "A k = 0 for k = {}; {}",
-            vec_text(f, k),
-            ctx()
-        );
+        assert!(ak.iter().all(|x| f.is_zero(x)), "A k = 0 for k = {}; {}", vec_text(f, k), ctx());
     }
-    assert_eq!(
-        rank_domain(f, a).unwrap(),
-        rk,
-        "fraction-free rank = rank; {}",
-        ctx()
-    );
-    assert_eq!(
-        rank(f, &a.transpose()),
-        rk,
-        "row rank = column rank; {}",
-        ctx()
-    );
+    assert_eq!(rank_domain(f, a).unwrap(), rk, "fraction-free rank = rank; {}", ctx());
+    assert_eq!(rank(f, &a.transpose()), rk, "row rank = column rank; {}", ctx());
     if a.is_square() {
         let g = det_gauss(f, a).unwrap();
         assert_eq!(g, det_bareiss(f, a).unwrap(), "Gauss = Bareiss; {}", ctx());
-        assert_eq!(
-            f.is_zero(&g),
-            rk < a.nrows(),
-            "det = 0 iff singular; {}",
-            ctx()
-        );
+        assert_eq!(f.is_zero(&g), rk < a.nrows(), "det = 0 iff singular; {}", ctx());
     }
 }
 
@@ -296,13 +179,7 @@ fn echelon_laws<F: Field>(f: &F, a: &Matrix<F::Elem>) {
 fn solve_laws<F: Field>(f: &F, a: &Matrix<F::Elem>, b: &[F::Elem]) {
     let ctx = || format!("A =\n{}\nb = {}", a.to_text(f), vec_text(f, b));
     let n = a.ncols();
-    let aug = Matrix::from_fn(a.nrows(), n + 1, |i, j| {
-        if j < n {
-            a[(i, j)].clone()
-        } else {
-            b[i].clone()
-        }
-    });
+    let aug = Matrix::from_fn(a.nrows(), n + 1, |i, j| if j < n { a[(i, j)].clone() } else { b[i].clone() });
     match solve(f, a, b).expect("dimensions fit") {
         Solution::Unique(x) => {
             assert_eq!(a.mul_vec(f, &x).unwrap(), b, "A x = b; {}", ctx());
@@ -311,20 +188,11 @@ fn solve_laws<F: Field>(f: &F, a: &Matrix<F::Elem>, b: &[F::Elem]) {
         Solution::Inconsistent => {
             assert!(rank(f, &aug) > rank(f, a), "rank [A|b] > rank A; {}", ctx());
         }
-        Solution::Underdetermined {
-            rank: rk,
-            particular,
-            kernel: ker,
-        } => {
+        Solution::Underdetermined { rank: rk, particular, kernel: ker } => {
             assert_eq!(a.mul_vec(f, &particular).unwrap(), b, "A x0 = b; {}", ctx());
             assert_eq!(rk, rank(f, a), "reported rank; {}", ctx());
             assert!(rk < n, "underdetermined means free variables; {}", ctx());
-            assert_eq!(
-                ker,
-                kernel(f, a),
-                "kernel is the canonical kernel; {}",
-                ctx()
-            );
+            assert_eq!(ker, kernel(f, a), "kernel is the canonical kernel; {}", ctx());
             // x0 + k solves too.
             for k in &ker {
                 let x: Vec<_> = particular.iter().zip(k).map(|(p, q)| f.add(p, q)).collect();
@@ -338,12 +206,7 @@ fn solve_laws<F: Field>(f: &F, a: &Matrix<F::Elem>, b: &[F::Elem]) {
 fn rank_by_minors<R: Ring>(r: &R, a: &Matrix<R::Elem>) -> usize {
     (0..=a.nrows().min(a.ncols()))
         .rev()
-        .find(|&k| {
-            minors(r, a, k)
-                .unwrap()
-                .iter()
-                .any(|m| !r.is_zero(m.value()))
-        })
+        .find(|&k| minors(r, a, k).unwrap().iter().any(|m| !r.is_zero(m.value())))
         .expect("the 0x0 minor is 1")
 }
 
@@ -353,14 +216,9 @@ fn rank_by_minors<R: Ring>(r: &R, a: &Matrix<R::Elem>) -> usize {
 fn known_determinants() {
     let q = QMal;
     let m = ints(&q, &[&[1, 2, 3], &[4, 5, 6], &[7, 8, 10]]);
-    for d in [
-        det(&q, &m),
-        det3(&q, &m),
-        det_bareiss(&q, &m),
-        det_gauss(&q, &m),
-        det_cofactor(&q, &m),
-        det_expand(&q, &m),
-    ] {
+    for d in
+        [det(&q, &m), det3(&q, &m), det_bareiss(&q, &m), det_gauss(&q, &m), det_cofactor(&q, &m), det_expand(&q, &m)]
+    {
         assert_eq!(q.fmt_elem(&d.unwrap()), "-3");
     }
     // The 0x0 determinant is the empty product.
@@ -370,15 +228,9 @@ fn known_determinants() {
     assert_eq!(det_cofactor(&q, &empty).unwrap(), q.one());
     assert_eq!(det(&q, &empty).unwrap(), q.one());
     // A zero first pivot forces a row swap; the sign must follow.
-    let p = ints(
-        &q,
-        &[&[0, 1, 0, 0], &[1, 0, 0, 0], &[0, 0, 0, 1], &[0, 0, 1, 0]],
-    );
+    let p = ints(&q, &[&[0, 1, 0, 0], &[1, 0, 0, 0], &[0, 0, 0, 1], &[0, 0, 1, 0]]);
     assert_eq!(det_bareiss(&q, &p).unwrap(), q.one());
-    let p3 = ints(
-        &q,
-        &[&[0, 0, 1, 0], &[1, 0, 0, 0], &[0, 1, 0, 0], &[0, 0, 0, 2]],
-    );
+    let p3 = ints(&q, &[&[0, 0, 1, 0], &[1, 0, 0, 0], &[0, 1, 0, 0], &[0, 0, 0, 2]]);
     assert_eq!(q.fmt_elem(&det_bareiss(&q, &p3).unwrap()), "2");
     assert_eq!(q.fmt_elem(&det_gauss(&q, &p3).unwrap()), "2");
     // Hilbert matrix of order 4: det = 1/6048000.
@@ -390,29 +242,17 @@ fn known_determinants() {
 #[test]
 fn canonical_text() {
     let q = QMal;
-    let m = Matrix::from_rows(vec![
-        vec![q.from_i64(1), q.from_ratio(-1, 2).unwrap()],
-        vec![q.zero(), q.from_i64(30)],
-    ])
-    .unwrap();
+    let m = Matrix::from_rows(vec![vec![q.from_i64(1), q.from_ratio(-1, 2).unwrap()], vec![q.zero(), q.from_i64(30)]])
+        .unwrap();
     assert_eq!(m.to_text(&q), "[1, -1/2]\n[0, 30]");
     assert_eq!(m.transpose().to_text(&q), "[1, 0]\n[-1/2, 30]");
     let r = poly_ring();
-    let pm = Matrix::from_rows(vec![vec![
-        r.var("x").unwrap(),
-        r.add(&r.var("y").unwrap(), &r.int(1)),
-    ]])
-    .unwrap();
+    let pm = Matrix::from_rows(vec![vec![r.var("x").unwrap(), r.add(&r.var("y").unwrap(), &r.int(1))]]).unwrap();
     assert_eq!(pm.to_text(&r), "[x, y + 1]");
     let wide: Matrix<malachite_q::Rational> = Matrix::from_rows(vec![vec![], vec![]]).unwrap();
     assert_eq!((wide.nrows(), wide.ncols()), (2, 0));
     assert_eq!(wide.to_text(&q), "[]\n[]");
-    assert_eq!(
-        Matrix::<malachite_q::Rational>::from_rows(vec![])
-            .unwrap()
-            .to_text(&q),
-        ""
-    );
+    assert_eq!(Matrix::<malachite_q::Rational>::from_rows(vec![]).unwrap().to_text(&q), "");
 }
 
 #[test]
@@ -423,35 +263,20 @@ fn accessors_and_shapes() {
     assert_eq!(m.get(1, 2), Some(&q.from_i64(6)));
     assert_eq!(m.get(2, 0), None);
     assert_eq!(m.get(0, 3), None);
-    assert_eq!(
-        m.row(1).unwrap(),
-        &[q.from_i64(4), q.from_i64(5), q.from_i64(6)][..]
-    );
+    assert_eq!(m.row(1).unwrap(), &[q.from_i64(4), q.from_i64(5), q.from_i64(6)][..]);
     assert!(m.row(2).is_none());
     assert_eq!(m.col(1), Some(vec![q.from_i64(2), q.from_i64(5)]));
     assert_eq!(m.rows().count(), 2);
     let s = m.submatrix(&[1, 0], &[2, 0]).unwrap();
     assert_eq!(s.to_text(&q), "[6, 4]\n[3, 1]");
-    assert_eq!(
-        m.mul_vec(&q, &[q.one(), q.one(), q.one()]).unwrap(),
-        vec![q.from_i64(6), q.from_i64(15)]
-    );
+    assert_eq!(m.mul_vec(&q, &[q.one(), q.one(), q.one()]).unwrap(), vec![q.from_i64(6), q.from_i64(15)]);
     let mt = m.mul(&q, &m.transpose()).unwrap();
     assert_eq!(mt.to_text(&q), "[14, 32]\n[32, 77]");
-    assert_eq!(
-        m.map(|x| QNum.from_rational(x)).to_text(&QNum),
-        m.to_text(&q)
-    );
+    assert_eq!(m.map(|x| QNum.from_rational(x)).to_text(&QNum), m.to_text(&q));
     assert_eq!(m.clone().into_rows().len(), 2);
     assert_eq!(Matrix::from_vec(2, 3, m.as_slice().to_vec()).unwrap(), m);
-    assert_eq!(
-        Matrix::<malachite_q::Rational>::zeros(&q, 2, 3).to_text(&q),
-        "[0, 0, 0]\n[0, 0, 0]"
-    );
-    assert_eq!(
-        Matrix::column(vec![q.one(), q.zero()]).to_text(&q),
-        "[1]\n[0]"
-    );
+    assert_eq!(Matrix::<malachite_q::Rational>::zeros(&q, 2, 3).to_text(&q), "[0, 0, 0]\n[0, 0, 0]");
+    assert_eq!(Matrix::column(vec![q.one(), q.zero()]).to_text(&q), "[1]\n[0]");
 }
 
 #[test]
@@ -495,11 +320,7 @@ fn vandermonde_integers() {
     assert_eq!(det_gauss(&q, &v).unwrap(), q.from_i64(expected));
     assert_eq!(det_cofactor(&q, &v).unwrap(), q.from_i64(expected));
     assert_eq!(
-        det(
-            &QMal,
-            &v.map(|x| QMal.from_decimal_str(&q.fmt_elem(x)).unwrap())
-        )
-        .unwrap(),
+        det(&QMal, &v.map(|x| QMal.from_decimal_str(&q.fmt_elem(x)).unwrap())).unwrap(),
         QMal.from_i64(expected)
     );
 }
@@ -512,10 +333,7 @@ fn rank_deficient_example() {
     let red = rref(&q, &m);
     assert_eq!(red.pivots(), &[0, 1]);
     assert_eq!(red.free_columns(), vec![2, 3]);
-    assert_eq!(
-        red.matrix().to_text(&q),
-        "[1, 0, -2, -5]\n[0, 1, 1, 2]\n[0, 0, 0, 0]"
-    );
+    assert_eq!(red.matrix().to_text(&q), "[1, 0, -2, -5]\n[0, 1, 1, 2]\n[0, 0, 0, 0]");
     assert_eq!(rank(&q, &m), 2);
     assert_eq!(rank_domain(&q, &m).unwrap(), 2);
     let ker = kernel(&q, &m);
@@ -524,11 +342,7 @@ fn rank_deficient_example() {
     // Consistent right-hand side: b = column sums of rows.
     let b = vec![q.from_i64(1), q.from_i64(2), q.from_i64(3)];
     match solve(&q, &m, &b).unwrap() {
-        Solution::Underdetermined {
-            rank,
-            particular,
-            kernel,
-        } => {
+        Solution::Underdetermined { rank, particular, kernel } => {
             assert_eq!(rank, 2);
             assert_eq!(vec_text(&q, &particular), "[-3, 2, 0, 0]");
             assert_eq!(kernel, ker);
@@ -540,13 +354,7 @@ fn rank_deficient_example() {
     // A square invertible system.
     let a = ints(&q, &[&[2, 1], &[1, 3]]);
     let x = solve(&q, &a, &[q.from_i64(3), q.from_i64(5)]).unwrap();
-    assert_eq!(
-        x,
-        Solution::Unique(vec![
-            q.from_ratio(4, 5).unwrap(),
-            q.from_ratio(7, 5).unwrap()
-        ])
-    );
+    assert_eq!(x, Solution::Unique(vec![q.from_ratio(4, 5).unwrap(), q.from_ratio(7, 5).unwrap()]));
     // Matrices of polynomials: [[x, y], [x^2, x*y]] has rank 1.
     let r = poly_ring();
     let pm = Matrix::from_rows(vec![
@@ -561,9 +369,7 @@ fn rank_deficient_example() {
 #[test]
 fn minors_of_6x4() {
     let q = QMal;
-    let m = Matrix::from_fn(6, 4, |i, j| {
-        q.from_i64(((i * 7 + j * j * 3 + i * j) % 11) as i64 - 5)
-    });
+    let m = Matrix::from_fn(6, 4, |i, j| q.from_i64(((i * 7 + j * j * 3 + i * j) % 11) as i64 - 5));
     let ms = minors(&q, &m, 4).unwrap();
     assert_eq!(ms.len(), 15);
     let row_sets: Vec<Vec<usize>> = ms.iter().map(|x| x.rows().to_vec()).collect();
@@ -576,10 +382,7 @@ fn minors_of_6x4() {
     // 2x2 minors: C(6,2) C(4,2) = 90, sorted rows then cols.
     let m2 = minors(&q, &m, 2).unwrap();
     assert_eq!(m2.len(), 90);
-    let keys: Vec<(Vec<usize>, Vec<usize>)> = m2
-        .iter()
-        .map(|x| (x.rows().to_vec(), x.cols().to_vec()))
-        .collect();
+    let keys: Vec<(Vec<usize>, Vec<usize>)> = m2.iter().map(|x| (x.rows().to_vec(), x.cols().to_vec())).collect();
     let mut sorted = keys.clone();
     sorted.sort();
     assert_eq!(keys, sorted);
@@ -610,10 +413,7 @@ fn typed_errors() {
     assert!(is_dimension(det_cofactor(&q, &rect)));
     assert!(is_dimension(det_expand(&q, &rect)));
     let big = Matrix::<malachite_q::Rational>::zeros(&q, EXPAND_LIMIT + 1, EXPAND_LIMIT + 1);
-    assert!(matches!(
-        det_expand(&q, &big),
-        Err(Error::Unsupported { .. })
-    ));
+    assert!(matches!(det_expand(&q, &big), Err(Error::Unsupported { .. })));
     assert_eq!(det(&q, &big).unwrap(), q.zero());
     let ragged = Matrix::from_rows(vec![vec![q.one(), q.one()], vec![q.one()]]);
     assert!(is_dimension(ragged));
@@ -639,22 +439,13 @@ fn empty_systems() {
     let q = QMal;
     // No unknowns: b = 0 is uniquely solved by the empty vector.
     let a = Matrix::<malachite_q::Rational>::zeros(&q, 2, 0);
-    assert_eq!(
-        solve(&q, &a, &[q.zero(), q.zero()]).unwrap(),
-        Solution::Unique(vec![])
-    );
-    assert_eq!(
-        solve(&q, &a, &[q.zero(), q.one()]).unwrap(),
-        Solution::Inconsistent
-    );
+    assert_eq!(solve(&q, &a, &[q.zero(), q.zero()]).unwrap(), Solution::Unique(vec![]));
+    assert_eq!(solve(&q, &a, &[q.zero(), q.one()]).unwrap(), Solution::Inconsistent);
     // No equations: everything is free.
     let z = Matrix::<malachite_q::Rational>::zeros(&q, 0, 2);
     assert_eq!(rank(&q, &z), 0);
     assert_eq!(kernel(&q, &z).len(), 2);
-    assert!(matches!(
-        solve(&q, &z, &[]).unwrap(),
-        Solution::Underdetermined { rank: 0, .. }
-    ));
+    assert!(matches!(solve(&q, &z, &[]).unwrap(), Solution::Underdetermined { rank: 0, .. }));
 }
 
 // -------------------------------------------------------------------- laws

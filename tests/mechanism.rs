@@ -46,11 +46,7 @@ impl<Q: RationalField> Reader<'_, Q> {
             if c == '+' || c == '-' {
                 self.i += 1;
                 let t = self.term();
-                acc = if c == '+' {
-                    r.add(&acc, &t)
-                } else {
-                    r.sub(&acc, &t)
-                };
+                acc = if c == '+' { r.add(&acc, &t) } else { r.sub(&acc, &t) };
             } else {
                 break;
             }
@@ -80,11 +76,7 @@ impl<Q: RationalField> Reader<'_, Q> {
         while self.i < self.s.len() && self.s[self.i].is_ascii_digit() {
             self.i += 1;
         }
-        self.s[st..self.i]
-            .iter()
-            .collect::<String>()
-            .parse()
-            .expect("a number")
+        self.s[st..self.i].iter().collect::<String>().parse().expect("a number")
     }
     fn atom(&mut self) -> Poly<Q::Elem> {
         match self.peek().expect("an atom") {
@@ -109,18 +101,12 @@ impl<Q: RationalField> Reader<'_, Q> {
 }
 
 fn read_printed<Q: RationalField>(ring: &PolyRing<Q>) -> Vec<(String, Poly<Q::Elem>)> {
-    let text =
-        std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/data/eq1_printed.txt"))
-            .unwrap();
+    let text = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/data/eq1_printed.txt")).unwrap();
     text.lines()
         .filter(|l| !l.trim().is_empty() && !l.starts_with('#'))
         .map(|l| {
             let (label, poly) = l.split_once(':').unwrap();
-            let mut rd = Reader {
-                ring,
-                s: poly.chars().collect(),
-                i: 0,
-            };
+            let mut rd = Reader { ring, s: poly.chars().collect(), i: 0 };
             let p = rd.expr();
             assert_eq!(rd.peek(), None, "trailing input in {l}");
             (label.trim().to_string(), p)
@@ -138,17 +124,7 @@ fn q(n: i64) -> malachite_q::Rational {
 #[test]
 fn frames_and_pairs() {
     let names: Vec<String> = edge_pairs().iter().map(|p| p.name()).collect();
-    assert_eq!(
-        names,
-        [
-            "P1P2|Q3Q4",
-            "P1P3|Q2Q4",
-            "P1P4|Q2Q3",
-            "P2P3|Q1Q4",
-            "P2P4|Q1Q3",
-            "P3P4|Q1Q2"
-        ]
-    );
+    assert_eq!(names, ["P1P2|Q3Q4", "P1P3|Q2Q4", "P1P4|Q2Q3", "P2P3|Q1Q4", "P2P4|Q1Q3", "P3P4|Q1Q2"]);
     assert_eq!(vertex(Frame::Q, 4), [-1, -1, -1]);
     for i in 1..=4 {
         let p = vertex(Frame::P, i);
@@ -169,12 +145,9 @@ fn c01<Q: RationalField>(k: Q) -> Vec<String> {
     let out = constraints::match_printed(&sys, &printed);
     out.iter()
         .map(|m| match &m.comparison {
-            Comparison::Proportional { factor } => format!(
-                "{} ~ {} factor {}",
-                m.label,
-                m.derived.clone().unwrap(),
-                sys.ring.coeff().fmt_elem(factor)
-            ),
+            Comparison::Proportional { factor } => {
+                format!("{} ~ {} factor {}", m.label, m.derived.clone().unwrap(), sys.ring.coeff().fmt_elem(factor))
+            }
             Comparison::Differs { difference } => {
                 format!("{} differs: {}", m.label, sys.ring.fmt_elem(difference))
             }
@@ -212,23 +185,14 @@ fn c01_perturbed_printed_equation_differs() {
         Comparison::Differs { difference } => assert!(!difference.is_zero()),
         c => panic!("perturbed (1a) should differ, got {c:?}"),
     }
-    assert!(out[1..]
-        .iter()
-        .all(|m| matches!(m.comparison, Comparison::Proportional { .. })));
-    assert_eq!(
-        constraints::compare_up_to_constant(r, &sys.coplanarity[5].poly, &printed[0].1),
-        None
-    );
+    assert!(out[1..].iter().all(|m| matches!(m.comparison, Comparison::Proportional { .. })));
+    assert_eq!(constraints::compare_up_to_constant(r, &sys.coplanarity[5].poly, &printed[0].1), None);
 }
 
 #[test]
 fn c02_twelve_equations_vanish_at_bp() {
     for scaled in [false, true] {
-        let sys = if scaled {
-            constraints::derive_scaled(QMal).unwrap()
-        } else {
-            constraints::derive(QMal).unwrap()
-        };
+        let sys = if scaled { constraints::derive_scaled(QMal).unwrap() } else { constraints::derive(QMal).unwrap() };
         let bp = constraints::check_basic_position(&sys).unwrap();
         assert_eq!((bp.equations, bp.unknowns), (12, 12));
         assert!(bp.holds(), "{:?}", bp.checks);
@@ -240,16 +204,9 @@ fn c02_twelve_equations_vanish_at_bp() {
 #[test]
 fn negative_swapped_q_labels_fail_at_bp() {
     let (sys, point) = constraints::derive_with_q_labels(QMal, [2, 1, 3, 4]).unwrap();
-    let vals: Vec<_> = sys
-        .all()
-        .map(|c| sys.ring.eval(&c.poly, &point).unwrap())
-        .collect();
-    let bad: Vec<_> = sys
-        .all()
-        .zip(&vals)
-        .filter(|(_, v)| **v != q(0))
-        .map(|(c, v)| format!("{}={}", c.name, v))
-        .collect();
+    let vals: Vec<_> = sys.all().map(|c| sys.ring.eval(&c.poly, &point).unwrap()).collect();
+    let bad: Vec<_> =
+        sys.all().zip(&vals).filter(|(_, v)| **v != q(0)).map(|(c, v)| format!("{}={}", c.name, v)).collect();
     assert!(!bad.is_empty());
     // Lengths are symmetric under relabelling; only coplanarity fails.
     assert!(bad.iter().all(|b| b.contains("coplanar")), "{bad:?}");
@@ -263,10 +220,7 @@ fn quaternion_matrix_identities() {
     for id in rotation::quaternion_identities(QMal).unwrap() {
         assert!(id.holds(), "{}", id.name);
     }
-    assert!(rotation::quaternion_identities(QNum)
-        .unwrap()
-        .iter()
-        .all(|i| i.holds()));
+    assert!(rotation::quaternion_identities(QNum).unwrap().iter().all(|i| i.holds()));
 }
 
 #[test]
@@ -277,8 +231,7 @@ fn c08_eq10_is_the_right_handed_rotation() {
     assert!(ok.iter().all(|i| i.holds()), "{ok:?}");
     // The transpose (rotation by -θ) is refuted, with a witness at a point
     // where D = x^2 + y^2 is a square of a rational.
-    let bad =
-        rotation::compare_matrix(&k, "Eq10^T", &rotation::eq10_transposed(&k, &t), &rot).unwrap();
+    let bad = rotation::compare_matrix(&k, "Eq10^T", &rotation::eq10_transposed(&k, &t), &rot).unwrap();
     let failing: Vec<_> = bad.iter().filter(|i| !i.holds()).collect();
     assert_eq!(failing.len(), 4, "the four sin θ entries");
     for f in failing {
@@ -286,12 +239,7 @@ fn c08_eq10_is_the_right_handed_rotation() {
         assert!(w.rational_part != q(0) || w.sqrt_part != q(0));
     }
     let (kn, tn, rotn) = rotation::xy_trig(QNum).unwrap();
-    assert!(
-        rotation::compare_matrix(&kn, "Eq10", &rotation::eq10(&kn, &tn), &rotn)
-            .unwrap()
-            .iter()
-            .all(|i| i.holds())
-    );
+    assert!(rotation::compare_matrix(&kn, "Eq10", &rotation::eq10(&kn, &tn), &rotn).unwrap().iter().all(|i| i.holds()));
 }
 
 #[test]
@@ -316,11 +264,7 @@ fn c09_t_maps_xy_to_yz_and_zx() {
     assert_eq!(planes, ["yz", "zx", "xy"]);
     // Negative: conjugated rotation with the untransformed b fails.
     let m = motions::conjugate(&xy, 1);
-    let bad = m.with_translation(
-        "T1 R T1^T, b not transformed",
-        xy.b_num.clone(),
-        xy.b_den.clone(),
-    );
+    let bad = m.with_translation("T1 R T1^T, b not transformed", xy.b_num.clone(), xy.b_den.clone());
     let proof = motions::prove(&sys, &bad).unwrap();
     assert!(!proof.holds());
     assert!(proof.failures().all(|f| f.witness.is_some()));
@@ -329,18 +273,8 @@ fn c09_t_maps_xy_to_yz_and_zx() {
 // ---------------------------------------------------------------------
 // Translations, C10 (Eq. 13), C04, C11 (Eq. 18), C12.
 
-fn vec_text<Q: RationalField>(
-    r: &PolyRing<Q>,
-    num: &[Poly<Q::Elem>; 3],
-    den: &Poly<Q::Elem>,
-) -> String {
-    format!(
-        "({}, {}, {}) / ({})",
-        r.fmt_elem(&num[0]),
-        r.fmt_elem(&num[1]),
-        r.fmt_elem(&num[2]),
-        r.fmt_elem(den)
-    )
+fn vec_text<Q: RationalField>(r: &PolyRing<Q>, num: &[Poly<Q::Elem>; 3], den: &Poly<Q::Elem>) -> String {
+    format!("({}, {}, {}) / ({})", r.fmt_elem(&num[0]), r.fmt_elem(&num[1]), r.fmt_elem(&num[2]), r.fmt_elem(den))
 }
 
 fn derived_texts<Q: RationalField>(k: Q) -> Vec<String> {
@@ -355,20 +289,12 @@ fn derived_texts<Q: RationalField>(k: Q) -> Vec<String> {
             t.subsystem,
             vec_text(&m.ring, &t.num, &t.den)
         );
-        out.push(format!(
-            "{}: b = {}",
-            m.name,
-            vec_text(&m.ring, &t.num, &t.den)
-        ));
+        out.push(format!("{}: b = {}", m.name, vec_text(&m.ring, &t.num, &t.den)));
     }
     for e in motions::body_diagonals() {
         let (m, t) = motions::type_3(&sys, e).unwrap();
         assert!(t.consistent() && t.lowest_terms);
-        out.push(format!(
-            "{}: b = {}",
-            m.name,
-            vec_text(&m.ring, &t.num, &t.den)
-        ));
+        out.push(format!("{}: b = {}", m.name, vec_text(&m.ring, &t.num, &t.den)));
     }
     out
 }
@@ -377,10 +303,7 @@ fn derived_texts<Q: RationalField>(k: Q) -> Vec<String> {
 fn c10_derived_translation_eq13() {
     let a = derived_texts(QMal);
     assert_eq!(a, derived_texts(QNum), "backends agree byte for byte");
-    assert_eq!(
-        a[0],
-        "type I xy: b = (-4*x*y^2, 4*x^2*y, -4*w*x*y) / (w^3 + w*x^2 + w*y^2)"
-    );
+    assert_eq!(a[0], "type I xy: b = (-4*x*y^2, 4*x^2*y, -4*w*x*y) / (w^3 + w*x^2 + w*y^2)");
     for l in &a {
         println!("{l}");
     }
@@ -393,18 +316,9 @@ fn c10_eq13_reading_from_eq14_eq15() {
     let p = paper::eq14_15(QMal).unwrap();
     let r = &p.ring;
     // M and N in quaternion terms, derived from the printed trig formulas.
-    assert_eq!(
-        format!("{} / ({})", r.fmt_elem(&p.m.0), r.fmt_elem(&p.m.1)),
-        "4*x*y / (w^2 + x^2 + y^2)"
-    );
-    assert_eq!(
-        format!("{} / ({})", r.fmt_elem(&p.n_ti.0), r.fmt_elem(&p.n_ti.1)),
-        "4*x^2*y / (w^3 + w*x^2 + w*y^2)"
-    );
-    assert_eq!(
-        format!("{} / ({})", r.fmt_elem(&p.n_tj.0), r.fmt_elem(&p.n_tj.1)),
-        "4*x*y^2 / (w^3 + w*x^2 + w*y^2)"
-    );
+    assert_eq!(format!("{} / ({})", r.fmt_elem(&p.m.0), r.fmt_elem(&p.m.1)), "4*x*y / (w^2 + x^2 + y^2)");
+    assert_eq!(format!("{} / ({})", r.fmt_elem(&p.n_ti.0), r.fmt_elem(&p.n_ti.1)), "4*x^2*y / (w^3 + w*x^2 + w*y^2)");
+    assert_eq!(format!("{} / ({})", r.fmt_elem(&p.n_tj.0), r.fmt_elem(&p.n_tj.1)), "4*x*y^2 / (w^3 + w*x^2 + w*y^2)");
     let mut matching = Vec::new();
     for reading in eq13_readings() {
         let b = p.reading(&reading);
@@ -436,16 +350,8 @@ fn c10_all_type_i_families_satisfy_all_twelve() {
     for (plane, k) in [("yz", 1), ("zx", 2)] {
         let (m, _) = motions::type_i(&sys, plane).unwrap();
         let c = motions::conjugate(&xy, k);
-        let rv = paper::RatVec {
-            num: c.b_num.clone(),
-            den: c.b_den.clone(),
-        };
-        assert!(
-            paper::difference(&m.ring, &rv, &m.b_num, &m.b_den)
-                .iter()
-                .all(|d| d.is_zero()),
-            "{plane}"
-        );
+        let rv = paper::RatVec { num: c.b_num.clone(), den: c.b_den.clone() };
+        assert!(paper::difference(&m.ring, &rv, &m.b_num, &m.b_den).iter().all(|d| d.is_zero()), "{plane}");
         assert_eq!(m.rotation.m, c.rotation.m, "{plane}: T_k R T_k^T");
     }
 }
@@ -473,21 +379,10 @@ fn eq18_outcomes<Q: RationalField>(k: Q) -> Vec<String> {
         let (m, t) = motions::type_3(&sys, e).unwrap();
         assert!(motions::prove(&sys, &m).unwrap().holds());
         let (ring, b18) = paper::eq18(k.clone(), e).unwrap();
-        let same = paper::difference(&ring, &b18, &t.num, &t.den)
-            .iter()
-            .all(|d| d.is_zero());
-        let neg = paper::RatVec {
-            num: b18.num.clone().map(|p| ring.neg(&p)),
-            den: b18.den.clone(),
-        };
-        let opposite = paper::difference(&ring, &neg, &t.num, &t.den)
-            .iter()
-            .all(|d| d.is_zero());
-        let literal = motions::prove(
-            &sys,
-            &m.with_translation("Eq. (18)", b18.num.clone(), b18.den.clone()),
-        )
-        .unwrap();
+        let same = paper::difference(&ring, &b18, &t.num, &t.den).iter().all(|d| d.is_zero());
+        let neg = paper::RatVec { num: b18.num.clone().map(|p| ring.neg(&p)), den: b18.den.clone() };
+        let opposite = paper::difference(&ring, &neg, &t.num, &t.den).iter().all(|d| d.is_zero());
+        let literal = motions::prove(&sys, &m.with_translation("Eq. (18)", b18.num.clone(), b18.den.clone())).unwrap();
         assert_eq!(literal.holds(), same);
         if !same {
             let w = literal.failures().next().unwrap().witness.clone().unwrap();
@@ -506,10 +401,7 @@ fn c11_eq18_per_direction() {
     // b = -ex*ey*ez * 2 L e / (3 cos θ).
     for (e, line) in motions::body_diagonals().iter().zip(&a) {
         let holds = e.iter().product::<i64>() == -1;
-        assert_eq!(
-            line,
-            &format!("{:?}: printed {} / negated {}", e, holds, !holds)
-        );
+        assert_eq!(line, &format!("{:?}: printed {} / negated {}", e, holds, !holds));
     }
 }
 
@@ -519,23 +411,14 @@ fn c12_translation_scales_with_the_frame() {
     let unscaled = constraints::derive(QMal).unwrap();
     let (xy, t) = motions::type_i(&unscaled, "xy").unwrap();
     let ring = motions::param_ring(QMal, &["w", "x", "y", "sc"]).unwrap();
-    let emb = |p: &Poly<_>| {
-        xy.ring
-            .substitute(p, &ring, &[ring.gen(0), ring.gen(1), ring.gen(2)])
-            .unwrap()
-    };
+    let emb = |p: &Poly<_>| xy.ring.substitute(p, &ring, &[ring.gen(0), ring.gen(1), ring.gen(2)]).unwrap();
     let sc = ring.gen(3);
     let rot = rotation::rotation(&ring, &[ring.gen(0), ring.gen(1), ring.gen(2), ring.zero()]);
     let derived = translation::derive(&sys, &ring, &rot, Some(&sc)).unwrap();
     assert!(derived.consistent());
     // b(sc) = sc * b*.
-    let bstar = paper::RatVec {
-        num: t.num.clone().map(|p| ring.mul(&sc, &emb(&p))),
-        den: emb(&t.den),
-    };
-    assert!(paper::difference(&ring, &bstar, &derived.num, &derived.den)
-        .iter()
-        .all(|d| d.is_zero()));
+    let bstar = paper::RatVec { num: t.num.clone().map(|p| ring.mul(&sc, &emb(&p))), den: emb(&t.den) };
+    assert!(paper::difference(&ring, &bstar, &derived.num, &derived.den).iter().all(|d| d.is_zero()));
     let motion = Motion {
         name: "type I xy scaled".into(),
         kind: MotionKind::TypeI,
@@ -549,11 +432,7 @@ fn c12_translation_scales_with_the_frame() {
     assert!(motions::prove(&sys, &motion).unwrap().holds());
     // Negative: scaled frames with the unscaled b* (net translation b*:
     // b = b*/sc, which the motion multiplies by sc) fail, with sc != 1.
-    let wrong = Motion {
-        name: "scaled frames, b unscaled".into(),
-        b_den: ring.mul(&sc, &emb(&t.den)),
-        ..motion
-    };
+    let wrong = Motion { name: "scaled frames, b unscaled".into(), b_den: ring.mul(&sc, &emb(&t.den)), ..motion };
     let proof = motions::prove(&sys, &wrong).unwrap();
     assert!(!proof.holds());
     for f in proof.failures() {
@@ -586,10 +465,7 @@ fn c04_c05_type1_properties() {
     let p = properties(&m);
     assert_eq!(p.bisected_pairs(), ["P1P4|Q2Q3", "P2P3|Q1Q4"]);
     assert!(p.orthogonal_pairs().is_empty());
-    assert!(
-        p.pairs.iter().all(|pp| pp.orthogonal.witness.is_some()),
-        "non-orthogonality witnessed"
-    );
+    assert!(p.pairs.iter().all(|pp| pp.orthogonal.witness.is_some()), "non-orthogonality witnessed");
     assert!(p.centroids_coincide.holds());
 }
 
@@ -612,11 +488,7 @@ fn c07_type3_properties() {
     for e in motions::body_diagonals() {
         let (m, _) = motions::type_3(&sys, e).unwrap();
         let p = properties(&m);
-        assert!(
-            p.orthogonal_pairs().is_empty()
-                && p.p_bisected_pairs().is_empty()
-                && p.q_bisected_pairs().is_empty()
-        );
+        assert!(p.orthogonal_pairs().is_empty() && p.p_bisected_pairs().is_empty() && p.q_bisected_pairs().is_empty());
         assert!(!p.centroids_coincide.holds());
         assert!(p.b_parallel_axis.holds(), "{e:?}");
     }
@@ -627,20 +499,16 @@ fn properties_agree_across_backends() {
     let run = |k: &dyn Fn() -> Vec<String>| k();
     let mal = run(&|| {
         let sys = constraints::derive(QMal).unwrap();
-        let mut v = vec![
-            summary(&motions::type_i(&sys, "xy").unwrap().0),
-            summary(&motions::type_1(&sys, 2).unwrap().0),
-        ];
+        let mut v =
+            vec![summary(&motions::type_i(&sys, "xy").unwrap().0), summary(&motions::type_1(&sys, 2).unwrap().0)];
         v.push(summary(&motions::type_2(&sys, "zx", -1).unwrap().0));
         v.push(summary(&motions::type_3(&sys, [1, -1, 1]).unwrap().0));
         v
     });
     let num = run(&|| {
         let sys = constraints::derive(QNum).unwrap();
-        let mut v = vec![
-            summary(&motions::type_i(&sys, "xy").unwrap().0),
-            summary(&motions::type_1(&sys, 2).unwrap().0),
-        ];
+        let mut v =
+            vec![summary(&motions::type_i(&sys, "xy").unwrap().0), summary(&motions::type_1(&sys, 2).unwrap().0)];
         v.push(summary(&motions::type_2(&sys, "zx", -1).unwrap().0));
         v.push(summary(&motions::type_3(&sys, [1, -1, 1]).unwrap().0));
         v
@@ -675,14 +543,8 @@ fn negative_perturbed_coefficient_of_b() {
     let (m, _) = motions::type_i(&sys, "xy").unwrap();
     let mut b = m.b_num.clone();
     // -4*w*x*y -> -5*w*x*y.
-    b[2] = m
-        .ring
-        .scale(&b[2], &m.ring.coeff().from_ratio(5, 4).unwrap());
-    let proof = motions::prove(
-        &sys,
-        &m.with_translation("b3 perturbed", b, m.b_den.clone()),
-    )
-    .unwrap();
+    b[2] = m.ring.scale(&b[2], &m.ring.coeff().from_ratio(5, 4).unwrap());
+    let proof = motions::prove(&sys, &m.with_translation("b3 perturbed", b, m.b_den.clone())).unwrap();
     assert!(!proof.holds());
     assert!(proof.failures().all(|f| f.witness.is_some()));
 }
@@ -695,16 +557,8 @@ fn negative_swapped_q_labels_break_the_motion() {
     let (mut pts, den) = m.moved();
     pts.swap(0, 1);
     let res = constraints::residuals(&sys, &m.ring, &pts, &den, None).unwrap();
-    let failing: Vec<_> = res
-        .iter()
-        .enumerate()
-        .filter(|(_, p)| !p.is_zero())
-        .map(|(i, _)| i)
-        .collect();
-    assert!(
-        !failing.is_empty() && failing.iter().all(|&i| i < 6),
-        "only coplanarity fails: {failing:?}"
-    );
+    let failing: Vec<_> = res.iter().enumerate().filter(|(_, p)| !p.is_zero()).map(|(i, _)| i).collect();
+    assert!(!failing.is_empty() && failing.iter().all(|&i| i < 6), "only coplanarity fails: {failing:?}");
     let w = tetrapair::mechanism::find_witness(&m.ring, &res[failing[0]], &den).unwrap();
     assert!(w.numerator != q(0) && w.denominator != q(0));
 }
@@ -718,39 +572,22 @@ fn all_proofs_timed() {
     let sys = constraints::derive(QMal).unwrap();
     let mut n = 0;
     for plane in ["xy", "yz", "zx"] {
-        assert!(
-            motions::prove(&sys, &motions::type_i(&sys, plane).unwrap().0)
-                .unwrap()
-                .holds()
-        );
+        assert!(motions::prove(&sys, &motions::type_i(&sys, plane).unwrap().0).unwrap().holds());
         n += 1;
         for sign in [1, -1] {
-            assert!(
-                motions::prove(&sys, &motions::type_2(&sys, plane, sign).unwrap().0)
-                    .unwrap()
-                    .holds()
-            );
+            assert!(motions::prove(&sys, &motions::type_2(&sys, plane, sign).unwrap().0).unwrap().holds());
             n += 1;
         }
     }
     for axis in 0..3 {
-        assert!(
-            motions::prove(&sys, &motions::type_1(&sys, axis).unwrap().0)
-                .unwrap()
-                .holds()
-        );
+        assert!(motions::prove(&sys, &motions::type_1(&sys, axis).unwrap().0).unwrap().holds());
         n += 1;
     }
     for e in motions::body_diagonals() {
-        assert!(motions::prove(&sys, &motions::type_3(&sys, e).unwrap().0)
-            .unwrap()
-            .holds());
+        assert!(motions::prove(&sys, &motions::type_3(&sys, e).unwrap().0).unwrap().holds());
         n += 1;
     }
-    println!(
-        "{n} motion families derived and proved in {:?}",
-        start.elapsed()
-    );
+    println!("{n} motion families derived and proved in {:?}", start.elapsed());
 }
 
 // ---------------------------------------------------------------------
@@ -766,16 +603,9 @@ fn pointwise<Q: RationalField>(k: Q, w: i64, x: i64, y: i64) -> Vec<String> {
     let pt = [k.from_i64(w), k.from_i64(x), k.from_i64(y)];
     let (pts, den) = m.moved();
     let d = m.ring.eval(&den, &pt).unwrap();
-    let coords: Vec<Q::Elem> = pts
-        .iter()
-        .flat_map(|v| {
-            v.iter()
-                .map(|c| k.div(&m.ring.eval(c, &pt).unwrap(), &d).unwrap())
-        })
-        .collect();
-    sys.all()
-        .map(|c| k.fmt_elem(&sys.ring.eval(&c.poly, &coords).unwrap()))
-        .collect()
+    let coords: Vec<Q::Elem> =
+        pts.iter().flat_map(|v| v.iter().map(|c| k.div(&m.ring.eval(c, &pt).unwrap(), &d).unwrap())).collect();
+    sys.all().map(|c| k.fmt_elem(&sys.ring.eval(&c.poly, &coords).unwrap())).collect()
 }
 
 proptest! {

@@ -38,10 +38,7 @@ fn fields<Q: RationalField>(q: Q) -> Vec<NumberField<Q>> {
 /// The element with rational coefficients `n/d` (ascending powers of α).
 fn elem<Q: RationalField>(k: &NumberField<Q>, c: &[(i64, i64)]) -> Vec<Q::Elem> {
     let q = k.base();
-    let coeffs: Vec<Q::Elem> = c
-        .iter()
-        .map(|&(n, d)| q.from_ratio(n, d).unwrap())
-        .collect();
+    let coeffs: Vec<Q::Elem> = c.iter().map(|&(n, d)| q.from_ratio(n, d).unwrap()).collect();
     k.from_coeffs(&coeffs)
 }
 
@@ -51,13 +48,7 @@ fn edge_elems<Q: RationalField>(k: &NumberField<Q>) -> Vec<Vec<Q::Elem>> {
     let q = k.base();
     let rats: Vec<Q::Elem> = edge_ratios()
         .iter()
-        .map(|(n, d)| {
-            q.div(
-                &q.from_decimal_str(n).unwrap(),
-                &q.from_decimal_str(d).unwrap(),
-            )
-            .unwrap()
-        })
+        .map(|(n, d)| q.div(&q.from_decimal_str(n).unwrap(), &q.from_decimal_str(d).unwrap()).unwrap())
         .collect();
     let mut out = Vec::new();
     for (i, r) in rats.iter().enumerate() {
@@ -158,23 +149,14 @@ fn field_laws_on_edge_cases() {
 fn known_answers_sqrt3_signs() {
     fn run<Q: RationalField>(q: Q) {
         let k = NumberField::sqrt(q.clone(), 3).unwrap();
-        let lo = k.sub(
-            &k.gen(),
-            &k.from_base(q.from_ratio(17320508, 10000000).unwrap()),
-        );
-        let hi = k.sub(
-            &k.gen(),
-            &k.from_base(q.from_ratio(17320509, 10000000).unwrap()),
-        );
+        let lo = k.sub(&k.gen(), &k.from_base(q.from_ratio(17320508, 10000000).unwrap()));
+        let hi = k.sub(&k.gen(), &k.from_base(q.from_ratio(17320509, 10000000).unwrap()));
         assert_eq!(k.sign(&lo), Ordering::Greater);
         assert_eq!(k.sign(&hi), Ordering::Less);
         assert_eq!(k.fmt_elem(&lo), "sqrt(3) - 4330127/2500000");
         // The same signs with a refined embedding.
         let r = k.refined(&q.from_ratio(1, 1_000_000_000).unwrap()).unwrap();
-        assert_eq!(
-            (r.sign(&lo), r.sign(&hi)),
-            (Ordering::Greater, Ordering::Less)
-        );
+        assert_eq!((r.sign(&lo), r.sign(&hi)), (Ordering::Greater, Ordering::Less));
         assert!(r.embedding().is_valid());
         assert_eq!(k.to_f64(&k.gen()), 3f64.sqrt());
     }
@@ -207,19 +189,10 @@ fn known_answers_quartic() {
         assert!((k.to_f64(e) - v).abs() < 1e-15);
     }
     assert_eq!(k.cmp(&s2, &s3), Ordering::Less);
-    assert_eq!(
-        k.cmp(&k.add(&s2, &s3), &k.from_ratio(31462, 10000).unwrap()),
-        Ordering::Greater
-    );
-    assert_eq!(
-        k.cmp(&a, &k.from_ratio(31463, 10000).unwrap()),
-        Ordering::Less
-    );
+    assert_eq!(k.cmp(&k.add(&s2, &s3), &k.from_ratio(31462, 10000).unwrap()), Ordering::Greater);
+    assert_eq!(k.cmp(&a, &k.from_ratio(31463, 10000).unwrap()), Ordering::Less);
     assert_eq!(k.degree(), 4);
-    assert_eq!(
-        dense::to_text(&q, k.minimal_polynomial(), "t"),
-        "t^4 - 10*t^2 + 1"
-    );
+    assert_eq!(dense::to_text(&q, k.minimal_polynomial(), "t"), "t^4 - 10*t^2 + 1");
     // The other real roots as embeddings: index 0 is −(√2+√3).
     let f = ints(&q, &[1, 0, -10, 0, 1]);
     let k0 = NumberField::real_root(q, &f, 0, "b").unwrap();
@@ -227,10 +200,7 @@ fn known_answers_quartic() {
     assert!((k0.to_f64(&k0.gen()) + 2f64.sqrt() + 3f64.sqrt()).abs() < 1e-15);
     let k3 = NumberField::real_root(q, &f, 3, "a").unwrap();
     assert!(k3.interval().0 <= &q.from_i64(4));
-    assert_eq!(
-        k3.sign(&k3.sub(&k3.gen(), &k3.from_i64(3))),
-        Ordering::Greater
-    );
+    assert_eq!(k3.sign(&k3.sub(&k3.gen(), &k3.from_i64(3))), Ordering::Greater);
 }
 
 #[test]
@@ -265,31 +235,17 @@ fn known_answers_sqrt2_text_and_inverse() {
 #[test]
 fn errors() {
     let q = QMal;
-    let reducible = |c: &[i64], lo: i64, hi: i64| match NumberField::new(
-        q,
-        &ints(&q, c),
-        "a",
-        q.from_i64(lo),
-        q.from_i64(hi),
-    ) {
-        Err(Error::Reducible { poly, factor }) => (poly, factor),
-        other => panic!("expected Reducible, got {other:?}"),
-    };
-    assert_eq!(
-        reducible(&[-4, 0, 1], 1, 3),
-        ("t^2 - 4".to_string(), "t + 2".to_string())
-    );
+    let reducible =
+        |c: &[i64], lo: i64, hi: i64| match NumberField::new(q, &ints(&q, c), "a", q.from_i64(lo), q.from_i64(hi)) {
+            Err(Error::Reducible { poly, factor }) => (poly, factor),
+            other => panic!("expected Reducible, got {other:?}"),
+        };
+    assert_eq!(reducible(&[-4, 0, 1], 1, 3), ("t^2 - 4".to_string(), "t + 2".to_string()));
     let (poly, factor) = reducible(&[4, 0, 0, 0, 1], 0, 1);
     assert_eq!(poly, "t^4 + 4");
-    assert!(
-        factor == "t^2 + 2*t + 2" || factor == "t^2 - 2*t + 2",
-        "{factor}"
-    );
+    assert!(factor == "t^2 + 2*t + 2" || factor == "t^2 - 2*t + 2", "{factor}");
     let (_, factor) = reducible(&[9, 0, -10, 0, 1], 2, 4);
-    assert!(
-        ["t + 3", "t + 1", "t - 1", "t - 3"].contains(&factor.as_str()),
-        "{factor}"
-    );
+    assert!(["t + 3", "t + 1", "t - 1", "t - 3"].contains(&factor.as_str()), "{factor}");
     let (_, factor) = reducible(&[6, 0, -5, 0, 1], 1, 2);
     assert!(factor == "t^2 - 2" || factor == "t^2 - 3", "{factor}");
     let problem = |r: Result<NumberField<QMal>, Error>| match r {
@@ -306,85 +262,33 @@ fn errors() {
         NumberFieldProblem::RootNotIsolated
     );
     assert_eq!(
-        problem(NumberField::new(
-            q,
-            &ints(&q, &[5]),
-            "a",
-            q.from_i64(0),
-            q.from_i64(1)
-        )),
+        problem(NumberField::new(q, &ints(&q, &[5]), "a", q.from_i64(0), q.from_i64(1))),
         NumberFieldProblem::DegreeTooSmall
     );
     assert_eq!(
         problem(NumberField::new(q, &[], "a", q.from_i64(0), q.from_i64(1))),
         NumberFieldProblem::DegreeTooSmall
     );
-    assert_eq!(
-        problem(NumberField::sqrt(q, -2)),
-        NumberFieldProblem::NoRealRoot
-    );
-    assert_eq!(
-        problem(NumberField::real_root(
-            q,
-            &ints(&q, &[1, 0, 0, 0, 1]),
-            0,
-            "a"
-        )),
-        NumberFieldProblem::NoRealRoot
-    );
-    assert_eq!(
-        problem(NumberField::real_root(q, &f, 2, "a")),
-        NumberFieldProblem::RootIndex { index: 2, count: 2 }
-    );
-    assert!(matches!(
-        NumberField::sqrt(q, 4),
-        Err(Error::Reducible { .. })
-    ));
-    assert!(matches!(
-        NumberField::sqrt(q, 0),
-        Err(Error::Reducible { .. })
-    ));
-    assert!(matches!(
-        NumberField::sqrt(q, 1),
-        Err(Error::Reducible { .. })
-    ));
+    assert_eq!(problem(NumberField::sqrt(q, -2)), NumberFieldProblem::NoRealRoot);
+    assert_eq!(problem(NumberField::real_root(q, &ints(&q, &[1, 0, 0, 0, 1]), 0, "a")), NumberFieldProblem::NoRealRoot);
+    assert_eq!(problem(NumberField::real_root(q, &f, 2, "a")), NumberFieldProblem::RootIndex { index: 2, count: 2 });
+    assert!(matches!(NumberField::sqrt(q, 4), Err(Error::Reducible { .. })));
+    assert!(matches!(NumberField::sqrt(q, 0), Err(Error::Reducible { .. })));
+    assert!(matches!(NumberField::sqrt(q, 1), Err(Error::Reducible { .. })));
     let quintic = ints(&q, &[-2, 0, 0, 0, 0, 1]);
-    assert!(matches!(
-        NumberField::new(q, &quintic, "a", q.from_i64(1), q.from_i64(2)),
-        Err(Error::Unsupported { .. })
-    ));
+    assert!(matches!(NumberField::new(q, &quintic, "a", q.from_i64(1), q.from_i64(2)), Err(Error::Unsupported { .. })));
     let k = NumberField::sqrt(q, 2).unwrap();
     assert_eq!(k.inv(&k.zero()), Err(Error::DivisionByZero));
     assert_eq!(k.div(&k.gen(), &k.zero()), Err(Error::DivisionByZero));
     assert!(k.refined(&q.zero()).is_err());
     // A huge perfect square: (10^100 + 7)^2.
-    let big = q.add(
-        &q.from_decimal_str(&format!("1{}", "0".repeat(100)))
-            .unwrap(),
-        &q.from_i64(7),
-    );
+    let big = q.add(&q.from_decimal_str(&format!("1{}", "0".repeat(100))).unwrap(), &q.from_i64(7));
     let f = vec![q.neg(&q.mul(&big, &big)), q.zero(), q.one()];
-    assert!(matches!(
-        NumberField::real_root(q, &f, 1, "a"),
-        Err(Error::Reducible { .. })
-    ));
-    let f = vec![
-        q.neg(&q.add(&q.mul(&big, &big), &q.one())),
-        q.zero(),
-        q.one(),
-    ];
+    assert!(matches!(NumberField::real_root(q, &f, 1, "a"), Err(Error::Reducible { .. })));
+    let f = vec![q.neg(&q.add(&q.mul(&big, &big), &q.one())), q.zero(), q.one()];
     let k = NumberField::real_root(q, &f, 1, "a").unwrap();
-    assert_eq!(
-        k.cmp(&k.gen(), &k.from_base(big.clone())),
-        Ordering::Greater
-    );
-    assert_eq!(
-        k.cmp(
-            &k.gen(),
-            &k.from_base(q.add(&big, &q.from_ratio(1, 1000).unwrap()))
-        ),
-        Ordering::Less
-    );
+    assert_eq!(k.cmp(&k.gen(), &k.from_base(big.clone())), Ordering::Greater);
+    assert_eq!(k.cmp(&k.gen(), &k.from_base(q.add(&big, &q.from_ratio(1, 1000).unwrap()))), Ordering::Less);
 }
 
 #[test]
@@ -394,11 +298,7 @@ fn backends_agree_on_a_long_computation() {
         for k in fields(q) {
             let mut x = k.add(&k.gen(), &k.from_ratio(1, 3).unwrap());
             for i in 1..12 {
-                let y = k.from_coeffs(&[
-                    k.base().from_i64(i),
-                    k.base().from_ratio(-1, i + 1).unwrap(),
-                    k.base().one(),
-                ]);
+                let y = k.from_coeffs(&[k.base().from_i64(i), k.base().from_ratio(-1, i + 1).unwrap(), k.base().one()]);
                 x = k.add(&k.mul(&x, &y), &k.inv(&y).unwrap());
                 out.push(k.fmt_elem(&x));
                 out.push(format!("{:?}", k.sign(&k.sub(&x, &y))));

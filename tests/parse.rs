@@ -23,10 +23,7 @@ fn text(r: &PolyRing<QMal>, s: &str) -> String {
 }
 
 fn perr(at: usize, expected: &str) -> Error {
-    Error::Parse {
-        at,
-        expected: expected.to_string(),
-    }
+    Error::Parse { at, expected: expected.to_string() }
 }
 
 #[test]
@@ -77,10 +74,7 @@ fn large_round_trip() {
 fn long_integers() {
     let r = xy();
     let big = "123456789".repeat(30);
-    assert_eq!(
-        text(&r, &format!("{big}*x - {big}")),
-        format!("{big}*x - {big}")
-    );
+    assert_eq!(text(&r, &format!("{big}*x - {big}")), format!("{big}*x - {big}"));
     assert_eq!(text(&r, &format!("x/{big}")), format!("1/{big}*x"));
     assert_eq!(text(&r, "0007*x"), "7*x");
 }
@@ -108,10 +102,7 @@ fn errors_with_positions() {
         ("x + é", perr(5, "an operand")),
         ("x/y", perr(3, "a constant divisor")),
         ("1 + x/(y + 1)", perr(7, "a constant divisor")),
-        (
-            "sqrt(2)",
-            perr(1, "a variable of the ring or a known function"),
-        ),
+        ("sqrt(2)", perr(1, "a variable of the ring or a known function")),
         ("x + f(", perr(7, "`)`")),
         ("z", Error::UnknownVariable { name: "z".into() }),
         ("x*z^2", Error::UnknownVariable { name: "z".into() }),
@@ -131,39 +122,19 @@ fn exponent_overflow_is_an_error() {
     let r = xy(); // 2 variables: 32 bits per exponent.
     let max = r.max_exp();
     assert_eq!(text(&r, &format!("x^{max}")), format!("x^{max}"));
-    let over = Error::ExponentOverflow {
-        var: "x".into(),
-        degree: max + 1,
-        max,
-    };
+    let over = Error::ExponentOverflow { var: "x".into(), degree: max + 1, max };
     assert_eq!(parse(&r, &format!("x^{}", max + 1)), Err(over.clone()));
     assert_eq!(parse(&r, &format!("x^{max}*x")), Err(over.clone()));
     assert_eq!(parse(&r, &format!("(x^{max} + 1)*(x + y)")), Err(over));
     let huge = "9".repeat(40);
-    assert!(matches!(
-        parse(&r, &format!("x^{huge}")),
-        Err(Error::ExponentOverflow { .. })
-    ));
-    assert!(matches!(
-        parse(&r, "x^9^9^9^9"),
-        Err(Error::ExponentOverflow { .. })
-    ));
-    assert!(matches!(
-        parse(&r, "(x + 1)^4294967296"),
-        Err(Error::ExponentOverflow { .. })
-    ));
+    assert!(matches!(parse(&r, &format!("x^{huge}")), Err(Error::ExponentOverflow { .. })));
+    assert!(matches!(parse(&r, "x^9^9^9^9"), Err(Error::ExponentOverflow { .. })));
+    assert!(matches!(parse(&r, "(x + 1)^4294967296"), Err(Error::ExponentOverflow { .. })));
     let r32: Vec<String> = (0..32).map(|i| format!("v{i}")).collect();
     let names: Vec<&str> = r32.iter().map(|s| s.as_str()).collect();
     let small = ring(QMal, &names, Order::Grevlex); // 4 bits: degree at most 15.
     assert_eq!(to_text(&small, &parse(&small, "v0^15").unwrap()), "v0^15");
-    assert_eq!(
-        parse(&small, "v0^8*v0^8"),
-        Err(Error::ExponentOverflow {
-            var: "v0".into(),
-            degree: 16,
-            max: 15
-        })
-    );
+    assert_eq!(parse(&small, "v0^8*v0^8"), Err(Error::ExponentOverflow { var: "v0".into(), degree: 16, max: 15 }));
 }
 
 #[test]
@@ -178,14 +149,8 @@ fn powers_of_constants() {
     assert_eq!(text(&r, "(-1)^3^100"), "-1");
     assert_eq!(text(&r, "5^0^100"), "1");
     assert_eq!(text(&r, "5^1^100"), "5");
-    assert!(matches!(
-        parse(&r, "2^9^9^9"),
-        Err(Error::Unsupported { .. })
-    ));
-    assert!(matches!(
-        parse(&r, "2^1000000"),
-        Err(Error::Unsupported { .. })
-    ));
+    assert!(matches!(parse(&r, "2^9^9^9"), Err(Error::Unsupported { .. })));
+    assert!(matches!(parse(&r, "2^1000000"), Err(Error::Unsupported { .. })));
     assert_eq!(text(&r, "2^100"), "1267650600228229401496703205376");
 }
 
@@ -195,10 +160,7 @@ fn deep_nesting_is_an_error_not_a_crash() {
     let ok = format!("{}x{}", "(".repeat(100), ")".repeat(100));
     assert_eq!(text(&r, &ok), "x");
     let deep = format!("{}x{}", "(".repeat(100_000), ")".repeat(100_000));
-    assert_eq!(
-        parse(&r, &deep),
-        Err(perr(101, "at most 100 nested parentheses"))
-    );
+    assert_eq!(parse(&r, &deep), Err(perr(101, "at most 100 nested parentheses")));
     let signs = format!("{}x", "-".repeat(100_001));
     assert_eq!(text(&r, &signs), "-x");
     let long_sum = vec!["x"; 20_000].join(" + ");
@@ -212,10 +174,7 @@ fn named_constants_hook() {
         match (name, arg) {
             ("half", None) => Some(QMal.from_ratio(1, 2)),
             ("sq", Some(a)) => Some(parse(&xy(), a).and_then(|p| {
-                let c = xy().as_constant(&p).ok_or(Error::Parse {
-                    at: 1,
-                    expected: "a constant".into(),
-                })?;
+                let c = xy().as_constant(&p).ok_or(Error::Parse { at: 1, expected: "a constant".into() })?;
                 Ok(QMal.mul(&c, &c))
             })),
             _ => None,
@@ -224,27 +183,13 @@ fn named_constants_hook() {
     let go = |s: &str| parse_with(&r, s, &consts).map(|p| to_text(&r, &p));
     assert_eq!(go("half*x + sq(3)"), Ok("1/2*x + 9".to_string()));
     assert_eq!(go("sq( (1 + 2) * 2 )^2"), Ok("1296".to_string()));
-    assert_eq!(
-        go("x + sq(2 #)"),
-        Err(perr(10, "an operator or end of input"))
-    );
+    assert_eq!(go("x + sq(2 #)"), Err(perr(10, "an operator or end of input")));
     assert_eq!(go("x + sq(y)"), Err(perr(8, "a constant")));
-    assert_eq!(
-        go("cube(2)"),
-        Err(perr(1, "a variable of the ring or a known function"))
-    );
-    assert_eq!(
-        go("third"),
-        Err(Error::UnknownVariable {
-            name: "third".into()
-        })
-    );
+    assert_eq!(go("cube(2)"), Err(perr(1, "a variable of the ring or a known function")));
+    assert_eq!(go("third"), Err(Error::UnknownVariable { name: "third".into() }));
     // Variables of the ring win over the hook.
     let rh = ring(QMal, &["half"], Order::Lex);
-    assert_eq!(
-        parse_with(&rh, "2*half", &consts).map(|p| to_text(&rh, &p)),
-        Ok("2*half".into())
-    );
+    assert_eq!(parse_with(&rh, "2*half", &consts).map(|p| to_text(&rh, &p)), Ok("2*half".into()));
 }
 
 #[test]
@@ -254,10 +199,7 @@ fn latex_known_answers() {
     assert_eq!(to_latex(&r, &p), "-\\frac{3}{2} x^{2} y + x - 1");
     let r1 = ring(QMal, &["x1", "theta", "phi2", "a_b", "x_10"], Order::Lex);
     let p = parse(&r1, "x1^2*theta - phi2 + a_b*x_10").unwrap();
-    assert_eq!(
-        to_latex(&r1, &p),
-        "x_{1}^{2} \\theta - \\phi_{2} + a\\_b x_{10}"
-    );
+    assert_eq!(to_latex(&r1, &p), "x_{1}^{2} \\theta - \\phi_{2} + a\\_b x_{10}");
     assert_eq!(latex_var("x12"), "x_{12}");
     assert_eq!(latex_var("theta"), "\\theta");
     assert_eq!(latex_var("thetas"), "thetas");
@@ -310,15 +252,9 @@ fn nested_coefficients_print_unambiguously() {
         "\\left(2 a + 1\\right) x^{2} - \\left(a + b\\right) x y + \\left(a - b\\right) y - \\left(\\frac{5}{2} a + 1\\right)"
     );
     // Monomial and signed coefficients: -x, -a*x, 3*x.
-    let q = nested.add(
-        &nested.mul(&one("-a"), &x),
-        &nested.add(&nested.neg(&y), &nested.mul(&one("3"), &y)),
-    );
+    let q = nested.add(&nested.mul(&one("-a"), &x), &nested.add(&nested.neg(&y), &nested.mul(&one("3"), &y)));
     assert_eq!(to_text(&nested, &q), "-(a)*x + 2*y");
-    assert_eq!(
-        parse(&flat, &to_text(&nested, &q)).unwrap(),
-        flatten(&nested, &flat, &q)
-    );
+    assert_eq!(parse(&flat, &to_text(&nested, &q)).unwrap(), flatten(&nested, &flat, &q));
 }
 
 /// A random polynomial in 3 variables with small rational coefficients and
@@ -337,12 +273,7 @@ fn build<F: Field>(r: &PolyRing<F>, terms: &[(Vec<u32>, String)]) -> Poly<F::Ele
         .iter()
         .map(|(e, c)| {
             let v = match c.split_once('/') {
-                Some((n, d)) => k
-                    .div(
-                        &k.from_decimal_str(n).unwrap(),
-                        &k.from_decimal_str(d).unwrap(),
-                    )
-                    .unwrap(),
+                Some((n, d)) => k.div(&k.from_decimal_str(n).unwrap(), &k.from_decimal_str(d).unwrap()).unwrap(),
                 None => k.from_decimal_str(c).unwrap(),
             };
             (e.clone(), v)

@@ -5,9 +5,7 @@
 use proptest::prelude::*;
 use tetrapair::error::Error;
 use tetrapair::field::{Field, QMal, QNum, Ring};
-use tetrapair::poly::div::{
-    div_rem, div_rem_list, div_rem_list_naive, divide_exact, exact_div_naive,
-};
+use tetrapair::poly::div::{div_rem, div_rem_list, div_rem_list_naive, divide_exact, exact_div_naive};
 use tetrapair::poly::{Order, Poly, PolyRing};
 
 const ORDERS: [Order; 2] = [Order::Lex, Order::Grevlex];
@@ -21,10 +19,7 @@ fn ring<F: Field>(k: F, order: Order) -> PolyRing<F> {
 
 fn build<F: Field>(r: &PolyRing<F>, terms: &[RawTerm]) -> Poly<F::Elem> {
     let k = r.coeff();
-    let ts = terms
-        .iter()
-        .map(|(e, n, d)| (e.to_vec(), k.from_ratio(*n, *d).expect("d > 0")))
-        .collect();
+    let ts = terms.iter().map(|(e, n, d)| (e.to_vec(), k.from_ratio(*n, *d).expect("d > 0"))).collect();
     r.from_terms(ts).expect("exponents in range")
 }
 
@@ -33,36 +28,19 @@ fn raw_terms(
     len: std::ops::RangeInclusive<usize>,
     max_coeff: i64,
 ) -> impl Strategy<Value = Vec<RawTerm>> {
-    proptest::collection::vec(
-        (
-            [0..=max_exp, 0..=max_exp, 0..=max_exp],
-            -max_coeff..=max_coeff,
-            1..=4i64,
-        ),
-        len,
-    )
+    proptest::collection::vec(([0..=max_exp, 0..=max_exp, 0..=max_exp], -max_coeff..=max_coeff, 1..=4i64), len)
 }
 
 /// A polynomial with at least one nonzero term of positive degree.
 fn nonconstant(max_exp: u32, len: usize) -> impl Strategy<Value = Vec<RawTerm>> {
-    (
-        raw_terms(max_exp, 0..=len, 20),
-        [1..=max_exp, 0..=max_exp, 0..=max_exp],
-        1..=9i64,
-    )
-        .prop_map(|(mut v, e, c)| {
-            v.push((e, c, 1));
-            v
-        })
+    (raw_terms(max_exp, 0..=len, 20), [1..=max_exp, 0..=max_exp, 0..=max_exp], 1..=9i64).prop_map(|(mut v, e, c)| {
+        v.push((e, c, 1));
+        v
+    })
 }
 
 fn p<F: Field>(r: &PolyRing<F>, s: &[(&[u32], i64)]) -> Poly<F::Elem> {
-    r.from_terms(
-        s.iter()
-            .map(|(e, c)| (e.to_vec(), r.coeff().from_i64(*c)))
-            .collect(),
-    )
-    .unwrap()
+    r.from_terms(s.iter().map(|(e, c)| (e.to_vec(), r.coeff().from_i64(*c))).collect()).unwrap()
 }
 
 #[test]
@@ -103,18 +81,9 @@ fn known_quotients() {
 fn errors_are_typed() {
     let r = ring(QMal, Order::Grevlex);
     let x = r.var("x").unwrap();
-    assert!(matches!(
-        div_rem(&r, &x, &r.zero()),
-        Err(Error::DivisionByZero)
-    ));
-    assert!(matches!(
-        div_rem_list(&r, &x, &[r.one(), r.zero()]),
-        Err(Error::DivisionByZero)
-    ));
-    assert!(matches!(
-        divide_exact(&r, &x, &r.zero()),
-        Err(Error::DivisionByZero)
-    ));
+    assert!(matches!(div_rem(&r, &x, &r.zero()), Err(Error::DivisionByZero)));
+    assert!(matches!(div_rem_list(&r, &x, &[r.one(), r.zero()]), Err(Error::DivisionByZero)));
+    assert!(matches!(divide_exact(&r, &x, &r.zero()), Err(Error::DivisionByZero)));
     let y = r.var("y").unwrap();
     assert!(matches!(divide_exact(&r, &x, &y), Err(Error::NotDivisible)));
     assert_eq!(r.exact_div(&r.zero(), &r.zero()), Some(r.zero()));
@@ -148,11 +117,7 @@ fn exact_division_of_large_products() {
 fn check_division<F: Field>(k: F, order: Order, f: &[RawTerm], gs: &[Vec<RawTerm>]) {
     let r = ring(k, order);
     let lay_f = build(&r, f);
-    let gs: Vec<_> = gs
-        .iter()
-        .map(|g| build(&r, g))
-        .filter(|g| !g.is_zero())
-        .collect();
+    let gs: Vec<_> = gs.iter().map(|g| build(&r, g)).filter(|g| !g.is_zero()).collect();
     let (qs, rem) = div_rem_list(&r, &lay_f, &gs).unwrap();
     assert!(qs.iter().all(|q| r.is_valid(q)) && r.is_valid(&rem));
     // f = Σ qi gi + r.
@@ -166,10 +131,7 @@ fn check_division<F: Field>(k: F, order: Order, f: &[RawTerm], gs: &[Vec<RawTerm
         for g in &gs {
             let lm = r.leading_term(g).unwrap().0;
             let (em, el) = (r.exps(*m), r.exps(lm));
-            assert!(
-                em.iter().zip(&el).any(|(a, b)| a < b),
-                "remainder term divisible by a leading monomial"
-            );
+            assert!(em.iter().zip(&el).any(|(a, b)| a < b), "remainder term divisible by a leading monomial");
         }
     }
     // Heap division equals the naive reference.

@@ -17,27 +17,12 @@ type RawTerm = ([u32; 3], i64, i64);
 
 fn build<F: Field>(r: &PolyRing<F>, terms: &[RawTerm]) -> Poly<F::Elem> {
     let k = r.coeff();
-    let ts = terms
-        .iter()
-        .map(|(e, n, d)| (e.to_vec(), k.from_ratio(*n, *d).expect("d > 0")))
-        .collect();
+    let ts = terms.iter().map(|(e, n, d)| (e.to_vec(), k.from_ratio(*n, *d).expect("d > 0"))).collect();
     r.from_terms(ts).expect("exponents in range")
 }
 
-fn raw_terms(
-    max_exp: u32,
-    len: usize,
-    max_coeff: i64,
-    max_den: i64,
-) -> impl Strategy<Value = Vec<RawTerm>> {
-    proptest::collection::vec(
-        (
-            [0..=max_exp, 0..=max_exp, 0..=max_exp],
-            -max_coeff..=max_coeff,
-            1..=max_den,
-        ),
-        0..=len,
-    )
+fn raw_terms(max_exp: u32, len: usize, max_coeff: i64, max_den: i64) -> impl Strategy<Value = Vec<RawTerm>> {
+    proptest::collection::vec(([0..=max_exp, 0..=max_exp, 0..=max_exp], -max_coeff..=max_coeff, 1..=max_den), 0..=len)
 }
 
 fn ring<F: Field>(k: F, order: Order) -> PolyRing<F> {
@@ -65,16 +50,8 @@ fn binom(n: u64, k: u64) -> u64 {
 #[test]
 fn fateman_term_counts() {
     for n in 1..=6 {
-        assert_eq!(
-            fateman_terms(QMal, n),
-            binom(2 * n + 4, 4) as usize,
-            "malachite n = {n}"
-        );
-        assert_eq!(
-            fateman_terms(QNum, n),
-            binom(2 * n + 4, 4) as usize,
-            "num n = {n}"
-        );
+        assert_eq!(fateman_terms(QMal, n), binom(2 * n + 4, 4) as usize, "malachite n = {n}");
+        assert_eq!(fateman_terms(QNum, n), binom(2 * n + 4, 4) as usize, "num n = {n}");
     }
 }
 
@@ -82,11 +59,7 @@ fn fateman_term_counts() {
 fn explicit_products() {
     for order in ORDERS {
         let r = ring(QMal, order);
-        let (x, y, z) = (
-            r.var("x").unwrap(),
-            r.var("y").unwrap(),
-            r.var("z").unwrap(),
-        );
+        let (x, y, z) = (r.var("x").unwrap(), r.var("y").unwrap(), r.var("z").unwrap());
         let diff = r.mul(&r.add(&x, &y), &r.sub(&x, &y));
         assert_eq!(r.fmt_elem(&diff), "x^2 - y^2");
         let cube = r.pow(&r.add(&x, &r.int(1)), 5);
@@ -98,35 +71,18 @@ fn explicit_products() {
         let sq = r.pow(&r.add(&r.mul(&half, &x), &z), 2);
         assert!(r.is_valid(&sq));
         let want = r.add(
-            &r.add(
-                &r.mul(&r.constant(QMal.from_ratio(1, 4).unwrap()), &r.mul(&x, &x)),
-                &r.mul(&x, &z),
-            ),
+            &r.add(&r.mul(&r.constant(QMal.from_ratio(1, 4).unwrap()), &r.mul(&x, &x)), &r.mul(&x, &z)),
             &r.mul(&z, &z),
         );
         assert_eq!(sq, want);
     }
     let lex = ring(QMal, Order::Lex);
     let grl = ring(QMal, Order::Grevlex);
-    let (xl, yl, zl) = (
-        lex.var("x").unwrap(),
-        lex.var("y").unwrap(),
-        lex.var("z").unwrap(),
-    );
-    let p = lex.mul(
-        &lex.add(&xl, &lex.mul(&yl, &yl)),
-        &lex.add(&zl, &lex.int(1)),
-    );
+    let (xl, yl, zl) = (lex.var("x").unwrap(), lex.var("y").unwrap(), lex.var("z").unwrap());
+    let p = lex.mul(&lex.add(&xl, &lex.mul(&yl, &yl)), &lex.add(&zl, &lex.int(1)));
     assert_eq!(lex.fmt_elem(&p), "x*z + x + y^2*z + y^2");
-    let (xg, yg, zg) = (
-        grl.var("x").unwrap(),
-        grl.var("y").unwrap(),
-        grl.var("z").unwrap(),
-    );
-    let q = grl.mul(
-        &grl.add(&xg, &grl.mul(&yg, &yg)),
-        &grl.add(&zg, &grl.int(1)),
-    );
+    let (xg, yg, zg) = (grl.var("x").unwrap(), grl.var("y").unwrap(), grl.var("z").unwrap());
+    let q = grl.mul(&grl.add(&xg, &grl.mul(&yg, &yg)), &grl.add(&zg, &grl.int(1)));
     // Grevlex: among degree 2, y^2 beats x*z (smaller power of the last variable).
     assert_eq!(grl.fmt_elem(&q), "y^2*z + y^2 + x*z + x");
 }
@@ -154,11 +110,7 @@ fn pow_matches_repeated_naive_products() {
 }
 
 /// A polynomial whose coefficients are `big` times small integers.
-fn with_big_coeffs(
-    r: &PolyRing<QMal>,
-    digits: usize,
-    terms: &[RawTerm],
-) -> Poly<<QMal as Ring>::Elem> {
+fn with_big_coeffs(r: &PolyRing<QMal>, digits: usize, terms: &[RawTerm]) -> Poly<<QMal as Ring>::Elem> {
     let big = QMal.from_decimal_str(&"9".repeat(digits)).unwrap();
     r.scale(&build(r, terms), &big)
 }
@@ -166,15 +118,8 @@ fn with_big_coeffs(
 #[test]
 fn hundreds_of_digits() {
     let r = ring(QMal, Order::Grevlex);
-    let terms: Vec<RawTerm> = (0..30)
-        .map(|i| {
-            (
-                [i % 4, (i / 4) % 3, i % 5],
-                i as i64 - 15,
-                1 + (i % 3) as i64,
-            )
-        })
-        .collect();
+    let terms: Vec<RawTerm> =
+        (0..30).map(|i| ([i % 4, (i / 4) % 3, i % 5], i as i64 - 15, 1 + (i % 3) as i64)).collect();
     let a = with_big_coeffs(&r, 300, &terms);
     let b = with_big_coeffs(&r, 250, &terms[5..]);
     let p = r.mul(&a, &b);
@@ -189,43 +134,24 @@ fn i128_boundary() {
     let r = PolyRing::new(QMal, &["x", "y"], Order::Lex).unwrap();
     let k = QMal;
     let dense = |c: i128, len: u32| -> Poly<_> {
-        let ts = (0..len)
-            .map(|i| (vec![i, 0], k.from_i128(c - i as i128)))
-            .collect();
+        let ts = (0..len).map(|i| (vec![i, 0], k.from_i128(c - i as i128))).collect();
         r.from_terms(ts).unwrap()
     };
     // One coefficient of the product is a sum of `len` products near 2^124:
     // far past i128 for len = 300.
-    for (c, len) in [
-        ((1i128 << 62) - 1, 300u32),
-        ((1 << 62) - 1, 7),
-        ((1 << 62) - 1, 8),
-        (i64::MAX as i128, 50),
-    ] {
+    for (c, len) in [((1i128 << 62) - 1, 300u32), ((1 << 62) - 1, 7), ((1 << 62) - 1, 8), (i64::MAX as i128, 50)] {
         let a = dense(c, len);
         let b = dense(c, len);
         assert_eq!(r.mul(&a, &b), mul_naive(&r, &a, &b), "c = {c}, len = {len}");
         let neg = r.neg(&b);
-        assert_eq!(
-            r.mul(&a, &neg),
-            mul_naive(&r, &a, &neg),
-            "c = {c}, len = {len}, negated"
-        );
+        assert_eq!(r.mul(&a, &neg), mul_naive(&r, &a, &neg), "c = {c}, len = {len}, negated");
     }
     // i64::MIN, whose absolute value is not an i64.
-    let a = r
-        .from_terms(
-            (0..80)
-                .map(|i| (vec![i, i % 3], k.from_i64(i64::MIN)))
-                .collect(),
-        )
-        .unwrap();
+    let a = r.from_terms((0..80).map(|i| (vec![i, i % 3], k.from_i64(i64::MIN))).collect()).unwrap();
     assert_eq!(r.mul(&a, &a), mul_naive(&r, &a, &a));
     // A product of coefficients of exactly 2^126 summed 2 times fits; check.
     let two63 = k.from_i128(1 << 63);
-    let big = r
-        .from_terms((0..70).map(|i| (vec![i, 0], two63.clone())).collect())
-        .unwrap();
+    let big = r.from_terms((0..70).map(|i| (vec![i, 0], two63.clone())).collect()).unwrap();
     assert_eq!(r.mul(&big, &big), mul_naive(&r, &big, &big));
 }
 
@@ -236,10 +162,7 @@ fn nested_polynomial_ring_coefficients() {
     let a = inner.add(&inner.var("a").unwrap(), &inner.int(2));
     let ca = outer.constant(a);
     let (x, y) = (outer.var("x").unwrap(), outer.var("y").unwrap());
-    let f = outer.add(
-        &outer.pow(&outer.add(&x, &ca), 6),
-        &outer.pow(&outer.sub(&y, &x), 5),
-    );
+    let f = outer.add(&outer.pow(&outer.add(&x, &ca), 6), &outer.pow(&outer.sub(&y, &x), 5));
     let g = outer.add(&outer.pow(&outer.add(&y, &ca), 7), &x);
     assert_eq!(outer.mul(&f, &g), mul_naive(&outer, &f, &g));
 }

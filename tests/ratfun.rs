@@ -59,10 +59,7 @@ fn latex_and_accessors() {
     let r = f.ring();
     assert_eq!(a.numerator(), &parse(r, "x^2 + 1").unwrap());
     assert_eq!(a.denominator(), &parse(r, "2*y - 1").unwrap());
-    assert_eq!(
-        f.as_poly(&rf(&f, "(x^2 - y^2)/(x + y)")),
-        Some(parse(r, "x - y").unwrap())
-    );
+    assert_eq!(f.as_poly(&rf(&f, "(x^2 - y^2)/(x + y)")), Some(parse(r, "x - y").unwrap()));
     assert_eq!(f.as_poly(&a), None);
 }
 
@@ -74,10 +71,7 @@ fn division_by_zero_and_errors() {
     assert_eq!(parse_ratfun(r, "x/0"), Err(Error::DivisionByZero));
     assert_eq!(
         parse_ratfun(r, "x^-1"),
-        Err(Error::Parse {
-            at: 3,
-            expected: "a non-negative integer exponent".into()
-        })
+        Err(Error::Parse { at: 3, expected: "a non-negative integer exponent".into() })
     );
     assert_eq!(f.frac(r.one(), Poly::zero()), Err(Error::DivisionByZero));
     assert_eq!(f.inv(&f.zero()), Err(Error::DivisionByZero));
@@ -85,113 +79,49 @@ fn division_by_zero_and_errors() {
     assert_eq!(f.pow(&f.zero(), -2), Err(Error::DivisionByZero));
     assert_eq!(f.pow(&f.zero(), 0), Ok(f.one()));
     let max = r.max_exp();
-    assert!(matches!(
-        f.pow(&rf(&f, "1/x"), max as i64 + 1),
-        Err(Error::ExponentOverflow { .. })
-    ));
-    assert!(matches!(
-        f.pow(&rf(&f, "1/x"), i64::MIN),
-        Err(Error::ExponentOverflow { .. })
-    ));
+    assert!(matches!(f.pow(&rf(&f, "1/x"), max as i64 + 1), Err(Error::ExponentOverflow { .. })));
+    assert!(matches!(f.pow(&rf(&f, "1/x"), i64::MIN), Err(Error::ExponentOverflow { .. })));
     let big = rf(&f, &format!("1/x^{max}"));
-    assert!(matches!(
-        f.try_mul(&big, &big),
-        Err(Error::ExponentOverflow { .. })
-    ));
-    assert!(matches!(
-        f.try_add(&big, &rf(&f, "1/(x + 1)")),
-        Err(Error::ExponentOverflow { .. })
-    ));
+    assert!(matches!(f.try_mul(&big, &big), Err(Error::ExponentOverflow { .. })));
+    assert!(matches!(f.try_add(&big, &rf(&f, "1/(x + 1)")), Err(Error::ExponentOverflow { .. })));
 }
 
 #[test]
 fn pow_eval_substitute() {
     let f = qf();
     let a = rf(&f, "(x + 1)/(y - 2)");
-    assert_eq!(
-        f.to_text(&f.pow(&a, 2).unwrap()),
-        "(x^2 + 2*x + 1)/(y^2 - 4*y + 4)"
-    );
+    assert_eq!(f.to_text(&f.pow(&a, 2).unwrap()), "(x^2 + 2*x + 1)/(y^2 - 4*y + 4)");
     assert_eq!(f.to_text(&f.pow(&a, -1).unwrap()), "(y - 2)/(x + 1)");
-    assert!(f.equal(
-        &f.mul(&f.pow(&a, -3).unwrap(), &f.pow(&a, 3).unwrap()),
-        &f.one()
-    ));
+    assert!(f.equal(&f.mul(&f.pow(&a, -3).unwrap(), &f.pow(&a, 3).unwrap()), &f.one()));
     let q = |n, d| QMal.from_ratio(n, d).unwrap();
     assert_eq!(f.eval(&a, &[q(1, 2), q(3, 1)]), Ok(q(3, 2)));
     assert_eq!(f.eval(&a, &[q(1, 2), q(2, 1)]), Err(Error::DivisionByZero));
-    assert!(matches!(
-        f.eval(&a, &[q(1, 2)]),
-        Err(Error::Dimension { .. })
-    ));
+    assert!(matches!(f.eval(&a, &[q(1, 2)]), Err(Error::Dimension { .. })));
     // x -> y + 1, y -> x: (y + 2)/(x - 2).
     let r = f.ring();
     let img = [parse(r, "y + 1").unwrap(), parse(r, "x").unwrap()];
-    assert_eq!(
-        f.to_text(&f.substitute(&a, &f, &img).unwrap()),
-        "(y + 2)/(x - 2)"
-    );
+    assert_eq!(f.to_text(&f.substitute(&a, &f, &img).unwrap()), "(y + 2)/(x - 2)");
     let to_zero = [parse(r, "x").unwrap(), parse(r, "2").unwrap()];
     assert_eq!(f.substitute(&a, &f, &to_zero), Err(Error::DivisionByZero));
     // Into a ring of one variable t: x -> t^2, y -> t + 2 gives (t^2 + 1)/t.
     let ft = RatFuncField::new(PolyRing::new(QMal, &["t"], Order::Lex).unwrap());
-    let img = [
-        parse(ft.ring(), "t^2").unwrap(),
-        parse(ft.ring(), "t + 2").unwrap(),
-    ];
-    assert_eq!(
-        ft.to_text(&f.substitute(&a, &ft, &img).unwrap()),
-        "(t^2 + 1)/t"
-    );
+    let img = [parse(ft.ring(), "t^2").unwrap(), parse(ft.ring(), "t + 2").unwrap()];
+    assert_eq!(ft.to_text(&f.substitute(&a, &ft, &img).unwrap()), "(t^2 + 1)/t");
 }
 
 /// The field laws, with equality [`RatFuncField::equal`]; every result is
 /// also checked to be in normal form.
-fn field_laws<F: RationalField>(
-    f: &RatFuncField<F>,
-    a: &RatFunc<F::Elem>,
-    b: &RatFunc<F::Elem>,
-    c: &RatFunc<F::Elem>,
-) {
-    let ctx = || {
-        format!(
-            "a = {}, b = {}, c = {}",
-            f.to_text(a),
-            f.to_text(b),
-            f.to_text(c)
-        )
-    };
+fn field_laws<F: RationalField>(f: &RatFuncField<F>, a: &RatFunc<F::Elem>, b: &RatFunc<F::Elem>, c: &RatFunc<F::Elem>) {
+    let ctx = || format!("a = {}, b = {}, c = {}", f.to_text(a), f.to_text(b), f.to_text(c));
     let eq = |x: &RatFunc<F::Elem>, y: &RatFunc<F::Elem>, law: &str| {
-        assert!(
-            f.is_valid(x) && f.is_valid(y),
-            "{law}: normal form; {}",
-            ctx()
-        );
-        assert!(
-            f.equal(x, y),
-            "{law}: {} != {}; {}",
-            f.to_text(x),
-            f.to_text(y),
-            ctx()
-        );
+        assert!(f.is_valid(x) && f.is_valid(y), "{law}: normal form; {}", ctx());
+        assert!(f.equal(x, y), "{law}: {} != {}; {}", f.to_text(x), f.to_text(y), ctx());
     };
     eq(&f.add(a, b), &f.add(b, a), "a + b = b + a");
     eq(&f.mul(a, b), &f.mul(b, a), "ab = ba");
-    eq(
-        &f.add(&f.add(a, b), c),
-        &f.add(a, &f.add(b, c)),
-        "associativity of +",
-    );
-    eq(
-        &f.mul(&f.mul(a, b), c),
-        &f.mul(a, &f.mul(b, c)),
-        "associativity of *",
-    );
-    eq(
-        &f.mul(a, &f.add(b, c)),
-        &f.add(&f.mul(a, b), &f.mul(a, c)),
-        "distributivity",
-    );
+    eq(&f.add(&f.add(a, b), c), &f.add(a, &f.add(b, c)), "associativity of +");
+    eq(&f.mul(&f.mul(a, b), c), &f.mul(a, &f.mul(b, c)), "associativity of *");
+    eq(&f.mul(a, &f.add(b, c)), &f.add(&f.mul(a, b), &f.mul(a, c)), "distributivity");
     eq(&f.add(a, &f.zero()), a, "a + 0 = a");
     eq(&f.mul(a, &f.one()), a, "a * 1 = a");
     assert!(f.is_zero(&f.add(a, &f.neg(a))), "a + (-a) = 0; {}", ctx());
@@ -208,12 +138,8 @@ fn field_laws<F: RationalField>(
     }
     assert_eq!(f.div(a, &f.zero()), Err(Error::DivisionByZero));
     // equal is an equivalence that sees through cross multiplication.
-    let scaled = f
-        .frac(
-            f.ring().mul(a.numerator(), c.denominator()),
-            f.ring().mul(a.denominator(), c.denominator()),
-        )
-        .unwrap();
+    let scaled =
+        f.frac(f.ring().mul(a.numerator(), c.denominator()), f.ring().mul(a.denominator(), c.denominator())).unwrap();
     eq(&scaled, a, "a*d/(b*d) = a/b");
 }
 

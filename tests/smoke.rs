@@ -12,8 +12,5 @@ fn smoke() {
     assert_eq!(r.exact_div(&q, &p), Some(p.clone()));
     let rn = PolyRing::new(QNum, &["x", "y"], Order::Lex).unwrap();
     let xn = rn.var("x").unwrap();
-    assert_eq!(
-        rn.fmt_elem(&rn.pow(&rn.sub(&xn, &rn.int(1)), 3)),
-        "x^3 - 3*x^2 + 3*x - 1"
-    );
+    assert_eq!(rn.fmt_elem(&rn.pow(&rn.sub(&xn, &rn.int(1)), 3)), "x^3 - 3*x^2 + 3*x - 1");
 }

@@ -16,9 +16,9 @@ mod rational_num;
 pub mod real;
 
 pub use numfield::NumberField;
-pub use real::RealAlg;
 pub use rational_malachite::QMal;
 pub use rational_num::QNum;
+pub use real::RealAlg;
 
 use crate::error::Result;
 use malachite_q::Rational;

@@ -46,28 +46,19 @@ impl<Q: RationalField> NumberField<Q> {
         let mut f = f.to_vec();
         dense::trim(q, &mut f);
         if dense::degree(&f).is_none_or(|d| d == 0) {
-            return Err(Error::InvalidNumberField {
-                reason: NumberFieldProblem::DegreeTooSmall,
-            });
+            return Err(Error::InvalidNumberField { reason: NumberFieldProblem::DegreeTooSmall });
         }
         let f = dense::monic(q, &f);
         match dense::irreducibility(q, &f)? {
             Irreducibility::Irreducible => Ok(f),
-            Irreducibility::Factor(g) => Err(Error::Reducible {
-                poly: dense::to_text(q, &f, "t"),
-                factor: dense::to_text(q, &g, "t"),
-            }),
+            Irreducibility::Factor(g) => {
+                Err(Error::Reducible { poly: dense::to_text(q, &f, "t"), factor: dense::to_text(q, &g, "t") })
+            }
         }
     }
 
     fn from_parts(q: Q, f: Vec<Q::Elem>, name: &str, root: RealAlg<Q>) -> Self {
-        NumberField {
-            q,
-            f: Arc::new(f),
-            name: name.into(),
-            latex: latex_name(name).into(),
-            root,
-        }
+        NumberField { q, f: Arc::new(f), name: name.into(), latex: latex_name(name).into(), root }
     }
 
     /// `Q[t]/(f)` with `α` the root of `f` in `[lo, hi]`; `f` is given by
@@ -92,15 +83,11 @@ impl<Q: RationalField> NumberField<Q> {
         let f = Self::checked_min_poly(&q, f)?;
         let mut roots = real_roots(&q, &f)?;
         if roots.is_empty() {
-            return Err(Error::InvalidNumberField {
-                reason: NumberFieldProblem::NoRealRoot,
-            });
+            return Err(Error::InvalidNumberField { reason: NumberFieldProblem::NoRealRoot });
         }
         let count = roots.len();
         if index >= count {
-            return Err(Error::InvalidNumberField {
-                reason: NumberFieldProblem::RootIndex { index, count },
-            });
+            return Err(Error::InvalidNumberField { reason: NumberFieldProblem::RootIndex { index, count } });
         }
         let root = roots.swap_remove(index);
         Ok(Self::from_parts(q, f, name, root))
@@ -114,11 +101,9 @@ impl<Q: RationalField> NumberField<Q> {
         let name = format!("sqrt({n})");
         let field = Self::real_root(q, &f, 1, &name);
         match field {
-            Err(Error::InvalidNumberField {
-                reason: NumberFieldProblem::RootIndex { .. },
-            }) => Err(Error::InvalidNumberField {
-                reason: NumberFieldProblem::NoRealRoot,
-            }),
+            Err(Error::InvalidNumberField { reason: NumberFieldProblem::RootIndex { .. } }) => {
+                Err(Error::InvalidNumberField { reason: NumberFieldProblem::NoRealRoot })
+            }
             other => other,
         }
     }

@@ -55,11 +55,7 @@ impl Ring for QMal {
     }
     fn exact_div(&self, a: &Rational, b: &Rational) -> Option<Rational> {
         if self.is_zero(b) {
-            return if self.is_zero(a) {
-                Some(Rational::ZERO)
-            } else {
-                None
-            };
+            return if self.is_zero(a) { Some(Rational::ZERO) } else { None };
         }
         Some(a / b)
     }

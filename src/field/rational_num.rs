@@ -55,11 +55,7 @@ impl Ring for QNum {
     }
     fn exact_div(&self, a: &BigRational, b: &BigRational) -> Option<BigRational> {
         if b.is_zero() {
-            return if a.is_zero() {
-                Some(BigRational::zero())
-            } else {
-                None
-            };
+            return if a.is_zero() { Some(BigRational::zero()) } else { None };
         }
         Some(a / b)
     }
@@ -129,10 +125,7 @@ impl RationalField for QNum {
         a.to_f64().unwrap_or(f64::NAN)
     }
     fn numer_denom(&self, a: &BigRational) -> (BigRational, BigRational) {
-        (
-            BigRational::from_integer(a.numer().clone()),
-            BigRational::from_integer(a.denom().clone()),
-        )
+        (BigRational::from_integer(a.numer().clone()), BigRational::from_integer(a.denom().clone()))
     }
     fn gcd_int(&self, a: &BigRational, b: &BigRational) -> BigRational {
         BigRational::from_integer(a.numer().gcd(b.numer()))

@@ -46,12 +46,7 @@ impl<Q: RationalField> RealAlg<Q> {
             Ordering::Greater => return bad(NumberFieldProblem::NoRootInInterval),
             Ordering::Equal => {
                 return if lo_root {
-                    Ok(RealAlg {
-                        q,
-                        poly,
-                        hi: lo.clone(),
-                        lo,
-                    })
+                    Ok(RealAlg { q, poly, hi: lo.clone(), lo })
                 } else {
                     bad(NumberFieldProblem::NoRootInInterval)
                 };
@@ -61,18 +56,8 @@ impl<Q: RationalField> RealAlg<Q> {
         let count = dense::count_real_roots(&q, &poly, &lo, &hi) + usize::from(lo_root);
         match count {
             0 => bad(NumberFieldProblem::NoRootInInterval),
-            1 if lo_root => Ok(RealAlg {
-                q,
-                poly,
-                hi: lo.clone(),
-                lo,
-            }),
-            1 if q.is_zero(&dense::eval(&q, &poly, &hi)) => Ok(RealAlg {
-                q,
-                poly,
-                lo: hi.clone(),
-                hi,
-            }),
+            1 if lo_root => Ok(RealAlg { q, poly, hi: lo.clone(), lo }),
+            1 if q.is_zero(&dense::eval(&q, &poly, &hi)) => Ok(RealAlg { q, poly, lo: hi.clone(), hi }),
             1 => Ok(RealAlg { q, poly, lo, hi }),
             _ => bad(NumberFieldProblem::RootNotIsolated),
         }
@@ -81,22 +66,14 @@ impl<Q: RationalField> RealAlg<Q> {
     /// The rational number `x` as a real algebraic number (root of `t - x`).
     pub fn from_rational(q: Q, x: Q::Elem) -> Self {
         let poly = vec![q.neg(&x), q.one()];
-        RealAlg {
-            q,
-            poly,
-            lo: x.clone(),
-            hi: x,
-        }
+        RealAlg { q, poly, lo: x.clone(), hi: x }
     }
 
     /// Whether the invariant of the module holds (for tests).
     pub fn is_valid(&self) -> bool {
         let q = &self.q;
         let p = &self.poly;
-        if !dense::is_valid(q, p)
-            || dense::degree(p).is_none_or(|d| d == 0)
-            || !q.is_one(&dense::leading(q, p))
-        {
+        if !dense::is_valid(q, p) || dense::degree(p).is_none_or(|d| d == 0) || !q.is_one(&dense::leading(q, p)) {
             return false;
         }
         if dense::degree(&dense::gcd(q, p, &dense::derivative(q, p))) != Some(0) {
@@ -143,9 +120,7 @@ impl<Q: RationalField> RealAlg<Q> {
         }
         let q = &self.q;
         let two = q.from_i64(2);
-        let mid = q
-            .div(&q.add(&self.lo, &self.hi), &two)
-            .expect("2 is nonzero");
+        let mid = q.div(&q.add(&self.lo, &self.hi), &two).expect("2 is nonzero");
         let s_mid = dense::sign_at(q, &self.poly, &mid);
         if s_mid == Ordering::Equal {
             self.lo = mid.clone();
@@ -162,9 +137,7 @@ impl<Q: RationalField> RealAlg<Q> {
     /// irrational number could never meet).
     pub fn refine(&mut self, width: &Q::Elem) -> Result<()> {
         if self.q.sign(width) != Ordering::Greater {
-            return Err(Error::Unsupported {
-                what: "refinement to a nonpositive width".into(),
-            });
+            return Err(Error::Unsupported { what: "refinement to a nonpositive width".into() });
         }
         while self.q.cmp(&self.width(), width) == Ordering::Greater {
             self.bisect();
@@ -190,9 +163,7 @@ impl<Q: RationalField> RealAlg<Q> {
             return dense::sign_at(q, &g, x);
         }
         let h = dense::gcd(q, &g, &self.poly);
-        if dense::degree(&h).is_some_and(|d| d > 0)
-            && dense::count_real_roots(q, &h, &self.lo, &self.hi) > 0
-        {
+        if dense::degree(&h).is_some_and(|d| d > 0) && dense::count_real_roots(q, &h, &self.lo, &self.hi) > 0 {
             return Ordering::Equal;
         }
         let seq = dense::sturm_sequence(q, &g);
@@ -223,16 +194,8 @@ impl<Q: RationalField> RealAlg<Q> {
     /// `α = β` iff `h` has a root in `K`.
     pub fn equals(&self, other: &Self) -> bool {
         let q = &self.q;
-        let klo = if q.cmp(&self.lo, &other.lo) == Ordering::Less {
-            &other.lo
-        } else {
-            &self.lo
-        };
-        let khi = if q.cmp(&self.hi, &other.hi) == Ordering::Less {
-            &self.hi
-        } else {
-            &other.hi
-        };
+        let klo = if q.cmp(&self.lo, &other.lo) == Ordering::Less { &other.lo } else { &self.lo };
+        let khi = if q.cmp(&self.hi, &other.hi) == Ordering::Less { &self.hi } else { &other.hi };
         if q.cmp(klo, khi) == Ordering::Greater {
             return false;
         }
@@ -273,9 +236,7 @@ impl<Q: RationalField> RealAlg<Q> {
             }
             me.bisect();
         }
-        let mid = q
-            .div(&q.add(&me.lo, &me.hi), &q.from_i64(2))
-            .expect("2 is nonzero");
+        let mid = q.div(&q.add(&me.lo, &me.hi), &q.from_i64(2)).expect("2 is nonzero");
         q.to_f64(&dense::eval(q, &g, &mid))
     }
 
@@ -352,12 +313,7 @@ pub fn real_roots<Q: RationalField>(q: &Q, p: &[Q::Elem]) -> Result<Vec<RealAlg<
         match dense::count_roots(q, &seq, &lo, &hi) {
             0 => continue,
             1 => {
-                out.push(RealAlg {
-                    q: q.clone(),
-                    poly: poly.clone(),
-                    lo,
-                    hi,
-                });
+                out.push(RealAlg { q: q.clone(), poly: poly.clone(), lo, hi });
                 continue;
             }
             _ => {}

@@ -54,10 +54,7 @@ pub fn det<R: Ring>(ring: &R, m: &Matrix<R::Elem>) -> Result<R::Elem> {
     match check_square(m, "det")? {
         0 => Ok(ring.one()),
         1 => Ok(m[(0, 0)].clone()),
-        2 => Ok(ring.sub(
-            &ring.mul(&m[(0, 0)], &m[(1, 1)]),
-            &ring.mul(&m[(0, 1)], &m[(1, 0)]),
-        )),
+        2 => Ok(ring.sub(&ring.mul(&m[(0, 0)], &m[(1, 1)]), &ring.mul(&m[(0, 1)], &m[(1, 0)]))),
         3 => det3(ring, m),
         n if n <= EXPAND_MAX => det_expand(ring, m),
         _ => det_bareiss(ring, m),
@@ -76,8 +73,7 @@ pub fn det3<R: Ring>(ring: &R, m: &Matrix<R::Elem>) -> Result<R::Elem> {
         });
     }
     let a = |i: usize, j: usize| &m[(i, j)];
-    let minor =
-        |j: usize, k: usize| ring.sub(&ring.mul(a(1, j), a(2, k)), &ring.mul(a(1, k), a(2, j)));
+    let minor = |j: usize, k: usize| ring.sub(&ring.mul(a(1, j), a(2, k)), &ring.mul(a(1, k), a(2, j)));
     let mut acc = ring.mul(a(0, 0), &minor(1, 2));
     acc = ring.sub(&acc, &ring.mul(a(0, 1), &minor(0, 2)));
     ring.mul_add_assign(&mut acc, a(0, 2), &minor(0, 1));
@@ -119,15 +115,9 @@ pub fn det_bareiss<R: Ring>(ring: &R, m: &Matrix<R::Elem>) -> Result<R::Elem> {
         }
         for i in k + 1..n {
             for j in k + 1..n {
-                let t = ring.sub(
-                    &ring.mul(&a[(k, k)], &a[(i, j)]),
-                    &ring.mul(&a[(i, k)], &a[(k, j)]),
-                );
-                a[(i, j)] = if ring.is_one(&prev) {
-                    t
-                } else {
-                    ring.exact_div(&t, &prev).ok_or(Error::NotDivisible)?
-                };
+                let t = ring.sub(&ring.mul(&a[(k, k)], &a[(i, j)]), &ring.mul(&a[(i, k)], &a[(k, j)]));
+                a[(i, j)] =
+                    if ring.is_one(&prev) { t } else { ring.exact_div(&t, &prev).ok_or(Error::NotDivisible)? };
             }
             a[(i, k)] = ring.zero();
         }
@@ -200,11 +190,7 @@ fn laplace<R: Ring>(ring: &R, m: &Matrix<R::Elem>, row: usize, cols: &[usize]) -
         let rest: Vec<usize> = cols.iter().copied().filter(|&x| x != c).collect();
         let sub = laplace(ring, m, row + 1, &rest);
         let term = ring.mul(a, &sub);
-        acc = if pos % 2 == 0 {
-            ring.add(&acc, &term)
-        } else {
-            ring.sub(&acc, &term)
-        };
+        acc = if pos % 2 == 0 { ring.add(&acc, &term) } else { ring.sub(&acc, &term) };
     }
     acc
 }
@@ -220,9 +206,7 @@ fn laplace<R: Ring>(ring: &R, m: &Matrix<R::Elem>, row: usize, cols: &[usize]) -
 pub fn det_expand<R: Ring>(ring: &R, m: &Matrix<R::Elem>) -> Result<R::Elem> {
     let n = check_square(m, "det_expand")?;
     if n > EXPAND_LIMIT {
-        return Err(Error::Unsupported {
-            what: format!("det_expand of a {n}x{n} matrix (at most {EXPAND_LIMIT})"),
-        });
+        return Err(Error::Unsupported { what: format!("det_expand of a {n}x{n} matrix (at most {EXPAND_LIMIT})") });
     }
     // table[S] = det of rows n-|S|.. and columns S (bit j of S = column j).
     let mut table: Vec<R::Elem> = Vec::with_capacity(1 << n);
@@ -239,11 +223,7 @@ pub fn det_expand<R: Ring>(ring: &R, m: &Matrix<R::Elem>) -> Result<R::Elem> {
             let sub = &table[set & !(1 << j)];
             if !ring.is_zero(a) && !ring.is_zero(sub) {
                 let term = ring.mul(a, sub);
-                acc = if pos % 2 == 0 {
-                    ring.add(&acc, &term)
-                } else {
-                    ring.sub(&acc, &term)
-                };
+                acc = if pos % 2 == 0 { ring.add(&acc, &term) } else { ring.sub(&acc, &term) };
             }
             pos += 1;
         }

@@ -44,9 +44,7 @@ impl<E> Rref<E> {
     }
     /// The columns without a pivot, increasing (the free variables).
     pub fn free_columns(&self) -> Vec<usize> {
-        (0..self.matrix.ncols())
-            .filter(|c| !self.pivots.contains(c))
-            .collect()
+        (0..self.matrix.ncols()).filter(|c| !self.pivots.contains(c)).collect()
     }
     /// The reduced matrix and the pivot columns.
     pub fn into_parts(self) -> (Matrix<E>, Vec<usize>) {
@@ -73,9 +71,7 @@ pub fn rref<F: Field>(field: &F, m: &Matrix<F::Elem>) -> Rref<F::Elem> {
             continue;
         };
         a.swap_rows(p, r);
-        let inv = field
-            .inv(&a[(r, c)])
-            .expect("a field inverts its nonzero elements");
+        let inv = field.inv(&a[(r, c)]).expect("a field inverts its nonzero elements");
         for j in c..cols {
             a[(r, j)] = field.mul(&a[(r, j)], &inv);
         }
@@ -152,13 +148,7 @@ pub fn solve<F: Field>(field: &F, a: &Matrix<F::Elem>, b: &[F::Elem]) -> Result<
             got: format!("length {}", b.len()),
         });
     }
-    let aug = Matrix::from_fn(rows, n + 1, |i, j| {
-        if j < n {
-            a[(i, j)].clone()
-        } else {
-            b[i].clone()
-        }
-    });
+    let aug = Matrix::from_fn(rows, n + 1, |i, j| if j < n { a[(i, j)].clone() } else { b[i].clone() });
     let red = rref(field, &aug);
     if red.pivots.last() == Some(&n) {
         return Ok(Solution::Inconsistent);
@@ -174,17 +164,11 @@ pub fn solve<F: Field>(field: &F, a: &Matrix<F::Elem>, b: &[F::Elem]) -> Result<
     // The pivots of [A | b] without the last column are the pivots of A,
     // and the reduced A is the left block; drop column n for the kernel.
     let red_a = Rref {
-        matrix: red
-            .matrix
-            .submatrix(&(0..rows).collect::<Vec<_>>(), &(0..n).collect::<Vec<_>>())?,
+        matrix: red.matrix.submatrix(&(0..rows).collect::<Vec<_>>(), &(0..n).collect::<Vec<_>>())?,
         pivots: red.pivots,
     };
     let kernel = kernel_of_rref(field, &red_a, n);
-    Ok(Solution::Underdetermined {
-        rank,
-        particular: x,
-        kernel,
-    })
+    Ok(Solution::Underdetermined { rank, particular: x, kernel })
 }
 
 /// The rank of `m` over the fraction field of an integral domain, by
@@ -211,15 +195,9 @@ pub fn rank_domain<R: Ring>(ring: &R, m: &Matrix<R::Elem>) -> Result<usize> {
         a.swap_rows(p, r);
         for i in r + 1..rows {
             for j in c + 1..cols {
-                let t = ring.sub(
-                    &ring.mul(&a[(r, c)], &a[(i, j)]),
-                    &ring.mul(&a[(i, c)], &a[(r, j)]),
-                );
-                a[(i, j)] = if ring.is_one(&prev) {
-                    t
-                } else {
-                    ring.exact_div(&t, &prev).ok_or(Error::NotDivisible)?
-                };
+                let t = ring.sub(&ring.mul(&a[(r, c)], &a[(i, j)]), &ring.mul(&a[(i, c)], &a[(r, j)]));
+                a[(i, j)] =
+                    if ring.is_one(&prev) { t } else { ring.exact_div(&t, &prev).ok_or(Error::NotDivisible)? };
             }
             a[(i, c)] = ring.zero();
         }

@@ -79,11 +79,7 @@ pub fn minors<R: Ring>(ring: &R, m: &Matrix<R::Elem>, k: usize) -> Result<Vec<Mi
     for rows in &row_sets {
         for cols in &col_sets {
             let sub = m.submatrix(rows, cols)?;
-            out.push(Minor {
-                rows: rows.clone(),
-                cols: cols.clone(),
-                value: det(ring, &sub)?,
-            });
+            out.push(Minor { rows: rows.clone(), cols: cols.clone(), value: det(ring, &sub)? });
         }
     }
     Ok(out)

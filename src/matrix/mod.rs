@@ -67,22 +67,14 @@ impl<E> Matrix<E> {
             ));
         }
         let data = rows.into_iter().flatten().collect();
-        Ok(Matrix {
-            rows: r,
-            cols: c,
-            data,
-        })
+        Ok(Matrix { rows: r, cols: c, data })
     }
 
     /// The `rows × cols` matrix with the given row-major entries;
     /// [`Error::Dimension`] unless `data.len() == rows * cols`.
     pub fn from_vec(rows: usize, cols: usize, data: Vec<E>) -> Result<Self> {
         if rows.checked_mul(cols) != Some(data.len()) {
-            return Err(dim_err(
-                "from_vec",
-                format!("{rows}x{cols} entries"),
-                format!("{}", data.len()),
-            ));
+            return Err(dim_err("from_vec", format!("{rows}x{cols} entries"), format!("{}", data.len())));
         }
         Ok(Matrix { rows, cols, data })
     }
@@ -100,11 +92,7 @@ impl<E> Matrix<E> {
 
     /// A column vector (an `n × 1` matrix).
     pub fn column(v: Vec<E>) -> Self {
-        Matrix {
-            rows: v.len(),
-            cols: 1,
-            data: v,
-        }
+        Matrix { rows: v.len(), cols: 1, data: v }
     }
 
     /// Whether the invariant `data.len() == rows * cols` holds.
@@ -173,11 +161,7 @@ impl<E> Matrix<E> {
     /// The entrywise image under `f` (for example a change of backend or a
     /// substitution into polynomial entries).
     pub fn map<F>(&self, f: impl FnMut(&E) -> F) -> Matrix<F> {
-        Matrix {
-            rows: self.rows,
-            cols: self.cols,
-            data: self.data.iter().map(f).collect(),
-        }
+        Matrix { rows: self.rows, cols: self.cols, data: self.data.iter().map(f).collect() }
     }
 
     /// The submatrix on the given rows and columns (in the order given,
@@ -187,22 +171,12 @@ impl<E> Matrix<E> {
         E: Clone,
     {
         if let Some(&i) = rows.iter().find(|&&i| i >= self.rows) {
-            return Err(dim_err(
-                "submatrix",
-                format!("row indices below {}", self.rows),
-                format!("row {i}"),
-            ));
+            return Err(dim_err("submatrix", format!("row indices below {}", self.rows), format!("row {i}")));
         }
         if let Some(&j) = cols.iter().find(|&&j| j >= self.cols) {
-            return Err(dim_err(
-                "submatrix",
-                format!("column indices below {}", self.cols),
-                format!("column {j}"),
-            ));
+            return Err(dim_err("submatrix", format!("column indices below {}", self.cols), format!("column {j}")));
         }
-        Ok(Matrix::from_fn(rows.len(), cols.len(), |a, b| {
-            self[(rows[a], cols[b])].clone()
-        }))
+        Ok(Matrix::from_fn(rows.len(), cols.len(), |a, b| self[(rows[a], cols[b])].clone()))
     }
 
     /// Swap rows `a` and `b` (both in range; a caller bug otherwise).
@@ -224,11 +198,7 @@ impl<E> Matrix<E> {
 impl<E> std::ops::Index<(usize, usize)> for Matrix<E> {
     type Output = E;
     fn index(&self, (i, j): (usize, usize)) -> &E {
-        assert!(
-            i < self.rows && j < self.cols,
-            "index ({i}, {j}) out of range for a {} matrix",
-            self.shape()
-        );
+        assert!(i < self.rows && j < self.cols, "index ({i}, {j}) out of range for a {} matrix", self.shape());
         &self.data[i * self.cols + j]
     }
 }
@@ -236,11 +206,7 @@ impl<E> std::ops::Index<(usize, usize)> for Matrix<E> {
 /// Mutable entry access; panics out of range (a caller bug).
 impl<E> std::ops::IndexMut<(usize, usize)> for Matrix<E> {
     fn index_mut(&mut self, (i, j): (usize, usize)) -> &mut E {
-        assert!(
-            i < self.rows && j < self.cols,
-            "index ({i}, {j}) out of range for a {} matrix",
-            self.shape()
-        );
+        assert!(i < self.rows && j < self.cols, "index ({i}, {j}) out of range for a {} matrix", self.shape());
         &mut self.data[i * self.cols + j]
     }
 }
@@ -248,11 +214,7 @@ impl<E> std::ops::IndexMut<(usize, usize)> for Matrix<E> {
 impl<E: Clone> Matrix<E> {
     /// The `rows × cols` zero matrix of `ring`.
     pub fn zeros<R: Ring<Elem = E>>(ring: &R, rows: usize, cols: usize) -> Self {
-        Matrix {
-            rows,
-            cols,
-            data: vec![ring.zero(); rows * cols],
-        }
+        Matrix { rows, cols, data: vec![ring.zero(); rows * cols] }
     }
 
     /// The `n × n` identity matrix of `ring`.
@@ -267,11 +229,7 @@ impl<E: Clone> Matrix<E> {
 
     fn same_shape(&self, other: &Self, op: &'static str) -> Result<()> {
         if self.rows != other.rows || self.cols != other.cols {
-            return Err(dim_err(
-                op,
-                format!("a {} matrix", self.shape()),
-                format!("a {} matrix", other.shape()),
-            ));
+            return Err(dim_err(op, format!("a {} matrix", self.shape()), format!("a {} matrix", other.shape())));
         }
         Ok(())
     }
@@ -279,33 +237,15 @@ impl<E: Clone> Matrix<E> {
     /// `self + other`; [`Error::Dimension`] unless the shapes agree.
     pub fn add<R: Ring<Elem = E>>(&self, ring: &R, other: &Self) -> Result<Self> {
         self.same_shape(other, "matrix add")?;
-        let data = self
-            .data
-            .iter()
-            .zip(&other.data)
-            .map(|(a, b)| ring.add(a, b))
-            .collect();
-        Ok(Matrix {
-            rows: self.rows,
-            cols: self.cols,
-            data,
-        })
+        let data = self.data.iter().zip(&other.data).map(|(a, b)| ring.add(a, b)).collect();
+        Ok(Matrix { rows: self.rows, cols: self.cols, data })
     }
 
     /// `self - other`; [`Error::Dimension`] unless the shapes agree.
     pub fn sub<R: Ring<Elem = E>>(&self, ring: &R, other: &Self) -> Result<Self> {
         self.same_shape(other, "matrix sub")?;
-        let data = self
-            .data
-            .iter()
-            .zip(&other.data)
-            .map(|(a, b)| ring.sub(a, b))
-            .collect();
-        Ok(Matrix {
-            rows: self.rows,
-            cols: self.cols,
-            data,
-        })
+        let data = self.data.iter().zip(&other.data).map(|(a, b)| ring.sub(a, b)).collect();
+        Ok(Matrix { rows: self.rows, cols: self.cols, data })
     }
 
     /// `-self`.
@@ -350,11 +290,7 @@ impl<E: Clone> Matrix<E> {
     /// `v.len() == self.ncols()`.
     pub fn mul_vec<R: Ring<Elem = E>>(&self, ring: &R, v: &[E]) -> Result<Vec<E>> {
         if v.len() != self.cols {
-            return Err(dim_err(
-                "mul_vec",
-                format!("a vector of length {}", self.cols),
-                format!("length {}", v.len()),
-            ));
+            return Err(dim_err("mul_vec", format!("a vector of length {}", self.cols), format!("length {}", v.len())));
         }
         Ok(self
             .rows()
@@ -372,10 +308,7 @@ impl<E: Clone> Matrix<E> {
     /// ring's canonical text (see the module documentation). The 0×0
     /// matrix prints as the empty string; a row of length 0 as `[]`.
     pub fn to_text<R: Ring<Elem = E>>(&self, ring: &R) -> String {
-        self.rows()
-            .map(|row| vec_text(ring, row))
-            .collect::<Vec<_>>()
-            .join("\n")
+        self.rows().map(|row| vec_text(ring, row)).collect::<Vec<_>>().join("\n")
     }
 }
 

@@ -220,7 +220,10 @@ pub fn check(input: &CheckInput, backend: Backend) -> Result<CheckReport> {
     }
 }
 
-type Frac<E> = (Poly<E>, Poly<E>);
+type Frac<E> = crate::poly::parse::FracPair<E>;
+
+/// Numerators over one common denominator.
+type Common<E> = (Vec<Poly<E>>, Poly<E>);
 
 /// The whole check over one coefficient field `F` (Q or Q(√k) whose
 /// generator is `root.1`).
@@ -251,7 +254,8 @@ fn run<F: Field>(
     };
     let mut fr: Vec<Frac<F::Elem>> = Vec::new();
     for (what, text) in ents {
-        let f = parse_fraction_with(&ring, text, &hook).map_err(|e| Error::Entry { entry: what.clone(), error: Box::new(e) })?;
+        let f = parse_fraction_with(&ring, text, &hook)
+            .map_err(|e| Error::Entry { entry: what.clone(), error: Box::new(e) })?;
         fr.push(f);
     }
     let (rot, trans) = fr.split_at(fr.len() - 3);
@@ -303,8 +307,8 @@ fn run<F: Field>(
     }
     for (t, u) in edges() {
         let mut acc = ring.neg(&ring.scale(&ring.try_mul(&den, &den)?, &ring.coeff().from_i64(EDGE_LENGTH_SQUARED)));
-        for c in 0..3 {
-            let d = ring.sub(&moved[t - 1][c], &moved[u - 1][c]);
+        for (a, b) in moved[t - 1].iter().zip(&moved[u - 1]) {
+            let d = ring.sub(a, b);
             acc = ring.add(&acc, &ring.try_mul(&d, &d)?);
         }
         residuals.push((format!("|Q{t}Q{u}|"), acc));
@@ -329,7 +333,7 @@ fn run<F: Field>(
 
 /// Bring fractions to one denominator: numerators nᵢ·(d/dᵢ) over the
 /// product d of the distinct denominators.
-fn common<F: Field>(ring: &PolyRing<F>, fr: &[Frac<F::Elem>]) -> Result<(Vec<Poly<F::Elem>>, Poly<F::Elem>)> {
+fn common<F: Field>(ring: &PolyRing<F>, fr: &[Frac<F::Elem>]) -> Result<Common<F::Elem>> {
     let mut distinct: Vec<&Poly<F::Elem>> = Vec::new();
     for (_, d) in fr {
         if !ring.is_one(d) && !distinct.contains(&d) {

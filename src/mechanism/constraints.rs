@@ -15,9 +15,7 @@ use crate::field::{RationalField, Ring};
 use crate::poly::{Order, Poly, PolyRing};
 
 /// The names of the twelve coordinates of the moved Q, in ring order.
-pub const Q_VARS: [&str; 12] = [
-    "x1", "y1", "z1", "x2", "y2", "z2", "x3", "y3", "z3", "x4", "y4", "z4",
-];
+pub const Q_VARS: [&str; 12] = ["x1", "y1", "z1", "x2", "y2", "z2", "x3", "y3", "z3", "x4", "y4", "z4"];
 
 /// The name of the scale variable of the scaled system (Eq. (4), claim C12).
 pub const SCALE_VAR: &str = "sc";
@@ -86,12 +84,7 @@ fn build<Q: RationalField>(coeff: Q, scaled: bool) -> Result<ConstraintSystem<Q>
         names.push(SCALE_VAR);
     }
     let ring = PolyRing::new(coeff, &names, Order::Grevlex)?;
-    let mut sys = ConstraintSystem {
-        ring,
-        coplanarity: Vec::new(),
-        lengths: Vec::new(),
-        scaled,
-    };
+    let mut sys = ConstraintSystem { ring, coplanarity: Vec::new(), lengths: Vec::new(), scaled };
     let r = &sys.ring;
     let mut cop = Vec::new();
     for pair in edge_pairs() {
@@ -105,20 +98,13 @@ fn build<Q: RationalField>(coeff: Q, scaled: bool) -> Result<ConstraintSystem<Q>
             poly: det_cols(r, &edge, &qt, &qu),
         });
     }
-    let len2 = if scaled {
-        r.mul(&r.int(EDGE_LENGTH_SQUARED), &r.pow(&r.gen(12), 2))
-    } else {
-        r.int(EDGE_LENGTH_SQUARED)
-    };
+    let len2 =
+        if scaled { r.mul(&r.int(EDGE_LENGTH_SQUARED), &r.pow(&r.gen(12), 2)) } else { r.int(EDGE_LENGTH_SQUARED) };
     let mut lens = Vec::new();
     for (t, u) in edges() {
         let d = sub3(r, &sys.q_point(t), &sys.q_point(u));
         let sq = super::dot3(r, &d, &d);
-        lens.push(Condition {
-            name: format!("Q{t}Q{u} length"),
-            pair: None,
-            poly: r.sub(&sq, &len2),
-        });
+        lens.push(Condition { name: format!("Q{t}Q{u} length"), pair: None, poly: r.sub(&sq, &len2) });
     }
     sys.coplanarity = cop;
     sys.lengths = lens;
@@ -161,11 +147,8 @@ pub fn compare<Q: RationalField>(
     printed: &Poly<Q::Elem>,
 ) -> Comparison<Q::Elem> {
     let k = ring.coeff();
-    let (Some((_, ld)), Some((_, lp))) = (ring.leading_term(derived), ring.leading_term(printed))
-    else {
-        return Comparison::Differs {
-            difference: ring.sub(derived, printed),
-        };
+    let (Some((_, ld)), Some((_, lp))) = (ring.leading_term(derived), ring.leading_term(printed)) else {
+        return Comparison::Differs { difference: ring.sub(derived, printed) };
     };
     let c = k.div(ld, lp).expect("leading coefficient is nonzero");
     let difference = ring.sub(derived, &ring.scale(printed, &c));
@@ -196,14 +179,9 @@ impl<E> PointCheck<E> {
 
 /// Claim C02: the number of equations and unknowns, and the value of each
 /// condition at BP (Qi = −Pi, scale 1): all must be zero.
-pub fn check_basic_position<Q: RationalField>(
-    sys: &ConstraintSystem<Q>,
-) -> Result<PointCheck<Q::Elem>> {
+pub fn check_basic_position<Q: RationalField>(sys: &ConstraintSystem<Q>) -> Result<PointCheck<Q::Elem>> {
     let k = sys.ring.coeff();
-    let mut point: Vec<Q::Elem> = (1..=4)
-        .flat_map(|i| vertex(Frame::Q, i))
-        .map(|c| k.from_i64(c))
-        .collect();
+    let mut point: Vec<Q::Elem> = (1..=4).flat_map(|i| vertex(Frame::Q, i)).map(|c| k.from_i64(c)).collect();
     if sys.scaled {
         point.push(k.one());
     }
@@ -212,10 +190,7 @@ pub fn check_basic_position<Q: RationalField>(
 
 /// The value of every condition at a point (12 coordinates, and the scale
 /// for the scaled system).
-pub fn check_point<Q: RationalField>(
-    sys: &ConstraintSystem<Q>,
-    point: &[Q::Elem],
-) -> Result<PointCheck<Q::Elem>> {
+pub fn check_point<Q: RationalField>(sys: &ConstraintSystem<Q>, point: &[Q::Elem]) -> Result<PointCheck<Q::Elem>> {
     let mut checks = Vec::new();
     for c in sys.all() {
         let v = sys.ring.eval(&c.poly, point)?;
@@ -225,11 +200,7 @@ pub fn check_point<Q: RationalField>(
             witness: None,
         });
     }
-    Ok(PointCheck {
-        equations: sys.coplanarity.len() + sys.lengths.len(),
-        unknowns: Q_VARS.len(),
-        checks,
-    })
+    Ok(PointCheck { equations: sys.coplanarity.len() + sys.lengths.len(), unknowns: Q_VARS.len(), checks })
 }
 
 /// The numerators of all twelve conditions at moved points Qi = Vi/den
@@ -271,10 +242,7 @@ where
         for (m, coef) in c.poly.terms() {
             let e = sys.ring.exps(*m);
             let d: u32 = e[..12].iter().sum();
-            assert!(
-                d <= 2,
-                "conditions have degree at most 2 in the coordinates"
-            );
+            assert!(d <= 2, "conditions have degree at most 2 in the coordinates");
             parts[d as usize].push((e, coef.clone()));
         }
         let mut acc = Poly::zero();
@@ -328,10 +296,7 @@ pub fn match_printed<Q: RationalField>(
         .iter()
         .map(|(label, p)| {
             let support = q_support(sys, p);
-            let twin = sys
-                .coplanarity
-                .iter()
-                .find(|c| c.pair.is_some_and(|e| support == vec![e.t, e.u]));
+            let twin = sys.coplanarity.iter().find(|c| c.pair.is_some_and(|e| support == vec![e.t, e.u]));
             match twin {
                 Some(c) => PrintedMatch {
                     label: label.clone(),
@@ -341,9 +306,7 @@ pub fn match_printed<Q: RationalField>(
                 None => PrintedMatch {
                     label: label.clone(),
                     derived: None,
-                    comparison: Comparison::Differs {
-                        difference: p.clone(),
-                    },
+                    comparison: Comparison::Differs { difference: p.clone() },
                 },
             }
         })
@@ -358,10 +321,6 @@ pub fn derive_with_q_labels<Q: RationalField>(
 ) -> Result<(ConstraintSystem<Q>, Vec<Q::Elem>)> {
     let sys = derive(coeff)?;
     let k = sys.ring.coeff();
-    let point = perm
-        .iter()
-        .flat_map(|&j| vertex(Frame::Q, j))
-        .map(|c| k.from_i64(c))
-        .collect();
+    let point = perm.iter().flat_map(|&j| vertex(Frame::Q, j)).map(|c| k.from_i64(c)).collect();
     Ok((sys, point))
 }

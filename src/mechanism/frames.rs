@@ -29,10 +29,7 @@ pub enum Frame {
 /// The vertex `index` (1..=4) of `frame` in BP, exact integer coordinates;
 /// Qi = −Pi. Panics if `index` is not in 1..=4 (a caller bug).
 pub fn vertex(frame: Frame, index: usize) -> [i64; 3] {
-    assert!(
-        (1..=4).contains(&index),
-        "vertex index {index} not in 1..=4"
-    );
+    assert!((1..=4).contains(&index), "vertex index {index} not in 1..=4");
     let p = P[index - 1];
     match frame {
         Frame::P => p,
@@ -69,11 +66,7 @@ pub fn edge_pairs() -> Vec<EdgePair> {
         for s in r + 1..=4 {
             for t in 1..=4 {
                 for u in t + 1..=4 {
-                    let distinct = [r, s, t, u]
-                        .iter()
-                        .collect::<std::collections::BTreeSet<_>>()
-                        .len()
-                        == 4;
+                    let distinct = [r, s, t, u].iter().collect::<std::collections::BTreeSet<_>>().len() == 4;
                     if r + s + t + u == 10 && distinct {
                         out.push(EdgePair { r, s, t, u });
                     }
@@ -87,7 +80,5 @@ pub fn edge_pairs() -> Vec<EdgePair> {
 /// The six edges QtQu (t < u) of one frame, for the edge-length conditions
 /// (1g)–(1l).
 pub fn edges() -> Vec<(usize, usize)> {
-    (1..=4)
-        .flat_map(|t| (t + 1..=4).map(move |u| (t, u)))
-        .collect()
+    (1..=4).flat_map(|t| (t + 1..=4).map(move |u| (t, u))).collect()
 }

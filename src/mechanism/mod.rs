@@ -85,45 +85,20 @@ pub fn identity<Q: RationalField>(
     residual: Poly<Q::Elem>,
     den: &Poly<Q::Elem>,
 ) -> Identity<Q::Elem> {
-    let witness = if residual.is_zero() {
-        None
-    } else {
-        find_witness(ring, &residual, den)
-    };
-    Identity {
-        name: name.into(),
-        residual,
-        witness,
-    }
+    let witness = if residual.is_zero() { None } else { find_witness(ring, &residual, den) };
+    Identity { name: name.into(), residual, witness }
 }
 
 /// Small rationals tried, in order, for every coordinate of a witness.
-const SAMPLE: [(i64, i64); 9] = [
-    (1, 1),
-    (2, 1),
-    (-1, 1),
-    (1, 2),
-    (3, 1),
-    (-2, 1),
-    (1, 3),
-    (5, 1),
-    (-1, 2),
-];
+const SAMPLE: [(i64, i64); 9] = [(1, 1), (2, 1), (-1, 1), (1, 2), (3, 1), (-2, 1), (1, 3), (5, 1), (-1, 2)];
 
 /// A point of small rationals (each coordinate from a fixed list) where
 /// `p` is nonzero and `den` is nonzero; `None` if the grid has none (the
 /// grid is searched in a fixed order, so the witness is deterministic).
-pub fn find_witness<Q: RationalField>(
-    ring: &PolyRing<Q>,
-    p: &Poly<Q::Elem>,
-    den: &Poly<Q::Elem>,
-) -> Option<Witness> {
+pub fn find_witness<Q: RationalField>(ring: &PolyRing<Q>, p: &Poly<Q::Elem>, den: &Poly<Q::Elem>) -> Option<Witness> {
     let k = ring.coeff();
     let n = ring.nvars();
-    let vals: Vec<Q::Elem> = SAMPLE
-        .iter()
-        .map(|&(a, b)| k.from_ratio(a, b).expect("nonzero denominator"))
-        .collect();
+    let vals: Vec<Q::Elem> = SAMPLE.iter().map(|&(a, b)| k.from_ratio(a, b).expect("nonzero denominator")).collect();
     let total = (vals.len() as u64).checked_pow(n as u32)?.min(200_000);
     for mut idx in 0..total {
         let mut point = Vec::with_capacity(n);
@@ -138,12 +113,7 @@ pub fn find_witness<Q: RationalField>(
         let v = ring.eval(p, &point).ok()?;
         if !k.is_zero(&v) {
             return Some(Witness {
-                point: ring
-                    .vars()
-                    .iter()
-                    .cloned()
-                    .zip(point.iter().map(|c| k.to_rational(c)))
-                    .collect(),
+                point: ring.vars().iter().cloned().zip(point.iter().map(|c| k.to_rational(c))).collect(),
                 numerator: k.to_rational(&v),
                 denominator: k.to_rational(&d),
             });
@@ -163,12 +133,7 @@ pub(crate) fn det3<R: Ring>(k: &R, m: &[[R::Elem; 3]; 3]) -> R::Elem {
 }
 
 /// The determinant of the matrix with columns `a`, `b`, `c`.
-pub(crate) fn det_cols<R: Ring>(
-    k: &R,
-    a: &[R::Elem; 3],
-    b: &[R::Elem; 3],
-    c: &[R::Elem; 3],
-) -> R::Elem {
+pub(crate) fn det_cols<R: Ring>(k: &R, a: &[R::Elem; 3], b: &[R::Elem; 3], c: &[R::Elem; 3]) -> R::Elem {
     let m = [
         [a[0].clone(), b[0].clone(), c[0].clone()],
         [a[1].clone(), b[1].clone(), c[1].clone()],
@@ -179,20 +144,12 @@ pub(crate) fn det_cols<R: Ring>(
 
 /// `a - b` componentwise.
 pub(crate) fn sub3<R: Ring>(k: &R, a: &[R::Elem; 3], b: &[R::Elem; 3]) -> [R::Elem; 3] {
-    [
-        k.sub(&a[0], &b[0]),
-        k.sub(&a[1], &b[1]),
-        k.sub(&a[2], &b[2]),
-    ]
+    [k.sub(&a[0], &b[0]), k.sub(&a[1], &b[1]), k.sub(&a[2], &b[2])]
 }
 
 /// `a + b` componentwise.
 pub(crate) fn add3<R: Ring>(k: &R, a: &[R::Elem; 3], b: &[R::Elem; 3]) -> [R::Elem; 3] {
-    [
-        k.add(&a[0], &b[0]),
-        k.add(&a[1], &b[1]),
-        k.add(&a[2], &b[2]),
-    ]
+    [k.add(&a[0], &b[0]), k.add(&a[1], &b[1]), k.add(&a[2], &b[2])]
 }
 
 /// `c * a` componentwise.
@@ -220,11 +177,7 @@ pub(crate) fn mat_vec<R: Ring>(k: &R, m: &[[R::Elem; 3]; 3], v: &[R::Elem; 3]) -
 }
 
 /// The product of two 3×3 matrices.
-pub(crate) fn mat_mul<R: Ring>(
-    k: &R,
-    a: &[[R::Elem; 3]; 3],
-    b: &[[R::Elem; 3]; 3],
-) -> [[R::Elem; 3]; 3] {
+pub(crate) fn mat_mul<R: Ring>(k: &R, a: &[[R::Elem; 3]; 3], b: &[[R::Elem; 3]; 3]) -> [[R::Elem; 3]; 3] {
     let col = |j: usize| [b[0][j].clone(), b[1][j].clone(), b[2][j].clone()];
     let cols = [col(0), col(1), col(2)];
     std::array::from_fn(|i| std::array::from_fn(|j| dot3(k, &a[i], &cols[j])))

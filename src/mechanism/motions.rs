@@ -81,11 +81,7 @@ impl<Q: RationalField> Motion<Q> {
         let r = &self.ring;
         let (mfac, bfac, den) = match r.exact_div(&self.b_den, &self.rotation.n2) {
             Some(q) => (q, r.one(), self.b_den.clone()),
-            None => (
-                self.b_den.clone(),
-                self.rotation.n2.clone(),
-                r.mul(&self.rotation.n2, &self.b_den),
-            ),
+            None => (self.b_den.clone(), self.rotation.n2.clone(), r.mul(&self.rotation.n2, &self.b_den)),
         };
         let b = scale3(r, &bfac, &self.b_num);
         let b = match &self.scale {
@@ -105,38 +101,17 @@ impl<Q: RationalField> Motion<Q> {
     }
 
     /// The same rotation with another translation (for variants).
-    pub fn with_translation(
-        &self,
-        name: impl Into<String>,
-        b_num: Vec3<Q::Elem>,
-        b_den: Poly<Q::Elem>,
-    ) -> Self {
-        Motion {
-            name: name.into(),
-            b_num,
-            b_den,
-            ..self.clone()
-        }
+    pub fn with_translation(&self, name: impl Into<String>, b_num: Vec3<Q::Elem>, b_den: Poly<Q::Elem>) -> Self {
+        Motion { name: name.into(), b_num, b_den, ..self.clone() }
     }
 }
 
 /// Substitute the motion into all twelve conditions (claims C10, C11).
-pub fn prove<Q: RationalField>(
-    sys: &ConstraintSystem<Q>,
-    motion: &Motion<Q>,
-) -> Result<MotionProof<Q::Elem>> {
+pub fn prove<Q: RationalField>(sys: &ConstraintSystem<Q>, motion: &Motion<Q>) -> Result<MotionProof<Q::Elem>> {
     let (pts, den) = motion.moved();
     let res = residuals(sys, &motion.ring, &pts, &den, motion.scale.as_ref())?;
-    let checks = sys
-        .all()
-        .zip(res)
-        .map(|(c, r)| identity(&motion.ring, c.name.clone(), r, &den))
-        .collect();
-    Ok(MotionProof {
-        motion: motion.name.clone(),
-        checks,
-        den,
-    })
+    let checks = sys.all().zip(res).map(|(c, r)| identity(&motion.ring, c.name.clone(), r, &den)).collect();
+    Ok(MotionProof { motion: motion.name.clone(), checks, den })
 }
 
 /// A parameter ring for a family, with grevlex order.
@@ -183,14 +158,8 @@ fn plane_vector<E: Clone>(plane: &str, zero: &Poly<E>, a: &Poly<E>, b: &Poly<E>)
 
 /// Type I in plane ij ∈ {xy, yz, zx}: quaternion (w, v) with v_i = x,
 /// v_j = y, v_k = 0, parameters (w, x, y). Panics on another plane name.
-pub fn type_i<Q: RationalField>(
-    sys: &ConstraintSystem<Q>,
-    plane: &str,
-) -> Result<(Motion<Q>, Translation<Q::Elem>)> {
-    assert!(
-        PLANES.iter().any(|p| p.0 == plane),
-        "plane must be xy, yz or zx"
-    );
+pub fn type_i<Q: RationalField>(sys: &ConstraintSystem<Q>, plane: &str) -> Result<(Motion<Q>, Translation<Q::Elem>)> {
+    assert!(PLANES.iter().any(|p| p.0 == plane), "plane must be xy, yz or zx");
     let ring = param_ring(sys.ring.coeff().clone(), &["w", "x", "y"])?;
     let v = plane_vector(plane, &ring.zero(), &ring.gen(1), &ring.gen(2));
     let q = [ring.gen(0), v[0].clone(), v[1].clone(), v[2].clone()];
@@ -198,20 +167,11 @@ pub fn type_i<Q: RationalField>(
 }
 
 /// Type 1 about cube axis `axis` (0 = x, 1 = y, 2 = z): quaternion (w, t·e_axis).
-pub fn type_1<Q: RationalField>(
-    sys: &ConstraintSystem<Q>,
-    axis: usize,
-) -> Result<(Motion<Q>, Translation<Q::Elem>)> {
+pub fn type_1<Q: RationalField>(sys: &ConstraintSystem<Q>, axis: usize) -> Result<(Motion<Q>, Translation<Q::Elem>)> {
     let ring = param_ring(sys.ring.coeff().clone(), &["w", "t"])?;
     let mut q = [ring.gen(0), ring.zero(), ring.zero(), ring.zero()];
     q[axis + 1] = ring.gen(1);
-    from_quaternion(
-        sys,
-        format!("type 1 axis {}", ["x", "y", "z"][axis]),
-        MotionKind::Type1,
-        ring,
-        q,
-    )
+    from_quaternion(sys, format!("type 1 axis {}", ["x", "y", "z"][axis]), MotionKind::Type1, ring, q)
 }
 
 /// Type 2 in plane ij about (e_i ± e_j)/√2: quaternion (w, t, ±t) in the
@@ -227,13 +187,7 @@ pub fn type_2<Q: RationalField>(
     let v = plane_vector(plane, &ring.zero(), &t, &st);
     let q = [ring.gen(0), v[0].clone(), v[1].clone(), v[2].clone()];
     let sgn = if sign > 0 { "+" } else { "-" };
-    from_quaternion(
-        sys,
-        format!("type 2 {plane} {sgn}"),
-        MotionKind::Type2,
-        ring,
-        q,
-    )
+    from_quaternion(sys, format!("type 2 {plane} {sgn}"), MotionKind::Type2, ring, q)
 }
 
 /// The eight body diagonals e ∈ {±1}³, in a fixed order.
@@ -250,10 +204,7 @@ pub fn body_diagonals() -> Vec<[i64; 3]> {
 }
 
 /// Type 3 about e/√3: quaternion (1, s·e), parameter s (tan(θ/2) = √3·s).
-pub fn type_3<Q: RationalField>(
-    sys: &ConstraintSystem<Q>,
-    e: [i64; 3],
-) -> Result<(Motion<Q>, Translation<Q::Elem>)> {
+pub fn type_3<Q: RationalField>(sys: &ConstraintSystem<Q>, e: [i64; 3]) -> Result<(Motion<Q>, Translation<Q::Elem>)> {
     let ring = param_ring(sys.ring.coeff().clone(), &["s"])?;
     let s = ring.gen(0);
     let k = ring.coeff();
@@ -263,13 +214,7 @@ pub fn type_3<Q: RationalField>(
         ring.scale(&s, &k.from_i64(e[1])),
         ring.scale(&s, &k.from_i64(e[2])),
     ];
-    from_quaternion(
-        sys,
-        format!("type 3 e=({},{},{})", e[0], e[1], e[2]),
-        MotionKind::Type3,
-        ring,
-        q,
-    )
+    from_quaternion(sys, format!("type 3 e=({},{},{})", e[0], e[1], e[2]), MotionKind::Type3, ring, q)
 }
 
 /// Eqs. (7)–(9): the motion q ↦ T_k (R T_kᵀ q + b), i.e. rotation
@@ -281,10 +226,7 @@ pub fn conjugate<Q: RationalField>(motion: &Motion<Q>, k: usize) -> Motion<Q> {
     Motion {
         name: format!("T{k}({})", motion.name),
         quaternion: None,
-        rotation: Rotation {
-            m,
-            n2: motion.rotation.n2.clone(),
-        },
+        rotation: Rotation { m, n2: motion.rotation.n2.clone() },
         b_num: mat_vec(r, &t, &motion.b_num),
         ..motion.clone()
     }
@@ -294,20 +236,13 @@ pub fn conjugate<Q: RationalField>(motion: &Motion<Q>, k: usize) -> Motion<Q> {
 /// (M32 − M23, M13 − M31, M21 − M12) = 4w·v for a quaternion matrix.
 pub fn axis_of<Q: RationalField>(ring: &PolyRing<Q>, rot: &Rotation<Q::Elem>) -> Vec3<Q::Elem> {
     let m = &rot.m;
-    [
-        ring.sub(&m[2][1], &m[1][2]),
-        ring.sub(&m[0][2], &m[2][0]),
-        ring.sub(&m[1][0], &m[0][1]),
-    ]
+    [ring.sub(&m[2][1], &m[1][2]), ring.sub(&m[0][2], &m[2][0]), ring.sub(&m[1][0], &m[0][1])]
 }
 
 /// The principal plane (`xy`, `yz`, `zx`) containing the axis of the
 /// rotation for all parameters: the one whose normal component of the
 /// axis vanishes identically, if exactly one does.
-pub fn plane_of<Q: RationalField>(
-    ring: &PolyRing<Q>,
-    rot: &Rotation<Q::Elem>,
-) -> Option<&'static str> {
+pub fn plane_of<Q: RationalField>(ring: &PolyRing<Q>, rot: &Rotation<Q::Elem>) -> Option<&'static str> {
     let a = axis_of(ring, rot);
     let zero: Vec<usize> = (0..3).filter(|&i| a[i].is_zero()).collect();
     match zero.as_slice() {

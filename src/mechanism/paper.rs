@@ -28,11 +28,7 @@ pub struct RatVec<E> {
     pub den: Poly<E>,
 }
 
-fn rfree<Q: RationalField>(
-    k: &QuadExt<Q>,
-    f: &Frac<Q::Elem>,
-    target: &PolyRing<Q>,
-) -> Result<RatFn<Q::Elem>> {
+fn rfree<Q: RationalField>(k: &QuadExt<Q>, f: &Frac<Q::Elem>, target: &PolyRing<Q>) -> Result<RatFn<Q::Elem>> {
     k.to_rational(f, target)?.ok_or(Error::Unsupported {
         what: "a printed formula that stays irrational in the quaternion parameters".into(),
     })
@@ -62,12 +58,7 @@ pub fn eq14_15<Q: RationalField>(coeff: Q) -> Result<Eq14_15<Q>> {
     let half_tan = k.div(sin, &k.add(&k.int(1), cos))?;
     let n_ti = k.mul(&m, &k.mul(&axis[0], &half_tan));
     let n_tj = k.mul(&m, &k.mul(&axis[1], &half_tan));
-    Ok(Eq14_15 {
-        m: rfree(&k, &m, &ring)?,
-        n_ti: rfree(&k, &n_ti, &ring)?,
-        n_tj: rfree(&k, &n_tj, &ring)?,
-        ring,
-    })
+    Ok(Eq14_15 { m: rfree(&k, &m, &ring)?, n_ti: rfree(&k, &n_ti, &ring)?, n_tj: rfree(&k, &n_tj, &ring)?, ring })
 }
 
 /// A quantity of Eqs. (14)–(15).
@@ -103,12 +94,7 @@ impl Reading {
                 n.to_string()
             }
         };
-        format!(
-            "b = ({}, {}, {})",
-            part(self.comps[0]),
-            part(self.comps[1]),
-            part(self.comps[2])
-        )
+        format!("b = ({}, {}, {})", part(self.comps[0]), part(self.comps[1]), part(self.comps[2]))
     }
 }
 
@@ -116,16 +102,11 @@ impl Reading {
 /// orders of the N terms the scan allows, with every sign pattern.
 pub fn eq13_readings() -> Vec<Reading> {
     let mut out = Vec::new();
-    for (a, b) in [
-        (Atom::NThetaJ, Atom::NThetaI),
-        (Atom::NThetaI, Atom::NThetaJ),
-    ] {
+    for (a, b) in [(Atom::NThetaJ, Atom::NThetaI), (Atom::NThetaI, Atom::NThetaJ)] {
         for s1 in [-1, 1] {
             for s2 in [-1, 1] {
                 for s3 in [-1, 1] {
-                    out.push(Reading {
-                        comps: [(s1, a), (s2, b), (s3, Atom::M)],
-                    });
+                    out.push(Reading { comps: [(s1, a), (s2, b), (s3, Atom::M)] });
                 }
             }
         }
@@ -161,10 +142,7 @@ impl<Q: RationalField> Eq14_15<Q> {
                 Atom::NThetaI => &self.n_ti,
                 Atom::NThetaJ => &self.n_tj,
             };
-            (
-                self.ring.scale(n, &self.ring.coeff().from_i64(s)),
-                d.clone(),
-            )
+            (self.ring.scale(n, &self.ring.coeff().from_i64(s)), d.clone())
         });
         common(&self.ring, &fs)
     }

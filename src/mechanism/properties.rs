@@ -52,35 +52,19 @@ pub struct Properties<E> {
 impl<E> Properties<E> {
     /// Names of the pairs that stay bisected (both edges).
     pub fn bisected_pairs(&self) -> Vec<String> {
-        self.pairs
-            .iter()
-            .filter(|p| p.bisected())
-            .map(|p| p.pair.name())
-            .collect()
+        self.pairs.iter().filter(|p| p.bisected()).map(|p| p.pair.name()).collect()
     }
     /// Names of the pairs whose P edge stays bisected.
     pub fn p_bisected_pairs(&self) -> Vec<String> {
-        self.pairs
-            .iter()
-            .filter(|p| p.p_bisected.holds())
-            .map(|p| p.pair.name())
-            .collect()
+        self.pairs.iter().filter(|p| p.p_bisected.holds()).map(|p| p.pair.name()).collect()
     }
     /// Names of the pairs whose Q edge stays bisected.
     pub fn q_bisected_pairs(&self) -> Vec<String> {
-        self.pairs
-            .iter()
-            .filter(|p| p.q_bisected.holds())
-            .map(|p| p.pair.name())
-            .collect()
+        self.pairs.iter().filter(|p| p.q_bisected.holds()).map(|p| p.pair.name()).collect()
     }
     /// Names of the pairs that stay orthogonal.
     pub fn orthogonal_pairs(&self) -> Vec<String> {
-        self.pairs
-            .iter()
-            .filter(|p| p.orthogonal.holds())
-            .map(|p| p.pair.name())
-            .collect()
+        self.pairs.iter().filter(|p| p.orthogonal.holds()).map(|p| p.pair.name()).collect()
     }
 }
 
@@ -105,18 +89,10 @@ pub fn properties<Q: RationalField>(motion: &Motion<Q>) -> Properties<Q::Elem> {
         let pdir = sub3(r, ps, pr);
         let qdir = sub3(r, qu, qt);
         // 2·den·(midpoint of P edge) − 2·Q't, against the Q direction.
-        let mp = sub3(
-            r,
-            &scale3(r, &den, &super::add3(r, pr, ps)),
-            &scale3(r, &r.int(2), qt),
-        );
+        let mp = sub3(r, &scale3(r, &den, &super::add3(r, pr, ps)), &scale3(r, &r.int(2), qt));
         let p_bis = first_nonzero(cross3(r, &mp, &qdir));
         // 2·(midpoint of Q edge) − 2·den·Pr, against the P direction.
-        let mq = sub3(
-            r,
-            &super::add3(r, qt, qu),
-            &scale3(r, &r.mul(&r.int(2), &den), pr),
-        );
+        let mq = sub3(r, &super::add3(r, qt, qu), &scale3(r, &r.mul(&r.int(2), &den), pr));
         let q_bis = first_nonzero(cross3(r, &mq, &pdir));
         let orth = dot3(r, &pdir, &qdir);
         let name = pair.name();
@@ -136,11 +112,6 @@ pub fn properties<Q: RationalField>(motion: &Motion<Q>) -> Properties<Q::Elem> {
         motion: motion.name.clone(),
         pairs,
         centroids_coincide: identity(r, "centroids coincide (b = 0)", centroid, &motion.b_den),
-        b_parallel_axis: identity(
-            r,
-            "b parallel to the axis (b x axis = 0)",
-            par,
-            &r.mul(&motion.b_den, &one),
-        ),
+        b_parallel_axis: identity(r, "b parallel to the axis (b x axis = 0)", par, &r.mul(&motion.b_den, &one)),
     }
 }

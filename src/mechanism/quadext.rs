@@ -77,28 +77,19 @@ impl<Q: RationalField> QuadExt<Q> {
     }
     /// The element p (a polynomial).
     pub fn poly(&self, p: Poly<Q::Elem>) -> Frac<Q::Elem> {
-        Frac {
-            num: self.reduce(&p),
-            den: self.ring.one(),
-        }
+        Frac { num: self.reduce(&p), den: self.ring.one() }
     }
     /// The element n / d (d r-free and nonzero), normalised.
     pub fn frac(&self, n: Poly<Q::Elem>, d: Poly<Q::Elem>) -> Result<Frac<Q::Elem>> {
         if d.is_zero() {
             return Err(Error::DivisionByZero);
         }
-        Ok(self.normalise(Frac {
-            num: self.reduce(&n),
-            den: d,
-        }))
+        Ok(self.normalise(Frac { num: self.reduce(&n), den: d }))
     }
     fn normalise(&self, mut f: Frac<Q::Elem>) -> Frac<Q::Elem> {
         let r = &self.ring;
         if f.num.is_zero() {
-            return Frac {
-                num: Poly::zero(),
-                den: r.one(),
-            };
+            return Frac { num: Poly::zero(), den: r.one() };
         }
         for c in &self.candidates {
             loop {
@@ -117,26 +108,17 @@ impl<Q: RationalField> QuadExt<Q> {
             c = k.neg(&c);
         }
         let inv = k.inv(&c).expect("nonzero content");
-        Frac {
-            num: r.scale(&f.num, &inv),
-            den: r.scale(&f.den, &inv),
-        }
+        Frac { num: r.scale(&f.num, &inv), den: r.scale(&f.den, &inv) }
     }
     /// a + b.
     pub fn add(&self, a: &Frac<Q::Elem>, b: &Frac<Q::Elem>) -> Frac<Q::Elem> {
         let r = &self.ring;
         let num = r.add(&r.mul(&a.num, &b.den), &r.mul(&b.num, &a.den));
-        self.normalise(Frac {
-            num: self.reduce(&num),
-            den: r.mul(&a.den, &b.den),
-        })
+        self.normalise(Frac { num: self.reduce(&num), den: r.mul(&a.den, &b.den) })
     }
     /// −a.
     pub fn neg(&self, a: &Frac<Q::Elem>) -> Frac<Q::Elem> {
-        Frac {
-            num: self.ring.neg(&a.num),
-            den: a.den.clone(),
-        }
+        Frac { num: self.ring.neg(&a.num), den: a.den.clone() }
     }
     /// a − b.
     pub fn sub(&self, a: &Frac<Q::Elem>, b: &Frac<Q::Elem>) -> Frac<Q::Elem> {
@@ -145,10 +127,7 @@ impl<Q: RationalField> QuadExt<Q> {
     /// a · b.
     pub fn mul(&self, a: &Frac<Q::Elem>, b: &Frac<Q::Elem>) -> Frac<Q::Elem> {
         let r = &self.ring;
-        self.normalise(Frac {
-            num: self.reduce(&r.mul(&a.num, &b.num)),
-            den: r.mul(&a.den, &b.den),
-        })
+        self.normalise(Frac { num: self.reduce(&r.mul(&a.num, &b.num)), den: r.mul(&a.den, &b.den) })
     }
     /// 1 / a, by the conjugate: (n0 + n1 r)(n0 − n1 r) = n0² − n1² D.
     pub fn inv(&self, a: &Frac<Q::Elem>) -> Result<Frac<Q::Elem>> {
@@ -172,11 +151,7 @@ impl<Q: RationalField> QuadExt<Q> {
     }
     /// When `a` is free of r: its numerator and denominator mapped into
     /// `target`, whose variables are this ring's variables after r.
-    pub fn to_rational(
-        &self,
-        a: &Frac<Q::Elem>,
-        target: &PolyRing<Q>,
-    ) -> Result<Option<RatPair<Q::Elem>>> {
+    pub fn to_rational(&self, a: &Frac<Q::Elem>, target: &PolyRing<Q>) -> Result<Option<RatPair<Q::Elem>>> {
         let (_, n1) = self.split(&a.num);
         if !n1.is_zero() {
             return Ok(None);
@@ -199,10 +174,7 @@ impl<Q: RationalField> QuadExt<Q> {
         let (n0, n1) = self.split(&a.num);
         let n = r.nvars() - 1;
         let sample: [(i64, i64); 7] = [(1, 1), (2, 1), (-1, 1), (3, 1), (1, 2), (-2, 1), (4, 1)];
-        let vals: Vec<Q::Elem> = sample
-            .iter()
-            .map(|&(p, q)| k.from_ratio(p, q).expect("nonzero"))
-            .collect();
+        let vals: Vec<Q::Elem> = sample.iter().map(|&(p, q)| k.from_ratio(p, q).expect("nonzero")).collect();
         let total = (vals.len() as u64).pow(n as u32).min(100_000);
         for mut idx in 0..total {
             let mut point = vec![k.zero()];
@@ -220,8 +192,7 @@ impl<Q: RationalField> QuadExt<Q> {
             let vanishes = if k.is_zero(&a1) {
                 k.is_zero(&a0)
             } else {
-                k.mul(&a0, &a0) == k.mul(&k.mul(&a1, &a1), &dv)
-                    && (k.is_zero(&a0) || k.sign(&a0) != k.sign(&a1))
+                k.mul(&a0, &a0) == k.mul(&k.mul(&a1, &a1), &dv) && (k.is_zero(&a0) || k.sign(&a0) != k.sign(&a1))
             };
             if vanishes {
                 continue;
@@ -229,10 +200,7 @@ impl<Q: RationalField> QuadExt<Q> {
             let names: Vec<String> = r.vars()[1..].to_vec();
             return Some(QuadWitness {
                 base: Witness {
-                    point: names
-                        .into_iter()
-                        .zip(point[1..].iter().map(|c| k.to_rational(c)))
-                        .collect(),
+                    point: names.into_iter().zip(point[1..].iter().map(|c| k.to_rational(c))).collect(),
                     numerator: k.to_rational(&a0),
                     denominator: k.to_rational(&d),
                 },

@@ -35,31 +35,12 @@ pub fn quaternion_matrix<R: Ring>(ring: &R, q: &[R::Elem; 4]) -> ([[R::Elem; 3];
     let tw = |a: &R::Elem, b: &R::Elem, c: &R::Elem, d: &R::Elem, plus: bool| {
         let p = ring.mul(a, b);
         let q = ring.mul(c, d);
-        ring.mul(
-            &two,
-            &if plus {
-                ring.add(&p, &q)
-            } else {
-                ring.sub(&p, &q)
-            },
-        )
+        ring.mul(&two, &if plus { ring.add(&p, &q) } else { ring.sub(&p, &q) })
     };
     let m = [
-        [
-            ring.sub(&ring.add(&ww, &xx), &ring.add(&yy, &zz)),
-            tw(x, y, w, z, false),
-            tw(x, z, w, y, true),
-        ],
-        [
-            tw(x, y, w, z, true),
-            ring.sub(&ring.add(&ww, &yy), &ring.add(&xx, &zz)),
-            tw(y, z, w, x, false),
-        ],
-        [
-            tw(x, z, w, y, false),
-            tw(y, z, w, x, true),
-            ring.sub(&ring.add(&ww, &zz), &ring.add(&xx, &yy)),
-        ],
+        [ring.sub(&ring.add(&ww, &xx), &ring.add(&yy, &zz)), tw(x, y, w, z, false), tw(x, z, w, y, true)],
+        [tw(x, y, w, z, true), ring.sub(&ring.add(&ww, &yy), &ring.add(&xx, &zz)), tw(y, z, w, x, false)],
+        [tw(x, z, w, y, false), tw(y, z, w, x, true), ring.sub(&ring.add(&ww, &zz), &ring.add(&xx, &yy))],
     ];
     let n2 = ring.add(&ring.add(&ww, &xx), &ring.add(&yy, &zz));
     (m, n2)
@@ -74,52 +55,29 @@ pub fn rotation<Q: RationalField>(ring: &PolyRing<Q>, q: &[Poly<Q::Elem>; 4]) ->
 /// The first nonzero entry of a list (or zero): one residual for a
 /// componentwise identity.
 pub(crate) fn first_nonzero<E: Clone>(items: impl IntoIterator<Item = Poly<E>>) -> Poly<E> {
-    items
-        .into_iter()
-        .find(|p| !p.is_zero())
-        .unwrap_or_else(Poly::zero)
+    items.into_iter().find(|p| !p.is_zero()).unwrap_or_else(Poly::zero)
 }
 
 /// The identities MᵀM = n2²·I and det M = n2³ of a rotation (proved for
 /// the general quaternion by [`quaternion_identities`]).
-pub fn orthogonality<Q: RationalField>(
-    ring: &PolyRing<Q>,
-    rot: &Rotation<Q::Elem>,
-) -> Vec<Identity<Q::Elem>> {
+pub fn orthogonality<Q: RationalField>(ring: &PolyRing<Q>, rot: &Rotation<Q::Elem>) -> Vec<Identity<Q::Elem>> {
     let mtm = mat_mul(ring, &transpose(&rot.m), &rot.m);
     let n4 = ring.mul(&rot.n2, &rot.n2);
     let entries = (0..3).flat_map(|i| {
         let mtm = &mtm;
         let n4 = &n4;
-        (0..3).map(move |j| {
-            if i == j {
-                ring.sub(&mtm[i][j], n4)
-            } else {
-                mtm[i][j].clone()
-            }
-        })
+        (0..3).map(move |j| if i == j { ring.sub(&mtm[i][j], n4) } else { mtm[i][j].clone() })
     });
     let r1 = first_nonzero(entries.collect::<Vec<_>>());
     let r2 = ring.sub(&det3(ring, &rot.m), &ring.mul(&n4, &rot.n2));
-    vec![
-        identity(ring, "M^T M = n2^2 I", r1, &ring.one()),
-        identity(ring, "det M = n2^3", r2, &ring.one()),
-    ]
+    vec![identity(ring, "M^T M = n2^2 I", r1, &ring.one()), identity(ring, "det M = n2^3", r2, &ring.one())]
 }
 
 /// A parameter ring, a quaternion in it and its rotation.
-pub type General<Q> = (
-    PolyRing<Q>,
-    [Poly<<Q as Ring>::Elem>; 4],
-    Rotation<<Q as Ring>::Elem>,
-);
+pub type General<Q> = (PolyRing<Q>, [Poly<<Q as Ring>::Elem>; 4], Rotation<<Q as Ring>::Elem>);
 
 /// A quadratic extension, the trigonometric atoms in it and the rotation.
-pub type TrigSetting<Q> = (
-    QuadExt<Q>,
-    Trig<<Q as Ring>::Elem>,
-    Rotation<<Q as Ring>::Elem>,
-);
+pub type TrigSetting<Q> = (QuadExt<Q>, Trig<<Q as Ring>::Elem>, Rotation<<Q as Ring>::Elem>);
 
 /// The ring Q[w, x, y, z] of a general quaternion and its rotation.
 pub fn general<Q: RationalField>(coeff: Q) -> Result<General<Q>> {
@@ -156,12 +114,7 @@ pub fn quaternion_identities<Q: RationalField>(coeff: Q) -> Result<Vec<Identity<
             diffs.push(ring.sub(&rot.m[i][j], &e));
         }
     }
-    out.push(identity(
-        &ring,
-        "M = (w^2 - |v|^2) I + 2w[v]x + 2 v v^T",
-        first_nonzero(diffs),
-        &ring.one(),
-    ));
+    out.push(identity(&ring, "M = (w^2 - |v|^2) I + 2w[v]x + 2 v v^T", first_nonzero(diffs), &ring.one()));
     Ok(out)
 }
 
@@ -183,26 +136,15 @@ pub fn eq10<Q: RationalField>(k: &QuadExt<Q>, t: &Trig<Q::Elem>) -> [[Frac<Q::El
     let l = k.sub(&k.int(1), c);
     let lij = k.mul(&l, &k.mul(ai, aj));
     [
-        [
-            k.add(&k.mul(&l, &k.mul(ai, ai)), c),
-            lij.clone(),
-            k.mul(aj, s),
-        ],
-        [
-            lij,
-            k.add(&k.mul(&l, &k.mul(aj, aj)), c),
-            k.neg(&k.mul(ai, s)),
-        ],
+        [k.add(&k.mul(&l, &k.mul(ai, ai)), c), lij.clone(), k.mul(aj, s)],
+        [lij, k.add(&k.mul(&l, &k.mul(aj, aj)), c), k.neg(&k.mul(ai, s))],
         [k.neg(&k.mul(aj, s)), k.mul(ai, s), c.clone()],
     ]
 }
 
 /// A deliberately wrong Eq. (10): the transpose (sin θ terms with flipped
 /// signs), which must be refuted.
-pub fn eq10_transposed<Q: RationalField>(
-    k: &QuadExt<Q>,
-    t: &Trig<Q::Elem>,
-) -> [[Frac<Q::Elem>; 3]; 3] {
+pub fn eq10_transposed<Q: RationalField>(k: &QuadExt<Q>, t: &Trig<Q::Elem>) -> [[Frac<Q::Elem>; 3]; 3] {
     transpose(&eq10(k, t))
 }
 
@@ -281,19 +223,8 @@ pub fn xy_trig<Q: RationalField>(coeff: Q) -> Result<TrigSetting<Q>> {
     let (r, w, x, y) = (ring.gen(0), ring.gen(1), ring.gen(2), ring.gen(3));
     let d = ring.add(&ring.mul(&x, &x), &ring.mul(&y, &y));
     let rot = rotation(&ring, &[w.clone(), x.clone(), y.clone(), ring.zero()]);
-    let candidates = vec![
-        d.clone(),
-        rot.n2.clone(),
-        w.clone(),
-        x.clone(),
-        y.clone(),
-        ring.int(2),
-    ];
-    let k = QuadExt {
-        ring: ring.clone(),
-        d: d.clone(),
-        candidates,
-    };
+    let candidates = vec![d.clone(), rot.n2.clone(), w.clone(), x.clone(), y.clone(), ring.int(2)];
+    let k = QuadExt { ring: ring.clone(), d: d.clone(), candidates };
     let ww = ring.mul(&w, &w);
     let rr = ring.mul(&r, &r);
     let cos = k.frac(ring.sub(&ww, &rr), rot.n2.clone())?;
@@ -302,15 +233,7 @@ pub fn xy_trig<Q: RationalField>(coeff: Q) -> Result<TrigSetting<Q>> {
     let ai = k.frac(ring.mul(&x, &r), d.clone())?;
     let aj = k.frac(ring.mul(&y, &r), d.clone())?;
     let zero = k.int(0);
-    Ok((
-        k,
-        Trig {
-            cos,
-            sin,
-            axis: [ai, aj, zero],
-        },
-        rot,
-    ))
+    Ok((k, Trig { cos, sin, axis: [ai, aj, zero] }, rot))
 }
 
 /// The setting of type 3 (Eqs. (16)–(19)) for a body diagonal e ∈ {±1}³:
@@ -328,16 +251,11 @@ pub fn type3_trig<Q: RationalField>(coeff: Q, e: [i64; 3]) -> Result<TrigSetting
     let rot = rotation(&ring, &q);
     let three_ss = ring.mul(&ring.int(3), &ring.mul(&s, &s));
     let candidates = vec![rot.n2.clone(), s.clone(), ring.sub(&ring.int(1), &three_ss)];
-    let k = QuadExt {
-        ring: ring.clone(),
-        d: ring.int(3),
-        candidates,
-    };
+    let k = QuadExt { ring: ring.clone(), d: ring.int(3), candidates };
     let cos = k.frac(ring.sub(&ring.int(1), &three_ss), rot.n2.clone())?;
     let sin = k.frac(ring.mul(&ring.int(2), &ring.mul(&r, &s)), rot.n2.clone())?;
     let axis = std::array::from_fn(|i| {
-        k.frac(ring.scale(&r, &ring.coeff().from_i64(e[i])), ring.int(3))
-            .expect("3 is nonzero")
+        k.frac(ring.scale(&r, &ring.coeff().from_i64(e[i])), ring.int(3)).expect("3 is nonzero")
     });
     Ok((k, Trig { cos, sin, axis }, rot))
 }

@@ -96,22 +96,14 @@ pub fn linear_system<Q: RationalField>(
         ];
         cancel(ring, &mut polys, std::slice::from_ref(&rot.n2));
         let name = cond.pair.map(|p| p.name()).unwrap_or_default();
-        rows.push(Row {
-            name,
-            a: [polys[0].clone(), polys[1].clone(), polys[2].clone()],
-            c: polys[3].clone(),
-        });
+        rows.push(Row { name, a: [polys[0].clone(), polys[1].clone(), polys[2].clone()], c: polys[3].clone() });
     }
     Ok(rows)
 }
 
 /// Divide all of `polys` by each candidate as often as it divides all of
 /// them, then by their joint content; in one variable, by their gcd.
-fn cancel<Q: RationalField>(
-    ring: &PolyRing<Q>,
-    polys: &mut [Poly<Q::Elem>],
-    candidates: &[Poly<Q::Elem>],
-) {
+fn cancel<Q: RationalField>(ring: &PolyRing<Q>, polys: &mut [Poly<Q::Elem>], candidates: &[Poly<Q::Elem>]) {
     for c in candidates {
         if ring.is_constant(c) {
             continue;
@@ -152,11 +144,7 @@ fn cancel<Q: RationalField>(
 
 // TODO(lead): replace with crate::poly::gcd once merged.
 /// The monic gcd of two polynomials of a ring in one variable (Euclid).
-fn gcd1<Q: RationalField>(
-    ring: &PolyRing<Q>,
-    a: &Poly<Q::Elem>,
-    b: &Poly<Q::Elem>,
-) -> Poly<Q::Elem> {
+fn gcd1<Q: RationalField>(ring: &PolyRing<Q>, a: &Poly<Q::Elem>, b: &Poly<Q::Elem>) -> Poly<Q::Elem> {
     let (mut a, mut b) = (a.clone(), b.clone());
     while !b.is_zero() {
         let (_, r) = div_rem(ring, &a, &b).expect("nonzero divisor");
@@ -171,11 +159,7 @@ fn gcd1<Q: RationalField>(
 }
 
 /// Whether `p` is a constant times a product of the candidates.
-fn decomposes<Q: RationalField>(
-    ring: &PolyRing<Q>,
-    p: &Poly<Q::Elem>,
-    candidates: &[Poly<Q::Elem>],
-) -> bool {
+fn decomposes<Q: RationalField>(ring: &PolyRing<Q>, p: &Poly<Q::Elem>, candidates: &[Poly<Q::Elem>]) -> bool {
     let mut p = p.clone();
     for c in candidates {
         if ring.is_constant(c) {
@@ -216,10 +200,7 @@ pub fn solve<Q: RationalField>(
         }
     }
     let Some((_, _, idx, det)) = best else {
-        return Err(Error::SingularSystem {
-            equations: n,
-            unknowns: 3,
-        });
+        return Err(Error::SingularSystem { equations: n, unknowns: 3 });
     };
     let a = [&rows[idx[0]], &rows[idx[1]], &rows[idx[2]]];
     let mut polys = Vec::new();
@@ -251,15 +232,7 @@ pub fn solve<Q: RationalField>(
         .collect();
     // In one variable the full gcd was cancelled.
     let lowest_terms = ring.nvars() == 1 || decomposes(ring, &den, candidates);
-    Ok(Translation {
-        num,
-        den,
-        rows,
-        subsystem: idx,
-        det,
-        checks,
-        lowest_terms,
-    })
+    Ok(Translation { num, den, rows, subsystem: idx, det, checks, lowest_terms })
 }
 
 /// The cancellation candidates of a parameter ring: n2, then every linear
@@ -285,9 +258,7 @@ pub fn candidates<Q: RationalField>(ring: &PolyRing<Q>, n2: &Poly<Q::Elem>) -> V
         let form = coeffs
             .iter()
             .enumerate()
-            .fold(Poly::zero(), |acc, (i, &d)| {
-                ring.add(&acc, &ring.scale(&ring.gen(i), &ring.coeff().from_i64(d)))
-            });
+            .fold(Poly::zero(), |acc, (i, &d)| ring.add(&acc, &ring.scale(&ring.gen(i), &ring.coeff().from_i64(d))));
         out.push(form);
     }
     // Variables first after n2, then forms by number of terms.
@@ -307,18 +278,9 @@ pub fn derive<Q: RationalField>(
     let rows = linear_system(sys, ring, rot, scale)?
         .into_iter()
         .map(|row| {
-            let mut polys = vec![
-                row.a[0].clone(),
-                row.a[1].clone(),
-                row.a[2].clone(),
-                row.c.clone(),
-            ];
+            let mut polys = vec![row.a[0].clone(), row.a[1].clone(), row.a[2].clone(), row.c.clone()];
             cancel(ring, &mut polys, &cands);
-            Row {
-                name: row.name,
-                a: [polys[0].clone(), polys[1].clone(), polys[2].clone()],
-                c: polys[3].clone(),
-            }
+            Row { name: row.name, a: [polys[0].clone(), polys[1].clone(), polys[2].clone()], c: polys[3].clone() }
         })
         .collect();
     solve(ring, rows, &cands)

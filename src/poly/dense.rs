@@ -107,12 +107,7 @@ pub fn eval<R: Ring>(r: &R, p: &[R::Elem], x: &R::Elem) -> R::Elem {
 
 /// The formal derivative `p'`.
 pub fn derivative<R: Ring>(r: &R, p: &[R::Elem]) -> Vec<R::Elem> {
-    let mut out: Vec<R::Elem> = p
-        .iter()
-        .enumerate()
-        .skip(1)
-        .map(|(i, c)| r.mul(&r.from_i64(i as i64), c))
-        .collect();
+    let mut out: Vec<R::Elem> = p.iter().enumerate().skip(1).map(|(i, c)| r.mul(&r.from_i64(i as i64), c)).collect();
     trim(r, &mut out);
     out
 }
@@ -186,9 +181,7 @@ pub fn monic<F: Field>(f: &F, p: &[F::Elem]) -> Vec<F::Elem> {
     match p.last() {
         None => Vec::new(),
         Some(l) => {
-            let inv = f
-                .inv(l)
-                .expect("a canonical polynomial has a nonzero leading coefficient");
+            let inv = f.inv(l).expect("a canonical polynomial has a nonzero leading coefficient");
             scale(f, p, &inv)
         }
     }
@@ -224,11 +217,7 @@ pub fn ext_gcd<F: Field>(f: &F, a: &[F::Elem], b: &[F::Elem]) -> Bezout<F::Elem>
         None => (Vec::new(), Vec::new(), Vec::new()),
         Some(l) => {
             let inv = f.inv(l).expect("nonzero leading coefficient");
-            (
-                scale(f, &r0, &inv),
-                scale(f, &s0, &inv),
-                scale(f, &t0, &inv),
-            )
+            (scale(f, &r0, &inv), scale(f, &s0, &inv), scale(f, &t0, &inv))
         }
     }
 }
@@ -286,12 +275,7 @@ pub fn sign_variations<Q: RationalField>(q: &Q, seq: &[Vec<Q::Elem>], x: &Q::Ele
 /// The number of distinct real roots in the half-open interval `(a, b]`
 /// of the polynomial whose Sturm sequence is `seq` (Sturm's theorem);
 /// 0 when `a >= b`.
-pub fn count_roots<Q: RationalField>(
-    q: &Q,
-    seq: &[Vec<Q::Elem>],
-    a: &Q::Elem,
-    b: &Q::Elem,
-) -> usize {
+pub fn count_roots<Q: RationalField>(q: &Q, seq: &[Vec<Q::Elem>], a: &Q::Elem, b: &Q::Elem) -> usize {
     if q.cmp(a, b) != Ordering::Less {
         return 0;
     }
@@ -345,9 +329,7 @@ pub fn integer_form<Q: RationalField>(q: &Q, p: &[Q::Elem]) -> Vec<Q::Elem> {
     }
     let lead_neg = q.sign(ints.last().expect("nonzero")) == Ordering::Less;
     let g = if lead_neg { q.neg(&g) } else { g };
-    let inv = q
-        .inv(&g)
-        .expect("content of a nonzero polynomial is nonzero");
+    let inv = q.inv(&g).expect("content of a nonzero polynomial is nonzero");
     scale(q, &ints, &inv)
 }
 
@@ -401,11 +383,7 @@ pub fn rational_roots<Q: RationalField>(q: &Q, p: &[Q::Elem]) -> Vec<Q::Elem> {
         // Integer midpoint: floor((lo + hi) / 2).
         let s = q.add(&lo, &hi);
         let half = q.div(&s, &two).expect("2 is nonzero");
-        let mid = if q.is_integer(&half) {
-            half
-        } else {
-            q.div(&q.sub(&s, &q.one()), &two).expect("2 is nonzero")
-        };
+        let mid = if q.is_integer(&half) { half } else { q.div(&q.sub(&s, &q.one()), &two).expect("2 is nonzero") };
         // Push the upper half first so the lower half is explored first.
         stack.push((mid.clone(), hi));
         stack.push((lo, mid));
@@ -439,14 +417,10 @@ pub enum Irreducibility<E> {
 pub fn irreducibility<Q: RationalField>(q: &Q, p: &[Q::Elem]) -> Result<Irreducibility<Q::Elem>> {
     let d = degree(p).unwrap_or(0);
     if d < 1 {
-        return Err(Error::Unsupported {
-            what: "irreducibility of a constant polynomial".into(),
-        });
+        return Err(Error::Unsupported { what: "irreducibility of a constant polynomial".into() });
     }
     if d > 4 {
-        return Err(Error::Unsupported {
-            what: format!("irreducibility test of degree {d} (at most 4)"),
-        });
+        return Err(Error::Unsupported { what: format!("irreducibility test of degree {d} (at most 4)") });
     }
     if d == 1 {
         return Ok(Irreducibility::Irreducible);
@@ -471,9 +445,7 @@ pub fn rational_sqrt<Q: RationalField>(q: &Q, x: &Q::Elem) -> Option<Q::Elem> {
         Ordering::Equal => Some(q.zero()),
         Ordering::Greater => {
             let p = vec![q.neg(x), q.zero(), q.one()];
-            rational_roots(q, &p)
-                .into_iter()
-                .find(|r| q.sign(r) == Ordering::Greater)
+            rational_roots(q, &p).into_iter().find(|r| q.sign(r) == Ordering::Greater)
         }
     }
 }
@@ -492,12 +464,7 @@ fn quadratic_factor<Q: RationalField>(q: &Q, f: &[Q::Elem]) -> Option<Vec<Q::Ele
     let mut candidates: Vec<Vec<Q::Elem>> = Vec::new();
     // u != 0 branch: rational roots U of the resolvent cubic.
     let p2sq = q.mul(&p2, &p2);
-    let resolvent = vec![
-        q.neg(&q.mul(&r1, &r1)),
-        q.sub(&p2sq, &q.mul(&q.from_i64(4), &r0)),
-        q.mul(&two, &p2),
-        q.one(),
-    ];
+    let resolvent = vec![q.neg(&q.mul(&r1, &r1)), q.sub(&p2sq, &q.mul(&q.from_i64(4), &r0)), q.mul(&two, &p2), q.one()];
     for big_u in rational_roots(q, &resolvent) {
         if q.sign(&big_u) != Ordering::Greater {
             continue;
@@ -546,11 +513,7 @@ pub fn to_text<R: Ring>(r: &R, p: &[R::Elem], var: &str) -> String {
         };
         let atomic = r.is_atomic(c);
         let neg = atomic && r.is_negative_display(c);
-        let (sign, mag) = if neg {
-            ("-", r.neg(c))
-        } else {
-            ("+", c.clone())
-        };
+        let (sign, mag) = if neg { ("-", r.neg(c)) } else { ("+", c.clone()) };
         let body = if pw.is_empty() {
             let s = r.fmt_elem(&mag);
             if atomic {

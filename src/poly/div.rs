@@ -122,11 +122,7 @@ fn heap_divide<R: Ring>(
 ) -> Option<Division<R::Elem>> {
     let k = ring.coeff();
     let lay = ring.layout();
-    let mut heap = MonoHeap {
-        v: Vec::new(),
-        lay,
-        order: ring.order(),
-    };
+    let mut heap = MonoHeap { v: Vec::new(), lay, order: ring.order() };
     let mut qs: Vec<Terms<R::Elem>> = vec![Vec::new(); gs.len()];
     let mut rem = Vec::new();
     let mut fi = 0;
@@ -157,12 +153,7 @@ fn heap_divide<R: Ring>(
                 let (s, qi, gi) = (e.s as usize, e.qi as usize, e.gi as usize);
                 k.mul_add_assign(&mut acc, &qs[s][qi].1, &gs[s].terms[gi].1);
                 if let Some((gm, _)) = gs[s].terms.get(gi + 1) {
-                    heap.push(Entry {
-                        mono: Mono(qs[s][qi].0 .0 + gm.0),
-                        s: e.s,
-                        qi: e.qi,
-                        gi: e.gi + 1,
-                    });
+                    heap.push(Entry { mono: Mono(qs[s][qi].0 .0 + gm.0), s: e.s, qi: e.qi, gi: e.gi + 1 });
                 }
             }
             c = k.sub(&c, &acc);
@@ -175,12 +166,7 @@ fn heap_divide<R: Ring>(
                 let qc = lead_quot(s, &c)?;
                 let qm = lay.quotient(m, gs[s].terms[0].0);
                 if let Some((gm, _)) = gs[s].terms.get(1) {
-                    heap.push(Entry {
-                        mono: Mono(qm.0 + gm.0),
-                        s: s as u32,
-                        qi: qs[s].len() as u32,
-                        gi: 1,
-                    });
+                    heap.push(Entry { mono: Mono(qm.0 + gm.0), s: s as u32, qi: qs[s].len() as u32, gi: 1 });
                 }
                 qs[s].push((qm, qc));
             }
@@ -199,27 +185,15 @@ fn heap_divide<R: Ring>(
 /// multivariate division algorithm (each head term goes to the first `gi`
 /// whose leading monomial divides it, else to the remainder).
 /// [`Error::DivisionByZero`] when some `gi` is zero.
-pub fn div_rem_list<F: Field>(
-    ring: &PolyRing<F>,
-    f: &Poly<F::Elem>,
-    gs: &[Poly<F::Elem>],
-) -> Result<QuotRem<F::Elem>> {
+pub fn div_rem_list<F: Field>(ring: &PolyRing<F>, f: &Poly<F::Elem>, gs: &[Poly<F::Elem>]) -> Result<QuotRem<F::Elem>> {
     if gs.iter().any(|g| g.is_zero()) {
         return Err(Error::DivisionByZero);
     }
     let k = ring.coeff();
-    let invs = gs
-        .iter()
-        .map(|g| k.inv(&g.terms[0].1))
-        .collect::<Result<Vec<_>>>()?;
-    let (qs, rem) = heap_divide(ring, f, gs, Mode::Remainder, |s, c| {
-        Some(k.mul(c, &invs[s]))
-    })
-    .expect("division with remainder always succeeds over a field");
-    Ok((
-        qs.into_iter().map(|terms| Poly { terms }).collect(),
-        Poly { terms: rem },
-    ))
+    let invs = gs.iter().map(|g| k.inv(&g.terms[0].1)).collect::<Result<Vec<_>>>()?;
+    let (qs, rem) = heap_divide(ring, f, gs, Mode::Remainder, |s, c| Some(k.mul(c, &invs[s])))
+        .expect("division with remainder always succeeds over a field");
+    Ok((qs.into_iter().map(|terms| Poly { terms }).collect(), Poly { terms: rem }))
 }
 
 /// The naive reference for [`div_rem_list`]: one full subtraction per step.
@@ -234,10 +208,7 @@ pub fn div_rem_list_naive<F: Field>(
     }
     let k = ring.coeff();
     let lay = ring.layout();
-    let leads = gs
-        .iter()
-        .map(|g| Ok((g.terms[0].0, k.inv(&g.terms[0].1)?)))
-        .collect::<Result<Vec<_>>>()?;
+    let leads = gs.iter().map(|g| Ok((g.terms[0].0, k.inv(&g.terms[0].1)?))).collect::<Result<Vec<_>>>()?;
     let mut qs: Vec<Vec<_>> = vec![Vec::new(); gs.len()];
     let mut rem = Vec::new();
     let mut p = f.clone();
@@ -246,9 +217,7 @@ pub fn div_rem_list_naive<F: Field>(
             Some(i) => {
                 let qm = lay.quotient(m, leads[i].0);
                 let qc = k.mul(&c, &leads[i].1);
-                let t = Poly {
-                    terms: vec![(qm, qc.clone())],
-                };
+                let t = Poly { terms: vec![(qm, qc.clone())] };
                 let prod = super::mul::mul_naive(ring, &t, &gs[i]);
                 p = ring.sub(&p, &prod);
                 qs[i].push((qm, qc));
@@ -259,18 +228,11 @@ pub fn div_rem_list_naive<F: Field>(
             }
         }
     }
-    Ok((
-        qs.into_iter().map(|terms| Poly { terms }).collect(),
-        Poly { terms: rem },
-    ))
+    Ok((qs.into_iter().map(|terms| Poly { terms }).collect(), Poly { terms: rem }))
 }
 
 /// Quotient and remainder of `f` by one polynomial `g`, over a field.
-pub fn div_rem<F: Field>(
-    ring: &PolyRing<F>,
-    f: &Poly<F::Elem>,
-    g: &Poly<F::Elem>,
-) -> Result<DivRem<F::Elem>> {
+pub fn div_rem<F: Field>(ring: &PolyRing<F>, f: &Poly<F::Elem>, g: &Poly<F::Elem>) -> Result<DivRem<F::Elem>> {
     let (mut qs, r) = div_rem_list(ring, f, std::slice::from_ref(g))?;
     Ok((qs.pop().expect("one quotient"), r))
 }
@@ -278,17 +240,9 @@ pub fn div_rem<F: Field>(
 /// Exact quotient `a / b` over any integral domain: `Some(q)` with
 /// `q * b == a`, `None` when `b` does not divide `a` (or `b` is zero and
 /// `a` is not).
-pub(crate) fn exact_div<R: Ring>(
-    ring: &PolyRing<R>,
-    a: &Poly<R::Elem>,
-    b: &Poly<R::Elem>,
-) -> Option<Poly<R::Elem>> {
+pub(crate) fn exact_div<R: Ring>(ring: &PolyRing<R>, a: &Poly<R::Elem>, b: &Poly<R::Elem>) -> Option<Poly<R::Elem>> {
     if b.is_zero() {
-        return if a.is_zero() {
-            Some(Poly::zero())
-        } else {
-            None
-        };
+        return if a.is_zero() { Some(Poly::zero()) } else { None };
     }
     let k = ring.coeff();
     let lc = &b.terms[0].1;
@@ -299,38 +253,20 @@ pub(crate) fn exact_div<R: Ring>(
         let terms = a
             .terms
             .iter()
-            .map(|(m, c)| {
-                if lay.divides(lm, *m) {
-                    Some((lay.quotient(*m, lm), k.exact_div(c, lc)?))
-                } else {
-                    None
-                }
-            })
+            .map(|(m, c)| if lay.divides(lm, *m) { Some((lay.quotient(*m, lm), k.exact_div(c, lc)?)) } else { None })
             .collect::<Option<Vec<_>>>()?;
         return Some(Poly { terms });
     }
-    let (mut qs, _) = heap_divide(ring, a, std::slice::from_ref(b), Mode::Exact, |_, c| {
-        k.exact_div(c, lc)
-    })?;
-    Some(Poly {
-        terms: qs.pop().expect("one quotient"),
-    })
+    let (mut qs, _) = heap_divide(ring, a, std::slice::from_ref(b), Mode::Exact, |_, c| k.exact_div(c, lc))?;
+    Some(Poly { terms: qs.pop().expect("one quotient") })
 }
 
 /// The naive reference for exact division (one full subtraction per step).
 /// Same results as [`Ring::exact_div`] on a [`PolyRing`]; kept for
 /// differential tests.
-pub fn exact_div_naive<R: Ring>(
-    ring: &PolyRing<R>,
-    a: &Poly<R::Elem>,
-    b: &Poly<R::Elem>,
-) -> Option<Poly<R::Elem>> {
+pub fn exact_div_naive<R: Ring>(ring: &PolyRing<R>, a: &Poly<R::Elem>, b: &Poly<R::Elem>) -> Option<Poly<R::Elem>> {
     if b.is_zero() {
-        return if a.is_zero() {
-            Some(Poly::zero())
-        } else {
-            None
-        };
+        return if a.is_zero() { Some(Poly::zero()) } else { None };
     }
     let k = ring.coeff();
     let lay = ring.layout();
@@ -343,9 +279,7 @@ pub fn exact_div_naive<R: Ring>(
         }
         let qc = k.exact_div(&c, lc)?;
         let qm = lay.quotient(m, lm);
-        let t = Poly {
-            terms: vec![(qm, qc.clone())],
-        };
+        let t = Poly { terms: vec![(qm, qc.clone())] };
         p = ring.sub(&p, &super::mul::mul_naive(ring, &t, b));
         q.push((qm, qc));
     }
@@ -354,11 +288,7 @@ pub fn exact_div_naive<R: Ring>(
 
 /// Exact division as a typed result: [`Error::NotDivisible`] when `b`
 /// does not divide `a`, [`Error::DivisionByZero`] when `b` is zero.
-pub fn divide_exact<R: Ring>(
-    ring: &PolyRing<R>,
-    a: &Poly<R::Elem>,
-    b: &Poly<R::Elem>,
-) -> Result<Poly<R::Elem>> {
+pub fn divide_exact<R: Ring>(ring: &PolyRing<R>, a: &Poly<R::Elem>, b: &Poly<R::Elem>) -> Result<Poly<R::Elem>> {
     if b.is_zero() {
         return Err(Error::DivisionByZero);
     }

@@ -14,6 +14,6 @@ pub mod ratfun;
 mod ring;
 
 pub use mono::{Mono, Order, MAX_VARS};
-pub use parse::{parse_fraction_with, parse, parse_ratfun, parse_ratfun_with, parse_with, ConstFn};
+pub use parse::{parse, parse_fraction_with, parse_ratfun, parse_ratfun_with, parse_with, ConstFn};
 pub use ratfun::{RatFunc, RatFuncField};
 pub use ring::{is_valid_var_name, Poly, PolyRing};

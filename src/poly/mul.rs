@@ -36,20 +36,12 @@ const SMALL_PRODUCTS: usize = 64;
 
 /// `a * b` without the overflow check (the caller has run
 /// [`PolyRing::check_mul`]).
-pub(crate) fn mul_unchecked<R: Ring>(
-    ring: &PolyRing<R>,
-    a: &Poly<R::Elem>,
-    b: &Poly<R::Elem>,
-) -> Poly<R::Elem> {
+pub(crate) fn mul_unchecked<R: Ring>(ring: &PolyRing<R>, a: &Poly<R::Elem>, b: &Poly<R::Elem>) -> Poly<R::Elem> {
     if a.is_zero() || b.is_zero() {
         return Poly::zero();
     }
     // Make `a` the longer factor.
-    let (a, b) = if a.nterms() >= b.nterms() {
-        (a, b)
-    } else {
-        (b, a)
-    };
+    let (a, b) = if a.nterms() >= b.nterms() { (a, b) } else { (b, a) };
     let k = ring.coeff();
     if b.nterms() == 1 {
         return mul_term(ring, a, b.terms[0].0, &b.terms[0].1);
@@ -83,12 +75,7 @@ fn mul_term<R: Ring>(ring: &PolyRing<R>, a: &Poly<R::Elem>, m: Mono, c: &R::Elem
     let terms = a
         .terms
         .iter()
-        .map(|(ma, ca)| {
-            (
-                Mono(ma.0 + m.0),
-                if one { ca.clone() } else { k.mul(ca, c) },
-            )
-        })
+        .map(|(ma, ca)| (Mono(ma.0 + m.0), if one { ca.clone() } else { k.mul(ca, c) }))
         .filter(|(_, x)| !k.is_zero(x))
         .collect();
     Poly { terms }
@@ -103,14 +90,7 @@ fn small_ints<R: Ring>(k: &R, p: &Poly<R::Elem>) -> Option<Vec<i64>> {
 /// is below `2^127` in absolute value: `max|a| * max|b| * min(#a, #b)`.
 /// Each output coefficient is a sum of at most `min(#a, #b)` products.
 fn fits_i128(a: &[i64], b: &[i64]) -> bool {
-    let bits = |v: &[i64]| {
-        64 - v
-            .iter()
-            .map(|x| x.unsigned_abs())
-            .max()
-            .unwrap_or(0)
-            .leading_zeros()
-    };
+    let bits = |v: &[i64]| 64 - v.iter().map(|x| x.unsigned_abs()).max().unwrap_or(0).leading_zeros();
     let len = a.len().min(b.len()) as u64;
     let len_bits = 64 - len.leading_zeros();
     bits(a) + bits(b) + len_bits <= 127
@@ -204,9 +184,7 @@ struct Split {
 impl Split {
     fn new(lay: Layout, deg_a: &[u32], deg_b: &[u32]) -> Split {
         let n = lay.n;
-        let dims: Vec<u64> = (0..n)
-            .map(|i| deg_a[i] as u64 + deg_b[i] as u64 + 1)
-            .collect();
+        let dims: Vec<u64> = (0..n).map(|i| deg_a[i] as u64 + deg_b[i] as u64 + 1).collect();
         // Smallest s with prod_{i >= s} dims[i] <= budget.
         let mut s = n;
         let mut boxsize = 1u64;
@@ -221,25 +199,12 @@ impl Split {
             st *= dims[i];
         }
         let used = lay.bits as usize * s;
-        let outer_mask = if used == 0 {
-            0
-        } else {
-            !0u128 << (128 - used.min(128))
-        };
-        Split {
-            lay,
-            s,
-            strides,
-            dims,
-            boxsize,
-            outer_mask,
-        }
+        let outer_mask = if used == 0 { 0 } else { !0u128 << (128 - used.min(128)) };
+        Split { lay, s, strides, dims, boxsize, outer_mask }
     }
     #[inline]
     fn offset(&self, m: Mono) -> u32 {
-        (self.s..self.lay.n)
-            .map(|i| self.lay.exp(m, i) as u64 * self.strides[i])
-            .sum::<u64>() as u32
+        (self.s..self.lay.n).map(|i| self.lay.exp(m, i) as u64 * self.strides[i]).sum::<u64>() as u32
     }
     /// The inner monomial of each box slot.
     fn inner_monos(&self) -> Vec<u128> {
@@ -256,12 +221,8 @@ impl Split {
         out
     }
     fn groups<E>(&self, p: &Poly<E>) -> Vec<Group> {
-        let mut keyed: Vec<(u128, u32, u32)> = p
-            .terms
-            .iter()
-            .enumerate()
-            .map(|(j, (m, _))| (m.0 & self.outer_mask, self.offset(*m), j as u32))
-            .collect();
+        let mut keyed: Vec<(u128, u32, u32)> =
+            p.terms.iter().enumerate().map(|(j, (m, _))| (m.0 & self.outer_mask, self.offset(*m), j as u32)).collect();
         keyed.sort_unstable_by(|x, y| y.0.cmp(&x.0).then(x.1.cmp(&y.1)));
         let mut groups: Vec<Group> = Vec::new();
         for (outer, off, j) in keyed {
@@ -272,13 +233,7 @@ impl Split {
                     g.min = g.min.min(off);
                     g.max = g.max.max(off);
                 }
-                _ => groups.push(Group {
-                    outer,
-                    offs: vec![off],
-                    idx: vec![j],
-                    min: off,
-                    max: off,
-                }),
+                _ => groups.push(Group { outer, offs: vec![off], idx: vec![j], min: off, max: off }),
             }
         }
         groups
@@ -313,13 +268,9 @@ fn multiply<R: Ring, K: Kernel<R>>(
     let products = (a.nterms() * b.nterms()) as u64;
     let pairs = (ga.len() * gb.len()) as u64;
     // Dense pays when groups are substantial and buffers are well filled.
-    let dense = pairs.saturating_mul(8) <= products
-        && pairs.saturating_mul(split.boxsize) <= products.saturating_mul(64);
-    let terms = if dense {
-        dense_kernel(kern, &split, &ga, ca, &gb, cb)
-    } else {
-        hash_kernel(kern, a, ca, b, cb)
-    };
+    let dense =
+        pairs.saturating_mul(8) <= products && pairs.saturating_mul(split.boxsize) <= products.saturating_mul(64);
+    let terms = if dense { dense_kernel(kern, &split, &ga, ca, &gb, cb) } else { hash_kernel(kern, a, ca, b, cb) };
     let mut poly = Poly { terms };
     if !(dense && ring.order() == super::mono::Order::Lex) {
         poly.terms.sort_unstable_by(|x, y| ring.cmp_mono(y.0, x.0));
@@ -413,21 +364,14 @@ fn hash_kernel<R: Ring, K: Kernel<R>>(
             kern.fma(slot, x, y);
         }
     }
-    acc.into_iter()
-        .filter(|(_, s)| !kern.is_zero(s))
-        .map(|(m, mut s)| (Mono(m), kern.take(&mut s)))
-        .collect()
+    acc.into_iter().filter(|(_, s)| !kern.is_zero(s)).map(|(m, mut s)| (Mono(m), kern.take(&mut s))).collect()
 }
 
 /// `a^e` without the overflow check (the caller has checked degrees).
 /// A single term is powered directly; otherwise repeated multiplication by
 /// `a` (each step is a long-by-short product, faster than squaring for
 /// sparse multivariate bases), with binary powering for large exponents.
-pub(crate) fn pow_unchecked<R: Ring>(
-    ring: &PolyRing<R>,
-    a: &Poly<R::Elem>,
-    e: u64,
-) -> Poly<R::Elem> {
+pub(crate) fn pow_unchecked<R: Ring>(ring: &PolyRing<R>, a: &Poly<R::Elem>, e: u64) -> Poly<R::Elem> {
     let k = ring.coeff();
     if e == 0 {
         return ring.one();
@@ -441,18 +385,12 @@ pub(crate) fn pow_unchecked<R: Ring>(
         if k.is_zero(&c) {
             return Poly::zero();
         }
-        return Poly {
-            terms: vec![(Mono(m.0 * e as u128), c)],
-        };
+        return Poly { terms: vec![(Mono(m.0 * e as u128), c)] };
     }
     if e > 64 {
         let half = pow_unchecked(ring, a, e / 2);
         let sq = mul_unchecked(ring, &half, &half);
-        return if e % 2 == 1 {
-            mul_unchecked(ring, &sq, a)
-        } else {
-            sq
-        };
+        return if e % 2 == 1 { mul_unchecked(ring, &sq, a) } else { sq };
     }
     let mut acc = a.clone();
     for _ in 1..e {
@@ -462,11 +400,7 @@ pub(crate) fn pow_unchecked<R: Ring>(
 }
 
 /// The naive reference product: every pair of terms, hash accumulation.
-pub fn mul_naive<R: Ring>(
-    ring: &PolyRing<R>,
-    a: &Poly<R::Elem>,
-    b: &Poly<R::Elem>,
-) -> Poly<R::Elem> {
+pub fn mul_naive<R: Ring>(ring: &PolyRing<R>, a: &Poly<R::Elem>, b: &Poly<R::Elem>) -> Poly<R::Elem> {
     if a.is_zero() || b.is_zero() {
         return Poly::zero();
     }

@@ -78,9 +78,8 @@ impl<R: Ring> PolyRing<R> {
             for (i, pw) in powers.iter_mut().enumerate() {
                 let e = self.exp(*m, i);
                 if e > 0 {
-                    if !pw.contains_key(&e) {
-                        let v = target.try_pow(&images[i], e as u64)?;
-                        pw.insert(e, v);
+                    if let std::collections::hash_map::Entry::Vacant(slot) = pw.entry(e) {
+                        slot.insert(target.try_pow(&images[i], e as u64)?);
                     }
                     t = target.try_mul(&t, &pw[&e])?;
                 }
@@ -97,13 +96,9 @@ impl<R: Ring> PolyRing<R> {
         let lay = self.layout();
         let mut by_e: std::collections::BTreeMap<u32, Vec<(Mono, R::Elem)>> = Default::default();
         for (m, c) in p.terms() {
-            by_e.entry(lay.exp(*m, i))
-                .or_default()
-                .push((lay.with_exp(*m, i, 0), c.clone()));
+            by_e.entry(lay.exp(*m, i)).or_default().push((lay.with_exp(*m, i, 0), c.clone()));
         }
-        by_e.into_iter()
-            .map(|(e, t)| (e, self.from_packed(t)))
-            .collect()
+        by_e.into_iter().map(|(e, t)| (e, self.from_packed(t))).collect()
     }
 }
 

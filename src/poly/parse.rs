@@ -59,11 +59,7 @@ pub fn parse<F: Field>(ring: &PolyRing<F>, text: &str) -> Result<Poly<F::Elem>> 
 }
 
 /// [`parse`] with a hook for named constants (see [`ConstFn`]).
-pub fn parse_with<F: Field>(
-    ring: &PolyRing<F>,
-    text: &str,
-    consts: &ConstFn<'_, F::Elem>,
-) -> Result<Poly<F::Elem>> {
+pub fn parse_with<F: Field>(ring: &PolyRing<F>, text: &str, consts: &ConstFn<'_, F::Elem>) -> Result<Poly<F::Elem>> {
     Parser::new(text, ring, PolySem { ring }, consts).run()
 }
 
@@ -93,9 +89,12 @@ pub fn parse_fraction_with<F: Field>(
     ring: &PolyRing<F>,
     text: &str,
     consts: &ConstFn<'_, F::Elem>,
-) -> Result<(Poly<F::Elem>, Poly<F::Elem>)> {
+) -> Result<FracPair<F::Elem>> {
     Parser::new(text, ring, FracSem { ring }, consts).run()
 }
+
+/// A fraction as an unreduced (numerator, denominator) pair.
+pub type FracPair<E> = (Poly<E>, Poly<E>);
 
 /// What the parser builds: the operations of polynomials or of rational
 /// functions, with the errors each allows.
@@ -134,11 +133,7 @@ impl<F: Field> Sem<F> for PolySem<'_, F> {
         let k = self.ring.coeff();
         let terms = parts
             .into_iter()
-            .flat_map(|(negative, p)| {
-                p.terms
-                    .into_iter()
-                    .map(move |(m, c)| (m, if negative { k.neg(&c) } else { c }))
-            })
+            .flat_map(|(negative, p)| p.terms.into_iter().map(move |(m, c)| (m, if negative { k.neg(&c) } else { c })))
             .collect();
         Ok(self.ring.from_packed(terms))
     }
@@ -151,10 +146,7 @@ impl<F: Field> Sem<F> for PolySem<'_, F> {
     fn div(&self, a: &Self::V, b: &Self::V, at: usize) -> Result<Self::V> {
         match self.ring.as_constant(b) {
             Some(c) => Ok(self.ring.scale(a, &self.ring.coeff().inv(&c)?)),
-            None => Err(Error::Parse {
-                at,
-                expected: "a constant divisor".to_string(),
-            }),
+            None => Err(Error::Parse { at, expected: "a constant divisor".to_string() }),
         }
     }
     fn pow(&self, a: &Self::V, e: u64) -> Result<Self::V> {
@@ -162,9 +154,7 @@ impl<F: Field> Sem<F> for PolySem<'_, F> {
     }
     fn is_trivial(&self, a: &Self::V) -> bool {
         let k = self.ring.coeff();
-        self.ring
-            .as_constant(a)
-            .is_some_and(|c| k.is_zero(&c) || k.is_one(&c) || k.is_one(&k.neg(&c)))
+        self.ring.as_constant(a).is_some_and(|c| k.is_zero(&c) || k.is_one(&c) || k.is_one(&k.neg(&c)))
     }
 }
 
@@ -183,17 +173,9 @@ impl<F: RationalField> Sem<F> for RatSem<'_, F> {
     fn sum(&self, parts: Vec<(bool, Self::V)>) -> Result<Self::V> {
         let mut parts = parts.into_iter();
         let (negative, first) = parts.next().expect("a sum has a part");
-        let mut acc = if negative {
-            self.field.neg(&first)
-        } else {
-            first
-        };
+        let mut acc = if negative { self.field.neg(&first) } else { first };
         for (negative, p) in parts {
-            acc = if negative {
-                self.field.try_sub(&acc, &p)?
-            } else {
-                self.field.try_add(&acc, &p)?
-            };
+            acc = if negative { self.field.try_sub(&acc, &p)? } else { self.field.try_add(&acc, &p)? };
         }
         Ok(acc)
     }
@@ -208,10 +190,7 @@ impl<F: RationalField> Sem<F> for RatSem<'_, F> {
     }
     fn pow(&self, a: &Self::V, e: u64) -> Result<Self::V> {
         let r = self.field.ring();
-        self.field.frac(
-            pow_checked(r, a.numerator(), e)?,
-            pow_checked(r, a.denominator(), e)?,
-        )
+        self.field.frac(pow_checked(r, a.numerator(), e)?, pow_checked(r, a.denominator(), e)?)
     }
     fn is_trivial(&self, a: &Self::V) -> bool {
         let r = self.field.ring();
@@ -226,7 +205,7 @@ struct FracSem<'a, F: Field> {
 impl<F: Field> FracSem<'_, F> {
     /// Fold a fraction where that is free: a constant denominator into the
     /// numerator, an exact quotient into a polynomial.
-    fn fold(&self, n: Poly<F::Elem>, d: Poly<F::Elem>) -> Result<(Poly<F::Elem>, Poly<F::Elem>)> {
+    fn fold(&self, n: Poly<F::Elem>, d: Poly<F::Elem>) -> Result<FracPair<F::Elem>> {
         let r = self.ring;
         if d.is_zero() {
             return Err(Error::DivisionByZero);
@@ -242,7 +221,7 @@ impl<F: Field> FracSem<'_, F> {
 }
 
 impl<F: Field> Sem<F> for FracSem<'_, F> {
-    type V = (Poly<F::Elem>, Poly<F::Elem>);
+    type V = FracPair<F::Elem>;
     fn constant(&self, c: F::Elem) -> Self::V {
         (self.ring.constant(c), self.ring.one())
     }
@@ -312,22 +291,12 @@ struct Parser<'a, F: Field, S: Sem<F>> {
 }
 
 fn perr<T>(at: usize, expected: &str) -> Result<T> {
-    Err(Error::Parse {
-        at,
-        expected: expected.to_string(),
-    })
+    Err(Error::Parse { at, expected: expected.to_string() })
 }
 
 impl<'a, F: Field, S: Sem<F>> Parser<'a, F, S> {
     fn new(text: &str, ring: &'a PolyRing<F>, sem: S, consts: &'a ConstFn<'a, F::Elem>) -> Self {
-        Parser {
-            chars: text.chars().collect(),
-            pos: 0,
-            depth: 0,
-            ring,
-            sem,
-            consts,
-        }
+        Parser { chars: text.chars().collect(), pos: 0, depth: 0, ring, sem, consts }
     }
 
     fn run(mut self) -> Result<S::V> {
@@ -401,11 +370,7 @@ impl<'a, F: Field, S: Sem<F>> Parser<'a, F, S> {
             self.next();
             let at = self.peek().1;
             let t = self.unary()?;
-            v = if op == '*' {
-                self.sem.mul(&v, &t)?
-            } else {
-                self.sem.div(&v, &t, at)?
-            };
+            v = if op == '*' { self.sem.mul(&v, &t)? } else { self.sem.div(&v, &t, at)? };
         }
         Ok(v)
     }
@@ -463,10 +428,7 @@ impl<'a, F: Field, S: Sem<F>> Parser<'a, F, S> {
                     match (self.consts)(&name, Some(arg.as_str())) {
                         None => perr(col, "a variable of the ring or a known function"),
                         Some(Ok(c)) => Ok(self.sem.constant(c)),
-                        Some(Err(Error::Parse { at, expected })) => Err(Error::Parse {
-                            at: at + open,
-                            expected,
-                        }),
+                        Some(Err(Error::Parse { at, expected })) => Err(Error::Parse { at: at + open, expected }),
                         Some(Err(e)) => Err(e),
                     }
                 } else {
@@ -517,12 +479,7 @@ impl<'a, F: Field, S: Sem<F>> Parser<'a, F, S> {
 /// from the right: `(Some(v), _)` when it fits in `u64`, `(None, odd)`
 /// beyond, with `odd` its parity (the tower is then at least 2^64).
 fn fold_tower(tower: &[String]) -> (Option<u64>, bool) {
-    let lit = |d: &String| {
-        (
-            d.parse::<u64>().ok(),
-            d.ends_with(['1', '3', '5', '7', '9']),
-        )
-    };
+    let lit = |d: &String| (d.parse::<u64>().ok(), d.ends_with(['1', '3', '5', '7', '9']));
     let (mut value, mut odd) = lit(tower.last().expect("a tower has a literal"));
     for d in tower.iter().rev().skip(1) {
         let (b, b_odd) = lit(d);

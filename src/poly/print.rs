@@ -119,12 +119,7 @@ fn render<R: Ring>(ring: &PolyRing<R>, p: &Poly<R::Elem>, style: Style) -> Strin
     if p.is_zero() {
         return "0".to_string();
     }
-    join_terms(
-        p.terms()
-            .iter()
-            .map(|(m, c)| term(ring, *m, c, style))
-            .collect(),
-    )
+    join_terms(p.terms().iter().map(|(m, c)| term(ring, *m, c, style)).collect())
 }
 
 /// Canonical plain text of `p`: same polynomial, same bytes; parseable by
@@ -140,9 +135,8 @@ pub fn to_latex<R: Ring>(ring: &PolyRing<R>, p: &Poly<R::Elem>) -> String {
 
 /// Lower-case Greek letter names that LaTeX has as commands.
 const GREEK: [&str; 23] = [
-    "alpha", "beta", "gamma", "delta", "epsilon", "zeta", "eta", "theta", "iota", "kappa",
-    "lambda", "mu", "nu", "xi", "pi", "rho", "sigma", "tau", "upsilon", "phi", "chi", "psi",
-    "omega",
+    "alpha", "beta", "gamma", "delta", "epsilon", "zeta", "eta", "theta", "iota", "kappa", "lambda", "mu", "nu", "xi",
+    "pi", "rho", "sigma", "tau", "upsilon", "phi", "chi", "psi", "omega",
 ];
 
 /// LaTeX of a variable name: trailing digits become a subscript
@@ -152,20 +146,12 @@ const GREEK: [&str; 23] = [
 pub fn latex_var(name: &str) -> String {
     let digits = name.len() - name.trim_end_matches(|c: char| c.is_ascii_digit()).len();
     let (stem, sub) = name.split_at(name.len() - digits);
-    let stem = if sub.is_empty() {
-        stem
-    } else {
-        stem.strip_suffix('_').unwrap_or(stem)
-    };
+    let stem = if sub.is_empty() { stem } else { stem.strip_suffix('_').unwrap_or(stem) };
     if stem.is_empty() {
         // Not a valid variable name of a ring; print it as it is.
         return name.to_string();
     }
-    let base = if GREEK.contains(&stem) {
-        format!("\\{stem}")
-    } else {
-        stem.replace('_', "\\_")
-    };
+    let base = if GREEK.contains(&stem) { format!("\\{stem}") } else { stem.replace('_', "\\_") };
     if sub.is_empty() {
         base
     } else {

@@ -54,11 +54,7 @@ pub const MAX_CONST_EXP: u64 = 100_000;
 /// degree would exceed the ring's packed exponents (including exponents
 /// beyond `u64`), [`Error::Unsupported`] for a constant other than `0, ±1`
 /// raised beyond [`MAX_CONST_EXP`].
-pub fn pow_checked<R: Ring>(
-    ring: &PolyRing<R>,
-    p: &Poly<R::Elem>,
-    e: u64,
-) -> Result<Poly<R::Elem>> {
+pub fn pow_checked<R: Ring>(ring: &PolyRing<R>, p: &Poly<R::Elem>, e: u64) -> Result<Poly<R::Elem>> {
     if e == 0 {
         return Ok(ring.one());
     }
@@ -71,11 +67,7 @@ pub fn pow_checked<R: Ring>(
             return Ok(p.clone());
         }
         if k.is_one(&k.neg(&c)) {
-            return Ok(if e.is_multiple_of(2) {
-                ring.one()
-            } else {
-                p.clone()
-            });
+            return Ok(if e.is_multiple_of(2) { ring.one() } else { p.clone() });
         }
         if e > MAX_CONST_EXP {
             return Err(Error::Unsupported {
@@ -104,11 +96,7 @@ pub fn pow_checked<R: Ring>(
 /// divide `a` (or is zero). Unlike a plain division loop it never forms a
 /// product whose degree in some variable exceeds that of `a`, so it cannot
 /// overflow the packed exponents however the division fails.
-pub fn exact_quotient<F: Field>(
-    ring: &PolyRing<F>,
-    a: &Poly<F::Elem>,
-    b: &Poly<F::Elem>,
-) -> Option<Poly<F::Elem>> {
+pub fn exact_quotient<F: Field>(ring: &PolyRing<F>, a: &Poly<F::Elem>, b: &Poly<F::Elem>) -> Option<Poly<F::Elem>> {
     let (lm, lc) = b.terms.first()?;
     let n = ring.nvars();
     let da: Vec<u32> = (0..n).map(|i| ring.degree_in(a, i).unwrap_or(0)).collect();
@@ -133,9 +121,7 @@ pub fn exact_quotient<F: Field>(
             return None;
         }
         let qc = k.mul(c, &inv);
-        let t = Poly {
-            terms: vec![(qm, qc.clone())],
-        };
+        let t = Poly { terms: vec![(qm, qc.clone())] };
         p = ring.sub(&p, &super::mul::mul_unchecked(ring, &t, b));
         q.push((qm, qc));
     }
@@ -173,16 +159,10 @@ impl<F: RationalField> RatFuncField<F> {
         let k = r.coeff();
         if let Some(c) = r.as_constant(&den) {
             let inv = k.inv(&c)?;
-            return Ok(RatFunc {
-                num: r.scale(&num, &inv),
-                den: r.one(),
-            });
+            return Ok(RatFunc { num: r.scale(&num, &inv), den: r.one() });
         }
         if let Some(q) = exact_quotient(r, &num, &den) {
-            return Ok(RatFunc {
-                num: q,
-                den: r.one(),
-            });
+            return Ok(RatFunc { num: q, den: r.one() });
         }
         let (num, den) = match exact_quotient(r, &den, &num) {
             Some(q) => (r.one(), q),
@@ -194,17 +174,10 @@ impl<F: RationalField> RatFuncField<F> {
             c = k.neg(&c);
         }
         let inv = k.inv(&c)?;
-        Ok(RatFunc {
-            num: r.scale(&num, &inv),
-            den: r.scale(&den, &inv),
-        })
+        Ok(RatFunc { num: r.scale(&num, &inv), den: r.scale(&den, &inv) })
     }
     /// Divide `num` and `den` by the largest monomial dividing both.
-    fn strip_monomial(
-        &self,
-        num: Poly<F::Elem>,
-        den: Poly<F::Elem>,
-    ) -> (Poly<F::Elem>, Poly<F::Elem>) {
+    fn strip_monomial(&self, num: Poly<F::Elem>, den: Poly<F::Elem>) -> (Poly<F::Elem>, Poly<F::Elem>) {
         let r = &self.ring;
         let mut g: Vec<u32> = r.exps(num.terms[0].0);
         for (m, _) in num.terms.iter().chain(den.terms.iter()) {
@@ -216,13 +189,8 @@ impl<F: RationalField> RatFuncField<F> {
             return (num, den);
         }
         let gm = r.layout().pack(&g);
-        let shift = |p: Poly<F::Elem>| Poly {
-            terms: p
-                .terms
-                .into_iter()
-                .map(|(m, c)| (Mono(m.0 - gm.0), c))
-                .collect(),
-        };
+        let shift =
+            |p: Poly<F::Elem>| Poly { terms: p.terms.into_iter().map(|(m, c)| (Mono(m.0 - gm.0), c)).collect() };
         (shift(num), shift(den))
     }
     /// Whether `a` is in normal form (the invariant of [`RatFunc`]).
@@ -239,10 +207,7 @@ impl<F: RationalField> RatFuncField<F> {
     }
     /// The rational function 0.
     pub fn zero(&self) -> RatFunc<F::Elem> {
-        RatFunc {
-            num: Poly::zero(),
-            den: self.ring.one(),
-        }
+        RatFunc { num: Poly::zero(), den: self.ring.one() }
     }
     /// The rational function 1.
     pub fn one(&self) -> RatFunc<F::Elem> {
@@ -250,10 +215,7 @@ impl<F: RationalField> RatFuncField<F> {
     }
     /// A polynomial as a rational function with denominator 1.
     pub fn from_poly(&self, p: Poly<F::Elem>) -> RatFunc<F::Elem> {
-        RatFunc {
-            num: p,
-            den: self.ring.one(),
-        }
+        RatFunc { num: p, den: self.ring.one() }
     }
     /// The constant `c`.
     pub fn constant(&self, c: F::Elem) -> RatFunc<F::Elem> {
@@ -307,25 +269,19 @@ impl<F: RationalField> RatFuncField<F> {
     /// `a + b`. Panics on exponent overflow (a caller bug, as for
     /// [`PolyRing`] products; see [`RatFuncField::try_add`]).
     pub fn add(&self, a: &RatFunc<F::Elem>, b: &RatFunc<F::Elem>) -> RatFunc<F::Elem> {
-        self.try_add(a, b)
-            .unwrap_or_else(|e| panic!("rational function sum: {e} (use try_add)"))
+        self.try_add(a, b).unwrap_or_else(|e| panic!("rational function sum: {e} (use try_add)"))
     }
     /// `a - b`. Panics on exponent overflow (see [`RatFuncField::try_sub`]).
     pub fn sub(&self, a: &RatFunc<F::Elem>, b: &RatFunc<F::Elem>) -> RatFunc<F::Elem> {
-        self.try_sub(a, b)
-            .unwrap_or_else(|e| panic!("rational function difference: {e} (use try_sub)"))
+        self.try_sub(a, b).unwrap_or_else(|e| panic!("rational function difference: {e} (use try_sub)"))
     }
     /// `a * b`. Panics on exponent overflow (see [`RatFuncField::try_mul`]).
     pub fn mul(&self, a: &RatFunc<F::Elem>, b: &RatFunc<F::Elem>) -> RatFunc<F::Elem> {
-        self.try_mul(a, b)
-            .unwrap_or_else(|e| panic!("rational function product: {e} (use try_mul)"))
+        self.try_mul(a, b).unwrap_or_else(|e| panic!("rational function product: {e} (use try_mul)"))
     }
     /// `-a` (stays in normal form).
     pub fn neg(&self, a: &RatFunc<F::Elem>) -> RatFunc<F::Elem> {
-        RatFunc {
-            num: self.ring.neg(&a.num),
-            den: a.den.clone(),
-        }
+        RatFunc { num: self.ring.neg(&a.num), den: a.den.clone() }
     }
     /// `1 / a`, or [`Error::DivisionByZero`] for `a = 0`.
     pub fn inv(&self, a: &RatFunc<F::Elem>) -> Result<RatFunc<F::Elem>> {
@@ -381,11 +337,7 @@ impl<F: RationalField> RatFuncField<F> {
         if r.is_one(&a.den) {
             return num;
         }
-        let num = if a.num.nterms() > 1 {
-            format!("({num})")
-        } else {
-            num
-        };
+        let num = if a.num.nterms() > 1 { format!("({num})") } else { num };
         let den = super::print::to_text(r, &a.den);
         let single_var = matches!(a.den.terms(), [(m, c)]
             if r.coeff().is_one(c) && (0..r.nvars()).filter(|&i| r.exp(*m, i) > 0).count() == 1);

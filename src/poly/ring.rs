@@ -69,22 +69,14 @@ impl<R: Ring> PolyRing<R> {
     /// [`MAX_VARS`] variables, a repeated name or an invalid name.
     pub fn new(coeff: R, vars: &[&str], order: Order) -> Result<Self> {
         if vars.len() > MAX_VARS {
-            return Err(Error::TooManyVariables {
-                requested: vars.len(),
-                max: MAX_VARS,
-            });
+            return Err(Error::TooManyVariables { requested: vars.len(), max: MAX_VARS });
         }
         for (i, v) in vars.iter().enumerate() {
             if !is_valid_var_name(v) {
-                return Err(Error::Parse {
-                    at: 1,
-                    expected: format!("a variable name, not `{v}`"),
-                });
+                return Err(Error::Parse { at: 1, expected: format!("a variable name, not `{v}`") });
             }
             if vars[..i].contains(v) {
-                return Err(Error::DuplicateVariable {
-                    name: v.to_string(),
-                });
+                return Err(Error::DuplicateVariable { name: v.to_string() });
             }
         }
         Ok(PolyRing {
@@ -113,10 +105,7 @@ impl<R: Ring> PolyRing<R> {
     /// The same variables and coefficients under another order (the
     /// polynomials must be re-sorted with [`PolyRing::convert`]).
     pub fn with_order(&self, order: Order) -> Self {
-        PolyRing {
-            order,
-            ..self.clone()
-        }
+        PolyRing { order, ..self.clone() }
     }
     pub(crate) fn layout(&self) -> Layout {
         self.layout
@@ -131,9 +120,7 @@ impl<R: Ring> PolyRing<R> {
     }
     /// The variable called `name` as a polynomial.
     pub fn var(&self, name: &str) -> Result<Poly<R::Elem>> {
-        let i = self.var_index(name).ok_or_else(|| Error::UnknownVariable {
-            name: name.to_string(),
-        })?;
+        let i = self.var_index(name).ok_or_else(|| Error::UnknownVariable { name: name.to_string() })?;
         Ok(self.gen(i))
     }
     /// The `i`-th variable as a polynomial. Panics if `i >= nvars()`
@@ -142,18 +129,14 @@ impl<R: Ring> PolyRing<R> {
         assert!(i < self.nvars(), "variable index {i} out of range");
         let mut e = vec![0; self.nvars()];
         e[i] = 1;
-        Poly {
-            terms: vec![(self.layout.pack(&e), self.coeff.one())],
-        }
+        Poly { terms: vec![(self.layout.pack(&e), self.coeff.one())] }
     }
     /// The constant polynomial `c`.
     pub fn constant(&self, c: R::Elem) -> Poly<R::Elem> {
         if self.coeff.is_zero(&c) {
             Poly::zero()
         } else {
-            Poly {
-                terms: vec![(Mono(0), c)],
-            }
+            Poly { terms: vec![(Mono(0), c)] }
         }
     }
     /// The constant polynomial `n`.
@@ -177,11 +160,7 @@ impl<R: Ring> PolyRing<R> {
         Ok(self.layout.pack(exps))
     }
     fn overflow(&self, i: usize, degree: u64) -> Error {
-        Error::ExponentOverflow {
-            var: self.vars[i].clone(),
-            degree,
-            max: self.max_exp(),
-        }
+        Error::ExponentOverflow { var: self.vars[i].clone(), degree, max: self.max_exp() }
     }
     /// The exponent vector of a monomial of this ring.
     pub fn exps(&self, m: Mono) -> Vec<u32> {
@@ -198,10 +177,7 @@ impl<R: Ring> PolyRing<R> {
     /// Build a polynomial from arbitrary terms (any order, repeats and zero
     /// coefficients allowed): the canonical form of their sum.
     pub fn from_terms(&self, terms: Vec<(Vec<u32>, R::Elem)>) -> Result<Poly<R::Elem>> {
-        let packed = terms
-            .into_iter()
-            .map(|(e, c)| Ok((self.mono(&e)?, c)))
-            .collect::<Result<Vec<_>>>()?;
+        let packed = terms.into_iter().map(|(e, c)| Ok((self.mono(&e)?, c))).collect::<Result<Vec<_>>>()?;
         Ok(self.from_packed(packed))
     }
     /// The canonical form of a sum of packed terms.
@@ -220,12 +196,8 @@ impl<R: Ring> PolyRing<R> {
     /// Whether `p` is in canonical form (the invariant of [`Poly`]).
     pub fn is_valid(&self, p: &Poly<R::Elem>) -> bool {
         p.terms.iter().all(|(m, c)| {
-            !self.coeff.is_zero(c)
-                && (0..self.nvars()).all(|i| self.layout.exp(*m, i) as u64 <= self.max_exp())
-        }) && p
-            .terms
-            .windows(2)
-            .all(|w| self.cmp_mono(w[0].0, w[1].0) == std::cmp::Ordering::Greater)
+            !self.coeff.is_zero(c) && (0..self.nvars()).all(|i| self.layout.exp(*m, i) as u64 <= self.max_exp())
+        }) && p.terms.windows(2).all(|w| self.cmp_mono(w[0].0, w[1].0) == std::cmp::Ordering::Greater)
             && p.terms.iter().all(|(m, _)| {
                 // No bits outside the used fields.
                 let used = self.layout.bits as usize * self.nvars();
@@ -245,10 +217,7 @@ impl<R: Ring> PolyRing<R> {
     }
     /// The leading coefficient, or zero for the zero polynomial.
     pub fn leading_coeff(&self, p: &Poly<R::Elem>) -> R::Elem {
-        p.terms
-            .first()
-            .map(|(_, c)| c.clone())
-            .unwrap_or_else(|| self.coeff.zero())
+        p.terms.first().map(|(_, c)| c.clone()).unwrap_or_else(|| self.coeff.zero())
     }
     /// Total degree; `None` for the zero polynomial.
     pub fn degree(&self, p: &Poly<R::Elem>) -> Option<u64> {
@@ -275,12 +244,8 @@ impl<R: Ring> PolyRing<R> {
         if self.coeff.is_zero(c) {
             return Poly::zero();
         }
-        let terms = p
-            .terms
-            .iter()
-            .map(|(m, a)| (*m, self.coeff.mul(a, c)))
-            .filter(|(_, a)| !self.coeff.is_zero(a))
-            .collect();
+        let terms =
+            p.terms.iter().map(|(m, a)| (*m, self.coeff.mul(a, c))).filter(|(_, a)| !self.coeff.is_zero(a)).collect();
         Poly { terms }
     }
     /// Merge two canonical term lists, combining with `op` on common
@@ -327,8 +292,7 @@ impl<R: Ring> PolyRing<R> {
             return Ok(());
         }
         for i in 0..self.nvars() {
-            let d =
-                self.degree_in(a, i).unwrap_or(0) as u64 + self.degree_in(b, i).unwrap_or(0) as u64;
+            let d = self.degree_in(a, i).unwrap_or(0) as u64 + self.degree_in(b, i).unwrap_or(0) as u64;
             if d > self.max_exp() {
                 return Err(self.overflow(i, d));
             }
@@ -352,10 +316,7 @@ impl<R: Ring> PolyRing<R> {
     }
     /// Collect terms given as (monomial, coefficient) in any order.
     pub(crate) fn collect_hash(&self, acc: HashMap<Mono, R::Elem>) -> Poly<R::Elem> {
-        let mut terms: Vec<_> = acc
-            .into_iter()
-            .filter(|(_, c)| !self.coeff.is_zero(c))
-            .collect();
+        let mut terms: Vec<_> = acc.into_iter().filter(|(_, c)| !self.coeff.is_zero(c)).collect();
         terms.sort_by(|a, b| self.cmp_mono(b.0, a.0));
         Poly { terms }
     }
@@ -386,13 +347,7 @@ impl<R: Ring> Ring for PolyRing<R> {
         self.merge(a, b, |x, y| self.coeff.sub(x, y), |y| self.coeff.neg(y))
     }
     fn neg(&self, a: &Self::Elem) -> Self::Elem {
-        Poly {
-            terms: a
-                .terms
-                .iter()
-                .map(|(m, c)| (*m, self.coeff.neg(c)))
-                .collect(),
-        }
+        Poly { terms: a.terms.iter().map(|(m, c)| (*m, self.coeff.neg(c))).collect() }
     }
     /// The product. Panics on exponent overflow (a caller bug: callers with
     /// untrusted degrees use [`PolyRing::try_mul`]).
@@ -414,8 +369,7 @@ impl<R: Ring> Ring for PolyRing<R> {
         super::div::exact_div(self, a, b)
     }
     fn to_small_int(&self, a: &Self::Elem) -> Option<i64> {
-        self.as_constant(a)
-            .and_then(|c| self.coeff.to_small_int(&c))
+        self.as_constant(a).and_then(|c| self.coeff.to_small_int(&c))
     }
     fn fmt_elem(&self, a: &Self::Elem) -> String {
         super::print::to_text(self, a)
@@ -424,13 +378,9 @@ impl<R: Ring> Ring for PolyRing<R> {
         super::print::to_latex(self, a)
     }
     fn is_atomic(&self, a: &Self::Elem) -> bool {
-        a.terms.len() <= 1
-            && self.is_constant(a)
-            && a.terms.iter().all(|(_, c)| self.coeff.is_atomic(c))
+        a.terms.len() <= 1 && self.is_constant(a) && a.terms.iter().all(|(_, c)| self.coeff.is_atomic(c))
     }
     fn is_negative_display(&self, a: &Self::Elem) -> bool {
-        a.terms
-            .first()
-            .is_some_and(|(_, c)| self.coeff.is_negative_display(c))
+        a.terms.first().is_some_and(|(_, c)| self.coeff.is_negative_display(c))
     }
 }

@@ -62,10 +62,7 @@ pub fn all_claims() -> Vec<Claim> {
 /// accepted), or [`Error::UnknownClaim`].
 pub fn claim(id: &str) -> Result<Claim> {
     let norm = normalize_id(id).ok_or_else(|| Error::UnknownClaim { id: id.to_string() })?;
-    all_claims()
-        .into_iter()
-        .find(|c| c.id == norm)
-        .ok_or_else(|| Error::UnknownClaim { id: id.to_string() })
+    all_claims().into_iter().find(|c| c.id == norm).ok_or_else(|| Error::UnknownClaim { id: id.to_string() })
 }
 
 /// `c3` → `C03`; `None` if not of the form `C<number>`.

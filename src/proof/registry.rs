@@ -15,7 +15,8 @@ pub fn families() -> Vec<Family> {
         },
         Family {
             name: "closed-forms",
-            description: "Chen's closed forms proved identically; Eq. (13) derived; Eq. (18) per direction; motion properties",
+            description:
+                "Chen's closed forms proved identically; Eq. (13) derived; Eq. (18) per direction; motion properties",
             claims: &["C04", "C05", "C06", "C07", "C08", "C09", "C10", "C11", "C12"],
             run: families::closed_forms::run,
         },

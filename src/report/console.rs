@@ -44,11 +44,7 @@ pub fn run_and_print(families: &[Family], opts: &VerifyOptions) -> (VerifyReport
     let text = match opts.format {
         Format::Json if opts.no_timings => json::to_json_untimed(&report),
         Format::Json => json::to_json(&report),
-        Format::Text => format!(
-            "{}\n{}",
-            table::verdict_table(&report, !opts.no_timings),
-            table::findings(&report)
-        ),
+        Format::Text => format!("{}\n{}", table::verdict_table(&report, !opts.no_timings), table::findings(&report)),
     };
     let _ = writeln!(out, "{text}");
     let code = report.exit_code(opts.strict);
@@ -106,11 +102,7 @@ fn run_family_only(f: &Family, opts: &VerifyOptions) -> (VerifyReport, i32) {
     let text = match opts.format {
         Format::Json if opts.no_timings => json::to_json_untimed(&report),
         Format::Json => json::to_json(&report),
-        Format::Text => format!(
-            "{}\n{}",
-            table::verdict_table(&report, !opts.no_timings),
-            table::findings(&report)
-        ),
+        Format::Text => format!("{}\n{}", table::verdict_table(&report, !opts.no_timings), table::findings(&report)),
     };
     let _ = writeln!(std::io::stdout().lock(), "{text}");
     let code = if report.all_checked() && report.claims.len() == f.claims.len() { 0 } else { 1 };

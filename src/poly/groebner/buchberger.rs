@@ -49,10 +49,7 @@ struct State<'a, F: Field> {
 /// default [`Options`] (sugar, all criteria, no budget). Zero generators
 /// are ignored; no generators (or only zeros) give the empty basis of the
 /// zero ideal; the unit ideal gives `[1]`. Errors on exponent overflow.
-pub fn groebner<F: Field>(
-    ring: &PolyRing<F>,
-    gens: &[Poly<F::Elem>],
-) -> Result<Vec<Poly<F::Elem>>> {
+pub fn groebner<F: Field>(ring: &PolyRing<F>, gens: &[Poly<F::Elem>]) -> Result<Vec<Poly<F::Elem>>> {
     groebner_with(ring, gens, &Options::default())
 }
 
@@ -64,14 +61,8 @@ pub fn groebner_with<F: Field>(
     gens: &[Poly<F::Elem>],
     opts: &Options,
 ) -> Result<Vec<Poly<F::Elem>>> {
-    let mut st = State {
-        ring,
-        opts,
-        elems: Vec::new(),
-        active: Vec::new(),
-        pairs: Vec::new(),
-        meter: Meter::new(&opts.budget),
-    };
+    let mut st =
+        State { ring, opts, elems: Vec::new(), active: Vec::new(), pairs: Vec::new(), meter: Meter::new(&opts.budget) };
     // Inputs by ascending leading monomial, each reduced by the basis so far.
     let mut inputs: Vec<&Poly<F::Elem>> = gens.iter().filter(|g| !g.is_zero()).collect();
     inputs.sort_by(|a, b| ring.cmp_mono(a.terms[0].0, b.terms[0].0));
@@ -96,12 +87,7 @@ pub fn groebner_with<F: Field>(
 
 impl<F: Field> State<'_, F> {
     fn active_refs(&self) -> Vec<&Reducer<F::Elem>> {
-        self.elems
-            .iter()
-            .zip(&self.active)
-            .filter(|(_, a)| **a)
-            .map(|(e, _)| e)
-            .collect()
+        self.elems.iter().zip(&self.active).filter(|(_, a)| **a).map(|(e, _)| e).collect()
     }
 
     fn reduce_full(&self, f: Vec<(Mono, F::Elem)>, sugar: &mut u64) -> Result<Poly<F::Elem>> {
@@ -121,8 +107,7 @@ impl<F: Field> State<'_, F> {
         let h = monic(self.ring, &h);
         let r = Reducer::new(self.ring, h, sugar);
         self.update(r);
-        self.meter
-            .basis(self.active.iter().filter(|a| **a).count())?;
+        self.meter.basis(self.active.iter().filter(|a| **a).count())?;
         Ok(false)
     }
 
@@ -137,21 +122,11 @@ impl<F: Field> State<'_, F> {
         let new_pair = |g: &Reducer<F::Elem>, gi: usize| {
             let lcm = mono_lcm(&lay, g.lm, lh);
             let dl = lay.degree(lcm);
-            Pair {
-                i: gi,
-                j: t,
-                lcm,
-                sugar: (g.sugar + dl - g.lm_deg).max(sh + dl - dh),
-            }
+            Pair { i: gi, j: t, lcm, sugar: (g.sugar + dl - g.lm_deg).max(sh + dl - dh) }
         };
         let cands: Vec<(Pair, bool)> = (0..t)
             .filter(|&i| self.active[i])
-            .map(|i| {
-                (
-                    new_pair(&self.elems[i], i),
-                    super::coprime(&lay, self.elems[i].lm, lh),
-                )
-            })
+            .map(|i| (new_pair(&self.elems[i], i), super::coprime(&lay, self.elems[i].lm, lh)))
             .collect();
         if !self.opts.criteria {
             self.pairs.extend(cands.into_iter().map(|(p, _)| p));
@@ -164,20 +139,13 @@ impl<F: Field> State<'_, F> {
         // dividing its lcm. Equal lcms: the first kept wins.
         let mut kept: Vec<(Pair, bool)> = Vec::new();
         for (idx, &(p, cop)) in cands.iter().enumerate() {
-            let dominated = cands[idx + 1..]
-                .iter()
-                .chain(kept.iter())
-                .any(|(q, _)| lay.divides(q.lcm, p.lcm));
+            let dominated = cands[idx + 1..].iter().chain(kept.iter()).any(|(q, _)| lay.divides(q.lcm, p.lcm));
             if cop || !dominated {
                 kept.push((p, cop));
             }
         }
         // Product criterion on the survivors.
-        let new: Vec<Pair> = kept
-            .into_iter()
-            .filter(|(_, cop)| !cop)
-            .map(|(p, _)| p)
-            .collect();
+        let new: Vec<Pair> = kept.into_iter().filter(|(_, cop)| !cop).map(|(p, _)| p).collect();
         // B_k: drop old pairs (i, j) with lm(h) | lcm(i, j) and both
         // lcm(i, h), lcm(j, h) different from lcm(i, j).
         let elems = &self.elems;
@@ -205,9 +173,7 @@ impl<F: Field> State<'_, F> {
         }
         let ring = self.ring;
         let key = |a: &Pair, b: &Pair| -> Ordering {
-            let by_lcm = ring
-                .cmp_mono(a.lcm, b.lcm)
-                .then((a.j, a.i).cmp(&(b.j, b.i)));
+            let by_lcm = ring.cmp_mono(a.lcm, b.lcm).then((a.j, a.i).cmp(&(b.j, b.i)));
             match self.opts.selection {
                 Selection::Sugar => a.sugar.cmp(&b.sugar).then(by_lcm),
                 Selection::Normal => by_lcm,
@@ -229,23 +195,12 @@ impl<F: Field> State<'_, F> {
         act.sort_by(|a, b| self.ring.cmp_mono(b.lm, a.lm));
         let mut out = Vec::with_capacity(act.len());
         for (i, g) in act.iter().enumerate() {
-            let others: Vec<&Reducer<F::Elem>> = act
-                .iter()
-                .enumerate()
-                .filter(|(j, _)| *j != i)
-                .map(|(_, r)| *r)
-                .collect();
+            let others: Vec<&Reducer<F::Elem>> =
+                act.iter().enumerate().filter(|(j, _)| *j != i).map(|(_, r)| *r).collect();
             let mut sugar = 0;
             // The leading monomial is divisible by no other one, so only the
             // tail changes; the result stays monic.
-            let tail = reduce(
-                self.ring,
-                g.poly.terms[1..].to_vec(),
-                &others,
-                true,
-                &mut sugar,
-                &self.meter,
-            )?;
+            let tail = reduce(self.ring, g.poly.terms[1..].to_vec(), &others, true, &mut sugar, &self.meter)?;
             let mut terms = Vec::with_capacity(tail.terms.len() + 1);
             terms.push(g.poly.terms[0].clone());
             terms.extend(tail.terms);

@@ -51,31 +51,19 @@ impl Budget {
     }
     /// This budget with at most `n` critical pairs reduced.
     pub fn with_max_pairs(self, n: u64) -> Budget {
-        Budget {
-            max_pairs: Some(n),
-            ..self
-        }
+        Budget { max_pairs: Some(n), ..self }
     }
     /// This budget with at most `n` polynomials in the basis.
     pub fn with_max_basis(self, n: u64) -> Budget {
-        Budget {
-            max_basis: Some(n),
-            ..self
-        }
+        Budget { max_basis: Some(n), ..self }
     }
     /// This budget with at most `n` terms in any intermediate polynomial.
     pub fn with_max_terms(self, n: u64) -> Budget {
-        Budget {
-            max_terms: Some(n),
-            ..self
-        }
+        Budget { max_terms: Some(n), ..self }
     }
     /// This budget with a wall-clock limit.
     pub fn with_time_limit(self, d: Duration) -> Budget {
-        Budget {
-            time_limit: Some(d),
-            ..self
-        }
+        Budget { time_limit: Some(d), ..self }
     }
 }
 
@@ -89,47 +77,33 @@ pub(crate) struct Meter {
 
 impl Meter {
     pub(crate) fn new(budget: &Budget) -> Meter {
-        Meter {
-            budget: budget.clone(),
-            start: Instant::now(),
-            pairs: 0,
-        }
+        Meter { budget: budget.clone(), start: Instant::now(), pairs: 0 }
     }
     /// Count one more critical pair.
     pub(crate) fn pair(&mut self) -> Result<()> {
         self.pairs += 1;
         match self.budget.max_pairs {
-            Some(l) if self.pairs > l => Err(Error::BudgetExceeded {
-                what: BudgetKind::Pairs,
-                limit: l,
-            }),
+            Some(l) if self.pairs > l => Err(Error::BudgetExceeded { what: BudgetKind::Pairs, limit: l }),
             _ => self.time(),
         }
     }
     pub(crate) fn basis(&self, size: usize) -> Result<()> {
         match self.budget.max_basis {
-            Some(l) if size as u64 > l => Err(Error::BudgetExceeded {
-                what: BudgetKind::BasisSize,
-                limit: l,
-            }),
+            Some(l) if size as u64 > l => Err(Error::BudgetExceeded { what: BudgetKind::BasisSize, limit: l }),
             _ => Ok(()),
         }
     }
     pub(crate) fn terms(&self, n: usize) -> Result<()> {
         match self.budget.max_terms {
-            Some(l) if n as u64 > l => Err(Error::BudgetExceeded {
-                what: BudgetKind::Terms,
-                limit: l,
-            }),
+            Some(l) if n as u64 > l => Err(Error::BudgetExceeded { what: BudgetKind::Terms, limit: l }),
             _ => Ok(()),
         }
     }
     pub(crate) fn time(&self) -> Result<()> {
         match self.budget.time_limit {
-            Some(d) if self.start.elapsed() > d => Err(Error::BudgetExceeded {
-                what: BudgetKind::Time,
-                limit: d.as_millis() as u64,
-            }),
+            Some(d) if self.start.elapsed() > d => {
+                Err(Error::BudgetExceeded { what: BudgetKind::Time, limit: d.as_millis() as u64 })
+            }
             _ => Ok(()),
         }
     }
@@ -161,29 +135,20 @@ pub struct Options {
 
 impl Default for Options {
     fn default() -> Self {
-        Options {
-            selection: Selection::Sugar,
-            criteria: true,
-            budget: Budget::unlimited(),
-        }
+        Options { selection: Selection::Sugar, criteria: true, budget: Budget::unlimited() }
     }
 }
 
 impl Options {
     /// The default options with the given budget.
     pub fn with_budget(budget: Budget) -> Options {
-        Options {
-            budget,
-            ..Options::default()
-        }
+        Options { budget, ..Options::default() }
     }
 }
 
 /// Least common multiple of two monomials.
 pub(crate) fn mono_lcm(lay: &Layout, a: Mono, b: Mono) -> Mono {
-    let e: Vec<u32> = (0..lay.n)
-        .map(|i| lay.exp(a, i).max(lay.exp(b, i)))
-        .collect();
+    let e: Vec<u32> = (0..lay.n).map(|i| lay.exp(a, i).max(lay.exp(b, i))).collect();
     lay.pack(&e)
 }
 
@@ -206,23 +171,11 @@ pub(crate) struct Reducer<E> {
 
 impl<E: Clone> Reducer<E> {
     /// Prepare a monic nonzero polynomial with the given sugar.
-    pub(crate) fn new<R: Ring<Elem = E>>(
-        ring: &PolyRing<R>,
-        poly: Poly<E>,
-        sugar: u64,
-    ) -> Reducer<E> {
+    pub(crate) fn new<R: Ring<Elem = E>>(ring: &PolyRing<R>, poly: Poly<E>, sugar: u64) -> Reducer<E> {
         let lay = ring.layout();
         let lm = poly.terms[0].0;
-        let max_exp = (0..lay.n)
-            .map(|i| ring.degree_in(&poly, i).unwrap_or(0))
-            .collect();
-        Reducer {
-            lm,
-            lm_deg: lay.degree(lm),
-            max_exp,
-            poly,
-            sugar,
-        }
+        let max_exp = (0..lay.n).map(|i| ring.degree_in(&poly, i).unwrap_or(0)).collect();
+        Reducer { lm, lm_deg: lay.degree(lm), max_exp, poly, sugar }
     }
 }
 
@@ -232,30 +185,19 @@ pub(crate) fn monic<F: Field>(ring: &PolyRing<F>, p: &Poly<F::Elem>) -> Poly<F::
         None => Poly::zero(),
         Some((_, c)) if ring.coeff().is_one(c) => p.clone(),
         Some((_, c)) => {
-            let inv = ring
-                .coeff()
-                .inv(c)
-                .expect("leading coefficient of a canonical polynomial is nonzero");
+            let inv = ring.coeff().inv(c).expect("leading coefficient of a canonical polynomial is nonzero");
             ring.scale(p, &inv)
         }
     }
 }
 
 /// Check that `t * g` cannot overflow an exponent field.
-pub(crate) fn check_shift<R: Ring>(
-    ring: &PolyRing<R>,
-    t: Mono,
-    g: &Reducer<R::Elem>,
-) -> Result<()> {
+pub(crate) fn check_shift<R: Ring>(ring: &PolyRing<R>, t: Mono, g: &Reducer<R::Elem>) -> Result<()> {
     let lay = ring.layout();
     for (i, &m) in g.max_exp.iter().enumerate() {
         let d = lay.exp(t, i) as u64 + m as u64;
         if d > lay.max_exp() {
-            return Err(Error::ExponentOverflow {
-                var: ring.vars()[i].clone(),
-                degree: d,
-                max: lay.max_exp(),
-            });
+            return Err(Error::ExponentOverflow { var: ring.vars()[i].clone(), degree: d, max: lay.max_exp() });
         }
     }
     Ok(())
@@ -324,9 +266,7 @@ pub(crate) fn reduce<F: Field>(
     while start < p.len() {
         let m = p[start].0;
         let deg = lay.degree(m);
-        let g = reducers
-            .iter()
-            .find(|g| g.lm_deg <= deg && lay.divides(g.lm, m));
+        let g = reducers.iter().find(|g| g.lm_deg <= deg && lay.divides(g.lm, m));
         match g {
             Some(g) => {
                 let t = lay.quotient(m, g.lm);
@@ -359,46 +299,23 @@ pub(crate) fn reduce<F: Field>(
 /// `basis` is a Gröbner basis this is the unique representative of
 /// `f + I`, zero exactly when `f ∈ I`. Zero elements of `basis` are
 /// ignored. Errors only on exponent overflow.
-pub fn normal_form<F: Field>(
-    ring: &PolyRing<F>,
-    f: &Poly<F::Elem>,
-    basis: &[Poly<F::Elem>],
-) -> Result<Poly<F::Elem>> {
-    let reducers: Vec<Reducer<F::Elem>> = basis
-        .iter()
-        .filter(|g| !g.is_zero())
-        .map(|g| Reducer::new(ring, monic(ring, g), 0))
-        .collect();
+pub fn normal_form<F: Field>(ring: &PolyRing<F>, f: &Poly<F::Elem>, basis: &[Poly<F::Elem>]) -> Result<Poly<F::Elem>> {
+    let reducers: Vec<Reducer<F::Elem>> =
+        basis.iter().filter(|g| !g.is_zero()).map(|g| Reducer::new(ring, monic(ring, g), 0)).collect();
     let refs: Vec<&Reducer<F::Elem>> = reducers.iter().collect();
     let mut sugar = 0;
-    reduce(
-        ring,
-        f.terms.clone(),
-        &refs,
-        true,
-        &mut sugar,
-        &Meter::new(&Budget::unlimited()),
-    )
+    reduce(ring, f.terms.clone(), &refs, true, &mut sugar, &Meter::new(&Budget::unlimited()))
 }
 
 /// The S-polynomial `lcm/lt(f) * f - lcm/lt(g) * g` of two nonzero
 /// polynomials, with `lcm` the lcm of their leading monomials; zero when
 /// either is zero. Errors only on exponent overflow.
-pub fn s_polynomial<F: Field>(
-    ring: &PolyRing<F>,
-    f: &Poly<F::Elem>,
-    g: &Poly<F::Elem>,
-) -> Result<Poly<F::Elem>> {
+pub fn s_polynomial<F: Field>(ring: &PolyRing<F>, f: &Poly<F::Elem>, g: &Poly<F::Elem>) -> Result<Poly<F::Elem>> {
     if f.is_zero() || g.is_zero() {
         return Ok(Poly::zero());
     }
-    let (rf, rg) = (
-        Reducer::new(ring, monic(ring, f), 0),
-        Reducer::new(ring, monic(ring, g), 0),
-    );
-    Ok(Poly {
-        terms: spoly_terms(ring, &rf, &rg)?,
-    })
+    let (rf, rg) = (Reducer::new(ring, monic(ring, f), 0), Reducer::new(ring, monic(ring, g), 0));
+    Ok(Poly { terms: spoly_terms(ring, &rf, &rg)? })
 }
 
 /// Terms of the S-polynomial of two monic reducers.
@@ -413,17 +330,8 @@ pub(crate) fn spoly_terms<F: Field>(
     check_shift(ring, tf, f)?;
     check_shift(ring, tg, g)?;
     let k = ring.coeff();
-    let shifted: Vec<_> = f.poly.terms[1..]
-        .iter()
-        .map(|(m, c)| (Mono(m.0 + tf.0), c.clone()))
-        .collect();
-    Ok(sub_shifted(
-        ring,
-        &shifted,
-        &k.one(),
-        tg,
-        &g.poly.terms[1..],
-    ))
+    let shifted: Vec<_> = f.poly.terms[1..].iter().map(|(m, c)| (Mono(m.0 + tf.0), c.clone())).collect();
+    Ok(sub_shifted(ring, &shifted, &k.one(), tg, &g.poly.terms[1..]))
 }
 
 /// Whether `basis` is a Gröbner basis of the ideal it generates: every
@@ -451,20 +359,12 @@ pub fn is_groebner<F: Field>(ring: &PolyRing<F>, basis: &[Poly<F::Elem>]) -> Res
 pub fn is_reduced<F: Field>(ring: &PolyRing<F>, basis: &[Poly<F::Elem>]) -> bool {
     let lay = ring.layout();
     let k = ring.coeff();
-    if basis
-        .iter()
-        .any(|g| g.is_zero() || !k.is_one(&g.terms[0].1) || !ring.is_valid(g))
-    {
+    if basis.iter().any(|g| g.is_zero() || !k.is_one(&g.terms[0].1) || !ring.is_valid(g)) {
         return false;
     }
-    let sorted = basis
-        .windows(2)
-        .all(|w| ring.cmp_mono(w[0].terms[0].0, w[1].terms[0].0) == Ordering::Greater);
+    let sorted = basis.windows(2).all(|w| ring.cmp_mono(w[0].terms[0].0, w[1].terms[0].0) == Ordering::Greater);
     let inter = basis.iter().enumerate().all(|(i, g)| {
-        basis
-            .iter()
-            .enumerate()
-            .all(|(j, h)| i == j || g.terms.iter().all(|(m, _)| !lay.divides(h.terms[0].0, *m)))
+        basis.iter().enumerate().all(|(j, h)| i == j || g.terms.iter().all(|(m, _)| !lay.divides(h.terms[0].0, *m)))
     });
     sorted && inter
 }

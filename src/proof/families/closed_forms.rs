@@ -17,7 +17,14 @@ use crate::proof::family::{FamilyOutcome, Formula};
 use crate::proof::verdict::{decide, ClaimResult, Exactness, Obligation, Verdict};
 use std::time::Instant;
 
-fn claim(id: &str, verdict: Verdict, method: &str, start: Instant, finding: String, obligations: Vec<Obligation>) -> ClaimResult {
+fn claim(
+    id: &str,
+    verdict: Verdict,
+    method: &str,
+    start: Instant,
+    finding: String,
+    obligations: Vec<Obligation>,
+) -> ClaimResult {
     ClaimResult {
         id: id.into(),
         verdict,
@@ -31,7 +38,10 @@ fn claim(id: &str, verdict: Verdict, method: &str, start: Instant, finding: Stri
 
 /// "All twelve residuals of `proof` vanish identically."
 fn proves<E>(proof: &MotionProof<E>) -> Obligation {
-    Obligation::new(format!("{}: all {} residual numerators are the zero polynomial", proof.motion, proof.checks.len()), proof.holds() && proof.checks.len() == 12)
+    Obligation::new(
+        format!("{}: all {} residual numerators are the zero polynomial", proof.motion, proof.checks.len()),
+        proof.holds() && proof.checks.len() == 12,
+    )
 }
 
 /// "`proof` fails, with an exact witness" (a negative control).
@@ -46,7 +56,8 @@ fn rejects<E>(what: &str, proof: &MotionProof<E>) -> Obligation {
 }
 
 fn vec_text<Q: RationalField>(r: &PolyRing<Q>, num: &[Poly<Q::Elem>; 3], den: &Poly<Q::Elem>) -> (String, String) {
-    let t = format!("({}, {}, {}) / ({})", r.fmt_elem(&num[0]), r.fmt_elem(&num[1]), r.fmt_elem(&num[2]), r.fmt_elem(den));
+    let t =
+        format!("({}, {}, {}) / ({})", r.fmt_elem(&num[0]), r.fmt_elem(&num[1]), r.fmt_elem(&num[2]), r.fmt_elem(den));
     let l = format!(
         "\\frac{{1}}{{{}}}\\left({},\\; {},\\; {}\\right)",
         r.fmt_latex(den),
@@ -81,12 +92,16 @@ fn c08() -> Result<ClaimResult> {
     let start = Instant::now();
     let (k, t, rot) = rotation::xy_trig(QMal)?;
     let ok = rotation::compare_matrix(&k, "Eq. (10)", &rotation::eq10(&k, &t), &rot)?;
-    let mut obligations: Vec<Obligation> = ok.iter().map(|i| Obligation::new(format!("{} equals the quaternion rotation", i.name), i.holds())).collect();
+    let mut obligations: Vec<Obligation> =
+        ok.iter().map(|i| Obligation::new(format!("{} equals the quaternion rotation", i.name), i.holds())).collect();
     let general = rotation::quaternion_identities(QMal)?;
     obligations.extend(general.iter().map(holds::<QMal>));
     let bad = rotation::compare_matrix(&k, "Eq. (10) transposed", &rotation::eq10_transposed(&k, &t), &rot)?;
     let bad_ok = bad.iter().any(|i| !i.holds() && i.witness.is_some());
-    obligations.push(Obligation::new("negative control: the transpose of Eq. (10) (rotation by -θ) is refuted with a witness", bad_ok));
+    obligations.push(Obligation::new(
+        "negative control: the transpose of Eq. (10) (rotation by -θ) is refuted with a witness",
+        bad_ok,
+    ));
     let printed = ok.iter().all(|i| i.holds());
     Ok(claim(
         "C08",
@@ -110,7 +125,8 @@ fn c09(sys: &ConstraintSystem<QMal>, xy: &Motion<QMal>) -> Result<ClaimResult> {
     // Printed assignment (Eq. (12), Section 4.5): T1 = T for yz(1),
     // T2 = Tᵀ for zx(2), T3 = I for xy(3).
     let printed = planes == ["yz", "zx", "xy"];
-    obligations.push(Obligation::new(format!("the axis of T_k R T_kᵀ lies in the plane {:?} for k = 1, 2, 3", planes), true));
+    obligations
+        .push(Obligation::new(format!("the axis of T_k R T_kᵀ lies in the plane {:?} for k = 1, 2, 3", planes), true));
     let m = motions::conjugate(xy, 1);
     let bad = m.with_translation("T1 R T1ᵀ with b not transformed", xy.b_num.clone(), xy.b_den.clone());
     obligations.push(rejects("negative control: T1 R T1ᵀ with the untransformed b", &motions::prove(sys, &bad)?));
@@ -130,7 +146,10 @@ fn c10(sys: &ConstraintSystem<QMal>, formulas: &mut Vec<Formula>) -> Result<Clai
     let mut xy = None;
     for (plane, _) in motions::PLANES {
         let (m, t) = motions::type_i(sys, plane)?;
-        obligations.push(Obligation::new(format!("{}: b solved exactly from the linear coplanarity system, consistent and in lowest terms", m.name), t.consistent() && t.lowest_terms));
+        obligations.push(Obligation::new(
+            format!("{}: b solved exactly from the linear coplanarity system, consistent and in lowest terms", m.name),
+            t.consistent() && t.lowest_terms,
+        ));
         obligations.push(proves(&motions::prove(sys, &m)?));
         let (text, latex) = vec_text(&m.ring, &t.num, &t.den);
         formulas.push(Formula { name: format!("b {} (derived Eq. (13))", m.name), text, latex });
@@ -160,7 +179,10 @@ fn c10(sys: &ConstraintSystem<QMal>, formulas: &mut Vec<Formula>) -> Result<Clai
     ));
     for axis in 0..3 {
         let (m1, t1) = motions::type_1(sys, axis)?;
-        obligations.push(Obligation::new(format!("{}: b vanishes (θi = 0 or θj = 0)", m1.name), t1.num.iter().all(|b| b.is_zero())));
+        obligations.push(Obligation::new(
+            format!("{}: b vanishes (θi = 0 or θj = 0)", m1.name),
+            t1.num.iter().all(|b| b.is_zero()),
+        ));
     }
     for (plane, _) in motions::PLANES {
         for sign in [1, -1] {
@@ -172,13 +194,22 @@ fn c10(sys: &ConstraintSystem<QMal>, formulas: &mut Vec<Formula>) -> Result<Clai
         let mut b = m.b_num.clone();
         b[i] = m.ring.neg(&b[i]);
         let v = m.with_translation(format!("b{} flipped", i + 1), b, m.b_den.clone());
-        obligations.push(rejects(&format!("negative control: type I xy with the sign of b{} flipped", i + 1), &motions::prove(sys, &v)?));
+        obligations.push(rejects(
+            &format!("negative control: type I xy with the sign of b{} flipped", i + 1),
+            &motions::prove(sys, &v)?,
+        ));
     }
     let mut b = m.b_num.clone();
     b[2] = m.ring.scale(&b[2], &QMal.from_ratio(5, 4)?);
-    obligations.push(rejects("negative control: type I xy with b3 scaled by 5/4", &motions::prove(sys, &m.with_translation("b3 perturbed", b, m.b_den.clone()))?));
+    obligations.push(rejects(
+        "negative control: type I xy with b3 scaled by 5/4",
+        &motions::prove(sys, &m.with_translation("b3 perturbed", b, m.b_den.clone()))?,
+    ));
     let texts = translation_texts(QMal)?;
-    obligations.push(Obligation::new("malachite and num derive byte-identical translations", texts == translation_texts(QNum)?));
+    obligations.push(Obligation::new(
+        "malachite and num derive byte-identical translations",
+        texts == translation_texts(QNum)?,
+    ));
     let (bt, _) = vec_text(&m.ring, &t.num, &t.den);
     let derived_ok = obligations.iter().all(|o| o.checked);
     let verdict = decide(Some(matching.len() == 1 && fragment), derived_ok);
@@ -202,7 +233,10 @@ fn c11(sys: &ConstraintSystem<QMal>, formulas: &mut Vec<Formula>) -> Result<Clai
     for e in motions::body_diagonals() {
         let (k, tr, rot) = rotation::type3_trig(QMal, e)?;
         let ids = rotation::compare_matrix(&k, "Eq. (17)", &rotation::eq17(&k, &tr), &rot)?;
-        obligations.push(Obligation::new(format!("e = {e:?}: Eq. (17) equals the quaternion rotation (1, s e), tan(θ/2) = √3 s"), ids.iter().all(|i| i.holds())));
+        obligations.push(Obligation::new(
+            format!("e = {e:?}: Eq. (17) equals the quaternion rotation (1, s e), tan(θ/2) = √3 s"),
+            ids.iter().all(|i| i.holds()),
+        ));
         let (m, t) = motions::type_3(sys, e)?;
         obligations.push(proves(&motions::prove(sys, &m)?));
         let (text, latex) = vec_text(&m.ring, &t.num, &t.den);
@@ -211,10 +245,14 @@ fn c11(sys: &ConstraintSystem<QMal>, formulas: &mut Vec<Formula>) -> Result<Clai
         let printed = equal(&ring, &b18, &t);
         let literal = motions::prove(sys, &m.with_translation("Eq. (18) as read", b18.num.clone(), b18.den.clone()))?;
         let sign = -e.iter().product::<i64>();
-        let corrected = RatVec { num: b18.num.clone().map(|p| ring.scale(&p, &QMal.from_i64(sign))), den: b18.den.clone() };
+        let corrected =
+            RatVec { num: b18.num.clone().map(|p| ring.scale(&p, &QMal.from_i64(sign))), den: b18.den.clone() };
         let corr_ok = equal(&ring, &corrected, &t);
         corrected_all &= corr_ok;
-        obligations.push(Obligation::new(format!("e = {e:?}: the correction −e1e2e3 · 2Le/(3 cos θ) equals the derived b"), corr_ok));
+        obligations.push(Obligation::new(
+            format!("e = {e:?}: the correction −e1e2e3 · 2Le/(3 cos θ) equals the derived b"),
+            corr_ok,
+        ));
         if printed {
             obligations.push(proves(&literal));
             holds_dirs.push(e);
@@ -261,7 +299,10 @@ fn c12() -> Result<ClaimResult> {
         scale: Some(sc.clone()),
     };
     let mut obligations = vec![
-        Obligation::new("with frames scaled by sc (edge a = 2√2·sc), the derived b equals sc·b*(θ)", scales && derived.consistent()),
+        Obligation::new(
+            "with frames scaled by sc (edge a = 2√2·sc), the derived b equals sc·b*(θ)",
+            scales && derived.consistent(),
+        ),
         proves(&motions::prove(&sys, &motion)?),
     ];
     let wrong = Motion { name: "scaled frames, b not scaled".into(), b_den: ring.mul(&sc, &emb(&t.den)?), ..motion };
@@ -305,15 +346,26 @@ fn c04_to_c07(sys: &ConstraintSystem<QMal>) -> Result<Vec<ClaimResult>> {
         let orth = p.orthogonal_pairs();
         // The bisected pairs must give one pair of opposite edges of each frame.
         let opposite = bis.len() == 2 && {
-            let v: Vec<[usize; 4]> = p.pairs.iter().filter(|pp| pp.bisected()).map(|pp| [pp.pair.r, pp.pair.s, pp.pair.t, pp.pair.u]).collect();
+            let v: Vec<[usize; 4]> = p
+                .pairs
+                .iter()
+                .filter(|pp| pp.bisected())
+                .map(|pp| [pp.pair.r, pp.pair.s, pp.pair.t, pp.pair.u])
+                .collect();
             let disjoint = |a: [usize; 2], b: [usize; 2]| a.iter().all(|i| !b.contains(i));
             disjoint([v[0][0], v[0][1]], [v[1][0], v[1][1]]) && disjoint([v[0][2], v[0][3]], [v[1][2], v[1][3]])
         };
         c05 &= opposite && orth.is_empty();
-        obligations.push(Obligation::new(format!("{}: pairs {:?} stay bisected identically (opposite edges of each frame)", m.name, bis), opposite));
+        obligations.push(Obligation::new(
+            format!("{}: pairs {:?} stay bisected identically (opposite edges of each frame)", m.name, bis),
+            opposite,
+        ));
         for pp in &p.pairs {
             if pp.bisected() {
-                obligations.push(refuted::<QMal>(format!("{}: {} is not orthogonal (witness)", m.name, pp.pair.name()), &pp.orthogonal));
+                obligations.push(refuted::<QMal>(
+                    format!("{}: {} is not orthogonal (witness)", m.name, pp.pair.name()),
+                    &pp.orthogonal,
+                ));
             }
         }
         found.push(format!("{}: {:?}", m.name, bis));
@@ -333,8 +385,12 @@ fn c04_to_c07(sys: &ConstraintSystem<QMal>) -> Result<Vec<ClaimResult>> {
             let (pb, qb) = (p.p_bisected_pairs(), p.q_bisected_pairs());
             let ok = orth.len() == 2 && pb.len() == 1 && qb.len() == 1 && !p.centroids_coincide.holds();
             c06 &= ok;
-            obligations.push(Obligation::new(format!("{}: orthogonal {:?}; P edge bisected in {:?}; Q edge bisected in {:?}", m.name, orth, pb, qb), ok));
-            obligations.push(refuted::<QMal>(format!("{}: the centroids separate (witness)", m.name), &p.centroids_coincide));
+            obligations.push(Obligation::new(
+                format!("{}: orthogonal {:?}; P edge bisected in {:?}; Q edge bisected in {:?}", m.name, orth, pb, qb),
+                ok,
+            ));
+            obligations
+                .push(refuted::<QMal>(format!("{}: the centroids separate (witness)", m.name), &p.centroids_coincide));
             found.push(format!("{}: orthogonal {:?}, bisected P edge of {:?}, Q edge of {:?}", m.name, orth, pb, qb));
         }
     }
@@ -347,7 +403,8 @@ fn c04_to_c07(sys: &ConstraintSystem<QMal>) -> Result<Vec<ClaimResult>> {
     for e in motions::body_diagonals() {
         let (m, _) = motions::type_3(sys, e)?;
         let p = properties(&m);
-        let none = p.orthogonal_pairs().is_empty() && p.p_bisected_pairs().is_empty() && p.q_bisected_pairs().is_empty();
+        let none =
+            p.orthogonal_pairs().is_empty() && p.p_bisected_pairs().is_empty() && p.q_bisected_pairs().is_empty();
         c07 &= none && p.b_parallel_axis.holds();
         obligations.push(Obligation::new(format!("{}: no pair stays orthogonal or bisected", m.name), none));
         obligations.push(holds::<QMal>(&p.b_parallel_axis));

@@ -3,13 +3,13 @@
 //! satisfied at BP), from the constraint system derived from the geometry.
 
 use super::timed;
-use std::time::Instant;
 use crate::error::{Error, Result};
 use crate::field::{QMal, QNum, RationalField, Ring};
 use crate::mechanism::constraints::{self, Comparison};
 use crate::poly::parse;
 use crate::proof::family::{FamilyOutcome, Formula};
 use crate::proof::verdict::{decide, ClaimResult, Exactness, Obligation};
+use std::time::Instant;
 
 /// The printed Eqs. (1a)–(1f) as transcribed (EQUATIONS.md, reading).
 pub const EQ1_PRINTED: &str = include_str!("../../../data/eq1_printed.txt");
@@ -23,8 +23,10 @@ pub fn printed_equations<Q: RationalField>(
         .map(str::trim)
         .filter(|l| !l.is_empty() && !l.starts_with('#'))
         .map(|l| {
-            let (label, text) = l.split_once(':').ok_or(Error::Parse { at: 1, expected: "`label: polynomial`".into() })?;
-            let p = parse(ring, text).map_err(|e| Error::Entry { entry: format!("Eq. ({})", label.trim()), error: Box::new(e) })?;
+            let (label, text) =
+                l.split_once(':').ok_or(Error::Parse { at: 1, expected: "`label: polynomial`".into() })?;
+            let p = parse(ring, text)
+                .map_err(|e| Error::Entry { entry: format!("Eq. ({})", label.trim()), error: Box::new(e) })?;
             Ok((label.trim().to_string(), p))
         })
         .collect()
@@ -39,7 +41,12 @@ fn c01_lines<Q: RationalField>(k: Q) -> Result<Vec<String>> {
         .iter()
         .map(|m| match &m.comparison {
             Comparison::Proportional { factor } => {
-                format!("({}) = {} x {}", m.label, sys.ring.coeff().fmt_elem(factor), m.derived.clone().unwrap_or_default())
+                format!(
+                    "({}) = {} x {}",
+                    m.label,
+                    sys.ring.coeff().fmt_elem(factor),
+                    m.derived.clone().unwrap_or_default()
+                )
             }
             Comparison::Differs { difference } => format!("({}) differs by {}", m.label, sys.ring.fmt_elem(difference)),
         })
@@ -65,7 +72,11 @@ fn c01(formulas: &mut Vec<Formula>) -> Result<ClaimResult> {
         let prop = matches!(m.comparison, Comparison::Proportional { .. });
         all_prop &= prop;
         obligations.push(Obligation::new(
-            format!("printed ({}) compared exactly with its derived twin {}", m.label, m.derived.clone().unwrap_or("(none)".into())),
+            format!(
+                "printed ({}) compared exactly with its derived twin {}",
+                m.label,
+                m.derived.clone().unwrap_or("(none)".into())
+            ),
             m.derived.is_some(),
         ));
     }
@@ -107,23 +118,27 @@ fn c01(formulas: &mut Vec<Formula>) -> Result<ClaimResult> {
 }
 
 fn c02() -> Result<ClaimResult> {
-    let (res, seconds) = timed(|| constraints::derive(QMal).and_then(|s| constraints::check_basic_position(&s).map(|c| (s, c))));
+    let (res, seconds) =
+        timed(|| constraints::derive(QMal).and_then(|s| constraints::check_basic_position(&s).map(|c| (s, c))));
     let (sys, pc) = res?;
     let (neq, nunk, checks) = (pc.equations, pc.unknowns, pc.checks);
     let mut obligations: Vec<Obligation> =
         checks.iter().map(|c| Obligation::new(format!("{} = 0", c.name), c.holds())).collect();
     let counted = neq == 12 && nunk == 12;
-    obligations.push(Obligation::new(format!("{neq} equations in {nunk} unknowns counted from the derived system"), counted));
+    obligations
+        .push(Obligation::new(format!("{neq} equations in {nunk} unknowns counted from the derived system"), counted));
     // Negative control: with Q1 and Q2 exchanged, BP violates a coplanarity.
     let (bad_sys, point) = constraints::derive_with_q_labels(QMal, [2, 1, 3, 4])?;
-    let bad = bad_sys
-        .all()
-        .map(|c| Ok((c.name.clone(), bad_sys.ring.eval(&c.poly, &point)?)))
-        .collect::<Result<Vec<_>>>()?;
+    let bad =
+        bad_sys.all().map(|c| Ok((c.name.clone(), bad_sys.ring.eval(&c.poly, &point)?))).collect::<Result<Vec<_>>>()?;
     let fails = bad.iter().any(|(_, v)| !QMal.is_zero(v));
     let mut neg = Obligation::new("negative control: BP with Q1 and Q2 exchanged violates a constraint", fails);
     if let Some((n, v)) = bad.iter().find(|(_, v)| !QMal.is_zero(v)) {
-        neg = neg.with_witness(crate::proof::Witness { point: vec![("labels".into(), "Q1<->Q2".into())], what: n.clone(), value: v.to_string() });
+        neg = neg.with_witness(crate::proof::Witness {
+            point: vec![("labels".into(), "Q1<->Q2".into())],
+            what: n.clone(),
+            value: v.to_string(),
+        });
     }
     obligations.push(neg);
     let at_bp = checks.iter().all(|c| c.holds());
