@@ -66,13 +66,16 @@ def write(name, xs, eqs, order, descr):
     g = groebner(eqs, *xs, order=order)
     # SymPy returns the reduced basis; sort by leading monomial descending.
     polys = list(g.exprs)
+    # SymPy clears denominators; tetrapair's reduced bases are monic.
+    polys = [sympy.expand(p / Poly(p, *xs).terms(order=order)[0][1]) for p in polys]
     key = lambda p: sympy.polys.orderings.monomial_key(order)(Poly(p, *xs).monoms(order=order)[0])
     polys.sort(key=key, reverse=True)
     path = os.path.join(HERE, f"{name}_{order}.txt")
     with open(path, "w") as f:
         f.write(f"# {descr}\n")
         f.write(f"# Produced by SymPy {sympy.__version__} groebner(F, {', '.join(map(str, xs))}, order='{order}')\n")
-        f.write("# (reduced basis over Q), printed in tetrapair canonical text by data/groebner/make_reference.py;\n")
+        f.write("# (reduced basis over Q; SymPy clears denominators, so each element was then divided by its leading\n")
+        f.write("# coefficient), printed in tetrapair canonical text by data/groebner/make_reference.py;\n")
         f.write("# one polynomial a line, sorted by leading monomial descending.\n")
         for p in polys:
             f.write(poly_text(xs, p, order) + "\n")
