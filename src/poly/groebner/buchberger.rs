@@ -225,8 +225,19 @@ impl<F: Field> State<'_, F> {
     /// Interreduce the active basis into the reduced Gröbner basis, sorted
     /// by leading monomial descending.
     fn finish(self) -> Result<Vec<Poly<F::Elem>>> {
-        let mut act: Vec<&Reducer<F::Elem>> = self.active_refs();
-        act.sort_by(|a, b| self.ring.cmp_mono(b.lm, a.lm));
+        // Minimalise: ascending by leading monomial, keep an element only
+        // when no kept one's leading monomial divides its own (without the
+        // criteria, the active set need not be minimal).
+        let lay = self.ring.layout();
+        let mut all: Vec<&Reducer<F::Elem>> = self.active_refs();
+        all.sort_by(|a, b| self.ring.cmp_mono(a.lm, b.lm));
+        let mut act: Vec<&Reducer<F::Elem>> = Vec::with_capacity(all.len());
+        for g in all {
+            if act.iter().all(|k| !lay.divides(k.lm, g.lm)) {
+                act.push(g);
+            }
+        }
+        act.reverse();
         let mut out = Vec::with_capacity(act.len());
         for (i, g) in act.iter().enumerate() {
             let others: Vec<&Reducer<F::Elem>> = act
