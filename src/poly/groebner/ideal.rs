@@ -176,7 +176,7 @@ fn transport<F: Field>(
 /// A variable name not among `vars`, built from `base`.
 fn fresh_name(vars: &[String], base: &str) -> String {
     let mut name = base.to_string();
-    while vars.iter().any(|v| *v == name) {
+    while vars.contains(&name) {
         name.push('_');
     }
     name

@@ -337,7 +337,7 @@ pub(crate) fn reduce<F: Field>(
                 start = 0;
                 meter.terms(p.len() + rem.len())?;
                 steps += 1;
-                if steps % 32 == 0 {
+                if steps.is_multiple_of(32) {
                     meter.time()?;
                 }
             }
