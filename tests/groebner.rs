@@ -230,7 +230,8 @@ fn radical_membership_known_answers() {
 
 #[test]
 fn eliminating_t_gives_the_cuspidal_cubic() {
-    for k in [QMal] {
+    {
+        let k = QMal;
         let r = PolyRing::new(k, &["x", "y", "t"], Order::Grevlex).unwrap();
         let gens = [poly(&r, &[(1, &[1, 0, 0]), (-1, &[0, 0, 2])]), poly(&r, &[(1, &[0, 1, 0]), (-1, &[0, 0, 3])])];
         let e = eliminate(&r, &gens, &["t"], &Options::default()).unwrap();

@@ -24,7 +24,7 @@ pub fn small_ratio() -> impl Strategy<Value = (i64, i64)> {
 /// The fixed edge cases every law suite runs on: 0, ±1, ±1/2, and
 /// numerators with hundreds of digits.
 pub fn edge_ratios() -> Vec<(String, String)> {
-    let big = "1".repeat(1) + &"7".repeat(210);
+    let big = "1".to_string() + &"7".repeat(210);
     vec![
         ("0".into(), "1".into()),
         ("1".into(), "1".into()),
