@@ -4,20 +4,16 @@ use proptest::prelude::*;
 
 /// Decimal text of an integer of up to `digits` digits, possibly negative.
 pub fn big_int_text(digits: usize) -> impl Strategy<Value = String> {
-    (
-        any::<bool>(),
-        proptest::collection::vec(0u8..10, 1..=digits),
-    )
-        .prop_map(|(neg, ds)| {
-            let body: String = ds.iter().map(|d| char::from(b'0' + d)).collect();
-            let body = body.trim_start_matches('0');
-            let body = if body.is_empty() { "0" } else { body };
-            if neg && body != "0" {
-                format!("-{body}")
-            } else {
-                body.to_string()
-            }
-        })
+    (any::<bool>(), proptest::collection::vec(0u8..10, 1..=digits)).prop_map(|(neg, ds)| {
+        let body: String = ds.iter().map(|d| char::from(b'0' + d)).collect();
+        let body = body.trim_start_matches('0');
+        let body = if body.is_empty() { "0" } else { body };
+        if neg && body != "0" {
+            format!("-{body}")
+        } else {
+            body.to_string()
+        }
+    })
 }
 
 /// Small rationals `n/d` as pairs with `d > 0`.
