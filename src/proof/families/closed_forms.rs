@@ -84,6 +84,14 @@ fn translation_texts<Q: RationalField>(k: Q) -> Result<Vec<String>> {
     Ok(out)
 }
 
+/// `q = (w, x, y, 0)`: the quaternion of a motion family, for formula names.
+fn quaternion_text<Q: RationalField>(m: &Motion<Q>) -> String {
+    match &m.quaternion {
+        Some(q) => format!("q = ({})", q.iter().map(|c| m.ring.fmt_elem(c)).collect::<Vec<_>>().join(", ")),
+        None => "q = (none)".into(),
+    }
+}
+
 fn equal<Q: RationalField>(r: &PolyRing<Q>, a: &RatVec<Q::Elem>, t: &Translation<Q::Elem>) -> bool {
     paper::difference(r, a, &t.num, &t.den).iter().all(|d| d.is_zero())
 }
@@ -152,7 +160,11 @@ fn c10(sys: &ConstraintSystem<QMal>, formulas: &mut Vec<Formula>) -> Result<Clai
         ));
         obligations.push(proves(&motions::prove(sys, &m)?));
         let (text, latex) = vec_text(&m.ring, &t.num, &t.den);
-        formulas.push(Formula { name: format!("b {} (derived Eq. (13))", m.name), text, latex });
+        formulas.push(Formula {
+            name: format!("b {} (derived Eq. (13)), {}", m.name, quaternion_text(&m)),
+            text,
+            latex,
+        });
         if plane == "xy" {
             xy = Some((m, t));
         }
@@ -240,7 +252,7 @@ fn c11(sys: &ConstraintSystem<QMal>, formulas: &mut Vec<Formula>) -> Result<Clai
         let (m, t) = motions::type_3(sys, e)?;
         obligations.push(proves(&motions::prove(sys, &m)?));
         let (text, latex) = vec_text(&m.ring, &t.num, &t.den);
-        formulas.push(Formula { name: format!("b {} (derived)", m.name), text, latex });
+        formulas.push(Formula { name: format!("b {} (derived), {}", m.name, quaternion_text(&m)), text, latex });
         let (ring, b18) = paper::eq18(QMal, e)?;
         let printed = equal(&ring, &b18, &t);
         let literal = motions::prove(sys, &m.with_translation("Eq. (18) as read", b18.num.clone(), b18.den.clone()))?;
