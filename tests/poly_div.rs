@@ -177,3 +177,31 @@ proptest! {
         }
     }
 }
+
+/// A quotient term times the divisor that would overflow the packed
+/// exponents is never formed: exact division says "not divisible", division
+/// with remainder reports the overflow (the remainder here really needs
+/// y^3000, beyond the 10-bit exponents of a 12-variable ring).
+#[test]
+fn division_near_the_exponent_limit_never_corrupts_monomials() {
+    use tetrapair::field::{QMal, Ring};
+    use tetrapair::poly::div::{div_rem, divide_exact, exact_div_naive};
+    use tetrapair::poly::{Order, PolyRing};
+    let names: Vec<String> = (0..12).map(|i| format!("v{i}")).collect();
+    let refs: Vec<&str> = names.iter().map(|s| s.as_str()).collect();
+    let r = PolyRing::new(QMal, &refs, Order::Lex).unwrap();
+    assert_eq!(r.max_exp(), 1023);
+    let x = r.gen(0);
+    let y = r.gen(1);
+    let f = r.pow(&x, 3);
+    let g = r.sub(&x, &r.pow(&y, 1000));
+    assert_eq!(r.exact_div(&f, &g), None);
+    assert_eq!(exact_div_naive(&r, &f, &g), None);
+    assert!(matches!(divide_exact(&r, &f, &g), Err(tetrapair::Error::NotDivisible)));
+    assert!(matches!(div_rem(&r, &f, &g), Err(tetrapair::Error::ExponentOverflow { .. })));
+    // Well inside the limit the same division works.
+    let g_small = r.sub(&x, &r.pow(&y, 100));
+    let (q, rem) = div_rem(&r, &f, &g_small).unwrap();
+    assert_eq!(r.add(&r.mul(&q, &g_small), &rem), f);
+    assert_eq!(rem, r.pow(&y, 300));
+}

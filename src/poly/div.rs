@@ -109,17 +109,42 @@ pub type DivRem<E> = (Poly<E>, Poly<E>);
 /// Quotients (one per divisor) and remainder.
 pub type QuotRem<E> = (Vec<Poly<E>>, Poly<E>);
 
+/// Whether `qm · g` fits the packed exponents for every term of `g`
+/// (`gdeg` the per-variable degrees of `g`); otherwise the index of the
+/// overflowing variable and the degree it would reach.
+fn overflow_at<R: Ring>(ring: &PolyRing<R>, qm: Mono, gdeg: &[u32]) -> Option<(usize, u64)> {
+    let lay = ring.layout();
+    gdeg.iter().enumerate().find_map(|(i, &d)| {
+        let e = lay.exp(qm, i) as u64 + d as u64;
+        (e > ring.max_exp()).then_some((i, e))
+    })
+}
+
+/// Per-variable degrees of a nonzero polynomial.
+fn degrees<R: Ring>(ring: &PolyRing<R>, g: &Poly<R::Elem>) -> Vec<u32> {
+    (0..ring.nvars()).map(|i| ring.degree_in(g, i).unwrap_or(0)).collect()
+}
+
+/// The error for a quotient term whose product with a divisor overflows.
+fn overflow_error<R: Ring>(ring: &PolyRing<R>, (i, degree): (usize, u64)) -> Error {
+    Error::ExponentOverflow { var: ring.vars()[i].clone(), degree, max: ring.max_exp() }
+}
+
 /// The heap division of `f` by `gs` (all nonzero). `lead_quot(s, c)` is the
 /// quotient coefficient for head coefficient `c` and divisor `s`, or `None`
 /// when it does not exist (then the division fails). Returns `None` exactly
-/// when `Mode::Exact` meets a nonzero remainder term or `lead_quot` fails.
+/// when `Mode::Exact` meets a nonzero remainder term or `lead_quot` fails,
+/// or when a quotient term times a divisor would overflow the packed
+/// exponents (in exact mode that proves non-divisibility, since degrees add;
+/// in remainder mode it is an [`Error::ExponentOverflow`]).
 fn heap_divide<R: Ring>(
     ring: &PolyRing<R>,
     f: &Poly<R::Elem>,
     gs: &[Poly<R::Elem>],
     mode: Mode,
     mut lead_quot: impl FnMut(usize, &R::Elem) -> Option<R::Elem>,
-) -> Option<Division<R::Elem>> {
+) -> Result<Option<Division<R::Elem>>> {
+    let gdegs: Vec<Vec<u32>> = gs.iter().map(|g| degrees(ring, g)).collect();
     let k = ring.coeff();
     let lay = ring.layout();
     let mut heap = MonoHeap { v: Vec::new(), lay, order: ring.order() };
@@ -163,8 +188,14 @@ fn heap_divide<R: Ring>(
         }
         match gs.iter().position(|g| lay.divides(g.terms[0].0, m)) {
             Some(s) => {
-                let qc = lead_quot(s, &c)?;
+                let Some(qc) = lead_quot(s, &c) else { return Ok(None) };
                 let qm = lay.quotient(m, gs[s].terms[0].0);
+                if let Some(at) = overflow_at(ring, qm, &gdegs[s]) {
+                    return match mode {
+                        Mode::Exact => Ok(None),
+                        Mode::Remainder => Err(overflow_error(ring, at)),
+                    };
+                }
                 if let Some((gm, _)) = gs[s].terms.get(1) {
                     heap.push(Entry { mono: Mono(qm.0 + gm.0), s: s as u32, qi: qs[s].len() as u32, gi: 1 });
                 }
@@ -172,13 +203,13 @@ fn heap_divide<R: Ring>(
             }
             None => {
                 if mode == Mode::Exact {
-                    return None;
+                    return Ok(None);
                 }
                 rem.push((m, c));
             }
         }
     }
-    Some((qs, rem))
+    Ok(Some((qs, rem)))
 }
 
 /// Quotients and remainder of `f` by the list `gs`, over a field: the
@@ -191,7 +222,7 @@ pub fn div_rem_list<F: Field>(ring: &PolyRing<F>, f: &Poly<F::Elem>, gs: &[Poly<
     }
     let k = ring.coeff();
     let invs = gs.iter().map(|g| k.inv(&g.terms[0].1)).collect::<Result<Vec<_>>>()?;
-    let (qs, rem) = heap_divide(ring, f, gs, Mode::Remainder, |s, c| Some(k.mul(c, &invs[s])))
+    let (qs, rem) = heap_divide(ring, f, gs, Mode::Remainder, |s, c| Some(k.mul(c, &invs[s])))?
         .expect("division with remainder always succeeds over a field");
     Ok((qs.into_iter().map(|terms| Poly { terms }).collect(), Poly { terms: rem }))
 }
@@ -216,6 +247,9 @@ pub fn div_rem_list_naive<F: Field>(
         match leads.iter().position(|(lm, _)| lay.divides(*lm, m)) {
             Some(i) => {
                 let qm = lay.quotient(m, leads[i].0);
+                if let Some(at) = overflow_at(ring, qm, &degrees(ring, &gs[i])) {
+                    return Err(overflow_error(ring, at));
+                }
                 let qc = k.mul(&c, &leads[i].1);
                 let t = Poly { terms: vec![(qm, qc.clone())] };
                 let prod = super::mul::mul_naive(ring, &t, &gs[i]);
@@ -257,7 +291,7 @@ pub(crate) fn exact_div<R: Ring>(ring: &PolyRing<R>, a: &Poly<R::Elem>, b: &Poly
             .collect::<Option<Vec<_>>>()?;
         return Some(Poly { terms });
     }
-    let (mut qs, _) = heap_divide(ring, a, std::slice::from_ref(b), Mode::Exact, |_, c| k.exact_div(c, lc))?;
+    let (mut qs, _) = heap_divide(ring, a, std::slice::from_ref(b), Mode::Exact, |_, c| k.exact_div(c, lc)).ok()??;
     Some(Poly { terms: qs.pop().expect("one quotient") })
 }
 
@@ -279,6 +313,9 @@ pub fn exact_div_naive<R: Ring>(ring: &PolyRing<R>, a: &Poly<R::Elem>, b: &Poly<
         }
         let qc = k.exact_div(&c, lc)?;
         let qm = lay.quotient(m, lm);
+        if overflow_at(ring, qm, &degrees(ring, b)).is_some() {
+            return None;
+        }
         let t = Poly { terms: vec![(qm, qc.clone())] };
         p = ring.sub(&p, &super::mul::mul_naive(ring, &t, b));
         q.push((qm, qc));
