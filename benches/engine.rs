@@ -54,5 +54,58 @@ fn bench_division(c: &mut Criterion) {
     g.finish();
 }
 
-criterion_group!(benches, bench_fateman, bench_division);
+/// A 4×4 determinant of polynomial entries of degree 2 in four variables
+/// (deterministic pseudo-random coefficients).
+fn bench_det(c: &mut Criterion) {
+    use tetrapair::matrix::{det, det_bareiss, Matrix};
+    let r = PolyRing::new(QMal, &["a", "b", "c", "d"], Order::Grevlex).unwrap();
+    let mut seed = 7i64;
+    let mut next = || {
+        seed = (seed * 1103515245 + 12345) % 2147483648;
+        seed % 19 - 9
+    };
+    let vars: Vec<_> = (0..4).map(|i| r.gen(i)).collect();
+    let m = Matrix::from_fn(4, 4, |_, _| {
+        let mut p = r.int(next());
+        for i in 0..4 {
+            p = r.add(&p, &r.scale(&vars[i], &r.coeff().from_i64(next())));
+            for j in i..4 {
+                p = r.add(&p, &r.scale(&r.mul(&vars[i], &vars[j]), &r.coeff().from_i64(next())));
+            }
+        }
+        p
+    });
+    let mut g = c.benchmark_group("det4x4_deg2_4vars");
+    g.bench_function("det (expansion)", |b| b.iter(|| det(&r, &m).unwrap()));
+    g.bench_function("det_bareiss", |b| b.iter(|| det_bareiss(&r, &m).unwrap()));
+    g.finish();
+}
+
+/// The proof families in-process: the closed-form identities of issue 4.
+fn bench_proofs(c: &mut Criterion) {
+    use tetrapair::mechanism::{constraints, motions};
+    let mut g = c.benchmark_group("proofs");
+    g.sample_size(20);
+    let sys = constraints::derive(QMal).unwrap();
+    g.bench_function("type I xy: derive b and prove all twelve residuals", |b| {
+        b.iter(|| {
+            let (m, _) = motions::type_i(&sys, "xy").unwrap();
+            assert!(motions::prove(&sys, &m).unwrap().holds());
+        })
+    });
+    g.bench_function("type 3, two directions: derive b and prove", |b| {
+        b.iter(|| {
+            for e in [[1, 1, 1], [1, 1, -1]] {
+                let (m, _) = motions::type_3(&sys, e).unwrap();
+                assert!(motions::prove(&sys, &m).unwrap().holds());
+            }
+        })
+    });
+    for f in tetrapair::proof::registry::families() {
+        g.bench_function(format!("family {}", f.name), |b| b.iter(|| (f.run)().unwrap()));
+    }
+    g.finish();
+}
+
+criterion_group!(benches, bench_fateman, bench_division, bench_det, bench_proofs);
 criterion_main!(benches);
