@@ -46,6 +46,8 @@ pub enum Exactness {
     Exact,
     /// Floating point (a cross-check, never a proof).
     Numeric,
+    /// Nothing was computed (an `open` claim).
+    None,
 }
 
 impl fmt::Display for Exactness {
@@ -53,6 +55,7 @@ impl fmt::Display for Exactness {
         f.write_str(match self {
             Exactness::Exact => "exact",
             Exactness::Numeric => "numeric",
+            Exactness::None => "-",
         })
     }
 }
@@ -122,8 +125,8 @@ impl ClaimResult {
         ClaimResult {
             id: id.to_string(),
             verdict: Verdict::Open,
-            method: "none".into(),
-            exactness: Exactness::Exact,
+            method: "-".into(),
+            exactness: Exactness::None,
             seconds: 0.0,
             finding: reason.into(),
             obligations: Vec::new(),
