@@ -31,6 +31,13 @@ fn closed_forms_binary_checks_every_obligation() {
 }
 
 #[test]
+fn mobility_binary_checks_every_obligation() {
+    let (code, out, _) = run(env!("CARGO_BIN_EXE_mobility"), &["--no-timings", "--quiet"]);
+    assert_eq!(code, 0, "{out}");
+    assert_snap!("proof_mobility", out);
+}
+
+#[test]
 fn proof_binaries_reject_bad_flags() {
     let (code, _, err) = run(env!("CARGO_BIN_EXE_constraints"), &["--frobnicate"]);
     assert_eq!(code, 2);
@@ -41,7 +48,9 @@ fn proof_binaries_reject_bad_flags() {
 fn verify_table_lists_every_claim() {
     let (code, out, err) = run(TETRAPAIR, &["verify", "--no-timings"]);
     assert_eq!(code, 0, "{out}");
-    assert!(err.contains("[ok] constraints") && err.contains("[ok] closed-forms"), "progress lines: {err}");
+    for family in ["constraints", "closed-forms", "mobility"] {
+        assert!(err.contains(&format!("[ok] {family}")), "progress lines: {err}");
+    }
     let table: String = out.lines().take(23).collect::<Vec<_>>().join("\n");
     assert_snap!("verdict_table", table);
 }

@@ -20,6 +20,12 @@ pub fn families() -> Vec<Family> {
             claims: &["C04", "C05", "C06", "C07", "C08", "C09", "C10", "C11", "C12"],
             run: families::closed_forms::run,
         },
+        Family {
+            name: "mobility",
+            description: "exact rank of the twist Jacobian at BP, CBP and along each motion type",
+            claims: &["C20"],
+            run: families::mobility::run,
+        },
     ]
 }
 

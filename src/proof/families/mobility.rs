@@ -1,0 +1,105 @@
+//! Proof family `mobility`: claim C20, the three-degree-of-freedom region
+//! where two planes of the rotational manifold meet, decided by the exact
+//! rank of the twist Jacobian (see [`crate::mechanism::mobility`]).
+//!
+//! Definition used: the infinitesimal mobility of a pose is 6 minus the
+//! rank of the Jacobian of the six coplanarity conditions with respect to a
+//! twist of Q. C20 holds when (a) at BP, at CBP and along every type 1 motion
+//! (the lines where two planes meet) the mobility is 3, and (b) at a generic
+//! point of each plane (type I), and along type 2 motions, it is 2 — so the
+//! third freedom lives only on the intersection lines, which have no extent
+//! within the planes.
+
+use crate::error::Result;
+use crate::field::{QMal, Ring};
+use crate::mechanism::constraints;
+use crate::mechanism::mobility::{generic_mobility, mobility_at, mobility_of_points};
+use crate::mechanism::motions;
+use crate::proof::family::FamilyOutcome;
+use crate::proof::verdict::{decide, ClaimResult, Exactness, Obligation};
+use std::time::Instant;
+
+fn c20() -> Result<ClaimResult> {
+    let start = Instant::now();
+    let sys = constraints::derive(QMal)?;
+    let k = QMal;
+    let mut obligations = Vec::new();
+    let mut on_lines = true;
+    let mut found = Vec::new();
+    for axis in 0..3 {
+        let (m, _) = motions::type_1(&sys, axis)?;
+        let g = generic_mobility(&m)?;
+        // (w, t): BP at (1, 0), CP at (1, 1) (θ = π/2), CBP at (0, 1) (θ = π).
+        let bp = mobility_at(&m, &[k.one(), k.zero()])?;
+        let cp = mobility_at(&m, &[k.one(), k.one()])?;
+        let cbp = mobility_at(&m, &[k.zero(), k.one()])?;
+        on_lines &= g == 3 && bp == 3 && cbp == 3;
+        obligations
+            .push(Obligation::new(format!("{}: generic infinitesimal mobility {g} (rank over Q(w, t))", m.name), true));
+        obligations.push(Obligation::new(format!("{}: mobility at BP {bp}, at CP {cp}, at CBP {cbp}", m.name), true));
+        found.push(format!("{}: generic {g}, BP {bp}, CP {cp}, CBP {cbp}", m.name));
+    }
+    let mut in_planes = true;
+    for (plane, _) in motions::PLANES {
+        let (m, _) = motions::type_i(&sys, plane)?;
+        let g = generic_mobility(&m)?;
+        in_planes &= g == 2;
+        obligations.push(Obligation::new(
+            format!("{}: generic infinitesimal mobility {g} (rank over Q(w, x, y))", m.name),
+            true,
+        ));
+        found.push(format!("{}: generic {g}", m.name));
+        for sign in [1, -1] {
+            let (m2, _) = motions::type_2(&sys, plane, sign)?;
+            let g2 = generic_mobility(&m2)?;
+            in_planes &= g2 == 2;
+            obligations.push(Obligation::new(format!("{}: generic infinitesimal mobility {g2}", m2.name), true));
+        }
+    }
+    let mut t3 = Vec::new();
+    for e in motions::body_diagonals() {
+        let (m, _) = motions::type_3(&sys, e)?;
+        let g = generic_mobility(&m)?;
+        obligations.push(Obligation::new(
+            format!("{}: generic infinitesimal mobility {g} (at least the 1 of the motion itself)", m.name),
+            g >= 1,
+        ));
+        t3.push(g);
+    }
+    found.push(format!("type 3 (8 directions): generic {t3:?}"));
+    // Negative control: the claim of three freedoms must fail off the
+    // lines — at the type I point (w, x, y) = (2, 1, 3), in the xy plane but
+    // on no axis, the rank computation must report 2, not 3.
+    let (xy, _) = motions::type_i(&sys, "xy")?;
+    let off = mobility_at(&xy, &[k.from_i64(2), k.from_i64(1), k.from_i64(3)])?;
+    obligations.push(Obligation::new(
+        format!("negative control: at (w, x, y) = (2, 1, 3) of type I xy (on no axis) the mobility is {off}, not 3"),
+        off == 2,
+    ));
+    let pts: [[malachite_q::Rational; 3]; 4] = std::array::from_fn(|i| {
+        let v = crate::mechanism::frames::vertex(crate::mechanism::frames::Frame::Q, i + 1);
+        std::array::from_fn(|c| k.from_i64(v[c]))
+    });
+    let bp_direct = mobility_of_points(&k, &pts)?;
+    obligations.push(Obligation::new(
+        format!("BP from its vertex coordinates directly: mobility {bp_direct} (agrees with the families)"),
+        bp_direct == 3,
+    ));
+    Ok(ClaimResult {
+        id: "C20".into(),
+        verdict: decide(Some(on_lines && in_planes), false),
+        method: "exact rank of the twist Jacobian".into(),
+        exactness: Exactness::Exact,
+        seconds: start.elapsed().as_secs_f64(),
+        finding: format!(
+            "Definition: infinitesimal mobility = 6 − rank of the Jacobian of the six coplanarity conditions with respect to a twist of Q. Along the type 1 lines (where two planes meet), at BP and at CBP it is 3; at generic points of each plane (type I) and along type 2 it is 2 — the three-freedom region has no extent within the planes. {}.",
+            found.join("; ")
+        ),
+        obligations,
+    })
+}
+
+/// The family: C20.
+pub fn run() -> Result<FamilyOutcome> {
+    Ok(FamilyOutcome { family: "mobility".into(), claims: vec![c20()?], formulas: Vec::new(), seconds: 0.0 })
+}
