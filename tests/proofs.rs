@@ -38,6 +38,13 @@ fn mobility_binary_checks_every_obligation() {
 }
 
 #[test]
+fn limit_binary_checks_every_obligation() {
+    let (code, out, _) = run(env!("CARGO_BIN_EXE_limit"), &["--no-timings", "--quiet"]);
+    assert_eq!(code, 0, "{out}");
+    assert_snap!("proof_limit", out);
+}
+
+#[test]
 fn proof_binaries_reject_bad_flags() {
     let (code, _, err) = run(env!("CARGO_BIN_EXE_constraints"), &["--frobnicate"]);
     assert_eq!(code, 2);
@@ -48,7 +55,7 @@ fn proof_binaries_reject_bad_flags() {
 fn verify_table_lists_every_claim() {
     let (code, out, err) = run(TETRAPAIR, &["verify", "--no-timings"]);
     assert_eq!(code, 0, "{out}");
-    for family in ["constraints", "closed-forms", "mobility"] {
+    for family in ["constraints", "closed-forms", "mobility", "limit"] {
         assert!(err.contains(&format!("[ok] {family}")), "progress lines: {err}");
     }
     let table: String = out.lines().take(23).collect::<Vec<_>>().join("\n");

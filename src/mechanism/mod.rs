@@ -14,6 +14,7 @@
 pub mod check;
 pub mod constraints;
 pub mod frames;
+pub mod limit;
 pub mod mobility;
 pub mod motions;
 pub mod paper;

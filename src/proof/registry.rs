@@ -26,6 +26,12 @@ pub fn families() -> Vec<Family> {
             claims: &["C20"],
             run: families::mobility::run,
         },
+        Family {
+            name: "limit",
+            description: "the physical limit of the type I continuum (Eq. (5)) and what happens on it",
+            claims: &["C18"],
+            run: families::limit::run,
+        },
     ]
 }
 

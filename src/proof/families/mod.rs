@@ -4,6 +4,7 @@
 
 pub mod closed_forms;
 pub mod constraints;
+pub mod limit;
 pub mod mobility;
 
 use super::verdict::{Obligation, Witness};
