@@ -17,7 +17,7 @@ use super::constraints::ConstraintSystem;
 use super::frames::{edge_pairs, vertex, Frame};
 use super::motions::{self, Motion};
 use crate::error::Result;
-use crate::field::{Field, RationalField, Ring};
+use crate::field::{RationalField, Ring};
 use crate::poly::{Poly, PolyRing};
 use std::cmp::Ordering;
 
