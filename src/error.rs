@@ -132,6 +132,14 @@ pub enum Error {
     /// (all sampled points were zeros of a denominator).
     #[error("no witness point found among the sampled parameter values")]
     NoWitness,
+    /// Writing a report file failed.
+    #[error("cannot write {path}: {kind}")]
+    Io {
+        /// The file or directory.
+        path: String,
+        /// The operating system's kind of failure.
+        kind: std::io::ErrorKind,
+    },
 }
 
 /// The resource a [`Error::BudgetExceeded`] ran out of.

@@ -56,6 +56,10 @@ enum Cmd {
     /// `refuted` with an exact parameter point, the failing constraint and
     /// its exact value. Exit status: 0 proved, 1 refuted, 2 bad input.
     Check(CheckArgs),
+    /// Run every proof family, print the verdict table, and write the report
+    /// bundle: report.md, report.json, report.html (self-contained, MathML
+    /// formulas, inline SVG) and figures/*.svg under --out (default `report`).
+    Report(VerifyArgs),
 }
 
 #[derive(clap::Args, Debug)]
@@ -100,6 +104,10 @@ struct VerifyArgs {
     /// Only the families deciding these claims (e.g. `--claim C05`).
     #[arg(long = "claim", value_name = "ID")]
     claims: Vec<String>,
+    /// Also write the report bundle (report.md, report.json, report.html,
+    /// figures/) into this directory.
+    #[arg(long, value_name = "DIR")]
+    out: Option<std::path::PathBuf>,
 }
 
 fn main() -> ExitCode {
@@ -108,6 +116,10 @@ fn main() -> ExitCode {
         None => verify(VerifyArgs::default()),
         Some(Cmd::Verify(a)) => verify(a),
         Some(Cmd::Check(a)) => check(a),
+        Some(Cmd::Report(mut a)) => {
+            a.out.get_or_insert_with(|| "report".into());
+            verify(a)
+        }
         Some(Cmd::Families) => {
             for f in registry::families() {
                 outln!("{:<20} {:<24} {}", f.name, f.claims.join(","), f.description);
@@ -134,7 +146,26 @@ fn verify(a: VerifyArgs) -> i32 {
         families.retain(|f| f.claims.iter().any(|c| ids.iter().any(|i| i == c)));
     }
     let opts = VerifyOptions { format: a.format, quiet: a.quiet, strict: a.strict, no_timings: a.no_timings };
-    run_and_print(&families, &opts).1
+    let (report, code) = run_and_print(&families, &opts);
+    match &a.out {
+        Some(dir) => write_bundle(&report, dir, !a.no_timings, code),
+        None => code,
+    }
+}
+
+/// Write the report bundle into `dir`; exit status `code`, or 2 when a file
+/// cannot be written.
+fn write_bundle(report: &tetrapair::proof::VerifyReport, dir: &std::path::Path, timings: bool, code: i32) -> i32 {
+    match tetrapair::report::bundle::write(report, dir, timings) {
+        Ok(paths) => {
+            eprintln!("wrote {} files under {}", paths.len(), dir.display());
+            code
+        }
+        Err(e) => {
+            eprintln!("tetrapair report: {e}");
+            2
+        }
+    }
 }
 
 /// Split a comma-separated list at top-level commas (not inside

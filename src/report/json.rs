@@ -3,6 +3,13 @@
 //! "seconds", "finding", "obligations": [{"statement", "checked",
 //! "witness"?}]}], "formulas": [{"name", "text", "latex"}], "families":
 //! [{"name", "seconds", "obligations", "failed"}]}`.
+//!
+//! `report.json`, written by `tetrapair report`, has its own versioned
+//! schema (`"schema": "tetrapair-report"`, documented at [`report_json`]):
+//! the same claims with their statements, the formulas, the errata table of
+//! every equation of the paper, and the figures. Keys are sorted, so the
+//! output is deterministic; rendered without timings every `seconds` is
+//! `null`.
 
 use crate::proof::VerifyReport;
 use serde::Serialize;
@@ -34,4 +41,73 @@ pub fn to_json_untimed(r: &VerifyReport) -> String {
         f.seconds = 0.0;
     }
     to_json(&r)
+}
+
+/// The version of the `report.json` schema ([`report_json`]).
+pub const REPORT_SCHEMA_VERSION: u32 = 1;
+
+/// `report.json` (schema `tetrapair-report`, version
+/// [`REPORT_SCHEMA_VERSION`]):
+///
+/// ```text
+/// { "schema": "tetrapair-report", "version": 1,
+///   "timings": bool,                       // false: every "seconds" is null
+///   "summary": { "proved", "corrected", "refuted", "open", "obligations", "failed" },
+///   "claims": [ { "id", "section", "statement", "verdict", "method", "exactness",
+///                 "seconds", "finding",
+///                 "obligations": [ { "statement", "checked", "witness"? } ] } ],
+///   "formulas": [ { "name", "text", "latex" } ],
+///   "errata": [ { "labels": ["1a", …], "section", "reading" (clear|reading|lost|unmarked),
+///                 "printed", "derived": [text], "claims": [id], "verdicts": [verdict], "note" } ],
+///   "figures": [ { "name", "caption" } ],
+///   "families": [ { "name", "seconds", "obligations", "failed" } ] }
+/// ```
+pub fn report_json(
+    r: &VerifyReport,
+    errata: &[super::errata::Entry],
+    figures: &[super::svg::Figure],
+    timings: bool,
+) -> String {
+    use crate::proof::Verdict::*;
+    use serde_json::{json, Value};
+    let secs = |s: f64| if timings { json!(s) } else { Value::Null };
+    let claims = crate::proof::all_claims();
+    let count = |v| r.claims.iter().filter(|c| c.verdict == v).count();
+    let total: usize = r.claims.iter().map(|c| c.obligations.len()).sum();
+    let failed = r.claims.iter().flat_map(|c| &c.obligations).filter(|o| !o.checked).count();
+    let claim_list: Vec<Value> = r
+        .claims
+        .iter()
+        .map(|c| {
+            let cl = claims.iter().find(|x| x.id == c.id);
+            json!({
+                "id": c.id,
+                "section": cl.map(|x| x.section.clone()),
+                "statement": cl.map(|x| x.statement.clone()),
+                "verdict": c.verdict,
+                "method": c.method,
+                "exactness": c.exactness,
+                "seconds": secs(c.seconds),
+                "finding": c.finding,
+                "obligations": c.obligations,
+            })
+        })
+        .collect();
+    let v = json!({
+        "schema": "tetrapair-report",
+        "version": REPORT_SCHEMA_VERSION,
+        "timings": timings,
+        "summary": {
+            "proved": count(Proved), "corrected": count(Corrected), "refuted": count(Refuted),
+            "open": count(Open), "obligations": total, "failed": failed,
+        },
+        "claims": claim_list,
+        "formulas": r.formulas,
+        "errata": errata,
+        "figures": figures.iter().map(|f| json!({"name": f.name, "caption": f.caption})).collect::<Vec<_>>(),
+        "families": r.families.iter().map(|f| json!({
+            "name": f.name, "seconds": secs(f.seconds), "obligations": f.obligations, "failed": f.failed,
+        })).collect::<Vec<_>>(),
+    });
+    serde_json::to_string_pretty(&v).expect("report values serialize without error")
 }

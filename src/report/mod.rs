@@ -1,5 +1,12 @@
-//! Reports: the verdict table (text), JSON, and later Markdown and SVG.
+//! Reports: the verdict table (text), JSON, Markdown, HTML with MathML, the
+//! errata table of the paper's equations, and SVG figures.
 
+pub mod bundle;
 pub mod console;
+pub mod errata;
+pub mod html;
 pub mod json;
+pub mod markdown;
+pub mod mathml;
+pub mod svg;
 pub mod table;

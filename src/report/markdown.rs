@@ -1,0 +1,103 @@
+//! `report.md`: the verdict table of claims C01–C21, each claim's statement
+//! and finding, every derived formula in LaTeX (`$$…$$`), the errata table
+//! and the figures.
+//!
+//! Canonical form: sections in the fixed order verdicts, claims, formulas,
+//! errata, figures; claims in identifier order, formulas in family order;
+//! table cells escaped (`|` → `\|`, line breaks folded). Without timings the
+//! text is deterministic and fit for snapshots.
+
+use super::errata::Entry;
+use super::svg::Figure;
+use crate::proof::{all_claims, VerifyReport};
+use std::fmt::Write;
+
+/// Escape a Markdown table cell.
+pub fn cell(s: &str) -> String {
+    s.replace('\\', "\\\\").replace('|', "\\|").replace('\n', " ")
+}
+
+/// The summary line: counts of verdicts and obligations.
+pub fn summary(r: &VerifyReport) -> String {
+    use crate::proof::Verdict::*;
+    let count = |v| r.claims.iter().filter(|c| c.verdict == v).count();
+    let total: usize = r.claims.iter().map(|c| c.obligations.len()).sum();
+    let failed = r.claims.iter().flat_map(|c| &c.obligations).filter(|o| !o.checked).count();
+    format!(
+        "{} proved, {} corrected, {} refuted, {} open; {total} obligations, {failed} failed",
+        count(Proved),
+        count(Corrected),
+        count(Refuted),
+        count(Open)
+    )
+}
+
+/// The whole `report.md`. `timings` adds the seconds column.
+pub fn render(r: &VerifyReport, errata: &[Entry], figures: &[Figure], timings: bool) -> String {
+    let claims = all_claims();
+    let mut o = String::new();
+    o.push_str("# tetrapair: verification report\n\n");
+    o.push_str(
+        "Exact verification of P. J. Zsombor-Murray and A. Hyder, \"An equilateral tetrahedral mechanism\", \
+         Robotics and Autonomous Systems 9 (1992) 227–236. Every verdict is computed; `open` means not yet decided.\n\n",
+    );
+    o.push_str("## Verdicts\n\n");
+    if timings {
+        o.push_str("| claim | verdict | method | exact/numeric | seconds |\n|---|---|---|---|---:|\n");
+    } else {
+        o.push_str("| claim | verdict | method | exact/numeric |\n|---|---|---|---|\n");
+    }
+    for c in &r.claims {
+        let _ = write!(o, "| {} | **{}** | {} | {} |", c.id, c.verdict, cell(&c.method), c.exactness);
+        if timings {
+            let _ = write!(o, " {:.4} |", c.seconds);
+        }
+        o.push('\n');
+    }
+    let _ = writeln!(o, "\n{}\n", summary(r));
+    o.push_str("## Claims\n\n");
+    for c in &r.claims {
+        let claim = claims.iter().find(|x| x.id == c.id);
+        let section = claim.map_or(String::new(), |x| format!(" [§{}]", x.section));
+        let _ = writeln!(o, "### {}{section}: {}\n", c.id, c.verdict);
+        if let Some(x) = claim {
+            let _ = writeln!(o, "> {}\n", x.statement);
+        }
+        let _ = writeln!(o, "**Finding.** {}\n", c.finding);
+        let checked = c.obligations.iter().filter(|x| x.checked).count();
+        let _ = writeln!(o, "Obligations: {checked} of {} checked ({}).\n", c.obligations.len(), c.method);
+        for ob in c.obligations.iter().filter(|x| !x.checked) {
+            let _ = writeln!(o, "- FAILED: {}", ob.statement);
+        }
+    }
+    o.push_str("## Derived formulas\n\n");
+    for f in &r.formulas {
+        let _ = writeln!(o, "**{}**\n\n$$\n{}\n$$\n\n`{}`\n", f.name, f.latex, f.text);
+    }
+    o.push_str("## Errata\n\n");
+    o.push_str(
+        "Each equation of the paper as printed or read (EQUATIONS.md), beside what the toolkit derived and the \
+         verdict of the claim covering it.\n\n",
+    );
+    o.push_str("| equation | reading | printed / read form | derived | claim | verdict |\n|---|---|---|---|---|---|\n");
+    for e in errata {
+        let labels: Vec<String> = e.labels.iter().map(|l| format!("({l})")).collect();
+        let derived = if e.derived.is_empty() { "—".to_string() } else { e.derived.join("; ") };
+        let verdicts: Vec<String> = e.verdicts.iter().map(|v| v.to_string()).collect();
+        let _ = writeln!(
+            o,
+            "| {} | {} | {} | {} | {} | {} |",
+            labels.join(" "),
+            e.reading.as_str(),
+            cell(&e.printed),
+            cell(&derived),
+            e.claims.join(", "),
+            cell(&format!("{} — {}", verdicts.join(", "), e.note))
+        );
+    }
+    o.push_str("\n## Figures\n\n");
+    for f in figures {
+        let _ = writeln!(o, "![{}](figures/{})\n\n*{}*\n", f.name, f.name, f.caption);
+    }
+    o
+}
