@@ -80,15 +80,15 @@ fn blocks(md: &str) -> Vec<Block> {
         } else if is_bullet {
             out.extend(cur.take());
             cur = Some(Block { section: section.clone(), text: t.to_string() });
-        } else if line.starts_with("      ") && cur.is_some() {
-            // A code line (matrix row) inside a bullet.
-            let b = cur.as_mut().expect("checked");
-            b.text.push_str(if b.text.ends_with(':') { " " } else { " ; " });
-            b.text.push_str(&t.split_whitespace().collect::<Vec<_>>().join(" "));
-        } else if line.starts_with(' ') && cur.is_some() {
-            let b = cur.as_mut().expect("checked");
-            b.text.push(' ');
-            b.text.push_str(t);
+        } else if let Some(b) = cur.as_mut().filter(|_| line.starts_with(' ')) {
+            if line.starts_with("      ") {
+                // A code line (matrix row) inside a bullet.
+                b.text.push_str(if b.text.ends_with(':') { " " } else { " ; " });
+                b.text.push_str(&t.split_whitespace().collect::<Vec<_>>().join(" "));
+            } else {
+                b.text.push(' ');
+                b.text.push_str(t);
+            }
         } else {
             // An unindented line: continues a paragraph, else starts one.
             match cur.as_mut().filter(|b| !b.text.starts_with("- ")) {

@@ -159,10 +159,9 @@ impl Parser {
                 let d = match self.peek() {
                     Some('\\') => {
                         self.i += 1;
-                        self.peek().map(|c| {
-                            self.i += 1;
-                            c
-                        })
+                        let c = self.peek();
+                        self.i += usize::from(c.is_some());
+                        c
                     }
                     Some(c) => {
                         self.i += 1;

@@ -61,10 +61,10 @@ fn sample(
     for &(n, d) in steps {
         let p = ratio(n, d)?;
         let f = QMal.to_f64(&p);
-        let pt = point(p)?;
+        let pt = point(p.clone())?;
         s.poses.push(pose(m, &pt)?);
         s.angles.push(angle(f).to_degrees());
-        s.params.push(if n == 0 { "0".to_string() } else { format!("{n}/{d}") });
+        s.params.push(QMal.fmt_elem(&p));
     }
     Ok(s)
 }
