@@ -108,6 +108,6 @@ fn report_html_renders_offline_in_chromium() {
     chromium(&page, &[format!("--screenshot={}", png_path.display()), "--window-size=1200,3000".to_string()]);
     let png = std::fs::read(&png_path).unwrap();
     assert_eq!(png_size(&png), Some((1200, 3000)));
-    assert!(png.len() > 100_000, "a blank 1200x3000 page compresses to a few kB; got {} bytes", png.len());
+    assert!(png.len() > 100_000, "a blank 1200x3000 page is about 17 kB; got {} bytes", png.len());
     let _ = std::fs::remove_dir_all(&dir);
 }

@@ -205,8 +205,8 @@ fn animated(s: &Sampled) -> Result<Figure> {
         expected: "one pose".into(),
         got: "none".into(),
     })?;
-    let mut d = Doc::new(2.0 * CELL, 2.0 * CELL + 30.0);
-    let origin = (CELL, CELL + 10.0);
+    let mut d = Doc::new(2.0 * CELL, CELL + 60.0);
+    let origin = (CELL, CELL / 2.0 + 30.0);
     d.text((10.0, 18.0), &s.title, "font-size=\"11\" font-weight=\"bold\"");
     wire(&mut d, &p_frame(), origin, P_STYLE);
     let cycle: Vec<&[[f64; 3]; 4]> = s.poses.iter().chain(s.poses.iter().rev().skip(1)).collect();
@@ -221,7 +221,7 @@ fn animated(s: &Sampled) -> Result<Figure> {
     }
     let last = s.angles.last().copied().unwrap_or(0.0);
     d.text(
-        (10.0, 2.0 * CELL + 24.0),
+        (10.0, CELL + 52.0),
         &format!(
             "{} from 0 to {} (θ from 0° to ≈ {}°) and back",
             param_name(s.file),
