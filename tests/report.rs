@@ -226,3 +226,37 @@ fn report_cli_writes_the_bundle() {
     assert!(String::from_utf8_lossy(&out.stderr).contains("cannot write"));
     let _ = std::fs::remove_dir_all(&dir);
 }
+
+mod laws {
+    use super::well_formed;
+    use proptest::prelude::*;
+    use tetrapair::report::mathml::to_mathml;
+
+    fn latexish() -> impl Strategy<Value = String> {
+        let atom = prop_oneof![
+            Just("\\frac".to_string()),
+            Just("\\sqrt".to_string()),
+            Just("\\left(".to_string()),
+            Just("\\right)".to_string()),
+            Just("\\;".to_string()),
+            Just("\\theta".to_string()),
+            Just("\\bogus".to_string()),
+            Just("\\".to_string()),
+            "[{}^_ a-z0-9+*/=<>&\"'()θ-]{1,3}",
+        ];
+        proptest::collection::vec(atom, 0..24).prop_map(|v| v.concat())
+    }
+
+    proptest! {
+        #![proptest_config(ProptestConfig::with_cases(256))]
+
+        /// The converter is total: any input gives one well-formed <math>
+        /// element, with no raw markup from the input.
+        #[test]
+        fn mathml_is_always_well_formed(s in latexish()) {
+            let m = to_mathml(&s);
+            prop_assert!(well_formed(&m).is_ok(), "{s:?} -> {m} : {:?}", well_formed(&m));
+            prop_assert!(m.starts_with("<math display=\"block\">") && m.ends_with("</math>"));
+        }
+    }
+}
