@@ -260,3 +260,12 @@ mod laws {
         }
     }
 }
+
+#[test]
+fn equations_copy_matches_shared_paper_when_present() {
+    let shared = concat!(env!("CARGO_MANIFEST_DIR"), "/../shared/paper/EQUATIONS.md");
+    match std::fs::read_to_string(shared) {
+        Ok(s) => assert_eq!(s, errata::EQUATIONS_MD, "data/EQUATIONS.md must be a copy of {shared}"),
+        Err(_) => eprintln!("notice: {shared} not present; copy check skipped"),
+    }
+}
