@@ -16,6 +16,7 @@ pub mod constraints;
 pub mod frames;
 pub mod motions;
 pub mod paper;
+pub mod poses;
 pub mod properties;
 pub mod quadext;
 pub mod rotation;

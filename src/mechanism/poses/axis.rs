@@ -1,0 +1,1 @@
+//! `tetrapair pose`: the pose for a given axis and angle.
