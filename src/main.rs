@@ -56,6 +56,34 @@ enum Cmd {
     /// `refuted` with an exact parameter point, the failing constraint and
     /// its exact value. Exit status: 0 proved, 1 refuted, 2 bad input.
     Check(CheckArgs),
+    /// Print the exact catalog of singular poses: BP, CBP, CP, TV, TF, RBP.
+    ///
+    /// Each distinct pose with its quaternion (unnormalised), translation b,
+    /// coincident vertex pairs (Qi=Pj) and whether it is physical (every
+    /// paired edge meets its partner inside both closed segments).
+    Poses(PosesArgs),
+    /// The exact pose for an axis and an angle (type 1, I, 2 or 3 by the axis).
+    ///
+    /// Example: tetrapair pose --axis "1, 1, 1" --angle 60 (a TF).
+    /// Exit status: 0 on success, 2 on bad input (an axis in no principal
+    /// plane and on no body diagonal is bad input).
+    Pose(PosesArgs),
+}
+
+#[derive(clap::Args, Debug)]
+struct PosesArgs {
+    /// The rotation axis "AX, AY, AZ" (rational; `pose` only).
+    #[arg(long, allow_hyphen_values = true)]
+    axis: Option<String>,
+    /// The angle in degrees (exact: 0, 30, 45, 60, 90, 120, 135, 150, 180, negatives).
+    #[arg(long, allow_hyphen_values = true, conflicts_with = "tan_half")]
+    angle: Option<String>,
+    /// tan(theta/2) as an exact expression, e.g. "sqrt(3)/3".
+    #[arg(long, allow_hyphen_values = true)]
+    tan_half: Option<String>,
+    /// Output format.
+    #[arg(long, value_enum, default_value_t = Format::Text)]
+    format: Format,
 }
 
 #[derive(clap::Args, Debug)]
@@ -108,6 +136,8 @@ fn main() -> ExitCode {
         None => verify(VerifyArgs::default()),
         Some(Cmd::Verify(a)) => verify(a),
         Some(Cmd::Check(a)) => check(a),
+        Some(Cmd::Poses(a)) => poses(a, false),
+        Some(Cmd::Pose(a)) => poses(a, true),
         Some(Cmd::Families) => {
             for f in registry::families() {
                 outln!("{:<20} {:<24} {}", f.name, f.claims.join(","), f.description);
@@ -225,4 +255,83 @@ fn check(a: CheckArgs) -> i32 {
         tetrapair::proof::Verdict::Proved => 0,
         _ => 1,
     }
+}
+
+/// `tetrapair poses` (the catalog) and `tetrapair pose` (one axis and angle).
+fn poses(a: PosesArgs, single: bool) -> i32 {
+    use tetrapair::mechanism::poses::{axis, catalog};
+    let json = a.format == Format::Json;
+    let cmd = if single { "pose" } else { "poses" };
+    let fail = |msg: String| {
+        eprintln!("tetrapair {cmd}: {msg}");
+        if json {
+            outln!("{}", serde_json::json!({ "error": msg }));
+        }
+        2
+    };
+    let value = if single {
+        let Some(ax) = &a.axis else { return fail("give --axis \"AX, AY, AZ\"".into()) };
+        let ax = match list::<3>("--axis", ax) {
+            Ok(v) => v,
+            Err(e) => return fail(e),
+        };
+        let angle = match (&a.angle, &a.tan_half) {
+            (Some(d), _) => axis::AngleInput::Degrees(d.clone()),
+            (None, Some(t)) => axis::AngleInput::TanHalf(t.clone()),
+            (None, None) => return fail("give --angle DEG or --tan-half EXPR".into()),
+        };
+        match axis::pose_for(&ax, &angle).and_then(|(f, p, fam)| axis::pose_json(&f, &p, fam)) {
+            Ok(v) => v,
+            Err(e) => return fail(e.to_string()),
+        }
+    } else {
+        if a.axis.is_some() || a.angle.is_some() || a.tan_half.is_some() {
+            return fail("--axis, --angle and --tan-half belong to `tetrapair pose`".into());
+        }
+        match catalog::catalog(tetrapair::field::QMal) {
+            Ok(c) => axis::catalog_json(&c),
+            Err(e) => return fail(e.to_string()),
+        }
+    };
+    if json {
+        outln!("{}", serde_json::to_string_pretty(&value).expect("serializable"));
+        return 0;
+    }
+    let s = |v: &serde_json::Value| {
+        v.as_array()
+            .map(|a| a.iter().map(|x| x.as_str().unwrap_or("").to_string()).collect::<Vec<_>>().join(", "))
+            .unwrap_or_default()
+    };
+    if single {
+        outln!("family: {}; field: {}", value["family"].as_str().unwrap_or(""), value["field"].as_str().unwrap_or(""));
+        outln!("quaternion: ({})", s(&value["quaternion"]));
+        outln!("b: ({})", s(&value["b"]));
+        for v in value["vertices"].as_array().into_iter().flatten() {
+            outln!("{}' = ({})  ~ ({})", v["name"].as_str().unwrap_or(""), s(&v["exact"]), s(&v["decimal"]));
+        }
+        for p in value["pairs"].as_array().into_iter().flatten() {
+            outln!(
+                "  {:<12} {:<18} lambda = {}, mu = {}",
+                p["pair"].as_str().unwrap_or(""),
+                p["meet"].as_str().unwrap_or(""),
+                p["lambda"].as_str().unwrap_or("-"),
+                p["mu"].as_str().unwrap_or("-")
+            );
+        }
+        outln!("coincident: {}", s(&value["coincident"]));
+        outln!("constraints satisfied: {}; physical: {}", value["constraints_satisfied"], value["physical"]);
+    } else {
+        for p in value["poses"].as_array().into_iter().flatten() {
+            outln!(
+                "{:<22} {:<4} q = ({}); b = ({}); {}; physical: {}",
+                p["name"].as_str().unwrap_or(""),
+                p["class"].as_str().unwrap_or(""),
+                s(&p["quaternion"]),
+                s(&p["b"]),
+                s(&p["coincident"]),
+                p["physical"]
+            );
+        }
+    }
+    0
 }

@@ -20,6 +20,12 @@ pub fn families() -> Vec<Family> {
             claims: &["C04", "C05", "C06", "C07", "C08", "C09", "C10", "C11", "C12"],
             run: families::closed_forms::run,
         },
+        Family {
+            name: "singular-poses",
+            description: "exact catalog of BP, CBP, CP, TV, TF, RBP: constraints, coincidences, edge contacts, counts",
+            claims: &["C13", "C14", "C15", "C16", "C17", "C19"],
+            run: families::poses::run,
+        },
     ]
 }
 

@@ -103,7 +103,9 @@ pub fn type_i_b<Q: RationalField>(f: &Biquad<Q>, q: &[Elem<Q>; 4]) -> Result<Poi
         [3] => (&q[1], &q[2], 0),
         [1] => (&q[2], &q[3], 1),
         [2] => (&q[3], &q[1], 2),
-        _ => return Err(Error::Unsupported { what: "the type I closed form needs an axis in a principal plane".into() }),
+        _ => {
+            return Err(Error::Unsupported { what: "the type I closed form needs an axis in a principal plane".into() })
+        }
     };
     let w = &q[0];
     let n2 = k.add(&k.mul(w, w), &k.add(&k.mul(x, x), &k.mul(y, y)));
@@ -236,7 +238,12 @@ fn motions<Q: RationalField>(f: &Biquad<Q>, from_bp: bool) -> Result<Vec<Candida
         for (sg, label) in [(1, "+90"), (-1, "-90")] {
             let q = q_type1(f, c, &f.int(sg));
             let b = if from_bp { Some(type_i_b(f, &q)?) } else { None };
-            out.push(Candidate { name: format!("CP {}{label}", AXES[c]), class: PoseClass::Cp, motion: q, closed_b: b });
+            out.push(Candidate {
+                name: format!("CP {}{label}", AXES[c]),
+                class: PoseClass::Cp,
+                motion: q,
+                closed_b: b,
+            });
         }
     }
     for v in face_diagonals() {
@@ -254,7 +261,12 @@ fn motions<Q: RationalField>(f: &Biquad<Q>, from_bp: bool) -> Result<Vec<Candida
         for e in body_diagonals() {
             let q = q_type3(f, e, &one);
             let b = Some(type_3_b(f, e, &one)?);
-            out.push(Candidate { name: format!("RBP {}", vec_name(&e)), class: PoseClass::Rbp, motion: q, closed_b: b });
+            out.push(Candidate {
+                name: format!("RBP {}", vec_name(&e)),
+                class: PoseClass::Rbp,
+                motion: q,
+                closed_b: b,
+            });
         }
     }
     let _ = k;

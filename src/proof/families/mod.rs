@@ -4,6 +4,7 @@
 
 pub mod closed_forms;
 pub mod constraints;
+pub mod poses;
 
 use super::verdict::{Obligation, Witness};
 use crate::field::RationalField;

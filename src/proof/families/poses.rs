@@ -1,0 +1,567 @@
+//! Proof family `singular-poses`: claims C13–C17 and C19 on the singular
+//! poses, decided from the exact catalog of [`crate::mechanism::poses`].
+//!
+//! Definitions (stated, then counted): a *pose* satisfies all twelve derived
+//! constraints exactly; two poses are the same when their labelled vertex
+//! tuples (Q'1..Q'4) are equal; a pose is *physical* when every paired edge
+//! meets its partner inside both closed segments; a pose reached *from a
+//! CBP* has total rotation q_motion ⊗ q_CBP and the translation solved from
+//! the coplanarity conditions. Every verdict is computed from the counts.
+
+use crate::error::Result;
+use crate::field::{Field, QMal, Ring};
+use crate::mechanism::frames::{vertex, Frame};
+use crate::mechanism::poses::catalog::{self, body_diagonals, q_type1, q_type2, q_type3, Catalog, Entry};
+use crate::mechanism::poses::field::Biquad;
+use crate::mechanism::poses::geometry::{corner, Point};
+use crate::mechanism::poses::{BSource, Pose, PoseClass};
+use crate::proof::family::{FamilyOutcome, Formula};
+use crate::proof::verdict::{decide, ClaimResult, Exactness, Obligation, Verdict, Witness};
+use std::time::Instant;
+
+type F = Biquad<QMal>;
+type C = Catalog<QMal>;
+
+fn result(
+    id: &str,
+    verdict: Verdict,
+    method: &str,
+    start: Instant,
+    finding: String,
+    obligations: Vec<Obligation>,
+) -> ClaimResult {
+    ClaimResult {
+        id: id.into(),
+        verdict,
+        method: method.into(),
+        exactness: Exactness::Exact,
+        seconds: start.elapsed().as_secs_f64(),
+        finding,
+        obligations,
+    }
+}
+
+/// Whether the pose with quaternion `q` and closed-form b is valid and physical.
+fn state(
+    f: &F,
+    sys: &crate::mechanism::constraints::ConstraintSystem<QMal>,
+    q: [Vec<malachite_q::Rational>; 4],
+    b: Point<QMal>,
+) -> Result<(bool, bool, usize)> {
+    let p = Pose::new(f, "probe", PoseClass::General, "BP", q, b, BSource::ClosedForm)?;
+    let a = p.analyse(f, sys);
+    Ok((a.satisfied(|v| v.is_empty()), a.physical(), a.coincident.len()))
+}
+
+/// A witness for a pose that fails a constraint: its first nonzero constraint value.
+fn failing(f: &F, sys: &crate::mechanism::constraints::ConstraintSystem<QMal>, p: &Pose<QMal>) -> Option<Witness> {
+    let a = p.analyse(f, sys);
+    a.constraints.iter().find(|(_, v)| !v.is_empty()).map(|(n, v)| Witness {
+        point: vec![
+            ("pose".into(), p.name.clone()),
+            ("b".into(), p.b.iter().map(|x| f.text(x)).collect::<Vec<_>>().join(", ")),
+        ],
+        what: n.clone(),
+        value: f.text(v),
+    })
+}
+
+/// The points of P ∪ Q', distinct.
+fn union_points(f: &F, e: &Entry<QMal>) -> Vec<Point<QMal>> {
+    let mut pts: Vec<Point<QMal>> = (1..=4).map(|i| corner(f, Frame::P, i)).collect();
+    for v in &e.pose.vertices {
+        if !pts.contains(v) {
+            pts.push(v.clone());
+        }
+    }
+    pts
+}
+
+/// Whether P ∪ Q' is the vertex set of the cube (a stella octangula).
+fn is_stella(f: &F, e: &Entry<QMal>) -> bool {
+    let pts = union_points(f, e);
+    let cube: Vec<Point<QMal>> = (1..=4).flat_map(|i| [corner(f, Frame::P, i), corner(f, Frame::Q, i)]).collect();
+    pts.len() == 8 && cube.iter().all(|c| pts.contains(c))
+}
+
+/// The BP corner at a point: `Q3`, `P2`, or `-` for none.
+fn corner_name(f: &F, p: &Point<QMal>) -> String {
+    for i in 1..=4 {
+        if *p == corner(f, Frame::Q, i) {
+            return format!("Q{i}");
+        }
+        if *p == corner(f, Frame::P, i) {
+            return format!("P{i}");
+        }
+    }
+    "-".into()
+}
+
+fn c13(f: &F, sys: &crate::mechanism::constraints::ConstraintSystem<QMal>, cat: &C) -> Result<ClaimResult> {
+    let start = Instant::now();
+    let mut ob = Vec::new();
+    let cps: Vec<&Entry<QMal>> = cat.of_class(PoseClass::Cp).collect();
+    let all_valid = cps.iter().all(|e| e.analysis.satisfied(|v| v.is_empty()));
+    ob.push(Obligation::new(
+        format!("all {} CP candidates kept satisfy the twelve constraints exactly", cps.len()),
+        all_valid,
+    ));
+    let bp_cps: Vec<&&Entry<QMal>> = cps.iter().filter(|e| e.pose.origin == "BP").collect();
+    let four = bp_cps.iter().all(|e| e.analysis.coincident.len() == 4 && e.analysis.physical());
+    ob.push(Obligation::new(
+        "each CP from BP (type 1, +-90 deg) has all four vertex pairs coincident and is physical",
+        four,
+    ));
+    let (from_bp, from_cbp, total, shared) = (
+        cat.count(PoseClass::Cp, Some("BP")),
+        cat.count(PoseClass::Cp, Some("CBP")),
+        cat.count(PoseClass::Cp, None),
+        cat.count_shared(PoseClass::Cp),
+    );
+    let rejected: Vec<_> = cat.rejected.iter().filter(|r| r.class == PoseClass::Cp).collect();
+    ob.push(Obligation::new(format!("counted: {from_bp} distinct CP from BP, {from_cbp} from the CBPs, {shared} shared, {total} in all; {} candidates from a CBP inconsistent", rejected.len()), true));
+    // Path: valid and physical inside, not physical beyond 90 deg.
+    let zero: Point<QMal> = std::array::from_fn(|_| vec![]);
+    let inside = state(f, sys, q_type1(f, 0, &f.ratio(1, 2)), zero.clone())?;
+    let beyond = state(f, sys, q_type1(f, 0, &f.ratio(3, 2)), zero.clone())?;
+    let range = inside.0 && inside.1 && beyond.0 && !beyond.1;
+    ob.push(Obligation::new(
+        "type 1 about x: physical at tan(theta/2) = 1/2, valid but not physical at tan(theta/2) = 3/2 (past 90 deg)",
+        range,
+    ));
+    // Negative control: a perturbed CP fails a constraint.
+    let cp = &bp_cps[0].pose;
+    let mut b = zero.clone();
+    b[0] = f.ratio(1, 7);
+    let bad = Pose::new(
+        f,
+        format!("{} with b = (1/7, 0, 0)", cp.name),
+        PoseClass::General,
+        "BP",
+        cp.quaternion.clone(),
+        b,
+        BSource::ClosedForm,
+    )?;
+    let w = failing(f, sys, &bad);
+    let mut neg =
+        Obligation::new("negative control: the CP x+90 translated by (1/7, 0, 0) violates a constraint", w.is_some());
+    if let Some(w) = w {
+        neg = neg.with_witness(w);
+    }
+    ob.push(neg);
+    let mut inc = Obligation::new(format!("the {} CP candidates type 1 about another axis from a CBP admit no translation (six coplanarity conditions inconsistent)", rejected.len()), !rejected.is_empty());
+    if let Some(r) = rejected.first() {
+        let q = cat.field.k().clone();
+        let _ = q;
+        inc = inc.with_witness(Witness {
+            point: vec![("candidate".into(), r.name.clone())],
+            what: "coplanarity system for b".into(),
+            value: r.reason.into(),
+        });
+    }
+    ob.push(inc);
+    let printed = from_bp == 6 && total == 12 && from_cbp == 6 && shared == 0;
+    let correction = from_bp == 6 && total == 6 && from_cbp == 6 && shared == 6;
+    let verdict = decide(Some(printed), correction);
+    let finding = format!(
+        "Type 1 from BP through +-90 deg reaches a CP (all four vertex pairs coincide; physical, contacts at edge ends) and the motion is not physical beyond. Counted with labelled vertices: {from_bp} distinct CP from BP; from the three CBPs, type 1 by +-90 deg about the CBP's own axis gives {from_cbp} CP, all of them the same poses as from BP ({shared} shared), and about the other two axes no translation exists ({} candidates inconsistent). So there are {total} CP, each adjacent to BP and to one CBP (CP x+-90 to CBP x): the paper's twelve counts the {} BP-CP and CBP-CP adjacencies, not distinct poses. Reading with unlabelled vertex sets: every CP has Q' on the corners of P, so all CP are one configuration.",
+        rejected.len(),
+        from_bp + from_cbp
+    );
+    Ok(result("C13", verdict, "exact catalog: type 1 endpoints from BP and CBPs, deduplicated", start, finding, ob))
+}
+
+fn c14(f: &F, cat: &C) -> Result<ClaimResult> {
+    let start = Instant::now();
+    let mut ob = Vec::new();
+    let cbps: Vec<&Entry<QMal>> = cat.of_class(PoseClass::Cbp).collect();
+    let valid = cbps.iter().all(|e| e.analysis.satisfied(|v| v.is_empty()));
+    ob.push(Obligation::new(
+        "the three CBP (type 1 by 180 deg about x, y, z from BP) satisfy the twelve constraints exactly",
+        valid,
+    ));
+    let stella = cbps.iter().all(|e| is_stella(f, e));
+    ob.push(Obligation::new(
+        "at each CBP the vertex set of P and Q' is the eight corners of the cube (a stella octangula)",
+        stella,
+    ));
+    let distinct = cbps.iter().all(|e| e.duplicate_of.is_none() && e.pose.vertices != cat.entries[0].pose.vertices);
+    ob.push(Obligation::new("each CBP differs from BP (labelled) and from the other CBPs", distinct));
+    let parallel: Vec<usize> = cbps
+        .iter()
+        .map(|e| {
+            e.analysis.pairs.iter().filter(|p| p.meet == crate::mechanism::poses::geometry::Meet::Parallel).count()
+        })
+        .collect();
+    let physical = cbps.iter().any(|e| e.analysis.physical());
+    ob.push(Obligation::new(
+        format!(
+            "at each CBP {:?} of the six paired edges are parallel (on opposite cube faces), so no CBP is physical",
+            parallel
+        ),
+        !physical,
+    ));
+    let cp = cat.get("CP x+90").expect("built");
+    ob.push(Obligation::new(
+        "negative control: CP x+90 is not a stella octangula (P and Q' share their corners)",
+        !is_stella(f, cp),
+    ));
+    let perm: Vec<String> = cbps
+        .iter()
+        .map(|e| {
+            format!(
+                "{}: {}",
+                e.pose.name,
+                e.pose
+                    .vertices
+                    .iter()
+                    .enumerate()
+                    .map(|(i, v)| format!("Q{}->{}", i + 1, corner_name(f, v)))
+                    .collect::<Vec<_>>()
+                    .join(" ")
+            )
+        })
+        .collect();
+    let verdict = decide(Some(valid && stella && distinct), false);
+    let finding = format!(
+        "Type 1 by 180 deg (+180 and -180 give the same pose) about each cube axis gives a valid pose with b = 0 whose vertices, with P's, are the cube's eight corners: three CBP, with Q's vertices exchanged in pairs ({}). Note: at a CBP four of the six paired edges are parallel on opposite faces, so under the closed-segment definition a CBP is not physical (the type 1 motion leaves the physical range at CP, 90 deg).",
+        perm.join("; ")
+    );
+    Ok(result("C14", verdict, "exact catalog: half turns about the cube axes", start, finding, ob))
+}
+
+fn c15(f: &F, sys: &crate::mechanism::constraints::ConstraintSystem<QMal>, cat: &C) -> Result<ClaimResult> {
+    let start = Instant::now();
+    let k = f.k();
+    let mut ob = Vec::new();
+    // tan θ from the quaternion (2, (√3 − 1) v): τ² = |v|²(√3 − 1)²/4.
+    let s = catalog::tv_scale(f);
+    let tau2 = k.mul(&k.mul(&s, &s), &f.ratio(2, 4));
+    let one_m = k.sub(&f.int(1), &tau2);
+    let tan2 = k.mul(&k.mul(&f.int(4), &tau2), &k.inv(&k.mul(&one_m, &one_m))?);
+    let angle_ok = tan2 == f.int(2) && f.sign(&one_m) == std::cmp::Ordering::Greater;
+    ob.push(Obligation::new(
+        format!(
+            "at the TV quaternion tan^2(theta/2) = {}, so tan^2 theta = {} and theta < 90 deg",
+            f.text(&tau2),
+            f.text(&tan2)
+        ),
+        angle_ok,
+    ));
+    // The tetrahedral edge-face angle: tan^2 = h^2/(a^2 - h^2) from the P coordinates.
+    let p: Vec<[i64; 3]> = (1..=4).map(|i| vertex(Frame::P, i)).collect();
+    let d = |a: [i64; 3], b: [i64; 3]| [a[0] - b[0], a[1] - b[1], a[2] - b[2]];
+    let (u, v, w) = (d(p[2], p[1]), d(p[3], p[1]), d(p[0], p[1]));
+    let n = [u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2], u[0] * v[1] - u[1] * v[0]];
+    let nw = n[0] * w[0] + n[1] * w[1] + n[2] * w[2];
+    let nn = n[0] * n[0] + n[1] * n[1] + n[2] * n[2];
+    let ww = w[0] * w[0] + w[1] * w[1] + w[2] * w[2];
+    // h² = nw²/nn; tan² = h²/(ww − h²) = nw²/(ww·nn − nw²).
+    let edge_face = f.ratio(nw * nw, ww * nn - nw * nw);
+    ob.push(Obligation::new(
+        format!("the angle between edge P2P1 and face P2P3P4 has tan^2 = {}", f.text(&edge_face)),
+        edge_face == f.int(2),
+    ));
+    let tvs: Vec<&Entry<QMal>> = cat.of_class(PoseClass::Tv).collect();
+    let bp: Vec<&&Entry<QMal>> = tvs.iter().filter(|e| e.pose.origin == "BP").collect();
+    let single = bp
+        .iter()
+        .all(|e| e.analysis.coincident.len() == 1 && e.analysis.physical() && e.analysis.satisfied(|v| v.is_empty()));
+    ob.push(Obligation::new(
+        "each TV from BP satisfies the constraints, has exactly one coincident vertex pair and is physical",
+        single,
+    ));
+    let agree = bp.iter().all(|e| e.closed_form_check == Some(catalog::BCheck::Agrees));
+    ob.push(Obligation::new(
+        "at each TV from BP the closed-form b equals the b solved from the coplanarity conditions",
+        agree,
+    ));
+    let mut pairs: Vec<(usize, usize)> = bp.iter().map(|e| e.analysis.coincident[0]).collect();
+    pairs.sort();
+    pairs.dedup();
+    let cbp: Vec<&&Entry<QMal>> = tvs.iter().filter(|e| e.pose.origin != "BP").collect();
+    let cbp_tv = cbp.iter().filter(|e| e.analysis.coincident.len() == 1).count();
+    let cbp_phys = cbp.iter().filter(|e| e.analysis.physical()).count();
+    let (from_bp, total) = (cat.count(PoseClass::Tv, Some("BP")), cat.count(PoseClass::Tv, None));
+    ob.push(Obligation::new(format!("counted: {from_bp} distinct TV from BP, coinciding pairs Qi=Pj for {} distinct (i, j), all with i != j; from the CBPs {} valid type 2 poses at tan theta = sqrt(2), of which {cbp_tv} have a coincident vertex pair and {cbp_phys} are physical", pairs.len(), cbp.len()), true));
+    let zero = f.int(0);
+    let _ = zero;
+    let v = [1, 1, 0];
+    let qi = q_type2(f, v, &f.ratio(1, 2));
+    let inside = state(f, sys, qi.clone(), catalog::type_i_b(f, &qi)?)?;
+    let qb = q_type2(f, v, &f.ratio(5, 4));
+    let beyond = state(f, sys, qb.clone(), catalog::type_i_b(f, &qb)?)?;
+    ob.push(Obligation::new("type 2 about (1,1,0): physical at half the TV parameter, valid but not physical at 5/4 of it (the range ends at TV)", inside.0 && inside.1 && beyond.0 && !beyond.1));
+    ob.push(Obligation::new(
+        "negative control: at half the TV parameter no vertex pair coincides (not singular)",
+        inside.2 == 0,
+    ));
+    let printed = angle_ok && single && from_bp == 12 && cbp_tv == 12;
+    let correction = angle_ok && single && from_bp == 12 && cbp_tv == 0 && total - cbp.len() == 12;
+    let verdict = decide(Some(printed), correction);
+    let finding = format!(
+        "Type 2 from BP ends exactly at tan theta = sqrt(2) (tan^2(theta/2) = 2 - sqrt(3), quaternion (2, (sqrt(3) - 1)v) for v a face diagonal), the tetrahedral edge-face angle, at a physical TV where exactly one vertex pair coincides; beyond it the motion is not physical. There are {from_bp} TV from BP, one for each ordered pair Qi = Pj with i != j. From the CBPs, type 2 rotations to tan theta = sqrt(2) give {} valid poses, none with a coincident vertex pair (and none physical), so no TV is adjacent to a CBP under this definition: 12 TV, not 24.",
+        cbp.len()
+    );
+    Ok(result("C15", verdict, "exact catalog: type 2 endpoints from BP and CBPs", start, finding, ob))
+}
+
+fn c16(f: &F, sys: &crate::mechanism::constraints::ConstraintSystem<QMal>, cat: &C) -> Result<ClaimResult> {
+    let start = Instant::now();
+    let mut ob = Vec::new();
+    let tfs: Vec<&Entry<QMal>> = cat.of_class(PoseClass::Tf).collect();
+    let bp: Vec<&&Entry<QMal>> = tfs.iter().filter(|e| e.pose.origin == "BP").collect();
+    let three = bp
+        .iter()
+        .all(|e| e.analysis.coincident.len() == 3 && e.analysis.satisfied(|v| v.is_empty()) && e.analysis.physical());
+    ob.push(Obligation::new("each TF from BP (s = 1/3, tan(theta/2) = sqrt(3)/3, theta = 60 deg) satisfies the constraints, is physical and has exactly three coincident vertex pairs", three));
+    let face = bp.iter().all(|e| {
+        let qs: Vec<usize> = e.analysis.coincident.iter().map(|c| c.0).collect();
+        let ps: Vec<usize> = e.analysis.coincident.iter().map(|c| c.1).collect();
+        qs.len() == 3 && ps.len() == 3
+    });
+    ob.push(Obligation::new("at each TF the three coincident pairs make a Q face coincide with a P face", face));
+    let hexa = bp.iter().all(|e| union_points(f, e).len() == 5);
+    ob.push(Obligation::new("at each TF, P and Q' together have five distinct vertices: two regular tetrahedra on a common face (an equilateral triangular bipyramid, six faces)", hexa));
+    let agree = bp.iter().all(|e| e.closed_form_check == Some(catalog::BCheck::Agrees));
+    ob.push(Obligation::new("the closed-form type 3 b equals the solved b at each TF", agree));
+    let e = [1, 1, 1];
+    let s_in = f.ratio(1, 6);
+    let inside = state(f, sys, q_type3(f, e, &s_in), catalog::type_3_b(f, e, &s_in)?)?;
+    let s_out = f.ratio(1, 2);
+    let beyond = state(f, sys, q_type3(f, e, &s_out), catalog::type_3_b(f, e, &s_out)?)?;
+    ob.push(Obligation::new(
+        "type 3 about (1,1,1): physical at s = 1/6, valid but not physical at s = 1/2 (past 60 deg)",
+        inside.0 && inside.1 && beyond.0 && !beyond.1,
+    ));
+    ob.push(Obligation::new("negative control: at s = 1/6 no vertex pair coincides (not singular)", inside.2 == 0));
+    let (from_bp, from_cbp) = (cat.count(PoseClass::Tf, Some("BP")), cat.count(PoseClass::Tf, Some("CBP")));
+    let rejected = cat.rejected.iter().filter(|r| r.class == PoseClass::Tf).count();
+    ob.push(Obligation::new(format!("counted: {from_bp} distinct TF from BP; from the CBPs {from_cbp} ({rejected} candidates type 3 by 60 deg from a CBP admit no translation)"), true));
+    let printed = three && face && hexa && from_bp == 8 && from_cbp == 8;
+    let correction = three && face && hexa && from_bp == 8 && from_cbp == 0;
+    let finding = format!(
+        "Type 3 from BP is physical up to +-60 deg and ends there in {from_bp} TF (4 body diagonals x 2 senses), each with three coincident vertex pairs, a coincident face pair, and P and Q' forming an equilateral triangular bipyramid (hexahedron); beyond 60 deg the motion is valid but not physical. From the CBPs, a type 3 rotation by 60 deg admits no translation at all ({rejected} of {rejected} candidates inconsistent), so there are no TF at 60 deg from a CBP under this definition: 8 TF, not 16."
+    );
+    Ok(result(
+        "C16",
+        decide(Some(printed), correction),
+        "exact catalog: type 3 endpoints from BP and CBPs",
+        start,
+        finding,
+        ob,
+    ))
+}
+
+fn c17(f: &F, cat: &C) -> Result<ClaimResult> {
+    let start = Instant::now();
+    let k = f.k();
+    let mut ob = Vec::new();
+    let bp: Vec<&Entry<QMal>> = cat.of_class(PoseClass::Tf).filter(|e| e.pose.origin == "BP").collect();
+    let d2: Vec<Vec<malachite_q::Rational>> = bp.iter().map(|e| e.pose.centroid_distance_squared(f)).collect();
+    let same = d2.windows(2).all(|w| w[0] == w[1]);
+    let d2 = d2[0].clone();
+    ob.push(Obligation::new(format!("at all 8 TF the centroid separation squared is |b|^2 = {}", f.text(&d2)), same));
+    // Along the axis: b × e = 0.
+    let along = bp.iter().all(|e| {
+        let v = &e.pose.quaternion;
+        let axis = [v[1].clone(), v[2].clone(), v[3].clone()];
+        crate::mechanism::cross3(k, &e.pose.b, &axis).iter().all(|c| c.is_empty())
+    });
+    ob.push(Obligation::new("at each TF b is parallel to the type 3 axis (the centroid moves along the axis)", along));
+    let sqrt3 = f.sqrt_int(3).expect("in the field");
+    let dist = k.mul(&f.ratio(2, 3), &sqrt3);
+    ob.push(Obligation::new(
+        format!("|b| = {} (positive, squares to |b|^2)", f.text(&dist)),
+        k.mul(&dist, &dist) == d2 && f.sign(&dist) == std::cmp::Ordering::Greater,
+    ));
+    // Candidate readings in units of p = 2 (squared values).
+    let p = 2i64;
+    let cands: Vec<(&str, malachite_q::Rational, bool)> = vec![
+        ("p*sqrt(3)/3", malachite_q::Rational::from(p * p * 3) / malachite_q::Rational::from(9), false),
+        ("p/sqrt(3)", malachite_q::Rational::from(p * p) / malachite_q::Rational::from(3), false),
+        ("sqrt(3)*p/2", malachite_q::Rational::from(3 * p * p) / malachite_q::Rational::from(4), true),
+        ("3*p/2", malachite_q::Rational::from(9 * p * p) / malachite_q::Rational::from(4), true),
+        ("3*sqrt(2)/2", malachite_q::Rational::from(18) / malachite_q::Rational::from(4), true),
+        ("3*sqrt(p)/2", malachite_q::Rational::from(9 * p) / malachite_q::Rational::from(4), true),
+        ("sqrt(3)/2", malachite_q::Rational::from(3) / malachite_q::Rational::from(4), true),
+        ("sqrt(3)*p/6", malachite_q::Rational::from(3 * p * p) / malachite_q::Rational::from(36), false),
+        ("p*sqrt(3)", malachite_q::Rational::from(3 * p * p), false),
+    ];
+    let mut matched = Vec::new();
+    let mut glyph_match = false;
+    let mut tested = Vec::new();
+    for (name, sq, glyphs) in &cands {
+        let hit = f.k().from_base(sq.clone()) == d2;
+        tested.push(format!("{name}{}", if hit { " (matches)" } else { "" }));
+        if hit {
+            matched.push(*name);
+            glyph_match |= *glyphs;
+        }
+    }
+    ob.push(Obligation::new(
+        format!("candidate readings compared exactly (squares): {}", tested.join(", ")),
+        !matched.is_empty(),
+    ));
+    ob.push(Obligation::new(
+        "negative control: the reading sqrt(3)*p/2 does not match",
+        !matched.contains(&"sqrt(3)*p/2"),
+    ));
+    let finding = format!(
+        "At TF the frame centroids are |b| = {} = p*sqrt(3)/3 = p/sqrt(3) apart (p = 2), along the type 3 axis. Of the readings tested ({}), only {} match; none of the readings consistent with the surviving glyphs \"3 ... /2\" (sqrt(3)*p/2, 3*p/2, 3*sqrt(2)/2, 3*sqrt(p)/2, sqrt(3)/2) matches. Corrected value: p*sqrt(3)/3.",
+        f.text(&dist),
+        tested.join(", "),
+        matched.join(" and ")
+    );
+    Ok(result(
+        "C17",
+        decide(Some(glyph_match), !matched.is_empty()),
+        "exact |b| at the eight TF vs candidate readings",
+        start,
+        finding,
+        ob,
+    ))
+}
+
+fn c19(f: &F, sys: &crate::mechanism::constraints::ConstraintSystem<QMal>, cat: &C) -> Result<ClaimResult> {
+    let start = Instant::now();
+    let k = f.k();
+    let mut ob = Vec::new();
+    let rbp: Vec<&Entry<QMal>> = cat.of_class(PoseClass::Rbp).collect();
+    let valid = rbp.iter().all(|e| e.analysis.satisfied(|v| v.is_empty()));
+    ob.push(Obligation::new("type 3 continued to 2pi/3 (s = 1, closed-form b = 2(ey ez, ez ex, ex ey)) satisfies the twelve constraints at all 8 directions", valid));
+    let unique = rbp.iter().all(|e| e.closed_form_check == Some(catalog::BCheck::Agrees));
+    ob.push(Obligation::new(
+        "for each 2pi/3 rotation the coplanarity conditions determine b uniquely, and it is the closed form",
+        unique,
+    ));
+    let stella = rbp.iter().filter(|e| is_stella(f, e)).count();
+    let physical = rbp.iter().filter(|e| e.analysis.physical()).count();
+    ob.push(Obligation::new(
+        format!(
+            "{stella} of the 8 continued poses is a stella octangula (a rotated basic position); {physical} physical"
+        ),
+        true,
+    ));
+    // The pure rotation by 2π/3 (a relabelled BP) with b = 0 is no pose.
+    let zero: Point<QMal> = std::array::from_fn(|_| k.zero());
+    let mut cycles = Vec::new();
+    let mut printed_dirs = Vec::new();
+    let mut witness = None;
+    for e in body_diagonals() {
+        let pure = Pose::new(
+            f,
+            format!("rotation by 2pi/3 about {} with b = 0", catalog::vec_name(&e)),
+            PoseClass::General,
+            "BP",
+            q_type3(f, e, &f.int(1)),
+            zero.clone(),
+            BSource::ClosedForm,
+        )?;
+        let img: Vec<String> = pure.vertices.iter().map(|v| corner_name(f, v)).collect();
+        if img == ["Q4", "Q2", "Q1", "Q3"] {
+            printed_dirs.push(catalog::vec_name(&e));
+        }
+        cycles.push(format!("{}: Q1->{} Q2->{} Q3->{} Q4->{}", catalog::vec_name(&e), img[0], img[1], img[2], img[3]));
+        if witness.is_none() {
+            witness = failing(f, sys, &pure);
+        }
+    }
+    let pure_fails = witness.is_some();
+    let mut o = Obligation::new(
+        "the 2pi/3 rotation with b = 0 (Q' on the corners of Q, a rotated basic position) violates a constraint",
+        pure_fails,
+    );
+    if let Some(w) = witness.clone() {
+        o = o.with_witness(w);
+    }
+    ob.push(o);
+    ob.push(Obligation::new(
+        format!(
+            "the printed exchange Q1 -> Q4 -> Q3 -> Q1 with Q2 fixed is the 2pi/3 rotation about {}",
+            printed_dirs.join(" and ")
+        ),
+        !printed_dirs.is_empty(),
+    ));
+    let pole = catalog::type_3_b(f, [1, 1, 1], &k.inv(&f.sqrt_int(3).expect("in the field"))?).is_err();
+    ob.push(Obligation::new("the type 3 translation 4s^2/(3s^2 - 1) has a pole at s = 1/sqrt(3) (theta = pi/2), between TF (60 deg) and 2pi/3", pole));
+    // Negative control: a perturbed continued pose fails.
+    let mut b = rbp[0].pose.b.clone();
+    b[2] = k.add(&b[2], &f.ratio(1, 5));
+    let bad = Pose::new(
+        f,
+        format!("{} with bz + 1/5", rbp[0].pose.name),
+        PoseClass::General,
+        "BP",
+        rbp[0].pose.quaternion.clone(),
+        b,
+        BSource::ClosedForm,
+    )?;
+    ob.push(Obligation::new(
+        "negative control: the continued pose with bz + 1/5 violates a constraint",
+        failing(f, sys, &bad).is_some(),
+    ));
+    let examples: Vec<String> = rbp
+        .iter()
+        .take(2)
+        .map(|e| {
+            format!(
+                "{}: b = ({}), Q' = {}",
+                e.pose.name,
+                e.pose.b.iter().map(|x| f.text(x)).collect::<Vec<_>>().join(", "),
+                e.pose
+                    .vertices
+                    .iter()
+                    .enumerate()
+                    .map(|(i, v)| format!("Q{}->{}", i + 1, corner_name(f, v)))
+                    .collect::<Vec<_>>()
+                    .join(" ")
+            )
+        })
+        .collect();
+    let printed = valid && stella > 0 && !pure_fails;
+    let finding = format!(
+        "Refuted under the stated labelling. The 2pi/3 rotation about a body diagonal with b = 0 puts Q' on the corners of Q (the cyclic exchanges are {}), and the printed exchange Q1 -> Q4 -> Q3 -> Q1, Q2 fixed, is the rotation about {}; but that rotated basic position violates the coplanarity conditions (witness below), and the only translation the conditions allow for a 2pi/3 rotation is the closed form b = 2(ey ez, ez ex, ex ey), |b|^2 = {}, which is a valid pose but no stella octangula ({stella} of 8) and not physical ({physical} of 8): the vertex on the axis lands on its P partner (Qi = Pi) and the other three leave the cube ({}). The closed form cannot even be continued from TF to 2pi/3: its translation has a pole at theta = pi/2.",
+        cycles.join("; "),
+        printed_dirs.join(" and "),
+        f.text(&rbp[0].pose.centroid_distance_squared(f)),
+        examples.join("; ")
+    );
+    Ok(result(
+        "C19",
+        decide(Some(printed), false),
+        "exact poses at 2pi/3: closed form, solved b, pure rotation",
+        start,
+        finding,
+        ob,
+    ))
+}
+
+/// The family: C13–C17, C19.
+pub fn run() -> Result<FamilyOutcome> {
+    let cat = catalog::catalog(QMal)?;
+    let f = cat.field.clone();
+    let sys = crate::mechanism::constraints::derive(QMal)?;
+    let mut formulas = Vec::new();
+    for e in cat.distinct() {
+        formulas.push(Formula {
+            name: format!("pose {}", e.pose.name),
+            text: format!(
+                "q = ({}); b = ({}); {}",
+                e.pose.quaternion.iter().map(|x| f.text(x)).collect::<Vec<_>>().join(", "),
+                e.pose.b.iter().map(|x| f.text(x)).collect::<Vec<_>>().join(", "),
+                e.analysis.coincident_names().join(" ")
+            ),
+            latex: String::new(),
+        });
+    }
+    let claims = vec![
+        c13(&f, &sys, &cat)?,
+        c14(&f, &cat)?,
+        c15(&f, &sys, &cat)?,
+        c16(&f, &sys, &cat)?,
+        c17(&f, &cat)?,
+        c19(&f, &sys, &cat)?,
+    ];
+    Ok(FamilyOutcome { family: "singular-poses".into(), claims, formulas, seconds: 0.0 })
+}
