@@ -230,8 +230,10 @@ pub fn pose_json(f: &Biquad<QMal>, pose: &Pose<QMal>, family: &str) -> Result<Va
     }))
 }
 
-/// The JSON catalog: the distinct poses with name, class, quaternion, b,
-/// coincidences and physicality.
+/// The JSON catalog: the distinct poses with name, class (as found:
+/// `pose` when a candidate lacks its class's coincidences), the class it
+/// was built as a candidate for, quaternion, b, coincidences and
+/// physicality; then the rejected candidates.
 pub fn catalog_json<Q: RationalField>(cat: &super::catalog::Catalog<Q>) -> Value {
     let f = &cat.field;
     let t = |v: &[Elem<Q>]| v.iter().map(|x| f.text(x)).collect::<Vec<_>>();
@@ -247,7 +249,8 @@ pub fn catalog_json<Q: RationalField>(cat: &super::catalog::Catalog<Q>) -> Value
                 .collect();
             json!({
                 "name": e.pose.name,
-                "class": e.pose.class.name(),
+                "class": e.singular_class().name(),
+                "candidate_for": e.pose.class.name(),
                 "origin": e.pose.origin,
                 "quaternion": t(&e.pose.quaternion),
                 "b": t(&e.pose.b),

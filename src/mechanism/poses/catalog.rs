@@ -161,6 +161,21 @@ pub enum BCheck {
     Undetermined,
 }
 
+impl<Q: RationalField> Entry<Q> {
+    /// The class as found: a CP candidate needs four coincident vertex
+    /// pairs, a TV one, a TF three; one that lacks them is
+    /// [`PoseClass::General`]. BP, CBP and RBP are defined by their motion.
+    pub fn singular_class(&self) -> PoseClass {
+        let n = self.analysis.coincident.len();
+        match self.pose.class {
+            PoseClass::Cp if n != 4 => PoseClass::General,
+            PoseClass::Tv if n != 1 => PoseClass::General,
+            PoseClass::Tf if n != 3 => PoseClass::General,
+            c => c,
+        }
+    }
+}
+
 /// A candidate that is no pose of the mechanism.
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub struct Rejected {
@@ -231,19 +246,13 @@ struct Candidate<Q: RationalField> {
 
 /// The motions of one origin, by class.
 fn motions<Q: RationalField>(f: &Biquad<Q>, from_bp: bool) -> Result<Vec<Candidate<Q>>> {
-    let k = f.k();
     let mut out = Vec::new();
     let one = f.int(1);
-    for c in 0..3 {
+    for (c, ax) in AXES.iter().enumerate() {
         for (sg, label) in [(1, "+90"), (-1, "-90")] {
             let q = q_type1(f, c, &f.int(sg));
             let b = if from_bp { Some(type_i_b(f, &q)?) } else { None };
-            out.push(Candidate {
-                name: format!("CP {}{label}", AXES[c]),
-                class: PoseClass::Cp,
-                motion: q,
-                closed_b: b,
-            });
+            out.push(Candidate { name: format!("CP {ax}{label}"), class: PoseClass::Cp, motion: q, closed_b: b });
         }
     }
     for v in face_diagonals() {
@@ -269,7 +278,6 @@ fn motions<Q: RationalField>(f: &Biquad<Q>, from_bp: bool) -> Result<Vec<Candida
             });
         }
     }
-    let _ = k;
     Ok(out)
 }
 
@@ -282,17 +290,17 @@ pub fn catalog<Q: RationalField>(q: Q) -> Result<Catalog<Q>> {
     let mut cat = Catalog { field: f.clone(), entries: Vec::new(), rejected: Vec::new() };
     let identity = [f.int(1), k.zero(), k.zero(), k.zero()];
     push(&mut cat, &sys, Pose::new(&f, "BP", PoseClass::Bp, "BP", identity, zero.clone(), BSource::ClosedForm)?)?;
-    for c in 0..3 {
+    for (c, ax) in AXES.iter().enumerate() {
         let q = q_cbp(&f, c);
-        let name = format!("CBP {}", AXES[c]);
+        let name = format!("CBP {ax}");
         push(&mut cat, &sys, Pose::new(&f, name, PoseClass::Cbp, "BP", q, zero.clone(), BSource::ClosedForm)?)?;
     }
     for cand in motions(&f, true)? {
         let b = cand.closed_b.clone().expect("closed form from BP");
         push(&mut cat, &sys, Pose::new(&f, cand.name, cand.class, "BP", cand.motion, b, BSource::ClosedForm)?)?;
     }
-    for c in 0..3 {
-        let origin = format!("CBP {}", AXES[c]);
+    for (c, ax) in AXES.iter().enumerate() {
+        let origin = format!("CBP {ax}");
         for cand in motions(&f, false)? {
             let q = quat_mul(&k, &cand.motion, &q_cbp(&f, c));
             let name = format!("{} @{origin}", cand.name);

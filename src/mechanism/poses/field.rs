@@ -169,7 +169,7 @@ impl<Q: RationalField> Biquad<Q> {
         let [a, b, c, d] = self.coordinates(e);
         let d = q.mul(&d, &q.from_i64(self.g));
         let mut terms: Vec<(i64, Q::Elem)> = vec![(self.m, b), (self.n, c), (self.r, d)];
-        terms.sort_by(|x, y| y.0.cmp(&x.0));
+        terms.sort_by_key(|t| std::cmp::Reverse(t.0));
         terms.push((1, a));
         let mut out = String::new();
         for (rad, coef) in terms {

@@ -18,6 +18,9 @@ use std::cmp::Ordering;
 /// A point (or vector) of K³.
 pub type Point<Q> = [Elem<Q>; 3];
 
+/// The meeting parameters (λ, μ).
+pub type Params<Q> = (Elem<Q>, Elem<Q>);
+
 /// How a pair of paired edges PrPs, Q'tQ'u lies.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
 pub enum Meet {
@@ -170,9 +173,9 @@ pub fn solve_translation<Q: RationalField>(f: &Biquad<Q>, r: &[Point<Q>; 3]) -> 
         for i in 0..rows.len() {
             if i != piv_row && !k.is_zero(&rows[i][col]) {
                 let c = rows[i][col].clone();
-                for j in 0..4 {
-                    let t = k.mul(&c, &rows[piv_row][j]);
-                    rows[i][j] = k.sub(&rows[i][j], &t);
+                let pivot = rows[piv_row].clone();
+                for (x, pv) in rows[i].iter_mut().zip(&pivot) {
+                    *x = k.sub(x, &k.mul(&c, pv));
                 }
             }
         }
@@ -233,7 +236,7 @@ pub fn meet<Q: RationalField>(
     p1: &Point<Q>,
     q0: &Point<Q>,
     q1: &Point<Q>,
-) -> (Meet, Option<(Elem<Q>, Elem<Q>)>) {
+) -> (Meet, Option<Params<Q>>) {
     let k = f.k();
     let d1 = sub3(k, p1, p0);
     let d2 = sub3(k, q1, q0);

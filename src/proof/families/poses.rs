@@ -149,15 +149,21 @@ fn c13(f: &F, sys: &crate::mechanism::constraints::ConstraintSystem<QMal>, cat: 
         neg = neg.with_witness(w);
     }
     ob.push(neg);
-    let mut inc = Obligation::new(format!("the {} CP candidates type 1 about another axis from a CBP admit no translation (six coplanarity conditions inconsistent)", rejected.len()), !rejected.is_empty());
-    if let Some(r) = rejected.first() {
-        let q = cat.field.k().clone();
-        let _ = q;
-        inc = inc.with_witness(Witness {
-            point: vec![("candidate".into(), r.name.clone())],
-            what: "coplanarity system for b".into(),
-            value: r.reason.into(),
-        });
+    // The half-turn about a face diagonal (type 1 about y from CBP x) puts Q'
+    // on P's corners, but with b = 0 it violates a constraint, and no b helps.
+    let q = crate::mechanism::poses::geometry::quat_mul(f.k(), &q_type1(f, 1, &f.int(1)), &catalog::q_cbp(f, 0));
+    let probe =
+        Pose::new(f, "CP y+90 @CBP x with b = 0", PoseClass::General, "CBP x", q, zero.clone(), BSource::Solved)?;
+    let w = failing(f, sys, &probe);
+    let mut inc = Obligation::new(
+        format!(
+            "the {} CP candidates type 1 about another axis from a CBP admit no translation (six coplanarity conditions inconsistent); with b = 0 such a candidate violates a constraint",
+            rejected.len()
+        ),
+        !rejected.is_empty() && w.is_some(),
+    );
+    if let Some(w) = w {
+        inc = inc.with_witness(w);
     }
     ob.push(inc);
     let printed = from_bp == 6 && total == 12 && from_cbp == 6 && shared == 0;
@@ -284,8 +290,6 @@ fn c15(f: &F, sys: &crate::mechanism::constraints::ConstraintSystem<QMal>, cat: 
     let cbp_phys = cbp.iter().filter(|e| e.analysis.physical()).count();
     let (from_bp, total) = (cat.count(PoseClass::Tv, Some("BP")), cat.count(PoseClass::Tv, None));
     ob.push(Obligation::new(format!("counted: {from_bp} distinct TV from BP, coinciding pairs Qi=Pj for {} distinct (i, j), all with i != j; from the CBPs {} valid type 2 poses at tan theta = sqrt(2), of which {cbp_tv} have a coincident vertex pair and {cbp_phys} are physical", pairs.len(), cbp.len()), true));
-    let zero = f.int(0);
-    let _ = zero;
     let v = [1, 1, 0];
     let qi = q_type2(f, v, &f.ratio(1, 2));
     let inside = state(f, sys, qi.clone(), catalog::type_i_b(f, &qi)?)?;
@@ -463,7 +467,7 @@ fn c19(f: &F, sys: &crate::mechanism::constraints::ConstraintSystem<QMal>, cat: 
             printed_dirs.push(catalog::vec_name(&e));
         }
         cycles.push(format!("{}: Q1->{} Q2->{} Q3->{} Q4->{}", catalog::vec_name(&e), img[0], img[1], img[2], img[3]));
-        if witness.is_none() {
+        if img == ["Q4", "Q2", "Q1", "Q3"] || (witness.is_none() && e == [1, 1, 1]) {
             witness = failing(f, sys, &pure);
         }
     }
@@ -521,9 +525,10 @@ fn c19(f: &F, sys: &crate::mechanism::constraints::ConstraintSystem<QMal>, cat: 
         .collect();
     let printed = valid && stella > 0 && !pure_fails;
     let finding = format!(
-        "Refuted under the stated labelling. The 2pi/3 rotation about a body diagonal with b = 0 puts Q' on the corners of Q (the cyclic exchanges are {}), and the printed exchange Q1 -> Q4 -> Q3 -> Q1, Q2 fixed, is the rotation about {}; but that rotated basic position violates the coplanarity conditions (witness below), and the only translation the conditions allow for a 2pi/3 rotation is the closed form b = 2(ey ez, ez ex, ex ey), |b|^2 = {}, which is a valid pose but no stella octangula ({stella} of 8) and not physical ({physical} of 8): the vertex on the axis lands on its P partner (Qi = Pi) and the other three leave the cube ({}). The closed form cannot even be continued from TF to 2pi/3: its translation has a pole at theta = pi/2.",
+        "Refuted under the stated labelling. The 2pi/3 rotation about a body diagonal with b = 0 puts Q' on the corners of Q (the cyclic exchanges are {}), and the printed exchange Q1 -> Q4 -> Q3 -> Q1, Q2 fixed, is the rotation about {}; but that rotated basic position violates the coplanarity conditions ({}), and the only translation the conditions allow for a 2pi/3 rotation is the closed form b = 2(ey ez, ez ex, ex ey), |b|^2 = {}, which is a valid pose but no stella octangula ({stella} of 8) and not physical ({physical} of 8): the vertex on the axis lands on its P partner (Qi = Pi) and the other three leave the cube ({}). The closed form cannot even be continued from TF to 2pi/3: its translation has a pole at theta = pi/2.",
         cycles.join("; "),
         printed_dirs.join(" and "),
+        witness.as_ref().map(|w| format!("{} = {} there", w.what, w.value)).unwrap_or_default(),
         f.text(&rbp[0].pose.centroid_distance_squared(f)),
         examples.join("; ")
     );
