@@ -532,14 +532,7 @@ fn c19(f: &F, sys: &crate::mechanism::constraints::ConstraintSystem<QMal>, cat: 
         f.text(&rbp[0].pose.centroid_distance_squared(f)),
         examples.join("; ")
     );
-    Ok(result(
-        "C19",
-        decide(Some(printed), false),
-        "exact poses at 2pi/3: closed form, solved b, pure rotation",
-        start,
-        finding,
-        ob,
-    ))
+    Ok(result("C19", decide(Some(printed), false), "exact poses at 2pi/3: closed form vs b = 0", start, finding, ob))
 }
 
 /// The family: C13–C17, C19.
@@ -547,19 +540,8 @@ pub fn run() -> Result<FamilyOutcome> {
     let cat = catalog::catalog(QMal)?;
     let f = cat.field.clone();
     let sys = crate::mechanism::constraints::derive(QMal)?;
-    let mut formulas = Vec::new();
-    for e in cat.distinct() {
-        formulas.push(Formula {
-            name: format!("pose {}", e.pose.name),
-            text: format!(
-                "q = ({}); b = ({}); {}",
-                e.pose.quaternion.iter().map(|x| f.text(x)).collect::<Vec<_>>().join(", "),
-                e.pose.b.iter().map(|x| f.text(x)).collect::<Vec<_>>().join(", "),
-                e.analysis.coincident_names().join(" ")
-            ),
-            latex: String::new(),
-        });
-    }
+    // The catalog itself is printed by `tetrapair poses`; no formulas here.
+    let formulas: Vec<Formula> = Vec::new();
     let claims = vec![
         c13(&f, &sys, &cat)?,
         c14(&f, &cat)?,
