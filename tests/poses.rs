@@ -291,6 +291,7 @@ fn pose_command_exact_and_errors() {
         (&["pose", "--axis", "1,0,0"], "--angle"),
         (&["pose", "--axis", "1,0,0", "--tan-half", "1/0"], "division by zero"),
         (&["poses", "--angle", "3"], "belong to"),
+        (&["pose", "--axis", "1,1,1", "--tan-half", "1"], "pole"),
     ];
     for (args, needle) in bad {
         let (code, _, err) = run(TETRAPAIR, args);

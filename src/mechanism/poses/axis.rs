@@ -171,16 +171,29 @@ pub fn pose_for(axis: &[String; 3], angle: &AngleInput) -> Result<(Biquad<QMal>,
             let e: [i64; 3] = std::array::from_fn(|i| if f.sign(&a[i]) == Ordering::Less { -1 } else { 1 });
             match &tau {
                 // s = τ/√3 (q ∝ (1, (τ/√3)·e)).
-                Some(t) => type_3_b(&f, e, &k.div(t, &f.sqrt_int(3).expect("norm of a body diagonal"))?)?,
+                Some(t) => type_3_b(&f, e, &k.div(t, &f.sqrt_int(3).expect("norm of a body diagonal"))?)
+                    .map_err(pole(family))?,
                 // θ = π: the limit s → ∞ of 4s²/(3s² − 1) is 4/3.
                 None => [e[1] * e[2], e[2] * e[0], e[0] * e[1]].map(|c| f.ratio(4 * c, 3)),
             }
         }
         _ if tau.is_none() && family == "type 1" => std::array::from_fn(|_| k.zero()),
-        _ => type_i_b(&f, &quaternion)?,
+        _ => type_i_b(&f, &quaternion).map_err(pole(family))?,
     };
     let pose = Pose::new(&f, "pose", PoseClass::General, "BP", quaternion, b, BSource::ClosedForm)?;
     Ok((f, pose, family))
+}
+
+/// Report a division by zero in a closed-form translation as its pole.
+fn pole(family: &'static str) -> impl Fn(Error) -> Error {
+    move |e| match e {
+        Error::DivisionByZero => Error::Unsupported {
+            what: format!(
+                "the {family} closed-form translation has a pole at this angle (no pose of the family there)"
+            ),
+        },
+        e => e,
+    }
 }
 
 fn texts(f: &Biquad<QMal>, v: &[Elem<QMal>]) -> Vec<String> {
