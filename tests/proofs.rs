@@ -55,7 +55,7 @@ fn proof_binaries_reject_bad_flags() {
 fn verify_table_lists_every_claim() {
     let (code, out, err) = run(TETRAPAIR, &["verify", "--no-timings"]);
     assert_eq!(code, 0, "{out}");
-    for family in ["constraints", "closed-forms", "mobility", "limit"] {
+    for family in ["constraints", "closed-forms", "mobility", "limit", "singular-poses"] {
         assert!(err.contains(&format!("[ok] {family}")), "progress lines: {err}");
     }
     let table: String = out.lines().take(23).collect::<Vec<_>>().join("\n");

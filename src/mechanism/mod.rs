@@ -18,6 +18,7 @@ pub mod limit;
 pub mod mobility;
 pub mod motions;
 pub mod paper;
+pub mod poses;
 pub mod properties;
 pub mod quadext;
 pub mod rotation;

@@ -32,6 +32,12 @@ pub fn families() -> Vec<Family> {
             claims: &["C18"],
             run: families::limit::run,
         },
+        Family {
+            name: "singular-poses",
+            description: "exact catalog of BP, CBP, CP, TV, TF, RBP: constraints, coincidences, edge contacts, counts",
+            claims: &["C13", "C14", "C15", "C16", "C17", "C19"],
+            run: families::poses::run,
+        },
     ]
 }
 

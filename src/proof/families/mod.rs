@@ -6,6 +6,7 @@ pub mod closed_forms;
 pub mod constraints;
 pub mod limit;
 pub mod mobility;
+pub mod poses;
 
 use super::verdict::{Obligation, Witness};
 use crate::field::RationalField;
