@@ -4,6 +4,8 @@
 
 pub mod dense;
 pub mod div;
+pub mod factor;
+pub mod gcd;
 pub mod groebner;
 pub mod mono;
 pub mod mul;
@@ -11,6 +13,7 @@ mod ops;
 pub mod parse;
 pub mod print;
 pub mod ratfun;
+pub mod resultant;
 mod ring;
 
 pub use mono::{Mono, Order, MAX_VARS};

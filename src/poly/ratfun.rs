@@ -176,6 +176,21 @@ impl<F: RationalField> RatFuncField<F> {
         let inv = k.inv(&c)?;
         Ok(RatFunc { num: r.scale(&num, &inv), den: r.scale(&den, &inv) })
     }
+    /// `a` in lowest terms: numerator and denominator divided by their gcd
+    /// ([`super::gcd::gcd`]), so that equal rational functions become
+    /// structurally equal. Not applied by every operation because the
+    /// recursive gcd is slow on large operands; call it where a unique
+    /// form matters.
+    pub fn lowest_terms(&self, a: &RatFunc<F::Elem>) -> RatFunc<F::Elem> {
+        let r = &self.ring;
+        let g = super::gcd::gcd(r, &a.num, &a.den);
+        if a.num.is_zero() || r.is_constant(&g) {
+            return a.clone();
+        }
+        let n = r.exact_div(&a.num, &g).expect("the gcd divides the numerator");
+        let d = r.exact_div(&a.den, &g).expect("the gcd divides the denominator");
+        self.frac(n, d).expect("a nonzero denominator divided by a divisor is nonzero")
+    }
     /// Divide `num` and `den` by the largest monomial dividing both.
     fn strip_monomial(&self, num: Poly<F::Elem>, den: Poly<F::Elem>) -> (Poly<F::Elem>, Poly<F::Elem>) {
         let r = &self.ring;
