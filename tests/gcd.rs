@@ -130,3 +130,23 @@ fn lex_and_grevlex_agree_up_to_order() {
     let gg = gcd(&rg, &p(&rg, a), &p(&rg, b));
     assert!(same_up_to_unit(&rl, &gl, &rl.convert(&gg)));
 }
+
+#[test]
+fn resultant_known_answers() {
+    use tetrapair::poly::resultant::resultant;
+    let r = ring(QMal, 4, Order::Lex);
+    let x = 1;
+    let res = |a: &str, b: &str| r.fmt_elem(&resultant(&r, &p(&r, a), &p(&r, b), x).unwrap());
+    assert_eq!(res("x^2 - y", "x - z"), r.fmt_elem(&p(&r, "z^2 - y")));
+    assert_eq!(res("x^2 + 1", "x^2 - 2"), "9");
+    assert_eq!(res("(x - y)*(x + 1)", "(x - y)*(x - 3)"), "0");
+    assert_eq!(res("y", "z"), "1");
+    assert_eq!(res("x^3 + y", "0"), "0");
+    // Both backends agree.
+    let rn = ring(QNum, 4, Order::Lex);
+    let a = "w*x^3 - 2*x*y + z";
+    let b = "x^2*y - w";
+    let rm = r.fmt_elem(&resultant(&r, &p(&r, a), &p(&r, b), x).unwrap());
+    assert_eq!(rn.fmt_elem(&resultant(&rn, &p(&rn, a), &p(&rn, b), x).unwrap()), rm);
+    assert!(resultant(&r, &p(&r, a), &p(&r, b), 9).is_err());
+}
