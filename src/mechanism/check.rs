@@ -14,6 +14,7 @@
 //! Q(√n), a [`NumberField`] with an exact real embedding.
 
 use super::frames::{edge_pairs, edges, vertex, Frame, EDGE_LENGTH_SQUARED};
+use super::poses::field::square_split;
 use super::rotation::quaternion_matrix;
 use crate::error::{Error, Result};
 use crate::field::{Field, NumberField, QMal, QNum, Ring};
@@ -144,20 +145,6 @@ fn scan(text: &str) -> (Vec<String>, Vec<String>) {
         }
     }
     (names, sqrts)
-}
-
-/// `n = m² k` with `k` squarefree: `(m, k)`.
-fn square_split(n: u64) -> (u64, u64) {
-    let (mut m, mut k) = (1u64, n);
-    let mut p = 2u64;
-    while p * p <= k {
-        while k % (p * p) == 0 {
-            k /= p * p;
-            m *= p;
-        }
-        p += 1;
-    }
-    (m, k)
 }
 
 /// Parse the argument of `sqrt(...)`: a positive integer literal.

@@ -3,7 +3,7 @@
 //! identically, the lost Eq. (13) derived, Eq. (18) checked per direction,
 //! and the motion properties of Section 3. Claims C04–C12.
 
-use super::{holds, refuted, witness};
+use super::{exact_claim as claim, holds, refuted, witness};
 use crate::error::Result;
 use crate::field::{Field, QMal, QNum, RationalField, Ring};
 use crate::mechanism::constraints::{self, ConstraintSystem};
@@ -14,27 +14,8 @@ use crate::mechanism::translation::Translation;
 use crate::mechanism::{rotation, translation};
 use crate::poly::{Poly, PolyRing};
 use crate::proof::family::{FamilyOutcome, Formula};
-use crate::proof::verdict::{decide, ClaimResult, Exactness, Obligation, Verdict};
+use crate::proof::verdict::{decide, ClaimResult, Obligation};
 use std::time::Instant;
-
-fn claim(
-    id: &str,
-    verdict: Verdict,
-    method: &str,
-    start: Instant,
-    finding: String,
-    obligations: Vec<Obligation>,
-) -> ClaimResult {
-    ClaimResult {
-        id: id.into(),
-        verdict,
-        method: method.into(),
-        exactness: Exactness::Exact,
-        seconds: start.elapsed().as_secs_f64(),
-        finding,
-        obligations,
-    }
-}
 
 /// "All twelve residuals of `proof` vanish identically."
 fn proves<E>(proof: &MotionProof<E>) -> Obligation {

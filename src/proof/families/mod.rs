@@ -8,7 +8,7 @@ pub mod limit;
 pub mod mobility;
 pub mod poses;
 
-use super::verdict::{Obligation, Witness};
+use super::verdict::{ClaimResult, Exactness, Obligation, Verdict, Witness};
 use crate::field::RationalField;
 use crate::mechanism::{Identity, Witness as MechWitness};
 use std::time::Instant;
@@ -43,5 +43,25 @@ pub(crate) fn refuted<Q: RationalField>(statement: String, id: &Identity<Q::Elem
     match &id.witness {
         Some(w) => o.with_witness(witness(&id.name, w)),
         None => o,
+    }
+}
+
+/// An exact claim result timed from `start`.
+pub(crate) fn exact_claim(
+    id: &str,
+    verdict: Verdict,
+    method: &str,
+    start: Instant,
+    finding: String,
+    obligations: Vec<Obligation>,
+) -> ClaimResult {
+    ClaimResult {
+        id: id.into(),
+        verdict,
+        method: method.into(),
+        exactness: Exactness::Exact,
+        seconds: start.elapsed().as_secs_f64(),
+        finding,
+        obligations,
     }
 }

@@ -8,6 +8,7 @@
 //! CBP* has total rotation q_motion ⊗ q_CBP and the translation solved from
 //! the coplanarity conditions. Every verdict is computed from the counts.
 
+use super::exact_claim as result;
 use crate::error::Result;
 use crate::field::{Field, QMal, Ring};
 use crate::mechanism::frames::{vertex, Frame};
@@ -16,30 +17,11 @@ use crate::mechanism::poses::field::Biquad;
 use crate::mechanism::poses::geometry::{corner, Point};
 use crate::mechanism::poses::{BSource, Pose, PoseClass};
 use crate::proof::family::{FamilyOutcome, Formula};
-use crate::proof::verdict::{decide, ClaimResult, Exactness, Obligation, Verdict, Witness};
+use crate::proof::verdict::{decide, ClaimResult, Obligation, Witness};
 use std::time::Instant;
 
 type F = Biquad<QMal>;
 type C = Catalog<QMal>;
-
-fn result(
-    id: &str,
-    verdict: Verdict,
-    method: &str,
-    start: Instant,
-    finding: String,
-    obligations: Vec<Obligation>,
-) -> ClaimResult {
-    ClaimResult {
-        id: id.into(),
-        verdict,
-        method: method.into(),
-        exactness: Exactness::Exact,
-        seconds: start.elapsed().as_secs_f64(),
-        finding,
-        obligations,
-    }
-}
 
 /// Whether the pose with quaternion `q` and closed-form b is valid and physical.
 fn state(
