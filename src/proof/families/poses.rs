@@ -79,6 +79,11 @@ fn corner_name(f: &F, p: &Point<QMal>) -> String {
     "-".into()
 }
 
+/// Where each vertex of Q went: `Q1->P2 Q2->… …` (corner names).
+fn vertex_map(f: &F, vertices: &[Point<QMal>]) -> String {
+    vertices.iter().enumerate().map(|(i, v)| format!("Q{}->{}", i + 1, corner_name(f, v))).collect::<Vec<_>>().join(" ")
+}
+
 fn c13(f: &F, sys: &crate::mechanism::constraints::ConstraintSystem<QMal>, cat: &C) -> Result<ClaimResult> {
     let start = Instant::now();
     let mut ob = Vec::new();
@@ -194,22 +199,8 @@ fn c14(f: &F, cat: &C) -> Result<ClaimResult> {
         "negative control: CP x+90 is not a stella octangula (P and Q' share their corners)",
         !is_stella(f, cp),
     ));
-    let perm: Vec<String> = cbps
-        .iter()
-        .map(|e| {
-            format!(
-                "{}: {}",
-                e.pose.name,
-                e.pose
-                    .vertices
-                    .iter()
-                    .enumerate()
-                    .map(|(i, v)| format!("Q{}->{}", i + 1, corner_name(f, v)))
-                    .collect::<Vec<_>>()
-                    .join(" ")
-            )
-        })
-        .collect();
+    let perm: Vec<String> =
+        cbps.iter().map(|e| format!("{}: {}", e.pose.name, vertex_map(f, &e.pose.vertices))).collect();
     let verdict = decide(Some(valid && stella && distinct), false);
     let finding = format!(
         "Type 1 by 180 deg (+180 and -180 give the same pose) about each cube axis gives a valid pose with b = 0 whose vertices, with P's, are the cube's eight corners: three CBP, with Q's vertices exchanged in pairs ({}). Note: at a CBP four of the six paired edges are parallel on opposite faces, so under the closed-segment definition a CBP is not physical (the type 1 motion leaves the physical range at CP, 90 deg).",
@@ -495,13 +486,7 @@ fn c19(f: &F, sys: &crate::mechanism::constraints::ConstraintSystem<QMal>, cat: 
                 "{}: b = ({}), Q' = {}",
                 e.pose.name,
                 e.pose.b.iter().map(|x| f.text(x)).collect::<Vec<_>>().join(", "),
-                e.pose
-                    .vertices
-                    .iter()
-                    .enumerate()
-                    .map(|(i, v)| format!("Q{}->{}", i + 1, corner_name(f, v)))
-                    .collect::<Vec<_>>()
-                    .join(" ")
+                vertex_map(f, &e.pose.vertices)
             )
         })
         .collect();
