@@ -10,6 +10,7 @@ use super::claims::all_claims;
 use super::verdict::{ClaimResult, Obligation, Verdict};
 use crate::error::Result;
 use serde::Serialize;
+use std::collections::BTreeMap;
 use std::time::Instant;
 
 /// A derived formula, in canonical text and LaTeX.
@@ -34,17 +35,39 @@ pub struct FamilyOutcome {
     pub formulas: Vec<Formula>,
     /// Wall time of the whole family.
     pub seconds: f64,
+    /// Obligations of the family that belong to no single claim (for
+    /// example the exact check of each edge of the topology graph). They
+    /// count like claim obligations: one that fails fails the family.
+    pub checks: Vec<Obligation>,
+    /// Structured results other than verdicts, by key (`"components"`,
+    /// `"sampling"`, `"topology"`, …); `verify --format json` copies each
+    /// key to its top level. Keys must be unique across families.
+    pub data: BTreeMap<String, serde_json::Value>,
 }
 
 impl FamilyOutcome {
-    /// Whether every obligation of every claim checked.
-    pub fn all_checked(&self) -> bool {
-        self.claims.iter().all(|c| c.all_checked())
+    /// An outcome with no family-level checks and no data (the time is
+    /// filled in by [`run_family`]).
+    pub fn new(family: &str, claims: Vec<ClaimResult>, formulas: Vec<Formula>) -> Self {
+        FamilyOutcome {
+            family: family.to_string(),
+            claims,
+            formulas,
+            seconds: 0.0,
+            checks: Vec::new(),
+            data: BTreeMap::new(),
+        }
     }
-    /// Number of obligations and number that failed.
+    /// Whether every obligation of every claim, and every family-level
+    /// check, checked.
+    pub fn all_checked(&self) -> bool {
+        self.claims.iter().all(|c| c.all_checked()) && self.checks.iter().all(|o| o.checked)
+    }
+    /// Number of obligations (claims' and family-level) and number that
+    /// failed.
     pub fn obligation_counts(&self) -> (usize, usize) {
-        let all = self.claims.iter().map(|c| c.obligations.len()).sum();
-        let failed = self.claims.iter().flat_map(|c| &c.obligations).filter(|o| !o.checked).count();
+        let all = self.claims.iter().map(|c| c.obligations.len()).sum::<usize>() + self.checks.len();
+        let failed = self.claims.iter().flat_map(|c| &c.obligations).chain(&self.checks).filter(|o| !o.checked).count();
         (all, failed)
     }
 }
@@ -86,6 +109,8 @@ pub fn run_family(f: &Family) -> FamilyOutcome {
                 .collect(),
             formulas: Vec::new(),
             seconds,
+            checks: Vec::new(),
+            data: BTreeMap::new(),
         },
     }
 }
@@ -112,6 +137,13 @@ pub struct VerifyReport {
     pub formulas: Vec<Formula>,
     /// Per-family timings.
     pub families: Vec<FamilySummary>,
+    /// Family-level checks (see [`FamilyOutcome::checks`]), in family
+    /// order.
+    pub checks: Vec<Obligation>,
+    /// Structured results of the families (see [`FamilyOutcome::data`]),
+    /// serialized as top-level keys.
+    #[serde(flatten)]
+    pub data: BTreeMap<String, serde_json::Value>,
 }
 
 impl VerifyReport {
@@ -136,11 +168,21 @@ impl VerifyReport {
                     FamilySummary { name: o.family.clone(), seconds: o.seconds, obligations: n, failed }
                 })
                 .collect(),
+            checks: outcomes.iter().flat_map(|o| o.checks.clone()).collect(),
+            data: outcomes.iter().flat_map(|o| o.data.clone()).collect(),
         }
     }
-    /// Whether every obligation of every claim checked.
+    /// Whether every obligation of every claim, and every family-level
+    /// check, checked.
     pub fn all_checked(&self) -> bool {
-        self.claims.iter().all(|c| c.all_checked())
+        self.claims.iter().all(|c| c.all_checked()) && self.checks.iter().all(|o| o.checked)
+    }
+    /// Number of obligations (claims' and family-level checks) and number
+    /// that failed.
+    pub fn obligation_totals(&self) -> (usize, usize) {
+        let all = self.claims.iter().map(|c| c.obligations.len()).sum::<usize>() + self.checks.len();
+        let failed = self.claims.iter().flat_map(|c| &c.obligations).chain(&self.checks).filter(|o| !o.checked).count();
+        (all, failed)
     }
     /// Number of claims still `open`.
     pub fn open_count(&self) -> usize {

@@ -2,7 +2,11 @@
 //! `{"schema": 1, "claims": [{"id", "verdict", "method", "exactness",
 //! "seconds", "finding", "obligations": [{"statement", "checked",
 //! "witness"?}]}], "formulas": [{"name", "text", "latex"}], "families":
-//! [{"name", "seconds", "obligations", "failed"}]}`.
+//! [{"name", "seconds", "obligations", "failed"}], "checks": [{"statement",
+//! "checked", "witness"?}], …}`: `checks` are the family-level obligations
+//! (those of no single claim), and every key of a family's
+//! [`FamilyOutcome::data`](crate::proof::FamilyOutcome::data) (such as
+//! `"components"`, `"sampling"`, `"topology"`) appears at the top level.
 //!
 //! `report.json`, written by `tetrapair report`, has its own versioned
 //! schema (`"schema": "tetrapair-report"`, documented at [`report_json`]):
@@ -60,7 +64,9 @@ pub const REPORT_SCHEMA_VERSION: u32 = 1;
 ///   "errata": [ { "labels": ["1a", …], "section", "reading" (clear|reading|lost|unmarked),
 ///                 "printed", "derived": [text], "claims": [id], "verdicts": [verdict], "note" } ],
 ///   "figures": [ { "name", "caption" } ],
-///   "families": [ { "name", "seconds", "obligations", "failed" } ] }
+///   "families": [ { "name", "seconds", "obligations", "failed" } ],
+///   "checks": [ { "statement", "checked", "witness"? } ],   // family-level obligations
+///   "data": { "<key>": <value>, … } }                        // FamilyOutcome::data of every family
 /// ```
 pub fn report_json(
     r: &VerifyReport,
@@ -73,8 +79,7 @@ pub fn report_json(
     let secs = |s: f64| if timings { json!(s) } else { Value::Null };
     let claims = crate::proof::all_claims();
     let count = |v| r.claims.iter().filter(|c| c.verdict == v).count();
-    let total: usize = r.claims.iter().map(|c| c.obligations.len()).sum();
-    let failed = r.claims.iter().flat_map(|c| &c.obligations).filter(|o| !o.checked).count();
+    let (total, failed) = r.obligation_totals();
     let claim_list: Vec<Value> = r
         .claims
         .iter()
@@ -108,6 +113,8 @@ pub fn report_json(
         "families": r.families.iter().map(|f| json!({
             "name": f.name, "seconds": secs(f.seconds), "obligations": f.obligations, "failed": f.failed,
         })).collect::<Vec<_>>(),
+        "checks": r.checks,
+        "data": r.data,
     });
     serde_json::to_string_pretty(&v).expect("report values serialize without error")
 }

@@ -21,8 +21,7 @@ pub fn cell(s: &str) -> String {
 pub fn summary(r: &VerifyReport) -> String {
     use crate::proof::Verdict::*;
     let count = |v| r.claims.iter().filter(|c| c.verdict == v).count();
-    let total: usize = r.claims.iter().map(|c| c.obligations.len()).sum();
-    let failed = r.claims.iter().flat_map(|c| &c.obligations).filter(|o| !o.checked).count();
+    let (total, failed) = r.obligation_totals();
     format!(
         "{} proved, {} corrected, {} refuted, {} open; {total} obligations, {failed} failed",
         count(Proved),

@@ -44,8 +44,7 @@ pub fn verdict_table(r: &VerifyReport, timings: bool) -> String {
     }
     let count = |v: crate::proof::Verdict| r.claims.iter().filter(|c| c.verdict == v).count();
     use crate::proof::Verdict::*;
-    let failed: usize = r.claims.iter().flat_map(|c| &c.obligations).filter(|o| !o.checked).count();
-    let total: usize = r.claims.iter().map(|c| c.obligations.len()).sum();
+    let (total, failed) = r.obligation_totals();
     let _ = writeln!(
         out,
         "{} proved, {} corrected, {} refuted, {} open; {} obligations, {} failed",

@@ -417,5 +417,5 @@ pub fn run() -> Result<FamilyOutcome> {
     claims.push(c10(&sys, &mut formulas)?);
     claims.push(c11(&sys, &mut formulas)?);
     claims.push(c12()?);
-    Ok(FamilyOutcome { family: "closed-forms".into(), claims, formulas, seconds: 0.0 })
+    Ok(FamilyOutcome::new("closed-forms", claims, formulas))
 }

@@ -160,5 +160,5 @@ fn c02() -> Result<ClaimResult> {
 pub fn run() -> Result<FamilyOutcome> {
     let mut formulas = Vec::new();
     let claims = vec![c01(&mut formulas)?, c02()?];
-    Ok(FamilyOutcome { family: "constraints".into(), claims, formulas, seconds: 0.0 })
+    Ok(FamilyOutcome::new("constraints", claims, formulas))
 }

@@ -99,5 +99,5 @@ fn c18(formulas: &mut Vec<Formula>) -> Result<ClaimResult> {
 pub fn run() -> Result<FamilyOutcome> {
     let mut formulas = Vec::new();
     let claims = vec![c18(&mut formulas)?];
-    Ok(FamilyOutcome { family: "limit".into(), claims, formulas, seconds: 0.0 })
+    Ok(FamilyOutcome::new("limit", claims, formulas))
 }

@@ -101,5 +101,5 @@ fn c20() -> Result<ClaimResult> {
 
 /// The family: C20.
 pub fn run() -> Result<FamilyOutcome> {
-    Ok(FamilyOutcome { family: "mobility".into(), claims: vec![c20()?], formulas: Vec::new(), seconds: 0.0 })
+    Ok(FamilyOutcome::new("mobility", vec![c20()?], Vec::new()))
 }

@@ -517,5 +517,5 @@ pub fn run() -> Result<FamilyOutcome> {
         c17(&f, &cat)?,
         c19(&f, &sys, &cat)?,
     ];
-    Ok(FamilyOutcome { family: "singular-poses".into(), claims, formulas, seconds: 0.0 })
+    Ok(FamilyOutcome::new("singular-poses", claims, formulas))
 }
