@@ -114,6 +114,77 @@ fn exact_division_of_large_products() {
     }
 }
 
+#[test]
+fn integer_fast_path_edges() {
+    for order in ORDERS {
+        let r = ring(QMal, order);
+        let k = QMal;
+        // Quotient coefficients near the i64 limits, leading coefficient -1.
+        let a = r.from_terms((0..40).map(|i| (vec![i, i % 3, 0], k.from_i64(i64::MAX - i as i64))).collect()).unwrap();
+        let b = r.from_terms(vec![(vec![1, 1, 1], k.from_i64(-1)), (vec![0, 0, 1], k.from_i64(i64::MIN + 1))]).unwrap();
+        let ab = r.mul(&a, &b);
+        assert_eq!(r.exact_div(&ab, &b), Some(a.clone()));
+        assert_eq!(exact_div_naive(&r, &ab, &b), Some(a.clone()));
+        assert_eq!(r.exact_div(&r.add(&ab, &r.one()), &b), None);
+        // (x + 1) / (2x + 2) = 1/2: integer inputs, rational quotient.
+        let f = p(&r, &[(&[1, 0, 0], 1), (&[0, 0, 0], 1)]);
+        let g = p(&r, &[(&[1, 0, 0], 2), (&[0, 0, 0], 2)]);
+        assert_eq!(r.exact_div(&f, &g), Some(r.constant(k.from_ratio(1, 2).unwrap())));
+        // Integer quotient with a big coefficient: 2^70 (x + 1) / (x + 1).
+        let big = r.constant(k.from_i128(1 << 70));
+        let h = r.mul(&big, &f);
+        assert_eq!(r.exact_div(&h, &f), Some(big));
+    }
+}
+
+/// The integer fast path of exact division refuses whenever the machine
+/// integers would not hold the computation, and the bignum path then gives
+/// the exact answer: (1) a product of factors with coefficients near 2^62
+/// and 2^70 (coefficients near 2^132, beyond `i64`, so the fast path is
+/// never entered); (2) small dividend and divisor whose partial quotient
+/// coefficients grow past `i64` (1 / (x - 2^62) has no polynomial quotient:
+/// the third quotient coefficient would be 2^124); (3) an exact quotient
+/// with coefficients up to 3^38, inside `i64`, which the fast path keeps.
+#[test]
+fn integer_fast_path_refuses_on_overflow() {
+    let k = QMal;
+    for order in ORDERS {
+        let r = ring(QMal, order);
+        let big = |e: u32, d: i64| k.add(&k.from_i128(1i128 << e), &k.from_i64(d));
+        let f = r
+            .from_terms(vec![
+                (vec![2, 1, 0], big(62, 3)),
+                (vec![1, 0, 1], k.neg(&big(62, -5))),
+                (vec![0, 0, 0], big(62, 11)),
+            ])
+            .unwrap();
+        let g = r
+            .from_terms(vec![
+                (vec![1, 1, 1], big(70, 1)),
+                (vec![0, 2, 0], k.neg(&big(70, 7))),
+                (vec![0, 0, 1], big(70, -2)),
+            ])
+            .unwrap();
+        let fg = r.mul(&f, &g);
+        assert_eq!(r.exact_div(&fg, &f), Some(g.clone()));
+        assert_eq!(r.exact_div(&fg, &g), Some(f.clone()));
+        assert_eq!(exact_div_naive(&r, &fg, &g), Some(f.clone()));
+        assert_eq!(r.exact_div(&r.add(&fg, &r.one()), &g), None);
+        // Small operands, quotient coefficients beyond i64.
+        let x3 = p(&r, &[(&[3, 0, 0], 1)]);
+        let b = r.from_terms(vec![(vec![1, 0, 0], k.one()), (vec![0, 0, 0], k.neg(&k.from_i128(1 << 62)))]).unwrap();
+        assert_eq!(r.exact_div(&x3, &b), None);
+        assert_eq!(exact_div_naive(&r, &x3, &b), None);
+        let x3b = r.mul(&x3, &b);
+        assert_eq!(r.exact_div(&x3b, &b), Some(x3.clone()));
+        // x^39 - 3^39 = (x - 3)(x^38 + 3 x^37 + … + 3^38).
+        let a = p(&r, &[(&[39, 0, 0], 1), (&[0, 0, 0], -(3i64.pow(39)))]);
+        let b3 = p(&r, &[(&[1, 0, 0], 1), (&[0, 0, 0], -3)]);
+        let q: Vec<(Vec<u32>, _)> = (0..39).map(|i| (vec![38 - i, 0, 0], k.from_i64(3i64.pow(i)))).collect();
+        assert_eq!(r.exact_div(&a, &b3), Some(r.from_terms(q).unwrap()));
+    }
+}
+
 fn check_division<F: Field>(k: F, order: Order, f: &[RawTerm], gs: &[Vec<RawTerm>]) {
     let r = ring(k, order);
     let lay_f = build(&r, f);

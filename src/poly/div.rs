@@ -291,8 +291,103 @@ pub(crate) fn exact_div<R: Ring>(ring: &PolyRing<R>, a: &Poly<R::Elem>, b: &Poly
             .collect::<Option<Vec<_>>>()?;
         return Some(Poly { terms });
     }
+    let small = |p: &Poly<R::Elem>| p.terms.iter().map(|(_, c)| k.to_small_int(c)).collect::<Option<Vec<i64>>>();
+    if let (Some(ia), Some(ib)) = (small(a), small(b)) {
+        match exact_div_int(ring, a, &ia, b, &ib) {
+            IntDiv::Done(q) => return q,
+            IntDiv::Fallback => {}
+        }
+    }
     let (mut qs, _) = heap_divide(ring, a, std::slice::from_ref(b), Mode::Exact, |_, c| k.exact_div(c, lc)).ok()??;
     Some(Poly { terms: qs.pop().expect("one quotient") })
+}
+
+/// Outcome of the integer fast path of exact division.
+enum IntDiv<E> {
+    /// A definitive answer.
+    Done(Option<Poly<E>>),
+    /// The integers left `i64`/`i128` or a quotient coefficient is not an
+    /// integer: use the generic path.
+    Fallback,
+}
+
+/// Exact division with machine-integer coefficients: the heap division with
+/// checked `i128` arithmetic. Any overflow, a quotient coefficient outside
+/// `i64`, or a non-integral quotient coefficient gives up (the generic path
+/// then decides), so every definitive answer is exact.
+fn exact_div_int<R: Ring>(
+    ring: &PolyRing<R>,
+    a: &Poly<R::Elem>,
+    ia: &[i64],
+    b: &Poly<R::Elem>,
+    ib: &[i64],
+) -> IntDiv<R::Elem> {
+    let lay = ring.layout();
+    let k = ring.coeff();
+    let mut heap = MonoHeap { v: Vec::new(), lay, order: ring.order() };
+    let (lm, lc) = (b.terms[0].0, ib[0] as i128);
+    let bdeg = degrees(ring, b);
+    let mut q: Vec<(Mono, i64)> = Vec::new();
+    let mut fi = 0;
+    loop {
+        let fm = a.terms.get(fi).map(|t| t.0);
+        let m = match (fm, heap.top()) {
+            (None, None) => break,
+            (Some(x), None) => x,
+            (None, Some(y)) => y,
+            (Some(x), Some(y)) => {
+                if heap.gt(y, x) {
+                    y
+                } else {
+                    x
+                }
+            }
+        };
+        let mut c: i128 = 0;
+        if fm == Some(m) {
+            c = ia[fi] as i128;
+            fi += 1;
+        }
+        while heap.top() == Some(m) {
+            let e = heap.pop().expect("nonempty heap");
+            let (qi, gi) = (e.qi as usize, e.gi as usize);
+            let prod = match (q[qi].1 as i128).checked_mul(ib[gi] as i128) {
+                Some(p) => p,
+                None => return IntDiv::Fallback,
+            };
+            c = match c.checked_sub(prod) {
+                Some(v) => v,
+                None => return IntDiv::Fallback,
+            };
+            if let Some((gm, _)) = b.terms.get(gi + 1) {
+                heap.push(Entry { mono: Mono(q[qi].0 .0 + gm.0), s: 0, qi: e.qi, gi: e.gi + 1 });
+            }
+        }
+        if c == 0 {
+            continue;
+        }
+        if !lay.divides(lm, m) {
+            return IntDiv::Done(None);
+        }
+        let qc = match (c.checked_rem(lc), c.checked_div(lc)) {
+            (Some(0), Some(v)) => match i64::try_from(v) {
+                Ok(v) => v,
+                Err(_) => return IntDiv::Fallback,
+            },
+            _ => return IntDiv::Fallback,
+        };
+        let qm = lay.quotient(m, lm);
+        // A quotient term whose product with b leaves the packed exponents
+        // proves non-divisibility (degrees add), as in the generic path.
+        if overflow_at(ring, qm, &bdeg).is_some() {
+            return IntDiv::Done(None);
+        }
+        if let Some((gm, _)) = b.terms.get(1) {
+            heap.push(Entry { mono: Mono(qm.0 + gm.0), s: 0, qi: q.len() as u32, gi: 1 });
+        }
+        q.push((qm, qc));
+    }
+    IntDiv::Done(Some(Poly { terms: q.into_iter().map(|(m, c)| (m, k.from_i64(c))).collect() }))
 }
 
 /// The naive reference for exact division (one full subtraction per step).
