@@ -1,9 +1,9 @@
-//! Greatest common divisors of multivariate polynomials over Q.
+//! The primitive pseudo-remainder-sequence gcd over Q: the simple, slow
+//! reference that the modular gcd ([`super::modular`]) is tested against.
 //!
-//! The gcd of `a` and `b` in Q[x0, …, x(n-1)] is defined up to a nonzero
-//! rational factor; the canonical representative returned here is
-//! *primitive* (coprime integer coefficients) with a *positive leading
-//! coefficient* in the ring's order, and `gcd(0, 0) = 0`.
+//! The gcd of `a` and `b` in Q[x0, …, x(n-1)] is returned in the canonical
+//! form of [`super::gcd`]: *primitive* (coprime integer coefficients) with
+//! a *positive leading coefficient* in the ring's order, `gcd(0, 0) = 0`.
 //!
 //! Method: recursion on the main variable. A polynomial is viewed as a
 //! polynomial in one variable `v` whose coefficients lie in the ring of the
@@ -11,23 +11,24 @@
 //! recursively, and the gcd of the primitive parts by the primitive
 //! pseudo-remainder sequence (each pseudo-remainder made primitive in `v`).
 //! Gauss's lemma gives `gcd(a, b) = gcd(cont a, cont b) · gcd(pp a, pp b)`.
-//! Slow on large inputs, but every step is exact and simple.
+//! Slow on large inputs (the coefficients of the sequence swell), but every
+//! step is exact and simple.
 
-use super::ring::{Poly, PolyRing};
 use crate::field::{RationalField, Ring};
+use crate::poly::ring::{Poly, PolyRing};
 
-/// The gcd of `a` and `b`: primitive, positive leading coefficient; zero
-/// only when both are zero.
-pub fn gcd<Q: RationalField>(ring: &PolyRing<Q>, a: &Poly<Q::Elem>, b: &Poly<Q::Elem>) -> Poly<Q::Elem> {
+/// The gcd of `a` and `b` by the primitive PRS: primitive, positive
+/// leading coefficient; zero only when both are zero. Same answers as
+/// [`super::gcd`], much slower; kept public for differential tests.
+pub fn gcd_prs<Q: RationalField>(ring: &PolyRing<Q>, a: &Poly<Q::Elem>, b: &Poly<Q::Elem>) -> Poly<Q::Elem> {
     ring.primitive_part(&gcd_rec(ring, a, b))
 }
 
-/// The gcd of a list of polynomials (zero for an empty list), in the
-/// canonical form of [`gcd`].
-pub fn gcd_list<Q: RationalField>(ring: &PolyRing<Q>, ps: &[Poly<Q::Elem>]) -> Poly<Q::Elem> {
+/// The gcd of a list by [`gcd_prs`].
+fn gcd_list<Q: RationalField>(ring: &PolyRing<Q>, ps: &[Poly<Q::Elem>]) -> Poly<Q::Elem> {
     let mut g = Poly::zero();
     for p in ps {
-        g = gcd(ring, &g, p);
+        g = gcd_prs(ring, &g, p);
         if ring.is_constant(&g) && !g.is_zero() {
             break;
         }
@@ -35,36 +36,8 @@ pub fn gcd_list<Q: RationalField>(ring: &PolyRing<Q>, ps: &[Poly<Q::Elem>]) -> P
     g
 }
 
-/// The least common multiple `a·b / gcd(a, b)`, primitive with a positive
-/// leading coefficient; zero if either is zero.
-pub fn lcm<Q: RationalField>(ring: &PolyRing<Q>, a: &Poly<Q::Elem>, b: &Poly<Q::Elem>) -> Poly<Q::Elem> {
-    if a.is_zero() || b.is_zero() {
-        return Poly::zero();
-    }
-    let g = gcd(ring, a, b);
-    let q = ring.exact_div(a, &g).expect("the gcd divides its argument");
-    ring.primitive_part(&ring.mul(&q, b))
-}
-
-/// A gcd with its two cofactors: `(g, a/g, b/g)`.
-pub type Cofactors<E> = (Poly<E>, Poly<E>, Poly<E>);
-
-/// The gcd together with the cofactors: `(g, a/g, b/g)`, with `g` as in
-/// [`gcd`]. For `a = b = 0` the cofactors are zero.
-pub fn gcd_cofactors<Q: RationalField>(ring: &PolyRing<Q>, a: &Poly<Q::Elem>, b: &Poly<Q::Elem>) -> Cofactors<Q::Elem> {
-    let g = gcd(ring, a, b);
-    if g.is_zero() {
-        return (g, Poly::zero(), Poly::zero());
-    }
-    let ca = ring.exact_div(a, &g).expect("the gcd divides a");
-    let cb = ring.exact_div(b, &g).expect("the gcd divides b");
-    (g, ca, cb)
-}
-
-/// The content of `p` with respect to variable `v`: the gcd of its
-/// coefficients as a polynomial in `v` (a polynomial free of `v`), in the
-/// canonical form of [`gcd`].
-pub fn content_in<Q: RationalField>(ring: &PolyRing<Q>, p: &Poly<Q::Elem>, v: usize) -> Poly<Q::Elem> {
+/// The content of `p` with respect to variable `v`, by [`gcd_prs`].
+fn content_in<Q: RationalField>(ring: &PolyRing<Q>, p: &Poly<Q::Elem>, v: usize) -> Poly<Q::Elem> {
     let coeffs: Vec<Poly<Q::Elem>> = ring.coefficients_in(p, v).into_iter().map(|(_, c)| c).collect();
     // Start from the sparsest coefficient: it bounds the gcd soonest.
     let mut sorted = coeffs;
@@ -72,9 +45,8 @@ pub fn content_in<Q: RationalField>(ring: &PolyRing<Q>, p: &Poly<Q::Elem>, v: us
     gcd_list(ring, &sorted)
 }
 
-/// The primitive part of `p` with respect to `v`: `p / content_in(p, v)`,
-/// made primitive over Q with a positive leading coefficient.
-pub fn primitive_part_in<Q: RationalField>(ring: &PolyRing<Q>, p: &Poly<Q::Elem>, v: usize) -> Poly<Q::Elem> {
+/// The primitive part of `p` with respect to `v`, by [`gcd_prs`].
+fn primitive_part_in<Q: RationalField>(ring: &PolyRing<Q>, p: &Poly<Q::Elem>, v: usize) -> Poly<Q::Elem> {
     if p.is_zero() {
         return Poly::zero();
     }
@@ -126,7 +98,7 @@ fn gcd_rec<Q: RationalField>(ring: &PolyRing<Q>, a: &Poly<Q::Elem>, b: &Poly<Q::
     if let [v] = used[..] {
         let da = to_dense(ring, a, v);
         let db = to_dense(ring, b, v);
-        return from_dense(ring, &super::dense::gcd(ring.coeff(), &da, &db), v);
+        return from_dense(ring, &crate::poly::dense::gcd(ring.coeff(), &da, &db), v);
     }
     // Main variable: the common one of least degree (shortest sequence).
     let v = (0..ring.nvars())
@@ -135,7 +107,7 @@ fn gcd_rec<Q: RationalField>(ring: &PolyRing<Q>, a: &Poly<Q::Elem>, b: &Poly<Q::
         .expect("nonconstant polynomials have a variable");
     let ca = content_in(ring, a, v);
     let cb = content_in(ring, b, v);
-    let c = gcd(ring, &ca, &cb);
+    let c = gcd_prs(ring, &ca, &cb);
     let mut p = ring.primitive_part(&ring.exact_div(a, &ca).expect("content divides"));
     let mut q = ring.primitive_part(&ring.exact_div(b, &cb).expect("content divides"));
     if ring.degree_in(&p, v) < ring.degree_in(&q, v) {
@@ -196,7 +168,7 @@ fn to_dense<Q: RationalField>(ring: &PolyRing<Q>, p: &Poly<Q::Elem>, v: usize) -
     for (m, c) in p.terms() {
         out[ring.exp(*m, v) as usize] = c.clone();
     }
-    super::dense::trim(k, &mut out);
+    crate::poly::dense::trim(k, &mut out);
     out
 }
 
@@ -204,5 +176,5 @@ fn to_dense<Q: RationalField>(ring: &PolyRing<Q>, p: &Poly<Q::Elem>, v: usize) -
 fn from_dense<Q: RationalField>(ring: &PolyRing<Q>, d: &[Q::Elem], v: usize) -> Poly<Q::Elem> {
     let lay = ring.layout();
     let terms = d.iter().enumerate().rev().filter(|(_, c)| !ring.coeff().is_zero(c));
-    Poly { terms: terms.map(|(e, c)| (lay.with_exp(super::mono::Mono(0), v, e as u32), c.clone())).collect() }
+    Poly { terms: terms.map(|(e, c)| (lay.with_exp(crate::poly::mono::Mono(0), v, e as u32), c.clone())).collect() }
 }
