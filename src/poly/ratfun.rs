@@ -177,10 +177,11 @@ impl<F: RationalField> RatFuncField<F> {
         Ok(RatFunc { num: r.scale(&num, &inv), den: r.scale(&den, &inv) })
     }
     /// `a` in lowest terms: numerator and denominator divided by their gcd
-    /// ([`super::gcd::gcd`]), so that equal rational functions become
-    /// structurally equal. Not applied by every operation because the
-    /// recursive gcd is slow on large operands; call it where a unique
-    /// form matters.
+    /// ([`super::gcd::gcd`], the modular gcd), so that equal rational
+    /// functions become structurally equal. Not applied by every operation:
+    /// the normal form without it is pinned by existing tests, and the
+    /// rational-function test suite runs about 4.7 times longer with it
+    /// (0.36 s to 1.68 s); call it where a unique form matters.
     pub fn lowest_terms(&self, a: &RatFunc<F::Elem>) -> RatFunc<F::Elem> {
         let r = &self.ring;
         let g = super::gcd::gcd(r, &a.num, &a.den);

@@ -48,9 +48,9 @@ pub fn random_poly<Q: RationalField>(r: &PolyRing<Q>, g: &mut Lcg, terms: usize,
 pub fn degree10<Q: RationalField>(k: Q) -> Case<Q> {
     let r = PolyRing::new(k, &["w", "x", "y", "z"], Order::Grevlex).expect("valid variables");
     let mut rng = Lcg(20261213);
-    let g = random_poly(&r, &mut rng, 30, 6, 9);
-    let f1 = random_poly(&r, &mut rng, 12, 4, 9);
-    let f2 = random_poly(&r, &mut rng, 12, 4, 9);
+    let g = random_poly(&r, &mut rng, 60, 6, 9);
+    let f1 = random_poly(&r, &mut rng, 30, 4, 9);
+    let f2 = random_poly(&r, &mut rng, 30, 4, 9);
     let a = r.mul(&g, &f1);
     let b = r.mul(&g, &f2);
     (r, a, b, g)
