@@ -279,3 +279,21 @@ proptest! {
         prop_assert_eq!(rn.fmt_elem(&gcd_prs(&rn, &an, &bn)), r.fmt_elem(&d));
     }
 }
+
+/// Degrees too close to the packed-exponent limit for interpolation (32
+/// variables in use leave 4 bits, exponents up to 15) take the PRS
+/// fallback, with the same canonical answer.
+#[test]
+fn near_exponent_limit_falls_back_to_prs() {
+    let names: Vec<String> = (0..32).map(|i| format!("v{i}")).collect();
+    let refs: Vec<&str> = names.iter().map(|s| s.as_str()).collect();
+    let r = PolyRing::new(QMal, &refs, Order::Grevlex).unwrap();
+    assert_eq!(r.max_exp(), 15);
+    let rest: Vec<String> = (2..32).map(|i| format!("v{i}")).collect();
+    let g = p(&r, &format!("v0^7 + v1^7 + {}", rest.join(" + ")));
+    let a = r.mul(&g, &p(&r, "v0^6 + v1^6 + 1"));
+    let b = r.mul(&g, &p(&r, "v0^6 - v1^6 + 2"));
+    let d = gcd(&r, &a, &b);
+    assert_eq!(d, g);
+    assert!(is_gcd(&r, &a, &b, &d));
+}
