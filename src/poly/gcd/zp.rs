@@ -264,3 +264,40 @@ pub(crate) fn mul(k: &Zp, a: &[u64], b: &[u64]) -> Vec<u64> {
     trim(&mut out);
     out
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn primes_known_answers() {
+        let first: Vec<u64> = primes_below(1 << 62).take(3).collect();
+        assert_eq!(first, [(1 << 62) - 57, (1 << 62) - 87, (1 << 62) - 117]);
+        assert!(is_prime((1 << 61) - 1));
+        // Carmichael numbers and a strong pseudoprime to base 2 are composite.
+        for n in [561u64, 1105, 1729, 2047, 3215031751, (1 << 62) - 1] {
+            assert!(!is_prime(n), "{n}");
+        }
+        let small: Vec<u64> = (0..30).filter(|&n| is_prime(n)).collect();
+        assert_eq!(small, [2, 3, 5, 7, 11, 13, 17, 19, 23, 29]);
+    }
+
+    #[test]
+    fn field_laws_and_univariate_known_answers() {
+        let k = Zp::new((1 << 62) - 57);
+        let p = k.modulus();
+        for a in [1, 2, 3, p - 1, p / 2, 123456789] {
+            assert_eq!(k.mulm(a, k.invm(a)), 1, "inverse of {a}");
+            assert_eq!(k.addm(a, k.neg(&a)), 0);
+        }
+        assert_eq!(k.from_i64(-1), p - 1);
+        // (t - 1)(t + 2) and (t - 1)(t + 3)(t - 3): gcd t - 1.
+        let a = mul(&k, &[p - 1, 1], &[2, 1]);
+        let b = mul(&k, &mul(&k, &[p - 1, 1], &[3, 1]), &[p - 3, 1]);
+        assert_eq!(gcd(&k, &a, &b), vec![p - 1, 1]);
+        assert_eq!(gcd(&k, &mul(&k, &a, &[7]), &[]), monic(&k, &a));
+        assert_eq!(div_exact(&k, &a, &[p - 1, 1]), vec![2, 1]);
+        assert_eq!(eval(&k, &a, 1), 0);
+        assert_eq!(gcd(&k, &[5], &a), vec![1]);
+    }
+}
