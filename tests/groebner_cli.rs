@@ -30,7 +30,9 @@ fn run(args: &[&str], stdin: &str) -> (i32, String, String) {
         .stderr(Stdio::piped())
         .spawn()
         .expect("the example runs");
-    child.stdin.take().expect("piped").write_all(stdin.as_bytes()).expect("write stdin");
+    // The example may exit before reading (a bad flag): a closed pipe is
+    // then expected, and the exit status below says what happened.
+    let _ = child.stdin.take().expect("piped").write_all(stdin.as_bytes());
     let out = child.wait_with_output().expect("finishes");
     let s = |b: Vec<u8>| String::from_utf8(b).expect("utf-8");
     (out.status.code().unwrap_or(-1), s(out.stdout), s(out.stderr))

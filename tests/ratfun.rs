@@ -42,10 +42,12 @@ fn normal_form_known_answers() {
     assert_eq!(t(&f, "1/x + 1/y"), "(x + y)/(x*y)");
     assert_eq!(t(&f, "(1/x)^0 + (x/y)^3"), "(x^3 + y^3)/y^3");
     assert_eq!(t(&f, "(x + y)/(x - y) - (x + y)/(x - y)"), "0");
-    // Not reduced yet by the gcd: structurally different, but equal.
+    // Reduced by the gcd in every constructor: equal rational functions
+    // are structurally equal.
     let a = rf(&f, "(x + 1)*(x + 2)/((x + 1)*(x + 3))");
     let b = rf(&f, "(x + 2)/(x + 3)");
-    assert_ne!(a, b);
+    assert_eq!(a, b);
+    assert_eq!(t(&f, "(x^2 - y^2)/(x^2 + 2*x*y + y^2)"), "(x - y)/(x + y)");
     assert!(f.equal(&a, &b));
     assert!(!f.equal(&a, &rf(&f, "(x + 3)/(x + 2)")));
 }

@@ -5,13 +5,12 @@
 //! Normal form of a [`RatFunc`] (checked by [`RatFuncField::is_valid`]):
 //! `den ≠ 0`; `den` primitive (coprime integer coefficients) with a
 //! positive leading coefficient, the content moved into `num`; `num = 0`
-//! only with `den = 1`; no monomial divides both `num` and `den`; and
-//! `den = 1` whenever `den` divides `num` (and `num = 1` up to content
-//! whenever `num` divides `den`). Full gcd cancellation is not done yet,
-//! so two equal rational functions may still differ structurally: compare
-//! with [`RatFuncField::equal`] (cross multiplication), not `==`. For the
-//! same reason `RatFuncField` does not implement [`Ring`], whose `==` must
-//! be ring equality.
+//! only with `den = 1`; and lowest terms, `gcd(num, den) = 1` (cancelled
+//! by the modular gcd of [`super::gcd`] in every constructor). So equal
+//! rational functions built by this field are structurally equal;
+//! [`RatFuncField::equal`] (cross multiplication) stays for fractions
+//! assembled elsewhere. `RatFuncField` does not implement [`Ring`]: its
+//! operations are fallible (exponent overflow, division by zero).
 
 use super::mono::Mono;
 use super::ring::{Poly, PolyRing};
@@ -157,17 +156,19 @@ impl<F: RationalField> RatFuncField<F> {
         let (num, den) = self.strip_monomial(num, den);
         let r = &self.ring;
         let k = r.coeff();
+        // Lowest terms: cancel the gcd (the modular gcd makes this cheap
+        // enough for every operation).
+        let g = super::gcd::gcd(r, &num, &den);
+        let (num, den) = match (r.is_constant(&g), r.exact_div(&num, &g), r.exact_div(&den, &g)) {
+            (false, Some(n), Some(d)) => (n, d),
+            // A constant gcd, or (never: the gcd is certified by trial
+            // division) a non-divisor: keep the fraction as it is.
+            _ => (num, den),
+        };
         if let Some(c) = r.as_constant(&den) {
             let inv = k.inv(&c)?;
             return Ok(RatFunc { num: r.scale(&num, &inv), den: r.one() });
         }
-        if let Some(q) = exact_quotient(r, &num, &den) {
-            return Ok(RatFunc { num: q, den: r.one() });
-        }
-        let (num, den) = match exact_quotient(r, &den, &num) {
-            Some(q) => (r.one(), q),
-            None => (num, den),
-        };
         // Move the signed content of den into num.
         let mut c = r.content(&den);
         if k.sign(&r.leading_coeff(&den)) == Ordering::Less {
@@ -177,11 +178,9 @@ impl<F: RationalField> RatFuncField<F> {
         Ok(RatFunc { num: r.scale(&num, &inv), den: r.scale(&den, &inv) })
     }
     /// `a` in lowest terms: numerator and denominator divided by their gcd
-    /// ([`super::gcd::gcd`], the modular gcd), so that equal rational
-    /// functions become structurally equal. Not applied by every operation:
-    /// the normal form without it is pinned by existing tests, and the
-    /// rational-function test suite runs about 4.7 times longer with it
-    /// (0.36 s to 1.68 s); call it where a unique form matters.
+    /// ([`super::gcd::gcd`]). Every constructor already returns lowest
+    /// terms, so this is the identity on elements of this field; it stays
+    /// for callers that hold fractions built elsewhere.
     pub fn lowest_terms(&self, a: &RatFunc<F::Elem>) -> RatFunc<F::Elem> {
         let r = &self.ring;
         let g = super::gcd::gcd(r, &a.num, &a.den);
@@ -219,7 +218,9 @@ impl<F: RationalField> RatFuncField<F> {
         if a.num.is_zero() {
             return r.is_one(&a.den);
         }
-        k.is_one(&r.content(&a.den)) && k.sign(&r.leading_coeff(&a.den)) == Ordering::Greater
+        k.is_one(&r.content(&a.den))
+            && k.sign(&r.leading_coeff(&a.den)) == Ordering::Greater
+            && r.is_constant(&super::gcd::gcd(r, &a.num, &a.den))
     }
     /// The rational function 0.
     pub fn zero(&self) -> RatFunc<F::Elem> {
