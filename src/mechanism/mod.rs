@@ -15,6 +15,7 @@ pub mod check;
 pub mod constraints;
 pub mod frames;
 pub mod limit;
+pub mod manifold;
 pub mod mobility;
 pub mod motions;
 pub mod paper;

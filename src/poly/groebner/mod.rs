@@ -17,6 +17,7 @@
 //! hours.
 
 pub mod buchberger;
+pub mod decompose;
 pub mod ideal;
 
 pub use buchberger::{groebner, groebner_with};

@@ -1,0 +1,113 @@
+//! The rotational manifold (claim C03, Section 4.4): for which rotations R
+//! of Q does a translation b exist with all six paired edges coplanar (the
+//! line model), and what is the set {(R, b)}?
+//!
+//! The object is the linear model A(q)·B = c(q) of [`translation::linear_system`]
+//! for the general quaternion q = (w, x, y, z) (B = n2·b): six rows, a 6×3
+//! matrix A and the augmented 6×4 matrix [A|c], entries polynomials of
+//! Q[w, x, y, z] (grevlex). A translation exists iff rank [A|c] = rank A;
+//! the case analysis in [`strata`] stratifies q-space by that rank.
+//! Canonical form: rows in the order of the constraint system (edge pairs
+//! lexicographic), each divided by n2 and its content as
+//! [`translation::linear_system`] leaves it.
+//!
+//! Submodules: [`minors`] (the 15 factored 4×4 minors), [`strata`] (the case
+//! analysis by rank), [`components`] (the components of {(R, b)} and where
+//! they meet), [`sampling`] (a numeric cross-check), [`certificate`]
+//! (SymPy and Singular scripts that recheck everything independently).
+
+pub mod certificate;
+pub mod components;
+pub mod minors;
+pub mod sampling;
+pub mod strata;
+
+use super::constraints;
+use super::rotation;
+use super::translation::{self, Row};
+use crate::error::Result;
+use crate::field::{RationalField, Ring};
+use crate::matrix::Matrix;
+use crate::poly::factor::Factorization;
+use crate::poly::groebner::decompose::{trial_factor, Factorer};
+use crate::poly::{Poly, PolyRing};
+
+/// The linear model A(q)·B = c(q) over Q[w, x, y, z].
+#[derive(Clone, Debug)]
+pub struct LinearModel<Q: RationalField> {
+    /// The ring Q[w, x, y, z] (grevlex).
+    pub ring: PolyRing<Q>,
+    /// The six rows (edge pair names, A row, c).
+    pub rows: Vec<Row<Q::Elem>>,
+    /// n2 = w² + x² + y² + z².
+    pub n2: Poly<Q::Elem>,
+}
+
+impl<Q: RationalField> LinearModel<Q> {
+    /// The 6×3 matrix A.
+    pub fn a(&self) -> Matrix<Poly<Q::Elem>> {
+        Matrix::from_fn(self.rows.len(), 3, |i, j| self.rows[i].a[j].clone())
+    }
+    /// The 6×4 augmented matrix [A|c].
+    pub fn ac(&self) -> Matrix<Poly<Q::Elem>> {
+        Matrix::from_fn(self.rows.len(), 4, |i, j| if j < 3 { self.rows[i].a[j].clone() } else { self.rows[i].c.clone() })
+    }
+    /// The same model with the sign of c flipped in row `row` — the
+    /// negative control of C03 (a deliberately wrong right-hand side).
+    /// Panics if `row` is out of range (a caller bug).
+    pub fn with_flipped_c(&self, row: usize) -> Self {
+        let mut m = self.clone();
+        m.rows[row].c = self.ring.neg(&self.rows[row].c);
+        m.rows[row].name = format!("{} (c flipped)", self.rows[row].name);
+        m
+    }
+}
+
+/// The linear model derived from the geometry: constraints::derive, the
+/// general quaternion rotation, [`translation::linear_system`].
+pub fn linear_model<Q: RationalField>(coeff: Q) -> Result<LinearModel<Q>> {
+    let sys = constraints::derive(coeff.clone())?;
+    let (ring, _, rot) = rotation::general(coeff)?;
+    let rows = translation::linear_system(&sys, &ring, &rot, None)?;
+    Ok(LinearModel { ring, rows, n2: rot.n2 })
+}
+
+/// The factorer used by the case analysis: the multivariate factorisation
+/// of [`crate::poly::factor`] when it is available; until then
+/// [`trial_factor`] (squarefree decomposition and trial division by
+/// {−1, 0, 1} linear forms, with irreducibility certified only for factors
+/// of degree 1 or of at most two variables), whose `irreducible` flag says
+/// honestly when a factorisation is not proved complete.
+pub fn factorer<Q: RationalField>() -> impl Fn(&PolyRing<Q>, &Poly<Q::Elem>) -> Result<Factorization<Q::Elem>> {
+    |ring: &PolyRing<Q>, p: &Poly<Q::Elem>| trial_factor(ring, p)
+}
+
+/// Run `f` with the default factorer as a [`Factorer`].
+pub fn with_factorer<Q: RationalField, T>(f: impl FnOnce(Factorer<'_, Q>) -> T) -> T {
+    let fz = factorer::<Q>();
+    f(&fz)
+}
+
+/// The exact value of `p` at a point of a field extending Q, given the
+/// embedding `lift` of Q's elements (used for points with algebraic
+/// coordinates).
+pub fn eval_in<Q: RationalField, F: Ring>(
+    ring: &PolyRing<Q>,
+    field: &F,
+    lift: impl Fn(&Q::Elem) -> F::Elem,
+    p: &Poly<Q::Elem>,
+    point: &[F::Elem],
+) -> F::Elem {
+    let mut acc = field.zero();
+    for (m, c) in p.terms() {
+        let mut t = lift(c);
+        for (i, x) in point.iter().enumerate() {
+            let e = ring.exp(*m, i);
+            if e > 0 {
+                t = field.mul(&t, &field.pow(x, e as u64));
+            }
+        }
+        acc = field.add(&acc, &t);
+    }
+    acc
+}

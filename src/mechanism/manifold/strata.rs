@@ -1,0 +1,347 @@
+//! The case analysis of claim C03: q-space stratified by the rank of A.
+//!
+//! A translation exists at q iff rank [A|c](q) = rank A(q). Writing I_k(M)
+//! for the ideal of the k×k minors, the admissible set is the union over
+//! r = 3, 2, 1, 0 of V(I_{r+1}([A|c])) \ V(I_r(A)) (I_0 = (1)): at such q the
+//! translations B form an affine space of dimension 3 − r. For each r the
+//! minimal primes P of I_{r+1}([A|c]) ([`minimal_primes`]) with I_r(A) ⊄ P
+//! are the stratum's components (rank A = r on a dense open subset); the
+//! *holes* of P are the components of P + I_r(A), where the rank drops.
+//! Real points: n2 = w² + x² + y² + z² vanishes at no real q ≠ 0, so a
+//! component containing n2 has no rotation and is discarded; every kept
+//! component gets an exact real sample point (rational, or with one
+//! coordinate algebraic in a [`NumberField`]) at which both ranks are
+//! recomputed exactly.
+//!
+//! Canonical form: strata listed by rank descending, components within a
+//! stratum in the order of [`Decomposition`].
+
+use super::{eval_in, LinearModel};
+use crate::error::Result;
+use crate::field::{NumberField, RationalField, Ring};
+use crate::matrix::{minors, rank, Matrix};
+use crate::poly::dense;
+use crate::poly::groebner::decompose::{contains_all, minimal_primes, Factorer, Prime};
+use crate::poly::groebner::{normal_form, Options};
+use crate::poly::Poly;
+
+/// An exact real point of a component, with the ranks there.
+#[derive(Clone, Debug, PartialEq)]
+pub struct RealPoint {
+    /// Coordinates (w, x, y, z) as canonical text (an algebraic one as
+    /// `a` with `a` named by its minimal polynomial in `field`).
+    pub coords: Vec<String>,
+    /// The number field of an algebraic coordinate (`a: t^2 - 3, a ≈ 1.732`).
+    pub field: Option<String>,
+    /// The coordinates in floating point (for display and sampling only).
+    pub approx: Vec<f64>,
+    /// rank A at the point, exactly.
+    pub rank_a: usize,
+    /// rank [A|c] at the point, exactly.
+    pub rank_ac: usize,
+}
+
+impl RealPoint {
+    /// Whether a translation exists at the point.
+    pub fn admissible(&self) -> bool {
+        self.rank_a == self.rank_ac
+    }
+}
+
+/// What is known about the real points of a component.
+#[derive(Clone, Debug, PartialEq)]
+pub enum Reality {
+    /// An exact real point with q ≠ 0.
+    Point(RealPoint),
+    /// n2 lies in the prime: its only real point is q = 0 (no rotation).
+    OnlyOrigin,
+    /// No real point was found by the sampler (not a proof of absence).
+    NotFound,
+}
+
+/// A component of one stratum, or a hole of one.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Piece<E> {
+    /// The prime.
+    pub prime: Prime<E>,
+    /// Its real points.
+    pub reality: Reality,
+}
+
+/// A component of the admissible set: rank A = r generically on it.
+#[derive(Clone, Debug, PartialEq)]
+pub struct StratumComponent<E> {
+    /// The generic rank r of A (and of [A|c]).
+    pub rank: usize,
+    /// The component.
+    pub piece: Piece<E>,
+    /// Where the rank of A drops (components of P + I_r(A)).
+    pub holes: Vec<Piece<E>>,
+}
+
+/// The whole case analysis.
+#[derive(Clone, Debug, PartialEq)]
+pub struct CaseAnalysis<E> {
+    /// Admissible components with real rotations, by rank descending.
+    pub components: Vec<StratumComponent<E>>,
+    /// Components discarded because their only real point is q = 0 (or no
+    /// real point was found), with their stratum rank.
+    pub discarded: Vec<(usize, Piece<E>)>,
+    /// Whether every kept component and hole is certified prime (the
+    /// discarded ones need not be: their real points are q = 0 in any case).
+    pub certified: bool,
+}
+
+/// The nonzero entries of the k×k minors of `m`.
+fn minor_ideal<Q: RationalField>(model: &LinearModel<Q>, m: &Matrix<Poly<Q::Elem>>, k: usize) -> Result<Vec<Poly<Q::Elem>>> {
+    if k == 0 {
+        return Ok(vec![model.ring.one()]);
+    }
+    let mut out: Vec<Poly<Q::Elem>> = Vec::new();
+    for mi in minors(&model.ring, m, k)? {
+        let v = model.ring.primitive_part(mi.value());
+        if !v.is_zero() && !out.contains(&v) {
+            out.push(v);
+        }
+    }
+    Ok(out)
+}
+
+/// Run the case analysis (see the module documentation). Level by level:
+/// V(I_{r+1}([A|c])) lies in V(I_{r+1}(A)), which is covered by the pieces
+/// of the level above where rank A ≤ r (its holes and its primes that
+/// contain I_{r+1}(A)); so each level decomposes L + I_{r+1}([A|c]) for
+/// those pieces L only (pieces whose only real point is q = 0 are dropped:
+/// so are all their subvarieties' real points).
+pub fn case_analysis<Q: RationalField>(
+    model: &LinearModel<Q>,
+    factor: Factorer<'_, Q>,
+    opts: &Options,
+) -> Result<CaseAnalysis<Q::Elem>> {
+    let r = &model.ring;
+    let (a, ac) = (model.a(), model.ac());
+    let mut components = Vec::new();
+    let mut discarded = Vec::new();
+    let mut certified = true;
+    // Pieces (bases) where rank A ≤ the current level; at first all of q-space.
+    let mut low: Vec<Vec<Poly<Q::Elem>>> = vec![Vec::new()];
+    for rank_r in (0..=3usize).rev() {
+        let gens = minor_ideal(model, &ac, rank_r + 1)?;
+        let ia = minor_ideal(model, &a, rank_r)?;
+        let mut found: Vec<Prime<Q::Elem>> = Vec::new();
+        for l in &low {
+            let mut g = l.clone();
+            g.extend(gens.iter().cloned());
+            let dec = minimal_primes(r, &g, factor, opts)?;
+            for p in dec.primes {
+                if !found.iter().any(|q| q.basis == p.basis) {
+                    found.push(p);
+                }
+            }
+        }
+        // Keep the minimal ones.
+        let mut primes = Vec::new();
+        for (i, p) in found.iter().enumerate() {
+            let mut redundant = false;
+            for (j, q) in found.iter().enumerate() {
+                if i != j && contains_all(r, &p.basis, &q.basis)? {
+                    redundant = true;
+                }
+            }
+            if !redundant {
+                primes.push(p.clone());
+            }
+        }
+        primes.sort_by_cached_key(|p| (std::cmp::Reverse(p.dimension), p.to_text(r)));
+        let mut next_low = Vec::new();
+        for p in primes {
+            let real = reality(model, &p)?;
+            if rank_r > 0 && contains_all(r, &p.basis, &ia)? {
+                if real != Reality::OnlyOrigin {
+                    next_low.push(p.basis.clone());
+                }
+                continue;
+            }
+            let piece = Piece { prime: p.clone(), reality: real.clone() };
+            if !matches!(real, Reality::Point(_)) {
+                discarded.push((rank_r, piece));
+                continue;
+            }
+            let mut holes = Vec::new();
+            if rank_r > 0 {
+                let mut g = p.basis.clone();
+                g.extend(ia.iter().cloned());
+                let hd = minimal_primes(r, &g, factor, opts)?;
+                for h in hd.primes {
+                    let re = reality(model, &h)?;
+                    if re != Reality::OnlyOrigin {
+                        certified &= h.certified;
+                        next_low.push(h.basis.clone());
+                        holes.push(Piece { prime: h, reality: re });
+                    }
+                }
+            }
+            certified &= p.certified;
+            components.push(StratumComponent { rank: rank_r, piece, holes });
+        }
+        low = next_low;
+    }
+    Ok(CaseAnalysis { components, discarded, certified })
+}
+
+/// Small values tried for the free coordinates of a sample point.
+const TRIES: [[i64; 4]; 4] = [[1, 2, 3, 5], [2, 1, 5, 3], [3, 5, 1, 2], [1, 1, 1, 1]];
+
+/// An exact real point of the prime (see [`Reality`]).
+pub fn reality<Q: RationalField>(model: &LinearModel<Q>, p: &Prime<Q::Elem>) -> Result<Reality> {
+    let r = &model.ring;
+    let k = r.coeff();
+    if normal_form(r, &model.n2, &p.basis)?.is_zero() {
+        return Ok(Reality::OnlyOrigin);
+    }
+    let n = r.nvars();
+    let lead_var = |g: &Poly<Q::Elem>| (0..n).find(|&i| r.exp(g.terms()[0].0, i) > 0);
+    let linear: Vec<&Poly<Q::Elem>> = p.basis.iter().filter(|g| r.degree(g) == Some(1)).collect();
+    let nonlinear: Vec<&Poly<Q::Elem>> = p.basis.iter().filter(|g| r.degree(g).unwrap_or(0) > 1).collect();
+    let led: Vec<usize> = linear.iter().filter_map(|g| lead_var(g)).collect();
+    let free: Vec<usize> = (0..n).filter(|i| !led.contains(i)).collect();
+    if nonlinear.len() > 1 {
+        return Ok(Reality::NotFound);
+    }
+    for tries in TRIES {
+        let mut vals: Vec<Option<Q::Elem>> = vec![None; n];
+        // The variable left for the nonlinear element (its highest-degree one).
+        let solve_var = nonlinear.first().and_then(|f| free.iter().copied().max_by_key(|&i| r.degree_in(f, i).unwrap_or(0)));
+        for (j, &i) in free.iter().enumerate() {
+            if Some(i) != solve_var {
+                vals[i] = Some(k.from_i64(tries[j % 4]));
+            }
+        }
+        let Some(u) = solve_var else {
+            let point = complete(model, &linear, &vals, &[])?;
+            return Ok(Reality::Point(point_rational(model, &point)?));
+        };
+        // f restricted: univariate in u.
+        let f = nonlinear[0];
+        let mut dense_f = vec![k.zero(); r.degree_in(f, u).unwrap_or(0) as usize + 1];
+        for (m, c) in f.terms() {
+            let mut t = c.clone();
+            for (i, v) in vals.iter().enumerate() {
+                let e = r.exp(*m, i);
+                if e > 0 && i != u {
+                    t = k.mul(&t, &k.pow(v.as_ref().expect("assigned"), e as u64));
+                }
+            }
+            let e = r.exp(*m, u) as usize;
+            dense_f[e] = k.add(&dense_f[e], &t);
+        }
+        dense::trim(k, &mut dense_f);
+        if dense::degree(&dense_f).unwrap_or(0) == 0 {
+            continue;
+        }
+        if let Some(root) = dense::rational_roots(k, &dense_f).into_iter().next() {
+            vals[u] = Some(root);
+            let point = complete(model, &linear, &vals, &[])?;
+            return Ok(Reality::Point(point_rational(model, &point)?));
+        }
+        let sf = dense::squarefree_part(k, &dense_f);
+        if dense::degree(&sf).unwrap_or(0) > 4 {
+            continue;
+        }
+        let nf = match NumberField::real_root(k.clone(), &sf, dense::count_real_roots(k, &sf, &k.neg(&dense::cauchy_bound(k, &sf)), &dense::cauchy_bound(k, &sf)).saturating_sub(1), "a") {
+            Ok(nf) => nf,
+            Err(_) => continue,
+        };
+        return Ok(Reality::Point(point_algebraic(model, &linear, &vals, u, &nf)?));
+    }
+    Ok(Reality::NotFound)
+}
+
+/// Fill the led variables of the linear elements from the assigned ones.
+fn complete<Q: RationalField>(
+    model: &LinearModel<Q>,
+    linear: &[&Poly<Q::Elem>],
+    vals: &[Option<Q::Elem>],
+    _skip: &[usize],
+) -> Result<Vec<Q::Elem>> {
+    let r = &model.ring;
+    let k = r.coeff();
+    let n = r.nvars();
+    let mut out: Vec<Q::Elem> = vals.iter().map(|v| v.clone().unwrap_or_else(|| k.zero())).collect();
+    for g in linear {
+        let lead = (0..n).find(|&i| r.exp(g.terms()[0].0, i) > 0).expect("linear");
+        // g = lc·x_lead + rest (rest free of x_lead: the basis is reduced).
+        let mut rest = k.zero();
+        for (m, c) in g.terms().iter().skip(1) {
+            let v = (0..n).find(|&i| r.exp(*m, i) > 0);
+            if let Some(v) = v {
+                rest = k.add(&rest, &k.mul(c, &out[v]));
+            } else {
+                rest = k.add(&rest, c);
+            }
+        }
+        out[lead] = k.neg(&k.div(&rest, &g.terms()[0].1)?);
+    }
+    Ok(out)
+}
+
+/// A rational point with its exact ranks.
+fn point_rational<Q: RationalField>(model: &LinearModel<Q>, pt: &[Q::Elem]) -> Result<RealPoint> {
+    let r = &model.ring;
+    let k = r.coeff();
+    let ev = |p: &Poly<Q::Elem>| r.eval(p, pt);
+    let a = model.a();
+    let ac = model.ac();
+    let am = Matrix::from_rows(a.rows().map(|row| row.iter().map(ev).collect::<Result<Vec<_>>>()).collect::<Result<Vec<_>>>()?)?;
+    let acm = Matrix::from_rows(ac.rows().map(|row| row.iter().map(ev).collect::<Result<Vec<_>>>()).collect::<Result<Vec<_>>>()?)?;
+    Ok(RealPoint {
+        coords: pt.iter().map(|v| k.fmt_elem(v)).collect(),
+        field: None,
+        approx: pt.iter().map(|v| k.to_f64(v)).collect(),
+        rank_a: rank(k, &am),
+        rank_ac: rank(k, &acm),
+    })
+}
+
+/// A point whose coordinate `u` is the number-field generator (the other
+/// assigned coordinates rational, the led ones linear in the generator).
+fn point_algebraic<Q: RationalField>(
+    model: &LinearModel<Q>,
+    linear: &[&Poly<Q::Elem>],
+    vals: &[Option<Q::Elem>],
+    u: usize,
+    nf: &NumberField<Q>,
+) -> Result<RealPoint> {
+    let r = &model.ring;
+    let k = r.coeff();
+    let n = r.nvars();
+    let mut pt: Vec<Vec<Q::Elem>> = (0..n)
+        .map(|i| if i == u { nf.gen() } else { nf.from_base(vals[i].clone().unwrap_or_else(|| k.zero())) })
+        .collect();
+    for g in linear {
+        let lead = (0..n).find(|&i| r.exp(g.terms()[0].0, i) > 0).expect("linear");
+        let mut rest = nf.zero();
+        for (m, c) in g.terms().iter().skip(1) {
+            let term = match (0..n).find(|&i| r.exp(*m, i) > 0) {
+                Some(v) => nf.mul(&nf.from_base(c.clone()), &pt[v]),
+                None => nf.from_base(c.clone()),
+            };
+            rest = nf.add(&rest, &term);
+        }
+        let inv = k.inv(&g.terms()[0].1)?;
+        pt[lead] = nf.neg(&nf.mul(&rest, &nf.from_base(inv)));
+    }
+    let ev = |p: &Poly<Q::Elem>| eval_in(r, nf, |c| nf.from_base(c.clone()), p, &pt);
+    let a = model.a();
+    let ac = model.ac();
+    let am = Matrix::from_rows(a.rows().map(|row| row.iter().map(ev).collect()).collect())?;
+    let acm = Matrix::from_rows(ac.rows().map(|row| row.iter().map(ev).collect()).collect())?;
+    let poly = dense::to_text(k, nf.minimal_polynomial(), "t");
+    Ok(RealPoint {
+        coords: pt.iter().map(|v| nf.fmt_elem(v)).collect(),
+        field: Some(format!("a: {poly} = 0, a ≈ {:.6}", nf.to_f64(&nf.gen()))),
+        approx: pt.iter().map(|v| nf.to_f64(v)).collect(),
+        rank_a: rank(nf, &am),
+        rank_ac: rank(nf, &acm),
+    })
+}
