@@ -140,6 +140,13 @@ pub enum Error {
         /// The operating system's kind of failure.
         kind: std::io::ErrorKind,
     },
+    /// A factorisation whose product did not reproduce its input (an
+    /// internal consistency check of `poly::factor`; never expected).
+    #[error("factorisation check failed for {poly}")]
+    FactorCheck {
+        /// The input polynomial, in canonical text.
+        poly: String,
+    },
 }
 
 /// The resource a [`Error::BudgetExceeded`] ran out of.
@@ -153,6 +160,10 @@ pub enum BudgetKind {
     Terms,
     /// Wall-clock time, in milliseconds.
     Time,
+    /// Total degree of an input polynomial.
+    Degree,
+    /// Subsets of modular factors tried in a factor recombination.
+    Subsets,
 }
 
 impl std::fmt::Display for BudgetKind {
@@ -162,6 +173,8 @@ impl std::fmt::Display for BudgetKind {
             BudgetKind::BasisSize => "the basis size",
             BudgetKind::Terms => "the number of terms of a polynomial",
             BudgetKind::Time => "the wall-clock time (ms)",
+            BudgetKind::Degree => "the total degree of the input",
+            BudgetKind::Subsets => "the number of recombination subsets",
         };
         f.write_str(s)
     }

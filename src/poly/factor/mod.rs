@@ -1,5 +1,10 @@
-//! Factorisation of polynomials over Q — so far the squarefree
-//! decomposition only.
+//! Factorisation of polynomials over Q into irreducibles: the squarefree
+//! decomposition ([`squarefree`]), univariate factorisation by
+//! Zassenhaus's method ([`factor_univariate`]: Cantor–Zassenhaus modulo a
+//! prime, Hensel lifting, recombination), multivariate factorisation
+//! ([`factor`]: evaluation, Hensel lifting in the other variables,
+//! recombination), and univariate factorisation over a real quadratic
+//! field ([`factor_over_quadratic`], Trager's norm method).
 //!
 //! Canonical form of a [`Factorization`]: `p = content · Π fᵢ^eᵢ` with
 //! `content` a nonzero rational, each `fᵢ` primitive (coprime integer
@@ -7,13 +12,92 @@
 //! nonconstant, pairwise coprime, squarefree, the list sorted by
 //! multiplicity and then by canonical text. **Invariant:** the product is
 //! checked to equal the input exactly before a factorisation is returned.
-//! The factors are *not* proved irreducible: [`Factorization::irreducible`]
-//! is `false` to say so (full factorisation into irreducibles is not yet
-//! implemented).
+//! [`squarefree`] returns `irreducible: false` (its factors are only
+//! squarefree); [`factor`] returns `irreducible: true`, with the argument
+//! for each factor's irreducibility in the documentation of
+//! [`multivariate`] and [`univariate`].
 
+mod hensel;
+pub mod multivariate;
+pub mod quadratic;
 mod squarefree;
+pub mod univariate;
+mod zp;
 
+pub use multivariate::{factor, factor_with};
+pub use quadratic::factor_over_quadratic;
 pub use squarefree::squarefree;
+pub use univariate::{factor_univariate, UniFactors};
+
+use crate::error::{BudgetKind, Error, Result};
+use std::time::Instant;
+
+/// Limits for [`factor_with`]; `None` means unlimited. Exceeding one gives
+/// [`Error::BudgetExceeded`] with the matching [`BudgetKind`].
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct FactorBudget {
+    /// Wall-clock milliseconds ([`BudgetKind::Time`]), checked between steps.
+    pub time_ms: Option<u64>,
+    /// Terms of the input and of any recombination candidate
+    /// ([`BudgetKind::Terms`]).
+    pub terms: Option<usize>,
+    /// Total degree of the input ([`BudgetKind::Degree`]).
+    pub degree: Option<u64>,
+    /// Subsets of modular or evaluation factors tried in recombination
+    /// ([`BudgetKind::Subsets`]).
+    pub subsets: Option<u64>,
+}
+
+/// The running account of a [`FactorBudget`].
+pub(crate) struct Meter {
+    budget: FactorBudget,
+    start: Instant,
+    subsets: u64,
+}
+
+impl Meter {
+    /// A meter with the given limits, started now.
+    pub fn new(budget: FactorBudget) -> Self {
+        Meter { budget, start: Instant::now(), subsets: 0 }
+    }
+    /// A meter without limits.
+    pub fn unlimited() -> Self {
+        Self::new(FactorBudget::default())
+    }
+    /// Fail when the time limit has passed.
+    pub fn time(&self) -> Result<()> {
+        match self.budget.time_ms {
+            Some(ms) if self.start.elapsed().as_millis() as u64 >= ms => {
+                Err(Error::BudgetExceeded { what: BudgetKind::Time, limit: ms })
+            }
+            _ => Ok(()),
+        }
+    }
+    /// Count one recombination subset (and check the time).
+    pub fn subset(&mut self) -> Result<()> {
+        self.subsets += 1;
+        if let Some(n) = self.budget.subsets {
+            if self.subsets > n {
+                return Err(Error::BudgetExceeded { what: BudgetKind::Subsets, limit: n });
+            }
+        }
+        self.time()
+    }
+    /// Fail when a polynomial has more terms than allowed.
+    pub fn terms(&self, n: usize) -> Result<()> {
+        match self.budget.terms {
+            Some(t) if n > t => Err(Error::BudgetExceeded { what: BudgetKind::Terms, limit: t as u64 }),
+            _ => Ok(()),
+        }
+    }
+    /// Fail when the input degree is beyond the limit.
+    pub fn degree(&self, d: u64) -> Result<()> {
+        match self.budget.degree {
+            Some(t) if d > t => Err(Error::BudgetExceeded { what: BudgetKind::Degree, limit: t }),
+            _ => Ok(()),
+        }
+    }
+}
 
 use super::ring::{Poly, PolyRing};
 use crate::field::{RationalField, Ring};
@@ -25,8 +109,9 @@ pub struct Factorization<E> {
     pub content: E,
     /// The factors with their multiplicities, sorted canonically.
     pub factors: Vec<(Poly<E>, u32)>,
-    /// Whether every factor is proved irreducible over Q. `false` means
-    /// the factors are only squarefree and pairwise coprime.
+    /// Whether every factor is proved irreducible over Q (as [`factor`]
+    /// does). `false` means the factors are only squarefree and pairwise
+    /// coprime (as from [`squarefree`]).
     pub irreducible: bool,
 }
 

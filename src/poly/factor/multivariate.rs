@@ -1,0 +1,487 @@
+//! Factorisation of multivariate polynomials over Q into irreducibles.
+//!
+//! Method, for each squarefree part `f` (from [`super::squarefree`]):
+//!
+//! 1. **Contents.** For each variable `v` of `f`, the content of `f` in
+//!    `v` (a polynomial free of `v`) is split off and factored
+//!    recursively; what remains is primitive in every variable, so each of
+//!    its irreducible factors involves every variable of it.
+//! 2. **One variable:** Zassenhaus ([`super::univariate`]).
+//! 3. **Main variable and evaluation point.** A main variable `x`
+//!    (preferring one whose leading coefficient `L` is a constant, then
+//!    low degree) and integer values `a` for the other variables `y` with
+//!    `L(a) != 0` and `f(x, a)` squarefree; of a few such points the one
+//!    whose image has the fewest irreducible factors over Q is kept.
+//! 4. **Hensel lifting** of the image factorisation in the ideal
+//!    `I = (y − a)` by total degree, up to the total `y`-degree of the
+//!    polynomial lifted: at degree `m` each coefficient `e_α(x)` of the
+//!    error gives the Diophantine equation `δA·B₀ + δB·A₀ = e_α` with
+//!    `deg δA < deg A₀`, `deg δB < deg B₀`, solved uniquely by the Bézout
+//!    cofactors of the coprime images. Several factors are lifted along
+//!    the chain `u₁ · (u₂ ⋯ u_r)`, `u₂ · (u₃ ⋯)`, … . A nonconstant leading
+//!    coefficient `L` is imposed on every factor (the lifted polynomial is
+//!    `L^(r−1) f`, each factor's leading coefficient is fixed to `L`), and
+//!    primitive parts in `x` are taken afterwards.
+//! 5. **Recombination** of subsets of the lifted factors in increasing
+//!    size, each candidate tried by exact division, when the image splits
+//!    further than `f`.
+//!
+//! **Irreducibility argument.** Let `f` be primitive in `x` and
+//! squarefree, and `a` a point with `L(a) != 0` and `f(x, a)` squarefree.
+//! Every irreducible factor `g` of `f` has positive degree in `x` (step 1)
+//! and `deg_x g(x, a) = deg_x g`, so the factorisation of `f` maps to a
+//! partition of the image's irreducible factors. By the uniqueness of
+//! Hensel lifting (the image factors are pairwise coprime and their
+//! leading coefficients are prescribed), the product of the lifted
+//! factors of the part belonging to `g` is `g` times a factor free of `x`,
+//! and it has total `y`-degree at most that of the lifted polynomial, so
+//! the truncation loses nothing. Subsets are tried in increasing size,
+//! disjoint from those already used: a dividing candidate of size `s`
+//! cannot be a product of two irreducible factors, whose parts would both
+//! be smaller and found first; and when fewer than `2s` image factors
+//! remain, the cofactor is irreducible. An image with one irreducible
+//! factor proves `f` irreducible directly.
+
+use super::hensel::ZPoly;
+use super::univariate::{factor_squarefree_z, from_integer, to_integer};
+use super::zp::SplitMix;
+use super::{squarefree, FactorBudget, Factorization, Meter};
+use crate::error::{Error, Result};
+use crate::field::{RationalField, Ring};
+use crate::poly::dense;
+use crate::poly::gcd::{content_in, primitive_part_in};
+use crate::poly::mono::Mono;
+use crate::poly::ring::{Poly, PolyRing};
+use std::collections::BTreeMap;
+
+/// The factorisation of `p` over Q into irreducibles, in the canonical
+/// form of [`super`] (content with sign; factors primitive with positive
+/// leading coefficient in the ring's order, sorted by multiplicity then
+/// canonical text), with `irreducible: true`. The product is checked to
+/// equal `p` ([`Error::FactorCheck`] otherwise); [`Error::DivisionByZero`]
+/// for `p = 0`.
+pub fn factor<Q: RationalField>(ring: &PolyRing<Q>, p: &Poly<Q::Elem>) -> Result<Factorization<Q::Elem>> {
+    factor_with(ring, p, &FactorBudget::default())
+}
+
+/// [`factor`] within a [`FactorBudget`]: [`Error::BudgetExceeded`] when a
+/// limit is reached.
+pub fn factor_with<Q: RationalField>(
+    ring: &PolyRing<Q>,
+    p: &Poly<Q::Elem>,
+    budget: &FactorBudget,
+) -> Result<Factorization<Q::Elem>> {
+    if p.is_zero() {
+        return Err(Error::DivisionByZero);
+    }
+    let mut meter = Meter::new(*budget);
+    meter.degree(ring.degree(p).unwrap_or(0))?;
+    meter.terms(p.nterms())?;
+    let sqf = squarefree(ring, p)?;
+    meter.time()?;
+    let mut factors = Vec::new();
+    for (f, e) in &sqf.factors {
+        for g in irreducible_factors(ring, f, &mut meter)? {
+            factors.push((g, *e));
+        }
+    }
+    factors.sort_by_cached_key(|(f, e)| (*e, ring.fmt_elem(f)));
+    let mut out = Factorization { content: ring.coeff().one(), factors, irreducible: true };
+    let prod = out.expand(ring);
+    out.content = ring.coeff().div(&ring.leading_coeff(p), &ring.leading_coeff(&prod))?;
+    if out.expand(ring) != *p {
+        return Err(Error::FactorCheck { poly: ring.fmt_elem(p) });
+    }
+    Ok(out)
+}
+
+/// The coefficient of the highest power of variable `x` in `f`.
+fn lc_in<Q: RationalField>(ring: &PolyRing<Q>, f: &Poly<Q::Elem>, x: usize) -> Poly<Q::Elem> {
+    ring.coefficients_in(f, x).pop().map(|(_, c)| c).unwrap_or_else(Poly::zero)
+}
+
+/// The irreducible factors (primitive, positive leading coefficient) of a
+/// primitive squarefree `f`.
+fn irreducible_factors<Q: RationalField>(
+    ring: &PolyRing<Q>,
+    f: &Poly<Q::Elem>,
+    meter: &mut Meter,
+) -> Result<Vec<Poly<Q::Elem>>> {
+    meter.time()?;
+    let occurring: Vec<usize> = (0..ring.nvars()).filter(|&i| ring.degree_in(f, i).unwrap_or(0) > 0).collect();
+    match occurring.len() {
+        0 => return Ok(Vec::new()),
+        1 => return univariate_in(ring, f, occurring[0], meter),
+        _ => {}
+    }
+    for &v in &occurring {
+        let c = content_in(ring, f, v);
+        if !ring.is_constant(&c) {
+            let rest = ring.exact_div(f, &c).ok_or(Error::NotDivisible)?;
+            let mut out = irreducible_factors(ring, &ring.primitive_part(&c), meter)?;
+            out.extend(irreducible_factors(ring, &ring.primitive_part(&rest), meter)?);
+            return Ok(out);
+        }
+    }
+    let x = *occurring
+        .iter()
+        .min_by_key(|&&v| {
+            let lc = lc_in(ring, f, v);
+            (!ring.is_constant(&lc), ring.degree_in(f, v), lc.nterms())
+        })
+        .expect("two or more variables");
+    let others: Vec<usize> = occurring.iter().copied().filter(|&v| v != x).collect();
+    lift_and_recombine(ring, f, x, &others, meter)
+}
+
+/// A polynomial in one variable `v` of the ring: Zassenhaus.
+fn univariate_in<Q: RationalField>(
+    ring: &PolyRing<Q>,
+    f: &Poly<Q::Elem>,
+    v: usize,
+    meter: &mut Meter,
+) -> Result<Vec<Poly<Q::Elem>>> {
+    let k = ring.coeff();
+    let deg = ring.degree_in(f, v).unwrap_or(0) as usize;
+    let mut dense_f = vec![k.zero(); deg + 1];
+    for (e, c) in ring.coefficients_in(f, v) {
+        dense_f[e as usize] = ring.as_constant(&c).ok_or(Error::NotDivisible)?;
+    }
+    let z: ZPoly = dense::integer_form(k, &dense_f).iter().map(|c| to_integer(k, c)).collect();
+    factor_squarefree_z(&z, meter)?.iter().map(|g| Ok(ring.primitive_part(&from_dense_z(ring, g, v)?))).collect()
+}
+
+/// The integer polynomial `g` in variable `v` as a polynomial of the ring.
+fn from_dense_z<Q: RationalField>(
+    ring: &PolyRing<Q>,
+    g: &[malachite_nz::integer::Integer],
+    v: usize,
+) -> Result<Poly<Q::Elem>> {
+    let k = ring.coeff();
+    let terms = g
+        .iter()
+        .enumerate()
+        .map(|(e, c)| {
+            let mut ex = vec![0u32; ring.nvars()];
+            ex[v] = e as u32;
+            (ex, from_integer(k, c))
+        })
+        .collect();
+    ring.from_terms(terms)
+}
+
+/// The image `f(x, a)` as a dense polynomial in `x` (`point[x]` unused).
+fn image<Q: RationalField>(ring: &PolyRing<Q>, f: &Poly<Q::Elem>, x: usize, point: &[Q::Elem]) -> Vec<Q::Elem> {
+    let k = ring.coeff();
+    let mut out = vec![k.zero(); ring.degree_in(f, x).unwrap_or(0) as usize + 1];
+    for (m, c) in f.terms() {
+        let mut t = c.clone();
+        for (i, a) in point.iter().enumerate() {
+            let e = ring.exp(*m, i);
+            if i != x && e > 0 {
+                t = k.mul(&t, &k.pow(a, e as u64));
+            }
+        }
+        k.add_assign(&mut out[ring.exp(*m, x) as usize], &t);
+    }
+    dense::trim(k, &mut out);
+    out
+}
+
+/// A truncated power series in the shifted variables `y` with coefficients
+/// dense polynomials in `x`: `comps[m]` maps each `y`-monomial of total
+/// degree `m` (its `x`-exponent zero) to its coefficient.
+type Ser<E> = Vec<BTreeMap<Mono, Vec<E>>>;
+
+/// The series of a polynomial, truncated above total `y`-degree `d`.
+fn to_ser<Q: RationalField>(ring: &PolyRing<Q>, g: &Poly<Q::Elem>, x: usize, d: usize) -> Ser<Q::Elem> {
+    let k = ring.coeff();
+    let lay = ring.layout();
+    let mut out: Ser<Q::Elem> = vec![BTreeMap::new(); d + 1];
+    for (m, c) in g.terms() {
+        let e = lay.exp(*m, x) as usize;
+        let my = lay.with_exp(*m, x, 0);
+        let deg = lay.degree(my) as usize;
+        if deg <= d {
+            let v = out[deg].entry(my).or_default();
+            if v.len() <= e {
+                v.resize(e + 1, k.zero());
+            }
+            k.add_assign(&mut v[e], c);
+        }
+    }
+    for comp in &mut out {
+        for v in comp.values_mut() {
+            dense::trim(k, v);
+        }
+        comp.retain(|_, v| !v.is_empty());
+    }
+    out
+}
+
+/// The polynomial of a series.
+fn from_ser<Q: RationalField>(ring: &PolyRing<Q>, s: &Ser<Q::Elem>, x: usize) -> Poly<Q::Elem> {
+    let lay = ring.layout();
+    let mut terms = Vec::new();
+    for comp in s {
+        for (my, v) in comp {
+            for (e, c) in v.iter().enumerate() {
+                terms.push((lay.with_exp(*my, x, e as u32), c.clone()));
+            }
+        }
+    }
+    ring.from_packed(terms)
+}
+
+/// `acc[key] += a · b` for dense `a`, `b`.
+fn add_prod<Q: RationalField>(
+    k: &Q,
+    acc: &mut BTreeMap<Mono, Vec<Q::Elem>>,
+    key: Mono,
+    a: &[Q::Elem],
+    b: &[Q::Elem],
+    sign: bool,
+) {
+    let p = dense::mul(k, a, b);
+    let v = acc.entry(key).or_default();
+    *v = if sign { dense::add(k, v, &p) } else { dense::sub(k, v, &p) };
+}
+
+/// The product of two series, truncated above degree `d`.
+fn mul_ser<Q: RationalField>(k: &Q, a: &Ser<Q::Elem>, b: &Ser<Q::Elem>, d: usize) -> Ser<Q::Elem> {
+    let mut out: Ser<Q::Elem> = vec![BTreeMap::new(); d + 1];
+    for (i, ca) in a.iter().enumerate() {
+        for (j, cb) in b.iter().enumerate().take(d + 1 - i) {
+            for (ma, va) in ca {
+                for (mb, vb) in cb {
+                    add_prod(k, &mut out[i + j], Mono(ma.0 + mb.0), va, vb, true);
+                }
+            }
+        }
+    }
+    for comp in &mut out {
+        comp.retain(|_, v| !v.is_empty());
+    }
+    out
+}
+
+/// Lift `F ≡ A₀ B₀ (mod I)` to `F ≡ A B (mod I^(d+1))` with the leading
+/// coefficients in `x` of `A` and `B` prescribed as the series `la`, `lb`
+/// (constant in `x`; their degree-0 parts are those of `A₀`, `B₀`).
+#[allow(clippy::too_many_arguments)]
+fn lift_two<Q: RationalField>(
+    k: &Q,
+    f: &Ser<Q::Elem>,
+    a0: &[Q::Elem],
+    b0: &[Q::Elem],
+    la: &Ser<Q::Elem>,
+    lb: &Ser<Q::Elem>,
+    d: usize,
+    meter: &Meter,
+) -> Result<[Ser<Q::Elem>; 2]> {
+    let (one, s, t) = dense::ext_gcd(k, a0, b0);
+    if one.len() != 1 {
+        return Err(Error::NotDivisible);
+    }
+    let (da, db) = (a0.len() - 1, b0.len() - 1);
+    let key0 = Mono(0);
+    let mut a: Ser<Q::Elem> = vec![BTreeMap::new(); d + 1];
+    let mut b: Ser<Q::Elem> = vec![BTreeMap::new(); d + 1];
+    a[0].insert(key0, a0.to_vec());
+    b[0].insert(key0, b0.to_vec());
+    let xpow = |c: &[Q::Elem], n: usize| {
+        let mut v = vec![k.zero(); n];
+        v.extend_from_slice(c);
+        v
+    };
+    for m in 1..=d {
+        meter.time()?;
+        let mut e = f[m].clone();
+        for (my, c) in la.get(m).into_iter().flatten() {
+            a[m].insert(*my, xpow(c, da));
+        }
+        for (my, c) in lb.get(m).into_iter().flatten() {
+            b[m].insert(*my, xpow(c, db));
+        }
+        for j in 0..=m {
+            for (ma, va) in &a[j] {
+                for (mb, vb) in &b[m - j] {
+                    add_prod(k, &mut e, Mono(ma.0 + mb.0), va, vb, false);
+                }
+            }
+        }
+        for (my, ev) in e {
+            if ev.is_empty() {
+                continue;
+            }
+            let da_ = dense::rem(k, &dense::mul(k, &ev, &t), a0)?;
+            let db_ = dense::rem(k, &dense::mul(k, &ev, &s), b0)?;
+            let va = a[m].entry(my).or_default();
+            *va = dense::add(k, va, &da_);
+            let vb = b[m].entry(my).or_default();
+            *vb = dense::add(k, vb, &db_);
+        }
+        a[m].retain(|_, v| !v.is_empty());
+        b[m].retain(|_, v| !v.is_empty());
+    }
+    Ok([a, b])
+}
+
+/// Steps 3–5 of the module documentation for `f` primitive in every
+/// variable, squarefree, in two or more variables.
+fn lift_and_recombine<Q: RationalField>(
+    ring: &PolyRing<Q>,
+    f: &Poly<Q::Elem>,
+    x: usize,
+    others: &[usize],
+    meter: &mut Meter,
+) -> Result<Vec<Poly<Q::Elem>>> {
+    let k = ring.coeff();
+    let n = ring.nvars();
+    let lc = lc_in(ring, f, x);
+    // Evaluation point: a few good ones, keep the fewest image factors.
+    let mut rng = SplitMix(0x5eed_f00d);
+    let mut best: Option<(Vec<Q::Elem>, Vec<ZPoly>)> = None;
+    let mut good = 0;
+    for attempt in 0..2000u64 {
+        meter.time()?;
+        let r = 1 + attempt / 16;
+        let point: Vec<Q::Elem> =
+            (0..n)
+                .map(|i| {
+                    if others.contains(&i) {
+                        k.from_i64((rng.next() % (2 * r + 1)) as i64 - r as i64)
+                    } else {
+                        k.zero()
+                    }
+                })
+                .collect();
+        if k.is_zero(&ring.eval(&lc, &point)?) {
+            continue;
+        }
+        let img = image(ring, f, x, &point);
+        if dense::gcd(k, &img, &dense::derivative(k, &img)).len() != 1 {
+            continue;
+        }
+        let z: ZPoly = dense::integer_form(k, &img).iter().map(|c| to_integer(k, c)).collect();
+        let fs = factor_squarefree_z(&z, meter)?;
+        if fs.len() == 1 {
+            return Ok(vec![f.clone()]);
+        }
+        if best.as_ref().is_none_or(|b| fs.len() < b.1.len()) {
+            best = Some((point, fs));
+        }
+        good += 1;
+        if good >= 3 {
+            break;
+        }
+    }
+    let (point, fs) = best.ok_or(Error::Unsupported { what: "no good evaluation point found".into() })?;
+    let r = fs.len();
+    // Shift y -> y + a.
+    let shift = |sign: i64| -> Vec<Poly<Q::Elem>> {
+        (0..n)
+            .map(|i| {
+                let g = ring.gen(i);
+                if others.contains(&i) {
+                    ring.add(&g, &ring.constant(k.mul(&k.from_i64(sign), &point[i])))
+                } else {
+                    g
+                }
+            })
+            .collect()
+    };
+    let g = ring.substitute(f, ring, &shift(1))?;
+    let l = lc_in(ring, &g, x);
+    let l_const = ring.is_constant(&l);
+    let imgs_monic: Vec<Vec<Q::Elem>> =
+        fs.iter().map(|u| dense::monic(k, &u.iter().map(|c| from_integer(k, c)).collect::<Vec<_>>())).collect();
+    // The polynomial lifted, its images and prescribed leading coefficients.
+    let (big_f, imgs, lcs) = if l_const {
+        let c = ring.as_constant(&l).expect("constant");
+        let inv = k.inv(&c)?;
+        (ring.scale(&g, &inv), imgs_monic, vec![ring.one(); r])
+    } else {
+        let l0 = ring.as_constant(&ring.substitute(&l, ring, &shift_to_zero(ring, others))?).expect("constant");
+        let big = ring.try_mul(&ring.try_pow(&l, r as u64 - 1)?, &g)?;
+        let imgs: Vec<Vec<Q::Elem>> = imgs_monic.iter().map(|u| dense::scale(k, u, &l0)).collect();
+        (big, imgs, vec![l.clone(); r])
+    };
+    meter.terms(big_f.nterms())?;
+    let d = big_f.terms().iter().map(|(m, _)| ring.layout().degree(ring.layout().with_exp(*m, x, 0))).max().unwrap_or(0)
+        as usize;
+    // Lift along the chain u1 · (u2 ⋯ ur), u2 · (u3 ⋯), ….
+    let mut lifted: Vec<Ser<Q::Elem>> = Vec::with_capacity(r);
+    let mut cur = to_ser(ring, &big_f, x, d);
+    for i in 0..r - 1 {
+        let a0 = &imgs[i];
+        let b0 = imgs[i + 1..].iter().fold(vec![k.one()], |acc, u| dense::mul(k, &acc, u));
+        let la = to_ser(ring, &lcs[i], x, d);
+        let lb_poly = lcs[i + 1..].iter().fold(ring.one(), |acc, c| ring.mul(&acc, c));
+        let lb = to_ser(ring, &lb_poly, x, d);
+        let [a, b] = lift_two(k, &cur, a0, &b0, &la, &lb, d, meter)?;
+        lifted.push(a);
+        cur = b;
+    }
+    lifted.push(cur);
+    // Recombination, in the shifted coordinates.
+    let mut rest: Vec<Ser<Q::Elem>> = lifted;
+    let mut cofactor = ring.primitive_part(&g);
+    let mut found: Vec<Poly<Q::Elem>> = Vec::new();
+    let mut s = 1;
+    while 2 * s <= rest.len() {
+        let mut hit = None;
+        let mut idx: Vec<usize> = (0..s).collect();
+        'subsets: loop {
+            meter.subset()?;
+            let mut prod = rest[idx[0]].clone();
+            for &i in &idx[1..] {
+                prod = mul_ser(k, &prod, &rest[i], d);
+            }
+            let cand = from_ser(ring, &prod, x);
+            meter.terms(cand.nterms())?;
+            let cand = if l_const { ring.primitive_part(&cand) } else { primitive_part_in(ring, &cand, x) };
+            if ring.degree_in(&cand, x).unwrap_or(0) > 0 {
+                if let Some(q) = ring.exact_div(&cofactor, &cand) {
+                    hit = Some((idx.clone(), cand, q));
+                    break 'subsets;
+                }
+            }
+            let len = rest.len();
+            let mut j = s;
+            loop {
+                if j == 0 {
+                    break 'subsets;
+                }
+                j -= 1;
+                if idx[j] < len - s + j {
+                    idx[j] += 1;
+                    for l in j + 1..s {
+                        idx[l] = idx[l - 1] + 1;
+                    }
+                    break;
+                }
+            }
+        }
+        match hit {
+            Some((idx, cand, q)) => {
+                found.push(cand);
+                cofactor = q;
+                for &i in idx.iter().rev() {
+                    rest.remove(i);
+                }
+            }
+            None => s += 1,
+        }
+    }
+    if !ring.is_constant(&cofactor) {
+        found.push(cofactor);
+    }
+    let back = shift(-1);
+    found.iter().map(|h| Ok(ring.primitive_part(&ring.substitute(h, ring, &back)?))).collect()
+}
+
+/// The substitution `y -> 0` for the variables `others` (others fixed).
+fn shift_to_zero<Q: RationalField>(ring: &PolyRing<Q>, others: &[usize]) -> Vec<Poly<Q::Elem>> {
+    (0..ring.nvars()).map(|i| if others.contains(&i) { Poly::zero() } else { ring.gen(i) }).collect()
+}

@@ -1,0 +1,289 @@
+//! Factorisation of univariate polynomials over Q into irreducibles.
+//!
+//! Method (Zassenhaus): squarefree decomposition (Yun, over Q); for each
+//! squarefree part, its primitive integer form `f`; a prime `p` not
+//! dividing `lc(f)` with `f mod p` squarefree (the best of a few such
+//! primes: fewest modular factors); the factorisation of `f mod p` by
+//! Cantor–Zassenhaus ([`super::zp`]); multifactor Hensel lifting to
+//! `p^(2^j) > 2 |lc f| 2^n ‖f‖₂` (the Landau–Mignotte bound: every factor of
+//! `f` has coefficients below `2^n ‖f‖₂`, so `lc(f)/lc(g) · g` is the
+//! symmetric residue of the product of its modular factors); and
+//! recombination of subsets of the lifted factors by increasing size, each
+//! candidate's primitive part tried by exact division.
+//!
+//! **Irreducibility argument.** Every irreducible factor of `f` over Z is
+//! the primitive part of `lc · Π_{i∈S} gᵢ mod p^k` for exactly one subset
+//! `S` of the modular factors (unique factorisation mod p, the bound). The
+//! subsets tried are disjoint from those already used, in increasing size;
+//! a candidate of size `s` that divides the current cofactor cannot be a
+//! product of two or more irreducibles, since each of those would have a
+//! subset of size `< s` that was tried before and would have been found.
+//! When fewer than `2s` modular factors remain, the cofactor is
+//! irreducible (a proper factorisation would give a subset of size `≤ r/2`).
+//! So every returned factor is irreducible over Q (Gauss's lemma).
+//!
+//! Canonical form of the result: the content (a rational with the sign of
+//! the input's leading coefficient) and the factors as primitive integer
+//! polynomials (coefficients ascending, as elements of `Q`) with positive
+//! leading coefficient, sorted by multiplicity, then degree, then
+//! coefficients from the top.
+
+use super::hensel::{self, ZPoly};
+use super::zp::{is_prime, Zp};
+use super::Meter;
+use crate::error::{Error, Result};
+use crate::field::RationalField;
+use crate::poly::dense;
+use malachite_base::num::arithmetic::traits::{DivisibleBy, FloorSqrt, UnsignedAbs};
+use malachite_base::num::basic::traits::{One, Zero};
+use malachite_nz::integer::Integer;
+use malachite_q::Rational;
+use std::cmp::Ordering;
+
+/// A univariate factorisation: `(content, [(factor, multiplicity)])` in the
+/// canonical form of the module documentation.
+pub type UniFactors<E> = (E, Vec<(Vec<E>, u32)>);
+
+/// The factorisation of the univariate polynomial `p` (coefficients
+/// ascending) over Q into irreducibles: `p = content · Π fᵢ^eᵢ`, see the
+/// module documentation for the form and the irreducibility argument.
+/// The product is checked against `p`; [`Error::DivisionByZero`] for
+/// `p = 0`.
+pub fn factor_univariate<Q: RationalField>(q: &Q, p: &[Q::Elem]) -> Result<UniFactors<Q::Elem>> {
+    factor_univariate_metered(q, p, &mut Meter::unlimited())
+}
+
+/// [`factor_univariate`] under a budget meter.
+pub(crate) fn factor_univariate_metered<Q: RationalField>(
+    q: &Q,
+    p: &[Q::Elem],
+    meter: &mut Meter,
+) -> Result<UniFactors<Q::Elem>> {
+    let mut p = p.to_vec();
+    dense::trim(q, &mut p);
+    if p.is_empty() {
+        return Err(Error::DivisionByZero);
+    }
+    let prim = dense::integer_form(q, &p);
+    let content = q.div(p.last().expect("nonzero"), prim.last().expect("nonzero"))?;
+    let mut factors: Vec<(Vec<Q::Elem>, u32)> = Vec::new();
+    for (part, e) in yun(q, &prim) {
+        let z: ZPoly = dense::integer_form(q, &part).iter().map(|c| to_integer(q, c)).collect();
+        for g in factor_squarefree_z(&z, meter)? {
+            factors.push((g.iter().map(|c| from_integer(q, c)).collect(), e));
+        }
+    }
+    factors.sort_by(|(a, ea), (b, eb)| ea.cmp(eb).then_with(|| cmp_dense(q, a, b)));
+    // Certify: content · Π fᵢ^eᵢ = p.
+    let mut prod = vec![content.clone()];
+    for (f, e) in &factors {
+        for _ in 0..*e {
+            prod = dense::mul(q, &prod, f);
+        }
+    }
+    if prod != p {
+        return Err(Error::NotDivisible);
+    }
+    Ok((content, factors))
+}
+
+/// Order of dense polynomials: degree, then coefficients from the top.
+pub(crate) fn cmp_dense<Q: RationalField>(q: &Q, a: &[Q::Elem], b: &[Q::Elem]) -> Ordering {
+    a.len().cmp(&b.len()).then_with(|| {
+        for (x, y) in a.iter().rev().zip(b.iter().rev()) {
+            let c = q.cmp(x, y);
+            if c != Ordering::Equal {
+                return c;
+            }
+        }
+        Ordering::Equal
+    })
+}
+
+/// The integer value of an integral rational.
+pub(crate) fn to_integer<Q: RationalField>(q: &Q, c: &Q::Elem) -> Integer {
+    let r = q.to_rational(c);
+    let (n, _) = r.to_numerator_and_denominator();
+    if r < Rational::ZERO {
+        -Integer::from(n)
+    } else {
+        Integer::from(n)
+    }
+}
+
+/// The integer `c` as an element of Q.
+pub(crate) fn from_integer<Q: RationalField>(q: &Q, c: &Integer) -> Q::Elem {
+    q.from_rational(&Rational::from(c.clone()))
+}
+
+/// Yun's squarefree decomposition of a nonconstant-or-constant `p` over Q:
+/// pairs `(aᵢ, i)` with `p = lc · Π aᵢ^i`, the `aᵢ` monic, squarefree,
+/// pairwise coprime and nonconstant.
+fn yun<Q: RationalField>(q: &Q, p: &[Q::Elem]) -> Vec<(Vec<Q::Elem>, u32)> {
+    let mut out = Vec::new();
+    if p.len() <= 1 {
+        return out;
+    }
+    let dp = dense::derivative(q, p);
+    let b = dense::gcd(q, p, &dp);
+    let mut c = dense::exact_div(q, p, &b).expect("gcd divides");
+    let mut d = dense::sub(q, &dense::exact_div(q, &dp, &b).expect("gcd divides"), &dense::derivative(q, &c));
+    let mut i = 1;
+    while c.len() > 1 {
+        let a = dense::gcd(q, &c, &d);
+        c = dense::exact_div(q, &c, &a).expect("gcd divides");
+        d = dense::sub(q, &dense::exact_div(q, &d, &a).expect("gcd divides"), &dense::derivative(q, &c));
+        if a.len() > 1 {
+            out.push((dense::monic(q, &a), i));
+        }
+        i += 1;
+    }
+    out
+}
+
+/// `a / b` in Z[x] when `b` divides `a` exactly, else `None`.
+pub(crate) fn exact_div_z(a: &[Integer], b: &[Integer]) -> Option<ZPoly> {
+    let db = b.len() - 1;
+    if a.len() < b.len() {
+        return if a.is_empty() { Some(Vec::new()) } else { None };
+    }
+    // Cheap filter: the constant terms (when b(0) != 0).
+    if b[0] != Integer::ZERO && !(&a[0]).divisible_by(&b[0]) {
+        return None;
+    }
+    let lb = &b[db];
+    let mut r = a.to_vec();
+    let mut qv = vec![Integer::ZERO; a.len() - db];
+    for i in (db..a.len()).rev() {
+        if r[i] == Integer::ZERO {
+            continue;
+        }
+        if !(&r[i]).divisible_by(lb) {
+            return None;
+        }
+        let c = &r[i] / lb;
+        for j in 0..=db {
+            r[i - db + j] -= &c * &b[j];
+        }
+        qv[i - db] = c;
+    }
+    r[..db].iter().all(|c| *c == Integer::ZERO).then(|| hensel::trim(qv))
+}
+
+/// The primitive part with positive leading coefficient.
+pub(crate) fn primitive_z(a: &[Integer]) -> ZPoly {
+    use malachite_base::num::arithmetic::traits::Gcd;
+    let mut g = malachite_nz::natural::Natural::ZERO;
+    for c in a {
+        g = g.gcd(c.unsigned_abs());
+    }
+    let mut g = Integer::from(g);
+    if a.last().is_some_and(|c| *c < Integer::ZERO) {
+        g = -g;
+    }
+    a.iter().map(|c| c / &g).collect()
+}
+
+/// The odd primes below 2^32 in increasing order, from 3.
+fn primes() -> impl Iterator<Item = u64> {
+    (3u64..).step_by(2).filter(|&n| is_prime(n))
+}
+
+/// The irreducible factors over Z of a primitive squarefree `f` with
+/// positive leading coefficient (Zassenhaus; see the module docs).
+pub(crate) fn factor_squarefree_z(f: &[Integer], meter: &mut Meter) -> Result<Vec<ZPoly>> {
+    let n = f.len() - 1;
+    if n <= 1 {
+        return Ok(vec![f.to_vec()]);
+    }
+    // Choose the prime with the fewest modular factors among a few good ones.
+    let mut best: Option<(Zp, usize, Vec<u64>)> = None;
+    let mut good = 0;
+    for p in primes() {
+        let z = Zp { p };
+        let fz = hensel::to_zp(&z, f);
+        if fz.len() != f.len() {
+            continue;
+        }
+        let fm = z.monic(&fz);
+        if z.gcd(&fm, &z.derivative(&fm)).len() != 1 {
+            continue;
+        }
+        let count: usize = z.distinct_degree(&fm).iter().map(|(g, d)| (g.len() - 1) / d).sum();
+        if best.as_ref().is_none_or(|b| count < b.1) {
+            best = Some((z, count, fm));
+        }
+        good += 1;
+        if count == 1 || good >= 5 {
+            break;
+        }
+    }
+    let (z, count, fm) = best.expect("some prime divides neither lc nor the discriminant");
+    if count == 1 {
+        return Ok(vec![f.to_vec()]);
+    }
+    let modular = z.factor_squarefree(&fm);
+    // Landau–Mignotte: 2 |lc| 2^n (⌊√Σc²⌋ + 1).
+    let norm2: Integer = f.iter().map(|c| c * c).sum();
+    let norm = Integer::from(norm2.unsigned_abs().floor_sqrt()) + Integer::ONE;
+    let bound = Integer::from(2u32) * f[n].clone() * (Integer::ONE << n as u64) * norm;
+    let (m, lifted) = hensel::lift(&z, f, &modular, &bound);
+    recombine(f, lifted, &m, meter)
+}
+
+/// Zassenhaus recombination of the lifted monic factors (mod `m`).
+fn recombine(f: &[Integer], lifted: Vec<ZPoly>, m: &Integer, meter: &mut Meter) -> Result<Vec<ZPoly>> {
+    let mut rest: Vec<ZPoly> = lifted;
+    let mut cur = f.to_vec();
+    let mut out = Vec::new();
+    let mut s = 1;
+    while 2 * s <= rest.len() {
+        let mut found = None;
+        let mut idx: Vec<usize> = (0..s).collect();
+        'subsets: loop {
+            meter.subset()?;
+            let lc = cur.last().expect("nonzero").clone();
+            let mut cand = vec![lc];
+            for &i in &idx {
+                cand = hensel::mul_mod(&cand, &rest[i], m);
+            }
+            let g = primitive_z(&hensel::symmetric(&cand, m));
+            if g.len() < 2 {
+                // A constant candidate is no factor; move on.
+            } else if let Some(quo) = exact_div_z(&cur, &g) {
+                found = Some((idx.clone(), g, quo));
+                break 'subsets;
+            }
+            // Next subset of size s in lexicographic order.
+            let r = rest.len();
+            let mut k = s;
+            loop {
+                if k == 0 {
+                    break 'subsets;
+                }
+                k -= 1;
+                if idx[k] < r - s + k {
+                    idx[k] += 1;
+                    for l in k + 1..s {
+                        idx[l] = idx[l - 1] + 1;
+                    }
+                    break;
+                }
+            }
+        }
+        match found {
+            Some((idx, g, quo)) => {
+                out.push(g);
+                cur = quo;
+                for &i in idx.iter().rev() {
+                    rest.remove(i);
+                }
+            }
+            None => s += 1,
+        }
+    }
+    if cur.len() > 1 {
+        out.push(primitive_z(&cur));
+    }
+    Ok(out)
+}
