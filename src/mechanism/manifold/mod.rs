@@ -28,7 +28,7 @@ use super::translation::{self, Row};
 use crate::error::Result;
 use crate::field::{RationalField, Ring};
 use crate::matrix::Matrix;
-use crate::poly::factor::Factorization;
+use crate::poly::factor::{self, Factorization};
 use crate::poly::groebner::decompose::{trial_factor, Factorer};
 use crate::poly::{Poly, PolyRing};
 
@@ -72,13 +72,16 @@ pub fn linear_model<Q: RationalField>(coeff: Q) -> Result<LinearModel<Q>> {
     Ok(LinearModel { ring, rows, n2: rot.n2 })
 }
 
-/// The factorer used by the case analysis: the multivariate factorisation
-/// of [`crate::poly::factor`] when it is available; until then
-/// [`trial_factor`] (squarefree decomposition and trial division by
-/// {−1, 0, 1} linear forms, with irreducibility certified only for factors
-/// of degree 1 or of at most two variables), whose `irreducible` flag says
-/// honestly when a factorisation is not proved complete.
+/// The factorer used by the case analysis: the certified multivariate
+/// factorisation into irreducibles of [`crate::poly::factor::factor`].
 pub fn factorer<Q: RationalField>() -> impl Fn(&PolyRing<Q>, &Poly<Q::Elem>) -> Result<Factorization<Q::Elem>> {
+    |ring: &PolyRing<Q>, p: &Poly<Q::Elem>| factor::factor(ring, p)
+}
+
+/// The elementary factorer [`trial_factor`] (squarefree decomposition and
+/// trial division by {−1, 0, 1} linear forms): the fast path of the
+/// differential tests against [`factorer`].
+pub fn trial_factorer<Q: RationalField>() -> impl Fn(&PolyRing<Q>, &Poly<Q::Elem>) -> Result<Factorization<Q::Elem>> {
     |ring: &PolyRing<Q>, p: &Poly<Q::Elem>| trial_factor(ring, p)
 }
 
