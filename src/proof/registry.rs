@@ -21,6 +21,12 @@ pub fn families() -> Vec<Family> {
             run: families::closed_forms::run,
         },
         Family {
+            name: "rotational-manifold",
+            description: "C03: rank-stratified prime decomposition of the minors of [A|c]; components of {(R, b)}; sampling",
+            claims: &["C03"],
+            run: families::manifold::run,
+        },
+        Family {
             name: "mobility",
             description: "exact rank of the twist Jacobian at BP, CBP and along each motion type",
             claims: &["C20"],

@@ -1,1 +1,300 @@
-//! placeholder
+//! The components of the configuration space {(R, b)} of the line model
+//! (claim C03), named by the closed-form family each one is, with exact
+//! parameterisations and the sets where they meet.
+//!
+//! A stratum component P of rank r ([`super::strata`]) gives a component of
+//! {(R, b)} of dimension (dim V(P) − 1) + (3 − r): q is projective (q and
+//! λq are one rotation) and b ranges over an affine space of dimension
+//! 3 − r. It is identified with a family of [`crate::mechanism::motions`]
+//! when the family's quaternion (homogeneous parameters) satisfies every
+//! generator of P and has dim V(P) parameters (P prime, so V(P) is then the
+//! family's closure). Canonical form: components in the order of the case
+//! analysis; `meets` lists the other components' names with the
+//! intersection primes, in that order.
+
+use super::strata::{CaseAnalysis, Reality, StratumComponent};
+use super::{with_factorer, LinearModel};
+use crate::error::Result;
+use crate::field::{RationalField, Ring};
+use crate::matrix::{solve, Matrix, Solution};
+use crate::mechanism::constraints::ConstraintSystem;
+use crate::mechanism::motions::{self, MotionKind};
+use crate::poly::groebner::decompose::minimal_primes;
+use crate::poly::groebner::Options;
+use crate::poly::{Poly, PolyRing};
+use serde::Serialize;
+
+/// A known family of rotations: a quaternion in homogeneous parameters.
+#[derive(Clone, Debug)]
+pub struct Family<Q: RationalField> {
+    /// Name (`type I yz`, `type 3 e=(1,1,1)`, `CBP z`, …).
+    pub name: String,
+    /// The parameter ring.
+    pub ring: PolyRing<Q>,
+    /// The quaternion (w, x, y, z).
+    pub q: [Poly<Q::Elem>; 4],
+    /// The paper's classification, when the family is one of Chen's types.
+    pub kind: Option<MotionKind>,
+}
+
+/// The families the components are matched against: the three principal
+/// planes (type I), four body-diagonal lines (type 3: e and −e give one
+/// rotation set, so e₃ = 1), the three cube axes (type 1), the three
+/// cube-axis half-turns (CBP) and the identity (BP).
+pub fn known_families<Q: RationalField>(coeff: Q) -> Result<Vec<Family<Q>>> {
+    let mut out = Vec::new();
+    for (plane, k) in motions::PLANES {
+        let ring = motions::param_ring(coeff.clone(), &["w", "s", "t"])?;
+        let mut q = [ring.gen(0), ring.gen(1), ring.gen(2), ring.zero()];
+        // v_k = 0; the other two vector components carry s, t.
+        let others: Vec<usize> = (1..=3).filter(|&i| i != k).collect();
+        q[1..].iter_mut().for_each(|p| *p = ring.zero());
+        q[others[0]] = ring.gen(1);
+        q[others[1]] = ring.gen(2);
+        out.push(Family { name: format!("type I {plane}"), ring, q, kind: Some(MotionKind::TypeI) });
+    }
+    for e in motions::body_diagonals().into_iter().filter(|e| e[2] == 1) {
+        let ring = motions::param_ring(coeff.clone(), &["w", "t"])?;
+        let t = ring.gen(1);
+        let k = ring.coeff().clone();
+        let q = [ring.gen(0), ring.scale(&t, &k.from_i64(e[0])), ring.scale(&t, &k.from_i64(e[1])), t.clone()];
+        out.push(Family { name: format!("type 3 e=({},{},{})", e[0], e[1], e[2]), ring, q, kind: Some(MotionKind::Type3) });
+    }
+    for (axis, name) in ["x", "y", "z"].iter().enumerate() {
+        let ring = motions::param_ring(coeff.clone(), &["w", "t"])?;
+        let mut q = [ring.gen(0), ring.zero(), ring.zero(), ring.zero()];
+        q[axis + 1] = ring.gen(1);
+        out.push(Family { name: format!("type 1 axis {name}"), ring, q, kind: Some(MotionKind::Type1) });
+    }
+    for (axis, name) in ["x", "y", "z"].iter().enumerate() {
+        let ring = motions::param_ring(coeff.clone(), &["t"])?;
+        let mut q = [ring.zero(), ring.zero(), ring.zero(), ring.zero()];
+        q[axis + 1] = ring.gen(0);
+        out.push(Family { name: format!("CBP {name} (half-turn about the {name} axis)"), ring, q, kind: None });
+    }
+    let ring = motions::param_ring(coeff, &["t"])?;
+    let q = [ring.gen(0), ring.zero(), ring.zero(), ring.zero()];
+    out.push(Family { name: "BP (identity)".into(), ring, q, kind: None });
+    Ok(out)
+}
+
+/// The family whose closure is V(P), if any (see the module documentation).
+pub fn identify<'a, Q: RationalField>(
+    model: &LinearModel<Q>,
+    basis: &[Poly<Q::Elem>],
+    dimension: usize,
+    families: &'a [Family<Q>],
+) -> Result<Option<&'a Family<Q>>> {
+    for f in families {
+        if f.ring.nvars() != dimension {
+            continue;
+        }
+        let mut all = true;
+        for g in basis {
+            let v = model.ring.substitute(g, &f.ring, &f.q)?;
+            if !v.is_zero() {
+                all = false;
+                break;
+            }
+        }
+        if all {
+            return Ok(Some(f));
+        }
+    }
+    Ok(None)
+}
+
+/// Where two components meet.
+#[derive(Clone, Debug, PartialEq, Eq, Serialize)]
+pub struct Meeting {
+    /// The other component.
+    pub with: String,
+    /// The intersection of the rotation sets: its primes with real points,
+    /// each as its basis and the family it is (if identified).
+    pub along: Vec<String>,
+}
+
+/// One component of {(R, b)}.
+#[derive(Clone, Debug, PartialEq, Eq, Serialize)]
+pub struct Component {
+    /// Its name (the identified family, or `new component k`).
+    pub name: String,
+    /// Its dimension in (R, b).
+    pub dimension: usize,
+    /// What it is, in one sentence.
+    pub description: String,
+    /// The rotation ideal, the quaternion and the translation (derived).
+    pub parameterization: String,
+    /// The other components it meets.
+    pub meets: Vec<Meeting>,
+    /// Whether it is one of Chen's closed-form families.
+    pub closed_form: bool,
+    /// The generic rank of A on it.
+    pub rank: usize,
+    /// The rotation-set holes (rank drops; exact sample point, ranks), as text.
+    pub holes: Vec<String>,
+}
+
+/// The translation set at a rational point of a rank-deficient component,
+/// solved exactly: `particular + span(kernel)` as text.
+fn translation_set<Q: RationalField>(model: &LinearModel<Q>, pt: &[Q::Elem]) -> Result<String> {
+    let r = &model.ring;
+    let k = r.coeff();
+    let a = model.a();
+    let am = Matrix::from_rows(
+        a.rows().map(|row| row.iter().map(|p| r.eval(p, pt)).collect::<Result<Vec<_>>>()).collect::<Result<Vec<_>>>()?,
+    )?;
+    let c: Vec<Q::Elem> = model.rows.iter().map(|row| r.eval(&row.c, pt)).collect::<Result<_>>()?;
+    let v = |x: &[Q::Elem]| format!("({})", x.iter().map(|e| k.fmt_elem(e)).collect::<Vec<_>>().join(", "));
+    Ok(match solve(k, &am, &c)? {
+        Solution::Unique(x) => format!("B = {}", v(&x)),
+        Solution::Inconsistent => "no translation".into(),
+        Solution::Underdetermined { particular, kernel, .. } => {
+            let ks: Vec<String> = kernel.iter().map(|x| v(x)).collect();
+            format!("B = {} + span{{{}}}", v(&particular), ks.join(", "))
+        }
+    })
+}
+
+/// The derived translation of a closed-form family (for the
+/// parameterisation text): b = (B1, B2, B3)/D from [`motions`].
+fn closed_form_b<Q: RationalField>(sys: &ConstraintSystem<Q>, name: &str) -> Result<Option<String>> {
+    let m = if let Some(plane) = name.strip_prefix("type I ") {
+        Some(motions::type_i(sys, plane)?)
+    } else if name.starts_with("type 3 ") {
+        let e: Vec<i64> = name
+            .trim_start_matches("type 3 e=(")
+            .trim_end_matches(')')
+            .split(',')
+            .filter_map(|s| s.parse().ok())
+            .collect();
+        Some(motions::type_3(sys, [e[0], e[1], e[2]])?)
+    } else {
+        None
+    };
+    Ok(m.map(|(m, t)| {
+        let r = &m.ring;
+        format!(
+            "{} with b = ({}, {}, {}) / ({}) (derived, {})",
+            quaternion_text(&m.ring, m.quaternion.as_ref()),
+            r.fmt_elem(&t.num[0]),
+            r.fmt_elem(&t.num[1]),
+            r.fmt_elem(&t.num[2]),
+            r.fmt_elem(&t.den),
+            m.name
+        )
+    }))
+}
+
+/// The components of {(R, b)} from the case analysis, identified and with
+/// their meetings computed exactly.
+pub fn components<Q: RationalField>(
+    model: &LinearModel<Q>,
+    sys: &ConstraintSystem<Q>,
+    analysis: &CaseAnalysis<Q::Elem>,
+) -> Result<Vec<Component>> {
+    let r = &model.ring;
+    let families = known_families(r.coeff().clone())?;
+    let mut out = Vec::new();
+    let mut unknown = 0;
+    let describe = |basis: &[Poly<Q::Elem>], dim: usize| -> Result<String> {
+        let text = format!("[{}]", basis.iter().map(|g| r.fmt_elem(g)).collect::<Vec<_>>().join(", "));
+        Ok(match identify(model, basis, dim, &families)? {
+            Some(f) => format!("{text} = {}", f.name),
+            None => text,
+        })
+    };
+    for c in &analysis.components {
+        let p = &c.piece.prime;
+        let fam = identify(model, &p.basis, p.dimension, &families)?;
+        let name = match fam {
+            Some(f) if c.rank == 3 => f.name.clone(),
+            Some(f) => format!("{} with a {}-dimensional set of translations", f.name, 3 - c.rank),
+            None => {
+                unknown += 1;
+                format!("new component {unknown}")
+            }
+        };
+        let dimension = p.dimension.saturating_sub(1) + (3 - c.rank);
+        let basis_text = describe(&p.basis, p.dimension)?;
+        let (description, parameterization) = match (c.rank, &c.piece.reality) {
+            (3, _) => {
+                let b = closed_form_b(sys, &name)?.unwrap_or_else(|| "b unique (rank A = 3)".into());
+                (format!("rotations {basis_text}, rank A = 3: a unique translation"), b)
+            }
+            (_, Reality::Point(pt)) if pt.rational.is_some() => {
+                let set = translation_set(model, pt.rational.as_deref().unwrap_or_default())?;
+                (
+                    format!("rotations {basis_text}, rank A = {}: translations form a {}-dimensional affine space (B = n2·b)", c.rank, 3 - c.rank),
+                    format!("q = ({}), {set}", pt.coords.join(", ")),
+                )
+            }
+            _ => (format!("rotations {basis_text}, rank A = {}", c.rank), String::new()),
+        };
+        let holes = c.holes.iter().map(|h| hole_text(r, h)).collect();
+        out.push((c, Component {
+            name,
+            dimension,
+            description,
+            parameterization,
+            meets: Vec::new(),
+            closed_form: fam.and_then(|f| f.kind).is_some() && c.rank == 3,
+            rank: c.rank,
+            holes,
+        }));
+    }
+    // Meetings: the primes of P_i + P_j with real points.
+    let n = out.len();
+    let mut meets: Vec<Vec<Meeting>> = vec![Vec::new(); n];
+    for i in 0..n {
+        for j in i + 1..n {
+            let mut g = out[i].0.piece.prime.basis.clone();
+            g.extend(out[j].0.piece.prime.basis.iter().cloned());
+            let dec = with_factorer(|f| minimal_primes(r, &g, f, &Options::default()))?;
+            let mut along = Vec::new();
+            for q in &dec.primes {
+                if super::strata::reality(model, q)? != Reality::OnlyOrigin {
+                    along.push(describe(&q.basis, q.dimension)?);
+                }
+            }
+            if !along.is_empty() {
+                meets[i].push(Meeting { with: out[j].1.name.clone(), along: along.clone() });
+                meets[j].push(Meeting { with: out[i].1.name.clone(), along });
+            }
+        }
+    }
+    Ok(out.into_iter().zip(meets).map(|((_, mut c), m)| {
+        c.meets = m;
+        c
+    }).collect())
+}
+
+/// A hole as text: basis, sample point, ranks.
+fn hole_text<Q: RationalField>(r: &PolyRing<Q>, h: &super::strata::Piece<Q::Elem>) -> String {
+    let basis = h.prime.to_text(r);
+    match &h.reality {
+        Reality::Point(pt) => format!(
+            "{basis}: at q = ({}){} rank A = {}, rank [A|c] = {}{}",
+            pt.coords.join(", "),
+            pt.field.as_ref().map(|f| format!(" ({f})")).unwrap_or_default(),
+            pt.rank_a,
+            pt.rank_ac,
+            if pt.admissible() { "" } else { ": no translation" }
+        ),
+        Reality::OnlyOrigin => format!("{basis}: no real rotation"),
+        Reality::NotFound => format!("{basis}: no real point found"),
+    }
+}
+
+/// Whether the stratum component is admissible at its sample point.
+pub fn sample_admissible<E>(c: &StratumComponent<E>) -> bool {
+    matches!(&c.piece.reality, Reality::Point(p) if p.admissible() && p.rank_a == c.rank)
+}
+
+/// The text `q = (w, x, y, z)` of a family's quaternion.
+fn quaternion_text<Q: RationalField>(r: &PolyRing<Q>, q: Option<&[Poly<Q::Elem>; 4]>) -> String {
+    match q {
+        Some(q) => format!("q = ({})", q.iter().map(|p| r.fmt_elem(p)).collect::<Vec<_>>().join(", ")),
+        None => "q: -".into(),
+    }
+}

@@ -1,1 +1,206 @@
-//! placeholder
+//! Numeric cross-check of the component list (floating point, labelled
+//! `numeric`; it never decides a verdict): seeded random poses (R, b) are
+//! projected onto the six coplanarity equations of the line model by
+//! Levenberg–Marquardt in f64, and each converged pose is classified into
+//! one of the exact components by evaluating the component's prime
+//! generators at its unit quaternion.
+//!
+//! Canonical form of a [`SamplingReport`]: counts per component in a
+//! `BTreeMap` (sorted by name), the seed and the tolerance recorded.
+
+use crate::mechanism::frames::{edge_pairs, vertex, Frame};
+use nalgebra::{Matrix3, Matrix6, Rotation3, UnitQuaternion, Vector3, Vector6};
+use serde::Serialize;
+use std::collections::BTreeMap;
+
+/// A small deterministic PRNG (splitmix64), so runs are reproducible.
+#[derive(Clone, Debug)]
+pub struct SplitMix64(u64);
+
+impl SplitMix64 {
+    /// The generator with this seed.
+    pub fn new(seed: u64) -> Self {
+        SplitMix64(seed)
+    }
+    /// The next 64 random bits.
+    pub fn next_u64(&mut self) -> u64 {
+        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
+        let mut z = self.0;
+        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
+        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
+        z ^ (z >> 31)
+    }
+    /// A uniform float in [−1, 1).
+    pub fn signed_unit(&mut self) -> f64 {
+        (self.next_u64() >> 11) as f64 / (1u64 << 53) as f64 * 2.0 - 1.0
+    }
+}
+
+/// A component to classify into: its name and its prime's generators as
+/// f64 polynomials in (w, x, y, z) (exponent vector, coefficient).
+#[derive(Clone, Debug)]
+pub struct Target {
+    /// The component's name.
+    pub name: String,
+    /// The generators.
+    pub generators: Vec<Vec<([u32; 4], f64)>>,
+}
+
+impl Target {
+    /// The largest |g(q)| over the generators, each scaled by the sum of
+    /// its |coefficients| (q is a unit quaternion).
+    pub fn distance(&self, q: &[f64; 4]) -> f64 {
+        self.generators
+            .iter()
+            .map(|g| {
+                let norm: f64 = g.iter().map(|(_, c)| c.abs()).sum();
+                let v: f64 = g.iter().map(|(e, c)| c * (0..4).map(|i| q[i].powi(e[i] as i32)).product::<f64>()).sum();
+                v.abs() / norm.max(1.0)
+            })
+            .fold(0.0, f64::max)
+    }
+}
+
+/// The outcome of the sampling run.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct SamplingReport {
+    /// Poses tried.
+    pub tried: usize,
+    /// Poses whose residual fell below 1e-12.
+    pub converged: usize,
+    /// Converged poses within `tolerance` of a component.
+    pub classified: usize,
+    /// Converged poses near no component.
+    pub unclassified: usize,
+    /// Count per component name.
+    pub per_component: BTreeMap<String, usize>,
+    /// The PRNG seed.
+    pub seed: u64,
+    /// The classification tolerance.
+    pub tolerance: f64,
+    /// Always `numeric`.
+    pub exactness: &'static str,
+    /// Up to five unclassified unit quaternions, for diagnosis.
+    pub unclassified_examples: Vec<[f64; 4]>,
+}
+
+/// The six coplanarity residuals det[Ps − Pr, Q't − Pr, Q'u − Pr] at the
+/// pose Q' = R·Q + b (line model).
+pub fn residuals(r: &Matrix3<f64>, b: &Vector3<f64>) -> Vector6<f64> {
+    let pv = |i: usize| {
+        let v = vertex(Frame::P, i);
+        Vector3::new(v[0] as f64, v[1] as f64, v[2] as f64)
+    };
+    let qv = |i: usize| {
+        let v = vertex(Frame::Q, i);
+        r * Vector3::new(v[0] as f64, v[1] as f64, v[2] as f64) + b
+    };
+    let mut out = Vector6::zeros();
+    for (k, e) in edge_pairs().iter().enumerate() {
+        let pr = pv(e.r);
+        let m = Matrix3::from_columns(&[pv(e.s) - pr, qv(e.t) - pr, qv(e.u) - pr]);
+        out[k] = m.determinant() / 8.0;
+    }
+    out
+}
+
+/// Project one pose onto the equations (Levenberg–Marquardt, at most 60
+/// steps); the final pose and whether |F| < 1e-12.
+pub fn project(mut r: Matrix3<f64>, mut b: Vector3<f64>) -> (Matrix3<f64>, Vector3<f64>, bool) {
+    let mut lambda = 1e-3;
+    let mut f = residuals(&r, &b);
+    for _ in 0..60 {
+        if f.norm() < 1e-12 {
+            return (r, b, true);
+        }
+        let h = 1e-7;
+        let mut j = Matrix6::zeros();
+        for k in 0..6 {
+            let (mut r2, mut b2) = (r, b);
+            if k < 3 {
+                let mut w = Vector3::zeros();
+                w[k] = h;
+                r2 = Rotation3::new(w).matrix() * r;
+            } else {
+                b2[k - 3] += h;
+            }
+            j.set_column(k, &((residuals(&r2, &b2) - f) / h));
+        }
+        let jt = j.transpose();
+        let g = jt * f;
+        loop {
+            let a = jt * j + Matrix6::identity() * lambda;
+            let Some(step) = a.cholesky().map(|c| c.solve(&(-g))) else {
+                lambda *= 10.0;
+                continue;
+            };
+            let w = Vector3::new(step[0], step[1], step[2]);
+            let r2 = Rotation3::new(w).matrix() * r;
+            let b2 = b + Vector3::new(step[3], step[4], step[5]);
+            let f2 = residuals(&r2, &b2);
+            if f2.norm() < f.norm() {
+                r = r2;
+                b = b2;
+                f = f2;
+                lambda = (lambda / 10.0).max(1e-15);
+                break;
+            }
+            lambda *= 10.0;
+            if lambda > 1e12 {
+                return (r, b, f.norm() < 1e-12);
+            }
+        }
+    }
+    (r, b, f.norm() < 1e-12)
+}
+
+/// The unit quaternion (w ≥ 0) of a rotation matrix.
+pub fn quaternion_of(r: &Matrix3<f64>) -> [f64; 4] {
+    let q = UnitQuaternion::from_matrix(r);
+    let s = if q.w < 0.0 { -1.0 } else { 1.0 };
+    [s * q.w, s * q.i, s * q.j, s * q.k]
+}
+
+/// Sample `tried` seeded random poses, project them and classify each
+/// converged one into the first target within `tolerance`.
+pub fn sample(targets: &[Target], tried: usize, seed: u64, tolerance: f64) -> SamplingReport {
+    let mut rng = SplitMix64::new(seed);
+    let mut per: BTreeMap<String, usize> = targets.iter().map(|t| (t.name.clone(), 0)).collect();
+    let (mut converged, mut classified) = (0, 0);
+    let mut examples = Vec::new();
+    for _ in 0..tried {
+        let q = [rng.signed_unit(), rng.signed_unit(), rng.signed_unit(), rng.signed_unit()];
+        let n = q.iter().map(|v| v * v).sum::<f64>().sqrt().max(1e-9);
+        let uq = UnitQuaternion::from_quaternion(nalgebra::Quaternion::new(q[0] / n, q[1] / n, q[2] / n, q[3] / n));
+        let r0 = *uq.to_rotation_matrix().matrix();
+        let b0 = Vector3::new(2.0 * rng.signed_unit(), 2.0 * rng.signed_unit(), 2.0 * rng.signed_unit());
+        let (r, _, ok) = project(r0, b0);
+        if !ok {
+            continue;
+        }
+        converged += 1;
+        let q = quaternion_of(&r);
+        match targets.iter().find(|t| t.distance(&q) < tolerance) {
+            Some(t) => {
+                classified += 1;
+                *per.entry(t.name.clone()).or_insert(0) += 1;
+            }
+            None => {
+                if examples.len() < 5 {
+                    examples.push(q);
+                }
+            }
+        }
+    }
+    SamplingReport {
+        tried,
+        converged,
+        classified,
+        unclassified: converged - classified,
+        per_component: per,
+        seed,
+        tolerance,
+        exactness: "numeric",
+        unclassified_examples: examples,
+    }
+}

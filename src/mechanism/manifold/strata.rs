@@ -27,7 +27,9 @@ use crate::poly::Poly;
 
 /// An exact real point of a component, with the ranks there.
 #[derive(Clone, Debug, PartialEq)]
-pub struct RealPoint {
+pub struct RealPoint<E> {
+    /// The exact coordinates, when all are rational.
+    pub rational: Option<Vec<E>>,
     /// Coordinates (w, x, y, z) as canonical text (an algebraic one as
     /// `a` with `a` named by its minimal polynomial in `field`).
     pub coords: Vec<String>,
@@ -41,7 +43,7 @@ pub struct RealPoint {
     pub rank_ac: usize,
 }
 
-impl RealPoint {
+impl<E> RealPoint<E> {
     /// Whether a translation exists at the point.
     pub fn admissible(&self) -> bool {
         self.rank_a == self.rank_ac
@@ -50,9 +52,9 @@ impl RealPoint {
 
 /// What is known about the real points of a component.
 #[derive(Clone, Debug, PartialEq)]
-pub enum Reality {
+pub enum Reality<E> {
     /// An exact real point with q ≠ 0.
-    Point(RealPoint),
+    Point(RealPoint<E>),
     /// n2 lies in the prime: its only real point is q = 0 (no rotation).
     OnlyOrigin,
     /// No real point was found by the sampler (not a proof of absence).
@@ -65,7 +67,7 @@ pub struct Piece<E> {
     /// The prime.
     pub prime: Prime<E>,
     /// Its real points.
-    pub reality: Reality,
+    pub reality: Reality<E>,
 }
 
 /// A component of the admissible set: rank A = r generically on it.
@@ -193,7 +195,7 @@ pub fn case_analysis<Q: RationalField>(
 const TRIES: [[i64; 4]; 4] = [[1, 2, 3, 5], [2, 1, 5, 3], [3, 5, 1, 2], [1, 1, 1, 1]];
 
 /// An exact real point of the prime (see [`Reality`]).
-pub fn reality<Q: RationalField>(model: &LinearModel<Q>, p: &Prime<Q::Elem>) -> Result<Reality> {
+pub fn reality<Q: RationalField>(model: &LinearModel<Q>, p: &Prime<Q::Elem>) -> Result<Reality<Q::Elem>> {
     let r = &model.ring;
     let k = r.coeff();
     if normal_form(r, &model.n2, &p.basis)?.is_zero() {
@@ -286,7 +288,7 @@ fn complete<Q: RationalField>(
 }
 
 /// A rational point with its exact ranks.
-fn point_rational<Q: RationalField>(model: &LinearModel<Q>, pt: &[Q::Elem]) -> Result<RealPoint> {
+fn point_rational<Q: RationalField>(model: &LinearModel<Q>, pt: &[Q::Elem]) -> Result<RealPoint<Q::Elem>> {
     let r = &model.ring;
     let k = r.coeff();
     let ev = |p: &Poly<Q::Elem>| r.eval(p, pt);
@@ -295,6 +297,7 @@ fn point_rational<Q: RationalField>(model: &LinearModel<Q>, pt: &[Q::Elem]) -> R
     let am = Matrix::from_rows(a.rows().map(|row| row.iter().map(ev).collect::<Result<Vec<_>>>()).collect::<Result<Vec<_>>>()?)?;
     let acm = Matrix::from_rows(ac.rows().map(|row| row.iter().map(ev).collect::<Result<Vec<_>>>()).collect::<Result<Vec<_>>>()?)?;
     Ok(RealPoint {
+        rational: Some(pt.to_vec()),
         coords: pt.iter().map(|v| k.fmt_elem(v)).collect(),
         field: None,
         approx: pt.iter().map(|v| k.to_f64(v)).collect(),
@@ -311,7 +314,7 @@ fn point_algebraic<Q: RationalField>(
     vals: &[Option<Q::Elem>],
     u: usize,
     nf: &NumberField<Q>,
-) -> Result<RealPoint> {
+) -> Result<RealPoint<Q::Elem>> {
     let r = &model.ring;
     let k = r.coeff();
     let n = r.nvars();
@@ -338,6 +341,7 @@ fn point_algebraic<Q: RationalField>(
     let acm = Matrix::from_rows(ac.rows().map(|row| row.iter().map(ev).collect()).collect())?;
     let poly = dense::to_text(k, nf.minimal_polynomial(), "t");
     Ok(RealPoint {
+        rational: None,
         coords: pt.iter().map(|v| nf.fmt_elem(v)).collect(),
         field: Some(format!("a: {poly} = 0, a ≈ {:.6}", nf.to_f64(&nf.gen()))),
         approx: pt.iter().map(|v| nf.to_f64(v)).collect(),

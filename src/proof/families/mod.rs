@@ -5,6 +5,7 @@
 pub mod closed_forms;
 pub mod constraints;
 pub mod limit;
+pub mod manifold;
 pub mod mobility;
 pub mod poses;
 

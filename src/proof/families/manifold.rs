@@ -1,0 +1,303 @@
+//! Proof family `rotational-manifold`: claim C03 (Tarnai's statement that
+//! the admissible rotations are exactly those about an axis in a principal
+//! plane or along a body diagonal), decided by the exact case analysis of
+//! [`crate::mechanism::manifold`]: the factored 4×4 minors of [A|c], the
+//! rank-stratified prime decomposition, exact ranks at real sample points,
+//! the components of {(R, b)} and where they meet; plus a numeric sampling
+//! cross-check (family-level, labelled numeric).
+//!
+//! Decision: `refuted` if some admissible component's rotations lie in no
+//! claimed family (a principal plane or a body-diagonal line); `proved` if
+//! moreover every claimed rotation admits a translation (no hole without
+//! one) and every component of {(R, b)} is a closed-form family;
+//! `corrected` otherwise, with the exact correction and witnesses.
+
+use crate::error::Result;
+use crate::field::{QMal, RationalField, Ring};
+use crate::matrix::{rank, Matrix};
+use crate::mechanism::constraints::{self, check_point};
+use crate::mechanism::frames::{vertex, Frame};
+use crate::mechanism::manifold::components::{self, Component};
+use crate::mechanism::manifold::strata::{case_analysis, CaseAnalysis, Reality};
+use crate::mechanism::manifold::{linear_model, minors, sampling, with_factorer, LinearModel};
+use crate::mechanism::mobility::{generic_mobility, mobility_of_points};
+use crate::mechanism::motions;
+use crate::poly::groebner::decompose::contains_all;
+use crate::poly::groebner::Options;
+use crate::proof::family::FamilyOutcome;
+use crate::proof::verdict::{Obligation, Verdict, Witness};
+use malachite_q::Rational;
+use std::time::Instant;
+
+/// The sampling seed (fixed: the run is reproducible).
+pub const SEED: u64 = 0x7E7A_9A12;
+/// Poses tried by the sampling cross-check.
+pub const SAMPLES: usize = 10_000;
+/// Classification tolerance of the sampling cross-check.
+pub const TOLERANCE: f64 = 1e-6;
+
+/// Exact ranks (A, [A|c]) of the model at a rational quaternion.
+pub fn ranks_at(model: &LinearModel<QMal>, q: &[i64; 4]) -> Result<(usize, usize)> {
+    let r = &model.ring;
+    let k = r.coeff();
+    let pt: Vec<Rational> = q.iter().map(|&v| k.from_i64(v)).collect();
+    let ev = |m: Matrix<crate::poly::Poly<Rational>>| -> Result<Matrix<Rational>> {
+        Matrix::from_rows(m.rows().map(|row| row.iter().map(|p| r.eval(p, &pt)).collect::<Result<Vec<_>>>()).collect::<Result<Vec<_>>>()?)
+    };
+    Ok((rank(k, &ev(model.a())?), rank(k, &ev(model.ac())?)))
+}
+
+fn q_witness(q: &[i64; 4], what: &str, value: String) -> Witness {
+    Witness {
+        point: ["w", "x", "y", "z"].iter().zip(q).map(|(n, v)| (n.to_string(), v.to_string())).collect(),
+        what: what.into(),
+        value,
+    }
+}
+
+/// The exact pose R = half-turn about z, b = (1, 0, 0): Q'i = R·Qi + b.
+/// All twelve conditions are evaluated there (the correction's witness:
+/// a displacement outside every closed form).
+fn cbp_translated_pose() -> Result<(bool, usize)> {
+    let sys = constraints::derive(QMal)?;
+    let k = QMal;
+    let mut point = Vec::new();
+    let mut pts: Vec<[Rational; 3]> = Vec::new();
+    for i in 1..=4 {
+        let v = vertex(Frame::Q, i);
+        let p = [k.from_i64(-v[0] + 1), k.from_i64(-v[1]), k.from_i64(v[2])];
+        point.extend(p.iter().cloned());
+        pts.push(p);
+    }
+    let holds = check_point(&sys, &point)?.holds();
+    let pts: [[Rational; 3]; 4] = pts.try_into().expect("four vertices");
+    Ok((holds, mobility_of_points(&k, &pts)?))
+}
+
+/// The sampling targets: each component's rotation prime as f64 polynomials.
+fn targets(model: &LinearModel<QMal>, ca: &CaseAnalysis<Rational>, comps: &[Component]) -> Vec<sampling::Target> {
+    let r = &model.ring;
+    let k = r.coeff();
+    let mut out: Vec<sampling::Target> = ca
+        .components
+        .iter()
+        .zip(comps)
+        .map(|(c, comp)| sampling::Target {
+            name: comp.name.clone(),
+            generators: c
+                .piece
+                .prime
+                .basis
+                .iter()
+                .map(|g| {
+                    g.terms()
+                        .iter()
+                        .map(|(m, c)| {
+                            let e = r.exps(*m);
+                            ([e[0], e[1], e[2], e[3]], k.to_f64(c))
+                        })
+                        .collect()
+                })
+                .collect(),
+        })
+        .collect();
+    // Lower-dimensional (more special) components first.
+    out.sort_by_key(|t| std::cmp::Reverse(t.generators.len()));
+    out
+}
+
+/// The family: C03.
+pub fn run() -> Result<FamilyOutcome> {
+    let start = Instant::now();
+    let model = linear_model(QMal)?;
+    let sys = constraints::derive(QMal)?;
+    let r = &model.ring;
+    let opts = Options::default();
+    let fm = with_factorer(|f| minors::factored_minors(&model, f))?;
+    let ca = with_factorer(|f| case_analysis(&model, f, &opts))?;
+    let comps = components::components(&model, &sys, &ca)?;
+    let mut obligations = Vec::new();
+    obligations.push(Obligation::new(
+        format!(
+            "the 15 4×4 minors of [A|c] factor into certified irreducibles (each product checked to expand to its minor); gcd = {}",
+            fm.gcd_factors.to_text(r)
+        ),
+        fm.certified(),
+    ));
+    obligations.push(Obligation::new(
+        format!(
+            "every prime of the case analysis is certified prime ({} components, {} discarded with no real rotation since n2 = w² + x² + y² + z² lies in them)",
+            ca.components.len(),
+            ca.discarded.len()
+        ),
+        ca.certified,
+    ));
+    // Claimed families: principal planes and body-diagonal lines.
+    let families = components::known_families(QMal)?;
+    let claimed: Vec<&components::Family<QMal>> =
+        families.iter().filter(|f| f.name.starts_with("type I ") || f.name.starts_with("type 3 ")).collect();
+    let claimed_ideal = |f: &components::Family<QMal>| -> Result<Option<Vec<crate::poly::Poly<Rational>>>> {
+        Ok(ca.components.iter().find_map(|c| {
+            components::identify(&model, &c.piece.prime.basis, c.piece.prime.dimension, &families)
+                .ok()
+                .flatten()
+                .filter(|g| g.name == f.name)
+                .map(|_| c.piece.prime.basis.clone())
+        }))
+    };
+    let mut outside = Vec::new();
+    let mut extra = Vec::new();
+    for (c, comp) in ca.components.iter().zip(&comps) {
+        let Reality::Point(pt) = &c.piece.reality else { continue };
+        obligations.push(Obligation::new(
+            format!(
+                "{}: at q = ({}) rank A = {} = rank [A|c] = {} (exact), the generic rank of the component",
+                comp.name,
+                pt.coords.join(", "),
+                pt.rank_a,
+                pt.rank_ac
+            ),
+            pt.rank_a == c.rank && pt.rank_ac == c.rank,
+        ));
+        // Inside some claimed family's rotations?
+        let mut inside = false;
+        for f in &claimed {
+            if let Some(b) = claimed_ideal(f)? {
+                inside |= contains_all(r, &c.piece.prime.basis, &b)?;
+            }
+        }
+        if !inside {
+            outside.push(comp.name.clone());
+        }
+        if !comp.closed_form {
+            extra.push(comp.clone());
+        }
+    }
+    let present = claimed.iter().filter(|f| comps.iter().any(|c| c.name == f.name)).count();
+    obligations.push(Obligation::new(
+        format!("all {} claimed families (3 principal planes, 4 body-diagonal lines) are components of the admissible set ({present} found)", claimed.len()),
+        present == claimed.len(),
+    ));
+    // Holes: claimed rotations with no translation.
+    let mut holes_without = Vec::new();
+    for (c, comp) in ca.components.iter().zip(&comps) {
+        for h in &c.holes {
+            if let Reality::Point(pt) = &h.reality {
+                let covered = ca.components.iter().any(|d| d.rank < c.rank && contains_all(r, &h.prime.basis, &d.piece.prime.basis).unwrap_or(false));
+                if !pt.admissible() && !covered {
+                    holes_without.push(format!("{} in {}", h.prime.to_text(r), comp.name));
+                    obligations.push(Obligation::new(
+                        format!(
+                            "hole {} of {}: at q = ({}){} rank A = {} < rank [A|c] = {}: no translation (exact)",
+                            h.prime.to_text(r),
+                            comp.name,
+                            pt.coords.join(", "),
+                            pt.field.as_ref().map(|f| format!(" ({f})")).unwrap_or_default(),
+                            pt.rank_a,
+                            pt.rank_ac
+                        ),
+                        pt.rank_a < pt.rank_ac,
+                    ));
+                }
+            }
+        }
+    }
+    // Witnesses of the correction.
+    let (cbp_holds, cbp_mob) = cbp_translated_pose()?;
+    let w_cbp = Witness {
+        point: vec![("R".into(), "half-turn about z".into()), ("b".into(), "(1, 0, 0)".into())],
+        what: "all twelve conditions (1a)-(1l)".into(),
+        value: if cbp_holds { "0".into() } else { "nonzero".into() },
+    };
+    obligations.push(
+        Obligation::new(
+            format!("the pose R = half-turn about z, b = (1, 0, 0) (not Chen's b = 0 of type 1) satisfies all twelve conditions exactly; its infinitesimal mobility is {cbp_mob}"),
+            cbp_holds,
+        )
+        .with_witness(w_cbp),
+    );
+    let hole_q = [0, 0, 1, 2];
+    let (ha, hac) = ranks_at(&model, &hole_q)?;
+    obligations.push(
+        Obligation::new(
+            format!("the half-turn q = (0, 0, 1, 2) (axis in the yz plane, on no cube axis) admits no translation: rank A = {ha} < rank [A|c] = {hac}"),
+            ha < hac,
+        )
+        .with_witness(q_witness(&hole_q, "rank A, rank [A|c]", format!("{ha}, {hac}"))),
+    );
+    // Negative control 1: a rotation off the manifold, axis (1, 2, 3).
+    let off = [1, 1, 2, 3];
+    let (oa, oac) = ranks_at(&model, &off)?;
+    obligations.push(
+        Obligation::new(
+            format!("negative control: q = (1, 1, 2, 3) (axis (1, 2, 3)) admits no translation: rank A = {oa}, rank [A|c] = {oac}"),
+            oa == 3 && oac == 4,
+        )
+        .with_witness(q_witness(&off, "rank A, rank [A|c]", format!("{oa}, {oac}"))),
+    );
+    // Negative control 2: a flipped sign in one c entry.
+    let bad = model.with_flipped_c(0);
+    let bad_fm = with_factorer(|f| minors::factored_minors(&bad, f))?;
+    let bad_ca = with_factorer(|f| case_analysis(&bad, f, &opts))?;
+    let plane_pt = [1, 2, 3, 0];
+    let (ba, bac) = ranks_at(&bad, &plane_pt)?;
+    let changed = bad_fm.to_text(&bad) != fm.to_text(&model) && bad_ca != ca;
+    obligations.push(
+        Obligation::new(
+            format!(
+                "negative control: with the sign of c flipped in row 1 the minors' factorisation and the case analysis change ({} components instead of {}), and the type I xy point q = (1, 2, 3, 0) is rejected: rank A = {ba} < rank [A|c] = {bac}",
+                bad_ca.components.len(),
+                ca.components.len()
+            ),
+            changed && ba < bac,
+        )
+        .with_witness(q_witness(&plane_pt, "rank A, rank [A|c] of the flipped system", format!("{ba}, {bac}"))),
+    );
+    let verdict = if !outside.is_empty() {
+        Verdict::Refuted
+    } else if holes_without.is_empty() && extra.is_empty() && present == claimed.len() {
+        Verdict::Proved
+    } else {
+        Verdict::Corrected
+    };
+    let finding = format!(
+        "Line model (six coplanarity conditions, b from A(q)·B = c(q)). The 15 4×4 minors of [A|c] have gcd {}; the rank-stratified decomposition gives {} admissible components with real rotations: {}. Every admissible rotation has its axis in a principal plane or along a body diagonal (no component outside: {}). Correction: {} claimed rotations admit no translation ({}); and {} component(s) of {{(R, b)}} are not closed-form families: {}.",
+        fm.gcd_factors.to_text(r),
+        comps.len(),
+        comps.iter().map(|c| format!("{} (dim {})", c.name, c.dimension)).collect::<Vec<_>>().join(", "),
+        if outside.is_empty() { "none".to_string() } else { outside.join(", ") },
+        if holes_without.is_empty() { "no" } else { "some" },
+        if holes_without.is_empty() { "none".to_string() } else { holes_without.join("; ") },
+        extra.len(),
+        extra.iter().map(|c| format!("{} — {}", c.name, c.parameterization)).collect::<Vec<_>>().join("; ")
+    );
+    let claim = super::exact_claim("C03", verdict, "rank-stratified prime decomposition of the minors of [A|c]", start, finding, obligations);
+    let mut out = FamilyOutcome::new("rotational-manifold", vec![claim], Vec::new());
+    // Family-level checks: generic mobility of each component.
+    for (plane, _) in motions::PLANES {
+        let (m, _) = motions::type_i(&sys, plane)?;
+        let g = generic_mobility(&m)?;
+        out.checks.push(Obligation::new(format!("component {}: generic infinitesimal mobility {g} (≥ its dimension 2)", m.name), g >= 2));
+    }
+    for e in motions::body_diagonals().into_iter().filter(|e| e[2] == 1) {
+        let (m, _) = motions::type_3(&sys, e)?;
+        let g = generic_mobility(&m)?;
+        out.checks.push(Obligation::new(format!("component {}: generic infinitesimal mobility {g} (≥ its dimension 1)", m.name), g >= 1));
+    }
+    out.checks.push(Obligation::new(
+        format!("component CBP z with translations: infinitesimal mobility {cbp_mob} at b = (1, 0, 0) (≥ its dimension 2)"),
+        cbp_mob >= 2,
+    ));
+    // Sampling cross-check.
+    let s = sampling::sample(&targets(&model, &ca, &comps), SAMPLES, SEED, TOLERANCE);
+    out.checks.push(Obligation::new(
+        format!(
+            "numeric cross-check: {} of {} random poses converged, {} classified into a listed component, {} unclassified",
+            s.converged, s.tried, s.classified, s.unclassified
+        ),
+        s.unclassified == 0 && s.converged > 0,
+    ));
+    out.data.insert("components".into(), serde_json::to_value(&comps).unwrap_or_default());
+    out.data.insert("sampling".into(), serde_json::to_value(&s).unwrap_or_default());
+    Ok(out)
+}
