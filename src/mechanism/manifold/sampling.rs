@@ -84,31 +84,51 @@ pub struct SamplingReport {
     pub unclassified_examples: Vec<[f64; 4]>,
 }
 
-/// The six coplanarity residuals det[Ps − Pr, Q't − Pr, Q'u − Pr] at the
-/// pose Q' = R·Q + b (line model).
-pub fn residuals(r: &Matrix3<f64>, b: &Vector3<f64>) -> Vector6<f64> {
-    let pv = |i: usize| {
-        let v = vertex(Frame::P, i);
-        Vector3::new(v[0] as f64, v[1] as f64, v[2] as f64)
-    };
-    let qv = |i: usize| {
-        let v = vertex(Frame::Q, i);
-        r * Vector3::new(v[0] as f64, v[1] as f64, v[2] as f64) + b
-    };
-    let mut out = Vector6::zeros();
-    for (k, e) in edge_pairs().iter().enumerate() {
-        let pr = pv(e.r);
-        let m = Matrix3::from_columns(&[pv(e.s) - pr, qv(e.t) - pr, qv(e.u) - pr]);
-        out[k] = m.determinant() / 8.0;
+/// The frames and edge pairs in f64, computed once per run.
+#[derive(Clone, Debug)]
+pub struct Geometry {
+    /// For each edge pair: Pr, Ps − Pr, Qt, Qu (BP coordinates of Q).
+    pairs: Vec<[Vector3<f64>; 4]>,
+}
+
+impl Geometry {
+    /// From [`edge_pairs`] and [`vertex`].
+    pub fn new() -> Self {
+        let v = |f: Frame, i: usize| {
+            let c = vertex(f, i);
+            Vector3::new(c[0] as f64, c[1] as f64, c[2] as f64)
+        };
+        let pairs = edge_pairs()
+            .iter()
+            .map(|e| [v(Frame::P, e.r), v(Frame::P, e.s) - v(Frame::P, e.r), v(Frame::Q, e.t), v(Frame::Q, e.u)])
+            .collect();
+        Geometry { pairs }
     }
-    out
+
+    /// The six coplanarity residuals det[Ps − Pr, Q't − Pr, Q'u − Pr] / 8 at
+    /// the pose Q' = R·Q + b (line model).
+    pub fn residuals(&self, r: &Matrix3<f64>, b: &Vector3<f64>) -> Vector6<f64> {
+        let mut out = Vector6::zeros();
+        for (k, [pr, d, qt, qu]) in self.pairs.iter().enumerate() {
+            let t = r * qt + b - pr;
+            let u = r * qu + b - pr;
+            out[k] = d.dot(&t.cross(&u)) / 8.0;
+        }
+        out
+    }
+}
+
+impl Default for Geometry {
+    fn default() -> Self {
+        Self::new()
+    }
 }
 
 /// Project one pose onto the equations (Levenberg–Marquardt, at most 60
 /// steps); the final pose and whether |F| < 1e-12.
-pub fn project(mut r: Matrix3<f64>, mut b: Vector3<f64>) -> (Matrix3<f64>, Vector3<f64>, bool) {
+pub fn project(geo: &Geometry, mut r: Matrix3<f64>, mut b: Vector3<f64>) -> (Matrix3<f64>, Vector3<f64>, bool) {
     let mut lambda = 1e-3;
-    let mut f = residuals(&r, &b);
+    let mut f = geo.residuals(&r, &b);
     for _ in 0..60 {
         if f.norm() < 1e-12 {
             return (r, b, true);
@@ -124,7 +144,7 @@ pub fn project(mut r: Matrix3<f64>, mut b: Vector3<f64>) -> (Matrix3<f64>, Vecto
             } else {
                 b2[k - 3] += h;
             }
-            j.set_column(k, &((residuals(&r2, &b2) - f) / h));
+            j.set_column(k, &((geo.residuals(&r2, &b2) - f) / h));
         }
         let jt = j.transpose();
         let g = jt * f;
@@ -137,7 +157,7 @@ pub fn project(mut r: Matrix3<f64>, mut b: Vector3<f64>) -> (Matrix3<f64>, Vecto
             let w = Vector3::new(step[0], step[1], step[2]);
             let r2 = Rotation3::new(w).matrix() * r;
             let b2 = b + Vector3::new(step[3], step[4], step[5]);
-            let f2 = residuals(&r2, &b2);
+            let f2 = geo.residuals(&r2, &b2);
             if f2.norm() < f.norm() {
                 r = r2;
                 b = b2;
@@ -168,13 +188,14 @@ pub fn sample(targets: &[Target], tried: usize, seed: u64, tolerance: f64) -> Sa
     let mut per: BTreeMap<String, usize> = targets.iter().map(|t| (t.name.clone(), 0)).collect();
     let (mut converged, mut classified) = (0, 0);
     let mut examples = Vec::new();
+    let geo = Geometry::new();
     for _ in 0..tried {
         let q = [rng.signed_unit(), rng.signed_unit(), rng.signed_unit(), rng.signed_unit()];
         let n = q.iter().map(|v| v * v).sum::<f64>().sqrt().max(1e-9);
         let uq = UnitQuaternion::from_quaternion(nalgebra::Quaternion::new(q[0] / n, q[1] / n, q[2] / n, q[3] / n));
         let r0 = *uq.to_rotation_matrix().matrix();
         let b0 = Vector3::new(2.0 * rng.signed_unit(), 2.0 * rng.signed_unit(), 2.0 * rng.signed_unit());
-        let (r, _, ok) = project(r0, b0);
+        let (r, _, ok) = project(&geo, r0, b0);
         if !ok {
             continue;
         }
