@@ -38,6 +38,10 @@ enum Cmd {
     Verify(VerifyArgs),
     /// List the proof families and the claims each decides.
     Families,
+    /// Print (or write with --out) the C03 certificate script for SymPy or
+    /// Singular: it rebuilds the model independently and rechecks the
+    /// minors, factorisations and case analysis, printing OK per step.
+    Certificate(CertificateArgs),
     /// Verify a candidate motion of your own, exactly.
     ///
     /// Give the rotation as an unnormalised quaternion (--quaternion "W, X,
@@ -150,6 +154,7 @@ fn main() -> ExitCode {
         }
         Some(Cmd::Poses(a)) => poses(a, false),
         Some(Cmd::Pose(a)) => poses(a, true),
+        Some(Cmd::Certificate(a)) => certificate(a),
         Some(Cmd::Families) => {
             for f in registry::families() {
                 outln!("{:<20} {:<24} {}", f.name, f.claims.join(","), f.description);
@@ -365,4 +370,44 @@ fn poses(a: PosesArgs, single: bool) -> i32 {
         }
     }
     0
+}
+
+/// Arguments of `certificate`.
+#[derive(clap::Args, Debug)]
+struct CertificateArgs {
+    /// The target system: sympy or singular.
+    #[arg(long)]
+    system: String,
+    /// Write the script to this file instead of stdout.
+    #[arg(long)]
+    out: Option<std::path::PathBuf>,
+}
+
+/// `certificate`: the C03 certificate script (exit 2 on a bad system name).
+fn certificate(a: CertificateArgs) -> i32 {
+    use tetrapair::mechanism::manifold::certificate::{certificate_text, System};
+    let Some(system) = System::from_name(&a.system) else {
+        eprintln!("error: --system must be sympy or singular, not {:?}", a.system);
+        return 2;
+    };
+    let text = match certificate_text(system) {
+        Ok(t) => t,
+        Err(e) => {
+            eprintln!("error: {e}");
+            return 1;
+        }
+    };
+    match a.out {
+        Some(path) => match std::fs::write(&path, text) {
+            Ok(()) => 0,
+            Err(e) => {
+                eprintln!("error: writing {}: {e}", path.display());
+                1
+            }
+        },
+        None => {
+            outln!("{text}");
+            0
+        }
+    }
 }

@@ -22,7 +22,8 @@ pub fn families() -> Vec<Family> {
         },
         Family {
             name: "rotational-manifold",
-            description: "C03: rank-stratified prime decomposition of the minors of [A|c]; components of {(R, b)}; sampling",
+            description:
+                "C03: rank-stratified prime decomposition of the minors of [A|c]; components of {(R, b)}; sampling",
             claims: &["C03"],
             run: families::manifold::run,
         },

@@ -58,7 +58,12 @@ pub fn known_families<Q: RationalField>(coeff: Q) -> Result<Vec<Family<Q>>> {
         let t = ring.gen(1);
         let k = ring.coeff().clone();
         let q = [ring.gen(0), ring.scale(&t, &k.from_i64(e[0])), ring.scale(&t, &k.from_i64(e[1])), t.clone()];
-        out.push(Family { name: format!("type 3 e=({},{},{})", e[0], e[1], e[2]), ring, q, kind: Some(MotionKind::Type3) });
+        out.push(Family {
+            name: format!("type 3 e=({},{},{})", e[0], e[1], e[2]),
+            ring,
+            q,
+            kind: Some(MotionKind::Type3),
+        });
     }
     for (axis, name) in ["x", "y", "z"].iter().enumerate() {
         let ring = motions::param_ring(coeff.clone(), &["w", "t"])?;
@@ -142,7 +147,9 @@ fn translation_set<Q: RationalField>(model: &LinearModel<Q>, pt: &[Q::Elem]) -> 
     let k = r.coeff();
     let a = model.a();
     let am = Matrix::from_rows(
-        a.rows().map(|row| row.iter().map(|p| r.eval(p, pt)).collect::<Result<Vec<_>>>()).collect::<Result<Vec<_>>>()?,
+        a.rows()
+            .map(|row| row.iter().map(|p| r.eval(p, pt)).collect::<Result<Vec<_>>>())
+            .collect::<Result<Vec<_>>>()?,
     )?;
     let c: Vec<Q::Elem> = model.rows.iter().map(|row| r.eval(&row.c, pt)).collect::<Result<_>>()?;
     let v = |x: &[Q::Elem]| format!("({})", x.iter().map(|e| k.fmt_elem(e)).collect::<Vec<_>>().join(", "));
@@ -232,16 +239,19 @@ pub fn components<Q: RationalField>(
             _ => (format!("rotations {basis_text}, rank A = {}", c.rank), String::new()),
         };
         let holes = c.holes.iter().map(|h| hole_text(r, h)).collect();
-        out.push((c, Component {
-            name,
-            dimension,
-            description,
-            parameterization,
-            meets: Vec::new(),
-            closed_form: fam.and_then(|f| f.kind).is_some() && c.rank == 3,
-            rank: c.rank,
-            holes,
-        }));
+        out.push((
+            c,
+            Component {
+                name,
+                dimension,
+                description,
+                parameterization,
+                meets: Vec::new(),
+                closed_form: fam.and_then(|f| f.kind).is_some() && c.rank == 3,
+                rank: c.rank,
+                holes,
+            },
+        ));
     }
     // Meetings: the primes of P_i + P_j with real points.
     let n = out.len();
@@ -263,10 +273,14 @@ pub fn components<Q: RationalField>(
             }
         }
     }
-    Ok(out.into_iter().zip(meets).map(|((_, mut c), m)| {
-        c.meets = m;
-        c
-    }).collect())
+    Ok(out
+        .into_iter()
+        .zip(meets)
+        .map(|((_, mut c), m)| {
+            c.meets = m;
+            c
+        })
+        .collect())
 }
 
 /// A hole as text: basis, sample point, ranks.

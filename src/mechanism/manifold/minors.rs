@@ -88,7 +88,11 @@ pub fn factored_minors<Q: RationalField>(
 }
 
 /// The product of two factorisations, in canonical order.
-fn merge<Q: RationalField>(r: &crate::poly::PolyRing<Q>, a: &Factorization<Q::Elem>, b: &Factorization<Q::Elem>) -> Factorization<Q::Elem> {
+fn merge<Q: RationalField>(
+    r: &crate::poly::PolyRing<Q>,
+    a: &Factorization<Q::Elem>,
+    b: &Factorization<Q::Elem>,
+) -> Factorization<Q::Elem> {
     let k = r.coeff();
     let mut factors = a.factors.clone();
     for (f, e) in &b.factors {

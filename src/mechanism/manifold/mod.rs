@@ -50,7 +50,11 @@ impl<Q: RationalField> LinearModel<Q> {
     }
     /// The 6×4 augmented matrix [A|c].
     pub fn ac(&self) -> Matrix<Poly<Q::Elem>> {
-        Matrix::from_fn(self.rows.len(), 4, |i, j| if j < 3 { self.rows[i].a[j].clone() } else { self.rows[i].c.clone() })
+        Matrix::from_fn(
+            self.rows.len(),
+            4,
+            |i, j| if j < 3 { self.rows[i].a[j].clone() } else { self.rows[i].c.clone() },
+        )
     }
     /// The same model with the sign of c flipped in row `row` — the
     /// negative control of C03 (a deliberately wrong right-hand side).

@@ -70,6 +70,24 @@ pub struct Piece<E> {
     pub reality: Reality<E>,
 }
 
+impl<E> Piece<E> {
+    /// Its real points as canonical text: `q = (…) [field], rank A = …,
+    /// rank [A|c] = …`, `only q = 0` or `no real point found`.
+    pub fn reality_text(&self) -> String {
+        match &self.reality {
+            Reality::Point(p) => format!(
+                "q = ({}){}, rank A = {}, rank [A|c] = {}",
+                p.coords.join(", "),
+                p.field.as_ref().map(|f| format!(" ({f})")).unwrap_or_default(),
+                p.rank_a,
+                p.rank_ac
+            ),
+            Reality::OnlyOrigin => "only q = 0".into(),
+            Reality::NotFound => "no real point found".into(),
+        }
+    }
+}
+
 /// A component of the admissible set: rank A = r generically on it.
 #[derive(Clone, Debug, PartialEq)]
 pub struct StratumComponent<E> {
@@ -89,13 +107,21 @@ pub struct CaseAnalysis<E> {
     /// Components discarded because their only real point is q = 0 (or no
     /// real point was found), with their stratum rank.
     pub discarded: Vec<(usize, Piece<E>)>,
+    /// Every minimal prime found at each level r (of L + I_{r+1}([A|c])
+    /// over the pieces L), before filtering: what the certificates compare
+    /// with an independent primary decomposition.
+    pub levels: Vec<(usize, Vec<Prime<E>>)>,
     /// Whether every kept component and hole is certified prime (the
     /// discarded ones need not be: their real points are q = 0 in any case).
     pub certified: bool,
 }
 
 /// The nonzero entries of the k×k minors of `m`.
-fn minor_ideal<Q: RationalField>(model: &LinearModel<Q>, m: &Matrix<Poly<Q::Elem>>, k: usize) -> Result<Vec<Poly<Q::Elem>>> {
+fn minor_ideal<Q: RationalField>(
+    model: &LinearModel<Q>,
+    m: &Matrix<Poly<Q::Elem>>,
+    k: usize,
+) -> Result<Vec<Poly<Q::Elem>>> {
     if k == 0 {
         return Ok(vec![model.ring.one()]);
     }
@@ -127,6 +153,7 @@ pub fn case_analysis<Q: RationalField>(
     let mut certified = true;
     // Pieces (bases) where rank A ≤ the current level; at first all of q-space.
     let mut low: Vec<Vec<Poly<Q::Elem>>> = vec![Vec::new()];
+    let mut levels = Vec::new();
     for rank_r in (0..=3usize).rev() {
         let gens = minor_ideal(model, &ac, rank_r + 1)?;
         let ia = minor_ideal(model, &a, rank_r)?;
@@ -155,6 +182,7 @@ pub fn case_analysis<Q: RationalField>(
             }
         }
         primes.sort_by_cached_key(|p| (std::cmp::Reverse(p.dimension), p.to_text(r)));
+        levels.push((rank_r, primes.clone()));
         let mut next_low = Vec::new();
         for p in primes {
             let real = reality(model, &p)?;
@@ -188,7 +216,7 @@ pub fn case_analysis<Q: RationalField>(
         }
         low = next_low;
     }
-    Ok(CaseAnalysis { components, discarded, certified })
+    Ok(CaseAnalysis { components, discarded, levels, certified })
 }
 
 /// Small values tried for the free coordinates of a sample point.
@@ -213,7 +241,8 @@ pub fn reality<Q: RationalField>(model: &LinearModel<Q>, p: &Prime<Q::Elem>) -> 
     for tries in TRIES {
         let mut vals: Vec<Option<Q::Elem>> = vec![None; n];
         // The variable left for the nonlinear element (its highest-degree one).
-        let solve_var = nonlinear.first().and_then(|f| free.iter().copied().max_by_key(|&i| r.degree_in(f, i).unwrap_or(0)));
+        let solve_var =
+            nonlinear.first().and_then(|f| free.iter().copied().max_by_key(|&i| r.degree_in(f, i).unwrap_or(0)));
         for (j, &i) in free.iter().enumerate() {
             if Some(i) != solve_var {
                 vals[i] = Some(k.from_i64(tries[j % 4]));
@@ -250,7 +279,13 @@ pub fn reality<Q: RationalField>(model: &LinearModel<Q>, p: &Prime<Q::Elem>) -> 
         if dense::degree(&sf).unwrap_or(0) > 4 {
             continue;
         }
-        let nf = match NumberField::real_root(k.clone(), &sf, dense::count_real_roots(k, &sf, &k.neg(&dense::cauchy_bound(k, &sf)), &dense::cauchy_bound(k, &sf)).saturating_sub(1), "a") {
+        let nf = match NumberField::real_root(
+            k.clone(),
+            &sf,
+            dense::count_real_roots(k, &sf, &k.neg(&dense::cauchy_bound(k, &sf)), &dense::cauchy_bound(k, &sf))
+                .saturating_sub(1),
+            "a",
+        ) {
             Ok(nf) => nf,
             Err(_) => continue,
         };
@@ -294,8 +329,12 @@ fn point_rational<Q: RationalField>(model: &LinearModel<Q>, pt: &[Q::Elem]) -> R
     let ev = |p: &Poly<Q::Elem>| r.eval(p, pt);
     let a = model.a();
     let ac = model.ac();
-    let am = Matrix::from_rows(a.rows().map(|row| row.iter().map(ev).collect::<Result<Vec<_>>>()).collect::<Result<Vec<_>>>()?)?;
-    let acm = Matrix::from_rows(ac.rows().map(|row| row.iter().map(ev).collect::<Result<Vec<_>>>()).collect::<Result<Vec<_>>>()?)?;
+    let am = Matrix::from_rows(
+        a.rows().map(|row| row.iter().map(ev).collect::<Result<Vec<_>>>()).collect::<Result<Vec<_>>>()?,
+    )?;
+    let acm = Matrix::from_rows(
+        ac.rows().map(|row| row.iter().map(ev).collect::<Result<Vec<_>>>()).collect::<Result<Vec<_>>>()?,
+    )?;
     Ok(RealPoint {
         rational: Some(pt.to_vec()),
         coords: pt.iter().map(|v| k.fmt_elem(v)).collect(),

@@ -310,7 +310,10 @@ pub fn trial_factor<Q: RationalField>(ring: &PolyRing<Q>, p: &Poly<Q::Elem>) -> 
 /// A proper factorisation g·h of `f` when f is in one variable, or
 /// homogeneous in two, of degree 2 to 4 (found by [`irreducibility`] on
 /// the dehomogenisation and homogenised back); `None` otherwise.
-fn split_small<Q: RationalField>(ring: &PolyRing<Q>, f: &Poly<Q::Elem>) -> Result<Option<(Poly<Q::Elem>, Poly<Q::Elem>)>> {
+fn split_small<Q: RationalField>(
+    ring: &PolyRing<Q>,
+    f: &Poly<Q::Elem>,
+) -> Result<Option<(Poly<Q::Elem>, Poly<Q::Elem>)>> {
     let d = ring.degree(f).unwrap_or(0);
     if !(2..=4).contains(&d) {
         return Ok(None);
@@ -369,9 +372,10 @@ fn linear_forms<Q: RationalField>(ring: &PolyRing<Q>) -> Vec<Poly<Q::Elem>> {
         if coeffs.iter().find(|&&d| d != 0) != Some(&1) {
             continue;
         }
-        let form = coeffs.iter().enumerate().fold(Poly::zero(), |acc, (i, &d)| {
-            ring.add(&acc, &ring.scale(&ring.gen(i), &ring.coeff().from_i64(d)))
-        });
+        let form = coeffs
+            .iter()
+            .enumerate()
+            .fold(Poly::zero(), |acc, (i, &d)| ring.add(&acc, &ring.scale(&ring.gen(i), &ring.coeff().from_i64(d))));
         out.push(form);
     }
     out.sort_by_key(|p| p.nterms());

@@ -42,7 +42,11 @@ pub fn ranks_at(model: &LinearModel<QMal>, q: &[i64; 4]) -> Result<(usize, usize
     let k = r.coeff();
     let pt: Vec<Rational> = q.iter().map(|&v| k.from_i64(v)).collect();
     let ev = |m: Matrix<crate::poly::Poly<Rational>>| -> Result<Matrix<Rational>> {
-        Matrix::from_rows(m.rows().map(|row| row.iter().map(|p| r.eval(p, &pt)).collect::<Result<Vec<_>>>()).collect::<Result<Vec<_>>>()?)
+        Matrix::from_rows(
+            m.rows()
+                .map(|row| row.iter().map(|p| r.eval(p, &pt)).collect::<Result<Vec<_>>>())
+                .collect::<Result<Vec<_>>>()?,
+        )
     };
     Ok((rank(k, &ev(model.a())?), rank(k, &ev(model.ac())?)))
 }
@@ -183,7 +187,10 @@ pub fn run() -> Result<FamilyOutcome> {
     for (c, comp) in ca.components.iter().zip(&comps) {
         for h in &c.holes {
             if let Reality::Point(pt) = &h.reality {
-                let covered = ca.components.iter().any(|d| d.rank < c.rank && contains_all(r, &h.prime.basis, &d.piece.prime.basis).unwrap_or(false));
+                let covered = ca
+                    .components
+                    .iter()
+                    .any(|d| d.rank < c.rank && contains_all(r, &h.prime.basis, &d.piece.prime.basis).unwrap_or(false));
                 if !pt.admissible() && !covered {
                     holes_without.push(format!("{} in {}", h.prime.to_text(r), comp.name));
                     obligations.push(Obligation::new(
@@ -271,21 +278,36 @@ pub fn run() -> Result<FamilyOutcome> {
         extra.len(),
         extra.iter().map(|c| format!("{} — {}", c.name, c.parameterization)).collect::<Vec<_>>().join("; ")
     );
-    let claim = super::exact_claim("C03", verdict, "rank-stratified prime decomposition of the minors of [A|c]", start, finding, obligations);
+    let claim = super::exact_claim(
+        "C03",
+        verdict,
+        "rank-stratified prime decomposition of the minors of [A|c]",
+        start,
+        finding,
+        obligations,
+    );
     let mut out = FamilyOutcome::new("rotational-manifold", vec![claim], Vec::new());
     // Family-level checks: generic mobility of each component.
     for (plane, _) in motions::PLANES {
         let (m, _) = motions::type_i(&sys, plane)?;
         let g = generic_mobility(&m)?;
-        out.checks.push(Obligation::new(format!("component {}: generic infinitesimal mobility {g} (≥ its dimension 2)", m.name), g >= 2));
+        out.checks.push(Obligation::new(
+            format!("component {}: generic infinitesimal mobility {g} (≥ its dimension 2)", m.name),
+            g >= 2,
+        ));
     }
     for e in motions::body_diagonals().into_iter().filter(|e| e[2] == 1) {
         let (m, _) = motions::type_3(&sys, e)?;
         let g = generic_mobility(&m)?;
-        out.checks.push(Obligation::new(format!("component {}: generic infinitesimal mobility {g} (≥ its dimension 1)", m.name), g >= 1));
+        out.checks.push(Obligation::new(
+            format!("component {}: generic infinitesimal mobility {g} (≥ its dimension 1)", m.name),
+            g >= 1,
+        ));
     }
     out.checks.push(Obligation::new(
-        format!("component CBP z with translations: infinitesimal mobility {cbp_mob} at b = (1, 0, 0) (≥ its dimension 2)"),
+        format!(
+            "component CBP z with translations: infinitesimal mobility {cbp_mob} at b = (1, 0, 0) (≥ its dimension 2)"
+        ),
         cbp_mob >= 2,
     ));
     // Sampling cross-check.
