@@ -51,11 +51,18 @@ fn py_list<Q: RationalField>(model: &LinearModel<Q>, ps: &[Poly<Q::Elem>]) -> St
     format!("[{}]", ps.iter().map(|p| format!("S('{}')", py(model, p))).collect::<Vec<_>>().join(", "))
 }
 
+/// One minor: row set (1-based), content, factors (text, exponent).
+type MinorData = (Vec<usize>, String, Vec<(String, u32)>);
+/// A sample point: coordinates, (minimal polynomial, approximation) of `a`, ranks.
+type PointData = (Vec<String>, Option<(String, f64)>, (usize, usize));
+/// A hole: basis, then its sample point as in [`PointData`].
+type HoleData = (Vec<String>, Vec<String>, Option<(String, f64)>, (usize, usize));
+
 /// The embedded toolkit results common to both scripts.
 struct Data {
     rows: Vec<[String; 4]>,
     /// (row set 1-based, content, factors (text, exponent)).
-    minors: Vec<(Vec<usize>, String, Vec<(String, u32)>)>,
+    minors: Vec<MinorData>,
     gcd: String,
     /// (rank, basis, sample point, field (minpoly text, approx), holes (basis, point, field)).
     components: Vec<Comp>,
@@ -68,7 +75,7 @@ struct Comp {
     point: Vec<String>,
     field: Option<(String, f64)>,
     ranks: (usize, usize),
-    holes: Vec<(Vec<String>, Vec<String>, Option<(String, f64)>, (usize, usize))>,
+    holes: Vec<HoleData>,
 }
 
 fn data<Q: RationalField>(model: &LinearModel<Q>, fm: &FactoredMinors<Q::Elem>, ca: &CaseAnalysis<Q::Elem>) -> Data {
@@ -76,7 +83,7 @@ fn data<Q: RationalField>(model: &LinearModel<Q>, fm: &FactoredMinors<Q::Elem>, 
     let k = r.coeff();
     let t = |p: &Poly<Q::Elem>| r.fmt_elem(p);
     let basis = |p: &Prime<Q::Elem>| p.basis.iter().map(t).collect::<Vec<_>>();
-    let point = |re: &Reality<Q::Elem>| -> (Vec<String>, Option<(String, f64)>, (usize, usize)) {
+    let point = |re: &Reality<Q::Elem>| -> PointData {
         match re {
             Reality::Point(pt) => {
                 let field = pt.field.as_ref().map(|f| {

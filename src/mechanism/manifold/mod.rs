@@ -78,15 +78,18 @@ pub fn linear_model<Q: RationalField>(coeff: Q) -> Result<LinearModel<Q>> {
 
 /// The factorer used by the case analysis: the certified multivariate
 /// factorisation into irreducibles of [`crate::poly::factor::factor`].
-pub fn factorer<Q: RationalField>() -> impl Fn(&PolyRing<Q>, &Poly<Q::Elem>) -> Result<Factorization<Q::Elem>> {
-    |ring: &PolyRing<Q>, p: &Poly<Q::Elem>| factor::factor(ring, p)
+pub fn factorer<Q: RationalField>() -> FactorFn<Q> {
+    factor::factor::<Q>
 }
+
+/// A factorisation routine as a function pointer.
+pub type FactorFn<Q> = fn(&PolyRing<Q>, &Poly<<Q as Ring>::Elem>) -> Result<Factorization<<Q as Ring>::Elem>>;
 
 /// The elementary factorer [`trial_factor`] (squarefree decomposition and
 /// trial division by {−1, 0, 1} linear forms): the fast path of the
 /// differential tests against [`factorer`].
-pub fn trial_factorer<Q: RationalField>() -> impl Fn(&PolyRing<Q>, &Poly<Q::Elem>) -> Result<Factorization<Q::Elem>> {
-    |ring: &PolyRing<Q>, p: &Poly<Q::Elem>| trial_factor(ring, p)
+pub fn trial_factorer<Q: RationalField>() -> FactorFn<Q> {
+    trial_factor::<Q>
 }
 
 /// Run `f` with the default factorer as a [`Factorer`].

@@ -307,13 +307,13 @@ pub fn trial_factor<Q: RationalField>(ring: &PolyRing<Q>, p: &Poly<Q::Elem>) -> 
     Ok(out)
 }
 
+/// A split f = g·h, if any.
+type Split<E> = Option<(Poly<E>, Poly<E>)>;
+
 /// A proper factorisation g·h of `f` when f is in one variable, or
 /// homogeneous in two, of degree 2 to 4 (found by [`irreducibility`] on
 /// the dehomogenisation and homogenised back); `None` otherwise.
-fn split_small<Q: RationalField>(
-    ring: &PolyRing<Q>,
-    f: &Poly<Q::Elem>,
-) -> Result<Option<(Poly<Q::Elem>, Poly<Q::Elem>)>> {
+fn split_small<Q: RationalField>(ring: &PolyRing<Q>, f: &Poly<Q::Elem>) -> Result<Split<Q::Elem>> {
     let d = ring.degree(f).unwrap_or(0);
     if !(2..=4).contains(&d) {
         return Ok(None);
