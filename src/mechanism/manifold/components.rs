@@ -114,8 +114,10 @@ pub fn identify<'a, Q: RationalField>(
 pub struct Meeting {
     /// The other component.
     pub with: String,
-    /// The intersection of the rotation sets: its primes with real points,
-    /// each as its basis and the family it is (if identified).
+    /// The intersection of the two *rotation* sets (q-space, exact): its
+    /// primes with real points, each as its basis and the family it is (if
+    /// identified). Whether the closures of the two graphs {(R, b)} meet
+    /// over it (where one family's b has a pole) is not computed.
     pub along: Vec<String>,
 }
 
