@@ -1,6 +1,7 @@
 //! Read polynomials from stdin, one per line in the engine syntax with any
-//! variable names, and print the squarefree decomposition of each as
-//! `c * (f1)^e1 * …` (factors not yet proved irreducible), then
+//! variable names, and print the factorisation of each into irreducibles
+//! over Q as `c * (f1)^e1 * (f2)^e2 …` (exponent 1 omitted; factors
+//! canonical and sorted, see `tetrapair::poly::factor`), then
 //! `seconds=<total>`. Malformed input: a message naming the line and
 //! column, exit status 2.
 
@@ -8,7 +9,7 @@ use std::io::BufRead;
 use std::time::Instant;
 use tetrapair::error::Error;
 use tetrapair::field::QMal;
-use tetrapair::poly::factor::squarefree;
+use tetrapair::poly::factor::factor;
 use tetrapair::poly::{parse, Order, PolyRing};
 
 fn main() {
@@ -33,7 +34,7 @@ fn main() {
         }
         let names: Vec<&str> = vars.iter().map(|s| s.as_str()).collect();
         let result = PolyRing::new(QMal, &names, Order::Grevlex)
-            .and_then(|r| parse(&r, &line).and_then(|p| squarefree(&r, &p)).map(|f| f.to_text(&r)));
+            .and_then(|r| parse(&r, &line).and_then(|p| factor(&r, &p)).map(|f| f.to_text(&r)));
         match result {
             Ok(text) => println!("{text}"),
             Err(Error::Parse { at, expected }) => {
