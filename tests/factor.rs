@@ -243,3 +243,27 @@ proptest! {
         }
     }
 }
+
+#[test]
+fn over_quadratic_fields() {
+    use tetrapair::poly::factor::factor_over_quadratic;
+    let cases: [(i64, &[i64], &str); 6] = [
+        (2, &[-2, 0, 1], "1 * (x - sqrt(2)) * (x + sqrt(2))"),
+        (2, &[1, 0, -10, 0, 1], "1 * (x^2 - 2*sqrt(2)*x - 1) * (x^2 + 2*sqrt(2)*x - 1)"),
+        (3, &[1, 0, -10, 0, 1], "1 * (x^2 - 2*sqrt(3)*x + 1) * (x^2 + 2*sqrt(3)*x + 1)"),
+        (2, &[1, 0, 0, 0, 1], "1 * (x^2 - sqrt(2)*x + 1) * (x^2 + sqrt(2)*x + 1)"),
+        // Negative control: x^2 - 3 stays irreducible over Q(√2).
+        (2, &[-3, 0, 1], "1 * (x^2 - 3)"),
+        (5, &[-2, -4, 0, 2], "2 * (x + 1) * (x + (-1/2*sqrt(5) - 1/2)) * (x + (1/2*sqrt(5) - 1/2))"),
+    ];
+    for (d, p, want) in cases {
+        let f = factor_over_quadratic(&QMal, d, &dense::from_i64s(&QMal, p)).unwrap();
+        let g = factor_over_quadratic(&QNum, d, &dense::from_i64s(&QNum, p)).unwrap();
+        assert_eq!(f.to_text("x"), g.to_text("x"));
+        let mut got: Vec<&str> = f.to_text("x").leak().split(" * ").collect();
+        let mut exp: Vec<&str> = want.split(" * ").collect();
+        got.sort();
+        exp.sort();
+        assert_eq!(got, exp, "{p:?} over Q(sqrt({d}))");
+    }
+}

@@ -25,7 +25,7 @@ pub mod univariate;
 mod zp;
 
 pub use multivariate::{factor, factor_with};
-pub use quadratic::factor_over_quadratic;
+pub use quadratic::{factor_over_quadratic, QuadFactors};
 pub use squarefree::squarefree;
 pub use univariate::{factor_univariate, UniFactors};
 
