@@ -84,3 +84,58 @@ fn minors_factor_as_sympy_says() {
         assert_eq!(abs(&f.content), abs(&want_content), "{line}");
     }
 }
+
+/// The rows `[A | c]` before any cancellation: the raw differences of the
+/// coplanarity residuals (`constraints::residuals_of`) with and without a
+/// unit translation `n2·e_k`, as `translation::linear_system` forms them
+/// before it cancels `n2` and contents.
+fn uncancelled_minors() -> (PolyRing<QMal>, Vec<P>) {
+    use tetrapair::mechanism::frames::{vertex, Frame};
+    let sys = constraints::derive(QMal).unwrap();
+    let (ring, _q, rot) = rotation::general(QMal).unwrap();
+    let base: Vec<[P; 3]> = (1..=4)
+        .map(|i| {
+            let v = vertex(Frame::Q, i);
+            std::array::from_fn(|r| {
+                (0..3).fold(Poly::zero(), |acc, c| ring.add(&acc, &ring.mul(&rot.m[r][c], &ring.int(v[c]))))
+            })
+        })
+        .collect();
+    let with_b = |k: Option<usize>| {
+        let pts: [[P; 3]; 4] = std::array::from_fn(|i| {
+            let mut p = base[i].clone();
+            if let Some(k) = k {
+                p[k] = ring.add(&p[k], &rot.n2);
+            }
+            p
+        });
+        constraints::residuals_of(&sys, &sys.coplanarity, &ring, &pts, &rot.n2, None).unwrap()
+    };
+    let r0 = with_b(None);
+    let rk = [with_b(Some(0)), with_b(Some(1)), with_b(Some(2))];
+    let m = Matrix::from_fn(6, 4, |i, j| if j < 3 { ring.sub(&rk[j][i], &r0[i]) } else { ring.neg(&r0[i]) });
+    let ms = minors(&ring, &m, 4).unwrap();
+    (ring, ms.into_iter().map(|mi| mi.value().clone()).collect())
+}
+
+#[test]
+fn uncancelled_minors_contain_the_cancelled_factors() {
+    let (ring, ms) = engine_minors();
+    let (ring2, big) = uncancelled_minors();
+    assert_eq!(ring.vars(), ring2.vars());
+    let n2 = parse(&ring, "w^2 + x^2 + y^2 + z^2").unwrap();
+    for (m, b) in ms.iter().zip(&big) {
+        assert_eq!(ring.degree(b), Some(16));
+        let fb = factor(&ring, b).unwrap();
+        let fm = factor(&ring, m).unwrap();
+        // Every irreducible factor of the cancelled minor divides the
+        // uncancelled one at least as often.
+        for (g, e) in &fm.factors {
+            let eb = fb.factors.iter().find(|(h, _)| h == g).map(|(_, e)| *e).unwrap_or(0);
+            assert!(eb >= *e, "{} in {}", ring.fmt_elem(g), fb.to_text(&ring));
+        }
+        // The uncancelled system carries n2 four more times.
+        let en2 = |f: &tetrapair::poly::factor::Factorization<_>| f.factors.iter().find(|(h, _)| *h == n2).unwrap().1;
+        assert_eq!(en2(&fb), en2(&fm) + 4);
+    }
+}
