@@ -43,7 +43,7 @@
 //! factor proves `f` irreducible directly.
 
 use super::hensel::ZPoly;
-use super::univariate::{factor_squarefree_z, from_integer, to_integer};
+use super::univariate::{factor_squarefree_z, from_integer, squarefree_mod_some_prime, to_integer};
 use super::zp::SplitMix;
 use super::{squarefree, FactorBudget, Factorization, Meter};
 use crate::error::{Error, Result};
@@ -77,10 +77,10 @@ pub fn factor_with<Q: RationalField>(
     let mut meter = Meter::new(*budget);
     meter.degree(ring.degree(p).unwrap_or(0))?;
     meter.terms(p.nterms())?;
-    let sqf = squarefree(ring, p)?;
+    let parts = squarefree_parts(ring, p)?;
     meter.time()?;
     let mut factors = Vec::new();
-    for (f, e) in &sqf.factors {
+    for (f, e) in &parts {
         for g in irreducible_factors(ring, f, &mut meter)? {
             factors.push((g, *e));
         }
@@ -89,10 +89,54 @@ pub fn factor_with<Q: RationalField>(
     let mut out = Factorization { content: ring.coeff().one(), factors, irreducible: true };
     let prod = out.expand(ring);
     out.content = ring.coeff().div(&ring.leading_coeff(p), &ring.leading_coeff(&prod))?;
-    if out.expand(ring) != *p {
+    if ring.scale(&prod, &out.content) != *p {
         return Err(Error::FactorCheck { poly: ring.fmt_elem(p) });
     }
     Ok(out)
+}
+
+/// Squarefree, pairwise coprime, primitive parts `(fᵢ, eᵢ)` of `p` with
+/// `p = c · Π fᵢ^eᵢ`: the monomial factor first (each variable with its
+/// least exponent), then the rest. When the rest has, for every variable
+/// `v` in it, an image `rest(v, a)` of full degree that is squarefree, it
+/// is squarefree (a repeated factor involves some variable `v` and would
+/// stay repeated in that image), and Yun's algorithm ([`squarefree`],
+/// which needs multivariate gcds) is skipped.
+fn squarefree_parts<Q: RationalField>(ring: &PolyRing<Q>, p: &Poly<Q::Elem>) -> Result<Vec<(Poly<Q::Elem>, u32)>> {
+    let lay = ring.layout();
+    let n = ring.nvars();
+    let least: Vec<u32> = (0..n).map(|i| p.terms().iter().map(|(m, _)| lay.exp(*m, i)).min().unwrap_or(0)).collect();
+    let mono = ring.mono(&least)?;
+    let rest = ring.primitive_part(
+        &ring.from_packed(p.terms().iter().map(|(m, c)| (lay.quotient(*m, mono), c.clone())).collect()),
+    );
+    let mut parts: Vec<(Poly<Q::Elem>, u32)> =
+        (0..n).filter(|&i| least[i] > 0).map(|i| (ring.gen(i), least[i])).collect();
+    if ring.is_constant(&rest) {
+        return Ok(parts);
+    }
+    let k = ring.coeff();
+    let mut rng = SplitMix(0x5f5f);
+    let proved = (0..n).filter(|&v| ring.degree_in(&rest, v).unwrap_or(0) > 0).all(|v| {
+        let lc = lc_in(ring, &rest, v);
+        (0..4u64).any(|attempt| {
+            let r = 2 + attempt as i64;
+            let point: Vec<Q::Elem> =
+                (0..n).map(|_| k.from_i64((rng.next() % (2 * r as u64 + 1)) as i64 - r)).collect();
+            if ring.eval(&lc, &point).map_or(true, |c| k.is_zero(&c)) {
+                return false;
+            }
+            let img = image(ring, &rest, v, &point);
+            let z: ZPoly = dense::integer_form(k, &img).iter().map(|c| to_integer(k, c)).collect();
+            squarefree_mod_some_prime(&z)
+        })
+    });
+    if proved {
+        parts.push((rest, 1));
+    } else {
+        parts.extend(squarefree(ring, &rest)?.factors);
+    }
+    Ok(parts)
 }
 
 /// The coefficient of the highest power of variable `x` in `f`.
@@ -115,6 +159,9 @@ fn irreducible_factors<Q: RationalField>(
         _ => {}
     }
     for &v in &occurring {
+        if content_is_trivial(ring, f, v) {
+            continue;
+        }
         let c = content_in(ring, f, v);
         if !ring.is_constant(&c) {
             let rest = ring.exact_div(f, &c).ok_or(Error::NotDivisible)?;
@@ -132,6 +179,35 @@ fn irreducible_factors<Q: RationalField>(
         .expect("two or more variables");
     let others: Vec<usize> = occurring.iter().copied().filter(|&v| v != x).collect();
     lift_and_recombine(ring, f, x, &others, meter)
+}
+
+/// A cheap proof that the content of `f` in `v` is a constant (`false`
+/// proves nothing). The content `c` divides every coefficient `c_k` of
+/// `f` in `v`. It is free of a variable `u` if some `c_k` is free of `u`,
+/// or if at a point `b` of the remaining variables where some
+/// `lc_u(c_k)(b) != 0` (so `lc_u(c)(b) != 0`, a divisor of it, and
+/// `deg_u c(u, b) = deg_u c`) the images `c_k(u, b)` have a constant gcd.
+/// Free of every variable means constant.
+fn content_is_trivial<Q: RationalField>(ring: &PolyRing<Q>, f: &Poly<Q::Elem>, v: usize) -> bool {
+    let k = ring.coeff();
+    let coeffs: Vec<Poly<Q::Elem>> = ring.coefficients_in(f, v).into_iter().map(|(_, c)| c).collect();
+    if coeffs.iter().any(|c| ring.is_constant(c)) {
+        return true;
+    }
+    let mut rng = SplitMix(0xc0de ^ v as u64);
+    (0..ring.nvars()).filter(|&u| u != v).all(|u| {
+        if coeffs.iter().any(|c| ring.degree_in(c, u).unwrap_or(0) == 0) {
+            return true;
+        }
+        (0..3u64).any(|attempt| {
+            let r = 3 + attempt;
+            let point: Vec<Q::Elem> =
+                (0..ring.nvars()).map(|_| k.from_i64((rng.next() % (2 * r + 1)) as i64 - r as i64)).collect();
+            let imgs: Vec<Vec<Q::Elem>> = coeffs.iter().map(|c| image(ring, c, u, &point)).collect();
+            let full = coeffs.iter().zip(&imgs).any(|(c, g)| g.len() == ring.degree_in(c, u).unwrap_or(0) as usize + 1);
+            full && imgs.iter().fold(Vec::new(), |g, h| dense::gcd(k, &g, h)).len() == 1
+        })
+    })
 }
 
 /// A polynomial in one variable `v` of the ring: Zassenhaus.
@@ -379,19 +455,7 @@ fn lift_and_recombine<Q: RationalField>(
     let (point, fs) = best.ok_or(Error::Unsupported { what: "no good evaluation point found".into() })?;
     let r = fs.len();
     // Shift y -> y + a.
-    let shift = |sign: i64| -> Vec<Poly<Q::Elem>> {
-        (0..n)
-            .map(|i| {
-                let g = ring.gen(i);
-                if others.contains(&i) {
-                    ring.add(&g, &ring.constant(k.mul(&k.from_i64(sign), &point[i])))
-                } else {
-                    g
-                }
-            })
-            .collect()
-    };
-    let g = ring.substitute(f, ring, &shift(1))?;
+    let g = shift_vars(ring, f, others, &point, false)?;
     let l = lc_in(ring, &g, x);
     let l_const = ring.is_constant(&l);
     let imgs_monic: Vec<Vec<Q::Elem>> =
@@ -402,7 +466,7 @@ fn lift_and_recombine<Q: RationalField>(
         let inv = k.inv(&c)?;
         (ring.scale(&g, &inv), imgs_monic, vec![ring.one(); r])
     } else {
-        let l0 = ring.as_constant(&ring.substitute(&l, ring, &shift_to_zero(ring, others))?).expect("constant");
+        let l0 = ring.eval(&lc, &point)?;
         let big = ring.try_mul(&ring.try_pow(&l, r as u64 - 1)?, &g)?;
         let imgs: Vec<Vec<Q::Elem>> = imgs_monic.iter().map(|u| dense::scale(k, u, &l0)).collect();
         (big, imgs, vec![l.clone(); r])
@@ -477,11 +541,52 @@ fn lift_and_recombine<Q: RationalField>(
     if !ring.is_constant(&cofactor) {
         found.push(cofactor);
     }
-    let back = shift(-1);
-    found.iter().map(|h| Ok(ring.primitive_part(&ring.substitute(h, ring, &back)?))).collect()
+    found.iter().map(|h| Ok(ring.primitive_part(&shift_vars(ring, h, others, &point, true)?))).collect()
 }
 
-/// The substitution `y -> 0` for the variables `others` (others fixed).
-fn shift_to_zero<Q: RationalField>(ring: &PolyRing<Q>, others: &[usize]) -> Vec<Poly<Q::Elem>> {
-    (0..ring.nvars()).map(|i| if others.contains(&i) { Poly::zero() } else { ring.gen(i) }).collect()
+/// The Taylor shift `f(y + a)` (or `f(y − a)` when `back`) in the
+/// variables `others`, by binomial expansion of each term, one variable at
+/// a time (no polynomial multiplications).
+fn shift_vars<Q: RationalField>(
+    ring: &PolyRing<Q>,
+    f: &Poly<Q::Elem>,
+    others: &[usize],
+    point: &[Q::Elem],
+    back: bool,
+) -> Result<Poly<Q::Elem>> {
+    let k = ring.coeff();
+    let lay = ring.layout();
+    let mut terms: Vec<(Mono, Q::Elem)> = f.terms().to_vec();
+    for &i in others {
+        if k.is_zero(&point[i]) {
+            continue;
+        }
+        let a = if back { k.neg(&point[i]) } else { point[i].clone() };
+        let deg = terms.iter().map(|(m, _)| lay.exp(*m, i)).max().unwrap_or(0) as usize;
+        let apow: Vec<Q::Elem> = std::iter::successors(Some(k.one()), |x| Some(k.mul(x, &a))).take(deg + 1).collect();
+        // Rows of Pascal's triangle up to deg.
+        let mut binom: Vec<Vec<Q::Elem>> = vec![vec![k.one()]];
+        for e in 1..=deg {
+            let prev = &binom[e - 1];
+            let row = (0..=e)
+                .map(|j| {
+                    let l = if j > 0 { prev[j - 1].clone() } else { k.zero() };
+                    let r = prev.get(j).cloned().unwrap_or_else(|| k.zero());
+                    k.add(&l, &r)
+                })
+                .collect();
+            binom.push(row);
+        }
+        let mut acc: BTreeMap<Mono, Q::Elem> = BTreeMap::new();
+        for (m, c) in &terms {
+            let e = lay.exp(*m, i) as usize;
+            for j in 0..=e {
+                let t = k.mul(c, &k.mul(&binom[e][j], &apow[e - j]));
+                let slot = acc.entry(lay.with_exp(*m, i, j as u32)).or_insert_with(|| k.zero());
+                k.add_assign(slot, &t);
+            }
+        }
+        terms = acc.into_iter().filter(|(_, c)| !k.is_zero(c)).collect();
+    }
+    Ok(ring.from_packed(terms))
 }

@@ -66,24 +66,40 @@ pub(crate) fn factor_univariate_metered<Q: RationalField>(
     }
     let prim = dense::integer_form(q, &p);
     let content = q.div(p.last().expect("nonzero"), prim.last().expect("nonzero"))?;
-    let mut factors: Vec<(Vec<Q::Elem>, u32)> = Vec::new();
-    for (part, e) in yun(q, &prim) {
-        let z: ZPoly = dense::integer_form(q, &part).iter().map(|c| to_integer(q, c)).collect();
-        for g in factor_squarefree_z(&z, meter)? {
-            factors.push((g.iter().map(|c| from_integer(q, c)).collect(), e));
+    let z_prim: ZPoly = prim.iter().map(|c| to_integer(q, c)).collect();
+    // Squarefree modulo a prime not dividing the leading coefficient
+    // implies squarefree over Q (a square factor g^2 would survive mod p):
+    // then Yun's rational gcds are not needed.
+    let parts: Vec<(ZPoly, u32)> = if z_prim.len() <= 1 {
+        Vec::new()
+    } else if squarefree_mod_some_prime(&z_prim) {
+        vec![(z_prim.clone(), 1)]
+    } else {
+        yun(q, &prim)
+            .into_iter()
+            .map(|(a, e)| (dense::integer_form(q, &a).iter().map(|c| to_integer(q, c)).collect(), e))
+            .collect()
+    };
+    let mut zfactors: Vec<(ZPoly, u32)> = Vec::new();
+    for (z, e) in &parts {
+        for g in factor_squarefree_z(z, meter)? {
+            zfactors.push((g, *e));
         }
     }
-    factors.sort_by(|(a, ea), (b, eb)| ea.cmp(eb).then_with(|| cmp_dense(q, a, b)));
-    // Certify: content · Π fᵢ^eᵢ = p.
-    let mut prod = vec![content.clone()];
-    for (f, e) in &factors {
+    // Certify over Z: Π fᵢ^eᵢ = prim (and p = content · prim by the
+    // construction of the integer form, checked below in Q).
+    let mut prod: ZPoly = vec![Integer::ONE];
+    for (f, e) in &zfactors {
         for _ in 0..*e {
-            prod = dense::mul(q, &prod, f);
+            prod = hensel::mul(&prod, f);
         }
     }
-    if prod != p {
+    if prod != z_prim || dense::scale(q, &prim, &content) != p {
         return Err(Error::NotDivisible);
     }
+    let mut factors: Vec<(Vec<Q::Elem>, u32)> =
+        zfactors.iter().map(|(g, e)| (g.iter().map(|c| from_integer(q, c)).collect(), *e)).collect();
+    factors.sort_by(|(a, ea), (b, eb)| ea.cmp(eb).then_with(|| cmp_dense(q, a, b)));
     Ok((content, factors))
 }
 
@@ -182,6 +198,17 @@ pub(crate) fn primitive_z(a: &[Integer]) -> ZPoly {
         g = -g;
     }
     a.iter().map(|c| c / &g).collect()
+}
+
+/// Whether `f` (integer coefficients, degree ≥ 1) is squarefree modulo
+/// one of the first few odd primes not dividing its leading coefficient.
+/// `true` proves `f` squarefree over Q; `false` proves nothing.
+pub(crate) fn squarefree_mod_some_prime(f: &[Integer]) -> bool {
+    primes().take(8).any(|p| {
+        let z = Zp { p };
+        let fz = hensel::to_zp(&z, f);
+        fz.len() == f.len() && z.gcd(&fz, &z.derivative(&fz)).len() == 1
+    })
 }
 
 /// The odd primes below 2^32 in increasing order, from 3.
