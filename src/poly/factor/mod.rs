@@ -22,6 +22,7 @@ pub mod multivariate;
 pub mod quadratic;
 mod squarefree;
 pub mod univariate;
+mod zgcd;
 mod zp;
 
 pub use multivariate::{factor, factor_with};

@@ -131,8 +131,15 @@ fn squarefree_parts<Q: RationalField>(ring: &PolyRing<Q>, p: &Poly<Q::Elem>) -> 
             squarefree_mod_some_prime(&z)
         })
     });
+    let vars: Vec<usize> = (0..n).filter(|&v| ring.degree_in(&rest, v).unwrap_or(0) > 0).collect();
     if proved {
         parts.push((rest, 1));
+    } else if vars.len() == 1 {
+        // One variable: Yun over Z with modular gcds.
+        let v = vars[0];
+        for (a, e) in super::zgcd::yun_z(&dense_z(ring, &rest, v)?) {
+            parts.push((ring.primitive_part(&from_dense_z(ring, &a, v)?), e));
+        }
     } else {
         parts.extend(squarefree(ring, &rest)?.factors);
     }
@@ -217,14 +224,20 @@ fn univariate_in<Q: RationalField>(
     v: usize,
     meter: &mut Meter,
 ) -> Result<Vec<Poly<Q::Elem>>> {
+    let z = dense_z(ring, f, v)?;
+    factor_squarefree_z(&z, meter)?.iter().map(|g| Ok(ring.primitive_part(&from_dense_z(ring, g, v)?))).collect()
+}
+
+/// The primitive integer form of a polynomial in the one variable `v`, as
+/// a dense integer polynomial.
+fn dense_z<Q: RationalField>(ring: &PolyRing<Q>, f: &Poly<Q::Elem>, v: usize) -> Result<ZPoly> {
     let k = ring.coeff();
     let deg = ring.degree_in(f, v).unwrap_or(0) as usize;
     let mut dense_f = vec![k.zero(); deg + 1];
     for (e, c) in ring.coefficients_in(f, v) {
         dense_f[e as usize] = ring.as_constant(&c).ok_or(Error::NotDivisible)?;
     }
-    let z: ZPoly = dense::integer_form(k, &dense_f).iter().map(|c| to_integer(k, c)).collect();
-    factor_squarefree_z(&z, meter)?.iter().map(|g| Ok(ring.primitive_part(&from_dense_z(ring, g, v)?))).collect()
+    Ok(dense::integer_form(k, &dense_f).iter().map(|c| to_integer(k, c)).collect())
 }
 
 /// The integer polynomial `g` in variable `v` as a polynomial of the ring.

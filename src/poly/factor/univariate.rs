@@ -1,6 +1,7 @@
 //! Factorisation of univariate polynomials over Q into irreducibles.
 //!
-//! Method (Zassenhaus): squarefree decomposition (Yun, over Q); for each
+//! Method (Zassenhaus): squarefree decomposition (Yun over Z with modular
+//! gcds, [`super::zgcd`], skipped when `f mod p` is squarefree); for each
 //! squarefree part, its primitive integer form `f`; a prime `p` not
 //! dividing `lc(f)` with `f mod p` squarefree (the best of a few such
 //! primes: fewest modular factors); the factorisation of `f mod p` by
@@ -75,10 +76,7 @@ pub(crate) fn factor_univariate_metered<Q: RationalField>(
     } else if squarefree_mod_some_prime(&z_prim) {
         vec![(z_prim.clone(), 1)]
     } else {
-        yun(q, &prim)
-            .into_iter()
-            .map(|(a, e)| (dense::integer_form(q, &a).iter().map(|c| to_integer(q, c)).collect(), e))
-            .collect()
+        super::zgcd::yun_z(&z_prim)
     };
     let mut zfactors: Vec<(ZPoly, u32)> = Vec::new();
     for (z, e) in &parts {
@@ -130,31 +128,6 @@ pub(crate) fn to_integer<Q: RationalField>(q: &Q, c: &Q::Elem) -> Integer {
 /// The integer `c` as an element of Q.
 pub(crate) fn from_integer<Q: RationalField>(q: &Q, c: &Integer) -> Q::Elem {
     q.from_rational(&Rational::from(c.clone()))
-}
-
-/// Yun's squarefree decomposition of a nonconstant-or-constant `p` over Q:
-/// pairs `(aᵢ, i)` with `p = lc · Π aᵢ^i`, the `aᵢ` monic, squarefree,
-/// pairwise coprime and nonconstant.
-fn yun<Q: RationalField>(q: &Q, p: &[Q::Elem]) -> Vec<(Vec<Q::Elem>, u32)> {
-    let mut out = Vec::new();
-    if p.len() <= 1 {
-        return out;
-    }
-    let dp = dense::derivative(q, p);
-    let b = dense::gcd(q, p, &dp);
-    let mut c = dense::exact_div(q, p, &b).expect("gcd divides");
-    let mut d = dense::sub(q, &dense::exact_div(q, &dp, &b).expect("gcd divides"), &dense::derivative(q, &c));
-    let mut i = 1;
-    while c.len() > 1 {
-        let a = dense::gcd(q, &c, &d);
-        c = dense::exact_div(q, &c, &a).expect("gcd divides");
-        d = dense::sub(q, &dense::exact_div(q, &d, &a).expect("gcd divides"), &dense::derivative(q, &c));
-        if a.len() > 1 {
-            out.push((dense::monic(q, &a), i));
-        }
-        i += 1;
-    }
-    out
 }
 
 /// `a / b` in Z[x] when `b` divides `a` exactly, else `None`.
@@ -274,9 +247,17 @@ fn recombine(f: &[Integer], lifted: Vec<ZPoly>, m: &Integer, meter: &mut Meter) 
             for &i in &idx {
                 cand = hensel::mul_mod(&cand, &rest[i], m);
             }
-            let g = primitive_z(&hensel::symmetric(&cand, m));
+            let cand = hensel::symmetric(&cand, m);
+            // A true candidate divides lc · cur, so its constant term
+            // divides lc · cur(0): a cheap filter before the gcds of the
+            // primitive part.
+            let lc_f0 = &cur[0] * cur.last().expect("nonzero");
+            let plausible = cand.len() >= 2
+                && (cand[0] == Integer::ZERO && lc_f0 == Integer::ZERO
+                    || cand[0] != Integer::ZERO && (&lc_f0).divisible_by(&cand[0]));
+            let g = if plausible { primitive_z(&cand) } else { Vec::new() };
             if g.len() < 2 {
-                // A constant candidate is no factor; move on.
+                // Not a factor; move on.
             } else if let Some(quo) = exact_div_z(&cur, &g) {
                 found = Some((idx.clone(), g, quo));
                 break 'subsets;
