@@ -466,9 +466,25 @@ fn lift_and_recombine<Q: RationalField>(
         }
     }
     let (point, fs) = best.ok_or(Error::Unsupported { what: "no good evaluation point found".into() })?;
+    lift_at(ring, f, x, others, &point, &fs, meter)
+}
+
+/// Steps 4–5 of the module documentation at a good evaluation `point`
+/// whose image factors (primitive integer polynomials in `x`) are `fs`.
+fn lift_at<Q: RationalField>(
+    ring: &PolyRing<Q>,
+    f: &Poly<Q::Elem>,
+    x: usize,
+    others: &[usize],
+    point: &[Q::Elem],
+    fs: &[ZPoly],
+    meter: &mut Meter,
+) -> Result<Vec<Poly<Q::Elem>>> {
+    let k = ring.coeff();
+    let lc = lc_in(ring, f, x);
     let r = fs.len();
     // Shift y -> y + a.
-    let g = shift_vars(ring, f, others, &point, false)?;
+    let g = shift_vars(ring, f, others, point, false)?;
     let l = lc_in(ring, &g, x);
     let l_const = ring.is_constant(&l);
     let imgs_monic: Vec<Vec<Q::Elem>> =
@@ -479,7 +495,7 @@ fn lift_and_recombine<Q: RationalField>(
         let inv = k.inv(&c)?;
         (ring.scale(&g, &inv), imgs_monic, vec![ring.one(); r])
     } else {
-        let l0 = ring.eval(&lc, &point)?;
+        let l0 = ring.eval(&lc, point)?;
         let big = ring.try_mul(&ring.try_pow(&l, r as u64 - 1)?, &g)?;
         let imgs: Vec<Vec<Q::Elem>> = imgs_monic.iter().map(|u| dense::scale(k, u, &l0)).collect();
         (big, imgs, vec![l.clone(); r])
@@ -554,7 +570,7 @@ fn lift_and_recombine<Q: RationalField>(
     if !ring.is_constant(&cofactor) {
         found.push(cofactor);
     }
-    found.iter().map(|h| Ok(ring.primitive_part(&shift_vars(ring, h, others, &point, true)?))).collect()
+    found.iter().map(|h| Ok(ring.primitive_part(&shift_vars(ring, h, others, point, true)?))).collect()
 }
 
 /// The Taylor shift `f(y + a)` (or `f(y − a)` when `back`) in the
@@ -602,4 +618,71 @@ fn shift_vars<Q: RationalField>(
         terms = acc.into_iter().filter(|(_, c)| !k.is_zero(c)).collect();
     }
     Ok(ring.from_packed(terms))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::field::QMal;
+    use crate::poly::{parse, Order};
+
+    /// Lift at a forced point whose image splits further than the input,
+    /// so that recombination must find a factor as a pair of image factors
+    /// and then prove the cofactor irreducible.
+    #[test]
+    fn recombination_of_pairs() {
+        let r = PolyRing::new(QMal, &["x", "y"], Order::Grevlex).unwrap();
+        // Minimal polynomials of √y + √2 and √y + √3 over Q(y): irreducible,
+        // but at y = 1 each splits into two quadratics.
+        let g1 = parse(&r, "x^4 - 2*(y + 2)*x^2 + (y - 2)^2").unwrap();
+        let g2 = parse(&r, "x^4 - 2*(y + 3)*x^2 + (y - 3)^2").unwrap();
+        let f = r.mul(&g1, &g2);
+        let point = vec![QMal.zero(), QMal.one()];
+        let img = image(&r, &f, 0, &point);
+        let z: ZPoly = dense::integer_form(&QMal, &img).iter().map(|c| to_integer(&QMal, c)).collect();
+        let fs = factor_squarefree_z(&z, &mut Meter::unlimited()).unwrap();
+        assert_eq!(fs.len(), 4);
+        let got = lift_at(&r, &f, 0, &[1], &point, &fs, &mut Meter::unlimited()).unwrap();
+        let mut got: Vec<String> = got.iter().map(|g| r.fmt_elem(g)).collect();
+        let mut want = vec![r.fmt_elem(&r.primitive_part(&g1)), r.fmt_elem(&r.primitive_part(&g2))];
+        got.sort();
+        want.sort();
+        assert_eq!(got, want);
+        // The same input through the public entry point.
+        let full = factor(&r, &f).unwrap();
+        assert_eq!(full.factors.len(), 2);
+        // Negative control: at y = 1 a product of one quadratic image
+        // factor pair that is not a true factor is never returned: g1 alone
+        // stays irreducible although its image splits.
+        let fs1 = {
+            let img = image(&r, &g1, 0, &point);
+            let z: ZPoly = dense::integer_form(&QMal, &img).iter().map(|c| to_integer(&QMal, c)).collect();
+            factor_squarefree_z(&z, &mut Meter::unlimited()).unwrap()
+        };
+        assert_eq!(fs1.len(), 2);
+        let one = lift_at(&r, &g1, 0, &[1], &point, &fs1, &mut Meter::unlimited()).unwrap();
+        assert_eq!(one, vec![r.primitive_part(&g1)]);
+    }
+
+    /// The same with a nonconstant leading coefficient (the lc trick) at a
+    /// point where the image splits further.
+    #[test]
+    fn recombination_with_leading_coefficient() {
+        let r = PolyRing::new(QMal, &["x", "y"], Order::Grevlex).unwrap();
+        // y x^2 - (y + 1)... irreducible in Q[x, y]; at y = 1: x^2 - 4 splits.
+        let g = parse(&r, "y*x^2 - 3*y - 1").unwrap();
+        let h = parse(&r, "(y + 1)*x + y^2 + 2").unwrap();
+        let f = r.mul(&g, &h);
+        let point = vec![QMal.zero(), QMal.one()];
+        let img = image(&r, &f, 0, &point);
+        let z: ZPoly = dense::integer_form(&QMal, &img).iter().map(|c| to_integer(&QMal, c)).collect();
+        let fs = factor_squarefree_z(&z, &mut Meter::unlimited()).unwrap();
+        assert_eq!(fs.len(), 3);
+        let got = lift_at(&r, &f, 0, &[1], &point, &fs, &mut Meter::unlimited()).unwrap();
+        let mut got: Vec<String> = got.iter().map(|g| r.fmt_elem(g)).collect();
+        let mut want = vec![r.fmt_elem(&r.primitive_part(&g)), r.fmt_elem(&r.primitive_part(&h))];
+        got.sort();
+        want.sort();
+        assert_eq!(got, want);
+    }
 }

@@ -118,3 +118,48 @@ pub(crate) fn yun_z(f: &[Integer]) -> Vec<(ZPoly, u32)> {
     }
     out
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::field::QMal;
+    use crate::poly::dense;
+    use crate::poly::factor::zp::SplitMix;
+
+    fn z(v: &[i64]) -> ZPoly {
+        hensel::trim(v.iter().map(|&c| Integer::from(c)).collect())
+    }
+
+    /// Modular gcd (fast) against Euclid over Q (naive) on seeded random
+    /// products with a known common factor.
+    #[test]
+    fn modular_gcd_agrees_with_euclid_over_q() {
+        let q = QMal;
+        let mut rng = SplitMix(42);
+        for _ in 0..30 {
+            let mut rand = |n: usize| -> ZPoly {
+                let mut v: Vec<i64> = (0..n).map(|_| (rng.next() % 21) as i64 - 10).collect();
+                v.push(1 + (rng.next() % 3) as i64);
+                z(&v)
+            };
+            let (g, a, b) = (rand(3), rand(4), rand(5));
+            let (fa, fb) = (primitive_z(&hensel::mul(&g, &a)), primitive_z(&hensel::mul(&g, &b)));
+            let fast = gcd_z(&fa, &fb);
+            let to_q = |p: &[Integer]| -> Vec<malachite_q::Rational> {
+                p.iter().map(|c| malachite_q::Rational::from(c.clone())).collect()
+            };
+            let slow = dense::gcd(&q, &to_q(&fa), &to_q(&fb));
+            assert_eq!(dense::monic(&q, &to_q(&fast)), slow);
+        }
+    }
+
+    #[test]
+    fn yun_known_answer() {
+        // (x + 1)^3 (x - 2)^2 x.
+        let f = [z(&[1, 1]), z(&[1, 1]), z(&[1, 1]), z(&[-2, 1]), z(&[-2, 1]), z(&[0, 1])]
+            .iter()
+            .fold(z(&[1]), |acc, g| hensel::mul(&acc, g));
+        let parts = yun_z(&f);
+        assert_eq!(parts, vec![(z(&[0, 1]), 1), (z(&[-2, 1]), 2), (z(&[1, 1]), 3)]);
+    }
+}
