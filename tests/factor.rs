@@ -205,6 +205,16 @@ proptest! {
         got.sort();
         want.sort();
         prop_assert_eq!(got, want);
+        // Fast against naive: the irreducible factors grouped by
+        // multiplicity multiply to the parts of Yun's decomposition with
+        // multivariate gcds.
+        let s = squarefree(&r, &p).unwrap();
+        let max_e = f.factors.iter().map(|(_, e)| *e).max().unwrap_or(0);
+        for e in 1..=max_e {
+            let a = f.factors.iter().filter(|(_, m)| *m == e).fold(r.one(), |acc, (g, _)| r.mul(&acc, g));
+            let b = s.factors.iter().filter(|(_, m)| *m == e).fold(r.one(), |acc, (g, _)| r.mul(&acc, g));
+            prop_assert_eq!(r.primitive_part(&a), r.primitive_part(&b));
+        }
         // The other backend prints the same factorisation.
         let rn = PolyRing::new(QNum, &["w", "x", "y", "z"], Order::Grevlex).unwrap();
         let pn = parse(&rn, &r.fmt_elem(&p)).unwrap();
