@@ -1,6 +1,10 @@
 //! Factorisation of multivariate polynomials over Q into irreducibles.
 //!
-//! Method, for each squarefree part `f` (from [`super::squarefree`]):
+//! Method: the monomial factor is split off; the rest is proved
+//! squarefree by squarefree images in each variable, or else decomposed by
+//! Yun's algorithm (over Z with modular gcds in one variable,
+//! [`super::squarefree`] with multivariate gcds otherwise). Then for each
+//! squarefree part `f`:
 //!
 //! 1. **Contents.** For each variable `v` of `f`, the content of `f` in
 //!    `v` (a polynomial free of `v`) is split off and factored
