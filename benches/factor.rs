@@ -1,6 +1,7 @@
 //! Criterion benchmarks of factorisation over Q: a univariate product of
 //! degree 40 of seeded random factors; computing and factoring the 15
-//! maximal minors of the translation system `[A | c]`; factoring the
+//! maximal minors of the translation system `[A | c]` (together and each
+//! part alone); factoring the
 //! minors of the uncancelled system (degree 16, about 200 terms each).
 
 use criterion::{criterion_group, criterion_main, Criterion};
@@ -85,6 +86,11 @@ fn bench_minors(c: &mut Criterion) {
             ms.iter().map(|m| factor(&ring, m).expect("factors").factors.len()).sum::<usize>()
         })
     });
+    let (ring, ms) = engine_minors();
+    c.bench_function("minors_factor_only", |b| {
+        b.iter(|| ms.iter().map(|m| factor(&ring, m).expect("factors").factors.len()).sum::<usize>())
+    });
+    c.bench_function("minors_compute_only", |b| b.iter(|| engine_minors().1.len()));
     let (ring, big) = uncancelled_minors();
     let mut g = c.benchmark_group("uncancelled");
     g.sample_size(10).measurement_time(Duration::from_secs(5));
