@@ -22,10 +22,11 @@ pub mod multivariate;
 pub mod quadratic;
 mod squarefree;
 pub mod univariate;
+mod zgcd;
 mod zp;
 
 pub use multivariate::{factor, factor_with};
-pub use quadratic::factor_over_quadratic;
+pub use quadratic::{factor_over_quadratic, QuadFactors};
 pub use squarefree::squarefree;
 pub use univariate::{factor_univariate, UniFactors};
 

@@ -1,6 +1,7 @@
 //! Factorisation of univariate polynomials over Q into irreducibles.
 //!
-//! Method (Zassenhaus): squarefree decomposition (Yun, over Q); for each
+//! Method (Zassenhaus): squarefree decomposition (Yun over Z with modular
+//! gcds, [`super::zgcd`], skipped when `f mod p` is squarefree); for each
 //! squarefree part, its primitive integer form `f`; a prime `p` not
 //! dividing `lc(f)` with `f mod p` squarefree (the best of a few such
 //! primes: fewest modular factors); the factorisation of `f mod p` by
@@ -66,24 +67,37 @@ pub(crate) fn factor_univariate_metered<Q: RationalField>(
     }
     let prim = dense::integer_form(q, &p);
     let content = q.div(p.last().expect("nonzero"), prim.last().expect("nonzero"))?;
-    let mut factors: Vec<(Vec<Q::Elem>, u32)> = Vec::new();
-    for (part, e) in yun(q, &prim) {
-        let z: ZPoly = dense::integer_form(q, &part).iter().map(|c| to_integer(q, c)).collect();
-        for g in factor_squarefree_z(&z, meter)? {
-            factors.push((g.iter().map(|c| from_integer(q, c)).collect(), e));
+    let z_prim: ZPoly = prim.iter().map(|c| to_integer(q, c)).collect();
+    // Squarefree modulo a prime not dividing the leading coefficient
+    // implies squarefree over Q (a square factor g^2 would survive mod p):
+    // then Yun's rational gcds are not needed.
+    let parts: Vec<(ZPoly, u32)> = if z_prim.len() <= 1 {
+        Vec::new()
+    } else if squarefree_mod_some_prime(&z_prim) {
+        vec![(z_prim.clone(), 1)]
+    } else {
+        super::zgcd::yun_z(&z_prim)
+    };
+    let mut zfactors: Vec<(ZPoly, u32)> = Vec::new();
+    for (z, e) in &parts {
+        for g in factor_squarefree_z(z, meter)? {
+            zfactors.push((g, *e));
         }
     }
-    factors.sort_by(|(a, ea), (b, eb)| ea.cmp(eb).then_with(|| cmp_dense(q, a, b)));
-    // Certify: content · Π fᵢ^eᵢ = p.
-    let mut prod = vec![content.clone()];
-    for (f, e) in &factors {
+    // Certify over Z: Π fᵢ^eᵢ = prim (and p = content · prim by the
+    // construction of the integer form, checked below in Q).
+    let mut prod: ZPoly = vec![Integer::ONE];
+    for (f, e) in &zfactors {
         for _ in 0..*e {
-            prod = dense::mul(q, &prod, f);
+            prod = hensel::mul(&prod, f);
         }
     }
-    if prod != p {
+    if prod != z_prim || dense::scale(q, &prim, &content) != p {
         return Err(Error::NotDivisible);
     }
+    let mut factors: Vec<(Vec<Q::Elem>, u32)> =
+        zfactors.iter().map(|(g, e)| (g.iter().map(|c| from_integer(q, c)).collect(), *e)).collect();
+    factors.sort_by(|(a, ea), (b, eb)| ea.cmp(eb).then_with(|| cmp_dense(q, a, b)));
     Ok((content, factors))
 }
 
@@ -114,31 +128,6 @@ pub(crate) fn to_integer<Q: RationalField>(q: &Q, c: &Q::Elem) -> Integer {
 /// The integer `c` as an element of Q.
 pub(crate) fn from_integer<Q: RationalField>(q: &Q, c: &Integer) -> Q::Elem {
     q.from_rational(&Rational::from(c.clone()))
-}
-
-/// Yun's squarefree decomposition of a nonconstant-or-constant `p` over Q:
-/// pairs `(aᵢ, i)` with `p = lc · Π aᵢ^i`, the `aᵢ` monic, squarefree,
-/// pairwise coprime and nonconstant.
-fn yun<Q: RationalField>(q: &Q, p: &[Q::Elem]) -> Vec<(Vec<Q::Elem>, u32)> {
-    let mut out = Vec::new();
-    if p.len() <= 1 {
-        return out;
-    }
-    let dp = dense::derivative(q, p);
-    let b = dense::gcd(q, p, &dp);
-    let mut c = dense::exact_div(q, p, &b).expect("gcd divides");
-    let mut d = dense::sub(q, &dense::exact_div(q, &dp, &b).expect("gcd divides"), &dense::derivative(q, &c));
-    let mut i = 1;
-    while c.len() > 1 {
-        let a = dense::gcd(q, &c, &d);
-        c = dense::exact_div(q, &c, &a).expect("gcd divides");
-        d = dense::sub(q, &dense::exact_div(q, &d, &a).expect("gcd divides"), &dense::derivative(q, &c));
-        if a.len() > 1 {
-            out.push((dense::monic(q, &a), i));
-        }
-        i += 1;
-    }
-    out
 }
 
 /// `a / b` in Z[x] when `b` divides `a` exactly, else `None`.
@@ -182,6 +171,17 @@ pub(crate) fn primitive_z(a: &[Integer]) -> ZPoly {
         g = -g;
     }
     a.iter().map(|c| c / &g).collect()
+}
+
+/// Whether `f` (integer coefficients, degree ≥ 1) is squarefree modulo
+/// one of the first few odd primes not dividing its leading coefficient.
+/// `true` proves `f` squarefree over Q; `false` proves nothing.
+pub(crate) fn squarefree_mod_some_prime(f: &[Integer]) -> bool {
+    primes().take(8).any(|p| {
+        let z = Zp { p };
+        let fz = hensel::to_zp(&z, f);
+        fz.len() == f.len() && z.gcd(&fz, &z.derivative(&fz)).len() == 1
+    })
 }
 
 /// The odd primes below 2^32 in increasing order, from 3.
@@ -247,9 +247,17 @@ fn recombine(f: &[Integer], lifted: Vec<ZPoly>, m: &Integer, meter: &mut Meter) 
             for &i in &idx {
                 cand = hensel::mul_mod(&cand, &rest[i], m);
             }
-            let g = primitive_z(&hensel::symmetric(&cand, m));
+            let cand = hensel::symmetric(&cand, m);
+            // A true candidate divides lc · cur, so its constant term
+            // divides lc · cur(0): a cheap filter before the gcds of the
+            // primitive part.
+            let lc_f0 = &cur[0] * cur.last().expect("nonzero");
+            let plausible = cand.len() >= 2
+                && (cand[0] == Integer::ZERO && lc_f0 == Integer::ZERO
+                    || cand[0] != Integer::ZERO && (&lc_f0).divisible_by(&cand[0]));
+            let g = if plausible { primitive_z(&cand) } else { Vec::new() };
             if g.len() < 2 {
-                // A constant candidate is no factor; move on.
+                // Not a factor; move on.
             } else if let Some(quo) = exact_div_z(&cur, &g) {
                 found = Some((idx.clone(), g, quo));
                 break 'subsets;
