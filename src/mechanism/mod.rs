@@ -22,6 +22,7 @@ pub mod poses;
 pub mod properties;
 pub mod quadext;
 pub mod rotation;
+pub mod topology;
 pub mod translation;
 
 use crate::field::{RationalField, Ring};

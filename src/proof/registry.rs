@@ -38,6 +38,12 @@ pub fn families() -> Vec<Family> {
             claims: &["C13", "C14", "C15", "C16", "C17", "C19"],
             run: families::poses::run,
         },
+        Family {
+            name: "topology",
+            description: "graph of singular poses and checked motions; complete real motions; actuation (C21)",
+            claims: &["C21"],
+            run: families::topology::run,
+        },
     ]
 }
 

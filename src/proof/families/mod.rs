@@ -7,6 +7,7 @@ pub mod constraints;
 pub mod limit;
 pub mod mobility;
 pub mod poses;
+pub mod topology;
 
 use super::verdict::{ClaimResult, Exactness, Obligation, Verdict, Witness};
 use crate::field::RationalField;

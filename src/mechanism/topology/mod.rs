@@ -1,0 +1,421 @@
+//! The topology of the singular poses (issue #6 §3): a graph whose nodes
+//! are the distinct poses of the exact catalog ([`crate::mechanism::poses`])
+//! and whose edges are the one-degree-of-freedom motions between them,
+//! each edge checked exactly — the closed-form motion family evaluated at
+//! the edge's parameter in K = Q(√2, √3) has the target pose's labelled
+//! vertices — and ([`full`]) the complete real type 1, 2 and 3 motions of
+//! the line model, all angles, with their poles and real branches.
+//!
+//! Edges (Section 3): type 1 about a cube axis from BP to CP at ±90° and on
+//! to the CBP at 180°; type 2 about a face diagonal from BP to TV (tan θ =
+//! √2); type 3 about a body diagonal from BP to TF at 60° and on to RBP at
+//! 120°; from each CBP the type 2 motions (type 1 about the CBP's own axis
+//! is the same circle as from BP; type 1 about another axis and type 3
+//! admit no translation there, see [`Graph::absent`]).
+//!
+//! Canonical form: nodes in catalog order; edges in the construction order
+//! above; a motion's parameter point as canonical text of K; angles in
+//! degrees as `f64` for display only (they decide nothing).
+
+pub mod eval;
+pub mod full;
+
+use crate::error::Result;
+use crate::field::{Field, RationalField, Ring};
+use crate::mechanism::constraints::ConstraintSystem;
+use crate::mechanism::motions::{self, Motion, MotionKind};
+use crate::mechanism::poses::catalog::{self, face_diagonals, vec_name, Catalog, AXES};
+use crate::mechanism::poses::field::{Biquad, Elem};
+use crate::mechanism::poses::geometry::quat_mul;
+use crate::poly::Poly;
+use serde_json::{json, Value};
+
+/// Where a motion family starts: BP or the CBP about cube axis `c`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
+pub enum Origin {
+    /// The basic position.
+    Bp,
+    /// The counter-basic position about cube axis 0 = x, 1 = y, 2 = z.
+    Cbp(usize),
+}
+
+impl Origin {
+    /// The catalog name of the origin pose (`BP`, `CBP x`, …).
+    pub fn name(&self) -> String {
+        match self {
+            Origin::Bp => "BP".into(),
+            Origin::Cbp(c) => format!("CBP {}", AXES[*c]),
+        }
+    }
+}
+
+/// A one-parameter closed-form motion: Q' = R(q)Q + b with q = (w, t·a)
+/// (type 1, 2) or q = (1, s·a) (type 3), applied after the origin's
+/// rotation, and b the derived translation.
+#[derive(Clone, Debug)]
+pub struct MotionFamily<Q: RationalField> {
+    /// Type 1, 2 or 3.
+    pub kind: MotionKind,
+    /// The integer axis direction a (cube axis, face or body diagonal).
+    pub axis: [i64; 3],
+    /// BP or a CBP.
+    pub origin: Origin,
+    /// The family (parameters (w, t), or (s) for type 3 from BP).
+    pub motion: Motion<Q>,
+}
+
+/// The JSON name of a motion type: `type1`, `type2`, `type3` (`typeI` for the continuum).
+pub fn kind_name(k: MotionKind) -> &'static str {
+    match k {
+        MotionKind::TypeI => "typeI",
+        MotionKind::Type1 => "type1",
+        MotionKind::Type2 => "type2",
+        MotionKind::Type3 => "type3",
+    }
+}
+
+impl<Q: RationalField> MotionFamily<Q> {
+    /// Type 1 about cube axis `c` from BP (the family of
+    /// [`motions::type_1`], b = 0).
+    pub fn type_1(sys: &ConstraintSystem<Q>, c: usize) -> Result<Self> {
+        let mut axis = [0; 3];
+        axis[c] = 1;
+        Ok(MotionFamily { kind: MotionKind::Type1, axis, origin: Origin::Bp, motion: motions::type_1(sys, c)?.0 })
+    }
+    /// Type 2 about the face diagonal `v` from BP: the family of
+    /// [`motions::type_2`] in v's plane, whose parameter direction is v
+    /// up to sign (the first nonzero component of v in the plane's order
+    /// xy, yz, zx is +1).
+    pub fn type_2(sys: &ConstraintSystem<Q>, v: [i64; 3]) -> Result<Self> {
+        let (plane, first, second) = plane_of(v);
+        let axis = direction(v, first);
+        Ok(MotionFamily {
+            kind: MotionKind::Type2,
+            axis,
+            origin: Origin::Bp,
+            motion: motions::type_2(sys, plane, v[first] * v[second])?.0,
+        })
+    }
+    /// Type 3 about the body diagonal `e` from BP ([`motions::type_3`],
+    /// q = (1, s·e), tan(θ/2) = √3·s).
+    pub fn type_3(sys: &ConstraintSystem<Q>, e: [i64; 3]) -> Result<Self> {
+        Ok(MotionFamily { kind: MotionKind::Type3, axis: e, origin: Origin::Bp, motion: motions::type_3(sys, e)?.0 })
+    }
+    /// A motion about `a` from the CBP about cube axis `c`: total rotation
+    /// (w, t·a) ⊗ e_c, translation derived from the coplanarity conditions
+    /// ([`motions::from_quaternion`]). Errors when they do not determine it.
+    pub fn from_cbp(sys: &ConstraintSystem<Q>, kind: MotionKind, a: [i64; 3], c: usize) -> Result<Self> {
+        let ring = motions::param_ring(sys.ring.coeff().clone(), &["w", "t"])?;
+        let k = ring.coeff().clone();
+        let t = ring.gen(1);
+        let q: [Poly<Q::Elem>; 4] =
+            [ring.gen(0), ring.scale(&t, &k.from_i64(a[0])), ring.scale(&t, &k.from_i64(a[1])), ring.scale(&t, &k.from_i64(a[2]))];
+        let mut e = [ring.zero(), ring.zero(), ring.zero(), ring.zero()];
+        e[c + 1] = ring.one();
+        let total = quat_mul(&ring, &q, &e);
+        let name = format!("{} about {} from CBP {}", kind_name(kind), vec_name(&a), AXES[c]);
+        let motion = motions::from_quaternion(sys, name, kind, ring, total)?.0;
+        Ok(MotionFamily { kind, axis: a, origin: Origin::Cbp(c), motion })
+    }
+    /// |a|², the squared norm of the axis direction.
+    pub fn axis_norm2(&self) -> i64 {
+        self.axis.iter().map(|x| x * x).sum()
+    }
+    /// Whether the family has the two homogeneous parameters (w, t)
+    /// (else the one parameter s with w = 1).
+    pub fn homogeneous(&self) -> bool {
+        self.motion.ring.nvars() == 2
+    }
+    /// The parameter point (w, t) — or (s) — of the motion's quaternion
+    /// (w, τ·a) with τ = t/w: for (w, t) families `[w, t]`, for s families
+    /// `[t/w]` (an error for w = 0: s = ∞ is no point of the chart).
+    pub fn point(&self, f: &Biquad<Q>, w: &Elem<Q>, t: &Elem<Q>) -> Result<Vec<Elem<Q>>> {
+        if self.homogeneous() {
+            Ok(vec![w.clone(), t.clone()])
+        } else {
+            Ok(vec![f.k().div(t, w)?])
+        }
+    }
+    /// The rotation angle in degrees at (w, t): 2·atan2(t·|a|, w) (display only).
+    pub fn angle_deg(&self, f: &Biquad<Q>, w: &Elem<Q>, t: &Elem<Q>) -> f64 {
+        let n = (self.axis_norm2() as f64).sqrt();
+        2.0 * (f.to_f64(t) * n).atan2(f.to_f64(w)).to_degrees()
+    }
+    /// A short label: `type 2 about (1,1,0) from BP`.
+    pub fn label(&self) -> String {
+        format!("{} about {} from {}", kind_name(self.kind), vec_name(&self.axis), self.origin.name())
+    }
+}
+
+/// The principal plane of a face diagonal and its two components in the
+/// order of [`motions::PLANES`]' parameters: xy → (0, 1), yz → (1, 2), zx → (2, 0).
+fn plane_of(v: [i64; 3]) -> (&'static str, usize, usize) {
+    match (v[0] != 0, v[1] != 0, v[2] != 0) {
+        (true, true, _) => ("xy", 0, 1),
+        (_, true, true) => ("yz", 1, 2),
+        _ => ("zx", 2, 0),
+    }
+}
+
+/// v scaled so that its component `first` is +1.
+fn direction(v: [i64; 3], first: usize) -> [i64; 3] {
+    v.map(|x| x * v[first])
+}
+
+/// One node: a distinct catalog pose.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct Node {
+    /// The catalog name (`CP x+90`, `TV (1,1,0) @CBP x`, …).
+    pub name: String,
+    /// The class as found (`BP`, `CBP`, `CP`, `TV`, `TF`, `RBP`, or `pose`).
+    pub class: &'static str,
+}
+
+/// One edge: a stretch of a closed-form motion between two poses.
+#[derive(Clone, Debug)]
+pub struct Edge {
+    /// The source pose.
+    pub from: String,
+    /// The target pose.
+    pub to: String,
+    /// The motion type.
+    pub kind: MotionKind,
+    /// The axis direction (integers).
+    pub axis: [i64; 3],
+    /// The family's origin (BP or a CBP).
+    pub origin: Origin,
+    /// The angle of the source along the motion, from the origin (display).
+    pub from_angle_deg: f64,
+    /// The angle of the target along the motion, from the origin (display).
+    pub angle_deg: f64,
+    /// tan(θ/2) of the target, exact (`inf` at 180°).
+    pub tan_half: String,
+    /// The family at the edge's parameter has exactly the target's labelled vertices.
+    pub checked: bool,
+    /// The family's translation stays finite on the whole arc from source
+    /// to target (no pole in between, decided exactly).
+    pub continuous: bool,
+    /// When not checked: the first differing vertex, its value on the
+    /// motion and the target's (canonical text).
+    pub mismatch: Option<(String, String, String)>,
+}
+
+/// The graph of catalog poses and checked motions.
+#[derive(Clone, Debug)]
+pub struct Graph {
+    /// The distinct poses, in catalog order.
+    pub nodes: Vec<Node>,
+    /// The edges, in construction order.
+    pub edges: Vec<Edge>,
+    /// Candidate motions of the paper that do not exist (the catalog's
+    /// rejected candidates): name and reason.
+    pub absent: Vec<(String, String)>,
+}
+
+/// What an edge claims: the family, the source's and the target's
+/// parameters (w, t), and the target pose's name.
+pub struct EdgeSpec<'a, Q: RationalField> {
+    /// The motion family.
+    pub family: &'a MotionFamily<Q>,
+    /// The source pose's name.
+    pub from: String,
+    /// The source parameter (w, t).
+    pub from_param: (Elem<Q>, Elem<Q>),
+    /// The target pose's name.
+    pub to: String,
+    /// The target parameter (w, t).
+    pub param: (Elem<Q>, Elem<Q>),
+}
+
+/// Check one edge exactly: the family at the target parameter against the
+/// target pose of the catalog. Errors: an unknown pose name
+/// ([`crate::error::Error::Unsupported`]).
+pub fn check_edge<Q: RationalField>(cat: &Catalog<Q>, spec: &EdgeSpec<'_, Q>) -> Result<Edge> {
+    let f = &cat.field;
+    let fam = spec.family;
+    let target = cat.get(&spec.to).ok_or_else(|| crate::error::Error::Unsupported {
+        what: format!("no pose `{}` in the catalog", spec.to),
+    })?;
+    let (w, t) = &spec.param;
+    let at = eval::vertices_at(f, &fam.motion, &fam.point(f, w, t)?)?;
+    let mut mismatch = None;
+    let checked = match &at {
+        None => {
+            mismatch = Some(("den".into(), "0 (a pole of the family)".into(), "nonzero".into()));
+            false
+        }
+        Some(v) => {
+            if let Some(i) = (0..4).find(|&i| v[i] != target.pose.vertices[i]) {
+                let txt = |p: &[Elem<Q>; 3]| format!("({})", p.iter().map(|x| f.text(x)).collect::<Vec<_>>().join(", "));
+                mismatch = Some((format!("Q{}'", i + 1), txt(&v[i]), txt(&target.pose.vertices[i])));
+            }
+            mismatch.is_none()
+        }
+    };
+    let continuous = full::arc_is_finite(f, fam, &spec.from_param, &spec.param)?;
+    let k = f.k();
+    let tan_half = if k.is_zero(w) {
+        "inf".to_string()
+    } else {
+        let n = f.sqrt_int(fam.axis_norm2() as u64).expect("norms 1, 2, 3 are in K");
+        f.text(&k.mul(&k.div(t, w)?, &n))
+    };
+    Ok(Edge {
+        from: spec.from.clone(),
+        to: spec.to.clone(),
+        kind: fam.kind,
+        axis: fam.axis,
+        origin: fam.origin,
+        from_angle_deg: fam.angle_deg(f, &spec.from_param.0, &spec.from_param.1),
+        angle_deg: fam.angle_deg(f, w, t),
+        tan_half,
+        checked,
+        continuous,
+        mismatch,
+    })
+}
+
+/// The motion families of the graph: type 1 about x, y, z; type 2 about
+/// the twelve face diagonals; type 3 about the eight body diagonals (all
+/// from BP); type 2 from each CBP about the face diagonals whose candidate
+/// the catalog kept.
+pub struct Families<Q: RationalField> {
+    /// Type 1 from BP, by cube axis.
+    pub type1: Vec<MotionFamily<Q>>,
+    /// Type 2 from BP, one per face diagonal of [`face_diagonals`].
+    pub type2: Vec<MotionFamily<Q>>,
+    /// Type 3 from BP, one per body diagonal of [`catalog::body_diagonals`].
+    pub type3: Vec<MotionFamily<Q>>,
+    /// Type 2 from a CBP: (CBP axis, face diagonal, family).
+    pub type2_cbp: Vec<(usize, [i64; 3], MotionFamily<Q>)>,
+}
+
+/// Build the families (the CBP ones only for candidates the catalog kept).
+pub fn families<Q: RationalField>(sys: &ConstraintSystem<Q>, cat: &Catalog<Q>) -> Result<Families<Q>> {
+    let type1 = (0..3).map(|c| MotionFamily::type_1(sys, c)).collect::<Result<Vec<_>>>()?;
+    let type2 = face_diagonals().into_iter().map(|v| MotionFamily::type_2(sys, v)).collect::<Result<Vec<_>>>()?;
+    let type3 = catalog::body_diagonals().into_iter().map(|e| MotionFamily::type_3(sys, e)).collect::<Result<Vec<_>>>()?;
+    let mut type2_cbp = Vec::new();
+    for c in 0..3 {
+        for v in face_diagonals() {
+            let name = format!("TV {} @CBP {}", vec_name(&v), AXES[c]);
+            if cat.get(&name).is_some() {
+                type2_cbp.push((c, v, MotionFamily::from_cbp(sys, MotionKind::Type2, v, c)?));
+            }
+        }
+    }
+    Ok(Families { type1, type2, type3, type2_cbp })
+}
+
+/// The edge specifications of the paper's adjacencies (see the module
+/// documentation), with parameters by the paper's definitions.
+pub fn edge_specs<'a, Q: RationalField>(f: &Biquad<Q>, fams: &'a Families<Q>) -> Vec<EdgeSpec<'a, Q>> {
+    let k = f.k();
+    let (zero, one) = (f.int(0), f.int(1));
+    let bp = (one.clone(), zero.clone());
+    let mut out = Vec::new();
+    for (c, fam) in fams.type1.iter().enumerate() {
+        let ax = AXES[c];
+        out.push(EdgeSpec { family: fam, from: "BP".into(), from_param: bp.clone(), to: format!("CBP {ax}"), param: (zero.clone(), one.clone()) });
+        for (sg, label) in [(1, "+90"), (-1, "-90")] {
+            let cp = format!("CP {ax}{label}");
+            let t = f.int(sg);
+            out.push(EdgeSpec { family: fam, from: "BP".into(), from_param: bp.clone(), to: cp.clone(), param: (one.clone(), t.clone()) });
+            out.push(EdgeSpec { family: fam, from: cp, from_param: (one.clone(), t.clone()), to: format!("CBP {ax}"), param: (zero.clone(), t) });
+        }
+    }
+    let tv = catalog::tv_scale(f);
+    for (v, fam) in face_diagonals().into_iter().zip(&fams.type2) {
+        let (_, first, _) = plane_of(v);
+        let t = k.mul(&tv, &f.int(v[first]));
+        out.push(EdgeSpec { family: fam, from: "BP".into(), from_param: bp.clone(), to: format!("TV {}", vec_name(&v)), param: (f.int(2), t) });
+    }
+    let (third, s1) = (f.ratio(1, 3), f.int(1));
+    for (e, fam) in catalog::body_diagonals().into_iter().zip(&fams.type3) {
+        let tf = format!("TF {}", vec_name(&e));
+        out.push(EdgeSpec { family: fam, from: "BP".into(), from_param: bp.clone(), to: tf.clone(), param: (one.clone(), third.clone()) });
+        out.push(EdgeSpec { family: fam, from: tf, from_param: (one.clone(), third.clone()), to: format!("RBP {}", vec_name(&e)), param: (one.clone(), s1.clone()) });
+    }
+    for (c, v, fam) in &fams.type2_cbp {
+        let t = k.mul(&tv, &f.int(1));
+        out.push(EdgeSpec {
+            family: fam,
+            from: format!("CBP {}", AXES[*c]),
+            from_param: bp.clone(),
+            to: format!("TV {} @CBP {}", vec_name(v), AXES[*c]),
+            param: (f.int(2), t),
+        });
+    }
+    out
+}
+
+/// Build and check the graph of the catalog.
+pub fn graph<Q: RationalField>(sys: &ConstraintSystem<Q>, cat: &Catalog<Q>) -> Result<(Graph, Families<Q>)> {
+    let fams = families(sys, cat)?;
+    let f = &cat.field;
+    let edges = edge_specs(f, &fams).iter().map(|s| check_edge(cat, s)).collect::<Result<Vec<_>>>()?;
+    let nodes = cat.distinct().map(|e| Node { name: e.pose.name.clone(), class: e.singular_class().name() }).collect();
+    let absent = cat.rejected.iter().map(|r| (r.name.clone(), r.reason.to_string())).collect();
+    Ok((Graph { nodes, edges, absent }, fams))
+}
+
+impl Graph {
+    /// The connected components of the undirected graph, each sorted by
+    /// node order, listed by their first node.
+    pub fn components(&self) -> Vec<Vec<String>> {
+        let pairs: Vec<(String, String)> = self.edges.iter().map(|e| (e.from.clone(), e.to.clone())).collect();
+        full::components(&self.nodes.iter().map(|n| n.name.clone()).collect::<Vec<_>>(), &pairs)
+    }
+    /// Whether every edge checked.
+    pub fn all_checked(&self) -> bool {
+        self.edges.iter().all(|e| e.checked)
+    }
+    /// The JSON form `{"nodes": [{"name","class"}], "edges": [{"from","to",
+    /// "motion","axis","angle_deg","checked",…}], "components": [[…]],
+    /// "absent": [{"name","reason"}]}`.
+    pub fn to_json(&self) -> Value {
+        let nodes: Vec<Value> = self.nodes.iter().map(|n| json!({"name": n.name, "class": n.class})).collect();
+        let edges: Vec<Value> = self.edges.iter().map(edge_json).collect();
+        let absent: Vec<Value> = self.absent.iter().map(|(n, r)| json!({"name": n, "reason": r})).collect();
+        json!({"nodes": nodes, "edges": edges, "components": self.components(), "absent": absent})
+    }
+    /// Graphviz DOT: one node per pose (labelled with its name), one
+    /// labelled undirected edge per motion (`type1 90`).
+    pub fn to_dot(&self) -> String {
+        let mut s = String::from("graph topology {\n  node [shape=box, fontname=\"Helvetica\"];\n");
+        for n in &self.nodes {
+            s.push_str(&format!("  \"{}\" [label=\"{}\\n{}\", class=\"{}\"];\n", n.name, n.name, n.class, n.class));
+        }
+        for e in &self.edges {
+            let style = if e.continuous { "" } else { ", style=dashed" };
+            s.push_str(&format!("  \"{}\" -- \"{}\" [label=\"{}\"{}];\n", e.from, e.to, edge_label(e), style));
+        }
+        s.push_str("}\n");
+        s
+    }
+}
+
+/// An edge's label: motion type, axis and angle (`type2 (1,1,0) 54.74`).
+pub fn edge_label(e: &Edge) -> String {
+    format!("{} {} {:.2}", kind_name(e.kind), vec_name(&e.axis), e.angle_deg)
+}
+
+fn edge_json(e: &Edge) -> Value {
+    json!({
+        "from": e.from,
+        "to": e.to,
+        "motion": kind_name(e.kind),
+        "axis": e.axis,
+        "origin": e.origin.name(),
+        "from_angle_deg": round(e.from_angle_deg),
+        "angle_deg": round(e.angle_deg),
+        "tan_half": e.tan_half,
+        "checked": e.checked,
+        "continuous": e.continuous,
+    })
+}
+
+/// An angle rounded to 1e-6 degrees (stable JSON across platforms).
+pub fn round(x: f64) -> f64 {
+    (x * 1e6).round() / 1e6
+}

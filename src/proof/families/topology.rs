@@ -1,0 +1,85 @@
+//! Proof family `topology`: the graph of singular poses and the motions
+//! between them (issue #6 §3), every edge checked exactly, the complete
+//! real motions with their poles, branches and components, and claim C21
+//! (the actuation of Section 3, Fig. 8; see
+//! [`crate::mechanism::actuation`]).
+//!
+//! Family-level obligations (in [`FamilyOutcome::checks`]): one per edge
+//! (the closed-form family at the edge's parameter has the target pose's
+//! labelled vertices), and a negative control (a deliberately wrong edge
+//! rejected with the differing vertex as witness). The graph goes to
+//! `data["topology"]`.
+
+use crate::error::Result;
+use crate::field::QMal;
+use crate::mechanism::constraints;
+use crate::mechanism::poses::catalog::{self, Catalog};
+use crate::mechanism::topology::{self, edge_label, full, EdgeSpec, Graph};
+use crate::proof::family::FamilyOutcome;
+use crate::proof::verdict::{Obligation, Witness};
+use serde_json::Value;
+
+/// The topology graph with its circles and components, as JSON (the value
+/// of `data["topology"]`), and the family-level obligations.
+pub fn topology_data(cat: &Catalog<QMal>) -> Result<(Graph, Value, Vec<Obligation>)> {
+    let sys = constraints::derive(QMal)?;
+    let (graph, fams) = topology::graph(&sys, cat)?;
+    let mut checks = Vec::new();
+    for e in &graph.edges {
+        let mut o = Obligation::new(
+            format!(
+                "edge {} -> {} ({}): the closed-form motion at tan(theta/2) = {} has exactly the vertices of {}",
+                e.from,
+                e.to,
+                edge_label(e),
+                e.tan_half,
+                e.to
+            ),
+            e.checked,
+        );
+        if let Some((what, got, want)) = &e.mismatch {
+            o = o.with_witness(Witness { point: vec![("edge".into(), format!("{} -> {}", e.from, e.to))], what: what.clone(), value: format!("{got} (target {want})") });
+        }
+        checks.push(o);
+    }
+    // Negative control: type 3 about (1,1,1) at 45 deg (s = (sqrt(6) - sqrt(3))/3) claimed to reach TF (1,1,1).
+    let f = &cat.field;
+    let k = f.k();
+    use crate::field::Ring;
+    let s45 = k.sub(&f.sqrt_int(6).expect("in K"), &f.sqrt_int(3).expect("in K"));
+    let s45 = k.mul(&s45, &f.ratio(1, 3));
+    let wrong = EdgeSpec {
+        family: &fams.type3[0],
+        from: "BP".into(),
+        from_param: (f.int(1), f.int(0)),
+        to: "TF (1,1,1)".into(),
+        param: (f.int(1), s45),
+    };
+    let bad = topology::check_edge(cat, &wrong)?;
+    let mut neg = Obligation::new(
+        "negative control: the wrong edge BP -> TF (1,1,1) by type 3 at 45 deg is rejected, with the differing vertex",
+        !bad.checked && bad.mismatch.is_some(),
+    );
+    if let Some((what, got, want)) = &bad.mismatch {
+        neg = neg.with_witness(Witness { point: vec![("edge".into(), "BP -> TF (1,1,1) at 45 deg".into())], what: what.clone(), value: format!("{got} (target {want})") });
+    }
+    checks.push(neg);
+    let circles = full::circles(cat, &fams)?;
+    let names: Vec<String> = graph.nodes.iter().map(|n| n.name.clone()).collect();
+    let real = full::real_components(&names, &circles);
+    let mut json = graph.to_json();
+    json["circles"] = full::circles_json(&circles);
+    json["real_components"] = serde_json::to_value(&real).expect("serializable");
+    Ok((graph, json, checks))
+}
+
+/// Run the family.
+pub fn run() -> Result<FamilyOutcome> {
+    let cat = catalog::catalog(QMal)?;
+    let (_graph, json, checks) = topology_data(&cat)?;
+    let claims = vec![crate::proof::verdict::ClaimResult::open("C21", "actuation not yet decided")];
+    let mut out = FamilyOutcome::new("topology", claims, Vec::new());
+    out.checks = checks;
+    out.data.insert("topology".into(), json);
+    Ok(out)
+}
