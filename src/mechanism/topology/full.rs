@@ -12,7 +12,7 @@
 //! their first pose in catalog order.
 
 use super::eval::{cmp_root, poles, vertices_at};
-use super::{kind_name, round, Families, MotionFamily, Origin};
+use super::{kind_name, round, Extra, Families, MotionFamily, Origin};
 use crate::error::Result;
 use crate::field::real::real_roots;
 use crate::field::{Field, RationalField, RealAlg, Ring};
@@ -113,7 +113,11 @@ pub fn arc_is_finite<Q: RationalField>(
 /// The catalog poses on a family's circle: the pose's quaternion p,
 /// brought back to the origin (r = p ⊗ o⁻¹), must be proportional to
 /// (w, t·a); then the family is evaluated there and compared exactly.
-fn poses_on<Q: RationalField>(cat: &Catalog<Q>, fam: &MotionFamily<Q>) -> Result<Vec<(String, (Elem<Q>, Elem<Q>))>> {
+fn poses_on<Q: RationalField>(
+    cat: &Catalog<Q>,
+    extra: &[Extra<Q>],
+    fam: &MotionFamily<Q>,
+) -> Result<Vec<(String, (Elem<Q>, Elem<Q>))>> {
     let f = &cat.field;
     let k = f.k();
     let mut o_inv = [f.int(1), k.zero(), k.zero(), k.zero()];
@@ -124,8 +128,9 @@ fn poses_on<Q: RationalField>(cat: &Catalog<Q>, fam: &MotionFamily<Q>) -> Result
     let a: [Elem<Q>; 3] = fam.axis.map(|x| f.int(x));
     let n2 = f.int(fam.axis_norm2());
     let mut out = Vec::new();
-    for e in cat.distinct() {
-        let r = quat_mul(k, &e.pose.quaternion, &o_inv);
+    let all = cat.distinct().map(|e| (&e.pose.name, &e.pose.quaternion, &e.pose.vertices));
+    for (name, quaternion, vertices) in all.chain(extra.iter().map(|x| (&x.0, &x.1, &x.2))) {
+        let r = quat_mul(k, quaternion, &o_inv);
         let dot = (0..3).fold(k.zero(), |acc, i| k.add(&acc, &k.mul(&r[i + 1], &a[i])));
         let lambda = k.div(&dot, &n2)?;
         if (0..3).any(|i| r[i + 1] != k.mul(&lambda, &a[i])) {
@@ -136,15 +141,15 @@ fn poses_on<Q: RationalField>(cat: &Catalog<Q>, fam: &MotionFamily<Q>) -> Result
         }
         let param = (r[0].clone(), lambda);
         let point = fam.point(f, &param.0, &param.1)?;
-        if vertices_at(f, &fam.motion, &point)?.is_some_and(|v| v == e.pose.vertices) {
-            out.push((e.pose.name.clone(), param));
+        if vertices_at(f, &fam.motion, &point)?.is_some_and(|v| &v == vertices) {
+            out.push((name.clone(), param));
         }
     }
     Ok(out)
 }
 
 /// The full circle of one family.
-pub fn circle<Q: RationalField>(cat: &Catalog<Q>, fam: &MotionFamily<Q>) -> Result<Circle> {
+pub fn circle<Q: RationalField>(cat: &Catalog<Q>, extra: &[Extra<Q>], fam: &MotionFamily<Q>) -> Result<Circle> {
     let f = &cat.field;
     let (d, at_inf) = poles(&fam.motion);
     let roots = if d.len() > 1 { real_roots(f.q(), &d)? } else { Vec::new() };
@@ -156,9 +161,13 @@ pub fn circle<Q: RationalField>(cat: &Catalog<Q>, fam: &MotionFamily<Q>) -> Resu
         (false, m) => m,
     };
     let mut poses = Vec::new();
-    for (name, p) in poses_on(cat, fam)? {
+    for (name, p) in poses_on(cat, extra, fam)? {
         let t = tau(f, &p)?;
-        poses.push(OnCircle { name, angle_deg: fam.angle_deg(f, &p.0, &p.1), branch: branch_of(f, &roots, at_inf, t.as_ref()) });
+        poses.push(OnCircle {
+            name,
+            angle_deg: fam.angle_deg(f, &p.0, &p.1),
+            branch: branch_of(f, &roots, at_inf, t.as_ref()),
+        });
     }
     Ok(Circle {
         label: fam.label(),
@@ -188,9 +197,9 @@ fn one_per_line<'a, Q: RationalField>(fams: impl Iterator<Item = &'a MotionFamil
 }
 
 /// Every complete real motion of the graph's families.
-pub fn circles<Q: RationalField>(cat: &Catalog<Q>, fams: &Families<Q>) -> Result<Vec<Circle>> {
+pub fn circles<Q: RationalField>(cat: &Catalog<Q>, extra: &[Extra<Q>], fams: &Families<Q>) -> Result<Vec<Circle>> {
     let all = fams.type1.iter().chain(&fams.type2).chain(&fams.type3).chain(fams.type2_cbp.iter().map(|x| &x.2));
-    one_per_line(all).into_iter().map(|fam| circle(cat, fam)).collect()
+    one_per_line(all).into_iter().map(|fam| circle(cat, extra, fam)).collect()
 }
 
 /// Connected components of an undirected graph on `nodes` with edges

@@ -20,13 +20,15 @@
 pub mod eval;
 pub mod full;
 
-use crate::error::Result;
+use crate::error::{Error, Result};
 use crate::field::{Field, RationalField, Ring};
 use crate::mechanism::constraints::ConstraintSystem;
 use crate::mechanism::motions::{self, Motion, MotionKind};
 use crate::mechanism::poses::catalog::{self, face_diagonals, vec_name, Catalog, AXES};
 use crate::mechanism::poses::field::{Biquad, Elem};
 use crate::mechanism::poses::geometry::quat_mul;
+use crate::mechanism::poses::geometry::Point;
+use crate::mechanism::rotation::rotation;
 use crate::poly::Poly;
 use serde_json::{json, Value};
 
@@ -108,13 +110,23 @@ impl<Q: RationalField> MotionFamily<Q> {
         let ring = motions::param_ring(sys.ring.coeff().clone(), &["w", "t"])?;
         let k = ring.coeff().clone();
         let t = ring.gen(1);
-        let q: [Poly<Q::Elem>; 4] =
-            [ring.gen(0), ring.scale(&t, &k.from_i64(a[0])), ring.scale(&t, &k.from_i64(a[1])), ring.scale(&t, &k.from_i64(a[2]))];
+        let q: [Poly<Q::Elem>; 4] = [
+            ring.gen(0),
+            ring.scale(&t, &k.from_i64(a[0])),
+            ring.scale(&t, &k.from_i64(a[1])),
+            ring.scale(&t, &k.from_i64(a[2])),
+        ];
         let mut e = [ring.zero(), ring.zero(), ring.zero(), ring.zero()];
         e[c + 1] = ring.one();
         let total = quat_mul(&ring, &q, &e);
         let name = format!("{} about {} from CBP {}", kind_name(kind), vec_name(&a), AXES[c]);
         let motion = motions::from_quaternion(sys, name, kind, ring, total)?.0;
+        // The derived translation comes from three of the six coplanarity
+        // conditions; the family is a motion only if all twelve hold.
+        let proof = motions::prove(sys, &motion)?;
+        if let Some(bad) = proof.failures().next() {
+            return Err(Error::Unsupported { what: format!("{}: {} fails identically", motion.name, bad.name) });
+        }
         Ok(MotionFamily { kind, axis: a, origin: Origin::Cbp(c), motion })
     }
     /// |a|², the squared norm of the axis direction.
@@ -178,9 +190,10 @@ pub struct Edge {
     pub from: String,
     /// The target pose.
     pub to: String,
-    /// The motion type.
-    pub kind: MotionKind,
-    /// The axis direction (integers).
+    /// The motion: `type1`, `type2`, `type3`, or `translation` (a pure
+    /// translation of a CBP, see [`Graph`]).
+    pub motion: &'static str,
+    /// The axis direction (integers; for a translation its direction).
     pub axis: [i64; 3],
     /// The family's origin (BP or a CBP).
     pub origin: Origin,
@@ -190,26 +203,39 @@ pub struct Edge {
     pub angle_deg: f64,
     /// tan(θ/2) of the target, exact (`inf` at 180°).
     pub tan_half: String,
-    /// The family at the edge's parameter has exactly the target's labelled vertices.
+    /// The family at the source parameter has exactly the source's
+    /// labelled vertices, and at the edge's parameter the target's (for a
+    /// translation: the translated family satisfies all twelve constraints
+    /// identically in the distance).
     pub checked: bool,
     /// The family's translation stays finite on the whole arc from source
     /// to target (no pole in between, decided exactly).
     pub continuous: bool,
-    /// When not checked: the first differing vertex, its value on the
-    /// motion and the target's (canonical text).
+    /// When not checked: the first differing vertex (of the source or the
+    /// target), its value on the motion and the pose's (canonical text).
     pub mismatch: Option<(String, String, String)>,
 }
 
 /// The graph of catalog poses and checked motions.
+///
+/// Beyond the catalog: a type 2 family "from a CBP" (rotation (w, t·a) ⊗
+/// e_c, translation derived) does not start at the CBP with b = 0 but at
+/// the CBP translated by b(1, 0) ≠ 0; those starting poses are extra
+/// nodes (class `CBP`, named `CBP x +(0,0,-4)`), joined to their CBP by a
+/// pure translation edge (at a CBP four paired edges are parallel, so the
+/// CBP slides), checked identically in the distance.
 #[derive(Clone, Debug)]
-pub struct Graph {
-    /// The distinct poses, in catalog order.
+pub struct Graph<Q: RationalField> {
+    /// The distinct poses, in catalog order, then the translated CBPs.
     pub nodes: Vec<Node>,
     /// The edges, in construction order.
     pub edges: Vec<Edge>,
     /// Candidate motions of the paper that do not exist (the catalog's
-    /// rejected candidates): name and reason.
+    /// rejected candidates, and CBP families whose derived translation
+    /// fails a constraint): name and reason.
     pub absent: Vec<(String, String)>,
+    /// The nodes beyond the catalog (translated CBPs): name, quaternion, vertices.
+    pub extra: Vec<Extra<Q>>,
 }
 
 /// What an edge claims: the family, the source's and the target's
@@ -227,30 +253,54 @@ pub struct EdgeSpec<'a, Q: RationalField> {
     pub param: (Elem<Q>, Elem<Q>),
 }
 
-/// Check one edge exactly: the family at the target parameter against the
-/// target pose of the catalog. Errors: an unknown pose name
-/// ([`crate::error::Error::Unsupported`]).
-pub fn check_edge<Q: RationalField>(cat: &Catalog<Q>, spec: &EdgeSpec<'_, Q>) -> Result<Edge> {
+/// A pose beyond the catalog: name, quaternion, labelled vertices.
+pub type Extra<Q> = (String, [Elem<Q>; 4], [Point<Q>; 4]);
+
+/// The labelled vertices of a pose named `name`: a catalog pose or one
+/// of the `extra` ones.
+fn vertices_of<'a, Q: RationalField>(
+    cat: &'a Catalog<Q>,
+    extra: &'a [Extra<Q>],
+    name: &str,
+) -> Result<&'a [Point<Q>; 4]> {
+    if let Some(e) = cat.get(name) {
+        return Ok(&e.pose.vertices);
+    }
+    extra
+        .iter()
+        .find(|x| x.0 == name)
+        .map(|x| &x.2)
+        .ok_or_else(|| Error::Unsupported { what: format!("no pose `{name}` in the catalog") })
+}
+
+/// Compare the family at a parameter with a pose: the first differing
+/// vertex as (name, on the motion, of the pose), or a pole.
+fn compare<Q: RationalField>(
+    f: &Biquad<Q>,
+    fam: &MotionFamily<Q>,
+    param: &(Elem<Q>, Elem<Q>),
+    pose: &[Point<Q>; 4],
+) -> Result<Option<(String, String, String)>> {
+    let at = eval::vertices_at(f, &fam.motion, &fam.point(f, &param.0, &param.1)?)?;
+    let txt = |p: &Point<Q>| format!("({})", p.iter().map(|x| f.text(x)).collect::<Vec<_>>().join(", "));
+    Ok(match at {
+        None => Some(("den".into(), "0 (a pole of the family)".into(), "nonzero".into())),
+        Some(v) => (0..4).find(|&i| v[i] != pose[i]).map(|i| (format!("Q{}'", i + 1), txt(&v[i]), txt(&pose[i]))),
+    })
+}
+
+/// Check one edge exactly: the family at the source parameter against the
+/// source pose, and at the target parameter against the target pose.
+/// Errors: an unknown pose name ([`Error::Unsupported`]).
+pub fn check_edge<Q: RationalField>(cat: &Catalog<Q>, extra: &[Extra<Q>], spec: &EdgeSpec<'_, Q>) -> Result<Edge> {
     let f = &cat.field;
     let fam = spec.family;
-    let target = cat.get(&spec.to).ok_or_else(|| crate::error::Error::Unsupported {
-        what: format!("no pose `{}` in the catalog", spec.to),
-    })?;
+    let source = vertices_of(cat, extra, &spec.from)?;
+    let target = vertices_of(cat, extra, &spec.to)?;
     let (w, t) = &spec.param;
-    let at = eval::vertices_at(f, &fam.motion, &fam.point(f, w, t)?)?;
-    let mut mismatch = None;
-    let checked = match &at {
-        None => {
-            mismatch = Some(("den".into(), "0 (a pole of the family)".into(), "nonzero".into()));
-            false
-        }
-        Some(v) => {
-            if let Some(i) = (0..4).find(|&i| v[i] != target.pose.vertices[i]) {
-                let txt = |p: &[Elem<Q>; 3]| format!("({})", p.iter().map(|x| f.text(x)).collect::<Vec<_>>().join(", "));
-                mismatch = Some((format!("Q{}'", i + 1), txt(&v[i]), txt(&target.pose.vertices[i])));
-            }
-            mismatch.is_none()
-        }
+    let mismatch = match compare(f, fam, &spec.from_param, source)? {
+        Some(m) => Some(m),
+        None => compare(f, fam, &spec.param, target)?,
     };
     let continuous = full::arc_is_finite(f, fam, &spec.from_param, &spec.param)?;
     let k = f.k();
@@ -263,14 +313,67 @@ pub fn check_edge<Q: RationalField>(cat: &Catalog<Q>, spec: &EdgeSpec<'_, Q>) ->
     Ok(Edge {
         from: spec.from.clone(),
         to: spec.to.clone(),
-        kind: fam.kind,
+        motion: kind_name(fam.kind),
         axis: fam.axis,
         origin: fam.origin,
         from_angle_deg: fam.angle_deg(f, &spec.from_param.0, &spec.from_param.1),
         angle_deg: fam.angle_deg(f, w, t),
         tan_half,
-        checked,
+        checked: mismatch.is_none(),
         continuous,
+        mismatch,
+    })
+}
+
+/// The pure translation of the CBP about axis `c` by `b` (rational), as a
+/// family in the distance β (Q' = R_cbp·Q + β·b), proved against all
+/// twelve constraints identically; returns the edge.
+pub fn translation_edge<Q: RationalField>(
+    sys: &ConstraintSystem<Q>,
+    f: &Biquad<Q>,
+    c: usize,
+    b: &[Q::Elem; 3],
+    to: &str,
+) -> Result<Edge> {
+    let ring = motions::param_ring(sys.ring.coeff().clone(), &["beta"])?;
+    let k = ring.coeff().clone();
+    let mut q = [ring.zero(), ring.zero(), ring.zero(), ring.zero()];
+    q[c + 1] = ring.one();
+    let rot = rotation(&ring, &q);
+    let beta = ring.gen(0);
+    let b_num: [Poly<Q::Elem>; 3] = std::array::from_fn(|i| ring.scale(&beta, &b[i]));
+    let m = Motion {
+        name: format!("translation of CBP {}", AXES[c]),
+        kind: MotionKind::Type1,
+        ring: ring.clone(),
+        quaternion: Some(q),
+        b_den: rot.n2.clone(),
+        b_num: std::array::from_fn(|i| ring.mul(&b_num[i], &rot.n2)),
+        rotation: rot,
+        scale: None,
+    };
+    let proof = motions::prove(sys, &m)?;
+    let mismatch = proof.failures().next().map(|id| (id.name.clone(), "nonzero residual".to_string(), "0".to_string()));
+    let axis = b.clone().map(|x| {
+        let s = k.sign(&x);
+        match s {
+            std::cmp::Ordering::Less => -1,
+            std::cmp::Ordering::Equal => 0,
+            std::cmp::Ordering::Greater => 1,
+        }
+    });
+    let _ = f;
+    Ok(Edge {
+        from: format!("CBP {}", AXES[c]),
+        to: to.to_string(),
+        motion: "translation",
+        axis,
+        origin: Origin::Cbp(c),
+        from_angle_deg: 0.0,
+        angle_deg: 0.0,
+        tan_half: "0".into(),
+        checked: proof.holds(),
+        continuous: true,
         mismatch,
     })
 }
@@ -288,59 +391,109 @@ pub struct Families<Q: RationalField> {
     pub type3: Vec<MotionFamily<Q>>,
     /// Type 2 from a CBP: (CBP axis, face diagonal, family).
     pub type2_cbp: Vec<(usize, [i64; 3], MotionFamily<Q>)>,
+    /// CBP candidates whose derived translation fails a constraint: name, reason.
+    pub failed: Vec<(String, String)>,
 }
 
 /// Build the families (the CBP ones only for candidates the catalog kept).
 pub fn families<Q: RationalField>(sys: &ConstraintSystem<Q>, cat: &Catalog<Q>) -> Result<Families<Q>> {
     let type1 = (0..3).map(|c| MotionFamily::type_1(sys, c)).collect::<Result<Vec<_>>>()?;
     let type2 = face_diagonals().into_iter().map(|v| MotionFamily::type_2(sys, v)).collect::<Result<Vec<_>>>()?;
-    let type3 = catalog::body_diagonals().into_iter().map(|e| MotionFamily::type_3(sys, e)).collect::<Result<Vec<_>>>()?;
+    let type3 =
+        catalog::body_diagonals().into_iter().map(|e| MotionFamily::type_3(sys, e)).collect::<Result<Vec<_>>>()?;
     let mut type2_cbp = Vec::new();
+    let mut failed = Vec::new();
     for c in 0..3 {
         for v in face_diagonals() {
             let name = format!("TV {} @CBP {}", vec_name(&v), AXES[c]);
             if cat.get(&name).is_some() {
-                type2_cbp.push((c, v, MotionFamily::from_cbp(sys, MotionKind::Type2, v, c)?));
+                match MotionFamily::from_cbp(sys, MotionKind::Type2, v, c) {
+                    Ok(fam) => type2_cbp.push((c, v, fam)),
+                    Err(Error::Unsupported { what }) => failed.push((name, what)),
+                    Err(e) => return Err(e),
+                }
             }
         }
     }
-    Ok(Families { type1, type2, type3, type2_cbp })
+    Ok(Families { type1, type2, type3, type2_cbp, failed })
 }
 
 /// The edge specifications of the paper's adjacencies (see the module
-/// documentation), with parameters by the paper's definitions.
-pub fn edge_specs<'a, Q: RationalField>(f: &Biquad<Q>, fams: &'a Families<Q>) -> Vec<EdgeSpec<'a, Q>> {
+/// documentation), with parameters by the paper's definitions;
+/// `cbp_sources` names the start pose of each CBP family (in the order of
+/// [`Families::type2_cbp`]).
+pub fn edge_specs<'a, Q: RationalField>(
+    f: &Biquad<Q>,
+    fams: &'a Families<Q>,
+    cbp_sources: &[String],
+) -> Vec<EdgeSpec<'a, Q>> {
     let k = f.k();
     let (zero, one) = (f.int(0), f.int(1));
     let bp = (one.clone(), zero.clone());
     let mut out = Vec::new();
     for (c, fam) in fams.type1.iter().enumerate() {
         let ax = AXES[c];
-        out.push(EdgeSpec { family: fam, from: "BP".into(), from_param: bp.clone(), to: format!("CBP {ax}"), param: (zero.clone(), one.clone()) });
+        out.push(EdgeSpec {
+            family: fam,
+            from: "BP".into(),
+            from_param: bp.clone(),
+            to: format!("CBP {ax}"),
+            param: (zero.clone(), one.clone()),
+        });
         for (sg, label) in [(1, "+90"), (-1, "-90")] {
             let cp = format!("CP {ax}{label}");
             let t = f.int(sg);
-            out.push(EdgeSpec { family: fam, from: "BP".into(), from_param: bp.clone(), to: cp.clone(), param: (one.clone(), t.clone()) });
-            out.push(EdgeSpec { family: fam, from: cp, from_param: (one.clone(), t.clone()), to: format!("CBP {ax}"), param: (zero.clone(), t) });
+            out.push(EdgeSpec {
+                family: fam,
+                from: "BP".into(),
+                from_param: bp.clone(),
+                to: cp.clone(),
+                param: (one.clone(), t.clone()),
+            });
+            out.push(EdgeSpec {
+                family: fam,
+                from: cp,
+                from_param: (one.clone(), t.clone()),
+                to: format!("CBP {ax}"),
+                param: (zero.clone(), t),
+            });
         }
     }
     let tv = catalog::tv_scale(f);
     for (v, fam) in face_diagonals().into_iter().zip(&fams.type2) {
         let (_, first, _) = plane_of(v);
         let t = k.mul(&tv, &f.int(v[first]));
-        out.push(EdgeSpec { family: fam, from: "BP".into(), from_param: bp.clone(), to: format!("TV {}", vec_name(&v)), param: (f.int(2), t) });
+        out.push(EdgeSpec {
+            family: fam,
+            from: "BP".into(),
+            from_param: bp.clone(),
+            to: format!("TV {}", vec_name(&v)),
+            param: (f.int(2), t),
+        });
     }
     let (third, s1) = (f.ratio(1, 3), f.int(1));
     for (e, fam) in catalog::body_diagonals().into_iter().zip(&fams.type3) {
         let tf = format!("TF {}", vec_name(&e));
-        out.push(EdgeSpec { family: fam, from: "BP".into(), from_param: bp.clone(), to: tf.clone(), param: (one.clone(), third.clone()) });
-        out.push(EdgeSpec { family: fam, from: tf, from_param: (one.clone(), third.clone()), to: format!("RBP {}", vec_name(&e)), param: (one.clone(), s1.clone()) });
+        out.push(EdgeSpec {
+            family: fam,
+            from: "BP".into(),
+            from_param: bp.clone(),
+            to: tf.clone(),
+            param: (one.clone(), third.clone()),
+        });
+        out.push(EdgeSpec {
+            family: fam,
+            from: tf,
+            from_param: (one.clone(), third.clone()),
+            to: format!("RBP {}", vec_name(&e)),
+            param: (one.clone(), s1.clone()),
+        });
     }
-    for (c, v, fam) in &fams.type2_cbp {
+    for ((c, v, fam), source) in fams.type2_cbp.iter().zip(cbp_sources) {
         let t = k.mul(&tv, &f.int(1));
         out.push(EdgeSpec {
             family: fam,
-            from: format!("CBP {}", AXES[*c]),
+            from: source.clone(),
             from_param: bp.clone(),
             to: format!("TV {} @CBP {}", vec_name(v), AXES[*c]),
             param: (f.int(2), t),
@@ -349,17 +502,60 @@ pub fn edge_specs<'a, Q: RationalField>(f: &Biquad<Q>, fams: &'a Families<Q>) ->
     out
 }
 
-/// Build and check the graph of the catalog.
-pub fn graph<Q: RationalField>(sys: &ConstraintSystem<Q>, cat: &Catalog<Q>) -> Result<(Graph, Families<Q>)> {
-    let fams = families(sys, cat)?;
-    let f = &cat.field;
-    let edges = edge_specs(f, &fams).iter().map(|s| check_edge(cat, s)).collect::<Result<Vec<_>>>()?;
-    let nodes = cat.distinct().map(|e| Node { name: e.pose.name.clone(), class: e.singular_class().name() }).collect();
-    let absent = cat.rejected.iter().map(|r| (r.name.clone(), r.reason.to_string())).collect();
-    Ok((Graph { nodes, edges, absent }, fams))
+/// The start pose (t = 0) of each CBP family: its name (the CBP itself
+/// when b(1, 0) = 0, else `CBP x +(bx,by,bz)`), vertices and translation.
+type Start<Q> = (String, [Point<Q>; 4], usize, Vec<<Q as Ring>::Elem>);
+
+fn cbp_starts<Q: RationalField>(f: &Biquad<Q>, fams: &Families<Q>) -> Result<Vec<Start<Q>>> {
+    let k = f.k();
+    let mut out = Vec::new();
+    for (c, _, fam) in &fams.type2_cbp {
+        let v0 = eval::vertices_at(f, &fam.motion, &[f.int(1), f.int(0)])?
+            .ok_or(Error::Unsupported { what: format!("{} has a pole at t = 0", fam.label()) })?;
+        let q1 = crate::mechanism::frames::vertex(crate::mechanism::frames::Frame::Q, 1);
+        let b: Vec<Elem<Q>> = (0..3).map(|i| k.sub(&v0[0][i], &f.int(if i == *c { q1[i] } else { -q1[i] }))).collect();
+        let rational: Vec<Q::Elem> = b
+            .iter()
+            .map(|x| k.as_rational(x).ok_or(Error::Unsupported { what: "an irrational CBP translation".into() }))
+            .collect::<Result<_>>()?;
+        let name = if b.iter().all(|x| k.is_zero(x)) {
+            format!("CBP {}", AXES[*c])
+        } else {
+            format!("CBP {} +({})", AXES[*c], b.iter().map(|x| f.text(x)).collect::<Vec<_>>().join(","))
+        };
+        out.push((name, v0, *c, rational));
+    }
+    Ok(out)
 }
 
-impl Graph {
+/// Build and check the graph of the catalog.
+pub fn graph<Q: RationalField>(sys: &ConstraintSystem<Q>, cat: &Catalog<Q>) -> Result<(Graph<Q>, Families<Q>)> {
+    let fams = families(sys, cat)?;
+    let f = &cat.field;
+    let starts = cbp_starts(f, &fams)?;
+    let mut extra: Vec<Extra<Q>> = Vec::new();
+    let mut edges = Vec::new();
+    let mut nodes: Vec<Node> =
+        cat.distinct().map(|e| Node { name: e.pose.name.clone(), class: e.singular_class().name() }).collect();
+    for (name, v, c, b) in &starts {
+        if cat.get(name).is_none() && !extra.iter().any(|x| &x.0 == name) {
+            extra.push((name.clone(), catalog::q_cbp(f, *c), v.clone()));
+            nodes.push(Node { name: name.clone(), class: "CBP" });
+            let bb: [Q::Elem; 3] = std::array::from_fn(|i| b[i].clone());
+            edges.push(translation_edge(sys, f, *c, &bb, name)?);
+        }
+    }
+    let sources: Vec<String> = starts.iter().map(|s| s.0.clone()).collect();
+    for s in edge_specs(f, &fams, &sources) {
+        edges.push(check_edge(cat, &extra, &s)?);
+    }
+    let mut absent: Vec<(String, String)> =
+        cat.rejected.iter().map(|r| (r.name.clone(), r.reason.to_string())).collect();
+    absent.extend(fams.failed.iter().cloned());
+    Ok((Graph { nodes, edges, absent, extra }, fams))
+}
+
+impl<Q: RationalField> Graph<Q> {
     /// The connected components of the undirected graph, each sorted by
     /// node order, listed by their first node.
     pub fn components(&self) -> Vec<Vec<String>> {
@@ -397,14 +593,17 @@ impl Graph {
 
 /// An edge's label: motion type, axis and angle (`type2 (1,1,0) 54.74`).
 pub fn edge_label(e: &Edge) -> String {
-    format!("{} {} {:.2}", kind_name(e.kind), vec_name(&e.axis), e.angle_deg)
+    if e.motion == "translation" {
+        return format!("translation {}", vec_name(&e.axis));
+    }
+    format!("{} {} {:.2}", e.motion, vec_name(&e.axis), e.angle_deg)
 }
 
 fn edge_json(e: &Edge) -> Value {
     json!({
         "from": e.from,
         "to": e.to,
-        "motion": kind_name(e.kind),
+        "motion": e.motion,
         "axis": e.axis,
         "origin": e.origin.name(),
         "from_angle_deg": round(e.from_angle_deg),

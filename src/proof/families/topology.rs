@@ -21,7 +21,7 @@ use serde_json::Value;
 
 /// The topology graph with its circles and components, as JSON (the value
 /// of `data["topology"]`), and the family-level obligations.
-pub fn topology_data(cat: &Catalog<QMal>) -> Result<(Graph, Value, Vec<Obligation>)> {
+pub fn topology_data(cat: &Catalog<QMal>) -> Result<(Graph<QMal>, Value, Vec<Obligation>)> {
     let sys = constraints::derive(QMal)?;
     let (graph, fams) = topology::graph(&sys, cat)?;
     let mut checks = Vec::new();
@@ -38,7 +38,11 @@ pub fn topology_data(cat: &Catalog<QMal>) -> Result<(Graph, Value, Vec<Obligatio
             e.checked,
         );
         if let Some((what, got, want)) = &e.mismatch {
-            o = o.with_witness(Witness { point: vec![("edge".into(), format!("{} -> {}", e.from, e.to))], what: what.clone(), value: format!("{got} (target {want})") });
+            o = o.with_witness(Witness {
+                point: vec![("edge".into(), format!("{} -> {}", e.from, e.to))],
+                what: what.clone(),
+                value: format!("{got} (target {want})"),
+            });
         }
         checks.push(o);
     }
@@ -55,16 +59,20 @@ pub fn topology_data(cat: &Catalog<QMal>) -> Result<(Graph, Value, Vec<Obligatio
         to: "TF (1,1,1)".into(),
         param: (f.int(1), s45),
     };
-    let bad = topology::check_edge(cat, &wrong)?;
+    let bad = topology::check_edge(cat, &graph.extra, &wrong)?;
     let mut neg = Obligation::new(
         "negative control: the wrong edge BP -> TF (1,1,1) by type 3 at 45 deg is rejected, with the differing vertex",
         !bad.checked && bad.mismatch.is_some(),
     );
     if let Some((what, got, want)) = &bad.mismatch {
-        neg = neg.with_witness(Witness { point: vec![("edge".into(), "BP -> TF (1,1,1) at 45 deg".into())], what: what.clone(), value: format!("{got} (target {want})") });
+        neg = neg.with_witness(Witness {
+            point: vec![("edge".into(), "BP -> TF (1,1,1) at 45 deg".into())],
+            what: what.clone(),
+            value: format!("{got} (target {want})"),
+        });
     }
     checks.push(neg);
-    let circles = full::circles(cat, &fams)?;
+    let circles = full::circles(cat, &graph.extra, &fams)?;
     let names: Vec<String> = graph.nodes.iter().map(|n| n.name.clone()).collect();
     let real = full::real_components(&names, &circles);
     let mut json = graph.to_json();
