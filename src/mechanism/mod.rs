@@ -11,6 +11,7 @@
 //! Canonical form of every result: polynomials of [`crate::poly`] in their
 //! canonical form, so that two backends print byte-identical text.
 
+pub mod actuation;
 pub mod check;
 pub mod constraints;
 pub mod frames;

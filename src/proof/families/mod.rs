@@ -2,6 +2,7 @@
 //! computation and returns its obligations. Verdicts are computed here from
 //! what the computations found (see [`super::verdict::decide`]).
 
+pub mod actuation;
 pub mod closed_forms;
 pub mod constraints;
 pub mod limit;

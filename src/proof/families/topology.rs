@@ -85,7 +85,7 @@ pub fn topology_data(cat: &Catalog<QMal>) -> Result<(Graph<QMal>, Value, Vec<Obl
 pub fn run() -> Result<FamilyOutcome> {
     let cat = catalog::catalog(QMal)?;
     let (_graph, json, checks) = topology_data(&cat)?;
-    let claims = vec![crate::proof::verdict::ClaimResult::open("C21", "actuation not yet decided")];
+    let claims = vec![super::actuation::c21()?];
     let mut out = FamilyOutcome::new("topology", claims, Vec::new());
     out.checks = checks;
     out.data.insert("topology".into(), json);
