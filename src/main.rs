@@ -72,6 +72,39 @@ enum Cmd {
     /// Exit status: 0 on success, 2 on bad input (an axis in no principal
     /// plane and on no body diagonal is bad input).
     Pose(PosesArgs),
+    /// The physical angle range from BP about an axis (Eq. (5), C18).
+    ///
+    /// Example: tetrapair limit --axis "0, 1, 2" (type I: tan(theta/2) =
+    /// sqrt(5)/4). Components are exact expressions (1, sqrt(2), 1/2) or
+    /// decimals. Exit status 2 on bad input (an axis on no family is bad input).
+    Limit(LimitArgs),
+    /// The topology graph of the singular poses: nodes, checked motion
+    /// edges, components (`--format dot` for graphviz).
+    Topology(TopologyArgs),
+}
+
+#[derive(clap::Args, Debug)]
+struct LimitArgs {
+    /// The rotation axis "AX, AY, AZ".
+    #[arg(long, allow_hyphen_values = true)]
+    axis: String,
+    /// Output format.
+    #[arg(long, value_enum, default_value_t = Format::Text)]
+    format: Format,
+}
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
+enum GraphFormat {
+    Text,
+    Json,
+    Dot,
+}
+
+#[derive(clap::Args, Debug)]
+struct TopologyArgs {
+    /// Output format.
+    #[arg(long, value_enum, default_value_t = GraphFormat::Text)]
+    format: GraphFormat,
 }
 
 #[derive(clap::Args, Debug)]
@@ -150,6 +183,8 @@ fn main() -> ExitCode {
         }
         Some(Cmd::Poses(a)) => poses(a, false),
         Some(Cmd::Pose(a)) => poses(a, true),
+        Some(Cmd::Limit(a)) => limit(a),
+        Some(Cmd::Topology(a)) => topology(a),
         Some(Cmd::Families) => {
             for f in registry::families() {
                 outln!("{:<20} {:<24} {}", f.name, f.claims.join(","), f.description);
@@ -365,4 +400,75 @@ fn poses(a: PosesArgs, single: bool) -> i32 {
         }
     }
     0
+}
+
+/// `tetrapair limit --axis`: the physical range from BP about an axis.
+fn limit(a: LimitArgs) -> i32 {
+    let json = a.format == Format::Json;
+    let fail = |msg: String| {
+        eprintln!("tetrapair limit: {msg}");
+        if json {
+            outln!("{}", serde_json::json!({ "error": msg }));
+        }
+        2
+    };
+    let ax = match list::<3>("--axis", &a.axis) {
+        Ok(v) => v,
+        Err(e) => return fail(e),
+    };
+    let sys = match tetrapair::mechanism::constraints::derive(tetrapair::field::QMal) {
+        Ok(s) => s,
+        Err(e) => return fail(e.to_string()),
+    };
+    let r = match tetrapair::mechanism::range::range(&sys, &ax) {
+        Ok(r) => r,
+        Err(e) => return fail(e.to_string()),
+    };
+    if json {
+        outln!("{}", serde_json::to_string_pretty(&r.to_json()).expect("serializable"));
+    } else {
+        outln!("family: {}; axis: ({})", r.family, r.axis.join(", "));
+        outln!("theta_max = {:.6} deg, tan(theta/2) = {}", r.theta_max_deg, r.tan_half);
+        outln!("ends at: {} ({})", r.kind, r.coincident.join(", "));
+    }
+    0
+}
+
+/// `tetrapair topology`: the graph of singular poses.
+fn topology(a: TopologyArgs) -> i32 {
+    let built = tetrapair::mechanism::poses::catalog::catalog(tetrapair::field::QMal)
+        .and_then(|c| tetrapair::proof::families::topology::topology_data(&c));
+    let (graph, value, _) = match built {
+        Ok(x) => x,
+        Err(e) => {
+            eprintln!("tetrapair topology: {e}");
+            return 2;
+        }
+    };
+    match a.format {
+        GraphFormat::Json => outln!("{}", serde_json::to_string_pretty(&value).expect("serializable")),
+        GraphFormat::Dot => outln!("{}", graph.to_dot().trim_end()),
+        GraphFormat::Text => {
+            for e in &graph.edges {
+                let mark = if e.checked { "checked" } else { "FAILED" };
+                let cont = if e.continuous { "" } else { " (passes a pole)" };
+                outln!(
+                    "{:<18} -> {:<22} {:<28} {}{}",
+                    e.from,
+                    e.to,
+                    tetrapair::mechanism::topology::edge_label(e),
+                    mark,
+                    cont
+                );
+            }
+            for (i, c) in graph.components().iter().enumerate() {
+                outln!("component {}: {} poses", i + 1, c.len());
+            }
+        }
+    }
+    if graph.all_checked() {
+        0
+    } else {
+        1
+    }
 }

@@ -22,6 +22,7 @@ pub mod paper;
 pub mod poses;
 pub mod properties;
 pub mod quadext;
+pub mod range;
 pub mod rotation;
 pub mod topology;
 pub mod translation;

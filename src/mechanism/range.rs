@@ -1,0 +1,342 @@
+//! `tetrapair limit`: the physical angle range of the motion from BP about
+//! a given axis a (claim C18, Eq. (5); Section 3). The axis fixes the
+//! family (as in [`super::poses::axis`]): on a cube axis type 1, ending at
+//! a CP at 90°; in a principal plane type I (type 2 on a face diagonal),
+//! ending on the conic 2xy + w(x + y) − w² = 0 of [`super::limit`] in the
+//! axis' quadrant — along q = (1, τ·a) with |x| = τ|aᵢ|, |y| = τ|aⱼ|:
+//! 2|aᵢaⱼ|τ² + (|aᵢ| + |aⱼ|)τ − 1 = 0, so tan(θ/2) = τ|a| with
+//! τ = (√(aᵢ² + aⱼ² + 10|aᵢaⱼ|) − |aᵢ| − |aⱼ|)/(4|aᵢaⱼ|) (Eq. (5)); on a
+//! body diagonal type 3, ending at a TF at 60°. Any other axis is an error
+//! naming the nearest family.
+//!
+//! Canonical form: tan(θ/2) as canonical text of K = Q(√m, √n) when it
+//! lies there, else an exact expression built from the components' canonical
+//! texts; θ in degrees as `f64` (display only). Where K holds the end
+//! pose, it is built exactly and its coincidences listed; just inside the
+//! end the pose is checked physical and just outside not.
+
+use super::constraints::ConstraintSystem;
+use super::limit::quadrant_limit;
+use super::poses::catalog::{type_3_b, type_i_b};
+use super::poses::field::{Biquad, Elem};
+use super::poses::{BSource, Pose, PoseClass};
+use crate::error::{Error, Result};
+use crate::field::{Field, QMal, RationalField, Ring};
+use crate::poly::{parse_with, Order, PolyRing};
+use serde_json::{json, Value};
+use std::cmp::Ordering;
+
+/// Decimal literals `12.5` rewritten as `(125/10)` (exact rationals).
+fn decimals_to_fractions(text: &str) -> String {
+    let chars: Vec<char> = text.chars().collect();
+    let mut out = String::new();
+    let mut i = 0;
+    while i < chars.len() {
+        if chars[i].is_ascii_digit() || (chars[i] == '.' && chars.get(i + 1).is_some_and(|c| c.is_ascii_digit())) {
+            let start = i;
+            while i < chars.len() && (chars[i].is_ascii_digit() || chars[i] == '.') {
+                i += 1;
+            }
+            let lit: String = chars[start..i].iter().collect();
+            match lit.split_once('.') {
+                Some((int, frac)) if !frac.contains('.') => {
+                    let digits = format!("{}{}", if int.is_empty() { "0" } else { int }, frac);
+                    out.push_str(&format!("({}/1{})", digits, "0".repeat(frac.len())));
+                }
+                _ => out.push_str(&lit),
+            }
+        } else {
+            out.push(chars[i]);
+            i += 1;
+        }
+    }
+    out
+}
+
+/// The integers n of every `sqrt(n)` in `text`.
+fn radicands(text: &str) -> Result<Vec<u64>> {
+    let mut out = Vec::new();
+    let mut rest = text;
+    let mut offset = 0;
+    while let Some(i) = rest.find("sqrt(") {
+        let after = &rest[i + 5..];
+        let at = offset + i + 6;
+        let close = after.find(')').ok_or(Error::Parse { at, expected: "`)` closing sqrt(".into() })?;
+        let n: u64 = after[..close]
+            .trim()
+            .parse()
+            .map_err(|_| Error::Parse { at, expected: "a positive integer inside sqrt(...)".into() })?;
+        out.push(n);
+        offset += i + 5 + close;
+        rest = &after[close..];
+    }
+    Ok(out)
+}
+
+/// Parse three axis components (exact expressions or decimals) into the
+/// smallest field K holding their square roots and `sqrt(n)` for each
+/// `extra` radicand n.
+pub fn parse_axis(axis: &[String; 3], extra: &[u64]) -> Result<(Biquad<QMal>, [Elem<QMal>; 3])> {
+    let mut rads = extra.to_vec();
+    for a in axis {
+        rads.extend(radicands(a)?);
+    }
+    let f = Biquad::for_radicands(QMal, &rads)?;
+    let ring = PolyRing::new(f.k().clone(), &[], Order::Grevlex)?;
+    let hook = |name: &str, arg: Option<&str>| -> Option<Result<Elem<QMal>>> {
+        if name != "sqrt" {
+            return None;
+        }
+        let n: u64 = arg?.trim().parse().ok()?;
+        Some(f.sqrt_int(n).ok_or(Error::Unsupported { what: format!("sqrt({n}) outside the field") }))
+    };
+    let mut out = Vec::new();
+    for (i, a) in axis.iter().enumerate() {
+        let text = decimals_to_fractions(a);
+        let p = parse_with(&ring, &text, &hook)
+            .map_err(|e| Error::Entry { entry: format!("axis component {}", i + 1), error: Box::new(e) })?;
+        out.push(ring.eval(&p, &[])?);
+    }
+    Ok((f, out.try_into().expect("three components")))
+}
+
+/// The physical range from BP about one axis.
+#[derive(Clone, Debug)]
+pub struct Range {
+    /// `type 1`, `type I`, `type 2` or `type 3`.
+    pub family: &'static str,
+    /// The axis components, canonical text.
+    pub axis: Vec<String>,
+    /// The largest physical angle (degrees, display).
+    pub theta_max_deg: f64,
+    /// tan(θ_max/2), exact.
+    pub tan_half: String,
+    /// What ends the range: `CP`, `TV`, `TF` or `vertex coincidence`.
+    pub kind: &'static str,
+    /// The vertex coincidences at the end (`Q2=P1`).
+    pub coincident: Vec<String>,
+    /// Whether the end pose was built exactly in K (else the coincidence
+    /// comes from the conic's divisibility, [`quadrant_limit`]).
+    pub end_pose_exact: bool,
+    /// Physical just inside the end, not physical just outside (exact, when
+    /// the end pose is in K).
+    pub inside_outside: Option<(bool, bool)>,
+}
+
+/// The integer n·d for a positive rational n/d (√(n/d) = √(nd)/d).
+fn radicand_of(r: malachite_q::Rational) -> Option<u64> {
+    let (num, den) = QMal.numer_denom(&r);
+    u64::try_from(&(num * &den).into_numerator()).ok()
+}
+
+fn abs(f: &Biquad<QMal>, x: &Elem<QMal>) -> Elem<QMal> {
+    if f.sign(x) == Ordering::Less {
+        f.k().neg(x)
+    } else {
+        x.clone()
+    }
+}
+
+/// The nearest-family error for an axis off every family (message from
+/// the rational approximations of its components).
+fn off_family(f: &Biquad<QMal>, a: &[Elem<QMal>; 3]) -> Error {
+    let approx: [malachite_q::Rational; 3] = std::array::from_fn(|i| {
+        let x = f.to_f64(&a[i]);
+        malachite_q::Rational::try_from((x * 1e9).round() / 1e9).unwrap_or_default()
+    });
+    match super::poses::axis::family_of(&approx) {
+        Err(e) => e,
+        Ok(_) => Error::Unsupported { what: "the axis is in no principal plane and on no body diagonal".into() },
+    }
+}
+
+/// Whether the pose (q, b) at a parameter is physical (and satisfies the constraints).
+fn physical_at(f: &Biquad<QMal>, sys: &ConstraintSystem<QMal>, q: [Elem<QMal>; 4], b: [Elem<QMal>; 3]) -> Result<bool> {
+    let p = Pose::new(f, "probe", PoseClass::General, "BP", q, b, BSource::ClosedForm)?;
+    let a = p.analyse(f, sys);
+    Ok(a.satisfied(|v| v.is_empty()) && a.physical())
+}
+
+/// The physical range about `axis` (three expressions). Errors: a parse
+/// error, the zero axis, or an axis on no admissible family (naming the
+/// nearest).
+pub fn range(sys: &ConstraintSystem<QMal>, axis: &[String; 3]) -> Result<Range> {
+    let (f0, a0) = parse_axis(axis, &[])?;
+    // |a|² and the discriminant of Eq. (5) in the axis' plane: when both
+    // are rational, choose K to hold their square roots too.
+    let k0 = f0.k();
+    let sq = |x: &Elem<QMal>| k0.mul(x, x);
+    let n2 = k0.add(&k0.add(&sq(&a0[0]), &sq(&a0[1])), &sq(&a0[2]));
+    let prod = (0..3).filter(|&i| !k0.is_zero(&a0[i])).fold(k0.one(), |acc, i| k0.mul(&acc, &abs(&f0, &a0[i])));
+    let sum = (0..3).fold(k0.zero(), |acc, i| k0.add(&acc, &abs(&f0, &a0[i])));
+    let disc = k0.add(&sq(&sum), &k0.mul(&f0.int(8), &prod));
+    let extra: Vec<u64> = [n2, disc].iter().filter_map(|x| radicand_of(k0.as_rational(x)?)).collect();
+    let (f, a) = parse_axis(axis, &extra).unwrap_or((f0, a0));
+    let k = f.k().clone();
+    let nz: Vec<usize> = (0..3).filter(|&i| !k.is_zero(&a[i])).collect();
+    let abs_a: Vec<Elem<QMal>> = a.iter().map(|x| abs(&f, x)).collect();
+    let texts: Vec<String> = a.iter().map(|x| f.text(x)).collect();
+    let n2 = (0..3).fold(k.zero(), |acc, i| k.add(&acc, &k.mul(&a[i], &a[i])));
+    let quat =
+        |tau: &Elem<QMal>| -> [Elem<QMal>; 4] { [k.one(), k.mul(tau, &a[0]), k.mul(tau, &a[1]), k.mul(tau, &a[2])] };
+    let norm = k.as_rational(&n2).and_then(|r| {
+        let (num, den) = QMal.numer_denom(&r);
+        let nd = u64::try_from(&(num * &den).into_numerator()).ok()?;
+        Some(k.mul(&f.sqrt_int(nd)?, &k.inv(&k.from_base(den)).ok()?))
+    });
+    match nz.len() {
+        0 => Err(Error::Unsupported { what: "the zero axis has no direction".into() }),
+        1 => {
+            // Type 1 ends at the CP, q = (1, ±e_c) (90 deg), b = 0 (claim C13).
+            let c = nz[0];
+            let mut q = [k.one(), k.zero(), k.zero(), k.zero()];
+            q[c + 1] = if f.sign(&a[c]) == Ordering::Less { f.int(-1) } else { f.int(1) };
+            let zero: [Elem<QMal>; 3] = std::array::from_fn(|_| k.zero());
+            let end = Pose::new(&f, "end", PoseClass::General, "BP", q.clone(), zero.clone(), BSource::ClosedForm)?;
+            let coincident = end.analyse(&f, sys).coincident_names();
+            let scaled = |s: (i64, i64)| {
+                let mut p = q.clone();
+                p[c + 1] = k.mul(&p[c + 1], &f.ratio(s.0, s.1));
+                p
+            };
+            let inside = physical_at(&f, sys, scaled((9, 10)), zero.clone())?;
+            let outside = physical_at(&f, sys, scaled((11, 10)), zero)?;
+            // tan(θ/2) = |q_c|/w at the CP.
+            let t = abs(&f, &q[c + 1]);
+            Ok(Range {
+                family: "type 1",
+                axis: texts,
+                theta_max_deg: 2.0 * f.to_f64(&t).atan().to_degrees(),
+                tan_half: f.text(&t),
+                kind: "CP",
+                coincident,
+                end_pose_exact: true,
+                inside_outside: Some((inside, !outside)),
+            })
+        }
+        2 => {
+            let (i, j) = (nz[0], nz[1]);
+            let (plane, ii, jj) = match (i, j) {
+                (0, 1) => ("xy", 0, 1),
+                (1, 2) => ("yz", 1, 2),
+                _ => ("zx", 2, 0),
+            };
+            let is_type2 = abs_a[ii] == abs_a[jj];
+            let (p, s) = (k.mul(&abs_a[ii], &abs_a[jj]), k.add(&abs_a[ii], &abs_a[jj]));
+            let disc = k.add(&k.mul(&s, &s), &k.mul(&f.int(8), &p));
+            let signs = (
+                if f.sign(&a[ii]) == Ordering::Less { -1 } else { 1 },
+                if f.sign(&a[jj]) == Ordering::Less { -1 } else { 1 },
+            );
+            let lim = quadrant_limit(sys, plane, signs)?;
+            let conic_coincidence: Vec<String> = lim.coincidence.iter().map(|(q, p)| format!("Q{q}=P{p}")).collect();
+            let root = k.as_rational(&disc).and_then(|d| {
+                let (num, den) = QMal.numer_denom(&d);
+                let nd = u64::try_from(&(num * &den).into_numerator()).ok()?;
+                let r = f.sqrt_int(nd)?;
+                k.div(&r, &k.from_base(den)).ok()
+            });
+            let family = if is_type2 { "type 2" } else { "type I" };
+            let kind = if is_type2 { "TV" } else { "vertex coincidence" };
+            let fl = |x: &Elem<QMal>| f.to_f64(x);
+            let tau_f = ((fl(&disc)).sqrt() - fl(&s)) / (4.0 * fl(&p));
+            let theta = 2.0 * (tau_f * fl(&n2).sqrt()).atan().to_degrees();
+            match (root, norm) {
+                (Some(r), Some(nrm)) => {
+                    let tau = k.div(&k.sub(&r, &s), &k.mul(&f.int(4), &p))?;
+                    let tan_half = f.text(&k.mul(&tau, &nrm));
+                    let q = quat(&tau);
+                    let b = type_i_b(&f, &q)?;
+                    let end = Pose::new(&f, "end", PoseClass::General, "BP", q, b, BSource::ClosedForm)?;
+                    let coincident = end.analyse(&f, sys).coincident_names();
+                    let at = |num: i64, den: i64| -> Result<bool> {
+                        let t = k.mul(&tau, &f.ratio(num, den));
+                        let q = quat(&t);
+                        let b = type_i_b(&f, &q)?;
+                        physical_at(&f, sys, q, b)
+                    };
+                    let io = (at(99, 100)?, !at(101, 100)?);
+                    Ok(Range {
+                        family,
+                        axis: texts,
+                        theta_max_deg: theta,
+                        tan_half,
+                        kind,
+                        coincident,
+                        end_pose_exact: true,
+                        inside_outside: Some(io),
+                    })
+                }
+                _ => {
+                    let t = |x: &Elem<QMal>| format!("({})", f.text(x));
+                    let tan_half = format!("sqrt{}*(sqrt{} - {})/(4*{})", t(&n2), t(&disc), t(&s), t(&p));
+                    Ok(Range {
+                        family,
+                        axis: texts,
+                        theta_max_deg: theta,
+                        tan_half,
+                        kind,
+                        coincident: conic_coincidence,
+                        end_pose_exact: false,
+                        inside_outside: None,
+                    })
+                }
+            }
+        }
+        _ if abs_a[0] == abs_a[1] && abs_a[1] == abs_a[2] => {
+            let e: [i64; 3] = std::array::from_fn(|i| if f.sign(&a[i]) == Ordering::Less { -1 } else { 1 });
+            let three = f.sqrt_int(3).ok_or(Error::Unsupported { what: "sqrt(3) outside the field".into() });
+            let f3 = if three.is_ok() { f.clone() } else { Biquad::standard(QMal)? };
+            let k3 = f3.k().clone();
+            let q_at = |s: &Elem<QMal>| {
+                [k3.one(), k3.mul(s, &f3.int(e[0])), k3.mul(s, &f3.int(e[1])), k3.mul(s, &f3.int(e[2]))]
+            };
+            let third = f3.ratio(1, 3);
+            let end = Pose::new(
+                &f3,
+                "end",
+                PoseClass::General,
+                "BP",
+                q_at(&third),
+                type_3_b(&f3, e, &third)?,
+                BSource::ClosedForm,
+            )?;
+            let coincident = end.analyse(&f3, sys).coincident_names();
+            let at = |num: i64, den: i64| -> Result<bool> {
+                let s = f3.ratio(num, den);
+                physical_at(&f3, sys, q_at(&s), type_3_b(&f3, e, &s)?)
+            };
+            let io = (at(99, 300)?, !at(101, 300)?);
+            // tan(θ/2) = √3·s at s = 1/3.
+            let t = k3.mul(&f3.sqrt_int(3).expect("sqrt(3) in Q(sqrt(2), sqrt(3))"), &third);
+            Ok(Range {
+                family: "type 3",
+                axis: texts,
+                theta_max_deg: 2.0 * f3.to_f64(&t).atan().to_degrees(),
+                tan_half: f3.text(&t),
+                kind: "TF",
+                coincident,
+                end_pose_exact: true,
+                inside_outside: Some(io),
+            })
+        }
+        _ => Err(off_family(&f, &a)),
+    }
+}
+
+impl Range {
+    /// The JSON report `{"family", "axis", "theta_max_deg", "tan_half",
+    /// "ends_at": {"kind", "coincident"}, …}`.
+    pub fn to_json(&self) -> Value {
+        json!({
+            "family": self.family,
+            "axis": self.axis,
+            "theta_max_deg": (self.theta_max_deg * 1e6).round() / 1e6,
+            "tan_half": self.tan_half,
+            "ends_at": {"kind": self.kind, "coincident": self.coincident},
+            "end_pose_exact": self.end_pose_exact,
+            "physical_just_inside": self.inside_outside.map(|x| x.0),
+            "not_physical_just_outside": self.inside_outside.map(|x| x.1),
+        })
+    }
+}
