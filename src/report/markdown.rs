@@ -94,9 +94,77 @@ pub fn render(r: &VerifyReport, errata: &[Entry], figures: &[Figure], timings: b
             cell(&format!("{} — {}", verdicts.join(", "), e.note))
         );
     }
+    if let Some(t) = r.data.get("topology") {
+        topology_section(&mut o, t);
+    }
     o.push_str("\n## Figures\n\n");
     for f in figures {
         let _ = writeln!(o, "![{}](figures/{})\n\n*{}*\n", f.name, f.name, f.caption);
     }
     o
+}
+
+/// The topology section: nodes by class, the checked edges, the components
+/// of the graph and of the complete real motions (from `data["topology"]`).
+fn topology_section(o: &mut String, t: &serde_json::Value) {
+    let arr = |k: &str| t.get(k).and_then(|v| v.as_array()).cloned().unwrap_or_default();
+    let s = |v: &serde_json::Value| v.as_str().unwrap_or("").to_string();
+    o.push_str("\n## Topology\n\n");
+    o.push_str(
+        "Nodes: the exact catalog of singular poses and the translated CBPs where the type 2 motions from a CBP \
+         start. Edges: closed-form motions, each evaluated exactly at its source and target parameters in \
+         Q(sqrt(2), sqrt(3)) and compared with both poses' labelled vertices; `continuous` is false where the \
+         translation has a pole on the way.\n\n",
+    );
+    let nodes = arr("nodes");
+    let mut classes: Vec<(String, usize)> = Vec::new();
+    for n in &nodes {
+        let c = s(&n["class"]);
+        match classes.iter_mut().find(|x| x.0 == c) {
+            Some(x) => x.1 += 1,
+            None => classes.push((c, 1)),
+        }
+    }
+    let counts: Vec<String> = classes.iter().map(|(c, n)| format!("{n} {c}")).collect();
+    let _ = writeln!(o, "{} nodes: {}.\n", nodes.len(), counts.join(", "));
+    o.push_str("| from | to | motion | axis | angle (deg) | tan(θ/2) | checked | continuous |\n|---|---|---|---|---:|---|---|---|\n");
+    for e in arr("edges") {
+        let axis: Vec<String> = e["axis"].as_array().into_iter().flatten().map(|x| x.to_string()).collect();
+        let _ = writeln!(
+            o,
+            "| {} | {} | {} | ({}) | {} | {} | {} | {} |",
+            cell(&s(&e["from"])),
+            cell(&s(&e["to"])),
+            s(&e["motion"]),
+            axis.join(","),
+            e["angle_deg"],
+            cell(&s(&e["tan_half"])),
+            e["checked"],
+            e["continuous"]
+        );
+    }
+    let comps = |k: &str| -> Vec<String> {
+        arr(k)
+            .iter()
+            .map(|c| {
+                let names: Vec<String> = c.as_array().into_iter().flatten().map(s).collect();
+                if names.len() > 6 {
+                    format!("{} poses ({}, …)", names.len(), names[..3].join(", "))
+                } else {
+                    names.join(", ")
+                }
+            })
+            .collect()
+    };
+    let _ = writeln!(o, "\nComponents of the graph: {}.\n", comps("components").join("; "));
+    let _ = writeln!(
+        o,
+        "Components of the complete real type 1, 2, 3 motions (all angles, each motion cut at the poles of its translation): {}.\n",
+        comps("real_components").join("; ")
+    );
+    let absent = arr("absent");
+    if !absent.is_empty() {
+        let names: Vec<String> = absent.iter().map(|a| s(&a["name"])).collect();
+        let _ = writeln!(o, "No motion exists for {} candidates (no translation satisfies the coplanarity conditions): {}.\n", absent.len(), cell(&names.join(", ")));
+    }
 }

@@ -9,6 +9,7 @@
 
 pub mod frames;
 pub mod manifold;
+pub mod topology;
 
 use std::fmt::Write;
 
