@@ -13,8 +13,7 @@ use std::path::{Path, PathBuf};
 
 /// Every file of the bundle, rendered in memory: (relative path, contents).
 pub fn render(r: &VerifyReport, timings: bool) -> Result<Vec<(String, String)>> {
-    let mut figures: Vec<Figure> = all_figures()?;
-    figures.extend(r.data.get("topology").and_then(super::svg::topology::topology_figure));
+    let figures: Vec<Figure> = all_figures()?;
     let errata = errata::errata(r);
     let mut files = vec![
         ("report.md".to_string(), markdown::render(r, &errata, &figures, timings)),

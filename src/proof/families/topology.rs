@@ -26,15 +26,28 @@ pub fn topology_data(cat: &Catalog<QMal>) -> Result<(Graph<QMal>, Value, Vec<Obl
     let (graph, fams) = topology::graph(&sys, cat)?;
     let mut checks = Vec::new();
     for e in &graph.edges {
-        let mut o = Obligation::new(
+        let statement = if e.motion == "translation" {
             format!(
-                "edge {} -> {} ({}): the closed-form motion at tan(theta/2) = {} has exactly the vertices of {}",
+                "edge {} -> {} ({}): {} translated by beta*b satisfies all twelve constraints identically in beta (beta = 1 is {})",
                 e.from,
                 e.to,
                 edge_label(e),
-                e.tan_half,
+                e.from,
                 e.to
-            ),
+            )
+        } else {
+            format!(
+                "edge {} -> {} ({}): the closed-form motion has exactly the vertices of {} at its start and of {} at tan(theta/2) = {}",
+                e.from,
+                e.to,
+                edge_label(e),
+                e.from,
+                e.to,
+                e.tan_half
+            )
+        };
+        let mut o = Obligation::new(
+            statement,
             e.checked,
         );
         if let Some((what, got, want)) = &e.mismatch {

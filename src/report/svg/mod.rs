@@ -131,5 +131,6 @@ pub fn points(pts: &[(f64, f64)]) -> String {
 pub fn all_figures() -> crate::error::Result<Vec<Figure>> {
     let mut v = vec![manifold::manifold()];
     v.extend(frames::frame_figures()?);
+    v.extend(topology::figure()?);
     Ok(v)
 }

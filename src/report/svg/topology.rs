@@ -28,7 +28,15 @@ const TOP: f64 = 60.0;
 const BOX_W: f64 = 120.0;
 const BOX_H: f64 = 16.0;
 
-/// The figure, or `None` when the value has no nodes (the family did not run).
+/// The topology figure, computed from the exact catalog (the same graph
+/// as the `topology` proof family's `data["topology"]`).
+pub fn figure() -> crate::error::Result<Option<Figure>> {
+    let cat = crate::mechanism::poses::catalog::catalog(crate::field::QMal)?;
+    let (_, json, _) = crate::proof::families::topology::topology_data(&cat)?;
+    Ok(topology_figure(&json))
+}
+
+/// The figure drawn from the `topology` JSON, or `None` when it has no nodes.
 pub fn topology_figure(topology: &Value) -> Option<Figure> {
     let nodes = topology.get("nodes")?.as_array()?;
     if nodes.is_empty() {
