@@ -6,6 +6,8 @@
 mod common;
 
 use proptest::prelude::*;
+use std::cmp::Ordering;
+use std::sync::OnceLock;
 use tetrapair::field::real::real_roots;
 use tetrapair::field::{QMal, QNum, RationalField, Ring};
 use tetrapair::mechanism::actuation::{actuators, edges_meet_at_bp, parameters, rate_matrix};
@@ -17,8 +19,6 @@ use tetrapair::mechanism::range::range;
 use tetrapair::mechanism::topology::{self, eval::cmp_root, full, EdgeSpec};
 use tetrapair::proof::families::topology::topology_data;
 use tetrapair::proof::Verdict;
-use std::cmp::Ordering;
-use std::sync::OnceLock;
 
 fn cat() -> &'static Catalog<QMal> {
     static C: OnceLock<Catalog<QMal>> = OnceLock::new();
@@ -47,20 +47,44 @@ fn a_wrong_angle_or_a_wrong_target_is_rejected_with_the_differing_vertex() {
     let f = &cat().field;
     let bp = (f.int(1), f.int(0));
     // Type 3 about (1,1,1) at 60 deg reaches TF (1,1,1), not TF (1,1,-1).
-    let wrong_target = EdgeSpec { family: &fams.type3[0], from: "BP".into(), from_param: bp.clone(), to: "TF (1,1,-1)".into(), param: (f.int(1), f.ratio(1, 3)) };
+    let wrong_target = EdgeSpec {
+        family: &fams.type3[0],
+        from: "BP".into(),
+        from_param: bp.clone(),
+        to: "TF (1,1,-1)".into(),
+        param: (f.int(1), f.ratio(1, 3)),
+    };
     let e = topology::check_edge(cat(), &g.extra, &wrong_target).unwrap();
     assert!(!e.checked);
     let (what, got, want) = e.mismatch.unwrap();
     assert!(what.starts_with('Q') && got != want);
     // Type 1 about x at 45 deg is no CP.
     let t45 = f.k().sub(&f.sqrt_int(2).unwrap(), &f.int(1));
-    let wrong_angle = EdgeSpec { family: &fams.type1[0], from: "BP".into(), from_param: bp.clone(), to: "CP x+90".into(), param: (f.int(1), t45) };
+    let wrong_angle = EdgeSpec {
+        family: &fams.type1[0],
+        from: "BP".into(),
+        from_param: bp.clone(),
+        to: "CP x+90".into(),
+        param: (f.int(1), t45),
+    };
     assert!(!topology::check_edge(cat(), &g.extra, &wrong_angle).unwrap().checked);
     // The right edge checks.
-    let right = EdgeSpec { family: &fams.type1[0], from: "BP".into(), from_param: bp, to: "CP x+90".into(), param: (f.int(1), f.int(1)) };
+    let right = EdgeSpec {
+        family: &fams.type1[0],
+        from: "BP".into(),
+        from_param: bp,
+        to: "CP x+90".into(),
+        param: (f.int(1), f.int(1)),
+    };
     assert!(topology::check_edge(cat(), &g.extra, &right).unwrap().checked);
     // An unknown pose is an error, not a pass.
-    let unknown = EdgeSpec { family: &fams.type1[0], from: "BP".into(), from_param: (f.int(1), f.int(0)), to: "XX".into(), param: (f.int(1), f.int(1)) };
+    let unknown = EdgeSpec {
+        family: &fams.type1[0],
+        from: "BP".into(),
+        from_param: (f.int(1), f.int(0)),
+        to: "XX".into(),
+        param: (f.int(1), f.int(1)),
+    };
     assert!(topology::check_edge(cat(), &g.extra, &unknown).is_err());
 }
 
@@ -186,9 +210,9 @@ fn edges_meet_exactly_when_they_share_a_vertex_or_are_paired() {
     let acts = actuators();
     let meets = |a: usize, b: usize| edges_meet_at_bp(&acts[a], &acts[b]);
     // Every P edge meets four other P edges (sharing a vertex), its pair's Q edge, itself.
-    for a in 0..12 {
+    for (a, act) in acts.iter().enumerate() {
         let n = (0..12).filter(|&b| b != a && meets(a, b)).count();
-        assert_eq!(n, 5, "{}", acts[a].name());
+        assert_eq!(n, 5, "{}", act.name());
     }
 }
 

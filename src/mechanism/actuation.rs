@@ -60,6 +60,9 @@ pub fn actuators() -> Vec<Actuator> {
 /// A dual number (value, first-order part) over a ring.
 type Dual<E> = (E, E);
 
+/// A parameter A/B as (numerator, denominator) of dual numbers.
+type DualRatio<E> = (Dual<E>, Dual<E>);
+
 fn dmul<R: Ring>(r: &R, a: &Dual<R::Elem>, b: &Dual<R::Elem>) -> Dual<R::Elem> {
     (r.mul(&a.0, &b.0), r.add(&r.mul(&a.1, &b.0), &r.mul(&a.0, &b.1)))
 }
@@ -86,7 +89,7 @@ fn dual_parameters<R: Ring>(
     pts: &[[R::Elem; 3]; 4],
     delta: &[[R::Elem; 3]; 4],
     den: &R::Elem,
-) -> Vec<(Dual<R::Elem>, Dual<R::Elem>)> {
+) -> Vec<DualRatio<R::Elem>> {
     let d = |p: &[R::Elem; 3], q: &[R::Elem; 3]| -> [Dual<R::Elem>; 3] {
         std::array::from_fn(|c| (p[c].clone(), q[c].clone()))
     };
@@ -173,15 +176,4 @@ pub fn edge_direction(a: &Actuator) -> [i64; 3] {
 /// Whether two integer vectors are parallel (cross product zero).
 pub fn parallel(a: [i64; 3], b: [i64; 3]) -> bool {
     a[1] * b[2] - a[2] * b[1] == 0 && a[2] * b[0] - a[0] * b[2] == 0 && a[0] * b[1] - a[1] * b[0] == 0
-}
-
-/// The points of P as ring elements scaled by `den` (for tests of λ, μ).
-pub fn scaled_vertex<R: Ring>(r: &R, frame: Frame, i: usize, den: &R::Elem) -> [R::Elem; 3] {
-    let v = vertex(frame, i);
-    std::array::from_fn(|c| r.mul(den, &r.from_i64(v[c])))
-}
-
-/// `dot3` re-exported for the proof family's rate products.
-pub fn dot<R: Ring>(r: &R, a: &[R::Elem; 3], b: &[R::Elem; 3]) -> R::Elem {
-    dot3(r, a, b)
 }

@@ -165,6 +165,11 @@ fn topology_section(o: &mut String, t: &serde_json::Value) {
     let absent = arr("absent");
     if !absent.is_empty() {
         let names: Vec<String> = absent.iter().map(|a| s(&a["name"])).collect();
-        let _ = writeln!(o, "No motion exists for {} candidates (no translation satisfies the coplanarity conditions): {}.\n", absent.len(), cell(&names.join(", ")));
+        let _ = writeln!(
+            o,
+            "No motion exists for {} candidates (no translation satisfies the coplanarity conditions): {}.\n",
+            absent.len(),
+            cell(&names.join(", "))
+        );
     }
 }

@@ -22,6 +22,9 @@ use crate::mechanism::poses::geometry::quat_mul;
 use serde_json::{json, Value};
 use std::cmp::Ordering;
 
+/// A parameter pair (w, t) of a family.
+pub type Param<Q> = (Elem<Q>, Elem<Q>);
+
 /// A catalog pose met by a full motion.
 #[derive(Clone, Debug)]
 pub struct OnCircle {
@@ -117,7 +120,7 @@ fn poses_on<Q: RationalField>(
     cat: &Catalog<Q>,
     extra: &[Extra<Q>],
     fam: &MotionFamily<Q>,
-) -> Result<Vec<(String, (Elem<Q>, Elem<Q>))>> {
+) -> Result<Vec<(String, Param<Q>)>> {
     let f = &cat.field;
     let k = f.k();
     let mut o_inv = [f.int(1), k.zero(), k.zero(), k.zero()];

@@ -403,9 +403,9 @@ pub fn families<Q: RationalField>(sys: &ConstraintSystem<Q>, cat: &Catalog<Q>) -
         catalog::body_diagonals().into_iter().map(|e| MotionFamily::type_3(sys, e)).collect::<Result<Vec<_>>>()?;
     let mut type2_cbp = Vec::new();
     let mut failed = Vec::new();
-    for c in 0..3 {
+    for (c, ax) in AXES.iter().enumerate() {
         for v in face_diagonals() {
-            let name = format!("TV {} @CBP {}", vec_name(&v), AXES[c]);
+            let name = format!("TV {} @CBP {}", vec_name(&v), ax);
             if cat.get(&name).is_some() {
                 match MotionFamily::from_cbp(sys, MotionKind::Type2, v, c) {
                     Ok(fam) => type2_cbp.push((c, v, fam)),

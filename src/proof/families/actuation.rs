@@ -95,7 +95,10 @@ fn is_rotation_about(tw: &[E; 6], omega: [i64; 3]) -> bool {
 
 /// The actuators locked identically along a motion (parameter constant as
 /// a rational function), with each parameter's (numerator, denominator).
-fn locked_along(m: &Motion<QMal>, bp_point: &[E]) -> Result<(Vec<usize>, Vec<(Poly<E>, Poly<E>)>)> {
+/// The actuator parameters along a motion, (numerator, denominator).
+type Params = Vec<(Poly<E>, Poly<E>)>;
+
+fn locked_along(m: &Motion<QMal>, bp_point: &[E]) -> Result<(Vec<usize>, Params)> {
     let r = &m.ring;
     let (pts, den) = m.moved();
     let params = parameters(r, &pts, &den);

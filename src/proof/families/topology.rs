@@ -46,10 +46,7 @@ pub fn topology_data(cat: &Catalog<QMal>) -> Result<(Graph<QMal>, Value, Vec<Obl
                 e.tan_half
             )
         };
-        let mut o = Obligation::new(
-            statement,
-            e.checked,
-        );
+        let mut o = Obligation::new(statement, e.checked);
         if let Some((what, got, want)) = &e.mismatch {
             o = o.with_witness(Witness {
                 point: vec![("edge".into(), format!("{} -> {}", e.from, e.to))],

@@ -63,7 +63,11 @@ pub fn topology_figure(topology: &Value) -> Option<Figure> {
     let at = |name: &str| pos.iter().find(|p| p.0 == name).map(|p| p.1);
     let width = 20.0 + COL_W * 8.0;
     let mut doc = Doc::new(width, height);
-    doc.text((20.0, 24.0), "Topology of the singular poses: every edge a closed-form motion checked exactly", "font-size=\"14\"");
+    doc.text(
+        (20.0, 24.0),
+        "Topology of the singular poses: every edge a closed-form motion checked exactly",
+        "font-size=\"14\"",
+    );
     doc.text(
         (20.0, 42.0),
         "label: motion, angle from the motion's origin (deg); dashed: the translation has a pole on the way",
@@ -86,7 +90,11 @@ pub fn topology_figure(topology: &Value) -> Option<Figure> {
         let mid = ((a.0 + b.0) / 2.0, (a.1 + b.1) / 2.0 - 2.0);
         let text = match e["motion"].as_str().unwrap_or("") {
             "translation" => "transl.".to_string(),
-            m => format!("{} {}", m, num(e["angle_deg"].as_f64().unwrap_or(0.0)).trim_end_matches('0').trim_end_matches('.')),
+            m => format!(
+                "{} {}",
+                m,
+                num(e["angle_deg"].as_f64().unwrap_or(0.0)).trim_end_matches('0').trim_end_matches('.')
+            ),
         };
         let _ = writeln!(
             labels,
@@ -97,7 +105,8 @@ pub fn topology_figure(topology: &Value) -> Option<Figure> {
         );
     }
     for (name, (x, y), _) in &pos {
-        let class = nodes.iter().find(|n| n["name"].as_str() == Some(name)).and_then(|n| n["class"].as_str()).unwrap_or("");
+        let class =
+            nodes.iter().find(|n| n["name"].as_str() == Some(name)).and_then(|n| n["class"].as_str()).unwrap_or("");
         let fill = match class {
             "BP" => "#fff2cc",
             "CBP" => "#dae8fc",
