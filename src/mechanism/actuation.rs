@@ -18,7 +18,7 @@
 //! then the six Q edges in the same order.
 
 use super::frames::{edge_pairs, vertex, EdgePair, Frame};
-use super::{cross3, dot3, sub3};
+use super::{cross3, sub3};
 use crate::error::Result;
 use crate::field::Ring;
 use crate::matrix::Matrix;

@@ -18,7 +18,6 @@ use crate::field::real::real_roots;
 use crate::field::{Field, RationalField, RealAlg, Ring};
 use crate::mechanism::poses::catalog::{vec_name, Catalog};
 use crate::mechanism::poses::field::{Biquad, Elem};
-use crate::mechanism::poses::geometry::quat_mul;
 use serde_json::{json, Value};
 use std::cmp::Ordering;
 
@@ -123,17 +122,24 @@ fn poses_on<Q: RationalField>(
 ) -> Result<Vec<(String, Param<Q>)>> {
     let f = &cat.field;
     let k = f.k();
-    let mut o_inv = [f.int(1), k.zero(), k.zero(), k.zero()];
-    if let Origin::Cbp(c) = fam.origin {
-        o_inv[0] = k.zero();
-        o_inv[c + 1] = f.int(-1);
-    }
+    // r = p ⊗ o⁻¹ with o⁻¹ = (0, −e_c) for a CBP: a signed permutation
+    // of p's components (the Hamilton product with a unit basis quaternion).
+    let back = |p: &[Elem<Q>; 4]| -> [Elem<Q>; 4] {
+        let [w, x, y, z] = p;
+        let n = |a: &Elem<Q>| k.neg(a);
+        match fam.origin {
+            Origin::Bp => p.clone(),
+            Origin::Cbp(0) => [x.clone(), n(w), n(z), y.clone()],
+            Origin::Cbp(1) => [y.clone(), z.clone(), n(w), n(x)],
+            Origin::Cbp(_) => [z.clone(), n(y), x.clone(), n(w)],
+        }
+    };
     let a: [Elem<Q>; 3] = fam.axis.map(|x| f.int(x));
     let n2 = f.int(fam.axis_norm2());
     let mut out = Vec::new();
     let all = cat.distinct().map(|e| (&e.pose.name, &e.pose.quaternion, &e.pose.vertices));
     for (name, quaternion, vertices) in all.chain(extra.iter().map(|x| (&x.0, &x.1, &x.2))) {
-        let r = quat_mul(k, quaternion, &o_inv);
+        let r = back(quaternion);
         let dot = (0..3).fold(k.zero(), |acc, i| k.add(&acc, &k.mul(&r[i + 1], &a[i])));
         let lambda = k.div(&dot, &n2)?;
         if (0..3).any(|i| r[i + 1] != k.mul(&lambda, &a[i])) {

@@ -129,6 +129,48 @@ impl<Q: RationalField> MotionFamily<Q> {
         }
         Ok(MotionFamily { kind, axis: a, origin: Origin::Cbp(c), motion })
     }
+    /// The same circle about −a: every polynomial with t → −t (s → −s),
+    /// so the family at (w, t) is this one at (w, −t); it satisfies the
+    /// twelve constraints identically because this one does.
+    pub fn mirror(&self) -> Result<Self> {
+        let r = &self.motion.ring;
+        let n = r.nvars();
+        let flip = |p: &Poly<Q::Elem>| -> Result<Poly<Q::Elem>> {
+            let terms = p
+                .terms()
+                .iter()
+                .map(|(m, c)| {
+                    let e = r.exps(*m);
+                    let c = if e[n - 1] % 2 == 1 { r.coeff().neg(c) } else { c.clone() };
+                    (e, c)
+                })
+                .collect();
+            r.from_terms(terms)
+        };
+        let m = &self.motion;
+        let f3 =
+            |v: &[Poly<Q::Elem>; 3]| -> Result<[Poly<Q::Elem>; 3]> { Ok([flip(&v[0])?, flip(&v[1])?, flip(&v[2])?]) };
+        let rot = crate::mechanism::rotation::Rotation {
+            m: [f3(&m.rotation.m[0])?, f3(&m.rotation.m[1])?, f3(&m.rotation.m[2])?],
+            n2: flip(&m.rotation.n2)?,
+        };
+        let quaternion = match &m.quaternion {
+            Some(q) => Some([flip(&q[0])?, flip(&q[1])?, flip(&q[2])?, flip(&q[3])?]),
+            None => None,
+        };
+        let axis = self.axis.map(|x| -x);
+        let motion = Motion {
+            name: format!("{} about {}", kind_name(self.kind), vec_name(&axis)),
+            kind: m.kind,
+            ring: r.clone(),
+            quaternion,
+            rotation: rot,
+            b_num: f3(&m.b_num)?,
+            b_den: flip(&m.b_den)?,
+            scale: None,
+        };
+        Ok(MotionFamily { kind: self.kind, axis, origin: self.origin, motion })
+    }
     /// |a|², the squared norm of the axis direction.
     pub fn axis_norm2(&self) -> i64 {
         self.axis.iter().map(|x| x * x).sum()
@@ -398,15 +440,40 @@ pub struct Families<Q: RationalField> {
 /// Build the families (the CBP ones only for candidates the catalog kept).
 pub fn families<Q: RationalField>(sys: &ConstraintSystem<Q>, cat: &Catalog<Q>) -> Result<Families<Q>> {
     let type1 = (0..3).map(|c| MotionFamily::type_1(sys, c)).collect::<Result<Vec<_>>>()?;
-    let type2 = face_diagonals().into_iter().map(|v| MotionFamily::type_2(sys, v)).collect::<Result<Vec<_>>>()?;
-    let type3 =
-        catalog::body_diagonals().into_iter().map(|e| MotionFamily::type_3(sys, e)).collect::<Result<Vec<_>>>()?;
+    // v and −v share a type 2 family from BP (its axis is normalised); a
+    // type 3 family about −e is the mirror of the one about e.
+    let mut type2: Vec<MotionFamily<Q>> = Vec::new();
+    for v in face_diagonals() {
+        let (_, first, _) = plane_of(v);
+        let axis = direction(v, first);
+        match type2.iter().find(|x| x.axis == axis) {
+            Some(done) => type2.push(done.clone()),
+            None => type2.push(MotionFamily::type_2(sys, v)?),
+        }
+    }
+    let mut type3: Vec<MotionFamily<Q>> = Vec::new();
+    for e in catalog::body_diagonals() {
+        let neg = e.map(|x| -x);
+        let fam = match type3.iter().find(|x| x.axis == neg) {
+            Some(done) => done.mirror()?,
+            None => MotionFamily::type_3(sys, e)?,
+        };
+        type3.push(fam);
+    }
     let mut type2_cbp = Vec::new();
     let mut failed = Vec::new();
     for (c, ax) in AXES.iter().enumerate() {
         for v in face_diagonals() {
             let name = format!("TV {} @CBP {}", vec_name(&v), ax);
             if cat.get(&name).is_some() {
+                let neg = v.map(|x| -x);
+                if let Some(done) =
+                    type2_cbp.iter().find(|x: &&(usize, [i64; 3], MotionFamily<Q>)| x.0 == c && x.1 == neg)
+                {
+                    let fam = done.2.mirror()?;
+                    type2_cbp.push((c, v, fam));
+                    continue;
+                }
                 match MotionFamily::from_cbp(sys, MotionKind::Type2, v, c) {
                     Ok(fam) => type2_cbp.push((c, v, fam)),
                     Err(Error::Unsupported { what }) => failed.push((name, what)),
