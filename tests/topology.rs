@@ -226,3 +226,30 @@ fn c21_is_decided_with_every_obligation_checked() {
     assert!(negatives.iter().all(|o| o.witness.is_some()));
     assert!(c.finding.contains("Definitions"));
 }
+
+/// The mirrored family (t -> -t) against the family about -a derived from
+/// scratch: the same moved vertices at sample parameters (fast vs naive).
+#[test]
+fn mirrored_families_agree_with_derived_ones() {
+    use tetrapair::mechanism::motions::MotionKind;
+    use tetrapair::mechanism::topology::{eval::vertices_at, MotionFamily};
+    let sys = constraints::derive(QMal).unwrap();
+    let f = &cat().field;
+    let pairs = [
+        (MotionFamily::type_3(&sys, [1, 1, 1]).unwrap(), MotionFamily::type_3(&sys, [-1, -1, -1]).unwrap()),
+        (
+            MotionFamily::from_cbp(&sys, MotionKind::Type2, [1, 1, 0], 0).unwrap(),
+            MotionFamily::from_cbp(&sys, MotionKind::Type2, [-1, -1, 0], 0).unwrap(),
+        ),
+    ];
+    for (fam, derived) in pairs {
+        let mirror = fam.mirror().unwrap();
+        assert_eq!(mirror.axis, derived.axis);
+        for (w, t) in [(1, 2), (2, 1), (3, -1), (1, 5)] {
+            let p = mirror.point(f, &f.int(w), &f.ratio(t, 3)).unwrap();
+            let a = vertices_at(f, &mirror.motion, &p).unwrap();
+            let b = vertices_at(f, &derived.motion, &p).unwrap();
+            assert_eq!(a, b, "{} at ({w}, {t}/3)", derived.label());
+        }
+    }
+}
