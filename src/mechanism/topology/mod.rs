@@ -372,7 +372,6 @@ pub fn check_edge<Q: RationalField>(cat: &Catalog<Q>, extra: &[Extra<Q>], spec: 
 /// twelve constraints identically; returns the edge.
 pub fn translation_edge<Q: RationalField>(
     sys: &ConstraintSystem<Q>,
-    f: &Biquad<Q>,
     c: usize,
     b: &[Q::Elem; 3],
     to: &str,
@@ -384,6 +383,8 @@ pub fn translation_edge<Q: RationalField>(
     let rot = rotation(&ring, &q);
     let beta = ring.gen(0);
     let b_num: [Poly<Q::Elem>; 3] = std::array::from_fn(|i| ring.scale(&beta, &b[i]));
+    // A pure translation has no motion type of its own; the rotation is the
+    // CBP's half-turn about a cube axis, so it is filed under type 1.
     let m = Motion {
         name: format!("translation of CBP {}", AXES[c]),
         kind: MotionKind::Type1,
@@ -404,7 +405,6 @@ pub fn translation_edge<Q: RationalField>(
             std::cmp::Ordering::Greater => 1,
         }
     });
-    let _ = f;
     Ok(Edge {
         from: format!("CBP {}", AXES[c]),
         to: to.to_string(),
@@ -609,7 +609,7 @@ pub fn graph<Q: RationalField>(sys: &ConstraintSystem<Q>, cat: &Catalog<Q>) -> R
             extra.push((name.clone(), catalog::q_cbp(f, *c), v.clone()));
             nodes.push(Node { name: name.clone(), class: "CBP" });
             let bb: [Q::Elem; 3] = std::array::from_fn(|i| b[i].clone());
-            edges.push(translation_edge(sys, f, *c, &bb, name)?);
+            edges.push(translation_edge(sys, *c, &bb, name)?);
         }
     }
     let sources: Vec<String> = starts.iter().map(|s| s.0.clone()).collect();
