@@ -11,6 +11,7 @@
 //! Canonical form of every result: polynomials of [`crate::poly`] in their
 //! canonical form, so that two backends print byte-identical text.
 
+pub mod actuation;
 pub mod check;
 pub mod constraints;
 pub mod frames;
@@ -22,7 +23,9 @@ pub mod paper;
 pub mod poses;
 pub mod properties;
 pub mod quadext;
+pub mod range;
 pub mod rotation;
+pub mod topology;
 pub mod translation;
 
 use crate::field::{RationalField, Ring};

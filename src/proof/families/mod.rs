@@ -2,12 +2,14 @@
 //! computation and returns its obligations. Verdicts are computed here from
 //! what the computations found (see [`super::verdict::decide`]).
 
+pub mod actuation;
 pub mod closed_forms;
 pub mod constraints;
 pub mod limit;
 pub mod manifold;
 pub mod mobility;
 pub mod poses;
+pub mod topology;
 
 use super::verdict::{ClaimResult, Exactness, Obligation, Verdict, Witness};
 use crate::field::RationalField;
