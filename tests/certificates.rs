@@ -7,7 +7,15 @@ mod common;
 use std::process::Command;
 use tetrapair::mechanism::manifold::certificate::{certificate_text, System};
 
+/// Whether `cmd args` runs successfully. With `TETRAPAIR_CERTIFICATES_RAN`
+/// set (by `.ci/run` for its second pass under `cargo insta test`, after
+/// the first pass ran the external systems) the external runs are skipped
+/// with a printed notice, so that the slow SymPy run happens once per CI.
 fn available(cmd: &str, args: &[&str]) -> bool {
+    if std::env::var_os("TETRAPAIR_CERTIFICATES_RAN").is_some() {
+        eprintln!("SKIP: TETRAPAIR_CERTIFICATES_RAN is set: `{cmd}` already ran the certificates in this CI run");
+        return false;
+    }
     Command::new(cmd).args(args).output().map(|o| o.status.success()).unwrap_or(false)
 }
 

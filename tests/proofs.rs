@@ -93,10 +93,21 @@ fn verify_json_has_claims_formulas_and_schema() {
 }
 
 #[test]
-fn strict_fails_while_claims_are_open() {
+fn strict_fails_exactly_when_claims_are_open() {
+    // The open count comes from the JSON report, so this test follows the
+    // verdicts instead of pinning them: `--strict` must exit 1 while any
+    // claim is open and 0 when none is (every obligation checks).
+    let (_, json, _) = run(TETRAPAIR, &["verify", "--format", "json", "--no-timings"]);
+    let v: serde_json::Value = serde_json::from_str(&json).expect("verify JSON");
+    let open = v["claims"].as_array().expect("claims").iter().filter(|c| c["verdict"] == "open").count();
     let (code, out, _) = run(TETRAPAIR, &["verify", "--strict", "--quiet", "--no-timings"]);
-    assert_eq!(code, 1, "{out}");
-    assert!(out.contains("claims still open"));
+    if open > 0 {
+        assert_eq!(code, 1, "{out}");
+        assert!(out.contains("claims still open"), "{out}");
+    } else {
+        assert_eq!(code, 0, "{out}");
+        assert!(!out.contains("claims still open"), "{out}");
+    }
 }
 
 #[test]
