@@ -238,7 +238,7 @@ rows = []
 for (r, s, tt, u) in pairs:
     # n2 * Q' = M Q + n2 b; lines PrPs and Q'tQ'u coplanar.
     Pr, Ps = P[r - 1], P[s - 1]
-    d = expand(Matrix.hstack(n2 * (Ps - Pr), M * Q[tt - 1] + n2 * B - n2 * Pr, M * Q[u - 1] + n2 * B - n2 * Pr).det())
+    d = expand(Matrix.hstack(n2 * (Ps - Pr), M * Q[tt - 1] + n2 * B - n2 * Pr, M * Q[u - 1] + n2 * B - n2 * Pr).det(method='berkowitz'))
     rows.append([expand(d.diff(v)) for v in (b1, b2, b3)] + [expand(-d.subs({b1: 0, b2: 0, b3: 0}))])
 for i, (mine, tool) in enumerate(zip(rows, TOOL_ROWS)):
     # Proportional by a nonzero factor free of b: all 2x2 cross products vanish.
@@ -250,7 +250,7 @@ A = AC[:, :3]
 # 2. The minors, their factorisations (irreducible factors) and the gcd.
 minors = []
 for (rs, content, fs) in TOOL_MINORS:
-    m = expand(AC.extract([i - 1 for i in rs], [0, 1, 2, 3]).det())
+    m = expand(AC.extract([i - 1 for i in rs], [0, 1, 2, 3]).det(method='berkowitz'))
     minors.append(m)
     prod = content
     for f, e in fs:
@@ -265,7 +265,7 @@ def minor_ideal(m, k):
     out = []
     for rs in itertools.combinations(range(m.rows), k):
         for cs in itertools.combinations(range(m.cols), k):
-            v = expand(m.extract(list(rs), list(cs)).det())
+            v = expand(m.extract(list(rs), list(cs)).det(method='berkowitz'))
             if v != 0:
                 out.append(v)
     return out if k > 0 else [S(1)]
