@@ -25,7 +25,7 @@ use crate::mechanism::motions;
 use crate::poly::groebner::decompose::contains_all;
 use crate::poly::groebner::Options;
 use crate::proof::family::FamilyOutcome;
-use crate::proof::verdict::{Obligation, Verdict, Witness};
+use crate::proof::verdict::{decide, Obligation, Witness};
 use malachite_q::Rational;
 use std::time::Instant;
 
@@ -260,13 +260,12 @@ pub fn run() -> Result<FamilyOutcome> {
         )
         .with_witness(q_witness(&plane_pt, "rank A, rank [A|c] of the flipped system", format!("{ba}, {bac}"))),
     );
-    let verdict = if !outside.is_empty() {
-        Verdict::Refuted
-    } else if holes_without.is_empty() && extra.is_empty() && present == claimed.len() {
-        Verdict::Proved
-    } else {
-        Verdict::Corrected
-    };
+    // The claim as printed: every claimed family is a component, nothing
+    // else is admissible, no claimed rotation lacks a translation. The
+    // correction (the computed component list) holds when no admissible
+    // rotation lies outside the principal planes and body diagonals.
+    let printed_holds = outside.is_empty() && holes_without.is_empty() && extra.is_empty() && present == claimed.len();
+    let verdict = decide(Some(printed_holds), outside.is_empty());
     let finding = format!(
         "Line model (six coplanarity conditions, b from A(q)·B = c(q)). The 15 4×4 minors of [A|c] have gcd {}; the rank-stratified decomposition gives {} admissible components with real rotations: {}. Every admissible rotation has its axis in a principal plane or along a body diagonal (no component outside: {}). Correction: {} claimed rotations admit no translation ({}); and {} component(s) of {{(R, b)}} are not closed-form families: {}.",
         fm.gcd_factors.to_text(r),
