@@ -3,6 +3,8 @@
 //! panics with the operands printed when a law fails.
 #![allow(dead_code)]
 
+pub mod gcd_cases;
 pub mod laws;
+#[macro_use]
 pub mod snap;
 pub mod strategies;

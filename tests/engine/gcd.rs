@@ -9,8 +9,7 @@ use proptest::prelude::*;
 use tetrapair::field::{QMal, QNum, RationalField, Ring};
 use tetrapair::poly::gcd::{content_in, gcd, gcd_cofactors, gcd_list, gcd_prs, lcm, primitive_part_in};
 
-#[path = "common/gcd_cases.rs"]
-mod gcd_cases;
+use crate::common::gcd_cases;
 use tetrapair::poly::{parse, parse_ratfun, Order, Poly, PolyRing, RatFuncField};
 
 const VARS: [&str; 4] = ["w", "x", "y", "z"];

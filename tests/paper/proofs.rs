@@ -1,8 +1,6 @@
 //! The proof binaries and `tetrapair verify`, run as a user runs them:
 //! exit codes, the verdict table and the derived formulas (snapshots).
 
-mod common;
-
 use std::process::Command;
 
 fn run(bin: &str, args: &[&str]) -> (i32, String, String) {

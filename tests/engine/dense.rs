@@ -1,8 +1,6 @@
 //! Dense univariate polynomials and real roots: known answers, laws
 //! (proptest), and malachite-vs-num agreement.
 
-mod common;
-
 use proptest::prelude::*;
 use std::cmp::Ordering;
 use tetrapair::field::real::{real_roots, RealAlg};

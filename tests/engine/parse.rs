@@ -2,8 +2,6 @@
 //! the round trip `parse(to_text(p)) == p` as a law, robustness on
 //! arbitrary input, and agreement of the two rational backends.
 
-mod common;
-
 use proptest::prelude::*;
 use tetrapair::error::Error;
 use tetrapair::field::{Field, QMal, QNum, RationalField, Ring};
@@ -261,8 +259,8 @@ fn nested_coefficients_print_unambiguously() {
 /// occasionally long ones.
 fn arb_terms() -> impl Strategy<Value = Vec<(Vec<u32>, String)>> {
     let coeff = prop_oneof![
-        common::strategies::small_ratio().prop_map(|(n, d)| format!("{n}/{d}")),
-        common::strategies::big_int_text(60),
+        crate::common::strategies::small_ratio().prop_map(|(n, d)| format!("{n}/{d}")),
+        crate::common::strategies::big_int_text(60),
     ];
     proptest::collection::vec((proptest::collection::vec(0u32..6, 3), coeff), 0..8)
 }

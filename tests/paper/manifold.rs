@@ -4,8 +4,6 @@
 //! certified factorer vs the elementary one), negative controls, the proof
 //! binary and the JSON plumbing of `verify`.
 
-mod common;
-
 use proptest::prelude::*;
 use tetrapair::field::{QMal, QNum, RationalField, Ring};
 use tetrapair::mechanism::constraints;

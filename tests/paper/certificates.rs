@@ -2,8 +2,6 @@
 //! run where their system is installed (`python3 -c "import sympy"`,
 //! `Singular`), and otherwise a visible `SKIP:` notice is printed.
 
-mod common;
-
 use std::process::Command;
 use tetrapair::mechanism::manifold::certificate::{certificate_text, System};
 

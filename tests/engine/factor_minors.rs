@@ -54,7 +54,7 @@ fn sympy_factors(line: &str) -> Vec<(String, u32)> {
 #[test]
 fn minors_factor_as_sympy_says() {
     let (ring, ms) = engine_minors();
-    let data = include_str!("../data/factor/minors_sympy.txt");
+    let data = include_str!("../../data/factor/minors_sympy.txt");
     let lines: Vec<&str> = data.lines().filter(|l| !l.starts_with('#') && !l.trim().is_empty()).collect();
     assert_eq!(lines.len(), 15);
     assert_eq!(ms.len(), 15);

@@ -2,9 +2,7 @@
 //! fast versus naive, malachite versus num, and the edges of the `i128`
 //! fast path.
 
-mod common;
-
-use common::laws::ring_axioms;
+use crate::common::laws::ring_axioms;
 use proptest::prelude::*;
 use tetrapair::field::{Field, QMal, QNum, Ring};
 use tetrapair::poly::mul::mul_naive;

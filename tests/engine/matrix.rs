@@ -2,9 +2,7 @@
 //! and PolyRing<QMal>, typed errors, and differential checks (malachite vs
 //! num; Bareiss vs Gauss vs cofactor; fraction-free rank vs minors).
 
-mod common;
-
-use common::strategies::small_ratio;
+use crate::common::strategies::small_ratio;
 use proptest::prelude::*;
 use tetrapair::field::{Field, QMal, QNum, RationalField, Ring};
 use tetrapair::matrix::{

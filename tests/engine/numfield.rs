@@ -3,10 +3,8 @@
 //! answers; exact signs against f64; errors; malachite-vs-num agreement;
 //! polynomials over Q(√2).
 
-mod common;
-
-use common::laws::field_axioms;
-use common::strategies::{edge_ratios, small_ratio};
+use crate::common::laws::field_axioms;
+use crate::common::strategies::{edge_ratios, small_ratio};
 use proptest::prelude::*;
 use std::cmp::Ordering;
 use tetrapair::error::NumberFieldProblem;

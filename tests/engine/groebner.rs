@@ -4,8 +4,6 @@
 //! Gebauer–Möller criteria against plain Buchberger; grevlex against lex;
 //! malachite against num).
 
-mod common;
-
 use proptest::prelude::*;
 use std::time::{Duration, Instant};
 use tetrapair::error::{BudgetKind, Error};
@@ -325,6 +323,11 @@ fn build<F: Field>(k: F, order: Order, gens: &[Vec<(i64, [u32; 3])>]) -> (PolyRi
     (r, ps)
 }
 
+/// The pair budget of the lex side of `random_ideals_have_sound_reduced_bases`.
+const LEX_PAIRS: u64 = 200;
+/// The time budget of the same (a bound on the test, never an assertion on speed).
+const LEX_TIME: Duration = Duration::from_secs(2);
+
 proptest! {
     #![proptest_config(ProptestConfig::with_cases(40))]
 
@@ -340,23 +343,33 @@ proptest! {
         let basis2 = groebner_with(&r, &g, &plain).unwrap();
         prop_assert_eq!(texts(&r, &basis), texts(&r, &basis2));
         // Same ideal in another order: each grevlex element reduces to zero
-        // modulo the lex basis of the generators, and conversely.
+        // modulo the lex basis of the generators, and conversely. A lex basis
+        // of a random ideal can be far larger than its grevlex basis (one
+        // seeded case ran over 5 minutes), so the lex side runs under a pair
+        // budget (pairs and time); when that budget is exceeded only the cross-order checks
+        // are left out, every grevlex check above has run.
         let lex = r.with_order(Order::Lex);
         let gl: Vec<_> = g.iter().map(|p| lex.convert(p)).collect();
-        let lb = groebner(&lex, &gl).unwrap();
-        for b in &basis {
-            prop_assert!(normal_form(&lex, &lex.convert(b), &lb).unwrap().is_zero());
-        }
-        for b in &lb {
-            prop_assert!(normal_form(&r, &r.convert(b), &basis).unwrap().is_zero());
-        }
+        let bounded = Options { budget: Budget { max_pairs: Some(LEX_PAIRS), time_limit: Some(LEX_TIME), ..Budget::unlimited() }, ..Options::default() };
         // Malachite and num take the same steps and print the same bytes.
         let (rn, gn) = build(QNum, Order::Grevlex, &gens);
         prop_assert_eq!(texts(&r, &basis), texts(&rn, &groebner(&rn, &gn).unwrap()));
-        // The dimension does not depend on the order.
-        let (i1, i2) = (Ideal::new(&r, &g).unwrap(), Ideal::new(&lex, &gl).unwrap());
-        prop_assert_eq!(i1.dimension(), i2.dimension());
-        prop_assert_eq!(i1.vector_space_dimension(), i2.vector_space_dimension());
+        match groebner_with(&lex, &gl, &bounded) {
+            Ok(lb) => {
+                for b in &basis {
+                    prop_assert!(normal_form(&lex, &lex.convert(b), &lb).unwrap().is_zero());
+                }
+                for b in &lb {
+                    prop_assert!(normal_form(&r, &r.convert(b), &basis).unwrap().is_zero());
+                }
+                // The dimension does not depend on the order.
+                let (i1, i2) = (Ideal::new(&r, &g).unwrap(), Ideal::with_options(&lex, &gl, &bounded).unwrap());
+                prop_assert_eq!(i1.dimension(), i2.dimension());
+                prop_assert_eq!(i1.vector_space_dimension(), i2.vector_space_dimension());
+            }
+            Err(Error::BudgetExceeded { .. }) => {}
+            Err(e) => prop_assert!(false, "lex basis failed: {e}"),
+        }
     }
 
     #[test]

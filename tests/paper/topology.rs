@@ -3,8 +3,6 @@
 //! physical range about an axis, and the actuator parameters of claim C21
 //! (known answers, a law, and malachite against num).
 
-mod common;
-
 use proptest::prelude::*;
 use std::cmp::Ordering;
 use std::sync::OnceLock;

@@ -3,8 +3,6 @@
 //! HTML page (no network URL), the errata table covering every equation,
 //! and the `report` CLI.
 
-mod common;
-
 use std::sync::OnceLock;
 use tetrapair::proof::{registry, verify, Verdict, VerifyReport};
 use tetrapair::report::{bundle, errata, mathml, svg};

@@ -3,8 +3,6 @@
 //! controls, laws (type I poses, quaternion products, the field Q(√2, √3))
 //! and malachite/num agreement.
 
-mod common;
-
 use proptest::prelude::*;
 use std::process::Command;
 use tetrapair::error::Error;
@@ -186,7 +184,7 @@ proptest! {
     #[test]
     fn biquad_field_axioms(a in coords(), b in coords(), c in coords()) {
         let f = field();
-        common::laws::field_axioms(f.k(), &elem(&f, a), &elem(&f, b), &elem(&f, c));
+        crate::common::laws::field_axioms(f.k(), &elem(&f, a), &elem(&f, b), &elem(&f, c));
     }
 
     /// Chen's type I closed form gives a pose for any rational (w, x, y) with w ≠ 0,

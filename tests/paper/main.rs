@@ -1,0 +1,18 @@
+//! Paper tests: the mechanism, the proof families, the claims, the reports and the certificates.
+//!
+//! One test crate (one link of the library) with a module per area; shared
+//! support lives in `tests/common`.
+
+#[macro_use]
+#[path = "../common/mod.rs"]
+mod common;
+
+mod browser;
+mod certificates;
+mod claims;
+mod manifold;
+mod mechanism;
+mod poses;
+mod proofs;
+mod report;
+mod topology;
