@@ -128,6 +128,14 @@ pub enum Error {
         /// Which identity fails.
         what: String,
     },
+    /// Two proof families (or one family twice) produced the same key of
+    /// structured data ([`crate::proof::FamilyData`]); keys are unique, a
+    /// second value never overwrites the first.
+    #[error("duplicate data key `{key}`: structured data keys must be unique across proof families")]
+    DuplicateData {
+        /// The key produced twice (`components`, `sampling`, `topology`).
+        key: &'static str,
+    },
     /// A nonzero polynomial for which the witness search found no point
     /// (all sampled points were zeros of a denominator).
     #[error("no witness point found among the sampled parameter values")]

@@ -509,8 +509,8 @@ fn topology(a: TopologyArgs) -> i32 {
             for (i, c) in graph.components().iter().enumerate() {
                 outln!("component {}: {} poses", i + 1, c.len());
             }
-            for (i, c) in value["real_components"].as_array().into_iter().flatten().enumerate() {
-                let names: Vec<&str> = c.as_array().into_iter().flatten().filter_map(|n| n.as_str()).collect();
+            for (i, c) in value.real_components.iter().enumerate() {
+                let names: Vec<&str> = c.iter().map(String::as_str).collect();
                 let shown = if names.len() > 4 { format!("{} poses", names.len()) } else { names.join(", ") };
                 outln!("real component {} (complete real motions, poles removed): {}", i + 1, shown);
             }

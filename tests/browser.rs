@@ -88,7 +88,7 @@ fn report_html_renders_offline_in_chromium() {
         eprintln!("skipped: chromium not installed");
         return;
     }
-    let report = verify(&registry::families(), &mut |_| {});
+    let report = verify(&registry::families(), &mut |_| {}).unwrap();
     let dir = tmp("bundle");
     bundle::write(&report, &dir, false).unwrap();
     let page = dir.join("report.html");

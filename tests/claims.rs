@@ -28,9 +28,9 @@ fn unknown_claim_is_a_typed_error() {
 
 #[test]
 fn an_empty_run_lists_every_claim_open() {
-    let r = VerifyReport::assemble(&[]);
+    let r = VerifyReport::assemble(&[]).expect("no outcomes, no duplicate key");
     assert_eq!(r.claims.len(), 21);
-    assert!(r.claims.iter().all(|c| c.verdict == Verdict::Open));
+    assert!(r.claims.iter().all(|c| c.verdict() == Verdict::Open));
     assert_eq!(r.exit_code(false), 0);
     assert_eq!(r.exit_code(true), 1, "--strict fails while claims are open");
 }

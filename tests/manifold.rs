@@ -132,7 +132,7 @@ fn verify_json_has_components_and_sampling_at_top_level() {
     let fam = registry::family("rotational-manifold").unwrap();
     let outcome = run_family(&fam);
     assert!(outcome.all_checked());
-    let report = VerifyReport::assemble(&[outcome]);
+    let report = VerifyReport::assemble(&[outcome]).unwrap();
     let v = serde_json::to_value(&report).unwrap();
     assert!(v["components"].is_array());
     assert_eq!(v["sampling"]["tried"], 10_000);

@@ -11,7 +11,7 @@ use tetrapair::report::{bundle, errata, mathml, svg};
 
 fn report() -> &'static VerifyReport {
     static R: OnceLock<VerifyReport> = OnceLock::new();
-    R.get_or_init(|| verify(&registry::families(), &mut |_| {}))
+    R.get_or_init(|| verify(&registry::families(), &mut |_| {}).unwrap())
 }
 
 fn file<'a>(files: &'a [(String, String)], name: &str) -> &'a str {
@@ -175,7 +175,7 @@ fn errata_cover_every_equation_and_say_when_open() {
     }
     for row in &e {
         for (c, v) in row.claims.iter().zip(&row.verdicts) {
-            let verdict = report().claims.iter().find(|x| &x.id == c).unwrap().verdict;
+            let verdict = report().claims.iter().find(|x| x.id() == c.as_str()).unwrap().verdict();
             assert_eq!(*v, verdict);
             if *v == Verdict::Open {
                 assert!(row.note.contains(&format!("{c} is open")), "{row:?}");

@@ -113,10 +113,11 @@ fn complete_motions_type_3_breaks_at_90_degrees_and_rbp_is_cut_off() {
 
 #[test]
 fn the_family_data_and_checks() {
-    let (_, json, checks) = topology_data(cat()).unwrap();
-    assert!(checks.iter().all(|o| o.checked));
+    let (_, data, checks) = topology_data(cat()).unwrap();
+    let json = serde_json::to_value(&data).unwrap();
+    assert!(checks.iter().all(|o| o.checked()));
     let neg = checks.last().unwrap();
-    assert!(neg.statement.starts_with("negative control") && neg.witness.is_some());
+    assert!(neg.statement().starts_with("negative control") && neg.witness().is_some());
     for key in ["nodes", "edges", "components", "circles", "real_components", "absent"] {
         assert!(json.get(key).is_some(), "{key}");
     }
@@ -218,13 +219,13 @@ fn edges_meet_exactly_when_they_share_a_vertex_or_are_paired() {
 
 #[test]
 fn c21_is_decided_with_every_obligation_checked() {
-    let c = tetrapair::proof::families::actuation::c21().unwrap();
-    assert_eq!(c.verdict, Verdict::Proved);
+    let c = tetrapair::proof::families::actuation::c21(&tetrapair::proof::families::actuation::Input::paper()).unwrap();
+    assert_eq!(c.verdict(), Verdict::Proved);
     assert!(c.all_checked());
-    let negatives: Vec<_> = c.obligations.iter().filter(|o| o.statement.contains("negative control")).collect();
+    let negatives: Vec<_> = c.obligations().iter().filter(|o| o.statement().contains("negative control")).collect();
     assert!(negatives.len() >= 3);
-    assert!(negatives.iter().all(|o| o.witness.is_some()));
-    assert!(c.finding.contains("Definitions"));
+    assert!(negatives.iter().all(|o| o.witness().is_some()));
+    assert!(c.finding().contains("Definitions"));
 }
 
 /// The mirrored family (t -> -t) against the family about -a derived from

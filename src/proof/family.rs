@@ -5,12 +5,16 @@
 //! **Invariant:** the report lists every claim of `data/CLAIMS.md`, once; a
 //! claim no family decides appears as `open` with the reason "not yet
 //! implemented".
+//!
+//! **Invariant:** every key of the structured data ([`FamilyData`]) comes
+//! from one family; a second producer is
+//! [`Error::DuplicateData`](crate::error::Error::DuplicateData).
 
 use super::claims::all_claims;
+use super::data::FamilyData;
 use super::verdict::{ClaimResult, Obligation, Verdict};
 use crate::error::Result;
 use serde::Serialize;
-use std::collections::BTreeMap;
 use std::time::Instant;
 
 /// A derived formula, in canonical text and LaTeX.
@@ -39,10 +43,11 @@ pub struct FamilyOutcome {
     /// example the exact check of each edge of the topology graph). They
     /// count like claim obligations: one that fails fails the family.
     pub checks: Vec<Obligation>,
-    /// Structured results other than verdicts, by key (`"components"`,
-    /// `"sampling"`, `"topology"`, …); `verify --format json` copies each
-    /// key to its top level. Keys must be unique across families.
-    pub data: BTreeMap<String, serde_json::Value>,
+    /// Structured results other than verdicts (components, sampling,
+    /// topology); `verify --format json` writes each present field as a
+    /// top-level key. Keys are unique across families (see
+    /// [`FamilyData::merge`]).
+    pub data: FamilyData,
 }
 
 impl FamilyOutcome {
@@ -55,20 +60,18 @@ impl FamilyOutcome {
             formulas,
             seconds: 0.0,
             checks: Vec::new(),
-            data: BTreeMap::new(),
+            data: FamilyData::default(),
         }
     }
     /// Whether every obligation of every claim, and every family-level
     /// check, checked.
     pub fn all_checked(&self) -> bool {
-        self.claims.iter().all(|c| c.all_checked()) && self.checks.iter().all(|o| o.checked)
+        self.claims.iter().all(|c| c.all_checked()) && self.checks.iter().all(|o| o.checked())
     }
     /// Number of obligations (claims' and family-level) and number that
-    /// failed.
+    /// failed. Facts are not obligations and are not counted.
     pub fn obligation_counts(&self) -> (usize, usize) {
-        let all = self.claims.iter().map(|c| c.obligations.len()).sum::<usize>() + self.checks.len();
-        let failed = self.claims.iter().flat_map(|c| &c.obligations).chain(&self.checks).filter(|o| !o.checked).count();
-        (all, failed)
+        counts(&self.claims, &self.checks)
     }
 }
 
@@ -91,28 +94,37 @@ pub fn run_family(f: &Family) -> FamilyOutcome {
     let start = Instant::now();
     let outcome = (f.run)();
     let seconds = start.elapsed().as_secs_f64();
+    let completed = outcome.is_ok();
     match outcome {
         Ok(mut o) => {
             o.seconds = seconds;
             o
         }
-        Err(e) => FamilyOutcome {
-            family: f.name.to_string(),
-            claims: f
-                .claims
-                .iter()
-                .map(|id| {
-                    let mut c = ClaimResult::open(id, format!("the computation failed: {e}"));
-                    c.obligations.push(Obligation::new(format!("family `{}` runs to completion", f.name), false));
-                    c
-                })
-                .collect(),
-            formulas: Vec::new(),
-            seconds,
-            checks: Vec::new(),
-            data: BTreeMap::new(),
-        },
+        Err(e) => {
+            let ran = Obligation::check(format!("family `{}` runs to completion ({e})", f.name), completed);
+            FamilyOutcome {
+                family: f.name.to_string(),
+                claims: f
+                    .claims
+                    .iter()
+                    .map(|id| {
+                        ClaimResult::open(id, format!("the computation failed: {e}")).with_obligations([ran.clone()])
+                    })
+                    .collect(),
+                formulas: Vec::new(),
+                seconds,
+                checks: Vec::new(),
+                data: FamilyData::default(),
+            }
+        }
     }
+}
+
+/// Number of obligations of `claims` and `checks`, and number that failed.
+fn counts(claims: &[ClaimResult], checks: &[Obligation]) -> (usize, usize) {
+    let all = claims.iter().map(|c| c.obligations().len()).sum::<usize>() + checks.len();
+    let failed = claims.iter().flat_map(|c| c.obligations()).chain(checks).filter(|o| !o.checked()).count();
+    (all, failed)
 }
 
 /// Timing of one family in a report.
@@ -143,22 +155,28 @@ pub struct VerifyReport {
     /// Structured results of the families (see [`FamilyOutcome::data`]),
     /// serialized as top-level keys.
     #[serde(flatten)]
-    pub data: BTreeMap<String, serde_json::Value>,
+    pub data: FamilyData,
 }
 
 impl VerifyReport {
     /// Assemble a report from family outcomes: every claim of CLAIMS.md
-    /// appears once; undecided ones are `open`.
-    pub fn assemble(outcomes: &[FamilyOutcome]) -> Self {
+    /// appears once; undecided ones are `open`. Two families producing the
+    /// same data key is
+    /// [`Error::DuplicateData`](crate::error::Error::DuplicateData).
+    pub fn assemble(outcomes: &[FamilyOutcome]) -> Result<Self> {
         let mut claims = Vec::new();
         for c in all_claims() {
-            let found = outcomes.iter().flat_map(|o| &o.claims).find(|r| r.id == c.id);
+            let found = outcomes.iter().flat_map(|o| &o.claims).find(|r| r.id() == c.id);
             claims.push(match found {
                 Some(r) => r.clone(),
                 None => ClaimResult::open(&c.id, "not yet implemented"),
             });
         }
-        VerifyReport {
+        let mut data = FamilyData::default();
+        for o in outcomes {
+            data.merge(o.data.clone())?;
+        }
+        Ok(VerifyReport {
             claims,
             formulas: outcomes.iter().flat_map(|o| o.formulas.clone()).collect(),
             families: outcomes
@@ -169,24 +187,22 @@ impl VerifyReport {
                 })
                 .collect(),
             checks: outcomes.iter().flat_map(|o| o.checks.clone()).collect(),
-            data: outcomes.iter().flat_map(|o| o.data.clone()).collect(),
-        }
+            data,
+        })
     }
     /// Whether every obligation of every claim, and every family-level
     /// check, checked.
     pub fn all_checked(&self) -> bool {
-        self.claims.iter().all(|c| c.all_checked()) && self.checks.iter().all(|o| o.checked)
+        self.claims.iter().all(|c| c.all_checked()) && self.checks.iter().all(|o| o.checked())
     }
     /// Number of obligations (claims' and family-level checks) and number
-    /// that failed.
+    /// that failed. Facts are not obligations and are not counted.
     pub fn obligation_totals(&self) -> (usize, usize) {
-        let all = self.claims.iter().map(|c| c.obligations.len()).sum::<usize>() + self.checks.len();
-        let failed = self.claims.iter().flat_map(|c| &c.obligations).chain(&self.checks).filter(|o| !o.checked).count();
-        (all, failed)
+        counts(&self.claims, &self.checks)
     }
     /// Number of claims still `open`.
     pub fn open_count(&self) -> usize {
-        self.claims.iter().filter(|c| c.verdict == Verdict::Open).count()
+        self.claims.iter().filter(|c| c.verdict() == Verdict::Open).count()
     }
     /// The process exit status: 0 when every obligation checked (and, with
     /// `strict`, no claim is open), 1 otherwise.
@@ -199,8 +215,10 @@ impl VerifyReport {
     }
 }
 
-/// Run the given families in order, calling `progress` after each.
-pub fn verify(families: &[Family], progress: &mut dyn FnMut(&FamilyOutcome)) -> VerifyReport {
+/// Run the given families in order, calling `progress` after each; an
+/// `Err` only when two families produce the same data key
+/// ([`Error::DuplicateData`](crate::error::Error::DuplicateData)).
+pub fn verify(families: &[Family], progress: &mut dyn FnMut(&FamilyOutcome)) -> Result<VerifyReport> {
     let mut outcomes = Vec::new();
     for f in families {
         let o = run_family(f);

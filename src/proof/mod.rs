@@ -2,11 +2,13 @@
 //! families and the driver that runs them.
 
 pub mod claims;
+pub mod data;
 pub mod families;
 pub mod family;
 pub mod registry;
 pub mod verdict;
 
 pub use claims::{all_claims, claim, Claim};
+pub use data::{FamilyData, TopologyData};
 pub use family::{run_family, verify, Family, FamilyOutcome, Formula, VerifyReport};
-pub use verdict::{decide, ClaimResult, Exactness, Obligation, Verdict, Witness};
+pub use verdict::{decide, ClaimResult, Decision, Exactness, Fact, Obligation, Reading, Verdict, Witness};

@@ -5,9 +5,15 @@
 //! each comparison — are what must check: a run succeeds when every
 //! obligation checked, whatever the verdicts say about the paper.
 //!
+//! What is *checked* is kept apart from what is *reported*: an
+//! [`Obligation`] holds a predicate computed at run time and counts in
+//! "N obligations, M failed"; a [`Fact`] (a count, a description) is shown
+//! in the reports but never counted as checked.
+//!
 //! **Invariant:** a verdict other than `open` is only ever produced by
-//! [`decide`] (or by a proof family's own computation) from obligations that
-//! checked; it is never written down by hand.
+//! [`decide`], from predicates computed at run time; [`ClaimResult`],
+//! [`Obligation`] and [`Decision`] keep private fields, so no proof family
+//! can write a verdict, or a check that cannot fail, by hand.
 
 use serde::Serialize;
 use std::fmt;
@@ -72,53 +78,186 @@ pub struct Witness {
 }
 
 /// One thing the toolkit must establish for a verdict: an identity, a
-/// witness, a comparison.
+/// witness, a comparison. Its outcome is a predicate computed at run time;
+/// counts and descriptions that establish nothing are [`Fact`]s.
 #[derive(Clone, Debug, PartialEq, Eq, Serialize)]
 pub struct Obligation {
-    /// What is established, in one sentence.
-    pub statement: String,
-    /// Whether the computation established it.
-    pub checked: bool,
-    /// A witness, where the obligation is a refutation (or a failure).
+    statement: String,
+    checked: bool,
     #[serde(skip_serializing_if = "Option::is_none")]
-    pub witness: Option<Witness>,
+    witness: Option<Witness>,
 }
 
 impl Obligation {
-    /// An obligation with its outcome.
-    pub fn new(statement: impl Into<String>, checked: bool) -> Self {
-        Obligation { statement: statement.into(), checked, witness: None }
+    /// The obligation `statement`, checked iff `holds` — the value of a
+    /// comparison or identity computed at run time, never a literal (a test
+    /// reads the sources and fails on `Obligation::check(…, true)`).
+    pub fn check(statement: impl Into<String>, holds: bool) -> Self {
+        Obligation { statement: statement.into(), checked: holds, witness: None }
     }
-    /// The same with a witness.
+    /// The comparison of a count the verdict rests on: checked iff
+    /// `counted == expected`. The statement records both numbers
+    /// (`what: expected 6, counted 6`).
+    pub fn count(what: impl std::fmt::Display, expected: usize, counted: usize) -> Self {
+        Obligation::check(format!("{what}: expected {expected}, counted {counted}"), expected == counted)
+    }
+    /// The same obligation with a witness (of a refutation or a failure).
     pub fn with_witness(mut self, w: Witness) -> Self {
         self.witness = Some(w);
         self
     }
+    /// What is established, in one sentence.
+    pub fn statement(&self) -> &str {
+        &self.statement
+    }
+    /// Whether the computation established it.
+    pub fn checked(&self) -> bool {
+        self.checked
+    }
+    /// The witness, where the obligation is a refutation (or a failure).
+    pub fn witness(&self) -> Option<&Witness> {
+        self.witness.as_ref()
+    }
 }
 
-/// The outcome of one claim.
+/// Something a computation found and the report shows — a count, a list, a
+/// description — that checks nothing by itself and is never counted among
+/// the obligations.
+#[derive(Clone, Debug, PartialEq, Eq, Serialize)]
+pub struct Fact {
+    statement: String,
+    value: String,
+}
+
+impl Fact {
+    /// The fact `statement` with its computed `value` (canonical text).
+    pub fn new(statement: impl Into<String>, value: impl std::fmt::Display) -> Self {
+        Fact { statement: statement.into(), value: value.to_string() }
+    }
+    /// What is reported.
+    pub fn statement(&self) -> &str {
+        &self.statement
+    }
+    /// Its value, in canonical text.
+    pub fn value(&self) -> &str {
+        &self.value
+    }
+}
+
+/// A verdict as computed by [`decide`]: the only way to give a
+/// [`ClaimResult`] or a [`Reading`] a verdict other than `open`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Decision {
+    verdict: Verdict,
+}
+
+impl Decision {
+    /// The verdict decided.
+    pub fn verdict(self) -> Verdict {
+        self.verdict
+    }
+}
+
+/// The usual decision rule: if the printed form holds, `proved`; else, if
+/// a derived correction holds, `corrected`; else `refuted`. `None` for a
+/// question left undecided means `open`.
+pub fn decide(printed_holds: Option<bool>, correction_holds: bool) -> Decision {
+    let verdict = match printed_holds {
+        None => Verdict::Open,
+        Some(true) => Verdict::Proved,
+        Some(false) if correction_holds => Verdict::Corrected,
+        Some(false) => Verdict::Refuted,
+    };
+    Decision { verdict }
+}
+
+/// One of two natural readings of a claim (CLAIMS.md: "where two natural
+/// definitions give different answers, it reports both"), with its own
+/// verdict, finding and witness.
+#[derive(Clone, Debug, PartialEq, Eq, Serialize)]
+pub struct Reading {
+    name: String,
+    verdict: Verdict,
+    headline: bool,
+    finding: String,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    witness: Option<Witness>,
+}
+
+impl Reading {
+    /// The reading `name` (`as printed`, `exact description`, …) with its
+    /// decided verdict, finding and witness; `headline` marks the reading
+    /// whose verdict is the claim's.
+    pub fn new(
+        name: impl Into<String>,
+        decision: Decision,
+        headline: bool,
+        finding: impl Into<String>,
+        witness: Option<Witness>,
+    ) -> Self {
+        Reading { name: name.into(), verdict: decision.verdict, headline, finding: finding.into(), witness }
+    }
+    /// The reading's name.
+    pub fn name(&self) -> &str {
+        &self.name
+    }
+    /// Its verdict.
+    pub fn verdict(&self) -> Verdict {
+        self.verdict
+    }
+    /// Whether the claim's verdict is this reading's.
+    pub fn headline(&self) -> bool {
+        self.headline
+    }
+    /// What was found under this reading.
+    pub fn finding(&self) -> &str {
+        &self.finding
+    }
+    /// An exact witness for this reading's verdict.
+    pub fn witness(&self) -> Option<&Witness> {
+        self.witness.as_ref()
+    }
+}
+
+/// The outcome of one claim, built only from a [`Decision`] and its
+/// obligations ([`ClaimResult::new`]) or as `open` ([`ClaimResult::open`]).
 #[derive(Clone, Debug, Serialize)]
 pub struct ClaimResult {
-    /// `C01` … `C21`.
-    pub id: String,
-    /// The verdict.
-    pub verdict: Verdict,
-    /// How it was decided, in a few words.
-    pub method: String,
-    /// Exact or numeric.
-    pub exactness: Exactness,
-    /// Wall time of the computations behind the claim.
-    pub seconds: f64,
-    /// Finding, correction or reason (for `open`), in sentences.
-    pub finding: String,
-    /// The obligations behind the verdict.
-    pub obligations: Vec<Obligation>,
+    id: String,
+    verdict: Verdict,
+    method: String,
+    exactness: Exactness,
+    seconds: f64,
+    finding: String,
+    obligations: Vec<Obligation>,
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    facts: Vec<Fact>,
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    readings: Vec<Reading>,
 }
 
 impl ClaimResult {
-    /// Whether every obligation checked.
-    pub fn all_checked(&self) -> bool {
-        self.obligations.iter().all(|o| o.checked)
+    /// A decided claim: its verdict comes from [`decide`].
+    pub fn new(
+        id: &str,
+        decision: Decision,
+        method: impl Into<String>,
+        exactness: Exactness,
+        seconds: f64,
+        finding: impl Into<String>,
+        obligations: Vec<Obligation>,
+    ) -> Self {
+        ClaimResult {
+            id: id.to_string(),
+            verdict: decision.verdict,
+            method: method.into(),
+            exactness,
+            seconds,
+            finding: finding.into(),
+            obligations,
+            facts: Vec::new(),
+            readings: Vec::new(),
+        }
     }
     /// An `open` result with its reason.
     pub fn open(id: &str, reason: impl Into<String>) -> Self {
@@ -130,18 +269,86 @@ impl ClaimResult {
             seconds: 0.0,
             finding: reason.into(),
             obligations: Vec::new(),
+            facts: Vec::new(),
+            readings: Vec::new(),
         }
     }
-}
-
-/// The usual decision rule: if the printed form holds, `proved`; else, if
-/// a derived correction holds, `corrected`; else `refuted`. `None` for a
-/// question left undecided means `open`.
-pub fn decide(printed_holds: Option<bool>, correction_holds: bool) -> Verdict {
-    match printed_holds {
-        None => Verdict::Open,
-        Some(true) => Verdict::Proved,
-        Some(false) if correction_holds => Verdict::Corrected,
-        Some(false) => Verdict::Refuted,
+    /// The same result with more obligations (for example "the family ran
+    /// to completion" on an `open` result whose computation failed).
+    pub fn with_obligations(mut self, more: impl IntoIterator<Item = Obligation>) -> Self {
+        self.obligations.extend(more);
+        self
+    }
+    /// The same result with facts shown beside its finding.
+    pub fn with_facts(mut self, facts: impl IntoIterator<Item = Fact>) -> Self {
+        self.facts.extend(facts);
+        self
+    }
+    /// The same result reported under two (or more) readings. Exactly one
+    /// reading must be the headline and carry the claim's verdict; a caller
+    /// bug otherwise (panics).
+    pub fn with_readings(mut self, readings: Vec<Reading>) -> Self {
+        let heads: Vec<&Reading> = readings.iter().filter(|r| r.headline).collect();
+        assert!(
+            heads.len() == 1 && heads[0].verdict == self.verdict,
+            "exactly one headline reading, carrying the claim's verdict"
+        );
+        self.readings = readings;
+        self
+    }
+    /// The same result with its wall time set to zero (for snapshots).
+    pub fn untimed(mut self) -> Self {
+        self.seconds = 0.0;
+        self
+    }
+    /// `C01` … `C22`.
+    pub fn id(&self) -> &str {
+        &self.id
+    }
+    /// The verdict.
+    pub fn verdict(&self) -> Verdict {
+        self.verdict
+    }
+    /// How it was decided, in a few words.
+    pub fn method(&self) -> &str {
+        &self.method
+    }
+    /// Exact or numeric.
+    pub fn exactness(&self) -> Exactness {
+        self.exactness
+    }
+    /// Wall time of the computations behind the claim.
+    pub fn seconds(&self) -> f64 {
+        self.seconds
+    }
+    /// Finding, correction or reason (for `open`), in sentences.
+    pub fn finding(&self) -> &str {
+        &self.finding
+    }
+    /// The obligations behind the verdict.
+    pub fn obligations(&self) -> &[Obligation] {
+        &self.obligations
+    }
+    /// The facts reported beside the finding (never counted as checked).
+    pub fn facts(&self) -> &[Fact] {
+        &self.facts
+    }
+    /// The readings, where the claim is reported under more than one (the
+    /// headline reading carries [`Self::verdict`]); empty otherwise.
+    pub fn readings(&self) -> &[Reading] {
+        &self.readings
+    }
+    /// Which reading the verdict uses, and the others' verdicts, in one
+    /// line for tables (`headline: as an exact description … (corrected);
+    /// as printed (the converse): proved`); `None` with a single reading.
+    pub fn readings_note(&self) -> Option<String> {
+        let head = self.readings.iter().find(|r| r.headline)?;
+        let others: Vec<String> =
+            self.readings.iter().filter(|r| !r.headline).map(|r| format!("{}: {}", r.name, r.verdict)).collect();
+        Some(format!("headline reading: {} ({}); {}", head.name, head.verdict, others.join("; ")))
+    }
+    /// Whether every obligation checked.
+    pub fn all_checked(&self) -> bool {
+        self.obligations.iter().all(|o| o.checked)
     }
 }

@@ -31,6 +31,13 @@ pub struct VerifyOptions {
     pub no_timings: bool,
 }
 
+/// The report could not be assembled (two families produced the same data
+/// key): say so, and fail with an empty report.
+fn assembly_failed(e: &crate::error::Error) -> (VerifyReport, i32) {
+    eprintln!("verify: FAILED: {e}");
+    (VerifyReport::assemble(&[]).expect("no outcomes, no duplicate key"), 1)
+}
+
 /// Run `families`, print as asked, and return the exit status.
 pub fn run_and_print(families: &[Family], opts: &VerifyOptions) -> (VerifyReport, i32) {
     let mut progress = |o: &crate::proof::FamilyOutcome| {
@@ -39,7 +46,10 @@ pub fn run_and_print(families: &[Family], opts: &VerifyOptions) -> (VerifyReport
             eprintln!("{}", table::family_line(o));
         }
     };
-    let report = verify(families, &mut progress);
+    let report = match verify(families, &mut progress) {
+        Ok(r) => r,
+        Err(e) => return assembly_failed(&e),
+    };
     let mut out = std::io::stdout().lock();
     let text = match opts.format {
         Format::Json if opts.no_timings => json::to_json_untimed(&report),
@@ -97,8 +107,11 @@ fn run_family_only(f: &Family, opts: &VerifyOptions) -> (VerifyReport, i32) {
     if !opts.quiet {
         eprintln!("{}", table::family_line(&o));
     }
-    let mut report = VerifyReport::assemble(std::slice::from_ref(&o));
-    report.claims.retain(|c| f.claims.contains(&c.id.as_str()));
+    let mut report = match VerifyReport::assemble(std::slice::from_ref(&o)) {
+        Ok(r) => r,
+        Err(e) => return assembly_failed(&e),
+    };
+    report.claims.retain(|c| f.claims.contains(&c.id()));
     let text = match opts.format {
         Format::Json if opts.no_timings => json::to_json_untimed(&report),
         Format::Json => json::to_json(&report),

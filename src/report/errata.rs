@@ -305,7 +305,7 @@ pub fn errata(r: &VerifyReport) -> Vec<Entry> {
             }
             let verdicts: Vec<Verdict> = claims
                 .iter()
-                .map(|c| r.claims.iter().find(|x| &x.id == c).map_or(Verdict::Open, |x| x.verdict))
+                .map(|c| r.claims.iter().find(|x| x.id() == c.as_str()).map_or(Verdict::Open, |x| x.verdict()))
                 .collect();
             let note = claims
                 .iter()

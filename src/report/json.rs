@@ -1,12 +1,16 @@
 //! The JSON form of a verify run. Schema (version 1):
 //! `{"schema": 1, "claims": [{"id", "verdict", "method", "exactness",
 //! "seconds", "finding", "obligations": [{"statement", "checked",
-//! "witness"?}]}], "formulas": [{"name", "text", "latex"}], "families":
+//! "witness"?}], "facts"?: [{"statement", "value"}], "readings"?: [{"name",
+//! "verdict", "headline", "finding", "witness"?}]}], "formulas": [{"name", "text", "latex"}], "families":
 //! [{"name", "seconds", "obligations", "failed"}], "checks": [{"statement",
 //! "checked", "witness"?}], …}`: `checks` are the family-level obligations
 //! (those of no single claim), and every key of a family's
 //! [`FamilyOutcome::data`](crate::proof::FamilyOutcome::data) (such as
 //! `"components"`, `"sampling"`, `"topology"`) appears at the top level.
+//! `facts` (counts and descriptions, never counted as obligations) and
+//! `readings` (a claim reported under two readings; `headline` marks the
+//! one whose verdict is the claim's) appear only where non-empty.
 //!
 //! `report.json`, written by `tetrapair report`, has its own versioned
 //! schema (`"schema": "tetrapair-report"`, documented at [`report_json`]):
@@ -38,9 +42,7 @@ pub fn to_json(r: &VerifyReport) -> String {
 /// snapshots).
 pub fn to_json_untimed(r: &VerifyReport) -> String {
     let mut r = r.clone();
-    for c in &mut r.claims {
-        c.seconds = 0.0;
-    }
+    r.claims = r.claims.into_iter().map(|c| c.untimed()).collect();
     for f in &mut r.families {
         f.seconds = 0.0;
     }
@@ -59,7 +61,9 @@ pub const REPORT_SCHEMA_VERSION: u32 = 1;
 ///   "summary": { "proved", "corrected", "refuted", "open", "obligations", "failed" },
 ///   "claims": [ { "id", "section", "statement", "verdict", "method", "exactness",
 ///                 "seconds", "finding",
-///                 "obligations": [ { "statement", "checked", "witness"? } ] } ],
+///                 "obligations": [ { "statement", "checked", "witness"? } ],
+///                 "facts"?: [ { "statement", "value" } ],
+///                 "readings"?: [ { "name", "verdict", "headline", "finding", "witness"? } ] } ],
 ///   "formulas": [ { "name", "text", "latex" } ],
 ///   "errata": [ { "labels": ["1a", …], "section", "reading" (clear|reading|lost|unmarked),
 ///                 "printed", "derived": [text], "claims": [id], "verdicts": [verdict], "note" } ],
@@ -78,24 +82,31 @@ pub fn report_json(
     use serde_json::{json, Value};
     let secs = |s: f64| if timings { json!(s) } else { Value::Null };
     let claims = crate::proof::all_claims();
-    let count = |v| r.claims.iter().filter(|c| c.verdict == v).count();
+    let count = |v| r.claims.iter().filter(|c| c.verdict() == v).count();
     let (total, failed) = r.obligation_totals();
     let claim_list: Vec<Value> = r
         .claims
         .iter()
         .map(|c| {
-            let cl = claims.iter().find(|x| x.id == c.id);
-            json!({
-                "id": c.id,
+            let cl = claims.iter().find(|x| x.id == c.id());
+            let mut v = json!({
+                "id": c.id(),
                 "section": cl.map(|x| x.section.clone()),
                 "statement": cl.map(|x| x.statement.clone()),
-                "verdict": c.verdict,
-                "method": c.method,
-                "exactness": c.exactness,
-                "seconds": secs(c.seconds),
-                "finding": c.finding,
-                "obligations": c.obligations,
-            })
+                "verdict": c.verdict(),
+                "method": c.method(),
+                "exactness": c.exactness(),
+                "seconds": secs(c.seconds()),
+                "finding": c.finding(),
+                "obligations": c.obligations(),
+            });
+            if !c.facts().is_empty() {
+                v["facts"] = json!(c.facts());
+            }
+            if !c.readings().is_empty() {
+                v["readings"] = json!(c.readings());
+            }
+            v
         })
         .collect();
     let v = json!({

@@ -20,7 +20,7 @@ pub fn cell(s: &str) -> String {
 /// The summary line: counts of verdicts and obligations.
 pub fn summary(r: &VerifyReport) -> String {
     use crate::proof::Verdict::*;
-    let count = |v| r.claims.iter().filter(|c| c.verdict == v).count();
+    let count = |v| r.claims.iter().filter(|c| c.verdict() == v).count();
     let (total, failed) = r.obligation_totals();
     format!(
         "{} proved, {} corrected, {} refuted, {} open; {total} obligations, {failed} failed",
@@ -47,26 +47,47 @@ pub fn render(r: &VerifyReport, errata: &[Entry], figures: &[Figure], timings: b
         o.push_str("| claim | verdict | method | exact/numeric |\n|---|---|---|---|\n");
     }
     for c in &r.claims {
-        let _ = write!(o, "| {} | **{}** | {} | {} |", c.id, c.verdict, cell(&c.method), c.exactness);
+        let verdict = match c.readings_note() {
+            Some(n) => format!("**{}** ({})", c.verdict(), cell(&n)),
+            None => format!("**{}**", c.verdict()),
+        };
+        let _ = write!(o, "| {} | {verdict} | {} | {} |", c.id(), cell(c.method()), c.exactness());
         if timings {
-            let _ = write!(o, " {:.4} |", c.seconds);
+            let _ = write!(o, " {:.4} |", c.seconds());
         }
         o.push('\n');
     }
     let _ = writeln!(o, "\n{}\n", summary(r));
     o.push_str("## Claims\n\n");
     for c in &r.claims {
-        let claim = claims.iter().find(|x| x.id == c.id);
+        let claim = claims.iter().find(|x| x.id == c.id());
         let section = claim.map_or(String::new(), |x| format!(" [§{}]", x.section));
-        let _ = writeln!(o, "### {}{section}: {}\n", c.id, c.verdict);
+        let _ = writeln!(o, "### {}{section}: {}\n", c.id(), c.verdict());
         if let Some(x) = claim {
             let _ = writeln!(o, "> {}\n", x.statement);
         }
-        let _ = writeln!(o, "**Finding.** {}\n", c.finding);
-        let checked = c.obligations.iter().filter(|x| x.checked).count();
-        let _ = writeln!(o, "Obligations: {checked} of {} checked ({}).\n", c.obligations.len(), c.method);
-        for ob in c.obligations.iter().filter(|x| !x.checked) {
-            let _ = writeln!(o, "- FAILED: {}", ob.statement);
+        let _ = writeln!(o, "**Finding.** {}\n", c.finding());
+        for rd in c.readings() {
+            let head = if rd.headline() { ", the headline verdict" } else { "" };
+            let _ = writeln!(o, "- **Reading {}: {}**{head}. {}", rd.name(), rd.verdict(), rd.finding());
+            if let Some(w) = rd.witness() {
+                let point: Vec<String> = w.point.iter().map(|(n, v)| format!("{n} = {v}")).collect();
+                let _ = writeln!(o, "  Witness: at {}, {} = {}.", point.join(", "), w.what, w.value);
+            }
+        }
+        if !c.readings().is_empty() {
+            o.push('\n');
+        }
+        for f in c.facts() {
+            let _ = writeln!(o, "- Fact (not an obligation): {}: {}", f.statement(), f.value());
+        }
+        if !c.facts().is_empty() {
+            o.push('\n');
+        }
+        let checked = c.obligations().iter().filter(|x| x.checked()).count();
+        let _ = writeln!(o, "Obligations: {checked} of {} checked ({}).\n", c.obligations().len(), c.method());
+        for ob in c.obligations().iter().filter(|x| !x.checked()) {
+            let _ = writeln!(o, "- FAILED: {}", ob.statement());
         }
     }
     o.push_str("## Derived formulas\n\n");
@@ -94,7 +115,7 @@ pub fn render(r: &VerifyReport, errata: &[Entry], figures: &[Figure], timings: b
             cell(&format!("{} — {}", verdicts.join(", "), e.note))
         );
     }
-    if let Some(t) = r.data.get("topology") {
+    if let Some(t) = r.data.topology() {
         topology_section(&mut o, t);
     }
     o.push_str("\n## Figures\n\n");
@@ -105,10 +126,8 @@ pub fn render(r: &VerifyReport, errata: &[Entry], figures: &[Figure], timings: b
 }
 
 /// The topology section: nodes by class, the checked edges, the components
-/// of the graph and of the complete real motions (from `data["topology"]`).
-fn topology_section(o: &mut String, t: &serde_json::Value) {
-    let arr = |k: &str| t.get(k).and_then(|v| v.as_array()).cloned().unwrap_or_default();
-    let s = |v: &serde_json::Value| v.as_str().unwrap_or("").to_string();
+/// of the graph and of the complete real motions (from the topology data).
+fn topology_section(o: &mut String, t: &crate::proof::TopologyData) {
     o.push_str("\n## Topology\n\n");
     o.push_str(
         "Nodes: the exact catalog of singular poses and the translated CBPs where the type 2 motions from a CBP \
@@ -116,38 +135,35 @@ fn topology_section(o: &mut String, t: &serde_json::Value) {
          Q(sqrt(2), sqrt(3)) and compared with both poses' labelled vertices; `continuous` is false where the \
          translation has a pole on the way.\n\n",
     );
-    let nodes = arr("nodes");
+    let nodes = &t.nodes;
     let mut classes: Vec<(String, usize)> = Vec::new();
-    for n in &nodes {
-        let c = s(&n["class"]);
-        match classes.iter_mut().find(|x| x.0 == c) {
+    for n in nodes {
+        match classes.iter_mut().find(|x| x.0 == n.class) {
             Some(x) => x.1 += 1,
-            None => classes.push((c, 1)),
+            None => classes.push((n.class.clone(), 1)),
         }
     }
     let counts: Vec<String> = classes.iter().map(|(c, n)| format!("{n} {c}")).collect();
     let _ = writeln!(o, "{} nodes: {}.\n", nodes.len(), counts.join(", "));
     o.push_str("| from | to | motion | axis | angle (deg) | tan(θ/2) | checked | continuous |\n|---|---|---|---|---:|---|---|---|\n");
-    for e in arr("edges") {
-        let axis: Vec<String> = e["axis"].as_array().into_iter().flatten().map(|x| x.to_string()).collect();
+    for e in &t.edges {
+        let axis: Vec<String> = e.axis.iter().map(|x| x.to_string()).collect();
         let _ = writeln!(
             o,
             "| {} | {} | {} | ({}) | {} | {} | {} | {} |",
-            cell(&s(&e["from"])),
-            cell(&s(&e["to"])),
-            s(&e["motion"]),
+            cell(&e.from),
+            cell(&e.to),
+            e.motion,
             axis.join(","),
-            e["angle_deg"],
-            cell(&s(&e["tan_half"])),
-            e["checked"],
-            e["continuous"]
+            serde_json::Value::from(e.angle_deg),
+            cell(&e.tan_half),
+            e.checked,
+            e.continuous
         );
     }
-    let comps = |k: &str| -> Vec<String> {
-        arr(k)
-            .iter()
-            .map(|c| {
-                let names: Vec<String> = c.as_array().into_iter().flatten().map(s).collect();
+    let comps = |list: &[Vec<String>]| -> Vec<String> {
+        list.iter()
+            .map(|names| {
                 if names.len() > 6 {
                     format!("{} poses ({}, …)", names.len(), names[..3].join(", "))
                 } else {
@@ -156,15 +172,15 @@ fn topology_section(o: &mut String, t: &serde_json::Value) {
             })
             .collect()
     };
-    let _ = writeln!(o, "\nComponents of the graph: {}.\n", comps("components").join("; "));
+    let _ = writeln!(o, "\nComponents of the graph: {}.\n", comps(&t.components).join("; "));
     let _ = writeln!(
         o,
         "Components of the complete real type 1, 2, 3 motions (all angles, each motion cut at the poles of its translation): {}.\n",
-        comps("real_components").join("; ")
+        comps(&t.real_components).join("; ")
     );
-    let absent = arr("absent");
+    let absent = &t.absent;
     if !absent.is_empty() {
-        let names: Vec<String> = absent.iter().map(|a| s(&a["name"])).collect();
+        let names: Vec<String> = absent.iter().map(|a| a.name.clone()).collect();
         let _ = writeln!(
             o,
             "No motion exists for {} candidates (no translation satisfies the coplanarity conditions): {}.\n",

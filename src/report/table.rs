@@ -21,28 +21,28 @@ pub fn family_line(o: &FamilyOutcome) -> String {
 /// The verdict table. `timings` adds the seconds column.
 pub fn verdict_table(r: &VerifyReport, timings: bool) -> String {
     let mut out = String::new();
-    let method_w = r.claims.iter().map(|c| c.method.chars().count()).max().unwrap_or(6).clamp(6, 48);
+    let method_w = r.claims.iter().map(|c| c.method().chars().count()).max().unwrap_or(6).clamp(6, 48);
     let _ = write!(out, "{:<5} {:<9} {:<method_w$} {:<7}", "claim", "verdict", "method", "exact");
     if timings {
         let _ = write!(out, " {:>9}", "seconds");
     }
     out.push('\n');
     for c in &r.claims {
-        let method: String = c.method.chars().take(method_w).collect();
+        let method: String = c.method().chars().take(method_w).collect();
         let _ = write!(
             out,
             "{:<5} {:<9} {:<method_w$} {:<7}",
-            c.id,
-            c.verdict.to_string(),
+            c.id(),
+            c.verdict().to_string(),
             method,
-            c.exactness.to_string()
+            c.exactness().to_string()
         );
         if timings {
-            let _ = write!(out, " {:>9.4}", c.seconds);
+            let _ = write!(out, " {:>9.4}", c.seconds());
         }
         out.push('\n');
     }
-    let count = |v: crate::proof::Verdict| r.claims.iter().filter(|c| c.verdict == v).count();
+    let count = |v: crate::proof::Verdict| r.claims.iter().filter(|c| c.verdict() == v).count();
     use crate::proof::Verdict::*;
     let (total, failed) = r.obligation_totals();
     let _ = writeln!(
@@ -55,6 +55,11 @@ pub fn verdict_table(r: &VerifyReport, timings: bool) -> String {
         total,
         failed
     );
+    for c in &r.claims {
+        if let Some(n) = c.readings_note() {
+            let _ = writeln!(out, "{}: {n}", c.id());
+        }
+    }
     out
 }
 
@@ -63,9 +68,16 @@ pub fn verdict_table(r: &VerifyReport, timings: bool) -> String {
 pub fn findings(r: &VerifyReport) -> String {
     let mut out = String::new();
     for c in &r.claims {
-        let _ = writeln!(out, "{} {}: {}", c.id, c.verdict, c.finding);
-        for o in c.obligations.iter().filter(|o| !o.checked) {
-            let _ = writeln!(out, "    FAILED obligation: {}", o.statement);
+        let _ = writeln!(out, "{} {}: {}", c.id(), c.verdict(), c.finding());
+        for rd in c.readings() {
+            let head = if rd.headline() { " (headline)" } else { "" };
+            let _ = writeln!(out, "    reading {}{head}: {}: {}", rd.name(), rd.verdict(), rd.finding());
+        }
+        for f in c.facts() {
+            let _ = writeln!(out, "    fact: {}: {}", f.statement(), f.value());
+        }
+        for o in c.obligations().iter().filter(|o| !o.checked()) {
+            let _ = writeln!(out, "    FAILED obligation: {}", o.statement());
         }
     }
     out

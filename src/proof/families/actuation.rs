@@ -128,7 +128,7 @@ fn point_names(m: &Motion<QMal>, p: &[E]) -> Vec<(String, String)> {
 }
 
 /// Clause (a): type 3 from BP.
-fn clause_a(bp: &AtBp, acts: &[Actuator], ob: &mut Vec<Obligation>) -> Result<(bool, String)> {
+fn clause_a(bp: &AtBp, dim: usize, acts: &[Actuator], ob: &mut Vec<Obligation>) -> Result<(bool, String)> {
     let q = QMal;
     let mut all = true;
     let mut any_vertex_triple = 0;
@@ -142,14 +142,14 @@ fn clause_a(bp: &AtBp, acts: &[Actuator], ob: &mut Vec<Obligation>) -> Result<(b
             let r = rank_rows(bp, &face);
             let rates: Vec<E> = face.iter().map(|&a| rate(bp, a, &tw)).collect::<Result<_>>()?;
             let driven = rates.iter().all(|x| !q.is_zero(x));
-            all &= r == 3 && driven;
-            ob.push(Obligation::new(
+            all &= r == dim && driven;
+            ob.push(Obligation::check(
                 format!(
                     "(a) type 3 about ({},{},{}): the actuators on the edges {} of the {:?} face perpendicular to the axis (coplanar) have rank {} on T and all move (rates {})",
                     e[0], e[1], e[2], names(acts, &face), frame, r,
                     rates.iter().map(|x| x.to_string()).collect::<Vec<_>>().join(", ")
                 ),
-                r == 3 && driven,
+                r == dim && driven,
             ));
             // Contrast: the three edges of that frame through vertex i (not coplanar).
             let star: Vec<usize> = (0..12)
@@ -164,7 +164,7 @@ fn clause_a(bp: &AtBp, acts: &[Actuator], ob: &mut Vec<Obligation>) -> Result<(b
     let tw: [E; 6] = std::array::from_fn(|k| if k < 3 { q.one() } else { q.zero() });
     let r0 = rate(bp, 0, &tw)?;
     ob.push(
-        Obligation::new(
+        Obligation::check(
             format!(
                 "(a) negative control: `{} is locked along type 3 about (1,1,1) at BP` is rejected (nonzero rate)",
                 acts[0].name()
@@ -211,7 +211,7 @@ fn clause_b(
             .find(|&(a, b)| a < b && !edges_meet_at_bp(&acts[a], &acts[b]));
         let Some((a1, a2)) = choice else {
             all = false;
-            ob.push(Obligation::new(
+            ob.push(Obligation::check(
                 format!("(b) type 1 about {}: two locked actuators on non-intersecting edges", ["x", "y", "z"][c]),
                 false,
             ));
@@ -235,7 +235,7 @@ fn clause_b(
         let driven: Vec<usize> = (0..12).filter(|&a| !l.get(a, c).expect("12x6").is_zero()).collect();
         let ok = initiate && rk == 5 && in_kernel && !driven.is_empty();
         all &= ok;
-        ob.push(Obligation::new(
+        ob.push(Obligation::check(
             format!(
                 "(b) type 1 about {}: locked identically along it: {}; with {} and {} locked (edges do not meet), the tangent directions at BP reduce to the type 1 rotation ({}), and at every point of the motion the coplanarity Jacobian with the two locked rates has rank {} over Q(w,t) with the type 1 twist in its kernel; driven: {}",
                 ["x", "y", "z"][c], names(acts, &locked), acts[a1].name(), acts[a2].name(), initiate, rk, names(acts, &driven)
@@ -249,7 +249,7 @@ fn clause_b(
             let v = value_at(m, &params, bad, &pt)?;
             let half = q.from_ratio(1, 2)?;
             ob.push(
-                Obligation::new(
+                Obligation::check(
                     format!(
                         "(b) negative control: `{} (its edge meets {}) is locked along type 1 about {}` is rejected",
                         acts[bad].name(),
@@ -286,7 +286,7 @@ fn clause_c(sys: &ConstraintSystem<QMal>, acts: &[Actuator], ob: &mut Vec<Obliga
         let along: Vec<usize> = locked.iter().copied().filter(|&a| parallel(edge_direction(&acts[a]), v)).collect();
         let ok = !along.is_empty();
         all &= ok;
-        ob.push(Obligation::new(
+        ob.push(Obligation::check(
             format!(
                 "(c) type 2 about ({},{},{}): locked identically along it: {}; of these, parallel to the axis: {}",
                 v[0],
@@ -310,7 +310,7 @@ fn clause_c(sys: &ConstraintSystem<QMal>, acts: &[Actuator], ob: &mut Vec<Obliga
                 let pt = [q.one(), q.from_ratio(1, 2)?];
                 let val = value_at(m, &params, bad, &pt)?;
                 ob.push(
-                    Obligation::new(
+                    Obligation::check(
                         format!("(c) negative control: `{} (not parallel to the axis) is locked along type 2 about ({},{},{})` is rejected", acts[bad].name(), v[0], v[1], v[2]),
                         val != q.from_ratio(1, 2)?,
                     )
@@ -324,30 +324,46 @@ fn clause_c(sys: &ConstraintSystem<QMal>, acts: &[Actuator], ob: &mut Vec<Obliga
     Ok((all, format!("(c) {verb}: along type 2 {}.", found.join("; "))))
 }
 
-/// Decide C21.
-pub fn c21() -> Result<ClaimResult> {
+/// The perturbable inputs of C21 (see [`super::topology::run_with`]).
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct Input {
+    /// The dimension of the tangent space at BP, the number of actuator
+    /// rates that determine a motion there: 3 (three freedoms at BP).
+    pub tangent_dim: usize,
+}
+
+impl Input {
+    /// The value of the paper.
+    pub fn paper() -> Self {
+        Input { tangent_dim: 3 }
+    }
+}
+
+/// Decide C21 on the inputs `input` ([`Input::paper`] in `verify`).
+pub fn c21(input: &Input) -> Result<ClaimResult> {
     let start = Instant::now();
     let sys = constraints::derive(QMal)?;
     let acts = actuators();
     let bp = at_bp()?;
     let mut ob = Vec::new();
     let pure = bp.basis.iter().all(|b| b[3..].iter().all(|x| QMal.is_zero(x)));
-    let t_ok = bp.basis.len() == 3 && pure;
-    ob.push(Obligation::new(
+    let dim = input.tangent_dim;
+    let t_ok = bp.basis.len() == dim && pure;
+    ob.push(Obligation::check(
         format!("at BP the tangent space T (kernel of the coplanarity Jacobian) has dimension {} and consists of pure rotations (v = 0): {}", bp.basis.len(), pure),
         t_ok,
     ));
     let full_rank = rank(&QMal, &bp.lt);
-    ob.push(Obligation::new(
+    ob.push(Obligation::check(
         format!(
             "at BP the twelve actuator rates on T have rank {full_rank} (every tangent direction moves some actuator)"
         ),
-        full_rank == 3,
+        full_rank == dim,
     ));
-    let (a, fa) = clause_a(&bp, &acts, &mut ob)?;
+    let (a, fa) = clause_a(&bp, dim, &acts, &mut ob)?;
     let (b, fb) = clause_b(&sys, &bp, &acts, &mut ob)?;
     let (c, fc) = clause_c(&sys, &acts, &mut ob)?;
-    let printed = t_ok && full_rank == 3 && a && b && c;
+    let printed = t_ok && full_rank == dim && a && b && c;
     let verdict = decide(Some(printed), false);
     let finding = format!(
         "Definitions: an actuator is the ball on one edge at its pair's meeting point (parameter lambda on a P edge, mu on a Q edge); locked along a motion = the parameter is constant identically (rational function of the motion parameters), driven = it moves; at BP, prescribing the rates of a set S of actuators initiates a unique motion iff their rate matrix on the tangent space T has rank dim T = 3. {fa} {fb} {fc}"

@@ -14,12 +14,28 @@ use crate::mechanism::translation::Translation;
 use crate::mechanism::{rotation, translation};
 use crate::poly::{Poly, PolyRing};
 use crate::proof::family::{FamilyOutcome, Formula};
-use crate::proof::verdict::{decide, ClaimResult, Obligation};
+use crate::proof::verdict::{decide, ClaimResult, Fact, Obligation};
 use std::time::Instant;
+
+/// The perturbable inputs of the family (see [`run_with`]).
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct Input {
+    /// The coefficient c of C11's correction b = −e1e2e3 · c·L e/cos θ of
+    /// Eq. (18), as a fraction: 2/3 (the printed coefficient; the correction
+    /// changes only the sign).
+    pub c11_coefficient: (i64, i64),
+}
+
+impl Input {
+    /// The closed forms of the paper.
+    pub fn paper() -> Self {
+        Input { c11_coefficient: (2, 3) }
+    }
+}
 
 /// "All twelve residuals of `proof` vanish identically."
 fn proves<E>(proof: &MotionProof<E>) -> Obligation {
-    Obligation::new(
+    Obligation::check(
         format!("{}: all {} residual numerators are the zero polynomial", proof.motion, proof.checks.len()),
         proof.holds() && proof.checks.len() == 12,
     )
@@ -29,7 +45,7 @@ fn proves<E>(proof: &MotionProof<E>) -> Obligation {
 fn rejects<E>(what: &str, proof: &MotionProof<E>) -> Obligation {
     let fail = proof.failures().next();
     let ok = fail.is_some_and(|f| f.witness.is_some());
-    let o = Obligation::new(format!("{what} is rejected with an exact witness"), ok);
+    let o = Obligation::check(format!("{what} is rejected with an exact witness"), ok);
     match fail.and_then(|f| f.witness.as_ref().map(|w| (f, w))) {
         Some((f, w)) => o.with_witness(witness(&f.name, w)),
         None => o,
@@ -82,12 +98,12 @@ fn c08() -> Result<ClaimResult> {
     let (k, t, rot) = rotation::xy_trig(QMal)?;
     let ok = rotation::compare_matrix(&k, "Eq. (10)", &rotation::eq10(&k, &t), &rot)?;
     let mut obligations: Vec<Obligation> =
-        ok.iter().map(|i| Obligation::new(format!("{} equals the quaternion rotation", i.name), i.holds())).collect();
+        ok.iter().map(|i| Obligation::check(format!("{} equals the quaternion rotation", i.name), i.holds())).collect();
     let general = rotation::quaternion_identities(QMal)?;
     obligations.extend(general.iter().map(holds::<QMal>));
     let bad = rotation::compare_matrix(&k, "Eq. (10) transposed", &rotation::eq10_transposed(&k, &t), &rot)?;
     let bad_ok = bad.iter().any(|i| !i.holds() && i.witness.is_some());
-    obligations.push(Obligation::new(
+    obligations.push(Obligation::check(
         "negative control: the transpose of Eq. (10) (rotation by -θ) is refuted with a witness",
         bad_ok,
     ));
@@ -114,8 +130,14 @@ fn c09(sys: &ConstraintSystem<QMal>, xy: &Motion<QMal>) -> Result<ClaimResult> {
     // Printed assignment (Eq. (12), Section 4.5): T1 = T for yz(1),
     // T2 = Tᵀ for zx(2), T3 = I for xy(3).
     let printed = planes == ["yz", "zx", "xy"];
-    obligations
-        .push(Obligation::new(format!("the axis of T_k R T_kᵀ lies in the plane {:?} for k = 1, 2, 3", planes), true));
+    let mut distinct = planes.clone();
+    distinct.sort();
+    distinct.dedup();
+    obligations.push(Obligation::check(
+        format!("the axes of T_k R T_kᵀ, k = 1, 2, 3, lie in three distinct principal planes: {planes:?}"),
+        distinct.len() == 3 && !planes.contains(&"none"),
+    ));
+    let facts = vec![Fact::new("the plane of the axis of T_k R T_kᵀ for k = 1, 2, 3", format!("{planes:?}"))];
     let m = motions::conjugate(xy, 1);
     let bad = m.with_translation("T1 R T1ᵀ with b not transformed", xy.b_num.clone(), xy.b_den.clone());
     obligations.push(rejects("negative control: T1 R T1ᵀ with the untransformed b", &motions::prove(sys, &bad)?));
@@ -126,7 +148,8 @@ fn c09(sys: &ConstraintSystem<QMal>, xy: &Motion<QMal>) -> Result<ClaimResult> {
         start,
         format!("q_ij = T_k(R T_kᵀ q + b) satisfies all twelve constraints for k = 1, 2, 3, carrying the xy-plane solution to the planes {planes:?} — the printed assignment T1 = T (yz), T2 = Tᵀ (zx), T3 = I (xy)."),
         obligations,
-    ))
+    )
+    .with_facts(facts))
 }
 
 fn c10(sys: &ConstraintSystem<QMal>, formulas: &mut Vec<Formula>) -> Result<ClaimResult> {
@@ -135,7 +158,7 @@ fn c10(sys: &ConstraintSystem<QMal>, formulas: &mut Vec<Formula>) -> Result<Clai
     let mut xy = None;
     for (plane, _) in motions::PLANES {
         let (m, t) = motions::type_i(sys, plane)?;
-        obligations.push(Obligation::new(
+        obligations.push(Obligation::check(
             format!("{}: b solved exactly from the linear coplanarity system, consistent and in lowest terms", m.name),
             t.consistent() && t.lowest_terms,
         ));
@@ -166,13 +189,13 @@ fn c10(sys: &ConstraintSystem<QMal>, formulas: &mut Vec<Formula>) -> Result<Clai
         }
     }
     let fragment = matching.iter().any(|n| n.contains("-N*thj"));
-    obligations.push(Obligation::new(
+    obligations.push(Obligation::check(
         format!("exactly one reading of Eq. (13) from M, N of Eqs. (14)–(15) equals the derived b, and it carries the surviving fragment −Nθj: {matching:?}"),
         matching.len() == 1 && fragment,
     ));
     for axis in 0..3 {
         let (m1, t1) = motions::type_1(sys, axis)?;
-        obligations.push(Obligation::new(
+        obligations.push(Obligation::check(
             format!("{}: b vanishes (θi = 0 or θj = 0)", m1.name),
             t1.num.iter().all(|b| b.is_zero()),
         ));
@@ -199,12 +222,12 @@ fn c10(sys: &ConstraintSystem<QMal>, formulas: &mut Vec<Formula>) -> Result<Clai
         &motions::prove(sys, &m.with_translation("b3 perturbed", b, m.b_den.clone()))?,
     ));
     let texts = translation_texts(QMal)?;
-    obligations.push(Obligation::new(
+    obligations.push(Obligation::check(
         "malachite and num derive byte-identical translations",
         texts == translation_texts(QNum)?,
     ));
     let (bt, _) = vec_text(&m.ring, &t.num, &t.den);
-    let derived_ok = obligations.iter().all(|o| o.checked);
+    let derived_ok = obligations.iter().all(|o| o.checked());
     let verdict = decide(Some(matching.len() == 1 && fragment), derived_ok);
     Ok(claim(
         "C10",
@@ -218,15 +241,18 @@ fn c10(sys: &ConstraintSystem<QMal>, formulas: &mut Vec<Formula>) -> Result<Clai
     ))
 }
 
-fn c11(sys: &ConstraintSystem<QMal>, formulas: &mut Vec<Formula>) -> Result<ClaimResult> {
+fn c11(input: &Input, sys: &ConstraintSystem<QMal>, formulas: &mut Vec<Formula>) -> Result<ClaimResult> {
     let start = Instant::now();
+    // The correction's coefficient relative to the printed 2/3.
+    let (cn, cd) = input.c11_coefficient;
+    let relative = QMal.div(&QMal.from_ratio(cn, cd)?, &QMal.from_ratio(2, 3)?)?;
     let mut obligations = Vec::new();
     let (mut holds_dirs, mut fails_dirs) = (Vec::new(), Vec::new());
     let mut corrected_all = true;
     for e in motions::body_diagonals() {
         let (k, tr, rot) = rotation::type3_trig(QMal, e)?;
         let ids = rotation::compare_matrix(&k, "Eq. (17)", &rotation::eq17(&k, &tr), &rot)?;
-        obligations.push(Obligation::new(
+        obligations.push(Obligation::check(
             format!("e = {e:?}: Eq. (17) equals the quaternion rotation (1, s e), tan(θ/2) = √3 s"),
             ids.iter().all(|i| i.holds()),
         ));
@@ -237,13 +263,12 @@ fn c11(sys: &ConstraintSystem<QMal>, formulas: &mut Vec<Formula>) -> Result<Clai
         let (ring, b18) = paper::eq18(QMal, e)?;
         let printed = equal(&ring, &b18, &t);
         let literal = motions::prove(sys, &m.with_translation("Eq. (18) as read", b18.num.clone(), b18.den.clone()))?;
-        let sign = -e.iter().product::<i64>();
-        let corrected =
-            RatVec { num: b18.num.clone().map(|p| ring.scale(&p, &QMal.from_i64(sign))), den: b18.den.clone() };
+        let sign = QMal.mul(&QMal.from_i64(-e.iter().product::<i64>()), &relative);
+        let corrected = RatVec { num: b18.num.clone().map(|p| ring.scale(&p, &sign)), den: b18.den.clone() };
         let corr_ok = equal(&ring, &corrected, &t);
         corrected_all &= corr_ok;
-        obligations.push(Obligation::new(
-            format!("e = {e:?}: the correction −e1e2e3 · 2Le/(3 cos θ) equals the derived b"),
+        obligations.push(Obligation::check(
+            format!("e = {e:?}: the correction −e1e2e3 · {cn}Le/({cd} cos θ) equals the derived b"),
             corr_ok,
         ));
         if printed {
@@ -292,7 +317,7 @@ fn c12() -> Result<ClaimResult> {
         scale: Some(sc.clone()),
     };
     let mut obligations = vec![
-        Obligation::new(
+        Obligation::check(
             "with frames scaled by sc (edge a = 2√2·sc), the derived b equals sc·b*(θ)",
             scales && derived.consistent(),
         ),
@@ -321,7 +346,7 @@ fn c04_to_c07(sys: &ConstraintSystem<QMal>) -> Result<Vec<ClaimResult>> {
         let zero = t.num.iter().all(|b| b.is_zero());
         let p = properties(&m);
         c04 &= zero && p.centroids_coincide.holds();
-        obligations.push(Obligation::new(format!("{}: b vanishes identically", m.name), zero));
+        obligations.push(Obligation::check(format!("{}: b vanishes identically", m.name), zero));
         obligations.push(holds::<QMal>(&p.centroids_coincide));
         obligations.push(proves(&motions::prove(sys, &m)?));
     }
@@ -349,7 +374,7 @@ fn c04_to_c07(sys: &ConstraintSystem<QMal>) -> Result<Vec<ClaimResult>> {
             disjoint([v[0][0], v[0][1]], [v[1][0], v[1][1]]) && disjoint([v[0][2], v[0][3]], [v[1][2], v[1][3]])
         };
         c05 &= opposite && orth.is_empty();
-        obligations.push(Obligation::new(
+        obligations.push(Obligation::check(
             format!("{}: pairs {:?} stay bisected identically (opposite edges of each frame)", m.name, bis),
             opposite,
         ));
@@ -378,7 +403,7 @@ fn c04_to_c07(sys: &ConstraintSystem<QMal>) -> Result<Vec<ClaimResult>> {
             let (pb, qb) = (p.p_bisected_pairs(), p.q_bisected_pairs());
             let ok = orth.len() == 2 && pb.len() == 1 && qb.len() == 1 && !p.centroids_coincide.holds();
             c06 &= ok;
-            obligations.push(Obligation::new(
+            obligations.push(Obligation::check(
                 format!("{}: orthogonal {:?}; P edge bisected in {:?}; Q edge bisected in {:?}", m.name, orth, pb, qb),
                 ok,
             ));
@@ -399,15 +424,20 @@ fn c04_to_c07(sys: &ConstraintSystem<QMal>) -> Result<Vec<ClaimResult>> {
         let none =
             p.orthogonal_pairs().is_empty() && p.p_bisected_pairs().is_empty() && p.q_bisected_pairs().is_empty();
         c07 &= none && p.b_parallel_axis.holds();
-        obligations.push(Obligation::new(format!("{}: no pair stays orthogonal or bisected", m.name), none));
+        obligations.push(Obligation::check(format!("{}: no pair stays orthogonal or bisected", m.name), none));
         obligations.push(holds::<QMal>(&p.b_parallel_axis));
     }
     out.push(claim("C07", decide(Some(c07), false), "identities and witnesses per direction", start, "During a type 3 rotation no edge pair stays orthogonal or bisected (each refuted by an exact witness), and b × e vanishes identically: the centroid of Q translates along the rotation axis.".into(), obligations));
     Ok(out)
 }
 
-/// The family: C04–C12.
+/// The family: C04–C12, on the paper's closed forms.
 pub fn run() -> Result<FamilyOutcome> {
+    run_with(&Input::paper())
+}
+
+/// The family on the inputs `input`.
+pub fn run_with(input: &Input) -> Result<FamilyOutcome> {
     let sys = constraints::derive(QMal)?;
     let (xy, _) = motions::type_i(&sys, "xy")?;
     let mut formulas = Vec::new();
@@ -415,7 +445,7 @@ pub fn run() -> Result<FamilyOutcome> {
     claims.push(c08()?);
     claims.push(c09(&sys, &xy)?);
     claims.push(c10(&sys, &mut formulas)?);
-    claims.push(c11(&sys, &mut formulas)?);
+    claims.push(c11(input, &sys, &mut formulas)?);
     claims.push(c12()?);
     Ok(FamilyOutcome::new("closed-forms", claims, formulas))
 }

@@ -11,6 +11,25 @@ use crate::proof::family::{FamilyOutcome, Formula};
 use crate::proof::verdict::{decide, ClaimResult, Exactness, Obligation};
 use std::time::Instant;
 
+/// The perturbable inputs of the family (see [`run_with`]).
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct Input {
+    /// The labels of Q's vertices at BP: `[1, 2, 3, 4]` puts Qi at the
+    /// i-th vertex of Q (Fig. 3); a permutation relabels the geometry.
+    pub bp_labels: [usize; 4],
+    /// C02's count of equations (12).
+    pub equations: usize,
+    /// C02's count of unknowns (12).
+    pub unknowns: usize,
+}
+
+impl Input {
+    /// The geometry and counts of the paper.
+    pub fn paper() -> Self {
+        Input { bp_labels: [1, 2, 3, 4], equations: 12, unknowns: 12 }
+    }
+}
+
 /// The printed Eqs. (1a)–(1f) as transcribed (EQUATIONS.md, reading).
 pub const EQ1_PRINTED: &str = include_str!("../../../data/eq1_printed.txt");
 
@@ -71,7 +90,7 @@ fn c01(formulas: &mut Vec<Formula>) -> Result<ClaimResult> {
     for m in &matches {
         let prop = matches!(m.comparison, Comparison::Proportional { .. });
         all_prop &= prop;
-        obligations.push(Obligation::new(
+        obligations.push(Obligation::check(
             format!(
                 "printed ({}) compared exactly with its derived twin {}",
                 m.label,
@@ -80,7 +99,7 @@ fn c01(formulas: &mut Vec<Formula>) -> Result<ClaimResult> {
             m.derived.is_some(),
         ));
     }
-    obligations.push(Obligation::new(
+    obligations.push(Obligation::check(
         "six printed equations, each matched to a distinct derived coplanarity condition",
         matches.len() == 6 && {
             let mut d: Vec<_> = matches.iter().filter_map(|m| m.derived.clone()).collect();
@@ -90,49 +109,54 @@ fn c01(formulas: &mut Vec<Formula>) -> Result<ClaimResult> {
         },
     ));
     let num = c01_lines(QNum)?;
-    obligations.push(Obligation::new("malachite and num give byte-identical comparisons", num == lines));
+    obligations.push(Obligation::check("malachite and num give byte-identical comparisons", num == lines));
     // Negative control: a perturbed (1a) must be told apart.
     let mut printed = printed_equations(&sys.ring)?;
     let r = &sys.ring;
     printed[0].1 = r.sub(&printed[0].1, &r.sub(&r.var("x2")?, &r.var("y2")?));
     let bad = constraints::match_printed(&sys, &printed);
-    obligations.push(Obligation::new(
+    obligations.push(Obligation::check(
         "negative control: (1a) with z1 - 1 replaced by z1 - 2 is found to differ",
         matches!(bad[0].comparison, Comparison::Differs { .. }),
     ));
-    let verdict = decide(Some(all_prop), true);
+    // The correction, where a printed equation is no multiple of its
+    // derived twin, is that twin: it exists for every printed equation.
+    let twins = matches.iter().all(|m| m.derived.is_some());
+    let verdict = decide(Some(all_prop), twins);
     let seconds = start.elapsed().as_secs_f64();
     let finding = format!(
         "Each printed coplanarity equation is a constant multiple of the derived volume condition: {}.",
         lines.join("; ")
     );
-    Ok(ClaimResult {
-        id: "C01".into(),
+    Ok(ClaimResult::new(
+        "C01",
         verdict,
-        method: "derived 4-point volumes vs parsed print".into(),
-        exactness: Exactness::Exact,
+        "derived 4-point volumes vs parsed print",
+        Exactness::Exact,
         seconds,
         finding,
         obligations,
-    })
+    ))
 }
 
-fn c02() -> Result<ClaimResult> {
-    let (res, seconds) =
-        timed(|| constraints::derive(QMal).and_then(|s| constraints::check_basic_position(&s).map(|c| (s, c))));
+fn c02(input: &Input) -> Result<ClaimResult> {
+    let (res, seconds) = timed(|| {
+        constraints::derive_with_q_labels(QMal, input.bp_labels)
+            .and_then(|(s, point)| constraints::check_point(&s, &point).map(|c| (s, c)))
+    });
     let (sys, pc) = res?;
     let (neq, nunk, checks) = (pc.equations, pc.unknowns, pc.checks);
     let mut obligations: Vec<Obligation> =
-        checks.iter().map(|c| Obligation::new(format!("{} = 0", c.name), c.holds())).collect();
-    let counted = neq == 12 && nunk == 12;
-    obligations
-        .push(Obligation::new(format!("{neq} equations in {nunk} unknowns counted from the derived system"), counted));
+        checks.iter().map(|c| Obligation::check(format!("{} = 0", c.name), c.holds())).collect();
+    let counted = neq == input.equations && nunk == input.unknowns;
+    obligations.push(Obligation::count("equations of the derived system (C02)", input.equations, neq));
+    obligations.push(Obligation::count("unknowns of the derived system (C02)", input.unknowns, nunk));
     // Negative control: with Q1 and Q2 exchanged, BP violates a coplanarity.
     let (bad_sys, point) = constraints::derive_with_q_labels(QMal, [2, 1, 3, 4])?;
     let bad =
         bad_sys.all().map(|c| Ok((c.name.clone(), bad_sys.ring.eval(&c.poly, &point)?))).collect::<Result<Vec<_>>>()?;
     let fails = bad.iter().any(|(_, v)| !QMal.is_zero(v));
-    let mut neg = Obligation::new("negative control: BP with Q1 and Q2 exchanged violates a constraint", fails);
+    let mut neg = Obligation::check("negative control: BP with Q1 and Q2 exchanged violates a constraint", fails);
     if let Some((n, v)) = bad.iter().find(|(_, v)| !QMal.is_zero(v)) {
         neg = neg.with_witness(crate::proof::Witness {
             point: vec![("labels".into(), "Q1<->Q2".into())],
@@ -143,22 +167,31 @@ fn c02() -> Result<ClaimResult> {
     obligations.push(neg);
     let at_bp = checks.iter().all(|c| c.holds());
     let _ = sys;
-    Ok(ClaimResult {
-        id: "C02".into(),
-        verdict: decide(Some(counted && at_bp), false),
-        method: "exact evaluation at BP".into(),
-        exactness: Exactness::Exact,
+    let finding = if at_bp {
+        format!("The derived system has {neq} equations (6 coplanarity, 6 edge length) in {nunk} unknowns (the coordinates of Q1..Q4); all vanish exactly at BP.")
+    } else {
+        let failing: Vec<&str> = checks.iter().filter(|c| !c.holds()).map(|c| c.name.as_str()).collect();
+        format!("The derived system has {neq} equations in {nunk} unknowns; at BP with Q labelled {:?} the conditions {} do not vanish.", input.bp_labels, failing.join(", "))
+    };
+    Ok(ClaimResult::new(
+        "C02",
+        decide(Some(counted && at_bp), false),
+        "exact evaluation at BP",
+        Exactness::Exact,
         seconds,
-        finding: format!(
-            "The derived system has {neq} equations (6 coplanarity, 6 edge length) in {nunk} unknowns (the coordinates of Q1..Q4); all vanish exactly at BP."
-        ),
+        finding,
         obligations,
-    })
+    ))
 }
 
-/// The family: C01, C02.
+/// The family: C01, C02, on the paper's inputs.
 pub fn run() -> Result<FamilyOutcome> {
+    run_with(&Input::paper())
+}
+
+/// The family on the inputs `input`.
+pub fn run_with(input: &Input) -> Result<FamilyOutcome> {
     let mut formulas = Vec::new();
-    let claims = vec![c01(&mut formulas)?, c02()?];
+    let claims = vec![c01(&mut formulas)?, c02(input)?];
     Ok(FamilyOutcome::new("constraints", claims, formulas))
 }

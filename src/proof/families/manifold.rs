@@ -6,11 +6,26 @@
 //! the components of {(R, b)} and where they meet; plus a numeric sampling
 //! cross-check (family-level, labelled numeric).
 //!
-//! Decision: `refuted` if some admissible component's rotations lie in no
-//! claimed family (a principal plane or a body-diagonal line); `proved` if
-//! moreover every claimed rotation admits a translation (no hole without
-//! one) and every component of {(R, b)} is a closed-form family;
-//! `corrected` otherwise, with the exact correction and witnesses.
+//! C03 is reported under its two natural readings (CLAIMS.md: "where two
+//! natural definitions give different answers, it reports both"), each
+//! with its own verdict, finding and witness:
+//!
+//! - *as printed* (the converse): every valid displacement has its axis in
+//!   a principal plane or along a body diagonal, and no other rotation
+//!   admits a translation. `proved` when no admissible component's
+//!   rotations lie outside the claimed families (principal planes,
+//!   body-diagonal lines), else `refuted`.
+//! - *as an exact description* of the valid set: the admissible set is
+//!   exactly the claimed families with their closed forms. `proved` if
+//!   moreover every claimed rotation admits a translation (no hole without
+//!   one) and every component of {(R, b)} is a closed-form family;
+//!   `corrected` when only that fails (the correction lists the holes and
+//!   the extra components); `refuted` when a rotation lies outside.
+//!
+//! The headline verdict uses the exact-description reading: it is the
+//! stronger of the two (it implies the converse), so a headline `proved`
+//! never hides a correction the paper's use of the families as the whole
+//! manifold (Section 4.5) needs.
 
 use crate::error::Result;
 use crate::field::{QMal, RationalField, Ring};
@@ -25,7 +40,7 @@ use crate::mechanism::motions;
 use crate::poly::groebner::decompose::contains_all;
 use crate::poly::groebner::Options;
 use crate::proof::family::FamilyOutcome;
-use crate::proof::verdict::{decide, Obligation, Witness};
+use crate::proof::verdict::{decide, Obligation, Reading, Witness};
 use malachite_q::Rational;
 use std::time::Instant;
 
@@ -110,8 +125,28 @@ fn targets(model: &LinearModel<QMal>, ca: &CaseAnalysis<Rational>, comps: &[Comp
     out
 }
 
-/// The family: C03.
+/// The perturbable inputs of the family (see [`run_with`]).
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct Input {
+    /// The number of claimed families: 3 principal planes and 4
+    /// body-diagonal lines, 7.
+    pub claimed_families: usize,
+}
+
+impl Input {
+    /// The families of C03.
+    pub fn paper() -> Self {
+        Input { claimed_families: 7 }
+    }
+}
+
+/// The family: C03, on the paper's inputs.
 pub fn run() -> Result<FamilyOutcome> {
+    run_with(&Input::paper())
+}
+
+/// The family on the inputs `input`.
+pub fn run_with(input: &Input) -> Result<FamilyOutcome> {
     let start = Instant::now();
     let model = linear_model(QMal)?;
     let sys = constraints::derive(QMal)?;
@@ -121,14 +156,14 @@ pub fn run() -> Result<FamilyOutcome> {
     let ca = with_factorer(|f| case_analysis(&model, f, &opts))?;
     let comps = components::components(&model, &sys, &ca)?;
     let mut obligations = Vec::new();
-    obligations.push(Obligation::new(
+    obligations.push(Obligation::check(
         format!(
             "the 15 4×4 minors of [A|c] factor into certified irreducibles (each product checked to expand to its minor); gcd = {}",
             fm.gcd_factors.to_text(r)
         ),
         fm.certified(),
     ));
-    obligations.push(Obligation::new(
+    obligations.push(Obligation::check(
         format!(
             "every prime of the case analysis is certified prime ({} components, {} discarded with no real rotation since n2 = w² + x² + y² + z² lies in them)",
             ca.components.len(),
@@ -153,7 +188,7 @@ pub fn run() -> Result<FamilyOutcome> {
     let mut extra = Vec::new();
     for (c, comp) in ca.components.iter().zip(&comps) {
         let Reality::Point(pt) = &c.piece.reality else { continue };
-        obligations.push(Obligation::new(
+        obligations.push(Obligation::check(
             format!(
                 "{}: at q = ({}) rank A = {} = rank [A|c] = {} (exact), the generic rank of the component",
                 comp.name,
@@ -178,9 +213,10 @@ pub fn run() -> Result<FamilyOutcome> {
         }
     }
     let present = claimed.iter().filter(|f| comps.iter().any(|c| c.name == f.name)).count();
-    obligations.push(Obligation::new(
-        format!("all {} claimed families (3 principal planes, 4 body-diagonal lines) are components of the admissible set ({present} found)", claimed.len()),
-        present == claimed.len(),
+    obligations.push(Obligation::count(
+        "claimed families (3 principal planes, 4 body-diagonal lines) found as components of the admissible set",
+        input.claimed_families,
+        present,
     ));
     // Holes: claimed rotations with no translation.
     let mut holes_without = Vec::new();
@@ -193,7 +229,7 @@ pub fn run() -> Result<FamilyOutcome> {
                     .any(|d| d.rank < c.rank && contains_all(r, &h.prime.basis, &d.piece.prime.basis).unwrap_or(false));
                 if !pt.admissible() && !covered {
                     holes_without.push(format!("{} in {}", h.prime.to_text(r), comp.name));
-                    obligations.push(Obligation::new(
+                    obligations.push(Obligation::check(
                         format!(
                             "hole {} of {}: at q = ({}){} rank A = {} < rank [A|c] = {}: no translation (exact)",
                             h.prime.to_text(r),
@@ -217,30 +253,32 @@ pub fn run() -> Result<FamilyOutcome> {
         value: if cbp_holds { "0".into() } else { "nonzero".into() },
     };
     obligations.push(
-        Obligation::new(
+        Obligation::check(
             format!("the pose R = half-turn about z, b = (1, 0, 0) (not Chen's b = 0 of type 1) satisfies all twelve conditions exactly; its infinitesimal mobility is {cbp_mob}"),
             cbp_holds,
         )
-        .with_witness(w_cbp),
+        .with_witness(w_cbp.clone()),
     );
     let hole_q = [0, 0, 1, 2];
     let (ha, hac) = ranks_at(&model, &hole_q)?;
+    let w_hole = q_witness(&hole_q, "rank A, rank [A|c]", format!("{ha}, {hac}"));
     obligations.push(
-        Obligation::new(
+        Obligation::check(
             format!("the half-turn q = (0, 0, 1, 2) (axis in the yz plane, on no cube axis) admits no translation: rank A = {ha} < rank [A|c] = {hac}"),
             ha < hac,
         )
-        .with_witness(q_witness(&hole_q, "rank A, rank [A|c]", format!("{ha}, {hac}"))),
+        .with_witness(w_hole.clone()),
     );
     // Negative control 1: a rotation off the manifold, axis (1, 2, 3).
     let off = [1, 1, 2, 3];
     let (oa, oac) = ranks_at(&model, &off)?;
+    let w_off = q_witness(&off, "rank A, rank [A|c]", format!("{oa}, {oac}"));
     obligations.push(
-        Obligation::new(
+        Obligation::check(
             format!("negative control: q = (1, 1, 2, 3) (axis (1, 2, 3)) admits no translation: rank A = {oa}, rank [A|c] = {oac}"),
             oa == 3 && oac == 4,
         )
-        .with_witness(q_witness(&off, "rank A, rank [A|c]", format!("{oa}, {oac}"))),
+        .with_witness(w_off.clone()),
     );
     // Negative control 2: a flipped sign in one c entry.
     let bad = model.with_flipped_c(0);
@@ -250,7 +288,7 @@ pub fn run() -> Result<FamilyOutcome> {
     let (ba, bac) = ranks_at(&bad, &plane_pt)?;
     let changed = bad_fm.to_text(&bad) != fm.to_text(&model) && bad_ca != ca;
     obligations.push(
-        Obligation::new(
+        Obligation::check(
             format!(
                 "negative control: with the sign of c flipped in row 1 the minors' factorisation and the case analysis change ({} components instead of {}), and the type I xy point q = (1, 2, 3, 0) is rejected: rank A = {ba} < rank [A|c] = {bac}",
                 bad_ca.components.len(),
@@ -260,12 +298,30 @@ pub fn run() -> Result<FamilyOutcome> {
         )
         .with_witness(q_witness(&plane_pt, "rank A, rank [A|c] of the flipped system", format!("{ba}, {bac}"))),
     );
-    // The claim as printed: every claimed family is a component, nothing
-    // else is admissible, no claimed rotation lacks a translation. The
-    // correction (the computed component list) holds when no admissible
-    // rotation lies outside the principal planes and body diagonals.
-    let printed_holds = outside.is_empty() && holes_without.is_empty() && extra.is_empty() && present == claimed.len();
-    let verdict = decide(Some(printed_holds), outside.is_empty());
+    // Reading 1, as printed (the converse): no admissible rotation lies
+    // outside the principal planes and body diagonals.
+    let converse = decide(Some(outside.is_empty()), false);
+    // Reading 2, an exact description: every claimed family is a
+    // component, nothing else is admissible, no claimed rotation lacks a
+    // translation. The correction (the computed component list) holds when
+    // no admissible rotation lies outside and every claimed family is there.
+    let all_present = present == input.claimed_families && present == claimed.len();
+    let exact_holds = outside.is_empty() && holes_without.is_empty() && extra.is_empty() && all_present;
+    let exact = decide(Some(exact_holds), outside.is_empty() && all_present);
+    let outside_text = if outside.is_empty() { "none".to_string() } else { outside.join(", ") };
+    let converse_finding = format!(
+        "Every admissible rotation has its axis in a principal plane or along a body diagonal: each of the {} components with real rotations lies in a claimed family (outside: {outside_text}); a rotation off them, such as q = (1, 1, 2, 3), admits no translation. The holes and the CBP translation planes lie inside the claimed families and do not contradict this reading.",
+        comps.len()
+    );
+    let exact_finding = format!(
+        "The claimed families are {present} of the {} components, but {} claimed rotations admit no translation ({}) and {} component(s) of {{(R, b)}} are not closed-form families ({}): the valid set is the computed component list, not the claimed families with their closed forms.",
+        comps.len(),
+        if holes_without.is_empty() { "no" } else { "some" },
+        if holes_without.is_empty() { "none".to_string() } else { holes_without.join("; ") },
+        extra.len(),
+        extra.iter().map(|c| c.name.clone()).collect::<Vec<_>>().join(", ")
+    );
+    let verdict = exact;
     let finding = format!(
         "Line model (six coplanarity conditions, b from A(q)·B = c(q)). The 15 4×4 minors of [A|c] have gcd {}; the rank-stratified decomposition gives {} admissible components with real rotations: {}. Every admissible rotation has its axis in a principal plane or along a body diagonal (no component outside: {}). Correction: {} claimed rotations admit no translation ({}); and {} component(s) of {{(R, b)}} are not closed-form families: {}.",
         fm.gcd_factors.to_text(r),
@@ -276,7 +332,21 @@ pub fn run() -> Result<FamilyOutcome> {
         if holes_without.is_empty() { "none".to_string() } else { holes_without.join("; ") },
         extra.len(),
         extra.iter().map(|c| format!("{} — {}", c.name, c.parameterization)).collect::<Vec<_>>().join("; ")
+    ) + &format!(
+        " Two readings (CLAIMS.md): as printed, the converse, {}; as an exact description of the valid set, {}. The headline verdict uses the exact-description reading, the stronger one, so that a headline `proved` never hides a correction.",
+        converse.verdict(),
+        exact.verdict()
     );
+    let readings = vec![
+        Reading::new("as printed (the converse)", converse, false, converse_finding, Some(w_off)),
+        Reading::new(
+            "as an exact description of the valid set",
+            exact,
+            true,
+            exact_finding,
+            Some(if holes_without.is_empty() { w_cbp } else { w_hole }),
+        ),
+    ];
     let claim = super::exact_claim(
         "C03",
         verdict,
@@ -284,13 +354,14 @@ pub fn run() -> Result<FamilyOutcome> {
         start,
         finding,
         obligations,
-    );
+    )
+    .with_readings(readings);
     let mut out = FamilyOutcome::new("rotational-manifold", vec![claim], Vec::new());
     // Family-level checks: generic mobility of each component.
     for (plane, _) in motions::PLANES {
         let (m, _) = motions::type_i(&sys, plane)?;
         let g = generic_mobility(&m)?;
-        out.checks.push(Obligation::new(
+        out.checks.push(Obligation::check(
             format!("component {}: generic infinitesimal mobility {g} (≥ its dimension 2)", m.name),
             g >= 2,
         ));
@@ -298,12 +369,12 @@ pub fn run() -> Result<FamilyOutcome> {
     for e in motions::body_diagonals().into_iter().filter(|e| e[2] == 1) {
         let (m, _) = motions::type_3(&sys, e)?;
         let g = generic_mobility(&m)?;
-        out.checks.push(Obligation::new(
+        out.checks.push(Obligation::check(
             format!("component {}: generic infinitesimal mobility {g} (≥ its dimension 1)", m.name),
             g >= 1,
         ));
     }
-    out.checks.push(Obligation::new(
+    out.checks.push(Obligation::check(
         format!(
             "component CBP z with translations: infinitesimal mobility {cbp_mob} at b = (1, 0, 0) (≥ its dimension 2)"
         ),
@@ -311,14 +382,14 @@ pub fn run() -> Result<FamilyOutcome> {
     ));
     // Sampling cross-check.
     let s = sampling::sample(&targets(&model, &ca, &comps), SAMPLES, SEED, TOLERANCE);
-    out.checks.push(Obligation::new(
+    out.checks.push(Obligation::check(
         format!(
             "numeric cross-check: {} of {} random poses converged, {} classified into a listed component, {} unclassified",
             s.converged, s.tried, s.classified, s.unclassified
         ),
         s.unclassified == 0 && s.converged > 0,
     ));
-    out.data.insert("components".into(), serde_json::to_value(&comps).unwrap_or_default());
-    out.data.insert("sampling".into(), serde_json::to_value(&s).unwrap_or_default());
+    out.data.set_components(comps)?;
+    out.data.set_sampling(s)?;
     Ok(out)
 }

@@ -16,16 +16,34 @@ use crate::mechanism::constraints;
 use crate::mechanism::mobility::{generic_mobility, mobility_at, mobility_of_points};
 use crate::mechanism::motions;
 use crate::proof::family::FamilyOutcome;
-use crate::proof::verdict::{decide, ClaimResult, Exactness, Obligation};
+use crate::proof::verdict::{decide, ClaimResult, Exactness, Fact, Obligation};
 use std::time::Instant;
 
-fn c20() -> Result<ClaimResult> {
+/// The perturbable inputs of the family (see [`run_with`]): the
+/// mobilities C20 states.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct Input {
+    /// The mobility where two planes meet (type 1 lines, BP, CBP): 3.
+    pub on_lines: usize,
+    /// The mobility at a generic point of a plane (type I, type 2): 2.
+    pub in_planes: usize,
+}
+
+impl Input {
+    /// The mobilities of C20.
+    pub fn paper() -> Self {
+        Input { on_lines: 3, in_planes: 2 }
+    }
+}
+
+fn c20(input: &Input) -> Result<ClaimResult> {
     let start = Instant::now();
     let sys = constraints::derive(QMal)?;
     let k = QMal;
     let mut obligations = Vec::new();
     let mut on_lines = true;
     let mut found = Vec::new();
+    let mut facts = Vec::new();
     for axis in 0..3 {
         let (m, _) = motions::type_1(&sys, axis)?;
         let g = generic_mobility(&m)?;
@@ -33,34 +51,45 @@ fn c20() -> Result<ClaimResult> {
         let bp = mobility_at(&m, &[k.one(), k.zero()])?;
         let cp = mobility_at(&m, &[k.one(), k.one()])?;
         let cbp = mobility_at(&m, &[k.zero(), k.one()])?;
-        on_lines &= g == 3 && bp == 3 && cbp == 3;
-        obligations
-            .push(Obligation::new(format!("{}: generic infinitesimal mobility {g} (rank over Q(w, t))", m.name), true));
-        obligations.push(Obligation::new(format!("{}: mobility at BP {bp}, at CP {cp}, at CBP {cbp}", m.name), true));
+        let want = input.on_lines;
+        on_lines &= g == want && bp == want && cbp == want;
+        obligations.push(Obligation::count(
+            format!("{}: generic infinitesimal mobility (rank over Q(w, t))", m.name),
+            want,
+            g,
+        ));
+        obligations.push(Obligation::count(format!("{}: mobility at BP", m.name), want, bp));
+        obligations.push(Obligation::count(format!("{}: mobility at CBP", m.name), want, cbp));
+        facts.push(Fact::new(format!("{}: mobility at CP", m.name), cp));
         found.push(format!("{}: generic {g}, BP {bp}, CP {cp}, CBP {cbp}", m.name));
     }
     let mut in_planes = true;
     for (plane, _) in motions::PLANES {
         let (m, _) = motions::type_i(&sys, plane)?;
         let g = generic_mobility(&m)?;
-        in_planes &= g == 2;
-        obligations.push(Obligation::new(
-            format!("{}: generic infinitesimal mobility {g} (rank over Q(w, x, y))", m.name),
-            true,
+        in_planes &= g == input.in_planes;
+        obligations.push(Obligation::count(
+            format!("{}: generic infinitesimal mobility (rank over Q(w, x, y))", m.name),
+            input.in_planes,
+            g,
         ));
         found.push(format!("{}: generic {g}", m.name));
         for sign in [1, -1] {
             let (m2, _) = motions::type_2(&sys, plane, sign)?;
             let g2 = generic_mobility(&m2)?;
-            in_planes &= g2 == 2;
-            obligations.push(Obligation::new(format!("{}: generic infinitesimal mobility {g2}", m2.name), true));
+            in_planes &= g2 == input.in_planes;
+            obligations.push(Obligation::count(
+                format!("{}: generic infinitesimal mobility", m2.name),
+                input.in_planes,
+                g2,
+            ));
         }
     }
     let mut t3 = Vec::new();
     for e in motions::body_diagonals() {
         let (m, _) = motions::type_3(&sys, e)?;
         let g = generic_mobility(&m)?;
-        obligations.push(Obligation::new(
+        obligations.push(Obligation::check(
             format!("{}: generic infinitesimal mobility {g} (at least the 1 of the motion itself)", m.name),
             g >= 1,
         ));
@@ -72,7 +101,7 @@ fn c20() -> Result<ClaimResult> {
     // on no axis, the rank computation must report 2, not 3.
     let (xy, _) = motions::type_i(&sys, "xy")?;
     let off = mobility_at(&xy, &[k.from_i64(2), k.from_i64(1), k.from_i64(3)])?;
-    obligations.push(Obligation::new(
+    obligations.push(Obligation::check(
         format!("negative control: at (w, x, y) = (2, 1, 3) of type I xy (on no axis) the mobility is {off}, not 3"),
         off == 2,
     ));
@@ -81,25 +110,32 @@ fn c20() -> Result<ClaimResult> {
         std::array::from_fn(|c| k.from_i64(v[c]))
     });
     let bp_direct = mobility_of_points(&k, &pts)?;
-    obligations.push(Obligation::new(
+    obligations.push(Obligation::check(
         format!("BP from its vertex coordinates directly: mobility {bp_direct} (agrees with the families)"),
-        bp_direct == 3,
+        bp_direct == input.on_lines,
     ));
-    Ok(ClaimResult {
-        id: "C20".into(),
-        verdict: decide(Some(on_lines && in_planes), false),
-        method: "exact rank of the twist Jacobian".into(),
-        exactness: Exactness::Exact,
-        seconds: start.elapsed().as_secs_f64(),
-        finding: format!(
+    let finding = format!(
             "Definition: infinitesimal mobility = 6 − rank of the Jacobian of the six coplanarity conditions with respect to a twist of Q. Along the type 1 lines (where two planes meet), at BP and at CBP it is 3; at generic points of each plane (type I) and along type 2 it is 2 — the three-freedom region has no extent within the planes. {}.",
             found.join("; ")
-        ),
+    );
+    Ok(ClaimResult::new(
+        "C20",
+        decide(Some(on_lines && in_planes), false),
+        "exact rank of the twist Jacobian",
+        Exactness::Exact,
+        start.elapsed().as_secs_f64(),
+        finding,
         obligations,
-    })
+    )
+    .with_facts(facts))
 }
 
-/// The family: C20.
+/// The family: C20, on the paper's mobilities.
 pub fn run() -> Result<FamilyOutcome> {
-    Ok(FamilyOutcome::new("mobility", vec![c20()?], Vec::new()))
+    run_with(&Input::paper())
+}
+
+/// The family on the inputs `input`.
+pub fn run_with(input: &Input) -> Result<FamilyOutcome> {
+    Ok(FamilyOutcome::new("mobility", vec![c20(input)?], Vec::new()))
 }

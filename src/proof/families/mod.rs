@@ -1,6 +1,12 @@
 //! The proof families: each decides a group of claims by exact
 //! computation and returns its obligations. Verdicts are computed here from
 //! what the computations found (see [`super::verdict::decide`]).
+//!
+//! Each family has `run()` (what `verify` runs) and `run_with(&Input)`,
+//! where `Input::paper()` holds the inputs `run` uses — the geometry's
+//! labels, the claim's expected counts, a coefficient of a closed form — so
+//! a mutation test can perturb one and see an obligation fail and the
+//! verdict change (`tests/mutation.rs`).
 
 pub mod actuation;
 pub mod closed_forms;
@@ -11,7 +17,7 @@ pub mod mobility;
 pub mod poses;
 pub mod topology;
 
-use super::verdict::{ClaimResult, Exactness, Obligation, Verdict, Witness};
+use super::verdict::{ClaimResult, Decision, Exactness, Obligation, Witness};
 use crate::field::RationalField;
 use crate::mechanism::{Identity, Witness as MechWitness};
 use std::time::Instant;
@@ -34,7 +40,7 @@ pub(crate) fn witness(what: &str, w: &MechWitness) -> Witness {
 
 /// The obligation "identity `id` holds" (checked iff it does).
 pub(crate) fn holds<Q: RationalField>(id: &Identity<Q::Elem>) -> Obligation {
-    Obligation::new(format!("{} holds identically", id.name), id.holds())
+    Obligation::check(format!("{} holds identically", id.name), id.holds())
 }
 
 /// The obligation "identity `id` fails, with an exact witness" — a
@@ -42,7 +48,7 @@ pub(crate) fn holds<Q: RationalField>(id: &Identity<Q::Elem>) -> Obligation {
 /// the identity fails *and* a witness was found.
 pub(crate) fn refuted<Q: RationalField>(statement: String, id: &Identity<Q::Elem>) -> Obligation {
     let ok = !id.holds() && id.witness.is_some();
-    let o = Obligation::new(statement, ok);
+    let o = Obligation::check(statement, ok);
     match &id.witness {
         Some(w) => o.with_witness(witness(&id.name, w)),
         None => o,
@@ -52,19 +58,11 @@ pub(crate) fn refuted<Q: RationalField>(statement: String, id: &Identity<Q::Elem
 /// An exact claim result timed from `start`.
 pub(crate) fn exact_claim(
     id: &str,
-    verdict: Verdict,
+    decision: Decision,
     method: &str,
     start: Instant,
     finding: String,
     obligations: Vec<Obligation>,
 ) -> ClaimResult {
-    ClaimResult {
-        id: id.into(),
-        verdict,
-        method: method.into(),
-        exactness: Exactness::Exact,
-        seconds: start.elapsed().as_secs_f64(),
-        finding,
-        obligations,
-    }
+    ClaimResult::new(id, decision, method, Exactness::Exact, start.elapsed().as_secs_f64(), finding, obligations)
 }

@@ -17,8 +17,45 @@ use crate::mechanism::poses::field::Biquad;
 use crate::mechanism::poses::geometry::{corner, Point};
 use crate::mechanism::poses::{BSource, Pose, PoseClass};
 use crate::proof::family::{FamilyOutcome, Formula};
-use crate::proof::verdict::{decide, ClaimResult, Obligation, Witness};
+use crate::proof::verdict::{decide, ClaimResult, Fact, Obligation, Witness};
 use std::time::Instant;
+
+/// The perturbable inputs of the family (see [`run_with`]): the counts
+/// the claims state.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct Input {
+    /// C13: distinct CP from BP (type 1 by ±90° about the three axes): 6.
+    pub cp_from_bp: usize,
+    /// C13: CP reached from the CBPs: 6.
+    pub cp_from_cbp: usize,
+    /// C13: CP in all: 12.
+    pub cp_total: usize,
+    /// C15: distinct TV from BP (type 2 about the six face diagonals, both
+    /// senses): 12.
+    pub tv_from_bp: usize,
+    /// C15: TV reached from the CBPs: 12 (24 in all).
+    pub tv_from_cbp: usize,
+    /// C16: distinct TF from BP (type 3 by ±60° about the four body
+    /// diagonals): 8.
+    pub tf_from_bp: usize,
+    /// C16: TF reached from the CBPs: 8 (16 in all).
+    pub tf_from_cbp: usize,
+}
+
+impl Input {
+    /// The counts of the paper (Section 4.6).
+    pub fn paper() -> Self {
+        Input {
+            cp_from_bp: 6,
+            cp_from_cbp: 6,
+            cp_total: 12,
+            tv_from_bp: 12,
+            tv_from_cbp: 12,
+            tf_from_bp: 8,
+            tf_from_cbp: 8,
+        }
+    }
+}
 
 type F = Biquad<QMal>;
 type C = Catalog<QMal>;
@@ -84,18 +121,23 @@ fn vertex_map(f: &F, vertices: &[Point<QMal>]) -> String {
     vertices.iter().enumerate().map(|(i, v)| format!("Q{}->{}", i + 1, corner_name(f, v))).collect::<Vec<_>>().join(" ")
 }
 
-fn c13(f: &F, sys: &crate::mechanism::constraints::ConstraintSystem<QMal>, cat: &C) -> Result<ClaimResult> {
+fn c13(
+    input: &Input,
+    f: &F,
+    sys: &crate::mechanism::constraints::ConstraintSystem<QMal>,
+    cat: &C,
+) -> Result<ClaimResult> {
     let start = Instant::now();
     let mut ob = Vec::new();
     let cps: Vec<&Entry<QMal>> = cat.of_class(PoseClass::Cp).collect();
     let all_valid = cps.iter().all(|e| e.analysis.satisfied(|v| v.is_empty()));
-    ob.push(Obligation::new(
+    ob.push(Obligation::check(
         format!("all {} CP candidates kept satisfy the twelve constraints exactly", cps.len()),
         all_valid,
     ));
     let bp_cps: Vec<&&Entry<QMal>> = cps.iter().filter(|e| e.pose.origin == "BP").collect();
     let four = bp_cps.iter().all(|e| e.analysis.coincident.len() == 4 && e.analysis.physical());
-    ob.push(Obligation::new(
+    ob.push(Obligation::check(
         "each CP from BP (type 1, +-90 deg) has all four vertex pairs coincident and is physical",
         four,
     ));
@@ -106,13 +148,27 @@ fn c13(f: &F, sys: &crate::mechanism::constraints::ConstraintSystem<QMal>, cat: 
         cat.count_shared(PoseClass::Cp),
     );
     let rejected: Vec<_> = cat.rejected.iter().filter(|r| r.class == PoseClass::Cp).collect();
-    ob.push(Obligation::new(format!("counted: {from_bp} distinct CP from BP, {from_cbp} from the CBPs, {shared} shared, {total} in all; {} candidates from a CBP inconsistent", rejected.len()), true));
+    ob.push(Obligation::count("distinct CP from BP (type 1 by +-90 deg about x, y, z)", input.cp_from_bp, from_bp));
+    ob.push(Obligation::count(
+        "CP from the CBPs (type 1 by +-90 deg about each CBP's own axis)",
+        input.cp_from_cbp,
+        from_cbp,
+    ));
+    ob.push(Obligation::check(
+        format!("distinct CP in all = from BP + from the CBPs - shared: {total} = {from_bp} + {from_cbp} - {shared}"),
+        total + shared == from_bp + from_cbp,
+    ));
+    let facts = vec![
+        Fact::new("CP from the CBPs that are the same poses as from BP", shared),
+        Fact::new("distinct CP in all", total),
+        Fact::new("CP candidates from a CBP with no translation (inconsistent)", rejected.len()),
+    ];
     // Path: valid and physical inside, not physical beyond 90 deg.
     let zero: Point<QMal> = std::array::from_fn(|_| vec![]);
     let inside = state(f, sys, q_type1(f, 0, &f.ratio(1, 2)), zero.clone())?;
     let beyond = state(f, sys, q_type1(f, 0, &f.ratio(3, 2)), zero.clone())?;
     let range = inside.0 && inside.1 && beyond.0 && !beyond.1;
-    ob.push(Obligation::new(
+    ob.push(Obligation::check(
         "type 1 about x: physical at tan(theta/2) = 1/2, valid but not physical at tan(theta/2) = 3/2 (past 90 deg)",
         range,
     ));
@@ -131,7 +187,7 @@ fn c13(f: &F, sys: &crate::mechanism::constraints::ConstraintSystem<QMal>, cat: 
     )?;
     let w = failing(f, sys, &bad);
     let mut neg =
-        Obligation::new("negative control: the CP x+90 translated by (1/7, 0, 0) violates a constraint", w.is_some());
+        Obligation::check("negative control: the CP x+90 translated by (1/7, 0, 0) violates a constraint", w.is_some());
     if let Some(w) = w {
         neg = neg.with_witness(w);
     }
@@ -142,7 +198,7 @@ fn c13(f: &F, sys: &crate::mechanism::constraints::ConstraintSystem<QMal>, cat: 
     let probe =
         Pose::new(f, "CP y+90 @CBP x with b = 0", PoseClass::General, "CBP x", q, zero.clone(), BSource::Solved)?;
     let w = failing(f, sys, &probe);
-    let mut inc = Obligation::new(
+    let mut inc = Obligation::check(
         format!(
             "the {} CP candidates type 1 about another axis from a CBP admit no translation (six coplanarity conditions inconsistent); with b = 0 such a candidate violates a constraint",
             rejected.len()
@@ -153,15 +209,19 @@ fn c13(f: &F, sys: &crate::mechanism::constraints::ConstraintSystem<QMal>, cat: 
         inc = inc.with_witness(w);
     }
     ob.push(inc);
-    let printed = from_bp == 6 && total == 12 && from_cbp == 6 && shared == 0;
-    let correction = from_bp == 6 && total == 6 && from_cbp == 6 && shared == 6;
+    let reached = from_bp == input.cp_from_bp && from_cbp == input.cp_from_cbp;
+    let printed = reached && total == input.cp_total && shared == 0;
+    // The correction: every CP from a CBP is one from BP, and the claim's
+    // count is that of the BP-CP and CBP-CP adjacencies.
+    let correction = reached && shared == from_cbp && total == from_bp && from_bp + from_cbp == input.cp_total;
     let verdict = decide(Some(printed), correction);
     let finding = format!(
         "Type 1 from BP through +-90 deg reaches a CP (all four vertex pairs coincide; physical, contacts at edge ends) and the motion is not physical beyond. Counted with labelled vertices: {from_bp} distinct CP from BP; from the three CBPs, type 1 by +-90 deg about the CBP's own axis gives {from_cbp} CP, all of them the same poses as from BP ({shared} shared), and about the other two axes no translation exists ({} candidates inconsistent). So there are {total} CP, each adjacent to BP and to one CBP (CP x+-90 to CBP x): the paper's twelve counts the {} BP-CP and CBP-CP adjacencies, not distinct poses. Reading with unlabelled vertex sets: every CP has Q' on the corners of P, so all CP are one configuration.",
         rejected.len(),
         from_bp + from_cbp
     );
-    Ok(result("C13", verdict, "exact catalog: type 1 endpoints from BP and CBPs, deduplicated", start, finding, ob))
+    Ok(result("C13", verdict, "exact catalog: type 1 endpoints from BP and CBPs, deduplicated", start, finding, ob)
+        .with_facts(facts))
 }
 
 fn c14(f: &F, cat: &C) -> Result<ClaimResult> {
@@ -169,17 +229,17 @@ fn c14(f: &F, cat: &C) -> Result<ClaimResult> {
     let mut ob = Vec::new();
     let cbps: Vec<&Entry<QMal>> = cat.of_class(PoseClass::Cbp).collect();
     let valid = cbps.iter().all(|e| e.analysis.satisfied(|v| v.is_empty()));
-    ob.push(Obligation::new(
+    ob.push(Obligation::check(
         "the three CBP (type 1 by 180 deg about x, y, z from BP) satisfy the twelve constraints exactly",
         valid,
     ));
     let stella = cbps.iter().all(|e| is_stella(f, e));
-    ob.push(Obligation::new(
+    ob.push(Obligation::check(
         "at each CBP the vertex set of P and Q' is the eight corners of the cube (a stella octangula)",
         stella,
     ));
     let distinct = cbps.iter().all(|e| e.duplicate_of.is_none() && e.pose.vertices != cat.entries[0].pose.vertices);
-    ob.push(Obligation::new("each CBP differs from BP (labelled) and from the other CBPs", distinct));
+    ob.push(Obligation::check("each CBP differs from BP (labelled) and from the other CBPs", distinct));
     let parallel: Vec<usize> = cbps
         .iter()
         .map(|e| {
@@ -187,7 +247,7 @@ fn c14(f: &F, cat: &C) -> Result<ClaimResult> {
         })
         .collect();
     let physical = cbps.iter().any(|e| e.analysis.physical());
-    ob.push(Obligation::new(
+    ob.push(Obligation::check(
         format!(
             "at each CBP {:?} of the six paired edges are parallel (on opposite cube faces), so no CBP is physical",
             parallel
@@ -195,7 +255,7 @@ fn c14(f: &F, cat: &C) -> Result<ClaimResult> {
         !physical,
     ));
     let cp = cat.get("CP x+90").expect("built");
-    ob.push(Obligation::new(
+    ob.push(Obligation::check(
         "negative control: CP x+90 is not a stella octangula (P and Q' share their corners)",
         !is_stella(f, cp),
     ));
@@ -209,7 +269,12 @@ fn c14(f: &F, cat: &C) -> Result<ClaimResult> {
     Ok(result("C14", verdict, "exact catalog: half turns about the cube axes", start, finding, ob))
 }
 
-fn c15(f: &F, sys: &crate::mechanism::constraints::ConstraintSystem<QMal>, cat: &C) -> Result<ClaimResult> {
+fn c15(
+    input: &Input,
+    f: &F,
+    sys: &crate::mechanism::constraints::ConstraintSystem<QMal>,
+    cat: &C,
+) -> Result<ClaimResult> {
     let start = Instant::now();
     let k = f.k();
     let mut ob = Vec::new();
@@ -219,7 +284,7 @@ fn c15(f: &F, sys: &crate::mechanism::constraints::ConstraintSystem<QMal>, cat: 
     let one_m = k.sub(&f.int(1), &tau2);
     let tan2 = k.mul(&k.mul(&f.int(4), &tau2), &k.inv(&k.mul(&one_m, &one_m))?);
     let angle_ok = tan2 == f.int(2) && f.sign(&one_m) == std::cmp::Ordering::Greater;
-    ob.push(Obligation::new(
+    ob.push(Obligation::check(
         format!(
             "at the TV quaternion tan^2(theta/2) = {}, so tan^2 theta = {} and theta < 90 deg",
             f.text(&tau2),
@@ -237,7 +302,7 @@ fn c15(f: &F, sys: &crate::mechanism::constraints::ConstraintSystem<QMal>, cat: 
     let ww = w[0] * w[0] + w[1] * w[1] + w[2] * w[2];
     // h² = nw²/nn; tan² = h²/(ww − h²) = nw²/(ww·nn − nw²).
     let edge_face = f.ratio(nw * nw, ww * nn - nw * nw);
-    ob.push(Obligation::new(
+    ob.push(Obligation::check(
         format!("the angle between edge P2P1 and face P2P3P4 has tan^2 = {}", f.text(&edge_face)),
         edge_face == f.int(2),
     ));
@@ -246,12 +311,12 @@ fn c15(f: &F, sys: &crate::mechanism::constraints::ConstraintSystem<QMal>, cat: 
     let single = bp
         .iter()
         .all(|e| e.analysis.coincident.len() == 1 && e.analysis.physical() && e.analysis.satisfied(|v| v.is_empty()));
-    ob.push(Obligation::new(
+    ob.push(Obligation::check(
         "each TV from BP satisfies the constraints, has exactly one coincident vertex pair and is physical",
         single,
     ));
     let agree = bp.iter().all(|e| e.closed_form_check == Some(catalog::BCheck::Agrees));
-    ob.push(Obligation::new(
+    ob.push(Obligation::check(
         "at each TV from BP the closed-form b equals the b solved from the coplanarity conditions",
         agree,
     ));
@@ -262,28 +327,54 @@ fn c15(f: &F, sys: &crate::mechanism::constraints::ConstraintSystem<QMal>, cat: 
     let cbp_tv = cbp.iter().filter(|e| e.analysis.coincident.len() == 1).count();
     let cbp_phys = cbp.iter().filter(|e| e.analysis.physical()).count();
     let (from_bp, total) = (cat.count(PoseClass::Tv, Some("BP")), cat.count(PoseClass::Tv, None));
-    ob.push(Obligation::new(format!("counted: {from_bp} distinct TV from BP, coinciding pairs Qi=Pj for {} distinct (i, j), all with i != j; from the CBPs {} valid type 2 poses at tan theta = sqrt(2), of which {cbp_tv} have a coincident vertex pair and {cbp_phys} are physical", pairs.len(), cbp.len()), true));
+    ob.push(Obligation::count(
+        "distinct TV from BP (type 2 to tan theta = sqrt(2) about the six face diagonals, both senses)",
+        input.tv_from_bp,
+        from_bp,
+    ));
+    ob.push(Obligation::check(
+        format!(
+            "the TV from BP have coinciding pairs Qi=Pj for {} distinct (i, j), one per TV, all with i != j",
+            pairs.len()
+        ),
+        pairs.len() == from_bp && pairs.iter().all(|(i, j)| i != j),
+    ));
+    ob.push(Obligation::check(
+        format!("distinct TV-class poses in all = from BP + from the CBPs: {total} = {from_bp} + {}", cbp.len()),
+        total == from_bp + cbp.len(),
+    ));
+    let facts = vec![
+        Fact::new("valid type 2 poses at tan theta = sqrt(2) from the CBPs", cbp.len()),
+        Fact::new("of these, with a coincident vertex pair (TV)", cbp_tv),
+        Fact::new("of these, physical", cbp_phys),
+    ];
     let v = [1, 1, 0];
     let qi = q_type2(f, v, &f.ratio(1, 2));
     let inside = state(f, sys, qi.clone(), catalog::type_i_b(f, &qi)?)?;
     let qb = q_type2(f, v, &f.ratio(5, 4));
     let beyond = state(f, sys, qb.clone(), catalog::type_i_b(f, &qb)?)?;
-    ob.push(Obligation::new("type 2 about (1,1,0): physical at half the TV parameter, valid but not physical at 5/4 of it (the range ends at TV)", inside.0 && inside.1 && beyond.0 && !beyond.1));
-    ob.push(Obligation::new(
+    ob.push(Obligation::check("type 2 about (1,1,0): physical at half the TV parameter, valid but not physical at 5/4 of it (the range ends at TV)", inside.0 && inside.1 && beyond.0 && !beyond.1));
+    ob.push(Obligation::check(
         "negative control: at half the TV parameter no vertex pair coincides (not singular)",
         inside.2 == 0,
     ));
-    let printed = angle_ok && single && from_bp == 12 && cbp_tv == 12;
-    let correction = angle_ok && single && from_bp == 12 && cbp_tv == 0 && total - cbp.len() == 12;
+    let reached = angle_ok && single && from_bp == input.tv_from_bp;
+    let printed = reached && cbp_tv == input.tv_from_cbp;
+    let correction = reached && cbp_tv == 0 && total == from_bp + cbp.len();
     let verdict = decide(Some(printed), correction);
     let finding = format!(
         "Type 2 from BP ends exactly at tan theta = sqrt(2) (tan^2(theta/2) = 2 - sqrt(3), quaternion (2, (sqrt(3) - 1)v) for v a face diagonal), the tetrahedral edge-face angle, at a physical TV where exactly one vertex pair coincides; beyond it the motion is not physical. There are {from_bp} TV from BP, one for each ordered pair Qi = Pj with i != j. From the CBPs, type 2 rotations to tan theta = sqrt(2) give {} valid poses, none with a coincident vertex pair (and none physical), so no TV is adjacent to a CBP under this definition: 12 TV, not 24.",
         cbp.len()
     );
-    Ok(result("C15", verdict, "exact catalog: type 2 endpoints from BP and CBPs", start, finding, ob))
+    Ok(result("C15", verdict, "exact catalog: type 2 endpoints from BP and CBPs", start, finding, ob).with_facts(facts))
 }
 
-fn c16(f: &F, sys: &crate::mechanism::constraints::ConstraintSystem<QMal>, cat: &C) -> Result<ClaimResult> {
+fn c16(
+    input: &Input,
+    f: &F,
+    sys: &crate::mechanism::constraints::ConstraintSystem<QMal>,
+    cat: &C,
+) -> Result<ClaimResult> {
     let start = Instant::now();
     let mut ob = Vec::new();
     let tfs: Vec<&Entry<QMal>> = cat.of_class(PoseClass::Tf).collect();
@@ -291,32 +382,41 @@ fn c16(f: &F, sys: &crate::mechanism::constraints::ConstraintSystem<QMal>, cat: 
     let three = bp
         .iter()
         .all(|e| e.analysis.coincident.len() == 3 && e.analysis.satisfied(|v| v.is_empty()) && e.analysis.physical());
-    ob.push(Obligation::new("each TF from BP (s = 1/3, tan(theta/2) = sqrt(3)/3, theta = 60 deg) satisfies the constraints, is physical and has exactly three coincident vertex pairs", three));
+    ob.push(Obligation::check("each TF from BP (s = 1/3, tan(theta/2) = sqrt(3)/3, theta = 60 deg) satisfies the constraints, is physical and has exactly three coincident vertex pairs", three));
     let face = bp.iter().all(|e| {
         let qs: Vec<usize> = e.analysis.coincident.iter().map(|c| c.0).collect();
         let ps: Vec<usize> = e.analysis.coincident.iter().map(|c| c.1).collect();
         qs.len() == 3 && ps.len() == 3
     });
-    ob.push(Obligation::new("at each TF the three coincident pairs make a Q face coincide with a P face", face));
+    ob.push(Obligation::check("at each TF the three coincident pairs make a Q face coincide with a P face", face));
     let hexa = bp.iter().all(|e| union_points(f, e).len() == 5);
-    ob.push(Obligation::new("at each TF, P and Q' together have five distinct vertices: two regular tetrahedra on a common face (an equilateral triangular bipyramid, six faces)", hexa));
+    ob.push(Obligation::check("at each TF, P and Q' together have five distinct vertices: two regular tetrahedra on a common face (an equilateral triangular bipyramid, six faces)", hexa));
     let agree = bp.iter().all(|e| e.closed_form_check == Some(catalog::BCheck::Agrees));
-    ob.push(Obligation::new("the closed-form type 3 b equals the solved b at each TF", agree));
+    ob.push(Obligation::check("the closed-form type 3 b equals the solved b at each TF", agree));
     let e = [1, 1, 1];
     let s_in = f.ratio(1, 6);
     let inside = state(f, sys, q_type3(f, e, &s_in), catalog::type_3_b(f, e, &s_in)?)?;
     let s_out = f.ratio(1, 2);
     let beyond = state(f, sys, q_type3(f, e, &s_out), catalog::type_3_b(f, e, &s_out)?)?;
-    ob.push(Obligation::new(
+    ob.push(Obligation::check(
         "type 3 about (1,1,1): physical at s = 1/6, valid but not physical at s = 1/2 (past 60 deg)",
         inside.0 && inside.1 && beyond.0 && !beyond.1,
     ));
-    ob.push(Obligation::new("negative control: at s = 1/6 no vertex pair coincides (not singular)", inside.2 == 0));
+    ob.push(Obligation::check("negative control: at s = 1/6 no vertex pair coincides (not singular)", inside.2 == 0));
     let (from_bp, from_cbp) = (cat.count(PoseClass::Tf, Some("BP")), cat.count(PoseClass::Tf, Some("CBP")));
     let rejected = cat.rejected.iter().filter(|r| r.class == PoseClass::Tf).count();
-    ob.push(Obligation::new(format!("counted: {from_bp} distinct TF from BP; from the CBPs {from_cbp} ({rejected} candidates type 3 by 60 deg from a CBP admit no translation)"), true));
-    let printed = three && face && hexa && from_bp == 8 && from_cbp == 8;
-    let correction = three && face && hexa && from_bp == 8 && from_cbp == 0;
+    ob.push(Obligation::count(
+        "distinct TF from BP (type 3 by +-60 deg about the four body diagonals)",
+        input.tf_from_bp,
+        from_bp,
+    ));
+    let facts = vec![
+        Fact::new("TF from the CBPs", from_cbp),
+        Fact::new("candidates type 3 by 60 deg from a CBP with no translation (inconsistent)", rejected),
+    ];
+    let reached = three && face && hexa && from_bp == input.tf_from_bp;
+    let printed = reached && from_cbp == input.tf_from_cbp;
+    let correction = reached && from_cbp == 0;
     let finding = format!(
         "Type 3 from BP is physical up to +-60 deg and ends there in {from_bp} TF (4 body diagonals x 2 senses), each with three coincident vertex pairs, a coincident face pair, and P and Q' forming an equilateral triangular bipyramid (hexahedron); beyond 60 deg the motion is valid but not physical. From the CBPs, a type 3 rotation by 60 deg admits no translation at all ({rejected} of {rejected} candidates inconsistent), so there are no TF at 60 deg from a CBP under this definition: 8 TF, not 16."
     );
@@ -327,7 +427,8 @@ fn c16(f: &F, sys: &crate::mechanism::constraints::ConstraintSystem<QMal>, cat: 
         start,
         finding,
         ob,
-    ))
+    )
+    .with_facts(facts))
 }
 
 fn c17(f: &F, cat: &C) -> Result<ClaimResult> {
@@ -338,17 +439,20 @@ fn c17(f: &F, cat: &C) -> Result<ClaimResult> {
     let d2: Vec<Vec<malachite_q::Rational>> = bp.iter().map(|e| e.pose.centroid_distance_squared(f)).collect();
     let same = d2.windows(2).all(|w| w[0] == w[1]);
     let d2 = d2[0].clone();
-    ob.push(Obligation::new(format!("at all 8 TF the centroid separation squared is |b|^2 = {}", f.text(&d2)), same));
+    ob.push(Obligation::check(format!("at all 8 TF the centroid separation squared is |b|^2 = {}", f.text(&d2)), same));
     // Along the axis: b × e = 0.
     let along = bp.iter().all(|e| {
         let v = &e.pose.quaternion;
         let axis = [v[1].clone(), v[2].clone(), v[3].clone()];
         crate::mechanism::cross3(k, &e.pose.b, &axis).iter().all(|c| c.is_empty())
     });
-    ob.push(Obligation::new("at each TF b is parallel to the type 3 axis (the centroid moves along the axis)", along));
+    ob.push(Obligation::check(
+        "at each TF b is parallel to the type 3 axis (the centroid moves along the axis)",
+        along,
+    ));
     let sqrt3 = f.sqrt_int(3).expect("in the field");
     let dist = k.mul(&f.ratio(2, 3), &sqrt3);
-    ob.push(Obligation::new(
+    ob.push(Obligation::check(
         format!("|b| = {} (positive, squares to |b|^2)", f.text(&dist)),
         k.mul(&dist, &dist) == d2 && f.sign(&dist) == std::cmp::Ordering::Greater,
     ));
@@ -376,11 +480,11 @@ fn c17(f: &F, cat: &C) -> Result<ClaimResult> {
             glyph_match |= *glyphs;
         }
     }
-    ob.push(Obligation::new(
+    ob.push(Obligation::check(
         format!("candidate readings compared exactly (squares): {}", tested.join(", ")),
         !matched.is_empty(),
     ));
-    ob.push(Obligation::new(
+    ob.push(Obligation::check(
         "negative control: the reading sqrt(3)*p/2 does not match",
         !matched.contains(&"sqrt(3)*p/2"),
     ));
@@ -406,20 +510,18 @@ fn c19(f: &F, sys: &crate::mechanism::constraints::ConstraintSystem<QMal>, cat: 
     let mut ob = Vec::new();
     let rbp: Vec<&Entry<QMal>> = cat.of_class(PoseClass::Rbp).collect();
     let valid = rbp.iter().all(|e| e.analysis.satisfied(|v| v.is_empty()));
-    ob.push(Obligation::new("type 3 continued to 2pi/3 (s = 1, closed-form b = 2(ey ez, ez ex, ex ey)) satisfies the twelve constraints at all 8 directions", valid));
+    ob.push(Obligation::check("type 3 continued to 2pi/3 (s = 1, closed-form b = 2(ey ez, ez ex, ex ey)) satisfies the twelve constraints at all 8 directions", valid));
     let unique = rbp.iter().all(|e| e.closed_form_check == Some(catalog::BCheck::Agrees));
-    ob.push(Obligation::new(
+    ob.push(Obligation::check(
         "for each 2pi/3 rotation the coplanarity conditions determine b uniquely, and it is the closed form",
         unique,
     ));
     let stella = rbp.iter().filter(|e| is_stella(f, e)).count();
     let physical = rbp.iter().filter(|e| e.analysis.physical()).count();
-    ob.push(Obligation::new(
-        format!(
-            "{stella} of the 8 continued poses is a stella octangula (a rotated basic position); {physical} physical"
-        ),
-        true,
-    ));
+    let facts = vec![
+        Fact::new("continued poses (of 8) that are a stella octangula (a rotated basic position)", stella),
+        Fact::new("continued poses (of 8) that are physical", physical),
+    ];
     // The pure rotation by 2π/3 (a relabelled BP) with b = 0 is no pose.
     let zero: Point<QMal> = std::array::from_fn(|_| k.zero());
     let mut cycles = Vec::new();
@@ -445,7 +547,7 @@ fn c19(f: &F, sys: &crate::mechanism::constraints::ConstraintSystem<QMal>, cat: 
         }
     }
     let pure_fails = witness.is_some();
-    let mut o = Obligation::new(
+    let mut o = Obligation::check(
         "the 2pi/3 rotation with b = 0 (Q' on the corners of Q, a rotated basic position) violates a constraint",
         pure_fails,
     );
@@ -453,7 +555,7 @@ fn c19(f: &F, sys: &crate::mechanism::constraints::ConstraintSystem<QMal>, cat: 
         o = o.with_witness(w);
     }
     ob.push(o);
-    ob.push(Obligation::new(
+    ob.push(Obligation::check(
         format!(
             "the printed exchange Q1 -> Q4 -> Q3 -> Q1 with Q2 fixed is the 2pi/3 rotation about {}",
             printed_dirs.join(" and ")
@@ -461,7 +563,7 @@ fn c19(f: &F, sys: &crate::mechanism::constraints::ConstraintSystem<QMal>, cat: 
         !printed_dirs.is_empty(),
     ));
     let pole = catalog::type_3_b(f, [1, 1, 1], &k.inv(&f.sqrt_int(3).expect("in the field"))?).is_err();
-    ob.push(Obligation::new("the type 3 translation 4s^2/(3s^2 - 1) has a pole at s = 1/sqrt(3) (theta = pi/2), between TF (60 deg) and 2pi/3", pole));
+    ob.push(Obligation::check("the type 3 translation 4s^2/(3s^2 - 1) has a pole at s = 1/sqrt(3) (theta = pi/2), between TF (60 deg) and 2pi/3", pole));
     // Negative control: a perturbed continued pose fails.
     let mut b = rbp[0].pose.b.clone();
     b[2] = k.add(&b[2], &f.ratio(1, 5));
@@ -474,7 +576,7 @@ fn c19(f: &F, sys: &crate::mechanism::constraints::ConstraintSystem<QMal>, cat: 
         b,
         BSource::ClosedForm,
     )?;
-    ob.push(Obligation::new(
+    ob.push(Obligation::check(
         "negative control: the continued pose with bz + 1/5 violates a constraint",
         failing(f, sys, &bad).is_some(),
     ));
@@ -499,21 +601,27 @@ fn c19(f: &F, sys: &crate::mechanism::constraints::ConstraintSystem<QMal>, cat: 
         f.text(&rbp[0].pose.centroid_distance_squared(f)),
         examples.join("; ")
     );
-    Ok(result("C19", decide(Some(printed), false), "exact poses at 2pi/3: closed form vs b = 0", start, finding, ob))
+    Ok(result("C19", decide(Some(printed), false), "exact poses at 2pi/3: closed form vs b = 0", start, finding, ob)
+        .with_facts(facts))
 }
 
-/// The family: C13–C17, C19.
+/// The family: C13–C17, C19, on the paper's counts.
 pub fn run() -> Result<FamilyOutcome> {
+    run_with(&Input::paper())
+}
+
+/// The family on the inputs `input`.
+pub fn run_with(input: &Input) -> Result<FamilyOutcome> {
     let cat = catalog::catalog(QMal)?;
     let f = cat.field.clone();
     let sys = crate::mechanism::constraints::derive(QMal)?;
     // The catalog itself is printed by `tetrapair poses`; no formulas here.
     let formulas: Vec<Formula> = Vec::new();
     let claims = vec![
-        c13(&f, &sys, &cat)?,
+        c13(input, &f, &sys, &cat)?,
         c14(&f, &cat)?,
-        c15(&f, &sys, &cat)?,
-        c16(&f, &sys, &cat)?,
+        c15(input, &f, &sys, &cat)?,
+        c16(input, &f, &sys, &cat)?,
         c17(&f, &cat)?,
         c19(&f, &sys, &cat)?,
     ];

@@ -8,20 +8,22 @@
 //! (the closed-form family at the edge's parameter has the target pose's
 //! labelled vertices), and a negative control (a deliberately wrong edge
 //! rejected with the differing vertex as witness). The graph goes to
-//! `data["topology"]`.
+//! [`FamilyData::topology`](crate::proof::FamilyData::topology).
 
 use crate::error::Result;
 use crate::field::QMal;
 use crate::mechanism::constraints;
 use crate::mechanism::poses::catalog::{self, Catalog};
 use crate::mechanism::topology::{self, edge_label, full, EdgeSpec, Graph};
+use crate::proof::data::TopologyData;
 use crate::proof::family::FamilyOutcome;
 use crate::proof::verdict::{Obligation, Witness};
-use serde_json::Value;
 
-/// The topology graph with its circles and components, as JSON (the value
-/// of `data["topology"]`), and the family-level obligations.
-pub fn topology_data(cat: &Catalog<QMal>) -> Result<(Graph<QMal>, Value, Vec<Obligation>)> {
+pub use super::actuation::Input;
+
+/// The topology graph with its circles and components (the typed value of
+/// key `topology`), and the family-level obligations.
+pub fn topology_data(cat: &Catalog<QMal>) -> Result<(Graph<QMal>, TopologyData, Vec<Obligation>)> {
     let sys = constraints::derive(QMal)?;
     let (graph, fams) = topology::graph(&sys, cat)?;
     let mut checks = Vec::new();
@@ -46,7 +48,7 @@ pub fn topology_data(cat: &Catalog<QMal>) -> Result<(Graph<QMal>, Value, Vec<Obl
                 e.tan_half
             )
         };
-        let mut o = Obligation::new(statement, e.checked);
+        let mut o = Obligation::check(statement, e.checked);
         if let Some((what, got, want)) = &e.mismatch {
             o = o.with_witness(Witness {
                 point: vec![("edge".into(), format!("{} -> {}", e.from, e.to))],
@@ -70,7 +72,7 @@ pub fn topology_data(cat: &Catalog<QMal>) -> Result<(Graph<QMal>, Value, Vec<Obl
         param: (f.int(1), s45),
     };
     let bad = topology::check_edge(cat, &graph.extra, &wrong)?;
-    let mut neg = Obligation::new(
+    let mut neg = Obligation::check(
         "negative control: the wrong edge BP -> TF (1,1,1) by type 3 at 45 deg is rejected, with the differing vertex",
         !bad.checked && bad.mismatch.is_some(),
     );
@@ -83,21 +85,22 @@ pub fn topology_data(cat: &Catalog<QMal>) -> Result<(Graph<QMal>, Value, Vec<Obl
     }
     checks.push(neg);
     let circles = full::circles(cat, &graph.extra, &fams)?;
-    let names: Vec<String> = graph.nodes.iter().map(|n| n.name.clone()).collect();
-    let real = full::real_components(&names, &circles);
-    let mut json = graph.to_json();
-    json["circles"] = full::circles_json(&circles);
-    json["real_components"] = serde_json::to_value(&real).expect("serializable");
-    Ok((graph, json, checks))
+    let data = TopologyData::new(&graph, &circles);
+    Ok((graph, data, checks))
 }
 
-/// Run the family.
+/// Run the family on the paper's inputs.
 pub fn run() -> Result<FamilyOutcome> {
+    run_with(&Input::paper())
+}
+
+/// Run the family on the inputs `input` (those of C21).
+pub fn run_with(input: &Input) -> Result<FamilyOutcome> {
     let cat = catalog::catalog(QMal)?;
-    let (_graph, json, checks) = topology_data(&cat)?;
-    let claims = vec![super::actuation::c21()?];
+    let (_graph, data, checks) = topology_data(&cat)?;
+    let claims = vec![super::actuation::c21(input)?];
     let mut out = FamilyOutcome::new("topology", claims, Vec::new());
     out.checks = checks;
-    out.data.insert("topology".into(), json);
+    out.data.set_topology(data)?;
     Ok(out)
 }

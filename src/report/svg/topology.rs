@@ -5,14 +5,14 @@
 //! lines labelled with motion type and angle — dashed where the motion
 //! passes a pole of its translation on the way.
 //!
-//! Canonical form: drawn from the `topology` JSON of the proof family
-//! (nodes and edges in their canonical order), coordinates with two
-//! decimals ([`super::num`]); deterministic to the byte. The angles shown
-//! are the display values of the JSON (floating point); every edge was
-//! checked exactly before it got here.
+//! Canonical form: drawn from the proof family's [`TopologyData`] (nodes
+//! and edges in their canonical order), coordinates with two decimals
+//! ([`super::num`]); deterministic to the byte. The angles shown are
+//! display values (floating point); every edge was checked exactly before
+//! it got here.
 
 use super::{escape, num, Doc, Figure};
-use serde_json::Value;
+use crate::proof::TopologyData;
 use std::fmt::Write;
 
 /// The column of a node: its class, with translated CBPs apart.
@@ -29,26 +29,24 @@ const BOX_W: f64 = 120.0;
 const BOX_H: f64 = 16.0;
 
 /// The topology figure, computed from the exact catalog (the same graph
-/// as the `topology` proof family's `data["topology"]`).
+/// as the `topology` proof family's topology data).
 pub fn figure() -> crate::error::Result<Option<Figure>> {
     let cat = crate::mechanism::poses::catalog::catalog(crate::field::QMal)?;
-    let (_, json, _) = crate::proof::families::topology::topology_data(&cat)?;
-    Ok(topology_figure(&json))
+    let (_, data, _) = crate::proof::families::topology::topology_data(&cat)?;
+    Ok(topology_figure(&data))
 }
 
-/// The figure drawn from the `topology` JSON, or `None` when it has no nodes.
-pub fn topology_figure(topology: &Value) -> Option<Figure> {
-    let nodes = topology.get("nodes")?.as_array()?;
+/// The figure drawn from the topology data, or `None` when it has no nodes.
+pub fn topology_figure(topology: &TopologyData) -> Option<Figure> {
+    let nodes = &topology.nodes;
     if nodes.is_empty() {
         return None;
     }
     let mut per_col = [0usize; 8];
     let mut pos: Vec<(String, (f64, f64), usize)> = Vec::new();
     for n in nodes {
-        let name = n["name"].as_str().unwrap_or("");
-        let class = n["class"].as_str().unwrap_or("");
-        let c = column(name, class);
-        pos.push((name.to_string(), (0.0, 0.0), c));
+        let c = column(&n.name, &n.class);
+        pos.push((n.name.clone(), (0.0, 0.0), c));
         per_col[c] += 1;
     }
     let rows = per_col.iter().copied().max().unwrap_or(1) as f64;
@@ -73,14 +71,14 @@ pub fn topology_figure(topology: &Value) -> Option<Figure> {
         "label: motion, angle from the motion's origin (deg); dashed: the translation has a pole on the way",
         "font-size=\"10\" fill=\"#444444\"",
     );
-    let edges = topology.get("edges").and_then(|e| e.as_array()).cloned().unwrap_or_default();
+    let edges = &topology.edges;
     let mut labels = String::new();
-    for e in &edges {
-        let (Some(a), Some(b)) = (at(e["from"].as_str().unwrap_or("")), at(e["to"].as_str().unwrap_or(""))) else {
+    for e in edges {
+        let (Some(a), Some(b)) = (at(&e.from), at(&e.to)) else {
             continue;
         };
-        let dash = if e["continuous"] == Value::Bool(false) { " stroke-dasharray=\"4,3\"" } else { "" };
-        let colour = match e["motion"].as_str().unwrap_or("") {
+        let dash = if !e.continuous { " stroke-dasharray=\"4,3\"" } else { "" };
+        let colour = match e.motion.as_str() {
             "type1" => "#1f77b4",
             "type2" => "#2ca02c",
             "type3" => "#d62728",
@@ -88,13 +86,9 @@ pub fn topology_figure(topology: &Value) -> Option<Figure> {
         };
         doc.line(a, b, &format!("stroke=\"{colour}\" stroke-width=\"1\"{dash}"));
         let mid = ((a.0 + b.0) / 2.0, (a.1 + b.1) / 2.0 - 2.0);
-        let text = match e["motion"].as_str().unwrap_or("") {
+        let text = match e.motion.as_str() {
             "translation" => "transl.".to_string(),
-            m => format!(
-                "{} {}",
-                m,
-                num(e["angle_deg"].as_f64().unwrap_or(0.0)).trim_end_matches('0').trim_end_matches('.')
-            ),
+            m => format!("{} {}", m, num(e.angle_deg).trim_end_matches('0').trim_end_matches('.')),
         };
         let _ = writeln!(
             labels,
@@ -105,8 +99,7 @@ pub fn topology_figure(topology: &Value) -> Option<Figure> {
         );
     }
     for (name, (x, y), _) in &pos {
-        let class =
-            nodes.iter().find(|n| n["name"].as_str() == Some(name)).and_then(|n| n["class"].as_str()).unwrap_or("");
+        let class = nodes.iter().find(|n| &n.name == name).map_or("", |n| n.class.as_str());
         let fill = match class {
             "BP" => "#fff2cc",
             "CBP" => "#dae8fc",
