@@ -58,7 +58,9 @@ fn verify_table_lists_every_claim() {
     for family in ["constraints", "closed-forms", "mobility", "limit", "singular-poses"] {
         assert!(err.contains(&format!("[ok] {family}")), "progress lines: {err}");
     }
-    let table: String = out.lines().take(23).collect::<Vec<_>>().join("\n");
+    // The table, its summary line and the readings note (up to the blank
+    // line before the findings).
+    let table: String = out.lines().take_while(|l| !l.is_empty()).collect::<Vec<_>>().join("\n");
     assert_snap!("verdict_table", table);
 }
 

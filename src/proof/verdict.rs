@@ -339,13 +339,13 @@ impl ClaimResult {
         &self.readings
     }
     /// Which reading the verdict uses, and the others' verdicts, in one
-    /// line for tables (`headline: as an exact description … (corrected);
-    /// as printed (the converse): proved`); `None` with a single reading.
+    /// line for tables (`headline reading: as an exact description …; as
+    /// printed (the converse): proved`); `None` with a single reading.
     pub fn readings_note(&self) -> Option<String> {
         let head = self.readings.iter().find(|r| r.headline)?;
         let others: Vec<String> =
             self.readings.iter().filter(|r| !r.headline).map(|r| format!("{}: {}", r.name, r.verdict)).collect();
-        Some(format!("headline reading: {} ({}); {}", head.name, head.verdict, others.join("; ")))
+        Some(format!("headline reading: {}; {}", head.name, others.join("; ")))
     }
     /// Whether every obligation checked.
     pub fn all_checked(&self) -> bool {

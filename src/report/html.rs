@@ -43,9 +43,9 @@ pub fn render(r: &VerifyReport, errata: &[Entry], figures: &[Figure], timings: b
         let _ = write!(
             o,
             "<tr><td><a href=\"#{id}\">{id}</a></td><td class=\"{v}\">{v}</td><td>{}</td><td>{}</td>",
-            escape(&c.method()),
+            escape(c.method()),
             c.exactness(),
-            id = escape(&c.id()),
+            id = escape(c.id()),
             v = c.verdict()
         );
         if timings {
@@ -61,22 +61,18 @@ pub fn render(r: &VerifyReport, errata: &[Entry], figures: &[Figure], timings: b
         let _ = writeln!(
             o,
             "<h3 id=\"{id}\">{id}{section}: <span class=\"{v}\">{v}</span></h3>",
-            id = escape(&c.id()),
+            id = escape(c.id()),
             v = c.verdict()
         );
         if let Some(x) = claim {
             let _ = writeln!(o, "<blockquote>{}</blockquote>", escape(&x.statement));
         }
-        let _ = writeln!(o, "<p><strong>Finding.</strong> {}</p>", escape(&c.finding()));
+        let _ = writeln!(o, "<p><strong>Finding.</strong> {}</p>", escape(c.finding()));
         let checked = c.obligations().iter().filter(|x| x.checked()).count();
-        let _ = writeln!(
-            o,
-            "<p>Obligations: {checked} of {} checked ({}).</p>",
-            c.obligations().len(),
-            escape(&c.method())
-        );
+        let _ =
+            writeln!(o, "<p>Obligations: {checked} of {} checked ({}).</p>", c.obligations().len(), escape(c.method()));
         for ob in c.obligations().iter().filter(|x| !x.checked()) {
-            let _ = writeln!(o, "<p class=\"refuted\">FAILED: {}</p>", escape(&ob.statement()));
+            let _ = writeln!(o, "<p class=\"refuted\">FAILED: {}</p>", escape(ob.statement()));
         }
     }
     o.push_str("<h2>Derived formulas</h2>\n");
