@@ -12,6 +12,7 @@ mod certificates;
 mod claims;
 mod manifold;
 mod mechanism;
+mod mutation;
 mod poses;
 mod proofs;
 mod report;

@@ -22,10 +22,11 @@
 //!   `corrected` when only that fails (the correction lists the holes and
 //!   the extra components); `refuted` when a rotation lies outside.
 //!
-//! The headline verdict uses the exact-description reading: it is the
-//! stronger of the two (it implies the converse), so a headline `proved`
-//! never hides a correction the paper's use of the families as the whole
-//! manifold (Section 4.5) needs.
+//! The headline verdict uses the reading as printed (the converse): the
+//! verdicts are defined on the printed statement (`corrected` means false
+//! as printed), and as printed C03 holds. The exact-description reading,
+//! with its correction (holes, CBP translation planes), is reported beside
+//! it with its own verdict.
 
 use crate::error::Result;
 use crate::field::{QMal, RationalField, Ring};
@@ -131,12 +132,15 @@ pub struct Input {
     /// The number of claimed families: 3 principal planes and 4
     /// body-diagonal lines, 7.
     pub claimed_families: usize,
+    /// Whether the body-diagonal lines (type 3) are among the claimed
+    /// families; the paper's claim names them.
+    pub body_diagonals: bool,
 }
 
 impl Input {
     /// The families of C03.
     pub fn paper() -> Self {
-        Input { claimed_families: 7 }
+        Input { claimed_families: 7, body_diagonals: true }
     }
 }
 
@@ -174,7 +178,10 @@ pub fn run_with(input: &Input) -> Result<FamilyOutcome> {
     // Claimed families: principal planes and body-diagonal lines.
     let families = components::known_families(QMal)?;
     let claimed: Vec<&components::Family<QMal>> =
-        families.iter().filter(|f| f.name.starts_with("type I ") || f.name.starts_with("type 3 ")).collect();
+        families
+        .iter()
+        .filter(|f| f.name.starts_with("type I ") || (input.body_diagonals && f.name.starts_with("type 3 ")))
+        .collect();
     let claimed_ideal = |f: &components::Family<QMal>| -> Result<Option<Vec<crate::poly::Poly<Rational>>>> {
         Ok(ca.components.iter().find_map(|c| {
             components::identify(&model, &c.piece.prime.basis, c.piece.prime.dimension, &families)
@@ -321,7 +328,7 @@ pub fn run_with(input: &Input) -> Result<FamilyOutcome> {
         extra.len(),
         extra.iter().map(|c| c.name.clone()).collect::<Vec<_>>().join(", ")
     );
-    let verdict = exact;
+    let verdict = converse;
     let finding = format!(
         "Line model (six coplanarity conditions, b from A(q)·B = c(q)). The 15 4×4 minors of [A|c] have gcd {}; the rank-stratified decomposition gives {} admissible components with real rotations: {}. Every admissible rotation has its axis in a principal plane or along a body diagonal (no component outside: {}). Correction: {} claimed rotations admit no translation ({}); and {} component(s) of {{(R, b)}} are not closed-form families: {}.",
         fm.gcd_factors.to_text(r),
@@ -333,16 +340,16 @@ pub fn run_with(input: &Input) -> Result<FamilyOutcome> {
         extra.len(),
         extra.iter().map(|c| format!("{} — {}", c.name, c.parameterization)).collect::<Vec<_>>().join("; ")
     ) + &format!(
-        " Two readings (CLAIMS.md): as printed, the converse, {}; as an exact description of the valid set, {}. The headline verdict uses the exact-description reading, the stronger one, so that a headline `proved` never hides a correction.",
+        " Two readings (CLAIMS.md): as printed, the converse, {}; as an exact description of the valid set, {}. The headline verdict uses the reading as printed (verdicts are defined on the printed statement); the exact-description reading and its correction are reported beside it.",
         converse.verdict(),
         exact.verdict()
     );
     let readings = vec![
-        Reading::new("as printed (the converse)", converse, false, converse_finding, Some(w_off)),
+        Reading::new("as printed (the converse)", converse, true, converse_finding, Some(w_off)),
         Reading::new(
             "as an exact description of the valid set",
             exact,
-            true,
+            false,
             exact_finding,
             Some(if holes_without.is_empty() { w_cbp } else { w_hole }),
         ),

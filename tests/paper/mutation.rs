@@ -65,12 +65,24 @@ fn closed_forms_catches_a_wrong_coefficient() {
 #[test]
 fn rotational_manifold_catches_a_wrong_family_count() {
     let paper = manifold::run_with(&manifold::Input::paper()).unwrap();
-    let bad = manifold::run_with(&manifold::Input { claimed_families: 8 }).unwrap();
-    // The headline (exact-description) reading loses its correction; the
-    // converse reading does not rest on the count.
-    assert_mutation_caught(paper, bad.clone(), "C03", Verdict::Corrected, Verdict::Refuted);
-    let converse = bad.claims[0].readings().iter().find(|r| !r.headline()).unwrap();
-    assert_eq!(converse.verdict(), Verdict::Proved);
+    let bad = manifold::run_with(&manifold::Input { claimed_families: 8, ..manifold::Input::paper() }).unwrap();
+    // The exact-description reading loses its correction; the headline
+    // (as printed, the converse) does not rest on the count.
+    let exact = |o: &FamilyOutcome| o.claims[0].readings().iter().find(|r| !r.headline()).unwrap().verdict();
+    assert_eq!(exact(&paper), Verdict::Corrected);
+    assert_eq!(exact(&bad), Verdict::Refuted);
+    let (_, failed) = bad.obligation_counts();
+    assert!(failed >= 1, "the wrong count fails an obligation");
+    assert_eq!(bad.claims[0].verdict(), Verdict::Proved);
+}
+
+#[test]
+fn rotational_manifold_catches_a_claim_without_the_body_diagonals() {
+    // Without the body-diagonal lines among the claimed families, the type 3
+    // components lie outside them: the printed (converse) reading fails.
+    let paper = manifold::run_with(&manifold::Input::paper()).unwrap();
+    let bad = manifold::run_with(&manifold::Input { body_diagonals: false, ..manifold::Input::paper() }).unwrap();
+    assert_mutation_caught(paper, bad, "C03", Verdict::Proved, Verdict::Refuted);
 }
 
 #[test]
