@@ -46,7 +46,7 @@ pub enum Error {
         name: String,
     },
     /// An exponent beyond what the packed monomials of this ring can hold.
-    #[error("exponent overflow: variable `{var}` would reach degree {degree} (at most {max})")]
+    #[error("exponent overflow: variable `{var}` would reach degree {} (at most {max})", degree_text(.degree))]
     ExponentOverflow {
         /// The variable whose degree overflows.
         var: String,
@@ -147,6 +147,16 @@ pub enum Error {
         /// The input polynomial, in canonical text.
         poly: String,
     },
+}
+
+/// A degree for a message: `u64::MAX` stands for a saturated product, so
+/// it reads "2^64 or more" rather than a 20-digit number.
+fn degree_text(degree: &u64) -> String {
+    if *degree == u64::MAX {
+        "2^64 or more".to_string()
+    } else {
+        degree.to_string()
+    }
 }
 
 /// The resource a [`Error::BudgetExceeded`] ran out of.

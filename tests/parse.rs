@@ -35,6 +35,9 @@ fn canonical_text_known_answers() {
     assert_eq!(text(&r, "x - x"), "0");
     assert_eq!(text(&r, "-y + 0*x"), "-y");
     assert_eq!(text(&r, "  6 / 4 "), "3/2");
+    // Decimals are exact literals of the lexer.
+    assert_eq!(text(&r, "1.5*x - .25"), "3/2*x - 1/4");
+    assert_eq!(text(&r, "0.00000000000000001"), "1/100000000000000000");
     let g = ring(QMal, &["x", "y"], Order::Grevlex);
     assert_eq!(to_text(&g, &parse(&g, "x + y^2").unwrap()), "y^2 + x");
 }
@@ -96,7 +99,8 @@ fn errors_with_positions() {
         ("x ^ -1", perr(5, "a non-negative integer exponent")),
         ("x^(2)", perr(3, "a non-negative integer exponent")),
         ("x^", perr(3, "a non-negative integer exponent")),
-        ("1.5", perr(2, "an operator or end of input")),
+        ("1.5.", perr(4, "an operator or end of input")),
+        ("x^1.5", perr(3, "a non-negative integer exponent")),
         ("x # y", perr(3, "an operator or end of input")),
         ("é + x", perr(1, "an operand")),
         ("x + é", perr(5, "an operand")),

@@ -10,7 +10,7 @@ use std::process::Command;
 use tetrapair::error::Error;
 use tetrapair::field::{QMal, QNum, Ring};
 use tetrapair::mechanism::constraints::derive;
-use tetrapair::mechanism::poses::axis::{catalog_json, family_of, pose_for, AngleInput};
+use tetrapair::mechanism::poses::axis::{catalog_view, family_of, pose_for, AngleInput};
 use tetrapair::mechanism::poses::catalog::{catalog, q_type2, q_type3, type_3_b, type_i_b, BCheck};
 use tetrapair::mechanism::poses::field::Biquad;
 use tetrapair::mechanism::poses::geometry::{quat_mul, rotation_matrix, solve_translation, Meet};
@@ -134,8 +134,8 @@ fn negative_controls_perturbed_pose_and_wrong_angle() {
 
 #[test]
 fn backends_agree_byte_for_byte() {
-    let a = serde_json::to_string(&catalog_json(&catalog(QMal).unwrap())).unwrap();
-    let b = serde_json::to_string(&catalog_json(&catalog(QNum).unwrap())).unwrap();
+    let a = serde_json::to_string(&catalog_view(&catalog(QMal).unwrap())).unwrap();
+    let b = serde_json::to_string(&catalog_view(&catalog(QNum).unwrap())).unwrap();
     assert_eq!(a, b);
 }
 

@@ -6,8 +6,16 @@
 //! and a translation, each entry an expression in free parameters with
 //! `sqrt(n)` allowed. The moved vertices are Q'ᵢ = R·Qᵢ + b; every
 //! constraint is cleared of denominators, and its numerator must be the
-//! zero polynomial (`proved`); otherwise an exact parameter point where the
-//! residual is nonzero is searched (`refuted` with a witness).
+//! zero polynomial ([`CheckOutcome::Identity`]); otherwise an exact
+//! parameter point where the residual is nonzero is searched
+//! ([`CheckOutcome::Fails`] with a witness). The front end (`cli::check`)
+//! turns the outcome into the verdict `proved` or `refuted`.
+//!
+//! Budget: an input whose degree bound ([`Expr::degree_bound`]) exceeds
+//! [`DEGREE_BUDGET`] is not expanded. It is evaluated exactly at a few
+//! sample points instead; a nonzero residual there is a witness (the
+//! candidate fails), and when none shows one the answer is
+//! [`Error::BudgetExceeded`].
 //!
 //! One square root per check: `sqrt(n)` for one squarefree n > 1 (powers
 //! of squares fold, `sqrt(8) = 2*sqrt(2)`); the coefficients then lie in
@@ -16,12 +24,23 @@
 use super::frames::{edge_pairs, edges, vertex, Frame, EDGE_LENGTH_SQUARED};
 use super::poses::field::square_split;
 use super::rotation::quaternion_matrix;
+use crate::error::BudgetKind;
 use crate::error::{Error, Result};
 use crate::field::{Field, NumberField, QMal, QNum, Ring};
 use crate::matrix::{det3, Matrix};
-use crate::poly::{is_valid_var_name, parse_fraction_with, Order, Poly, PolyRing};
-use crate::proof::Verdict;
+use crate::poly::parse::Expr;
+use crate::poly::{Order, Poly, PolyRing};
 use serde::Serialize;
+use std::time::{Duration, Instant};
+
+/// The largest sum of the entries' degree bounds (numerators plus
+/// denominators, [`Expr::degree_bound`]) that `check` expands
+/// symbolically; Chen's type I candidate has 20.
+pub const DEGREE_BUDGET: u64 = 120;
+
+/// How long the sampled evaluation of an input over [`DEGREE_BUDGET`] may
+/// run before it gives up ([`BudgetKind::Time`]).
+pub const SAMPLE_TIME_BUDGET: Duration = Duration::from_secs(10);
 
 /// The rotation of a candidate.
 #[derive(Clone, Debug, PartialEq, Eq)]
@@ -57,8 +76,40 @@ pub enum Backend {
 pub struct ConstraintOutcome {
     /// `P1P2|Q3Q4` (coplanarity) or `|Q1Q2|` (edge length).
     pub name: String,
-    /// Whether its residual vanishes identically.
-    pub zero: bool,
+    /// Whether its residual vanishes identically (`None`: not expanded,
+    /// see [`Method::Sampled`]).
+    pub zero: Option<bool>,
+    /// Whether its residual vanishes at the witness point (only when
+    /// sampled).
+    pub zero_at_witness: Option<bool>,
+}
+
+/// How the residuals were decided.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Method {
+    /// Expanded as polynomials: each residual is or is not the zero
+    /// polynomial.
+    Expanded,
+    /// Over the degree budget: evaluated exactly at sample points only.
+    Sampled {
+        /// The input's degree bound.
+        degree_bound: u64,
+        /// [`DEGREE_BUDGET`].
+        limit: u64,
+    },
+}
+
+/// What `check` found.
+#[derive(Clone, Debug, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum CheckOutcome {
+    /// Every residual numerator is the zero polynomial: the candidate is a
+    /// motion of the mechanism for every parameter value where it is
+    /// defined.
+    Identity,
+    /// Some residual is nonzero at the exact point of the witness.
+    Fails(CheckWitness),
 }
 
 /// An exact point where a constraint's residual is nonzero.
@@ -76,111 +127,81 @@ pub struct CheckWitness {
 /// The answer of `check`.
 #[derive(Clone, Debug, PartialEq, Eq, Serialize)]
 pub struct CheckReport {
-    /// `proved` (all twelve residuals vanish identically) or `refuted`.
-    pub verdict: Verdict,
+    /// Whether the residuals all vanish, or a witness where one does not.
+    pub outcome: CheckOutcome,
+    /// How that was decided.
+    pub method: Method,
     /// The free parameters, in order of first appearance.
     pub parameters: Vec<String>,
     /// The coefficient field (`Q` or `Q(sqrt(n))`).
     pub field: String,
     /// The twelve constraints.
     pub constraints: Vec<ConstraintOutcome>,
-    /// A witness when refuted.
-    #[serde(skip_serializing_if = "Option::is_none")]
-    pub witness: Option<CheckWitness>,
 }
 
-/// The entries of a candidate, named for error messages.
-fn entries(input: &CheckInput) -> Vec<(String, &str)> {
-    let mut out = Vec::new();
+impl CheckReport {
+    /// The witness, when the candidate fails.
+    pub fn witness(&self) -> Option<&CheckWitness> {
+        match &self.outcome {
+            CheckOutcome::Identity => None,
+            CheckOutcome::Fails(w) => Some(w),
+        }
+    }
+}
+
+/// The entries of a candidate, named for error messages, each parsed
+/// once into its syntax tree.
+fn entries(input: &CheckInput) -> Result<Vec<(String, Expr)>> {
+    let mut texts: Vec<(String, &str)> = Vec::new();
     match &input.rotation {
         RotationInput::Quaternion(q) => {
             for (n, t) in ["W", "X", "Y", "Z"].iter().zip(q) {
-                out.push((format!("quaternion {n}"), t.as_str()));
+                texts.push((format!("quaternion {n}"), t.as_str()));
             }
         }
         RotationInput::Matrix(m) => {
             for (i, t) in m.iter().enumerate() {
-                out.push((format!("rotation R{}{}", i / 3 + 1, i % 3 + 1), t.as_str()));
+                texts.push((format!("rotation R{}{}", i / 3 + 1, i % 3 + 1), t.as_str()));
             }
         }
     }
     for (n, t) in ["BX", "BY", "BZ"].iter().zip(&input.translation) {
-        out.push((format!("translation {n}"), t.as_str()));
+        texts.push((format!("translation {n}"), t.as_str()));
     }
-    out
-}
-
-/// Identifiers of `text` that are not followed by `(` (parameters), and
-/// the arguments of `sqrt(...)` calls.
-fn scan(text: &str) -> (Vec<String>, Vec<String>) {
-    let cs: Vec<char> = text.chars().collect();
-    let (mut names, mut sqrts) = (Vec::new(), Vec::new());
-    let mut i = 0;
-    while i < cs.len() {
-        if cs[i].is_ascii_alphabetic() || cs[i] == '_' {
-            let start = i;
-            while i < cs.len() && (cs[i].is_ascii_alphanumeric() || cs[i] == '_') {
-                i += 1;
-            }
-            let name: String = cs[start..i].iter().collect();
-            let mut j = i;
-            while j < cs.len() && cs[j].is_whitespace() {
-                j += 1;
-            }
-            if j < cs.len() && cs[j] == '(' {
-                if name == "sqrt" {
-                    let close = cs[j..].iter().position(|&c| c == ')').map(|p| j + p).unwrap_or(cs.len());
-                    sqrts.push(cs[(j + 1).min(close)..close].iter().collect::<String>().trim().to_string());
-                }
-            } else if !names.contains(&name) {
-                names.push(name);
-            }
-        } else if cs[i].is_ascii_digit() {
-            // Skip whole numbers so that `2x` is left to the parser's error.
-            while i < cs.len() && cs[i].is_ascii_alphanumeric() {
-                i += 1;
-            }
-        } else {
-            i += 1;
-        }
-    }
-    (names, sqrts)
-}
-
-/// Parse the argument of `sqrt(...)`: a positive integer literal.
-fn sqrt_arg(arg: &str) -> Result<u64> {
-    let t = arg.trim();
-    match t.parse::<u64>() {
-        Ok(n) if n > 0 && n < (1 << 40) && t.bytes().all(|b| b.is_ascii_digit()) => Ok(n),
-        _ => Err(Error::Parse { at: 1, expected: "a positive integer (below 2^40) inside sqrt(...)".into() }),
-    }
+    texts
+        .into_iter()
+        .map(|(what, text)| {
+            let e = Expr::parse(text).map_err(|e| Error::Entry { entry: what.clone(), error: Box::new(e) })?;
+            Ok((what, e))
+        })
+        .collect()
 }
 
 /// Verify a candidate motion exactly. Bad input (a syntax error, an
 /// unsupported construct, a division by zero at every point, an improper
-/// rotation) is an `Err`; a candidate that fails is `Ok` with verdict
-/// `refuted` and a witness.
+/// rotation) is an `Err`, and so is an input over the budget on which no
+/// sampled point shows a failure ([`Error::BudgetExceeded`]); a candidate
+/// that fails is `Ok` with [`CheckOutcome::Fails`].
 pub fn check(input: &CheckInput, backend: Backend) -> Result<CheckReport> {
-    let ents = entries(input);
+    let ents = entries(input)?;
     let mut params: Vec<String> = Vec::new();
     let mut radicands: Vec<u64> = Vec::new();
-    for (what, text) in &ents {
-        let (names, sqrts) = scan(text);
-        for n in names {
-            if !is_valid_var_name(&n) {
-                return Err(Error::Entry { entry: what.clone(), error: Box::new(Error::UnknownVariable { name: n }) });
-            }
+    let mut bound = 0u64;
+    for (what, e) in &ents {
+        for n in e.names() {
             if !params.contains(&n) {
                 params.push(n);
             }
         }
-        for s in sqrts {
-            let n = sqrt_arg(&s).map_err(|e| Error::Entry { entry: what.clone(), error: Box::new(e) })?;
+        let ns = e.sqrt_radicands().map_err(|err| Error::Entry { entry: what.clone(), error: Box::new(err) })?;
+        for n in ns {
             let (_, k) = square_split(n);
             if k > 1 && !radicands.contains(&k) {
                 radicands.push(k);
             }
         }
+        let (dn, dd) = e.degree_bound();
+        bound = bound.saturating_add(dn).saturating_add(dd);
     }
     if radicands.len() > 1 {
         return Err(Error::Unsupported {
@@ -190,19 +211,25 @@ pub fn check(input: &CheckInput, backend: Backend) -> Result<CheckReport> {
             ),
         });
     }
+    let method = if bound <= DEGREE_BUDGET {
+        Method::Expanded
+    } else {
+        Method::Sampled { degree_bound: bound, limit: DEGREE_BUDGET }
+    };
     let names: Vec<&str> = params.iter().map(|s| s.as_str()).collect();
+    let job = Job { names: &names, ents: &ents, input, method };
     match (radicands.first(), backend) {
-        (None, Backend::Malachite) => run(QMal, &names, &ents, input, "Q".into(), None),
-        (None, Backend::Num) => run(QNum, &names, &ents, input, "Q".into(), None),
+        (None, Backend::Malachite) => job.run(QMal, "Q".into(), None),
+        (None, Backend::Num) => job.run(QNum, "Q".into(), None),
         (Some(&k), Backend::Malachite) => {
             let f = NumberField::sqrt(QMal, k as i64)?;
             let g = f.gen();
-            run(f, &names, &ents, input, format!("Q(sqrt({k}))"), Some((k, g)))
+            job.run(f, format!("Q(sqrt({k}))"), Some((k, g)))
         }
         (Some(&k), Backend::Num) => {
             let f = NumberField::sqrt(QNum, k as i64)?;
             let g = f.gen();
-            run(f, &names, &ents, input, format!("Q(sqrt({k}))"), Some((k, g)))
+            job.run(f, format!("Q(sqrt({k}))"), Some((k, g)))
         }
     }
 }
@@ -212,59 +239,174 @@ type Frac<E> = crate::poly::parse::FracPair<E>;
 /// Numerators over one common denominator.
 type Common<E> = (Vec<Poly<E>>, Poly<E>);
 
-/// The whole check over one coefficient field `F` (Q or Q(√k) whose
-/// generator is `root.1`).
-fn run<F: Field>(
-    field: F,
-    names: &[&str],
-    ents: &[(String, &str)],
+/// The residuals of the twelve constraints (named), the denominators of
+/// the entries, and the common denominator `den` (a residual's value is
+/// its numerator over `den²`).
+struct Residuals<E> {
+    residuals: Vec<(String, Poly<E>)>,
+    dens: Vec<Poly<E>>,
+    den: Poly<E>,
+}
+
+/// One check: the parsed entries and how to decide them.
+struct Job<'a> {
+    names: &'a [&'a str],
+    ents: &'a [(String, Expr)],
+    input: &'a CheckInput,
+    method: Method,
+}
+
+impl Job<'_> {
+    /// The whole check over one coefficient field `F` (Q or Q(√k) whose
+    /// generator is `root.1`).
+    fn run<F: Field>(&self, field: F, field_name: String, root: Option<(u64, F::Elem)>) -> Result<CheckReport> {
+        let parameters = self.names.iter().map(|s| s.to_string()).collect();
+        if let Method::Sampled { .. } = self.method {
+            return self.sampled(field, root).map(|(outcome, constraints)| CheckReport {
+                outcome,
+                method: self.method,
+                parameters,
+                field: field_name,
+                constraints,
+            });
+        }
+        let ring = PolyRing::new(field, self.names, Order::Grevlex)?;
+        let none = |_: &str| None;
+        let r = residuals(&ring, self.ents, self.input, &root, &none)?;
+        let constraints: Vec<ConstraintOutcome> = r
+            .residuals
+            .iter()
+            .map(|(n, p)| ConstraintOutcome { name: n.clone(), zero: Some(p.is_zero()), zero_at_witness: None })
+            .collect();
+        let outcome = if constraints.iter().all(|c| c.zero == Some(true)) {
+            CheckOutcome::Identity
+        } else {
+            let dens: Vec<&Poly<F::Elem>> = r.dens.iter().chain([&r.den]).collect();
+            CheckOutcome::Fails(find_witness(&ring, self.names, &r.residuals, &dens, &r.den)?)
+        };
+        Ok(CheckReport { outcome, method: self.method, parameters, field: field_name, constraints })
+    }
+
+    /// Exact evaluation at the sample points, without expanding: the first
+    /// point where every entry is defined and some residual is nonzero.
+    fn sampled<F: Field>(
+        &self,
+        field: F,
+        root: Option<(u64, F::Elem)>,
+    ) -> Result<(CheckOutcome, Vec<ConstraintOutcome>)> {
+        let ring = PolyRing::new(field, &[], Order::Grevlex)?;
+        let k = ring.coeff().clone();
+        let vals: Vec<F::Elem> = SAMPLE.iter().map(|&(a, b)| k.from_ratio(a, b)).collect::<Result<_>>()?;
+        let n = self.names.len();
+        let start = Instant::now();
+        let total = (vals.len() as u64).checked_pow(n as u32).unwrap_or(u64::MAX).min(SAMPLED_POINTS);
+        for mut idx in 0..total {
+            if start.elapsed() > SAMPLE_TIME_BUDGET {
+                return Err(Error::BudgetExceeded {
+                    what: BudgetKind::Time,
+                    limit: SAMPLE_TIME_BUDGET.as_millis() as u64,
+                });
+            }
+            let point: Vec<F::Elem> = (0..n)
+                .map(|_| {
+                    let v = vals[(idx % vals.len() as u64) as usize].clone();
+                    idx /= vals.len() as u64;
+                    v
+                })
+                .collect();
+            let at = |name: &str| self.names.iter().position(|m| *m == name).map(|i| point[i].clone());
+            let r = match residuals(&ring, self.ents, self.input, &root, &at) {
+                Ok(r) => r,
+                // Undefined at this point (a denominator or the quaternion
+                // vanishes), or a constant too large to form: next point.
+                Err(Error::Entry { error, .. })
+                    if matches!(*error, Error::DivisionByZero | Error::Unsupported { .. }) =>
+                {
+                    continue
+                }
+                Err(Error::DivisionByZero) => continue,
+                Err(Error::ImproperRotation { .. }) if matches!(self.input.rotation, RotationInput::Quaternion(_)) => {
+                    continue
+                }
+                Err(e) => return Err(e),
+            };
+            if r.dens.iter().chain([&r.den]).any(|d| d.is_zero()) {
+                continue;
+            }
+            let Some((name, v)) = r.residuals.iter().find(|(_, v)| !v.is_zero()) else { continue };
+            let value = |p: &Poly<F::Elem>| ring.as_constant(p).expect("a constant of the ring without variables");
+            let dv = value(&r.den);
+            let w = CheckWitness {
+                point: self.names.iter().zip(&point).map(|(n, p)| (n.to_string(), k.fmt_elem(p))).collect(),
+                constraint: name.clone(),
+                value: k.fmt_elem(&k.div(&value(v), &k.mul(&dv, &dv))?),
+            };
+            let constraints = r
+                .residuals
+                .iter()
+                .map(|(n, p)| ConstraintOutcome { name: n.clone(), zero: None, zero_at_witness: Some(p.is_zero()) })
+                .collect();
+            return Ok((CheckOutcome::Fails(w), constraints));
+        }
+        Err(Error::BudgetExceeded { what: BudgetKind::Degree, limit: DEGREE_BUDGET })
+    }
+}
+
+/// How many sample points the sampled evaluation tries at most.
+const SAMPLED_POINTS: u64 = 50;
+
+/// The residuals of a candidate in `ring`: names that are not variables
+/// of the ring are resolved by `at` (a sample point), `sqrt(n)` in Q(√k).
+fn residuals<F: Field>(
+    ring: &PolyRing<F>,
+    ents: &[(String, Expr)],
     input: &CheckInput,
-    field_name: String,
-    root: Option<(u64, F::Elem)>,
-) -> Result<CheckReport> {
-    let ring = PolyRing::new(field, names, Order::Grevlex)?;
+    root: &Option<(u64, F::Elem)>,
+    at: &dyn Fn(&str) -> Option<F::Elem>,
+) -> Result<Residuals<F::Elem>> {
     let k = ring.coeff().clone();
     let hook = |name: &str, arg: Option<&str>| -> Option<Result<F::Elem>> {
+        let Some(arg) = arg else { return at(name).map(Ok) };
         if name != "sqrt" {
             return None;
         }
-        let arg = arg?;
-        Some(sqrt_arg(arg).map(|n| {
-            let (m, sq) = square_split(n);
-            let m = k.from_i64(m as i64);
-            match (&root, sq) {
-                (_, 1) => m,
-                (Some((r, g)), s) if *r == s => k.mul(&m, g),
-                _ => unreachable!("radicands were collected before parsing"),
-            }
-        }))
+        // The radicands were checked by `Expr::sqrt_radicands`.
+        let n: u64 = arg.trim().parse().ok()?;
+        let (m, sq) = square_split(n);
+        let m = k.from_i64(m as i64);
+        Some(match (root, sq) {
+            (_, 1) => Ok(m),
+            (Some((r, g)), s) if *r == s => Ok(k.mul(&m, g)),
+            _ => Err(Error::Unsupported { what: format!("sqrt({n}) outside the field") }),
+        })
     };
     let mut fr: Vec<Frac<F::Elem>> = Vec::new();
-    for (what, text) in ents {
-        let f = parse_fraction_with(&ring, text, &hook)
-            .map_err(|e| Error::Entry { entry: what.clone(), error: Box::new(e) })?;
+    for (what, e) in ents {
+        let f = e
+            .eval_fraction_with(ring, &hook)
+            .map_err(|err| Error::Entry { entry: what.clone(), error: Box::new(err) })?;
         fr.push(f);
     }
     let (rot, trans) = fr.split_at(fr.len() - 3);
     // The rotation as N / d with N a polynomial matrix.
     let (rn, rd) = match &input.rotation {
         RotationInput::Quaternion(_) => {
-            let (q, _) = common(&ring, rot)?;
+            let (q, _) = common(ring, rot)?;
             let q: [Poly<F::Elem>; 4] = q.try_into().expect("four entries");
-            let (m, n2) = quaternion_matrix(&ring, &q);
+            let (m, n2) = quaternion_matrix(ring, &q);
             if n2.is_zero() {
                 return Err(Error::ImproperRotation { what: "the quaternion vanishes identically".into() });
             }
             (m, n2)
         }
         RotationInput::Matrix(_) => {
-            let (nums, d) = common(&ring, rot)?;
+            let (nums, d) = common(ring, rot)?;
             let m: [[Poly<F::Elem>; 3]; 3] = std::array::from_fn(|i| std::array::from_fn(|j| nums[3 * i + j].clone()));
-            check_orthogonal(&ring, &m, &d)?;
+            check_orthogonal(ring, &m, &d)?;
             (m, d)
         }
     };
-    let (bn, bd) = common(&ring, trans)?;
+    let (bn, bd) = common(ring, trans)?;
     let den = ring.try_mul(&rd, &bd)?;
     // Moved vertices N_i / den with N_i = rn·Q_i·bd + rd·bn.
     let moved: Vec<[Poly<F::Elem>; 3]> = (1..=4)
@@ -284,13 +426,13 @@ fn run<F: Field>(
     let mut residuals: Vec<(String, Poly<F::Elem>)> = Vec::new();
     for pair in edge_pairs() {
         let (pr, ps) = (vertex(Frame::P, pair.r), vertex(Frame::P, pair.s));
-        let col = |q: &[Poly<F::Elem>; 3]| -> Result<Vec<Poly<F::Elem>>> {
-            (0..3).map(|c| Ok(ring.sub(&q[c], &ring.scale(&den, &ring.coeff().from_i64(pr[c]))))).collect()
+        let col = |q: &[Poly<F::Elem>; 3]| -> Vec<Poly<F::Elem>> {
+            (0..3).map(|c| ring.sub(&q[c], &ring.scale(&den, &ring.coeff().from_i64(pr[c])))).collect()
         };
         let a: Vec<Poly<F::Elem>> = (0..3).map(|c| ring.int(ps[c] - pr[c])).collect();
-        let (t, u) = (col(&moved[pair.t - 1])?, col(&moved[pair.u - 1])?);
+        let (t, u) = (col(&moved[pair.t - 1]), col(&moved[pair.u - 1]));
         let m = Matrix::from_fn(3, 3, |r, c| [&a, &t, &u][c][r].clone());
-        residuals.push((pair.name(), det3(&ring, &m)?));
+        residuals.push((pair.name(), det3(ring, &m)?));
     }
     for (t, u) in edges() {
         let mut acc = ring.neg(&ring.scale(&ring.try_mul(&den, &den)?, &ring.coeff().from_i64(EDGE_LENGTH_SQUARED)));
@@ -300,22 +442,7 @@ fn run<F: Field>(
         }
         residuals.push((format!("|Q{t}Q{u}|"), acc));
     }
-    let constraints: Vec<ConstraintOutcome> =
-        residuals.iter().map(|(n, r)| ConstraintOutcome { name: n.clone(), zero: r.is_zero() }).collect();
-    let all_zero = constraints.iter().all(|c| c.zero);
-    let witness = if all_zero {
-        None
-    } else {
-        let dens: Vec<&Poly<F::Elem>> = fr.iter().map(|f| &f.1).chain([&den]).collect();
-        Some(find_witness(&ring, names, &residuals, &dens, &den)?)
-    };
-    Ok(CheckReport {
-        verdict: if all_zero { Verdict::Proved } else { Verdict::Refuted },
-        parameters: names.iter().map(|s| s.to_string()).collect(),
-        field: field_name,
-        constraints,
-        witness,
-    })
+    Ok(Residuals { residuals, dens: fr.into_iter().map(|f| f.1).collect(), den })
 }
 
 /// Bring fractions to one denominator: numerators nᵢ·(d/dᵢ) over the

@@ -22,64 +22,26 @@ use super::poses::field::{Biquad, Elem};
 use super::poses::{BSource, Pose, PoseClass};
 use crate::error::{Error, Result};
 use crate::field::{Field, QMal, RationalField, Ring};
-use crate::poly::{parse_with, Order, PolyRing};
-use serde_json::{json, Value};
+use crate::poly::parse::Expr;
+use crate::poly::{Order, PolyRing};
+use serde::Serialize;
 use std::cmp::Ordering;
-
-/// Decimal literals `12.5` rewritten as `(125/10)` (exact rationals).
-fn decimals_to_fractions(text: &str) -> String {
-    let chars: Vec<char> = text.chars().collect();
-    let mut out = String::new();
-    let mut i = 0;
-    while i < chars.len() {
-        if chars[i].is_ascii_digit() || (chars[i] == '.' && chars.get(i + 1).is_some_and(|c| c.is_ascii_digit())) {
-            let start = i;
-            while i < chars.len() && (chars[i].is_ascii_digit() || chars[i] == '.') {
-                i += 1;
-            }
-            let lit: String = chars[start..i].iter().collect();
-            match lit.split_once('.') {
-                Some((int, frac)) if !frac.contains('.') => {
-                    let digits = format!("{}{}", if int.is_empty() { "0" } else { int }, frac);
-                    out.push_str(&format!("({}/1{})", digits, "0".repeat(frac.len())));
-                }
-                _ => out.push_str(&lit),
-            }
-        } else {
-            out.push(chars[i]);
-            i += 1;
-        }
-    }
-    out
-}
-
-/// The integers n of every `sqrt(n)` in `text`.
-fn radicands(text: &str) -> Result<Vec<u64>> {
-    let mut out = Vec::new();
-    let mut rest = text;
-    let mut offset = 0;
-    while let Some(i) = rest.find("sqrt(") {
-        let after = &rest[i + 5..];
-        let at = offset + i + 6;
-        let close = after.find(')').ok_or(Error::Parse { at, expected: "`)` closing sqrt(".into() })?;
-        let n: u64 = after[..close]
-            .trim()
-            .parse()
-            .map_err(|_| Error::Parse { at, expected: "a positive integer inside sqrt(...)".into() })?;
-        out.push(n);
-        offset += i + 5 + close;
-        rest = &after[close..];
-    }
-    Ok(out)
-}
 
 /// Parse three axis components (exact expressions or decimals) into the
 /// smallest field K holding their square roots and `sqrt(n)` for each
 /// `extra` radicand n.
 pub fn parse_axis(axis: &[String; 3], extra: &[u64]) -> Result<(Biquad<QMal>, [Elem<QMal>; 3])> {
+    let entry =
+        |i: usize| move |e: Error| Error::Entry { entry: format!("axis component {}", i + 1), error: Box::new(e) };
     let mut rads = extra.to_vec();
-    for a in axis {
-        rads.extend(radicands(a)?);
+    let mut exprs = Vec::new();
+    for (i, a) in axis.iter().enumerate() {
+        let e = Expr::parse(a).map_err(entry(i))?;
+        if let Some(name) = e.names().into_iter().next() {
+            return Err(entry(i)(Error::UnknownVariable { name }));
+        }
+        rads.extend(e.sqrt_radicands().map_err(entry(i))?);
+        exprs.push(e);
     }
     let f = Biquad::for_radicands(QMal, &rads)?;
     let ring = PolyRing::new(f.k().clone(), &[], Order::Grevlex)?;
@@ -91,36 +53,69 @@ pub fn parse_axis(axis: &[String; 3], extra: &[u64]) -> Result<(Biquad<QMal>, [E
         Some(f.sqrt_int(n).ok_or(Error::Unsupported { what: format!("sqrt({n}) outside the field") }))
     };
     let mut out = Vec::new();
-    for (i, a) in axis.iter().enumerate() {
-        let text = decimals_to_fractions(a);
-        let p = parse_with(&ring, &text, &hook)
-            .map_err(|e| Error::Entry { entry: format!("axis component {}", i + 1), error: Box::new(e) })?;
+    for (i, e) in exprs.iter().enumerate() {
+        let p = e.eval_with(&ring, &hook).map_err(entry(i))?;
         out.push(ring.eval(&p, &[])?);
     }
     Ok((f, out.try_into().expect("three components")))
 }
 
-/// The physical range from BP about one axis.
-#[derive(Clone, Debug)]
+/// The physical range from BP about one axis (the answer of `tetrapair
+/// limit`; the front end renders it as text or JSON).
+#[derive(Clone, Debug, Serialize)]
 pub struct Range {
     /// `type 1`, `type I`, `type 2` or `type 3`.
     pub family: &'static str,
     /// The axis components, canonical text.
     pub axis: Vec<String>,
-    /// The largest physical angle (degrees, display).
+    /// The largest physical angle (degrees, display only: computed in
+    /// `f64` from the exact tan(θ/2) or a cancellation-free form of it).
     pub theta_max_deg: f64,
     /// tan(θ_max/2), exact.
     pub tan_half: String,
-    /// What ends the range: `CP`, `TV`, `TF` or `vertex coincidence`.
-    pub kind: &'static str,
-    /// The vertex coincidences at the end (`Q2=P1`).
-    pub coincident: Vec<String>,
+    /// What ends the range.
+    pub ends_at: RangeEnd,
     /// Whether the end pose was built exactly in K (else the coincidence
     /// comes from the conic's divisibility, [`quadrant_limit`]).
     pub end_pose_exact: bool,
-    /// Physical just inside the end, not physical just outside (exact, when
-    /// the end pose is in K).
-    pub inside_outside: Option<(bool, bool)>,
+    /// Physical just inside the end (exact, when the end pose is in K).
+    pub physical_just_inside: Option<bool>,
+    /// Not physical just outside the end (exact, when the end pose is in K).
+    pub not_physical_just_outside: Option<bool>,
+}
+
+/// The pose that ends a range.
+#[derive(Clone, Debug, Serialize)]
+pub struct RangeEnd {
+    /// `CP`, `TV`, `TF` or `vertex coincidence`.
+    pub kind: &'static str,
+    /// The vertex coincidences at the end (`Q2=P1`).
+    pub coincident: Vec<String>,
+}
+
+impl Range {
+    #[allow(clippy::too_many_arguments)]
+    fn new(
+        family: &'static str,
+        axis: Vec<String>,
+        theta_max_deg: f64,
+        tan_half: String,
+        kind: &'static str,
+        coincident: Vec<String>,
+        end_pose_exact: bool,
+        inside_outside: Option<(bool, bool)>,
+    ) -> Self {
+        Range {
+            family,
+            axis,
+            theta_max_deg,
+            tan_half,
+            ends_at: RangeEnd { kind, coincident },
+            end_pose_exact,
+            physical_just_inside: inside_outside.map(|x| x.0),
+            not_physical_just_outside: inside_outside.map(|x| x.1),
+        }
+    }
 }
 
 /// The integer n·d for a positive rational n/d (√(n/d) = √(nd)/d).
@@ -203,16 +198,16 @@ pub fn range(sys: &ConstraintSystem<QMal>, axis: &[String; 3]) -> Result<Range> 
             let outside = physical_at(&f, sys, scaled((11, 10)), zero)?;
             // tan(θ/2) = |q_c|/w at the CP.
             let t = abs(&f, &q[c + 1]);
-            Ok(Range {
-                family: "type 1",
-                axis: texts,
-                theta_max_deg: 2.0 * f.to_f64(&t).atan().to_degrees(),
-                tan_half: f.text(&t),
-                kind: "CP",
+            Ok(Range::new(
+                "type 1",
+                texts,
+                2.0 * f.to_f64(&t).atan().to_degrees(),
+                f.text(&t),
+                "CP",
                 coincident,
-                end_pose_exact: true,
-                inside_outside: Some((inside, !outside)),
-            })
+                true,
+                Some((inside, !outside)),
+            ))
         }
         2 => {
             let (i, j) = (nz[0], nz[1]);
@@ -238,9 +233,19 @@ pub fn range(sys: &ConstraintSystem<QMal>, axis: &[String; 3]) -> Result<Range> 
             });
             let family = if is_type2 { "type 2" } else { "type I" };
             let kind = if is_type2 { "TV" } else { "vertex coincidence" };
-            let fl = |x: &Elem<QMal>| f.to_f64(x);
-            let tau_f = ((fl(&disc)).sqrt() - fl(&s)) / (4.0 * fl(&p));
-            let theta = 2.0 * (tau_f * fl(&n2).sqrt()).atan().to_degrees();
+            // θ for display, free of cancellation: τ = (√disc − s)/(4p) =
+            // 2/(√disc + s), and tan(θ/2) = τ|a| is invariant under scaling
+            // the axis, so divide by its largest component first (exactly).
+            let m = if f.sign(&k.sub(&abs_a[ii], &abs_a[jj])) == Ordering::Less { &abs_a[jj] } else { &abs_a[ii] };
+            let fl = |x: &Elem<QMal>, pow: i64| -> Result<f64> {
+                let mut d = k.one();
+                for _ in 0..pow {
+                    d = k.mul(&d, m);
+                }
+                Ok(f.to_f64(&k.div(x, &d)?))
+            };
+            let tan_f = 2.0 * fl(&n2, 2)?.sqrt() / (fl(&disc, 2)?.sqrt() + fl(&s, 1)?);
+            let theta = 2.0 * tan_f.atan().to_degrees();
             match (root, norm) {
                 (Some(r), Some(nrm)) => {
                     let tau = k.div(&k.sub(&r, &s), &k.mul(&f.int(4), &p))?;
@@ -256,30 +261,12 @@ pub fn range(sys: &ConstraintSystem<QMal>, axis: &[String; 3]) -> Result<Range> 
                         physical_at(&f, sys, q, b)
                     };
                     let io = (at(99, 100)?, !at(101, 100)?);
-                    Ok(Range {
-                        family,
-                        axis: texts,
-                        theta_max_deg: theta,
-                        tan_half,
-                        kind,
-                        coincident,
-                        end_pose_exact: true,
-                        inside_outside: Some(io),
-                    })
+                    Ok(Range::new(family, texts, theta, tan_half, kind, coincident, true, Some(io)))
                 }
                 _ => {
                     let t = |x: &Elem<QMal>| format!("({})", f.text(x));
                     let tan_half = format!("sqrt{}*(sqrt{} - {})/(4*{})", t(&n2), t(&disc), t(&s), t(&p));
-                    Ok(Range {
-                        family,
-                        axis: texts,
-                        theta_max_deg: theta,
-                        tan_half,
-                        kind,
-                        coincident: conic_coincidence,
-                        end_pose_exact: false,
-                        inside_outside: None,
-                    })
+                    Ok(Range::new(family, texts, theta, tan_half, kind, conic_coincidence, false, None))
                 }
             }
         }
@@ -309,34 +296,17 @@ pub fn range(sys: &ConstraintSystem<QMal>, axis: &[String; 3]) -> Result<Range> 
             let io = (at(99, 300)?, !at(101, 300)?);
             // tan(θ/2) = √3·s at s = 1/3.
             let t = k3.mul(&f3.sqrt_int(3).expect("sqrt(3) in Q(sqrt(2), sqrt(3))"), &third);
-            Ok(Range {
-                family: "type 3",
-                axis: texts,
-                theta_max_deg: 2.0 * f3.to_f64(&t).atan().to_degrees(),
-                tan_half: f3.text(&t),
-                kind: "TF",
+            Ok(Range::new(
+                "type 3",
+                texts,
+                2.0 * f3.to_f64(&t).atan().to_degrees(),
+                f3.text(&t),
+                "TF",
                 coincident,
-                end_pose_exact: true,
-                inside_outside: Some(io),
-            })
+                true,
+                Some(io),
+            ))
         }
         _ => Err(off_family(&f, &a)),
-    }
-}
-
-impl Range {
-    /// The JSON report `{"family", "axis", "theta_max_deg", "tan_half",
-    /// "ends_at": {"kind", "coincident"}, …}`.
-    pub fn to_json(&self) -> Value {
-        json!({
-            "family": self.family,
-            "axis": self.axis,
-            "theta_max_deg": (self.theta_max_deg * 1e6).round() / 1e6,
-            "tan_half": self.tan_half,
-            "ends_at": {"kind": self.kind, "coincident": self.coincident},
-            "end_pose_exact": self.end_pose_exact,
-            "physical_just_inside": self.inside_outside.map(|x| x.0),
-            "not_physical_just_outside": self.inside_outside.map(|x| x.1),
-        })
     }
 }

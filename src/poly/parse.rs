@@ -10,11 +10,13 @@
 //! unary   := ('-' | '+')* power                  so -x^2 is -(x^2)
 //! power   := atom ('^' exponent)?
 //! exponent:= integer ('^' integer)*              right-associative: x^2^3 = x^8
-//! atom    := integer | variable | name '(' text ')' | name | '(' expr ')'
+//! atom    := number | name '(' text ')' | name | '(' expr ')'
+//! number  := digits ('.' digits)? | '.' digits
 //! ```
 //!
-//! Integers have any number of digits ([`Field::from_decimal_str`]); `3/2`
-//! is a division. Variables must be variables of the ring
+//! Integers have any number of digits ([`Field::from_decimal_str`]); a
+//! decimal `12.5` is the exact rational 125/10 (the lexer reads it as one
+//! literal); `3/2` is a division. Variables must be variables of the ring
 //! ([`Error::UnknownVariable`] otherwise). Exponents are non-negative
 //! integer literals: `x^-1` and `x^(2)` are rejected (write `1/x` in a
 //! rational function). Implicit multiplication (`2x`, `x y`, `x(y)`) is an
@@ -28,7 +30,11 @@
 //! and powers go through [`pow_checked`].
 //!
 //! A hook for named constants ([`ConstFn`]) lets number fields read
-//! `sqrt(2)` or the name of a generator: see [`parse_with`].
+//! `sqrt(2)` or the name of a generator: see [`parse_with`]. Parsing runs
+//! in two passes: the text becomes an [`Expr`] (syntax only), which a
+//! front end may inspect for its names and `sqrt(n)` radicands before it
+//! evaluates the tree in the ring it chose. A call `name(…)` is always a
+//! call, so a variable named `sqrt` does not shadow `sqrt(2)`.
 
 use super::ratfun::{exact_quotient, pow_checked, RatFunc, RatFuncField};
 use super::ring::{Poly, PolyRing};
@@ -60,7 +66,7 @@ pub fn parse<F: Field>(ring: &PolyRing<F>, text: &str) -> Result<Poly<F::Elem>> 
 
 /// [`parse`] with a hook for named constants (see [`ConstFn`]).
 pub fn parse_with<F: Field>(ring: &PolyRing<F>, text: &str, consts: &ConstFn<'_, F::Elem>) -> Result<Poly<F::Elem>> {
-    Parser::new(text, ring, PolySem { ring }, consts).run()
+    Expr::parse(text)?.eval_with(ring, consts)
 }
 
 /// Parse a rational function over `ring`; `1/(x - x)` is
@@ -75,8 +81,9 @@ pub fn parse_ratfun_with<F: RationalField>(
     text: &str,
     consts: &ConstFn<'_, F::Elem>,
 ) -> Result<RatFunc<F::Elem>> {
+    let expr = Expr::parse(text)?;
     let field = RatFuncField::new(ring.clone());
-    Parser::new(text, ring, RatSem { field: &field }, consts).run()
+    Eval { ring, sem: RatSem { field: &field }, consts }.eval(&expr)
 }
 
 /// Parse a quotient of polynomials over any field (number fields
@@ -90,7 +97,7 @@ pub fn parse_fraction_with<F: Field>(
     text: &str,
     consts: &ConstFn<'_, F::Elem>,
 ) -> Result<FracPair<F::Elem>> {
-    Parser::new(text, ring, FracSem { ring }, consts).run()
+    Expr::parse(text)?.eval_fraction_with(ring, consts)
 }
 
 /// A fraction as an unreduced (numerator, denominator) pair.
@@ -268,9 +275,196 @@ impl<F: Field> Sem<F> for FracSem<'_, F> {
     }
 }
 
+/// A parsed expression: the syntax tree of the grammar above, before any
+/// name is resolved. Parsing once and then asking the tree which names and
+/// calls it holds ([`Expr::names`], [`Expr::calls`],
+/// [`Expr::sqrt_radicands`]) lets a front end choose the ring and the
+/// coefficient field (Q or Q(√n)) before it evaluates ([`Expr::eval_with`]
+/// and friends), instead of scanning the text by hand.
+///
+/// Columns are 1-based, in characters, as in [`Error::Parse`].
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub enum Expr {
+    /// A non-negative literal: integer digits and, for a decimal `12.5`,
+    /// the digits after the point (empty for an integer). Exact: `12.5`
+    /// is 125/10.
+    Num {
+        /// The digits before the point.
+        int: String,
+        /// The digits after the point.
+        frac: String,
+        /// Column of the first digit.
+        at: usize,
+    },
+    /// A bare name: a variable of the ring or a named constant.
+    Name {
+        /// The name.
+        name: String,
+        /// Column of its first character.
+        at: usize,
+    },
+    /// `name(arg)`: a call of a named function, with the raw argument text.
+    Call {
+        /// The function name.
+        name: String,
+        /// The raw text between the matching parentheses.
+        arg: String,
+        /// Column of the name.
+        at: usize,
+        /// Column of the opening parenthesis.
+        open: usize,
+    },
+    /// A signed sum (`true` marks a subtracted part).
+    Sum(Vec<(bool, Expr)>),
+    /// A left-associative chain of products and quotients: the first
+    /// factor, then `(is_division, operand, column of the operand)`.
+    Product(Box<Expr>, Vec<(bool, Expr, usize)>),
+    /// A negation.
+    Neg(Box<Expr>),
+    /// A base and its exponent tower `d1 ^ d2 ^ …` (decimal literals with
+    /// their columns), right-associative.
+    Pow(Box<Expr>, Vec<(String, usize)>),
+}
+
+/// One call `name(arg)` found in an expression (see [`Expr::calls`]).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Call<'a> {
+    /// The function name.
+    pub name: &'a str,
+    /// The raw argument text.
+    pub arg: &'a str,
+    /// Column of the name.
+    pub at: usize,
+    /// Column of the first character of the argument.
+    pub arg_at: usize,
+}
+
+/// The largest radicand [`Expr::sqrt_radicands`] accepts (exclusive).
+pub const MAX_RADICAND: u64 = 1 << 40;
+
+impl Expr {
+    /// Parse `text` into a syntax tree. Errors: [`Error::Parse`] for
+    /// anything outside the grammar (with its column), nesting deeper than
+    /// [`MAX_DEPTH`].
+    pub fn parse(text: &str) -> Result<Expr> {
+        let mut p = Lexer { chars: text.chars().collect(), pos: 0, depth: 0 };
+        let e = p.expr()?;
+        let (tok, col, _) = p.peek();
+        if tok != Tok::End {
+            return perr(col, "an operator or end of input");
+        }
+        Ok(e)
+    }
+
+    /// Every part of the tree, depth first, left to right.
+    fn visit<'a>(&'a self, f: &mut dyn FnMut(&'a Expr)) {
+        f(self);
+        match self {
+            Expr::Num { .. } | Expr::Name { .. } | Expr::Call { .. } => {}
+            Expr::Sum(parts) => parts.iter().for_each(|(_, e)| e.visit(f)),
+            Expr::Product(first, rest) => {
+                first.visit(f);
+                rest.iter().for_each(|(_, e, _)| e.visit(f));
+            }
+            Expr::Neg(e) | Expr::Pow(e, _) => e.visit(f),
+        }
+    }
+
+    /// The bare names (not calls), in order of first appearance, each once.
+    pub fn names(&self) -> Vec<String> {
+        let mut out: Vec<String> = Vec::new();
+        self.visit(&mut |e| {
+            if let Expr::Name { name, .. } = e {
+                if !out.contains(name) {
+                    out.push(name.clone());
+                }
+            }
+        });
+        out
+    }
+
+    /// The calls `name(arg)`, left to right (the argument text is not
+    /// searched for further calls).
+    pub fn calls(&self) -> Vec<Call<'_>> {
+        let mut out = Vec::new();
+        self.visit(&mut |e| {
+            if let Expr::Call { name, arg, at, open } = e {
+                out.push(Call { name, arg, at: *at, arg_at: open + 1 });
+            }
+        });
+        out
+    }
+
+    /// The radicands n of the calls `sqrt(n)`, left to right, under the one
+    /// rule every command uses: n is a positive integer literal below
+    /// [`MAX_RADICAND`]. A call of any other function is an
+    /// [`Error::Parse`] at its name; a bad radicand one at its argument.
+    pub fn sqrt_radicands(&self) -> Result<Vec<u64>> {
+        let mut out = Vec::new();
+        for c in self.calls() {
+            if c.name != "sqrt" {
+                return perr(c.at, "a variable or sqrt(n)");
+            }
+            let t = c.arg.trim();
+            let lead = c.arg.chars().take_while(|ch| ch.is_whitespace()).count();
+            match t.parse::<u64>() {
+                Ok(n) if n > 0 && n < MAX_RADICAND && t.bytes().all(|b| b.is_ascii_digit()) => out.push(n),
+                _ => return perr(c.arg_at + lead, "a positive integer (below 2^40) inside sqrt(...)"),
+            }
+        }
+        Ok(out)
+    }
+
+    /// Upper bounds `(numerator, denominator)` of the total degrees of
+    /// the expression as a fraction, with every bare name counted as a
+    /// variable (degree 1) and every call as a constant; saturating. Cheap
+    /// (no arithmetic on polynomials), so a front end can refuse an input
+    /// such as `(x + 1)^100000` before expanding it.
+    pub fn degree_bound(&self) -> (u64, u64) {
+        match self {
+            Expr::Num { .. } | Expr::Call { .. } => (0, 0),
+            Expr::Name { .. } => (1, 0),
+            Expr::Sum(parts) => parts.iter().map(|(_, e)| e.degree_bound()).fold((0, 0), |(an, ad), (bn, bd)| {
+                (an.saturating_add(bd).max(bn.saturating_add(ad)), ad.saturating_add(bd))
+            }),
+            Expr::Product(first, rest) => rest.iter().fold(first.degree_bound(), |(an, ad), (div, e, _)| {
+                let (bn, bd) = e.degree_bound();
+                if *div {
+                    (an.saturating_add(bd), ad.saturating_add(bn))
+                } else {
+                    (an.saturating_add(bn), ad.saturating_add(bd))
+                }
+            }),
+            Expr::Neg(e) => e.degree_bound(),
+            Expr::Pow(base, tower) => {
+                let (n, d) = base.degree_bound();
+                let digits: Vec<String> = tower.iter().map(|(d, _)| d.clone()).collect();
+                let e = fold_tower(&digits).0.unwrap_or(u64::MAX);
+                (n.saturating_mul(e), d.saturating_mul(e))
+            }
+        }
+    }
+
+    /// Evaluate as a polynomial of `ring` (see [`parse_with`]).
+    pub fn eval_with<F: Field>(&self, ring: &PolyRing<F>, consts: &ConstFn<'_, F::Elem>) -> Result<Poly<F::Elem>> {
+        Eval { ring, sem: PolySem { ring }, consts }.eval(self)
+    }
+
+    /// Evaluate as an unreduced fraction over `ring` (see
+    /// [`parse_fraction_with`]).
+    pub fn eval_fraction_with<F: Field>(
+        &self,
+        ring: &PolyRing<F>,
+        consts: &ConstFn<'_, F::Elem>,
+    ) -> Result<FracPair<F::Elem>> {
+        Eval { ring, sem: FracSem { ring }, consts }.eval(self)
+    }
+}
+
 /// A token of the input.
 #[derive(Clone, Debug, PartialEq)]
 enum Tok {
+    /// Digits, with at most one decimal point between digits.
     Num(String),
     Ident(String),
     Op(char),
@@ -281,33 +475,18 @@ enum Tok {
     Bad,
 }
 
-struct Parser<'a, F: Field, S: Sem<F>> {
+/// The syntax pass: characters to an [`Expr`].
+struct Lexer {
     chars: Vec<char>,
     pos: usize,
     depth: usize,
-    ring: &'a PolyRing<F>,
-    sem: S,
-    consts: &'a ConstFn<'a, F::Elem>,
 }
 
 fn perr<T>(at: usize, expected: &str) -> Result<T> {
     Err(Error::Parse { at, expected: expected.to_string() })
 }
 
-impl<'a, F: Field, S: Sem<F>> Parser<'a, F, S> {
-    fn new(text: &str, ring: &'a PolyRing<F>, sem: S, consts: &'a ConstFn<'a, F::Elem>) -> Self {
-        Parser { chars: text.chars().collect(), pos: 0, depth: 0, ring, sem, consts }
-    }
-
-    fn run(mut self) -> Result<S::V> {
-        let v = self.expr()?;
-        let (tok, col, _) = self.peek();
-        if tok != Tok::End {
-            return perr(col, "an operator or end of input");
-        }
-        Ok(v)
-    }
-
+impl Lexer {
     /// The next token, its 1-based column and the index just after it,
     /// without consuming it.
     fn peek(&self) -> (Tok, usize, usize) {
@@ -319,20 +498,29 @@ impl<'a, F: Field, S: Sem<F>> Parser<'a, F, S> {
         let Some(&c) = self.chars.get(i) else {
             return (Tok::End, col, i);
         };
-        let run = |pred: fn(char) -> bool| {
-            let mut j = i;
+        let run = |from: usize, pred: fn(char) -> bool| {
+            let mut j = from;
             while j < self.chars.len() && pred(self.chars[j]) {
                 j += 1;
             }
             j
         };
+        let digit_at = |j: usize| self.chars.get(j).is_some_and(|c| c.is_ascii_digit());
         match c {
             '0'..='9' => {
-                let j = run(|c| c.is_ascii_digit());
+                let mut j = run(i, |c| c.is_ascii_digit());
+                // A decimal point between digits: `12.5` (exact, 125/10).
+                if self.chars.get(j) == Some(&'.') && digit_at(j + 1) {
+                    j = run(j + 1, |c| c.is_ascii_digit());
+                }
+                (Tok::Num(self.chars[i..j].iter().collect()), col, j)
+            }
+            '.' if digit_at(i + 1) => {
+                let j = run(i + 1, |c| c.is_ascii_digit());
                 (Tok::Num(self.chars[i..j].iter().collect()), col, j)
             }
             c if c.is_ascii_alphabetic() || c == '_' => {
-                let j = run(|c| c.is_ascii_alphanumeric() || c == '_');
+                let j = run(i, |c| c.is_ascii_alphanumeric() || c == '_');
                 (Tok::Ident(self.chars[i..j].iter().collect()), col, j)
             }
             '+' | '-' | '*' | '/' | '^' => (Tok::Op(c), col, i + 1),
@@ -355,87 +543,69 @@ impl<'a, F: Field, S: Sem<F>> Parser<'a, F, S> {
         }
     }
 
-    fn expr(&mut self) -> Result<S::V> {
+    fn expr(&mut self) -> Result<Expr> {
         let mut parts = vec![(false, self.term()?)];
         while let Some(op @ ('+' | '-')) = self.peek_op() {
             self.next();
             parts.push((op == '-', self.term()?));
         }
-        self.sem.sum(parts)
+        Ok(if parts.len() == 1 && !parts[0].0 { parts.pop().expect("one part").1 } else { Expr::Sum(parts) })
     }
 
-    fn term(&mut self) -> Result<S::V> {
-        let mut v = self.unary()?;
+    fn term(&mut self) -> Result<Expr> {
+        let first = self.unary()?;
+        let mut rest = Vec::new();
         while let Some(op @ ('*' | '/')) = self.peek_op() {
             self.next();
             let at = self.peek().1;
-            let t = self.unary()?;
-            v = if op == '*' { self.sem.mul(&v, &t)? } else { self.sem.div(&v, &t, at)? };
+            rest.push((op == '/', self.unary()?, at));
         }
-        Ok(v)
+        Ok(if rest.is_empty() { first } else { Expr::Product(Box::new(first), rest) })
     }
 
-    fn unary(&mut self) -> Result<S::V> {
+    fn unary(&mut self) -> Result<Expr> {
         let mut negative = false;
         while let Some(op @ ('+' | '-')) = self.peek_op() {
             self.next();
             negative ^= op == '-';
         }
         let v = self.power()?;
-        Ok(if negative { self.sem.neg(&v) } else { v })
+        Ok(if negative { Expr::Neg(Box::new(v)) } else { v })
     }
 
-    fn power(&mut self) -> Result<S::V> {
+    fn power(&mut self) -> Result<Expr> {
         let base = self.atom()?;
         if self.peek_op() != Some('^') {
             return Ok(base);
         }
-        // The exponent tower i1 ^ i2 ^ ... ^ in, folded from the right.
         let mut tower = Vec::new();
         loop {
             self.next();
             match self.next() {
-                (Tok::Num(d), _) => tower.push(d),
+                (Tok::Num(d), col) if !d.contains('.') => tower.push((d, col)),
                 (_, col) => return perr(col, "a non-negative integer exponent"),
             }
             if self.peek_op() != Some('^') {
                 break;
             }
         }
-        let (value, odd) = fold_tower(&tower);
-        match value {
-            Some(e) => self.sem.pow(&base, e),
-            // Beyond u64: only 0, 1 and -1 have such powers.
-            None if self.sem.is_trivial(&base) => self.sem.pow(&base, if odd { 1 } else { 2 }),
-            None => self.sem.pow(&base, u64::MAX),
-        }
+        Ok(Expr::Pow(Box::new(base), tower))
     }
 
-    fn atom(&mut self) -> Result<S::V> {
+    fn atom(&mut self) -> Result<Expr> {
         let (tok, col) = self.next();
         match tok {
-            Tok::Num(d) => match self.ring.coeff().from_decimal_str(&d) {
-                Some(c) => Ok(self.sem.constant(c)),
-                None => perr(col, "a number"),
-            },
+            Tok::Num(d) => {
+                let (int, frac) = d.split_once('.').unwrap_or((&d, ""));
+                Ok(Expr::Num { int: int.to_string(), frac: frac.to_string(), at: col })
+            }
             Tok::Ident(name) => {
-                if let Some(i) = self.ring.var_index(&name) {
-                    return Ok(self.sem.var(i));
-                }
                 if self.peek().0 == Tok::LParen {
                     let (_, open) = self.next();
                     let arg = self.call_argument()?;
-                    match (self.consts)(&name, Some(arg.as_str())) {
-                        None => perr(col, "a variable of the ring or a known function"),
-                        Some(Ok(c)) => Ok(self.sem.constant(c)),
-                        Some(Err(Error::Parse { at, expected })) => Err(Error::Parse { at: at + open, expected }),
-                        Some(Err(e)) => Err(e),
-                    }
+                    Ok(Expr::Call { name, arg, at: col, open })
                 } else {
-                    match (self.consts)(&name, None) {
-                        None => Err(Error::UnknownVariable { name }),
-                        Some(r) => r.map(|c| self.sem.constant(c)),
-                    }
+                    Ok(Expr::Name { name, at: col })
                 }
             }
             Tok::LParen => {
@@ -472,6 +642,71 @@ impl<'a, F: Field, S: Sem<F>> Parser<'a, F, S> {
             }
         }
         perr(self.chars.len() + 1, "`)`")
+    }
+}
+
+/// The evaluation pass: an [`Expr`] to a value of `S`, names resolved in
+/// `ring` first, then by the hook.
+struct Eval<'a, F: Field, S: Sem<F>> {
+    ring: &'a PolyRing<F>,
+    sem: S,
+    consts: &'a ConstFn<'a, F::Elem>,
+}
+
+impl<F: Field, S: Sem<F>> Eval<'_, F, S> {
+    fn eval(&self, e: &Expr) -> Result<S::V> {
+        match e {
+            Expr::Num { int, frac, at } => {
+                let k = self.ring.coeff();
+                let digits = format!("{int}{frac}");
+                let Some(mut c) = k.from_decimal_str(&digits) else { return perr(*at, "a number") };
+                if !frac.is_empty() {
+                    let scale = k.from_decimal_str(&format!("1{}", "0".repeat(frac.len())));
+                    let Some(scale) = scale else { return perr(*at, "a number") };
+                    c = k.div(&c, &scale)?;
+                }
+                Ok(self.sem.constant(c))
+            }
+            Expr::Name { name, .. } => match self.ring.var_index(name) {
+                Some(i) => Ok(self.sem.var(i)),
+                None => match (self.consts)(name, None) {
+                    None => Err(Error::UnknownVariable { name: name.clone() }),
+                    Some(r) => r.map(|c| self.sem.constant(c)),
+                },
+            },
+            Expr::Call { name, arg, at, open } => match (self.consts)(name, Some(arg.as_str())) {
+                // `x(y)` with `x` a variable: implicit multiplication.
+                None if self.ring.var_index(name).is_some() => perr(*open, "an operator or end of input"),
+                None => perr(*at, "a variable of the ring or a known function"),
+                Some(Ok(c)) => Ok(self.sem.constant(c)),
+                Some(Err(Error::Parse { at, expected })) => Err(Error::Parse { at: at + open, expected }),
+                Some(Err(e)) => Err(e),
+            },
+            Expr::Sum(parts) => {
+                let vals = parts.iter().map(|(neg, p)| Ok((*neg, self.eval(p)?))).collect::<Result<Vec<_>>>()?;
+                self.sem.sum(vals)
+            }
+            Expr::Product(first, rest) => {
+                let mut v = self.eval(first)?;
+                for (div, operand, at) in rest {
+                    let t = self.eval(operand)?;
+                    v = if *div { self.sem.div(&v, &t, *at)? } else { self.sem.mul(&v, &t)? };
+                }
+                Ok(v)
+            }
+            Expr::Neg(inner) => Ok(self.sem.neg(&self.eval(inner)?)),
+            Expr::Pow(base, tower) => {
+                let base = self.eval(base)?;
+                let digits: Vec<String> = tower.iter().map(|(d, _)| d.clone()).collect();
+                let (value, odd) = fold_tower(&digits);
+                match value {
+                    Some(e) => self.sem.pow(&base, e),
+                    // Beyond u64: only 0, 1 and -1 have such powers.
+                    None if self.sem.is_trivial(&base) => self.sem.pow(&base, if odd { 1 } else { 2 }),
+                    None => self.sem.pow(&base, u64::MAX),
+                }
+            }
+        }
     }
 }
 

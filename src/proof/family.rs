@@ -128,6 +128,10 @@ pub struct FamilySummary {
     pub failed: usize,
 }
 
+/// The reason of an `open` claim whose family was not run (outside the
+/// selection of `verify --claim`); `--strict` does not judge such claims.
+pub const NOT_RUN: &str = "not run (outside --claim)";
+
 /// The result of running proof families: every claim, every formula.
 #[derive(Clone, Debug, Serialize)]
 pub struct VerifyReport {
@@ -155,6 +159,11 @@ impl VerifyReport {
             let found = outcomes.iter().flat_map(|o| &o.claims).find(|r| r.id == c.id);
             claims.push(match found {
                 Some(r) => r.clone(),
+                // A claim some registered family decides was left out by
+                // the caller's selection (`verify --claim`).
+                None if super::registry::families().iter().any(|f| f.claims.contains(&c.id.as_str())) => {
+                    ClaimResult::open(&c.id, NOT_RUN)
+                }
                 None => ClaimResult::open(&c.id, "not yet implemented"),
             });
         }

@@ -13,8 +13,9 @@ use super::field::{Biquad, Elem};
 use super::{BSource, Pose, PoseClass};
 use crate::error::{Error, Result};
 use crate::field::{Field, QMal, RationalField, Ring};
-use crate::poly::{parse_with, Order, PolyRing};
-use serde_json::{json, Value};
+use crate::poly::parse::Expr;
+use crate::poly::{Order, PolyRing};
+use serde::Serialize;
 use std::cmp::Ordering;
 
 /// The angle of a pose request.
@@ -24,6 +25,12 @@ pub enum AngleInput {
     Degrees(String),
     /// tan(θ/2) as an expression (rationals, + − * / ^, sqrt(n)).
     TanHalf(String),
+}
+
+/// A parsed angle.
+enum Angle {
+    Degrees(i64),
+    TanHalf(Expr),
 }
 
 /// The admissible motion family of an axis.
@@ -64,25 +71,21 @@ pub fn family_of(a: &[malachite_q::Rational; 3]) -> Result<&'static str> {
     }
 }
 
-/// The integers n of every `sqrt(n)` in `text` (for choosing the field).
-fn radicands(text: &str) -> Result<Vec<u64>> {
-    let mut out = Vec::new();
-    let mut rest = text;
-    while let Some(i) = rest.find("sqrt(") {
-        let after = &rest[i + 5..];
-        let close = after.find(')').ok_or(Error::Parse { at: i + 6, expected: "`)` closing sqrt(".into() })?;
-        let n: u64 = after[..close]
-            .trim()
-            .parse()
-            .map_err(|_| Error::Parse { at: i + 6, expected: "a positive integer inside sqrt(...)".into() })?;
-        out.push(n);
-        rest = &after[close..];
+/// Parse `text` once; its `sqrt(n)` radicands (one rule for every
+/// command, [`Expr::sqrt_radicands`]). A name is an error: these inputs
+/// are constants.
+fn parse_constant(what: &str, text: &str) -> Result<(Expr, Vec<u64>)> {
+    let entry = |e: Error| Error::Entry { entry: what.into(), error: Box::new(e) };
+    let e = Expr::parse(text).map_err(entry)?;
+    if let Some(name) = e.names().into_iter().next() {
+        return Err(entry(Error::UnknownVariable { name }));
     }
-    Ok(out)
+    let rads = e.sqrt_radicands().map_err(entry)?;
+    Ok((e, rads))
 }
 
-/// Parse a constant expression of K.
-fn constant(f: &Biquad<QMal>, what: &str, text: &str) -> Result<Elem<QMal>> {
+/// Evaluate a parsed constant in K.
+fn constant(f: &Biquad<QMal>, what: &str, e: &Expr) -> Result<Elem<QMal>> {
     let ring = PolyRing::new(f.k().clone(), &[], Order::Grevlex)?;
     let hook = |name: &str, arg: Option<&str>| -> Option<Result<Elem<QMal>>> {
         if name != "sqrt" {
@@ -91,22 +94,40 @@ fn constant(f: &Biquad<QMal>, what: &str, text: &str) -> Result<Elem<QMal>> {
         let n: u64 = arg?.trim().parse().ok()?;
         Some(f.sqrt_int(n).ok_or(Error::Unsupported { what: format!("sqrt({n}) outside the field") }))
     };
-    let p = parse_with(&ring, text, &hook).map_err(|e| Error::Entry { entry: what.into(), error: Box::new(e) })?;
+    let p = e.eval_with(&ring, &hook).map_err(|e| Error::Entry { entry: what.into(), error: Box::new(e) })?;
     ring.eval(&p, &[])
 }
 
-/// tan(θ/2) for an exact angle in degrees; `None` for 180° (w = 0).
-fn tan_half_degrees(f: &Biquad<QMal>, deg: &str) -> Result<Option<Elem<QMal>>> {
+/// An angle in whole degrees, reduced to (−180, 180] (θ and θ − 360° are
+/// the same rotation).
+fn degrees(deg: &str) -> Result<i64> {
     let d: i64 = deg.trim().parse().map_err(|_| Error::Entry {
         entry: "--angle".into(),
         error: Box::new(Error::Parse { at: 1, expected: "an integer number of degrees".into() }),
     })?;
+    let r = d.rem_euclid(360);
+    Ok(if r > 180 { r - 360 } else { r })
+}
+
+/// The square roots tan(θ/2) needs for an exact angle (reduced by
+/// [`degrees`]): √3 for multiples of 30°, √2 for 45° and 135°.
+fn degree_radicands(d: i64) -> Vec<u64> {
+    match d.abs() {
+        30 | 60 | 120 | 150 => vec![3],
+        45 | 135 => vec![2],
+        _ => vec![],
+    }
+}
+
+/// tan(θ/2) for an exact angle in degrees (reduced by [`degrees`]);
+/// `None` for 180° (w = 0).
+fn tan_half_degrees(f: &Biquad<QMal>, d: i64) -> Result<Option<Elem<QMal>>> {
     let k = f.k();
     let s2 = f.sqrt_int(2);
     let s3 = f.sqrt_int(3);
     let unsupported = || {
         Error::Unsupported {
-        what: format!("{d} deg has no exact tangent here; exact angles are 0, 30, 45, 60, 90, 120, 135, 150, 180 (and negatives); use --tan-half"),
+        what: format!("{d} deg has no exact tangent built in; exact angles are the multiples of 30 and 45 degrees (0, 30, 45, 60, 90, 120, 135, 150, 180, negatives, and these plus multiples of 360); give any other angle as --tan-half EXPR"),
     }
     };
     let need = |e: Option<Elem<QMal>>| e.ok_or_else(unsupported);
@@ -130,37 +151,45 @@ pub fn pose_for(axis: &[String; 3], angle: &AngleInput) -> Result<(Biquad<QMal>,
     let q = QMal;
     // The axis must be rational (it fixes the family); its norm may be irrational.
     let mut rads = Vec::new();
-    for a in axis {
-        if !radicands(a)?.is_empty() {
+    let mut parsed = Vec::new();
+    for (i, a) in axis.iter().enumerate() {
+        let what = format!("axis component {}", i + 1);
+        let (e, r) = parse_constant(&what, a)?;
+        if !r.is_empty() {
             return Err(Error::Unsupported { what: "axis components must be rational".into() });
         }
+        parsed.push((what, e));
     }
     let plain = Biquad::standard(q)?;
-    let ax: Vec<Elem<QMal>> = axis
-        .iter()
-        .enumerate()
-        .map(|(i, a)| constant(&plain, &format!("axis component {}", i + 1), a))
-        .collect::<Result<_>>()?;
+    let ax: Vec<Elem<QMal>> = parsed.iter().map(|(what, e)| constant(&plain, what, e)).collect::<Result<_>>()?;
     let axr: [malachite_q::Rational; 3] = std::array::from_fn(|i| plain.k().as_rational(&ax[i]).expect("rational"));
     let family = family_of(&axr)?;
     let n2 = &axr[0] * &axr[0] + &axr[1] * &axr[1] + &axr[2] * &axr[2];
     let (num, den) = (QMal.numer_denom(&n2).0, QMal.numer_denom(&n2).1);
-    let nd = u64::try_from(&(num * &den).into_numerator())
-        .map_err(|_| Error::Unsupported { what: "axis too large".into() })?;
+    let nd = u64::try_from(&(num * &den).into_numerator()).map_err(|_| Error::Unsupported {
+        what: "axis too large: |a|^2 times its denominator must be below 2^64".into(),
+    })?;
     rads.push(nd);
-    if let AngleInput::TanHalf(t) = angle {
-        rads.extend(radicands(t)?);
-    } else {
-        rads.extend([2, 3]);
-    }
+    let angle = match angle {
+        AngleInput::Degrees(d) => {
+            let d = degrees(d)?;
+            rads.extend(degree_radicands(d));
+            Angle::Degrees(d)
+        }
+        AngleInput::TanHalf(t) => {
+            let (e, r) = parse_constant("--tan-half", t)?;
+            rads.extend(r);
+            Angle::TanHalf(e)
+        }
+    };
     let f = Biquad::for_radicands(q, &rads)?;
     let k = f.k().clone();
     let a: [Elem<QMal>; 3] = std::array::from_fn(|i| k.from_base(axr[i].clone()));
     let den_e = k.from_base(QMal.numer_denom(&n2).1);
     let norm = k.mul(&f.sqrt_int(nd).expect("field chosen for it"), &k.inv(&den_e)?);
-    let tau = match angle {
-        AngleInput::Degrees(d) => tan_half_degrees(&f, d)?,
-        AngleInput::TanHalf(t) => Some(constant(&f, "--tan-half", t)?),
+    let tau = match &angle {
+        Angle::Degrees(d) => tan_half_degrees(&f, *d)?,
+        Angle::TanHalf(e) => Some(constant(&f, "--tan-half", e)?),
     };
     let quaternion = match &tau {
         Some(t) => [norm.clone(), k.mul(t, &a[0]), k.mul(t, &a[1]), k.mul(t, &a[2])],
@@ -200,80 +229,171 @@ fn texts(f: &Biquad<QMal>, v: &[Elem<QMal>]) -> Vec<String> {
     v.iter().map(|x| f.text(x)).collect()
 }
 
-/// The JSON report of a pose.
-pub fn pose_json(f: &Biquad<QMal>, pose: &Pose<QMal>, family: &str) -> Result<Value> {
+/// A pose as the front end shows it (`tetrapair pose`): exact entries as
+/// canonical text, decimals with 6 digits.
+#[derive(Clone, Debug, PartialEq, Eq, Serialize)]
+pub struct PoseView {
+    /// The motion family of the axis.
+    pub family: &'static str,
+    /// The coefficient field K = Q(√m, √n).
+    pub field: String,
+    /// The quaternion (unnormalised).
+    pub quaternion: Vec<String>,
+    /// The translation b.
+    pub b: Vec<String>,
+    /// The moved vertices Q'ᵢ.
+    pub vertices: Vec<VertexView>,
+    /// How each paired edge meets its partner.
+    pub pairs: Vec<PairView>,
+    /// The vertex coincidences (`Q2=P1`).
+    pub coincident: Vec<String>,
+    /// Whether every constraint vanishes.
+    pub constraints_satisfied: bool,
+    /// The constraints that do not.
+    pub failing_constraints: Vec<String>,
+    /// Whether every paired edge meets its partner inside both segments.
+    pub physical: bool,
+}
+
+/// A moved vertex.
+#[derive(Clone, Debug, PartialEq, Eq, Serialize)]
+pub struct VertexView {
+    /// `Q1` … `Q4`.
+    pub name: String,
+    /// Exact coordinates.
+    pub exact: Vec<String>,
+    /// Decimal coordinates (6 digits, display only).
+    pub decimal: Vec<String>,
+}
+
+/// How one paired edge meets its partner.
+#[derive(Clone, Debug, PartialEq, Eq, Serialize)]
+pub struct PairView {
+    /// `P1P2|Q3Q4`.
+    pub pair: String,
+    /// The kind of meeting.
+    pub meet: &'static str,
+    /// The parameter on the P edge, when the lines cross in a point.
+    pub lambda: Option<String>,
+    /// The parameter on the Q edge.
+    pub mu: Option<String>,
+}
+
+/// The view of a pose (see [`PoseView`]).
+pub fn pose_view(f: &Biquad<QMal>, pose: &Pose<QMal>, family: &'static str) -> Result<PoseView> {
     let sys = crate::mechanism::constraints::derive(QMal)?;
     let a = pose.analyse(f, &sys);
-    let vertices: Vec<Value> = pose
+    let vertices = pose
         .vertices
         .iter()
         .enumerate()
-        .map(|(i, v)| {
-            json!({
-                "name": format!("Q{}", i + 1),
-                "exact": texts(f, v),
-                "decimal": v.iter().map(|x| format!("{:.6}", f.to_f64(x))).collect::<Vec<_>>(),
-            })
+        .map(|(i, v)| VertexView {
+            name: format!("Q{}", i + 1),
+            exact: texts(f, v),
+            decimal: v.iter().map(|x| format!("{:.6}", f.to_f64(x))).collect(),
         })
         .collect();
-    let pairs: Vec<Value> = a
+    let pairs = a
         .pairs
         .iter()
-        .map(|p| {
-            json!({
-                "pair": p.pair.name(),
-                "meet": p.meet.name(),
-                "lambda": p.params.as_ref().map(|(l, _)| f.text(l)),
-                "mu": p.params.as_ref().map(|(_, m)| f.text(m)),
-            })
+        .map(|p| PairView {
+            pair: p.pair.name(),
+            meet: p.meet.name(),
+            lambda: p.params.as_ref().map(|(l, _)| f.text(l)),
+            mu: p.params.as_ref().map(|(_, m)| f.text(m)),
         })
         .collect();
     let failing: Vec<String> = a.constraints.iter().filter(|(_, v)| !v.is_empty()).map(|(n, _)| n.clone()).collect();
-    Ok(json!({
-        "family": family,
-        "field": format!("Q(sqrt({}), sqrt({}))", f.radicands().0, f.radicands().1),
-        "quaternion": texts(f, &pose.quaternion),
-        "b": texts(f, &pose.b),
-        "vertices": vertices,
-        "pairs": pairs,
-        "coincident": a.coincident_names(),
-        "constraints_satisfied": failing.is_empty(),
-        "failing_constraints": failing,
-        "physical": a.physical(),
-    }))
+    Ok(PoseView {
+        family,
+        field: format!("Q(sqrt({}), sqrt({}))", f.radicands().0, f.radicands().1),
+        quaternion: texts(f, &pose.quaternion),
+        b: texts(f, &pose.b),
+        vertices,
+        pairs,
+        coincident: a.coincident_names(),
+        constraints_satisfied: failing.is_empty(),
+        failing_constraints: failing,
+        physical: a.physical(),
+    })
 }
 
-/// The JSON catalog: the distinct poses with name, class (as found:
-/// `pose` when a candidate lacks its class's coincidences), the class it
-/// was built as a candidate for, quaternion, b, coincidences and
-/// physicality; then the rejected candidates.
-pub fn catalog_json<Q: RationalField>(cat: &super::catalog::Catalog<Q>) -> Value {
+/// The catalog as the front end shows it (`tetrapair poses`).
+#[derive(Clone, Debug, PartialEq, Eq, Serialize)]
+pub struct CatalogView {
+    /// The distinct poses.
+    pub poses: Vec<CatalogPose>,
+    /// The rejected candidates.
+    pub rejected: Vec<RejectedView>,
+}
+
+/// One distinct pose of the catalog.
+#[derive(Clone, Debug, PartialEq, Eq, Serialize)]
+pub struct CatalogPose {
+    /// Its name.
+    pub name: String,
+    /// The class as found (`pose` when a candidate lacks its class's
+    /// coincidences).
+    pub class: String,
+    /// The class it was built as a candidate for.
+    pub candidate_for: String,
+    /// The pose it was reached from.
+    pub origin: String,
+    /// The quaternion (unnormalised).
+    pub quaternion: Vec<String>,
+    /// The translation b.
+    pub b: Vec<String>,
+    /// The vertex coincidences.
+    pub coincident: Vec<String>,
+    /// Whether it is physical.
+    pub physical: bool,
+    /// The other candidates that gave the same pose.
+    pub also_reached_as: Vec<String>,
+}
+
+/// A rejected candidate.
+#[derive(Clone, Debug, PartialEq, Eq, Serialize)]
+pub struct RejectedView {
+    /// Its name.
+    pub name: String,
+    /// The class it was a candidate for.
+    pub class: String,
+    /// Why it was rejected.
+    pub reason: String,
+}
+
+/// The view of the catalog: the distinct poses with name, class (as
+/// found), the class it was built as a candidate for, quaternion, b,
+/// coincidences and physicality; then the rejected candidates.
+pub fn catalog_view<Q: RationalField>(cat: &super::catalog::Catalog<Q>) -> CatalogView {
     let f = &cat.field;
     let t = |v: &[Elem<Q>]| v.iter().map(|x| f.text(x)).collect::<Vec<_>>();
-    let poses: Vec<Value> = cat
+    let poses = cat
         .distinct()
         .map(|e| {
-            let also: Vec<&str> = cat
+            let also = cat
                 .entries
                 .iter()
-                .enumerate()
-                .filter(|(_, d)| d.duplicate_of.is_some_and(|i| std::ptr::eq(&cat.entries[i], e)))
-                .map(|(_, d)| d.pose.name.as_str())
+                .filter(|d| d.duplicate_of.is_some_and(|i| std::ptr::eq(&cat.entries[i], e)))
+                .map(|d| d.pose.name.clone())
                 .collect();
-            json!({
-                "name": e.pose.name,
-                "class": e.singular_class().name(),
-                "candidate_for": e.pose.class.name(),
-                "origin": e.pose.origin,
-                "quaternion": t(&e.pose.quaternion),
-                "b": t(&e.pose.b),
-                "coincident": e.analysis.coincident_names(),
-                "physical": e.analysis.physical(),
-                "also_reached_as": also,
-            })
+            CatalogPose {
+                name: e.pose.name.clone(),
+                class: e.singular_class().name().to_string(),
+                candidate_for: e.pose.class.name().to_string(),
+                origin: e.pose.origin.to_string(),
+                quaternion: t(&e.pose.quaternion),
+                b: t(&e.pose.b),
+                coincident: e.analysis.coincident_names(),
+                physical: e.analysis.physical(),
+                also_reached_as: also,
+            }
         })
         .collect();
-    let rejected: Vec<Value> =
-        cat.rejected.iter().map(|r| json!({"name": r.name, "class": r.class.name(), "reason": r.reason})).collect();
-    json!({ "poses": poses, "rejected": rejected })
+    let rejected = cat
+        .rejected
+        .iter()
+        .map(|r| RejectedView { name: r.name.clone(), class: r.class.name().to_string(), reason: r.reason.to_string() })
+        .collect();
+    CatalogView { poses, rejected }
 }

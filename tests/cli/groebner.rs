@@ -1,41 +1,30 @@
-//! The `groebner` example as a command: cyclic-4 in grevlex against the
-//! stored reference basis, a small lex basis, and malformed input, an
-//! unknown variable and a bad order rejected with exit status 2.
+//! The `groebner` example's front end ([`tetrapair::cli::groebner`], which
+//! the example's thin `main` calls): cyclic-4 in grevlex against the stored
+//! reference basis, a small lex basis, malformed input, an unknown
+//! variable, a bad order, a line that is not UTF-8 and an exceeded budget
+//! rejected with exit status 2. No `cargo build` from inside a test: the
+//! library function is the example minus reading stdin and writing stdout,
+//! and clap's parsing is checked with `try_parse_from`.
 
-use std::io::Write;
-use std::path::PathBuf;
-use std::process::{Command, Stdio};
+use clap::Parser;
+use tetrapair::cli::groebner::{run as groebner, GroebnerArgs};
 
-/// The built example, (re)built with the profile of this test binary so
-/// that it is never stale (examples live in `target/<profile>/examples/`).
-fn example() -> PathBuf {
-    let exe = std::env::current_exe().expect("test binary path");
-    let profile_dir = exe.parent().and_then(|d| d.parent()).expect("target/<profile>/deps").to_path_buf();
-    let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".to_string());
-    let mut build = Command::new(cargo);
-    build.args(["build", "--quiet", "--example", "groebner"]).current_dir(env!("CARGO_MANIFEST_DIR"));
-    if profile_dir.file_name().is_some_and(|n| n == "release") {
-        build.arg("--release");
-    }
-    assert!(build.status().expect("cargo runs").success(), "building the example");
-    profile_dir.join("examples").join("groebner")
+/// Run the front end with `args` (after the program name) and `stdin`:
+/// (exit code, stdout, stderr), as the example's `main` would print them;
+/// a clap error (or `--help`) is exit 2 (0) with clap's text.
+fn run(args: &[&str], stdin: &str) -> (i32, String, String) {
+    run_bytes(args, stdin.as_bytes())
 }
 
-/// Run the example with `args` and `stdin`: (exit code, stdout, stderr).
-fn run(args: &[&str], stdin: &str) -> (i32, String, String) {
-    let mut child = Command::new(example())
-        .args(args)
-        .stdin(Stdio::piped())
-        .stdout(Stdio::piped())
-        .stderr(Stdio::piped())
-        .spawn()
-        .expect("the example runs");
-    // The example may exit before reading (a bad flag): a closed pipe is
-    // then expected, and the exit status below says what happened.
-    let _ = child.stdin.take().expect("piped").write_all(stdin.as_bytes());
-    let out = child.wait_with_output().expect("finishes");
-    let s = |b: Vec<u8>| String::from_utf8(b).expect("utf-8");
-    (out.status.code().unwrap_or(-1), s(out.stdout), s(out.stderr))
+fn run_bytes(args: &[&str], stdin: &[u8]) -> (i32, String, String) {
+    let argv = std::iter::once("groebner").chain(args.iter().copied());
+    match GroebnerArgs::try_parse_from(argv) {
+        Ok(a) => {
+            let out = groebner(&a, stdin);
+            (i32::from(out.code), out.stdout, out.stderr)
+        }
+        Err(e) => (e.exit_code(), e.render().to_string(), e.render().to_string()),
+    }
 }
 
 /// The lines of a reference file, without comments.
@@ -101,6 +90,34 @@ fn bad_input_exits_2_with_line_and_column() {
     assert!(err.contains("--vars"), "{err}");
     let (code, _, _) = run(&[], "x\n");
     assert_eq!(code, 2);
+}
+
+#[test]
+fn hostile_inputs_exit_2_naming_the_problem() {
+    // §3 item 5: a short input that would run without bound.
+    let (code, out, err) = run(&["--vars", "x,y"], "x^999999999 - y\nx - 1\n");
+    assert_eq!(code, 2, "{out}");
+    assert!(err.contains("budget exceeded") && err.contains("--max-degree"), "{err}");
+    // The same ideal within the budget is fine (negative control of the limit).
+    let (code, out, err) = run(&["--vars", "x,y", "--max-degree", "1000000000"], "x^5 - y\nx - 1\n");
+    assert_eq!(code, 0, "{err}");
+    assert_eq!(basis_lines(&out), ["x - 1", "y - 1"]);
+    // The term budget is passed to the engine and named.
+    let (code, _, err) = run(&["--vars", "x0,x1,x2,x3", "--max-terms", "3"], CYCLIC4);
+    assert_eq!(code, 2);
+    assert!(err.contains("the number of terms") && err.contains("--max-terms"), "{err}");
+    // Invalid UTF-8 names the line, like groebner always did and factor now does.
+    let (code, _, err) = run_bytes(&["--vars", "x"], b"x - 1\nx^2 - 1 \xe9\n");
+    assert_eq!(code, 2);
+    assert!(err.contains("line 2") && err.contains("UTF-8"), "{err}");
+    // §3 item 10: an exponent tower beyond 2^64 is named as such, not as 18446744073709551615.
+    let (code, _, err) = run(&["--vars", "x"], "x^9^9^9^9\n");
+    assert_eq!(code, 2);
+    assert!(err.contains("2^64 or more") && !err.contains("18446744073709551615"), "{err}");
+    // Decimals are exact.
+    let (code, out, err) = run(&["--vars", "x"], "0.5*x - 0.25\n");
+    assert_eq!(code, 0, "{err}");
+    assert_eq!(basis_lines(&out), ["x - 1/2"]);
 }
 
 #[test]

@@ -1,17 +1,14 @@
 //! `tetrapair check`: the closed forms are proved, wrong variants refuted
 //! with witnesses, bad input rejected with exit status 2.
 
-use std::process::Command;
-
-const TETRAPAIR: &str = env!("CARGO_BIN_EXE_tetrapair");
+use super::tetrapair;
 
 fn check(args: &[&str]) -> (i32, serde_json::Value, String) {
     let mut all = vec!["check", "--format", "json"];
     all.extend_from_slice(args);
-    let out = Command::new(TETRAPAIR).args(&all).output().expect("runs");
-    let stdout = String::from_utf8(out.stdout).unwrap();
+    let (code, stdout, stderr) = tetrapair(&all);
     let v = serde_json::from_str(&stdout).unwrap_or(serde_json::Value::Null);
-    (out.status.code().unwrap_or(-1), v, String::from_utf8(out.stderr).unwrap())
+    (code, v, stderr)
 }
 
 const TYPE_I_B: &str = "-4*x*y^2/(w*(w^2+x^2+y^2)), 4*x^2*y/(w*(w^2+x^2+y^2)), -4*x*y/(w^2+x^2+y^2)";
@@ -97,7 +94,9 @@ fn bad_input_is_exit_2_with_a_message() {
         (&["--quaternion", "sqrt(2), sqrt(3), 0, 0", "--translation", "0,0,0"], "one squarefree radicand"),
         (&["--quaternion", "foo(2), 0, 0, 0", "--translation", "0,0,0"], "parse error"),
         (&["--quaternion", "sqrt(-2), 0, 0, 0", "--translation", "0,0,0"], "positive integer"),
-        (&["--quaternion", "w^99999999999, 0, 0, 0", "--translation", "0,0,0"], "overflow"),
+        // Over the degree budget and the identity at every sampled point.
+        (&["--quaternion", "w^99999999999, 0, 0, 0", "--translation", "0,0,0"], "budget exceeded"),
+        (&["--quaternion", "(w, x, y, 0", "--translation", "0,0,0"], "unbalanced `(` at column 1"),
     ];
     for (args, needle) in cases {
         let (code, v, err) = check(args);

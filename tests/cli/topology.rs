@@ -2,17 +2,11 @@
 //! binary, exit status 2 with a message on bad input, and snapshots of the
 //! topology JSON, the DOT output and the text graph.
 
-mod common;
-
+use super::tetrapair as run;
+use crate::assert_snap;
 use std::process::Command;
 
-const TETRAPAIR: &str = env!("CARGO_BIN_EXE_tetrapair");
 const TOPOLOGY: &str = env!("CARGO_BIN_EXE_topology");
-
-fn run(args: &[&str]) -> (i32, String, String) {
-    let out = Command::new(TETRAPAIR).args(args).output().expect("runs");
-    (out.status.code().unwrap_or(-1), String::from_utf8(out.stdout).unwrap(), String::from_utf8(out.stderr).unwrap())
-}
 
 fn limit(axis: &str) -> (i32, serde_json::Value, String) {
     let (code, out, err) = run(&["limit", "--axis", axis, "--format", "json"]);

@@ -1,0 +1,151 @@
+//! `tetrapair check`: a candidate motion of the user's, verified exactly
+//! ([`crate::mechanism::check`]); this file maps its typed outcome to the
+//! verdict `proved` or `refuted` and renders it.
+
+use super::{joined_or_none, json_text, list, Format, Output};
+use crate::error::Error;
+use crate::mechanism::check::{
+    check, Backend, CheckInput, CheckOutcome, CheckReport, Method, RotationInput, DEGREE_BUDGET,
+};
+
+/// Arguments of `check`.
+#[derive(clap::Args, Debug)]
+#[command(group(clap::ArgGroup::new("rotation_input").required(true).args(["quaternion", "rotation"])))]
+pub struct CheckArgs {
+    /// The rotation as an unnormalised quaternion "W, X, Y, Z" (or give
+    /// --rotation).
+    #[arg(long, allow_hyphen_values = true)]
+    pub quaternion: Option<String>,
+    /// The rotation as a matrix "R11, R12, R13, R21, ..., R33", rows first
+    /// (or give --quaternion).
+    #[arg(long, allow_hyphen_values = true)]
+    pub rotation: Option<String>,
+    /// The translation "BX, BY, BZ".
+    #[arg(long, allow_hyphen_values = true)]
+    pub translation: String,
+    /// Output format.
+    #[arg(long, value_enum, default_value_t = Format::Text)]
+    pub format: Format,
+    /// Rational backend for the arithmetic.
+    #[arg(long, value_enum, default_value_t = BackendArg::Malachite)]
+    pub backend: BackendArg,
+}
+
+/// The rational backends.
+#[derive(Clone, Copy, Debug, clap::ValueEnum)]
+pub enum BackendArg {
+    /// malachite (the default).
+    Malachite,
+    /// num (the independent second backend).
+    Num,
+}
+
+/// The verdict a check outcome earns: `proved` when every residual
+/// vanishes identically, `refuted` when a witness shows one that does not.
+pub fn verdict(report: &CheckReport) -> &'static str {
+    match report.outcome {
+        CheckOutcome::Identity => "proved",
+        CheckOutcome::Fails(_) => "refuted",
+    }
+}
+
+/// Run `check`.
+pub fn run(a: &CheckArgs) -> Output {
+    let fail = |msg: String| Output::error("tetrapair check", &msg, a.format);
+    let rotation = match (&a.quaternion, &a.rotation) {
+        (Some(q), _) => match list::<4>("--quaternion", q) {
+            Ok(v) => RotationInput::Quaternion(v),
+            Err(e) => return fail(e),
+        },
+        (None, Some(r)) => match list::<9>("--rotation", r) {
+            Ok(v) => RotationInput::Matrix(v),
+            Err(e) => return fail(e),
+        },
+        (None, None) => {
+            return fail("give the rotation: --quaternion \"W, X, Y, Z\" or --rotation \"R11, ..., R33\"".into())
+        }
+    };
+    let translation = match list::<3>("--translation", &a.translation) {
+        Ok(v) => v,
+        Err(e) => return fail(e),
+    };
+    let backend = match a.backend {
+        BackendArg::Malachite => Backend::Malachite,
+        BackendArg::Num => Backend::Num,
+    };
+    let report = match check(&CheckInput { rotation, translation }, backend) {
+        Ok(r) => r,
+        Err(e @ Error::BudgetExceeded { .. }) => {
+            return fail(format!(
+                "{e}: the input is not expanded (its degree bound is over {DEGREE_BUDGET}), and none of the sampled points shows a nonzero residual"
+            ))
+        }
+        Err(e) => return fail(e.to_string()),
+    };
+    let code = match report.outcome {
+        CheckOutcome::Identity => 0,
+        CheckOutcome::Fails(_) => 1,
+    };
+    let text = match a.format {
+        Format::Json => json_text(&to_json(&report)),
+        Format::Text => to_text(&report),
+    };
+    Output::new(text, code)
+}
+
+/// The JSON answer: verdict, field, parameters, method, constraints and
+/// (when refuted) the witness.
+pub fn to_json(report: &CheckReport) -> serde_json::Value {
+    let mut obj = serde_json::json!({
+        "verdict": verdict(report),
+        "field": report.field,
+        "parameters": report.parameters,
+        "method": report.method,
+        "constraints": report.constraints,
+    });
+    if let Some(w) = report.witness() {
+        let point: serde_json::Map<String, serde_json::Value> =
+            w.point.iter().map(|(k, v)| (k.clone(), serde_json::Value::String(v.clone()))).collect();
+        obj["witness"] = serde_json::json!({ "point": point, "constraint": w.constraint, "value": w.value });
+    }
+    obj
+}
+
+/// At most this many characters of a witness value in the text output
+/// (the JSON carries it whole).
+const SHOWN_DIGITS: usize = 120;
+
+/// The text answer.
+pub fn to_text(report: &CheckReport) -> String {
+    let mut out = format!("verdict: {}\n", verdict(report));
+    out += &format!("field: {}; parameters: {}\n", report.field, joined_or_none(&report.parameters));
+    if let Method::Sampled { degree_bound, limit } = report.method {
+        out += &format!(
+            "not expanded: degree bound {degree_bound} is over the budget {limit}; evaluated exactly at sample points\n"
+        );
+    }
+    for c in &report.constraints {
+        let status = match (c.zero, c.zero_at_witness) {
+            (Some(true), _) => "vanishes identically",
+            (Some(false), _) => "NONZERO",
+            (None, Some(true)) => "zero at the witness point",
+            (None, _) => "NONZERO at the witness point",
+        };
+        out += &format!("  {:<12} {status}\n", c.name);
+    }
+    if let Some(w) = report.witness() {
+        let value = if w.value.chars().count() > SHOWN_DIGITS {
+            let head: String = w.value.chars().take(SHOWN_DIGITS).collect();
+            format!("{head}... ({} characters; --format json gives it whole)", w.value.chars().count())
+        } else {
+            w.value.clone()
+        };
+        if w.point.is_empty() {
+            out += &format!("witness: the residual of {} is {value}\n", w.constraint);
+        } else {
+            let pt: Vec<String> = w.point.iter().map(|(k, v)| format!("{k} = {v}")).collect();
+            out += &format!("witness: at {} the residual of {} is {value}\n", pt.join(", "), w.constraint);
+        }
+    }
+    out
+}

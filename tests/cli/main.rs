@@ -1,0 +1,27 @@
+//! The command-line test crate: every front end of `tetrapair` (run as the
+//! built binary, `env!("CARGO_BIN_EXE_tetrapair")`) and the front ends of
+//! the `factor` and `groebner` examples (as the library functions their
+//! thin mains call), one module per command, plus the regressions of the
+//! hostile-user defects of issue 11 §3 and the external C03 certificates.
+
+#[path = "../common/mod.rs"]
+mod common;
+
+mod certificates;
+mod check;
+mod factor;
+mod groebner;
+mod hostile;
+mod topology;
+
+use std::process::Command;
+
+/// The built `tetrapair` binary.
+pub const TETRAPAIR: &str = env!("CARGO_BIN_EXE_tetrapair");
+
+/// Run `tetrapair args`: (exit code, stdout, stderr).
+pub fn tetrapair(args: &[&str]) -> (i32, String, String) {
+    let out = Command::new(TETRAPAIR).args(args).output().expect("tetrapair runs");
+    let s = |b: Vec<u8>| String::from_utf8(b).expect("UTF-8 output");
+    (out.status.code().unwrap_or(-1), s(out.stdout), s(out.stderr))
+}
