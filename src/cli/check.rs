@@ -3,7 +3,7 @@
 //! verdict `proved` or `refuted` and renders it.
 
 use super::{joined_or_none, json_text, list, Format, Output};
-use crate::error::Error;
+use crate::error::{BudgetKind, Error};
 use crate::mechanism::check::{
     check, Backend, CheckInput, CheckOutcome, CheckReport, Method, RotationInput, DEGREE_BUDGET,
 };
@@ -75,10 +75,13 @@ pub fn run(a: &CheckArgs) -> Output {
     };
     let report = match check(&CheckInput { rotation, translation }, backend) {
         Ok(r) => r,
-        Err(e @ Error::BudgetExceeded { .. }) => {
+        Err(e @ Error::BudgetExceeded { what: BudgetKind::Degree, .. }) => {
             return fail(format!(
                 "{e}: the input is not expanded (its degree bound is over {DEGREE_BUDGET}), and none of the sampled points shows a nonzero residual"
             ))
+        }
+        Err(e @ Error::BudgetExceeded { .. }) => {
+            return fail(format!("{e}: expanding the residuals would exceed this budget, and none of the sampled points shows a nonzero residual"))
         }
         Err(e) => return fail(e.to_string()),
     };
@@ -119,10 +122,8 @@ const SHOWN_DIGITS: usize = 120;
 pub fn to_text(report: &CheckReport) -> String {
     let mut out = format!("verdict: {}\n", verdict(report));
     out += &format!("field: {}; parameters: {}\n", report.field, joined_or_none(&report.parameters));
-    if let Method::Sampled { degree_bound, limit } = report.method {
-        out += &format!(
-            "not expanded: degree bound {degree_bound} is over the budget {limit}; evaluated exactly at sample points\n"
-        );
+    if let Method::Sampled { degree_bound } = report.method {
+        out += &format!("not expanded (degree bound {degree_bound}): refuted by exact evaluation at a sample point\n");
     }
     for c in &report.constraints {
         let status = match (c.zero, c.zero_at_witness) {

@@ -12,10 +12,11 @@
 //! turns the outcome into the verdict `proved` or `refuted`.
 //!
 //! Budget: an input whose degree bound ([`Expr::degree_bound`]) exceeds
-//! [`DEGREE_BUDGET`] is not expanded. It is evaluated exactly at a few
-//! sample points instead; a nonzero residual there is a witness (the
-//! candidate fails), and when none shows one the answer is
-//! [`Error::BudgetExceeded`].
+//! [`SAMPLE_FIRST`] is first evaluated exactly at a few sample points; a
+//! nonzero residual there is a witness (the candidate fails). Otherwise it
+//! is expanded when its bound is within [`DEGREE_BUDGET`], within
+//! [`TERM_BUDGET`] and [`EXPAND_TIME_BUDGET`]; every exceeded limit is
+//! [`Error::BudgetExceeded`] naming it.
 //!
 //! One square root per check: `sqrt(n)` for one squarefree n > 1 (powers
 //! of squares fold, `sqrt(8) = 2*sqrt(2)`); the coefficients then lie in
@@ -38,9 +39,21 @@ use std::time::{Duration, Instant};
 /// symbolically; Chen's type I candidate has 20.
 pub const DEGREE_BUDGET: u64 = 120;
 
-/// How long the sampled evaluation of an input over [`DEGREE_BUDGET`] may
-/// run before it gives up ([`BudgetKind::Time`]).
+/// How long the sampled evaluation may run before it gives up
+/// ([`BudgetKind::Time`]).
 pub const SAMPLE_TIME_BUDGET: Duration = Duration::from_secs(10);
+
+/// Inputs whose degree bound is over this are first evaluated exactly at
+/// sample points (cheap), and expanded only when no point refutes them.
+pub const SAMPLE_FIRST: u64 = 24;
+
+/// The most term products (terms of one factor times terms of the other)
+/// one multiplication of the expansion may cost ([`BudgetKind::Terms`]).
+pub const TERM_BUDGET: usize = 4_000_000;
+
+/// How long the expansion may run, checked between its steps
+/// ([`BudgetKind::Time`]).
+pub const EXPAND_TIME_BUDGET: Duration = Duration::from_secs(20);
 
 /// The rotation of a candidate.
 #[derive(Clone, Debug, PartialEq, Eq)]
@@ -91,12 +104,11 @@ pub enum Method {
     /// Expanded as polynomials: each residual is or is not the zero
     /// polynomial.
     Expanded,
-    /// Over the degree budget: evaluated exactly at sample points only.
+    /// Not expanded: refuted by exact evaluation at a sample point (the
+    /// degree bound is over [`SAMPLE_FIRST`]).
     Sampled {
         /// The input's degree bound.
         degree_bound: u64,
-        /// [`DEGREE_BUDGET`].
-        limit: u64,
     },
 }
 
@@ -211,13 +223,8 @@ pub fn check(input: &CheckInput, backend: Backend) -> Result<CheckReport> {
             ),
         });
     }
-    let method = if bound <= DEGREE_BUDGET {
-        Method::Expanded
-    } else {
-        Method::Sampled { degree_bound: bound, limit: DEGREE_BUDGET }
-    };
     let names: Vec<&str> = params.iter().map(|s| s.as_str()).collect();
-    let job = Job { names: &names, ents: &ents, input, method };
+    let job = Job { names: &names, ents: &ents, input, bound };
     match (radicands.first(), backend) {
         (None, Backend::Malachite) => job.run(QMal, "Q".into(), None),
         (None, Backend::Num) => job.run(QNum, "Q".into(), None),
@@ -253,26 +260,52 @@ struct Job<'a> {
     names: &'a [&'a str],
     ents: &'a [(String, Expr)],
     input: &'a CheckInput,
-    method: Method,
+    /// The sum of the entries' degree bounds.
+    bound: u64,
 }
 
 impl Job<'_> {
     /// The whole check over one coefficient field `F` (Q or Q(√k) whose
     /// generator is `root.1`).
     fn run<F: Field>(&self, field: F, field_name: String, root: Option<(u64, F::Elem)>) -> Result<CheckReport> {
-        let parameters = self.names.iter().map(|s| s.to_string()).collect();
-        if let Method::Sampled { .. } = self.method {
-            return self.sampled(field, root).map(|(outcome, constraints)| CheckReport {
+        let parameters: Vec<String> = self.names.iter().map(|s| s.to_string()).collect();
+        let sampled = |field: F, root: Option<(u64, F::Elem)>| -> Result<Option<CheckReport>> {
+            Ok(self.sampled(field, root)?.map(|(outcome, constraints)| CheckReport {
                 outcome,
-                method: self.method,
-                parameters,
-                field: field_name,
+                method: Method::Sampled { degree_bound: self.bound },
+                parameters: parameters.clone(),
+                field: field_name.clone(),
                 constraints,
-            });
+            }))
+        };
+        let sample_first = self.bound > SAMPLE_FIRST;
+        if sample_first {
+            match sampled(field.clone(), root.clone())? {
+                Some(r) => return Ok(r),
+                None if self.bound > DEGREE_BUDGET => {
+                    return Err(Error::BudgetExceeded { what: BudgetKind::Degree, limit: DEGREE_BUDGET })
+                }
+                None => {}
+            }
         }
+        match self.expanded(field.clone(), &root, parameters.clone(), field_name.clone()) {
+            // Over a budget of the expansion: a sampled point may still refute.
+            Err(e @ Error::BudgetExceeded { .. }) if !sample_first => sampled(field, root)?.ok_or(e),
+            r => r,
+        }
+    }
+
+    /// The expansion: every residual as a polynomial.
+    fn expanded<F: Field>(
+        &self,
+        field: F,
+        root: &Option<(u64, F::Elem)>,
+        parameters: Vec<String>,
+        field_name: String,
+    ) -> Result<CheckReport> {
         let ring = PolyRing::new(field, self.names, Order::Grevlex)?;
         let none = |_: &str| None;
-        let r = residuals(&ring, self.ents, self.input, &root, &none)?;
+        let r = residuals(&ring, self.ents, self.input, root, &none)?;
         let constraints: Vec<ConstraintOutcome> = r
             .residuals
             .iter()
@@ -284,16 +317,17 @@ impl Job<'_> {
             let dens: Vec<&Poly<F::Elem>> = r.dens.iter().chain([&r.den]).collect();
             CheckOutcome::Fails(find_witness(&ring, self.names, &r.residuals, &dens, &r.den)?)
         };
-        Ok(CheckReport { outcome, method: self.method, parameters, field: field_name, constraints })
+        Ok(CheckReport { outcome, method: Method::Expanded, parameters, field: field_name, constraints })
     }
 
     /// Exact evaluation at the sample points, without expanding: the first
-    /// point where every entry is defined and some residual is nonzero.
+    /// point where every entry is defined and some residual is nonzero
+    /// (`None` when there is none).
     fn sampled<F: Field>(
         &self,
         field: F,
         root: Option<(u64, F::Elem)>,
-    ) -> Result<(CheckOutcome, Vec<ConstraintOutcome>)> {
+    ) -> Result<Option<(CheckOutcome, Vec<ConstraintOutcome>)>> {
         let ring = PolyRing::new(field, &[], Order::Grevlex)?;
         let k = ring.coeff().clone();
         let vals: Vec<F::Elem> = SAMPLE.iter().map(|&(a, b)| k.from_ratio(a, b)).collect::<Result<_>>()?;
@@ -346,9 +380,9 @@ impl Job<'_> {
                 .iter()
                 .map(|(n, p)| ConstraintOutcome { name: n.clone(), zero: None, zero_at_witness: Some(p.is_zero()) })
                 .collect();
-            return Ok((CheckOutcome::Fails(w), constraints));
+            return Ok(Some((CheckOutcome::Fails(w), constraints)));
         }
-        Err(Error::BudgetExceeded { what: BudgetKind::Degree, limit: DEGREE_BUDGET })
+        Ok(None)
     }
 }
 
@@ -365,6 +399,22 @@ fn residuals<F: Field>(
     at: &dyn Fn(&str) -> Option<F::Elem>,
 ) -> Result<Residuals<F::Elem>> {
     let k = ring.coeff().clone();
+    let start = Instant::now();
+    // The cost of multiplying polynomials with `a` and `b` terms, and the
+    // time so far, against the budgets (the expansion only).
+    let afford = |a: usize, b: usize| -> Result<()> {
+        if ring.nvars() == 0 {
+            return Ok(());
+        }
+        if a.saturating_mul(b) > TERM_BUDGET {
+            return Err(Error::BudgetExceeded { what: BudgetKind::Terms, limit: TERM_BUDGET as u64 });
+        }
+        if start.elapsed() > EXPAND_TIME_BUDGET {
+            return Err(Error::BudgetExceeded { what: BudgetKind::Time, limit: EXPAND_TIME_BUDGET.as_millis() as u64 });
+        }
+        Ok(())
+    };
+    let most = |ps: &[Poly<F::Elem>]| ps.iter().map(|p| p.nterms()).max().unwrap_or(0);
     let hook = |name: &str, arg: Option<&str>| -> Option<Result<F::Elem>> {
         let Some(arg) = arg else { return at(name).map(Ok) };
         if name != "sqrt" {
@@ -407,6 +457,8 @@ fn residuals<F: Field>(
         }
     };
     let (bn, bd) = common(ring, trans)?;
+    let rmost = rn.iter().map(|r| most(r)).max().unwrap_or(0).max(rd.nterms());
+    afford(rmost, most(&bn).max(bd.nterms()))?;
     let den = ring.try_mul(&rd, &bd)?;
     // Moved vertices N_i / den with N_i = rn·Q_i·bd + rd·bn.
     let moved: Vec<[Poly<F::Elem>; 3]> = (1..=4)
@@ -431,10 +483,12 @@ fn residuals<F: Field>(
         };
         let a: Vec<Poly<F::Elem>> = (0..3).map(|c| ring.int(ps[c] - pr[c])).collect();
         let (t, u) = (col(&moved[pair.t - 1]), col(&moved[pair.u - 1]));
+        afford(most(&t), most(&u))?;
         let m = Matrix::from_fn(3, 3, |r, c| [&a, &t, &u][c][r].clone());
         residuals.push((pair.name(), det3(ring, &m)?));
     }
     for (t, u) in edges() {
+        afford(most(&moved[t - 1]).max(den.nterms()), most(&moved[u - 1]).max(den.nterms()))?;
         let mut acc = ring.neg(&ring.scale(&ring.try_mul(&den, &den)?, &ring.coeff().from_i64(EDGE_LENGTH_SQUARED)));
         for (a, b) in moved[t - 1].iter().zip(&moved[u - 1]) {
             let d = ring.sub(a, b);

@@ -64,7 +64,7 @@ fn item5_check_answers_within_the_budget() {
         json(&["check", "--quaternion", "w,x,0,0", "--translation", "(x+1)^100000,0,0", "--format", "json"]);
     assert_eq!(code, 1, "{err}");
     assert_eq!(v["verdict"], "refuted");
-    assert_eq!(v["method"]["sampled"]["limit"], 120);
+    assert_eq!(v["method"]["sampled"]["degree_bound"], 100_002);
     assert!(v["witness"]["value"].as_str().is_some_and(|s| s != "0"));
     let nonzero = v["constraints"].as_array().unwrap().iter().filter(|c| c["zero_at_witness"] == false).count();
     assert!(nonzero > 0);
@@ -72,6 +72,15 @@ fn item5_check_answers_within_the_budget() {
     let (code, _, err) = tetrapair(&["check", "--quaternion", "(w^2+x^2)^100, 0, 0, 0", "--translation", "0,0,0"]);
     assert_eq!(code, 2);
     assert!(err.contains("budget exceeded") && err.contains("120"), "{err}");
+    // Within the degree budget but dense: the term budget is named.
+    let (code, _, err) = tetrapair(&["check", "--quaternion", "(w+x+y+z)^30, 0, 0, 0", "--translation", "0,0,0"]);
+    assert_eq!(code, 2);
+    assert!(err.contains("budget exceeded") && err.contains("number of terms"), "{err}");
+    // Dense and wrong: refuted at a sampled point, not expanded.
+    let (code, v, err) =
+        json(&["check", "--quaternion", "w,x,y,z", "--translation", "(w+x+y+z)^50/(w-x)^50, 0, 0", "--format", "json"]);
+    assert_eq!(code, 1, "{err}");
+    assert_eq!(v["verdict"], "refuted");
     // Negative control: the same identity rotation within the budget is proved.
     let (code, _, err) = tetrapair(&["check", "--quaternion", "(w^2+x^2)^10, 0, 0, 0", "--translation", "0,0,0"]);
     assert_eq!(code, 0, "{err}");
