@@ -182,7 +182,8 @@ pub fn check_writable_file(path: &std::path::Path) -> Result<(), String> {
 /// Check that `dir` is, or can be made, a writable directory (created if
 /// missing) before any long computation.
 pub fn check_writable_dir(dir: &std::path::Path) -> Result<(), String> {
-    std::fs::create_dir_all(dir).map_err(|e| format!("cannot create {}: {e}", dir.display()))?;
+    std::fs::create_dir_all(dir)
+        .map_err(|e| format!("cannot write {}: cannot create the directory: {e}", dir.display()))?;
     let probe = dir.join(format!(".tetrapair-write-test-{}", std::process::id()));
     match std::fs::write(&probe, b"") {
         Ok(()) => {
