@@ -22,5 +22,6 @@ pub mod mechanism;
 pub mod poly;
 pub mod proof;
 pub mod report;
+pub mod rng;
 
 pub use error::{Error, Result};

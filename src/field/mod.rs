@@ -10,11 +10,13 @@
 //! number-field elements reduced modulo the minimal polynomial, ...), so
 //! that `==` on elements is equality in the ring.
 
+mod bigint;
 mod numfield;
 mod rational_malachite;
 mod rational_num;
 pub mod real;
 
+pub use bigint::BigInteger;
 pub use numfield::NumberField;
 pub use rational_malachite::QMal;
 pub use rational_num::QNum;
@@ -138,6 +140,13 @@ pub trait Field: Ring {
 /// interchange (intervals, printing of witnesses). Computations stay inside
 /// the backend; conversion is for interfaces only.
 pub trait RationalField: Field {
+    /// The backend's big integers Z ⊂ Q, on which the integer algorithms
+    /// (modular gcd, Zassenhaus factorisation, Hensel lifting) run.
+    type Int: BigInteger;
+    /// The integer value of `a` when `a` is an integer, else `None`.
+    fn to_int(&self, a: &Self::Elem) -> Option<Self::Int>;
+    /// The integer `z` as an element of Q.
+    fn from_int(&self, z: &Self::Int) -> Self::Elem;
     /// The sign of `a`.
     fn sign(&self, a: &Self::Elem) -> Ordering;
     /// Compare two rationals.

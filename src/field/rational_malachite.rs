@@ -2,13 +2,17 @@
 //! in lowest terms with a positive denominator (malachite's own invariant).
 //! This is the fast default of tetrapair.
 
-use super::{Field, RationalField, Ring};
+use super::{BigInteger, Field, RationalField, Ring};
 use crate::error::{Error, Result};
-use malachite_base::num::arithmetic::traits::{Gcd, Lcm, Reciprocal, Sign};
+use malachite_base::num::arithmetic::traits::{
+    AddMulAssign, DivExact, DivisibleBy, FloorSqrt, Gcd, Lcm, Mod, ModInverse, Reciprocal, Sign, SubMulAssign,
+};
 use malachite_base::num::basic::traits::{One, Zero};
 use malachite_base::num::conversion::traits::RoundingFrom;
+use malachite_base::num::logic::traits::SignificantBits;
 use malachite_base::rounding_modes::RoundingMode;
 use malachite_nz::integer::Integer;
+use malachite_nz::natural::Natural;
 use malachite_q::Rational;
 use std::cmp::Ordering;
 use std::str::FromStr;
@@ -115,7 +119,110 @@ pub(crate) fn is_decimal_integer(s: &str) -> bool {
     !body.is_empty() && body.bytes().all(|b| b.is_ascii_digit())
 }
 
+impl BigInteger for Integer {
+    fn zero() -> Integer {
+        Integer::ZERO
+    }
+    fn one() -> Integer {
+        Integer::ONE
+    }
+    fn from_i64(n: i64) -> Integer {
+        Integer::from(n)
+    }
+    fn from_u64(n: u64) -> Integer {
+        Integer::from(n)
+    }
+    fn to_i64(&self) -> Option<i64> {
+        i64::try_from(self).ok()
+    }
+    fn is_zero(&self) -> bool {
+        *self == Integer::ZERO
+    }
+    fn sign(&self) -> Ordering {
+        Sign::sign(self)
+    }
+    fn abs(&self) -> Integer {
+        Integer::from(self.unsigned_abs_ref().clone())
+    }
+    fn neg(&self) -> Integer {
+        -self
+    }
+    fn add(&self, b: &Integer) -> Integer {
+        self + b
+    }
+    fn sub(&self, b: &Integer) -> Integer {
+        self - b
+    }
+    fn mul(&self, b: &Integer) -> Integer {
+        self * b
+    }
+    fn add_assign(&mut self, b: &Integer) {
+        *self += b;
+    }
+    fn sub_assign(&mut self, b: &Integer) {
+        *self -= b;
+    }
+    fn mul_assign(&mut self, b: &Integer) {
+        *self *= b;
+    }
+    fn add_mul_assign(&mut self, b: &Integer, c: &Integer) {
+        AddMulAssign::add_mul_assign(self, b, c);
+    }
+    fn sub_mul_assign(&mut self, b: &Integer, c: &Integer) {
+        SubMulAssign::sub_mul_assign(self, b, c);
+    }
+    fn div_exact(&self, b: &Integer) -> Integer {
+        DivExact::div_exact(self, b)
+    }
+    fn divisible_by(&self, b: &Integer) -> bool {
+        DivisibleBy::divisible_by(self, b)
+    }
+    fn modulo(&self, m: &Integer) -> Integer {
+        self.mod_op(m)
+    }
+    fn mod_u64(&self, p: u64) -> u64 {
+        u64::try_from(&self.mod_op(Integer::from(p))).expect("a residue is below p")
+    }
+    fn gcd(&self, b: &Integer) -> Integer {
+        Integer::from(self.unsigned_abs_ref().gcd(b.unsigned_abs_ref()))
+    }
+    fn mod_inverse(&self, m: &Integer) -> Option<Integer> {
+        let mn = Natural::try_from(m).ok()?;
+        let cn = Natural::try_from(self.mod_op(m)).expect("a residue modulo a positive m is nonnegative");
+        if cn == Natural::ZERO {
+            return None;
+        }
+        cn.mod_inverse(mn).map(Integer::from)
+    }
+    fn shl(&self, n: u64) -> Integer {
+        self << n
+    }
+    fn shr(&self, n: u64) -> Integer {
+        self >> n
+    }
+    fn floor_sqrt(&self) -> Integer {
+        FloorSqrt::floor_sqrt(self)
+    }
+    fn bits(&self) -> u64 {
+        self.unsigned_abs_ref().significant_bits()
+    }
+    fn parse(s: &str) -> Option<Integer> {
+        if !is_decimal_integer(s) {
+            return None;
+        }
+        Integer::from_str(s).ok()
+    }
+}
+
 impl RationalField for QMal {
+    type Int = Integer;
+
+    fn to_int(&self, a: &Rational) -> Option<Integer> {
+        Integer::try_from(a).ok()
+    }
+    fn from_int(&self, z: &Integer) -> Rational {
+        Rational::from(z)
+    }
     fn sign(&self, a: &Rational) -> Ordering {
         a.sign()
     }

@@ -3,11 +3,11 @@
 //! operation). An independent second backend: every identity that tetrapair
 //! proves can be proved again here with unrelated bignum code.
 
-use super::{Field, RationalField, Ring};
+use super::{BigInteger, Field, RationalField, Ring};
 use crate::error::{Error, Result};
 use malachite_q::Rational;
 use num_bigint::{BigInt, Sign};
-use num_integer::Integer;
+use num_integer::{Integer, Roots};
 use num_rational::BigRational;
 use num_traits::{One, Signed, ToPrimitive, Zero};
 use std::cmp::Ordering;
@@ -63,7 +63,7 @@ impl Ring for QNum {
         if !a.is_integer() {
             return None;
         }
-        a.numer().to_i64()
+        ToPrimitive::to_i64(a.numer())
     }
     fn fmt_elem(&self, a: &BigRational) -> String {
         // num prints integers without "/1", fractions as "n/d": the same
@@ -99,7 +99,113 @@ impl Field for QNum {
     }
 }
 
+impl BigInteger for BigInt {
+    fn zero() -> BigInt {
+        Zero::zero()
+    }
+    fn one() -> BigInt {
+        One::one()
+    }
+    fn from_i64(n: i64) -> BigInt {
+        BigInt::from(n)
+    }
+    fn from_u64(n: u64) -> BigInt {
+        BigInt::from(n)
+    }
+    fn to_i64(&self) -> Option<i64> {
+        ToPrimitive::to_i64(self)
+    }
+    fn is_zero(&self) -> bool {
+        Zero::is_zero(self)
+    }
+    fn sign(&self) -> Ordering {
+        match BigInt::sign(self) {
+            Sign::Minus => Ordering::Less,
+            Sign::NoSign => Ordering::Equal,
+            Sign::Plus => Ordering::Greater,
+        }
+    }
+    fn abs(&self) -> BigInt {
+        Signed::abs(self)
+    }
+    fn neg(&self) -> BigInt {
+        -self
+    }
+    fn add(&self, b: &BigInt) -> BigInt {
+        self + b
+    }
+    fn sub(&self, b: &BigInt) -> BigInt {
+        self - b
+    }
+    fn mul(&self, b: &BigInt) -> BigInt {
+        self * b
+    }
+    fn add_assign(&mut self, b: &BigInt) {
+        *self += b;
+    }
+    fn sub_assign(&mut self, b: &BigInt) {
+        *self -= b;
+    }
+    fn mul_assign(&mut self, b: &BigInt) {
+        *self *= b;
+    }
+    fn add_mul_assign(&mut self, b: &BigInt, c: &BigInt) {
+        *self += b * c;
+    }
+    fn sub_mul_assign(&mut self, b: &BigInt, c: &BigInt) {
+        *self -= b * c;
+    }
+    fn div_exact(&self, b: &BigInt) -> BigInt {
+        self / b
+    }
+    fn divisible_by(&self, b: &BigInt) -> bool {
+        if Zero::is_zero(b) {
+            return Zero::is_zero(self);
+        }
+        Zero::is_zero(&(self % b))
+    }
+    fn modulo(&self, m: &BigInt) -> BigInt {
+        self.mod_floor(m)
+    }
+    fn mod_u64(&self, p: u64) -> u64 {
+        let r = (self % p).to_i128().expect("a remainder is below p");
+        r.rem_euclid(p as i128) as u64
+    }
+    fn gcd(&self, b: &BigInt) -> BigInt {
+        Integer::gcd(self, b)
+    }
+    fn mod_inverse(&self, m: &BigInt) -> Option<BigInt> {
+        self.mod_floor(m).modinv(m)
+    }
+    fn shl(&self, n: u64) -> BigInt {
+        self << n
+    }
+    fn shr(&self, n: u64) -> BigInt {
+        self >> n
+    }
+    fn floor_sqrt(&self) -> BigInt {
+        Roots::sqrt(self)
+    }
+    fn bits(&self) -> u64 {
+        BigInt::bits(self)
+    }
+    fn parse(s: &str) -> Option<BigInt> {
+        if !super::rational_malachite::is_decimal_integer(s) {
+            return None;
+        }
+        BigInt::from_str(s).ok()
+    }
+}
+
 impl RationalField for QNum {
+    type Int = BigInt;
+
+    fn to_int(&self, a: &BigRational) -> Option<BigInt> {
+        a.is_integer().then(|| a.numer().clone())
+    }
+    fn from_int(&self, z: &BigInt) -> BigRational {
+        BigRational::from_integer(z.clone())
+    }
     fn sign(&self, a: &BigRational) -> Ordering {
         match a.numer().sign() {
             Sign::Minus => Ordering::Less,
@@ -128,7 +234,7 @@ impl RationalField for QNum {
         (BigRational::from_integer(a.numer().clone()), BigRational::from_integer(a.denom().clone()))
     }
     fn gcd_int(&self, a: &BigRational, b: &BigRational) -> BigRational {
-        BigRational::from_integer(a.numer().gcd(b.numer()))
+        BigRational::from_integer(Integer::gcd(a.numer(), b.numer()))
     }
     fn lcm_int(&self, a: &BigRational, b: &BigRational) -> BigRational {
         BigRational::from_integer(a.numer().lcm(b.numer()))

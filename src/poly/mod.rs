@@ -2,6 +2,7 @@
 //! variables and a monomial order; division; printing and parsing;
 //! rational functions.
 
+pub(crate) mod budget;
 pub mod dense;
 pub mod div;
 pub mod factor;
@@ -15,6 +16,7 @@ pub mod print;
 pub mod ratfun;
 pub mod resultant;
 mod ring;
+pub(crate) mod zp;
 
 pub use mono::{Mono, Order, MAX_VARS};
 pub use parse::{parse, parse_fraction_with, parse_ratfun, parse_ratfun_with, parse_with, ConstFn};

@@ -23,79 +23,41 @@ pub mod quadratic;
 mod squarefree;
 pub mod univariate;
 mod zgcd;
-mod zp;
 
 pub use multivariate::{factor, factor_with};
 pub use quadratic::{factor_over_quadratic, QuadFactors};
 pub use squarefree::squarefree;
 pub use univariate::{factor_univariate, UniFactors};
 
-use crate::error::{BudgetKind, Error, Result};
-use std::time::Instant;
+use super::budget::Limits;
+pub(crate) use super::budget::Meter;
+use std::time::Duration;
 
 /// Limits for [`factor_with`]; `None` means unlimited. Exceeding one gives
-/// [`Error::BudgetExceeded`] with the matching [`BudgetKind`].
+/// [`Error::BudgetExceeded`](crate::error::Error::BudgetExceeded) with the matching
+/// [`BudgetKind`](crate::error::BudgetKind).
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 pub struct FactorBudget {
-    /// Wall-clock milliseconds ([`BudgetKind::Time`]), checked between steps.
+    /// Wall-clock milliseconds ([`BudgetKind::Time`](crate::error::BudgetKind::Time)), checked between steps.
     pub time_ms: Option<u64>,
     /// Terms of the input and of any recombination candidate
-    /// ([`BudgetKind::Terms`]).
+    /// ([`BudgetKind::Terms`](crate::error::BudgetKind::Terms)).
     pub terms: Option<usize>,
-    /// Total degree of the input ([`BudgetKind::Degree`]).
+    /// Total degree of the input ([`BudgetKind::Degree`](crate::error::BudgetKind::Degree)).
     pub degree: Option<u64>,
     /// Subsets of modular or evaluation factors tried in recombination
-    /// ([`BudgetKind::Subsets`]).
+    /// ([`BudgetKind::Subsets`](crate::error::BudgetKind::Subsets)).
     pub subsets: Option<u64>,
 }
 
-/// The running account of a [`FactorBudget`].
-pub(crate) struct Meter {
-    budget: FactorBudget,
-    start: Instant,
-    subsets: u64,
-}
-
-impl Meter {
-    /// A meter with the given limits, started now.
-    pub fn new(budget: FactorBudget) -> Self {
-        Meter { budget, start: Instant::now(), subsets: 0 }
-    }
-    /// A meter without limits.
-    pub fn unlimited() -> Self {
-        Self::new(FactorBudget::default())
-    }
-    /// Fail when the time limit has passed.
-    pub fn time(&self) -> Result<()> {
-        match self.budget.time_ms {
-            Some(ms) if self.start.elapsed().as_millis() as u64 >= ms => {
-                Err(Error::BudgetExceeded { what: BudgetKind::Time, limit: ms })
-            }
-            _ => Ok(()),
-        }
-    }
-    /// Count one recombination subset (and check the time).
-    pub fn subset(&mut self) -> Result<()> {
-        self.subsets += 1;
-        if let Some(n) = self.budget.subsets {
-            if self.subsets > n {
-                return Err(Error::BudgetExceeded { what: BudgetKind::Subsets, limit: n });
-            }
-        }
-        self.time()
-    }
-    /// Fail when a polynomial has more terms than allowed.
-    pub fn terms(&self, n: usize) -> Result<()> {
-        match self.budget.terms {
-            Some(t) if n > t => Err(Error::BudgetExceeded { what: BudgetKind::Terms, limit: t as u64 }),
-            _ => Ok(()),
-        }
-    }
-    /// Fail when the input degree is beyond the limit.
-    pub fn degree(&self, d: u64) -> Result<()> {
-        match self.budget.degree {
-            Some(t) if d > t => Err(Error::BudgetExceeded { what: BudgetKind::Degree, limit: t }),
-            _ => Ok(()),
+impl From<FactorBudget> for Limits {
+    fn from(b: FactorBudget) -> Limits {
+        Limits {
+            time: b.time_ms.map(Duration::from_millis),
+            terms: b.terms.map(|t| t as u64),
+            degree: b.degree,
+            subsets: b.subsets,
+            ..Limits::default()
         }
     }
 }

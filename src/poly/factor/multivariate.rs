@@ -48,7 +48,6 @@
 
 use super::hensel::ZPoly;
 use super::univariate::{factor_squarefree_z, from_integer, squarefree_mod_some_prime, to_integer};
-use super::zp::SplitMix;
 use super::{squarefree, FactorBudget, Factorization, Meter};
 use crate::error::{Error, Result};
 use crate::field::{RationalField, Ring};
@@ -56,6 +55,7 @@ use crate::poly::dense;
 use crate::poly::gcd::{content_in, primitive_part_in};
 use crate::poly::mono::Mono;
 use crate::poly::ring::{Poly, PolyRing};
+use crate::rng::SplitMix64;
 use std::collections::BTreeMap;
 
 /// The factorisation of `p` over Q into irreducibles, in the canonical
@@ -120,18 +120,18 @@ fn squarefree_parts<Q: RationalField>(ring: &PolyRing<Q>, p: &Poly<Q::Elem>) -> 
         return Ok(parts);
     }
     let k = ring.coeff();
-    let mut rng = SplitMix(0x5f5f);
+    let mut rng = SplitMix64::new(0x5f5f);
     let proved = (0..n).filter(|&v| ring.degree_in(&rest, v).unwrap_or(0) > 0).all(|v| {
         let lc = lc_in(ring, &rest, v);
         (0..4u64).any(|attempt| {
             let r = 2 + attempt as i64;
             let point: Vec<Q::Elem> =
-                (0..n).map(|_| k.from_i64((rng.next() % (2 * r as u64 + 1)) as i64 - r)).collect();
+                (0..n).map(|_| k.from_i64((rng.next_u64() % (2 * r as u64 + 1)) as i64 - r)).collect();
             if ring.eval(&lc, &point).map_or(true, |c| k.is_zero(&c)) {
                 return false;
             }
             let img = image(ring, &rest, v, &point);
-            let z: ZPoly = dense::integer_form(k, &img).iter().map(|c| to_integer(k, c)).collect();
+            let z: ZPoly<Q::Int> = dense::integer_form(k, &img).iter().map(|c| to_integer(k, c)).collect();
             squarefree_mod_some_prime(&z)
         })
     });
@@ -205,7 +205,7 @@ fn content_is_trivial<Q: RationalField>(ring: &PolyRing<Q>, f: &Poly<Q::Elem>, v
     if coeffs.iter().any(|c| ring.is_constant(c)) {
         return true;
     }
-    let mut rng = SplitMix(0xc0de ^ v as u64);
+    let mut rng = SplitMix64::new(0xc0de ^ v as u64);
     (0..ring.nvars()).filter(|&u| u != v).all(|u| {
         if coeffs.iter().any(|c| ring.degree_in(c, u).unwrap_or(0) == 0) {
             return true;
@@ -213,7 +213,7 @@ fn content_is_trivial<Q: RationalField>(ring: &PolyRing<Q>, f: &Poly<Q::Elem>, v
         (0..3u64).any(|attempt| {
             let r = 3 + attempt;
             let point: Vec<Q::Elem> =
-                (0..ring.nvars()).map(|_| k.from_i64((rng.next() % (2 * r + 1)) as i64 - r as i64)).collect();
+                (0..ring.nvars()).map(|_| k.from_i64((rng.next_u64() % (2 * r + 1)) as i64 - r as i64)).collect();
             let imgs: Vec<Vec<Q::Elem>> = coeffs.iter().map(|c| image(ring, c, u, &point)).collect();
             let full = coeffs.iter().zip(&imgs).any(|(c, g)| g.len() == ring.degree_in(c, u).unwrap_or(0) as usize + 1);
             full && imgs.iter().fold(Vec::new(), |g, h| dense::gcd(k, &g, h)).len() == 1
@@ -234,7 +234,7 @@ fn univariate_in<Q: RationalField>(
 
 /// The primitive integer form of a polynomial in the one variable `v`, as
 /// a dense integer polynomial.
-fn dense_z<Q: RationalField>(ring: &PolyRing<Q>, f: &Poly<Q::Elem>, v: usize) -> Result<ZPoly> {
+fn dense_z<Q: RationalField>(ring: &PolyRing<Q>, f: &Poly<Q::Elem>, v: usize) -> Result<ZPoly<Q::Int>> {
     let k = ring.coeff();
     let deg = ring.degree_in(f, v).unwrap_or(0) as usize;
     let mut dense_f = vec![k.zero(); deg + 1];
@@ -245,11 +245,7 @@ fn dense_z<Q: RationalField>(ring: &PolyRing<Q>, f: &Poly<Q::Elem>, v: usize) ->
 }
 
 /// The integer polynomial `g` in variable `v` as a polynomial of the ring.
-fn from_dense_z<Q: RationalField>(
-    ring: &PolyRing<Q>,
-    g: &[malachite_nz::integer::Integer],
-    v: usize,
-) -> Result<Poly<Q::Elem>> {
+fn from_dense_z<Q: RationalField>(ring: &PolyRing<Q>, g: &[Q::Int], v: usize) -> Result<Poly<Q::Elem>> {
     let k = ring.coeff();
     let terms = g
         .iter()
@@ -433,22 +429,21 @@ fn lift_and_recombine<Q: RationalField>(
     let n = ring.nvars();
     let lc = lc_in(ring, f, x);
     // Evaluation point: a few good ones, keep the fewest image factors.
-    let mut rng = SplitMix(0x5eed_f00d);
-    let mut best: Option<(Vec<Q::Elem>, Vec<ZPoly>)> = None;
+    let mut rng = SplitMix64::new(0x5eed_f00d);
+    let mut best: Option<(Vec<Q::Elem>, Vec<ZPoly<Q::Int>>)> = None;
     let mut good = 0;
     for attempt in 0..2000u64 {
         meter.time()?;
         let r = 1 + attempt / 16;
-        let point: Vec<Q::Elem> =
-            (0..n)
-                .map(|i| {
-                    if others.contains(&i) {
-                        k.from_i64((rng.next() % (2 * r + 1)) as i64 - r as i64)
-                    } else {
-                        k.zero()
-                    }
-                })
-                .collect();
+        let point: Vec<Q::Elem> = (0..n)
+            .map(|i| {
+                if others.contains(&i) {
+                    k.from_i64((rng.next_u64() % (2 * r + 1)) as i64 - r as i64)
+                } else {
+                    k.zero()
+                }
+            })
+            .collect();
         if k.is_zero(&ring.eval(&lc, &point)?) {
             continue;
         }
@@ -456,7 +451,7 @@ fn lift_and_recombine<Q: RationalField>(
         if dense::gcd(k, &img, &dense::derivative(k, &img)).len() != 1 {
             continue;
         }
-        let z: ZPoly = dense::integer_form(k, &img).iter().map(|c| to_integer(k, c)).collect();
+        let z: ZPoly<Q::Int> = dense::integer_form(k, &img).iter().map(|c| to_integer(k, c)).collect();
         let fs = factor_squarefree_z(&z, meter)?;
         if fs.len() == 1 {
             return Ok(vec![f.clone()]);
@@ -481,7 +476,7 @@ fn lift_at<Q: RationalField>(
     x: usize,
     others: &[usize],
     point: &[Q::Elem],
-    fs: &[ZPoly],
+    fs: &[ZPoly<Q::Int>],
     meter: &mut Meter,
 ) -> Result<Vec<Poly<Q::Elem>>> {
     let k = ring.coeff();
@@ -643,7 +638,7 @@ mod tests {
         let f = r.mul(&g1, &g2);
         let point = vec![QMal.zero(), QMal.one()];
         let img = image(&r, &f, 0, &point);
-        let z: ZPoly = dense::integer_form(&QMal, &img).iter().map(|c| to_integer(&QMal, c)).collect();
+        let z: ZPoly<_> = dense::integer_form(&QMal, &img).iter().map(|c| to_integer(&QMal, c)).collect();
         let fs = factor_squarefree_z(&z, &mut Meter::unlimited()).unwrap();
         assert_eq!(fs.len(), 4);
         let got = lift_at(&r, &f, 0, &[1], &point, &fs, &mut Meter::unlimited()).unwrap();
@@ -660,7 +655,7 @@ mod tests {
         // stays irreducible although its image splits.
         let fs1 = {
             let img = image(&r, &g1, 0, &point);
-            let z: ZPoly = dense::integer_form(&QMal, &img).iter().map(|c| to_integer(&QMal, c)).collect();
+            let z: ZPoly<_> = dense::integer_form(&QMal, &img).iter().map(|c| to_integer(&QMal, c)).collect();
             factor_squarefree_z(&z, &mut Meter::unlimited()).unwrap()
         };
         assert_eq!(fs1.len(), 2);
@@ -679,7 +674,7 @@ mod tests {
         let f = r.mul(&g, &h);
         let point = vec![QMal.zero(), QMal.one()];
         let img = image(&r, &f, 0, &point);
-        let z: ZPoly = dense::integer_form(&QMal, &img).iter().map(|c| to_integer(&QMal, c)).collect();
+        let z: ZPoly<_> = dense::integer_form(&QMal, &img).iter().map(|c| to_integer(&QMal, c)).collect();
         let fs = factor_squarefree_z(&z, &mut Meter::unlimited()).unwrap();
         assert_eq!(fs.len(), 3);
         let got = lift_at(&r, &f, 0, &[1], &point, &fs, &mut Meter::unlimited()).unwrap();

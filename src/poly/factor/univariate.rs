@@ -30,15 +30,11 @@
 //! coefficients from the top.
 
 use super::hensel::{self, ZPoly};
-use super::zp::{is_prime, Zp};
 use super::Meter;
 use crate::error::{Error, Result};
-use crate::field::RationalField;
+use crate::field::{BigInteger, RationalField};
 use crate::poly::dense;
-use malachite_base::num::arithmetic::traits::{DivisibleBy, FloorSqrt, UnsignedAbs};
-use malachite_base::num::basic::traits::{One, Zero};
-use malachite_nz::integer::Integer;
-use malachite_q::Rational;
+use crate::poly::zp::{self, odd_primes, Zp};
 use std::cmp::Ordering;
 
 /// A univariate factorisation: `(content, [(factor, multiplicity)])` in the
@@ -67,18 +63,18 @@ pub(crate) fn factor_univariate_metered<Q: RationalField>(
     }
     let prim = dense::integer_form(q, &p);
     let content = q.div(p.last().expect("nonzero"), prim.last().expect("nonzero"))?;
-    let z_prim: ZPoly = prim.iter().map(|c| to_integer(q, c)).collect();
+    let z_prim: ZPoly<Q::Int> = prim.iter().map(|c| to_integer(q, c)).collect();
     // Squarefree modulo a prime not dividing the leading coefficient
     // implies squarefree over Q (a square factor g^2 would survive mod p):
     // then Yun's rational gcds are not needed.
-    let parts: Vec<(ZPoly, u32)> = if z_prim.len() <= 1 {
+    let parts: Vec<(ZPoly<Q::Int>, u32)> = if z_prim.len() <= 1 {
         Vec::new()
     } else if squarefree_mod_some_prime(&z_prim) {
         vec![(z_prim.clone(), 1)]
     } else {
         super::zgcd::yun_z(&z_prim)
     };
-    let mut zfactors: Vec<(ZPoly, u32)> = Vec::new();
+    let mut zfactors: Vec<(ZPoly<Q::Int>, u32)> = Vec::new();
     for (z, e) in &parts {
         for g in factor_squarefree_z(z, meter)? {
             zfactors.push((g, *e));
@@ -86,7 +82,7 @@ pub(crate) fn factor_univariate_metered<Q: RationalField>(
     }
     // Certify over Z: Π fᵢ^eᵢ = prim (and p = content · prim by the
     // construction of the integer form, checked below in Q).
-    let mut prod: ZPoly = vec![Integer::ONE];
+    let mut prod: ZPoly<Q::Int> = vec![BigInteger::one()];
     for (f, e) in &zfactors {
         for _ in 0..*e {
             prod = hensel::mul(&prod, f);
@@ -114,84 +110,72 @@ pub(crate) fn cmp_dense<Q: RationalField>(q: &Q, a: &[Q::Elem], b: &[Q::Elem]) -
     })
 }
 
-/// The integer value of an integral rational.
-pub(crate) fn to_integer<Q: RationalField>(q: &Q, c: &Q::Elem) -> Integer {
-    let r = q.to_rational(c);
-    let (n, _) = r.to_numerator_and_denominator();
-    if r < Rational::ZERO {
-        -Integer::from(n)
-    } else {
-        Integer::from(n)
-    }
+/// The integer value of an integral rational (a caller bug otherwise:
+/// callers pass integer forms).
+pub(crate) fn to_integer<Q: RationalField>(q: &Q, c: &Q::Elem) -> Q::Int {
+    q.to_int(c).expect("an integer form has integer coefficients")
 }
 
 /// The integer `c` as an element of Q.
-pub(crate) fn from_integer<Q: RationalField>(q: &Q, c: &Integer) -> Q::Elem {
-    q.from_rational(&Rational::from(c.clone()))
+pub(crate) fn from_integer<Q: RationalField>(q: &Q, c: &Q::Int) -> Q::Elem {
+    q.from_int(c)
 }
 
 /// `a / b` in Z[x] when `b` divides `a` exactly, else `None`.
-pub(crate) fn exact_div_z(a: &[Integer], b: &[Integer]) -> Option<ZPoly> {
+pub(crate) fn exact_div_z<Z: BigInteger>(a: &[Z], b: &[Z]) -> Option<ZPoly<Z>> {
     let db = b.len() - 1;
     if a.len() < b.len() {
         return if a.is_empty() { Some(Vec::new()) } else { None };
     }
     // Cheap filter: the constant terms (when b(0) != 0).
-    if b[0] != Integer::ZERO && !(&a[0]).divisible_by(&b[0]) {
+    if !b[0].is_zero() && !a[0].divisible_by(&b[0]) {
         return None;
     }
     let lb = &b[db];
     let mut r = a.to_vec();
-    let mut qv = vec![Integer::ZERO; a.len() - db];
+    let mut qv = vec![Z::zero(); a.len() - db];
     for i in (db..a.len()).rev() {
-        if r[i] == Integer::ZERO {
+        if r[i].is_zero() {
             continue;
         }
-        if !(&r[i]).divisible_by(lb) {
+        if !r[i].divisible_by(lb) {
             return None;
         }
-        let c = &r[i] / lb;
+        let c = r[i].div_exact(lb);
         for j in 0..=db {
-            r[i - db + j] -= &c * &b[j];
+            r[i - db + j].sub_mul_assign(&c, &b[j]);
         }
         qv[i - db] = c;
     }
-    r[..db].iter().all(|c| *c == Integer::ZERO).then(|| hensel::trim(qv))
+    r[..db].iter().all(|c| c.is_zero()).then(|| hensel::trim(qv))
 }
 
 /// The primitive part with positive leading coefficient.
-pub(crate) fn primitive_z(a: &[Integer]) -> ZPoly {
-    use malachite_base::num::arithmetic::traits::Gcd;
-    let mut g = malachite_nz::natural::Natural::ZERO;
+pub(crate) fn primitive_z<Z: BigInteger>(a: &[Z]) -> ZPoly<Z> {
+    let mut g = Z::zero();
     for c in a {
-        g = g.gcd(c.unsigned_abs());
+        g = g.gcd(c);
     }
-    let mut g = Integer::from(g);
-    if a.last().is_some_and(|c| *c < Integer::ZERO) {
-        g = -g;
+    if a.last().is_some_and(|c| c.is_negative()) {
+        g = g.neg();
     }
-    a.iter().map(|c| c / &g).collect()
+    a.iter().map(|c| c.div_exact(&g)).collect()
 }
 
 /// Whether `f` (integer coefficients, degree ≥ 1) is squarefree modulo
 /// one of the first few odd primes not dividing its leading coefficient.
 /// `true` proves `f` squarefree over Q; `false` proves nothing.
-pub(crate) fn squarefree_mod_some_prime(f: &[Integer]) -> bool {
-    primes().take(8).any(|p| {
-        let z = Zp { p };
+pub(crate) fn squarefree_mod_some_prime<Z: BigInteger>(f: &[Z]) -> bool {
+    odd_primes().take(8).any(|p| {
+        let z = Zp::new(p);
         let fz = hensel::to_zp(&z, f);
-        fz.len() == f.len() && z.gcd(&fz, &z.derivative(&fz)).len() == 1
+        fz.len() == f.len() && zp::gcd(&z, &fz, &zp::derivative(&z, &fz)).len() == 1
     })
-}
-
-/// The odd primes below 2^32 in increasing order, from 3.
-fn primes() -> impl Iterator<Item = u64> {
-    (3u64..).step_by(2).filter(|&n| is_prime(n))
 }
 
 /// The irreducible factors over Z of a primitive squarefree `f` with
 /// positive leading coefficient (Zassenhaus; see the module docs).
-pub(crate) fn factor_squarefree_z(f: &[Integer], meter: &mut Meter) -> Result<Vec<ZPoly>> {
+pub(crate) fn factor_squarefree_z<Z: BigInteger>(f: &[Z], meter: &mut Meter) -> Result<Vec<ZPoly<Z>>> {
     let n = f.len() - 1;
     if n <= 1 {
         return Ok(vec![f.to_vec()]);
@@ -199,17 +183,17 @@ pub(crate) fn factor_squarefree_z(f: &[Integer], meter: &mut Meter) -> Result<Ve
     // Choose the prime with the fewest modular factors among a few good ones.
     let mut best: Option<(Zp, usize, Vec<u64>)> = None;
     let mut good = 0;
-    for p in primes() {
-        let z = Zp { p };
+    for p in odd_primes() {
+        let z = Zp::new(p);
         let fz = hensel::to_zp(&z, f);
         if fz.len() != f.len() {
             continue;
         }
-        let fm = z.monic(&fz);
-        if z.gcd(&fm, &z.derivative(&fm)).len() != 1 {
+        let fm = zp::monic(&z, &fz);
+        if zp::gcd(&z, &fm, &zp::derivative(&z, &fm)).len() != 1 {
             continue;
         }
-        let count: usize = z.distinct_degree(&fm).iter().map(|(g, d)| (g.len() - 1) / d).sum();
+        let count: usize = zp::distinct_degree(&z, &fm).iter().map(|(g, d)| (g.len() - 1) / d).sum();
         if best.as_ref().is_none_or(|b| count < b.1) {
             best = Some((z, count, fm));
         }
@@ -222,18 +206,16 @@ pub(crate) fn factor_squarefree_z(f: &[Integer], meter: &mut Meter) -> Result<Ve
     if count == 1 {
         return Ok(vec![f.to_vec()]);
     }
-    let modular = z.factor_squarefree(&fm);
+    let modular = zp::factor_squarefree(&z, &fm);
     // Landau–Mignotte: 2 |lc| 2^n (⌊√Σc²⌋ + 1).
-    let norm2: Integer = f.iter().map(|c| c * c).sum();
-    let norm = Integer::from(norm2.unsigned_abs().floor_sqrt()) + Integer::ONE;
-    let bound = Integer::from(2u32) * f[n].clone() * (Integer::ONE << n as u64) * norm;
+    let bound = super::zgcd::mignotte_bound(f, &f[n]);
     let (m, lifted) = hensel::lift(&z, f, &modular, &bound);
     recombine(f, lifted, &m, meter)
 }
 
 /// Zassenhaus recombination of the lifted monic factors (mod `m`).
-fn recombine(f: &[Integer], lifted: Vec<ZPoly>, m: &Integer, meter: &mut Meter) -> Result<Vec<ZPoly>> {
-    let mut rest: Vec<ZPoly> = lifted;
+fn recombine<Z: BigInteger>(f: &[Z], lifted: Vec<ZPoly<Z>>, m: &Z, meter: &mut Meter) -> Result<Vec<ZPoly<Z>>> {
+    let mut rest: Vec<ZPoly<Z>> = lifted;
     let mut cur = f.to_vec();
     let mut out = Vec::new();
     let mut s = 1;
@@ -251,10 +233,9 @@ fn recombine(f: &[Integer], lifted: Vec<ZPoly>, m: &Integer, meter: &mut Meter) 
             // A true candidate divides lc · cur, so its constant term
             // divides lc · cur(0): a cheap filter before the gcds of the
             // primitive part.
-            let lc_f0 = &cur[0] * cur.last().expect("nonzero");
+            let lc_f0 = cur[0].mul(cur.last().expect("nonzero"));
             let plausible = cand.len() >= 2
-                && (cand[0] == Integer::ZERO && lc_f0 == Integer::ZERO
-                    || cand[0] != Integer::ZERO && (&lc_f0).divisible_by(&cand[0]));
+                && (cand[0].is_zero() && lc_f0.is_zero() || !cand[0].is_zero() && lc_f0.divisible_by(&cand[0]));
             let g = if plausible { primitive_z(&cand) } else { Vec::new() };
             if g.len() < 2 {
                 // Not a factor; move on.

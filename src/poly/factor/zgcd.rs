@@ -17,41 +17,48 @@
 
 use super::hensel::{self, ZPoly};
 use super::univariate::{exact_div_z, primitive_z};
-use super::zp::{is_prime, Zp};
-use malachite_base::num::arithmetic::traits::{FloorSqrt, Gcd, UnsignedAbs};
-use malachite_base::num::basic::traits::{One, Zero};
-use malachite_nz::integer::Integer;
+use crate::field::BigInteger;
+use crate::poly::zp::{self, is_prime, Zp};
+
+/// The Landau–Mignotte bound `2 c 2^n (⌊‖b‖₂⌋ + 1)` for the factors of `b`
+/// (degree `n`) with leading coefficient dividing `c`.
+pub(crate) fn mignotte_bound<Z: BigInteger>(b: &[Z], c: &Z) -> Z {
+    let mut norm2 = Z::zero();
+    for x in b {
+        norm2.add_mul_assign(x, x);
+    }
+    let norm = norm2.floor_sqrt().add(&Z::one());
+    Z::from_u64(2).mul(c).shl(b.len() as u64 - 1).mul(&norm)
+}
 
 /// The gcd of two nonzero primitive integer polynomials (see the module).
-pub(crate) fn gcd_z(a: &[Integer], b: &[Integer]) -> ZPoly {
+pub(crate) fn gcd_z<Z: BigInteger>(a: &[Z], b: &[Z]) -> ZPoly<Z> {
     if a.len() < b.len() {
         return gcd_z(b, a);
     }
     if b.len() == 1 {
-        return vec![Integer::ONE];
+        return vec![Z::one()];
     }
-    let c = Integer::from(a.last().expect("nonzero").unsigned_abs().gcd(b.last().expect("nonzero").unsigned_abs()));
-    let norm2: Integer = b.iter().map(|x| x * x).sum();
-    let norm = Integer::from(norm2.unsigned_abs().floor_sqrt()) + Integer::ONE;
-    let bound = Integer::from(2u32) * &c * (Integer::ONE << (b.len() as u64 - 1)) * norm;
+    let c = a.last().expect("nonzero").gcd(b.last().expect("nonzero"));
+    let bound = mignotte_bound(b, &c);
     let mut best_deg = usize::MAX;
-    let mut acc: ZPoly = Vec::new();
-    let mut modulus = Integer::ONE;
+    let mut acc: ZPoly<Z> = Vec::new();
+    let mut modulus = Z::one();
     let mut p = (1u64 << 31) - 1;
     loop {
         p -= 2;
         while !is_prime(p) {
             p -= 2;
         }
-        let z = Zp { p };
-        let cz = hensel::to_zp(&z, std::slice::from_ref(&c));
-        if cz.is_empty() {
+        let z = Zp::new(p);
+        let cz = c.mod_u64(p);
+        if cz == 0 {
             continue;
         }
-        let g = z.scale(&z.gcd(&hensel::to_zp(&z, a), &hensel::to_zp(&z, b)), cz[0]);
+        let g = zp::scale(&z, &zp::gcd(&z, &hensel::to_zp(&z, a), &hensel::to_zp(&z, b)), cz);
         let d = g.len() - 1;
         if d == 0 {
-            return vec![Integer::ONE];
+            return vec![Z::one()];
         }
         if d > best_deg {
             continue;
@@ -59,10 +66,10 @@ pub(crate) fn gcd_z(a: &[Integer], b: &[Integer]) -> ZPoly {
         if d < best_deg {
             best_deg = d;
             acc = hensel::from_zp(&g);
-            modulus = Integer::from(p);
+            modulus = Z::from_u64(p);
         } else {
             acc = crt(&acc, &modulus, &g, &z);
-            modulus *= Integer::from(p);
+            modulus.mul_assign(&Z::from_u64(p));
         }
         if modulus > bound {
             let cand = primitive_z(&hensel::symmetric(&acc, &modulus));
@@ -74,31 +81,32 @@ pub(crate) fn gcd_z(a: &[Integer], b: &[Integer]) -> ZPoly {
 }
 
 /// The residues `x ≡ acc (mod m)`, `x ≡ g (mod p)`, in `[0, m p)`.
-fn crt(acc: &[Integer], m: &Integer, g: &[u64], z: &Zp) -> ZPoly {
-    let mp = hensel::to_zp(z, std::slice::from_ref(m))[0];
-    let inv = z.invm(mp);
+fn crt<Z: BigInteger>(acc: &[Z], m: &Z, g: &[u64], z: &Zp) -> ZPoly<Z> {
+    let p = z.modulus();
+    let inv = z.invm(m.mod_u64(p));
     let n = acc.len().max(g.len());
-    let zero = Integer::ZERO;
+    let zero = Z::zero();
     let out = (0..n)
         .map(|i| {
             let a = acc.get(i).unwrap_or(&zero);
-            let ap = hensel::to_zp(z, std::slice::from_ref(a)).first().copied().unwrap_or(0);
-            let t = z.mulm(z.subm(*g.get(i).unwrap_or(&0), ap), inv);
-            a + m * Integer::from(t)
+            let t = z.mulm(z.subm(*g.get(i).unwrap_or(&0), a.mod_u64(p)), inv);
+            let mut x = a.clone();
+            x.add_mul_assign(m, &Z::from_u64(t));
+            x
         })
         .collect();
     hensel::trim(out)
 }
 
 /// The derivative over Z.
-fn derivative(a: &[Integer]) -> ZPoly {
-    hensel::trim(a.iter().enumerate().skip(1).map(|(i, c)| c * Integer::from(i as u64)).collect())
+fn derivative<Z: BigInteger>(a: &[Z]) -> ZPoly<Z> {
+    hensel::trim(a.iter().enumerate().skip(1).map(|(i, c)| c.mul(&Z::from_u64(i as u64))).collect())
 }
 
 /// Yun's squarefree decomposition of a primitive `f` of degree ≥ 1 with
 /// positive leading coefficient: `f = Π aᵢ^i` with the `aᵢ` primitive,
 /// squarefree, pairwise coprime and nonconstant (only those listed).
-pub(crate) fn yun_z(f: &[Integer]) -> Vec<(ZPoly, u32)> {
+pub(crate) fn yun_z<Z: BigInteger>(f: &[Z]) -> Vec<(ZPoly<Z>, u32)> {
     let mut out = Vec::new();
     let df = primitive_z(&derivative(f));
     let b = gcd_z(f, &df);
@@ -122,12 +130,14 @@ pub(crate) fn yun_z(f: &[Integer]) -> Vec<(ZPoly, u32)> {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::field::QMal;
+    use crate::field::{QMal, QNum, RationalField};
     use crate::poly::dense;
-    use crate::poly::factor::zp::SplitMix;
+    use crate::rng::SplitMix64;
 
-    fn z(v: &[i64]) -> ZPoly {
-        hensel::trim(v.iter().map(|&c| Integer::from(c)).collect())
+    type Int = <QMal as RationalField>::Int;
+
+    fn z(v: &[i64]) -> ZPoly<Int> {
+        hensel::trim(v.iter().map(|&c| Int::from_i64(c)).collect())
     }
 
     /// Modular gcd (fast) against Euclid over Q (naive) on seeded random
@@ -135,21 +145,25 @@ mod tests {
     #[test]
     fn modular_gcd_agrees_with_euclid_over_q() {
         let q = QMal;
-        let mut rng = SplitMix(42);
+        let mut rng = SplitMix64::new(42);
         for _ in 0..30 {
-            let mut rand = |n: usize| -> ZPoly {
-                let mut v: Vec<i64> = (0..n).map(|_| (rng.next() % 21) as i64 - 10).collect();
-                v.push(1 + (rng.next() % 3) as i64);
+            let mut rand = |n: usize| -> ZPoly<Int> {
+                let mut v: Vec<i64> = (0..n).map(|_| (rng.next_u64() % 21) as i64 - 10).collect();
+                v.push(1 + (rng.next_u64() % 3) as i64);
                 z(&v)
             };
             let (g, a, b) = (rand(3), rand(4), rand(5));
             let (fa, fb) = (primitive_z(&hensel::mul(&g, &a)), primitive_z(&hensel::mul(&g, &b)));
             let fast = gcd_z(&fa, &fb);
-            let to_q = |p: &[Integer]| -> Vec<malachite_q::Rational> {
-                p.iter().map(|c| malachite_q::Rational::from(c.clone())).collect()
-            };
+            let to_q = |p: &[Int]| -> Vec<_> { p.iter().map(|c| q.from_int(c)).collect() };
             let slow = dense::gcd(&q, &to_q(&fa), &to_q(&fb));
             assert_eq!(dense::monic(&q, &to_q(&fast)), slow);
+            // The num backend computes the same gcd on its own integers.
+            let to_num = |p: &[Int]| -> ZPoly<<QNum as RationalField>::Int> {
+                p.iter().map(|c| BigInteger::parse(&c.to_string()).expect("a numeral")).collect()
+            };
+            let fast_num = gcd_z(&to_num(&fa), &to_num(&fb));
+            assert_eq!(fast_num, to_num(&fast));
         }
     }
 

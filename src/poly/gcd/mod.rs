@@ -18,7 +18,6 @@
 
 pub mod modular;
 pub mod prs;
-mod zp;
 
 pub use prs::{gcd_prs, prem};
 

@@ -28,14 +28,10 @@
 //!    gcd (a common divisor whose leading monomial is at most that of the
 //!    gcd is the gcd), so every answer is certified, whatever the luck.
 
-use super::zp::{self, Zp};
-use crate::field::{RationalField, Ring};
+use crate::field::{BigInteger, RationalField, Ring};
 use crate::poly::mono::{Layout, Mono, Order};
 use crate::poly::ring::{Poly, PolyRing};
-use malachite_base::num::arithmetic::traits::{Gcd, Mod, UnsignedAbs};
-use malachite_base::num::basic::traits::Zero;
-use malachite_nz::integer::Integer;
-use malachite_q::Rational;
+use crate::poly::zp::{self, Zp};
 
 /// Terms of an image mod p, strictly descending in the internal lex order.
 type Terms = Vec<(Mono, u64)>;
@@ -77,14 +73,14 @@ impl Setting {
     }
     /// A primitive integer polynomial of the caller's ring as internal
     /// terms with integer coefficients, descending.
-    fn import<Q: RationalField>(&self, ring: &PolyRing<Q>, p: &Poly<Q::Elem>) -> Vec<(Mono, Integer)> {
+    fn import<Q: RationalField>(&self, ring: &PolyRing<Q>, p: &Poly<Q::Elem>) -> Vec<(Mono, Q::Int)> {
         let k = ring.coeff();
-        let mut out: Vec<(Mono, Integer)> = p
+        let mut out: Vec<(Mono, Q::Int)> = p
             .terms()
             .iter()
             .map(|(m, c)| {
                 let e: Vec<u32> = self.var_of.iter().map(|&i| ring.exp(*m, i)).collect();
-                let z = Integer::try_from(&k.to_rational(c)).expect("primitive parts have integer coefficients");
+                let z = k.to_int(c).expect("primitive parts have integer coefficients");
                 (self.lay.pack(&e), z)
             })
             .collect();
@@ -92,7 +88,7 @@ impl Setting {
         out
     }
     /// Internal integer terms back in the caller's ring.
-    fn export<Q: RationalField>(&self, ring: &PolyRing<Q>, h: &[(Mono, Integer)]) -> Poly<Q::Elem> {
+    fn export<Q: RationalField>(&self, ring: &PolyRing<Q>, h: &[(Mono, Q::Int)]) -> Poly<Q::Elem> {
         let k = ring.coeff();
         let terms = h
             .iter()
@@ -101,22 +97,16 @@ impl Setting {
                 for (j, &i) in self.var_of.iter().enumerate() {
                     e[i] = self.lay.exp(*m, j);
                 }
-                (e, k.from_rational(&Rational::from(c.clone())))
+                (e, k.from_int(c))
             })
             .collect();
         ring.from_terms(terms).expect("exponents of a divisor stay in range")
     }
 }
 
-/// `z mod p` in `0..p`.
-fn residue(z: &Integer, p: &Integer) -> u64 {
-    u64::try_from(&z.mod_op(p)).expect("a residue is below p < 2^62")
-}
-
 /// The image of integer terms modulo `p`, zero terms dropped.
-fn reduce(h: &[(Mono, Integer)], p: u64) -> Terms {
-    let pz = Integer::from(p);
-    h.iter().map(|(m, c)| (*m, residue(c, &pz))).filter(|(_, c)| *c != 0).collect()
+fn reduce<Z: BigInteger>(h: &[(Mono, Z)], p: u64) -> Terms {
+    h.iter().map(|(m, c)| (*m, c.mod_u64(p))).filter(|(_, c)| *c != 0).collect()
 }
 
 /// The gcd of nonzero `a` and `b` over Q by Brown's modular algorithm,
@@ -128,13 +118,13 @@ pub(crate) fn gcd<Q: RationalField>(ring: &PolyRing<Q>, a: &Poly<Q::Elem>, b: &P
     let (pa, pb) = (ring.primitive_part(a), ring.primitive_part(b));
     let (za, zb) = (set.import(ring, &pa), set.import(ring, &pb));
     let (la, lb) = (za[0].1.clone(), zb[0].1.clone());
-    let gamma = Integer::from((&la).unsigned_abs().gcd((&lb).unsigned_abs()));
+    let gamma = la.gcd(&lb);
     let m = set.var_of.len();
     // The combined image: terms, modulus, leading monomial.
-    let mut h: Option<(Vec<(Mono, Integer)>, Integer)> = None;
+    let mut h: Option<(Vec<(Mono, Q::Int)>, Q::Int)> = None;
     for p in zp::primes_below(PRIME_START) {
-        let pz = Integer::from(p);
-        if residue(&la, &pz) == 0 || residue(&lb, &pz) == 0 {
+        let pz = Q::Int::from_u64(p);
+        if la.mod_u64(p) == 0 || lb.mod_u64(p) == 0 {
             continue;
         }
         let k = Zp::new(p);
@@ -143,7 +133,7 @@ pub(crate) fn gcd<Q: RationalField>(ring: &PolyRing<Q>, a: &Poly<Q::Elem>, b: &P
         if c[0].0 == Mono(0) {
             return Some(ring.one());
         }
-        let gp = residue(&gamma, &pz);
+        let gp = gamma.mod_u64(p);
         for t in c.iter_mut() {
             t.1 = k.mulm(t.1, gp);
         }
@@ -155,13 +145,13 @@ pub(crate) fn gcd<Q: RationalField>(ring: &PolyRing<Q>, a: &Poly<Q::Elem>, b: &P
             }
             Some((hh, mm)) if c[0].0 == hh[0].0 => {
                 let (next, changed) = crt(&hh, &mm, &c, p);
-                h = Some((next, mm * pz));
+                h = Some((next, mm.mul(&pz)));
                 !changed
             }
             // First prime, or every earlier prime was unlucky.
             _ => {
-                let half = Integer::from(p / 2);
-                let lift = c.iter().map(|(mo, v)| (*mo, symmetric(Integer::from(*v), &pz, &half))).collect();
+                let half = Q::Int::from_u64(p / 2);
+                let lift = c.iter().map(|(mo, v)| (*mo, symmetric(Q::Int::from_u64(*v), &pz, &half))).collect();
                 h = Some((lift, pz));
                 false
             }
@@ -178,9 +168,9 @@ pub(crate) fn gcd<Q: RationalField>(ring: &PolyRing<Q>, a: &Poly<Q::Elem>, b: &P
 }
 
 /// `x` reduced into the symmetric range `(-n/2, n/2]` (`half = ⌊n/2⌋`).
-fn symmetric(x: Integer, n: &Integer, half: &Integer) -> Integer {
+fn symmetric<Z: BigInteger>(x: Z, n: &Z, half: &Z) -> Z {
     if &x > half {
-        x - n
+        x.sub(n)
     } else {
         x
     }
@@ -188,12 +178,11 @@ fn symmetric(x: Integer, n: &Integer, half: &Integer) -> Integer {
 
 /// Combine `h mod mm` (symmetric) with `c mod p`: the symmetric residue
 /// modulo `mm · p`, and whether anything changed.
-fn crt(h: &[(Mono, Integer)], mm: &Integer, c: &Terms, p: u64) -> (Vec<(Mono, Integer)>, bool) {
+fn crt<Z: BigInteger>(h: &[(Mono, Z)], mm: &Z, c: &Terms, p: u64) -> (Vec<(Mono, Z)>, bool) {
     let k = Zp::new(p);
-    let pz = Integer::from(p);
-    let minv = k.invm(residue(mm, &pz));
-    let n = mm * &pz;
-    let half = Integer::from(n.clone().unsigned_abs() >> 1u32);
+    let minv = k.invm(mm.mod_u64(p));
+    let n = mm.mul(&Z::from_u64(p));
+    let half = n.abs().shr(1);
     let mut out = Vec::with_capacity(h.len().max(c.len()));
     let mut changed = false;
     let (mut i, mut j) = (0, 0);
@@ -215,13 +204,19 @@ fn crt(h: &[(Mono, Integer)], mm: &Integer, c: &Terms, p: u64) -> (Vec<(Mono, In
             }
             (_, Some((mc, cv))) => {
                 j += 1;
-                (*mc, Integer::ZERO, *cv)
+                (*mc, Z::zero(), *cv)
             }
         };
-        let t = k.mulm(k.subm(cv, residue(&hv, &pz)), minv);
-        let v = if t == 0 { hv } else { symmetric(hv + mm * Integer::from(t), &n, &half) };
+        let t = k.mulm(k.subm(cv, hv.mod_u64(p)), minv);
+        let v = if t == 0 {
+            hv
+        } else {
+            let mut s = hv;
+            s.add_mul_assign(mm, &Z::from_u64(t));
+            symmetric(s, &n, &half)
+        };
         changed |= t != 0;
-        if v != Integer::ZERO {
+        if !v.is_zero() {
             out.push((mono, v));
         }
     }

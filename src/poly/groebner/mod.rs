@@ -23,12 +23,14 @@ pub mod ideal;
 pub use buchberger::{groebner, groebner_with};
 pub use ideal::{eliminate, radical_contains, Ideal};
 
+use super::budget::Limits;
+pub(crate) use super::budget::Meter;
 use super::mono::{Layout, Mono};
 use super::ring::{Poly, PolyRing};
-use crate::error::{BudgetKind, Error, Result};
+use crate::error::{Error, Result};
 use crate::field::{Field, Ring};
 use std::cmp::Ordering;
-use std::time::{Duration, Instant};
+use std::time::Duration;
 
 /// Limits on a Gröbner computation. `None` means unlimited; the default is
 /// unlimited in every resource.
@@ -68,45 +70,9 @@ impl Budget {
     }
 }
 
-/// A running budget: the limits plus the clock started with the computation.
-#[derive(Clone, Debug)]
-pub(crate) struct Meter {
-    budget: Budget,
-    start: Instant,
-    pairs: u64,
-}
-
-impl Meter {
-    pub(crate) fn new(budget: &Budget) -> Meter {
-        Meter { budget: budget.clone(), start: Instant::now(), pairs: 0 }
-    }
-    /// Count one more critical pair.
-    pub(crate) fn pair(&mut self) -> Result<()> {
-        self.pairs += 1;
-        match self.budget.max_pairs {
-            Some(l) if self.pairs > l => Err(Error::BudgetExceeded { what: BudgetKind::Pairs, limit: l }),
-            _ => self.time(),
-        }
-    }
-    pub(crate) fn basis(&self, size: usize) -> Result<()> {
-        match self.budget.max_basis {
-            Some(l) if size as u64 > l => Err(Error::BudgetExceeded { what: BudgetKind::BasisSize, limit: l }),
-            _ => Ok(()),
-        }
-    }
-    pub(crate) fn terms(&self, n: usize) -> Result<()> {
-        match self.budget.max_terms {
-            Some(l) if n as u64 > l => Err(Error::BudgetExceeded { what: BudgetKind::Terms, limit: l }),
-            _ => Ok(()),
-        }
-    }
-    pub(crate) fn time(&self) -> Result<()> {
-        match self.budget.time_limit {
-            Some(d) if self.start.elapsed() > d => {
-                Err(Error::BudgetExceeded { what: BudgetKind::Time, limit: d.as_millis() as u64 })
-            }
-            _ => Ok(()),
-        }
+impl From<&Budget> for Limits {
+    fn from(b: &Budget) -> Limits {
+        Limits { time: b.time_limit, terms: b.max_terms, pairs: b.max_pairs, basis: b.max_basis, ..Limits::default() }
     }
 }
 
