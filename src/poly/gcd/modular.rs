@@ -36,6 +36,9 @@ use crate::poly::zp::{self, Zp};
 /// Terms of an image mod p, strictly descending in the internal lex order.
 type Terms = Vec<(Mono, u64)>;
 
+/// Terms with integer coefficients, descending in the internal lex order.
+type ZTerms<Z> = Vec<(Mono, Z)>;
+
 /// The first prime tried: the primes are taken descending from 2^62.
 const PRIME_START: u64 = 1 << 62;
 
@@ -121,7 +124,7 @@ pub(crate) fn gcd<Q: RationalField>(ring: &PolyRing<Q>, a: &Poly<Q::Elem>, b: &P
     let gamma = la.gcd(&lb);
     let m = set.var_of.len();
     // The combined image: terms, modulus, leading monomial.
-    let mut h: Option<(Vec<(Mono, Q::Int)>, Q::Int)> = None;
+    let mut h: Option<(ZTerms<Q::Int>, Q::Int)> = None;
     for p in zp::primes_below(PRIME_START) {
         let pz = Q::Int::from_u64(p);
         if la.mod_u64(p) == 0 || lb.mod_u64(p) == 0 {
