@@ -58,8 +58,9 @@ use crate::poly::ring::{Poly, PolyRing};
 use crate::rng::SplitMix64;
 use std::collections::BTreeMap;
 
-/// The irreducible factors of an image, as integer polynomials.
-type Images<Z> = Vec<ZPoly<Z>>;
+/// An evaluation point with the irreducible factors of its image, as
+/// integer polynomials.
+type PointImages<E, Z> = (Vec<E>, Vec<ZPoly<Z>>);
 
 /// The factorisation of `p` over Q into irreducibles, in the canonical
 /// form of [`super`] (content with sign; factors primitive with positive
@@ -433,7 +434,7 @@ fn lift_and_recombine<Q: RationalField>(
     let lc = lc_in(ring, f, x);
     // Evaluation point: a few good ones, keep the fewest image factors.
     let mut rng = SplitMix64::new(0x5eed_f00d);
-    let mut best: Option<(Vec<Q::Elem>, Images<Q::Int>)> = None;
+    let mut best: Option<PointImages<Q::Elem, Q::Int>> = None;
     let mut good = 0;
     for attempt in 0..2000u64 {
         meter.time()?;
