@@ -37,7 +37,7 @@ pub struct VerifyArgs {
 /// The exit status of a report: 0 when every obligation checked and (with
 /// `strict`) no claim that ran is open, else 1.
 pub fn exit_code(report: &VerifyReport, strict: bool) -> u8 {
-    let open_ran = report.claims.iter().filter(|c| c.verdict == Verdict::Open && c.finding != NOT_RUN).count();
+    let open_ran = report.claims.iter().filter(|c| c.verdict() == Verdict::Open && c.finding() != NOT_RUN).count();
     u8::from(!(report.all_checked() && (!strict || open_ran == 0)))
 }
 
@@ -67,7 +67,16 @@ pub fn run(cmd: &str, a: &VerifyArgs) -> Output {
             warn(&table::family_line(o));
         }
     };
-    let report = verify(&families, &mut progress);
+    let report = match verify(&families, &mut progress) {
+        Ok(r) => r,
+        // A family broke the report's invariants (a duplicate data key):
+        // the run failed, which is exit 1, not bad input.
+        Err(e) => {
+            let mut out = Output::error(cmd, &e.to_string(), a.format);
+            out.code = 1;
+            return out;
+        }
+    };
     let mut text = match a.format {
         Format::Json if a.no_timings => json::to_json_untimed(&report),
         Format::Json => json::to_json(&report),

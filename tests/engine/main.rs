@@ -7,6 +7,7 @@
 #[path = "../common/mod.rs"]
 mod common;
 
+mod backends;
 mod dense;
 mod factor;
 mod factor_minors;
