@@ -89,7 +89,7 @@ fn bench_proofs(c: &mut Criterion) {
     let sys = constraints::derive(QMal).unwrap();
     g.bench_function("type I xy: derive b and prove all twelve residuals", |b| {
         b.iter(|| {
-            let (m, _) = motions::type_i(&sys, "xy").unwrap();
+            let (m, _) = motions::type_i(&sys, tetrapair::mechanism::labels::Plane::Xy).unwrap();
             assert!(motions::prove(&sys, &m).unwrap().holds());
         })
     });

@@ -7,6 +7,7 @@ use std::time::Instant;
 use tetrapair::field::{Field, QMal, QNum, RationalField, Ring};
 use tetrapair::mechanism::constraints::{self, Comparison};
 use tetrapair::mechanism::frames::{edge_pairs, vertex, Frame};
+use tetrapair::mechanism::labels::{Axis, Plane};
 use tetrapair::mechanism::motions::{self, Motion, MotionKind};
 use tetrapair::mechanism::paper::{self, eq13_readings};
 use tetrapair::mechanism::properties::properties;
@@ -254,14 +255,14 @@ fn c11_eq17_is_the_rotation_for_every_body_diagonal() {
 #[test]
 fn c09_t_maps_xy_to_yz_and_zx() {
     let sys = constraints::derive(QMal).unwrap();
-    let (xy, _) = motions::type_i(&sys, "xy").unwrap();
+    let (xy, _) = motions::type_i(&sys, Plane::Xy).unwrap();
     let mut planes = Vec::new();
     for k in 1..=3 {
         let m = motions::conjugate(&xy, k);
         assert!(motions::prove(&sys, &m).unwrap().holds(), "T{k}");
         planes.push(motions::plane_of(&m.ring, &m.rotation).unwrap());
     }
-    assert_eq!(planes, ["yz", "zx", "xy"]);
+    assert_eq!(planes, [Plane::Yz, Plane::Zx, Plane::Xy]);
     // Negative: conjugated rotation with the untransformed b fails.
     let m = motions::conjugate(&xy, 1);
     let bad = m.with_translation("T1 R T1^T, b not transformed", xy.b_num.clone(), xy.b_den.clone());
@@ -280,7 +281,7 @@ fn vec_text<Q: RationalField>(r: &PolyRing<Q>, num: &[Poly<Q::Elem>; 3], den: &P
 fn derived_texts<Q: RationalField>(k: Q) -> Vec<String> {
     let sys = constraints::derive(k).unwrap();
     let mut out = Vec::new();
-    for plane in ["xy", "yz", "zx"] {
+    for plane in Plane::ALL {
         let (m, t) = motions::type_i(&sys, plane).unwrap();
         assert!(
             t.consistent() && t.lowest_terms,
@@ -312,7 +313,7 @@ fn c10_derived_translation_eq13() {
 #[test]
 fn c10_eq13_reading_from_eq14_eq15() {
     let sys = constraints::derive(QMal).unwrap();
-    let (m, t) = motions::type_i(&sys, "xy").unwrap();
+    let (m, t) = motions::type_i(&sys, Plane::Xy).unwrap();
     let p = paper::eq14_15(QMal).unwrap();
     let r = &p.ring;
     // M and N in quaternion terms, derived from the printed trig formulas.
@@ -339,15 +340,15 @@ fn c10_eq13_reading_from_eq14_eq15() {
 #[test]
 fn c10_all_type_i_families_satisfy_all_twelve() {
     let sys = constraints::derive(QMal).unwrap();
-    for plane in ["xy", "yz", "zx"] {
+    for plane in Plane::ALL {
         let (m, _) = motions::type_i(&sys, plane).unwrap();
         let proof = motions::prove(&sys, &m).unwrap();
         assert_eq!(proof.checks.len(), 12);
         assert!(proof.holds(), "{plane}");
     }
     // The yz and zx translations are T_k of the xy one (Eq. (8)).
-    let (xy, _) = motions::type_i(&sys, "xy").unwrap();
-    for (plane, k) in [("yz", 1), ("zx", 2)] {
+    let (xy, _) = motions::type_i(&sys, Plane::Xy).unwrap();
+    for (plane, k) in [(Plane::Yz, 1), (Plane::Zx, 2)] {
         let (m, _) = motions::type_i(&sys, plane).unwrap();
         let c = motions::conjugate(&xy, k);
         let rv = paper::RatVec { num: c.b_num.clone(), den: c.b_den.clone() };
@@ -359,12 +360,12 @@ fn c10_all_type_i_families_satisfy_all_twelve() {
 #[test]
 fn c04_type1_and_type2_families() {
     let sys = constraints::derive(QMal).unwrap();
-    for axis in 0..3 {
+    for axis in Axis::ALL {
         let (m, t) = motions::type_1(&sys, axis).unwrap();
         assert!(t.num.iter().all(|b| b.is_zero()), "b vanishes for type 1");
         assert!(motions::prove(&sys, &m).unwrap().holds());
     }
-    for plane in ["xy", "yz", "zx"] {
+    for plane in Plane::ALL {
         for sign in [1, -1] {
             let (m, _) = motions::type_2(&sys, plane, sign).unwrap();
             assert!(motions::prove(&sys, &m).unwrap().holds(), "{}", m.name);
@@ -409,7 +410,7 @@ fn c11_eq18_per_direction() {
 fn c12_translation_scales_with_the_frame() {
     let sys = constraints::derive_scaled(QMal).unwrap();
     let unscaled = constraints::derive(QMal).unwrap();
-    let (xy, t) = motions::type_i(&unscaled, "xy").unwrap();
+    let (xy, t) = motions::type_i(&unscaled, Plane::Xy).unwrap();
     let ring = motions::param_ring(QMal, &["w", "x", "y", "sc"]).unwrap();
     let emb = |p: &Poly<_>| xy.ring.substitute(p, &ring, &[ring.gen(0), ring.gen(1), ring.gen(2)]).unwrap();
     let sc = ring.gen(3);
@@ -461,7 +462,7 @@ fn summary<Q: RationalField>(m: &Motion<Q>) -> String {
 #[test]
 fn c04_c05_type1_properties() {
     let sys = constraints::derive(QMal).unwrap();
-    let (m, _) = motions::type_1(&sys, 0).unwrap();
+    let (m, _) = motions::type_1(&sys, Axis::X).unwrap();
     let p = properties(&m);
     assert_eq!(p.bisected_pairs(), ["P1P4|Q2Q3", "P2P3|Q1Q4"]);
     assert!(p.orthogonal_pairs().is_empty());
@@ -472,7 +473,7 @@ fn c04_c05_type1_properties() {
 #[test]
 fn c06_type2_properties() {
     let sys = constraints::derive(QMal).unwrap();
-    let (m, _) = motions::type_2(&sys, "xy", 1).unwrap();
+    let (m, _) = motions::type_2(&sys, Plane::Xy, 1).unwrap();
     let p = properties(&m);
     assert_eq!(p.orthogonal_pairs(), ["P1P2|Q3Q4", "P3P4|Q1Q2"]);
     assert!(p.bisected_pairs().is_empty());
@@ -499,17 +500,21 @@ fn properties_agree_across_backends() {
     let run = |k: &dyn Fn() -> Vec<String>| k();
     let mal = run(&|| {
         let sys = constraints::derive(QMal).unwrap();
-        let mut v =
-            vec![summary(&motions::type_i(&sys, "xy").unwrap().0), summary(&motions::type_1(&sys, 2).unwrap().0)];
-        v.push(summary(&motions::type_2(&sys, "zx", -1).unwrap().0));
+        let mut v = vec![
+            summary(&motions::type_i(&sys, Plane::Xy).unwrap().0),
+            summary(&motions::type_1(&sys, Axis::Z).unwrap().0),
+        ];
+        v.push(summary(&motions::type_2(&sys, Plane::Zx, -1).unwrap().0));
         v.push(summary(&motions::type_3(&sys, [1, -1, 1]).unwrap().0));
         v
     });
     let num = run(&|| {
         let sys = constraints::derive(QNum).unwrap();
-        let mut v =
-            vec![summary(&motions::type_i(&sys, "xy").unwrap().0), summary(&motions::type_1(&sys, 2).unwrap().0)];
-        v.push(summary(&motions::type_2(&sys, "zx", -1).unwrap().0));
+        let mut v = vec![
+            summary(&motions::type_i(&sys, Plane::Xy).unwrap().0),
+            summary(&motions::type_1(&sys, Axis::Z).unwrap().0),
+        ];
+        v.push(summary(&motions::type_2(&sys, Plane::Zx, -1).unwrap().0));
         v.push(summary(&motions::type_3(&sys, [1, -1, 1]).unwrap().0));
         v
     });
@@ -525,7 +530,7 @@ fn properties_agree_across_backends() {
 #[test]
 fn negative_flipped_sign_of_b() {
     let sys = constraints::derive(QMal).unwrap();
-    let (m, _) = motions::type_i(&sys, "xy").unwrap();
+    let (m, _) = motions::type_i(&sys, Plane::Xy).unwrap();
     for i in 0..3 {
         let mut b = m.b_num.clone();
         b[i] = m.ring.neg(&b[i]);
@@ -540,7 +545,7 @@ fn negative_flipped_sign_of_b() {
 #[test]
 fn negative_perturbed_coefficient_of_b() {
     let sys = constraints::derive(QNum).unwrap();
-    let (m, _) = motions::type_i(&sys, "xy").unwrap();
+    let (m, _) = motions::type_i(&sys, Plane::Xy).unwrap();
     let mut b = m.b_num.clone();
     // -4*w*x*y -> -5*w*x*y.
     b[2] = m.ring.scale(&b[2], &m.ring.coeff().from_ratio(5, 4).unwrap());
@@ -552,7 +557,7 @@ fn negative_perturbed_coefficient_of_b() {
 #[test]
 fn negative_swapped_q_labels_break_the_motion() {
     let sys = constraints::derive(QMal).unwrap();
-    let (m, _) = motions::type_i(&sys, "xy").unwrap();
+    let (m, _) = motions::type_i(&sys, Plane::Xy).unwrap();
     // The closed form applied with the labels Q1 and Q2 exchanged.
     let (mut pts, den) = m.moved();
     pts.swap(0, 1);
@@ -571,7 +576,7 @@ fn all_proofs_timed() {
     let start = Instant::now();
     let sys = constraints::derive(QMal).unwrap();
     let mut n = 0;
-    for plane in ["xy", "yz", "zx"] {
+    for plane in Plane::ALL {
         assert!(motions::prove(&sys, &motions::type_i(&sys, plane).unwrap().0).unwrap().holds());
         n += 1;
         for sign in [1, -1] {
@@ -579,7 +584,7 @@ fn all_proofs_timed() {
             n += 1;
         }
     }
-    for axis in 0..3 {
+    for axis in Axis::ALL {
         assert!(motions::prove(&sys, &motions::type_1(&sys, axis).unwrap().0).unwrap().holds());
         n += 1;
     }
@@ -599,7 +604,7 @@ use proptest::prelude::*;
 
 fn pointwise<Q: RationalField>(k: Q, w: i64, x: i64, y: i64) -> Vec<String> {
     let sys = constraints::derive(k.clone()).unwrap();
-    let (m, _) = motions::type_i(&sys, "xy").unwrap();
+    let (m, _) = motions::type_i(&sys, Plane::Xy).unwrap();
     let pt = [k.from_i64(w), k.from_i64(x), k.from_i64(y)];
     let (pts, den) = m.moved();
     let d = m.ring.eval(&den, &pt).unwrap();

@@ -10,6 +10,7 @@ use std::process::Command;
 use tetrapair::error::Error;
 use tetrapair::field::{QMal, QNum, Ring};
 use tetrapair::mechanism::constraints::derive;
+use tetrapair::mechanism::labels::{Origin, OriginKind};
 use tetrapair::mechanism::poses::axis::{catalog_json, family_of, pose_for, AngleInput};
 use tetrapair::mechanism::poses::catalog::{catalog, q_type2, q_type3, type_3_b, type_i_b, BCheck};
 use tetrapair::mechanism::poses::field::Biquad;
@@ -44,15 +45,24 @@ fn catalog_counts() {
     let cat = catalog(QMal).unwrap();
     assert_eq!(cat.count(PoseClass::Bp, None), 1);
     assert_eq!(cat.count(PoseClass::Cbp, None), 3);
-    assert_eq!((cat.count(PoseClass::Cp, Some("BP")), cat.count(PoseClass::Cp, Some("CBP"))), (6, 6));
+    assert_eq!(
+        (cat.count(PoseClass::Cp, Some(OriginKind::Bp)), cat.count(PoseClass::Cp, Some(OriginKind::Cbp))),
+        (6, 6)
+    );
     assert_eq!((cat.count(PoseClass::Cp, None), cat.count_shared(PoseClass::Cp)), (6, 6));
-    assert_eq!((cat.count(PoseClass::Tv, Some("BP")), cat.count(PoseClass::Tv, Some("CBP"))), (12, 24));
-    assert_eq!((cat.count(PoseClass::Tf, Some("BP")), cat.count(PoseClass::Tf, Some("CBP"))), (8, 0));
+    assert_eq!(
+        (cat.count(PoseClass::Tv, Some(OriginKind::Bp)), cat.count(PoseClass::Tv, Some(OriginKind::Cbp))),
+        (12, 24)
+    );
+    assert_eq!(
+        (cat.count(PoseClass::Tf, Some(OriginKind::Bp)), cat.count(PoseClass::Tf, Some(OriginKind::Cbp))),
+        (8, 0)
+    );
     assert_eq!(cat.count(PoseClass::Rbp, None), 8);
     let rej = |c: PoseClass| cat.rejected.iter().filter(|r| r.class == c).count();
     assert_eq!((rej(PoseClass::Cp), rej(PoseClass::Tv), rej(PoseClass::Tf)), (12, 12, 24));
     // Coincidences per class, from BP.
-    for e in cat.entries.iter().filter(|e| e.pose.origin == "BP") {
+    for e in cat.entries.iter().filter(|e| e.pose.origin.is_bp()) {
         let n = e.analysis.coincident.len();
         let want = match e.pose.class {
             PoseClass::Bp | PoseClass::Cbp => 0,
@@ -67,7 +77,7 @@ fn catalog_counts() {
     let mut tv: Vec<(usize, usize)> = cat
         .entries
         .iter()
-        .filter(|e| e.pose.class == PoseClass::Tv && e.pose.origin == "BP")
+        .filter(|e| e.pose.class == PoseClass::Tv && e.pose.origin.is_bp())
         .map(|e| e.analysis.coincident[0])
         .collect();
     tv.sort();
@@ -105,14 +115,22 @@ fn negative_controls_perturbed_pose_and_wrong_angle() {
     let s = f.ratio(1, 3);
     let mut b = type_3_b(&f, e, &s).unwrap();
     b[0] = k.add(&b[0], &f.ratio(1, 10));
-    let bad = Pose::new(&f, "bad", PoseClass::General, "BP", q_type3(&f, e, &s), b, BSource::ClosedForm).unwrap();
+    let bad = Pose::new(&f, "bad", PoseClass::General, Origin::Bp, q_type3(&f, e, &s), b, BSource::ClosedForm).unwrap();
     let a = bad.analyse(&f, &sys);
     let (name, v) = a.constraints.iter().find(|(_, v)| !v.is_empty()).expect("a failing constraint");
     assert!(!f.text(v).is_empty() && f.text(v) != "0", "{name}");
     // A wrong angle is not singular: half the TV parameter, a quarter of TF's s.
     let q = q_type2(&f, [1, 1, 0], &f.ratio(1, 2));
-    let p = Pose::new(&f, "half", PoseClass::General, "BP", q.clone(), type_i_b(&f, &q).unwrap(), BSource::ClosedForm)
-        .unwrap();
+    let p = Pose::new(
+        &f,
+        "half",
+        PoseClass::General,
+        Origin::Bp,
+        q.clone(),
+        type_i_b(&f, &q).unwrap(),
+        BSource::ClosedForm,
+    )
+    .unwrap();
     let a = p.analyse(&f, &sys);
     assert!(a.satisfied(|v| v.is_empty()) && a.coincident.is_empty() && a.physical());
     let s = f.ratio(1, 4);
@@ -120,7 +138,7 @@ fn negative_controls_perturbed_pose_and_wrong_angle() {
         &f,
         "q",
         PoseClass::General,
-        "BP",
+        Origin::Bp,
         q_type3(&f, e, &s),
         type_3_b(&f, e, &s).unwrap(),
         BSource::ClosedForm,
@@ -200,7 +218,7 @@ proptest! {
         q[i] = f.int(x);
         q[j] = f.int(y);
         let b = type_i_b(&f, &q).unwrap();
-        let p = Pose::new(&f, "I", PoseClass::General, "BP", q, b.clone(), BSource::ClosedForm).unwrap();
+        let p = Pose::new(&f, "I", PoseClass::General, Origin::Bp, q, b.clone(), BSource::ClosedForm).unwrap();
         prop_assert!(p.satisfies(&f, &sys));
         match solve_translation(&f, &p.rotation) {
             Ok(Some(s)) => prop_assert_eq!(s, b),

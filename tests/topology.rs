@@ -13,6 +13,7 @@ use tetrapair::field::{QMal, QNum, RationalField, Ring};
 use tetrapair::mechanism::actuation::{actuators, edges_meet_at_bp, parameters, rate_matrix};
 use tetrapair::mechanism::constraints;
 use tetrapair::mechanism::frames::{vertex, Frame};
+use tetrapair::mechanism::labels::Axis;
 use tetrapair::mechanism::poses::catalog::{self, Catalog};
 use tetrapair::mechanism::poses::field::Biquad;
 use tetrapair::mechanism::range::range;
@@ -238,8 +239,8 @@ fn mirrored_families_agree_with_derived_ones() {
     let pairs = [
         (MotionFamily::type_3(&sys, [1, 1, 1]).unwrap(), MotionFamily::type_3(&sys, [-1, -1, -1]).unwrap()),
         (
-            MotionFamily::from_cbp(&sys, MotionKind::Type2, [1, 1, 0], 0).unwrap(),
-            MotionFamily::from_cbp(&sys, MotionKind::Type2, [-1, -1, 0], 0).unwrap(),
+            MotionFamily::from_cbp(&sys, MotionKind::Type2, [1, 1, 0], Axis::X).unwrap(),
+            MotionFamily::from_cbp(&sys, MotionKind::Type2, [-1, -1, 0], Axis::X).unwrap(),
         ),
     ];
     for (fam, derived) in pairs {

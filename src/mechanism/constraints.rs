@@ -5,10 +5,13 @@
 //!
 //! Canonical form: each condition is a [`Poly`] in canonical form, named
 //! after its edge pair or edge; nothing is typed in, every coefficient comes
-//! from the determinant of the frame coordinates. A scaled variant carries
-//! one more variable `sc` (the frame scale s = a/(2√2) of Eq. (4)).
+//! from the determinant of the frame coordinates of a [`Mechanism`] (the
+//! paper's cube by default, [`derive`]; any box by [`derive_for`]). A
+//! scaled variant carries one more variable `sc` (the frame scale
+//! s = a/(2√2) of Eq. (4)).
 
-use super::frames::{edge_pairs, edges, vertex, EdgePair, Frame, EDGE_LENGTH_SQUARED};
+use super::frames::EdgePair;
+use super::linkage::Mechanism;
 use super::{det_cols, sub3, Identity};
 use crate::error::Result;
 use crate::field::{RationalField, Ring};
@@ -42,6 +45,8 @@ pub struct ConstraintSystem<Q: RationalField> {
     pub lengths: Vec<Condition<Q::Elem>>,
     /// Whether the frames carry the symbolic scale `sc`.
     pub scaled: bool,
+    /// The mechanism the conditions are derived from.
+    pub mechanism: Mechanism,
 }
 
 impl<Q: RationalField> ConstraintSystem<Q> {
@@ -55,9 +60,10 @@ impl<Q: RationalField> ConstraintSystem<Q> {
     }
     /// The coordinates of the fixed Pi (scaled by `sc` in the scaled system).
     pub fn p_point(&self, i: usize) -> [Poly<Q::Elem>; 3] {
-        let v = vertex(Frame::P, i);
+        let v = self.mechanism.p(i);
+        let k = self.ring.coeff();
         std::array::from_fn(|c| {
-            let n = self.ring.int(v[c]);
+            let n = self.ring.constant(k.from_rational(&v[c]));
             if self.scaled {
                 self.ring.mul(&n, &self.ring.gen(12))
             } else {
@@ -67,27 +73,36 @@ impl<Q: RationalField> ConstraintSystem<Q> {
     }
 }
 
-/// Derive the twelve conditions for the normalised cube (p = 2).
+/// Derive the twelve conditions for the normalised cube (p = 2,
+/// [`Mechanism::cube`]).
 pub fn derive<Q: RationalField>(coeff: Q) -> Result<ConstraintSystem<Q>> {
-    build(coeff, false)
+    build(&Mechanism::cube(), coeff, false)
+}
+
+/// Derive the twelve conditions for any mechanism (a box of
+/// [`Mechanism::boxed`]): coplanarity of each paired edge, and every edge
+/// of Q keeping its length in BP.
+pub fn derive_for<Q: RationalField>(mechanism: &Mechanism, coeff: Q) -> Result<ConstraintSystem<Q>> {
+    build(mechanism, coeff, false)
 }
 
 /// Derive the twelve conditions for frames scaled by the variable `sc`:
 /// Pi → sc·Pi, edge length² 8·sc² (Eq. (4)).
 pub fn derive_scaled<Q: RationalField>(coeff: Q) -> Result<ConstraintSystem<Q>> {
-    build(coeff, true)
+    build(&Mechanism::cube(), coeff, true)
 }
 
-fn build<Q: RationalField>(coeff: Q, scaled: bool) -> Result<ConstraintSystem<Q>> {
+fn build<Q: RationalField>(mechanism: &Mechanism, coeff: Q, scaled: bool) -> Result<ConstraintSystem<Q>> {
     let mut names: Vec<&str> = Q_VARS.to_vec();
     if scaled {
         names.push(SCALE_VAR);
     }
     let ring = PolyRing::new(coeff, &names, Order::Grevlex)?;
-    let mut sys = ConstraintSystem { ring, coplanarity: Vec::new(), lengths: Vec::new(), scaled };
+    let mut sys =
+        ConstraintSystem { ring, coplanarity: Vec::new(), lengths: Vec::new(), scaled, mechanism: mechanism.clone() };
     let r = &sys.ring;
     let mut cop = Vec::new();
-    for pair in edge_pairs() {
+    for &pair in mechanism.edge_pairs() {
         let pr = sys.p_point(pair.r);
         let edge = sub3(r, &sys.p_point(pair.s), &pr);
         let qt = sub3(r, &sys.q_point(pair.t), &pr);
@@ -98,10 +113,10 @@ fn build<Q: RationalField>(coeff: Q, scaled: bool) -> Result<ConstraintSystem<Q>
             poly: det_cols(r, &edge, &qt, &qu),
         });
     }
-    let len2 =
-        if scaled { r.mul(&r.int(EDGE_LENGTH_SQUARED), &r.pow(&r.gen(12), 2)) } else { r.int(EDGE_LENGTH_SQUARED) };
     let mut lens = Vec::new();
-    for (t, u) in edges() {
+    for (t, u) in mechanism.edges() {
+        let l2 = r.constant(r.coeff().from_rational(&mechanism.edge_length_squared(t, u)));
+        let len2 = if scaled { r.mul(&l2, &r.pow(&r.gen(12), 2)) } else { l2 };
         let d = sub3(r, &sys.q_point(t), &sys.q_point(u));
         let sq = super::dot3(r, &d, &d);
         lens.push(Condition { name: format!("Q{t}Q{u} length"), pair: None, poly: r.sub(&sq, &len2) });
@@ -181,7 +196,8 @@ impl<E> PointCheck<E> {
 /// condition at BP (Qi = −Pi, scale 1): all must be zero.
 pub fn check_basic_position<Q: RationalField>(sys: &ConstraintSystem<Q>) -> Result<PointCheck<Q::Elem>> {
     let k = sys.ring.coeff();
-    let mut point: Vec<Q::Elem> = (1..=4).flat_map(|i| vertex(Frame::Q, i)).map(|c| k.from_i64(c)).collect();
+    let m = &sys.mechanism;
+    let mut point: Vec<Q::Elem> = (1..=4).flat_map(|i| m.q(i).iter().map(|c| k.from_rational(c))).collect();
     if sys.scaled {
         point.push(k.one());
     }
@@ -321,6 +337,7 @@ pub fn derive_with_q_labels<Q: RationalField>(
 ) -> Result<(ConstraintSystem<Q>, Vec<Q::Elem>)> {
     let sys = derive(coeff)?;
     let k = sys.ring.coeff();
-    let point = perm.iter().flat_map(|&j| vertex(Frame::Q, j)).map(|c| k.from_i64(c)).collect();
+    let m = &sys.mechanism;
+    let point = perm.iter().flat_map(|&j| m.q(j).iter().map(|c| k.from_rational(c))).collect();
     Ok((sys, point))
 }

@@ -15,6 +15,7 @@
 
 use super::constraints::ConstraintSystem;
 use super::frames::{edge_pairs, vertex, Frame};
+use super::labels::Plane;
 use super::motions::{self, Motion};
 use crate::error::Result;
 use crate::field::{RationalField, Ring};
@@ -50,8 +51,8 @@ pub fn eq5_squared_is_conic<Q: RationalField>(ring: &PolyRing<Q>) -> bool {
 /// The limit in one quadrant of one plane.
 #[derive(Clone, Debug)]
 pub struct QuadrantLimit<E> {
-    /// `xy`, `yz` or `zx`.
-    pub plane: &'static str,
+    /// The principal plane.
+    pub plane: Plane,
     /// Signs of the two quaternion components (θi, θj).
     pub signs: (i64, i64),
     /// The conic of Eq. (5) there.
@@ -121,7 +122,7 @@ pub fn vertices_at<Q: RationalField>(m: &Motion<Q>, point: &[Q::Elem]) -> Result
 /// The limit of the type I continuum in one quadrant of one plane.
 pub fn quadrant_limit<Q: RationalField>(
     sys: &ConstraintSystem<Q>,
-    plane: &'static str,
+    plane: Plane,
     signs: (i64, i64),
 ) -> Result<QuadrantLimit<Q::Elem>> {
     let (m, _) = motions::type_i(sys, plane)?;

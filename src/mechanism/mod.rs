@@ -15,7 +15,9 @@ pub mod actuation;
 pub mod check;
 pub mod constraints;
 pub mod frames;
+pub mod labels;
 pub mod limit;
+pub mod linkage;
 pub mod manifold;
 pub mod mobility;
 pub mod motions;
@@ -27,6 +29,8 @@ pub mod range;
 pub mod rotation;
 pub mod topology;
 pub mod translation;
+
+pub use linkage::Mechanism;
 
 use crate::field::{RationalField, Ring};
 use crate::poly::{Poly, PolyRing};

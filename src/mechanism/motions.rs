@@ -11,6 +11,7 @@
 
 use super::constraints::{residuals, ConstraintSystem};
 use super::frames::{vertex, Frame};
+use super::labels::{Axis, Plane};
 use super::rotation::{int_matrix, rotation, t_matrix, Rotation};
 use super::translation::{self, Translation};
 use super::{add3, identity, mat_mul, mat_vec, scale3, transpose, Identity, Vec3};
@@ -29,6 +30,25 @@ pub enum MotionKind {
     Type2,
     /// Axis parallel to a body diagonal.
     Type3,
+}
+
+impl MotionKind {
+    /// The short name used in JSON and graph labels: `typeI`, `type1`,
+    /// `type2`, `type3` (also its `Serialize` form).
+    pub fn name(self) -> &'static str {
+        match self {
+            MotionKind::TypeI => "typeI",
+            MotionKind::Type1 => "type1",
+            MotionKind::Type2 => "type2",
+            MotionKind::Type3 => "type3",
+        }
+    }
+}
+
+impl serde::Serialize for MotionKind {
+    fn serialize<S: serde::Serializer>(&self, s: S) -> std::result::Result<S::Ok, S::Error> {
+        s.serialize_str(self.name())
+    }
 }
 
 /// A rigid motion q' = (M/n2)·q + B/D of the frame Q, over a parameter ring.
@@ -143,42 +163,41 @@ pub fn from_quaternion<Q: RationalField>(
     Ok((m, t))
 }
 
-/// The names of the principal planes ij(k) of Section 4.5 with k.
-pub const PLANES: [(&str, usize); 3] = [("xy", 3), ("yz", 1), ("zx", 2)];
+/// The principal planes ij(k) of Section 4.5, in the order xy, yz, zx.
+pub const PLANES: [Plane; 3] = Plane::ALL;
 
 /// The quaternion vector part in plane ij with parameters (a, b): the
 /// components i and j carry a and b, component k is zero.
-fn plane_vector<E: Clone>(plane: &str, zero: &Poly<E>, a: &Poly<E>, b: &Poly<E>) -> [Poly<E>; 3] {
-    match plane {
-        "xy" => [a.clone(), b.clone(), zero.clone()],
-        "yz" => [zero.clone(), a.clone(), b.clone()],
-        _ => [b.clone(), zero.clone(), a.clone()],
-    }
+fn plane_vector<E: Clone>(plane: Plane, zero: &Poly<E>, a: &Poly<E>, b: &Poly<E>) -> [Poly<E>; 3] {
+    let (i, j) = plane.axes();
+    let mut v = [zero.clone(), zero.clone(), zero.clone()];
+    v[i.index()] = a.clone();
+    v[j.index()] = b.clone();
+    v
 }
 
 /// Type I in plane ij ∈ {xy, yz, zx}: quaternion (w, v) with v_i = x,
-/// v_j = y, v_k = 0, parameters (w, x, y). Panics on another plane name.
-pub fn type_i<Q: RationalField>(sys: &ConstraintSystem<Q>, plane: &str) -> Result<(Motion<Q>, Translation<Q::Elem>)> {
-    assert!(PLANES.iter().any(|p| p.0 == plane), "plane must be xy, yz or zx");
+/// v_j = y, v_k = 0, parameters (w, x, y).
+pub fn type_i<Q: RationalField>(sys: &ConstraintSystem<Q>, plane: Plane) -> Result<(Motion<Q>, Translation<Q::Elem>)> {
     let ring = param_ring(sys.ring.coeff().clone(), &["w", "x", "y"])?;
     let v = plane_vector(plane, &ring.zero(), &ring.gen(1), &ring.gen(2));
     let q = [ring.gen(0), v[0].clone(), v[1].clone(), v[2].clone()];
     from_quaternion(sys, format!("type I {plane}"), MotionKind::TypeI, ring, q)
 }
 
-/// Type 1 about cube axis `axis` (0 = x, 1 = y, 2 = z): quaternion (w, t·e_axis).
-pub fn type_1<Q: RationalField>(sys: &ConstraintSystem<Q>, axis: usize) -> Result<(Motion<Q>, Translation<Q::Elem>)> {
+/// Type 1 about the cube axis `axis`: quaternion (w, t·e_axis).
+pub fn type_1<Q: RationalField>(sys: &ConstraintSystem<Q>, axis: Axis) -> Result<(Motion<Q>, Translation<Q::Elem>)> {
     let ring = param_ring(sys.ring.coeff().clone(), &["w", "t"])?;
     let mut q = [ring.gen(0), ring.zero(), ring.zero(), ring.zero()];
-    q[axis + 1] = ring.gen(1);
-    from_quaternion(sys, format!("type 1 axis {}", ["x", "y", "z"][axis]), MotionKind::Type1, ring, q)
+    q[axis.index() + 1] = ring.gen(1);
+    from_quaternion(sys, format!("type 1 axis {axis}"), MotionKind::Type1, ring, q)
 }
 
 /// Type 2 in plane ij about (e_i ± e_j)/√2: quaternion (w, t, ±t) in the
 /// plane's components.
 pub fn type_2<Q: RationalField>(
     sys: &ConstraintSystem<Q>,
-    plane: &str,
+    plane: Plane,
     sign: i64,
 ) -> Result<(Motion<Q>, Translation<Q::Elem>)> {
     let ring = param_ring(sys.ring.coeff().clone(), &["w", "t"])?;
@@ -239,16 +258,14 @@ pub fn axis_of<Q: RationalField>(ring: &PolyRing<Q>, rot: &Rotation<Q::Elem>) ->
     [ring.sub(&m[2][1], &m[1][2]), ring.sub(&m[0][2], &m[2][0]), ring.sub(&m[1][0], &m[0][1])]
 }
 
-/// The principal plane (`xy`, `yz`, `zx`) containing the axis of the
-/// rotation for all parameters: the one whose normal component of the
-/// axis vanishes identically, if exactly one does.
-pub fn plane_of<Q: RationalField>(ring: &PolyRing<Q>, rot: &Rotation<Q::Elem>) -> Option<&'static str> {
+/// The principal plane containing the axis of the rotation for all
+/// parameters: the one whose normal component of the axis vanishes
+/// identically, if exactly one does.
+pub fn plane_of<Q: RationalField>(ring: &PolyRing<Q>, rot: &Rotation<Q::Elem>) -> Option<Plane> {
     let a = axis_of(ring, rot);
     let zero: Vec<usize> = (0..3).filter(|&i| a[i].is_zero()).collect();
     match zero.as_slice() {
-        [2] => Some("xy"),
-        [0] => Some("yz"),
-        [1] => Some("zx"),
+        [k] => Some(Plane::with_normal(Axis::from_index(*k))),
         _ => None,
     }
 }

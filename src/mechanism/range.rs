@@ -152,7 +152,7 @@ fn off_family(f: &Biquad<QMal>, a: &[Elem<QMal>; 3]) -> Error {
 
 /// Whether the pose (q, b) at a parameter is physical (and satisfies the constraints).
 fn physical_at(f: &Biquad<QMal>, sys: &ConstraintSystem<QMal>, q: [Elem<QMal>; 4], b: [Elem<QMal>; 3]) -> Result<bool> {
-    let p = Pose::new(f, "probe", PoseClass::General, "BP", q, b, BSource::ClosedForm)?;
+    let p = Pose::new(f, "probe", PoseClass::General, crate::mechanism::labels::Origin::Bp, q, b, BSource::ClosedForm)?;
     let a = p.analyse(f, sys);
     Ok(a.satisfied(|v| v.is_empty()) && a.physical())
 }
@@ -192,7 +192,15 @@ pub fn range(sys: &ConstraintSystem<QMal>, axis: &[String; 3]) -> Result<Range> 
             let mut q = [k.one(), k.zero(), k.zero(), k.zero()];
             q[c + 1] = if f.sign(&a[c]) == Ordering::Less { f.int(-1) } else { f.int(1) };
             let zero: [Elem<QMal>; 3] = std::array::from_fn(|_| k.zero());
-            let end = Pose::new(&f, "end", PoseClass::General, "BP", q.clone(), zero.clone(), BSource::ClosedForm)?;
+            let end = Pose::new(
+                &f,
+                "end",
+                PoseClass::General,
+                crate::mechanism::labels::Origin::Bp,
+                q.clone(),
+                zero.clone(),
+                BSource::ClosedForm,
+            )?;
             let coincident = end.analyse(&f, sys).coincident_names();
             let scaled = |s: (i64, i64)| {
                 let mut p = q.clone();
@@ -217,9 +225,9 @@ pub fn range(sys: &ConstraintSystem<QMal>, axis: &[String; 3]) -> Result<Range> 
         2 => {
             let (i, j) = (nz[0], nz[1]);
             let (plane, ii, jj) = match (i, j) {
-                (0, 1) => ("xy", 0, 1),
-                (1, 2) => ("yz", 1, 2),
-                _ => ("zx", 2, 0),
+                (0, 1) => (crate::mechanism::labels::Plane::Xy, 0, 1),
+                (1, 2) => (crate::mechanism::labels::Plane::Yz, 1, 2),
+                _ => (crate::mechanism::labels::Plane::Zx, 2, 0),
             };
             let is_type2 = abs_a[ii] == abs_a[jj];
             let (p, s) = (k.mul(&abs_a[ii], &abs_a[jj]), k.add(&abs_a[ii], &abs_a[jj]));
@@ -247,7 +255,15 @@ pub fn range(sys: &ConstraintSystem<QMal>, axis: &[String; 3]) -> Result<Range> 
                     let tan_half = f.text(&k.mul(&tau, &nrm));
                     let q = quat(&tau);
                     let b = type_i_b(&f, &q)?;
-                    let end = Pose::new(&f, "end", PoseClass::General, "BP", q, b, BSource::ClosedForm)?;
+                    let end = Pose::new(
+                        &f,
+                        "end",
+                        PoseClass::General,
+                        crate::mechanism::labels::Origin::Bp,
+                        q,
+                        b,
+                        BSource::ClosedForm,
+                    )?;
                     let coincident = end.analyse(&f, sys).coincident_names();
                     let at = |num: i64, den: i64| -> Result<bool> {
                         let t = k.mul(&tau, &f.ratio(num, den));
@@ -296,7 +312,7 @@ pub fn range(sys: &ConstraintSystem<QMal>, axis: &[String; 3]) -> Result<Range> 
                 &f3,
                 "end",
                 PoseClass::General,
-                "BP",
+                crate::mechanism::labels::Origin::Bp,
                 q_at(&third),
                 type_3_b(&f3, e, &third)?,
                 BSource::ClosedForm,

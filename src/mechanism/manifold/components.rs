@@ -18,6 +18,7 @@ use crate::error::Result;
 use crate::field::{RationalField, Ring};
 use crate::matrix::{solve, Matrix, Solution};
 use crate::mechanism::constraints::ConstraintSystem;
+use crate::mechanism::labels::{Axis, Plane};
 use crate::mechanism::motions::{self, MotionKind};
 use crate::poly::groebner::decompose::minimal_primes;
 use crate::poly::groebner::Options;
@@ -35,6 +36,23 @@ pub struct Family<Q: RationalField> {
     pub q: [Poly<Q::Elem>; 4],
     /// The paper's classification, when the family is one of Chen's types.
     pub kind: Option<MotionKind>,
+    /// Which family it is.
+    pub id: FamilyId,
+}
+
+/// The identity of a known family of rotations.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum FamilyId {
+    /// Type I: axes in a principal plane.
+    TypeI(Plane),
+    /// Type 3 about the body diagonal e (e₃ = 1).
+    Type3([i64; 3]),
+    /// Type 1 about a cube axis.
+    Type1(Axis),
+    /// The half-turn about a cube axis (a CBP).
+    Cbp(Axis),
+    /// The identity (BP).
+    Bp,
 }
 
 /// The families the components are matched against: the three principal
@@ -43,15 +61,17 @@ pub struct Family<Q: RationalField> {
 /// cube-axis half-turns (CBP) and the identity (BP).
 pub fn known_families<Q: RationalField>(coeff: Q) -> Result<Vec<Family<Q>>> {
     let mut out = Vec::new();
-    for (plane, k) in motions::PLANES {
+    for plane in motions::PLANES {
         let ring = motions::param_ring(coeff.clone(), &["w", "s", "t"])?;
         let mut q = [ring.gen(0), ring.gen(1), ring.gen(2), ring.zero()];
         // v_k = 0; the other two vector components carry s, t.
+        let k = plane.normal().index() + 1;
         let others: Vec<usize> = (1..=3).filter(|&i| i != k).collect();
         q[1..].iter_mut().for_each(|p| *p = ring.zero());
         q[others[0]] = ring.gen(1);
         q[others[1]] = ring.gen(2);
-        out.push(Family { name: format!("type I {plane}"), ring, q, kind: Some(MotionKind::TypeI) });
+        let (name, kind, id) = (format!("type I {plane}"), Some(MotionKind::TypeI), FamilyId::TypeI(plane));
+        out.push(Family { name, ring, q, kind, id });
     }
     for e in motions::body_diagonals().into_iter().filter(|e| e[2] == 1) {
         let ring = motions::param_ring(coeff.clone(), &["w", "t"])?;
@@ -63,23 +83,26 @@ pub fn known_families<Q: RationalField>(coeff: Q) -> Result<Vec<Family<Q>>> {
             ring,
             q,
             kind: Some(MotionKind::Type3),
+            id: FamilyId::Type3(e),
         });
     }
-    for (axis, name) in ["x", "y", "z"].iter().enumerate() {
+    for axis in Axis::ALL {
         let ring = motions::param_ring(coeff.clone(), &["w", "t"])?;
         let mut q = [ring.gen(0), ring.zero(), ring.zero(), ring.zero()];
-        q[axis + 1] = ring.gen(1);
-        out.push(Family { name: format!("type 1 axis {name}"), ring, q, kind: Some(MotionKind::Type1) });
+        q[axis.index() + 1] = ring.gen(1);
+        let (name, kind, id) = (format!("type 1 axis {axis}"), Some(MotionKind::Type1), FamilyId::Type1(axis));
+        out.push(Family { name, ring, q, kind, id });
     }
-    for (axis, name) in ["x", "y", "z"].iter().enumerate() {
+    for axis in Axis::ALL {
         let ring = motions::param_ring(coeff.clone(), &["t"])?;
         let mut q = [ring.zero(), ring.zero(), ring.zero(), ring.zero()];
-        q[axis + 1] = ring.gen(0);
-        out.push(Family { name: format!("CBP {name} (half-turn about the {name} axis)"), ring, q, kind: None });
+        q[axis.index() + 1] = ring.gen(0);
+        let name = format!("CBP {axis} (half-turn about the {axis} axis)");
+        out.push(Family { name, ring, q, kind: None, id: FamilyId::Cbp(axis) });
     }
     let ring = motions::param_ring(coeff, &["t"])?;
     let q = [ring.gen(0), ring.zero(), ring.zero(), ring.zero()];
-    out.push(Family { name: "BP (identity)".into(), ring, q, kind: None });
+    out.push(Family { name: "BP (identity)".into(), ring, q, kind: None, id: FamilyId::Bp });
     Ok(out)
 }
 
@@ -167,19 +190,11 @@ fn translation_set<Q: RationalField>(model: &LinearModel<Q>, pt: &[Q::Elem]) -> 
 
 /// The derived translation of a closed-form family (for the
 /// parameterisation text): b = (B1, B2, B3)/D from [`motions`].
-fn closed_form_b<Q: RationalField>(sys: &ConstraintSystem<Q>, name: &str) -> Result<Option<String>> {
-    let m = if let Some(plane) = name.strip_prefix("type I ") {
-        Some(motions::type_i(sys, plane)?)
-    } else if name.starts_with("type 3 ") {
-        let e: Vec<i64> = name
-            .trim_start_matches("type 3 e=(")
-            .trim_end_matches(')')
-            .split(',')
-            .filter_map(|s| s.parse().ok())
-            .collect();
-        Some(motions::type_3(sys, [e[0], e[1], e[2]])?)
-    } else {
-        None
+fn closed_form_b<Q: RationalField>(sys: &ConstraintSystem<Q>, id: Option<FamilyId>) -> Result<Option<String>> {
+    let m = match id {
+        Some(FamilyId::TypeI(plane)) => Some(motions::type_i(sys, plane)?),
+        Some(FamilyId::Type3(e)) => Some(motions::type_3(sys, e)?),
+        _ => None,
     };
     Ok(m.map(|(m, t)| {
         let r = &m.ring;
@@ -228,7 +243,7 @@ pub fn components<Q: RationalField>(
         let basis_text = describe(&p.basis, p.dimension)?;
         let (description, parameterization) = match (c.rank, &c.piece.reality) {
             (3, _) => {
-                let b = closed_form_b(sys, &name)?.unwrap_or_else(|| "b unique (rank A = 3)".into());
+                let b = closed_form_b(sys, fam.map(|f| f.id))?.unwrap_or_else(|| "b unique (rank A = 3)".into());
                 (format!("rotations {basis_text}, rank A = 3: a unique translation"), b)
             }
             (_, Reality::Point(pt)) if pt.rational.is_some() => {

@@ -180,7 +180,15 @@ pub fn pose_for(axis: &[String; 3], angle: &AngleInput) -> Result<(Biquad<QMal>,
         _ if tau.is_none() && family == "type 1" => std::array::from_fn(|_| k.zero()),
         _ => type_i_b(&f, &quaternion).map_err(pole(family))?,
     };
-    let pose = Pose::new(&f, "pose", PoseClass::General, "BP", quaternion, b, BSource::ClosedForm)?;
+    let pose = Pose::new(
+        &f,
+        "pose",
+        PoseClass::General,
+        crate::mechanism::labels::Origin::Bp,
+        quaternion,
+        b,
+        BSource::ClosedForm,
+    )?;
     Ok((f, pose, family))
 }
 

@@ -17,9 +17,7 @@ use super::{BSource, Pose, PoseClass};
 use crate::error::{Error, Result};
 use crate::field::{Field, RationalField, Ring};
 use crate::mechanism::constraints::ConstraintSystem;
-
-/// The axis names.
-pub const AXES: [&str; 3] = ["x", "y", "z"];
+use crate::mechanism::labels::{Axis, Origin, OriginKind};
 
 /// The twelve face-diagonal directions (one zero component, the others
 /// ±1), in a fixed order: plane xy, yz, zx; signs (+,+), (+,−), (−,+), (−,−).
@@ -54,18 +52,14 @@ fn quat<Q: RationalField>(f: &Biquad<Q>, w: Elem<Q>, t: &Elem<Q>, v: [i64; 3]) -
     [w, a, b, c]
 }
 
-/// The half-turn about cube axis `c` (0 = x): quaternion e_c, w = 0 (claim C14).
-pub fn q_cbp<Q: RationalField>(f: &Biquad<Q>, c: usize) -> [Elem<Q>; 4] {
-    let mut v = [0; 3];
-    v[c] = 1;
-    quat(f, f.int(0), &f.int(1), v)
+/// The half-turn about cube axis `c`: quaternion e_c, w = 0 (claim C14).
+pub fn q_cbp<Q: RationalField>(f: &Biquad<Q>, c: Axis) -> [Elem<Q>; 4] {
+    quat(f, f.int(0), &f.int(1), c.unit())
 }
 
 /// Type 1 about cube axis `c` by the angle with tan(θ/2) = `t`: (1, t·e_c).
-pub fn q_type1<Q: RationalField>(f: &Biquad<Q>, c: usize, t: &Elem<Q>) -> [Elem<Q>; 4] {
-    let mut v = [0; 3];
-    v[c] = 1;
-    quat(f, f.int(1), t, v)
+pub fn q_type1<Q: RationalField>(f: &Biquad<Q>, c: Axis, t: &Elem<Q>) -> [Elem<Q>; 4] {
+    quat(f, f.int(1), t, c.unit())
 }
 
 /// The type 2 endpoint scale: with q = (2, λ(√3 − 1)·v), v a face
@@ -204,13 +198,13 @@ impl<Q: RationalField> Catalog<Q> {
     pub fn distinct(&self) -> impl Iterator<Item = &Entry<Q>> {
         self.entries.iter().filter(|e| e.duplicate_of.is_none())
     }
-    /// The number of distinct poses of `class` reached from `origin`
-    /// (`Some("BP")`, `Some("CBP")` for any CBP, `None` for any), counting a
-    /// pose once even when reached several ways.
-    pub fn count(&self, class: PoseClass, origin: Option<&str>) -> usize {
+    /// The number of distinct poses of `class` reached from an origin of
+    /// kind `origin` (BP, any CBP, or `None` for any), counting a pose once
+    /// even when reached several ways.
+    pub fn count(&self, class: PoseClass, origin: Option<OriginKind>) -> usize {
         let mut seen: Vec<usize> = Vec::new();
         for (i, e) in self.entries.iter().enumerate() {
-            let from = if e.pose.origin == "BP" { "BP" } else { "CBP" };
+            let from = e.pose.origin.kind();
             if e.pose.class != class || origin.is_some_and(|o| o != from) {
                 continue;
             }
@@ -223,7 +217,7 @@ impl<Q: RationalField> Catalog<Q> {
     }
     /// The number of distinct poses of `class` reached both from BP and from a CBP.
     pub fn count_shared(&self, class: PoseClass) -> usize {
-        self.count(class, Some("BP")) + self.count(class, Some("CBP")) - self.count(class, None)
+        self.count(class, Some(OriginKind::Bp)) + self.count(class, Some(OriginKind::Cbp)) - self.count(class, None)
     }
     /// The entry called `name`.
     pub fn get(&self, name: &str) -> Option<&Entry<Q>> {
@@ -248,9 +242,9 @@ struct Candidate<Q: RationalField> {
 fn motions<Q: RationalField>(f: &Biquad<Q>, from_bp: bool) -> Result<Vec<Candidate<Q>>> {
     let mut out = Vec::new();
     let one = f.int(1);
-    for (c, ax) in AXES.iter().enumerate() {
+    for ax in Axis::ALL {
         for (sg, label) in [(1, "+90"), (-1, "-90")] {
-            let q = q_type1(f, c, &f.int(sg));
+            let q = q_type1(f, ax, &f.int(sg));
             let b = if from_bp { Some(type_i_b(f, &q)?) } else { None };
             out.push(Candidate { name: format!("CP {ax}{label}"), class: PoseClass::Cp, motion: q, closed_b: b });
         }
@@ -289,26 +283,24 @@ pub fn catalog<Q: RationalField>(q: Q) -> Result<Catalog<Q>> {
     let zero: Point<Q> = std::array::from_fn(|_| k.zero());
     let mut cat = Catalog { field: f.clone(), entries: Vec::new(), rejected: Vec::new() };
     let identity = [f.int(1), k.zero(), k.zero(), k.zero()];
-    push(&mut cat, &sys, Pose::new(&f, "BP", PoseClass::Bp, "BP", identity, zero.clone(), BSource::ClosedForm)?)?;
-    for (c, ax) in AXES.iter().enumerate() {
-        let q = q_cbp(&f, c);
-        let name = format!("CBP {ax}");
-        push(&mut cat, &sys, Pose::new(&f, name, PoseClass::Cbp, "BP", q, zero.clone(), BSource::ClosedForm)?)?;
+    push(&mut cat, &sys, Pose::new(&f, "BP", PoseClass::Bp, Origin::Bp, identity, zero.clone(), BSource::ClosedForm)?)?;
+    for ax in Axis::ALL {
+        let q = q_cbp(&f, ax);
+        let name = Origin::Cbp(ax).to_string();
+        push(&mut cat, &sys, Pose::new(&f, name, PoseClass::Cbp, Origin::Bp, q, zero.clone(), BSource::ClosedForm)?)?;
     }
     for cand in motions(&f, true)? {
         let b = cand.closed_b.clone().expect("closed form from BP");
-        push(&mut cat, &sys, Pose::new(&f, cand.name, cand.class, "BP", cand.motion, b, BSource::ClosedForm)?)?;
+        push(&mut cat, &sys, Pose::new(&f, cand.name, cand.class, Origin::Bp, cand.motion, b, BSource::ClosedForm)?)?;
     }
-    for (c, ax) in AXES.iter().enumerate() {
-        let origin = format!("CBP {ax}");
+    for ax in Axis::ALL {
+        let origin = Origin::Cbp(ax);
         for cand in motions(&f, false)? {
-            let q = quat_mul(&k, &cand.motion, &q_cbp(&f, c));
+            let q = quat_mul(&k, &cand.motion, &q_cbp(&f, ax));
             let name = format!("{} @{origin}", cand.name);
             let rot = super::geometry::rotation_matrix(&f, &q)?;
             match solve_translation(&f, &rot) {
-                Ok(Some(b)) => {
-                    push(&mut cat, &sys, Pose::new(&f, name, cand.class, origin.clone(), q, b, BSource::Solved)?)?
-                }
+                Ok(Some(b)) => push(&mut cat, &sys, Pose::new(&f, name, cand.class, origin, q, b, BSource::Solved)?)?,
                 Ok(None) => cat.rejected.push(Rejected { name, class: cand.class, reason: "inconsistent" }),
                 Err(Error::SingularSystem { .. }) => {
                     cat.rejected.push(Rejected { name, class: cand.class, reason: "undetermined" })

@@ -20,12 +20,14 @@ pub mod geometry;
 use crate::error::Result;
 use crate::field::{RationalField, Ring};
 use crate::mechanism::constraints::ConstraintSystem;
+use crate::mechanism::labels::Origin;
 use field::{Biquad, Elem};
 use geometry::{analyse, moved, rotation_matrix, Analysis, Point};
-use serde::Serialize;
+use serde::{Serialize, Serializer};
 
-/// The paper's names of singular poses (Section 3).
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord, Serialize)]
+/// The paper's names of singular poses (Section 3). Serialized as its
+/// abbreviation ([`PoseClass::name`]).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
 pub enum PoseClass {
     /// The basic position: a stella octangula, every edge bisected.
     Bp,
@@ -58,6 +60,18 @@ impl PoseClass {
     }
 }
 
+impl std::fmt::Display for PoseClass {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(self.name())
+    }
+}
+
+impl Serialize for PoseClass {
+    fn serialize<S: Serializer>(&self, s: S) -> std::result::Result<S::Ok, S::Error> {
+        s.serialize_str(self.name())
+    }
+}
+
 /// Where the translation of a pose comes from.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
 pub enum BSource {
@@ -75,8 +89,8 @@ pub struct Pose<Q: RationalField> {
     pub name: String,
     /// The paper's class.
     pub class: PoseClass,
-    /// `BP` or the CBP the rotation starts from (`CBP x`, …).
-    pub origin: String,
+    /// BP or the CBP the rotation starts from.
+    pub origin: Origin,
     /// The unnormalised quaternion (w, x, y, z) of the total rotation.
     pub quaternion: [Elem<Q>; 4],
     /// The rotation matrix R = M(q)/|q|².
@@ -95,14 +109,14 @@ impl<Q: RationalField> Pose<Q> {
         f: &Biquad<Q>,
         name: impl Into<String>,
         class: PoseClass,
-        origin: impl Into<String>,
+        origin: Origin,
         quaternion: [Elem<Q>; 4],
         b: Point<Q>,
         b_source: BSource,
     ) -> Result<Self> {
         let rotation = rotation_matrix(f, &quaternion)?;
         let vertices = moved(f, &rotation, &b);
-        Ok(Pose { name: name.into(), class, origin: origin.into(), quaternion, rotation, b, b_source, vertices })
+        Ok(Pose { name: name.into(), class, origin, quaternion, rotation, b, b_source, vertices })
     }
     /// The exact analysis: constraints, coincidences, edge contacts.
     pub fn analyse(&self, f: &Biquad<Q>, sys: &ConstraintSystem<Q>) -> Analysis<Elem<Q>> {

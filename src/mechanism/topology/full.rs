@@ -12,40 +12,60 @@
 //! their first pose in catalog order.
 
 use super::eval::{cmp_root, poles, vertices_at};
-use super::{kind_name, round, Extra, Families, MotionFamily, Origin};
+use super::{node_name, round, Extra, Families, MotionFamily, Origin};
 use crate::error::Result;
 use crate::field::real::real_roots;
 use crate::field::{Field, RationalField, RealAlg, Ring};
+use crate::mechanism::labels::Axis;
+use crate::mechanism::motions::MotionKind;
 use crate::mechanism::poses::catalog::{vec_name, Catalog};
 use crate::mechanism::poses::field::{Biquad, Elem};
-use serde_json::{json, Value};
+use serde::{Serialize, Serializer};
 use std::cmp::Ordering;
 
 /// A parameter pair (w, t) of a family.
 pub type Param<Q> = (Elem<Q>, Elem<Q>);
 
 /// A catalog pose met by a full motion.
-#[derive(Clone, Debug)]
+#[derive(Clone, Debug, Serialize)]
 pub struct OnCircle {
-    /// The pose's catalog name.
+    /// The pose's node name ([`super::node_name`]).
     pub name: String,
-    /// Its rotation angle along the motion, from the origin (display).
+    /// Its rotation angle along the motion, from the origin (display,
+    /// serialized rounded to 1e-6 degrees).
+    #[serde(serialize_with = "ser_round")]
     pub angle_deg: f64,
     /// The real branch it lies on (0-based, in τ order; see [`Circle::branches`]).
     pub branch: usize,
 }
 
-/// One complete real motion.
-#[derive(Clone, Debug)]
+/// Serialize an angle rounded to 1e-6 degrees ([`round`]).
+fn ser_round<S: Serializer>(x: &f64, s: S) -> std::result::Result<S::Ok, S::Error> {
+    s.serialize_f64(round(*x))
+}
+
+/// Serialize an axis direction by its name `(a,b,c)`.
+fn ser_vec_name<S: Serializer>(v: &[i64; 3], s: S) -> std::result::Result<S::Ok, S::Error> {
+    s.serialize_str(&vec_name(v))
+}
+
+/// One complete real motion. JSON: `{"motion" (the label), "kind",
+/// "axis", "axis_name", "origin", "poles_deg", "pole_at_180", "branches",
+/// "poses"}`.
+#[derive(Clone, Debug, Serialize)]
 pub struct Circle {
     /// `type3 about (1,1,1) from BP`.
+    #[serde(rename = "motion")]
     pub label: String,
-    /// The motion type name (`type1`, …).
-    pub kind: &'static str,
+    /// The motion type.
+    pub kind: MotionKind,
     /// The axis direction.
     pub axis: [i64; 3],
+    /// The axis direction as text (`(1,1,1)`), for the JSON form.
+    #[serde(rename = "axis_name", serialize_with = "ser_vec_name")]
+    pub axis_name: [i64; 3],
     /// The origin pose.
-    pub origin: String,
+    pub origin: Origin,
     /// The angles of the finite poles, increasing in τ (display).
     pub poles_deg: Vec<f64>,
     /// Whether θ = 180° (τ = ∞) is a pole.
@@ -129,16 +149,16 @@ fn poses_on<Q: RationalField>(
         let n = |a: &Elem<Q>| k.neg(a);
         match fam.origin {
             Origin::Bp => p.clone(),
-            Origin::Cbp(0) => [x.clone(), n(w), n(z), y.clone()],
-            Origin::Cbp(1) => [y.clone(), z.clone(), n(w), n(x)],
-            Origin::Cbp(_) => [z.clone(), n(y), x.clone(), n(w)],
+            Origin::Cbp(Axis::X) => [x.clone(), n(w), n(z), y.clone()],
+            Origin::Cbp(Axis::Y) => [y.clone(), z.clone(), n(w), n(x)],
+            Origin::Cbp(Axis::Z) => [z.clone(), n(y), x.clone(), n(w)],
         }
     };
     let a: [Elem<Q>; 3] = fam.axis.map(|x| f.int(x));
     let n2 = f.int(fam.axis_norm2());
     let mut out = Vec::new();
-    let all = cat.distinct().map(|e| (&e.pose.name, &e.pose.quaternion, &e.pose.vertices));
-    for (name, quaternion, vertices) in all.chain(extra.iter().map(|x| (&x.0, &x.1, &x.2))) {
+    let all = cat.distinct().map(|e| (node_name(e), &e.pose.quaternion, &e.pose.vertices));
+    for (name, quaternion, vertices) in all.chain(extra.iter().map(|x| (x.0.clone(), &x.1, &x.2))) {
         let r = back(quaternion);
         let dot = (0..3).fold(k.zero(), |acc, i| k.add(&acc, &k.mul(&r[i + 1], &a[i])));
         let lambda = k.div(&dot, &n2)?;
@@ -151,7 +171,7 @@ fn poses_on<Q: RationalField>(
         let param = (r[0].clone(), lambda);
         let point = fam.point(f, &param.0, &param.1)?;
         if vertices_at(f, &fam.motion, &point)?.is_some_and(|v| &v == vertices) {
-            out.push((name.clone(), param));
+            out.push((name, param));
         }
     }
     Ok(out)
@@ -180,9 +200,10 @@ pub fn circle<Q: RationalField>(cat: &Catalog<Q>, extra: &[Extra<Q>], fam: &Moti
     }
     Ok(Circle {
         label: fam.label(),
-        kind: kind_name(fam.kind),
+        kind: fam.kind,
         axis: fam.axis,
-        origin: fam.origin.name(),
+        axis_name: fam.axis,
+        origin: fam.origin,
         poles_deg,
         pole_at_180: at_inf,
         branches,
@@ -258,26 +279,4 @@ pub fn real_components(nodes: &[String], circles: &[Circle]) -> Vec<Vec<String>>
         }
     }
     components(nodes, &pairs)
-}
-
-/// The JSON of the circles.
-pub fn circles_json(circles: &[Circle]) -> Value {
-    Value::Array(
-        circles
-            .iter()
-            .map(|c| {
-                json!({
-                    "motion": c.label,
-                    "kind": c.kind,
-                    "axis": c.axis,
-                    "axis_name": vec_name(&c.axis),
-                    "origin": c.origin,
-                    "poles_deg": c.poles_deg,
-                    "pole_at_180": c.pole_at_180,
-                    "branches": c.branches,
-                    "poses": c.poses.iter().map(|p| json!({"name": p.name, "angle_deg": round(p.angle_deg), "branch": p.branch})).collect::<Vec<_>>(),
-                })
-            })
-            .collect(),
-    )
 }

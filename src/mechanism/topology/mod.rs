@@ -23,33 +23,18 @@ pub mod full;
 use crate::error::{Error, Result};
 use crate::field::{Field, RationalField, Ring};
 use crate::mechanism::constraints::ConstraintSystem;
+use crate::mechanism::labels::{Axis, Plane};
 use crate::mechanism::motions::{self, Motion, MotionKind};
-use crate::mechanism::poses::catalog::{self, face_diagonals, vec_name, Catalog, AXES};
+use crate::mechanism::poses::catalog::{self, face_diagonals, vec_name, Catalog, Entry};
 use crate::mechanism::poses::field::{Biquad, Elem};
 use crate::mechanism::poses::geometry::quat_mul;
 use crate::mechanism::poses::geometry::Point;
+use crate::mechanism::poses::PoseClass;
 use crate::mechanism::rotation::rotation;
 use crate::poly::Poly;
-use serde_json::{json, Value};
+use serde::{Serialize, Serializer};
 
-/// Where a motion family starts: BP or the CBP about cube axis `c`.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
-pub enum Origin {
-    /// The basic position.
-    Bp,
-    /// The counter-basic position about cube axis 0 = x, 1 = y, 2 = z.
-    Cbp(usize),
-}
-
-impl Origin {
-    /// The catalog name of the origin pose (`BP`, `CBP x`, …).
-    pub fn name(&self) -> String {
-        match self {
-            Origin::Bp => "BP".into(),
-            Origin::Cbp(c) => format!("CBP {}", AXES[*c]),
-        }
-    }
-}
+pub use crate::mechanism::labels::Origin;
 
 /// A one-parameter closed-form motion: Q' = R(q)Q + b with q = (w, t·a)
 /// (type 1, 2) or q = (1, s·a) (type 3), applied after the origin's
@@ -66,22 +51,67 @@ pub struct MotionFamily<Q: RationalField> {
     pub motion: Motion<Q>,
 }
 
-/// The JSON name of a motion type: `type1`, `type2`, `type3` (`typeI` for the continuum).
-pub fn kind_name(k: MotionKind) -> &'static str {
-    match k {
-        MotionKind::TypeI => "typeI",
-        MotionKind::Type1 => "type1",
-        MotionKind::Type2 => "type2",
-        MotionKind::Type3 => "type3",
+/// What an edge of the graph moves by: a closed-form rotation family of
+/// one type, or a pure translation of a CBP. Its text (`Display` and
+/// `Serialize`) is `type1`, `type2`, `type3` or `translation`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
+pub enum EdgeMotion {
+    /// A closed-form motion family of this type.
+    Rotation(MotionKind),
+    /// A pure translation (at a CBP four paired edges are parallel).
+    Translation,
+}
+
+impl EdgeMotion {
+    /// The short name (`type2`, `translation`).
+    pub fn name(self) -> &'static str {
+        match self {
+            EdgeMotion::Rotation(k) => k.name(),
+            EdgeMotion::Translation => "translation",
+        }
+    }
+}
+
+impl std::fmt::Display for EdgeMotion {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(self.name())
+    }
+}
+
+impl Serialize for EdgeMotion {
+    fn serialize<S: Serializer>(&self, s: S) -> std::result::Result<S::Ok, S::Error> {
+        s.serialize_str(self.name())
+    }
+}
+
+/// The name of a catalog pose as a node of the graph (issue #11 §3 item
+/// 11): the catalog name when the pose is of the class it was a candidate
+/// for; otherwise the motion that reaches it, its axis and origin
+/// (`type2 (1,1,0) @CBP x` for the pose at the TV angle tan θ = √2 of the
+/// type 2 motion from CBP x, which has no vertex coincidence and so is no
+/// TV, claim C15).
+pub fn node_name<Q: RationalField>(e: &Entry<Q>) -> String {
+    let found = e.singular_class();
+    let motion = match e.pose.class {
+        PoseClass::Cp => MotionKind::Type1,
+        PoseClass::Tv => MotionKind::Type2,
+        PoseClass::Tf => MotionKind::Type3,
+        _ => return e.pose.name.clone(),
+    };
+    if found == e.pose.class {
+        return e.pose.name.clone();
+    }
+    match e.pose.name.split_once(' ') {
+        Some((_, rest)) => format!("{} {rest}", motion.name()),
+        None => e.pose.name.clone(),
     }
 }
 
 impl<Q: RationalField> MotionFamily<Q> {
     /// Type 1 about cube axis `c` from BP (the family of
     /// [`motions::type_1`], b = 0).
-    pub fn type_1(sys: &ConstraintSystem<Q>, c: usize) -> Result<Self> {
-        let mut axis = [0; 3];
-        axis[c] = 1;
+    pub fn type_1(sys: &ConstraintSystem<Q>, c: Axis) -> Result<Self> {
+        let axis = c.unit();
         Ok(MotionFamily { kind: MotionKind::Type1, axis, origin: Origin::Bp, motion: motions::type_1(sys, c)?.0 })
     }
     /// Type 2 about the face diagonal `v` from BP: the family of
@@ -106,7 +136,7 @@ impl<Q: RationalField> MotionFamily<Q> {
     /// A motion about `a` from the CBP about cube axis `c`: total rotation
     /// (w, t·a) ⊗ e_c, translation derived from the coplanarity conditions
     /// ([`motions::from_quaternion`]). Errors when they do not determine it.
-    pub fn from_cbp(sys: &ConstraintSystem<Q>, kind: MotionKind, a: [i64; 3], c: usize) -> Result<Self> {
+    pub fn from_cbp(sys: &ConstraintSystem<Q>, kind: MotionKind, a: [i64; 3], c: Axis) -> Result<Self> {
         let ring = motions::param_ring(sys.ring.coeff().clone(), &["w", "t"])?;
         let k = ring.coeff().clone();
         let t = ring.gen(1);
@@ -117,9 +147,9 @@ impl<Q: RationalField> MotionFamily<Q> {
             ring.scale(&t, &k.from_i64(a[2])),
         ];
         let mut e = [ring.zero(), ring.zero(), ring.zero(), ring.zero()];
-        e[c + 1] = ring.one();
+        e[c.index() + 1] = ring.one();
         let total = quat_mul(&ring, &q, &e);
-        let name = format!("{} about {} from CBP {}", kind_name(kind), vec_name(&a), AXES[c]);
+        let name = format!("{} about {} from CBP {c}", kind.name(), vec_name(&a));
         let motion = motions::from_quaternion(sys, name, kind, ring, total)?.0;
         // The derived translation comes from three of the six coplanarity
         // conditions; the family is a motion only if all twelve hold.
@@ -160,7 +190,7 @@ impl<Q: RationalField> MotionFamily<Q> {
         };
         let axis = self.axis.map(|x| -x);
         let motion = Motion {
-            name: format!("{} about {}", kind_name(self.kind), vec_name(&axis)),
+            name: format!("{} about {}", self.kind.name(), vec_name(&axis)),
             kind: m.kind,
             ring: r.clone(),
             quaternion,
@@ -197,18 +227,20 @@ impl<Q: RationalField> MotionFamily<Q> {
     }
     /// A short label: `type 2 about (1,1,0) from BP`.
     pub fn label(&self) -> String {
-        format!("{} about {} from {}", kind_name(self.kind), vec_name(&self.axis), self.origin.name())
+        format!("{} about {} from {}", self.kind.name(), vec_name(&self.axis), self.origin)
     }
 }
 
 /// The principal plane of a face diagonal and its two components in the
 /// order of [`motions::PLANES`]' parameters: xy → (0, 1), yz → (1, 2), zx → (2, 0).
-fn plane_of(v: [i64; 3]) -> (&'static str, usize, usize) {
-    match (v[0] != 0, v[1] != 0, v[2] != 0) {
-        (true, true, _) => ("xy", 0, 1),
-        (_, true, true) => ("yz", 1, 2),
-        _ => ("zx", 2, 0),
-    }
+fn plane_of(v: [i64; 3]) -> (Plane, usize, usize) {
+    let plane = match (v[0] != 0, v[1] != 0, v[2] != 0) {
+        (true, true, _) => Plane::Xy,
+        (_, true, true) => Plane::Yz,
+        _ => Plane::Zx,
+    };
+    let (i, j) = plane.axes();
+    (plane, i.index(), j.index())
 }
 
 /// v scaled so that its component `first` is +1.
@@ -217,31 +249,39 @@ fn direction(v: [i64; 3], first: usize) -> [i64; 3] {
 }
 
 /// One node: a distinct catalog pose.
-#[derive(Clone, Debug, PartialEq, Eq)]
+#[derive(Clone, Debug, PartialEq, Eq, Serialize)]
 pub struct Node {
-    /// The catalog name (`CP x+90`, `TV (1,1,0) @CBP x`, …).
+    /// The node name ([`node_name`]: `CP x+90`, `type2 (1,1,0) @CBP x`, …).
     pub name: String,
     /// The class as found (`BP`, `CBP`, `CP`, `TV`, `TF`, `RBP`, or `pose`).
-    pub class: &'static str,
+    pub class: PoseClass,
 }
 
-/// One edge: a stretch of a closed-form motion between two poses.
-#[derive(Clone, Debug)]
+/// Serialize an angle rounded to 1e-6 degrees ([`round`]).
+fn ser_round<S: Serializer>(x: &f64, s: S) -> std::result::Result<S::Ok, S::Error> {
+    s.serialize_f64(round(*x))
+}
+
+/// One edge: a stretch of a closed-form motion between two poses. Its
+/// JSON form carries every field but the mismatch, angles rounded.
+#[derive(Clone, Debug, Serialize)]
 pub struct Edge {
     /// The source pose.
     pub from: String,
     /// The target pose.
     pub to: String,
-    /// The motion: `type1`, `type2`, `type3`, or `translation` (a pure
-    /// translation of a CBP, see [`Graph`]).
-    pub motion: &'static str,
+    /// The motion: a type 1, 2 or 3 family, or a pure translation of a
+    /// CBP (see [`Graph`]).
+    pub motion: EdgeMotion,
     /// The axis direction (integers; for a translation its direction).
     pub axis: [i64; 3],
     /// The family's origin (BP or a CBP).
     pub origin: Origin,
     /// The angle of the source along the motion, from the origin (display).
+    #[serde(serialize_with = "ser_round")]
     pub from_angle_deg: f64,
     /// The angle of the target along the motion, from the origin (display).
+    #[serde(serialize_with = "ser_round")]
     pub angle_deg: f64,
     /// tan(θ/2) of the target, exact (`inf` at 180°).
     pub tan_half: String,
@@ -255,6 +295,7 @@ pub struct Edge {
     pub continuous: bool,
     /// When not checked: the first differing vertex (of the source or the
     /// target), its value on the motion and the pose's (canonical text).
+    #[serde(skip)]
     pub mismatch: Option<(String, String, String)>,
 }
 
@@ -355,7 +396,7 @@ pub fn check_edge<Q: RationalField>(cat: &Catalog<Q>, extra: &[Extra<Q>], spec: 
     Ok(Edge {
         from: spec.from.clone(),
         to: spec.to.clone(),
-        motion: kind_name(fam.kind),
+        motion: EdgeMotion::Rotation(fam.kind),
         axis: fam.axis,
         origin: fam.origin,
         from_angle_deg: fam.angle_deg(f, &spec.from_param.0, &spec.from_param.1),
@@ -372,21 +413,21 @@ pub fn check_edge<Q: RationalField>(cat: &Catalog<Q>, extra: &[Extra<Q>], spec: 
 /// twelve constraints identically; returns the edge.
 pub fn translation_edge<Q: RationalField>(
     sys: &ConstraintSystem<Q>,
-    c: usize,
+    c: Axis,
     b: &[Q::Elem; 3],
     to: &str,
 ) -> Result<Edge> {
     let ring = motions::param_ring(sys.ring.coeff().clone(), &["beta"])?;
     let k = ring.coeff().clone();
     let mut q = [ring.zero(), ring.zero(), ring.zero(), ring.zero()];
-    q[c + 1] = ring.one();
+    q[c.index() + 1] = ring.one();
     let rot = rotation(&ring, &q);
     let beta = ring.gen(0);
     let b_num: [Poly<Q::Elem>; 3] = std::array::from_fn(|i| ring.scale(&beta, &b[i]));
     // A pure translation has no motion type of its own; the rotation is the
     // CBP's half-turn about a cube axis, so it is filed under type 1.
     let m = Motion {
-        name: format!("translation of CBP {}", AXES[c]),
+        name: format!("translation of CBP {c}"),
         kind: MotionKind::Type1,
         ring: ring.clone(),
         quaternion: Some(q),
@@ -406,9 +447,9 @@ pub fn translation_edge<Q: RationalField>(
         }
     });
     Ok(Edge {
-        from: format!("CBP {}", AXES[c]),
+        from: Origin::Cbp(c).to_string(),
         to: to.to_string(),
-        motion: "translation",
+        motion: EdgeMotion::Translation,
         axis,
         origin: Origin::Cbp(c),
         from_angle_deg: 0.0,
@@ -432,14 +473,14 @@ pub struct Families<Q: RationalField> {
     /// Type 3 from BP, one per body diagonal of [`catalog::body_diagonals`].
     pub type3: Vec<MotionFamily<Q>>,
     /// Type 2 from a CBP: (CBP axis, face diagonal, family).
-    pub type2_cbp: Vec<(usize, [i64; 3], MotionFamily<Q>)>,
+    pub type2_cbp: Vec<(Axis, [i64; 3], MotionFamily<Q>)>,
     /// CBP candidates whose derived translation fails a constraint: name, reason.
     pub failed: Vec<(String, String)>,
 }
 
 /// Build the families (the CBP ones only for candidates the catalog kept).
 pub fn families<Q: RationalField>(sys: &ConstraintSystem<Q>, cat: &Catalog<Q>) -> Result<Families<Q>> {
-    let type1 = (0..3).map(|c| MotionFamily::type_1(sys, c)).collect::<Result<Vec<_>>>()?;
+    let type1 = Axis::ALL.into_iter().map(|c| MotionFamily::type_1(sys, c)).collect::<Result<Vec<_>>>()?;
     // v and −v share a type 2 family from BP (its axis is normalised); a
     // type 3 family about −e is the mirror of the one about e.
     let mut type2: Vec<MotionFamily<Q>> = Vec::new();
@@ -462,13 +503,13 @@ pub fn families<Q: RationalField>(sys: &ConstraintSystem<Q>, cat: &Catalog<Q>) -
     }
     let mut type2_cbp = Vec::new();
     let mut failed = Vec::new();
-    for (c, ax) in AXES.iter().enumerate() {
+    for c in Axis::ALL {
         for v in face_diagonals() {
-            let name = format!("TV {} @CBP {}", vec_name(&v), ax);
+            let name = format!("TV {} @{}", vec_name(&v), Origin::Cbp(c));
             if cat.get(&name).is_some() {
                 let neg = v.map(|x| -x);
                 if let Some(done) =
-                    type2_cbp.iter().find(|x: &&(usize, [i64; 3], MotionFamily<Q>)| x.0 == c && x.1 == neg)
+                    type2_cbp.iter().find(|x: &&(Axis, [i64; 3], MotionFamily<Q>)| x.0 == c && x.1 == neg)
                 {
                     let fam = done.2.mirror()?;
                     type2_cbp.push((c, v, fam));
@@ -498,8 +539,8 @@ pub fn edge_specs<'a, Q: RationalField>(
     let (zero, one) = (f.int(0), f.int(1));
     let bp = (one.clone(), zero.clone());
     let mut out = Vec::new();
-    for (c, fam) in fams.type1.iter().enumerate() {
-        let ax = AXES[c];
+    for (c, fam) in Axis::ALL.into_iter().zip(&fams.type1) {
+        let ax = c.name();
         out.push(EdgeSpec {
             family: fam,
             from: "BP".into(),
@@ -562,7 +603,7 @@ pub fn edge_specs<'a, Q: RationalField>(
             family: fam,
             from: source.clone(),
             from_param: bp.clone(),
-            to: format!("TV {} @CBP {}", vec_name(v), AXES[*c]),
+            to: format!("TV {} @{}", vec_name(v), Origin::Cbp(*c)),
             param: (f.int(2), t),
         });
     }
@@ -571,7 +612,7 @@ pub fn edge_specs<'a, Q: RationalField>(
 
 /// The start pose (t = 0) of each CBP family: its name (the CBP itself
 /// when b(1, 0) = 0, else `CBP x +(bx,by,bz)`), vertices and translation.
-type Start<Q> = (String, [Point<Q>; 4], usize, Vec<<Q as Ring>::Elem>);
+type Start<Q> = (String, [Point<Q>; 4], Axis, Vec<<Q as Ring>::Elem>);
 
 fn cbp_starts<Q: RationalField>(f: &Biquad<Q>, fams: &Families<Q>) -> Result<Vec<Start<Q>>> {
     let k = f.k();
@@ -580,15 +621,16 @@ fn cbp_starts<Q: RationalField>(f: &Biquad<Q>, fams: &Families<Q>) -> Result<Vec
         let v0 = eval::vertices_at(f, &fam.motion, &[f.int(1), f.int(0)])?
             .ok_or(Error::Unsupported { what: format!("{} has a pole at t = 0", fam.label()) })?;
         let q1 = crate::mechanism::frames::vertex(crate::mechanism::frames::Frame::Q, 1);
-        let b: Vec<Elem<Q>> = (0..3).map(|i| k.sub(&v0[0][i], &f.int(if i == *c { q1[i] } else { -q1[i] }))).collect();
+        let b: Vec<Elem<Q>> =
+            (0..3).map(|i| k.sub(&v0[0][i], &f.int(if i == c.index() { q1[i] } else { -q1[i] }))).collect();
         let rational: Vec<Q::Elem> = b
             .iter()
             .map(|x| k.as_rational(x).ok_or(Error::Unsupported { what: "an irrational CBP translation".into() }))
             .collect::<Result<_>>()?;
         let name = if b.iter().all(|x| k.is_zero(x)) {
-            format!("CBP {}", AXES[*c])
+            Origin::Cbp(*c).to_string()
         } else {
-            format!("CBP {} +({})", AXES[*c], b.iter().map(|x| f.text(x)).collect::<Vec<_>>().join(","))
+            format!("{} +({})", Origin::Cbp(*c), b.iter().map(|x| f.text(x)).collect::<Vec<_>>().join(","))
         };
         out.push((name, v0, *c, rational));
     }
@@ -602,19 +644,25 @@ pub fn graph<Q: RationalField>(sys: &ConstraintSystem<Q>, cat: &Catalog<Q>) -> R
     let starts = cbp_starts(f, &fams)?;
     let mut extra: Vec<Extra<Q>> = Vec::new();
     let mut edges = Vec::new();
-    let mut nodes: Vec<Node> =
-        cat.distinct().map(|e| Node { name: e.pose.name.clone(), class: e.singular_class().name() }).collect();
+    let mut nodes: Vec<Node> = cat.distinct().map(|e| Node { name: node_name(e), class: e.singular_class() }).collect();
     for (name, v, c, b) in &starts {
         if cat.get(name).is_none() && !extra.iter().any(|x| &x.0 == name) {
             extra.push((name.clone(), catalog::q_cbp(f, *c), v.clone()));
-            nodes.push(Node { name: name.clone(), class: "CBP" });
+            nodes.push(Node { name: name.clone(), class: PoseClass::Cbp });
             let bb: [Q::Elem; 3] = std::array::from_fn(|i| b[i].clone());
             edges.push(translation_edge(sys, *c, &bb, name)?);
         }
     }
     let sources: Vec<String> = starts.iter().map(|s| s.0.clone()).collect();
     for s in edge_specs(f, &fams, &sources) {
-        edges.push(check_edge(cat, &extra, &s)?);
+        let mut e = check_edge(cat, &extra, &s)?;
+        // Edges name catalog poses; the graph names them by what they are.
+        for end in [&mut e.from, &mut e.to] {
+            if let Some(entry) = cat.get(end) {
+                *end = node_name(entry);
+            }
+        }
+        edges.push(e);
     }
     let mut absent: Vec<(String, String)> =
         cat.rejected.iter().map(|r| (r.name.clone(), r.reason.to_string())).collect();
@@ -633,14 +681,23 @@ impl<Q: RationalField> Graph<Q> {
     pub fn all_checked(&self) -> bool {
         self.edges.iter().all(|e| e.checked)
     }
-    /// The JSON form `{"nodes": [{"name","class"}], "edges": [{"from","to",
-    /// "motion","axis","angle_deg","checked",…}], "components": [[…]],
-    /// "absent": [{"name","reason"}]}`.
-    pub fn to_json(&self) -> Value {
-        let nodes: Vec<Value> = self.nodes.iter().map(|n| json!({"name": n.name, "class": n.class})).collect();
-        let edges: Vec<Value> = self.edges.iter().map(edge_json).collect();
-        let absent: Vec<Value> = self.absent.iter().map(|(n, r)| json!({"name": n, "reason": r})).collect();
-        json!({"nodes": nodes, "edges": edges, "components": self.components(), "absent": absent})
+    /// The graph with its complete real motions as one serializable value
+    /// ([`TopologyData`]); `circles` from [`full::circles`].
+    pub fn data(&self, circles: Vec<full::Circle>) -> TopologyData {
+        let names: Vec<String> = self.nodes.iter().map(|n| n.name.clone()).collect();
+        let real_components = full::real_components(&names, &circles);
+        TopologyData {
+            nodes: self.nodes.clone(),
+            edges: self.edges.clone(),
+            components: self.components(),
+            absent: self
+                .absent
+                .iter()
+                .map(|(name, reason)| Absent { name: name.clone(), reason: reason.clone() })
+                .collect(),
+            circles,
+            real_components,
+        }
     }
     /// Graphviz DOT: one node per pose (labelled with its name), one
     /// labelled undirected edge per motion (`type1 90`).
@@ -660,25 +717,37 @@ impl<Q: RationalField> Graph<Q> {
 
 /// An edge's label: motion type, axis and angle (`type2 (1,1,0) 54.74`).
 pub fn edge_label(e: &Edge) -> String {
-    if e.motion == "translation" {
+    if e.motion == EdgeMotion::Translation {
         return format!("translation {}", vec_name(&e.axis));
     }
     format!("{} {} {:.2}", e.motion, vec_name(&e.axis), e.angle_deg)
 }
 
-fn edge_json(e: &Edge) -> Value {
-    json!({
-        "from": e.from,
-        "to": e.to,
-        "motion": e.motion,
-        "axis": e.axis,
-        "origin": e.origin.name(),
-        "from_angle_deg": round(e.from_angle_deg),
-        "angle_deg": round(e.angle_deg),
-        "tan_half": e.tan_half,
-        "checked": e.checked,
-        "continuous": e.continuous,
-    })
+/// A candidate motion that does not exist, and why.
+#[derive(Clone, Debug, PartialEq, Eq, Serialize)]
+pub struct Absent {
+    /// The candidate's name.
+    pub name: String,
+    /// Why it is no motion.
+    pub reason: String,
+}
+
+/// The graph, its components and the complete real motions: the value of
+/// the `topology` family's data (`tetrapair topology --format json`).
+#[derive(Clone, Debug, Serialize)]
+pub struct TopologyData {
+    /// The nodes, in graph order.
+    pub nodes: Vec<Node>,
+    /// The checked edges, in construction order.
+    pub edges: Vec<Edge>,
+    /// The connected components of the graph ([`Graph::components`]).
+    pub components: Vec<Vec<String>>,
+    /// Candidate motions that do not exist.
+    pub absent: Vec<Absent>,
+    /// The complete real motions ([`full::circles`]).
+    pub circles: Vec<full::Circle>,
+    /// The components of the union of the real branches ([`full::real_components`]).
+    pub real_components: Vec<Vec<String>>,
 }
 
 /// An angle rounded to 1e-6 degrees (stable JSON across platforms).

@@ -200,7 +200,7 @@ fn clause_b(
     let mut all = true;
     let mut found = Vec::new();
     for c in 0..3 {
-        let fam = MotionFamily::type_1(sys, c)?;
+        let fam = MotionFamily::type_1(sys, crate::mechanism::labels::Axis::from_index(c))?;
         let m = &fam.motion;
         let bp_point = [q.one(), q.zero()];
         let (locked, params) = locked_along(m, &bp_point)?;

@@ -7,6 +7,7 @@ use super::{exact_claim as claim, holds, refuted, witness};
 use crate::error::Result;
 use crate::field::{Field, QMal, QNum, RationalField, Ring};
 use crate::mechanism::constraints::{self, ConstraintSystem};
+use crate::mechanism::labels::{Axis, Plane};
 use crate::mechanism::motions::{self, Motion, MotionKind, MotionProof};
 use crate::mechanism::paper::{self, eq13_readings, RatVec};
 use crate::mechanism::properties::properties;
@@ -54,7 +55,7 @@ fn vec_text<Q: RationalField>(r: &PolyRing<Q>, num: &[Poly<Q::Elem>; 3], den: &P
 fn translation_texts<Q: RationalField>(k: Q) -> Result<Vec<String>> {
     let sys = constraints::derive(k)?;
     let mut out = Vec::new();
-    for (plane, _) in motions::PLANES {
+    for plane in motions::PLANES {
         let (m, t) = motions::type_i(&sys, plane)?;
         out.push(format!("{}: {}", m.name, vec_text(&m.ring, &t.num, &t.den).0));
     }
@@ -109,7 +110,7 @@ fn c09(sys: &ConstraintSystem<QMal>, xy: &Motion<QMal>) -> Result<ClaimResult> {
     for k in 1..=3 {
         let m = motions::conjugate(xy, k);
         obligations.push(proves(&motions::prove(sys, &m)?));
-        planes.push(motions::plane_of(&m.ring, &m.rotation).unwrap_or("none"));
+        planes.push(motions::plane_of(&m.ring, &m.rotation).map_or("none", Plane::name));
     }
     // Printed assignment (Eq. (12), Section 4.5): T1 = T for yz(1),
     // T2 = Tᵀ for zx(2), T3 = I for xy(3).
@@ -133,7 +134,7 @@ fn c10(sys: &ConstraintSystem<QMal>, formulas: &mut Vec<Formula>) -> Result<Clai
     let start = Instant::now();
     let mut obligations = Vec::new();
     let mut xy = None;
-    for (plane, _) in motions::PLANES {
+    for plane in motions::PLANES {
         let (m, t) = motions::type_i(sys, plane)?;
         obligations.push(Obligation::new(
             format!("{}: b solved exactly from the linear coplanarity system, consistent and in lowest terms", m.name),
@@ -146,7 +147,7 @@ fn c10(sys: &ConstraintSystem<QMal>, formulas: &mut Vec<Formula>) -> Result<Clai
             text,
             latex,
         });
-        if plane == "xy" {
+        if plane == Plane::Xy {
             xy = Some((m, t));
         }
     }
@@ -170,14 +171,14 @@ fn c10(sys: &ConstraintSystem<QMal>, formulas: &mut Vec<Formula>) -> Result<Clai
         format!("exactly one reading of Eq. (13) from M, N of Eqs. (14)–(15) equals the derived b, and it carries the surviving fragment −Nθj: {matching:?}"),
         matching.len() == 1 && fragment,
     ));
-    for axis in 0..3 {
+    for axis in Axis::ALL {
         let (m1, t1) = motions::type_1(sys, axis)?;
         obligations.push(Obligation::new(
             format!("{}: b vanishes (θi = 0 or θj = 0)", m1.name),
             t1.num.iter().all(|b| b.is_zero()),
         ));
     }
-    for (plane, _) in motions::PLANES {
+    for plane in motions::PLANES {
         for sign in [1, -1] {
             let (m2, _) = motions::type_2(sys, plane, sign)?;
             obligations.push(proves(&motions::prove(sys, &m2)?));
@@ -271,7 +272,7 @@ fn c12() -> Result<ClaimResult> {
     let start = Instant::now();
     let sys = constraints::derive_scaled(QMal)?;
     let unscaled = constraints::derive(QMal)?;
-    let (xy, t) = motions::type_i(&unscaled, "xy")?;
+    let (xy, t) = motions::type_i(&unscaled, Plane::Xy)?;
     let ring = motions::param_ring(QMal, &["w", "x", "y", "sc"])?;
     let emb = |p: &Poly<malachite_q::Rational>| xy.ring.substitute(p, &ring, &[ring.gen(0), ring.gen(1), ring.gen(2)]);
     let sc = ring.gen(3);
@@ -316,7 +317,7 @@ fn c04_to_c07(sys: &ConstraintSystem<QMal>) -> Result<Vec<ClaimResult>> {
     let start = Instant::now();
     let mut obligations = Vec::new();
     let mut c04 = true;
-    for axis in 0..3 {
+    for axis in Axis::ALL {
         let (m, t) = motions::type_1(sys, axis)?;
         let zero = t.num.iter().all(|b| b.is_zero());
         let p = properties(&m);
@@ -332,7 +333,7 @@ fn c04_to_c07(sys: &ConstraintSystem<QMal>) -> Result<Vec<ClaimResult>> {
     let mut obligations = Vec::new();
     let mut c05 = true;
     let mut found = Vec::new();
-    for axis in 0..3 {
+    for axis in Axis::ALL {
         let (m, _) = motions::type_1(sys, axis)?;
         let p = properties(&m);
         let bis = p.bisected_pairs();
@@ -370,7 +371,7 @@ fn c04_to_c07(sys: &ConstraintSystem<QMal>) -> Result<Vec<ClaimResult>> {
     let mut obligations = Vec::new();
     let mut c06 = true;
     let mut found = Vec::new();
-    for (plane, _) in motions::PLANES {
+    for plane in motions::PLANES {
         for sign in [1, -1] {
             let (m, _) = motions::type_2(sys, plane, sign)?;
             let p = properties(&m);
@@ -409,7 +410,7 @@ fn c04_to_c07(sys: &ConstraintSystem<QMal>) -> Result<Vec<ClaimResult>> {
 /// The family: C04–C12.
 pub fn run() -> Result<FamilyOutcome> {
     let sys = constraints::derive(QMal)?;
-    let (xy, _) = motions::type_i(&sys, "xy")?;
+    let (xy, _) = motions::type_i(&sys, Plane::Xy)?;
     let mut formulas = Vec::new();
     let mut claims = c04_to_c07(&sys)?;
     claims.push(c08()?);

@@ -5,6 +5,7 @@
 use crate::error::Result;
 use crate::field::{Field, NumberField, QMal, Ring};
 use crate::mechanism::constraints;
+use crate::mechanism::labels::Plane;
 use crate::mechanism::limit::{eq5_conic, eq5_squared_is_conic, quadrant_limit};
 use crate::mechanism::motions;
 use crate::proof::family::{FamilyOutcome, Formula};
@@ -15,7 +16,7 @@ fn c18(formulas: &mut Vec<Formula>) -> Result<ClaimResult> {
     let start = Instant::now();
     let sys = constraints::derive(QMal)?;
     let mut obligations = Vec::new();
-    let (xy, _) = motions::type_i(&sys, "xy")?;
+    let (xy, _) = motions::type_i(&sys, Plane::Xy)?;
     let ring = &xy.ring;
     let squared = eq5_squared_is_conic(ring);
     obligations.push(Obligation::new(
@@ -30,7 +31,7 @@ fn c18(formulas: &mut Vec<Formula>) -> Result<ClaimResult> {
     });
     let mut all = true;
     let mut found = Vec::new();
-    for (plane, _) in motions::PLANES {
+    for plane in motions::PLANES {
         for signs in [(1, 1), (1, -1), (-1, 1), (-1, -1)] {
             let q = quadrant_limit(&sys, plane, signs)?;
             let coin = q.coincidence.map(|(a, b)| format!("Q{a}=P{b}"));

@@ -138,8 +138,10 @@ pub fn run() -> Result<FamilyOutcome> {
     ));
     // Claimed families: principal planes and body-diagonal lines.
     let families = components::known_families(QMal)?;
-    let claimed: Vec<&components::Family<QMal>> =
-        families.iter().filter(|f| f.name.starts_with("type I ") || f.name.starts_with("type 3 ")).collect();
+    let claimed: Vec<&components::Family<QMal>> = families
+        .iter()
+        .filter(|f| matches!(f.id, components::FamilyId::TypeI(_) | components::FamilyId::Type3(_)))
+        .collect();
     let claimed_ideal = |f: &components::Family<QMal>| -> Result<Option<Vec<crate::poly::Poly<Rational>>>> {
         Ok(ca.components.iter().find_map(|c| {
             components::identify(&model, &c.piece.prime.basis, c.piece.prime.dimension, &families)
@@ -287,7 +289,7 @@ pub fn run() -> Result<FamilyOutcome> {
     );
     let mut out = FamilyOutcome::new("rotational-manifold", vec![claim], Vec::new());
     // Family-level checks: generic mobility of each component.
-    for (plane, _) in motions::PLANES {
+    for plane in motions::PLANES {
         let (m, _) = motions::type_i(&sys, plane)?;
         let g = generic_mobility(&m)?;
         out.checks.push(Obligation::new(

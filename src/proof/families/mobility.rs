@@ -13,6 +13,7 @@
 use crate::error::Result;
 use crate::field::{QMal, Ring};
 use crate::mechanism::constraints;
+use crate::mechanism::labels::{Axis, Plane};
 use crate::mechanism::mobility::{generic_mobility, mobility_at, mobility_of_points};
 use crate::mechanism::motions;
 use crate::proof::family::FamilyOutcome;
@@ -26,7 +27,7 @@ fn c20() -> Result<ClaimResult> {
     let mut obligations = Vec::new();
     let mut on_lines = true;
     let mut found = Vec::new();
-    for axis in 0..3 {
+    for axis in Axis::ALL {
         let (m, _) = motions::type_1(&sys, axis)?;
         let g = generic_mobility(&m)?;
         // (w, t): BP at (1, 0), CP at (1, 1) (θ = π/2), CBP at (0, 1) (θ = π).
@@ -40,7 +41,7 @@ fn c20() -> Result<ClaimResult> {
         found.push(format!("{}: generic {g}, BP {bp}, CP {cp}, CBP {cbp}", m.name));
     }
     let mut in_planes = true;
-    for (plane, _) in motions::PLANES {
+    for plane in motions::PLANES {
         let (m, _) = motions::type_i(&sys, plane)?;
         let g = generic_mobility(&m)?;
         in_planes &= g == 2;
@@ -70,7 +71,7 @@ fn c20() -> Result<ClaimResult> {
     // Negative control: the claim of three freedoms must fail off the
     // lines — at the type I point (w, x, y) = (2, 1, 3), in the xy plane but
     // on no axis, the rank computation must report 2, not 3.
-    let (xy, _) = motions::type_i(&sys, "xy")?;
+    let (xy, _) = motions::type_i(&sys, Plane::Xy)?;
     let off = mobility_at(&xy, &[k.from_i64(2), k.from_i64(1), k.from_i64(3)])?;
     obligations.push(Obligation::new(
         format!("negative control: at (w, x, y) = (2, 1, 3) of type I xy (on no axis) the mobility is {off}, not 3"),

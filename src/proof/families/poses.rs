@@ -12,6 +12,7 @@ use super::exact_claim as result;
 use crate::error::Result;
 use crate::field::{Field, QMal, Ring};
 use crate::mechanism::frames::{vertex, Frame};
+use crate::mechanism::labels::{Axis, Origin, OriginKind};
 use crate::mechanism::poses::catalog::{self, body_diagonals, q_type1, q_type2, q_type3, Catalog, Entry};
 use crate::mechanism::poses::field::Biquad;
 use crate::mechanism::poses::geometry::{corner, Point};
@@ -30,7 +31,7 @@ fn state(
     q: [Vec<malachite_q::Rational>; 4],
     b: Point<QMal>,
 ) -> Result<(bool, bool, usize)> {
-    let p = Pose::new(f, "probe", PoseClass::General, "BP", q, b, BSource::ClosedForm)?;
+    let p = Pose::new(f, "probe", PoseClass::General, Origin::Bp, q, b, BSource::ClosedForm)?;
     let a = p.analyse(f, sys);
     Ok((a.satisfied(|v| v.is_empty()), a.physical(), a.coincident.len()))
 }
@@ -93,15 +94,15 @@ fn c13(f: &F, sys: &crate::mechanism::constraints::ConstraintSystem<QMal>, cat: 
         format!("all {} CP candidates kept satisfy the twelve constraints exactly", cps.len()),
         all_valid,
     ));
-    let bp_cps: Vec<&&Entry<QMal>> = cps.iter().filter(|e| e.pose.origin == "BP").collect();
+    let bp_cps: Vec<&&Entry<QMal>> = cps.iter().filter(|e| e.pose.origin.is_bp()).collect();
     let four = bp_cps.iter().all(|e| e.analysis.coincident.len() == 4 && e.analysis.physical());
     ob.push(Obligation::new(
         "each CP from BP (type 1, +-90 deg) has all four vertex pairs coincident and is physical",
         four,
     ));
     let (from_bp, from_cbp, total, shared) = (
-        cat.count(PoseClass::Cp, Some("BP")),
-        cat.count(PoseClass::Cp, Some("CBP")),
+        cat.count(PoseClass::Cp, Some(OriginKind::Bp)),
+        cat.count(PoseClass::Cp, Some(OriginKind::Cbp)),
         cat.count(PoseClass::Cp, None),
         cat.count_shared(PoseClass::Cp),
     );
@@ -109,8 +110,8 @@ fn c13(f: &F, sys: &crate::mechanism::constraints::ConstraintSystem<QMal>, cat: 
     ob.push(Obligation::new(format!("counted: {from_bp} distinct CP from BP, {from_cbp} from the CBPs, {shared} shared, {total} in all; {} candidates from a CBP inconsistent", rejected.len()), true));
     // Path: valid and physical inside, not physical beyond 90 deg.
     let zero: Point<QMal> = std::array::from_fn(|_| vec![]);
-    let inside = state(f, sys, q_type1(f, 0, &f.ratio(1, 2)), zero.clone())?;
-    let beyond = state(f, sys, q_type1(f, 0, &f.ratio(3, 2)), zero.clone())?;
+    let inside = state(f, sys, q_type1(f, Axis::X, &f.ratio(1, 2)), zero.clone())?;
+    let beyond = state(f, sys, q_type1(f, Axis::X, &f.ratio(3, 2)), zero.clone())?;
     let range = inside.0 && inside.1 && beyond.0 && !beyond.1;
     ob.push(Obligation::new(
         "type 1 about x: physical at tan(theta/2) = 1/2, valid but not physical at tan(theta/2) = 3/2 (past 90 deg)",
@@ -124,7 +125,7 @@ fn c13(f: &F, sys: &crate::mechanism::constraints::ConstraintSystem<QMal>, cat: 
         f,
         format!("{} with b = (1/7, 0, 0)", cp.name),
         PoseClass::General,
-        "BP",
+        Origin::Bp,
         cp.quaternion.clone(),
         b,
         BSource::ClosedForm,
@@ -138,9 +139,20 @@ fn c13(f: &F, sys: &crate::mechanism::constraints::ConstraintSystem<QMal>, cat: 
     ob.push(neg);
     // The half-turn about a face diagonal (type 1 about y from CBP x) puts Q'
     // on P's corners, but with b = 0 it violates a constraint, and no b helps.
-    let q = crate::mechanism::poses::geometry::quat_mul(f.k(), &q_type1(f, 1, &f.int(1)), &catalog::q_cbp(f, 0));
-    let probe =
-        Pose::new(f, "CP y+90 @CBP x with b = 0", PoseClass::General, "CBP x", q, zero.clone(), BSource::Solved)?;
+    let q = crate::mechanism::poses::geometry::quat_mul(
+        f.k(),
+        &q_type1(f, Axis::Y, &f.int(1)),
+        &catalog::q_cbp(f, Axis::X),
+    );
+    let probe = Pose::new(
+        f,
+        "CP y+90 @CBP x with b = 0",
+        PoseClass::General,
+        Origin::Cbp(Axis::X),
+        q,
+        zero.clone(),
+        BSource::Solved,
+    )?;
     let w = failing(f, sys, &probe);
     let mut inc = Obligation::new(
         format!(
@@ -242,7 +254,7 @@ fn c15(f: &F, sys: &crate::mechanism::constraints::ConstraintSystem<QMal>, cat: 
         edge_face == f.int(2),
     ));
     let tvs: Vec<&Entry<QMal>> = cat.of_class(PoseClass::Tv).collect();
-    let bp: Vec<&&Entry<QMal>> = tvs.iter().filter(|e| e.pose.origin == "BP").collect();
+    let bp: Vec<&&Entry<QMal>> = tvs.iter().filter(|e| e.pose.origin.is_bp()).collect();
     let single = bp
         .iter()
         .all(|e| e.analysis.coincident.len() == 1 && e.analysis.physical() && e.analysis.satisfied(|v| v.is_empty()));
@@ -258,10 +270,10 @@ fn c15(f: &F, sys: &crate::mechanism::constraints::ConstraintSystem<QMal>, cat: 
     let mut pairs: Vec<(usize, usize)> = bp.iter().map(|e| e.analysis.coincident[0]).collect();
     pairs.sort();
     pairs.dedup();
-    let cbp: Vec<&&Entry<QMal>> = tvs.iter().filter(|e| e.pose.origin != "BP").collect();
+    let cbp: Vec<&&Entry<QMal>> = tvs.iter().filter(|e| !e.pose.origin.is_bp()).collect();
     let cbp_tv = cbp.iter().filter(|e| e.analysis.coincident.len() == 1).count();
     let cbp_phys = cbp.iter().filter(|e| e.analysis.physical()).count();
-    let (from_bp, total) = (cat.count(PoseClass::Tv, Some("BP")), cat.count(PoseClass::Tv, None));
+    let (from_bp, total) = (cat.count(PoseClass::Tv, Some(OriginKind::Bp)), cat.count(PoseClass::Tv, None));
     ob.push(Obligation::new(format!("counted: {from_bp} distinct TV from BP, coinciding pairs Qi=Pj for {} distinct (i, j), all with i != j; from the CBPs {} valid type 2 poses at tan theta = sqrt(2), of which {cbp_tv} have a coincident vertex pair and {cbp_phys} are physical", pairs.len(), cbp.len()), true));
     let v = [1, 1, 0];
     let qi = q_type2(f, v, &f.ratio(1, 2));
@@ -287,7 +299,7 @@ fn c16(f: &F, sys: &crate::mechanism::constraints::ConstraintSystem<QMal>, cat: 
     let start = Instant::now();
     let mut ob = Vec::new();
     let tfs: Vec<&Entry<QMal>> = cat.of_class(PoseClass::Tf).collect();
-    let bp: Vec<&&Entry<QMal>> = tfs.iter().filter(|e| e.pose.origin == "BP").collect();
+    let bp: Vec<&&Entry<QMal>> = tfs.iter().filter(|e| e.pose.origin.is_bp()).collect();
     let three = bp
         .iter()
         .all(|e| e.analysis.coincident.len() == 3 && e.analysis.satisfied(|v| v.is_empty()) && e.analysis.physical());
@@ -312,7 +324,8 @@ fn c16(f: &F, sys: &crate::mechanism::constraints::ConstraintSystem<QMal>, cat: 
         inside.0 && inside.1 && beyond.0 && !beyond.1,
     ));
     ob.push(Obligation::new("negative control: at s = 1/6 no vertex pair coincides (not singular)", inside.2 == 0));
-    let (from_bp, from_cbp) = (cat.count(PoseClass::Tf, Some("BP")), cat.count(PoseClass::Tf, Some("CBP")));
+    let (from_bp, from_cbp) =
+        (cat.count(PoseClass::Tf, Some(OriginKind::Bp)), cat.count(PoseClass::Tf, Some(OriginKind::Cbp)));
     let rejected = cat.rejected.iter().filter(|r| r.class == PoseClass::Tf).count();
     ob.push(Obligation::new(format!("counted: {from_bp} distinct TF from BP; from the CBPs {from_cbp} ({rejected} candidates type 3 by 60 deg from a CBP admit no translation)"), true));
     let printed = three && face && hexa && from_bp == 8 && from_cbp == 8;
@@ -334,7 +347,7 @@ fn c17(f: &F, cat: &C) -> Result<ClaimResult> {
     let start = Instant::now();
     let k = f.k();
     let mut ob = Vec::new();
-    let bp: Vec<&Entry<QMal>> = cat.of_class(PoseClass::Tf).filter(|e| e.pose.origin == "BP").collect();
+    let bp: Vec<&Entry<QMal>> = cat.of_class(PoseClass::Tf).filter(|e| e.pose.origin.is_bp()).collect();
     let d2: Vec<Vec<malachite_q::Rational>> = bp.iter().map(|e| e.pose.centroid_distance_squared(f)).collect();
     let same = d2.windows(2).all(|w| w[0] == w[1]);
     let d2 = d2[0].clone();
@@ -430,7 +443,7 @@ fn c19(f: &F, sys: &crate::mechanism::constraints::ConstraintSystem<QMal>, cat: 
             f,
             format!("rotation by 2pi/3 about {} with b = 0", catalog::vec_name(&e)),
             PoseClass::General,
-            "BP",
+            Origin::Bp,
             q_type3(f, e, &f.int(1)),
             zero.clone(),
             BSource::ClosedForm,
@@ -469,7 +482,7 @@ fn c19(f: &F, sys: &crate::mechanism::constraints::ConstraintSystem<QMal>, cat: 
         f,
         format!("{} with bz + 1/5", rbp[0].pose.name),
         PoseClass::General,
-        "BP",
+        Origin::Bp,
         rbp[0].pose.quaternion.clone(),
         b,
         BSource::ClosedForm,

@@ -14,7 +14,7 @@ use crate::error::Result;
 use crate::field::QMal;
 use crate::mechanism::constraints;
 use crate::mechanism::poses::catalog::{self, Catalog};
-use crate::mechanism::topology::{self, edge_label, full, EdgeSpec, Graph};
+use crate::mechanism::topology::{self, edge_label, full, EdgeMotion, EdgeSpec, Graph};
 use crate::proof::family::FamilyOutcome;
 use crate::proof::verdict::{Obligation, Witness};
 use serde_json::Value;
@@ -26,7 +26,7 @@ pub fn topology_data(cat: &Catalog<QMal>) -> Result<(Graph<QMal>, Value, Vec<Obl
     let (graph, fams) = topology::graph(&sys, cat)?;
     let mut checks = Vec::new();
     for e in &graph.edges {
-        let statement = if e.motion == "translation" {
+        let statement = if e.motion == EdgeMotion::Translation {
             format!(
                 "edge {} -> {} ({}): {} translated by beta*b satisfies all twelve constraints identically in beta (beta = 1 is {})",
                 e.from,
@@ -83,11 +83,7 @@ pub fn topology_data(cat: &Catalog<QMal>) -> Result<(Graph<QMal>, Value, Vec<Obl
     }
     checks.push(neg);
     let circles = full::circles(cat, &graph.extra, &fams)?;
-    let names: Vec<String> = graph.nodes.iter().map(|n| n.name.clone()).collect();
-    let real = full::real_components(&names, &circles);
-    let mut json = graph.to_json();
-    json["circles"] = full::circles_json(&circles);
-    json["real_components"] = serde_json::to_value(&real).expect("serializable");
+    let json = serde_json::to_value(graph.data(circles)).expect("serializable");
     Ok((graph, json, checks))
 }
 

@@ -14,6 +14,7 @@ use crate::error::{Error, Result};
 use crate::field::{Field, QMal, RationalField, Ring};
 use crate::mechanism::constraints::{derive, ConstraintSystem};
 use crate::mechanism::frames::{edges, vertex, Frame};
+use crate::mechanism::labels::{Axis, Plane};
 use crate::mechanism::motions::{type_1, type_2, type_3, type_i, Motion};
 use nalgebra::{Rotation3, Vector3};
 
@@ -78,10 +79,10 @@ fn motions(sys: &ConstraintSystem<QMal>, steps: usize) -> Result<Vec<Sampled>> {
         (0..=k).map(|i| (i * end_n, k * end_d)).collect()
     };
     let one = QMal.one();
-    let (m1, _) = type_1(sys, 2)?;
-    let (m2, _) = type_2(sys, "xy", 1)?;
+    let (m1, _) = type_1(sys, Axis::Z)?;
+    let (m2, _) = type_2(sys, Plane::Xy, 1)?;
     let (m3, _) = type_3(sys, [1, 1, 1])?;
-    let (mi, _) = type_i(sys, "xy")?;
+    let (mi, _) = type_i(sys, Plane::Xy)?;
     Ok(vec![
         sample(
             &m1,
@@ -249,7 +250,7 @@ mod tests {
         // At t = 1 the type 1 motion about z is a quarter turn with b = 0:
         // Q1 = (−1, 1, 1) goes to (−1, −1, 1).
         let sys = derive(QMal).unwrap();
-        let (m, _) = type_1(&sys, 2).unwrap();
+        let (m, _) = type_1(&sys, Axis::Z).unwrap();
         let q = pose(&m, &[QMal.one(), QMal.one()]).unwrap();
         let want = [-1.0, -1.0, 1.0];
         for c in 0..3 {
