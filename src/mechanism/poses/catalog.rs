@@ -312,6 +312,19 @@ pub fn catalog<Q: RationalField>(q: Q) -> Result<Catalog<Q>> {
     Ok(cat)
 }
 
+/// The catalog of the paper's cube over malachite rationals, built once per
+/// process and shared (the singular-poses and topology families and the
+/// topology figure all read it; issue #13 goal 5). An error is returned,
+/// not cached: a later call tries again.
+pub fn cube_catalog() -> Result<&'static Catalog<crate::field::QMal>> {
+    static CUBE: std::sync::OnceLock<Catalog<crate::field::QMal>> = std::sync::OnceLock::new();
+    if let Some(c) = CUBE.get() {
+        return Ok(c);
+    }
+    let built = catalog(crate::field::QMal)?;
+    Ok(CUBE.get_or_init(|| built))
+}
+
 /// Analyse a pose and append it (marking duplicates).
 fn push<Q: RationalField>(cat: &mut Catalog<Q>, sys: &ConstraintSystem<Q>, pose: Pose<Q>) -> Result<()> {
     let f = &cat.field;

@@ -517,18 +517,18 @@ fn c19(f: &F, sys: &crate::mechanism::constraints::ConstraintSystem<QMal>, cat: 
 
 /// The family: C13–C17, C19.
 pub fn run() -> Result<FamilyOutcome> {
-    let cat = catalog::catalog(QMal)?;
+    let cat = catalog::cube_catalog()?;
     let f = cat.field.clone();
     let sys = crate::mechanism::constraints::derive(QMal)?;
     // The catalog itself is printed by `tetrapair poses`; no formulas here.
     let formulas: Vec<Formula> = Vec::new();
     let claims = vec![
-        c13(&f, &sys, &cat)?,
-        c14(&f, &cat)?,
-        c15(&f, &sys, &cat)?,
-        c16(&f, &sys, &cat)?,
-        c17(&f, &cat)?,
-        c19(&f, &sys, &cat)?,
+        c13(&f, &sys, cat)?,
+        c14(&f, cat)?,
+        c15(&f, &sys, cat)?,
+        c16(&f, &sys, cat)?,
+        c17(&f, cat)?,
+        c19(&f, &sys, cat)?,
     ];
     Ok(FamilyOutcome::new("singular-poses", claims, formulas))
 }

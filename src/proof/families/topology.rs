@@ -89,8 +89,8 @@ pub fn topology_data(cat: &Catalog<QMal>) -> Result<(Graph<QMal>, Value, Vec<Obl
 
 /// Run the family.
 pub fn run() -> Result<FamilyOutcome> {
-    let cat = catalog::catalog(QMal)?;
-    let (_graph, json, checks) = topology_data(&cat)?;
+    let cat = catalog::cube_catalog()?;
+    let (_graph, json, checks) = topology_data(cat)?;
     let claims = vec![super::actuation::c21()?];
     let mut out = FamilyOutcome::new("topology", claims, Vec::new());
     out.checks = checks;

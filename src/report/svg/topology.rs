@@ -31,8 +31,8 @@ const BOX_H: f64 = 16.0;
 /// The topology figure, computed from the exact catalog (the same graph
 /// as the `topology` proof family's `data["topology"]`).
 pub fn figure() -> crate::error::Result<Option<Figure>> {
-    let cat = crate::mechanism::poses::catalog::catalog(crate::field::QMal)?;
-    let (_, json, _) = crate::proof::families::topology::topology_data(&cat)?;
+    let cat = crate::mechanism::poses::catalog::cube_catalog()?;
+    let (_, json, _) = crate::proof::families::topology::topology_data(cat)?;
     Ok(topology_figure(&json))
 }
 
