@@ -140,6 +140,16 @@ pub enum Error {
         /// The operating system's kind of failure.
         kind: std::io::ErrorKind,
     },
+    /// A step of a longer computation failed (for example a budget ran
+    /// out in the case analysis of the rotational manifold): which step,
+    /// and the error there.
+    #[error("{step} failed: {error}")]
+    Step {
+        /// The step, by name (`factored minors`, `case analysis`, …).
+        step: &'static str,
+        /// The error there.
+        error: Box<Error>,
+    },
     /// A factorisation whose product did not reproduce its input (an
     /// internal consistency check of `poly::factor`; never expected).
     #[error("factorisation check failed for {poly}")]

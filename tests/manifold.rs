@@ -193,3 +193,45 @@ proptest! {
         prop_assert_eq!(a, b);
     }
 }
+
+/// Issue #11 §3 item 12: a fault in the model fails fast. The rotation
+/// with the sign of its entry (3, 2) flipped (no rotation at all) goes
+/// through the same budgeted computation; it must end — with an error that
+/// names the step where a budget ran out, or with a result that differs
+/// from the cube's (ten components) — instead of running for minutes.
+#[test]
+fn perturbed_rotation_fails_fast_with_a_named_step() {
+    use tetrapair::error::Error;
+    use tetrapair::mechanism::manifold::{analyse, linear_model_of, ManifoldBudget};
+    use tetrapair::mechanism::rotation;
+    let sys = constraints::derive(QMal).unwrap();
+    let (ring, _, mut rot) = rotation::general(QMal).unwrap();
+    rot.m[2][1] = ring.neg(&rot.m[2][1]);
+    let model = linear_model_of(&sys, ring, &rot).unwrap();
+    let budget = ManifoldBudget { factor_ms: 2_000, groebner_ms: 2_000 };
+    match analyse(&model, &sys, &budget) {
+        Err(Error::Step { step, error }) => {
+            eprintln!("perturbed rotation: {step} failed: {error}");
+            assert!(["factored minors", "case analysis", "components"].contains(&step), "{step}: {error}");
+        }
+        Err(e) => panic!("an error without its step: {e}"),
+        Ok(a) => {
+            eprintln!("perturbed rotation: {} components", a.components.len());
+            let cube = linear_model(QMal).unwrap();
+            let good = analyse(&cube, &sys, &ManifoldBudget::default()).unwrap();
+            assert_ne!(a.components, good.components, "the perturbed model reproduces the cube's components");
+        }
+    }
+}
+
+/// The budgeted analysis of the paper's cube is the unbudgeted one.
+#[test]
+fn budgeted_analysis_of_the_cube_is_the_known_one() {
+    use tetrapair::mechanism::manifold::{analyse, ManifoldBudget};
+    let sys = constraints::derive(QMal).unwrap();
+    let (model, ca) = analysis(QMal);
+    let a = analyse(&model, &sys, &ManifoldBudget::default()).unwrap();
+    assert_eq!(a.cases, ca);
+    assert_eq!(a.components, components::components(&model, &sys, &ca).unwrap());
+    assert_eq!(a.components.len(), 10);
+}

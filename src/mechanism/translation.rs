@@ -240,29 +240,10 @@ pub fn solve<Q: RationalField>(
 /// among them). All are irreducible; for the families of this crate they
 /// hold every factor of the Cramer determinants.
 pub fn candidates<Q: RationalField>(ring: &PolyRing<Q>, n2: &Poly<Q::Elem>) -> Vec<Poly<Q::Elem>> {
-    let n = ring.nvars();
+    // Variables first after n2, then forms by number of terms (the order
+    // of the engine's [`linear_forms`]).
     let mut out = vec![n2.clone()];
-    let total = 3usize.pow(n as u32);
-    for code in 1..total {
-        let mut c = code;
-        let coeffs: Vec<i64> = (0..n)
-            .map(|_| {
-                let d = (c % 3) as i64 - 1;
-                c /= 3;
-                d
-            })
-            .collect();
-        if coeffs.iter().find(|&&d| d != 0) != Some(&1) {
-            continue;
-        }
-        let form = coeffs
-            .iter()
-            .enumerate()
-            .fold(Poly::zero(), |acc, (i, &d)| ring.add(&acc, &ring.scale(&ring.gen(i), &ring.coeff().from_i64(d))));
-        out.push(form);
-    }
-    // Variables first after n2, then forms by number of terms.
-    out[1..].sort_by_key(|p| p.nterms());
+    out.extend(crate::poly::groebner::decompose::linear_forms(ring));
     out
 }
 

@@ -217,6 +217,17 @@ pub fn components<Q: RationalField>(
     sys: &ConstraintSystem<Q>,
     analysis: &CaseAnalysis<Q::Elem>,
 ) -> Result<Vec<Component>> {
+    components_with(model, sys, analysis, &Options::default())
+}
+
+/// [`components`] with the Gröbner options (and budget) of the meetings'
+/// decompositions.
+pub fn components_with<Q: RationalField>(
+    model: &LinearModel<Q>,
+    sys: &ConstraintSystem<Q>,
+    analysis: &CaseAnalysis<Q::Elem>,
+    opts: &Options,
+) -> Result<Vec<Component>> {
     let r = &model.ring;
     let families = known_families(r.coeff().clone())?;
     let mut out = Vec::new();
@@ -277,7 +288,7 @@ pub fn components<Q: RationalField>(
         for j in i + 1..n {
             let mut g = out[i].0.piece.prime.basis.clone();
             g.extend(out[j].0.piece.prime.basis.iter().cloned());
-            let dec = with_factorer(|f| minimal_primes(r, &g, f, &Options::default()))?;
+            let dec = with_factorer(|f| minimal_primes(r, &g, f, opts))?;
             let mut along = Vec::new();
             for q in &dec.primes {
                 if super::strata::reality(model, q)? != Reality::OnlyOrigin {

@@ -25,12 +25,14 @@ pub mod strata;
 use super::constraints;
 use super::rotation;
 use super::translation::{self, Row};
-use crate::error::Result;
+use crate::error::{Error, Result};
 use crate::field::{RationalField, Ring};
 use crate::matrix::Matrix;
-use crate::poly::factor::{self, Factorization};
+use crate::poly::factor::{self, FactorBudget, Factorization};
 use crate::poly::groebner::decompose::{trial_factor, Factorer};
+use crate::poly::groebner::{Budget, Options};
 use crate::poly::{Poly, PolyRing};
+use std::time::Duration;
 
 /// The linear model A(q)·B = c(q) over Q[w, x, y, z].
 #[derive(Clone, Debug)]
@@ -72,8 +74,96 @@ impl<Q: RationalField> LinearModel<Q> {
 pub fn linear_model<Q: RationalField>(coeff: Q) -> Result<LinearModel<Q>> {
     let sys = constraints::derive(coeff.clone())?;
     let (ring, _, rot) = rotation::general(coeff)?;
-    let rows = translation::linear_system(&sys, &ring, &rot, None)?;
-    Ok(LinearModel { ring, rows, n2: rot.n2 })
+    linear_model_of(&sys, ring, &rot)
+}
+
+/// The linear model of a constraint system (any [`crate::mechanism::Mechanism`])
+/// and a rotation given as a value, R = M/n2 over `ring` (the general
+/// quaternion rotation of [`rotation::general`] for the paper; a perturbed
+/// one for the fault-injection tests of issue #11 §3 item 12).
+pub fn linear_model_of<Q: RationalField>(
+    sys: &constraints::ConstraintSystem<Q>,
+    ring: PolyRing<Q>,
+    rot: &rotation::Rotation<Q::Elem>,
+) -> Result<LinearModel<Q>> {
+    let rows = translation::linear_system(sys, &ring, rot, None)?;
+    Ok(LinearModel { ring, rows, n2: rot.n2.clone() })
+}
+
+/// The limits of one run of the manifold computation: wall-clock time per
+/// step for the factorisations and the Gröbner bases (a fault in the model
+/// makes these explode; the run must end with an error, not hang).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct ManifoldBudget {
+    /// Milliseconds for each factorisation ([`FactorBudget::time_ms`]).
+    pub factor_ms: u64,
+    /// Milliseconds for each Gröbner computation of the decompositions.
+    pub groebner_ms: u64,
+}
+
+impl Default for ManifoldBudget {
+    /// Generous for the paper's cube (the whole analysis takes under a
+    /// second), small against a runaway: 20 s per step.
+    fn default() -> Self {
+        ManifoldBudget { factor_ms: 20_000, groebner_ms: 20_000 }
+    }
+}
+
+impl ManifoldBudget {
+    /// The factorisation budget.
+    pub fn factor(&self) -> FactorBudget {
+        FactorBudget { time_ms: Some(self.factor_ms), ..FactorBudget::default() }
+    }
+    /// The Gröbner options with this budget.
+    pub fn groebner(&self) -> Options {
+        Options::with_budget(Budget::unlimited().with_time_limit(Duration::from_millis(self.groebner_ms)))
+    }
+    /// The factored minors of `model` within this budget; a failure is
+    /// [`Error::Step`] `factored minors`.
+    pub fn minors<Q: RationalField>(&self, model: &LinearModel<Q>) -> Result<minors::FactoredMinors<Q::Elem>> {
+        let fb = self.factor();
+        let f = |r: &PolyRing<Q>, p: &Poly<Q::Elem>| factor::factor_with(r, p, &fb);
+        minors::factored_minors(model, &f).map_err(step("factored minors"))
+    }
+    /// The case analysis of `model` within this budget; a failure is
+    /// [`Error::Step`] `case analysis`.
+    pub fn cases<Q: RationalField>(&self, model: &LinearModel<Q>) -> Result<strata::CaseAnalysis<Q::Elem>> {
+        let fb = self.factor();
+        let f = |r: &PolyRing<Q>, p: &Poly<Q::Elem>| factor::factor_with(r, p, &fb);
+        strata::case_analysis(model, &f, &self.groebner()).map_err(step("case analysis"))
+    }
+}
+
+/// Wrap an error into [`Error::Step`] with the step's name.
+fn step(step: &'static str) -> impl Fn(Error) -> Error {
+    move |e| Error::Step { step, error: Box::new(e) }
+}
+
+/// The whole exact analysis of C03 for a model: the factored minors, the
+/// case analysis by rank, the components (see [`analyse`]).
+#[derive(Clone, Debug)]
+pub struct Analysis<Q: RationalField> {
+    /// The factored 4×4 minors of [A|c].
+    pub minors: minors::FactoredMinors<Q::Elem>,
+    /// The rank-stratified decomposition.
+    pub cases: strata::CaseAnalysis<Q::Elem>,
+    /// The components of {(R, b)}.
+    pub components: Vec<components::Component>,
+}
+
+/// Run the manifold computation within `budget`: every factorisation and
+/// every Gröbner computation it makes is limited, and a failure comes back
+/// as [`Error::Step`] naming the step (`factored minors`, `case analysis`,
+/// `components`).
+pub fn analyse<Q: RationalField>(
+    model: &LinearModel<Q>,
+    sys: &constraints::ConstraintSystem<Q>,
+    budget: &ManifoldBudget,
+) -> Result<Analysis<Q>> {
+    let minors = budget.minors(model)?;
+    let cases = budget.cases(model)?;
+    let components = components::components_with(model, sys, &cases, &budget.groebner()).map_err(step("components"))?;
+    Ok(Analysis { minors, cases, components })
 }
 
 /// The factorer used by the case analysis: the certified multivariate

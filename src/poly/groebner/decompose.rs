@@ -357,7 +357,7 @@ fn split_small<Q: RationalField>(ring: &PolyRing<Q>, f: &Poly<Q::Elem>) -> Resul
 
 /// The linear forms Σ cᵢ·xᵢ, cᵢ ∈ {−1, 0, 1}, first nonzero cᵢ = 1, fewest
 /// terms first.
-fn linear_forms<Q: RationalField>(ring: &PolyRing<Q>) -> Vec<Poly<Q::Elem>> {
+pub fn linear_forms<Q: RationalField>(ring: &PolyRing<Q>) -> Vec<Poly<Q::Elem>> {
     let n = ring.nvars();
     let mut out = Vec::new();
     for code in 1..3usize.pow(n as u32) {

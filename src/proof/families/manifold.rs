@@ -18,12 +18,11 @@ use crate::matrix::{rank, Matrix};
 use crate::mechanism::constraints::{self, check_point};
 use crate::mechanism::frames::{vertex, Frame};
 use crate::mechanism::manifold::components::{self, Component};
-use crate::mechanism::manifold::strata::{case_analysis, CaseAnalysis, Reality};
-use crate::mechanism::manifold::{linear_model, minors, sampling, with_factorer, LinearModel};
+use crate::mechanism::manifold::strata::{CaseAnalysis, Reality};
+use crate::mechanism::manifold::{self, linear_model, sampling, LinearModel, ManifoldBudget};
 use crate::mechanism::mobility::{generic_mobility, mobility_of_points};
 use crate::mechanism::motions;
 use crate::poly::groebner::decompose::contains_all;
-use crate::poly::groebner::Options;
 use crate::proof::family::FamilyOutcome;
 use crate::proof::verdict::{decide, Obligation, Witness};
 use malachite_q::Rational;
@@ -116,10 +115,8 @@ pub fn run() -> Result<FamilyOutcome> {
     let model = linear_model(QMal)?;
     let sys = constraints::derive(QMal)?;
     let r = &model.ring;
-    let opts = Options::default();
-    let fm = with_factorer(|f| minors::factored_minors(&model, f))?;
-    let ca = with_factorer(|f| case_analysis(&model, f, &opts))?;
-    let comps = components::components(&model, &sys, &ca)?;
+    let manifold::Analysis { minors: fm, cases: ca, components: comps } =
+        manifold::analyse(&model, &sys, &ManifoldBudget::default())?;
     let mut obligations = Vec::new();
     obligations.push(Obligation::new(
         format!(
@@ -246,8 +243,8 @@ pub fn run() -> Result<FamilyOutcome> {
     );
     // Negative control 2: a flipped sign in one c entry.
     let bad = model.with_flipped_c(0);
-    let bad_fm = with_factorer(|f| minors::factored_minors(&bad, f))?;
-    let bad_ca = with_factorer(|f| case_analysis(&bad, f, &opts))?;
+    let bad_fm = ManifoldBudget::default().minors(&bad)?;
+    let bad_ca = ManifoldBudget::default().cases(&bad)?;
     let plane_pt = [1, 2, 3, 0];
     let (ba, bac) = ranks_at(&bad, &plane_pt)?;
     let changed = bad_fm.to_text(&bad) != fm.to_text(&model) && bad_ca != ca;
