@@ -233,10 +233,10 @@ impl TopologyData {
                 .iter()
                 .map(|c| TopologyCircle {
                     motion: c.label.clone(),
-                    kind: c.kind.to_string(),
+                    kind: c.kind.name().to_string(),
                     axis: c.axis,
                     axis_name: crate::mechanism::poses::catalog::vec_name(&c.axis),
-                    origin: c.origin.clone(),
+                    origin: c.origin.to_string(),
                     poles_deg: c.poles_deg.clone(),
                     pole_at_180: c.pole_at_180,
                     branches: c.branches,

@@ -34,12 +34,11 @@ use crate::matrix::{rank, Matrix};
 use crate::mechanism::constraints::{self, check_point};
 use crate::mechanism::frames::{vertex, Frame};
 use crate::mechanism::manifold::components::{self, Component};
-use crate::mechanism::manifold::strata::{case_analysis, CaseAnalysis, Reality};
-use crate::mechanism::manifold::{linear_model, minors, sampling, with_factorer, LinearModel};
+use crate::mechanism::manifold::strata::{CaseAnalysis, Reality};
+use crate::mechanism::manifold::{self, linear_model, sampling, LinearModel, ManifoldBudget};
 use crate::mechanism::mobility::{generic_mobility, mobility_of_points};
 use crate::mechanism::motions;
 use crate::poly::groebner::decompose::contains_all;
-use crate::poly::groebner::Options;
 use crate::proof::family::FamilyOutcome;
 use crate::proof::verdict::{decide, Obligation, Reading, Witness};
 use malachite_q::Rational;
@@ -155,10 +154,8 @@ pub fn run_with(input: &Input) -> Result<FamilyOutcome> {
     let model = linear_model(QMal)?;
     let sys = constraints::derive(QMal)?;
     let r = &model.ring;
-    let opts = Options::default();
-    let fm = with_factorer(|f| minors::factored_minors(&model, f))?;
-    let ca = with_factorer(|f| case_analysis(&model, f, &opts))?;
-    let comps = components::components(&model, &sys, &ca)?;
+    let manifold::Analysis { minors: fm, cases: ca, components: comps } =
+        manifold::analyse(&model, &sys, &ManifoldBudget::default())?;
     let mut obligations = Vec::new();
     obligations.push(Obligation::check(
         format!(
@@ -177,10 +174,13 @@ pub fn run_with(input: &Input) -> Result<FamilyOutcome> {
     ));
     // Claimed families: principal planes and body-diagonal lines.
     let families = components::known_families(QMal)?;
-    let claimed: Vec<&components::Family<QMal>> =
-        families
+    let claimed: Vec<&components::Family<QMal>> = families
         .iter()
-        .filter(|f| f.name.starts_with("type I ") || (input.body_diagonals && f.name.starts_with("type 3 ")))
+        .filter(|f| match f.id {
+            components::FamilyId::TypeI(_) => true,
+            components::FamilyId::Type3(_) => input.body_diagonals,
+            _ => false,
+        })
         .collect();
     let claimed_ideal = |f: &components::Family<QMal>| -> Result<Option<Vec<crate::poly::Poly<Rational>>>> {
         Ok(ca.components.iter().find_map(|c| {
@@ -289,8 +289,8 @@ pub fn run_with(input: &Input) -> Result<FamilyOutcome> {
     );
     // Negative control 2: a flipped sign in one c entry.
     let bad = model.with_flipped_c(0);
-    let bad_fm = with_factorer(|f| minors::factored_minors(&bad, f))?;
-    let bad_ca = with_factorer(|f| case_analysis(&bad, f, &opts))?;
+    let bad_fm = ManifoldBudget::default().minors(&bad)?;
+    let bad_ca = ManifoldBudget::default().cases(&bad)?;
     let plane_pt = [1, 2, 3, 0];
     let (ba, bac) = ranks_at(&bad, &plane_pt)?;
     let changed = bad_fm.to_text(&bad) != fm.to_text(&model) && bad_ca != ca;
@@ -365,7 +365,7 @@ pub fn run_with(input: &Input) -> Result<FamilyOutcome> {
     .with_readings(readings);
     let mut out = FamilyOutcome::new("rotational-manifold", vec![claim], Vec::new());
     // Family-level checks: generic mobility of each component.
-    for (plane, _) in motions::PLANES {
+    for plane in motions::PLANES {
         let (m, _) = motions::type_i(&sys, plane)?;
         let g = generic_mobility(&m)?;
         out.checks.push(Obligation::check(

@@ -14,7 +14,7 @@ use crate::error::Result;
 use crate::field::QMal;
 use crate::mechanism::constraints;
 use crate::mechanism::poses::catalog::{self, Catalog};
-use crate::mechanism::topology::{self, edge_label, full, EdgeSpec, Graph};
+use crate::mechanism::topology::{self, edge_label, full, EdgeMotion, EdgeSpec, Graph};
 use crate::proof::data::TopologyData;
 use crate::proof::family::FamilyOutcome;
 use crate::proof::verdict::{Obligation, Witness};
@@ -28,7 +28,7 @@ pub fn topology_data(cat: &Catalog<QMal>) -> Result<(Graph<QMal>, TopologyData, 
     let (graph, fams) = topology::graph(&sys, cat)?;
     let mut checks = Vec::new();
     for e in &graph.edges {
-        let statement = if e.motion == "translation" {
+        let statement = if e.motion == EdgeMotion::Translation {
             format!(
                 "edge {} -> {} ({}): {} translated by beta*b satisfies all twelve constraints identically in beta (beta = 1 is {})",
                 e.from,
@@ -96,8 +96,8 @@ pub fn run() -> Result<FamilyOutcome> {
 
 /// Run the family on the inputs `input` (those of C21).
 pub fn run_with(input: &Input) -> Result<FamilyOutcome> {
-    let cat = catalog::catalog(QMal)?;
-    let (_graph, data, checks) = topology_data(&cat)?;
+    let cat = catalog::cube_catalog()?;
+    let (_graph, data, checks) = topology_data(cat)?;
     let claims = vec![super::actuation::c21(input)?];
     let mut out = FamilyOutcome::new("topology", claims, Vec::new());
     out.checks = checks;
