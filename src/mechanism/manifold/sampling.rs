@@ -184,23 +184,35 @@ pub fn quaternion_of(r: &Matrix3<f64>) -> [f64; 4] {
 /// Sample `tried` seeded random poses, project them and classify each
 /// converged one into the first target within `tolerance`.
 pub fn sample(targets: &[Target], tried: usize, seed: u64, tolerance: f64) -> SamplingReport {
+    use rayon::prelude::*;
+    // The seeded starting poses, drawn in order from one generator.
     let mut rng = SplitMix64::new(seed);
+    let starts: Vec<(Matrix3<f64>, Vector3<f64>)> = (0..tried)
+        .map(|_| {
+            let q = [rng.signed_unit(), rng.signed_unit(), rng.signed_unit(), rng.signed_unit()];
+            let n = q.iter().map(|v| v * v).sum::<f64>().sqrt().max(1e-9);
+            let uq = UnitQuaternion::from_quaternion(nalgebra::Quaternion::new(q[0] / n, q[1] / n, q[2] / n, q[3] / n));
+            let r0 = *uq.to_rotation_matrix().matrix();
+            let b0 = Vector3::new(2.0 * rng.signed_unit(), 2.0 * rng.signed_unit(), 2.0 * rng.signed_unit());
+            (r0, b0)
+        })
+        .collect();
+    // Each projection depends only on its start: run them on every core
+    // and keep the results in the order of the starts, so the counts and
+    // examples are those of a sequential run.
+    let geo = Geometry::new();
+    let projected: Vec<Option<[f64; 4]>> = starts
+        .par_iter()
+        .map(|(r0, b0)| {
+            let (r, _, ok) = project(&geo, *r0, *b0);
+            ok.then(|| quaternion_of(&r))
+        })
+        .collect();
     let mut per: BTreeMap<String, usize> = targets.iter().map(|t| (t.name.clone(), 0)).collect();
     let (mut converged, mut classified) = (0, 0);
     let mut examples = Vec::new();
-    let geo = Geometry::new();
-    for _ in 0..tried {
-        let q = [rng.signed_unit(), rng.signed_unit(), rng.signed_unit(), rng.signed_unit()];
-        let n = q.iter().map(|v| v * v).sum::<f64>().sqrt().max(1e-9);
-        let uq = UnitQuaternion::from_quaternion(nalgebra::Quaternion::new(q[0] / n, q[1] / n, q[2] / n, q[3] / n));
-        let r0 = *uq.to_rotation_matrix().matrix();
-        let b0 = Vector3::new(2.0 * rng.signed_unit(), 2.0 * rng.signed_unit(), 2.0 * rng.signed_unit());
-        let (r, _, ok) = project(&geo, r0, b0);
-        if !ok {
-            continue;
-        }
+    for q in projected.into_iter().flatten() {
         converged += 1;
-        let q = quaternion_of(&r);
         match targets.iter().find(|t| t.distance(&q) < tolerance) {
             Some(t) => {
                 classified += 1;

@@ -18,9 +18,11 @@
 
 pub mod buchberger;
 pub mod decompose;
+pub mod f4;
 pub mod ideal;
 
 pub use buchberger::{groebner, groebner_with};
+pub use f4::{groebner_f4, groebner_f4_with};
 pub use ideal::{eliminate, radical_contains, Ideal};
 
 use super::mono::{Layout, Mono};

@@ -1,0 +1,207 @@
+//! F4 with multi-modular lifting against the reference engine: known
+//! answers (data/groebner), Buchberger on random small ideals (proptest),
+//! malachite against num, inputs that trip the modular images (an
+//! unlucky prime), and the edge cases (zero ideal, unit ideal).
+
+use proptest::prelude::*;
+use tetrapair::field::{Field, QMal, QNum, RationalField, Ring};
+use tetrapair::poly::groebner::{groebner, groebner_f4, is_groebner, is_reduced, normal_form};
+use tetrapair::poly::print::to_text;
+use tetrapair::poly::{parse, Order, Poly, PolyRing};
+
+type P<F> = Poly<<F as Ring>::Elem>;
+
+/// Cyclic-n: the cyclic sums of degrees 1..n-1 and x0⋯x(n-1) - 1.
+fn cyclic<F: Field>(k: F, n: usize, order: Order) -> (PolyRing<F>, Vec<P<F>>) {
+    let names: Vec<String> = (0..n).map(|i| format!("x{i}")).collect();
+    let refs: Vec<&str> = names.iter().map(|s| s.as_str()).collect();
+    let ring = PolyRing::new(k, &refs, order).unwrap();
+    let one = ring.coeff().one();
+    let mut gens = Vec::new();
+    for d in 1..n {
+        let terms = (0..n)
+            .map(|i| {
+                let mut e = vec![0u32; n];
+                for j in 0..d {
+                    e[(i + j) % n] = 1;
+                }
+                (e, one.clone())
+            })
+            .collect();
+        gens.push(ring.from_terms(terms).unwrap());
+    }
+    gens.push(ring.from_terms(vec![(vec![1; n], one.clone()), (vec![0; n], ring.coeff().from_i64(-1))]).unwrap());
+    (ring, gens)
+}
+
+/// Katsura-n in u0..un.
+fn katsura<F: Field>(k: F, n: usize, order: Order) -> (PolyRing<F>, Vec<P<F>>) {
+    let names: Vec<String> = (0..=n).map(|i| format!("u{i}")).collect();
+    let refs: Vec<&str> = names.iter().map(|s| s.as_str()).collect();
+    let ring = PolyRing::new(k, &refs, order).unwrap();
+    let u = |m: i64| -> P<F> {
+        let m = m.unsigned_abs() as usize;
+        if m <= n {
+            ring.gen(m)
+        } else {
+            Poly::zero()
+        }
+    };
+    let mut gens = Vec::new();
+    for m in 0..n as i64 {
+        let mut acc = ring.neg(&u(m));
+        for l in -(n as i64)..=n as i64 {
+            acc = ring.add(&acc, &ring.mul(&u(l), &u(m - l)));
+        }
+        gens.push(acc);
+    }
+    let mut lin = ring.sub(&u(0), &ring.int(1));
+    for l in 1..=n as i64 {
+        lin = ring.add(&lin, &ring.mul(&ring.int(2), &u(l)));
+    }
+    gens.push(lin);
+    (ring, gens)
+}
+
+/// The polynomials of a reference file, one a line, comments skipped.
+fn reference(name: &str) -> Vec<String> {
+    let path = format!("{}/data/groebner/{name}.txt", env!("CARGO_MANIFEST_DIR"));
+    let text = std::fs::read_to_string(&path).unwrap_or_else(|e| panic!("{path}: {e}"));
+    text.lines().filter(|l| !l.starts_with('#') && !l.trim().is_empty()).map(String::from).collect()
+}
+
+fn texts<F: Field>(ring: &PolyRing<F>, basis: &[P<F>]) -> Vec<String> {
+    basis.iter().map(|g| to_text(ring, g)).collect()
+}
+
+/// F4's basis with the defining properties checked directly: reduced, a
+/// Gröbner basis (every S-polynomial reduces to zero), containing the
+/// inputs; and equal to Buchberger's.
+fn f4_fully_checked<F: RationalField>(ring: &PolyRing<F>, gens: &[P<F>]) -> Vec<String> {
+    let t = f4_checked(ring, gens);
+    let b = groebner_f4(ring, gens).unwrap();
+    assert!(is_groebner(ring, &b).unwrap(), "not a Gröbner basis: {:?}", texts(ring, &b));
+    t
+}
+
+/// F4's basis, checked against Buchberger's (the reduced basis is unique).
+fn f4_checked<F: RationalField>(ring: &PolyRing<F>, gens: &[P<F>]) -> Vec<String> {
+    let b = groebner_f4(ring, gens).unwrap();
+    assert!(is_reduced(ring, &b), "not reduced: {:?}", texts(ring, &b));
+    for f in gens {
+        assert!(normal_form(ring, f, &b).unwrap().is_zero(), "{} not in the ideal of the basis", to_text(ring, f));
+    }
+    let reference = groebner(ring, gens).unwrap();
+    assert_eq!(texts(ring, &b), texts(ring, &reference), "F4 and Buchberger differ");
+    texts(ring, &b)
+}
+
+#[test]
+fn cyclic4_and_cyclic5_grevlex_match_the_references_on_both_backends() {
+    for (n, file) in [(4, "cyclic4_grevlex"), (5, "cyclic5_grevlex")] {
+        let (r1, g1) = cyclic(QMal, n, Order::Grevlex);
+        let (r2, g2) = cyclic(QNum, n, Order::Grevlex);
+        let a = texts(&r1, &groebner_f4(&r1, &g1).unwrap());
+        let b = texts(&r2, &groebner_f4(&r2, &g2).unwrap());
+        assert_eq!(a, reference(file), "{file}");
+        assert_eq!(a, b, "{file}: malachite and num differ");
+    }
+}
+
+#[test]
+fn katsura4_grevlex_matches_the_reference_and_buchberger() {
+    let (r, g) = katsura(QMal, 4, Order::Grevlex);
+    assert_eq!(f4_checked(&r, &g), reference("katsura4_grevlex"));
+    let (rn, gn) = katsura(QNum, 4, Order::Grevlex);
+    assert_eq!(texts(&rn, &groebner_f4(&rn, &gn).unwrap()), reference("katsura4_grevlex"));
+}
+
+#[test]
+fn lex_inputs_take_a_route_that_gives_the_reference() {
+    // Inhomogeneous under lex: the Buchberger route.
+    let (r, g) = cyclic(QMal, 4, Order::Lex);
+    assert_eq!(f4_checked(&r, &g), reference("cyclic4_lex"));
+    // Homogeneous under lex: the F4 route.
+    let r = PolyRing::new(QMal, &["x", "y", "z"], Order::Lex).unwrap();
+    let g = vec![
+        parse(&r, "x^2 - y*z + 3*z^2").unwrap(),
+        parse(&r, "x*y - 2*z^2").unwrap(),
+        parse(&r, "y^3 - x*z^2").unwrap(),
+    ];
+    f4_checked(&r, &g);
+}
+
+#[test]
+fn an_unlucky_first_prime_does_not_change_the_basis() {
+    // Modulo the first prime 2^31 - 1 the ideal (x, x + 1 + p*y) is the
+    // unit ideal; over Q it is (x, y + 1/p).
+    let r = PolyRing::new(QMal, &["x", "y"], Order::Grevlex).unwrap();
+    let g = vec![parse(&r, "x").unwrap(), parse(&r, "x + 1 + 2147483647*y").unwrap()];
+    assert_eq!(f4_fully_checked(&r, &g), vec!["x", "y + 1/2147483647"]);
+    // Homogeneous, with the same prime hidden in a coefficient.
+    let g = vec![parse(&r, "x^2").unwrap(), parse(&r, "x^2 + 2147483647*x*y + y^2").unwrap()];
+    f4_checked(&r, &g);
+}
+
+#[test]
+fn zero_and_unit_ideals() {
+    let r = PolyRing::new(QMal, &["x", "y"], Order::Grevlex).unwrap();
+    assert!(groebner_f4(&r, &[]).unwrap().is_empty());
+    assert!(groebner_f4(&r, &[Poly::zero()]).unwrap().is_empty());
+    let g = vec![parse(&r, "x*y - 1").unwrap(), parse(&r, "x").unwrap()];
+    assert_eq!(texts(&r, &groebner_f4(&r, &g).unwrap()), vec!["1"]);
+    let g = vec![parse(&r, "3").unwrap()];
+    assert_eq!(texts(&r, &groebner_f4(&r, &g).unwrap()), vec!["1"]);
+}
+
+/// A random polynomial in x, y, z: up to four terms of degree at most 3,
+/// coefficients in -5..=5 (some with denominators).
+fn arb_poly() -> impl Strategy<Value = Vec<((u32, u32, u32), i64, i64)>> {
+    prop::collection::vec(((0u32..3, 0u32..3, 0u32..2), -5i64..=5, 1i64..=3), 1..=4)
+}
+
+fn build<F: Field>(ring: &PolyRing<F>, spec: &[((u32, u32, u32), i64, i64)]) -> P<F> {
+    let k = ring.coeff();
+    let terms = spec.iter().map(|&((a, b, c), n, d)| (vec![a, b, c], k.from_ratio(n, d).unwrap())).collect();
+    ring.from_terms(terms).unwrap()
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig { cases: 40, ..ProptestConfig::default() })]
+
+    /// F4 and Buchberger give the same reduced basis (grevlex: the
+    /// homogenized F4 route), and malachite and num the same text.
+    #[test]
+    fn f4_equals_buchberger_on_random_ideals(specs in prop::collection::vec(arb_poly(), 1..=3)) {
+        let order = Order::Grevlex;
+        let r = PolyRing::new(QMal, &["x", "y", "z"], order).unwrap();
+        let gens: Vec<P<QMal>> = specs.iter().map(|s| build(&r, s)).collect();
+        let a = f4_checked(&r, &gens);
+        let rn = PolyRing::new(QNum, &["x", "y", "z"], order).unwrap();
+        let gn: Vec<P<QNum>> = specs.iter().map(|s| build(&rn, s)).collect();
+        prop_assert_eq!(a, texts(&rn, &groebner_f4(&rn, &gn).unwrap()));
+    }
+
+    /// The same for homogeneous inputs (the direct F4 route under any order).
+    #[test]
+    fn f4_equals_buchberger_on_random_homogeneous_ideals(
+        specs in prop::collection::vec(prop::collection::vec((0u32..=2, -4i64..=4), 1..=4), 1..=3),
+        lex in any::<bool>(),
+    ) {
+        let order = if lex { Order::Lex } else { Order::Grevlex };
+        let r = PolyRing::new(QMal, &["x", "y", "z"], order).unwrap();
+        let k = r.coeff();
+        // Terms x^a y^(2-a) z or x^a y^(2-a)... all of degree 3.
+        let gens: Vec<P<QMal>> = specs
+            .iter()
+            .map(|s| {
+                let terms = s.iter().enumerate().map(|(i, &(a, c))| {
+                    let zc = (i as u32) % 2;
+                    (vec![a, 3 - a - zc, zc], k.from_i64(c))
+                }).collect();
+                r.from_terms(terms).unwrap()
+            })
+            .collect();
+        f4_fully_checked(&r, &gens);
+    }
+}
