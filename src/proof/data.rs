@@ -39,6 +39,10 @@ pub struct FamilyData {
     /// key `topology`.
     #[serde(skip_serializing_if = "Option::is_none", serialize_with = "sorted")]
     topology: Option<TopologyData>,
+    /// The exact hull of the TF configuration (family `convexity`, C22),
+    /// key `convexity`.
+    #[serde(skip_serializing_if = "Option::is_none", serialize_with = "sorted")]
+    convexity: Option<crate::proof::families::convexity::ConvexityData>,
 }
 
 /// Set `slot` to `v`, or fail if it is already set.
@@ -75,14 +79,25 @@ impl FamilyData {
     pub fn set_topology(&mut self, v: TopologyData) -> Result<()> {
         set(&mut self.topology, "topology", v)
     }
+    /// The hull of the TF configuration (C22), if the family ran.
+    pub fn convexity(&self) -> Option<&crate::proof::families::convexity::ConvexityData> {
+        self.convexity.as_ref()
+    }
+    /// Set the C22 hull data ([`Error::DuplicateData`] if already set).
+    pub fn set_convexity(&mut self, v: crate::proof::families::convexity::ConvexityData) -> Result<()> {
+        set(&mut self.convexity, "convexity", v)
+    }
     /// Whether no field is set.
     pub fn is_empty(&self) -> bool {
-        self.components.is_none() && self.sampling.is_none() && self.topology.is_none()
+        self.components.is_none() && self.sampling.is_none() && self.topology.is_none() && self.convexity.is_none()
     }
     /// Move every field of `other` into `self`; a field set in both is
     /// [`Error::DuplicateData`] (keys are unique across families).
     pub fn merge(&mut self, other: FamilyData) -> Result<()> {
-        let FamilyData { components, sampling, topology } = other;
+        let FamilyData { components, sampling, topology, convexity } = other;
+        if let Some(v) = convexity {
+            self.set_convexity(v)?;
+        }
         if let Some(v) = components {
             self.set_components(v)?;
         }

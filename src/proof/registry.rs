@@ -51,6 +51,12 @@ pub fn families() -> Vec<Family> {
             claims: &["C21"],
             run: families::topology::run,
         },
+        Family {
+            name: "convexity",
+            description: "C22: exact convex hull of the TF configuration; face stability; |b| extreme at TF",
+            claims: &["C22"],
+            run: families::convexity::run,
+        },
     ]
 }
 

@@ -14,6 +14,7 @@ mod factor_minors;
 mod factor_real;
 mod gcd;
 mod groebner;
+mod groebner_f4;
 mod matrix;
 mod numfield;
 mod parse;

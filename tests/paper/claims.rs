@@ -3,9 +3,9 @@
 use tetrapair::proof::{all_claims, claim, Verdict, VerifyReport};
 
 #[test]
-fn claims_md_lists_c01_to_c21_in_order() {
+fn claims_md_lists_c01_to_c22_in_order() {
     let ids: Vec<String> = all_claims().into_iter().map(|c| c.id).collect();
-    let want: Vec<String> = (1..=21).map(|i| format!("C{i:02}")).collect();
+    let want: Vec<String> = (1..=22).map(|i| format!("C{i:02}")).collect();
     assert_eq!(ids, want);
     assert!(all_claims().iter().all(|c| !c.statement.is_empty() && !c.section.is_empty()));
 }
@@ -29,7 +29,7 @@ fn unknown_claim_is_a_typed_error() {
 #[test]
 fn an_empty_run_lists_every_claim_open() {
     let r = VerifyReport::assemble(&[]).expect("no outcomes, no duplicate key");
-    assert_eq!(r.claims.len(), 21);
+    assert_eq!(r.claims.len(), 22);
     assert!(r.claims.iter().all(|c| c.verdict() == Verdict::Open));
     assert_eq!(r.exit_code(false), 0);
     assert_eq!(r.exit_code(true), 1, "--strict fails while claims are open");

@@ -8,8 +8,9 @@
 mod common;
 
 mod browser;
-mod certificates;
 mod claims;
+mod convexity;
+mod layering;
 mod manifold;
 mod mechanism;
 mod mutation;

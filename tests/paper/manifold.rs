@@ -137,7 +137,7 @@ fn verify_json_has_components_and_sampling_at_top_level() {
     assert_eq!(v["sampling"]["unclassified"], 0);
     assert_eq!(v["sampling"]["exactness"], "numeric");
     let c03 = v["claims"].as_array().unwrap().iter().find(|c| c["id"] == "C03").unwrap();
-    assert_eq!(c03["verdict"], "corrected");
+    assert_eq!(c03["verdict"], "proved");
 }
 
 fn ring() -> PolyRing<QMal> {

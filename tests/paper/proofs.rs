@@ -69,7 +69,7 @@ fn verify_json_has_claims_formulas_and_schema() {
     let v: serde_json::Value = serde_json::from_str(&out).expect("valid JSON");
     assert_eq!(v["schema"], 1);
     let claims = v["claims"].as_array().expect("claims");
-    assert_eq!(claims.len(), 21);
+    assert_eq!(claims.len(), 22);
     for c in claims {
         for key in ["id", "verdict", "method", "seconds"] {
             assert!(c.get(key).is_some(), "claim lacks {key}: {c}");

@@ -330,7 +330,7 @@ pub fn run_with(input: &Input) -> Result<FamilyOutcome> {
     );
     let verdict = converse;
     let finding = format!(
-        "Line model (six coplanarity conditions, b from A(q)·B = c(q)). The 15 4×4 minors of [A|c] have gcd {}; the rank-stratified decomposition gives {} admissible components with real rotations: {}. Every admissible rotation has its axis in a principal plane or along a body diagonal (no component outside: {}). Correction: {} claimed rotations admit no translation ({}); and {} component(s) of {{(R, b)}} are not closed-form families: {}.",
+        "Line model (six coplanarity conditions, b from A(q)·B = c(q)). The 15 4×4 minors of [A|c] have gcd {}; the rank-stratified decomposition gives {} admissible components with real rotations: {}. Every admissible rotation has its axis in a principal plane or along a body diagonal (no component outside: {}). As an exact description of the valid set the claim needs a correction: {} claimed rotations admit no translation ({}); and {} component(s) of {{(R, b)}} are not closed-form families: {}.",
         fm.gcd_factors.to_text(r),
         comps.len(),
         comps.iter().map(|c| format!("{} (dim {})", c.name, c.dimension)).collect::<Vec<_>>().join(", "),

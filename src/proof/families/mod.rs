@@ -11,6 +11,7 @@
 pub mod actuation;
 pub mod closed_forms;
 pub mod constraints;
+pub mod convexity;
 pub mod limit;
 pub mod manifold;
 pub mod mobility;
