@@ -32,7 +32,9 @@ fn main() -> ExitCode {
     let (mut best_i, mut best_3) = (f64::INFINITY, f64::INFINITY);
     for _ in 0..args.repeat.max(1) {
         let t = Instant::now();
-        let held = motions::type_i(&sys, tetrapair::mechanism::labels::Plane::Xy).and_then(|(m, _)| motions::prove(&sys, &m)).map(|p| p.holds());
+        let held = motions::type_i(&sys, tetrapair::mechanism::labels::Plane::Xy)
+            .and_then(|(m, _)| motions::prove(&sys, &m))
+            .map(|p| p.holds());
         best_i = best_i.min(t.elapsed().as_secs_f64());
         let t = Instant::now();
         let mut held3 = Ok(true);

@@ -613,7 +613,10 @@ fn c22(formulas: &mut Vec<Formula>, data: &mut Option<ConvexityData>) -> Result<
             .polygons
             .iter()
             .enumerate()
-            .map(|(fi, p)| Facet { vertices: p.iter().map(|&i| hull.name(i)).collect(), stable: first.stable.contains(&fi) })
+            .map(|(fi, p)| Facet {
+                vertices: p.iter().map(|&i| hull.name(i)).collect(),
+                stable: first.stable.contains(&fi),
+            })
             .collect(),
         parts: vec![
             Part { part: "octahedral", printed_holds: octahedral, found: first.polyhedron.to_string() },

@@ -415,7 +415,8 @@ fn c16(
         inside.0 && inside.1 && beyond.0 && !beyond.1,
     ));
     ob.push(Obligation::check("negative control: at s = 1/6 no vertex pair coincides (not singular)", inside.2 == 0));
-    let (from_bp, from_cbp) = (cat.count(PoseClass::Tf, Some(OriginKind::Bp)), cat.count(PoseClass::Tf, Some(OriginKind::Cbp)));
+    let (from_bp, from_cbp) =
+        (cat.count(PoseClass::Tf, Some(OriginKind::Bp)), cat.count(PoseClass::Tf, Some(OriginKind::Cbp)));
     let rejected = cat.rejected.iter().filter(|r| r.class == PoseClass::Tf).count();
     ob.push(Obligation::count(
         "distinct TF from BP (type 3 by +-60 deg about the four body diagonals)",
