@@ -453,7 +453,7 @@ mod tests {
         let odd: Vec<u64> = odd_primes().take(5).collect();
         assert_eq!(odd, [3, 5, 7, 11, 13]);
         // Miller–Rabin agrees with trial division below 10^5.
-        let trial = |n: u64| n >= 2 && (2..).take_while(|d| d * d <= n).all(|d| n % d != 0);
+        let trial = |n: u64| n >= 2 && (2..).take_while(|d| d * d <= n).all(|d| !n.is_multiple_of(d));
         for n in 0..100_000 {
             assert_eq!(is_prime(n), trial(n), "{n}");
         }

@@ -111,8 +111,8 @@ impl<Q: RationalField> Hull<Q> {
                     }
                     let signs: Vec<Ordering> =
                         (0..n).map(|m| orient(f, &points[i], &points[j], &points[l], &points[m])).collect();
-                    let pos = signs.iter().any(|s| *s == Ordering::Greater);
-                    let neg = signs.iter().any(|s| *s == Ordering::Less);
+                    let pos = signs.contains(&Ordering::Greater);
+                    let neg = signs.contains(&Ordering::Less);
                     if pos && neg || !pos && !neg {
                         continue;
                     }
