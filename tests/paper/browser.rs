@@ -1,8 +1,8 @@
 //! report.html in a real browser: when `/usr/bin/chromium` exists, render
 //! the page headless with every host name unresolvable, check that the DOM
 //! keeps every figure (`<svg>`) and formula (`<math>`), and that the
-//! screenshot is a full, non-blank page. Without chromium the test says
-//! `skipped: chromium not installed` and passes.
+//! screenshot is a full, non-blank page. Without chromium the test prints a
+//! visible `SKIP` and passes, except under `CI=true`, where it fails.
 
 use std::path::{Path, PathBuf};
 use std::process::{Command, Stdio};
@@ -84,8 +84,13 @@ fn png_header_decoding() {
 #[test]
 fn report_html_renders_offline_in_chromium() {
     if !Path::new(CHROMIUM).exists() {
-        println!("skipped: chromium not installed");
-        eprintln!("skipped: chromium not installed");
+        // CI installs chromium: there a missing browser fails the run.
+        assert!(
+            std::env::var("CI").as_deref() != Ok("true"),
+            "CI=true but {CHROMIUM} is missing: the browser test cannot be skipped in CI"
+        );
+        println!("SKIP: chromium not installed ({CHROMIUM}); report.html was not checked in a browser");
+        eprintln!("SKIP: chromium not installed ({CHROMIUM}); report.html was not checked in a browser");
         return;
     }
     let report = verify(&registry::families(), &mut |_| {}).unwrap();
@@ -101,6 +106,7 @@ fn report_html_renders_offline_in_chromium() {
     let dom = chromium(&page, &["--dump-dom".to_string()]);
     assert_eq!(dom.matches("<svg").count(), figures, "every figure in the DOM");
     assert_eq!(dom.matches("<math").count(), formulas, "every formula in the DOM");
+    assert!(dom.contains("C22"), "C22 is in the DOM");
     assert!(dom.contains("C21"), "the verdict table is in the DOM");
 
     // The screenshot: a full page, far larger than a blank one.

@@ -19,18 +19,13 @@ const LAYERS: [&str; 7] = ["field", "poly", "matrix", "mechanism", "proof", "rep
 /// Known violations, tolerated until their owners fix them (file relative to
 /// `src/`, the module it reaches). Remove an entry once it is fixed: a stale
 /// entry is reported by the test (`stale exceptions`) but does not fail it.
-const EXCEPTIONS: [(&str, &str); 6] = [
-    // Owned by the cli helper (issue #15 item 2): check.rs builds proof
-    // Verdicts; range.rs and poses/axis.rs render their own JSON.
-    ("mechanism/check.rs", "proof"),
-    ("mechanism/range.rs", "json"),
-    ("mechanism/poses/axis.rs", "json"),
-    // Owned by the backends helper: the Sylvester resultant uses the exact
+const EXCEPTIONS: [(&str, &str); 3] = [
+    // Known and not yet moved: the Sylvester resultant uses the exact
     // matrices (poly and matrix reach each other; matrix is over Poly).
     ("poly/resultant.rs", "matrix"),
-    // Owned by the backends helper: number fields Q(α) and real roots are
-    // built on the univariate polynomials of `poly::dense` (they sit after
-    // `poly` in truth; moving them is the backends helper's call).
+    // Known and not yet moved: number fields Q(α) and real roots are built
+    // on the univariate polynomials of `poly::dense` (they sit after `poly`
+    // in truth).
     ("field/numfield.rs", "poly"),
     ("field/real.rs", "poly"),
 ];
@@ -125,9 +120,9 @@ fn no_module_reaches_back_up_the_chain() {
         .filter(|(f, w)| !all.iter().any(|v| v.0 == *f && v.2 == *w))
         .map(|(f, w)| format!("{f} -> {w}"))
         .collect();
-    if !stale.is_empty() {
-        eprintln!("stale exceptions (fixed; remove them from EXCEPTIONS): {}", stale.join(", "));
-    }
+    // An exception that no longer occurs must leave the list, so that the
+    // list always says exactly what still runs back up.
+    assert!(stale.is_empty(), "stale exceptions (fixed; remove them from EXCEPTIONS): {}", stale.join(", "));
 }
 
 /// The checker itself rejects what it should (a negative control on text).
