@@ -42,10 +42,15 @@ pub fn verdict_table(r: &VerifyReport, timings: bool) -> String {
         }
         out.push('\n');
     }
-    let count = |v: crate::proof::Verdict| r.claims.iter().filter(|c| c.verdict() == v).count();
+    // Claims outside `--claim` are listed as open with the reason
+    // `NOT_RUN`; the count line names them apart, so that "open" counts only
+    // claims that ran and stayed undecided.
+    let not_run = |c: &&crate::proof::ClaimResult| c.finding() == crate::proof::family::NOT_RUN;
+    let count = |v: crate::proof::Verdict| r.claims.iter().filter(|c| c.verdict() == v && !not_run(c)).count();
     use crate::proof::Verdict::*;
     let (total, failed) = r.obligation_totals();
-    let _ = writeln!(
+    let skipped = r.claims.iter().filter(not_run).count();
+    let _ = write!(
         out,
         "{} proved, {} corrected, {} refuted, {} open; {} obligations, {} failed",
         count(Proved),
@@ -55,6 +60,10 @@ pub fn verdict_table(r: &VerifyReport, timings: bool) -> String {
         total,
         failed
     );
+    if skipped > 0 {
+        let _ = write!(out, "; {skipped} not run (outside --claim)");
+    }
+    out.push('\n');
     for c in &r.claims {
         if let Some(n) = c.readings_note() {
             let _ = writeln!(out, "{}: {n}", c.id());

@@ -53,6 +53,9 @@ fn item4_strict_judges_only_the_claims_that_ran() {
     assert!(out.contains("C05 proved"), "{out}");
     assert!(out.contains("C01 open: not run") && !out.contains("not yet implemented"), "{out}");
     assert!(!out.contains("FAILED"), "{out}");
+    // The count line counts the claims that ran (C04–C12, closed-forms) and
+    // names the others apart instead of calling them open.
+    assert!(out.contains(", 0 open; ") && out.contains("; 13 not run (outside --claim)"), "{out}");
     let (code, _, err) = tetrapair(&["verify", "--claim", "C99"]);
     assert_eq!(code, 2, "{err}");
 }
