@@ -34,14 +34,10 @@ mod modp;
 
 use super::{buchberger, is_reduced, monic, reduce, spoly_terms, Meter, Options, Reducer};
 use crate::error::{Error, Result};
-use crate::field::{RationalField, Ring};
+use crate::field::{BigInteger, RationalField, Ring};
 use crate::poly::mono::{Mono, Order};
 use crate::poly::ring::{Poly, PolyRing};
-use lift::Lift;
-use malachite_base::num::basic::traits::Zero;
-use malachite_nz::integer::Integer;
-use malachite_nz::natural::Natural;
-use malachite_q::Rational;
+use lift::{Frac, Lift};
 use modp::{Monos, Terms, Zp};
 use rayon::prelude::*;
 
@@ -152,11 +148,12 @@ fn interreduce<F: RationalField>(
     Ok(done.into_iter().rev().map(|r| r.poly).collect())
 }
 
-/// One input coefficient as numerator and denominator.
-struct Coef {
+/// One input coefficient as numerator and denominator (positive, coprime)
+/// in the backend's integers.
+struct Coef<I> {
     mono: Mono,
-    num: Integer,
-    den: Natural,
+    num: I,
+    den: I,
 }
 
 /// The checked reduced basis of homogeneous nonzero `gens`.
@@ -166,15 +163,15 @@ fn homogeneous_basis<F: RationalField>(
     meter: &mut Meter,
 ) -> Result<Vec<Poly<F::Elem>>> {
     let k = ring.coeff();
-    let inputs: Vec<Vec<Coef>> = gens
+    let inputs: Vec<Vec<Coef<F::Int>>> = gens
         .iter()
         .map(|g| {
             g.terms()
                 .iter()
                 .map(|(m, c)| {
-                    let q = k.to_rational(c);
-                    let (num, den) = q.to_numerator_and_denominator();
-                    let num = if q < Rational::ZERO { -Integer::from(num) } else { Integer::from(num) };
+                    let (n, d) = k.numer_denom(c);
+                    let num = k.to_int(&n).expect("a numerator is an integer");
+                    let den = k.to_int(&d).expect("a denominator is an integer");
                     Coef { mono: *m, num, den }
                 })
                 .collect()
@@ -183,19 +180,16 @@ fn homogeneous_basis<F: RationalField>(
     let mo = Monos::new(ring.layout(), ring.order());
     // Groups of images with equal leading monomials: (leading monomials,
     // lift, images, last reconstruction).
-    struct Group {
+    struct Group<I: BigInteger> {
         lms: Vec<Mono>,
-        lift: Lift,
+        lift: Lift<I>,
         count: usize,
-        last: Option<Vec<Vec<(Mono, Rational)>>>,
+        last: Option<Vec<Vec<(Mono, Frac<I>)>>>,
     }
-    let mut groups: Vec<Group> = Vec::new();
+    let mut groups: Vec<Group<F::Int>> = Vec::new();
     for p in modp::primes() {
         meter.time()?;
-        let pn = Natural::from(p);
-        let bad = inputs.iter().any(|g| {
-            g.iter().any(|c| (&c.den % &pn) == Natural::ZERO) || (g[0].num.unsigned_abs_ref() % &pn) == Natural::ZERO
-        });
+        let bad = inputs.iter().any(|g| g.iter().any(|c| c.den.mod_u64(p) == 0) || g[0].num.mod_u64(p) == 0);
         if bad {
             continue;
         }
@@ -226,8 +220,14 @@ fn homogeneous_basis<F: RationalField>(
             let cand = cand.as_ref().expect("stable candidates exist");
             let basis: Vec<Poly<F::Elem>> = cand
                 .iter()
-                .map(|t| ring.from_packed(t.iter().map(|(m, q)| (*m, k.from_rational(q))).collect()))
-                .collect();
+                .map(|t| {
+                    let terms = t
+                        .iter()
+                        .map(|(m, (r, d))| Ok((*m, k.div(&k.from_int(r), &k.from_int(d))?)))
+                        .collect::<Result<_>>()?;
+                    Ok(ring.from_packed(terms))
+                })
+                .collect::<Result<_>>()?;
             if verify(ring, &mo, gens, &basis, meter)? {
                 return Ok(basis);
             }
@@ -243,14 +243,12 @@ fn homogeneous_basis<F: RationalField>(
 }
 
 /// The image of an input modulo `p` (no denominator divisible by `p`).
-fn image(g: &[Coef], zp: Zp) -> Terms {
+fn image<I: BigInteger>(g: &[Coef<I>], zp: Zp) -> Terms {
     let p = zp.modulus();
-    let pn = Natural::from(p);
     g.iter()
         .filter_map(|c| {
-            let n = u64::try_from(&(c.num.unsigned_abs_ref() % &pn)).expect("below p");
-            let n = if c.num < Integer::ZERO && n != 0 { p - n } else { n };
-            let d = u64::try_from(&(&c.den % &pn)).expect("below p");
+            let n = c.num.mod_u64(p);
+            let d = c.den.mod_u64(p);
             let v = zp.mul(n, zp.inv(d));
             (v != 0).then_some((c.mono, v))
         })

@@ -2,30 +2,30 @@
 //! modulo several primes, and rational reconstruction of each coefficient
 //! (Wang's half-extended Euclidean algorithm, bound `2·max(|a|, b)² < M`).
 //!
+//! Generic over the backend's big integers ([`BigInteger`], the
+//! [`RationalField::Int`](crate::field::RationalField::Int) of the field),
+//! so each backend lifts on its own arithmetic.
+//!
 //! Canonical form of a [`Lift`]: per basis element a map from monomial to
 //! the residue in `0..M`, `M` the product of the primes used; a monomial
-//! missing from one image has residue 0 there.
+//! missing from one image has residue 0 there. A reconstructed coefficient
+//! is a pair `(r, s)` with `s > 0` and `gcd(r, s) = 1`, so `==` on pairs
+//! is equality of the rationals `r / s`.
 
 use super::modp::Terms;
+use crate::field::BigInteger;
 use crate::poly::mono::Mono;
-use malachite_base::num::arithmetic::traits::Gcd;
-use malachite_base::num::basic::traits::{One, Zero};
-use malachite_base::num::logic::traits::SignificantBits;
-use malachite_nz::integer::Integer;
-use malachite_nz::natural::Natural;
-use malachite_q::Rational;
 use std::collections::BTreeMap;
+
+/// A reconstructed coefficient `r / s`: numerator `r`, denominator `s > 0`,
+/// coprime.
+pub(super) type Frac<I> = (I, I);
 
 /// The images of one basis modulo the primes seen so far, combined.
 #[derive(Clone, Debug)]
-pub(super) struct Lift {
-    modulus: Natural,
-    elems: Vec<BTreeMap<u128, Natural>>,
-}
-
-/// `a mod p` as a machine word.
-fn residue(a: &Natural, p: u64) -> u64 {
-    u64::try_from(&(a % Natural::from(p))).expect("a residue is below p")
+pub(super) struct Lift<I: BigInteger> {
+    modulus: I,
+    elems: Vec<BTreeMap<u128, I>>,
 }
 
 /// `1 / a mod p` for `a ≠ 0` and a prime `p < 2^31`.
@@ -41,50 +41,50 @@ fn inv_mod(a: u64, p: u64) -> u64 {
     acc
 }
 
-impl Lift {
+impl<I: BigInteger> Lift<I> {
     /// The lift of a single image modulo `p`.
-    pub(super) fn new(image: &[Terms], p: u64) -> Lift {
-        let elems = image.iter().map(|g| g.iter().map(|&(m, c)| (m.0, Natural::from(c))).collect()).collect();
-        Lift { modulus: Natural::from(p), elems }
+    pub(super) fn new(image: &[Terms], p: u64) -> Lift<I> {
+        let elems = image.iter().map(|g| g.iter().map(|&(m, c)| (m.0, I::from_u64(c))).collect()).collect();
+        Lift { modulus: I::from_u64(p), elems }
     }
 
-    /// The number of primes' worth of bits in the modulus.
+    /// The number of bits of the modulus.
     pub(super) fn modulus_bits(&self) -> u64 {
-        self.modulus.significant_bits()
+        self.modulus.bits()
     }
 
     /// Combine with the image modulo a new prime `p` (same leading
     /// monomials, same number of elements: the caller groups images).
     pub(super) fn add(&mut self, image: &[Terms], p: u64) {
         debug_assert_eq!(image.len(), self.elems.len());
-        let minv = inv_mod(residue(&self.modulus, p), p);
+        let minv = inv_mod(self.modulus.mod_u64(p), p);
         for (acc, g) in self.elems.iter_mut().zip(image) {
             let new: BTreeMap<u128, u64> = g.iter().map(|&(m, c)| (m.0, c)).collect();
             // Monomials only in the new image start from residue 0.
             for m in new.keys() {
-                acc.entry(*m).or_insert(Natural::ZERO);
+                acc.entry(*m).or_insert_with(I::zero);
             }
             for (m, a) in acc.iter_mut() {
                 let b = new.get(m).copied().unwrap_or(0);
-                let ar = residue(a, p);
+                let ar = a.mod_u64(p);
                 let t = (b + p - ar) % p * minv % p;
                 if t != 0 {
-                    *a += &self.modulus * Natural::from(t);
+                    a.add_mul_assign(&self.modulus, &I::from_u64(t));
                 }
             }
         }
-        self.modulus *= Natural::from(p);
+        self.modulus.mul_assign(&I::from_u64(p));
     }
 
     /// Every coefficient reconstructed as a rational, or `None` when one
     /// has no reconstruction within the bound yet. Zero coefficients are
     /// dropped.
-    pub(super) fn reconstruct(&self) -> Option<Vec<Vec<(Mono, Rational)>>> {
+    pub(super) fn reconstruct(&self) -> Option<Vec<Vec<(Mono, Frac<I>)>>> {
         self.elems
             .iter()
             .map(|g| {
                 g.iter()
-                    .filter(|(_, a)| **a != Natural::ZERO)
+                    .filter(|(_, a)| !a.is_zero())
                     .map(|(m, a)| Some((Mono(*m), ratrecon(a, &self.modulus)?)))
                     .collect::<Option<Vec<_>>>()
             })
@@ -93,37 +93,110 @@ impl Lift {
 }
 
 /// The rational `r / s` with `r ≡ s·u (mod m)`, `2r² < m`, `0 < s`,
-/// `2s² < m` and `gcd(r, s) = 1`, if there is one.
-pub(super) fn ratrecon(u: &Natural, m: &Natural) -> Option<Rational> {
-    let fits = |x: &Integer| {
-        let a = x.unsigned_abs_ref();
-        Natural::from(2u32) * a * a < *m
+/// `2s² < m` and `gcd(r, s) = 1`, if there is one; `u` in `[0, m)`.
+pub(super) fn ratrecon<I: BigInteger>(u: &I, m: &I) -> Option<Frac<I>> {
+    let fits = |x: &I| {
+        let a = x.abs();
+        a.mul(&a).shl(1) < *m
     };
-    let u = Integer::from(u.clone());
-    if fits(&u) {
-        return Some(Rational::from(u));
+    if fits(u) {
+        return Some((u.clone(), I::one()));
     }
-    let neg = u.clone() - Integer::from(m.clone());
+    let neg = u.sub(m);
     if fits(&neg) {
-        return Some(Rational::from(neg));
+        return Some((neg, I::one()));
     }
-    let (mut r0, mut r1) = (Integer::from(m.clone()), u);
-    let (mut s0, mut s1) = (Integer::ZERO, Integer::ONE);
+    // The remainders r stay nonnegative (r0 = m > 0, r1 = u ≥ 0), so the
+    // floor quotient is the Euclidean one.
+    let (mut r0, mut r1) = (m.clone(), u.clone());
+    let (mut s0, mut s1) = (I::zero(), I::one());
     while !fits(&r1) {
-        if r1 == Integer::ZERO {
+        if r1.is_zero() {
             return None;
         }
-        let q = &r0 / &r1;
-        let r2 = &r0 - &q * &r1;
-        let s2 = &s0 - &q * &s1;
+        let r2 = r0.modulo(&r1);
+        let q = r0.sub(&r2).div_exact(&r1);
+        let mut s2 = s0;
+        s2.sub_mul_assign(&q, &s1);
         r0 = std::mem::replace(&mut r1, r2);
         s0 = std::mem::replace(&mut s1, s2);
     }
-    if s1 == Integer::ZERO || !fits(&s1) {
+    if s1.is_zero() || !fits(&s1) {
         return None;
     }
-    if (r1.unsigned_abs_ref()).gcd(s1.unsigned_abs_ref()) != Natural::ONE {
+    if r1.gcd(&s1) != I::one() {
         return None;
     }
-    Some(Rational::from_integers(r1, s1))
+    if s1.is_negative() {
+        Some((r1.neg(), s1.neg()))
+    } else {
+        Some((r1, s1))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::field::{QMal, QNum, RationalField};
+
+    type IMal = <QMal as RationalField>::Int;
+    type INum = <QNum as RationalField>::Int;
+
+    /// `n / d mod m` for `gcd(d, m) = 1`.
+    fn image<I: BigInteger>(n: i64, d: i64, m: &I) -> I {
+        let dinv = I::from_i64(d).mod_inverse(m).expect("d is a unit");
+        I::from_i64(n).mul(&dinv).modulo(m)
+    }
+
+    fn roundtrip<I: BigInteger>() {
+        let m = I::from_u64(2_147_483_647).mul(&I::from_u64(2_147_483_629));
+        for (n, d) in [(0, 1), (1, 1), (-1, 1), (3, 7), (-22, 15), (12_345, 6_788), (-1, 1_000_000)] {
+            let u = image(n, d, &m);
+            let want = if n == 0 { None } else { Some((I::from_i64(n), I::from_i64(d))) };
+            let got = if n == 0 { None } else { ratrecon(&u, &m) };
+            assert_eq!(got, want, "{n}/{d}");
+        }
+        // Beyond the bound: whatever comes back satisfies the contract
+        // (congruent, within the bound, lowest terms, positive denominator).
+        let u = image(3_000_000_001, 1_000_000_007, &m);
+        assert_ne!(ratrecon(&u, &m), Some((I::from_i64(3_000_000_001), I::from_i64(1_000_000_007))));
+        if let Some((r, s)) = ratrecon(&u, &m) {
+            assert_eq!(r.modulo(&m), s.mul(&u).modulo(&m));
+            assert!(r.abs().mul(&r.abs()).shl(1) < m && s.mul(&s).shl(1) < m);
+            assert!(!s.is_negative() && !s.is_zero() && r.gcd(&s) == I::one());
+        }
+    }
+
+    #[test]
+    fn ratrecon_recovers_small_fractions_on_both_backends() {
+        roundtrip::<IMal>();
+        roundtrip::<INum>();
+    }
+
+    #[test]
+    fn lift_combines_two_primes_identically_on_both_backends() {
+        let (p, q) = (2_147_483_647u64, 2_147_483_629u64);
+        // -5/3 modulo p and q, on a single monomial.
+        let img = |p: u64| {
+            let inv3 = inv_mod(3, p);
+            vec![vec![(Mono(1), (p - 5) * inv3 % p)]]
+        };
+        let mut a: Lift<IMal> = Lift::new(&img(p), p);
+        a.add(&img(q), q);
+        let mut b: Lift<INum> = Lift::new(&img(p), p);
+        b.add(&img(q), q);
+        let text = |r: Vec<Vec<(Mono, (String, String))>>| format!("{r:?}");
+        let ra = a.reconstruct().expect("reconstructs");
+        let rb = b.reconstruct().expect("reconstructs");
+        assert_eq!(ra[0][0].1, (IMal::from_i64(-5), IMal::from_i64(3)));
+        let sa = ra
+            .into_iter()
+            .map(|g| g.into_iter().map(|(m, (r, s))| (m, (r.to_string(), s.to_string()))).collect())
+            .collect();
+        let sb = rb
+            .into_iter()
+            .map(|g| g.into_iter().map(|(m, (r, s))| (m, (r.to_string(), s.to_string()))).collect())
+            .collect();
+        assert_eq!(text(sa), text(sb));
+    }
 }
