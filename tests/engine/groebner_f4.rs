@@ -136,11 +136,17 @@ fn an_unlucky_first_prime_does_not_change_the_basis() {
     // Modulo the first prime 2^31 - 1 the ideal (x, x + 1 + p*y) is the
     // unit ideal; over Q it is (x, y + 1/p).
     let r = PolyRing::new(QMal, &["x", "y"], Order::Grevlex).unwrap();
-    let g = vec![parse(&r, "x").unwrap(), parse(&r, "x + 1 + 2147483647*y").unwrap()];
+    let rn = PolyRing::new(QNum, &["x", "y"], Order::Grevlex).unwrap();
+    let inputs = ["x", "x + 1 + 2147483647*y"];
+    let g: Vec<P<QMal>> = inputs.iter().map(|t| parse(&r, t).unwrap()).collect();
+    let gn: Vec<P<QNum>> = inputs.iter().map(|t| parse(&rn, t).unwrap()).collect();
     assert_eq!(f4_fully_checked(&r, &g), vec!["x", "y + 1/2147483647"]);
+    assert_eq!(f4_fully_checked(&rn, &gn), vec!["x", "y + 1/2147483647"]);
     // Homogeneous, with the same prime hidden in a coefficient.
-    let g = vec![parse(&r, "x^2").unwrap(), parse(&r, "x^2 + 2147483647*x*y + y^2").unwrap()];
-    f4_checked(&r, &g);
+    let inputs = ["x^2", "x^2 + 2147483647*x*y + y^2"];
+    let g: Vec<P<QMal>> = inputs.iter().map(|t| parse(&r, t).unwrap()).collect();
+    let gn: Vec<P<QNum>> = inputs.iter().map(|t| parse(&rn, t).unwrap()).collect();
+    assert_eq!(f4_checked(&r, &g), f4_checked(&rn, &gn), "malachite and num differ");
 }
 
 #[test]
@@ -166,6 +172,26 @@ fn build<F: Field>(ring: &PolyRing<F>, spec: &[((u32, u32, u32), i64, i64)]) -> 
     ring.from_terms(terms).unwrap()
 }
 
+/// Homogeneous cubics in x, y, z: term `i` of a spec `(a, c)` is
+/// `c·x^a y^(3-a)` for even `i`, `c·x^a y^(2-a) z` for odd `i`.
+fn homogeneous<F: Field>(ring: &PolyRing<F>, specs: &[Vec<(u32, i64)>]) -> Vec<P<F>> {
+    let k = ring.coeff();
+    specs
+        .iter()
+        .map(|s| {
+            let terms = s
+                .iter()
+                .enumerate()
+                .map(|(i, &(a, c))| {
+                    let zc = (i as u32) % 2;
+                    (vec![a, 3 - a - zc, zc], k.from_i64(c))
+                })
+                .collect();
+            ring.from_terms(terms).unwrap()
+        })
+        .collect()
+}
+
 proptest! {
     #![proptest_config(ProptestConfig { cases: 40, ..ProptestConfig::default() })]
 
@@ -182,7 +208,8 @@ proptest! {
         prop_assert_eq!(a, texts(&rn, &groebner_f4(&rn, &gn).unwrap()));
     }
 
-    /// The same for homogeneous inputs (the direct F4 route under any order).
+    /// The same for homogeneous inputs (the direct F4 route under any order),
+    /// on both backends.
     #[test]
     fn f4_equals_buchberger_on_random_homogeneous_ideals(
         specs in prop::collection::vec(prop::collection::vec((0u32..=2, -4i64..=4), 1..=4), 1..=3),
@@ -190,18 +217,8 @@ proptest! {
     ) {
         let order = if lex { Order::Lex } else { Order::Grevlex };
         let r = PolyRing::new(QMal, &["x", "y", "z"], order).unwrap();
-        let k = r.coeff();
-        // Terms x^a y^(2-a) z or x^a y^(2-a)... all of degree 3.
-        let gens: Vec<P<QMal>> = specs
-            .iter()
-            .map(|s| {
-                let terms = s.iter().enumerate().map(|(i, &(a, c))| {
-                    let zc = (i as u32) % 2;
-                    (vec![a, 3 - a - zc, zc], k.from_i64(c))
-                }).collect();
-                r.from_terms(terms).unwrap()
-            })
-            .collect();
-        f4_fully_checked(&r, &gens);
+        let rn = PolyRing::new(QNum, &["x", "y", "z"], order).unwrap();
+        let a = f4_fully_checked(&r, &homogeneous(&r, &specs));
+        prop_assert_eq!(a, f4_fully_checked(&rn, &homogeneous(&rn, &specs)));
     }
 }
