@@ -37,7 +37,7 @@ use crate::error::{Error, Result};
 use crate::field::{BigInteger, RationalField, Ring};
 use crate::poly::mono::{Mono, Order};
 use crate::poly::ring::{Poly, PolyRing};
-use lift::{Frac, Lift};
+use lift::{Basis, Lift};
 use modp::{Monos, Terms, Zp};
 use rayon::prelude::*;
 
@@ -184,7 +184,7 @@ fn homogeneous_basis<F: RationalField>(
         lms: Vec<Mono>,
         lift: Lift<I>,
         count: usize,
-        last: Option<Vec<Vec<(Mono, Frac<I>)>>>,
+        last: Option<Basis<I>>,
     }
     let mut groups: Vec<Group<F::Int>> = Vec::new();
     for p in modp::primes() {

@@ -21,6 +21,9 @@ use std::collections::BTreeMap;
 /// coprime.
 pub(super) type Frac<I> = (I, I);
 
+/// A reconstructed basis: per element its terms, monomial and coefficient.
+pub(super) type Basis<I> = Vec<Vec<(Mono, Frac<I>)>>;
+
 /// The images of one basis modulo the primes seen so far, combined.
 #[derive(Clone, Debug)]
 pub(super) struct Lift<I: BigInteger> {
@@ -79,7 +82,7 @@ impl<I: BigInteger> Lift<I> {
     /// Every coefficient reconstructed as a rational, or `None` when one
     /// has no reconstruction within the bound yet. Zero coefficients are
     /// dropped.
-    pub(super) fn reconstruct(&self) -> Option<Vec<Vec<(Mono, Frac<I>)>>> {
+    pub(super) fn reconstruct(&self) -> Option<Basis<I>> {
         self.elems
             .iter()
             .map(|g| {

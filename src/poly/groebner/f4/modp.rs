@@ -149,7 +149,7 @@ impl Monos {
     /// Sort monomials descending in the order.
     fn sort_desc(&self, v: &mut [(Mono, u32)]) {
         match self.order {
-            Order::Lex => v.sort_unstable_by(|x, y| y.0.cmp(&x.0)),
+            Order::Lex => v.sort_unstable_by_key(|x| std::cmp::Reverse(x.0)),
             Order::Grevlex => {
                 // Key: (degree, then the exponents from the last variable on,
                 // complemented, so that a smaller last exponent is larger).
@@ -163,7 +163,7 @@ impl Monos {
                     (self.degree(m), w)
                 };
                 let mut keyed: Vec<((u64, u128), (Mono, u32))> = v.iter().map(|&x| (key(x.0), x)).collect();
-                keyed.sort_unstable_by(|x, y| y.0.cmp(&x.0));
+                keyed.sort_unstable_by_key(|x| std::cmp::Reverse(x.0));
                 for (slot, (_, x)) in v.iter_mut().zip(keyed) {
                     *slot = x;
                 }
