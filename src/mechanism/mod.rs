@@ -133,14 +133,11 @@ pub fn find_witness<Q: RationalField>(ring: &PolyRing<Q>, p: &Poly<Q::Elem>, den
     None
 }
 
-// TODO(lead): replace with crate::matrix once merged.
-/// The determinant of a 3×3 matrix over any ring, by the explicit formula.
+/// The determinant of a 3×3 array over any ring: [`crate::matrix::det3`]
+/// (the explicit formula) on the array as a [`crate::matrix::Matrix`].
 pub(crate) fn det3<R: Ring>(k: &R, m: &[[R::Elem; 3]; 3]) -> R::Elem {
-    let minor = |a: usize, b: usize| k.sub(&k.mul(&m[1][a], &m[2][b]), &k.mul(&m[1][b], &m[2][a]));
-    let t0 = k.mul(&m[0][0], &minor(1, 2));
-    let t1 = k.mul(&m[0][1], &minor(0, 2));
-    let t2 = k.mul(&m[0][2], &minor(0, 1));
-    k.add(&k.sub(&t0, &t1), &t2)
+    let mat = crate::matrix::Matrix::from_fn(3, 3, |r, c| m[r][c].clone());
+    crate::matrix::det3(k, &mat).expect("a 3×3 array is a 3×3 matrix")
 }
 
 /// The determinant of the matrix with columns `a`, `b`, `c`.

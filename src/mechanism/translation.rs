@@ -14,7 +14,6 @@ use super::rotation::Rotation;
 use super::{det3, identity, mat_vec, scale3, Identity, Vec3};
 use crate::error::{Error, Result};
 use crate::field::{RationalField, Ring};
-use crate::poly::div::div_rem;
 use crate::poly::{Poly, PolyRing};
 use std::cmp::Ordering;
 
@@ -117,7 +116,7 @@ fn cancel<Q: RationalField>(ring: &PolyRing<Q>, polys: &mut [Poly<Q::Elem>], can
         }
     }
     if ring.nvars() == 1 {
-        let g = polys.iter().fold(Poly::zero(), |g, p| gcd1(ring, &g, p));
+        let g = monic(ring, crate::poly::gcd::gcd_list(ring, &polys));
         if !ring.is_constant(&g) {
             for p in polys.iter_mut() {
                 *p = ring.exact_div(p, &g).expect("gcd divides");
@@ -142,15 +141,8 @@ fn cancel<Q: RationalField>(ring: &PolyRing<Q>, polys: &mut [Poly<Q::Elem>], can
     }
 }
 
-// TODO(lead): replace with crate::poly::gcd once merged.
-/// The monic gcd of two polynomials of a ring in one variable (Euclid).
-fn gcd1<Q: RationalField>(ring: &PolyRing<Q>, a: &Poly<Q::Elem>, b: &Poly<Q::Elem>) -> Poly<Q::Elem> {
-    let (mut a, mut b) = (a.clone(), b.clone());
-    while !b.is_zero() {
-        let (_, r) = div_rem(ring, &a, &b).expect("nonzero divisor");
-        a = b;
-        b = r;
-    }
+/// `a` scaled to leading coefficient 1 (zero stays zero).
+fn monic<Q: RationalField>(ring: &PolyRing<Q>, a: Poly<Q::Elem>) -> Poly<Q::Elem> {
     if a.is_zero() {
         return a;
     }
