@@ -116,7 +116,7 @@ fn cancel<Q: RationalField>(ring: &PolyRing<Q>, polys: &mut [Poly<Q::Elem>], can
         }
     }
     if ring.nvars() == 1 {
-        let g = monic(ring, crate::poly::gcd::gcd_list(ring, &polys));
+        let g = monic(ring, crate::poly::gcd::gcd_list(ring, polys));
         if !ring.is_constant(&g) {
             for p in polys.iter_mut() {
                 *p = ring.exact_div(p, &g).expect("gcd divides");
