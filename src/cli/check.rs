@@ -40,13 +40,13 @@ pub enum BackendArg {
     Num,
 }
 
-/// The verdict a check outcome earns: `proved` when every residual
-/// vanishes identically, `refuted` when a witness shows one that does not.
-pub fn verdict(report: &CheckReport) -> &'static str {
-    match report.outcome {
-        CheckOutcome::Identity => "proved",
-        CheckOutcome::Fails(_) => "refuted",
-    }
+/// The verdict a check outcome earns, through the one decision rule
+/// ([`crate::proof::decide`]): `proved` when every residual vanishes
+/// identically, `refuted` when a witness shows one that does not (a user's
+/// candidate has no derived correction).
+pub fn verdict(report: &CheckReport) -> crate::proof::Verdict {
+    let identity = matches!(report.outcome, CheckOutcome::Identity);
+    crate::proof::decide(Some(identity), false).verdict()
 }
 
 /// Run `check`.

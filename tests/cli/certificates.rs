@@ -22,17 +22,9 @@ pub fn notice(msg: &str) {
 }
 
 /// Whether `cmd args` runs successfully, so that the external run can
-/// happen. With `TETRAPAIR_CERTIFICATES_RAN` set (by `.ci/run` for its
-/// second pass, after the first pass ran the external systems) the run is
-/// skipped with a notice, also under CI: it already happened. A missing
-/// system is a SKIP notice, or under `CI=true` a panic naming it.
+/// happen. A missing system is a SKIP notice, or under `CI=true` a panic
+/// naming it (CI runs the suite once, so nothing else may skip it).
 fn available(cmd: &str, args: &[&str], what: &str) -> bool {
-    if std::env::var_os("TETRAPAIR_CERTIFICATES_RAN").is_some() {
-        notice(&format!(
-            "SKIP: TETRAPAIR_CERTIFICATES_RAN is set: `{cmd}` already ran the certificates in this CI run"
-        ));
-        return false;
-    }
     if Command::new(cmd).args(args).output().map(|o| o.status.success()).unwrap_or(false) {
         return true;
     }
@@ -56,7 +48,6 @@ fn a_missing_system_skips_visibly_and_fails_under_ci() {
             .args(["--exact", "certificates::a_missing_system_skips_visibly_and_fails_under_ci", "--nocapture"])
             .env("TETRAPAIR_PROBE_MISSING", "1")
             .env("CI", ci)
-            .env_remove("TETRAPAIR_CERTIFICATES_RAN")
             .output()
             .expect("the test binary runs");
         let all = format!("{}{}", String::from_utf8_lossy(&out.stdout), String::from_utf8_lossy(&out.stderr));

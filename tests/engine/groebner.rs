@@ -15,7 +15,7 @@ use tetrapair::poly::groebner::{
 use tetrapair::poly::print::to_text;
 use tetrapair::poly::{Order, Poly, PolyRing};
 
-type P<F> = Poly<<F as Ring>::Elem>;
+pub(super) type P<F> = Poly<<F as Ring>::Elem>;
 
 /// A polynomial from `(coefficient, exponents)` pairs.
 fn poly<F: Field>(ring: &PolyRing<F>, terms: &[(i64, &[u32])]) -> P<F> {
@@ -24,7 +24,7 @@ fn poly<F: Field>(ring: &PolyRing<F>, terms: &[(i64, &[u32])]) -> P<F> {
 }
 
 /// Cyclic-n: the cyclic sums of degrees 1..n-1 and x0⋯x(n-1) - 1.
-fn cyclic<F: Field>(k: F, n: usize, order: Order) -> (PolyRing<F>, Vec<P<F>>) {
+pub(super) fn cyclic<F: Field>(k: F, n: usize, order: Order) -> (PolyRing<F>, Vec<P<F>>) {
     let names: Vec<String> = (0..n).map(|i| format!("x{i}")).collect();
     let refs: Vec<&str> = names.iter().map(|s| s.as_str()).collect();
     let ring = PolyRing::new(k, &refs, order).unwrap();
@@ -48,7 +48,7 @@ fn cyclic<F: Field>(k: F, n: usize, order: Order) -> (PolyRing<F>, Vec<P<F>>) {
 
 /// Katsura-n in u0..un: Σ_{l=-n..n} u_l u_{m-l} - u_m for m = 0..n-1, and
 /// u0 + 2(u1 + … + un) - 1, with u_{-l} = u_l and u_l = 0 for |l| > n.
-fn katsura<F: Field>(k: F, n: usize, order: Order) -> (PolyRing<F>, Vec<P<F>>) {
+pub(super) fn katsura<F: Field>(k: F, n: usize, order: Order) -> (PolyRing<F>, Vec<P<F>>) {
     let names: Vec<String> = (0..=n).map(|i| format!("u{i}")).collect();
     let refs: Vec<&str> = names.iter().map(|s| s.as_str()).collect();
     let ring = PolyRing::new(k, &refs, order).unwrap();
@@ -77,7 +77,7 @@ fn katsura<F: Field>(k: F, n: usize, order: Order) -> (PolyRing<F>, Vec<P<F>>) {
 }
 
 /// The polynomials of a reference file, one a line, comments skipped.
-fn reference(name: &str) -> Vec<String> {
+pub(super) fn reference(name: &str) -> Vec<String> {
     let path = format!("{}/data/groebner/{name}.txt", env!("CARGO_MANIFEST_DIR"));
     let text = std::fs::read_to_string(&path).unwrap_or_else(|e| panic!("{path}: {e}"));
     assert!(text.starts_with("# "), "{path} has no header");

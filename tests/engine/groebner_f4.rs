@@ -4,71 +4,14 @@
 //! unlucky prime), and the edge cases (zero ideal, unit ideal).
 
 use proptest::prelude::*;
-use tetrapair::field::{Field, QMal, QNum, RationalField, Ring};
+use tetrapair::field::{Field, QMal, QNum, RationalField};
 use tetrapair::poly::groebner::{groebner, groebner_f4, is_groebner, is_reduced, normal_form};
 use tetrapair::poly::print::to_text;
 use tetrapair::poly::{parse, Order, Poly, PolyRing};
 
-type P<F> = Poly<<F as Ring>::Elem>;
-
-/// Cyclic-n: the cyclic sums of degrees 1..n-1 and x0⋯x(n-1) - 1.
-fn cyclic<F: Field>(k: F, n: usize, order: Order) -> (PolyRing<F>, Vec<P<F>>) {
-    let names: Vec<String> = (0..n).map(|i| format!("x{i}")).collect();
-    let refs: Vec<&str> = names.iter().map(|s| s.as_str()).collect();
-    let ring = PolyRing::new(k, &refs, order).unwrap();
-    let one = ring.coeff().one();
-    let mut gens = Vec::new();
-    for d in 1..n {
-        let terms = (0..n)
-            .map(|i| {
-                let mut e = vec![0u32; n];
-                for j in 0..d {
-                    e[(i + j) % n] = 1;
-                }
-                (e, one.clone())
-            })
-            .collect();
-        gens.push(ring.from_terms(terms).unwrap());
-    }
-    gens.push(ring.from_terms(vec![(vec![1; n], one.clone()), (vec![0; n], ring.coeff().from_i64(-1))]).unwrap());
-    (ring, gens)
-}
-
-/// Katsura-n in u0..un.
-fn katsura<F: Field>(k: F, n: usize, order: Order) -> (PolyRing<F>, Vec<P<F>>) {
-    let names: Vec<String> = (0..=n).map(|i| format!("u{i}")).collect();
-    let refs: Vec<&str> = names.iter().map(|s| s.as_str()).collect();
-    let ring = PolyRing::new(k, &refs, order).unwrap();
-    let u = |m: i64| -> P<F> {
-        let m = m.unsigned_abs() as usize;
-        if m <= n {
-            ring.gen(m)
-        } else {
-            Poly::zero()
-        }
-    };
-    let mut gens = Vec::new();
-    for m in 0..n as i64 {
-        let mut acc = ring.neg(&u(m));
-        for l in -(n as i64)..=n as i64 {
-            acc = ring.add(&acc, &ring.mul(&u(l), &u(m - l)));
-        }
-        gens.push(acc);
-    }
-    let mut lin = ring.sub(&u(0), &ring.int(1));
-    for l in 1..=n as i64 {
-        lin = ring.add(&lin, &ring.mul(&ring.int(2), &u(l)));
-    }
-    gens.push(lin);
-    (ring, gens)
-}
-
-/// The polynomials of a reference file, one a line, comments skipped.
-fn reference(name: &str) -> Vec<String> {
-    let path = format!("{}/data/groebner/{name}.txt", env!("CARGO_MANIFEST_DIR"));
-    let text = std::fs::read_to_string(&path).unwrap_or_else(|e| panic!("{path}: {e}"));
-    text.lines().filter(|l| !l.starts_with('#') && !l.trim().is_empty()).map(String::from).collect()
-}
+// The cyclic-n and katsura-n systems and the reference files are the
+// Buchberger tests' (one definition in the crate).
+use super::groebner::{cyclic, katsura, reference, P};
 
 fn texts<F: Field>(ring: &PolyRing<F>, basis: &[P<F>]) -> Vec<String> {
     basis.iter().map(|g| to_text(ring, g)).collect()

@@ -13,28 +13,9 @@ use nalgebra::{Matrix3, Matrix6, Rotation3, UnitQuaternion, Vector3, Vector6};
 use serde::Serialize;
 use std::collections::BTreeMap;
 
-/// A small deterministic PRNG (splitmix64), so runs are reproducible.
-#[derive(Clone, Debug)]
-pub struct SplitMix64(u64);
-
-impl SplitMix64 {
-    /// The generator with this seed.
-    pub fn new(seed: u64) -> Self {
-        SplitMix64(seed)
-    }
-    /// The next 64 random bits.
-    pub fn next_u64(&mut self) -> u64 {
-        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
-        let mut z = self.0;
-        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-        z ^ (z >> 31)
-    }
-    /// A uniform float in [−1, 1).
-    pub fn signed_unit(&mut self) -> f64 {
-        (self.next_u64() >> 11) as f64 / (1u64 << 53) as f64 * 2.0 - 1.0
-    }
-}
+/// The seeded generator of the start poses (the crate's one splitmix64),
+/// re-exported where the sampling's callers have always found it.
+pub use crate::rng::SplitMix64;
 
 /// A component to classify into: its name and its prime's generators as
 /// f64 polynomials in (w, x, y, z) (exponent vector, coefficient).
