@@ -106,7 +106,23 @@ pub fn component_text(c: &BoxComponent<QMal>) -> String {
     };
     match p.method {
         boxed::proofs::Method::Identity => {
-            out += &format!("  {}, {}{free}\n", p.quaternion_text(), p.translation_text());
+            if let Some(conic) = &p.chart.conic {
+                out += &format!("  rational parameterisation of {conic}:\n");
+                out += &format!("  {}\n", p.quaternion_text());
+                match &c.short {
+                    Some(s) => {
+                        out += &format!("  {} (degree {} in q; on the component)\n", s.text(), s.degree);
+                        out += &format!("  LaTeX: {}\n", s.latex());
+                        out += &format!(
+                            "  short translation: {}: its twelve residual numerators at q(t) are the zero polynomial\n",
+                            crate::proof::decide(Some(s.holds), false).verdict()
+                        );
+                    }
+                    None => out += &format!("  {}{free}\n", p.translation_text()),
+                }
+            } else {
+                out += &format!("  {}, {}{free}\n", p.quaternion_text(), p.translation_text());
+            }
         }
         boxed::proofs::Method::NormalForm => {
             out += &format!("  {} modulo the rotation ideal{free}\n", p.translation_text());

@@ -43,7 +43,15 @@ fn numeric_boxes() {
     assert_eq!(code, 0, "{out}");
     assert!(out.contains("8 components"));
     assert!(out.contains("verdict: proved"));
-    assert!(out.contains("reduce to zero modulo the rotation ideal"));
+    // The two conics through the rational point (3, ∓2, 3): proved as
+    // identities in the parameter, with a short translation in q.
+    assert!(out.contains("rational parameterisation of the conic"));
+    assert!(out.contains("short translation: proved"));
+    assert!(!out.contains("modulo the rotation ideal"));
+    // 1 × 1 × 2: every prime certified (the non-prime of session 4 split).
+    let (code, out, _) = tetrapair(&["components", "--box", "1, 1, 2"]);
+    assert_eq!(code, 0, "{out}");
+    assert!(out.contains("primes certified: true); verdict: proved"), "{out}");
 }
 
 #[test]

@@ -98,7 +98,8 @@ fn box_2_2_3_square_base_has_two_conic_components() {
     let conic = &an.components[3];
     assert_eq!(conic.rotations, ["w^2 + 18/5*y^2 - 13/5*z^2", "x + y"]);
     assert!(!conic.through_bp);
-    assert_eq!(conic.proof.method, Method::NormalForm);
+    // A rational point (3, ∓2, 3) on the conic: a rational parameterisation.
+    assert_eq!(conic.proof.method, Method::Identity);
 }
 
 #[test]
@@ -201,4 +202,106 @@ fn boxed_family_decides_b01_to_b04() {
     bad.cube_components = 7;
     let out = run_in(tetrapair::field::QNum, &bad).unwrap();
     assert_ne!(out.claims[1].verdict().to_string(), "proved");
+}
+
+/// The bug of session 4: at 1 × 1 × 2 the decomposition returned
+/// [w² − 9/7·z², y² − 1/7·z², x ± y] as a prime. It is not: w² − 9·y² =
+/// (w − 3y)(w + 3y) lies in it (9/49 is a square). The splitter now factors
+/// the elimination ideals of such candidates.
+#[test]
+fn decomposition_splits_the_non_prime_of_the_box_112() {
+    use tetrapair::mechanism::manifold::with_factorer;
+    use tetrapair::poly::groebner::decompose::{certify_prime, minimal_primes};
+    use tetrapair::poly::groebner::Options;
+    let r = PolyRing::new(QMal, &["w", "x", "y", "z"], Order::Grevlex).unwrap();
+    let p = |s: &str| tetrapair::poly::parse::parse(&r, s).unwrap();
+    let old = [p("w^2 - 9/7*z^2"), p("y^2 - 1/7*z^2"), p("x - y")];
+    // Negative control: the old ideal is rejected by both certificates,
+    // and w² − 9y² is in it, a product of two factors outside it.
+    let fz = tetrapair::mechanism::manifold::factorer::<QMal>();
+    assert!(!certify_prime(&r, &old, &fz).unwrap());
+    assert!(!certify_kummer(&r, &old).unwrap());
+    let basis = tetrapair::poly::groebner::groebner(&r, &old).unwrap();
+    let nf = |s: &str| tetrapair::poly::groebner::normal_form(&r, &p(s), &basis).unwrap();
+    assert!(nf("w^2 - 9*y^2").is_zero());
+    assert!(!nf("w - 3*y").is_zero() && !nf("w + 3*y").is_zero());
+    // The decomposition: two primes, each certified.
+    let dec = with_factorer(|f| minimal_primes(&r, &old, f, &Options::default())).unwrap();
+    let texts: Vec<String> = dec.primes.iter().map(|q| q.to_text(&r)).collect();
+    assert_eq!(texts, ["[y^2 - 1/7*z^2, w + 3*y, x - y]", "[y^2 - 1/7*z^2, w - 3*y, x - y]"]);
+    assert!(dec.certified());
+    // Positive control: a genuine Kummer prime (Q(√2, √3) has degree 4)
+    // is not split, and is certified by the Kummer certificate.
+    let good = [p("w^2 - 2*z^2"), p("y^2 - 3*z^2"), p("x - y")];
+    let dec = with_factorer(|f| minimal_primes(&r, &good, f, &Options::default())).unwrap();
+    assert_eq!(dec.primes.len(), 1);
+    assert!(certify_kummer(&r, &dec.primes[0].basis).unwrap());
+    // The box 1 × 1 × 2: every prime of every level certified (or by
+    // Kummer), no level holds the old ideal, and the verdict is proved.
+    let an = analyse("1, 1, 2");
+    let mr = &an.model.ring;
+    for (_, primes) in &an.analysis.cases.levels {
+        for q in primes {
+            let t = q.to_text(mr);
+            assert!(!t.contains("w^2 - 9/7*z^2"), "{t}");
+        }
+    }
+    assert!(an.primes_certified().unwrap());
+    assert!(an.proved());
+}
+
+/// §3: the conics of a square-faced box get a rational parameterisation
+/// through a rational point, the derived translation proved identically
+/// in the parameter, and a short translation b(q) proved the same way;
+/// negative controls reject a perturbed short translation and a
+/// parameterisation of the wrong conic.
+#[test]
+fn conic_components_have_proved_rational_closed_forms() {
+    use tetrapair::mechanism::boxed::short_translation_holds;
+    let an = analyse("2, 2, 3");
+    let conics: Vec<&boxed::BoxComponent<QMal>> =
+        an.components.iter().filter(|c| c.proof.chart.conic.is_some()).collect();
+    assert_eq!(conics.len(), 2);
+    let mut out = String::new();
+    for c in &conics {
+        assert_eq!(c.proof.method, Method::Identity);
+        assert!(c.proof.holds(), "{}", c.name);
+        let (pt, ok) = c.sample.as_ref().expect("sampled");
+        assert!(ok, "{pt}");
+        let s = c.short.as_ref().expect("a short translation");
+        assert!(s.holds);
+        assert_eq!(c.translation(), Some(s.text()));
+        out += &format!(
+            "{}\n  rotations: [{}]\n  {}\n  {}\n  {}\n  {}\n",
+            c.name,
+            c.rotations.join(", "),
+            c.proof.chart.conic.as_ref().unwrap(),
+            c.proof.quaternion_text(),
+            s.text(),
+            s.latex()
+        );
+        // Negative control: one coefficient of N₁ changed.
+        let r = &s.ring;
+        let mut bad = s.num.clone();
+        bad[0] = r.add(&bad[0], &tetrapair::poly::parse::parse(r, "y^2*z^2").unwrap());
+        assert!(!short_translation_holds(&an.model, &c.proof.chart, &bad, &s.den).unwrap());
+        // Negative control: the derived translation on the chart with the
+        // conic's point moved (q(t) of the other sign of y) fails.
+        let ch = &c.proof.chart;
+        let cr = &ch.ring;
+        let mut wrong = ch.clone();
+        wrong.q[2] = cr.neg(&ch.q[2]);
+        wrong.q[1] = cr.neg(&ch.q[1]);
+        wrong.q[3] = cr.add(&ch.q[3], &cr.one());
+        let res = residuals_on(&wrong, &c.proof.num, &c.proof.den).unwrap();
+        assert!(res.iter().any(|(_, p)| !p.is_zero()));
+    }
+    assert_snap!("box_conics_223", out);
+    // Every component of 1 × 1 × 2 (a square face of side 1) and 2 × 2 × 3
+    // is proved, the conics by identities.
+    for b in ["1, 1, 2", "2, 2, 3"] {
+        let an = analyse(b);
+        assert!(an.proved(), "{b}");
+        assert!(an.components.iter().all(|c| c.proof.method == Method::Identity), "{b}");
+    }
 }

@@ -26,6 +26,8 @@ use crate::mechanism::manifold::strata::{Reality, StratumComponent};
 use crate::mechanism::manifold::{self, Analysis, LinearModel, ManifoldBudget};
 use crate::mechanism::rotation::rotation;
 use crate::mechanism::{mat_vec, Mechanism, Vec3};
+use crate::poly::gcd::gcd_list;
+use crate::poly::print::to_latex;
 use crate::poly::{Order, Poly, PolyRing};
 use crate::rng::SplitMix64;
 use proofs::{prove, Chart, ComponentProof};
@@ -58,16 +60,26 @@ pub struct BoxComponent<Q: RationalField> {
     /// rational parameterisation): the point as text and whether all
     /// twelve derived conditions of [`constraints::derive_for`] vanish.
     pub sample: Option<(String, bool)>,
+    /// On a conic component with a rational point: the translation as a
+    /// short rational function of q, proved ([`short_translation`]).
+    pub short: Option<ShortTranslation<Q>>,
 }
 
 impl<Q: RationalField> BoxComponent<Q> {
-    /// The translation where it is unique (translation_dimension 0).
+    /// The translation where it is unique (translation_dimension 0)
+    /// (the short formula in q where there is one).
     pub fn translation(&self) -> Option<String> {
+        if let Some(s) = &self.short {
+            return Some(s.text());
+        }
         (self.translation_dimension == 0).then(|| self.proof.translation_text())
     }
-    /// Whether the proof and the sampled check (if any) hold.
+    /// Whether the proof, the sampled check (if any) and the short
+    /// translation's proof (if any) hold.
     pub fn proved(&self) -> bool {
-        self.proof.holds() && self.sample.as_ref().is_none_or(|(_, ok)| *ok)
+        self.proof.holds()
+            && self.sample.as_ref().is_none_or(|(_, ok)| *ok)
+            && self.short.as_ref().is_none_or(|s| s.holds)
     }
 }
 
@@ -190,8 +202,140 @@ pub fn certify_kummer<Q: RationalField>(ring: &PolyRing<Q>, basis: &[Poly<Q::Ele
 /// Names of the free translation parameters.
 const S_NAMES: [&str; 3] = ["s1", "s2", "s3"];
 
+/// The largest |coordinate| of the integer points tried on a conic
+/// ([`conic_point`]).
+pub const CONIC_SEARCH_HEIGHT: i64 = 16;
+
+/// The leading variable of a linear element of a reduced basis.
+fn lead_var<Q: RationalField>(r: &PolyRing<Q>, g: &Poly<Q::Elem>) -> usize {
+    (0..r.nvars()).find(|&i| r.exp(g.terms()[0].0, i) == 1).expect("a linear form")
+}
+
+/// q in the ring `ring` from the linear elements of a reduced basis: the
+/// free coordinates `free` are given by `images`, each leading coordinate
+/// of a linear element g = lc·x_l + Σ c_j·x_j by −Σ (c_j/lc)·x_j.
+fn q_from_linear<Q: RationalField>(
+    r: &PolyRing<Q>,
+    linear: &[&Poly<Q::Elem>],
+    free: &[usize],
+    ring: &PolyRing<Q>,
+    images: &[Poly<Q::Elem>],
+) -> Result<[Poly<Q::Elem>; 4]> {
+    let k = r.coeff();
+    let mut q: [Poly<Q::Elem>; 4] = std::array::from_fn(|_| ring.zero());
+    for (j, &i) in free.iter().enumerate() {
+        q[i] = images[j].clone();
+    }
+    for g in linear {
+        let l = lead_var(r, g);
+        let lc = g.terms()[0].1.clone();
+        let mut v = ring.zero();
+        for (m, cf) in g.terms().iter().skip(1) {
+            let i = (0..4).find(|&i| r.exp(*m, i) == 1).expect("a linear term");
+            let j = free.iter().position(|&f| f == i).expect("reduced: a free variable");
+            v = ring.sub(&v, &ring.scale(&images[j], &k.div(cf, &lc)?));
+        }
+        q[l] = v;
+    }
+    Ok(q)
+}
+
+/// A rational point of the conic f = 0 (f a quadratic form in the three
+/// coordinates `free` of the quaternion ring, the others absent): the first
+/// primitive integer point, by height max |uᵢ| = 1, 2, … up to
+/// [`CONIC_SEARCH_HEIGHT`], in lexicographic order, first nonzero
+/// coordinate positive. `None` means none was found at these heights (not
+/// that the conic has no rational point).
+pub fn conic_point<Q: RationalField>(r: &PolyRing<Q>, f: &Poly<Q::Elem>, free: &[usize]) -> Result<Option<[i64; 3]>> {
+    let k = r.coeff();
+    let gcd = |a: i64, b: i64| -> i64 {
+        let (mut a, mut b) = (a.abs(), b.abs());
+        while b != 0 {
+            (a, b) = (b, a % b);
+        }
+        a
+    };
+    for h in 1..=CONIC_SEARCH_HEIGHT {
+        for u0 in -h..=h {
+            for u1 in -h..=h {
+                for u2 in -h..=h {
+                    let u = [u0, u1, u2];
+                    if u.iter().map(|c| c.abs()).max() != Some(h) || gcd(gcd(u0, u1), u2) != 1 {
+                        continue;
+                    }
+                    if u.iter().find(|&&c| c != 0).is_some_and(|&c| c < 0) {
+                        continue;
+                    }
+                    let mut pt = vec![k.zero(); r.nvars()];
+                    for (j, &i) in free.iter().enumerate() {
+                        pt[i] = k.from_i64(u[j]);
+                    }
+                    if k.is_zero(&r.eval(f, &pt)?) {
+                        return Ok(Some(u));
+                    }
+                }
+            }
+        }
+    }
+    Ok(None)
+}
+
+/// The rational parameterisation of the conic f = 0 through its rational
+/// point p (coordinates `free`), in the first variable t of `ring`: the
+/// line through p in the direction d(t) (in the plane u_j = 0 of the first
+/// nonzero coordinate j of p: d = (t, 1) in the other two) meets the conic
+/// again at u(t) = B(p, d)·d − F(d)·p, B the polar form (F(p) = 0), so
+/// F(u(t)) = 0 identically; divided by the gcd of its coordinates.
+pub fn conic_parameterisation<Q: RationalField>(
+    r: &PolyRing<Q>,
+    f: &Poly<Q::Elem>,
+    free: &[usize],
+    p: &[i64; 3],
+    ring: &PolyRing<Q>,
+) -> Result<Vec<Poly<Q::Elem>>> {
+    let k = r.coeff();
+    let j = p.iter().position(|&c| c != 0).expect("a nonzero point");
+    let others: Vec<usize> = (0..3).filter(|&i| i != j).collect();
+    let mut d: Vec<Poly<Q::Elem>> = vec![ring.zero(); 3];
+    d[others[0]] = ring.gen(0);
+    d[others[1]] = ring.one();
+    let pc: Vec<Poly<Q::Elem>> = p.iter().map(|&c| ring.constant(k.from_i64(c))).collect();
+    let eval_f = |u: &[Poly<Q::Elem>]| -> Result<Poly<Q::Elem>> {
+        let mut images = vec![ring.zero(); r.nvars()];
+        for (jj, &i) in free.iter().enumerate() {
+            images[i] = u[jj].clone();
+        }
+        r.substitute(f, ring, &images)
+    };
+    let fd = eval_f(&d)?;
+    let sum: Vec<Poly<Q::Elem>> = (0..3).map(|i| ring.add(&pc[i], &d[i])).collect();
+    let b = ring.sub(&eval_f(&sum)?, &fd);
+    let mut u: Vec<Poly<Q::Elem>> = (0..3).map(|i| ring.sub(&ring.mul(&b, &d[i]), &ring.mul(&fd, &pc[i]))).collect();
+    let g = gcd_list(ring, &u);
+    if !g.is_zero() {
+        for c in u.iter_mut() {
+            *c = ring.exact_div(c, &g).expect("the gcd divides");
+        }
+    }
+    // Integer coefficients, positive leading coefficient of the first
+    // nonzero coordinate.
+    let mut l = k.one();
+    for c in &u {
+        for (_, e) in c.terms() {
+            l = k.lcm_int(&l, &k.numer_denom(e).1);
+        }
+    }
+    let first = u.iter().find(|c| !c.is_zero()).map(|c| ring.leading_coeff(c));
+    if first.is_some_and(|c| k.sign(&c) == std::cmp::Ordering::Less) {
+        l = k.neg(&l);
+    }
+    Ok(u.iter().map(|c| ring.scale(c, &l)).collect())
+}
+
 /// The chart of a stratum component: a rational parameterisation when its
-/// prime is generated by linear forms, else the normal-form chart.
+/// prime is generated by linear forms, or by linear forms and a quadric in
+/// the three other coordinates with a rational point ([`conic_point`],
+/// [`conic_parameterisation`]); else the normal-form chart.
 pub fn chart_of<Q: RationalField>(
     model: &LinearModel<Q>,
     mechanism: &Mechanism,
@@ -204,33 +348,48 @@ pub fn chart_of<Q: RationalField>(
     let half_const = |ring: &PolyRing<Q>| -> Vec3<Q::Elem> {
         std::array::from_fn(|i| ring.constant(k.from_rational(&mechanism.half_sizes()[i])))
     };
-    let linear = basis.iter().all(|g| r.degree(g) == Some(1));
-    if linear {
-        // Reduced basis of linear forms: each g = lc·x_lead + Σ c_j x_j over
-        // non-leading x_j.
-        let lead: Vec<usize> =
-            basis.iter().map(|g| (0..4).find(|&i| r.exp(g.terms()[0].0, i) == 1).expect("a linear form")).collect();
-        let free: Vec<usize> = (0..4).filter(|i| !lead.contains(i)).collect();
+    let linear: Vec<&Poly<Q::Elem>> = basis.iter().filter(|g| r.degree(g) == Some(1)).collect();
+    let nonlinear: Vec<&Poly<Q::Elem>> = basis.iter().filter(|g| r.degree(g) != Some(1)).collect();
+    let lead: Vec<usize> = linear.iter().map(|g| lead_var(r, g)).collect();
+    let free: Vec<usize> = (0..4).filter(|i| !lead.contains(i)).collect();
+    if nonlinear.is_empty() {
         let mut names: Vec<&str> = free.iter().map(|&i| ["w", "x", "y", "z"][i]).collect();
         names.extend(&S_NAMES[..nfree]);
         let ring = PolyRing::new(k.clone(), &names, Order::Grevlex)?;
-        let mut q: [Poly<Q::Elem>; 4] = std::array::from_fn(|_| ring.zero());
-        for (j, &i) in free.iter().enumerate() {
-            q[i] = ring.gen(j);
-        }
-        for (g, &l) in basis.iter().zip(&lead) {
-            let lc = g.terms()[0].1.clone();
-            let mut v = ring.zero();
-            for (m, cf) in g.terms().iter().skip(1) {
-                let i = (0..4).find(|&i| r.exp(*m, i) == 1).expect("a linear term");
-                let j = free.iter().position(|&f| f == i).expect("reduced: a free variable");
-                v = ring.sub(&v, &ring.scale(&ring.gen(j), &k.div(cf, &lc)?));
-            }
-            q[l] = v;
-        }
+        let images: Vec<Poly<Q::Elem>> = (0..free.len()).map(|j| ring.gen(j)).collect();
+        let q = q_from_linear(r, &linear, &free, &ring, &images)?;
         let half = half_const(&ring);
         let free_s = (free.len()..free.len() + nfree).collect();
-        return Ok(Chart { ring, q, half, ideal: Vec::new(), free: free_s, rank: c.rank });
+        return Ok(Chart { ring, q, half, ideal: Vec::new(), free: free_s, rank: c.rank, conic: None });
+    }
+    if let [f] = nonlinear.as_slice() {
+        let homogeneous = f.terms().iter().all(|(m, _)| ring_degree(r, *m) == 2);
+        if free.len() == 3 && r.degree(f) == Some(2) && homogeneous {
+            if let Some(p) = conic_point(r, f, &free)? {
+                let mut names = vec!["t"];
+                names.extend(&S_NAMES[..nfree]);
+                let ring = PolyRing::new(k.clone(), &names, Order::Grevlex)?;
+                let u = conic_parameterisation(r, f, &free, &p, &ring)?;
+                let q = q_from_linear(r, &linear, &free, &ring, &u)?;
+                let pnames: Vec<String> =
+                    free.iter().zip(&p).map(|(&i, c)| format!("{} = {c}", ["w", "x", "y", "z"][i])).collect();
+                let text = format!(
+                    "the conic {} = 0 through the rational point ({}), by the lines through it",
+                    r.fmt_elem(f),
+                    pnames.join(", ")
+                );
+                let half = half_const(&ring);
+                return Ok(Chart {
+                    ring,
+                    q,
+                    half,
+                    ideal: Vec::new(),
+                    free: (1..1 + nfree).collect(),
+                    rank: c.rank,
+                    conic: Some(text),
+                });
+            }
+        }
     }
     let mut names = vec!["w", "x", "y", "z"];
     names.extend(&S_NAMES[..nfree]);
@@ -239,7 +398,158 @@ pub fn chart_of<Q: RationalField>(
     let ideal = basis.iter().map(|g| r.substitute(g, &ring, &gens)).collect::<Result<Vec<_>>>()?;
     let q = std::array::from_fn(|i| ring.gen(i));
     let half = half_const(&ring);
-    Ok(Chart { ring, q, half, ideal, free: (4..4 + nfree).collect(), rank: c.rank })
+    Ok(Chart { ring, q, half, ideal, free: (4..4 + nfree).collect(), rank: c.rank, conic: None })
+}
+
+/// The largest degree tried for a short translation ([`short_translation`]).
+pub const SHORT_MAX_DEGREE: u32 = 4;
+
+/// A translation b = N(q)/D(q) of low degree on a component with a conic
+/// chart: N₁, N₂, N₃, D homogeneous of one degree in the quaternion's free
+/// coordinates, reduced modulo the rotation ideal (standard monomials
+/// only), found by linear algebra from the derived b(t) and proved by
+/// substituting q(t) into all twelve residual numerators.
+#[derive(Clone, Debug)]
+pub struct ShortTranslation<Q: RationalField> {
+    /// The quaternion ring Q[w, x, y, z].
+    pub ring: PolyRing<Q>,
+    /// N(q).
+    pub num: Vec3<Q::Elem>,
+    /// D(q).
+    pub den: Poly<Q::Elem>,
+    /// The degree of N and D.
+    pub degree: u32,
+    /// Whether all twelve residual numerators of N(q(t))/D(q(t)) are the
+    /// zero polynomial of Q[t] (and D(q(t)) ≠ 0).
+    pub holds: bool,
+}
+
+impl<Q: RationalField> ShortTranslation<Q> {
+    /// `b = (N1, N2, N3) / (D)`.
+    pub fn text(&self) -> String {
+        let r = &self.ring;
+        let n: Vec<String> = self.num.iter().map(|p| r.fmt_elem(p)).collect();
+        format!("b = ({}) / ({})", n.join(", "), r.fmt_elem(&self.den))
+    }
+    /// `b = \frac{1}{D}(N1, N2, N3)`.
+    pub fn latex(&self) -> String {
+        let r = &self.ring;
+        let n: Vec<String> = self.num.iter().map(|p| to_latex(r, p)).collect();
+        format!("b = \\frac{{1}}{{{}}}\\left({}\\right)", to_latex(r, &self.den), n.join(", "))
+    }
+}
+
+/// The short translation of a component whose chart is a conic's rational
+/// parameterisation and whose translation is unique (see
+/// [`ShortTranslation`]): the least degree d ≤ [`SHORT_MAX_DEGREE`] with
+/// N(q(t))·den(t) − num_i(t)·D(q(t)) = 0 for the derived b = num/den, the
+/// first vector of the canonical kernel. `None` for other charts or when
+/// no degree up to the bound works.
+pub fn short_translation<Q: RationalField>(
+    model: &LinearModel<Q>,
+    c: &StratumComponent<Q::Elem>,
+    proof: &ComponentProof<Q>,
+) -> Result<Option<ShortTranslation<Q>>> {
+    use crate::matrix::{echelon::kernel, Matrix};
+    use std::collections::BTreeMap;
+    let chart = &proof.chart;
+    if chart.conic.is_none() || c.rank != 3 || !proof.holds() {
+        return Ok(None);
+    }
+    let r = &model.ring;
+    let k = r.coeff();
+    let cr = &chart.ring;
+    let basis = &c.piece.prime.basis;
+    let Some(f) = basis.iter().find(|g| r.degree(g) != Some(1)) else {
+        return Ok(None);
+    };
+    let lead: Vec<usize> = basis.iter().filter(|g| r.degree(g) == Some(1)).map(|g| lead_var(r, g)).collect();
+    let free: Vec<usize> = (0..4).filter(|i| !lead.contains(i)).collect();
+    let lm = r.exps(f.terms()[0].0);
+    for d in 1..=SHORT_MAX_DEGREE {
+        // Standard monomials of degree d in the free coordinates.
+        let mut monos: Vec<[u32; 3]> = Vec::new();
+        for e0 in (0..=d).rev() {
+            for e1 in (0..=d - e0).rev() {
+                let e = [e0, e1, d - e0 - e1];
+                if !(0..3).all(|j| e[j] >= lm[free[j]]) {
+                    monos.push(e);
+                }
+            }
+        }
+        let m = monos.len();
+        let at_t: Vec<Poly<Q::Elem>> = monos
+            .iter()
+            .map(|e| (0..3).fold(cr.one(), |acc, j| cr.mul(&acc, &cr.pow(&chart.q[free[j]], e[j] as u64))))
+            .collect();
+        // Columns: N1 (m), N2 (m), N3 (m), D (m); rows: (i, monomial of t).
+        let mut rows: BTreeMap<(usize, Vec<u32>), Vec<Q::Elem>> = BTreeMap::new();
+        for i in 0..3 {
+            let mut put = |col: usize, p: &Poly<Q::Elem>| {
+                for (mono, cf) in p.terms() {
+                    let row = rows.entry((i, cr.exps(*mono))).or_insert_with(|| vec![k.zero(); 4 * m]);
+                    row[col] = k.add(&row[col], cf);
+                }
+            };
+            for (j, mt) in at_t.iter().enumerate() {
+                put(i * m + j, &cr.mul(mt, &proof.den));
+                put(3 * m + j, &cr.neg(&cr.mul(mt, &proof.num[i])));
+            }
+        }
+        let mat = Matrix::from_rows(rows.into_values().collect())?;
+        let Some(v) = kernel(k, &mat).into_iter().find(|v| v[3 * m..].iter().any(|x| !k.is_zero(x))) else {
+            continue;
+        };
+        // Integer coefficients, content 1, positive leading coefficient of D.
+        let mut l = k.one();
+        for x in &v {
+            l = k.lcm_int(&l, &k.numer_denom(x).1);
+        }
+        let ints: Vec<Q::Elem> = v.iter().map(|x| k.mul(x, &l)).collect();
+        let g = ints.iter().fold(k.zero(), |acc, x| k.gcd_int(&acc, x));
+        let poly_of = |coeffs: &[Q::Elem]| -> Result<Poly<Q::Elem>> {
+            let mut p = r.zero();
+            for (e, cf) in monos.iter().zip(coeffs) {
+                let mono = (0..3).fold(r.one(), |acc, j| r.mul(&acc, &r.pow(&r.gen(free[j]), e[j] as u64)));
+                p = r.add(&p, &r.scale(&mono, &k.div(cf, &g)?));
+            }
+            Ok(p)
+        };
+        let mut num: Vec3<Q::Elem> = [poly_of(&ints[..m])?, poly_of(&ints[m..2 * m])?, poly_of(&ints[2 * m..3 * m])?];
+        let mut den = poly_of(&ints[3 * m..])?;
+        if k.sign(&r.leading_coeff(&den)) == std::cmp::Ordering::Less {
+            den = r.neg(&den);
+            num = num.map(|p| r.neg(&p));
+        }
+        let holds = short_translation_holds(model, chart, &num, &den)?;
+        return Ok(Some(ShortTranslation { ring: r.clone(), num, den, degree: d, holds }));
+    }
+    Ok(None)
+}
+
+/// Whether b = num(q)/den(q) (polynomials of the quaternion ring) satisfies
+/// all twelve conditions on the rational chart `chart`: q(t) substituted,
+/// every residual numerator of [`proofs::residuals_on`] the zero
+/// polynomial and den(q(t)) ≠ 0. The check of a [`ShortTranslation`], and
+/// of its negative controls.
+pub fn short_translation_holds<Q: RationalField>(
+    model: &LinearModel<Q>,
+    chart: &Chart<Q>,
+    num: &Vec3<Q::Elem>,
+    den: &Poly<Q::Elem>,
+) -> Result<bool> {
+    let r = &model.ring;
+    let on = |p: &Poly<Q::Elem>| r.substitute(p, &chart.ring, &chart.q);
+    let (nt, dt) = ([on(&num[0])?, on(&num[1])?, on(&num[2])?], on(den)?);
+    if dt.is_zero() {
+        return Ok(false);
+    }
+    Ok(proofs::residuals_on(chart, &nt, &dt)?.iter().all(|(_, p)| p.is_zero()))
+}
+
+/// The total degree of a monomial.
+fn ring_degree<Q: RationalField>(r: &PolyRing<Q>, m: crate::poly::Mono) -> u32 {
+    r.exps(m).iter().sum()
 }
 
 /// An exact check at a seeded random rational point of a rational chart:
@@ -314,6 +624,7 @@ pub fn analyse<Q: RationalField>(spec: &BoxSpec, coeff: Q, budget: &ManifoldBudg
         let chart = chart_of(&model, &mechanism, c)?;
         let proof = prove(&chart)?;
         let sample = sample_check(&proof, &system, 0xB0C5_0000 + i as u64)?;
+        let short = short_translation(&model, c, &proof)?;
         let mut through_bp = true;
         for g in &p.basis {
             through_bp &= k.is_zero(&r.eval(g, &bp)?);
@@ -330,6 +641,7 @@ pub fn analyse<Q: RationalField>(spec: &BoxSpec, coeff: Q, budget: &ManifoldBudg
             rank: c.rank,
             proof,
             sample,
+            short,
         });
     }
     Ok(BoxAnalysis { spec: spec.clone(), mechanism, system, model, analysis, components })

@@ -9,6 +9,13 @@
 //! - a rational parameterisation (G empty): the rotation ideal is linear,
 //!   q is the linear parameterisation by its free coordinates, and every
 //!   residual numerator must be the zero polynomial of S;
+//! - a conic's rational parameterisation (G empty): the rotation ideal is
+//!   linear forms and one irreducible quadric in the three remaining
+//!   coordinates with a rational point p; q(t) is quadratic in one
+//!   parameter t (the lines through p), and again every residual
+//!   numerator must be the zero polynomial of S (the residuals are
+//!   polynomial in t, so vanishing at every t is vanishing on the whole
+//!   conic, p included by continuity);
 //! - a normal-form chart (S = Q[w, x, y, z, s…], q = (w, x, y, z), G the
 //!   component's prime): every residual numerator must reduce to zero
 //!   modulo G (a Gröbner normal form), and the denominator must not.
@@ -46,6 +53,10 @@ pub struct Chart<Q: RationalField> {
     pub free: Vec<usize>,
     /// The generic rank of A on the component.
     pub rank: usize,
+    /// For a conic's rational parameterisation (G empty, q quadratic in
+    /// the parameter t): the conic and its rational point, as text;
+    /// `None` for a linear parameterisation or a normal-form chart.
+    pub conic: Option<String>,
 }
 
 /// How a component was proved.

@@ -315,7 +315,8 @@ fn values(spec: &BoxSpec, rng: &mut SplitMix64, equal: &[Vec<usize>], fixed: &[(
 /// parameterisation with the half-sizes as variables a1, a2, a3 (one
 /// variable per distinct name), when the rotation ideal is linear.
 fn symbolic_chart(spec: &BoxSpec, numeric: &Chart<QMal>) -> Result<Option<Chart<QMal>>> {
-    if !numeric.ideal.is_empty() {
+    // A conic's parameterisation depends on the sizes (its rational point).
+    if !numeric.ideal.is_empty() || numeric.conic.is_some() {
         return Ok(None);
     }
     let nr = &numeric.ring;
@@ -336,7 +337,7 @@ fn symbolic_chart(spec: &BoxSpec, numeric: &Chart<QMal>) -> Result<Option<Chart<
         Size::Number(r) => ring.constant(k.from_rational(&(r / Rational::from(2)))),
         Size::Name(n) => ring.gen(base + names.iter().position(|m| m == n).expect("a name")),
     });
-    Ok(Some(Chart { ring, q, half, ideal: Vec::new(), free: numeric.free.clone(), rank: numeric.rank }))
+    Ok(Some(Chart { ring, q, half, ideal: Vec::new(), free: numeric.free.clone(), rank: numeric.rank, conic: None }))
 }
 
 /// A special shape: its text, the groups of names set equal, the names

@@ -4,8 +4,11 @@
 //! V(I) = V(P1) ∪ … ∪ V(Pk) with no V(Pi) inside another. Method: if the
 //! generators share a factor g, V(I) = V(g) ∪ V(I/g); otherwise compute the
 //! reduced Gröbner basis and, if one of its elements factors as f1·…·fm
-//! (or is a power), V(I) = ∪ V(I + fi); recurse. An ideal none of whose
-//! basis elements factors is a *candidate*; it is certified prime by
+//! (or is a power), V(I) = ∪ V(I + fi); recurse. When two or more basis
+//! elements are nonlinear, the elimination ideals onto sets of its free
+//! variables are factored too (a reduced basis need not show the
+//! reducible elements of its ideal). An ideal that none of these splits
+//! is a *candidate*; it is certified prime by
 //! [`certify_prime`] when its basis is some linear elements plus at most
 //! one irreducible polynomial in the other variables. Redundant
 //! candidates (containing another) are discarded by normal forms.
@@ -14,7 +17,7 @@
 //! ring's order; the list of a [`Decomposition`] is sorted by dimension
 //! descending, then by the canonical text of the basis.
 
-use super::{groebner_with, normal_form, Ideal, Options};
+use super::{eliminate, groebner_with, normal_form, Ideal, Options};
 use crate::error::{Error, Result};
 use crate::field::{RationalField, Ring};
 use crate::poly::dense::{irreducibility, Irreducibility};
@@ -167,8 +170,105 @@ fn split<Q: RationalField>(
             return Ok(());
         }
     }
+    // No basis element factors; an elimination ideal still may (the
+    // basis [w² − 9/7·z², y² − 1/7·z², x − y] has w² − 9·y² in it).
+    if let Some(parts) = split_by_elimination(ring, &basis, factor, opts)? {
+        for next in parts {
+            split(ring, &next, factor, opts, depth + 1, out)?;
+        }
+        return Ok(());
+    }
     out.push(basis);
     Ok(())
+}
+
+/// The variables that are not the leading variable of a linear element of
+/// the reduced basis `basis` (the coordinates of V(basis) after the
+/// linear elements are solved).
+fn free_variables<Q: RationalField>(ring: &PolyRing<Q>, basis: &[Poly<Q::Elem>]) -> Vec<usize> {
+    let n = ring.nvars();
+    let led: Vec<usize> = basis
+        .iter()
+        .filter(|g| ring.degree(g) == Some(1))
+        .filter_map(|g| (0..n).find(|&i| ring.exp(g.terms()[0].0, i) > 0))
+        .collect();
+    (0..n).filter(|i| !led.contains(i)).collect()
+}
+
+/// A split of a candidate whose reduced basis has two or more nonlinear
+/// elements, none of which factors: for every set S of 2 to (m − 1) of its
+/// m free variables, the elimination ideal I ∩ Q[S] is computed
+/// ([`eliminate`]) and its elements factored; the first that splits as
+/// f1^e1·…·fk^ek gives V(I) = ∪ V(I + fi) (each fi ∉ I, checked). `None`
+/// when no elimination ideal splits (or the basis has at most one nonlinear
+/// element, whose primality [`certify_prime`] decides directly).
+///
+/// Why it is needed: a reduced basis need not contain the reducible
+/// elements of its ideal. At the box 1 × 1 × 2 the candidate
+/// [w² − 9/7·z², y² − 1/7·z², x − y] contains w² − 9·y² = (w − 3y)(w + 3y)
+/// (its elimination ideal onto {w, y}), so it is not prime.
+fn split_by_elimination<Q: RationalField>(
+    ring: &PolyRing<Q>,
+    basis: &[Poly<Q::Elem>],
+    factor: Factorer<'_, Q>,
+    opts: &Options,
+) -> Result<Option<Vec<Vec<Poly<Q::Elem>>>>> {
+    let nonlinear = basis.iter().filter(|g| ring.degree(g).unwrap_or(0) > 1).count();
+    if nonlinear < 2 {
+        return Ok(None);
+    }
+    let free = free_variables(ring, basis);
+    let n = ring.nvars();
+    for size in 2..free.len() {
+        for keep in subsets_of(&free, size) {
+            let elim: Vec<&str> = (0..n).filter(|i| !keep.contains(i)).map(|i| ring.vars()[i].as_str()).collect();
+            let ideal = eliminate(ring, basis, &elim, opts)?;
+            let small = ideal.ring();
+            // `eliminate` keeps the remaining variables in their order.
+            let images: Vec<Poly<Q::Elem>> = keep.iter().map(|&i| ring.gen(i)).collect();
+            for g in ideal.basis() {
+                if small.degree(g).unwrap_or(0) < 2 {
+                    continue;
+                }
+                let f = factor(small, g)?;
+                let splits = f.factors.len() > 1 || f.factors.iter().any(|(_, e)| *e > 1);
+                if !splits {
+                    continue;
+                }
+                let mut parts = Vec::new();
+                let mut proper = true;
+                for (fi, _) in &f.factors {
+                    let big = small.substitute(fi, ring, &images)?;
+                    if normal_form(ring, &big, basis)?.is_zero() {
+                        proper = false;
+                        break;
+                    }
+                    let mut next = basis.to_vec();
+                    next.push(big);
+                    parts.push(next);
+                }
+                if proper {
+                    return Ok(Some(parts));
+                }
+            }
+        }
+    }
+    Ok(None)
+}
+
+/// The subsets of `items` of size `k`, in lexicographic order of positions.
+fn subsets_of(items: &[usize], k: usize) -> Vec<Vec<usize>> {
+    if k == 0 {
+        return vec![Vec::new()];
+    }
+    let mut out = Vec::new();
+    for (i, &first) in items.iter().enumerate() {
+        for mut rest in subsets_of(&items[i + 1..], k - 1) {
+            rest.insert(0, first);
+            out.push(rest);
+        }
+    }
+    out
 }
 
 /// Whether the ideal with reduced Gröbner basis `basis` is proved prime:
