@@ -305,3 +305,36 @@ fn conic_components_have_proved_rational_closed_forms() {
         assert!(an.components.iter().all(|c| c.proof.method == Method::Identity), "{b}");
     }
 }
+
+/// The proof binary `box-claims`: B01–B04 decided (B01, B02 proved; B03,
+/// B04 open), exit 0, JSON with the four claims; a bad argument is exit 2.
+#[test]
+fn box_claims_binary() {
+    let run = |args: &[&str]| {
+        let out = std::process::Command::new(env!("CARGO_BIN_EXE_box-claims")).args(args).output().unwrap();
+        (
+            out.status.code().unwrap_or(-1),
+            String::from_utf8(out.stdout).unwrap(),
+            String::from_utf8(out.stderr).unwrap(),
+        )
+    };
+    let (code, out, _) = run(&["--no-timings", "--format", "json"]);
+    assert_eq!(code, 0, "{out}");
+    let v: serde_json::Value = serde_json::from_str(&out).unwrap();
+    let verdicts: Vec<(&str, &str)> = v["claims"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|c| (c["id"].as_str().unwrap(), c["verdict"].as_str().unwrap()))
+        .collect();
+    assert_eq!(verdicts, [("B01", "proved"), ("B02", "proved"), ("B03", "open"), ("B04", "open")]);
+    let (code, out, _) = run(&["--no-timings"]);
+    assert_eq!(code, 0);
+    assert!(out.contains("4 box claims: 2 proved, 0 corrected, 0 refuted, 2 open;"), "{out}");
+    assert!(out.contains(", 0 failed"));
+    let (code, _, err) = run(&["--format", "yaml"]);
+    assert_eq!(code, 2);
+    assert!(err.contains("--format"));
+    let (code, _, _) = run(&["--bogus"]);
+    assert_eq!(code, 2);
+}

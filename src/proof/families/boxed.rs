@@ -13,7 +13,7 @@ use crate::mechanism::boxed::{self, symbolic, BoxSpec};
 use crate::mechanism::constraints;
 use crate::mechanism::manifold::{self, ManifoldBudget};
 use crate::proof::family::{FamilyOutcome, Formula};
-use crate::proof::verdict::{decide, ClaimResult, Exactness, Fact, Obligation};
+use crate::proof::verdict::{decide, ClaimResult, Exactness, Fact, Obligation, Verdict};
 use std::time::Instant;
 
 /// The perturbable inputs (for the mutation tests).
@@ -30,7 +30,11 @@ pub struct Input {
 impl Input {
     /// The inputs of BOX_CLAIMS.md.
     pub fn paper() -> Self {
-        Input { symbolic: "a, b, c".into(), numeric: vec!["1, 2, 3".into(), "2, 2, 3".into()], cube_components: 10 }
+        Input {
+            symbolic: "a, b, c".into(),
+            numeric: vec!["1, 2, 3".into(), "2, 2, 3".into(), "1, 1, 2".into()],
+            cube_components: 10,
+        }
     }
 }
 
@@ -132,9 +136,11 @@ pub fn run_in<Q: RationalField>(coeff: Q, input: &Input) -> Result<FamilyOutcome
     let start = Instant::now();
     let mut facts = Vec::new();
     let mut obligations = Vec::new();
+    let mut conics = 0;
     for b in &input.numeric {
         let spec = BoxSpec::parse(b).map_err(|e| crate::error::Error::Unsupported { what: e.to_string() })?;
         let an = boxed::analyse(&spec, coeff.clone(), &budget)?;
+        conics += an.components.iter().filter(|c| c.short.as_ref().is_some_and(|s| s.holds)).count();
         obligations.push(Obligation::check(
             format!("box {b}: every component proved, minors and primes certified"),
             an.proved(),
@@ -150,8 +156,10 @@ pub fn run_in<Q: RationalField>(coeff: Q, input: &Input) -> Result<FamilyOutcome
     for sc in &s.special_cases {
         facts.push(Fact::new(format!("special case {}", sc.condition.join(", ")), sc.components.join("; ")));
     }
+    facts.push(Fact::new("conic components with a proved rational parameterisation and short b(q)", conics));
     let reason = format!(
-        "Makai and Tarnai state that they determine all finite motions; their list was not available to compare (only the abstract was found). Computed: a generic box has 6 components (the three type I planes and the three half-turn translation planes, by specialisation at {} random boxes); a box with a square face gets two more 1-dimensional components (rotations about axes in the two diagonal planes of that face, on a conic, not through BP); the cube gets the four body-diagonal lines instead. Completeness over Q(a, b, c) is not proved (specialisation).",
+        "Makai and Tarnai state that they determine all finite motions; their list was not available to compare (only the abstract was found). Computed, every component proved at the numeric boxes ({}): a generic box has 6 components (the three type I planes and the three half-turn translation planes); a box with a square face gets two more 1-dimensional components (rotations about axes in the two diagonal planes of that face, on a conic, not through BP), rationally parameterised through a rational point when there is one (2 × 2 × 3: (w, y, z) = (3, ∓2, 3)) with a short translation b(q); the cube gets the four body-diagonal lines instead. The symbolic list is by specialisation at {} random boxes; completeness over Q(a, b, c) is not proved.",
+        input.numeric.join("; "),
         s.generic_at.len()
     );
     claims.push(
@@ -173,4 +181,115 @@ pub fn run_in<Q: RationalField>(coeff: Q, input: &Input) -> Result<FamilyOutcome
         "the abstract's three further generalisations of the cube (with examples of finite motions) are not stated in the text available to us; not attempted",
     ));
     Ok(FamilyOutcome::new("boxed", claims, formulas))
+}
+
+/// The statements of B01–B04 (data/BOX_CLAIMS.md), for the text report.
+pub const STATEMENTS: [(&str, &str); 4] = [
+    ("B01", "the bar structure has finite motions for every rectangular box"),
+    ("B02", "the cube is the special case of equal sizes (C03's ten components)"),
+    ("B03", "all finite motions of the box mechanism are determined"),
+    ("B04", "three further generalisations of the cube, with examples of finite motions"),
+];
+
+/// The text report of the family: one block per claim (verdict, method,
+/// finding, obligations, facts) and a summary line; wall times unless
+/// `timings` is false.
+pub fn text(o: &FamilyOutcome, timings: bool) -> String {
+    let mut out = String::from("box claims (data/BOX_CLAIMS.md; Makai and Tarnai, arXiv 1807.01548), family boxed\n\n");
+    for c in &o.claims {
+        let statement = STATEMENTS.iter().find(|(id, _)| *id == c.id()).map(|(_, s)| *s).unwrap_or("");
+        out += &format!("{}  {}: {statement}\n", c.id(), c.verdict());
+        out += &format!("  method: {}", c.method());
+        if timings {
+            out += &format!(" ({:.2} s)", c.seconds());
+        }
+        out += &format!("\n  finding: {}\n", c.finding());
+        for ob in c.obligations() {
+            out += &format!("  [{}] {}\n", if ob.checked() { "ok" } else { "FAILED" }, ob.statement());
+        }
+        for f in c.facts() {
+            out += &format!("  fact: {}: {}\n", f.statement(), f.value());
+        }
+        out += "\n";
+    }
+    let count = |v: Verdict| o.claims.iter().filter(|c| c.verdict() == v).count();
+    let (n, failed) = o.obligation_counts();
+    out += &format!(
+        "{} box claims: {} proved, {} corrected, {} refuted, {} open; {n} obligations, {failed} failed\n",
+        o.claims.len(),
+        count(Verdict::Proved),
+        count(Verdict::Corrected),
+        count(Verdict::Refuted),
+        count(Verdict::Open)
+    );
+    out
+}
+
+/// The JSON report: `{"family": "boxed", "claims": [...]}` (the claims as
+/// `verify --format json` writes its own), untimed when `timings` is false.
+pub fn json(o: &FamilyOutcome, timings: bool) -> serde_json::Value {
+    let claims: Vec<ClaimResult> =
+        o.claims.iter().map(|c| if timings { c.clone() } else { c.clone().untimed() }).collect();
+    serde_json::json!({ "family": "boxed", "claims": claims })
+}
+
+/// The whole `main` of the proof binary `box-claims` on its arguments
+/// (`--format text|json`, `--backend malachite|num`, `--no-timings`,
+/// `--quiet`): exit status 0 when every obligation checked (open claims
+/// included), 1 when one failed, 2 on a bad argument or an internal error.
+pub fn main_with_args(args: &[String]) -> i32 {
+    let mut json_out = false;
+    let mut num = false;
+    let mut timings = true;
+    let mut it = args.iter();
+    while let Some(a) = it.next() {
+        let (key, inline) = match a.split_once('=') {
+            Some((k, v)) => (k, Some(v.to_string())),
+            None => (a.as_str(), None),
+        };
+        let mut value = || inline.clone().or_else(|| it.next().cloned());
+        match key {
+            "--format" => match value().as_deref() {
+                Some("json") => json_out = true,
+                Some("text") => json_out = false,
+                v => return usage(&format!("--format: expected text or json, got {v:?}")),
+            },
+            "--backend" => match value().as_deref() {
+                Some("malachite") => num = false,
+                Some("num") => num = true,
+                v => return usage(&format!("--backend: expected malachite or num, got {v:?}")),
+            },
+            "--no-timings" => timings = false,
+            "--quiet" => {}
+            "-h" | "--help" => {
+                println!("box-claims: decide the box claims B01-B04 of data/BOX_CLAIMS.md\n\nOptions: --format text|json, --backend malachite|num, --no-timings, --quiet");
+                return 0;
+            }
+            other => return usage(&format!("unknown argument `{other}`")),
+        }
+    }
+    let outcome = if num { run_in(crate::field::QNum, &Input::paper()) } else { run_in(QMal, &Input::paper()) };
+    let o = match outcome {
+        Ok(o) => o,
+        Err(e) => {
+            eprintln!("box-claims: internal error: {e}");
+            return 2;
+        }
+    };
+    if json_out {
+        println!("{}", serde_json::to_string_pretty(&json(&o, timings)).expect("plain data serializes"));
+    } else {
+        print!("{}", text(&o, timings));
+    }
+    let (_, failed) = o.obligation_counts();
+    if failed == 0 {
+        0
+    } else {
+        1
+    }
+}
+
+fn usage(msg: &str) -> i32 {
+    eprintln!("box-claims: {msg}");
+    2
 }
