@@ -15,8 +15,13 @@ use crate::mechanism::manifold::ManifoldBudget;
 pub struct ComponentsArgs {
     /// The box "A, B, C": positive rationals (3, 1/2, 0.25) or names for
     /// symbolic sizes ("a, b, c", "1, 1, c"). Default: the cube 2, 2, 2.
-    #[arg(long = "box", allow_hyphen_values = true)]
+    #[arg(long = "box", allow_hyphen_values = true, conflicts_with = "mechanism")]
     pub box_: Option<String>,
+    /// A mechanism file (JSON, or TOML by the extension `.toml`): the
+    /// vertices P1..P4, Q1..Q4 as exact expressions and the six pairs
+    /// "PrPs|QtQu" (see `mechanism::file`).
+    #[arg(long)]
+    pub mechanism: Option<String>,
     /// Output format.
     #[arg(long, value_enum, default_value_t = Format::Text)]
     pub format: Format,
@@ -34,9 +39,15 @@ pub fn parse_box(text: Option<&str>) -> Result<BoxSpec, String> {
 /// Run `components`.
 pub fn run(a: &ComponentsArgs) -> Output {
     let fail = |msg: String| Output::error("tetrapair components", &msg, a.format);
-    let spec = match parse_box(a.box_.as_deref()) {
-        Ok(s) => s,
-        Err(e) => return fail(e),
+    let spec = match &a.mechanism {
+        Some(path) => match crate::mechanism::file::load(path) {
+            Ok(m) => BoxSpec::numeric(m.sizes).expect("validated: positive sizes"),
+            Err(e) => return fail(format!("--mechanism {path}: {e}")),
+        },
+        None => match parse_box(a.box_.as_deref()) {
+            Ok(s) => s,
+            Err(e) => return fail(e),
+        },
     };
     if !spec.is_numeric() {
         let s = match symbolic::analyse(&spec, &ManifoldBudget::default()) {

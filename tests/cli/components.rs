@@ -110,3 +110,91 @@ fn check_against_a_box() {
         assert!(err.contains("--box"), "{err}");
     }
 }
+
+fn temp_file(name: &str, text: &str) -> String {
+    let dir = std::env::temp_dir().join(format!("tetrapair-mech-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let path = dir.join(name);
+    std::fs::write(&path, text).unwrap();
+    path.to_string_lossy().into_owned()
+}
+
+const CUBE_FILE: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/data/mechanisms/cube.json");
+
+#[test]
+fn mechanism_files_reproduce_the_boxes() {
+    // The cube as a file: the same JSON as `components` for the cube.
+    let (code, from_file, err) = tetrapair(&["components", "--mechanism", CUBE_FILE, "--format", "json"]);
+    assert_eq!(code, 0, "{err}");
+    let (_, cube, _) = tetrapair(&["components", "--format", "json"]);
+    assert_eq!(from_file, cube);
+    // The box 2 × 2 × 3 as TOML: the same as --box "2, 2, 3".
+    let toml = concat!(env!("CARGO_MANIFEST_DIR"), "/data/mechanisms/box_2_2_3.toml");
+    let (code, from_file, _) = tetrapair(&["components", "--mechanism", toml, "--format", "json"]);
+    assert_eq!(code, 0);
+    let (_, boxed, _) = tetrapair(&["components", "--box", "2, 2, 3", "--format", "json"]);
+    assert_eq!(from_file, boxed);
+    // --box and --mechanism together are refused.
+    let (code, _, _) = tetrapair(&["components", "--mechanism", CUBE_FILE, "--box", "1,2,3"]);
+    assert_eq!(code, 2);
+}
+
+#[test]
+fn bad_mechanism_files_exit_2() {
+    let cube = std::fs::read_to_string(CUBE_FILE).unwrap();
+    let cases: Vec<(&str, String, &str)> = vec![
+        (
+            "sqrt.json",
+            cube.replace(r#""P1": ["1", "-1", "-1"]"#, r#""P1": ["sqrt(2)", "-1", "-1"]"#),
+            "`sqrt(…)` is not supported",
+        ),
+        ("name.json", cube.replace(r#""P1": ["1", "-1", "-1"]"#, r#""P1": ["a", "-1", "-1"]"#), "the name `a`"),
+        ("float.json", cube.replace(r#""P1": ["1", "-1", "-1"]"#, r#""P1": [0.5, "-1", "-1"]"#), "inexact"),
+        (
+            "missing.json",
+            cube.replace(r#""Q4": ["-1", "-1", "-1"]"#, r#""Q5": ["-1", "-1", "-1"]"#),
+            "unknown vertex `Q5`",
+        ),
+        ("noncongruent.json", cube.replace(r#""Q1": ["-1", "1", "1"]"#, r#""Q1": ["-1", "1", "2"]"#), "not congruent"),
+        ("degenerate.json", cube.replace(r#""P4": ["1", "1", "1"]"#, r#""P4": ["-1", "-1", "-3"]"#), "degenerate"),
+        (
+            "noncoplanar.json",
+            cube.replace(r#""P1P2|Q3Q4", "P1P3|Q2Q4""#, r#""P1P2|Q2Q4", "P1P3|Q3Q4""#),
+            "not coplanar",
+        ),
+        ("twice.json", cube.replace(r#""P1P3|Q2Q4""#, r#""P1P2|Q2Q4""#), "paired twice"),
+        ("five.json", cube.replace(r#", "P3P4|Q1Q2""#, ""), "5 pairs, not 6"),
+        ("badpair.json", cube.replace(r#""P3P4|Q1Q2""#, r#""P3P3|Q1Q2""#), "not of the form"),
+        ("syntax.json", "{\"vertices\": {".into(), "JSON syntax"),
+        ("syntax.toml", "vertices = [".into(), "TOML syntax"),
+    ];
+    for (name, text, msg) in cases {
+        let path = temp_file(name, &text);
+        let (code, out, err) = tetrapair(&["components", "--mechanism", &path]);
+        assert_eq!(code, 2, "{name}: {out}");
+        assert!(err.contains(msg), "{name}: {err}");
+        let (code, out, _) = tetrapair(&["components", "--mechanism", &path, "--format", "json"]);
+        assert_eq!(code, 2);
+        assert!(out.contains("\"error\""), "{name}");
+    }
+    let (code, _, err) = tetrapair(&["components", "--mechanism", "/nonexistent/mechanism.json"]);
+    assert_eq!(code, 2);
+    assert!(err.contains("cannot read"));
+}
+
+#[test]
+fn a_valid_mechanism_that_is_not_a_box_is_refused() {
+    use tetrapair::mechanism::file::{parse_json, MechanismFileError};
+    // The cube translated by (1, 0, 0): congruent, paired edges coplanar,
+    // but not centred (not the box value of the pipeline).
+    let v: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(CUBE_FILE).unwrap()).unwrap();
+    let mut moved = v.clone();
+    for (_, p) in moved["vertices"].as_object_mut().unwrap() {
+        let x: i64 = p[0].as_str().unwrap().parse().unwrap();
+        p[0] = serde_json::Value::String((x + 1).to_string());
+    }
+    let err = parse_json(&moved.to_string()).unwrap_err();
+    assert!(matches!(err, MechanismFileError::NotABox { .. }), "{err}");
+    let ok = parse_json(&v.to_string()).unwrap();
+    assert_eq!(ok.mechanism(), tetrapair::mechanism::Mechanism::cube());
+}
