@@ -338,3 +338,40 @@ fn box_claims_binary() {
     let (code, _, _) = run(&["--bogus"]);
     assert_eq!(code, 2);
 }
+
+/// The conics of every square-faced box a1 = a2, as formulas in the
+/// half-sizes, proved by normal forms over Q[w, x, y, z, a1, a3]; the
+/// formula specialises to the conics computed at 2 × 2 × 3 and 1 × 1 × 2;
+/// negative control: the wrong conic (a1 and a3 swapped) fails the proof.
+#[test]
+fn square_face_conics_for_every_square_faced_box() {
+    use malachite_q::Rational;
+    let f = symbolic::square_face_conics().unwrap();
+    assert_eq!(f.len(), 2);
+    for (ideal, p) in &f {
+        assert!(p.holds(), "{ideal:?}");
+        assert_eq!(p.method, Method::NormalForm);
+    }
+    for (b, a1, a3) in [("2, 2, 3", (1, 1), (3, 2)), ("1, 1, 2", (1, 2), (1, 1))] {
+        let an = analyse(b);
+        let q = |(n, d): (i64, i64)| Rational::from(n) / Rational::from(d);
+        let conics: Vec<_> = an.components.iter().filter(|c| c.rotation_dimension == 1).collect();
+        assert_eq!(conics.len(), 2);
+        for c in conics {
+            assert!(
+                symbolic::matches_square_face_formula(&c.rotations, &q(a1), &q(a3)).unwrap(),
+                "{b}: {:?}",
+                c.rotations
+            );
+            // Negative control: a1 and a3 swapped does not match.
+            assert!(!symbolic::matches_square_face_formula(&c.rotations, &q(a3), &q(a1)).unwrap());
+        }
+    }
+    // Negative control for the proof: the conic with a1 and a3 swapped.
+    let (_, p) = &f[0];
+    let mut ch = p.chart.clone();
+    let r = ch.ring.clone();
+    ch.ideal[1] = tetrapair::poly::parse::parse(&r, "(a1^2 - a3^2)*w^2 + 2*a1^2*y^2 - (a1^2 + a3^2)*z^2").unwrap();
+    let bad = prove(&ch).unwrap();
+    assert!(!bad.holds());
+}

@@ -30,7 +30,7 @@
 use super::proofs::{prove, Chart, ComponentProof, Method};
 use super::{analyse as analyse_numeric, BoxAnalysis, BoxSpec, Size};
 use crate::error::Result;
-use crate::field::{QMal, RationalField};
+use crate::field::{QMal, RationalField, Ring};
 use crate::mechanism::manifold::ManifoldBudget;
 use crate::poly::{Order, PolyRing};
 use crate::rng::SplitMix64;
@@ -496,4 +496,54 @@ pub fn formulas(spec: &BoxSpec, budget: &ManifoldBudget) -> Result<Vec<(String, 
         }
     }
     Ok(out)
+}
+
+/// The conics of a box with a square face a1 = a2 (`"a, a, c"`), as
+/// formulas in the half-sizes: the rotations q with x = ±y on the conic
+/// (a3² − a1²)·w² + 2·a3²·y² − (a3² + a1²)·z² = 0 (the form the
+/// specialisations give, e.g. w² + 18/5·y² − 13/5·z² at 2 × 2 × 3; at the
+/// cube a1 = a3 it degenerates to y² = z², the body-diagonal lines). Each
+/// is proved for every such box by [`prove`] on the normal-form chart over
+/// Q[w, x, y, z, a1, a3] with ideal G = (x ∓ y, the conic), a Gröbner
+/// basis (coprime leading monomials x and a1²·w²): the derived
+/// translation's twelve residual numerators reduce to zero modulo G, so
+/// they vanish on the component of every square-faced box where the
+/// denominator does not. Returns the ideal (as text) and the proof of each.
+pub fn square_face_conics() -> Result<Vec<(Vec<String>, ComponentProof<QMal>)>> {
+    let ring = PolyRing::new(QMal, &["w", "x", "y", "z", "a1", "a3"], Order::Grevlex)?;
+    let conic = crate::poly::parse::parse(&ring, "(a3^2 - a1^2)*w^2 + 2*a3^2*y^2 - (a3^2 + a1^2)*z^2")?;
+    let mut out = Vec::new();
+    for sign in ["x + y", "x - y"] {
+        let lin = crate::poly::parse::parse(&ring, sign)?;
+        let ideal = vec![lin, conic.clone()];
+        let chart = Chart {
+            ring: ring.clone(),
+            q: std::array::from_fn(|i| ring.gen(i)),
+            half: [ring.gen(4), ring.gen(4), ring.gen(5)],
+            ideal: ideal.clone(),
+            free: Vec::new(),
+            rank: 3,
+            conic: None,
+        };
+        let p = prove(&chart)?;
+        out.push((ideal.iter().map(|g| ring.fmt_elem(g)).collect(), p));
+    }
+    Ok(out)
+}
+
+/// Whether the conic component `rotations` (text, at a numeric box with
+/// half-sizes a1 = a2 ≠ a3) is the specialisation of the formula of
+/// [`square_face_conics`]: the formula's conic at those sizes, made monic
+/// in w², equals the component's quadric.
+pub fn matches_square_face_formula(rotations: &[String], a1: &Rational, a3: &Rational) -> Result<bool> {
+    let ring = PolyRing::new(QMal, &["w", "x", "y", "z"], Order::Grevlex)?;
+    let (c1, c3) = (a1 * a1, a3 * a3);
+    let lead = &c3 - &c1;
+    if lead == 0 {
+        return Ok(false);
+    }
+    let text = format!("w^2 + ({})*y^2 - ({})*z^2", Rational::from(2) * &c3 / &lead, (&c3 + &c1) / &lead);
+    let f = crate::poly::parse::parse(&ring, &text)?;
+    let parsed: Vec<_> = rotations.iter().map(|g| crate::poly::parse::parse(&ring, g)).collect::<Result<_>>()?;
+    Ok(parsed.iter().any(|g| *g == f))
 }
