@@ -89,10 +89,14 @@ pub enum Error {
         what: String,
     },
     /// A claim identifier that CLAIMS.md does not have.
-    #[error("unknown claim `{id}` (claims are C01 to C21)")]
+    #[error("unknown claim `{id}` (claims are {first} to {last})")]
     UnknownClaim {
         /// The identifier as given.
         id: String,
+        /// The first identifier of CLAIMS.md.
+        first: String,
+        /// The last identifier of CLAIMS.md.
+        last: String,
     },
     /// A computation (a Gröbner basis, say) stopped because it reached a
     /// limit the caller set, instead of running on for hours.

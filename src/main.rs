@@ -10,7 +10,8 @@ use tetrapair::cli::{self, Output};
 /// (Zsombor-Murray & Hyder, 1992).
 ///
 /// Without a subcommand, runs `verify`: every proof family, then the
-/// verdict table of claims C01–C21 (proved, corrected, refuted, open).
+/// verdict table of every claim of CLAIMS.md (proved, corrected, refuted,
+/// open).
 /// Exit status: 0 when every obligation checked, 1 when one failed, 2 on
 /// bad input, an exceeded budget or a failed write.
 #[derive(Parser, Debug)]

@@ -61,8 +61,13 @@ pub fn all_claims() -> Vec<Claim> {
 /// The claim with identifier `id` (case-insensitive, `c3` and `C03` both
 /// accepted), or [`Error::UnknownClaim`].
 pub fn claim(id: &str) -> Result<Claim> {
-    let norm = normalize_id(id).ok_or_else(|| Error::UnknownClaim { id: id.to_string() })?;
-    all_claims().into_iter().find(|c| c.id == norm).ok_or_else(|| Error::UnknownClaim { id: id.to_string() })
+    let claims = all_claims();
+    let unknown = || {
+        let name = |c: Option<&Claim>| c.map_or_else(|| "none".to_string(), |c| c.id.clone());
+        Error::UnknownClaim { id: id.to_string(), first: name(claims.first()), last: name(claims.last()) }
+    };
+    let norm = normalize_id(id).ok_or_else(unknown)?;
+    claims.iter().find(|c| c.id == norm).cloned().ok_or_else(unknown)
 }
 
 /// `c3` → `C03`; `None` if not of the form `C<number>`.

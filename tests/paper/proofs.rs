@@ -119,4 +119,9 @@ fn verify_one_claim_and_unknown_claim() {
     let (code, _, err) = run(TETRAPAIR, &["verify", "--claim", "C99"]);
     assert_eq!(code, 2);
     assert!(err.contains("unknown claim `C99`"), "{err}");
+    // The range named is CLAIMS.md's, not a number typed once (it said C21
+    // after C22 was added).
+    let claims = tetrapair::proof::claims::all_claims();
+    let range = format!("(claims are {} to {})", claims[0].id, claims[claims.len() - 1].id);
+    assert!(err.contains(&range), "{err}");
 }
