@@ -30,18 +30,10 @@ pub struct CheckArgs {
     /// rationals; default: the paper's cube 2, 2, 2). Issue #12.
     #[arg(long = "box", allow_hyphen_values = true)]
     pub box_: Option<String>,
-    /// Rational backend for the arithmetic.
-    #[arg(long, value_enum, default_value_t = BackendArg::Malachite)]
-    pub backend: BackendArg,
-}
-
-/// The rational backends.
-#[derive(Clone, Copy, Debug, clap::ValueEnum)]
-pub enum BackendArg {
-    /// malachite (the default).
-    Malachite,
-    /// num (the independent second backend).
-    Num,
+    /// Rational backend for the arithmetic (the same choice as `verify
+    /// --backend`).
+    #[arg(long, value_enum, default_value_t = Backend::Malachite)]
+    pub backend: Backend,
 }
 
 /// The verdict a check outcome earns, through the one decision rule
@@ -73,10 +65,7 @@ pub fn run(a: &CheckArgs) -> Output {
         Ok(v) => v,
         Err(e) => return fail(e),
     };
-    let backend = match a.backend {
-        BackendArg::Malachite => Backend::Malachite,
-        BackendArg::Num => Backend::Num,
-    };
+    let backend = a.backend;
     let mechanism = match super::components::parse_box(a.box_.as_deref()).and_then(|b| {
         b.mechanism()
             .ok_or_else(|| "--box: check needs a numeric box (positive rationals), not symbolic sizes".to_string())

@@ -95,3 +95,24 @@ pub fn backends_agree<A: Field, B: Field>(a_side: Side<'_, A>, b_side: Side<'_, 
     }
     assert_eq!(sign_a(&pa), sign_b(&pb), "sign of xy + x^3; {}", ctx());
 }
+
+/// Rational coordinates `(num, den)` of a field element, in the basis its
+/// suite chooses.
+pub type Coords<'a> = &'a [(i64, i64)];
+
+/// The field laws on every field of a suite, for the elements with
+/// coordinates `a`, `b`, `c` (built by `elem`), with each operand and each
+/// product and sum checked canonical by `valid`.
+pub fn field_laws_on<F: Field>(
+    fields: &[F],
+    elem: impl Fn(&F, Coords<'_>) -> F::Elem,
+    valid: impl Fn(&F, &F::Elem) -> bool,
+    (a, b, c): (Coords<'_>, Coords<'_>, Coords<'_>),
+) {
+    for k in fields {
+        let (x, y, z) = (elem(k, a), elem(k, b), elem(k, c));
+        assert!(valid(k, &x) && valid(k, &y) && valid(k, &z));
+        field_axioms(k, &x, &y, &z);
+        assert!(valid(k, &k.mul(&x, &y)) && valid(k, &k.add(&x, &y)));
+    }
+}

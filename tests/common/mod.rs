@@ -5,6 +5,7 @@
 
 pub mod gcd_cases;
 pub mod laws;
+pub mod layout;
 pub mod minors_cases;
 #[macro_use]
 pub mod snap;

@@ -21,6 +21,12 @@ pub fn small_ratio() -> impl Strategy<Value = (i64, i64)> {
     (-50i64..=50, 1i64..=12)
 }
 
+/// Up to four small rational coordinates (of an element of a degree-4
+/// field over Q, in the basis the suite chooses; missing ones are zero).
+pub fn small_coords4() -> impl Strategy<Value = Vec<(i64, i64)>> {
+    proptest::collection::vec(small_ratio(), 0..=4)
+}
+
 /// The fixed edge cases every law suite runs on: 0, ±1, ±1/2, and
 /// numerators with hundreds of digits.
 pub fn edge_ratios() -> Vec<(String, String)> {
@@ -35,4 +41,12 @@ pub fn edge_ratios() -> Vec<(String, String)> {
         (format!("-{big}"), "3".into()),
         ("5".into(), big),
     ]
+}
+
+/// [`edge_ratios`] as rationals of the backend `q`.
+pub fn edge_rationals<Q: tetrapair::field::RationalField>(q: &Q) -> Vec<Q::Elem> {
+    edge_ratios()
+        .iter()
+        .map(|(n, d)| q.div(&q.from_decimal_str(n).unwrap(), &q.from_decimal_str(d).unwrap()).unwrap())
+        .collect()
 }

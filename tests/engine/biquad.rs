@@ -5,8 +5,8 @@
 //! embedding √m, √n > 0 (checked in f64 away from zero); known answers for
 //! text and LaTeX; errors; malachite-vs-num agreement.
 
-use crate::common::laws::{backends_agree, field_axioms, ordered_field_laws};
-use crate::common::strategies::{edge_ratios, small_ratio};
+use crate::common::laws::{backends_agree, field_axioms, field_laws_on, ordered_field_laws};
+use crate::common::strategies::{edge_rationals, small_coords4};
 use proptest::prelude::*;
 use std::cmp::Ordering;
 use tetrapair::field::biquad::Elem;
@@ -40,10 +40,7 @@ fn approx(m: i64, n: i64, c: &[(i64, i64)]) -> f64 {
 /// Edge elements: 0, ±1, ±1/2 and coordinates with hundreds of digits.
 fn edge_elems<Q: RationalField>(k: &Biquad<Q>) -> Vec<Elem<Q>> {
     let q = k.q();
-    let rats: Vec<Q::Elem> = edge_ratios()
-        .iter()
-        .map(|(n, d)| q.div(&q.from_decimal_str(n).unwrap(), &q.from_decimal_str(d).unwrap()).unwrap())
-        .collect();
+    let rats = edge_rationals(q);
     let (m, n) = k.radicands();
     let (sm, sn) = (k.sqrt_int(m as u64).unwrap(), k.sqrt_int(n as u64).unwrap());
     let mut out = Vec::new();
@@ -57,34 +54,25 @@ fn edge_elems<Q: RationalField>(k: &Biquad<Q>) -> Vec<Elem<Q>> {
     out
 }
 
-fn coords4() -> impl Strategy<Value = Vec<(i64, i64)>> {
-    proptest::collection::vec(small_ratio(), 0..=4)
-}
-
 fn run_laws<Q: RationalField>(q: Q, a: &[(i64, i64)], b: &[(i64, i64)], c: &[(i64, i64)]) {
-    for k in fields(q) {
-        let (x, y, z) = (elem(&k, a), elem(&k, b), elem(&k, c));
-        assert!(k.is_valid(&x) && k.is_valid(&y) && k.is_valid(&z));
-        field_axioms(&k, &x, &y, &z);
-        assert!(k.is_valid(&k.mul(&x, &y)) && k.is_valid(&k.add(&x, &y)));
-    }
+    field_laws_on(&fields(q), elem, |k, e| k.is_valid(e), (a, b, c));
 }
 
 proptest! {
     #![proptest_config(ProptestConfig::with_cases(32))]
 
     #[test]
-    fn field_laws_malachite(a in coords4(), b in coords4(), c in coords4()) {
+    fn field_laws_malachite(a in small_coords4(), b in small_coords4(), c in small_coords4()) {
         run_laws(QMal, &a, &b, &c);
     }
 
     #[test]
-    fn field_laws_num(a in coords4(), b in coords4(), c in coords4()) {
+    fn field_laws_num(a in small_coords4(), b in small_coords4(), c in small_coords4()) {
         run_laws(QNum, &a, &b, &c);
     }
 
     #[test]
-    fn signs_follow_the_real_embedding(a in coords4(), b in coords4()) {
+    fn signs_follow_the_real_embedding(a in small_coords4(), b in small_coords4()) {
         for k in fields(QMal) {
             let (m, n) = k.radicands();
             let (x, y) = (elem(&k, &a), elem(&k, &b));
@@ -94,7 +82,7 @@ proptest! {
     }
 
     #[test]
-    fn backends_print_identically(a in coords4(), b in coords4()) {
+    fn backends_print_identically(a in small_coords4(), b in small_coords4()) {
         for (m, n) in fields(QMal).iter().zip(&fields(QNum)) {
             backends_agree(
                 (m, &elem(m, &a), &elem(m, &b), &|e| m.sign(e)),

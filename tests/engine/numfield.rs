@@ -3,8 +3,8 @@
 //! answers; exact signs against f64; errors; malachite-vs-num agreement;
 //! polynomials over Q(√2).
 
-use crate::common::laws::{backends_agree, field_axioms, ordered_field_laws};
-use crate::common::strategies::{edge_ratios, small_ratio};
+use crate::common::laws::{backends_agree, field_axioms, field_laws_on, ordered_field_laws};
+use crate::common::strategies::{edge_rationals, small_coords4};
 use proptest::prelude::*;
 use std::cmp::Ordering;
 use tetrapair::error::NumberFieldProblem;
@@ -44,10 +44,7 @@ fn elem<Q: RationalField>(k: &NumberField<Q>, c: &[(i64, i64)]) -> Vec<Q::Elem> 
 /// as constants, as multiples of α and mixed.
 fn edge_elems<Q: RationalField>(k: &NumberField<Q>) -> Vec<Vec<Q::Elem>> {
     let q = k.base();
-    let rats: Vec<Q::Elem> = edge_ratios()
-        .iter()
-        .map(|(n, d)| q.div(&q.from_decimal_str(n).unwrap(), &q.from_decimal_str(d).unwrap()).unwrap())
-        .collect();
+    let rats = edge_rationals(q);
     let mut out = Vec::new();
     for (i, r) in rats.iter().enumerate() {
         out.push(k.from_base(r.clone()));
@@ -58,34 +55,25 @@ fn edge_elems<Q: RationalField>(k: &NumberField<Q>) -> Vec<Vec<Q::Elem>> {
     out
 }
 
-fn coeffs4() -> impl Strategy<Value = Vec<(i64, i64)>> {
-    proptest::collection::vec(small_ratio(), 0..=4)
-}
-
 fn run_laws<Q: RationalField>(q: Q, a: &[(i64, i64)], b: &[(i64, i64)], c: &[(i64, i64)]) {
-    for k in fields(q) {
-        let (x, y, z) = (elem(&k, a), elem(&k, b), elem(&k, c));
-        assert!(k.is_valid(&x) && k.is_valid(&y) && k.is_valid(&z));
-        field_axioms(&k, &x, &y, &z);
-        assert!(k.is_valid(&k.mul(&x, &y)) && k.is_valid(&k.add(&x, &y)));
-    }
+    field_laws_on(&fields(q), elem, |k, e| k.is_valid(e), (a, b, c));
 }
 
 proptest! {
     #![proptest_config(ProptestConfig::with_cases(48))]
 
     #[test]
-    fn field_laws_malachite(a in coeffs4(), b in coeffs4(), c in coeffs4()) {
+    fn field_laws_malachite(a in small_coords4(), b in small_coords4(), c in small_coords4()) {
         run_laws(QMal, &a, &b, &c);
     }
 
     #[test]
-    fn field_laws_num(a in coeffs4(), b in coeffs4(), c in coeffs4()) {
+    fn field_laws_num(a in small_coords4(), b in small_coords4(), c in small_coords4()) {
         run_laws(QNum, &a, &b, &c);
     }
 
     #[test]
-    fn signs_agree_with_f64(a in coeffs4(), b in coeffs4()) {
+    fn signs_agree_with_f64(a in small_coords4(), b in small_coords4()) {
         for k in fields(QMal) {
             let alpha = k.to_f64(&k.gen());
             let approx = |c: &[(i64, i64)]| -> f64 {
@@ -98,7 +86,7 @@ proptest! {
     }
 
     #[test]
-    fn backends_print_identically(a in coeffs4(), b in coeffs4()) {
+    fn backends_print_identically(a in small_coords4(), b in small_coords4()) {
         for (m, n) in fields(QMal).iter().zip(&fields(QNum)) {
             backends_agree(
                 (m, &elem(m, &a), &elem(m, &b), &|e| m.sign(e)),

@@ -9,6 +9,7 @@
 //! no edge through a node box. Without the tools a test prints a visible
 //! `SKIP` and passes, except under `CI=true`, where it fails.
 
+use crate::common::layout::{self, Bx};
 use std::path::{Path, PathBuf};
 use std::process::{Command, Stdio};
 use std::time::{Duration, Instant};
@@ -285,34 +286,19 @@ impl Drop for Driver {
 }
 
 /// An axis-aligned box (x0, y0, x1, y1) from a JSON `[x, y, w, h]`.
-fn bx(v: &serde_json::Value) -> (f64, f64, f64, f64) {
+fn bx(v: &serde_json::Value) -> Bx {
     let n = |i: usize| v[i].as_f64().unwrap();
     (n(0), n(1), n(0) + n(2), n(1) + n(3))
 }
 
-fn overlap(a: (f64, f64, f64, f64), b: (f64, f64, f64, f64)) -> bool {
-    a.0 < b.2 - 0.01 && b.0 < a.2 - 0.01 && a.1 < b.3 - 0.01 && b.1 < a.3 - 0.01
+/// Rendered boxes touch at their borders: overlaps and crossings count
+/// beyond a hundredth of a pixel and a millionth of a segment.
+fn overlap(a: Bx, b: Bx) -> bool {
+    layout::overlap(a, b, 0.01)
 }
 
-/// Whether the segment p–q passes through the interior of box b.
-fn crosses(p: (f64, f64), q: (f64, f64), b: (f64, f64, f64, f64)) -> bool {
-    let (dx, dy) = (q.0 - p.0, q.1 - p.1);
-    let (mut t0, mut t1) = (0.0f64, 1.0f64);
-    for (pp, qq) in [(-dx, p.0 - b.0), (dx, b.2 - p.0), (-dy, p.1 - b.1), (dy, b.3 - p.1)] {
-        if pp == 0.0 {
-            if qq <= 0.0 {
-                return false;
-            }
-        } else {
-            let t = qq / pp;
-            if pp < 0.0 {
-                t0 = t0.max(t);
-            } else {
-                t1 = t1.min(t);
-            }
-        }
-    }
-    t1 - t0 > 1e-6
+fn crosses(p: (f64, f64), q: (f64, f64), b: Bx) -> bool {
+    layout::crosses(p, q, b, 1e-6)
 }
 
 #[test]
@@ -411,9 +397,7 @@ fn interactive_view_and_topology_in_chromedriver() {
             }
         }
     }
-    let inside = |p: (f64, f64), b: (f64, f64, f64, f64)| {
-        p.0 >= b.0 - 0.5 && p.0 <= b.2 + 0.5 && p.1 >= b.1 - 0.5 && p.1 <= b.3 + 0.5
-    };
+    let inside = |p: (f64, f64), b: Bx| p.0 >= b.0 - 0.5 && p.0 <= b.2 + 0.5 && p.1 >= b.1 - 0.5 && p.1 <= b.3 + 0.5;
     for l in geo["lines"].as_array().unwrap() {
         let p = (l[0][0].as_f64().unwrap(), l[0][1].as_f64().unwrap());
         let q = (l[1][0].as_f64().unwrap(), l[1][1].as_f64().unwrap());

@@ -3,6 +3,7 @@
 //! HTML page (no network URL), the errata table covering every equation,
 //! and the `report` CLI.
 
+use crate::common::layout::{self, Bx};
 use std::sync::OnceLock;
 use tetrapair::proof::{registry, verify, Verdict, VerifyReport};
 use tetrapair::report::{bundle, errata, math, mathml, svg};
@@ -302,33 +303,13 @@ fn text_chars(s: &str) -> usize {
         .count()
 }
 
-/// An axis-aligned box (x0, y0, x1, y1).
-type Bx = (f64, f64, f64, f64);
-
+/// The figures' own coordinates: overlaps and crossings count exactly.
 fn overlap(a: Bx, b: Bx) -> bool {
-    a.0 < b.2 && b.0 < a.2 && a.1 < b.3 && b.1 < a.3
+    layout::overlap(a, b, 0.0)
 }
 
-/// Whether the segment p–q passes through the interior of box b
-/// (Liang–Barsky clipping).
 fn crosses(p: (f64, f64), q: (f64, f64), b: Bx) -> bool {
-    let (dx, dy) = (q.0 - p.0, q.1 - p.1);
-    let (mut t0, mut t1) = (0.0f64, 1.0f64);
-    for (pp, qq) in [(-dx, p.0 - b.0), (dx, b.2 - p.0), (-dy, p.1 - b.1), (dy, b.3 - p.1)] {
-        if pp == 0.0 {
-            if qq <= 0.0 {
-                return false;
-            }
-        } else {
-            let t = qq / pp;
-            if pp < 0.0 {
-                t0 = t0.max(t);
-            } else {
-                t1 = t1.min(t);
-            }
-        }
-    }
-    t1 - t0 > 1e-9
+    layout::crosses(p, q, b, 1e-9)
 }
 
 /// The boxes of an SVG's `<rect>`s (but the background, the first), its
