@@ -7,6 +7,7 @@
 #[path = "../common/mod.rs"]
 mod common;
 
+mod box_range;
 mod boxed;
 mod browser;
 mod claims;

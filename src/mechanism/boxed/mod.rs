@@ -16,6 +16,7 @@
 
 pub mod geometry;
 pub mod proofs;
+pub mod range;
 pub mod spec;
 pub mod symbolic;
 
