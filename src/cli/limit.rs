@@ -1,16 +1,28 @@
 //! `tetrapair limit`: the physical angle range from BP about an axis
-//! ([`crate::mechanism::range`], Eq. (5), claim C18), as text or JSON.
+//! ([`crate::mechanism::range`], Eq. (5), claim C18), as text or JSON;
+//! with `--box "A, B, C"` the range of that box's mechanism, computed by
+//! the generic engine of [`crate::mechanism::boxed::range`] on the box's
+//! components through BP (issue #12 §5).
 
+use super::components::parse_box;
 use super::{joined_or_none, json_text, list, Format, Output};
+use crate::field::QMal;
+use crate::mechanism::boxed::range::{box_range, BoxRange};
+use crate::mechanism::boxed::{self, BoxSpec};
+use crate::mechanism::manifold::ManifoldBudget;
 use crate::mechanism::range::{range, Range};
 
 /// Arguments of `limit`.
 #[derive(clap::Args, Debug)]
 pub struct LimitArgs {
     /// The rotation axis "AX, AY, AZ": exact expressions (1, sqrt(2), 1/2)
-    /// or decimals (0.25, exact).
+    /// or decimals (0.25, exact); rational with --box.
     #[arg(long, allow_hyphen_values = true)]
     pub axis: String,
+    /// A box "A, B, C" (positive rationals): the range of that box's
+    /// mechanism (default: the paper's cube by its closed forms).
+    #[arg(long = "box", allow_hyphen_values = true)]
+    pub box_: Option<String>,
     /// Output format.
     #[arg(long, value_enum, default_value_t = Format::Text)]
     pub format: Format,
@@ -23,6 +35,21 @@ pub fn run(a: &LimitArgs) -> Output {
         Ok(v) => v,
         Err(e) => return fail(e),
     };
+    if a.box_.is_some() {
+        let spec = match numeric_box(a.box_.as_deref()) {
+            Ok(s) => s,
+            Err(e) => return fail(e),
+        };
+        let r = match boxed::analyse(&spec, QMal, &ManifoldBudget::default()).and_then(|an| box_range(&an, &axis)) {
+            Ok(r) => r,
+            Err(e) => return fail(e.to_string()),
+        };
+        let text = match a.format {
+            Format::Json => json_text(&box_json(&r)),
+            Format::Text => box_text(&spec, &r),
+        };
+        return Output::new(text, 0);
+    }
     let r = match crate::mechanism::constraints::derive(crate::field::QMal).and_then(|sys| range(&sys, &axis)) {
         Ok(r) => r,
         Err(e) => return fail(e.to_string()),
@@ -34,10 +61,34 @@ pub fn run(a: &LimitArgs) -> Output {
     Output::new(text, 0)
 }
 
+/// Parse `--box` for a command that needs numeric sizes (exit 2 message
+/// otherwise).
+pub fn numeric_box(text: Option<&str>) -> Result<BoxSpec, String> {
+    let spec = parse_box(text)?;
+    if !spec.is_numeric() {
+        return Err(format!(
+            "--box: \"{}\" has symbolic sizes; this command needs positive rational sizes",
+            spec.texts().join(", ")
+        ));
+    }
+    Ok(spec)
+}
+
 /// The JSON answer; θ in degrees rounded to 6 decimals (display).
 pub fn to_json(r: &Range) -> serde_json::Value {
     let mut v = serde_json::to_value(r).expect("plain data serializes");
     v["theta_max_deg"] = serde_json::json!((r.theta_max_deg * 1e6).round() / 1e6);
+    v
+}
+
+/// The JSON answer for a box: the keys of [`to_json`] and what else meets
+/// at the end; θ rounded to 6 decimals (display), also in `alternatives`.
+pub fn box_json(r: &BoxRange) -> serde_json::Value {
+    let mut v = serde_json::to_value(r).expect("plain data serializes");
+    v["theta_max_deg"] = serde_json::json!((r.theta_max_deg * 1e6).round() / 1e6);
+    if !r.alternatives.is_empty() {
+        v["alternatives"] = serde_json::Value::Array(r.alternatives.iter().map(box_json).collect());
+    }
     v
 }
 
@@ -52,4 +103,37 @@ pub fn to_text(r: &Range) -> String {
         r.ends_at.kind,
         joined_or_none(&r.ends_at.coincident)
     )
+}
+
+/// The text answer for a box: the lines of [`to_text`], then the contacts
+/// at a segment end and the exact checks either side of the end.
+pub fn box_text(spec: &BoxSpec, r: &BoxRange) -> String {
+    let mut out = format!("box: {}\n", spec.texts().join(" x "));
+    out += &box_range_text(r);
+    for alt in &r.alternatives {
+        out += "another motion about this axis:\n";
+        out += &box_range_text(alt);
+    }
+    out
+}
+
+fn box_range_text(r: &BoxRange) -> String {
+    let mut out = format!(
+        "family: {}; axis: ({})\ntheta_max = {:.6} deg, tan(theta/2) = {}\nends at: {} ({})\n",
+        r.family,
+        r.axis.join(", "),
+        r.theta_max_deg,
+        r.tan_half,
+        r.ends_at.kind,
+        joined_or_none(&r.ends_at.coincident)
+    );
+    out += &format!("contacts at a segment end: {}\n", joined_or_none(&r.contacts_at_end));
+    if !r.parallel_at_end.is_empty() {
+        out += &format!("parallel edges at the end: {}\n", r.parallel_at_end.join(", "));
+    }
+    if let (Some(i), Some(o)) = (r.physical_just_inside, r.not_physical_just_outside) {
+        let yn = |b: bool| if b { "yes" } else { "no" };
+        out += &format!("physical just inside: {}; not physical just outside: {}\n", yn(i), yn(o));
+    }
+    out
 }

@@ -8,6 +8,7 @@
 mod common;
 
 mod backends;
+mod box_range;
 mod certificates;
 mod check;
 mod components;

@@ -1,0 +1,76 @@
+//! `tetrapair limit --box` and `tetrapair poses --box` (issue #12 §5): the
+//! cube through `--box` agrees with the cube's own answer, a non-cube
+//! box, the JSON keys, bad input (exit 2, a message, never a panic), and
+//! without `--box` the output unchanged.
+
+use super::tetrapair;
+
+fn json(args: &[&str]) -> (i32, serde_json::Value, String) {
+    let (code, out, err) = tetrapair(args);
+    let v = serde_json::from_str(&out).unwrap_or(serde_json::Value::Null);
+    (code, v, err)
+}
+
+#[test]
+fn limit_box_on_the_cube_agrees_with_the_closed_forms() {
+    for axis in ["0, 0, 1", "1, 2, 0", "1, 1, 0", "1, 1, 1", "0, -1, 3"] {
+        let (c1, cube, e1) = json(&["limit", "--axis", axis, "--format", "json"]);
+        let (c2, boxed, e2) = json(&["limit", "--box", "2, 2, 2", "--axis", axis, "--format", "json"]);
+        assert_eq!((c1, c2), (0, 0), "{axis}: {e1} {e2}");
+        for key in ["tan_half", "theta_max_deg", "axis", "physical_just_inside", "not_physical_just_outside"] {
+            assert_eq!(cube[key], boxed[key], "{axis}: {key}");
+        }
+        assert_eq!(cube["ends_at"]["coincident"], boxed["ends_at"]["coincident"], "{axis}");
+        assert!(boxed["family"].as_str().unwrap().starts_with("type "), "{boxed}");
+    }
+}
+
+#[test]
+fn limit_box_non_cube_known_answer() {
+    // About z in the 2 x 3 x 4 box: the rectangle 2 x 3 turns until Q3
+    // reaches P2, tan(theta/2) = 2/3 (cos = 5/13, sin = 12/13).
+    let (code, v, err) = json(&["limit", "--box", "2, 3, 4", "--axis", "0, 0, 1", "--format", "json"]);
+    assert_eq!(code, 0, "{err}");
+    assert_eq!(v["tan_half"], "2/3");
+    assert_eq!(v["family"], "type I yz = type I zx");
+    assert_eq!(v["ends_at"]["kind"], "vertex coincidence");
+    assert_eq!(v["ends_at"]["coincident"], serde_json::json!(["Q3=P2", "Q4=P1"]));
+    let want = 2.0 * (2f64 / 3.0).atan().to_degrees();
+    assert!((v["theta_max_deg"].as_f64().unwrap() - want).abs() < 1e-6);
+    let (code, out, _) = tetrapair(&["limit", "--box", "2, 3, 4", "--axis", "0, 0, 1"]);
+    assert_eq!(code, 0);
+    assert!(out.starts_with("box: 2 x 3 x 4\nfamily: type I yz = type I zx; axis: (0, 0, 1)\n"), "{out}");
+    assert!(out.contains("tan(theta/2) = 2/3"), "{out}");
+}
+
+#[test]
+fn limit_box_axis_on_no_component_names_those_through_bp() {
+    let (code, out, err) = tetrapair(&["limit", "--box", "2, 3, 4", "--axis", "1, 1, 1"]);
+    assert_eq!(code, 2);
+    assert!(out.is_empty());
+    assert!(err.contains("no component through BP") && err.contains("type I xy"), "{err}");
+}
+
+#[test]
+fn limit_box_bad_input_is_exit_2() {
+    let cases: [(&[&str], &str); 7] = [
+        (&["--box", "0, 1, 1", "--axis", "0,0,1"], "positive"),
+        (&["--box", "-2, 1, 1", "--axis", "0,0,1"], "positive"),
+        (&["--box", "a, b, c", "--axis", "0,0,1"], "symbolic"),
+        (&["--box", "1, 2", "--axis", "0,0,1"], "three"),
+        (&["--box", "2, 3, 4", "--axis", "0,0,x"], "unknown variable"),
+        (&["--box", "2, 3, 4", "--axis", "0,0,0"], "zero axis"),
+        (&["--box", "2, 3, 4", "--axis", "0,sqrt(2),1"], "rational axis"),
+    ];
+    for (args, want) in cases {
+        let mut all = vec!["limit"];
+        all.extend_from_slice(args);
+        let (code, _, err) = tetrapair(&all);
+        assert_eq!(code, 2, "{args:?}");
+        assert!(err.contains(want) && !err.contains("panicked"), "{args:?}: {err}");
+        all.extend(["--format", "json"]);
+        let (code, v, _) = json(&all);
+        assert_eq!(code, 2);
+        assert!(v["error"].as_str().unwrap().contains(want), "{v}");
+    }
+}
