@@ -4,7 +4,10 @@
 //! prime, Hensel lifting, recombination), multivariate factorisation
 //! ([`factor`]: evaluation, Hensel lifting in the other variables,
 //! recombination), and univariate factorisation over a real quadratic
-//! field ([`factor_over_quadratic`], Trager's norm method).
+//! field ([`factor_over_quadratic`], Trager's norm method), and
+//! factorisation of families of polynomials that share factors
+//! ([`FactorCache`], [`factor_with_hints`]: trial division by irreducible
+//! factors already known before the general method).
 //!
 //! Canonical form of a [`Factorization`]: `p = content · Π fᵢ^eᵢ` with
 //! `content` a nonzero rational, each `fᵢ` primitive (coprime integer
@@ -17,6 +20,7 @@
 //! for each factor's irreducibility in the documentation of
 //! [`multivariate`] and [`univariate`].
 
+mod cache;
 mod hensel;
 pub mod multivariate;
 pub mod quadratic;
@@ -24,6 +28,7 @@ mod squarefree;
 pub mod univariate;
 mod zgcd;
 
+pub use cache::{factor_with_hints, FactorCache};
 pub use multivariate::{factor, factor_with};
 pub use quadratic::{factor_over_quadratic, QuadFactors};
 pub use squarefree::squarefree;
