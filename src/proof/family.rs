@@ -255,11 +255,47 @@ pub fn verify_on(
     backend: Backend,
     progress: &mut dyn FnMut(&FamilyOutcome),
 ) -> Result<VerifyReport> {
-    let mut outcomes = Vec::new();
-    for f in families {
-        let o = run_family_on(f, backend);
-        progress(&o);
-        outcomes.push(o);
-    }
+    let outcomes = run_concurrently(families, backend, progress);
     VerifyReport::assemble(&outcomes)
+}
+
+/// Run `families` side by side on rayon's pool (they are independent: each
+/// computes from the paper's inputs, and the one shared value, the pose
+/// catalog, is built once and read by all), started in registry order
+/// (first in, first out), and return their outcomes in registry order.
+/// `progress` is called on the calling thread, in registry order, as soon
+/// as a family and all before it have finished, so the progress lines and
+/// the report are those of a sequential run; only the timings differ
+/// (issue #13 goal 5: the whole `verify` on both cores).
+fn run_concurrently(
+    families: &[Family],
+    backend: Backend,
+    progress: &mut dyn FnMut(&FamilyOutcome),
+) -> Vec<FamilyOutcome> {
+    let (tx, rx) = std::sync::mpsc::channel::<(usize, FamilyOutcome)>();
+    std::thread::scope(|s| {
+        s.spawn(move || {
+            rayon::scope_fifo(|sc| {
+                for (i, f) in families.iter().enumerate() {
+                    let tx = tx.clone();
+                    sc.spawn_fifo(move |_| {
+                        // The receiver lives until every family reported.
+                        let _ = tx.send((i, run_family_on(f, backend)));
+                    });
+                }
+            });
+        });
+        let mut slots: Vec<Option<FamilyOutcome>> = families.iter().map(|_| None).collect();
+        let mut next = 0;
+        for (i, o) in rx {
+            slots[i] = Some(o);
+            while let Some(Some(done)) = slots.get(next) {
+                progress(done);
+                next += 1;
+            }
+        }
+        // A family that panicked sent nothing: the scope re-raises its
+        // panic when it joins the thread, as a sequential run would.
+        slots.into_iter().flatten().collect()
+    })
 }
