@@ -138,6 +138,10 @@ fn upoly_text<Q: RationalField>(k: &Q, p: &[Q::Elem]) -> String {
     dense::to_text(k, p, "t")
 }
 
+/// A derived translation b = num/den in its ring: (ring, the three
+/// numerators, the common denominator).
+pub type Translation<'a, Q> = (&'a PolyRing<Q>, &'a [Poly<<Q as Ring>::Elem>; 3], &'a Poly<<Q as Ring>::Elem>);
+
 /// The motion along `axis` on a component: `ideal` the generators of its
 /// rotation ideal (in a ring whose variables are w, x, y, z), `b` = num/den
 /// its derived translation (in a ring whose variables are some of w, x, y,
@@ -148,7 +152,7 @@ fn upoly_text<Q: RationalField>(k: &Q, p: &[Q::Elem]) -> String {
 pub fn motion_along<Q: RationalField>(
     sys: &ConstraintSystem<Q>,
     ideal: (&PolyRing<Q>, &[Poly<Q::Elem>]),
-    b: (&PolyRing<Q>, &[Poly<Q::Elem>; 3], &Poly<Q::Elem>),
+    b: Translation<'_, Q>,
     axis: &[Q::Elem; 3],
 ) -> Result<std::result::Result<AxisMotion<Q>, Rejection>> {
     let k = sys.ring.coeff();

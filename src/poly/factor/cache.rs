@@ -127,6 +127,9 @@ impl<E: Clone + PartialEq> FactorCache<E> {
     }
 }
 
+/// Factors with multiplicities.
+type Factors<Q> = Vec<(Poly<<Q as Ring>::Elem>, u32)>;
+
 /// Divide `p` by each of `known` as often as it divides exactly: the
 /// dividing factors with their multiplicities and the quotient. A factor
 /// of larger degree than the quotient in some variable is skipped without
@@ -135,7 +138,7 @@ fn divide_out<Q: RationalField>(
     ring: &PolyRing<Q>,
     known: &[Poly<Q::Elem>],
     p: &Poly<Q::Elem>,
-) -> (Vec<(Poly<Q::Elem>, u32)>, Poly<Q::Elem>) {
+) -> (Factors<Q>, Poly<Q::Elem>) {
     let n = ring.nvars();
     let mut rest = p.clone();
     let mut found = Vec::new();

@@ -195,6 +195,9 @@ fn free_variables<Q: RationalField>(ring: &PolyRing<Q>, basis: &[Poly<Q::Elem>])
     (0..n).filter(|i| !led.contains(i)).collect()
 }
 
+/// The generators of one ideal.
+type Basis<Q> = Vec<Poly<<Q as Ring>::Elem>>;
+
 /// A split of a candidate whose reduced basis has two or more nonlinear
 /// elements, none of which factors: for every set S of 2 to (m − 1) of its
 /// m free variables, the elimination ideal I ∩ Q[S] is computed
@@ -212,7 +215,7 @@ fn split_by_elimination<Q: RationalField>(
     basis: &[Poly<Q::Elem>],
     factor: Factorer<'_, Q>,
     opts: &Options,
-) -> Result<Option<Vec<Vec<Poly<Q::Elem>>>>> {
+) -> Result<Option<Vec<Basis<Q>>>> {
     let nonlinear = basis.iter().filter(|g| ring.degree(g).unwrap_or(0) > 1).count();
     if nonlinear < 2 {
         return Ok(None);
