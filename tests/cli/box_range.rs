@@ -74,3 +74,42 @@ fn limit_box_bad_input_is_exit_2() {
         assert!(v["error"].as_str().unwrap().contains(want), "{v}");
     }
 }
+
+#[test]
+fn poses_box_catalog() {
+    let (code, v, err) = json(&["poses", "--box", "2, 2, 2", "--format", "json"]);
+    assert_eq!(code, 0, "{err}");
+    assert_eq!(v["box"], serde_json::json!(["2", "2", "2"]));
+    let poses = v["poses"].as_array().unwrap();
+    assert_eq!(poses.len(), 30);
+    let count = |kind: &str| poses.iter().filter(|p| p["kind"] == kind).count();
+    assert_eq!((count("CP"), count("TF"), count("vertex coincidence")), (6, 8, 12));
+    let tf = poses.iter().find(|p| p["name"] == "TF (1,1,1)").unwrap();
+    assert_eq!(tf["quaternion"], serde_json::json!(["1", "1/3", "1/3", "1/3"]));
+    assert_eq!(tf["b"], serde_json::json!(["-2/3", "-2/3", "-2/3"]));
+    assert_eq!(tf["theta_deg"], 60.0);
+    let (code, out, _) = tetrapair(&["poses", "--box", "2, 3, 4"]);
+    assert_eq!(code, 0);
+    assert!(out.starts_with("box: 2 x 3 x 4; "), "{out}");
+    assert!(out.contains("half-turn z") && out.contains("tan(theta/2) = 2/3"), "{out}");
+}
+
+#[test]
+fn poses_box_bad_input_is_exit_2() {
+    for (b, want) in [("0, 1, 1", "positive"), ("1, 1, -1/2", "positive"), ("1, 1, c", "symbolic"), ("1,,1", "")] {
+        let (code, out, err) = tetrapair(&["poses", "--box", b]);
+        assert_eq!(code, 2, "{b}");
+        assert!(out.is_empty() && err.contains(want) && !err.contains("panicked"), "{b}: {err}");
+    }
+}
+
+#[test]
+fn without_box_the_cube_answers_are_unchanged() {
+    // The box path is taken only with --box: the cube's own output.
+    let (_, plain, _) = tetrapair(&["limit", "--axis", "1, 1, 0"]);
+    assert!(plain.starts_with("family: type 2; axis: (1, 1, 0)\n"), "{plain}");
+    assert!(plain.contains("ends at: TV (Q2=P1)"), "{plain}");
+    let (_, plain, _) = tetrapair(&["poses"]);
+    assert!(plain.starts_with("BP "), "{plain}");
+    assert!(plain.contains("TV (1,1,0) @CBP x"), "{plain}");
+}

@@ -116,3 +116,94 @@ fn non_cube_box_ranges() {
     let e = box_range(&an, &axis("1, 1, 1")).unwrap_err().to_string();
     assert!(e.contains("type I yz") && e.contains("no component through BP"), "{e}");
 }
+
+/// The cube's catalog through the box path: every BP, CBP, CP, TV and TF
+/// pose of `poses::catalog` reached from BP is in the box catalog with the
+/// same quaternion (up to scale: q/w, or q itself at a half-turn), the
+/// same b, the same coincidences and the same physicality; and every box
+/// pose is one of them.
+#[test]
+fn cube_catalog_agrees_with_the_cube_classes() {
+    use tetrapair::field::Field;
+    use tetrapair::mechanism::boxed::poses::box_catalog;
+    use tetrapair::mechanism::poses::catalog::catalog;
+    use tetrapair::mechanism::poses::PoseClass;
+    let an = analyse("2, 2, 2", QMal);
+    let boxc = box_catalog(&an).unwrap();
+    let cube = catalog(QMal).unwrap();
+    let f = &cube.field;
+    let sys = constraints::derive(QMal).unwrap();
+    let mut matched = 0;
+    for e in cube.distinct() {
+        let p = &e.pose;
+        let class = p.class;
+        if !matches!(class, PoseClass::Bp | PoseClass::Cbp | PoseClass::Cp | PoseClass::Tv | PoseClass::Tf)
+            || p.origin != tetrapair::mechanism::labels::Origin::Bp
+        {
+            continue;
+        }
+        // q normalised by w (w ≠ 0), else as built.
+        let w = &p.quaternion[0];
+        let qn: Vec<String> = if f.is_zero(w) {
+            p.quaternion.iter().map(|x| f.text(x)).collect()
+        } else {
+            p.quaternion.iter().map(|x| f.text(&f.div(x, w).unwrap())).collect()
+        };
+        let b: Vec<String> = p.b.iter().map(|x| f.text(x)).collect();
+        let a = p.analyse(f, &sys);
+        let hit = boxc.poses.iter().find(|bp| bp.quaternion.as_ref() == Some(&qn) && bp.b.as_ref() == Some(&b));
+        let bp = hit.unwrap_or_else(|| panic!("{} (q/w = {qn:?}, b = {b:?}) is not in the box catalog", p.name));
+        assert_eq!(bp.coincident, a.coincident_names(), "{}", p.name);
+        assert_eq!(bp.physical, Some(a.physical()), "{}", p.name);
+        assert_eq!(bp.constraints_satisfied, Some(true), "{}", p.name);
+        let want = match class {
+            PoseClass::Bp => "BP",
+            PoseClass::Cbp => "half-turn",
+            _ => "range end",
+        };
+        assert_eq!(bp.class, want, "{}", p.name);
+        let kind = match class {
+            PoseClass::Cp => "CP",
+            PoseClass::Tf => "TF",
+            PoseClass::Tv => "vertex coincidence",
+            _ => "",
+        };
+        assert_eq!(bp.kind, kind, "{}", p.name);
+        matched += 1;
+    }
+    // BP, 3 CBP, 6 CP, 12 TV, 8 TF: all 30, and nothing else.
+    assert_eq!(matched, 30);
+    assert_eq!(boxc.poses.len(), 30);
+    assert!(boxc.not_fixed_axis.is_empty());
+}
+
+#[test]
+fn box_catalog_of_a_non_cube_box() {
+    use tetrapair::mechanism::boxed::poses::box_catalog;
+    let an = analyse("2, 3, 4", QMal);
+    let c = box_catalog(&an).unwrap();
+    assert_eq!(c.poses[0].name, "BP");
+    assert_eq!(c.poses[0].physical, Some(true));
+    let half: Vec<&str> = c.poses.iter().filter(|p| p.class == "half-turn").map(|p| p.name.as_str()).collect();
+    assert_eq!(half, ["half-turn z", "half-turn y", "half-turn x"]);
+    for p in c.poses.iter().filter(|p| p.class == "half-turn") {
+        assert_eq!(p.translation_dimension, 2);
+        assert_eq!(p.constraints_satisfied, Some(true), "{}", p.name);
+    }
+    // Every range end is on a plane through BP, built exactly, physical,
+    // with a contact at a segment end; no CP (no rotation maps this box's
+    // frames onto each other) and no TF (no type 3 line).
+    let ends: Vec<_> = c.poses.iter().filter(|p| p.class == "range end").collect();
+    assert!(ends.len() >= 12, "{}", ends.len());
+    for p in &ends {
+        assert!(p.component.starts_with("type I "), "{}", p.component);
+        assert_eq!(p.physical, Some(true), "{}", p.name);
+        assert_eq!(p.constraints_satisfied, Some(true), "{}", p.name);
+        assert!(!p.at_endpoint.is_empty(), "{}", p.name);
+        assert!(p.kind != "CP" && p.kind != "TF", "{}", p.name);
+    }
+    // About z the rectangle 2 x 3 turns until Q3 reaches P2 (tan = 2/3).
+    let z = ends.iter().find(|p| p.axis.as_deref() == Some(&["0".to_string(), "0".into(), "1".into()][..])).unwrap();
+    assert_eq!(z.tan_half.as_deref(), Some("2/3"));
+    assert_eq!(z.coincident, ["Q3=P2", "Q4=P1"]);
+}

@@ -15,6 +15,7 @@
 //! case analysis (rank descending, then dimension descending, then text).
 
 pub mod geometry;
+pub mod poses;
 pub mod proofs;
 pub mod range;
 pub mod spec;

@@ -24,7 +24,7 @@
 
 use super::BoxAnalysis;
 use crate::error::{Error, Result};
-use crate::field::biquad::Biquad;
+use crate::field::biquad::{Biquad, Elem};
 use crate::field::real::real_roots;
 use crate::field::{dense, Field, RationalField, RealAlg, Ring};
 use crate::mechanism::constraints::{self, ConstraintSystem};
@@ -510,59 +510,63 @@ fn radicand<Q: RationalField>(q: &Q, r: &Q::Elem) -> Option<u64> {
     crate::mechanism::range::to_u64(q, &q.mul(&num, &den))
 }
 
+/// τ at the end as an element of a field K = Q(√m, √n) that also holds
+/// √n2, when the minimal polynomial of τ has degree at most 2 (and the
+/// radicands fit): (K, τ, √n2).
+pub fn tau_in_field<Q: RationalField>(q: &Q, end: &ExactEnd<Q>, n2: &Q::Elem) -> Option<(Biquad<Q>, Elem<Q>, Elem<Q>)> {
+    let mp = &end.minimal_polynomial;
+    let rn = radicand(q, n2)?;
+    let (_, den_n) = q.numer_denom(n2);
+    match mp.len() {
+        2 => {
+            let f = Biquad::for_radicands(q.clone(), &[rn]).ok()?;
+            let k = f.k();
+            let sn = k.div(&f.sqrt_int(rn)?, &k.from_base(den_n)).ok()?;
+            Some((f.clone(), f.from_base(q.neg(&mp[0])), sn))
+        }
+        3 => {
+            // t² + c1·t + c0: τ = (−c1 ± √d)/2, d = c1² − 4c0.
+            let d = q.sub(&q.mul(&mp[1], &mp[1]), &q.mul(&q.from_i64(4), &mp[0]));
+            let rd = radicand(q, &d)?;
+            let (_, den_d) = q.numer_denom(&d);
+            let f = Biquad::for_radicands(q.clone(), &[rn, rd]).ok()?;
+            let k = f.k();
+            let sd = k.div(&f.sqrt_int(rd)?, &k.from_base(den_d)).ok()?;
+            let sn = k.div(&f.sqrt_int(rn)?, &k.from_base(den_n)).ok()?;
+            let (lo, hi) = end.tau.interval();
+            let half = q.from_ratio(1, 2).ok()?;
+            for sign in [1, -1] {
+                let s = k.mul(&k.from_base(q.from_i64(sign)), &sd);
+                let t = k.mul(&k.sub(&s, &k.from_base(mp[1].clone())), &k.from_base(half.clone()));
+                let inside = f.cmp(&t, &f.from_base(lo.clone())) != Ordering::Less
+                    && f.cmp(&t, &f.from_base(hi.clone())) != Ordering::Greater;
+                if inside {
+                    return Some((f.clone(), t, sn));
+                }
+            }
+            None
+        }
+        _ => None,
+    }
+}
+
 /// tan(θ/2) = τ·√n2 at the end, exact: canonical text of Q(√m, √n) when
 /// the minimal polynomial of τ has degree at most 2, else a description.
 /// Returns (text, whether it is field text).
 pub fn tan_half_text<Q: RationalField>(q: &Q, end: &ExactEnd<Q>, n2: &Q::Elem) -> (String, bool) {
-    let mp = &end.minimal_polynomial;
-    let describe = || {
-        let (lo, hi) = end.tau.interval();
-        format!(
-            "sqrt({})*t, t the root of {} in [{}, {}]",
-            q.fmt_elem(n2),
-            dense::to_text(q, mp, "t"),
-            q.fmt_elem(lo),
-            q.fmt_elem(hi)
-        )
-    };
-    let exact = || -> Option<String> {
-        let rn = radicand(q, n2)?;
-        let (_, den_n) = q.numer_denom(n2);
-        match mp.len() {
-            2 => {
-                let f = Biquad::for_radicands(q.clone(), &[rn]).ok()?;
-                let k = f.k();
-                let sq = k.div(&f.sqrt_int(rn)?, &k.from_base(den_n)).ok()?;
-                Some(f.text(&k.mul(&k.from_base(q.neg(&mp[0])), &sq)))
-            }
-            3 => {
-                // t² + c1·t + c0: τ = (−c1 ± √d)/2, d = c1² − 4c0.
-                let d = q.sub(&q.mul(&mp[1], &mp[1]), &q.mul(&q.from_i64(4), &mp[0]));
-                let rd = radicand(q, &d)?;
-                let (_, den_d) = q.numer_denom(&d);
-                let f = Biquad::for_radicands(q.clone(), &[rn, rd]).ok()?;
-                let k = f.k();
-                let sd = k.div(&f.sqrt_int(rd)?, &k.from_base(den_d)).ok()?;
-                let sn = k.div(&f.sqrt_int(rn)?, &k.from_base(den_n)).ok()?;
-                let (lo, hi) = end.tau.interval();
-                let half = q.from_ratio(1, 2).ok()?;
-                for sign in [1, -1] {
-                    let s = k.mul(&k.from_base(q.from_i64(sign)), &sd);
-                    let t = k.mul(&k.sub(&s, &k.from_base(mp[1].clone())), &k.from_base(half.clone()));
-                    let inside = f.cmp(&t, &f.from_base(lo.clone())) != Ordering::Less
-                        && f.cmp(&t, &f.from_base(hi.clone())) != Ordering::Greater;
-                    if inside {
-                        return Some(f.text(&k.mul(&t, &sn)));
-                    }
-                }
-                None
-            }
-            _ => None,
+    match tau_in_field(q, end, n2) {
+        Some((f, t, sn)) => (f.text(&f.mul(&t, &sn)), true),
+        None => {
+            let (lo, hi) = end.tau.interval();
+            let text = format!(
+                "sqrt({})*t, t the root of {} in [{}, {}]",
+                q.fmt_elem(n2),
+                dense::to_text(q, &end.minimal_polynomial, "t"),
+                q.fmt_elem(lo),
+                q.fmt_elem(hi)
+            );
+            (text, false)
         }
-    };
-    match exact() {
-        Some(t) => (t, true),
-        None => (describe(), false),
     }
 }
 
@@ -694,6 +698,37 @@ pub fn parse_rational_axis<Q: RationalField>(q: &Q, axis: &[String; 3]) -> Resul
     Ok(out.try_into().expect("three components"))
 }
 
+/// The motions from BP about the rational axis `a` of a box, with their
+/// ranges: one per distinct b(τ) among the components through BP (with a
+/// unique translation) that contain the axis; the names of the
+/// components sharing it. Empty when the axis is on no such component.
+pub type Motions<Q> = Vec<(Vec<String>, AxisMotion<Q>, AxisRange<Q>)>;
+
+/// See [`Motions`].
+pub fn motions_about<Q: RationalField>(an: &BoxAnalysis<Q>, a: &[Q::Elem; 3]) -> Result<Motions<Q>> {
+    let mut motions: Vec<(Vec<String>, AxisMotion<Q>)> = Vec::new();
+    for (i, c) in an.components.iter().enumerate() {
+        if !c.through_bp || c.translation_dimension > 0 {
+            continue;
+        }
+        if let Ok(m) = component_motion(an, i, a)? {
+            match motions.iter_mut().find(|(_, x)| x.b == m.b) {
+                Some((names, _)) => names.push(c.name.clone()),
+                None => motions.push((vec![c.name.clone()], m)),
+            }
+        }
+    }
+    let mut out = Vec::new();
+    for (names, m) in motions {
+        let r = match range_along(&an.system, &m)? {
+            Ok(r) => r,
+            Err(rej) => return Err(Error::Unsupported { what: format!("{}: {rej}", names.join(" = ")) }),
+        };
+        out.push((names, m, r));
+    }
+    Ok(out)
+}
+
 /// The physical range about `axis` of a box (`tetrapair limit --box`):
 /// the motion on every component through BP containing the axis; those
 /// with the same b(τ) are one motion (family: their names joined by
@@ -702,18 +737,7 @@ pub fn parse_rational_axis<Q: RationalField>(q: &Q, axis: &[String; 3]) -> Resul
 pub fn box_range<Q: RationalField>(an: &BoxAnalysis<Q>, axis: &[String; 3]) -> Result<BoxRange> {
     let q = an.system.ring.coeff();
     let a = parse_rational_axis(q, axis)?;
-    let mut motions: Vec<(Vec<String>, AxisMotion<Q>)> = Vec::new();
-    for (i, c) in an.components.iter().enumerate() {
-        if !c.through_bp || c.translation_dimension > 0 {
-            continue;
-        }
-        if let Ok(m) = component_motion(an, i, &a)? {
-            match motions.iter_mut().find(|(_, x)| x.b == m.b) {
-                Some((names, _)) => names.push(c.name.clone()),
-                None => motions.push((vec![c.name.clone()], m)),
-            }
-        }
-    }
+    let motions = motions_about(an, &a)?;
     if motions.is_empty() {
         let through: Vec<String> = an.components.iter().filter(|c| c.through_bp).map(|c| c.name.clone()).collect();
         return Err(Error::Unsupported {
@@ -725,14 +749,7 @@ pub fn box_range<Q: RationalField>(an: &BoxAnalysis<Q>, axis: &[String; 3]) -> R
             ),
         });
     }
-    let mut out = Vec::new();
-    for (names, m) in &motions {
-        let r = match range_along(&an.system, m)? {
-            Ok(r) => r,
-            Err(rej) => return Err(Error::Unsupported { what: format!("{}: {rej}", names.join(" = ")) }),
-        };
-        out.push(present(q, &names.join(" = "), &a, &r));
-    }
+    let mut out: Vec<BoxRange> = motions.iter().map(|(names, _, r)| present(q, &names.join(" = "), &a, r)).collect();
     let mut first = out.remove(0);
     first.alternatives = out;
     Ok(first)

@@ -1,0 +1,370 @@
+//! The catalog of singular poses of a box (issue #12 §4), exact: BP, the
+//! half-turn poses (the components whose rotations are a single
+//! half-turn, the CBP of the cube, taken at b = 0 of their translation
+//! family), and the ends of the physical range from BP
+//! ([`super::range`]) along the principal directions of every 1- or
+//! 2-dimensional component through BP whose rotations are about fixed
+//! axes (a linear rotation ideal in x, y, z): the directions with entries
+//! in {−1, 0, 1}, the box's face and body diagonals (±a_i, ±a_j),
+//! (±a1, ±a2, ±a3), and a line's own direction, each kept when it lies in
+//! the component's set of axes.
+//!
+//! Every pose with coordinates in K = Q(√m, √n) is built exactly and
+//! analysed with the box's own vertices: the twelve derived conditions,
+//! vertex coincidences and the meeting of each paired edge
+//! ([`crate::mechanism::poses::geometry::meet`]); a range end whose τ lies
+//! in no such field keeps the coincidences and contacts found on the
+//! rational functions of τ.
+//!
+//! Canonical form: poses in the order BP, half-turns (component order),
+//! range ends (component order, then direction order as listed above);
+//! one pose per direction up to positive scaling.
+
+use super::range::{end_kind, present, tau_in_field, AxisMotion, AxisRange};
+use super::BoxAnalysis;
+use crate::error::Result;
+use crate::field::biquad::{Biquad, Elem};
+use crate::field::{Field, RationalField, Ring};
+use crate::mechanism::constraints::ConstraintSystem;
+use crate::mechanism::poses::geometry::{constraint_values, meet, rotation_matrix, Meet, Point};
+use crate::mechanism::{dot3, mat_vec};
+use crate::poly::Poly;
+use serde::Serialize;
+
+/// One pose of a box's catalog.
+#[derive(Clone, Debug, Serialize)]
+pub struct BoxPose {
+    /// Its name: `BP`, `half-turn z`, or the end's kind and direction
+    /// (`CP (0,0,1)`, `vertex coincidence (1,2,0)`).
+    pub name: String,
+    /// `BP`, `half-turn` or `range end`.
+    pub class: &'static str,
+    /// What meets there (a range end's kind, [`end_kind`]), else empty.
+    pub kind: String,
+    /// The component(s) it lies on.
+    pub component: String,
+    /// The rotation axis of a range end.
+    pub axis: Option<Vec<String>>,
+    /// tan(θ/2) of a range end, exact.
+    pub tan_half: Option<String>,
+    /// θ of a range end in degrees (display only).
+    pub theta_deg: Option<f64>,
+    /// The quaternion (1, τ·a) of a range end, (w, x, y, z) of a
+    /// half-turn; `None` when τ lies in no field Q(√m, √n).
+    pub quaternion: Option<Vec<String>>,
+    /// The translation b (exact), when the pose is built in K.
+    pub b: Option<Vec<String>>,
+    /// The vertex coincidences (`Q2=P1`).
+    pub coincident: Vec<String>,
+    /// The paired edges meeting at a segment end (`P1P3|Q2Q4`).
+    pub at_endpoint: Vec<String>,
+    /// Whether all twelve derived conditions vanish (exact, in K).
+    pub constraints_satisfied: Option<bool>,
+    /// Whether every paired edge touches its partner inside both closed
+    /// segments (exact, in K).
+    pub physical: Option<bool>,
+    /// The dimension of the admissible translations at this rotation on
+    /// its component (2 at a CBP-like half-turn).
+    pub translation_dimension: usize,
+}
+
+/// The catalog of a box.
+#[derive(Clone, Debug, Serialize)]
+pub struct BoxCatalog {
+    /// The box's edge lengths.
+    #[serde(rename = "box")]
+    pub box_: Vec<String>,
+    /// The poses.
+    pub poses: Vec<BoxPose>,
+    /// Components through BP without fixed-axis directions (their
+    /// rotations are not about fixed axes), by name.
+    pub not_fixed_axis: Vec<String>,
+}
+
+/// The exact analysis of a pose (q, b) of the box: the twelve conditions,
+/// coincidences, and each pair's meeting. Returns (satisfied,
+/// coincidences, pairs at a segment end, physical).
+pub fn analyse_pose<Q: RationalField>(
+    f: &Biquad<Q>,
+    sys: &ConstraintSystem<Q>,
+    q: &[Elem<Q>; 4],
+    b: &Point<Q>,
+) -> Result<(bool, Vec<String>, Vec<String>, bool)> {
+    let r = rotation_matrix(f, q)?;
+    let mech = &sys.mechanism;
+    let pt = |p: &crate::mechanism::linkage::RatPoint| -> Point<Q> {
+        std::array::from_fn(|c| f.from_base(f.q().from_rational(&p[c])))
+    };
+    let ps: [Point<Q>; 4] = std::array::from_fn(|i| pt(mech.p(i + 1)));
+    let vs: [Point<Q>; 4] = std::array::from_fn(|i| {
+        let m = mat_vec(f, &r, &pt(mech.q(i + 1)));
+        std::array::from_fn(|c| f.add(&m[c], &b[c]))
+    });
+    let satisfied = constraint_values(f, sys, &vs).iter().all(|(_, v)| f.is_zero(v));
+    let mut coincident = Vec::new();
+    for (i, v) in vs.iter().enumerate() {
+        for (j, p) in ps.iter().enumerate() {
+            if v == p {
+                coincident.push(format!("Q{}=P{}", i + 1, j + 1));
+            }
+        }
+    }
+    let mut at_end = Vec::new();
+    let mut physical = true;
+    for pair in mech.edge_pairs() {
+        let (m, _) = meet(f, &ps[pair.r - 1], &ps[pair.s - 1], &vs[pair.t - 1], &vs[pair.u - 1]);
+        physical &= m.touches();
+        if m == Meet::Endpoint {
+            at_end.push(pair.name());
+        }
+    }
+    Ok((satisfied, coincident, at_end, physical))
+}
+
+/// The value of a rational function of τ at τ ∈ K (Horner).
+fn eval_in<Q: RationalField>(f: &Biquad<Q>, p: &[Q::Elem], t: &Elem<Q>) -> Elem<Q> {
+    p.iter().rev().fold(f.zero(), |acc, c| f.add(&f.mul(&acc, t), &f.from_base(c.clone())))
+}
+
+/// The candidate directions of a component's set of axes (see the module
+/// documentation), for half-sizes `h`.
+fn candidates<Q: RationalField>(q: &Q, h: &[Q::Elem; 3]) -> Vec<[Q::Elem; 3]> {
+    let mut out = Vec::new();
+    for x in [1i64, -1, 0] {
+        for y in [1i64, -1, 0] {
+            for z in [1i64, -1, 0] {
+                if (x, y, z) != (0, 0, 0) {
+                    out.push([q.from_i64(x), q.from_i64(y), q.from_i64(z)]);
+                }
+            }
+        }
+    }
+    let signs = [1i64, -1];
+    for (i, j) in [(0usize, 1usize), (1, 2), (2, 0)] {
+        for si in signs {
+            for sj in signs {
+                let mut v = [q.zero(), q.zero(), q.zero()];
+                v[i] = q.mul(&q.from_i64(si), &h[i]);
+                v[j] = q.mul(&q.from_i64(sj), &h[j]);
+                out.push(v);
+            }
+        }
+    }
+    for s in 0..8 {
+        out.push(std::array::from_fn(|c| {
+            let sg = if s & (1 << c) == 0 { 1 } else { -1 };
+            q.mul(&q.from_i64(sg), &h[c])
+        }));
+    }
+    out
+}
+
+/// Whether two nonzero vectors point the same way (positive multiples).
+fn same_direction<Q: RationalField>(q: &Q, a: &[Q::Elem; 3], b: &[Q::Elem; 3]) -> bool {
+    let c = crate::mechanism::cross3(q, a, b);
+    c.iter().all(|x| q.is_zero(x)) && q.sign(&dot3(q, a, b)) == std::cmp::Ordering::Greater
+}
+
+/// The (x, y, z) coefficient rows of a linear rotation ideal without w
+/// (the fixed-axis components through BP), else `None`.
+fn axis_rows<Q: RationalField>(an: &BoxAnalysis<Q>, index: usize) -> Option<Vec<[Q::Elem; 3]>> {
+    let r = &an.model.ring;
+    let k = r.coeff();
+    let basis: &[Poly<Q::Elem>] = &an.analysis.cases.components[index].piece.prime.basis;
+    let mut rows = Vec::new();
+    for g in basis {
+        if r.degree(g) != Some(1) {
+            return None;
+        }
+        let mut row = [k.zero(), k.zero(), k.zero()];
+        for (m, c) in g.terms() {
+            let e = r.exps(*m);
+            let i = e.iter().position(|&x| x == 1)?;
+            if i == 0 || i > 3 {
+                return None;
+            }
+            row[i - 1] = c.clone();
+        }
+        rows.push(row);
+    }
+    Some(rows)
+}
+
+/// A line's own direction (the null space of two independent rows).
+fn line_direction<Q: RationalField>(q: &Q, rows: &[[Q::Elem; 3]]) -> Option<[Q::Elem; 3]> {
+    for i in 0..rows.len() {
+        for j in i + 1..rows.len() {
+            let c = crate::mechanism::cross3(q, &rows[i], &rows[j]);
+            if c.iter().any(|x| !q.is_zero(x)) {
+                return Some(c);
+            }
+        }
+    }
+    None
+}
+
+fn direction_text<Q: RationalField>(q: &Q, a: &[Q::Elem; 3]) -> String {
+    format!("({})", a.iter().map(|x| q.fmt_elem(x)).collect::<Vec<_>>().join(","))
+}
+
+/// The catalog of a box (see the module documentation).
+pub fn box_catalog<Q: RationalField>(an: &BoxAnalysis<Q>) -> Result<BoxCatalog> {
+    let q = an.system.ring.coeff();
+    let sys = &an.system;
+    let f = Biquad::standard(q.clone())?;
+    let mut poses = Vec::new();
+    // BP.
+    let one: [Elem<Q>; 4] = [f.one(), f.zero(), f.zero(), f.zero()];
+    let zero: Point<Q> = std::array::from_fn(|_| f.zero());
+    let (sat, coin, at_end, phys) = analyse_pose(&f, sys, &one, &zero)?;
+    let through: Vec<String> = an.components.iter().filter(|c| c.through_bp).map(|c| c.name.clone()).collect();
+    poses.push(BoxPose {
+        name: "BP".into(),
+        class: "BP",
+        kind: String::new(),
+        component: through.join(", "),
+        axis: None,
+        tan_half: None,
+        theta_deg: None,
+        quaternion: Some(one.iter().map(|x| f.text(x)).collect()),
+        b: Some(zero.iter().map(|x| f.text(x)).collect()),
+        coincident: coin,
+        at_endpoint: at_end,
+        constraints_satisfied: Some(sat),
+        physical: Some(phys),
+        translation_dimension: 0,
+    });
+    // Half-turns: a single rotation on a rational chart, b at s = 0.
+    for c in &an.components {
+        let chart = &c.proof.chart;
+        if c.rotation_dimension != 0 || !chart.ideal.is_empty() {
+            continue;
+        }
+        let cr = &chart.ring;
+        let pt: Vec<Q::Elem> =
+            (0..cr.nvars()).map(|i| if chart.free.contains(&i) { q.zero() } else { q.one() }).collect();
+        let qv: Vec<Q::Elem> = chart.q.iter().map(|p| cr.eval(p, &pt)).collect::<Result<_>>()?;
+        let den = cr.eval(&c.proof.den, &pt)?;
+        if q.is_zero(&den) {
+            continue;
+        }
+        let b: Vec<Q::Elem> = c.proof.num.iter().map(|p| q.div(&cr.eval(p, &pt)?, &den)).collect::<Result<_>>()?;
+        let qk: [Elem<Q>; 4] = std::array::from_fn(|i| f.from_base(qv[i].clone()));
+        let bk: Point<Q> = std::array::from_fn(|i| f.from_base(b[i].clone()));
+        let (sat, coin, at_end, phys) = analyse_pose(&f, sys, &qk, &bk)?;
+        let axis = ["x", "y", "z"].iter().zip(&qv[1..]).filter(|(_, v)| !q.is_zero(v)).map(|(n, _)| *n);
+        let axis: Vec<&str> = axis.collect();
+        let name = if axis.len() == 1 {
+            format!("half-turn {}", axis[0])
+        } else {
+            format!("half-turn ({})", qv[1..].iter().map(|x| q.fmt_elem(x)).collect::<Vec<_>>().join(","))
+        };
+        poses.push(BoxPose {
+            name,
+            class: "half-turn",
+            kind: String::new(),
+            component: c.name.clone(),
+            axis: None,
+            tan_half: None,
+            theta_deg: Some(180.0),
+            quaternion: Some(qk.iter().map(|x| f.text(x)).collect()),
+            b: Some(bk.iter().map(|x| f.text(x)).collect()),
+            coincident: coin,
+            at_endpoint: at_end,
+            constraints_satisfied: Some(sat),
+            physical: Some(phys),
+            translation_dimension: c.translation_dimension,
+        });
+    }
+    // Range ends along the principal directions.
+    let h: [Q::Elem; 3] = std::array::from_fn(|i| q.from_rational(&an.mechanism.half_sizes()[i]));
+    let mut seen: Vec<[Q::Elem; 3]> = Vec::new();
+    let mut not_fixed_axis = Vec::new();
+    for (i, c) in an.components.iter().enumerate() {
+        if !c.through_bp || c.translation_dimension > 0 || !(1..=2).contains(&c.rotation_dimension) {
+            continue;
+        }
+        let Some(rows) = axis_rows(an, i) else {
+            not_fixed_axis.push(c.name.clone());
+            continue;
+        };
+        let mut dirs = candidates(q, &h);
+        if let Some(d) = line_direction(q, &rows) {
+            dirs.push(d.clone());
+            dirs.push(d.map(|x| q.neg(&x)));
+        }
+        for d in dirs {
+            if rows.iter().any(|r| !q.is_zero(&dot3(q, r, &d))) || seen.iter().any(|s| same_direction(q, s, &d)) {
+                continue;
+            }
+            seen.push(d.clone());
+            for (names, m, r) in super::range::motions_about(an, &d)? {
+                poses.push(end_pose(&f, sys, &names.join(" = "), &m, &r)?);
+            }
+        }
+    }
+    Ok(BoxCatalog { box_: an.spec.texts(), poses, not_fixed_axis })
+}
+
+/// The pose at the end of a range (exact in K when τ lies there).
+fn end_pose<Q: RationalField>(
+    f0: &Biquad<Q>,
+    sys: &ConstraintSystem<Q>,
+    family: &str,
+    m: &AxisMotion<Q>,
+    r: &AxisRange<Q>,
+) -> Result<BoxPose> {
+    let q = f0.q();
+    let view = present(q, family, &m.axis, r);
+    let dir = direction_text(q, &m.axis);
+    let mut pose = BoxPose {
+        name: format!("{} {dir}", view.ends_at.kind),
+        class: "range end",
+        kind: view.ends_at.kind.to_string(),
+        component: family.to_string(),
+        axis: Some(view.axis.clone()),
+        tan_half: Some(view.tan_half.clone()),
+        theta_deg: Some(view.theta_max_deg),
+        quaternion: None,
+        b: None,
+        coincident: view.ends_at.coincident.clone(),
+        at_endpoint: view.contacts_at_end.iter().map(|s| s.split(':').next().unwrap_or(s).to_string()).collect(),
+        constraints_satisfied: None,
+        physical: None,
+        translation_dimension: 0,
+    };
+    let Some(end) = &r.end else {
+        pose.name = format!("half-turn {dir}");
+        return Ok(pose);
+    };
+    pose.kind = end_kind(end).to_string();
+    let n2 = m.axis.iter().fold(q.zero(), |acc, x| q.add(&acc, &q.mul(x, x)));
+    if let Some((f, tau, _)) = tau_in_field(q, end, &n2) {
+        let qk: [Elem<Q>; 4] = [
+            f.one(),
+            f.mul(&tau, &f.from_base(m.axis[0].clone())),
+            f.mul(&tau, &f.from_base(m.axis[1].clone())),
+            f.mul(&tau, &f.from_base(m.axis[2].clone())),
+        ];
+        let mut bk: Vec<Elem<Q>> = Vec::new();
+        for (num, den) in &m.b {
+            bk.push(f.div(&eval_in(&f, num, &tau), &eval_in(&f, den, &tau))?);
+        }
+        let bk: Point<Q> = bk.try_into().expect("three coordinates");
+        let (sat, coin, at_end, phys) = analyse_pose(&f, sys, &qk, &bk)?;
+        pose.quaternion = Some(qk.iter().map(|x| f.text(x)).collect());
+        pose.b = Some(bk.iter().map(|x| f.text(x)).collect());
+        pose.constraints_satisfied = Some(sat);
+        pose.physical = Some(phys);
+        // The exact pose must show what the rational functions found.
+        if coin != pose.coincident || at_end != pose.at_endpoint {
+            return Err(crate::error::Error::Unsupported {
+                what: format!(
+                    "internal: the end pose {} disagrees with its range ({coin:?} vs {:?}, {at_end:?} vs {:?})",
+                    pose.name, pose.coincident, pose.at_endpoint
+                ),
+            });
+        }
+    }
+    Ok(pose)
+}
