@@ -20,6 +20,7 @@ pub mod groebner;
 pub mod limit;
 pub mod pose;
 pub mod poses;
+pub mod report_box;
 pub mod topology;
 pub mod verify;
 

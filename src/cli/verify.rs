@@ -38,12 +38,24 @@ pub struct VerifyArgs {
     /// progress lines on stderr do.
     #[arg(long, value_enum, default_value_t = Backend::Malachite)]
     pub backend: Backend,
+    /// With `report`: the report of the box "A, B, C" (positive
+    /// rationals) instead of the paper's verification: its components,
+    /// derived translations, singular poses and ranges, and a comparison
+    /// with the cube.
+    #[arg(long = "box", allow_hyphen_values = true)]
+    pub box_: Option<String>,
 }
 
 /// Run `verify` (or `report`, which sets `out`; `cmd` names the command
 /// in messages).
 pub fn run(cmd: &str, a: &VerifyArgs) -> Output {
     let fail = |msg: String| Output::error(cmd, &msg, a.format);
+    if let Some(b) = &a.box_ {
+        if !a.claims.is_empty() {
+            return fail("--claim selects claims of the paper; it does not apply with --box".into());
+        }
+        return super::report_box::run(cmd, b, a.out.as_deref(), a.format);
+    }
     if let Some(dir) = &a.out {
         if let Err(e) = check_writable_dir(dir) {
             return fail(e);

@@ -113,3 +113,38 @@ fn without_box_the_cube_answers_are_unchanged() {
     assert!(plain.starts_with("BP "), "{plain}");
     assert!(plain.contains("TV (1,1,0) @CBP x"), "{plain}");
 }
+
+#[test]
+fn report_box_writes_the_bundle() {
+    let dir = std::env::temp_dir().join(format!("tetrapair-box-report-{}", std::process::id()));
+    let d = dir.to_str().unwrap();
+    let (code, out, err) = tetrapair(&["report", "--box", "2, 3, 4", "--out", d]);
+    assert_eq!(code, 0, "{err}");
+    assert!(out.starts_with("box 2 x 3 x 4: verdict proved\n"), "{out}");
+    for f in ["report.md", "report.json", "report.html"] {
+        let text = std::fs::read_to_string(dir.join(f)).unwrap();
+        assert!(text.contains("2 × 3 × 4") || text.contains("\"3\""), "{f}");
+    }
+    let md = std::fs::read_to_string(dir.join("report.md")).unwrap();
+    assert!(md.contains("## Compared with the cube"), "{md}");
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+#[test]
+fn report_box_bad_input_is_exit_2() {
+    let dir = std::env::temp_dir().join(format!("tetrapair-box-report-bad-{}", std::process::id()));
+    let d = dir.to_str().unwrap();
+    let cases: [(&[&str], &str); 4] = [
+        (&["report", "--box", "0, 1, 1", "--out", d], "positive"),
+        (&["report", "--box", "a, 1, 1", "--out", d], "symbolic"),
+        (&["verify", "--box", "1, 2, 3"], "--out"),
+        (&["report", "--box", "1, 2, 3", "--out", "/dev/null/x"], "cannot write"),
+    ];
+    for (args, want) in cases {
+        let (code, _, err) = tetrapair(args);
+        assert_eq!(code, 2, "{args:?}");
+        assert!(err.contains(want) && !err.contains("panicked"), "{args:?}: {err}");
+    }
+    assert!(!dir.join("report.md").exists());
+    let _ = std::fs::remove_dir_all(&dir);
+}

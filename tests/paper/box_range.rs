@@ -207,3 +207,25 @@ fn box_catalog_of_a_non_cube_box() {
     assert_eq!(z.tan_half.as_deref(), Some("2/3"));
     assert_eq!(z.coincident, ["Q3=P2", "Q4=P1"]);
 }
+
+#[test]
+fn box_report_markdown_snapshot_and_formats() {
+    use tetrapair::report::boxed::{build, html, json, markdown};
+    let an = analyse("2, 3, 4", QMal);
+    let cube = analyse("2, 2, 2", QMal);
+    let r = build(&an, &cube).unwrap();
+    assert_eq!(r.verdict, "proved");
+    assert_eq!(r.components_only_on_cube.len(), 4, "{:?}", r.components_only_on_cube);
+    assert!(r.components_only_on_box.is_empty());
+    let md = markdown(&r);
+    assert_snap!("box_report_2x3x4_md", md);
+    let v: serde_json::Value = serde_json::from_str(&json(&r)).unwrap();
+    assert_eq!(v["box"], serde_json::json!(["2", "3", "4"]));
+    assert_eq!(v["components"][2]["translation"], "b = (-26*x*y^2, 26*x^2*y, -26*w*x*y) / (3*w^3 + 3*w*x^2 + 3*w*y^2)");
+    assert!(v["components"][2]["translation_latex"].as_str().unwrap().starts_with("b = \\frac{1}{3 w^{3}"));
+    let h = html(&r);
+    assert!(h.starts_with("<!DOCTYPE html>") && h.contains("<math") && h.ends_with("</html>\n"));
+    // The cube compared with itself: every pose agrees.
+    let rc = build(&cube, &cube).unwrap();
+    assert!(rc.comparison.iter().all(|c| c.box_ == c.cube), "{:?}", rc.comparison);
+}

@@ -1,0 +1,378 @@
+//! The report of a box (`tetrapair report --box "A, B, C" --out DIR`,
+//! issue #12 §5): `report.md`, `report.json` and a self-contained
+//! `report.html` with the box's components and their proofs, the derived
+//! translations (text, and LaTeX rendered as MathML in the HTML), the
+//! catalog of singular poses with the physical ranges from BP
+//! ([`crate::mechanism::boxed::poses`]), and a comparison with the
+//! paper's cube (the same pipeline on the box 2 × 2 × 2).
+//!
+//! Canonical form: every byte is a function of the box (no timings);
+//! components in the analysis' order, poses in the catalog's order, the
+//! comparison in the order of the box's catalog, then the cube's poses
+//! the box lacks.
+
+use super::math::{markdown_inline, unicode};
+use super::mathml::to_mathml;
+use super::svg::escape;
+use crate::error::{Error, Result};
+use crate::field::RationalField;
+use crate::mechanism::boxed::poses::{box_catalog, BoxCatalog, BoxPose};
+use crate::mechanism::boxed::proofs::Method;
+use crate::mechanism::boxed::BoxAnalysis;
+use serde::Serialize;
+use std::fmt::Write as _;
+use std::path::{Path, PathBuf};
+
+/// One component of the box, for the report.
+#[derive(Clone, Debug, Serialize)]
+pub struct ComponentRow {
+    /// Its name.
+    pub name: String,
+    /// Generators of its rotation prime.
+    pub rotations: Vec<String>,
+    /// Dimension of its rotations.
+    pub rotation_dimension: usize,
+    /// Dimension of the translations at a generic rotation.
+    pub translation_dimension: usize,
+    /// Generic rank of A.
+    pub rank: usize,
+    /// Whether it has a real point.
+    pub real: bool,
+    /// Whether it passes through BP.
+    pub through_bp: bool,
+    /// The quaternion of a rational chart (`q = (w, x, y, 0)`).
+    pub quaternion: Option<String>,
+    /// The derived translation, engine text (`b = (…) / (…)`).
+    pub translation: String,
+    /// The derived translation in LaTeX.
+    pub translation_latex: String,
+    /// How it is proved: `identity` or `normal form`.
+    pub method: &'static str,
+    /// The proof's verdict (computed by [`crate::proof::decide`]).
+    pub verdict: String,
+}
+
+/// One row of the comparison with the cube.
+#[derive(Clone, Debug, Serialize)]
+pub struct ComparisonRow {
+    /// The pose: `BP`, a half-turn, or a range end's axis `(0,0,1)`.
+    pub pose: String,
+    /// On the box: θ and what meets, or `—`.
+    #[serde(rename = "box")]
+    pub box_: String,
+    /// On the cube: θ and what meets, or `—`.
+    pub cube: String,
+}
+
+/// Everything the box report shows.
+#[derive(Clone, Debug, Serialize)]
+pub struct BoxReport {
+    /// The box's edge lengths.
+    #[serde(rename = "box")]
+    pub box_: Vec<String>,
+    /// The verdict on the whole box (every component proved, minors and
+    /// primes certified).
+    pub verdict: String,
+    /// Whether the factorisations of the minors are certified.
+    pub minors_certified: bool,
+    /// Whether every prime is certified.
+    pub primes_certified: bool,
+    /// The components.
+    pub components: Vec<ComponentRow>,
+    /// The catalog of singular poses with the ranges from BP.
+    pub catalog: BoxCatalog,
+    /// Components of the cube the box lacks.
+    pub components_only_on_cube: Vec<String>,
+    /// The box's components the cube lacks.
+    pub components_only_on_box: Vec<String>,
+    /// The singular poses compared with the cube's.
+    pub comparison: Vec<ComparisonRow>,
+}
+
+fn component_rows<Q: RationalField>(an: &BoxAnalysis<Q>) -> Vec<ComponentRow> {
+    an.components
+        .iter()
+        .map(|c| ComponentRow {
+            name: c.name.clone(),
+            rotations: c.rotations.clone(),
+            rotation_dimension: c.rotation_dimension,
+            translation_dimension: c.translation_dimension,
+            rank: c.rank,
+            real: c.real,
+            through_bp: c.through_bp,
+            quaternion: (c.proof.method == Method::Identity).then(|| c.proof.quaternion_text()),
+            translation: c.proof.translation_text(),
+            translation_latex: c.proof.translation_latex(),
+            method: match c.proof.method {
+                Method::Identity => "identity",
+                Method::NormalForm => "normal form",
+            },
+            verdict: crate::proof::decide(Some(c.proved()), false).verdict().to_string(),
+        })
+        .collect()
+}
+
+/// The comparison key of a pose: its axis for a range end, else its name.
+fn key(p: &BoxPose) -> String {
+    match &p.axis {
+        Some(a) if p.class == "range end" => format!("({})", a.join(",")),
+        _ => p.name.clone(),
+    }
+}
+
+fn pose_summary(p: &BoxPose) -> String {
+    let meets = if p.coincident.is_empty() { String::new() } else { format!(" ({})", p.coincident.join(", ")) };
+    match (p.class, p.theta_deg) {
+        ("range end", Some(t)) => format!("θ = {t:.6}°, {}{meets}", p.kind),
+        _ => format!(
+            "{}{meets}",
+            match p.physical {
+                Some(true) => "physical",
+                Some(false) => "not physical",
+                None => "not built exactly",
+            }
+        ),
+    }
+}
+
+/// Build the report of `an`, compared with `cube` (the same pipeline on
+/// the box 2 × 2 × 2).
+pub fn build<Q: RationalField>(an: &BoxAnalysis<Q>, cube: &BoxAnalysis<Q>) -> Result<BoxReport> {
+    let catalog = box_catalog(an)?;
+    let cube_catalog = box_catalog(cube)?;
+    let names = |a: &BoxAnalysis<Q>| a.components.iter().map(|c| c.name.clone()).collect::<Vec<_>>();
+    let (mine, theirs) = (names(an), names(cube));
+    let mut comparison = Vec::new();
+    for p in &catalog.poses {
+        let k = key(p);
+        let other = cube_catalog.poses.iter().find(|c| key(c) == k).map_or("—".to_string(), pose_summary);
+        comparison.push(ComparisonRow { pose: k, box_: pose_summary(p), cube: other });
+    }
+    for c in &cube_catalog.poses {
+        let k = key(c);
+        if !catalog.poses.iter().any(|p| key(p) == k) {
+            comparison.push(ComparisonRow { pose: k, box_: "—".into(), cube: pose_summary(c) });
+        }
+    }
+    let proved = an.proved();
+    Ok(BoxReport {
+        box_: an.spec.texts(),
+        verdict: crate::proof::decide(proved.then_some(true), false).verdict().to_string(),
+        minors_certified: an.analysis.minors.certified(),
+        primes_certified: an.primes_certified()?,
+        components: component_rows(an),
+        catalog,
+        components_only_on_cube: theirs.iter().filter(|n| !mine.contains(n)).cloned().collect(),
+        components_only_on_box: mine.iter().filter(|n| !theirs.contains(n)).cloned().collect(),
+        comparison,
+    })
+}
+
+fn yes(b: bool) -> &'static str {
+    if b {
+        "yes"
+    } else {
+        "no"
+    }
+}
+
+/// The formula part of `b = (…) / (…)` in Unicode.
+fn formula(text: &str) -> String {
+    match text.strip_prefix("b = ") {
+        Some(rest) => format!("b = {}", unicode(rest)),
+        None => unicode(text),
+    }
+}
+
+fn cell(s: &str) -> String {
+    s.replace('|', "\\|")
+}
+
+/// The Markdown report.
+pub fn markdown(r: &BoxReport) -> String {
+    let mut o = String::new();
+    let dims = r.box_.join(" × ");
+    let _ = writeln!(o, "# tetrapair: the box {dims}\n");
+    let _ = writeln!(
+        o,
+        "Two congruent tetrahedra on the face diagonals of the box {dims} (issue #12; the paper's cube is \
+         2 × 2 × 2). Verdict: **{}** ({} components; minors certified: {}, primes certified: {}).\n",
+        r.verdict,
+        r.components.len(),
+        yes(r.minors_certified),
+        yes(r.primes_certified)
+    );
+    o.push_str("## Components\n\n");
+    o.push_str("| component | rotations | dim (rot + transl) | rank A | real | through BP | proof |\n");
+    o.push_str("|---|---|---|---|---|---|---|\n");
+    for c in &r.components {
+        let rots: Vec<String> = c.rotations.iter().map(|g| unicode(g)).collect();
+        let _ = writeln!(
+            o,
+            "| {} | {} | {} + {} | {} | {} | {} | {} ({}) |",
+            cell(&c.name),
+            cell(&rots.join(", ")),
+            c.rotation_dimension,
+            c.translation_dimension,
+            c.rank,
+            yes(c.real),
+            yes(c.through_bp),
+            c.verdict,
+            c.method
+        );
+    }
+    o.push_str("\n## Derived translations\n\n");
+    for c in &r.components {
+        let _ = writeln!(o, "**{}**", markdown_inline(&c.name));
+        let how = match c.method {
+            "identity" => "all twelve residual numerators are the zero polynomial",
+            _ => "all twelve residual numerators reduce to zero modulo the rotation ideal",
+        };
+        match &c.quaternion {
+            Some(q) => {
+                let q = q.strip_prefix("q = ").unwrap_or(q);
+                let _ = writeln!(o, "\nq = {}, {} ({how}).\n", unicode(q), formula(&c.translation));
+            }
+            None => {
+                let _ = writeln!(o, "\n{} modulo the rotation ideal ({how}).\n", formula(&c.translation));
+            }
+        }
+        let _ = writeln!(o, "$$\n{}\n$$\n", c.translation_latex);
+    }
+    o.push_str("## Singular poses and ranges from BP\n\n");
+    o.push_str("| pose | class | on | θ | tan(θ/2) | coincident | at a segment end | physical |\n");
+    o.push_str("|---|---|---|---|---|---|---|---|\n");
+    for p in &r.catalog.poses {
+        let _ = writeln!(
+            o,
+            "| {} | {} | {} | {} | {} | {} | {} | {} |",
+            cell(&p.name),
+            p.class,
+            cell(&p.component),
+            p.theta_deg.map_or("—".to_string(), |t| format!("{t:.6}°")),
+            p.tan_half.as_deref().map_or("—".to_string(), |t| cell(&unicode(t))),
+            if p.coincident.is_empty() { "none".to_string() } else { p.coincident.join(", ") },
+            if p.at_endpoint.is_empty() { "none".to_string() } else { cell(&p.at_endpoint.join(", ")) },
+            p.physical.map_or("—", yes)
+        );
+    }
+    if !r.catalog.not_fixed_axis.is_empty() {
+        let _ = writeln!(o, "\nComponents through BP not about fixed axes: {}.", r.catalog.not_fixed_axis.join(", "));
+    }
+    o.push_str("\n## Compared with the cube\n\n");
+    let list = |v: &[String]| if v.is_empty() { "none".to_string() } else { v.join(", ") };
+    let _ = writeln!(o, "Components of the cube the box lacks: {}.\n", list(&r.components_only_on_cube));
+    let _ = writeln!(o, "Components of the box the cube lacks: {}.\n", list(&r.components_only_on_box));
+    let _ = writeln!(o, "| pose | box {dims} | cube 2 × 2 × 2 |\n|---|---|---|");
+    for c in &r.comparison {
+        let _ = writeln!(o, "| {} | {} | {} |", cell(&c.pose), cell(&c.box_), cell(&c.cube));
+    }
+    o
+}
+
+/// The JSON report.
+pub fn json(r: &BoxReport) -> String {
+    let mut v = serde_json::to_value(r).expect("plain data serializes");
+    for p in v["catalog"]["poses"].as_array_mut().expect("an array") {
+        if let Some(t) = p["theta_deg"].as_f64() {
+            p["theta_deg"] = serde_json::json!((t * 1e6).round() / 1e6);
+        }
+    }
+    serde_json::to_string_pretty(&v).expect("a JSON value serializes") + "\n"
+}
+
+const STYLE: &str = "body{font-family:sans-serif;max-width:70em;margin:2em auto;padding:0 1em}\
+table{border-collapse:collapse}td,th{border:1px solid #ccc;padding:.2em .5em;text-align:left}\
+.formula{margin:.5em 0 1em}";
+
+/// The HTML report (self-contained; formulas as MathML).
+pub fn html(r: &BoxReport) -> String {
+    let mut o = String::new();
+    let dims = r.box_.join(" × ");
+    o.push_str("<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n");
+    let _ = writeln!(o, "<title>tetrapair: the box {}</title>\n<style>{STYLE}</style>\n</head>\n<body>", escape(&dims));
+    let _ = writeln!(o, "<h1>tetrapair: the box {}</h1>", escape(&dims));
+    let _ = writeln!(
+        o,
+        "<p>Verdict: <strong>{}</strong> ({} components; minors certified: {}, primes certified: {}).</p>",
+        escape(&r.verdict),
+        r.components.len(),
+        yes(r.minors_certified),
+        yes(r.primes_certified)
+    );
+    o.push_str("<h2>Components</h2>\n<table>\n<tr><th>component</th><th>rotations</th><th>dim</th><th>rank A</th><th>real</th><th>through BP</th><th>proof</th></tr>\n");
+    for c in &r.components {
+        let _ = writeln!(
+            o,
+            "<tr><td>{}</td><td>{}</td><td>{} + {}</td><td>{}</td><td>{}</td><td>{}</td><td>{} ({})</td></tr>",
+            escape(&c.name),
+            escape(&c.rotations.iter().map(|g| unicode(g)).collect::<Vec<_>>().join(", ")),
+            c.rotation_dimension,
+            c.translation_dimension,
+            c.rank,
+            yes(c.real),
+            yes(c.through_bp),
+            escape(&c.verdict),
+            c.method
+        );
+    }
+    o.push_str("</table>\n<h2>Derived translations</h2>\n");
+    for c in &r.components {
+        let _ = writeln!(
+            o,
+            "<div class=\"formula\"><strong>{}</strong>\n{}</div>",
+            escape(&c.name),
+            to_mathml(&c.translation_latex)
+        );
+    }
+    o.push_str("<h2>Singular poses and ranges from BP</h2>\n<table>\n<tr><th>pose</th><th>class</th><th>on</th><th>θ</th><th>tan(θ/2)</th><th>coincident</th><th>physical</th></tr>\n");
+    for p in &r.catalog.poses {
+        let _ = writeln!(
+            o,
+            "<tr><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td></tr>",
+            escape(&p.name),
+            p.class,
+            escape(&p.component),
+            p.theta_deg.map_or("—".to_string(), |t| format!("{t:.6}°")),
+            escape(&p.tan_half.as_deref().map_or("—".to_string(), unicode)),
+            escape(&p.coincident.join(", ")),
+            p.physical.map_or("—", yes)
+        );
+    }
+    o.push_str("</table>\n<h2>Compared with the cube</h2>\n<table>\n");
+    let _ = writeln!(o, "<tr><th>pose</th><th>box {}</th><th>cube 2 × 2 × 2</th></tr>", escape(&dims));
+    for c in &r.comparison {
+        let _ = writeln!(
+            o,
+            "<tr><td>{}</td><td>{}</td><td>{}</td></tr>",
+            escape(&c.pose),
+            escape(&c.box_),
+            escape(&c.cube)
+        );
+    }
+    o.push_str("</table>\n</body>\n</html>\n");
+    o
+}
+
+/// Every file of the box report: (relative path, contents).
+pub fn render(r: &BoxReport) -> Vec<(String, String)> {
+    vec![
+        ("report.md".to_string(), markdown(r)),
+        ("report.json".to_string(), json(r)),
+        ("report.html".to_string(), html(r)),
+    ]
+}
+
+/// Write the box report under `dir` (created if missing); the paths
+/// written.
+pub fn write(r: &BoxReport, dir: &Path) -> Result<Vec<PathBuf>> {
+    let io = |p: &Path, e: std::io::Error| Error::Io { path: p.display().to_string(), kind: e.kind() };
+    std::fs::create_dir_all(dir).map_err(|e| io(dir, e))?;
+    let mut out = Vec::new();
+    for (name, text) in render(r) {
+        let p = dir.join(&name);
+        std::fs::write(&p, text).map_err(|e| io(&p, e))?;
+        out.push(p);
+    }
+    Ok(out)
+}
