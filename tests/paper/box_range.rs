@@ -229,3 +229,33 @@ fn box_report_markdown_snapshot_and_formats() {
     let rc = build(&cube, &cube).unwrap();
     assert!(rc.comparison.iter().all(|c| c.box_ == c.cube), "{:?}", rc.comparison);
 }
+
+/// An end whose τ has degree 3 over Q lies in no field Q(√m, √n): the
+/// exact description names the minimal polynomial and an isolating
+/// interval; a quadratic τ is field text.
+#[test]
+fn tan_half_outside_biquadratic_fields_is_described() {
+    use tetrapair::field::real::real_roots;
+    use tetrapair::mechanism::boxed::range::{tan_half_text, ExactEnd};
+    let k = QMal;
+    let end = |p: Vec<i64>| {
+        let p: Vec<_> = p.into_iter().map(|c| k.from_i64(c)).collect();
+        let tau = real_roots(&k, &p).unwrap().pop().unwrap();
+        ExactEnd {
+            tau,
+            minimal_polynomial: p,
+            coincident: vec![],
+            at_endpoint: vec![],
+            parallel: vec![],
+            before: (k.zero(), true),
+            after: (k.one(), false),
+        }
+    };
+    let (text, exact) = tan_half_text(&k, &end(vec![-2, 0, 0, 1]), &k.from_i64(2));
+    assert!(!exact);
+    assert!(text.starts_with("sqrt(2)*t, t the root of t^3 - 2 in ["), "{text}");
+    // t² − 2 = 0, τ = √2, |a|² = 3: tan(θ/2) = √6.
+    let (text, exact) = tan_half_text(&k, &end(vec![-2, 0, 1]), &k.from_i64(3));
+    assert!(exact);
+    assert_eq!(text, "sqrt(6)");
+}

@@ -79,6 +79,10 @@ pub enum Rejection {
     },
 }
 
+/// A derived translation b = num/den: the ring, the three numerators and
+/// the denominator.
+pub type TranslationForm<'a, Q> = (&'a PolyRing<Q>, &'a [Poly<<Q as Ring>::Elem>; 3], &'a Poly<<Q as Ring>::Elem>);
+
 /// A motion along an axis, proved: the twelve derived conditions vanish
 /// identically in τ at the moved vertices Q'ᵢ(τ) = vertices[i]/den.
 #[derive(Clone, Debug)]
@@ -148,7 +152,7 @@ fn upoly_text<Q: RationalField>(k: &Q, p: &[Q::Elem]) -> String {
 pub fn motion_along<Q: RationalField>(
     sys: &ConstraintSystem<Q>,
     ideal: (&PolyRing<Q>, &[Poly<Q::Elem>]),
-    b: (&PolyRing<Q>, &[Poly<Q::Elem>; 3], &Poly<Q::Elem>),
+    b: TranslationForm<'_, Q>,
     axis: &[Q::Elem; 3],
 ) -> Result<std::result::Result<AxisMotion<Q>, Rejection>> {
     let k = sys.ring.coeff();
