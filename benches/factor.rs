@@ -2,13 +2,17 @@
 //! degree 40 of seeded random factors; computing and factoring the 15
 //! maximal minors of the translation system `[A | c]` (together and each
 //! part alone); factoring the
-//! minors of the uncancelled system (degree 16, about 200 terms each).
+//! minors of the uncancelled system (degree 16, about 200 terms each):
+//! each cold, all 15 with one `FactorCache` (the later minors reuse the
+//! factors of the first), each with the hint `n2`, and the first minor
+//! alone (cold).
 
 use criterion::{criterion_group, criterion_main, Criterion};
 use std::time::Duration;
 use tetrapair::field::{QMal, Ring};
 use tetrapair::poly::dense;
-use tetrapair::poly::factor::{factor, factor_univariate};
+use tetrapair::poly::factor::{factor, factor_univariate, factor_with_hints, FactorCache};
+use tetrapair::poly::parse;
 use tetrapair::poly::{Poly, PolyRing};
 
 #[path = "../tests/common/minors_cases.rs"]
@@ -62,6 +66,20 @@ fn bench_minors(c: &mut Criterion) {
     g.bench_function("minors_factor", |b| {
         b.iter(|| big.iter().map(|m| factor(&ring, m).expect("factors").factors.len()).sum::<usize>())
     });
+    g.bench_function("minors_factor_cached", |b| {
+        b.iter(|| {
+            let mut cache = FactorCache::new();
+            big.iter().map(|m| cache.factor(&ring, m).expect("factors").factors.len()).sum::<usize>()
+        })
+    });
+    let n2 = parse(&ring, "w^2 + x^2 + y^2 + z^2").expect("n2");
+    let hints = [n2];
+    g.bench_function("minors_factor_hint_n2", |b| {
+        b.iter(|| {
+            big.iter().map(|m| factor_with_hints(&ring, m, &hints).expect("factors").factors.len()).sum::<usize>()
+        })
+    });
+    g.bench_function("first_minor_cold", |b| b.iter(|| factor(&ring, &big[0]).expect("factors").factors.len()));
     g.finish();
 }
 

@@ -11,6 +11,7 @@ mod backends;
 mod biquad;
 mod dense;
 mod factor;
+mod factor_cache;
 mod factor_minors;
 mod factor_real;
 mod gcd;

@@ -10,7 +10,7 @@ use super::LinearModel;
 use crate::error::{Error, Result};
 use crate::field::{RationalField, Ring};
 use crate::matrix::minors;
-use crate::poly::factor::Factorization;
+use crate::poly::factor::{FactorCache, Factorization};
 use crate::poly::gcd::gcd_list;
 use crate::poly::groebner::decompose::Factorer;
 use crate::poly::Poly;
@@ -70,14 +70,17 @@ pub fn factored_minors<Q: RationalField>(
     if gcd.is_zero() {
         return Err(Error::DivisionByZero);
     }
-    let gcd_factors = factor(r, &gcd)?;
+    // One cache for the gcd and the cofactors: factors found once are
+    // tried by trial division first (same factorisation, see FactorCache).
+    let mut cache = FactorCache::new();
+    let gcd_factors = cache.factor_by(r, &gcd, factor)?;
     let mut out = Vec::new();
     let mut cofactors = Vec::new();
     for m in ms {
         // Factor gcd and cofactor apart (cheaper, and the gcd's factors are
         // then shared), and merge.
         let cof = r.exact_div(m.value(), &gcd).ok_or(Error::NotDivisible)?;
-        let f = merge(r, &gcd_factors, &factor(r, &cof)?);
+        let f = merge(r, &gcd_factors, &cache.factor_by(r, &cof, factor)?);
         if f.expand(r) != *m.value() {
             return Err(Error::NotDivisible);
         }

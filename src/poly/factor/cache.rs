@@ -52,8 +52,10 @@ impl<E: Clone + PartialEq> FactorCache<E> {
 
     /// Learn the factors of `f` when it is certified irreducible
     /// (`f.irreducible`); a factorisation that is only squarefree teaches
-    /// nothing (its factors may be reducible).
-    pub fn learn(&mut self, f: &Factorization<E>) {
+    /// nothing (its factors may be reducible). Private: only the results
+    /// of the factorisation routines are learned, never a hand-made
+    /// [`Factorization`].
+    fn learn(&mut self, f: &Factorization<E>) {
         if !f.irreducible {
             return;
         }

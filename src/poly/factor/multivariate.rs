@@ -1,10 +1,13 @@
 //! Factorisation of multivariate polynomials over Q into irreducibles.
 //!
 //! Method: the monomial factor is split off; the rest is proved
-//! squarefree by squarefree images in each variable, or else decomposed by
-//! Yun's algorithm (over Z with modular gcds in one variable,
-//! [`super::squarefree`] with multivariate gcds otherwise). Then for each
-//! squarefree part `f`:
+//! squarefree by squarefree images in each variable, or else decomposed
+//! before any factor is lifted: over Z by Yun's algorithm with modular gcds
+//! in one variable; in several, by Hensel lifting of the squarefree
+//! decomposition of a univariate image and `i`-th roots
+//! ([`squarefree_by_lifting`], verified, no multivariate gcd), falling back
+//! to Yun's algorithm with multivariate gcds ([`super::squarefree`]) where
+//! that does not apply. Then for each squarefree part `f`:
 //!
 //! 1. **Contents.** For each variable `v` of `f`, the content of `f` in
 //!    `v` (a polynomial free of `v`) is split off and factored
@@ -85,7 +88,7 @@ pub fn factor_with<Q: RationalField>(
     let mut meter = Meter::new(*budget);
     meter.degree(ring.degree(p).unwrap_or(0))?;
     meter.terms(p.nterms())?;
-    let parts = squarefree_parts(ring, p)?;
+    let parts = squarefree_parts(ring, p, &meter)?;
     meter.time()?;
     let mut factors = Vec::new();
     for (f, e) in &parts {
@@ -110,7 +113,11 @@ pub fn factor_with<Q: RationalField>(
 /// is squarefree (a repeated factor involves some variable `v` and would
 /// stay repeated in that image), and Yun's algorithm ([`squarefree`],
 /// which needs multivariate gcds) is skipped.
-fn squarefree_parts<Q: RationalField>(ring: &PolyRing<Q>, p: &Poly<Q::Elem>) -> Result<Vec<(Poly<Q::Elem>, u32)>> {
+fn squarefree_parts<Q: RationalField>(
+    ring: &PolyRing<Q>,
+    p: &Poly<Q::Elem>,
+    meter: &Meter,
+) -> Result<Vec<(Poly<Q::Elem>, u32)>> {
     let lay = ring.layout();
     let n = ring.nvars();
     let least: Vec<u32> = (0..n).map(|i| p.terms().iter().map(|(m, _)| lay.exp(*m, i)).min().unwrap_or(0)).collect();
@@ -149,9 +156,230 @@ fn squarefree_parts<Q: RationalField>(ring: &PolyRing<Q>, p: &Poly<Q::Elem>) -> 
             parts.push((ring.primitive_part(&from_dense_z(ring, &a, v)?), e));
         }
     } else {
-        parts.extend(squarefree(ring, &rest)?.factors);
+        match squarefree_by_lifting(ring, &rest, meter)? {
+            Some(ps) => parts.extend(ps),
+            None => parts.extend(squarefree(ring, &rest)?.factors),
+        }
     }
     Ok(parts)
+}
+
+/// The squarefree decomposition of `f` (primitive, nonconstant, in two or
+/// more variables) by Hensel lifting, or `None` when this method does not
+/// apply or does not verify (the caller then runs Yun's algorithm with
+/// multivariate gcds).
+///
+/// Method: a main variable `x` in which `g = f / content_x(f)` has a
+/// constant leading coefficient; the content is decomposed recursively.
+/// At a few points `a` of the other variables the image `g(x, a)` (of full
+/// degree, the leading coefficient being constant) is decomposed by Yun's
+/// algorithm over Z, `g(x, a) = c Π aᵢ(x)^i`; the point whose image has
+/// the largest squarefree part is kept. The coprime factorisation
+/// `g(x, a) = c Π (aᵢ^i)` is lifted in `I = (y − a)` as in step 4 of the
+/// module documentation (all leading coefficients constant), giving
+/// `g = c Π Gᵢ` with `Gᵢ` monic in `x`, and `Hᵢ` is the `i`-th root of `Gᵢ`
+/// ([`root_in`]).
+///
+/// **Verification** (so a bad point only costs time): `Π Hᵢ^i` is checked
+/// to equal `g` up to a constant; the images `Hᵢ(x, a)` are squarefree and
+/// pairwise coprime. Each `Hᵢ` is monic in `x` and free of factors without
+/// `x` (it divides `g`, primitive in `x`), so every factor of `Hᵢ` keeps its
+/// degree in the image: a repeated factor of `Hᵢ`, or a common factor of
+/// `Hᵢ` and `Hⱼ`, would survive in the images. So the `Hᵢ` are squarefree
+/// and pairwise coprime, coprime to the content (free of `x`), and
+/// `f = c · content · Π Hᵢ^i` is the squarefree decomposition.
+fn squarefree_by_lifting<Q: RationalField>(
+    ring: &PolyRing<Q>,
+    f: &Poly<Q::Elem>,
+    meter: &Meter,
+) -> Result<Option<Vec<(Poly<Q::Elem>, u32)>>> {
+    let k = ring.coeff();
+    let n = ring.nvars();
+    let mut vars: Vec<usize> = (0..n).filter(|&v| ring.degree_in(f, v).unwrap_or(0) > 0).collect();
+    vars.sort_by_key(|&v| (ring.degree_in(f, v), lc_in(ring, f, v).nterms()));
+    // A main variable with a constant leading coefficient after the
+    // content is split off (the content divides the leading coefficient).
+    let mut choice = None;
+    for &v in &vars {
+        let lc = lc_in(ring, f, v);
+        if ring.is_constant(&lc) {
+            choice = Some((v, ring.one()));
+            break;
+        }
+        let c = content_in(ring, f, v);
+        if ring.primitive_part(&lc) == c {
+            choice = Some((v, c));
+            break;
+        }
+    }
+    let Some((x, content)) = choice else { return Ok(None) };
+    let g = if ring.is_constant(&content) {
+        f.clone()
+    } else {
+        ring.primitive_part(&ring.exact_div(f, &content).ok_or(Error::NotDivisible)?)
+    };
+    let mut out = if ring.is_constant(&content) { Vec::new() } else { squarefree_parts(ring, &content, meter)? };
+    let others: Vec<usize> = (0..n).filter(|&v| v != x && ring.degree_in(&g, v).unwrap_or(0) > 0).collect();
+    if others.is_empty() {
+        for (a, e) in super::zgcd::yun_z(&dense_z(ring, &g, x)?) {
+            out.push((ring.primitive_part(&from_dense_z(ring, &a, x)?), e));
+        }
+        return Ok(Some(out));
+    }
+    // Points: zero coordinates keep the shifted polynomial sparse.
+    let mut rng = SplitMix64::new(0x59f1_0b5e);
+    let mut best: Option<(usize, Vec<Q::Elem>, Vec<(ZPoly<Q::Int>, u32)>)> = None;
+    for attempt in 0..6u64 {
+        meter.time()?;
+        let point: Vec<Q::Elem> = (0..n)
+            .map(|i| {
+                let r = rng.next_u64();
+                if !others.contains(&i) || (attempt < 3 && r % 2 == 0) {
+                    k.zero()
+                } else {
+                    let m = (r >> 1) % 3 + 1;
+                    k.from_i64(if r & 8 == 0 { m as i64 } else { -(m as i64) })
+                }
+            })
+            .collect();
+        let img = image(ring, &g, x, &point);
+        let z: ZPoly<Q::Int> = dense::integer_form(k, &img).iter().map(|c| to_integer(k, c)).collect();
+        let parts = super::zgcd::yun_z(&z);
+        let score: usize = parts.iter().map(|(a, _)| a.len() - 1).sum();
+        if best.as_ref().is_none_or(|b| score > b.0) {
+            best = Some((score, point, parts));
+        }
+    }
+    let (_, point, parts) = best.expect("six attempts");
+    if parts.iter().all(|(_, e)| *e == 1) {
+        // A squarefree image of full degree: g is squarefree.
+        out.push((g, 1));
+        return Ok(Some(out));
+    }
+    let lifted: Vec<Poly<Q::Elem>> = if parts.len() == 1 {
+        vec![g.clone()]
+    } else {
+        let imgs: Vec<Vec<Q::Elem>> = parts
+            .iter()
+            .map(|(a, e)| {
+                let a: Vec<Q::Elem> = dense::monic(k, &a.iter().map(|c| from_integer(k, c)).collect::<Vec<_>>());
+                (1..*e).fold(a.clone(), |acc, _| dense::mul(k, &acc, &a))
+            })
+            .collect();
+        match lift_coprime(ring, &g, x, &others, &point, &imgs, meter)? {
+            Some(l) => l,
+            None => return Ok(None),
+        }
+    };
+    let mut roots = Vec::with_capacity(parts.len());
+    for (gi, (_, e)) in lifted.iter().zip(&parts) {
+        match root_in(ring, gi, *e, x) {
+            Some(h) => roots.push((ring.primitive_part(&h), *e)),
+            None => return Ok(None),
+        }
+    }
+    // Verification (see above).
+    let prod = roots.iter().fold(ring.one(), |acc, (h, e)| ring.mul(&acc, &ring.pow(h, *e as u64)));
+    if ring.primitive_part(&prod) != g {
+        return Ok(None);
+    }
+    let imgs: Vec<Vec<Q::Elem>> = roots.iter().map(|(h, _)| image(ring, h, x, &point)).collect();
+    for (i, a) in imgs.iter().enumerate() {
+        if dense::gcd(k, a, &dense::derivative(k, a)).len() != 1 {
+            return Ok(None);
+        }
+        if imgs[i + 1..].iter().any(|b| dense::gcd(k, a, b).len() != 1) {
+            return Ok(None);
+        }
+    }
+    out.extend(roots.into_iter().filter(|(h, _)| !ring.is_constant(h)));
+    Ok(Some(out))
+}
+
+/// Lift the factorisation `g(x, a) = c Π imgs` (the `imgs` monic and
+/// pairwise coprime, `g` with a constant leading coefficient in `x`) to
+/// `g = c Π Gᵢ` with `Gᵢ` monic in `x` and `Gᵢ(x, a) = imgsᵢ`, as in step 4
+/// of the module documentation; `None` when a lifted factor does not
+/// come out as a polynomial of the right degree (the product is checked by
+/// the caller).
+fn lift_coprime<Q: RationalField>(
+    ring: &PolyRing<Q>,
+    g: &Poly<Q::Elem>,
+    x: usize,
+    others: &[usize],
+    point: &[Q::Elem],
+    imgs: &[Vec<Q::Elem>],
+    meter: &Meter,
+) -> Result<Option<Vec<Poly<Q::Elem>>>> {
+    let k = ring.coeff();
+    let shifted = shift_vars(ring, g, others, point, false)?;
+    let c = ring.as_constant(&lc_in(ring, &shifted, x)).ok_or(Error::NotDivisible)?;
+    let big_f = ring.scale(&shifted, &k.inv(&c)?);
+    let lay = ring.layout();
+    let d = big_f.terms().iter().map(|(m, _)| lay.degree(lay.with_exp(*m, x, 0))).max().unwrap_or(0) as usize;
+    let one = to_ser(ring, &ring.one(), x, d);
+    let mut lifted: Vec<Ser<Q::Elem>> = Vec::with_capacity(imgs.len());
+    let mut cur = to_ser(ring, &big_f, x, d);
+    for i in 0..imgs.len() - 1 {
+        let b0 = imgs[i + 1..].iter().fold(vec![k.one()], |acc, u| dense::mul(k, &acc, u));
+        let [a, b] = lift_two(k, &cur, &imgs[i], &b0, &one, &one, d, meter)?;
+        lifted.push(a);
+        cur = b;
+    }
+    lifted.push(cur);
+    let mut out = Vec::with_capacity(imgs.len());
+    for (s, img) in lifted.iter().zip(imgs) {
+        let h = shift_vars(ring, &from_ser(ring, s, x), others, point, true)?;
+        if ring.degree_in(&h, x) != Some(img.len() as u32 - 1) {
+            return Ok(None);
+        }
+        out.push(h);
+    }
+    Ok(Some(out))
+}
+
+/// The `e`-th root of `g` when `g` has a constant leading coefficient in
+/// `x`, or `None` when no polynomial root of the right degree comes out.
+/// With `t = 1/x`, `g = x^n P(t)`, `P = 1 + p₁ t + …` after scaling, and the
+/// root `x^m A(t)`, `A = 1 + a₁ t + …`, `m = n/e`: from `A P' = e A' P`
+/// (J. C. P. Miller's recurrence for powers of a power series),
+/// `aₖ = 1/(e k) Σ_{j<k} ((k − j) − e j) aⱼ p_{k−j}`. The root is not
+/// checked here (the caller checks the product).
+fn root_in<Q: RationalField>(ring: &PolyRing<Q>, g: &Poly<Q::Elem>, e: u32, x: usize) -> Option<Poly<Q::Elem>> {
+    let k = ring.coeff();
+    let n = ring.degree_in(g, x)?;
+    if e == 1 {
+        return Some(g.clone());
+    }
+    if n % e != 0 {
+        return None;
+    }
+    let m = (n / e) as usize;
+    let mut p = vec![Poly::zero(); n as usize + 1];
+    for (ex, c) in ring.coefficients_in(g, x) {
+        p[(n - ex) as usize] = c;
+    }
+    let p0 = ring.as_constant(&p[0])?;
+    let inv = k.inv(&p0).ok()?;
+    let p: Vec<Poly<Q::Elem>> = p.iter().map(|c| ring.scale(c, &inv)).collect();
+    let ei = e as i64;
+    let mut a: Vec<Poly<Q::Elem>> = vec![ring.one()];
+    for kk in 1..=m {
+        let mut acc = Poly::zero();
+        for (j, aj) in a.iter().enumerate() {
+            let w = (kk - j) as i64 - ei * j as i64;
+            if w != 0 && !p[kk - j].is_zero() {
+                acc = ring.add(&acc, &ring.scale(&ring.mul(aj, &p[kk - j]), &k.from_i64(w)));
+            }
+        }
+        a.push(ring.scale(&acc, &k.inv(&k.from_i64(ei * kk as i64)).ok()?));
+    }
+    let xg = ring.gen(x);
+    Some(
+        a.iter()
+            .enumerate()
+            .fold(Poly::zero(), |acc, (j, aj)| ring.add(&acc, &ring.mul(aj, &ring.pow(&xg, (m - j) as u64)))),
+    )
 }
 
 /// The coefficient of the highest power of variable `x` in `f`.
