@@ -199,25 +199,22 @@ fn squarefree_by_lifting<Q: RationalField>(
     vars.sort_by_key(|&v| (ring.degree_in(f, v), lc_in(ring, f, v).nterms()));
     // A main variable with a constant leading coefficient after the
     // content is split off (the content divides the leading coefficient).
+    // No gcd is needed: when `c = pp(lc_v f)` divides `f`, it divides the
+    // content, which divides `lc_v f`, so `c` is the content.
     let mut choice = None;
     for &v in &vars {
         let lc = lc_in(ring, f, v);
         if ring.is_constant(&lc) {
-            choice = Some((v, ring.one()));
+            choice = Some((v, ring.one(), f.clone()));
             break;
         }
-        let c = content_in(ring, f, v);
-        if ring.primitive_part(&lc) == c {
-            choice = Some((v, c));
+        let c = ring.primitive_part(&lc);
+        if let Some(q) = ring.exact_div(f, &c) {
+            choice = Some((v, c, ring.primitive_part(&q)));
             break;
         }
     }
-    let Some((x, content)) = choice else { return Ok(None) };
-    let g = if ring.is_constant(&content) {
-        f.clone()
-    } else {
-        ring.primitive_part(&ring.exact_div(f, &content).ok_or(Error::NotDivisible)?)
-    };
+    let Some((x, content, g)) = choice else { return Ok(None) };
     let mut out = if ring.is_constant(&content) { Vec::new() } else { squarefree_parts(ring, &content, meter)? };
     let others: Vec<usize> = (0..n).filter(|&v| v != x && ring.degree_in(&g, v).unwrap_or(0) > 0).collect();
     if others.is_empty() {
@@ -228,13 +225,14 @@ fn squarefree_by_lifting<Q: RationalField>(
     }
     // Points: zero coordinates keep the shifted polynomial sparse.
     let mut rng = SplitMix64::new(0x59f1_0b5e);
-    let mut best: Option<(usize, Vec<Q::Elem>, Vec<(ZPoly<Q::Int>, u32)>)> = None;
-    for attempt in 0..6u64 {
+    // Ranked by the squarefree part's degree, then by zero coordinates.
+    let mut best: Option<((usize, usize), Vec<Q::Elem>, ZPoly<Q::Int>)> = None;
+    for attempt in 0..8u64 {
         meter.time()?;
         let point: Vec<Q::Elem> = (0..n)
             .map(|i| {
                 let r = rng.next_u64();
-                if !others.contains(&i) || (attempt < 3 && r % 2 == 0) {
+                if !others.contains(&i) || (attempt < 6 && r % 2 == 0) {
                     k.zero()
                 } else {
                     let m = (r >> 1) % 3 + 1;
@@ -244,13 +242,13 @@ fn squarefree_by_lifting<Q: RationalField>(
             .collect();
         let img = image(ring, &g, x, &point);
         let z: ZPoly<Q::Int> = dense::integer_form(k, &img).iter().map(|c| to_integer(k, c)).collect();
-        let parts = super::zgcd::yun_z(&z);
-        let score: usize = parts.iter().map(|(a, _)| a.len() - 1).sum();
+        let score = (squarefree_degree_mod_p(&z), others.iter().filter(|&&i| k.is_zero(&point[i])).count());
         if best.as_ref().is_none_or(|b| score > b.0) {
-            best = Some((score, point, parts));
+            best = Some((score, point, z));
         }
     }
-    let (_, point, parts) = best.expect("six attempts");
+    let (_, point, z) = best.expect("eight attempts");
+    let parts = super::zgcd::yun_z(&z);
     if parts.iter().all(|(_, e)| *e == 1) {
         // A squarefree image of full degree: g is squarefree.
         out.push((g, 1));
@@ -294,6 +292,24 @@ fn squarefree_by_lifting<Q: RationalField>(
     }
     out.extend(roots.into_iter().filter(|(h, _)| !ring.is_constant(h)));
     Ok(Some(out))
+}
+
+/// A lower bound for the degree of the squarefree part of the primitive
+/// integer polynomial `z` (degree ≥ 1): `deg z − deg gcd(z, z')` modulo a
+/// word-size prime not dividing the leading coefficient (the modular gcd
+/// has at least the true gcd's degree). Used only to rank evaluation
+/// points: the point with the largest squarefree part is the one kept.
+fn squarefree_degree_mod_p<Z: crate::field::BigInteger>(z: &[Z]) -> usize {
+    let n = z.len() - 1;
+    for p in crate::poly::zp::primes_below(1 << 31).take(8) {
+        let zp_ = crate::poly::zp::Zp::new(p);
+        let fz = super::hensel::to_zp(&zp_, z);
+        if fz.len() == z.len() {
+            let g = crate::poly::zp::gcd(&zp_, &fz, &crate::poly::zp::derivative(&zp_, &fz));
+            return n - (g.len() - 1);
+        }
+    }
+    0
 }
 
 /// Lift the factorisation `g(x, a) = c Π imgs` (the `imgs` monic and
@@ -495,12 +511,24 @@ fn from_dense_z<Q: RationalField>(ring: &PolyRing<Q>, g: &[Q::Int], v: usize) ->
 fn image<Q: RationalField>(ring: &PolyRing<Q>, f: &Poly<Q::Elem>, x: usize, point: &[Q::Elem]) -> Vec<Q::Elem> {
     let k = ring.coeff();
     let mut out = vec![k.zero(); ring.degree_in(f, x).unwrap_or(0) as usize + 1];
-    for (m, c) in f.terms() {
+    // Powers of each coordinate up to its degree in f.
+    let pows: Vec<Vec<Q::Elem>> = point
+        .iter()
+        .enumerate()
+        .map(|(i, a)| {
+            let d = if i == x { 0 } else { ring.degree_in(f, i).unwrap_or(0) as usize };
+            std::iter::successors(Some(k.one()), |p| Some(k.mul(p, a))).take(d + 1).collect()
+        })
+        .collect();
+    'terms: for (m, c) in f.terms() {
         let mut t = c.clone();
-        for (i, a) in point.iter().enumerate() {
-            let e = ring.exp(*m, i);
+        for (i, pw) in pows.iter().enumerate() {
+            let e = ring.exp(*m, i) as usize;
             if i != x && e > 0 {
-                t = k.mul(&t, &k.pow(a, e as u64));
+                if k.is_zero(&pw[1]) {
+                    continue 'terms;
+                }
+                t = k.mul(&t, &pw[e]);
             }
         }
         k.add_assign(&mut out[ring.exp(*m, x) as usize], &t);
@@ -915,5 +943,55 @@ mod tests {
         got.sort();
         want.sort();
         assert_eq!(got, want);
+    }
+
+    /// The squarefree decomposition by lifting: a fifth power times a
+    /// squarefree part (the shape of the uncancelled minors), and a content
+    /// in the main variable; both agree with Yun's algorithm with gcds.
+    #[test]
+    fn squarefree_by_lifting_agrees_with_yun() {
+        let r = PolyRing::new(QMal, &["w", "x", "y", "z"], Order::Grevlex).unwrap();
+        for s in [
+            "(w^2 + x^2 + y^2 + z^2)^5*(x^2 - w*y + w*z - y*z)",
+            "(w^2 + x^2 + y^2 + z^2)^5*(x^2 - w*y + w*z - y*z)*(y + z)",
+            "(x^2 + y*z + 1)^3*(x + w)^2*(x - y + 2)",
+        ] {
+            let p = parse(&r, s).unwrap();
+            let got = squarefree_by_lifting(&r, &p, &Meter::unlimited()).unwrap().expect("the lifting applies");
+            let mut got: Vec<(String, u32)> = got.iter().map(|(g, e)| (r.fmt_elem(g), *e)).collect();
+            let mut want: Vec<(String, u32)> =
+                squarefree(&r, &p).unwrap().factors.iter().map(|(g, e)| (r.fmt_elem(g), *e)).collect();
+            got.sort();
+            want.sort();
+            // Yun's parts group the factors of one multiplicity; compare the
+            // products by multiplicity.
+            for e in 1..=5 {
+                let prod = |v: &[(String, u32)]| {
+                    v.iter().filter(|(_, m)| *m == e).fold(r.one(), |acc, (t, _)| r.mul(&acc, &parse(&r, t).unwrap()))
+                };
+                assert_eq!(r.primitive_part(&prod(&got)), r.primitive_part(&prod(&want)), "{s}, multiplicity {e}");
+            }
+        }
+        // No variable with a constant leading coefficient after the
+        // content: the method does not apply (Yun's algorithm runs).
+        let p = parse(&r, "(x*y + 1)^2*(x*z + y)").unwrap();
+        assert!(squarefree_by_lifting(&r, &p, &Meter::unlimited()).unwrap().is_none());
+    }
+
+    /// Roots by Miller's recurrence, and the negative control: for a
+    /// polynomial that is not a power the recurrence still returns a
+    /// candidate, and its power is not the polynomial (the caller's
+    /// product check rejects it).
+    #[test]
+    fn roots_and_a_non_power() {
+        let r = PolyRing::new(QMal, &["x", "y"], Order::Grevlex).unwrap();
+        let h = parse(&r, "x^2 + 3*x*y - y^2 + 2").unwrap();
+        for e in 1..=4 {
+            assert_eq!(root_in(&r, &r.pow(&h, e as u64), e, 0), Some(h.clone()));
+        }
+        let g = parse(&r, "x^2 + y").unwrap();
+        let c = root_in(&r, &g, 2, 0).expect("a candidate of degree 1");
+        assert_ne!(r.pow(&c, 2), g);
+        assert_eq!(root_in(&r, &parse(&r, "x^3 + y").unwrap(), 2, 0), None);
     }
 }
