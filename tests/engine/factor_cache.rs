@@ -102,7 +102,7 @@ fn a_wrong_base_is_rejected() {
         other => panic!("a wrong factorisation passed: {other:?}"),
     }
     assert_eq!(factor(&r, &parse(&r, "0").unwrap()), cache.factor(&r, &parse(&r, "0").unwrap()));
-    let only_sqf = cache.factor_by(&r, &p, |r, q| squarefree(r, q)).unwrap();
+    let only_sqf = cache.factor_by(&r, &p, squarefree).unwrap();
     assert!(!only_sqf.irreducible);
     assert_eq!(only_sqf.expand(&r), p);
     assert!(cache.known().iter().all(|g| *g != parse(&r, "x^2 - 1").unwrap()));

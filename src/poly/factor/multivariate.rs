@@ -65,6 +65,13 @@ use std::collections::BTreeMap;
 /// integer polynomials.
 type PointImages<E, Z> = (Vec<E>, Vec<ZPoly<Z>>);
 
+/// Squarefree parts with their multiplicities.
+type Parts<E> = Vec<(Poly<E>, u32)>;
+
+/// An evaluation point ranked by (squarefree degree of its image, zero
+/// coordinates), with the image's primitive integer form.
+type RankedPoint<E, Z> = ((usize, usize), Vec<E>, ZPoly<Z>);
+
 /// The factorisation of `p` over Q into irreducibles, in the canonical
 /// form of [`super`] (content with sign; factors primitive with positive
 /// leading coefficient in the ring's order, sorted by multiplicity then
@@ -192,7 +199,7 @@ fn squarefree_by_lifting<Q: RationalField>(
     ring: &PolyRing<Q>,
     f: &Poly<Q::Elem>,
     meter: &Meter,
-) -> Result<Option<Vec<(Poly<Q::Elem>, u32)>>> {
+) -> Result<Option<Parts<Q::Elem>>> {
     let k = ring.coeff();
     let n = ring.nvars();
     let mut vars: Vec<usize> = (0..n).filter(|&v| ring.degree_in(f, v).unwrap_or(0) > 0).collect();
@@ -226,13 +233,13 @@ fn squarefree_by_lifting<Q: RationalField>(
     // Points: zero coordinates keep the shifted polynomial sparse.
     let mut rng = SplitMix64::new(0x59f1_0b5e);
     // Ranked by the squarefree part's degree, then by zero coordinates.
-    let mut best: Option<((usize, usize), Vec<Q::Elem>, ZPoly<Q::Int>)> = None;
+    let mut best: Option<RankedPoint<Q::Elem, Q::Int>> = None;
     for attempt in 0..8u64 {
         meter.time()?;
         let point: Vec<Q::Elem> = (0..n)
             .map(|i| {
                 let r = rng.next_u64();
-                if !others.contains(&i) || (attempt < 6 && r % 2 == 0) {
+                if !others.contains(&i) || (attempt < 6 && r.is_multiple_of(2)) {
                     k.zero()
                 } else {
                     let m = (r >> 1) % 3 + 1;
