@@ -55,7 +55,7 @@ impl Layout {
         (1u64 << self.bits) - 1
     }
     #[inline]
-    fn shift(&self, i: usize) -> u32 {
+    pub(crate) fn shift(&self, i: usize) -> u32 {
         128 - self.bits * (i as u32 + 1)
     }
     /// Exponent of variable `i` in `m`.
@@ -114,17 +114,25 @@ impl Layout {
     /// Grevlex comparison restricted to the variables `lo..hi`.
     #[inline]
     fn grevlex_range(&self, a: Mono, b: Mono, lo: usize, hi: usize) -> Ordering {
+        if lo >= hi {
+            return Ordering::Equal;
+        }
         let deg = |m: Mono| (lo..hi).map(|i| self.exp(m, i) as u64).sum::<u64>();
         let (da, db) = (deg(a), deg(b));
         if da != db {
             return da.cmp(&db);
         }
-        for i in (lo..hi).rev() {
-            let (ea, eb) = (self.exp(a, i), self.exp(b, i));
-            if ea != eb {
-                return eb.cmp(&ea);
-            }
+        // The last variable of lo..hi where the exponents differ is the one
+        // whose field holds the lowest differing bit of the fields lo..hi
+        // (variable hi − 1 has the least significant of them).
+        let top = self.shift(lo) + self.bits;
+        let bottom = self.shift(hi - 1);
+        let window = (if top >= 128 { !0u128 } else { (1u128 << top) - 1 }) & (!0u128 << bottom);
+        let diff = (a.0 ^ b.0) & window;
+        if diff == 0 {
+            return Ordering::Equal;
         }
-        Ordering::Equal
+        let i = hi - 1 - ((diff.trailing_zeros() - bottom) / self.bits) as usize;
+        self.exp(b, i).cmp(&self.exp(a, i))
     }
 }

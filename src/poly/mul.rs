@@ -206,19 +206,19 @@ impl Split {
     fn offset(&self, m: Mono) -> u32 {
         (self.s..self.lay.n).map(|i| self.lay.exp(m, i) as u64 * self.strides[i]).sum::<u64>() as u32
     }
-    /// The inner monomial of each box slot.
-    fn inner_monos(&self) -> Vec<u128> {
-        let mut out = Vec::with_capacity(self.boxsize as usize);
-        let mut e = vec![0u32; self.lay.n];
-        for idx in 0..self.boxsize {
-            let mut r = idx;
-            for i in (self.s..self.lay.n).rev() {
-                e[i] = (r % self.dims[i]) as u32;
-                r /= self.dims[i];
-            }
-            out.push(self.lay.pack(&e).0);
+    /// The inner monomial of the box slot `idx` (decoded when a slot is
+    /// emitted: most boxes of small products are sparsely filled, and a
+    /// table of every slot cost more than the product).
+    #[inline]
+    fn inner_mono(&self, idx: u32) -> u128 {
+        let mut r = idx as u64;
+        let mut w = 0u128;
+        for i in (self.s..self.lay.n).rev() {
+            let d = self.dims[i];
+            w |= ((r % d) as u128) << self.lay.shift(i);
+            r /= d;
         }
-        out
+        w
     }
     fn groups<E>(&self, p: &Poly<E>) -> Vec<Group> {
         let mut keyed: Vec<(u128, u32, u32)> =
@@ -286,7 +286,6 @@ fn dense_kernel<R: Ring, K: Kernel<R>>(
     gb: &[Group],
     cb: &[K::C],
 ) -> Vec<(Mono, R::Elem)> {
-    let inner = split.inner_monos();
     // Pairs of groups by the outer monomial they reach, descending.
     let mut pairs: Vec<(u128, u32, u32)> = Vec::with_capacity(ga.len() * gb.len());
     for (i, x) in ga.iter().enumerate() {
@@ -319,7 +318,7 @@ fn dense_kernel<R: Ring, K: Kernel<R>>(
             let slot = &mut buf[idx as usize];
             if !kern.is_zero(slot) {
                 let c = kern.take(slot);
-                out.push((Mono(key + inner[idx as usize]), c));
+                out.push((Mono(key + split.inner_mono(idx)), c));
             }
         }
         start = end;

@@ -17,6 +17,7 @@ mod gcd;
 mod groebner;
 mod groebner_f4;
 mod matrix;
+mod mono_order;
 mod numfield;
 mod parse;
 mod poly_div;

@@ -70,7 +70,14 @@ pub struct SamplingReport {
 pub struct Geometry {
     /// For each edge pair: Pr, Ps − Pr, Qt, Qu (BP coordinates of Q).
     pairs: Vec<[Vector3<f64>; 4]>,
+    /// The rotations by [`STEP`] about the three coordinate axes, the
+    /// finite-difference steps of the Jacobian (the same for every pose
+    /// and iteration, so computed once).
+    nudges: [Matrix3<f64>; 3],
 }
+
+/// The finite-difference step of the Jacobian in [`project`].
+const STEP: f64 = 1e-7;
 
 impl Geometry {
     /// From [`edge_pairs`] and [`vertex`].
@@ -83,7 +90,12 @@ impl Geometry {
             .iter()
             .map(|e| [v(Frame::P, e.r), v(Frame::P, e.s) - v(Frame::P, e.r), v(Frame::Q, e.t), v(Frame::Q, e.u)])
             .collect();
-        Geometry { pairs }
+        let nudges = std::array::from_fn(|k| {
+            let mut w = Vector3::zeros();
+            w[k] = STEP;
+            *Rotation3::new(w).matrix()
+        });
+        Geometry { pairs, nudges }
     }
 
     /// The six coplanarity residuals det[Ps − Pr, Q't − Pr, Q'u − Pr] / 8 at
@@ -114,14 +126,12 @@ pub fn project(geo: &Geometry, mut r: Matrix3<f64>, mut b: Vector3<f64>) -> (Mat
         if f.norm() < 1e-12 {
             return (r, b, true);
         }
-        let h = 1e-7;
+        let h = STEP;
         let mut j = Matrix6::zeros();
         for k in 0..6 {
             let (mut r2, mut b2) = (r, b);
             if k < 3 {
-                let mut w = Vector3::zeros();
-                w[k] = h;
-                r2 = Rotation3::new(w).matrix() * r;
+                r2 = geo.nudges[k] * r;
             } else {
                 b2[k - 3] += h;
             }
@@ -162,9 +172,12 @@ pub fn quaternion_of(r: &Matrix3<f64>) -> [f64; 4] {
     [s * q.w, s * q.i, s * q.j, s * q.k]
 }
 
-/// Sample `tried` seeded random poses, project them and classify each
-/// converged one into the first target within `tolerance`.
-pub fn sample(targets: &[Target], tried: usize, seed: u64, tolerance: f64) -> SamplingReport {
+/// The unit quaternions of the converged projections of `tried` seeded
+/// random poses (`None` where the projection did not converge), in the
+/// order of the starts: the numeric half of [`sample`], independent of the
+/// targets, so a caller can run it beside the exact analysis that yields
+/// them ([`classify`] finishes the run).
+pub fn project_all(tried: usize, seed: u64) -> Projections {
     use rayon::prelude::*;
     // The seeded starting poses, drawn in order from one generator.
     let mut rng = SplitMix64::new(seed);
@@ -182,17 +195,42 @@ pub fn sample(targets: &[Target], tried: usize, seed: u64, tolerance: f64) -> Sa
     // and keep the results in the order of the starts, so the counts and
     // examples are those of a sequential run.
     let geo = Geometry::new();
-    let projected: Vec<Option<[f64; 4]>> = starts
+    let quaternions = starts
         .par_iter()
         .map(|(r0, b0)| {
             let (r, _, ok) = project(&geo, *r0, *b0);
             ok.then(|| quaternion_of(&r))
         })
         .collect();
+    Projections { tried, seed, quaternions }
+}
+
+/// The projected poses of one sampling run (see [`project_all`]).
+#[derive(Clone, Debug, PartialEq)]
+pub struct Projections {
+    /// Poses tried.
+    pub tried: usize,
+    /// The PRNG seed.
+    pub seed: u64,
+    /// Per start, the unit quaternion of the converged pose.
+    pub quaternions: Vec<Option<[f64; 4]>>,
+}
+
+/// Sample `tried` seeded random poses, project them and classify each
+/// converged one into the first target within `tolerance`.
+pub fn sample(targets: &[Target], tried: usize, seed: u64, tolerance: f64) -> SamplingReport {
+    classify(targets, &project_all(tried, seed), tolerance)
+}
+
+/// Classify each converged pose of `projected` into the first target
+/// within `tolerance`.
+pub fn classify(targets: &[Target], projected: &Projections, tolerance: f64) -> SamplingReport {
+    let Projections { tried, seed, quaternions } = projected;
+    let (tried, seed) = (*tried, *seed);
     let mut per: BTreeMap<String, usize> = targets.iter().map(|t| (t.name.clone(), 0)).collect();
     let (mut converged, mut classified) = (0, 0);
     let mut examples = Vec::new();
-    for q in projected.into_iter().flatten() {
+    for &q in quaternions.iter().flatten() {
         converged += 1;
         match targets.iter().find(|t| t.distance(&q) < tolerance) {
             Some(t) => {

@@ -127,6 +127,30 @@ fn targets<Q: RationalField>(
     out
 }
 
+/// The family-level checks of the generic infinitesimal mobility of each
+/// closed-form component (type I in the three planes, type 3 along the
+/// four body diagonals with e_z = 1), in that order.
+fn component_mobilities<Q: RationalField>(sys: &constraints::ConstraintSystem<Q>) -> Result<Vec<Obligation>> {
+    let mut checks = Vec::new();
+    for plane in motions::PLANES {
+        let (m, _) = motions::type_i(sys, plane)?;
+        let g = generic_mobility(&m)?;
+        checks.push(Obligation::check(
+            format!("component {}: generic infinitesimal mobility {g} (≥ its dimension 2)", m.name),
+            g >= 2,
+        ));
+    }
+    for e in motions::body_diagonals().into_iter().filter(|e| e[2] == 1) {
+        let (m, _) = motions::type_3(sys, e)?;
+        let g = generic_mobility(&m)?;
+        checks.push(Obligation::check(
+            format!("component {}: generic infinitesimal mobility {g} (≥ its dimension 1)", m.name),
+            g >= 1,
+        ));
+    }
+    Ok(checks)
+}
+
 /// The perturbable inputs of the family (see [`run_with`]).
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub struct Input {
@@ -162,8 +186,24 @@ pub fn run_on<Q: RationalField>(q: Q, input: &Input) -> Result<FamilyOutcome> {
     let model = linear_model(q.clone())?;
     let sys = constraints::derive(q.clone())?;
     let r = &model.ring;
-    let manifold::Analysis { minors: fm, cases: ca, components: comps } =
-        manifold::analyse(&model, &sys, &ManifoldBudget::default())?;
+    // Four independent computations side by side (issue #13 goal 5): the
+    // exact analysis, the negative control's analysis of a flipped model,
+    // the generic mobilities of the closed-form components, and the
+    // numeric projections of the sampling (classified below, once the
+    // components are known). Each result is used as a sequential run
+    // would use it, so the report is the same.
+    let budget = ManifoldBudget::default();
+    let bad = model.with_flipped_c(0);
+    let ((analysis, bad_analysis), (mobilities, projected)) = rayon::join(
+        || {
+            rayon::join(
+                || manifold::analyse(&model, &sys, &budget),
+                || -> Result<_> { Ok((budget.minors(&bad)?, budget.cases(&bad)?)) },
+            )
+        },
+        || rayon::join(|| component_mobilities(&sys), || sampling::project_all(SAMPLES, SEED)),
+    );
+    let manifold::Analysis { minors: fm, cases: ca, components: comps } = analysis?;
     let mut obligations = Vec::new();
     obligations.push(Obligation::check(
         format!(
@@ -297,9 +337,7 @@ pub fn run_on<Q: RationalField>(q: Q, input: &Input) -> Result<FamilyOutcome> {
         .with_witness(w_off.clone()),
     );
     // Negative control 2: a flipped sign in one c entry.
-    let bad = model.with_flipped_c(0);
-    let bad_fm = ManifoldBudget::default().minors(&bad)?;
-    let bad_ca = ManifoldBudget::default().cases(&bad)?;
+    let (bad_fm, bad_ca) = bad_analysis?;
     let plane_pt = [1, 2, 3, 0];
     let (ba, bac) = ranks_at(&bad, &plane_pt)?;
     let changed = bad_fm.to_text(&bad) != fm.to_text(&model) && bad_ca != ca;
@@ -401,22 +439,7 @@ pub fn run_on<Q: RationalField>(q: Q, input: &Input) -> Result<FamilyOutcome> {
     .with_details(details);
     let mut out = FamilyOutcome::new("rotational-manifold", vec![claim], Vec::new());
     // Family-level checks: generic mobility of each component.
-    for plane in motions::PLANES {
-        let (m, _) = motions::type_i(&sys, plane)?;
-        let g = generic_mobility(&m)?;
-        out.checks.push(Obligation::check(
-            format!("component {}: generic infinitesimal mobility {g} (≥ its dimension 2)", m.name),
-            g >= 2,
-        ));
-    }
-    for e in motions::body_diagonals().into_iter().filter(|e| e[2] == 1) {
-        let (m, _) = motions::type_3(&sys, e)?;
-        let g = generic_mobility(&m)?;
-        out.checks.push(Obligation::check(
-            format!("component {}: generic infinitesimal mobility {g} (≥ its dimension 1)", m.name),
-            g >= 1,
-        ));
-    }
+    out.checks.extend(mobilities?);
     out.checks.push(Obligation::check(
         format!(
             "component CBP z with translations: infinitesimal mobility {cbp_mob} at b = (1, 0, 0) (≥ its dimension 2)"
@@ -424,7 +447,7 @@ pub fn run_on<Q: RationalField>(q: Q, input: &Input) -> Result<FamilyOutcome> {
         cbp_mob >= 2,
     ));
     // Sampling cross-check.
-    let s = sampling::sample(&targets(&model, &ca, &comps), SAMPLES, SEED, TOLERANCE);
+    let s = sampling::classify(&targets(&model, &ca, &comps), &projected, TOLERANCE);
     out.checks.push(Obligation::check(
         format!(
             "numeric cross-check: {} of {} random poses converged, {} classified into a listed component, {} unclassified",
