@@ -18,6 +18,7 @@ mod gcd;
 mod groebner;
 mod groebner_f4;
 mod matrix;
+mod mono_order;
 mod numfield;
 mod parse;
 mod poly_div;
