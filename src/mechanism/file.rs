@@ -208,11 +208,8 @@ fn coordinate(vertex: &str, index: usize, v: &serde_json::Value) -> Result<Ratio
         }
         other => return Err(err(other.to_string(), "expected a string or an integer".into())),
     };
-    if text.starts_with("float ") {
-        return Err(err(
-            text[6..].to_string(),
-            "a TOML float is inexact; write the number as a string (\"1/2\")".into(),
-        ));
+    if let Some(float) = text.strip_prefix("float ") {
+        return Err(err(float.to_string(), "a TOML float is inexact; write the number as a string (\"1/2\")".into()));
     }
     let expr = Expr::parse(&text).map_err(|e| err(text.clone(), e.to_string()))?;
     if let Some(c) = expr.calls().first() {

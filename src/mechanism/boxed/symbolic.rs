@@ -545,5 +545,5 @@ pub fn matches_square_face_formula(rotations: &[String], a1: &Rational, a3: &Rat
     let text = format!("w^2 + ({})*y^2 - ({})*z^2", Rational::from(2) * &c3 / &lead, (&c3 + &c1) / &lead);
     let f = crate::poly::parse::parse(&ring, &text)?;
     let parsed: Vec<_> = rotations.iter().map(|g| crate::poly::parse::parse(&ring, g)).collect::<Result<_>>()?;
-    Ok(parsed.iter().any(|g| *g == f))
+    Ok(parsed.contains(&f))
 }
