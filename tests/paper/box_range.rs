@@ -116,3 +116,146 @@ fn non_cube_box_ranges() {
     let e = box_range(&an, &axis("1, 1, 1")).unwrap_err().to_string();
     assert!(e.contains("type I yz") && e.contains("no component through BP"), "{e}");
 }
+
+/// The cube's catalog through the box path: every BP, CBP, CP, TV and TF
+/// pose of `poses::catalog` reached from BP is in the box catalog with the
+/// same quaternion (up to scale: q/w, or q itself at a half-turn), the
+/// same b, the same coincidences and the same physicality; and every box
+/// pose is one of them.
+#[test]
+fn cube_catalog_agrees_with_the_cube_classes() {
+    use tetrapair::field::Field;
+    use tetrapair::mechanism::boxed::poses::box_catalog;
+    use tetrapair::mechanism::poses::catalog::catalog;
+    use tetrapair::mechanism::poses::PoseClass;
+    let an = analyse("2, 2, 2", QMal);
+    let boxc = box_catalog(&an).unwrap();
+    let cube = catalog(QMal).unwrap();
+    let f = &cube.field;
+    let sys = constraints::derive(QMal).unwrap();
+    let mut matched = 0;
+    for e in cube.distinct() {
+        let p = &e.pose;
+        let class = p.class;
+        if !matches!(class, PoseClass::Bp | PoseClass::Cbp | PoseClass::Cp | PoseClass::Tv | PoseClass::Tf)
+            || p.origin != tetrapair::mechanism::labels::Origin::Bp
+        {
+            continue;
+        }
+        // q normalised by w (w ≠ 0), else as built.
+        let w = &p.quaternion[0];
+        let qn: Vec<String> = if f.is_zero(w) {
+            p.quaternion.iter().map(|x| f.text(x)).collect()
+        } else {
+            p.quaternion.iter().map(|x| f.text(&f.div(x, w).unwrap())).collect()
+        };
+        let b: Vec<String> = p.b.iter().map(|x| f.text(x)).collect();
+        let a = p.analyse(f, &sys);
+        let hit = boxc.poses.iter().find(|bp| bp.quaternion.as_ref() == Some(&qn) && bp.b.as_ref() == Some(&b));
+        let bp = hit.unwrap_or_else(|| panic!("{} (q/w = {qn:?}, b = {b:?}) is not in the box catalog", p.name));
+        assert_eq!(bp.coincident, a.coincident_names(), "{}", p.name);
+        assert_eq!(bp.physical, Some(a.physical()), "{}", p.name);
+        assert_eq!(bp.constraints_satisfied, Some(true), "{}", p.name);
+        let want = match class {
+            PoseClass::Bp => "BP",
+            PoseClass::Cbp => "half-turn",
+            _ => "range end",
+        };
+        assert_eq!(bp.class, want, "{}", p.name);
+        let kind = match class {
+            PoseClass::Cp => "CP",
+            PoseClass::Tf => "TF",
+            PoseClass::Tv => "vertex coincidence",
+            _ => "",
+        };
+        assert_eq!(bp.kind, kind, "{}", p.name);
+        matched += 1;
+    }
+    // BP, 3 CBP, 6 CP, 12 TV, 8 TF: all 30, and nothing else.
+    assert_eq!(matched, 30);
+    assert_eq!(boxc.poses.len(), 30);
+    assert!(boxc.not_fixed_axis.is_empty());
+}
+
+#[test]
+fn box_catalog_of_a_non_cube_box() {
+    use tetrapair::mechanism::boxed::poses::box_catalog;
+    let an = analyse("2, 3, 4", QMal);
+    let c = box_catalog(&an).unwrap();
+    assert_eq!(c.poses[0].name, "BP");
+    assert_eq!(c.poses[0].physical, Some(true));
+    let half: Vec<&str> = c.poses.iter().filter(|p| p.class == "half-turn").map(|p| p.name.as_str()).collect();
+    assert_eq!(half, ["half-turn z", "half-turn y", "half-turn x"]);
+    for p in c.poses.iter().filter(|p| p.class == "half-turn") {
+        assert_eq!(p.translation_dimension, 2);
+        assert_eq!(p.constraints_satisfied, Some(true), "{}", p.name);
+    }
+    // Every range end is on a plane through BP, built exactly, physical,
+    // with a contact at a segment end; no CP (no rotation maps this box's
+    // frames onto each other) and no TF (no type 3 line).
+    let ends: Vec<_> = c.poses.iter().filter(|p| p.class == "range end").collect();
+    assert!(ends.len() >= 12, "{}", ends.len());
+    for p in &ends {
+        assert!(p.component.starts_with("type I "), "{}", p.component);
+        assert_eq!(p.physical, Some(true), "{}", p.name);
+        assert_eq!(p.constraints_satisfied, Some(true), "{}", p.name);
+        assert!(!p.at_endpoint.is_empty(), "{}", p.name);
+        assert!(p.kind != "CP" && p.kind != "TF", "{}", p.name);
+    }
+    // About z the rectangle 2 x 3 turns until Q3 reaches P2 (tan = 2/3).
+    let z = ends.iter().find(|p| p.axis.as_deref() == Some(&["0".to_string(), "0".into(), "1".into()][..])).unwrap();
+    assert_eq!(z.tan_half.as_deref(), Some("2/3"));
+    assert_eq!(z.coincident, ["Q3=P2", "Q4=P1"]);
+}
+
+#[test]
+fn box_report_markdown_snapshot_and_formats() {
+    use tetrapair::report::boxed::{build, html, json, markdown};
+    let an = analyse("2, 3, 4", QMal);
+    let cube = analyse("2, 2, 2", QMal);
+    let r = build(&an, &cube).unwrap();
+    assert_eq!(r.verdict, "proved");
+    assert_eq!(r.components_only_on_cube.len(), 4, "{:?}", r.components_only_on_cube);
+    assert!(r.components_only_on_box.is_empty());
+    let md = markdown(&r);
+    assert_snap!("box_report_2x3x4_md", md);
+    let v: serde_json::Value = serde_json::from_str(&json(&r)).unwrap();
+    assert_eq!(v["box"], serde_json::json!(["2", "3", "4"]));
+    assert_eq!(v["components"][2]["translation"], "b = (-26*x*y^2, 26*x^2*y, -26*w*x*y) / (3*w^3 + 3*w*x^2 + 3*w*y^2)");
+    assert!(v["components"][2]["translation_latex"].as_str().unwrap().starts_with("b = \\frac{1}{3 w^{3}"));
+    let h = html(&r);
+    assert!(h.starts_with("<!DOCTYPE html>") && h.contains("<math") && h.ends_with("</html>\n"));
+    // The cube compared with itself: every pose agrees.
+    let rc = build(&cube, &cube).unwrap();
+    assert!(rc.comparison.iter().all(|c| c.box_ == c.cube), "{:?}", rc.comparison);
+}
+
+/// An end whose τ has degree 3 over Q lies in no field Q(√m, √n): the
+/// exact description names the minimal polynomial and an isolating
+/// interval; a quadratic τ is field text.
+#[test]
+fn tan_half_outside_biquadratic_fields_is_described() {
+    use tetrapair::field::real::real_roots;
+    use tetrapair::mechanism::boxed::range::{tan_half_text, ExactEnd};
+    let k = QMal;
+    let end = |p: Vec<i64>| {
+        let p: Vec<_> = p.into_iter().map(|c| k.from_i64(c)).collect();
+        let tau = real_roots(&k, &p).unwrap().pop().unwrap();
+        ExactEnd {
+            tau,
+            minimal_polynomial: p,
+            coincident: vec![],
+            at_endpoint: vec![],
+            parallel: vec![],
+            before: (k.zero(), true),
+            after: (k.one(), false),
+        }
+    };
+    let (text, exact) = tan_half_text(&k, &end(vec![-2, 0, 0, 1]), &k.from_i64(2));
+    assert!(!exact);
+    assert!(text.starts_with("sqrt(2)*t, t the root of t^3 - 2 in ["), "{text}");
+    // t² − 2 = 0, τ = √2, |a|² = 3: tan(θ/2) = √6.
+    let (text, exact) = tan_half_text(&k, &end(vec![-2, 0, 1]), &k.from_i64(3));
+    assert!(exact);
+    assert_eq!(text, "sqrt(6)");
+}
