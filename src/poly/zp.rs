@@ -25,6 +25,9 @@ use crate::rng::SplitMix64;
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub(crate) struct Zp {
     p: u64,
+    /// Barrett's constant for `p ≥ 2^32`: ⌊2^(2k) / p⌋ with `k` the bit
+    /// length of `p` (0 for smaller primes, which reduce in a `u64`).
+    mu: u64,
 }
 
 impl Zp {
@@ -33,7 +36,27 @@ impl Zp {
     /// [`odd_primes`]).
     pub fn new(p: u64) -> Zp {
         debug_assert!(p < 1 << 62 && is_prime(p));
-        Zp { p }
+        let mu = if p < 1 << 32 { 0 } else { ((1u128 << (2 * Self::bits(p))) / p as u128) as u64 };
+        Zp { p, mu }
+    }
+    /// The bit length of `p`.
+    #[inline]
+    fn bits(p: u64) -> u32 {
+        64 - p.leading_zeros()
+    }
+    /// `x mod p` for `x < 2^(2k)`, `k` the bit length of `p ≥ 2^32`, by
+    /// Barrett's reduction (a `u128` division is a slow library call): the
+    /// quotient estimate is at most two below the true one.
+    #[inline]
+    fn reduce_wide(&self, x: u128) -> u64 {
+        let k = Self::bits(self.p);
+        let q = (((x >> (k - 1)) as u64 as u128 * self.mu as u128) >> (k + 1)) as u64;
+        // The true remainder is below 3p < 2^64, so the low words suffice.
+        let mut r = (x as u64).wrapping_sub(q.wrapping_mul(self.p));
+        while r >= self.p {
+            r -= self.p;
+        }
+        r
     }
     /// The modulus.
     #[inline]
@@ -46,7 +69,7 @@ impl Zp {
         if self.p < 1 << 32 {
             a * b % self.p
         } else {
-            ((a as u128 * b as u128) % self.p as u128) as u64
+            self.reduce_wide(a as u128 * b as u128)
         }
     }
     /// `a + b mod p`.
@@ -125,7 +148,9 @@ impl Ring for Zp {
         self.mulm(*a, *b)
     }
     fn mul_add_assign(&self, acc: &mut u64, a: &u64, b: &u64) {
-        *acc = ((*acc as u128 + *a as u128 * *b as u128) % self.p as u128) as u64;
+        // acc + a·b ≤ (p − 1) + (p − 1)² < 2^(2k).
+        let x = *acc as u128 + *a as u128 * *b as u128;
+        *acc = if self.p < 1 << 32 { (x as u64) % self.p } else { self.reduce_wide(x) };
     }
     fn exact_div(&self, a: &u64, b: &u64) -> Option<u64> {
         match *b {
@@ -195,7 +220,18 @@ pub(crate) fn is_prime(n: u64) -> bool {
 /// The primes below `start`, descending (an endless supply for the
 /// Chinese remaindering: there are about 2^56 of them below 2^62).
 pub(crate) fn primes_below(start: u64) -> impl Iterator<Item = u64> {
-    (2..start).rev().filter(|&n| is_prime(n))
+    // The first primes below 2^62 (the modular gcd's start) are found
+    // once per process: every gcd asks for them again, and each costs
+    // Miller–Rabin tests of the composites above it.
+    const CACHED: usize = 16;
+    static TOP: std::sync::OnceLock<Vec<u64>> = std::sync::OnceLock::new();
+    let cached: &'static [u64] = if start == 1 << 62 {
+        TOP.get_or_init(|| (2..1u64 << 62).rev().filter(|&n| is_prime(n)).take(CACHED).collect())
+    } else {
+        &[]
+    };
+    let rest = cached.last().copied().unwrap_or(start);
+    cached.iter().copied().chain((2..rest).rev().filter(|&n| is_prime(n)))
 }
 
 /// The odd primes in increasing order from 3 (the factoriser's primes:
@@ -456,6 +492,30 @@ mod tests {
         let trial = |n: u64| n >= 2 && (2..).take_while(|d| d * d <= n).all(|d| !n.is_multiple_of(d));
         for n in 0..100_000 {
             assert_eq!(is_prime(n), trial(n), "{n}");
+        }
+    }
+
+    #[test]
+    fn barrett_reduction_matches_u128_division() {
+        // Primes of every bit length from 33 to 62 bits, and the cached
+        // prefix of primes_below continuing into the uncached tail.
+        let below: Vec<u64> = primes_below(1 << 62).take(20).collect();
+        let direct: Vec<u64> = (2..1u64 << 62).rev().filter(|&n| is_prime(n)).take(20).collect();
+        assert_eq!(below, direct);
+        let mut rng = SplitMix64::new(13);
+        for bits in 33..=62u32 {
+            let p = primes_below(1 << bits).next().expect("a prime");
+            let z = Zp::new(p);
+            let mut edge = vec![0, 1, 2, p - 1, p - 2, p / 2, p / 2 + 1];
+            edge.extend((0..200).map(|_| rng.next_u64() % p));
+            for &a in &edge {
+                for &b in edge.iter().take(12) {
+                    assert_eq!(z.mulm(a, b), ((a as u128 * b as u128) % p as u128) as u64, "{a} * {b} mod {p}");
+                    let mut acc = b;
+                    z.mul_add_assign(&mut acc, &a, &(p - 1));
+                    assert_eq!(acc, ((b as u128 + a as u128 * (p - 1) as u128) % p as u128) as u64);
+                }
+            }
         }
     }
 

@@ -165,7 +165,10 @@ pub fn project(geo: &Geometry, mut r: Matrix3<f64>, mut b: Vector3<f64>) -> (Mat
     (r, b, f.norm() < 1e-12)
 }
 
-/// The unit quaternion (w ≥ 0) of a rotation matrix.
+/// The unit quaternion (w ≥ 0) of a rotation matrix. (nalgebra's
+/// `from_matrix` projects onto the rotations first; reading the matrix
+/// directly is cheaper but moves poses near a half-turn between the
+/// components they lie near, so the counts of the report would change.)
 pub fn quaternion_of(r: &Matrix3<f64>) -> [f64; 4] {
     let q = UnitQuaternion::from_matrix(r);
     let s = if q.w < 0.0 { -1.0 } else { 1.0 };
