@@ -202,6 +202,25 @@ def fateman_tasks(bin_dir, repeat):
     return rows
 
 
+def verify_task(bin_dir, repeat):
+    """The whole `tetrapair verify` (the release binary beside the
+    examples' directory), wall and CPU time of the process; no reference
+    system does this task, the goal is 0.3 s wall."""
+    exe = os.path.join(os.path.dirname(os.path.normpath(bin_dir)), "tetrapair")
+    if not os.path.exists(exe):
+        return []
+    wall, cpu = float("inf"), float("inf")
+    for _ in range(repeat):
+        before = os.times()
+        s = time.perf_counter()
+        subprocess.run([exe, "verify", "--quiet"], check=True, capture_output=True)
+        w = time.perf_counter() - s
+        after = os.times()
+        c = (after.children_user - before.children_user) + (after.children_system - before.children_system)
+        wall, cpu = min(wall, w), min(cpu, c)
+    return [("whole `tetrapair verify`, wall (goal 0.3 s)", wall, f"— (CPU {cpu * 1e3:.0f} ms, 2 cores)", None, "")]
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--bin", required=True, help="directory of tetrapair's release examples")
@@ -215,10 +234,13 @@ def main():
     rows += factor_task(a.bin, a.repeat)
     rows += closed_form_tasks(a.bin, a.repeat)
     rows += fateman_tasks(a.bin, a.repeat)
+    rows += verify_task(a.bin, a.repeat)
     print("| task | tetrapair | reference | ratio |")
     print("|---|---|---|---|")
     for task, ours, refname, ref, note in rows:
-        if ref is None:
+        if ref is None and refname.startswith("—"):
+            print(f"| {task} | {ours * 1e3:.2f} ms | {refname} | — |")
+        elif ref is None:
             print(f"| {task} | {ours * 1e3:.2f} ms | {refname}: missing | — |")
         else:
             print(f"| {task} | {ours * 1e3:.2f} ms | {refname} {ref * 1e3:.2f} ms | {ours / ref:.2f}×{note} |")

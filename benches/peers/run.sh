@@ -7,5 +7,5 @@
 set -euo pipefail
 cd "$(dirname "$0")/../.."
 target="${CARGO_TARGET_DIR:-target}"
-cargo build --release --quiet --example groebner_timing --example minors --example closed_forms --example fateman
+cargo build --release --quiet --bin tetrapair --example groebner_timing --example minors --example closed_forms --example fateman
 exec python3 benches/peers/peers.py --bin "$target/release/examples" "$@"
