@@ -40,7 +40,7 @@ pub fn parse_box(text: Option<&str>) -> Result<BoxSpec, String> {
 pub fn run(a: &ComponentsArgs) -> Output {
     let fail = |msg: String| Output::error("tetrapair components", &msg, a.format);
     let spec = match &a.mechanism {
-        Some(path) => match crate::mechanism::file::load(path) {
+        Some(path) => match super::mechanism_file::load(path) {
             Ok(m) => BoxSpec::numeric(m.sizes).expect("validated: positive sizes"),
             Err(e) => return fail(format!("--mechanism {path}: {e}")),
         },

@@ -18,6 +18,7 @@ pub mod factor;
 pub mod families;
 pub mod groebner;
 pub mod limit;
+pub mod mechanism_file;
 pub mod pose;
 pub mod poses;
 pub mod report_box;

@@ -136,58 +136,53 @@ impl MechanismFile {
     }
 }
 
-/// Read and validate the file at `path` (TOML if it ends in `.toml`, else
-/// JSON).
-pub fn load(path: &str) -> Result<MechanismFile, MechanismFileError> {
-    let text = std::fs::read_to_string(path)
-        .map_err(|e| MechanismFileError::Io { path: path.into(), error: e.to_string() })?;
-    if path.ends_with(".toml") {
-        parse_toml(&text)
-    } else {
-        parse_json(&text)
+/// A mechanism file's contents as plain data, independent of the file
+/// format: the front end reads JSON or TOML (`tetrapair components
+/// --mechanism FILE`, in [`crate::cli`]) into this tree, and [`validate`]
+/// checks it, so the mechanism layer holds no JSON.
+#[derive(Clone, Debug, PartialEq)]
+pub enum Datum {
+    /// A string.
+    Str(String),
+    /// An integer.
+    Int(i64),
+    /// A floating-point number, as the file wrote it (refused: inexact).
+    Float(String),
+    /// A list.
+    List(Vec<Datum>),
+    /// A table of keys, in the file's order.
+    Table(Vec<(String, Datum)>),
+    /// Anything else (a boolean, a date), as text.
+    Other(String),
+}
+
+impl Datum {
+    fn table(&self) -> Option<&[(String, Datum)]> {
+        match self {
+            Datum::Table(t) => Some(t),
+            _ => None,
+        }
     }
-}
-
-/// Parse and validate a JSON mechanism.
-pub fn parse_json(text: &str) -> Result<MechanismFile, MechanismFileError> {
-    let v: serde_json::Value =
-        serde_json::from_str(text).map_err(|e| MechanismFileError::Syntax { format: "JSON", error: e.to_string() })?;
-    validate(&v)
-}
-
-/// Parse and validate a TOML mechanism (read with `toml_edit`, converted
-/// to the JSON value of the same keys).
-pub fn parse_toml(text: &str) -> Result<MechanismFile, MechanismFileError> {
-    let doc: toml_edit::DocumentMut = text
-        .parse()
-        .map_err(|e: toml_edit::TomlError| MechanismFileError::Syntax { format: "TOML", error: e.to_string() })?;
-    validate(&table_json(doc.as_table()))
-}
-
-fn table_json(t: &toml_edit::Table) -> serde_json::Value {
-    serde_json::Value::Object(t.iter().filter_map(|(k, item)| item_json(item).map(|v| (k.to_string(), v))).collect())
-}
-
-fn item_json(item: &toml_edit::Item) -> Option<serde_json::Value> {
-    match item {
-        toml_edit::Item::Value(v) => Some(value_json(v)),
-        toml_edit::Item::Table(t) => Some(table_json(t)),
-        toml_edit::Item::ArrayOfTables(a) => Some(serde_json::Value::Array(a.iter().map(table_json).collect())),
-        toml_edit::Item::None => None,
+    fn list(&self) -> Option<&[Datum]> {
+        match self {
+            Datum::List(l) => Some(l),
+            _ => None,
+        }
     }
-}
-
-fn value_json(v: &toml_edit::Value) -> serde_json::Value {
-    use toml_edit::Value as V;
-    match v {
-        V::String(s) => serde_json::Value::String(s.value().clone()),
-        V::Integer(i) => serde_json::Value::from(*i.value()),
-        // A float is kept as its text, to be refused as inexact below.
-        V::Float(f) => serde_json::Value::String(format!("float {}", f.value())),
-        V::Boolean(b) => serde_json::Value::Bool(*b.value()),
-        V::Datetime(d) => serde_json::Value::String(d.value().to_string()),
-        V::Array(a) => serde_json::Value::Array(a.iter().map(value_json).collect()),
-        V::InlineTable(t) => serde_json::Value::Object(t.iter().map(|(k, v)| (k.to_string(), value_json(v))).collect()),
+    fn get<'a>(t: &'a [(String, Datum)], key: &str) -> Option<&'a Datum> {
+        t.iter().find(|(k, _)| k == key).map(|(_, v)| v)
+    }
+    /// The value as the file wrote it (for messages).
+    pub fn text(&self) -> String {
+        match self {
+            Datum::Str(s) => format!("{s:?}"),
+            Datum::Int(i) => i.to_string(),
+            Datum::Float(f) | Datum::Other(f) => f.clone(),
+            Datum::List(l) => format!("[{}]", l.iter().map(Datum::text).collect::<Vec<_>>().join(", ")),
+            Datum::Table(t) => {
+                format!("{{{}}}", t.iter().map(|(k, v)| format!("{k}: {}", v.text())).collect::<Vec<_>>().join(", "))
+            }
+        }
     }
 }
 
@@ -197,20 +192,17 @@ fn shape(what: impl Into<String>) -> MechanismFileError {
 
 /// One coordinate: an integer, or a string with an exact rational
 /// expression.
-fn coordinate(vertex: &str, index: usize, v: &serde_json::Value) -> Result<Rational, MechanismFileError> {
+fn coordinate(vertex: &str, index: usize, v: &Datum) -> Result<Rational, MechanismFileError> {
     let err =
         |text: String, error: String| MechanismFileError::Coordinate { vertex: vertex.into(), index, text, error };
     let text = match v {
-        serde_json::Value::String(s) => s.clone(),
-        serde_json::Value::Number(n) if n.is_i64() => n.to_string(),
-        serde_json::Value::Number(n) => {
-            return Err(err(n.to_string(), "a JSON float is inexact; write the number as a string (\"1/2\")".into()))
+        Datum::Str(s) => s.clone(),
+        Datum::Int(n) => n.to_string(),
+        Datum::Float(f) => {
+            return Err(err(f.clone(), "a float is inexact; write the number as a string (\"1/2\")".into()))
         }
-        other => return Err(err(other.to_string(), "expected a string or an integer".into())),
+        other => return Err(err(other.text(), "expected a string or an integer".into())),
     };
-    if let Some(float) = text.strip_prefix("float ") {
-        return Err(err(float.to_string(), "a TOML float is inexact; write the number as a string (\"1/2\")".into()));
-    }
     let expr = Expr::parse(&text).map_err(|e| err(text.clone(), e.to_string()))?;
     if let Some(c) = expr.calls().first() {
         return Err(err(
@@ -264,32 +256,30 @@ fn pair(text: &str) -> Result<EdgePair, MechanismFileError> {
     Ok(EdgePair { r: r_, s: s_, t: t_, u: u_ })
 }
 
-/// Validate the JSON value of a mechanism file (see the module
+/// Validate the contents of a mechanism file (see the module
 /// documentation for the checks and their order).
-pub fn validate(v: &serde_json::Value) -> Result<MechanismFile, MechanismFileError> {
-    let obj = v.as_object().ok_or_else(|| shape("the file must be an object with `vertices` and `pairs`"))?;
-    for k in obj.keys() {
+pub fn validate(v: &Datum) -> Result<MechanismFile, MechanismFileError> {
+    let obj = v.table().ok_or_else(|| shape("the file must be an object with `vertices` and `pairs`"))?;
+    for (k, _) in obj {
         if !["vertices", "pairs", "name", "description"].contains(&k.as_str()) {
             return Err(shape(format!(
                 "unknown key `{k}` (expected vertices, pairs, and optionally name, description)"
             )));
         }
     }
-    let verts = obj
-        .get("vertices")
-        .and_then(|x| x.as_object())
+    let verts = Datum::get(obj, "vertices")
+        .and_then(Datum::table)
         .ok_or_else(|| shape("`vertices` must be a table of P1..P4, Q1..Q4"))?;
-    for k in verts.keys() {
+    for (k, _) in verts {
         let ok = k.len() == 2 && (k.starts_with('P') || k.starts_with('Q')) && ("1"..="4").contains(&&k[1..]);
         if !ok {
             return Err(shape(format!("unknown vertex `{k}` (expected P1..P4, Q1..Q4)")));
         }
     }
     let point = |name: String| -> Result<Point, MechanismFileError> {
-        let arr = verts
-            .get(&name)
+        let arr = Datum::get(verts, &name)
             .ok_or_else(|| MechanismFileError::MissingVertex { name: name.clone() })?
-            .as_array()
+            .list()
             .ok_or_else(|| shape(format!("{name} must be a list of three coordinates")))?;
         if arr.len() != 3 {
             return Err(shape(format!("{name} has {} coordinates, not 3", arr.len())));
@@ -322,15 +312,14 @@ pub fn validate(v: &serde_json::Value) -> Result<MechanismFile, MechanismFileErr
             }
         }
     }
-    let list = obj
-        .get("pairs")
-        .and_then(|x| x.as_array())
+    let list = Datum::get(obj, "pairs")
+        .and_then(Datum::list)
         .ok_or_else(|| shape("`pairs` must be a list of six \"PrPs|QtQu\""))?;
     let mut pairs = Vec::new();
     for x in list {
-        let t = x
-            .as_str()
-            .ok_or_else(|| MechanismFileError::Pairing { what: format!("{x} is not a string \"PrPs|QtQu\"") })?;
+        let Datum::Str(t) = x else {
+            return Err(MechanismFileError::Pairing { what: format!("{} is not a string \"PrPs|QtQu\"", x.text()) });
+        };
         pairs.push(pair(t)?);
     }
     if pairs.len() != 6 {

@@ -13,7 +13,8 @@
 
 use super::math::{markdown_inline, unicode};
 use super::mathml::to_mathml;
-use super::svg::escape;
+use super::svg::boxed::box_figures;
+use super::svg::{escape, Figure};
 use crate::error::{Error, Result};
 use crate::field::RationalField;
 use crate::mechanism::boxed::poses::{box_catalog, BoxCatalog, BoxPose};
@@ -87,6 +88,9 @@ pub struct BoxReport {
     pub components_only_on_box: Vec<String>,
     /// The singular poses compared with the cube's.
     pub comparison: Vec<ComparisonRow>,
+    /// The figures (in the JSON as file names and captions).
+    #[serde(skip)]
+    pub figures: Vec<Figure>,
 }
 
 fn component_rows<Q: RationalField>(an: &BoxAnalysis<Q>) -> Vec<ComponentRow> {
@@ -155,6 +159,7 @@ pub fn build<Q: RationalField>(an: &BoxAnalysis<Q>, cube: &BoxAnalysis<Q>) -> Re
         }
     }
     let proved = an.proved();
+    let figures = box_figures(an, &catalog)?;
     Ok(BoxReport {
         box_: an.spec.texts(),
         verdict: crate::proof::decide(proved.then_some(true), false).verdict().to_string(),
@@ -165,6 +170,7 @@ pub fn build<Q: RationalField>(an: &BoxAnalysis<Q>, cube: &BoxAnalysis<Q>) -> Re
         components_only_on_cube: theirs.iter().filter(|n| !mine.contains(n)).cloned().collect(),
         components_only_on_box: mine.iter().filter(|n| !theirs.contains(n)).cloned().collect(),
         comparison,
+        figures,
     })
 }
 
@@ -267,6 +273,10 @@ pub fn markdown(r: &BoxReport) -> String {
     for c in &r.comparison {
         let _ = writeln!(o, "| {} | {} | {} |", cell(&c.pose), cell(&c.box_), cell(&c.cube));
     }
+    o.push_str("\n## Figures\n");
+    for f in &r.figures {
+        let _ = writeln!(o, "\n![{}](figures/{})\n\n*{}*", f.name, f.name, f.caption);
+    }
     o
 }
 
@@ -278,6 +288,11 @@ pub fn json(r: &BoxReport) -> String {
             p["theta_deg"] = serde_json::json!((t * 1e6).round() / 1e6);
         }
     }
+    v["figures"] = r
+        .figures
+        .iter()
+        .map(|f| serde_json::json!({"file": format!("figures/{}", f.name), "caption": f.caption}))
+        .collect();
     serde_json::to_string_pretty(&v).expect("a JSON value serializes") + "\n"
 }
 
@@ -350,24 +365,31 @@ pub fn html(r: &BoxReport) -> String {
             escape(&c.cube)
         );
     }
-    o.push_str("</table>\n</body>\n</html>\n");
+    o.push_str("</table>\n<h2>Figures</h2>\n");
+    for f in &r.figures {
+        let _ = writeln!(o, "<figure>\n{}\n<figcaption>{}</figcaption>\n</figure>", f.inline(), escape(&f.caption));
+    }
+    o.push_str("</body>\n</html>\n");
     o
 }
 
 /// Every file of the box report: (relative path, contents).
 pub fn render(r: &BoxReport) -> Vec<(String, String)> {
-    vec![
+    let mut files = vec![
         ("report.md".to_string(), markdown(r)),
         ("report.json".to_string(), json(r)),
         ("report.html".to_string(), html(r)),
-    ]
+    ];
+    files.extend(r.figures.iter().map(|f| (format!("figures/{}", f.name), f.svg.clone())));
+    files
 }
 
 /// Write the box report under `dir` (created if missing); the paths
 /// written.
 pub fn write(r: &BoxReport, dir: &Path) -> Result<Vec<PathBuf>> {
     let io = |p: &Path, e: std::io::Error| Error::Io { path: p.display().to_string(), kind: e.kind() };
-    std::fs::create_dir_all(dir).map_err(|e| io(dir, e))?;
+    let figures = dir.join("figures");
+    std::fs::create_dir_all(&figures).map_err(|e| io(&figures, e))?;
     let mut out = Vec::new();
     for (name, text) in render(r) {
         let p = dir.join(&name);

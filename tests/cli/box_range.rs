@@ -127,6 +127,22 @@ fn report_box_writes_the_bundle() {
     }
     let md = std::fs::read_to_string(dir.join("report.md")).unwrap();
     assert!(md.contains("## Compared with the cube"), "{md}");
+    // Figures: the box at BP and a motion per component through BP about
+    // fixed axes (three type I planes for 2 x 3 x 4), each a well-formed
+    // SVG, listed in the Markdown and inlined in the HTML.
+    let figs: Vec<String> = std::fs::read_dir(dir.join("figures"))
+        .unwrap()
+        .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
+        .collect();
+    assert!(figs.contains(&"box_bp.svg".to_string()), "{figs:?}");
+    assert_eq!(figs.iter().filter(|f| f.starts_with("box_motion_")).count(), 3, "{figs:?}");
+    let html = std::fs::read_to_string(dir.join("report.html")).unwrap();
+    for f in &figs {
+        let svg = std::fs::read_to_string(dir.join("figures").join(f)).unwrap();
+        assert!(svg.starts_with("<?xml") && svg.trim_end().ends_with("</svg>"), "{f}");
+        assert!(md.contains(&format!("(figures/{f})")), "{f} not in report.md");
+    }
+    assert_eq!(html.matches("<figure>").count(), figs.len(), "every figure inline");
     std::fs::remove_dir_all(&dir).unwrap();
 }
 

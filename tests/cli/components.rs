@@ -184,7 +184,8 @@ fn bad_mechanism_files_exit_2() {
 
 #[test]
 fn a_valid_mechanism_that_is_not_a_box_is_refused() {
-    use tetrapair::mechanism::file::{parse_json, MechanismFileError};
+    use tetrapair::cli::mechanism_file::parse_json;
+    use tetrapair::mechanism::file::MechanismFileError;
     // The cube translated by (1, 0, 0): congruent, paired edges coplanar,
     // but not centred (not the box value of the pipeline).
     let v: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(CUBE_FILE).unwrap()).unwrap();

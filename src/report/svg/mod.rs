@@ -7,6 +7,7 @@
 //! byte. Floating point is used only for drawing; every figure's caption
 //! says which of its numbers are numeric.
 
+pub mod boxed;
 pub mod frames;
 pub mod manifold;
 pub mod topology;

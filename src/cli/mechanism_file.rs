@@ -1,0 +1,70 @@
+//! The edge of `tetrapair components --mechanism FILE`: the file read as
+//! JSON or TOML (by its extension: `.toml` is TOML, anything else JSON) into
+//! the format-free [`Datum`] tree, which [`crate::mechanism::file::validate`]
+//! checks. JSON and TOML stay here, at the front end; the mechanism layer
+//! sees plain data.
+
+use crate::mechanism::file::{validate, Datum, MechanismFile, MechanismFileError};
+
+/// Read and validate the file at `path`.
+pub fn load(path: &str) -> Result<MechanismFile, MechanismFileError> {
+    let text = std::fs::read_to_string(path)
+        .map_err(|e| MechanismFileError::Io { path: path.into(), error: e.to_string() })?;
+    if path.ends_with(".toml") {
+        parse_toml(&text)
+    } else {
+        parse_json(&text)
+    }
+}
+
+/// Parse and validate a JSON mechanism.
+pub fn parse_json(text: &str) -> Result<MechanismFile, MechanismFileError> {
+    let v: serde_json::Value =
+        serde_json::from_str(text).map_err(|e| MechanismFileError::Syntax { format: "JSON", error: e.to_string() })?;
+    validate(&json_datum(&v))
+}
+
+/// Parse and validate a TOML mechanism (read with `toml_edit`).
+pub fn parse_toml(text: &str) -> Result<MechanismFile, MechanismFileError> {
+    let doc: toml_edit::DocumentMut = text
+        .parse()
+        .map_err(|e: toml_edit::TomlError| MechanismFileError::Syntax { format: "TOML", error: e.to_string() })?;
+    validate(&table_datum(doc.as_table()))
+}
+
+fn json_datum(v: &serde_json::Value) -> Datum {
+    use serde_json::Value as V;
+    match v {
+        V::String(s) => Datum::Str(s.clone()),
+        V::Number(n) => n.as_i64().map_or_else(|| Datum::Float(n.to_string()), Datum::Int),
+        V::Array(a) => Datum::List(a.iter().map(json_datum).collect()),
+        V::Object(o) => Datum::Table(o.iter().map(|(k, v)| (k.clone(), json_datum(v))).collect()),
+        other => Datum::Other(other.to_string()),
+    }
+}
+
+fn table_datum(t: &toml_edit::Table) -> Datum {
+    Datum::Table(t.iter().filter_map(|(k, item)| item_datum(item).map(|v| (k.to_string(), v))).collect())
+}
+
+fn item_datum(item: &toml_edit::Item) -> Option<Datum> {
+    match item {
+        toml_edit::Item::Value(v) => Some(value_datum(v)),
+        toml_edit::Item::Table(t) => Some(table_datum(t)),
+        toml_edit::Item::ArrayOfTables(a) => Some(Datum::List(a.iter().map(table_datum).collect())),
+        toml_edit::Item::None => None,
+    }
+}
+
+fn value_datum(v: &toml_edit::Value) -> Datum {
+    use toml_edit::Value as V;
+    match v {
+        V::String(s) => Datum::Str(s.value().clone()),
+        V::Integer(i) => Datum::Int(*i.value()),
+        V::Float(f) => Datum::Float(f.value().to_string()),
+        V::Boolean(b) => Datum::Other(b.value().to_string()),
+        V::Datetime(d) => Datum::Other(d.value().to_string()),
+        V::Array(a) => Datum::List(a.iter().map(value_datum).collect()),
+        V::InlineTable(t) => Datum::Table(t.iter().map(|(k, v)| (k.to_string(), value_datum(v))).collect()),
+    }
+}
