@@ -74,6 +74,11 @@ fn bad_boxes_exit_2() {
         ("1,x+,1", "parse error"),
         ("1/0,1,1", "division by zero"),
         ("2*a,1,1", "neither a positive rational nor a single name"),
+        // A size named like the analysis's own variables would print
+        // ambiguous formulas ("a1 = a2/2, a2 = b/2").
+        ("w,1,1", "`w`): the name is reserved"),
+        ("a2,b,c", "`a2`): the name is reserved"),
+        ("1,s1,1", "`s1`): the name is reserved"),
     ] {
         let (code, out, err) = tetrapair(&["components", "--box", b]);
         assert_eq!(code, 2, "{b}: {out}");

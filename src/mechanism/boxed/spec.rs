@@ -59,6 +59,16 @@ pub enum BoxError {
         /// Its exact value.
         value: String,
     },
+    /// A symbolic size named like one of the analysis's own variables: its
+    /// formulas would be ambiguous (`w` is the quaternion's, `a1` a
+    /// half-size's).
+    #[error("edge length {entry} (`{name}`): the name is reserved (the analysis prints {}); choose another name for a symbolic size", RESERVED.join(", "))]
+    Reserved {
+        /// 1-based entry number.
+        entry: usize,
+        /// The name as given.
+        name: String,
+    },
     /// An entry with names that is not a single name.
     #[error("edge length {entry} (`{text}`) is neither a positive rational nor a single name (a symbolic size)")]
     NotASize {
@@ -163,6 +173,11 @@ impl BoxSpec {
     }
 }
 
+/// Names the box analysis uses itself: the quaternion (w, x, y, z), the
+/// half-sizes (a1, a2, a3), the free translation parameters (s1, s2) and a
+/// conic's parameter (t). A symbolic size may not take one of them.
+pub const RESERVED: [&str; 10] = ["w", "x", "y", "z", "a1", "a2", "a3", "s1", "s2", "t"];
+
 fn parse_size(entry: usize, text: &str) -> Result<Size, BoxError> {
     let perr = |e: String| BoxError::Parse { entry, text: text.to_string(), error: e };
     let expr = Expr::parse(text).map_err(|e| perr(e.to_string()))?;
@@ -185,6 +200,9 @@ fn parse_size(entry: usize, text: &str) -> Result<Size, BoxError> {
         return Ok(Size::Number(value));
     }
     match &expr {
+        Expr::Name { name, .. } if RESERVED.contains(&name.as_str()) => {
+            Err(BoxError::Reserved { entry, name: name.clone() })
+        }
         Expr::Name { name, .. } => Ok(Size::Name(name.clone())),
         _ => Err(BoxError::NotASize { entry, text: text.to_string() }),
     }
