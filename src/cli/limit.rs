@@ -10,7 +10,7 @@ use crate::field::QMal;
 use crate::mechanism::boxed::range::{box_range, BoxRange};
 use crate::mechanism::boxed::{self, BoxSpec};
 use crate::mechanism::manifold::ManifoldBudget;
-use crate::mechanism::range::{range, Range};
+use crate::mechanism::range::{range, Range, RangeEnd};
 
 /// Arguments of `limit`.
 #[derive(clap::Args, Debug)]
@@ -94,14 +94,16 @@ pub fn box_json(r: &BoxRange) -> serde_json::Value {
 
 /// The text answer.
 pub fn to_text(r: &Range) -> String {
+    head(&r.family.to_string(), &r.axis, r.theta_max_deg, &r.tan_half, &r.ends_at)
+}
+
+/// The three lines every range answer starts with (the cube's and a box's).
+fn head(family: &str, axis: &[String], theta: f64, tan_half: &str, end: &RangeEnd) -> String {
     format!(
-        "family: {}; axis: ({})\ntheta_max = {:.6} deg, tan(theta/2) = {}\nends at: {} ({})\n",
-        r.family,
-        r.axis.join(", "),
-        r.theta_max_deg,
-        r.tan_half,
-        r.ends_at.kind,
-        joined_or_none(&r.ends_at.coincident)
+        "family: {family}; axis: ({})\ntheta_max = {theta:.6} deg, tan(theta/2) = {tan_half}\nends at: {} ({})\n",
+        axis.join(", "),
+        end.kind,
+        joined_or_none(&end.coincident)
     )
 }
 
@@ -118,15 +120,7 @@ pub fn box_text(spec: &BoxSpec, r: &BoxRange) -> String {
 }
 
 fn box_range_text(r: &BoxRange) -> String {
-    let mut out = format!(
-        "family: {}; axis: ({})\ntheta_max = {:.6} deg, tan(theta/2) = {}\nends at: {} ({})\n",
-        r.family,
-        r.axis.join(", "),
-        r.theta_max_deg,
-        r.tan_half,
-        r.ends_at.kind,
-        joined_or_none(&r.ends_at.coincident)
-    );
+    let mut out = head(&r.family, &r.axis, r.theta_max_deg, &r.tan_half, &r.ends_at);
     out += &format!("contacts at a segment end: {}\n", joined_or_none(&r.contacts_at_end));
     if !r.parallel_at_end.is_empty() {
         out += &format!("parallel edges at the end: {}\n", r.parallel_at_end.join(", "));
