@@ -189,6 +189,7 @@ fn homogeneous_basis<F: RationalField>(
         last: Option<Basis<I>>,
     }
     let mut groups: Vec<Group<F::Int>> = Vec::new();
+    let mut trace = Trace::new();
     for p in modp::primes() {
         meter.time()?;
         let bad = inputs.iter().any(|g| g.iter().any(|c| c.den.mod_u64(p) == 0) || g[0].num.mod_u64(p) == 0);
@@ -198,6 +199,7 @@ fn homogeneous_basis<F: RationalField>(
         let zp = Zp::new(p);
         let images: Vec<Terms> = inputs.iter().map(|g| image(g, zp)).collect();
         let bp = modp::reduced_basis(mo, zp, &images, ring.vars(), meter)?;
+        trace.lap("f4_modp");
         let lms: Vec<Mono> = bp.iter().map(|g| g[0].0).collect();
         let gi = match groups.iter().position(|g| g.lms == lms) {
             Some(i) => {
@@ -210,6 +212,7 @@ fn homogeneous_basis<F: RationalField>(
                 groups.len() - 1
             }
         };
+        trace.lap("crt");
         // Work only on the group seen most often (the earliest on ties).
         let best = (0..groups.len()).max_by_key(|&i| (groups[i].count, std::cmp::Reverse(i))).expect("a group");
         if best != gi {
@@ -217,6 +220,7 @@ fn homogeneous_basis<F: RationalField>(
         }
         let g = &mut groups[gi];
         let cand = g.lift.reconstruct();
+        trace.lap("ratrecon");
         // The exact check is cheap next to a prime's F4 run, so a
         // candidate is tried as soon as every coefficient reconstructs,
         // once (a failed check waits for the reconstruction to change).
@@ -233,7 +237,11 @@ fn homogeneous_basis<F: RationalField>(
                     Ok(ring.from_packed(terms))
                 })
                 .collect::<Result<_>>()?;
-            if verify(ring, &mo, gens, &basis, meter)? {
+            trace.lap("to_q");
+            let ok = verify(ring, &mo, gens, &basis, meter)?;
+            trace.lap("check");
+            if ok {
+                trace.done();
                 return Ok(basis);
             }
         }
@@ -245,6 +253,44 @@ fn homogeneous_basis<F: RationalField>(
         }
     }
     unreachable!("there are more primes below 2^31 than any lift needs")
+}
+
+/// Phase timings of [`homogeneous_basis`] on standard error when the
+/// environment variable `TETRAPAIR_F4_TRACE` is set (for profiling; no
+/// effect on the result).
+struct Trace {
+    on: bool,
+    last: std::time::Instant,
+    phases: Vec<(&'static str, f64, u32)>,
+}
+
+impl Trace {
+    fn new() -> Trace {
+        static ON: std::sync::OnceLock<bool> = std::sync::OnceLock::new();
+        let on = *ON.get_or_init(|| std::env::var_os("TETRAPAIR_F4_TRACE").is_some());
+        Trace { on, last: std::time::Instant::now(), phases: Vec::new() }
+    }
+    fn lap(&mut self, name: &'static str) {
+        if !self.on {
+            return;
+        }
+        let now = std::time::Instant::now();
+        let dt = (now - self.last).as_secs_f64();
+        self.last = now;
+        match self.phases.iter_mut().find(|p| p.0 == name) {
+            Some(p) => {
+                p.1 += dt;
+                p.2 += 1;
+            }
+            None => self.phases.push((name, dt, 1)),
+        }
+    }
+    fn done(&self) {
+        if self.on {
+            let text: Vec<String> = self.phases.iter().map(|(n, t, k)| format!("{n}={:.2}ms/{k}", t * 1e3)).collect();
+            eprintln!("f4 trace: {}", text.join(" "));
+        }
+    }
 }
 
 /// The image of an input modulo `p` (no denominator divisible by `p`).

@@ -28,7 +28,7 @@
 //! independent and are checked on every core; the verdict is the
 //! conjunction, the same whatever the schedule.
 
-use super::modp::Monos;
+use super::modp::{MonoMap, Monos};
 use super::Coef;
 use crate::error::Result;
 use crate::field::{BigInteger, RationalField};
@@ -36,7 +36,6 @@ use crate::poly::groebner::{is_reduced, Meter};
 use crate::poly::mono::Mono;
 use crate::poly::ring::{Poly, PolyRing};
 use rayon::prelude::*;
-use std::collections::HashMap;
 
 /// A basis element as a primitive integer polynomial: terms descending,
 /// the leading coefficient positive.
@@ -186,7 +185,7 @@ impl<'a, I: BigInteger> Group<'a, I> {
     /// monomial divides it) per reducible monomial, columns sorted
     /// descending.
     fn new(mo: &Monos, elems: &'a [ZElem<I>], items: &[Vec<(Mono, I)>]) -> Group<'a, I> {
-        let mut col_of: HashMap<u128, u32> = HashMap::new();
+        let mut col_of = MonoMap::default();
         let mut monos: Vec<Mono> = Vec::new();
         let mut queue: Vec<u32> = Vec::new();
         let mut id = |m: Mono, monos: &mut Vec<Mono>, queue: &mut Vec<u32>| -> u32 {
@@ -242,8 +241,19 @@ impl<'a, I: BigInteger> Group<'a, I> {
         Group { elems, ncols, pivots, items }
     }
 
-    /// Whether every item reduces to zero (each on its own, in parallel).
+    /// Whether every item reduces to zero (each on its own, in parallel
+    /// when the group is large).
     fn all_reduce_to_zero(&self, meter: &Meter) -> Result<bool> {
+        // A small group is not worth waking the pool for.
+        if self.items.len() < 8 || self.items.len() * self.ncols < 1 << 14 {
+            for it in &self.items {
+                meter.time()?;
+                if !self.reduces_to_zero(it) {
+                    return Ok(false);
+                }
+            }
+            return Ok(true);
+        }
         let zero: Vec<bool> = self
             .items
             .par_iter()

@@ -29,6 +29,10 @@ pub(super) type Basis<I> = Vec<Vec<(Mono, Frac<I>)>>;
 pub(super) struct Lift<I: BigInteger> {
     modulus: I,
     elems: Vec<BTreeMap<u128, I>>,
+    /// The coefficient (element, monomial) that failed the last
+    /// reconstruction: tried first, since until the modulus outgrows the
+    /// largest coefficient that one almost always fails again.
+    hint: Option<(usize, u128)>,
 }
 
 /// `1 / a mod p` for `a ≠ 0` and a prime `p < 2^31`.
@@ -48,7 +52,7 @@ impl<I: BigInteger> Lift<I> {
     /// The lift of a single image modulo `p`.
     pub(super) fn new(image: &[Terms], p: u64) -> Lift<I> {
         let elems = image.iter().map(|g| g.iter().map(|&(m, c)| (m.0, I::from_u64(c))).collect()).collect();
-        Lift { modulus: I::from_u64(p), elems }
+        Lift { modulus: I::from_u64(p), elems, hint: None }
     }
 
     /// The number of bits of the modulus.
@@ -81,27 +85,67 @@ impl<I: BigInteger> Lift<I> {
 
     /// Every coefficient reconstructed as a rational, or `None` when one
     /// has no reconstruction within the bound yet. Zero coefficients are
-    /// dropped.
-    pub(super) fn reconstruct(&self) -> Option<Basis<I>> {
-        self.elems
-            .iter()
-            .map(|g| {
-                g.iter()
-                    .filter(|(_, a)| !a.is_zero())
-                    .map(|(m, a)| Some((Mono(*m), ratrecon(a, &self.modulus)?)))
-                    .collect::<Option<Vec<_>>>()
-            })
-            .collect()
+    /// dropped. The coefficient that failed last time is tried first, so a
+    /// failing attempt usually costs one reconstruction, not all of them.
+    pub(super) fn reconstruct(&mut self) -> Option<Basis<I>> {
+        let bound = Bound::new(&self.modulus);
+        if let Some((e, m)) = self.hint {
+            if let Some(a) = self.elems[e].get(&m) {
+                if !a.is_zero() && ratrecon_within(a, &self.modulus, &bound).is_none() {
+                    return None;
+                }
+            }
+        }
+        let mut out = Vec::with_capacity(self.elems.len());
+        for (e, g) in self.elems.iter().enumerate() {
+            let mut terms = Vec::with_capacity(g.len());
+            for (m, a) in g {
+                if a.is_zero() {
+                    continue;
+                }
+                match ratrecon_within(a, &self.modulus, &bound) {
+                    Some(f) => terms.push((Mono(*m), f)),
+                    None => {
+                        self.hint = Some((e, *m));
+                        return None;
+                    }
+                }
+            }
+            out.push(terms);
+        }
+        Some(out)
+    }
+}
+
+/// The reconstruction bound of a modulus `m`: `|x| ≤ b` exactly when
+/// `2x² < m`, with `b = ⌊√⌊(m − 1)/2⌋⌋` (so each test is a comparison, not
+/// a square).
+struct Bound<I> {
+    b: I,
+    neg_b: I,
+}
+
+impl<I: BigInteger> Bound<I> {
+    fn new(m: &I) -> Bound<I> {
+        let b = m.sub(&I::one()).shr(1).floor_sqrt();
+        Bound { neg_b: b.neg(), b }
+    }
+    #[inline]
+    fn fits(&self, x: &I) -> bool {
+        *x <= self.b && *x >= self.neg_b
     }
 }
 
 /// The rational `r / s` with `r ≡ s·u (mod m)`, `2r² < m`, `0 < s`,
 /// `2s² < m` and `gcd(r, s) = 1`, if there is one; `u` in `[0, m)`.
+#[cfg(test)]
 pub(super) fn ratrecon<I: BigInteger>(u: &I, m: &I) -> Option<Frac<I>> {
-    let fits = |x: &I| {
-        let a = x.abs();
-        a.mul(&a).shl(1) < *m
-    };
+    ratrecon_within(u, m, &Bound::new(m))
+}
+
+/// [`ratrecon`] with the bound of `m` computed once.
+fn ratrecon_within<I: BigInteger>(u: &I, m: &I, bound: &Bound<I>) -> Option<Frac<I>> {
+    let fits = |x: &I| bound.fits(x);
     if fits(u) {
         return Some((u.clone(), I::one()));
     }

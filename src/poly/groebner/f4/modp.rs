@@ -175,7 +175,7 @@ impl Monos {
 
 /// FxHash-style hasher for packed monomials.
 #[derive(Default)]
-struct MonoHasher(u64);
+pub(super) struct MonoHasher(u64);
 
 impl Hasher for MonoHasher {
     fn finish(&self) -> u64 {
@@ -195,7 +195,7 @@ impl Hasher for MonoHasher {
     }
 }
 
-type MonoMap = HashMap<u128, u32, BuildHasherDefault<MonoHasher>>;
+pub(super) type MonoMap = HashMap<u128, u32, BuildHasherDefault<MonoHasher>>;
 
 /// A basis element: monic terms, its leading monomial, mask and degree.
 #[derive(Clone, Debug)]
