@@ -96,24 +96,56 @@ impl<I: BigInteger> Lift<I> {
                 }
             }
         }
+        let one = I::one();
         let mut out = Vec::with_capacity(self.elems.len());
         for (e, g) in self.elems.iter().enumerate() {
             let mut terms = Vec::with_capacity(g.len());
+            // The lcm of the denominators found so far in this element, and
+            // whether it is a unit modulo M.
+            let mut den = I::one();
+            let mut den_unit = true;
             for (m, a) in g {
                 if a.is_zero() {
                     continue;
                 }
-                match ratrecon_within(a, &self.modulus, &bound) {
-                    Some(f) => terms.push((Mono(*m), f)),
-                    None => {
-                        self.hint = Some((e, *m));
-                        return None;
-                    }
+                let known = if den_unit && den != one { self.with_denominator(a, &den, &bound) } else { None };
+                let Some(f) = known.or_else(|| ratrecon_within(a, &self.modulus, &bound)) else {
+                    self.hint = Some((e, *m));
+                    return None;
+                };
+                if !den.divisible_by(&f.1) {
+                    let h = den.gcd(&f.1);
+                    den = den.mul(&f.1.div_exact(&h));
+                    den_unit = den.gcd(&self.modulus) == one;
                 }
+                terms.push((Mono(*m), f));
             }
             out.push(terms);
         }
         Some(out)
+    }
+
+    /// The reconstruction of `a` when its denominator divides `den` (a unit
+    /// modulo M): `x = a·den mod M` in the symmetric range is then the
+    /// numerator over `den`, and `x / den` in lowest terms, when both parts
+    /// are within the bound, is the unique reconstruction within the bound
+    /// — the one the Euclidean algorithm finds, at the cost of one product and one
+    /// division instead of a Euclidean algorithm. `None` when it is not
+    /// within the bound (the caller then runs the Euclidean algorithm).
+    fn with_denominator(&self, a: &I, den: &I, bound: &Bound<I>) -> Option<Frac<I>> {
+        let mut x = a.mul(den).modulo(&self.modulus);
+        if !bound.fits(&x) {
+            x = x.sub(&self.modulus);
+            if !bound.fits(&x) {
+                return None;
+            }
+        }
+        let h = x.gcd(den);
+        let s = den.div_exact(&h);
+        if !bound.fits(&s) {
+            return None;
+        }
+        Some((x.div_exact(&h), s))
     }
 }
 
@@ -143,7 +175,7 @@ pub(super) fn ratrecon<I: BigInteger>(u: &I, m: &I) -> Option<Frac<I>> {
     ratrecon_within(u, m, &Bound::new(m))
 }
 
-/// [`ratrecon`] with the bound of `m` computed once.
+/// The reconstruction of `u` modulo `m` (see `ratrecon`) with the bound of `m` computed once.
 fn ratrecon_within<I: BigInteger>(u: &I, m: &I, bound: &Bound<I>) -> Option<Frac<I>> {
     let fits = |x: &I| bound.fits(x);
     if fits(u) {
