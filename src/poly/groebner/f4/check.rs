@@ -43,6 +43,8 @@ struct ZElem<I> {
     lm: Mono,
     mask: u64,
     terms: Vec<(Mono, I)>,
+    /// The coefficients of `terms` as accumulator integers.
+    coefs: Vec<Z<I>>,
 }
 
 /// One polynomial to reduce: a sum of shifted integer polynomials
@@ -114,7 +116,8 @@ pub(super) fn verify<F: RationalField>(
         .iter()
         .map(|g| {
             let terms = primitive(&coefs(ring, g));
-            ZElem { lm: terms[0].0, mask: mo.mask(terms[0].0), terms }
+            let coefs = terms.iter().map(|(_, c)| Z::of(c)).collect();
+            ZElem { lm: terms[0].0, mask: mo.mask(terms[0].0), terms, coefs }
         })
         .collect();
     let inputs: Vec<Vec<(Mono, F::Int)>> = gens.iter().map(|f| primitive(&coefs(ring, f))).collect();
@@ -267,16 +270,15 @@ impl<'a, I: BigInteger> Group<'a, I> {
 
     /// Fraction-free top reduction of one item in a dense accumulator.
     fn reduces_to_zero(&self, item: &[(u32, I)]) -> bool {
-        let mut acc: Vec<I> = vec![I::zero(); self.ncols];
+        let mut acc: Vec<Z<I>> = vec![Z::S(0); self.ncols];
         let mut hi = 0usize;
         let mut lo = self.ncols;
         for (c, v) in item {
             let c = *c as usize;
-            acc[c].add_assign(v);
+            acc[c].add_assign(&Z::of(v));
             hi = hi.max(c);
             lo = lo.min(c);
         }
-        let one = I::one();
         // Bits of scaling since the content was last divided out.
         let mut grown = 0u64;
         for c in lo..self.ncols.min(hi + 1) {
@@ -286,12 +288,12 @@ impl<'a, I: BigInteger> Group<'a, I> {
             let Some(row) = &self.pivots[c] else {
                 return false;
             };
-            let g = &self.elems[row.elem as usize].terms;
-            let a = std::mem::replace(&mut acc[c], I::zero());
-            let d = &g[0].1;
+            let g = &self.elems[row.elem as usize].coefs;
+            let a = std::mem::replace(&mut acc[c], Z::S(0));
+            let d = &g[0];
             let h = a.gcd(d);
-            let (scale, mult) = if h == one { (d.clone(), a) } else { (d.div_exact(&h), a.div_exact(&h)) };
-            if scale != one {
+            let (scale, mult) = if h.is_one() { (d.clone(), a) } else { (d.div_exact(&h), a.div_exact(&h)) };
+            if !scale.is_one() {
                 for x in acc[c + 1..=hi].iter_mut() {
                     if !x.is_zero() {
                         x.mul_assign(&scale);
@@ -299,8 +301,10 @@ impl<'a, I: BigInteger> Group<'a, I> {
                 }
                 grown += scale.bits();
             }
-            for (&rc, (_, rv)) in row.cols[1..].iter().zip(&g[1..]) {
-                acc[rc as usize].sub_mul_assign(&mult, rv);
+            let big_mult = mult.big();
+            let big_row = &self.elems[row.elem as usize].terms;
+            for ((&rc, rv), (_, rb)) in row.cols[1..].iter().zip(&g[1..]).zip(&big_row[1..]) {
+                acc[rc as usize].sub_mul_assign(&mult, rv, &big_mult, rb);
             }
             hi = hi.max(row.cols.last().map_or(0, |&x| x as usize));
             if grown > 64 {
@@ -312,14 +316,159 @@ impl<'a, I: BigInteger> Group<'a, I> {
     }
 }
 
+/// An integer of the check's accumulator: a machine `i128` while the
+/// value fits, the backend's big integer beyond. Every operation is exact
+/// (checked machine arithmetic, the big integer on overflow), so the
+/// reduction computes the same integers as with big integers throughout,
+/// and most of the work of a small-coefficient basis never allocates.
+#[derive(Clone, Debug)]
+enum Z<I> {
+    S(i128),
+    B(I),
+}
+
+/// The big integer of a machine integer.
+fn big_of<I: BigInteger>(x: i128) -> I {
+    if let Ok(v) = i64::try_from(x) {
+        return I::from_i64(v);
+    }
+    let a = x.unsigned_abs();
+    let v = I::from_u64((a >> 64) as u64).shl(64).add(&I::from_u64(a as u64));
+    if x < 0 {
+        v.neg()
+    } else {
+        v
+    }
+}
+
+/// The gcd of two machine integers, nonnegative.
+fn gcd_u128(mut a: u128, mut b: u128) -> u128 {
+    while b != 0 {
+        (a, b) = (b, a % b);
+    }
+    a
+}
+
+impl<I: BigInteger> Z<I> {
+    /// The accumulator integer of `x` (machine-sized when it has at most
+    /// 126 bits).
+    fn of(x: &I) -> Z<I> {
+        Z::small(x).unwrap_or_else(|| Z::B(x.clone()))
+    }
+    /// The machine integer of `x` if it has at most 126 bits.
+    fn small(x: &I) -> Option<Z<I>> {
+        if let Some(v) = x.to_i64() {
+            return Some(Z::S(v as i128));
+        }
+        if x.bits() > 126 {
+            return None;
+        }
+        let a = x.abs();
+        let hi = a.shr(63).to_i64().expect("at most 63 bits above bit 63") as i128;
+        let lo = a.mod_u64(1 << 63) as i128;
+        let v = (hi << 63) | lo;
+        Some(Z::S(if x.is_negative() { -v } else { v }))
+    }
+    /// A big integer result, machine-sized again when it fits.
+    fn norm(x: I) -> Z<I> {
+        Z::small(&x).unwrap_or(Z::B(x))
+    }
+    fn big(&self) -> std::borrow::Cow<'_, I> {
+        match self {
+            Z::S(v) => std::borrow::Cow::Owned(big_of(*v)),
+            Z::B(b) => std::borrow::Cow::Borrowed(b),
+        }
+    }
+    fn into_big(self) -> I {
+        match self {
+            Z::S(v) => big_of(v),
+            Z::B(b) => b,
+        }
+    }
+    #[inline]
+    fn is_zero(&self) -> bool {
+        match self {
+            Z::S(v) => *v == 0,
+            Z::B(b) => b.is_zero(),
+        }
+    }
+    #[inline]
+    fn is_one(&self) -> bool {
+        match self {
+            Z::S(v) => *v == 1,
+            Z::B(b) => *b == I::one(),
+        }
+    }
+    fn bits(&self) -> u64 {
+        match self {
+            Z::S(v) => 128 - v.unsigned_abs().leading_zeros() as u64,
+            Z::B(b) => b.bits(),
+        }
+    }
+    fn add_assign(&mut self, v: &Z<I>) {
+        if let (Z::S(x), Z::S(y)) = (&*self, v) {
+            if let Some(z) = x.checked_add(*y) {
+                *self = Z::S(z);
+                return;
+            }
+        }
+        let mut x = std::mem::replace(self, Z::S(0)).into_big();
+        x.add_assign(&v.big());
+        *self = Z::B(x);
+    }
+    fn mul_assign(&mut self, v: &Z<I>) {
+        if let (Z::S(x), Z::S(y)) = (&*self, v) {
+            if let Some(z) = x.checked_mul(*y) {
+                *self = Z::S(z);
+                return;
+            }
+        }
+        let mut x = std::mem::replace(self, Z::S(0)).into_big();
+        x.mul_assign(&v.big());
+        *self = Z::B(x);
+    }
+    /// `self -= m·r`, given also as big integers `mb`, `rb`.
+    #[inline]
+    fn sub_mul_assign(&mut self, m: &Z<I>, r: &Z<I>, mb: &I, rb: &I) {
+        if let (Z::S(x), Z::S(a), Z::S(b)) = (&*self, m, r) {
+            if let Some(z) = a.checked_mul(*b).and_then(|p| x.checked_sub(p)) {
+                *self = Z::S(z);
+                return;
+            }
+        }
+        let mut x = std::mem::replace(self, Z::S(0)).into_big();
+        x.sub_mul_assign(mb, rb);
+        *self = Z::B(x);
+    }
+    /// The nonnegative gcd.
+    fn gcd(&self, b: &Z<I>) -> Z<I> {
+        match (self, b) {
+            (Z::S(x), Z::S(y)) => {
+                let g = gcd_u128(x.unsigned_abs(), y.unsigned_abs());
+                match i128::try_from(g) {
+                    Ok(g) => Z::S(g),
+                    Err(_) => Z::B(big_of::<I>(i128::MIN).neg()),
+                }
+            }
+            _ => Z::norm(self.big().gcd(&b.big())),
+        }
+    }
+    /// `self / b` for a nonzero `b` dividing `self`.
+    fn div_exact(&self, b: &Z<I>) -> Z<I> {
+        match (self, b) {
+            (Z::S(x), Z::S(y)) if *x != i128::MIN => Z::S(x / y),
+            _ => Z::norm(self.big().div_exact(&b.big())),
+        }
+    }
+}
+
 /// Divide the entries by their gcd (nothing when it is 1 or all are zero).
-fn divide_content<I: BigInteger>(v: &mut [I]) {
-    let one = I::one();
-    let mut g = I::zero();
+fn divide_content<I: BigInteger>(v: &mut [Z<I>]) {
+    let mut g = Z::S(0);
     for x in v.iter() {
         if !x.is_zero() {
             g = g.gcd(x);
-            if g == one {
+            if g.is_one() {
                 return;
             }
         }
