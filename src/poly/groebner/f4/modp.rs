@@ -32,13 +32,30 @@ pub(super) type Terms = Vec<(Mono, u64)>;
 pub(super) struct Zp {
     p: u64,
     p2: u64,
+    /// `⌊(2^64 − 1) / p⌋`, for Barrett reduction of values below `p²`.
+    magic: u64,
 }
 
 impl Zp {
     /// Z/p; a caller bug unless `p` is a prime below 2^31.
     pub(super) fn new(p: u64) -> Zp {
         debug_assert!(p < 1 << 31 && is_prime(p));
-        Zp { p, p2: p * p }
+        Zp { p, p2: p * p, magic: u64::MAX / p }
+    }
+    /// `v mod p` for `v < p²` (below 2^62) by Barrett reduction: the
+    /// quotient estimate `⌊v·magic / 2^64⌋` is `q` or `q − 1`, so one
+    /// conditional subtraction corrects it (no division instruction in the
+    /// elimination's inner loop).
+    #[inline]
+    pub(super) fn reduce(&self, v: u64) -> u64 {
+        debug_assert!(v < self.p2);
+        let q = ((v as u128 * self.magic as u128) >> 64) as u64;
+        let r = v - q * self.p;
+        if r >= self.p {
+            r - self.p
+        } else {
+            r
+        }
     }
     /// The modulus.
     pub(super) fn modulus(&self) -> u64 {
@@ -507,7 +524,7 @@ impl State<'_> {
                     continue;
                 }
                 acc[c] = 0;
-                let v = v % p;
+                let v = self.zp.reduce(v);
                 if v == 0 {
                     continue;
                 }
