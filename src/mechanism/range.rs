@@ -70,11 +70,60 @@ pub struct Range {
     pub not_physical_just_outside: Option<bool>,
 }
 
+/// What kind of pose ends a range (C18 and the pose catalog; the box's
+/// range adds the ends a non-cubic box has). Serialised, and printed, as
+/// the catalog's names.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
+pub enum EndKind {
+    /// Four vertex coincidences: a cube pose (CP).
+    #[serde(rename = "CP")]
+    Cp,
+    /// The cube's type 2 end: a tetrahedron vertex meets a vertex (TV).
+    #[serde(rename = "TV")]
+    Tv,
+    /// Three vertex coincidences: a tetrahedron face (TF).
+    #[serde(rename = "TF")]
+    Tf,
+    /// One or two vertex coincidences that are not the cube's TV.
+    #[serde(rename = "vertex coincidence")]
+    VertexCoincidence,
+    /// A pair of paired edges becomes parallel (a box's end).
+    #[serde(rename = "parallel edges")]
+    ParallelEdges,
+    /// An edge contact leaves its segment at an end point (a box's end).
+    #[serde(rename = "edge contact at a segment end")]
+    EdgeContact,
+    /// No end before the half-turn: the whole range is physical.
+    #[serde(rename = "half-turn")]
+    HalfTurn,
+}
+
+impl EndKind {
+    /// The name printed and serialised (`CP`, `vertex coincidence`, …).
+    pub fn name(self) -> &'static str {
+        match self {
+            EndKind::Cp => "CP",
+            EndKind::Tv => "TV",
+            EndKind::Tf => "TF",
+            EndKind::VertexCoincidence => "vertex coincidence",
+            EndKind::ParallelEdges => "parallel edges",
+            EndKind::EdgeContact => "edge contact at a segment end",
+            EndKind::HalfTurn => "half-turn",
+        }
+    }
+}
+
+impl std::fmt::Display for EndKind {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(self.name())
+    }
+}
+
 /// The pose that ends a range.
 #[derive(Clone, Debug, Serialize)]
 pub struct RangeEnd {
-    /// `CP`, `TV`, `TF` or `vertex coincidence`.
-    pub kind: &'static str,
+    /// What kind of pose it is.
+    pub kind: EndKind,
     /// The vertex coincidences at the end (`Q2=P1`).
     pub coincident: Vec<String>,
 }
@@ -86,7 +135,7 @@ impl Range {
         axis: Vec<String>,
         theta_max_deg: f64,
         tan_half: String,
-        kind: &'static str,
+        kind: EndKind,
         coincident: Vec<String>,
         end_pose_exact: bool,
         inside_outside: Option<(bool, bool)>,
@@ -246,7 +295,7 @@ pub fn range<Q: RationalField>(sys: &ConstraintSystem<Q>, axis: &[String; 3]) ->
                 texts,
                 2.0 * f.to_f64(&t).atan().to_degrees(),
                 f.text(&t),
-                "CP",
+                EndKind::Cp,
                 coincident,
                 true,
                 Some((inside, !outside)),
@@ -275,7 +324,7 @@ pub fn range<Q: RationalField>(sys: &ConstraintSystem<Q>, axis: &[String; 3]) ->
                 k.div(&r, &k.from_base(den)).ok()
             });
             let family = if is_type2 { MotionKind::Type2 } else { MotionKind::TypeI };
-            let kind = if is_type2 { "TV" } else { "vertex coincidence" };
+            let kind = if is_type2 { EndKind::Tv } else { EndKind::VertexCoincidence };
             // θ for display, free of cancellation: τ = (√disc − s)/(4p) =
             // 2/(√disc + s), and tan(θ/2) = τ|a| is invariant under scaling
             // the axis, so divide by its largest component first (exactly).
@@ -351,7 +400,7 @@ pub fn range<Q: RationalField>(sys: &ConstraintSystem<Q>, axis: &[String; 3]) ->
                 texts,
                 2.0 * f3.to_f64(&t).atan().to_degrees(),
                 f3.text(&t),
-                "TF",
+                EndKind::Tf,
                 coincident,
                 true,
                 Some(io),

@@ -10,7 +10,7 @@ use tetrapair::mechanism::boxed::range::{box_range, motion_along, range_along, R
 use tetrapair::mechanism::boxed::{self, BoxSpec};
 use tetrapair::mechanism::constraints;
 use tetrapair::mechanism::manifold::ManifoldBudget;
-use tetrapair::mechanism::range::range;
+use tetrapair::mechanism::range::{range, EndKind};
 
 fn analyse<Q: RationalField>(text: &str, q: Q) -> boxed::BoxAnalysis<Q> {
     boxed::analyse(&BoxSpec::parse(text).unwrap(), q, &ManifoldBudget::default()).unwrap()
@@ -26,9 +26,9 @@ const AXES: [&str; 9] =
 
 /// The cube's kinds that the generic engine names by what meets: TV is the
 /// type 2 name of a single vertex coincidence.
-fn generic_kind(kind: &str) -> &str {
+fn generic_kind(kind: EndKind) -> EndKind {
     match kind {
-        "TV" => "vertex coincidence",
+        EndKind::Tv => EndKind::VertexCoincidence,
         k => k,
     }
 }

@@ -165,16 +165,19 @@ fn physical_range_known_answers() {
     let sys = constraints::derive(QMal).unwrap();
     let ax = |s: [&str; 3]| s.map(String::from);
     let r = range(&sys, &ax(["1", "0", "0"])).unwrap();
-    assert_eq!((r.family, r.tan_half.as_str(), r.ends_at.kind), (MotionKind::Type1, "1", "CP"));
+    assert_eq!((r.family, r.tan_half.as_str(), r.ends_at.kind.name()), (MotionKind::Type1, "1", "CP"));
     assert_eq!(r.ends_at.coincident.len(), 4);
     let r = range(&sys, &ax(["1", "1", "0"])).unwrap();
-    assert_eq!((r.family, r.tan_half.as_str(), r.ends_at.kind), (MotionKind::Type2, "1/2*sqrt(6) - 1/2*sqrt(2)", "TV"));
+    assert_eq!(
+        (r.family, r.tan_half.as_str(), r.ends_at.kind.name()),
+        (MotionKind::Type2, "1/2*sqrt(6) - 1/2*sqrt(2)", "TV")
+    );
     assert_eq!(r.ends_at.coincident, vec!["Q2=P1"]);
     let r = range(&sys, &ax(["0", "1", "2"])).unwrap();
     assert_eq!((r.family, r.tan_half.as_str()), (MotionKind::TypeI, "1/4*sqrt(5)"));
     assert_eq!((r.physical_just_inside, r.not_physical_just_outside), (Some(true), Some(true)));
     let r = range(&sys, &ax(["1", "1", "1"])).unwrap();
-    assert_eq!((r.family, r.tan_half.as_str(), r.ends_at.kind), (MotionKind::Type3, "1/3*sqrt(3)", "TF"));
+    assert_eq!((r.family, r.tan_half.as_str(), r.ends_at.kind.name()), (MotionKind::Type3, "1/3*sqrt(3)", "TF"));
     assert_eq!(r.ends_at.coincident.len(), 3);
     assert!((r.theta_max_deg - 60.0).abs() < 1e-9);
     // Decimals are exact rationals.

@@ -29,7 +29,7 @@ use crate::field::real::real_roots;
 use crate::field::{dense, Field, RationalField, RealAlg, Ring};
 use crate::mechanism::constraints::{self, ConstraintSystem};
 use crate::mechanism::frames::EdgePair;
-use crate::mechanism::range::RangeEnd;
+use crate::mechanism::range::{EndKind, RangeEnd};
 use crate::poly::algebraic::minimal_polynomial;
 use crate::poly::{Order, Poly, PolyRing};
 use serde::Serialize;
@@ -612,13 +612,13 @@ pub struct BoxRange {
 }
 
 /// The kind of an end from what meets there.
-pub fn end_kind<Q: RationalField>(end: &ExactEnd<Q>) -> &'static str {
+pub fn end_kind<Q: RationalField>(end: &ExactEnd<Q>) -> EndKind {
     match end.coincident.len() {
-        4 => "CP",
-        3 => "TF",
-        1 | 2 => "vertex coincidence",
-        _ if !end.parallel.is_empty() && end.at_endpoint.is_empty() => "parallel edges",
-        _ => "edge contact at a segment end",
+        4 => EndKind::Cp,
+        3 => EndKind::Tf,
+        1 | 2 => EndKind::VertexCoincidence,
+        _ if !end.parallel.is_empty() && end.at_endpoint.is_empty() => EndKind::ParallelEdges,
+        _ => EndKind::EdgeContact,
     }
 }
 
@@ -632,7 +632,7 @@ pub fn present<Q: RationalField>(q: &Q, name: &str, axis: &[Q::Elem; 3], r: &Axi
             axis: axis_text,
             theta_max_deg: 180.0,
             tan_half: "infinity".into(),
-            ends_at: RangeEnd { kind: "half-turn", coincident: Vec::new() },
+            ends_at: RangeEnd { kind: EndKind::HalfTurn, coincident: Vec::new() },
             end_pose_exact: false,
             physical_just_inside: None,
             not_physical_just_outside: None,
