@@ -224,6 +224,18 @@ struct Elem {
     /// Largest exponent of each variable.
     max_exps: Vec<u32>,
     terms: Terms,
+    /// The residues of `terms`, contiguous (the coefficients of every
+    /// matrix row made from this element, borrowed, not copied).
+    coefs: Vec<u64>,
+}
+
+/// A row to reduce: the terms of a basis element from index `from` on,
+/// multiplied by `shift`.
+#[derive(Clone, Copy, Debug)]
+struct Todo {
+    elem: u32,
+    shift: Mono,
+    from: usize,
 }
 
 /// A critical pair with the lcm of the leading monomials and its degree.
@@ -237,9 +249,9 @@ struct Pair {
 
 /// A sparse matrix row: column indices ascending (monomials descending)
 /// and residues.
-struct Row {
+struct Row<'a> {
     cols: Vec<u32>,
-    coefs: Vec<u64>,
+    coefs: std::borrow::Cow<'a, [u64]>,
 }
 
 /// The state of one computation modulo `p`.
@@ -314,7 +326,8 @@ impl State<'_> {
         let lay = self.mo.lay;
         let top = terms.iter().map(|t| lay.degree(t.0)).max().unwrap_or(0);
         let max_exps = (0..lay.n).map(|i| terms.iter().map(|t| lay.exp(t.0, i)).max().unwrap_or(0)).collect();
-        let h = Elem { lm, mask: self.mo.mask(lm), top, max_exps, terms };
+        let coefs = terms.iter().map(|t| t.1).collect();
+        let h = Elem { lm, mask: self.mo.mask(lm), top, max_exps, terms, coefs };
         self.update(h);
         false
     }
@@ -397,7 +410,7 @@ impl State<'_> {
             } else {
                 let g = &self.elems[e as usize];
                 self.check(g, Mono(t))?;
-                todo.push(g.terms.iter().map(|&(m, c)| (Mono(m.0 + t), c)).collect());
+                todo.push(Todo { elem: e, shift: Mono(t), from: 0 });
             }
         }
         self.reduce_rows(&self.active_ids(), initial, todo, true)
@@ -413,7 +426,7 @@ impl State<'_> {
         &self,
         reducers: &[u32],
         initial: Vec<(u32, Mono)>,
-        todo: Vec<Terms>,
+        todo: Vec<Todo>,
         echelon: bool,
     ) -> Result<Vec<Terms>> {
         let mo = self.mo;
@@ -441,8 +454,16 @@ impl State<'_> {
             piv[cols[0] as usize] = pivspecs.len() as u32;
             pivspecs.push((e, t, cols));
         }
-        let todo_cols: Vec<Vec<u32>> =
-            todo.iter().map(|r| r.iter().map(|&(m, _)| id(m, &mut monos, &mut piv, &mut queue)).collect()).collect();
+        let todo_cols: Vec<Vec<u32>> = todo
+            .iter()
+            .map(|r| {
+                let g = &self.elems[r.elem as usize];
+                g.terms[r.from..]
+                    .iter()
+                    .map(|&(m, _)| id(Mono(m.0 + r.shift.0), &mut monos, &mut piv, &mut queue))
+                    .collect()
+            })
+            .collect();
         let masks: Vec<u64> = reducers.iter().map(|&r| self.elems[r as usize].mask).collect();
         while let Some(c) = queue.pop() {
             if piv[c as usize] != NONE {
@@ -482,27 +503,23 @@ impl State<'_> {
             new_of[old as usize] = pos as u32;
         }
         let mut pivots: Vec<Option<Row>> = (0..ncols).map(|_| None).collect();
-        for (e, _, cols) in &pivspecs {
-            let g = &self.elems[*e as usize];
-            let row = Row {
-                cols: cols.iter().map(|&c| new_of[c as usize]).collect(),
-                coefs: g.terms.iter().map(|t| t.1).collect(),
-            };
-            let lead = row.cols[0] as usize;
-            pivots[lead] = Some(row);
+        for (e, _, mut cols) in pivspecs {
+            for c in cols.iter_mut() {
+                *c = new_of[*c as usize];
+            }
+            let lead = cols[0] as usize;
+            pivots[lead] = Some(Row { cols, coefs: std::borrow::Cow::Borrowed(&self.elems[e as usize].coefs) });
         }
         let mut rows: Vec<(usize, Row)> = todo
-            .into_iter()
+            .iter()
             .zip(todo_cols)
             .enumerate()
-            .map(|(k, (r, cols))| {
-                (
-                    k,
-                    Row {
-                        cols: cols.iter().map(|&c| new_of[c as usize]).collect(),
-                        coefs: r.iter().map(|t| t.1).collect(),
-                    },
-                )
+            .map(|(k, (r, mut cols))| {
+                for c in cols.iter_mut() {
+                    *c = new_of[*c as usize];
+                }
+                let coefs = std::borrow::Cow::Borrowed(&self.elems[r.elem as usize].coefs[r.from..]);
+                (k, Row { cols, coefs })
             })
             .collect();
         if echelon {
@@ -513,7 +530,7 @@ impl State<'_> {
         let mut out: Vec<Terms> = if echelon { Vec::new() } else { vec![Vec::new(); rows.len()] };
         for (k, row) in rows {
             let Some(&first) = row.cols.first() else { continue };
-            for (&c, &v) in row.cols.iter().zip(&row.coefs) {
+            for (&c, &v) in row.cols.iter().zip(row.coefs.iter()) {
                 acc[c as usize] = v;
             }
             let mut res_cols: Vec<u32> = Vec::new();
@@ -555,7 +572,7 @@ impl State<'_> {
                 }
                 let terms: Terms = res_cols.iter().zip(&res_coefs).map(|(&c, &v)| (sorted[c as usize].0, v)).collect();
                 let lead = res_cols[0] as usize;
-                pivots[lead] = Some(Row { cols: res_cols, coefs: res_coefs });
+                pivots[lead] = Some(Row { cols: res_cols, coefs: std::borrow::Cow::Owned(res_coefs) });
                 out.push(terms);
             } else {
                 out[k] = res_cols.iter().zip(&res_coefs).map(|(&c, &v)| (sorted[c as usize].0, v)).collect();
@@ -579,7 +596,7 @@ impl State<'_> {
                 minimal.push(g);
             }
         }
-        let tails: Vec<Terms> = minimal.iter().map(|&g| self.elems[g as usize].terms[1..].to_vec()).collect();
+        let tails: Vec<Todo> = minimal.iter().map(|&g| Todo { elem: g, shift: Mono(0), from: 1 }).collect();
         let reduced = self.reduce_rows(&minimal, Vec::new(), tails, false)?;
         let mut out: Vec<Terms> = minimal
             .iter()
