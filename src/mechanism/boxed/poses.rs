@@ -26,8 +26,8 @@ use crate::error::Result;
 use crate::field::biquad::{Biquad, Elem};
 use crate::field::{Field, RationalField, Ring};
 use crate::mechanism::constraints::ConstraintSystem;
-use crate::mechanism::poses::geometry::{constraint_values, meet, rotation_matrix, Meet, Point};
-use crate::mechanism::{dot3, mat_vec};
+use crate::mechanism::dot3;
+use crate::mechanism::poses::geometry::{analyse, moved_of, rotation_matrix, Meet, Point};
 use crate::poly::Poly;
 use serde::Serialize;
 
@@ -91,34 +91,9 @@ pub fn analyse_pose<Q: RationalField>(
     b: &Point<Q>,
 ) -> Result<(bool, Vec<String>, Vec<String>, bool)> {
     let r = rotation_matrix(f, q)?;
-    let mech = &sys.mechanism;
-    let pt = |p: &crate::mechanism::linkage::RatPoint| -> Point<Q> {
-        std::array::from_fn(|c| f.from_base(f.q().from_rational(&p[c])))
-    };
-    let ps: [Point<Q>; 4] = std::array::from_fn(|i| pt(mech.p(i + 1)));
-    let vs: [Point<Q>; 4] = std::array::from_fn(|i| {
-        let m = mat_vec(f, &r, &pt(mech.q(i + 1)));
-        std::array::from_fn(|c| f.add(&m[c], &b[c]))
-    });
-    let satisfied = constraint_values(f, sys, &vs).iter().all(|(_, v)| f.is_zero(v));
-    let mut coincident = Vec::new();
-    for (i, v) in vs.iter().enumerate() {
-        for (j, p) in ps.iter().enumerate() {
-            if v == p {
-                coincident.push(format!("Q{}=P{}", i + 1, j + 1));
-            }
-        }
-    }
-    let mut at_end = Vec::new();
-    let mut physical = true;
-    for pair in mech.edge_pairs() {
-        let (m, _) = meet(f, &ps[pair.r - 1], &ps[pair.s - 1], &vs[pair.t - 1], &vs[pair.u - 1]);
-        physical &= m.touches();
-        if m == Meet::Endpoint {
-            at_end.push(pair.name());
-        }
-    }
-    Ok((satisfied, coincident, at_end, physical))
+    let a = analyse(f, sys, &moved_of(f, &sys.mechanism, &r, b));
+    let at_end = a.pairs.iter().filter(|p| p.meet == Meet::Endpoint).map(|p| p.pair.name()).collect();
+    Ok((a.satisfied(|v| f.is_zero(v)), a.coincident_names(), at_end, a.physical()))
 }
 
 /// The value of a rational function of τ at τ ∈ K (Horner).

@@ -11,6 +11,7 @@ use crate::field::biquad::{Biquad, Elem};
 use crate::field::{Field, RationalField, Ring};
 use crate::mechanism::constraints::ConstraintSystem;
 use crate::mechanism::frames::{edge_pairs, vertex, EdgePair, Frame};
+use crate::mechanism::linkage::Mechanism;
 use crate::mechanism::rotation::quaternion_matrix;
 use crate::mechanism::{cross3, dot3, mat_vec, sub3};
 use std::cmp::Ordering;
@@ -133,7 +134,25 @@ pub fn corner<Q: RationalField>(f: &Biquad<Q>, frame: Frame, i: usize) -> Point<
     vertex(frame, i).map(|c| f.int(c))
 }
 
-/// The moved vertices Q'ᵢ = R·Qᵢ + b, i = 1..4.
+/// The BP vertex `i` (1..4) of `frame` of any mechanism (a box, a
+/// mechanism file) as a point of K³; [`corner`] is the paper's cube.
+pub fn corner_of<Q: RationalField>(f: &Biquad<Q>, mech: &Mechanism, frame: Frame, i: usize) -> Point<Q> {
+    let v = match frame {
+        Frame::P => mech.p(i),
+        Frame::Q => mech.q(i),
+    };
+    std::array::from_fn(|c| f.from_base(f.q().from_rational(&v[c])))
+}
+
+/// The moved vertices Q'ᵢ = R·Qᵢ + b, i = 1..4, of any mechanism.
+pub fn moved_of<Q: RationalField>(f: &Biquad<Q>, mech: &Mechanism, r: &[Point<Q>; 3], b: &Point<Q>) -> [Point<Q>; 4] {
+    std::array::from_fn(|i| {
+        let rq = mat_vec(f, r, &corner_of(f, mech, Frame::Q, i + 1));
+        std::array::from_fn(|c| f.add(&rq[c], &b[c]))
+    })
+}
+
+/// The moved vertices Q'ᵢ = R·Qᵢ + b, i = 1..4, of the paper's cube.
 pub fn moved<Q: RationalField>(f: &Biquad<Q>, r: &[Point<Q>; 3], b: &Point<Q>) -> [Point<Q>; 4] {
     std::array::from_fn(|i| {
         let rq = mat_vec(f, r, &corner(f, Frame::Q, i + 1));
@@ -268,9 +287,12 @@ pub fn meet<Q: RationalField>(
     (m, Some((lambda, mu)))
 }
 
-/// The analysis of a pose with moved vertices `pts`.
+/// The analysis of a pose with moved vertices `pts`, against the fixed
+/// frame and the pairing of the system's mechanism (the paper's cube, a
+/// box, a mechanism file).
 pub fn analyse<Q: RationalField>(f: &Biquad<Q>, sys: &ConstraintSystem<Q>, pts: &[Point<Q>; 4]) -> Analysis<Elem<Q>> {
-    let p: [Point<Q>; 4] = std::array::from_fn(|i| corner(f, Frame::P, i + 1));
+    let mech = &sys.mechanism;
+    let p: [Point<Q>; 4] = std::array::from_fn(|i| corner_of(f, mech, Frame::P, i + 1));
     let mut coincident = Vec::new();
     for (i, qi) in pts.iter().enumerate() {
         for (j, pj) in p.iter().enumerate() {
@@ -280,8 +302,10 @@ pub fn analyse<Q: RationalField>(f: &Biquad<Q>, sys: &ConstraintSystem<Q>, pts: 
         }
     }
     let qq_coincident = (0..4).any(|i| (i + 1..4).any(|j| pts[i] == pts[j]));
-    let pairs = edge_pairs()
-        .into_iter()
+    let pairs = mech
+        .edge_pairs()
+        .iter()
+        .copied()
         .map(|pair| {
             let (m, params) = meet(f, &p[pair.r - 1], &p[pair.s - 1], &pts[pair.t - 1], &pts[pair.u - 1]);
             PairMeet { pair, meet: m, params }
