@@ -14,7 +14,10 @@
 //! [`resultant`](mod@resultant) (Sylvester matrices and resultants of
 //! polynomials).
 //!
-//! ```
+//! For example (the test `module_example_det_and_rank` of
+//! `tests/engine/matrix.rs` runs it):
+//!
+//! ```text
 //! use tetrapair::field::{QMal, Ring};
 //! use tetrapair::matrix::{det, rank, Matrix};
 //!

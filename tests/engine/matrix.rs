@@ -577,3 +577,17 @@ proptest! {
         }
     }
 }
+
+/// The example of the `matrix` module's documentation, as written there.
+#[test]
+fn module_example_det_and_rank() {
+    let q = QMal;
+    let m = Matrix::from_rows(vec![
+        vec![q.from_i64(1), q.from_i64(2), q.from_i64(3)],
+        vec![q.from_i64(4), q.from_i64(5), q.from_i64(6)],
+        vec![q.from_i64(7), q.from_i64(8), q.from_i64(10)],
+    ])
+    .unwrap();
+    assert_eq!(q.fmt_elem(&det(&q, &m).unwrap()), "-3");
+    assert_eq!(rank(&q, &m), 3);
+}
