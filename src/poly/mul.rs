@@ -100,7 +100,7 @@ fn fits_i128(a: &[i64], b: &[i64]) -> bool {
 /// zeroed, fed and turned back into a ring element.
 trait Kernel<R: Ring> {
     /// Input coefficient.
-    type C: Sync;
+    type C: Sync + Clone;
     /// Accumulator slot.
     type S: Clone;
     fn zero(&self) -> Self::S;
@@ -160,11 +160,12 @@ impl<R: Ring> Kernel<R> for GenKernel<'_, R> {
 }
 
 /// A group of terms sharing one outer monomial: inner Kronecker offsets and
-/// coefficient indices.
-struct Group {
+/// the coefficients, side by side (contiguous, so that the inner loop of the
+/// dense kernel reads two arrays in step and no index table).
+struct Group<C> {
     outer: u128,
     offs: Vec<u32>,
-    idx: Vec<u32>,
+    coefs: Vec<C>,
     min: u32,
     max: u32,
 }
@@ -220,20 +221,25 @@ impl Split {
         }
         w
     }
-    fn groups<E>(&self, p: &Poly<E>) -> Vec<Group> {
+    fn groups<E, C: Clone>(&self, p: &Poly<E>, cs: &[C]) -> Vec<Group<C>> {
         let mut keyed: Vec<(u128, u32, u32)> =
             p.terms.iter().enumerate().map(|(j, (m, _))| (m.0 & self.outer_mask, self.offset(*m), j as u32)).collect();
-        keyed.sort_unstable_by(|x, y| y.0.cmp(&x.0).then(x.1.cmp(&y.1)));
-        let mut groups: Vec<Group> = Vec::new();
+        // Terms are descending, so the outer parts already come in runs
+        // descending under lex; sort only when they do not.
+        if !keyed.windows(2).all(|w| w[0].0 >= w[1].0) {
+            keyed.sort_unstable_by(|x, y| y.0.cmp(&x.0).then(x.1.cmp(&y.1)));
+        }
+        let mut groups: Vec<Group<C>> = Vec::new();
         for (outer, off, j) in keyed {
+            let c = cs[j as usize].clone();
             match groups.last_mut() {
                 Some(g) if g.outer == outer => {
                     g.offs.push(off);
-                    g.idx.push(j);
+                    g.coefs.push(c);
                     g.min = g.min.min(off);
                     g.max = g.max.max(off);
                 }
-                _ => groups.push(Group { outer, offs: vec![off], idx: vec![j], min: off, max: off }),
+                _ => groups.push(Group { outer, offs: vec![off], coefs: vec![c], min: off, max: off }),
             }
         }
         groups
@@ -263,14 +269,14 @@ fn multiply<R: Ring, K: Kernel<R>>(
 ) -> Poly<R::Elem> {
     let lay = ring.layout();
     let split = Split::new(lay, &degrees(lay, a), &degrees(lay, b));
-    let ga = split.groups(a);
-    let gb = split.groups(b);
+    let ga = split.groups(a, ca);
+    let gb = split.groups(b, cb);
     let products = (a.nterms() * b.nterms()) as u64;
     let pairs = (ga.len() * gb.len()) as u64;
     // Dense pays when groups are substantial and buffers are well filled.
     let dense =
         pairs.saturating_mul(8) <= products && pairs.saturating_mul(split.boxsize) <= products.saturating_mul(64);
-    let terms = if dense { dense_kernel(kern, &split, &ga, ca, &gb, cb) } else { hash_kernel(kern, a, ca, b, cb) };
+    let terms = if dense { dense_kernel(kern, &split, &ga, &gb) } else { hash_kernel(kern, a, ca, b, cb) };
     let mut poly = Poly { terms };
     if !(dense && ring.order() == super::mono::Order::Lex) {
         poly.terms.sort_unstable_by(|x, y| ring.cmp_mono(y.0, x.0));
@@ -281,10 +287,8 @@ fn multiply<R: Ring, K: Kernel<R>>(
 fn dense_kernel<R: Ring, K: Kernel<R>>(
     kern: &K,
     split: &Split,
-    ga: &[Group],
-    ca: &[K::C],
-    gb: &[Group],
-    cb: &[K::C],
+    ga: &[Group<K::C>],
+    gb: &[Group<K::C>],
 ) -> Vec<(Mono, R::Elem)> {
     // Pairs of groups by the outer monomial they reach, descending.
     let mut pairs: Vec<(u128, u32, u32)> = Vec::with_capacity(ga.len() * gb.len());
@@ -295,7 +299,9 @@ fn dense_kernel<R: Ring, K: Kernel<R>>(
     }
     pairs.sort_unstable_by_key(|x| std::cmp::Reverse(x.0));
     let mut buf: Vec<K::S> = vec![kern.zero(); split.boxsize as usize];
-    let mut out = Vec::new();
+    let mut out = Vec::with_capacity(
+        ga.iter().map(|g| g.offs.len()).sum::<usize>() + gb.iter().map(|g| g.offs.len()).sum::<usize>(),
+    );
     let mut start = 0;
     while start < pairs.len() {
         let key = pairs[start].0;
@@ -305,11 +311,10 @@ fn dense_kernel<R: Ring, K: Kernel<R>>(
             let (x, y) = (&ga[pairs[end].1 as usize], &gb[pairs[end].2 as usize]);
             lo = lo.min(x.min + y.min);
             hi = hi.max(x.max + y.max);
-            for (&oa, &ia) in x.offs.iter().zip(&x.idx) {
-                let c = &ca[ia as usize];
+            for (&oa, c) in x.offs.iter().zip(&x.coefs) {
                 let row = &mut buf[oa as usize..];
-                for (&ob, &ib) in y.offs.iter().zip(&y.idx) {
-                    kern.fma(&mut row[ob as usize], c, &cb[ib as usize]);
+                for (&ob, d) in y.offs.iter().zip(&y.coefs) {
+                    kern.fma(&mut row[ob as usize], c, d);
                 }
             }
             end += 1;
