@@ -9,7 +9,7 @@
 //! positive leading coefficient, and every common factor from the candidate
 //! list (the ring's variables, n2; the full gcd in one variable) cancelled.
 
-use super::constraints::{residuals_of, ConstraintSystem};
+use super::constraints::{residuals_of, Condition, ConstraintSystem};
 use super::rotation::Rotation;
 use super::{det3, identity, mat_vec, scale3, Identity, Vec3};
 use crate::error::{Error, Result};
@@ -75,26 +75,34 @@ pub fn linear_system<Q: RationalField>(
         }
         mat_vec(ring, &rot.m, &q)
     });
-    let with_b = |k: Option<usize>| -> Result<Vec<Poly<Q::Elem>>> {
-        let pts: [Vec3<Q::Elem>; 4] = std::array::from_fn(|i| {
-            let mut p = base[i].clone();
-            if let Some(k) = k {
-                p[k] = ring.add(&p[k], &rot.n2);
-            }
-            p
-        });
-        residuals_of(sys, &sys.coplanarity, ring, &pts, &rot.n2, scale)
+    // The residual with b = n2·e_k minus the one with b = 0 is the residual
+    // of the difference h_k(Q) = f(Q + e_k) − f(Q) (every Qi shifted by the
+    // unit vector e_k), at the same points: den²·f(V/den + e_k) − den²·f(V/den)
+    // = den²·h_k(V/den). The conditions have degree ≤ 2 in the coordinates,
+    // so h_k has degree ≤ 1: its residual is a linear combination of the
+    // points, and only f(V) itself needs products.
+    let sr = &sys.ring;
+    let shifted = |k: usize| -> Result<Vec<Condition<Q::Elem>>> {
+        let images: Vec<Poly<Q::Elem>> = (0..sr.nvars())
+            .map(|v| if v < 12 && v % 3 == k { sr.add(&sr.gen(v), &sr.one()) } else { sr.gen(v) })
+            .collect();
+        sys.coplanarity
+            .iter()
+            .map(|c| {
+                let moved = sr.substitute(&c.poly, sr, &images)?;
+                Ok(Condition { poly: sr.sub(&moved, &c.poly), ..c.clone() })
+            })
+            .collect()
     };
-    let r0 = with_b(None)?;
-    let rk = [with_b(Some(0))?, with_b(Some(1))?, with_b(Some(2))?];
+    let r0 = residuals_of(sys, &sys.coplanarity, ring, &base, &rot.n2, scale)?;
+    let dk = [
+        residuals_of(sys, &shifted(0)?, ring, &base, &rot.n2, scale)?,
+        residuals_of(sys, &shifted(1)?, ring, &base, &rot.n2, scale)?,
+        residuals_of(sys, &shifted(2)?, ring, &base, &rot.n2, scale)?,
+    ];
     let mut rows = Vec::new();
     for (i, cond) in sys.coplanarity.iter().enumerate() {
-        let mut polys = vec![
-            ring.sub(&rk[0][i], &r0[i]),
-            ring.sub(&rk[1][i], &r0[i]),
-            ring.sub(&rk[2][i], &r0[i]),
-            ring.neg(&r0[i]),
-        ];
+        let mut polys = vec![dk[0][i].clone(), dk[1][i].clone(), dk[2][i].clone(), ring.neg(&r0[i])];
         cancel(ring, &mut polys, std::slice::from_ref(&rot.n2));
         let name = cond.pair.map(|p| p.name()).unwrap_or_default();
         rows.push(Row { name, a: [polys[0].clone(), polys[1].clone(), polys[2].clone()], c: polys[3].clone() });

@@ -71,20 +71,50 @@ impl<R: Ring> PolyRing<R> {
                 got: format!("{}", images.len()),
             });
         }
-        let mut powers: Vec<HashMap<u32, Poly<R::Elem>>> = vec![HashMap::new(); self.nvars()];
-        let mut acc = Poly::zero();
-        for (m, c) in p.terms() {
-            let mut t = target.constant(c.clone());
-            for (i, pw) in powers.iter_mut().enumerate() {
-                let e = self.exp(*m, i);
-                if e > 0 {
-                    if let std::collections::hash_map::Entry::Vacant(slot) = pw.entry(e) {
-                        slot.insert(target.try_pow(&images[i], e as u64)?);
-                    }
-                    t = target.try_mul(&t, &pw[&e])?;
-                }
+        let terms: Vec<(Mono, &R::Elem)> = p.terms().iter().map(|(m, c)| (*m, c)).collect();
+        self.horner(terms, 0, target, images)
+    }
+
+    /// Horner's scheme for [`PolyRing::substitute`]: the terms split by
+    /// their first variable `x_i` (index `>= from`) present,
+    /// `p = c + Σ_i x_i·p_i`, and each `p_i` (free of the variables before
+    /// `x_i`) is substituted recursively before one product by the image of
+    /// `x_i`. A quadratic form in twelve coordinates takes at most twelve
+    /// products this way (one per term, and a power per variable, before).
+    fn horner(
+        &self,
+        terms: Vec<(Mono, &R::Elem)>,
+        from: usize,
+        target: &PolyRing<R>,
+        images: &[Poly<R::Elem>],
+    ) -> Result<Poly<R::Elem>> {
+        let lay = self.layout();
+        let n = self.nvars();
+        let mut constant = None;
+        let mut groups: Vec<Vec<(Mono, &R::Elem)>> = vec![Vec::new(); n - from];
+        for (m, c) in terms {
+            match (from..n).find(|&i| lay.exp(m, i) > 0) {
+                // Distinct monomials stay distinct after dividing by the
+                // same variable, so there is at most one constant term.
+                None => constant = Some(c),
+                Some(i) => groups[i - from].push((Mono(m.0 - (1u128 << lay.shift(i))), c)),
             }
-            acc = target.add(&acc, &t);
+        }
+        let mut acc = match constant {
+            Some(c) => target.constant(c.clone()),
+            None => Poly::zero(),
+        };
+        for (j, g) in groups.into_iter().enumerate() {
+            let i = from + j;
+            if g.is_empty() || images[i].is_zero() {
+                continue;
+            }
+            let inner = self.horner(g, i, target, images)?;
+            if inner.is_zero() {
+                continue;
+            }
+            let prod = target.try_mul(&images[i], &inner)?;
+            acc = target.add(&acc, &prod);
         }
         Ok(acc)
     }
