@@ -251,9 +251,43 @@ where
     if sys.scaled {
         images.push(scale.cloned().unwrap_or_else(|| target.one()));
     }
-    let den_pows = [target.mul(den, den), den.clone(), target.one()];
+    let den2 = target.mul(den, den);
+    let one = target.one();
+    let den_pows = [&den2, den, &one];
+    let lay_n = sys.ring.nvars();
     let mut out = Vec::new();
     for c in conditions {
+        // Each term c·x_u·x_v (or c·x_u, or c) of a condition free of `sc`
+        // is one product den^(2−d)·c·V_u·V_v of the sum, accumulated at once.
+        let mut items: Vec<(Q::Elem, &Poly<Q::Elem>, &Poly<Q::Elem>)> = Vec::with_capacity(c.poly.nterms());
+        let mut plain = true;
+        for (m, coef) in c.poly.terms() {
+            let mut factors: Vec<&Poly<Q::Elem>> = Vec::with_capacity(2);
+            for v in 0..lay_n {
+                let e = sys.ring.exp(*m, v);
+                if e > 0 && v >= 12 {
+                    plain = false;
+                }
+                for _ in 0..e {
+                    factors.push(&images[v]);
+                }
+            }
+            assert!(factors.len() <= 2 || !plain, "conditions have degree at most 2 in the coordinates");
+            if !plain {
+                break;
+            }
+            let item = match factors.as_slice() {
+                [] => (coef.clone(), &den2, &one),
+                [u] => (coef.clone(), *u, den),
+                [u, v] => (coef.clone(), *u, *v),
+                _ => unreachable!("checked above"),
+            };
+            items.push(item);
+        }
+        if plain {
+            out.push(target.try_sum_of_products(&items)?);
+            continue;
+        }
         let mut parts: [Vec<(Vec<u32>, Q::Elem)>; 3] = Default::default();
         for (m, coef) in c.poly.terms() {
             let e = sys.ring.exps(*m);
@@ -268,7 +302,7 @@ where
             }
             let f = sys.ring.from_terms(terms)?;
             let v = sys.ring.substitute(&f, target, &images)?;
-            acc = target.add(&acc, &target.try_mul(&v, &den_pows[d])?);
+            acc = target.add(&acc, &target.try_mul(&v, den_pows[d])?);
         }
         out.push(acc);
     }

@@ -81,24 +81,17 @@ pub fn linear_system<Q: RationalField>(
     // = den²·h_k(V/den). The conditions have degree ≤ 2 in the coordinates,
     // so h_k has degree ≤ 1: its residual is a linear combination of the
     // points, and only f(V) itself needs products.
-    let sr = &sys.ring;
-    let shifted = |k: usize| -> Result<Vec<Condition<Q::Elem>>> {
-        let images: Vec<Poly<Q::Elem>> = (0..sr.nvars())
-            .map(|v| if v < 12 && v % 3 == k { sr.add(&sr.gen(v), &sr.one()) } else { sr.gen(v) })
-            .collect();
+    let shifted = |k: usize| -> Vec<Condition<Q::Elem>> {
         sys.coplanarity
             .iter()
-            .map(|c| {
-                let moved = sr.substitute(&c.poly, sr, &images)?;
-                Ok(Condition { poly: sr.sub(&moved, &c.poly), ..c.clone() })
-            })
+            .map(|c| Condition { poly: shift_difference(&sys.ring, &c.poly, k), ..c.clone() })
             .collect()
     };
     let r0 = residuals_of(sys, &sys.coplanarity, ring, &base, &rot.n2, scale)?;
     let dk = [
-        residuals_of(sys, &shifted(0)?, ring, &base, &rot.n2, scale)?,
-        residuals_of(sys, &shifted(1)?, ring, &base, &rot.n2, scale)?,
-        residuals_of(sys, &shifted(2)?, ring, &base, &rot.n2, scale)?,
+        residuals_of(sys, &shifted(0), ring, &base, &rot.n2, scale)?,
+        residuals_of(sys, &shifted(1), ring, &base, &rot.n2, scale)?,
+        residuals_of(sys, &shifted(2), ring, &base, &rot.n2, scale)?,
     ];
     let mut rows = Vec::new();
     for (i, cond) in sys.coplanarity.iter().enumerate() {
@@ -108,6 +101,40 @@ pub fn linear_system<Q: RationalField>(
         rows.push(Row { name, a: [polys[0].clone(), polys[1].clone(), polys[2].clone()], c: polys[3].clone() });
     }
     Ok(rows)
+}
+
+/// `f(Q + e_k) − f(Q)` for a polynomial `f` of the coordinate ring
+/// `x1, y1, z1, …, x4, y4, z4` (and `sc`): every coordinate with component
+/// `k` shifted by 1, by the binomial expansion of each term.
+fn shift_difference<Q: RationalField>(sr: &PolyRing<Q>, f: &Poly<Q::Elem>, k: usize) -> Poly<Q::Elem> {
+    let kf = sr.coeff();
+    let n = sr.nvars().min(12);
+    let mut out: Vec<(Vec<u32>, Q::Elem)> = Vec::new();
+    for (m, c) in f.terms() {
+        let e = sr.exps(*m);
+        let mut expanded: Vec<(Vec<u32>, Q::Elem)> = vec![(e.clone(), c.clone())];
+        for v in (k..n).step_by(3) {
+            let ev = e[v];
+            if ev == 0 {
+                continue;
+            }
+            let mut next = Vec::with_capacity(expanded.len() * (ev as usize + 1));
+            for (mm, cc) in &expanded {
+                // (x_v + 1)^ev = Σ_j binom(ev, j)·x_v^j.
+                let mut binom = 1i64;
+                for j in 0..=ev {
+                    let mut m2 = mm.clone();
+                    m2[v] = j;
+                    next.push((m2, kf.mul(cc, &kf.from_i64(binom))));
+                    binom = binom * (ev - j) as i64 / (j + 1) as i64;
+                }
+            }
+            expanded = next;
+        }
+        out.extend(expanded);
+        out.push((e, kf.neg(c)));
+    }
+    sr.from_terms(out).expect("exponents no larger than those of f")
 }
 
 /// Divide all of `polys` by each candidate as often as it divides all of

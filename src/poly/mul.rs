@@ -203,6 +203,17 @@ impl Split {
         let outer_mask = if used == 0 { 0 } else { !0u128 << (128 - used.min(128)) };
         Split { lay, s, strides, dims, boxsize, outer_mask }
     }
+    /// Every variable inner, with the given box dimensions (for
+    /// [`sum_of_products_unchecked`]).
+    fn full(lay: Layout, dims: &[u64]) -> Split {
+        let mut strides = vec![0u64; lay.n];
+        let mut st = 1u64;
+        for i in (0..lay.n).rev() {
+            strides[i] = st;
+            st *= dims[i];
+        }
+        Split { lay, s: 0, strides, dims: dims.to_vec(), boxsize: st, outer_mask: 0 }
+    }
     #[inline]
     fn offset(&self, m: Mono) -> u32 {
         (self.s..self.lay.n).map(|i| self.lay.exp(m, i) as u64 * self.strides[i]).sum::<u64>() as u32
@@ -422,4 +433,122 @@ pub fn mul_naive<R: Ring>(ring: &PolyRing<R>, a: &Poly<R::Elem>, b: &Poly<R::Ele
         }
     }
     ring.collect_hash(acc)
+}
+
+/// `Σ c_k · a_k · b_k` in one accumulator, without the overflow check (the
+/// caller has run [`PolyRing::check_mul`] on every pair): no intermediate
+/// product is sorted, merged or allocated. The residuals of the closed-form
+/// proofs are such sums (one item per term of a quadratic condition).
+///
+/// When every scalar and coefficient is a machine integer and the sum of
+/// the absolute values of all term products stays below `2^127`, the sum
+/// is accumulated exactly in `i128` (in a dense Kronecker box when it is
+/// not much larger than the number of term products, else a hash map);
+/// otherwise in the coefficient ring itself.
+pub(crate) fn sum_of_products_unchecked<R: Ring>(
+    ring: &PolyRing<R>,
+    items: &[(R::Elem, &Poly<R::Elem>, &Poly<R::Elem>)],
+) -> Poly<R::Elem> {
+    let k = ring.coeff();
+    let items: Vec<&(R::Elem, &Poly<R::Elem>, &Poly<R::Elem>)> =
+        items.iter().filter(|(c, a, b)| !k.is_zero(c) && !a.is_zero() && !b.is_zero()).collect();
+    if items.is_empty() {
+        return Poly::zero();
+    }
+    let lay = ring.layout();
+    let products: u64 = items.iter().map(|(_, a, b)| (a.nterms() * b.nterms()) as u64).sum();
+    if let Some(ints) = sum_ints(k, &items) {
+        let mut dims = vec![1u64; lay.n];
+        for (_, a, b) in &items {
+            let (da, db) = (degrees(lay, a), degrees(lay, b));
+            for i in 0..lay.n {
+                dims[i] = dims[i].max(da[i] as u64 + db[i] as u64 + 1);
+            }
+        }
+        let boxsize = dims.iter().try_fold(1u64, |acc, &d| acc.checked_mul(d));
+        let dense = boxsize.filter(|&s| s <= products.saturating_mul(4).max(64) && s <= 1 << 22);
+        let mut terms: Vec<(Mono, R::Elem)> = match dense {
+            Some(size) => {
+                let split = Split::full(lay, &dims);
+                let mut buf = vec![0i128; size as usize];
+                for (ca, cb, a, b) in ints.iter().zip(&items).map(|((ca, cb), (_, a, b))| (ca, cb, a, b)) {
+                    let ob: Vec<u32> = b.terms.iter().map(|(m, _)| split.offset(*m)).collect();
+                    for ((m, _), &x) in a.terms.iter().zip(ca) {
+                        let row = &mut buf[split.offset(*m) as usize..];
+                        for (&o, &y) in ob.iter().zip(cb) {
+                            row[o as usize] += x * y as i128;
+                        }
+                    }
+                }
+                let mut out = Vec::new();
+                for idx in (0..size as u32).rev() {
+                    let v = buf[idx as usize];
+                    if v != 0 {
+                        out.push((Mono(split.inner_mono(idx)), k.from_i128(v)));
+                    }
+                }
+                out
+            }
+            None => {
+                let mut acc: HashMap<u128, i128, BuildHasherDefault<MonoHasher>> = HashMap::default();
+                for ((ca, cb), (_, a, b)) in ints.iter().zip(&items) {
+                    for ((ma, _), &x) in a.terms.iter().zip(ca) {
+                        for ((mb, _), &y) in b.terms.iter().zip(cb) {
+                            *acc.entry(ma.0 + mb.0).or_insert(0) += x * y as i128;
+                        }
+                    }
+                }
+                acc.into_iter().filter(|(_, v)| *v != 0).map(|(m, v)| (Mono(m), k.from_i128(v))).collect()
+            }
+        };
+        // The dense scan descends in lex already.
+        if !(dense.is_some() && ring.order() == super::mono::Order::Lex) {
+            terms.sort_unstable_by(|x, y| ring.cmp_mono(y.0, x.0));
+        }
+        return Poly { terms };
+    }
+    let mut acc: HashMap<u128, R::Elem, BuildHasherDefault<MonoHasher>> = HashMap::default();
+    for (c, a, b) in &items {
+        for (ma, ca) in a.terms() {
+            let x = k.mul(c, ca);
+            for (mb, cb) in b.terms() {
+                match acc.get_mut(&(ma.0 + mb.0)) {
+                    Some(s) => k.mul_add_assign(s, &x, cb),
+                    None => {
+                        acc.insert(ma.0 + mb.0, k.mul(&x, cb));
+                    }
+                }
+            }
+        }
+    }
+    let mut terms: Vec<(Mono, R::Elem)> =
+        acc.into_iter().filter(|(_, s)| !k.is_zero(s)).map(|(m, s)| (Mono(m), s)).collect();
+    terms.sort_unstable_by(|x, y| ring.cmp_mono(y.0, x.0));
+    Poly { terms }
+}
+
+/// For [`sum_of_products_unchecked`]: per item, the scalar times the
+/// coefficients of `a` (as `i128`) and the coefficients of `b`, when all are
+/// machine integers and `Σ |c|·max|a|·max|b|·min(#a, #b) < 2^127`.
+#[allow(clippy::type_complexity)]
+fn sum_ints<R: Ring>(
+    k: &R,
+    items: &[&(R::Elem, &Poly<R::Elem>, &Poly<R::Elem>)],
+) -> Option<Vec<(Vec<i128>, Vec<i64>)>> {
+    let mut total: u128 = 0;
+    let mut out = Vec::with_capacity(items.len());
+    for (c, a, b) in items {
+        let c = k.to_small_int(c)?;
+        let ia = small_ints(k, a)?;
+        let ib = small_ints(k, b)?;
+        let max = |v: &[i64]| v.iter().map(|x| x.unsigned_abs() as u128).max().unwrap_or(0);
+        let len = a.nterms().min(b.nterms()) as u128;
+        let bound = (c.unsigned_abs() as u128).checked_mul(max(&ia))?.checked_mul(max(&ib))?.checked_mul(len)?;
+        total = total.checked_add(bound)?;
+        if total >= 1u128 << 127 {
+            return None;
+        }
+        out.push((ia.iter().map(|&x| x as i128 * c as i128).collect(), ib));
+    }
+    Some(out)
 }

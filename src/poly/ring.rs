@@ -304,6 +304,15 @@ impl<R: Ring> PolyRing<R> {
         self.check_mul(a, b)?;
         Ok(super::mul::mul_unchecked(self, a, b))
     }
+    /// `Σ c_k · a_k · b_k` over the items `(c_k, a_k, b_k)`, accumulated at
+    /// once (no intermediate product is sorted or merged), or an
+    /// exponent-overflow error when some `a_k · b_k` would overflow.
+    pub fn try_sum_of_products(&self, items: &[(R::Elem, &Poly<R::Elem>, &Poly<R::Elem>)]) -> Result<Poly<R::Elem>> {
+        for (_, a, b) in items {
+            self.check_mul(a, b)?;
+        }
+        Ok(super::mul::sum_of_products_unchecked(self, items))
+    }
     /// `a^e`, or an exponent-overflow error.
     pub fn try_pow(&self, a: &Poly<R::Elem>, e: u64) -> Result<Poly<R::Elem>> {
         for i in 0..self.nvars() {

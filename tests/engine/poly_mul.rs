@@ -222,3 +222,57 @@ proptest! {
         }
     }
 }
+
+/// `try_sum_of_products` against the sum of naive products, `c·a·b` per
+/// item, on one backend and order.
+fn check_sum_of_products<F: Field>(k: F, order: Order, items: &[(i64, Vec<RawTerm>, Vec<RawTerm>)]) {
+    let r = ring(k, order);
+    let polys: Vec<(F::Elem, Poly<F::Elem>, Poly<F::Elem>)> =
+        items.iter().map(|(c, a, b)| (r.coeff().from_i64(*c), build(&r, a), build(&r, b))).collect();
+    let refs: Vec<(F::Elem, &Poly<F::Elem>, &Poly<F::Elem>)> =
+        polys.iter().map(|(c, a, b)| (c.clone(), a, b)).collect();
+    let fast = r.try_sum_of_products(&refs).expect("small exponents");
+    let naive = polys.iter().fold(Poly::zero(), |acc, (c, a, b)| r.add(&acc, &r.scale(&mul_naive(&r, a, b), c)));
+    assert!(r.is_valid(&fast), "not canonical: {}", r.fmt_elem(&fast));
+    assert_eq!(fast, naive, "{order:?}: {} vs {}", r.fmt_elem(&fast), r.fmt_elem(&naive));
+}
+
+#[test]
+fn sum_of_products_known_answers() {
+    for order in ORDERS {
+        // (x + y)·(x − y) + 1·y·y − x·x = 0: the sum cancels to zero.
+        let xy = vec![([1, 0, 0], 1, 1), ([0, 1, 0], 1, 1)];
+        let xmy = vec![([1, 0, 0], 1, 1), ([0, 1, 0], -1, 1)];
+        let y = vec![([0, 1, 0], 1, 1)];
+        let x = vec![([1, 0, 0], 1, 1)];
+        let items = vec![(1, xy.clone(), xmy.clone()), (1, y.clone(), y.clone()), (-1, x.clone(), x.clone())];
+        check_sum_of_products(QMal, order, &items);
+        let r = ring(QMal, order);
+        let polys: Vec<_> =
+            items.iter().map(|(c, a, b)| (r.coeff().from_i64(*c), build(&r, a), build(&r, b))).collect();
+        let refs: Vec<_> = polys.iter().map(|(c, a, b)| (c.clone(), a, b)).collect();
+        assert!(r.try_sum_of_products(&refs).unwrap().is_zero());
+        // Coefficients near i64::MAX leave the i128 path.
+        let big = vec![([2, 0, 1], i64::MAX, 1), ([0, 0, 0], i64::MIN + 1, 1)];
+        check_sum_of_products(QMal, order, &[(i64::MAX, big.clone(), big.clone()), (3, big, xy)]);
+    }
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig { cases: 64, ..ProptestConfig::default() })]
+
+    #[test]
+    fn sum_of_products_equals_naive(
+        items in proptest::collection::vec((-50i64..=50, raw_terms(6, 12, 1000, 1), raw_terms(6, 12, 1000, 1)), 0..6),
+        rational in raw_terms(3, 6, 20, 5),
+    ) {
+        for order in ORDERS {
+            check_sum_of_products(QMal, order, &items);
+            check_sum_of_products(QNum, order, &items);
+            // Rational coefficients take the generic path.
+            let mut with_q = items.clone();
+            with_q.push((7, rational.clone(), rational.clone()));
+            check_sum_of_products(QMal, order, &with_q);
+        }
+    }
+}
