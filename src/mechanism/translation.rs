@@ -14,7 +14,7 @@ use super::rotation::Rotation;
 use super::{det3, identity, mat_vec, scale3, Identity, Vec3};
 use crate::error::{Error, Result};
 use crate::field::{RationalField, Ring};
-use crate::poly::{Poly, PolyRing};
+use crate::poly::{Mono, Poly, PolyRing};
 use std::cmp::Ordering;
 
 /// One row A·b = c of the linear system, reduced by n2 and content.
@@ -108,33 +108,33 @@ pub fn linear_system<Q: RationalField>(
 /// `k` shifted by 1, by the binomial expansion of each term.
 fn shift_difference<Q: RationalField>(sr: &PolyRing<Q>, f: &Poly<Q::Elem>, k: usize) -> Poly<Q::Elem> {
     let kf = sr.coeff();
+    let lay = sr.layout();
     let n = sr.nvars().min(12);
-    let mut out: Vec<(Vec<u32>, Q::Elem)> = Vec::new();
+    let mut out: Vec<(Mono, Q::Elem)> = Vec::with_capacity(4 * f.nterms());
     for (m, c) in f.terms() {
-        let e = sr.exps(*m);
-        let mut expanded: Vec<(Vec<u32>, Q::Elem)> = vec![(e.clone(), c.clone())];
+        let mut expanded: Vec<(Mono, Q::Elem)> = vec![(*m, c.clone())];
         for v in (k..n).step_by(3) {
-            let ev = e[v];
+            let ev = lay.exp(*m, v);
             if ev == 0 {
                 continue;
             }
+            let unit = 1u128 << lay.shift(v);
             let mut next = Vec::with_capacity(expanded.len() * (ev as usize + 1));
             for (mm, cc) in &expanded {
-                // (x_v + 1)^ev = Σ_j binom(ev, j)·x_v^j.
+                // (x_v + 1)^ev = Σ_j binom(ev, j)·x_v^j, x_v^ev in mm.
                 let mut binom = 1i64;
                 for j in 0..=ev {
-                    let mut m2 = mm.clone();
-                    m2[v] = j;
-                    next.push((m2, kf.mul(cc, &kf.from_i64(binom))));
+                    let m2 = Mono(mm.0 - (ev - j) as u128 * unit);
+                    next.push((m2, if binom == 1 { cc.clone() } else { kf.mul(cc, &kf.from_i64(binom)) }));
                     binom = binom * (ev - j) as i64 / (j + 1) as i64;
                 }
             }
             expanded = next;
         }
         out.extend(expanded);
-        out.push((e, kf.neg(c)));
+        out.push((*m, kf.neg(c)));
     }
-    sr.from_terms(out).expect("exponents no larger than those of f")
+    sr.from_packed(out)
 }
 
 /// Divide all of `polys` by each candidate as often as it divides all of
@@ -210,25 +210,48 @@ pub fn solve<Q: RationalField>(
     candidates: &[Poly<Q::Elem>],
 ) -> Result<Translation<Q::Elem>> {
     let n = rows.len();
-    // (does not decompose, number of terms, rows, determinant)
-    #[allow(clippy::type_complexity)]
-    let mut best: Option<(bool, usize, [usize; 3], Poly<Q::Elem>)> = None;
+    let k = ring.coeff();
+    let (one, minus_one) = (k.one(), k.from_i64(-1));
+    // The 2×2 minors of every pair of rows (columns (1,2), (0,2), (0,1)),
+    // each computed once; a 3×3 determinant is then the expansion along its
+    // first row, as in det3, summed in one accumulator.
+    let mut minors: Vec<Vec<Option<[Poly<Q::Elem>; 3]>>> = vec![vec![None; n]; n];
+    for j in 0..n {
+        for l in j + 1..n {
+            let (x, y) = (&rows[j].a, &rows[l].a);
+            let minor = |p: usize, q: usize| {
+                ring.try_sum_of_products(&[(one.clone(), &x[p], &y[q]), (minus_one.clone(), &x[q], &y[p])])
+            };
+            minors[j][l] = Some([minor(1, 2)?, minor(0, 2)?, minor(0, 1)?]);
+        }
+    }
+    // The nonzero determinants in the order (i, j, l); the chosen one is
+    // the first that decomposes into candidates among the fewest terms,
+    // else the first with fewest terms.
+    let mut dets: Vec<([usize; 3], Poly<Q::Elem>)> = Vec::new();
     for i in 0..n {
         for j in i + 1..n {
             for l in j + 1..n {
-                let m = [rows[i].a.clone(), rows[j].a.clone(), rows[l].a.clone()];
-                let d = det3(ring, &m);
-                if d.is_zero() {
-                    continue;
-                }
-                let key = (!decomposes(ring, &d, candidates), d.nterms());
-                if best.as_ref().is_none_or(|b| key < (b.0, b.1)) {
-                    best = Some((key.0, key.1, [i, j, l], d));
+                let m = minors[j][l].as_ref().expect("minor of j < l");
+                let r = &rows[i].a;
+                let d = ring.try_sum_of_products(&[
+                    (one.clone(), &r[0], &m[0]),
+                    (minus_one.clone(), &r[1], &m[1]),
+                    (one.clone(), &r[2], &m[2]),
+                ])?;
+                if !d.is_zero() {
+                    dets.push(([i, j, l], d));
                 }
             }
         }
     }
-    let Some((_, _, idx, det)) = best else {
+    dets.sort_by_key(|(_, d)| d.nterms());
+    let best = match dets.iter().position(|(_, d)| decomposes(ring, d, candidates)) {
+        Some(p) => Some(dets.swap_remove(p)),
+        None if dets.is_empty() => None,
+        None => Some(dets.swap_remove(0)),
+    };
+    let Some((idx, det)) = best else {
         return Err(Error::SingularSystem { equations: n, unknowns: 3 });
     };
     let a = [&rows[idx[0]], &rows[idx[1]], &rows[idx[2]]];
@@ -243,7 +266,6 @@ pub fn solve<Q: RationalField>(
     }
     polys.push(det.clone());
     cancel(ring, &mut polys, candidates);
-    let k = ring.coeff();
     if k.sign(&ring.leading_coeff(&polys[3])) == Ordering::Less {
         for p in polys.iter_mut() {
             *p = ring.neg(p);
