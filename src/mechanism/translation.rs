@@ -112,6 +112,10 @@ fn shift_difference<Q: RationalField>(sr: &PolyRing<Q>, f: &Poly<Q::Elem>, k: us
     let n = sr.nvars().min(12);
     let mut out: Vec<(Mono, Q::Elem)> = Vec::with_capacity(4 * f.nterms());
     for (m, c) in f.terms() {
+        // A term free of the shifted coordinates cancels in the difference.
+        if !(k..n).step_by(3).any(|v| lay.exp(*m, v) > 0) {
+            continue;
+        }
         let mut expanded: Vec<(Mono, Q::Elem)> = vec![(*m, c.clone())];
         for v in (k..n).step_by(3) {
             let ev = lay.exp(*m, v);
@@ -131,8 +135,9 @@ fn shift_difference<Q: RationalField>(sr: &PolyRing<Q>, f: &Poly<Q::Elem>, k: us
             }
             expanded = next;
         }
-        out.extend(expanded);
-        out.push((*m, kf.neg(c)));
+        // The expansion holds the term itself once (every x_v kept), which
+        // the difference removes.
+        out.extend(expanded.into_iter().filter(|(mm, _)| mm != m));
     }
     sr.from_packed(out)
 }

@@ -457,10 +457,11 @@ pub(crate) fn sum_of_products_unchecked<R: Ring>(
     }
     let lay = ring.layout();
     let products: u64 = items.iter().map(|(_, a, b)| (a.nterms() * b.nterms()) as u64).sum();
-    if let Some(ints) = sum_ints(k, &items) {
+    let (polys, idx) = distinct(k, lay, &items);
+    if let Some(ints) = sum_ints(k, &items, &polys, &idx) {
         let mut dims = vec![1u64; lay.n];
-        for (_, a, b) in &items {
-            let (da, db) = (degrees(lay, a), degrees(lay, b));
+        for &(ia, ib) in &idx {
+            let (da, db) = (&polys[ia].1, &polys[ib].1);
             for i in 0..lay.n {
                 dims[i] = dims[i].max(da[i] as u64 + db[i] as u64 + 1);
             }
@@ -471,11 +472,14 @@ pub(crate) fn sum_of_products_unchecked<R: Ring>(
             Some(size) => {
                 let split = Split::full(lay, &dims);
                 let mut buf = vec![0i128; size as usize];
-                for (ca, cb, a, b) in ints.iter().zip(&items).map(|((ca, cb), (_, a, b))| (ca, cb, a, b)) {
-                    let ob: Vec<u32> = b.terms.iter().map(|(m, _)| split.offset(*m)).collect();
-                    for ((m, _), &x) in a.terms.iter().zip(ca) {
-                        let row = &mut buf[split.offset(*m) as usize..];
-                        for (&o, &y) in ob.iter().zip(cb) {
+                // Kronecker offsets of every distinct polynomial, once.
+                let offs: Vec<Vec<u32>> =
+                    polys.iter().map(|(p, _, _)| p.terms.iter().map(|(m, _)| split.offset(*m)).collect()).collect();
+                for (ca, &(ia, ib)) in ints.iter().zip(&idx) {
+                    let cb = polys[ib].2.as_ref().expect("checked by sum_ints");
+                    for (&oa, &x) in offs[ia].iter().zip(ca) {
+                        let row = &mut buf[oa as usize..];
+                        for (&o, &y) in offs[ib].iter().zip(cb) {
                             row[o as usize] += x * y as i128;
                         }
                     }
@@ -491,7 +495,8 @@ pub(crate) fn sum_of_products_unchecked<R: Ring>(
             }
             None => {
                 let mut acc: HashMap<u128, i128, BuildHasherDefault<MonoHasher>> = HashMap::default();
-                for ((ca, cb), (_, a, b)) in ints.iter().zip(&items) {
+                for ((ca, &(_, ib)), (_, a, b)) in ints.iter().zip(&idx).zip(&items) {
+                    let cb = polys[ib].2.as_ref().expect("checked by sum_ints");
                     for ((ma, _), &x) in a.terms.iter().zip(ca) {
                         for ((mb, _), &y) in b.terms.iter().zip(cb) {
                             *acc.entry(ma.0 + mb.0).or_insert(0) += x * y as i128;
@@ -527,28 +532,52 @@ pub(crate) fn sum_of_products_unchecked<R: Ring>(
     Poly { terms }
 }
 
+/// For [`sum_of_products_unchecked`]: the distinct polynomials of the items
+/// (by address: the residuals reuse each moved point in many items), with
+/// their degrees and their coefficients as machine integers if they are, and
+/// per item the indices of its two factors.
+#[allow(clippy::type_complexity)]
+fn distinct<'p, R: Ring>(
+    k: &R,
+    lay: Layout,
+    items: &[&(R::Elem, &'p Poly<R::Elem>, &'p Poly<R::Elem>)],
+) -> (Vec<(&'p Poly<R::Elem>, Vec<u32>, Option<Vec<i64>>)>, Vec<(usize, usize)>) {
+    let mut polys: Vec<(&'p Poly<R::Elem>, Vec<u32>, Option<Vec<i64>>)> = Vec::new();
+    let mut index = |p: &'p Poly<R::Elem>| match polys.iter().position(|(q, _, _)| std::ptr::eq(*q, p)) {
+        Some(i) => i,
+        None => {
+            polys.push((p, degrees(lay, p), small_ints(k, p)));
+            polys.len() - 1
+        }
+    };
+    let idx = items.iter().map(|(_, a, b)| (index(a), index(b))).collect();
+    (polys, idx)
+}
+
 /// For [`sum_of_products_unchecked`]: per item, the scalar times the
-/// coefficients of `a` (as `i128`) and the coefficients of `b`, when all are
-/// machine integers and `Σ |c|·max|a|·max|b|·min(#a, #b) < 2^127`.
+/// coefficients of `a` (as `i128`), when every scalar and coefficient is a
+/// machine integer and `Σ |c|·max|a|·max|b|·min(#a, #b) < 2^127`.
 #[allow(clippy::type_complexity)]
 fn sum_ints<R: Ring>(
     k: &R,
     items: &[&(R::Elem, &Poly<R::Elem>, &Poly<R::Elem>)],
-) -> Option<Vec<(Vec<i128>, Vec<i64>)>> {
+    polys: &[(&Poly<R::Elem>, Vec<u32>, Option<Vec<i64>>)],
+    idx: &[(usize, usize)],
+) -> Option<Vec<Vec<i128>>> {
     let mut total: u128 = 0;
     let mut out = Vec::with_capacity(items.len());
-    for (c, a, b) in items {
+    let max = |v: &[i64]| v.iter().map(|x| x.unsigned_abs() as u128).max().unwrap_or(0);
+    for ((c, a, b), &(ia, ib)) in items.iter().zip(idx) {
         let c = k.to_small_int(c)?;
-        let ia = small_ints(k, a)?;
-        let ib = small_ints(k, b)?;
-        let max = |v: &[i64]| v.iter().map(|x| x.unsigned_abs() as u128).max().unwrap_or(0);
+        let ia = polys[ia].2.as_ref()?;
+        let ib = polys[ib].2.as_ref()?;
         let len = a.nterms().min(b.nterms()) as u128;
-        let bound = (c.unsigned_abs() as u128).checked_mul(max(&ia))?.checked_mul(max(&ib))?.checked_mul(len)?;
+        let bound = (c.unsigned_abs() as u128).checked_mul(max(ia))?.checked_mul(max(ib))?.checked_mul(len)?;
         total = total.checked_add(bound)?;
         if total >= 1u128 << 127 {
             return None;
         }
-        out.push((ia.iter().map(|&x| x as i128 * c as i128).collect(), ib));
+        out.push(ia.iter().map(|&x| x as i128 * c as i128).collect());
     }
     Some(out)
 }
