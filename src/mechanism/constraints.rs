@@ -15,7 +15,7 @@ use super::linkage::Mechanism;
 use super::{det_cols, sub3, Identity};
 use crate::error::Result;
 use crate::field::{RationalField, Ring};
-use crate::poly::{Order, Poly, PolyRing};
+use crate::poly::{Order, Poly, PolyRing, ProductItem};
 
 /// The names of the twelve coordinates of the moved Q, in ring order.
 pub const Q_VARS: [&str; 12] = ["x1", "y1", "z1", "x2", "y2", "z2", "x3", "y3", "z3", "x4", "y4", "z4"];
@@ -254,22 +254,21 @@ where
     let den2 = target.mul(den, den);
     let one = target.one();
     let den_pows = [&den2, den, &one];
-    let lay_n = sys.ring.nvars();
     let mut out = Vec::new();
     for c in conditions {
         // Each term c·x_u·x_v (or c·x_u, or c) of a condition free of `sc`
         // is one product den^(2−d)·c·V_u·V_v of the sum, accumulated at once.
-        let mut items: Vec<(Q::Elem, &Poly<Q::Elem>, &Poly<Q::Elem>)> = Vec::with_capacity(c.poly.nterms());
+        let mut items: Vec<ProductItem<'_, Q::Elem>> = Vec::with_capacity(c.poly.nterms());
         let mut plain = true;
         for (m, coef) in c.poly.terms() {
             let mut factors: Vec<&Poly<Q::Elem>> = Vec::with_capacity(2);
-            for v in 0..lay_n {
+            for (v, image) in images.iter().enumerate() {
                 let e = sys.ring.exp(*m, v);
                 if e > 0 && v >= 12 {
                     plain = false;
                 }
                 for _ in 0..e {
-                    factors.push(&images[v]);
+                    factors.push(image);
                 }
             }
             assert!(factors.len() <= 2 || !plain, "conditions have degree at most 2 in the coordinates");

@@ -209,6 +209,7 @@ fn decomposes<Q: RationalField>(ring: &PolyRing<Q>, p: &Poly<Q::Elem>, candidate
 /// Solve the rows by Cramer's rule on the 3×3 subsystem whose determinant
 /// is nonzero and simplest (decomposing into candidates first, then fewest
 /// terms); cancel, normalise, and check all six rows.
+#[allow(clippy::needless_range_loop)]
 pub fn solve<Q: RationalField>(
     ring: &PolyRing<Q>,
     rows: Vec<Row<Q::Elem>>,
@@ -220,7 +221,8 @@ pub fn solve<Q: RationalField>(
     // The 2×2 minors of every pair of rows (columns (1,2), (0,2), (0,1)),
     // each computed once; a 3×3 determinant is then the expansion along its
     // first row, as in det3, summed in one accumulator.
-    let mut minors: Vec<Vec<Option<[Poly<Q::Elem>; 3]>>> = vec![vec![None; n]; n];
+    type Minors<E> = Vec<Vec<Option<[Poly<E>; 3]>>>;
+    let mut minors: Minors<Q::Elem> = vec![vec![None; n]; n];
     for j in 0..n {
         for l in j + 1..n {
             let (x, y) = (&rows[j].a, &rows[l].a);

@@ -23,4 +23,4 @@ pub(crate) mod zp;
 pub use mono::{Mono, Order, MAX_VARS};
 pub use parse::{parse, parse_fraction_with, parse_ratfun, parse_ratfun_with, parse_with, ConstFn};
 pub use ratfun::{Frac, RatFunc, RatFuncField};
-pub use ring::{is_valid_var_name, Poly, PolyRing};
+pub use ring::{is_valid_var_name, Poly, PolyRing, ProductItem};

@@ -24,7 +24,7 @@
 //! [`mul_naive`] stays as the reference for differential tests.
 
 use super::mono::{Layout, Mono};
-use super::ring::{Poly, PolyRing};
+use super::ring::{Poly, PolyRing, ProductItem};
 use crate::field::Ring;
 use std::collections::HashMap;
 use std::hash::{BuildHasherDefault, Hasher};
@@ -447,10 +447,10 @@ pub fn mul_naive<R: Ring>(ring: &PolyRing<R>, a: &Poly<R::Elem>, b: &Poly<R::Ele
 /// otherwise in the coefficient ring itself.
 pub(crate) fn sum_of_products_unchecked<R: Ring>(
     ring: &PolyRing<R>,
-    items: &[(R::Elem, &Poly<R::Elem>, &Poly<R::Elem>)],
+    items: &[ProductItem<'_, R::Elem>],
 ) -> Poly<R::Elem> {
     let k = ring.coeff();
-    let items: Vec<&(R::Elem, &Poly<R::Elem>, &Poly<R::Elem>)> =
+    let items: Vec<&ProductItem<'_, R::Elem>> =
         items.iter().filter(|(c, a, b)| !k.is_zero(c) && !a.is_zero() && !b.is_zero()).collect();
     if items.is_empty() {
         return Poly::zero();
@@ -540,7 +540,7 @@ pub(crate) fn sum_of_products_unchecked<R: Ring>(
 fn distinct<'p, R: Ring>(
     k: &R,
     lay: Layout,
-    items: &[&(R::Elem, &'p Poly<R::Elem>, &'p Poly<R::Elem>)],
+    items: &[&ProductItem<'p, R::Elem>],
 ) -> (Vec<(&'p Poly<R::Elem>, Vec<u32>, Option<Vec<i64>>)>, Vec<(usize, usize)>) {
     let mut polys: Vec<(&'p Poly<R::Elem>, Vec<u32>, Option<Vec<i64>>)> = Vec::new();
     let mut index = |p: &'p Poly<R::Elem>| match polys.iter().position(|(q, _, _)| std::ptr::eq(*q, p)) {
@@ -560,7 +560,7 @@ fn distinct<'p, R: Ring>(
 #[allow(clippy::type_complexity)]
 fn sum_ints<R: Ring>(
     k: &R,
-    items: &[&(R::Elem, &Poly<R::Elem>, &Poly<R::Elem>)],
+    items: &[&ProductItem<'_, R::Elem>],
     polys: &[(&Poly<R::Elem>, Vec<u32>, Option<Vec<i64>>)],
     idx: &[(usize, usize)],
 ) -> Option<Vec<Vec<i128>>> {

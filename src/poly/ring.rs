@@ -12,6 +12,10 @@ use crate::field::Ring;
 use std::collections::HashMap;
 use std::sync::Arc;
 
+/// One item `(c, a, b)` of [`PolyRing::try_sum_of_products`]: the product
+/// `c·a·b`.
+pub type ProductItem<'a, E> = (E, &'a Poly<E>, &'a Poly<E>);
+
 /// A polynomial: plain data, meaningful with the [`PolyRing`] that made it.
 ///
 /// **Invariant:** terms strictly descending in the ring's order, no zero
@@ -307,7 +311,7 @@ impl<R: Ring> PolyRing<R> {
     /// `Σ c_k · a_k · b_k` over the items `(c_k, a_k, b_k)`, accumulated at
     /// once (no intermediate product is sorted or merged), or an
     /// exponent-overflow error when some `a_k · b_k` would overflow.
-    pub fn try_sum_of_products(&self, items: &[(R::Elem, &Poly<R::Elem>, &Poly<R::Elem>)]) -> Result<Poly<R::Elem>> {
+    pub fn try_sum_of_products(&self, items: &[ProductItem<'_, R::Elem>]) -> Result<Poly<R::Elem>> {
         for (_, a, b) in items {
             self.check_mul(a, b)?;
         }

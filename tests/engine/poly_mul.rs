@@ -6,7 +6,7 @@ use crate::common::laws::ring_axioms;
 use proptest::prelude::*;
 use tetrapair::field::{Field, QMal, QNum, Ring};
 use tetrapair::poly::mul::mul_naive;
-use tetrapair::poly::{Order, Poly, PolyRing};
+use tetrapair::poly::{Order, Poly, PolyRing, ProductItem};
 
 const ORDERS: [Order; 2] = [Order::Lex, Order::Grevlex];
 
@@ -227,10 +227,8 @@ proptest! {
 /// item, on one backend and order.
 fn check_sum_of_products<F: Field>(k: F, order: Order, items: &[(i64, Vec<RawTerm>, Vec<RawTerm>)]) {
     let r = ring(k, order);
-    let polys: Vec<(F::Elem, Poly<F::Elem>, Poly<F::Elem>)> =
-        items.iter().map(|(c, a, b)| (r.coeff().from_i64(*c), build(&r, a), build(&r, b))).collect();
-    let refs: Vec<(F::Elem, &Poly<F::Elem>, &Poly<F::Elem>)> =
-        polys.iter().map(|(c, a, b)| (c.clone(), a, b)).collect();
+    let polys: Vec<_> = items.iter().map(|(c, a, b)| (r.coeff().from_i64(*c), build(&r, a), build(&r, b))).collect();
+    let refs: Vec<ProductItem<'_, F::Elem>> = polys.iter().map(|(c, a, b)| (c.clone(), a, b)).collect();
     let fast = r.try_sum_of_products(&refs).expect("small exponents");
     let naive = polys.iter().fold(Poly::zero(), |acc, (c, a, b)| r.add(&acc, &r.scale(&mul_naive(&r, a, b), c)));
     assert!(r.is_valid(&fast), "not canonical: {}", r.fmt_elem(&fast));
