@@ -9,12 +9,12 @@
 //! positive leading coefficient, and every common factor from the candidate
 //! list (the ring's variables, n2; the full gcd in one variable) cancelled.
 
-use super::constraints::{residuals_of, ConstraintSystem};
+use super::constraints::{residuals_of, Condition, ConstraintSystem};
 use super::rotation::Rotation;
 use super::{det3, identity, mat_vec, scale3, Identity, Vec3};
 use crate::error::{Error, Result};
 use crate::field::{RationalField, Ring};
-use crate::poly::{Poly, PolyRing};
+use crate::poly::{Mono, Poly, PolyRing};
 use std::cmp::Ordering;
 
 /// One row A·b = c of the linear system, reduced by n2 and content.
@@ -75,31 +75,71 @@ pub fn linear_system<Q: RationalField>(
         }
         mat_vec(ring, &rot.m, &q)
     });
-    let with_b = |k: Option<usize>| -> Result<Vec<Poly<Q::Elem>>> {
-        let pts: [Vec3<Q::Elem>; 4] = std::array::from_fn(|i| {
-            let mut p = base[i].clone();
-            if let Some(k) = k {
-                p[k] = ring.add(&p[k], &rot.n2);
-            }
-            p
-        });
-        residuals_of(sys, &sys.coplanarity, ring, &pts, &rot.n2, scale)
+    // The residual with b = n2·e_k minus the one with b = 0 is the residual
+    // of the difference h_k(Q) = f(Q + e_k) − f(Q) (every Qi shifted by the
+    // unit vector e_k), at the same points: den²·f(V/den + e_k) − den²·f(V/den)
+    // = den²·h_k(V/den). The conditions have degree ≤ 2 in the coordinates,
+    // so h_k has degree ≤ 1: its residual is a linear combination of the
+    // points, and only f(V) itself needs products.
+    let shifted = |k: usize| -> Vec<Condition<Q::Elem>> {
+        sys.coplanarity
+            .iter()
+            .map(|c| Condition { poly: shift_difference(&sys.ring, &c.poly, k), ..c.clone() })
+            .collect()
     };
-    let r0 = with_b(None)?;
-    let rk = [with_b(Some(0))?, with_b(Some(1))?, with_b(Some(2))?];
+    let r0 = residuals_of(sys, &sys.coplanarity, ring, &base, &rot.n2, scale)?;
+    let dk = [
+        residuals_of(sys, &shifted(0), ring, &base, &rot.n2, scale)?,
+        residuals_of(sys, &shifted(1), ring, &base, &rot.n2, scale)?,
+        residuals_of(sys, &shifted(2), ring, &base, &rot.n2, scale)?,
+    ];
     let mut rows = Vec::new();
     for (i, cond) in sys.coplanarity.iter().enumerate() {
-        let mut polys = vec![
-            ring.sub(&rk[0][i], &r0[i]),
-            ring.sub(&rk[1][i], &r0[i]),
-            ring.sub(&rk[2][i], &r0[i]),
-            ring.neg(&r0[i]),
-        ];
+        let mut polys = vec![dk[0][i].clone(), dk[1][i].clone(), dk[2][i].clone(), ring.neg(&r0[i])];
         cancel(ring, &mut polys, std::slice::from_ref(&rot.n2));
         let name = cond.pair.map(|p| p.name()).unwrap_or_default();
         rows.push(Row { name, a: [polys[0].clone(), polys[1].clone(), polys[2].clone()], c: polys[3].clone() });
     }
     Ok(rows)
+}
+
+/// `f(Q + e_k) − f(Q)` for a polynomial `f` of the coordinate ring
+/// `x1, y1, z1, …, x4, y4, z4` (and `sc`): every coordinate with component
+/// `k` shifted by 1, by the binomial expansion of each term.
+fn shift_difference<Q: RationalField>(sr: &PolyRing<Q>, f: &Poly<Q::Elem>, k: usize) -> Poly<Q::Elem> {
+    let kf = sr.coeff();
+    let lay = sr.layout();
+    let n = sr.nvars().min(12);
+    let mut out: Vec<(Mono, Q::Elem)> = Vec::with_capacity(4 * f.nterms());
+    for (m, c) in f.terms() {
+        // A term free of the shifted coordinates cancels in the difference.
+        if !(k..n).step_by(3).any(|v| lay.exp(*m, v) > 0) {
+            continue;
+        }
+        let mut expanded: Vec<(Mono, Q::Elem)> = vec![(*m, c.clone())];
+        for v in (k..n).step_by(3) {
+            let ev = lay.exp(*m, v);
+            if ev == 0 {
+                continue;
+            }
+            let unit = 1u128 << lay.shift(v);
+            let mut next = Vec::with_capacity(expanded.len() * (ev as usize + 1));
+            for (mm, cc) in &expanded {
+                // (x_v + 1)^ev = Σ_j binom(ev, j)·x_v^j, x_v^ev in mm.
+                let mut binom = 1i64;
+                for j in 0..=ev {
+                    let m2 = Mono(mm.0 - (ev - j) as u128 * unit);
+                    next.push((m2, if binom == 1 { cc.clone() } else { kf.mul(cc, &kf.from_i64(binom)) }));
+                    binom = binom * (ev - j) as i64 / (j + 1) as i64;
+                }
+            }
+            expanded = next;
+        }
+        // The expansion holds the term itself once (every x_v kept), which
+        // the difference removes.
+        out.extend(expanded.into_iter().filter(|(mm, _)| mm != m));
+    }
+    sr.from_packed(out)
 }
 
 /// Divide all of `polys` by each candidate as often as it divides all of
@@ -169,31 +209,56 @@ fn decomposes<Q: RationalField>(ring: &PolyRing<Q>, p: &Poly<Q::Elem>, candidate
 /// Solve the rows by Cramer's rule on the 3×3 subsystem whose determinant
 /// is nonzero and simplest (decomposing into candidates first, then fewest
 /// terms); cancel, normalise, and check all six rows.
+#[allow(clippy::needless_range_loop)]
 pub fn solve<Q: RationalField>(
     ring: &PolyRing<Q>,
     rows: Vec<Row<Q::Elem>>,
     candidates: &[Poly<Q::Elem>],
 ) -> Result<Translation<Q::Elem>> {
     let n = rows.len();
-    // (does not decompose, number of terms, rows, determinant)
-    #[allow(clippy::type_complexity)]
-    let mut best: Option<(bool, usize, [usize; 3], Poly<Q::Elem>)> = None;
+    let k = ring.coeff();
+    let (one, minus_one) = (k.one(), k.from_i64(-1));
+    // The 2×2 minors of every pair of rows (columns (1,2), (0,2), (0,1)),
+    // each computed once; a 3×3 determinant is then the expansion along its
+    // first row, as in det3, summed in one accumulator.
+    type Minors<E> = Vec<Vec<Option<[Poly<E>; 3]>>>;
+    let mut minors: Minors<Q::Elem> = vec![vec![None; n]; n];
+    for j in 0..n {
+        for l in j + 1..n {
+            let (x, y) = (&rows[j].a, &rows[l].a);
+            let minor = |p: usize, q: usize| {
+                ring.try_sum_of_products(&[(one.clone(), &x[p], &y[q]), (minus_one.clone(), &x[q], &y[p])])
+            };
+            minors[j][l] = Some([minor(1, 2)?, minor(0, 2)?, minor(0, 1)?]);
+        }
+    }
+    // The nonzero determinants in the order (i, j, l); the chosen one is
+    // the first that decomposes into candidates among the fewest terms,
+    // else the first with fewest terms.
+    let mut dets: Vec<([usize; 3], Poly<Q::Elem>)> = Vec::new();
     for i in 0..n {
         for j in i + 1..n {
             for l in j + 1..n {
-                let m = [rows[i].a.clone(), rows[j].a.clone(), rows[l].a.clone()];
-                let d = det3(ring, &m);
-                if d.is_zero() {
-                    continue;
-                }
-                let key = (!decomposes(ring, &d, candidates), d.nterms());
-                if best.as_ref().is_none_or(|b| key < (b.0, b.1)) {
-                    best = Some((key.0, key.1, [i, j, l], d));
+                let m = minors[j][l].as_ref().expect("minor of j < l");
+                let r = &rows[i].a;
+                let d = ring.try_sum_of_products(&[
+                    (one.clone(), &r[0], &m[0]),
+                    (minus_one.clone(), &r[1], &m[1]),
+                    (one.clone(), &r[2], &m[2]),
+                ])?;
+                if !d.is_zero() {
+                    dets.push(([i, j, l], d));
                 }
             }
         }
     }
-    let Some((_, _, idx, det)) = best else {
+    dets.sort_by_key(|(_, d)| d.nterms());
+    let best = match dets.iter().position(|(_, d)| decomposes(ring, d, candidates)) {
+        Some(p) => Some(dets.swap_remove(p)),
+        None if dets.is_empty() => None,
+        None => Some(dets.swap_remove(0)),
+    };
+    let Some((idx, det)) = best else {
         return Err(Error::SingularSystem { equations: n, unknowns: 3 });
     };
     let a = [&rows[idx[0]], &rows[idx[1]], &rows[idx[2]]];
@@ -208,7 +273,6 @@ pub fn solve<Q: RationalField>(
     }
     polys.push(det.clone());
     cancel(ring, &mut polys, candidates);
-    let k = ring.coeff();
     if k.sign(&ring.leading_coeff(&polys[3])) == Ordering::Less {
         for p in polys.iter_mut() {
             *p = ring.neg(p);

@@ -24,7 +24,7 @@
 //! [`mul_naive`] stays as the reference for differential tests.
 
 use super::mono::{Layout, Mono};
-use super::ring::{Poly, PolyRing};
+use super::ring::{Poly, PolyRing, ProductItem};
 use crate::field::Ring;
 use std::collections::HashMap;
 use std::hash::{BuildHasherDefault, Hasher};
@@ -100,7 +100,7 @@ fn fits_i128(a: &[i64], b: &[i64]) -> bool {
 /// zeroed, fed and turned back into a ring element.
 trait Kernel<R: Ring> {
     /// Input coefficient.
-    type C: Sync;
+    type C: Sync + Clone;
     /// Accumulator slot.
     type S: Clone;
     fn zero(&self) -> Self::S;
@@ -160,11 +160,12 @@ impl<R: Ring> Kernel<R> for GenKernel<'_, R> {
 }
 
 /// A group of terms sharing one outer monomial: inner Kronecker offsets and
-/// coefficient indices.
-struct Group {
+/// the coefficients, side by side (contiguous, so that the inner loop of the
+/// dense kernel reads two arrays in step and no index table).
+struct Group<C> {
     outer: u128,
     offs: Vec<u32>,
-    idx: Vec<u32>,
+    coefs: Vec<C>,
     min: u32,
     max: u32,
 }
@@ -202,6 +203,17 @@ impl Split {
         let outer_mask = if used == 0 { 0 } else { !0u128 << (128 - used.min(128)) };
         Split { lay, s, strides, dims, boxsize, outer_mask }
     }
+    /// Every variable inner, with the given box dimensions (for
+    /// [`sum_of_products_unchecked`]).
+    fn full(lay: Layout, dims: &[u64]) -> Split {
+        let mut strides = vec![0u64; lay.n];
+        let mut st = 1u64;
+        for i in (0..lay.n).rev() {
+            strides[i] = st;
+            st *= dims[i];
+        }
+        Split { lay, s: 0, strides, dims: dims.to_vec(), boxsize: st, outer_mask: 0 }
+    }
     #[inline]
     fn offset(&self, m: Mono) -> u32 {
         (self.s..self.lay.n).map(|i| self.lay.exp(m, i) as u64 * self.strides[i]).sum::<u64>() as u32
@@ -220,20 +232,25 @@ impl Split {
         }
         w
     }
-    fn groups<E>(&self, p: &Poly<E>) -> Vec<Group> {
+    fn groups<E, C: Clone>(&self, p: &Poly<E>, cs: &[C]) -> Vec<Group<C>> {
         let mut keyed: Vec<(u128, u32, u32)> =
             p.terms.iter().enumerate().map(|(j, (m, _))| (m.0 & self.outer_mask, self.offset(*m), j as u32)).collect();
-        keyed.sort_unstable_by(|x, y| y.0.cmp(&x.0).then(x.1.cmp(&y.1)));
-        let mut groups: Vec<Group> = Vec::new();
+        // Terms are descending, so the outer parts already come in runs
+        // descending under lex; sort only when they do not.
+        if !keyed.windows(2).all(|w| w[0].0 >= w[1].0) {
+            keyed.sort_unstable_by(|x, y| y.0.cmp(&x.0).then(x.1.cmp(&y.1)));
+        }
+        let mut groups: Vec<Group<C>> = Vec::new();
         for (outer, off, j) in keyed {
+            let c = cs[j as usize].clone();
             match groups.last_mut() {
                 Some(g) if g.outer == outer => {
                     g.offs.push(off);
-                    g.idx.push(j);
+                    g.coefs.push(c);
                     g.min = g.min.min(off);
                     g.max = g.max.max(off);
                 }
-                _ => groups.push(Group { outer, offs: vec![off], idx: vec![j], min: off, max: off }),
+                _ => groups.push(Group { outer, offs: vec![off], coefs: vec![c], min: off, max: off }),
             }
         }
         groups
@@ -263,14 +280,14 @@ fn multiply<R: Ring, K: Kernel<R>>(
 ) -> Poly<R::Elem> {
     let lay = ring.layout();
     let split = Split::new(lay, &degrees(lay, a), &degrees(lay, b));
-    let ga = split.groups(a);
-    let gb = split.groups(b);
+    let ga = split.groups(a, ca);
+    let gb = split.groups(b, cb);
     let products = (a.nterms() * b.nterms()) as u64;
     let pairs = (ga.len() * gb.len()) as u64;
     // Dense pays when groups are substantial and buffers are well filled.
     let dense =
         pairs.saturating_mul(8) <= products && pairs.saturating_mul(split.boxsize) <= products.saturating_mul(64);
-    let terms = if dense { dense_kernel(kern, &split, &ga, ca, &gb, cb) } else { hash_kernel(kern, a, ca, b, cb) };
+    let terms = if dense { dense_kernel(kern, &split, &ga, &gb) } else { hash_kernel(kern, a, ca, b, cb) };
     let mut poly = Poly { terms };
     if !(dense && ring.order() == super::mono::Order::Lex) {
         poly.terms.sort_unstable_by(|x, y| ring.cmp_mono(y.0, x.0));
@@ -281,10 +298,8 @@ fn multiply<R: Ring, K: Kernel<R>>(
 fn dense_kernel<R: Ring, K: Kernel<R>>(
     kern: &K,
     split: &Split,
-    ga: &[Group],
-    ca: &[K::C],
-    gb: &[Group],
-    cb: &[K::C],
+    ga: &[Group<K::C>],
+    gb: &[Group<K::C>],
 ) -> Vec<(Mono, R::Elem)> {
     // Pairs of groups by the outer monomial they reach, descending.
     let mut pairs: Vec<(u128, u32, u32)> = Vec::with_capacity(ga.len() * gb.len());
@@ -295,7 +310,9 @@ fn dense_kernel<R: Ring, K: Kernel<R>>(
     }
     pairs.sort_unstable_by_key(|x| std::cmp::Reverse(x.0));
     let mut buf: Vec<K::S> = vec![kern.zero(); split.boxsize as usize];
-    let mut out = Vec::new();
+    let mut out = Vec::with_capacity(
+        ga.iter().map(|g| g.offs.len()).sum::<usize>() + gb.iter().map(|g| g.offs.len()).sum::<usize>(),
+    );
     let mut start = 0;
     while start < pairs.len() {
         let key = pairs[start].0;
@@ -305,11 +322,10 @@ fn dense_kernel<R: Ring, K: Kernel<R>>(
             let (x, y) = (&ga[pairs[end].1 as usize], &gb[pairs[end].2 as usize]);
             lo = lo.min(x.min + y.min);
             hi = hi.max(x.max + y.max);
-            for (&oa, &ia) in x.offs.iter().zip(&x.idx) {
-                let c = &ca[ia as usize];
+            for (&oa, c) in x.offs.iter().zip(&x.coefs) {
                 let row = &mut buf[oa as usize..];
-                for (&ob, &ib) in y.offs.iter().zip(&y.idx) {
-                    kern.fma(&mut row[ob as usize], c, &cb[ib as usize]);
+                for (&ob, d) in y.offs.iter().zip(&y.coefs) {
+                    kern.fma(&mut row[ob as usize], c, d);
                 }
             }
             end += 1;
@@ -417,4 +433,151 @@ pub fn mul_naive<R: Ring>(ring: &PolyRing<R>, a: &Poly<R::Elem>, b: &Poly<R::Ele
         }
     }
     ring.collect_hash(acc)
+}
+
+/// `Σ c_k · a_k · b_k` in one accumulator, without the overflow check (the
+/// caller has run [`PolyRing::check_mul`] on every pair): no intermediate
+/// product is sorted, merged or allocated. The residuals of the closed-form
+/// proofs are such sums (one item per term of a quadratic condition).
+///
+/// When every scalar and coefficient is a machine integer and the sum of
+/// the absolute values of all term products stays below `2^127`, the sum
+/// is accumulated exactly in `i128` (in a dense Kronecker box when it is
+/// not much larger than the number of term products, else a hash map);
+/// otherwise in the coefficient ring itself.
+pub(crate) fn sum_of_products_unchecked<R: Ring>(
+    ring: &PolyRing<R>,
+    items: &[ProductItem<'_, R::Elem>],
+) -> Poly<R::Elem> {
+    let k = ring.coeff();
+    let items: Vec<&ProductItem<'_, R::Elem>> =
+        items.iter().filter(|(c, a, b)| !k.is_zero(c) && !a.is_zero() && !b.is_zero()).collect();
+    if items.is_empty() {
+        return Poly::zero();
+    }
+    let lay = ring.layout();
+    let products: u64 = items.iter().map(|(_, a, b)| (a.nterms() * b.nterms()) as u64).sum();
+    let (polys, idx) = distinct(k, lay, &items);
+    if let Some(ints) = sum_ints(k, &items, &polys, &idx) {
+        let mut dims = vec![1u64; lay.n];
+        for &(ia, ib) in &idx {
+            let (da, db) = (&polys[ia].1, &polys[ib].1);
+            for i in 0..lay.n {
+                dims[i] = dims[i].max(da[i] as u64 + db[i] as u64 + 1);
+            }
+        }
+        let boxsize = dims.iter().try_fold(1u64, |acc, &d| acc.checked_mul(d));
+        let dense = boxsize.filter(|&s| s <= products.saturating_mul(4).max(64) && s <= 1 << 22);
+        let mut terms: Vec<(Mono, R::Elem)> = match dense {
+            Some(size) => {
+                let split = Split::full(lay, &dims);
+                let mut buf = vec![0i128; size as usize];
+                // Kronecker offsets of every distinct polynomial, once.
+                let offs: Vec<Vec<u32>> =
+                    polys.iter().map(|(p, _, _)| p.terms.iter().map(|(m, _)| split.offset(*m)).collect()).collect();
+                for (ca, &(ia, ib)) in ints.iter().zip(&idx) {
+                    let cb = polys[ib].2.as_ref().expect("checked by sum_ints");
+                    for (&oa, &x) in offs[ia].iter().zip(ca) {
+                        let row = &mut buf[oa as usize..];
+                        for (&o, &y) in offs[ib].iter().zip(cb) {
+                            row[o as usize] += x * y as i128;
+                        }
+                    }
+                }
+                let mut out = Vec::new();
+                for idx in (0..size as u32).rev() {
+                    let v = buf[idx as usize];
+                    if v != 0 {
+                        out.push((Mono(split.inner_mono(idx)), k.from_i128(v)));
+                    }
+                }
+                out
+            }
+            None => {
+                let mut acc: HashMap<u128, i128, BuildHasherDefault<MonoHasher>> = HashMap::default();
+                for ((ca, &(_, ib)), (_, a, b)) in ints.iter().zip(&idx).zip(&items) {
+                    let cb = polys[ib].2.as_ref().expect("checked by sum_ints");
+                    for ((ma, _), &x) in a.terms.iter().zip(ca) {
+                        for ((mb, _), &y) in b.terms.iter().zip(cb) {
+                            *acc.entry(ma.0 + mb.0).or_insert(0) += x * y as i128;
+                        }
+                    }
+                }
+                acc.into_iter().filter(|(_, v)| *v != 0).map(|(m, v)| (Mono(m), k.from_i128(v))).collect()
+            }
+        };
+        // The dense scan descends in lex already.
+        if !(dense.is_some() && ring.order() == super::mono::Order::Lex) {
+            terms.sort_unstable_by(|x, y| ring.cmp_mono(y.0, x.0));
+        }
+        return Poly { terms };
+    }
+    let mut acc: HashMap<u128, R::Elem, BuildHasherDefault<MonoHasher>> = HashMap::default();
+    for (c, a, b) in &items {
+        for (ma, ca) in a.terms() {
+            let x = k.mul(c, ca);
+            for (mb, cb) in b.terms() {
+                match acc.get_mut(&(ma.0 + mb.0)) {
+                    Some(s) => k.mul_add_assign(s, &x, cb),
+                    None => {
+                        acc.insert(ma.0 + mb.0, k.mul(&x, cb));
+                    }
+                }
+            }
+        }
+    }
+    let mut terms: Vec<(Mono, R::Elem)> =
+        acc.into_iter().filter(|(_, s)| !k.is_zero(s)).map(|(m, s)| (Mono(m), s)).collect();
+    terms.sort_unstable_by(|x, y| ring.cmp_mono(y.0, x.0));
+    Poly { terms }
+}
+
+/// For [`sum_of_products_unchecked`]: the distinct polynomials of the items
+/// (by address: the residuals reuse each moved point in many items), with
+/// their degrees and their coefficients as machine integers if they are, and
+/// per item the indices of its two factors.
+#[allow(clippy::type_complexity)]
+fn distinct<'p, R: Ring>(
+    k: &R,
+    lay: Layout,
+    items: &[&ProductItem<'p, R::Elem>],
+) -> (Vec<(&'p Poly<R::Elem>, Vec<u32>, Option<Vec<i64>>)>, Vec<(usize, usize)>) {
+    let mut polys: Vec<(&'p Poly<R::Elem>, Vec<u32>, Option<Vec<i64>>)> = Vec::new();
+    let mut index = |p: &'p Poly<R::Elem>| match polys.iter().position(|(q, _, _)| std::ptr::eq(*q, p)) {
+        Some(i) => i,
+        None => {
+            polys.push((p, degrees(lay, p), small_ints(k, p)));
+            polys.len() - 1
+        }
+    };
+    let idx = items.iter().map(|(_, a, b)| (index(a), index(b))).collect();
+    (polys, idx)
+}
+
+/// For [`sum_of_products_unchecked`]: per item, the scalar times the
+/// coefficients of `a` (as `i128`), when every scalar and coefficient is a
+/// machine integer and `Σ |c|·max|a|·max|b|·min(#a, #b) < 2^127`.
+#[allow(clippy::type_complexity)]
+fn sum_ints<R: Ring>(
+    k: &R,
+    items: &[&ProductItem<'_, R::Elem>],
+    polys: &[(&Poly<R::Elem>, Vec<u32>, Option<Vec<i64>>)],
+    idx: &[(usize, usize)],
+) -> Option<Vec<Vec<i128>>> {
+    let mut total: u128 = 0;
+    let mut out = Vec::with_capacity(items.len());
+    let max = |v: &[i64]| v.iter().map(|x| x.unsigned_abs() as u128).max().unwrap_or(0);
+    for ((c, a, b), &(ia, ib)) in items.iter().zip(idx) {
+        let c = k.to_small_int(c)?;
+        let ia = polys[ia].2.as_ref()?;
+        let ib = polys[ib].2.as_ref()?;
+        let len = a.nterms().min(b.nterms()) as u128;
+        let bound = (c.unsigned_abs() as u128).checked_mul(max(ia))?.checked_mul(max(ib))?.checked_mul(len)?;
+        total = total.checked_add(bound)?;
+        if total >= 1u128 << 127 {
+            return None;
+        }
+        out.push(ia.iter().map(|&x| x as i128 * c as i128).collect());
+    }
+    Some(out)
 }

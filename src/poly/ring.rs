@@ -12,6 +12,10 @@ use crate::field::Ring;
 use std::collections::HashMap;
 use std::sync::Arc;
 
+/// One item `(c, a, b)` of [`PolyRing::try_sum_of_products`]: the product
+/// `c·a·b`.
+pub type ProductItem<'a, E> = (E, &'a Poly<E>, &'a Poly<E>);
+
 /// A polynomial: plain data, meaningful with the [`PolyRing`] that made it.
 ///
 /// **Invariant:** terms strictly descending in the ring's order, no zero
@@ -303,6 +307,15 @@ impl<R: Ring> PolyRing<R> {
     pub fn try_mul(&self, a: &Poly<R::Elem>, b: &Poly<R::Elem>) -> Result<Poly<R::Elem>> {
         self.check_mul(a, b)?;
         Ok(super::mul::mul_unchecked(self, a, b))
+    }
+    /// `Σ c_k · a_k · b_k` over the items `(c_k, a_k, b_k)`, accumulated at
+    /// once (no intermediate product is sorted or merged), or an
+    /// exponent-overflow error when some `a_k · b_k` would overflow.
+    pub fn try_sum_of_products(&self, items: &[ProductItem<'_, R::Elem>]) -> Result<Poly<R::Elem>> {
+        for (_, a, b) in items {
+            self.check_mul(a, b)?;
+        }
+        Ok(super::mul::sum_of_products_unchecked(self, items))
     }
     /// `a^e`, or an exponent-overflow error.
     pub fn try_pow(&self, a: &Poly<R::Elem>, e: u64) -> Result<Poly<R::Elem>> {
