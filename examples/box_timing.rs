@@ -25,6 +25,10 @@ fn main() {
         print!("{}", singular_script(&BoxSpec::parse(&text).expect("a box")));
         return;
     }
+    if args.first().map(|s| s.as_str()) == Some("--field") {
+        field(&args[1..], repeat);
+        return;
+    }
     let verbose = args.iter().any(|a| a == "--verbose");
     args.retain(|a| a != "--verbose");
     if args.is_empty() {
@@ -109,4 +113,54 @@ fn singular_script(spec: &BoxSpec) -> String {
         "LIB \"primdec.lib\";\n{ring}\nmatrix M[6][4] = {};\nideal I = minor(M, 4);\nint t0 = rtimer;\nsystem(\"--ticks-per-sec\", 1000);\nt0 = rtimer;\nlist L = minAssGTZ(I);\nint t1 = rtimer;\nprint(\"components: \" + string(size(L)));\nprint(\"milliseconds: \" + string(t1 - t0));\nquit;\n",
         entries.join(", ")
     )
+}
+
+/// `--field BOX…`: the analysis over the function field of the sizes
+/// (`boxed::function_field`), best of `repeat`, with its components,
+/// conditions and special cases (recursively).
+fn field(boxes: &[String], repeat: usize) {
+    use tetrapair::field::Ring;
+    use tetrapair::mechanism::boxed::function_field::{self, FieldAnalysis, ParamBox};
+    fn show(a: &FieldAnalysis<QMal>, indent: &str) {
+        println!(
+            "{indent}half-sizes ({}): {} components, complete {}, certified {}, {} decompositions",
+            a.box_.half_texts().join(", "),
+            a.components.len(),
+            a.complete(),
+            a.certified,
+            a.decompositions.len()
+        );
+        for c in &a.components {
+            println!("{indent}  rank {} dim {} bp {} {}", c.rank, c.prime.dimension, c.through_bp, c.prime.to_text(&a.ring));
+        }
+        for d in &a.decompositions {
+            println!("{indent}  decomposition level {} {}: {} primes, {:?}", d.level, d.what, d.primes.len(), d.completeness);
+        }
+        println!("{indent}  excluded: {}", a.excluded.iter().map(|p| a.ring.fmt_elem(p)).collect::<Vec<_>>().join("; "));
+        for c in &a.cases {
+            println!("{indent}  case {} = 0{}", c.condition, c.not_analysed.as_ref().map(|n| format!(": {n}")).unwrap_or_default());
+            if let Some(s) = &c.analysis {
+                show(s, &format!("{indent}    "));
+            }
+        }
+    }
+    let budget = ManifoldBudget::default();
+    for text in boxes {
+        let spec = BoxSpec::parse(text).expect("a box");
+        let bx = ParamBox::of_spec(&spec);
+        let mut best = f64::INFINITY;
+        let mut last = None;
+        for _ in 0..repeat {
+            let t = Instant::now();
+            let a = function_field::analyse(&bx, QMal, &budget.groebner()).expect("analysis");
+            best = best.min(t.elapsed().as_secs_f64());
+            last = Some(a);
+        }
+        let a = last.expect("repeat >= 1");
+        show(&a, "");
+        println!("box {text} over Q(a): proved {}, {} boxes analysed; seconds={best:.3}", a.proved(), a.boxes());
+        for m in a.missing() {
+            println!("  missing: {m}");
+        }
+    }
 }

@@ -484,3 +484,522 @@ pub fn linear_forms<Q: RationalField>(ring: &PolyRing<Q>) -> Vec<Poly<Q::Elem>> 
     out.sort_by_key(|p| p.nterms());
     out
 }
+
+// ---------------------------------------------------------------------------
+// Over the function field Q(a): the last variables of the ring are
+// parameters.
+// ---------------------------------------------------------------------------
+
+/// The parameters of a decomposition over a function field (issue #12 §1):
+/// a ring Q[x0, …, x(nx−1), a0, …] with the block order
+/// [`crate::poly::Order::Block`] `{ first: nx }` (x ≫ a) stands for
+/// Q(a)[x]. A Gröbner basis G of an ideal I of Q[x, a] in that order is a
+/// Gröbner basis of the extended ideal I·Q(a)[x] (the leading coefficients,
+/// in Q[a], are units there), and at every point a₀ where no leading
+/// coefficient of G vanishes, G(a₀) is a Gröbner basis of I(a₀)
+/// (Gianni–Kalkbrener). Every polynomial of Q[a] met on the way (a leading
+/// coefficient, a content dropped as a unit, a witness of the unit ideal,
+/// the content of a nonzero remainder) is collected as a *condition*: off
+/// their zero sets the decomposition specialises.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Params {
+    /// The number of main variables (the first ones of the ring).
+    pub nx: usize,
+}
+
+/// The x-exponents of a monomial.
+fn x_exps<Q: RationalField>(ring: &PolyRing<Q>, m: crate::poly::Mono, nx: usize) -> Vec<u32> {
+    (0..nx).map(|i| ring.exp(m, i)).collect()
+}
+
+impl Params {
+    /// Whether `p` is free of the main variables (an element of Q[a]).
+    pub fn is_param_only<Q: RationalField>(&self, ring: &PolyRing<Q>, p: &Poly<Q::Elem>) -> bool {
+        p.terms().iter().all(|(m, _)| (0..self.nx).all(|i| ring.exp(*m, i) == 0))
+    }
+    /// The total degree of `p` in the main variables.
+    pub fn x_degree<Q: RationalField>(&self, ring: &PolyRing<Q>, p: &Poly<Q::Elem>) -> u32 {
+        p.terms().iter().map(|(m, _)| (0..self.nx).map(|i| ring.exp(*m, i)).sum::<u32>()).max().unwrap_or(0)
+    }
+    /// `p` as a polynomial over Q[a]: (x-exponents, coefficient in Q[a]) in
+    /// descending order of the x-monomials (the ring's order: x first).
+    pub fn x_coefficients<Q: RationalField>(
+        &self,
+        ring: &PolyRing<Q>,
+        p: &Poly<Q::Elem>,
+    ) -> Result<Vec<(Vec<u32>, Poly<Q::Elem>)>> {
+        let mut out: Vec<(Vec<u32>, Vec<(Vec<u32>, Q::Elem)>)> = Vec::new();
+        for (m, c) in p.terms() {
+            let mut e = ring.exps(*m);
+            let x: Vec<u32> = e[..self.nx].to_vec();
+            for v in e.iter_mut().take(self.nx) {
+                *v = 0;
+            }
+            match out.last_mut() {
+                Some((lx, terms)) if *lx == x => terms.push((e, c.clone())),
+                _ => out.push((x, vec![(e, c.clone())])),
+            }
+        }
+        out.into_iter().map(|(x, t)| Ok((x, ring.from_terms(t)?))).collect()
+    }
+    /// The leading coefficient over Q(a): the coefficient in Q[a] of the
+    /// leading x-monomial (zero for p = 0).
+    pub fn leading_coefficient<Q: RationalField>(&self, ring: &PolyRing<Q>, p: &Poly<Q::Elem>) -> Result<Poly<Q::Elem>> {
+        Ok(self.x_coefficients(ring, p)?.into_iter().next().map(|(_, c)| c).unwrap_or_else(Poly::zero))
+    }
+    /// The content over Q[a]: the gcd of the coefficients (primitive,
+    /// positive leading coefficient); zero for p = 0.
+    pub fn content<Q: RationalField>(&self, ring: &PolyRing<Q>, p: &Poly<Q::Elem>) -> Result<Poly<Q::Elem>> {
+        let cs: Vec<Poly<Q::Elem>> = self.x_coefficients(ring, p)?.into_iter().map(|(_, c)| c).collect();
+        Ok(gcd_list(ring, &cs))
+    }
+    /// The primitive part over Q[a] (p divided by its content over Q[a],
+    /// then by its rational content, positive leading coefficient), and
+    /// the content dropped.
+    pub fn primitive<Q: RationalField>(
+        &self,
+        ring: &PolyRing<Q>,
+        p: &Poly<Q::Elem>,
+    ) -> Result<(Poly<Q::Elem>, Poly<Q::Elem>)> {
+        if p.is_zero() {
+            return Ok((Poly::zero(), ring.one()));
+        }
+        let c = self.content(ring, p)?;
+        let q = if ring.is_constant(&c) { p.clone() } else { ring.exact_div(p, &c).ok_or(Error::NotDivisible)? };
+        Ok((ring.primitive_part(&q), c))
+    }
+    /// The normal form of `f` modulo `basis` over Q(a), up to a factor in
+    /// Q[a] \ {0}: pseudo-reduction (f ← lc(b)·f − c·m·b whenever the
+    /// x-monomial of a term of f is divisible by the leading x-monomial of
+    /// b), with the content over Q[a] removed at each step. Zero exactly
+    /// when f lies in the ideal of `basis` over Q(a), when `basis` is a
+    /// Gröbner basis there.
+    pub fn normal_form<Q: RationalField>(
+        &self,
+        ring: &PolyRing<Q>,
+        f: &Poly<Q::Elem>,
+        basis: &[Poly<Q::Elem>],
+    ) -> Result<Poly<Q::Elem>> {
+        let heads: Vec<(Vec<u32>, Poly<Q::Elem>)> = basis
+            .iter()
+            .map(|b| {
+                let lc = self.leading_coefficient(ring, b)?;
+                Ok((x_exps(ring, b.terms()[0].0, self.nx), lc))
+            })
+            .collect::<Result<_>>()?;
+        let mut f = f.clone();
+        let mut rem = Poly::zero();
+        while !f.is_zero() {
+            let (lx, lc) = self.x_coefficients(ring, &f)?.into_iter().next().expect("nonzero");
+            let div = heads.iter().position(|(h, _)| h.iter().zip(&lx).all(|(a, b)| a <= b));
+            match div {
+                Some(j) => {
+                    let (h, hc) = &heads[j];
+                    let mut e = vec![0u32; ring.nvars()];
+                    for i in 0..self.nx {
+                        e[i] = lx[i] - h[i];
+                    }
+                    let m = ring.from_terms(vec![(e, ring.coeff().one())])?;
+                    let sub = ring.mul(&ring.mul(&lc, &m), &basis[j]);
+                    f = ring.sub(&ring.mul(hc, &f), &sub);
+                    rem = ring.mul(hc, &rem);
+                }
+                None => {
+                    let mut e = vec![0u32; ring.nvars()];
+                    e[..self.nx].copy_from_slice(&lx);
+                    let m = ring.from_terms(vec![(e, ring.coeff().one())])?;
+                    let t = ring.mul(&lc, &m);
+                    rem = ring.add(&rem, &t);
+                    f = ring.sub(&f, &t);
+                }
+            }
+            // Keep the sizes down: divide both by their common content.
+            let both = ring.add(&f, &rem);
+            if !both.is_zero() {
+                let c = self.content(ring, &both)?;
+                if !ring.is_constant(&c) {
+                    f = ring.exact_div(&f, &c).ok_or(Error::NotDivisible)?;
+                    rem = ring.exact_div(&rem, &c).ok_or(Error::NotDivisible)?;
+                }
+            }
+        }
+        Ok(if rem.is_zero() { rem } else { ring.primitive_part(&rem) })
+    }
+    /// The Gram matrix (times 2, so entries in Q[a]) of `g` when it is a
+    /// quadratic form in the main variables; `None` otherwise.
+    pub fn gram<Q: RationalField>(
+        &self,
+        ring: &PolyRing<Q>,
+        g: &Poly<Q::Elem>,
+    ) -> Result<Option<Vec<Vec<Poly<Q::Elem>>>>> {
+        let n = self.nx;
+        let mut m: Vec<Vec<Poly<Q::Elem>>> = vec![vec![Poly::zero(); n]; n];
+        for (x, c) in self.x_coefficients(ring, g)? {
+            let vars: Vec<usize> = (0..n).flat_map(|i| std::iter::repeat_n(i, x[i] as usize)).collect();
+            match vars.as_slice() {
+                [i, j] if i == j => m[*i][*i] = ring.add(&m[*i][*i], &ring.mul(&ring.int(2), &c)),
+                [i, j] => {
+                    m[*i][*j] = ring.add(&m[*i][*j], &c);
+                    m[*j][*i] = ring.add(&m[*j][*i], &c);
+                }
+                _ => return Ok(None),
+            }
+        }
+        Ok(Some(m))
+    }
+    /// Whether `g` is a quadratic form in the main variables of rank ≥ 3
+    /// over Q(a) (a nonzero 3 × 3 minor of its Gram matrix): then it is
+    /// irreducible, even over the algebraic closure (a product of two
+    /// linear forms has rank ≤ 2).
+    pub fn quadric_rank_at_least_3<Q: RationalField>(&self, ring: &PolyRing<Q>, g: &Poly<Q::Elem>) -> Result<bool> {
+        let Some(m) = self.gram(ring, g)? else {
+            return Ok(false);
+        };
+        let n = self.nx;
+        let triples: Vec<[usize; 3]> =
+            (0..n).flat_map(|i| (i + 1..n).flat_map(move |j| (j + 1..n).map(move |k| [i, j, k]))).collect();
+        let e = |r: usize, c: usize| &m[r][c];
+        for rs in &triples {
+            for cs in &triples {
+                let t = |a: usize, b: usize, c: usize| {
+                    ring.mul(e(rs[0], cs[a]), &ring.mul(e(rs[1], cs[b]), e(rs[2], cs[c])))
+                };
+                let plus = ring.add(&ring.add(&t(0, 1, 2), &t(1, 2, 0)), &t(2, 0, 1));
+                let minus = ring.add(&ring.add(&t(2, 1, 0), &t(0, 2, 1)), &t(1, 0, 2));
+                if !ring.sub(&plus, &minus).is_zero() {
+                    return Ok(true);
+                }
+            }
+        }
+        Ok(false)
+    }
+    /// The dimension over Q(a) of the ideal with Gröbner basis `basis`
+    /// (over Q(a)): the largest set of main variables no leading
+    /// x-monomial is made of alone.
+    pub fn dimension<Q: RationalField>(&self, ring: &PolyRing<Q>, basis: &[Poly<Q::Elem>]) -> usize {
+        let sup: Vec<u64> = basis
+            .iter()
+            .map(|g| (0..self.nx).filter(|&i| ring.exp(g.terms()[0].0, i) > 0).fold(0u64, |s, i| s | 1 << i))
+            .collect();
+        (0u64..1 << self.nx)
+            .filter(|set| sup.iter().all(|s| s & !set != 0))
+            .map(|s| s.count_ones() as usize)
+            .max()
+            .unwrap_or(0)
+    }
+}
+
+/// The Gröbner basis over Q(a) of an ideal of Q[x, a].
+#[derive(Clone, Debug, PartialEq)]
+pub enum ParamBasis<E> {
+    /// The unit ideal over Q(a): a nonzero element of I ∩ Q[a] (the ideal
+    /// may be proper where it vanishes).
+    Unit(Poly<E>),
+    /// The reduced Gröbner basis over Q(a), each element primitive over
+    /// Q[a] with integer coefficients and a positive leading coefficient,
+    /// sorted by leading monomial descending.
+    Basis(Vec<Poly<E>>),
+}
+
+/// The reduced Gröbner basis over Q(a) of the ideal generated by `gens`
+/// (see [`Params`]): the block basis of Q[x, a], its elements with minimal
+/// leading x-monomials, each pseudo-reduced by the others and made
+/// primitive over Q[a]. The leading coefficients of the result and of the
+/// block basis are pushed to `conditions`.
+pub fn param_groebner<Q: RationalField>(
+    ring: &PolyRing<Q>,
+    params: Params,
+    gens: &[Poly<Q::Elem>],
+    opts: &Options,
+    conditions: &mut Vec<Poly<Q::Elem>>,
+) -> Result<ParamBasis<Q::Elem>> {
+    let g = groebner_with(ring, gens, opts)?;
+    if let Some(h) = g.iter().filter(|p| params.is_param_only(ring, p)).min_by_key(|p| p.nterms()) {
+        conditions.push(h.clone());
+        return Ok(ParamBasis::Unit(h.clone()));
+    }
+    let nx = params.nx;
+    let lx: Vec<Vec<u32>> = g.iter().map(|p| x_exps(ring, p.terms()[0].0, nx)).collect();
+    let divides = |a: &[u32], b: &[u32]| a.iter().zip(b).all(|(u, v)| u <= v);
+    let mut minimal: Vec<Poly<Q::Elem>> = Vec::new();
+    for i in 0..g.len() {
+        let dominated = (0..g.len()).any(|j| j != i && divides(&lx[j], &lx[i]) && (lx[j] != lx[i] || j < i));
+        if !dominated {
+            minimal.push(g[i].clone());
+        }
+    }
+    let mut out = Vec::new();
+    for i in 0..minimal.len() {
+        let others: Vec<Poly<Q::Elem>> =
+            minimal.iter().enumerate().filter(|(j, _)| *j != i).map(|(_, p)| p.clone()).collect();
+        let r = params.normal_form(ring, &minimal[i], &others)?;
+        let (p, _) = params.primitive(ring, &r)?;
+        conditions.push(params.leading_coefficient(ring, &p)?);
+        out.push(p);
+    }
+    out.sort_by(|a, b| ring.cmp_mono(b.terms()[0].0, a.terms()[0].0));
+    Ok(ParamBasis::Basis(out))
+}
+
+/// A prime of Q(a)[x]: its reduced basis over Q(a) (as [`ParamBasis::Basis`]).
+#[derive(Clone, Debug, PartialEq)]
+pub struct ParamPrime<E> {
+    /// The reduced Gröbner basis over Q(a).
+    pub basis: Vec<Poly<E>>,
+    /// The Krull dimension over Q(a).
+    pub dimension: usize,
+    /// Whether primality over Q(a) is proved ([`param_certify_prime`]).
+    pub certified: bool,
+}
+
+impl<E: Clone> ParamPrime<E> {
+    /// The basis as text `[g1, g2, …]`.
+    pub fn to_text<Q: RationalField<Elem = E>>(&self, ring: &PolyRing<Q>) -> String {
+        let gens: Vec<String> = self.basis.iter().map(|g| ring.fmt_elem(g)).collect();
+        format!("[{}]", gens.join(", "))
+    }
+}
+
+/// Whether every element of `sub` lies in the ideal of `basis` over Q(a)
+/// (a Gröbner basis there); the contents of the nonzero remainders are
+/// pushed to `conditions` (where they vanish, the answer may change).
+pub fn param_contains_all<Q: RationalField>(
+    ring: &PolyRing<Q>,
+    params: Params,
+    basis: &[Poly<Q::Elem>],
+    sub: &[Poly<Q::Elem>],
+    conditions: &mut Vec<Poly<Q::Elem>>,
+) -> Result<bool> {
+    for g in sub {
+        let r = params.normal_form(ring, g, basis)?;
+        if !r.is_zero() {
+            conditions.push(params.content(ring, &r)?);
+            return Ok(false);
+        }
+    }
+    Ok(true)
+}
+
+/// The minimal associated primes over Q(a) of the ideal generated by
+/// `gens` (see [`Params`]), by the splitting of [`minimal_primes`]: a
+/// common factor, then the factors (over Q, in all variables; by Gauss's
+/// lemma the factors with main variables are the factors over Q(a), those
+/// in Q[a] are units and become conditions) of the elements of the basis
+/// over Q(a). Conditions: every polynomial of Q[a] met (see [`Params`]).
+pub fn param_minimal_primes<Q: RationalField>(
+    ring: &PolyRing<Q>,
+    params: Params,
+    gens: &[Poly<Q::Elem>],
+    factor: Factorer<'_, Q>,
+    opts: &Options,
+    conditions: &mut Vec<Poly<Q::Elem>>,
+) -> Result<Vec<ParamPrime<Q::Elem>>> {
+    let mut candidates = Vec::new();
+    param_split(ring, params, gens, factor, opts, 0, &mut candidates, conditions)?;
+    let mut uniq: Vec<Vec<Poly<Q::Elem>>> = Vec::new();
+    for c in candidates {
+        if !uniq.contains(&c) {
+            uniq.push(c);
+        }
+    }
+    let mut primes = Vec::new();
+    for (i, c) in uniq.iter().enumerate() {
+        let mut redundant = false;
+        for (j, d) in uniq.iter().enumerate() {
+            if i != j && param_contains_all(ring, params, c, d, conditions)? {
+                redundant = true;
+                break;
+            }
+        }
+        if !redundant {
+            let certified = param_certify_prime(ring, params, c, factor)?;
+            primes.push(ParamPrime { basis: c.clone(), dimension: params.dimension(ring, c), certified });
+        }
+    }
+    primes.sort_by_cached_key(|p| (std::cmp::Reverse(p.dimension), p.to_text(ring)));
+    Ok(primes)
+}
+
+/// The factors of `p` with main variables (over Q(a)); the others pushed
+/// to `conditions`.
+fn x_factors<Q: RationalField>(
+    ring: &PolyRing<Q>,
+    params: Params,
+    p: &Poly<Q::Elem>,
+    factor: Factorer<'_, Q>,
+    conditions: &mut Vec<Poly<Q::Elem>>,
+) -> Result<Vec<(Poly<Q::Elem>, u32)>> {
+    let f = factor(ring, p)?;
+    let mut out = Vec::new();
+    for (g, e) in f.factors {
+        if params.is_param_only(ring, &g) {
+            conditions.push(g);
+        } else {
+            out.push((g, e));
+        }
+    }
+    Ok(out)
+}
+
+/// Collect the candidate bases over Q(a) of V(gens) into `out`.
+#[allow(clippy::too_many_arguments)]
+fn param_split<Q: RationalField>(
+    ring: &PolyRing<Q>,
+    params: Params,
+    gens: &[Poly<Q::Elem>],
+    factor: Factorer<'_, Q>,
+    opts: &Options,
+    depth: usize,
+    out: &mut Vec<Vec<Poly<Q::Elem>>>,
+    conditions: &mut Vec<Poly<Q::Elem>>,
+) -> Result<()> {
+    if depth > MAX_DEPTH {
+        return Err(Error::Unsupported { what: format!("prime decomposition deeper than {MAX_DEPTH} splits") });
+    }
+    let input = gens_nonzero(gens);
+    let mut gens: Vec<Poly<Q::Elem>> = Vec::new();
+    for g in input {
+        if params.is_param_only(ring, &g) {
+            // A unit over Q(a): the set is empty off its zeros.
+            conditions.push(g);
+            return Ok(());
+        }
+        let (p, c) = params.primitive(ring, &g)?;
+        conditions.push(c);
+        if !gens.contains(&p) {
+            gens.push(p);
+        }
+    }
+    if gens.is_empty() {
+        out.push(Vec::new());
+        return Ok(());
+    }
+    let g = gcd_list(ring, &gens);
+    if !ring.is_constant(&g) && gens.len() > 1 {
+        let rest: Vec<Poly<Q::Elem>> =
+            gens.iter().map(|p| ring.exact_div(p, &g).ok_or(Error::NotDivisible)).collect::<Result<_>>()?;
+        param_split(ring, params, &[g], factor, opts, depth + 1, out, conditions)?;
+        return param_split(ring, params, &rest, factor, opts, depth + 1, out, conditions);
+    }
+    let basis = match param_groebner(ring, params, &gens, opts, conditions)? {
+        ParamBasis::Unit(_) => return Ok(()),
+        ParamBasis::Basis(b) => b,
+    };
+    let mut order: Vec<usize> = (0..basis.len()).collect();
+    order.sort_by_key(|&i| (params.x_degree(ring, &basis[i]), basis[i].nterms()));
+    for i in order {
+        let fs = x_factors(ring, params, &basis[i], factor, conditions)?;
+        if fs.len() > 1 || fs.iter().any(|(_, e)| *e > 1) {
+            for (fi, _) in &fs {
+                let mut next = basis.clone();
+                next[i] = fi.clone();
+                param_split(ring, params, &next, factor, opts, depth + 1, out, conditions)?;
+            }
+            return Ok(());
+        }
+    }
+    out.push(basis);
+    Ok(())
+}
+
+/// The nonzero polynomials of a list.
+fn gens_nonzero<E: Clone>(gens: &[Poly<E>]) -> Vec<Poly<E>> {
+    gens.iter().filter(|g| !g.is_zero()).cloned().collect()
+}
+
+/// Whether the ideal with reduced basis `basis` over Q(a) is proved prime
+/// over Q(a): the elements of degree 1 in the main variables eliminate
+/// their leading variables (the basis is reduced over Q(a)), and at most
+/// one other element f remains, irreducible over Q(a): f is primitive over
+/// Q[a] and `factor` proves it irreducible over Q in all variables, so by
+/// Gauss's lemma it is irreducible in Q(a)[x]. `false` means "not proved".
+pub fn param_certify_prime<Q: RationalField>(
+    ring: &PolyRing<Q>,
+    params: Params,
+    basis: &[Poly<Q::Elem>],
+    factor: Factorer<'_, Q>,
+) -> Result<bool> {
+    let nonlinear: Vec<&Poly<Q::Elem>> = basis.iter().filter(|g| params.x_degree(ring, g) > 1).collect();
+    match nonlinear.as_slice() {
+        [] => Ok(true),
+        [f] => {
+            if !ring.is_constant(&params.content(ring, f)?) {
+                return Ok(false);
+            }
+            if params.quadric_rank_at_least_3(ring, f)? {
+                return Ok(true);
+            }
+            let fz = factor(ring, f)?;
+            Ok(fz.irreducible && fz.factors.len() == 1 && fz.factors[0].1 == 1)
+        }
+        _ => param_certify_kummer(ring, params, basis, factor),
+    }
+}
+
+/// Whether the reduced basis over Q(a) is proved prime by Kummer theory
+/// over K = Q(a): besides elements of degree 1 in the main variables, its
+/// k ≥ 2 elements are c_i·u_i² − f_i with c_i ∈ Q[a], distinct main
+/// variables u_i, and f_i ≠ 0 free of every u_j (the leading x-monomial of
+/// element i is u_i²). Then K[rest][u]/(…) is a free K[rest]-module (basis
+/// the u^e, e ∈ {0, 1}^k), so a domain iff K(rest)(√(f_i/c_i)) has degree
+/// 2^k, iff no product of a nonempty subset of the f_i/c_i is a square in
+/// K(rest); it is not when the product of the f_i has an irreducible factor
+/// with main variables of odd multiplicity (checked by `factor`, over Q in
+/// all variables: Gauss's lemma). `false` means "not proved".
+pub fn param_certify_kummer<Q: RationalField>(
+    ring: &PolyRing<Q>,
+    params: Params,
+    basis: &[Poly<Q::Elem>],
+    factor: Factorer<'_, Q>,
+) -> Result<bool> {
+    let nx = params.nx;
+    let mut us = Vec::new();
+    let mut fs = Vec::new();
+    for g in basis.iter().filter(|g| params.x_degree(ring, g) > 1) {
+        let lx = x_exps(ring, g.terms()[0].0, nx);
+        let Some(u) = (0..nx).find(|&i| lx[i] == 2) else {
+            return Ok(false);
+        };
+        if lx.iter().sum::<u32>() != 2 || us.contains(&u) {
+            return Ok(false);
+        }
+        // f = c·u² − g: the terms of g without u, negated.
+        let mut rest = Vec::new();
+        for (m, c) in g.terms() {
+            let e = ring.exps(*m);
+            match e[u] {
+                0 => rest.push((e, ring.coeff().neg(c))),
+                2 if (0..nx).all(|i| i == u || e[i] == 0) => {}
+                _ => return Ok(false),
+            }
+        }
+        let f = ring.from_terms(rest)?;
+        if f.is_zero() {
+            return Ok(false);
+        }
+        us.push(u);
+        fs.push(f);
+    }
+    if fs.len() < 2 || fs.len() > 4 {
+        return Ok(false);
+    }
+    for f in &fs {
+        if us.iter().any(|&u| ring.degree_in(f, u).unwrap_or(0) > 0) {
+            return Ok(false);
+        }
+    }
+    for mask in 1u32..(1 << fs.len()) {
+        let mut prod = ring.one();
+        for (i, f) in fs.iter().enumerate() {
+            if mask & (1 << i) != 0 {
+                prod = ring.mul(&prod, f);
+            }
+        }
+        let fz = factor(ring, &prod)?;
+        let odd = fz.factors.iter().any(|(h, e)| e % 2 == 1 && !params.is_param_only(ring, h));
+        if !odd {
+            return Ok(false);
+        }
+    }
+    Ok(true)
+}
