@@ -119,6 +119,8 @@ fn singular_script(spec: &BoxSpec) -> String {
 /// (`boxed::function_field`), best of `repeat`, with its components,
 /// conditions and special cases (recursively).
 fn field(boxes: &[String], repeat: usize) {
+    let depth: usize =
+        std::env::var("FIELD_DEPTH").ok().and_then(|d| d.parse().ok()).unwrap_or(function_field::MAX_CASE_DEPTH);
     use tetrapair::field::Ring;
     use tetrapair::mechanism::boxed::function_field::{self, FieldAnalysis, ParamBox};
     fn show(a: &FieldAnalysis<QMal>, indent: &str) {
@@ -131,14 +133,39 @@ fn field(boxes: &[String], repeat: usize) {
             a.decompositions.len()
         );
         for c in &a.components {
-            println!("{indent}  rank {} dim {} bp {} {}", c.rank, c.prime.dimension, c.through_bp, c.prime.to_text(&a.ring));
+            println!(
+                "{indent}  rank {} dim {} bp {} certified {} {}",
+                c.rank,
+                c.prime.dimension,
+                c.through_bp,
+                c.prime.certified,
+                c.prime.to_text(&a.ring)
+            );
+            for h in &c.holes {
+                println!("{indent}    hole certified {} {}", h.certified, h.to_text(&a.ring));
+            }
         }
         for d in &a.decompositions {
-            println!("{indent}  decomposition level {} {}: {} primes, {:?}", d.level, d.what, d.primes.len(), d.completeness);
+            println!(
+                "{indent}  decomposition level {} {}: {} primes, {:?}, seconds {:.3} + {:.3}",
+                d.level,
+                d.what,
+                d.primes.len(),
+                d.completeness,
+                d.seconds.0,
+                d.seconds.1
+            );
         }
-        println!("{indent}  excluded: {}", a.excluded.iter().map(|p| a.ring.fmt_elem(p)).collect::<Vec<_>>().join("; "));
+        println!(
+            "{indent}  excluded: {}",
+            a.excluded.iter().map(|p| a.ring.fmt_elem(p)).collect::<Vec<_>>().join("; ")
+        );
         for c in &a.cases {
-            println!("{indent}  case {} = 0{}", c.condition, c.not_analysed.as_ref().map(|n| format!(": {n}")).unwrap_or_default());
+            println!(
+                "{indent}  case {} = 0{}",
+                c.condition,
+                c.not_analysed.as_ref().map(|n| format!(": {n}")).unwrap_or_default()
+            );
             if let Some(s) = &c.analysis {
                 show(s, &format!("{indent}    "));
             }
@@ -152,7 +179,7 @@ fn field(boxes: &[String], repeat: usize) {
         let mut last = None;
         for _ in 0..repeat {
             let t = Instant::now();
-            let a = function_field::analyse(&bx, QMal, &budget.groebner()).expect("analysis");
+            let a = function_field::analyse_with(&bx, QMal, &budget.groebner(), depth).expect("analysis");
             best = best.min(t.elapsed().as_secs_f64());
             last = Some(a);
         }

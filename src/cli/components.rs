@@ -2,7 +2,8 @@
 //! configuration space of the box's mechanism (issue #12), with the
 //! derived translation and its proof on each, as text or JSON. The default
 //! box is the paper's cube 2 × 2 × 2. A box with names (`"a, b, c"`,
-//! `"1, 1, c"`) is analysed by [`crate::mechanism::boxed::symbolic`].
+//! `"1, 1, c"`) is analysed by [`crate::mechanism::boxed::symbolic`]: over
+//! the function field of its sizes, with derived special cases.
 
 use super::{json_text, Format, Output};
 use crate::field::QMal;
@@ -176,5 +177,6 @@ pub fn symbolic_json(s: &SymbolicAnalysis) -> serde_json::Value {
 
 /// The text answer of a symbolic box.
 pub fn symbolic_text(s: &SymbolicAnalysis) -> String {
-    s.text(&crate::proof::decide(s.failed().then_some(false), false).verdict())
+    let verdict = if s.failed() { Some(false) } else { s.proved().then_some(true) };
+    s.text(&crate::proof::decide(verdict, false).verdict())
 }

@@ -60,9 +60,15 @@ fn symbolic_box_has_special_cases() {
     assert_eq!(code, 0, "{out}");
     let v: serde_json::Value = serde_json::from_str(&out).unwrap();
     assert_eq!(v["box"], serde_json::json!(["1", "1", "c"]));
-    assert!(v["method"].as_str().unwrap().starts_with("by specialisation"));
+    assert!(v["method"].as_str().unwrap().starts_with("over Q(a3)"), "{}", v["method"]);
+    // Derived over Q(a3): c = 1 (the cube) is a special case, analysed.
     let special = v["special_cases"].as_array().unwrap();
-    assert!(special.iter().any(|s| s["condition"] == serde_json::json!(["c = 1"])), "{special:?}");
+    let cube = special.iter().find(|s| s["condition"] == serde_json::json!(["c - 1 = 0"])).expect("c = 1");
+    assert_eq!(cube["analysed"], serde_json::json!(true));
+    assert_eq!(v["completeness"]["complete"], serde_json::json!(true));
+    // The coincidences of sizes by specialisation, as the cross-check.
+    let cross = v["cross_check"].as_array().unwrap();
+    assert!(cross.iter().any(|s| s["condition"] == serde_json::json!(["c = 1"])), "{cross:?}");
 }
 
 #[test]

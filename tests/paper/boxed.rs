@@ -173,14 +173,109 @@ fn symbolic_translation_formulas_in_the_half_sizes() {
 fn symbolic_box_special_cases() {
     let s = symbolic::analyse(&BoxSpec::parse("a, b, c").unwrap(), &ManifoldBudget::default()).unwrap();
     assert!(s.consistent);
-    assert!(s.proved());
-    assert_eq!(s.components.len(), 6);
+    assert!(s.cross_check, "every numeric component is a specialisation of one over Q(a)");
+    assert!(!s.failed());
+    // Over Q(a): the six of the numeric lists and a seventh on two
+    // quadrics, which the numeric pipeline discards (no real point found by
+    // its sampler); an exact real point is found at the first seeded box.
+    assert_eq!(s.components.len(), 7);
+    let extra: Vec<_> = s.components.iter().filter(|c| c.proof == symbolic::SymbolicProof::NotProved).collect();
+    assert_eq!(extra.len(), 1);
+    assert!(extra[0].real && extra[0].real_point.is_some(), "{:?}", extra[0]);
+    assert_eq!((extra[0].rotation_dimension, extra[0].translation_dimension), (1, 0));
+    // The old search of coincidences of sizes, now a cross-check.
     let conds: Vec<String> = s.special_cases.iter().map(|c| c.condition.join(", ")).collect();
     assert_eq!(conds, ["a = b", "a = c", "b = c", "a = b = c"]);
-    // Two conics for a square face, the four type 3 lines for the cube.
     assert_eq!(s.special_cases[0].components.len(), 2);
     assert_eq!(s.special_cases[3].components.len(), 4);
     assert!(s.special_cases[3].components.iter().all(|c| c.starts_with("type 3")));
+    // Derived: the three equalities, analysed, and three quartic
+    // conditions, not analysed (so B03 stays open).
+    let derived: Vec<(String, bool)> = s.derived.iter().map(|c| (c.condition.join(", "), c.analysed)).collect();
+    assert_eq!(
+        &derived[..3],
+        [("a - b = 0".to_string(), true), ("a - c = 0".into(), true), ("b - c = 0".into(), true)]
+    );
+    assert_eq!(derived.len(), 6);
+    assert!(derived[3..].iter().all(|(_, a)| !a));
+    // At a = b: the generic curve on two quadrics splits into the two
+    // conics x = ±y of the square face; at a = b = c the four lines.
+    let ab = &s.derived[0];
+    assert_eq!(ab.components.len(), 2, "{ab:?}");
+    assert!(ab.components.iter().all(|c| c.contains("x + y") || c.contains("x - y")), "{ab:?}");
+    assert_eq!(ab.missing.len(), 1);
+    let cube = ab.cases.iter().find(|c| c.condition == ["a - c = 0"]).expect("the cube below a = b");
+    assert!(cube.analysed && cube.proved);
+    assert_eq!(cube.components.len(), 4, "{cube:?}");
+    let report = serde_json::to_value(s.report()).unwrap();
+    assert_eq!(report["special_cases"][0]["condition"], serde_json::json!(["a - b = 0"]));
+    assert_eq!(report["completeness"]["complete"], serde_json::json!(true));
+    assert_eq!(report["completeness"]["proved"], serde_json::json!(false));
+}
+
+/// The case analysis over Q(a1, a2, a3) of the generic box alone: seven
+/// components, every decomposition complete; the conditions derived;
+/// negative controls (a prime dropped, a prime perturbed) rejected.
+#[test]
+fn function_field_generic_box() {
+    use tetrapair::mechanism::boxed::function_field::{analyse_with, completeness, ParamBox};
+    use tetrapair::poly::groebner::decompose::Params;
+    let opts = ManifoldBudget::default().groebner();
+    let bx = ParamBox::of_spec(&BoxSpec::parse("a, b, c").unwrap());
+    let f = analyse_with(&bx, QMal, &opts, 0).unwrap();
+    let r = &f.ring;
+    let comps: Vec<(usize, String)> = f.components.iter().map(|c| (c.rank, c.prime.to_text(r))).collect();
+    assert_eq!(comps.len(), 7, "{comps:?}");
+    assert_eq!(&comps[..3], [(3, "[x]".to_string()), (3, "[y]".into()), (3, "[z]".into())]);
+    assert_eq!(comps[4..], [(1, "[w, x, y]".to_string()), (1, "[w, x, z]".into()), (1, "[w, y, z]".into())]);
+    assert!(f.complete());
+    assert!(f.certified, "the two quadrics are certified by Kummer theory over Q(a)");
+    let conds: Vec<String> = f.conditions.iter().map(|p| r.fmt_elem(p)).collect();
+    assert_eq!(&conds[..3], ["a1 - a2", "a1 - a3", "a2 - a3"]);
+    let excluded: Vec<String> = f.excluded.iter().map(|p| r.fmt_elem(p)).collect();
+    assert!(excluded.contains(&"a1 + a2".to_string()) && excluded.contains(&"a3".to_string()), "{excluded:?}");
+    // Not proved for every box: the special cases are not analysed here.
+    assert!(!f.proved());
+    // Negative controls.
+    let d = &f.decompositions[0];
+    assert!(d.completeness.holds());
+    let params = Params { nx: 4 };
+    let mut sink = Vec::new();
+    let dropped = completeness(r, params, &d.gens, &d.primes[1..], &opts, &mut sink).unwrap();
+    assert!(dropped.contains && !dropped.radical);
+    let mut wrong = d.primes.clone();
+    wrong[0].basis = vec![r.sub(&r.gen(1), &r.gen(2))];
+    assert!(!completeness(r, params, &d.gens, &wrong, &opts, &mut sink).unwrap().contains);
+}
+
+/// A square face (a, a, c) over Q(a1, a3): the two conics are the proved
+/// formula of `symbolic::square_face_conics` (up to sign); the cube over
+/// Q(a1) has the ten components of C03, and both backends agree.
+#[test]
+fn function_field_square_face_and_cube() {
+    use tetrapair::mechanism::boxed::function_field::{analyse_with, ParamBox};
+    let opts = ManifoldBudget::default().groebner();
+    let bx = ParamBox::of_spec(&BoxSpec::parse("a, a, c").unwrap());
+    let f = analyse_with(&bx, QMal, &opts, 0).unwrap();
+    let r = &f.ring;
+    let formula = tetrapair::poly::parse::parse(r, "(a3^2 - a1^2)*w^2 + 2*a3^2*y^2 - (a3^2 + a1^2)*z^2").unwrap();
+    let conics: Vec<_> = f.components.iter().filter(|c| c.prime.basis.len() == 2).collect();
+    assert_eq!(conics.len(), 2);
+    for c in &conics {
+        assert!(c.prime.basis.iter().any(|g| *g == formula || *g == r.neg(&formula)), "{}", c.prime.to_text(r));
+        assert!(c.prime.certified && !c.through_bp);
+    }
+    assert!(f.complete() && f.certified);
+    let cube = ParamBox::of_spec(&BoxSpec::parse("a, a, a").unwrap());
+    let m = analyse_with(&cube, QMal, &opts, 0).unwrap();
+    let n = analyse_with(&cube, tetrapair::field::QNum, &opts, 0).unwrap();
+    assert_eq!(m.components.len(), 10);
+    assert!(m.proved(), "{:?}", m.missing());
+    let text = |v: Vec<String>| v.join("; ");
+    assert_eq!(
+        text(m.components.iter().map(|c| m.prime_text(c)).collect()),
+        text(n.components.iter().map(|c| n.prime_text(c)).collect())
+    );
 }
 
 #[test]
@@ -200,6 +295,7 @@ fn boxed_family_decides_b01_to_b04() {
     // Mutation: claiming 7 cube components turns B02 against the count.
     let mut bad = Input::paper();
     bad.cube_components = 7;
+    bad.case_depth = 0;
     let out = run_in(tetrapair::field::QNum, &bad).unwrap();
     assert_ne!(out.claims[1].verdict().to_string(), "proved");
 }

@@ -37,9 +37,7 @@ use crate::error::{Error, Result};
 use crate::field::{RationalField, Ring};
 use crate::matrix::{minors, Matrix};
 use crate::poly::factor;
-use crate::poly::groebner::decompose::{
-    param_contains_all, param_minimal_primes, ParamPrime, Params,
-};
+use crate::poly::groebner::decompose::{param_contains_all, param_minimal_primes, ParamPrime, Params};
 use crate::poly::groebner::ideal::radical_contains_params;
 use crate::poly::groebner::Options;
 use crate::poly::{Order, Poly, PolyRing};
@@ -51,6 +49,50 @@ pub const MAX_CASE_DEPTH: usize = 3;
 /// The largest number of generator products checked in one completeness
 /// proof (beyond it the obligation is not proved).
 pub const MAX_PRODUCTS: usize = 512;
+
+/// Above this many generator products, the completeness proof checks the
+/// generators of the intersection of the primes instead (the same radical).
+pub const PRODUCTS_BY_INTERSECTION: usize = 8;
+
+/// Generators of P1 ∩ … ∩ Pk in Q[x, a] (the ideals of the bases), by
+/// elimination: P ∩ Q = (t·P + (1 − t)·Q) ∩ Q[x, a]. Extension to Q(a)
+/// commutes with finite intersections, so they generate the intersection
+/// over Q(a) too.
+pub fn intersection<Q: RationalField>(
+    ring: &PolyRing<Q>,
+    primes: &[ParamPrime<Q::Elem>],
+    opts: &Options,
+) -> Result<Vec<Poly<Q::Elem>>> {
+    let Some(first) = primes.first() else {
+        return Ok(vec![ring.one()]);
+    };
+    let mut acc = first.basis.clone();
+    let mut names: Vec<String> = vec!["intersection_t".into()];
+    names.extend(ring.vars().iter().cloned());
+    let refs: Vec<&str> = names.iter().map(|s| s.as_str()).collect();
+    let big = PolyRing::new(ring.coeff().clone(), &refs, Order::Grevlex)?;
+    let up: Vec<Poly<Q::Elem>> = (0..ring.nvars()).map(|i| big.gen(i + 1)).collect();
+    let t = big.gen(0);
+    let one_minus_t = big.sub(&big.one(), &t);
+    for p in &primes[1..] {
+        let mut gs = Vec::new();
+        for g in &acc {
+            gs.push(big.mul(&t, &ring.substitute(g, &big, &up)?));
+        }
+        for g in &p.basis {
+            gs.push(big.mul(&one_minus_t, &ring.substitute(g, &big, &up)?));
+        }
+        if p.basis.is_empty() || acc.is_empty() {
+            // The zero ideal: the intersection is zero.
+            return Ok(Vec::new());
+        }
+        let ideal = crate::poly::groebner::eliminate(&big, &gs, &["intersection_t"], opts)?;
+        let small = ideal.ring();
+        let back: Vec<Poly<Q::Elem>> = (0..small.nvars()).map(|i| ring.gen(i)).collect();
+        acc = ideal.basis().iter().map(|g| small.substitute(g, ring, &back)).collect::<Result<_>>()?;
+    }
+    Ok(acc)
+}
 
 /// A box whose half-sizes are affine in parameters: half-size i is
 /// `half[i][0] + Σ_j half[i][j + 1]·names[j]`.
@@ -109,6 +151,11 @@ impl ParamBox {
     /// coefficient is solved for and substituted. `None` for a constant
     /// form.
     pub fn on_hyperplane(&self, form: &[Rational]) -> Option<ParamBox> {
+        self.on_hyperplane_with_images(form).map(|(b, _)| b)
+    }
+    /// [`ParamBox::on_hyperplane`] and the images of this box's parameters
+    /// as affine forms in the new box's parameters (constant first).
+    pub fn on_hyperplane_with_images(&self, form: &[Rational]) -> Option<(ParamBox, Vec<Vec<Rational>>)> {
         let j = (1..form.len()).rev().find(|&j| form[j] != 0)?;
         // a_j = −(form[0] + Σ_{i≠j} form[i]·a_i) / form[j].
         let sol: Vec<Rational> =
@@ -122,7 +169,19 @@ impl ParamBox {
         });
         let mut names = self.names.clone();
         names.remove(j - 1);
-        Some(ParamBox { names, half })
+        let images = (1..form.len())
+            .map(|i| {
+                let mut v = vec![Rational::from(0); form.len()];
+                if i == j {
+                    v.clone_from(&sol);
+                } else {
+                    v[i] = Rational::from(1);
+                }
+                v.remove(j);
+                v
+            })
+            .collect();
+        Some((ParamBox { names, half }, images))
     }
 }
 
@@ -140,6 +199,9 @@ pub struct Decomposed<E> {
     pub primes: Vec<ParamPrime<E>>,
     /// The proof that V(gens) is the union of the primes' zero sets.
     pub completeness: Completeness,
+    /// Wall-clock seconds of the decomposition and of its completeness
+    /// proof (for the timing example; not part of any report).
+    pub seconds: (f64, f64),
 }
 
 /// The completeness of one decomposition over Q(a).
@@ -180,6 +242,22 @@ pub fn completeness<Q: RationalField>(
     let total: usize = primes.iter().map(|p| p.basis.len().max(1)).product();
     if total > MAX_PRODUCTS {
         return Ok(Completeness { contains, radical: false, products: 0 });
+    }
+    if total > PRODUCTS_BY_INTERSECTION {
+        // The same radical: √(P1⋯Pk) = √(P1 ∩ … ∩ Pk); the intersection
+        // has far fewer generators than the product.
+        let gs = intersection(ring, primes, opts)?;
+        let mut radical = true;
+        for f in &gs {
+            match radical_contains_params(ring, params.nx, gens, f, opts)? {
+                Some(h) => conditions.push(h),
+                None => {
+                    radical = false;
+                    break;
+                }
+            }
+        }
+        return Ok(Completeness { contains, radical, products: gs.len() });
     }
     let mut products = vec![ring.one()];
     for p in primes {
@@ -238,6 +316,12 @@ pub struct FieldCase<Q: RationalField> {
     pub condition: String,
     /// The analysis on its zero set, when it is linear (substituted).
     pub analysis: Option<Box<FieldAnalysis<Q>>>,
+    /// The images of the parameters in the case's parameters (affine
+    /// forms, constant first), when analysed.
+    pub images: Vec<Vec<Rational>>,
+    /// The parameter solved for (index into the box's names), when
+    /// analysed.
+    pub solved: Option<usize>,
     /// Why it was not analysed, when not.
     pub not_analysed: Option<String>,
 }
@@ -309,9 +393,62 @@ impl<Q: RationalField> FieldAnalysis<Q> {
         }
         out
     }
+    /// A component as text: `rank r: [basis]`.
+    pub fn prime_text(&self, c: &FieldComponent<Q::Elem>) -> String {
+        format!("rank {}: {}", c.rank, c.prime.to_text(&self.ring))
+    }
     /// The component's rotations as text.
     pub fn rotations(&self, c: &FieldComponent<Q::Elem>) -> Vec<String> {
         c.prime.basis.iter().map(|g| self.ring.fmt_elem(g)).collect()
+    }
+    /// The analysis that covers the numeric half-sizes `at` (one value per
+    /// parameter): this one when no condition vanishes there, else the
+    /// analysed case whose condition vanishes (recursively, with the solved
+    /// parameter dropped). `None` when a vanishing condition was not
+    /// analysed. Returns the analysis and the values of its parameters.
+    pub fn covering(&self, at: &[Q::Elem]) -> Result<Option<(&FieldAnalysis<Q>, Vec<Q::Elem>)>> {
+        let k = self.ring.coeff();
+        let mut pt = vec![k.zero(); 4];
+        pt.extend(at.iter().cloned());
+        for (c, p) in self.cases.iter().zip(&self.conditions) {
+            if k.is_zero(&self.ring.eval(p, &pt)?) {
+                let (Some(sub), Some(j)) = (&c.analysis, c.solved) else {
+                    return Ok(None);
+                };
+                let mut rest = at.to_vec();
+                rest.remove(j);
+                return sub.covering(&rest);
+            }
+        }
+        Ok(Some((self, at.to_vec())))
+    }
+    /// The cross-check at a numeric box: the components of this analysis
+    /// (the one covering `at`) specialised at `at`, against the numeric
+    /// primes `numeric` (rank and reduced basis in `target` = Q[w, x, y,
+    /// z]): (every numeric prime is a specialisation, the components over
+    /// Q(a) with no numeric counterpart, as text).
+    pub fn cross_check(
+        &self,
+        target: &PolyRing<Q>,
+        at: &[Q::Elem],
+        numeric: &[(usize, Vec<Poly<Q::Elem>>)],
+        opts: &Options,
+    ) -> Result<(bool, Vec<String>)> {
+        let mut seen = vec![false; numeric.len()];
+        let mut extra = Vec::new();
+        for c in &self.components {
+            let b = specialise(&self.ring, target, &c.prime.basis, at, opts)?;
+            match numeric.iter().position(|(r, n)| *r == c.rank && *n == b) {
+                Some(j) => seen[j] = true,
+                None => extra.push(format!(
+                    "rank {}: {} (at the box: [{}])",
+                    c.rank,
+                    c.prime.to_text(&self.ring),
+                    b.iter().map(|g| target.fmt_elem(g)).collect::<Vec<_>>().join(", ")
+                )),
+            }
+        }
+        Ok((seen.iter().all(|x| *x), extra))
     }
     /// The number of boxes analysed (this one and every special case).
     pub fn boxes(&self) -> usize {
@@ -377,8 +514,23 @@ fn model<Q: RationalField>(
 /// The analysis over Q(a) of `bx` (see the module documentation),
 /// special cases analysed to depth [`MAX_CASE_DEPTH`].
 pub fn analyse<Q: RationalField>(bx: &ParamBox, coeff: Q, opts: &Options) -> Result<FieldAnalysis<Q>> {
-    analyse_at_depth(bx, coeff, opts, 0)
+    analyse_at_depth(bx, coeff, opts, 0, MAX_CASE_DEPTH, &mut Vec::new())
 }
+
+/// [`analyse`] with special cases analysed to depth `max_depth` only (0:
+/// the generic box alone, its conditions listed, none analysed).
+pub fn analyse_with<Q: RationalField>(
+    bx: &ParamBox,
+    coeff: Q,
+    opts: &Options,
+    max_depth: usize,
+) -> Result<FieldAnalysis<Q>> {
+    analyse_at_depth(bx, coeff, opts, 0, max_depth, &mut Vec::new())
+}
+
+/// Analyses already made in one run (the cube is reached from three
+/// square faces): the box, and the analysis.
+type Memo<Q> = Vec<(ParamBox, FieldAnalysis<Q>)>;
 
 /// [`analyse`] with the depth of the special case.
 fn analyse_at_depth<Q: RationalField>(
@@ -386,7 +538,12 @@ fn analyse_at_depth<Q: RationalField>(
     coeff: Q,
     opts: &Options,
     depth: usize,
+    max_depth: usize,
+    memo: &mut Memo<Q>,
 ) -> Result<FieldAnalysis<Q>> {
+    if let Some((_, a)) = memo.iter().find(|(b, _)| b == bx) {
+        return Ok(a.clone());
+    }
     let ring = bx.ring(coeff.clone())?;
     let params = Params { nx: 4 };
     let k = ring.coeff().clone();
@@ -414,14 +571,17 @@ fn analyse_at_depth<Q: RationalField>(
         for l in &low {
             let mut g = l.clone();
             g.extend(gens.iter().cloned());
+            let t = std::time::Instant::now();
             let primes = param_minimal_primes(&ring, params, &g, &fac, opts, &mut raw)?;
+            let t1 = t.elapsed().as_secs_f64();
             let completeness = completeness(&ring, params, &g, &primes, opts, &mut raw)?;
+            let seconds = (t1, t.elapsed().as_secs_f64() - t1);
             for p in &primes {
                 if !found.iter().any(|f| f.basis == p.basis) {
                     found.push(p.clone());
                 }
             }
-            decompositions.push(Decomposed { level: rank_r, what: "level", gens: g, primes, completeness });
+            decompositions.push(Decomposed { level: rank_r, what: "level", gens: g, primes, completeness, seconds });
         }
         let mut primes = Vec::new();
         for (i, p) in found.iter().enumerate() {
@@ -453,8 +613,11 @@ fn analyse_at_depth<Q: RationalField>(
             if rank_r > 0 {
                 let mut g = p.basis.clone();
                 g.extend(ia.iter().cloned());
+                let t = std::time::Instant::now();
                 let hs = param_minimal_primes(&ring, params, &g, &fac, opts, &mut raw)?;
+                let t1 = t.elapsed().as_secs_f64();
                 let completeness = completeness(&ring, params, &g, &hs, opts, &mut raw)?;
+                let seconds = (t1, t.elapsed().as_secs_f64() - t1);
                 for h in &hs {
                     if !param_contains_all(&ring, params, &h.basis, std::slice::from_ref(&n2), &mut raw)? {
                         certified &= h.certified;
@@ -462,7 +625,14 @@ fn analyse_at_depth<Q: RationalField>(
                         holes.push(h.clone());
                     }
                 }
-                decompositions.push(Decomposed { level: rank_r, what: "hole", gens: g, primes: hs, completeness });
+                decompositions.push(Decomposed {
+                    level: rank_r,
+                    what: "hole",
+                    gens: g,
+                    primes: hs,
+                    completeness,
+                    seconds,
+                });
             }
             certified &= p.certified;
             let mut through_bp = true;
@@ -470,13 +640,7 @@ fn analyse_at_depth<Q: RationalField>(
                 through_bp &= ring.substitute(g, &ring, &bp)?.is_zero();
             }
             let linear = p.basis.iter().all(|g| params.x_degree(&ring, g) <= 1);
-            components.push(FieldComponent {
-                rank: rank_r,
-                real: linear.then_some(true),
-                through_bp,
-                holes,
-                prime: p,
-            });
+            components.push(FieldComponent { rank: rank_r, real: linear.then_some(true), through_bp, holes, prime: p });
         }
         low = next_low;
     }
@@ -497,24 +661,39 @@ fn analyse_at_depth<Q: RationalField>(
     let mut cases = Vec::new();
     for c in &conditions {
         let text = ring.fmt_elem(c);
-        if depth >= MAX_CASE_DEPTH {
-            cases.push(FieldCase { condition: text, analysis: None, not_analysed: Some("deeper than the case depth".into()) });
+        if depth >= max_depth {
+            cases.push(FieldCase {
+                condition: text,
+                analysis: None,
+                images: Vec::new(),
+                solved: None,
+                not_analysed: Some("deeper than the case depth".into()),
+            });
             continue;
         }
         match affine_form(&ring, c) {
             Some(form) => {
-                let sub = bx.on_hyperplane(&form).expect("a nonconstant form");
-                let an = analyse_at_depth(&sub, coeff.clone(), opts, depth + 1)?;
-                cases.push(FieldCase { condition: text, analysis: Some(Box::new(an)), not_analysed: None });
+                let (sub, images) = bx.on_hyperplane_with_images(&form).expect("a nonconstant form");
+                let an = analyse_at_depth(&sub, coeff.clone(), opts, depth + 1, max_depth, memo)?;
+                let solved = (1..form.len()).rev().find(|&j| form[j] != 0).map(|j| j - 1);
+                cases.push(FieldCase {
+                    condition: text,
+                    analysis: Some(Box::new(an)),
+                    images,
+                    solved,
+                    not_analysed: None,
+                });
             }
             None => cases.push(FieldCase {
                 condition: text,
                 analysis: None,
+                images: Vec::new(),
+                solved: None,
                 not_analysed: Some("not linear in the sizes: not substituted".into()),
             }),
         }
     }
-    Ok(FieldAnalysis {
+    let out = FieldAnalysis {
         box_: bx.clone(),
         ring,
         components,
@@ -525,7 +704,9 @@ fn analyse_at_depth<Q: RationalField>(
         certified,
         uncontrolled,
         cases,
-    })
+    };
+    memo.push((bx.clone(), out.clone()));
+    Ok(out)
 }
 
 /// Whether `g` is homogeneous of degree `d` in the main variables.
@@ -630,4 +811,63 @@ pub fn specialise<Q: RationalField>(
     images.extend(at.iter().map(|v| target.constant(v.clone())));
     let gens = basis.iter().map(|g| ring.substitute(g, target, &images)).collect::<Result<Vec<_>>>()?;
     crate::poly::groebner::groebner_with(target, &gens, opts)
+}
+
+/// An exact real point, with q ≠ 0, of the ideal with reduced Gröbner
+/// basis `basis` of Q[w, x, y, z] (a numeric box) when its nonlinear
+/// elements are u_i² − f_i (distinct variables u_i, occurring nowhere
+/// else) and its linear elements are solved for their leading variables:
+/// small integer values v of the remaining variables (not all zero) with
+/// every f_i(v) ≥ 0 give the real point u_i = √f_i(v). Returned as text
+/// (`y = 1, z = 1, w^2 = 13/5, x^2 = 2/7`); `None` when the basis has
+/// another shape or no values up to 3 work. The ranks of A and [A|c] are
+/// not recomputed there (they are generic on the component).
+pub fn real_point_by_squares<Q: RationalField>(ring: &PolyRing<Q>, basis: &[Poly<Q::Elem>]) -> Result<Option<String>> {
+    let k = ring.coeff();
+    let n = ring.nvars();
+    let mut led = Vec::new();
+    let mut squares: Vec<(usize, Poly<Q::Elem>)> = Vec::new();
+    for g in basis {
+        let e0 = ring.exps(g.terms()[0].0);
+        match ring.degree(g) {
+            Some(1) => led.push((0..n).find(|&i| e0[i] == 1).expect("linear")),
+            Some(2) => {
+                let Some(u) = (0..n).find(|&i| e0[i] == 2) else {
+                    return Ok(None);
+                };
+                if !k.is_one(&g.terms()[0].1) || g.terms()[1..].iter().any(|(m, _)| ring.exp(*m, u) > 0) {
+                    return Ok(None);
+                }
+                let f = ring.neg(&ring.sub(g, &ring.pow(&ring.gen(u), 2)));
+                squares.push((u, f));
+            }
+            _ => return Ok(None),
+        }
+    }
+    let us: Vec<usize> = squares.iter().map(|(u, _)| *u).collect();
+    let rest: Vec<usize> = (0..n).filter(|i| !led.contains(i) && !us.contains(i)).collect();
+    if squares.iter().any(|(_, f)| us.iter().chain(&led).any(|&v| ring.degree_in(f, v).unwrap_or(0) > 0)) {
+        return Ok(None);
+    }
+    let m = rest.len() as u32;
+    for code in 0..7u32.pow(m) {
+        let vals: Vec<i64> = (0..m).map(|i| (code / 7u32.pow(i) % 7) as i64 - 3).collect();
+        if vals.iter().all(|v| *v == 0) {
+            continue;
+        }
+        let mut pt = vec![k.zero(); n];
+        for (j, &i) in rest.iter().enumerate() {
+            pt[i] = k.from_i64(vals[j]);
+        }
+        let fv: Vec<Q::Elem> = squares.iter().map(|(_, f)| ring.eval(f, &pt)).collect::<Result<_>>()?;
+        if fv.iter().all(|v| k.sign(v) != std::cmp::Ordering::Less) {
+            let mut parts: Vec<String> =
+                rest.iter().zip(&vals).map(|(&i, v)| format!("{} = {v}", ring.vars()[i])).collect();
+            for ((u, _), v) in squares.iter().zip(&fv) {
+                parts.push(format!("{}^2 = {}", ring.vars()[*u], k.fmt_elem(v)));
+            }
+            return Ok(Some(parts.join(", ")));
+        }
+    }
+    Ok(None)
 }

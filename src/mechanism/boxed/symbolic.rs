@@ -2,36 +2,49 @@
 //!
 //! What is computed, and how (labelled in every output):
 //!
-//! - *The generic component list, by specialisation*: the numeric
-//!   pipeline ([`super::analyse`]) at [`SPECIALISATIONS`] seeded random
-//!   boxes with pairwise distinct sizes (distinct also from the numeric
-//!   entries); the lists must agree in every name, dimension, rank and
-//!   BP-incidence. A component whose rotation ideal is the same at every
-//!   specialisation is reported with it; one whose ideal changes is
-//!   reported as size-dependent, with its ideal at each specialisation.
-//!   This is evidence, not a decomposition over Q(a, b, c).
+//! - *The component list over Q(a1, a2, a3), computed*: the case analysis
+//!   of [`super::function_field`] with the half-sizes as parameters
+//!   (Gröbner bases in the block order (w, x, y, z) ≫ a, factors over Q in
+//!   all variables, primes certified over Q(a)); every decomposition is
+//!   proved complete over Q(a) (each prime contains its generators, the
+//!   products of the primes' generators lie in the radical: Rabinowitsch
+//!   with parameters). Never by specialisation.
+//! - *Special cases, derived*: the irreducible factors in Q[a] of every
+//!   leading coefficient, dropped content, unit-ideal and radical witness
+//!   and deciding remainder of that computation that can vanish at
+//!   positive sizes; each linear one is substituted and analysed the same
+//!   way over the smaller function field (recursively), each nonlinear one
+//!   is listed as not analysed.
+//! - *Cross-check by specialisation*: the numeric pipeline
+//!   ([`super::analyse`]) at [`SPECIALISATIONS`] seeded random boxes with
+//!   pairwise distinct sizes; every numeric component must be the
+//!   specialisation (reduced Gröbner basis) of a component over Q(a) of the
+//!   same rank. The numeric components give the names and the closed
+//!   forms; a component over Q(a) with no numeric counterpart is reported
+//!   with an exact real point where one is found
+//!   ([`super::function_field::real_point_by_squares`]). The old search of
+//!   coincidences of sizes (two names equal, a name equal to a numeric
+//!   entry, all equal) by specialisation is kept as a second cross-check
+//!   (`cross_check`).
 //! - *Closed forms proved for every box*: on each component with a
 //!   size-independent linear rotation ideal, the chart of
 //!   [`super::chart_of`] is rebuilt over Q[params, s, a1, a2, a3] (the
 //!   half-sizes as variables) and [`super::proofs::prove`] checks that all
 //!   twelve residual numerators are the zero polynomial there: the derived
 //!   translation, a formula in the sizes, holds identically for every box.
-//! - *Special cases*: every coincidence of sizes (two names equal, a name
-//!   equal to a numeric entry, all equal) specialised the same way; the
-//!   components that appear or disappear against the generic list are
-//!   listed under `special_cases`. Coincidences other than equalities of
-//!   sizes are not searched.
 //!
 //! Canonical form: names in order of appearance; the half-size variable of
 //! the size at position i (1-based) of a name's first appearance is `ai`;
 //! special cases in the order: pairs of names, names against numbers, all
 //! equal.
 
+use super::function_field::{self, FieldAnalysis, ParamBox};
 use super::proofs::{prove, Chart, ComponentProof, Method};
 use super::{analyse as analyse_numeric, BoxAnalysis, BoxSpec, Size};
 use crate::error::Result;
 use crate::field::{QMal, RationalField, Ring};
 use crate::mechanism::manifold::ManifoldBudget;
+use crate::poly::groebner::decompose::{param_groebner, ParamBasis};
 use crate::poly::{Order, PolyRing};
 use crate::rng::SplitMix64;
 use malachite_q::Rational;
@@ -73,6 +86,10 @@ pub struct SymbolicComponent {
     pub quaternion: Option<String>,
     /// How it is proved (serialized as its sentence).
     pub proof: SymbolicProof,
+    /// For a component over Q(a) with no numeric counterpart: an exact real
+    /// point at the first specialisation, when one is found.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub real_point: Option<String>,
 }
 
 /// How a component of the symbolic box is proved.
@@ -84,6 +101,9 @@ pub enum SymbolicProof {
     /// Proved at each specialisation only (normal form modulo the rotation
     /// ideal, or an identity per box).
     PerSpecialisation,
+    /// No closed form attempted: a component over Q(a) the numeric
+    /// pipeline does not list (no chart); not proved.
+    NotProved,
     /// A proof failed.
     Failed,
 }
@@ -93,6 +113,7 @@ impl std::fmt::Display for SymbolicProof {
         f.write_str(match self {
             SymbolicProof::Identity => "proved: identity in the half-sizes (all twelve residual numerators are the zero polynomial of Q[parameters, a]), for every box",
             SymbolicProof::PerSpecialisation => "proved at each specialisation (normal form modulo the rotation ideal); no proof for every box",
+            SymbolicProof::NotProved => "not proved: no chart (the numeric pipeline does not list it, its sampler finds no real point)",
             SymbolicProof::Failed => "FAILED",
         })
     }
@@ -104,7 +125,32 @@ impl Serialize for SymbolicProof {
     }
 }
 
-/// The components that change on a special shape.
+/// A special case derived over Q(a): a condition on the sizes where the
+/// computation may not specialise, and the analysis there.
+#[derive(Clone, Debug, Serialize)]
+pub struct DerivedCase {
+    /// The condition in the box's names (`a - b = 0`).
+    pub condition: Vec<String>,
+    /// The same in the half-sizes (`a1 - a2 = 0`).
+    pub half_sizes: String,
+    /// Whether it was analysed over its own function field.
+    pub analysed: bool,
+    /// Proved there (complete, certified, and all its own cases analysed).
+    pub proved: bool,
+    /// Why not analysed.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub note: Option<String>,
+    /// Components there that are not the specialisation of a generic one
+    /// (rank, dimension, rotations over the smaller function field).
+    pub components: Vec<String>,
+    /// Generic components that do not specialise to one there.
+    pub missing: Vec<String>,
+    /// Its own special cases.
+    pub cases: Vec<DerivedCase>,
+}
+
+/// The components that change on a coincidence of sizes, by
+/// specialisation (the cross-check).
 #[derive(Clone, Debug, Serialize)]
 pub struct SpecialCase {
     /// The equalities, as text (`a = b`).
@@ -137,6 +183,33 @@ pub struct SymbolicAnalysis {
     pub numeric_failed: bool,
     /// How many special shapes were analysed.
     pub special_cases_tried: usize,
+    /// The analysis over Q(a).
+    pub field: FieldAnalysis<QMal>,
+    /// The special cases derived over Q(a).
+    pub derived: Vec<DerivedCase>,
+    /// Whether every numeric component at every specialisation is the
+    /// specialisation of a component over Q(a) of the same rank.
+    pub cross_check: bool,
+}
+
+/// The completeness over Q(a), for the JSON report.
+#[derive(Clone, Debug, Serialize)]
+pub struct CompletenessReport {
+    /// Complete and certified for the generic box, every special case
+    /// analysed and proved (recursively).
+    pub proved: bool,
+    /// Every decomposition of the generic box proved complete over Q(a).
+    pub complete: bool,
+    /// Every kept prime and hole of the generic box certified over Q(a).
+    pub certified: bool,
+    /// Boxes analysed over their function fields (generic and cases).
+    pub boxes_analysed: usize,
+    /// Decompositions of the generic box (each proved complete or not).
+    pub decompositions: usize,
+    /// What stands in the way of `proved`.
+    pub missing: Vec<String>,
+    /// Factors set aside: no zero with positive sizes.
+    pub no_positive_zero: Vec<String>,
 }
 
 /// The JSON report of a symbolic box.
@@ -147,38 +220,72 @@ pub struct SymbolicReport {
     pub box_: Vec<String>,
     /// The generic components.
     pub components: Vec<SymbolicComponent>,
-    /// The special shapes.
-    pub special_cases: Vec<SpecialCase>,
-    /// How the list was obtained (by specialisation; see the module doc).
+    /// The special shapes, derived over Q(a).
+    pub special_cases: Vec<DerivedCase>,
+    /// Completeness over Q(a).
+    pub completeness: CompletenessReport,
+    /// The coincidences of sizes by specialisation (a cross-check).
+    pub cross_check: Vec<SpecialCase>,
+    /// How the list was obtained (see the module doc).
     pub method: String,
 }
 
 impl SymbolicAnalysis {
     /// Whether something failed: a proof at some box, a symbolic identity,
-    /// or the agreement of the specialisations (exit status 1).
+    /// the agreement of the specialisations, the cross-check with the
+    /// list over Q(a), or a completeness proof over Q(a) (exit status 1).
     pub fn failed(&self) -> bool {
-        self.numeric_failed || !self.consistent || self.components.iter().any(|c| c.proof == SymbolicProof::Failed)
+        self.numeric_failed
+            || !self.consistent
+            || !self.cross_check
+            || !self.field.complete()
+            || self.components.iter().any(|c| c.proof == SymbolicProof::Failed)
     }
-    /// Whether nothing failed: every proof at every box holds, every
-    /// symbolic identity holds, the specialisations agree.
+    /// Whether everything is proved: the list over Q(a) complete and
+    /// certified with every special case analysed ([`FieldAnalysis::proved`]),
+    /// every component's closed form proved, and the cross-checks agree.
     pub fn proved(&self) -> bool {
-        self.numeric_proved && self.consistent && self.components.iter().all(|c| c.proof != SymbolicProof::Failed)
+        !self.failed()
+            && self.numeric_proved
+            && self.field.proved()
+            && self
+                .components
+                .iter()
+                .all(|c| matches!(c.proof, SymbolicProof::Identity | SymbolicProof::PerSpecialisation))
     }
     /// The method line.
     pub fn method(&self) -> String {
         format!(
-            "by specialisation at {} seeded random boxes ({}); closed forms with a linear rotation ideal proved as identities in the half-sizes a1, a2, a3; completeness over Q({}) not proved",
+            "over Q({}): case analysis by rank with Groebner bases in the block order (w, x, y, z) >> ({}), factors over Q in all variables (Gauss's lemma), every decomposition proved complete over Q({}) (normal forms; Rabinowitsch with parameters); special cases derived from the polynomials of Q[{}] met; cross-checked by the numeric pipeline at {} seeded random boxes ({}), which names the components; closed forms with a linear rotation ideal proved as identities in the half-sizes",
+            self.field.box_.names.join(", "),
+            self.field.box_.names.join(", "),
+            self.field.box_.names.join(", "),
+            self.field.box_.names.join(", "),
             self.generic_at.len(),
             self.generic_at.iter().map(|s| s.texts().join(" x ")).collect::<Vec<_>>().join("; "),
-            self.spec.names().join(", ")
         )
+    }
+    /// The completeness summary.
+    pub fn completeness(&self) -> CompletenessReport {
+        let f = &self.field;
+        CompletenessReport {
+            proved: f.proved(),
+            complete: f.complete(),
+            certified: f.certified,
+            boxes_analysed: f.boxes(),
+            decompositions: f.decompositions.len(),
+            missing: f.missing(),
+            no_positive_zero: f.excluded.iter().map(|p| f.ring.fmt_elem(p)).collect(),
+        }
     }
     /// The JSON report.
     pub fn report(&self) -> SymbolicReport {
         SymbolicReport {
             box_: self.spec.texts(),
             components: self.components.clone(),
-            special_cases: self.special_cases.clone(),
+            special_cases: self.derived.clone(),
+            completeness: self.completeness(),
+            cross_check: self.special_cases.clone(),
             method: self.method(),
         }
     }
@@ -186,11 +293,13 @@ impl SymbolicAnalysis {
     /// report).
     pub fn verdict_note(&self) -> &'static str {
         if self.failed() {
-            "a proof or the agreement of the specialisations fails"
-        } else if self.numeric_proved {
-            "every proof holds; completeness over the sizes is by specialisation only"
+            "a proof, a completeness proof or a cross-check fails"
+        } else if self.proved() {
+            "complete over the function field, every special case analysed, every closed form proved"
+        } else if self.field.complete() {
+            "complete over the function field for the generic box; some prime, special case or closed form not proved (see completeness)"
         } else {
-            "every proof holds; some prime of a specialisation is not certified; completeness by specialisation only"
+            "completeness over the function field not proved"
         }
     }
     /// The text report; `verdict` is decided by the caller (the front end,
@@ -201,9 +310,11 @@ impl SymbolicAnalysis {
         out += &format!("method: {}\n", self.method());
         out += &format!("verdict: {verdict} ({})\n", self.verdict_note());
         out += &format!(
-            "{} generic components; specialisations consistent: {}\n\n",
+            "{} generic components over Q({}); specialisations consistent: {}; every numeric component a specialisation of one over Q(a): {}\n\n",
             self.components.len(),
-            if self.consistent { "yes" } else { "NO" }
+            self.field.box_.names.join(", "),
+            if self.consistent { "yes" } else { "NO" },
+            if self.cross_check { "yes" } else { "NO" }
         );
         for c in &self.components {
             out += &format!("{}\n", c.name);
@@ -231,7 +342,56 @@ impl SymbolicAnalysis {
             }
             out += &format!("  proof: {}\n", c.proof);
         }
-        out += "\nspecial cases:\n";
+        if let Some(p) = self.components.iter().find_map(|c| c.real_point.as_ref().map(|p| (c, p))) {
+            out += &format!("  ({}: real point at {}: {})\n", p.0.name, self.generic_at[0].texts().join(" x "), p.1);
+        }
+        let cr = self.completeness();
+        out += &format!(
+            "\ncompleteness over Q({}): {} decompositions of the generic box, complete: {}, primes certified: {}; {} boxes analysed; proved: {}\n",
+            self.field.box_.names.join(", "),
+            cr.decompositions,
+            yes(cr.complete),
+            yes(cr.certified),
+            cr.boxes_analysed,
+            yes(cr.proved)
+        );
+        for m in &cr.missing {
+            out += &format!("  missing: {m}\n");
+        }
+        out += &format!("  no zero at positive sizes: {}\n", cr.no_positive_zero.join("; "));
+        out += "\nspecial cases (derived over the function field):\n";
+        if self.derived.is_empty() {
+            out += "  none\n";
+        }
+        fn case_text(c: &DerivedCase, indent: &str, out: &mut String) {
+            *out += &format!(
+                "{indent}{} ({}): {}\n",
+                c.condition.join(", "),
+                c.half_sizes,
+                if c.analysed {
+                    if c.proved {
+                        "analysed, proved"
+                    } else {
+                        "analysed, not proved"
+                    }
+                } else {
+                    c.note.as_deref().unwrap_or("not analysed")
+                }
+            );
+            for e in &c.components {
+                *out += &format!("{indent}  extra: {e}\n");
+            }
+            for m in &c.missing {
+                *out += &format!("{indent}  missing: {m}\n");
+            }
+            for d in &c.cases {
+                case_text(d, &format!("{indent}  "), out);
+            }
+        }
+        for c in &self.derived {
+            case_text(c, "  ", &mut out);
+        }
+        out += "\ncross-check, coincidences of sizes by specialisation:\n";
         if self.special_cases.is_empty() {
             out += "  none among the coincidences of sizes\n";
         }
@@ -245,6 +405,15 @@ impl SymbolicAnalysis {
             }
         }
         out
+    }
+}
+
+/// `yes` or `no`.
+fn yes(b: bool) -> &'static str {
+    if b {
+        "yes"
+    } else {
+        "no"
     }
 }
 
@@ -411,6 +580,7 @@ pub fn analyse(spec: &BoxSpec, budget: &ManifoldBudget) -> Result<SymbolicAnalys
             translation_latex: latex,
             quaternion,
             proof: proof_text,
+            real_point: None,
         });
     }
     // Special cases: coincidences of sizes.
@@ -470,16 +640,191 @@ pub fn analyse(spec: &BoxSpec, budget: &ManifoldBudget) -> Result<SymbolicAnalys
             special_cases.push(SpecialCase { condition: cond, specialised_at: s.texts(), components: extra, missing });
         }
     }
+    // The list over Q(a), cross-checked against the numeric lists.
+    let opts = budget.groebner();
+    let bx = ParamBox::of_spec(spec);
+    let field = function_field::analyse(&bx, QMal, &opts)?;
+    let target = PolyRing::new(QMal, &["w", "x", "y", "z"], Order::Grevlex)?;
+    let mut cross_check = true;
+    // matched[s][j]: the field component the numeric component j of
+    // specialisation s is the specialisation of.
+    let mut first_match: Vec<Option<usize>> = vec![None; field.components.len()];
+    let mut first_basis: Vec<Vec<crate::poly::Poly<Rational>>> = Vec::new();
+    for (si, (g, at_spec)) in generic.iter().zip(&generic_at).enumerate() {
+        let at: Vec<Rational> = bx
+            .names
+            .iter()
+            .map(|n| {
+                let i: usize = n[1..].parse().expect("a half-size name ai");
+                match &at_spec.sizes()[i - 1] {
+                    Size::Number(r) => r / Rational::from(2),
+                    Size::Name(_) => unreachable!("a specialisation is numeric"),
+                }
+            })
+            .collect();
+        let mut seen = vec![false; g.components.len()];
+        for (fi, fc) in field.components.iter().enumerate() {
+            let b = function_field::specialise(&field.ring, &target, &fc.prime.basis, &at, &opts)?;
+            let hit = g.analysis.cases.components.iter().position(|c| c.rank == fc.rank && c.piece.prime.basis == b);
+            if let Some(j) = hit {
+                seen[j] = true;
+                if si == 0 {
+                    first_match[fi] = Some(j);
+                }
+            }
+            if si == 0 {
+                first_basis.push(b);
+            }
+        }
+        cross_check &= seen.iter().all(|x| *x);
+    }
+    let mut listed = Vec::new();
+    let mut extra = 0;
+    for (fi, fc) in field.components.iter().enumerate() {
+        let rotations = Some(field.rotations(fc));
+        match first_match[fi] {
+            Some(j) => {
+                let mut c = components[j].clone();
+                c.rotations = rotations;
+                c.rotations_at = Vec::new();
+                c.through_bp = fc.through_bp;
+                listed.push(c);
+            }
+            None => {
+                extra += 1;
+                let real_point = function_field::real_point_by_squares(&target, &first_basis[fi])?;
+                listed.push(SymbolicComponent {
+                    name: format!("new component over Q(a) {extra}"),
+                    rotations,
+                    rotations_at: Vec::new(),
+                    rotation_dimension: fc.rotation_dimension(),
+                    translation_dimension: 3 - fc.rank,
+                    dimension: fc.rotation_dimension() + 3 - fc.rank,
+                    real: real_point.is_some() || fc.real == Some(true),
+                    through_bp: fc.through_bp,
+                    translation: None,
+                    translation_latex: None,
+                    quaternion: None,
+                    proof: SymbolicProof::NotProved,
+                    real_point: real_point.map(|p| format!("{p} (at {})", generic_at[0].texts().join(" x "))),
+                });
+            }
+        }
+    }
+    let derived = derived_cases(spec, &field, &opts)?;
     Ok(SymbolicAnalysis {
         spec: spec.clone(),
         generic_at,
-        components,
+        components: listed,
         consistent,
         special_cases,
         numeric_proved,
         numeric_failed,
         special_cases_tried,
+        field,
+        derived,
+        cross_check,
     })
+}
+
+/// A polynomial of Q[a] (a ring of [`FieldAnalysis`]) in the box's names:
+/// each half-size parameter `ai` replaced by name/2 (name of position i),
+/// primitive, `… = 0`.
+fn in_names(spec: &BoxSpec, ring: &PolyRing<QMal>, p: &crate::poly::Poly<Rational>) -> Result<String> {
+    let names = spec.names();
+    let refs: Vec<&str> = names.iter().map(|s| s.as_str()).collect();
+    let nr = PolyRing::new(QMal, &refs, Order::Grevlex)?;
+    let k = QMal;
+    let mut images: Vec<crate::poly::Poly<Rational>> = vec![nr.zero(); 4];
+    for v in &ring.vars()[4..] {
+        let i: usize = v[1..].parse().expect("a half-size name ai");
+        let img = match &spec.sizes()[i - 1] {
+            Size::Name(n) => nr.scale(
+                &nr.gen(names.iter().position(|m| m == n).expect("a name")),
+                &k.from_rational(&(Rational::from(1) / Rational::from(2))),
+            ),
+            Size::Number(r) => nr.constant(k.from_rational(&(r / Rational::from(2)))),
+        };
+        images.push(img);
+    }
+    let q = ring.substitute(p, &nr, &images)?;
+    Ok(format!("{} = 0", nr.fmt_elem(&nr.primitive_part(&q))))
+}
+
+/// The derived special cases of `field` (recursively), each compared
+/// with the generic components specialised to it.
+fn derived_cases(
+    spec: &BoxSpec,
+    field: &FieldAnalysis<QMal>,
+    opts: &crate::poly::groebner::Options,
+) -> Result<Vec<DerivedCase>> {
+    let k = QMal;
+    let mut out = Vec::new();
+    for (c, poly) in field.cases.iter().zip(&field.conditions) {
+        let condition = vec![in_names(spec, &field.ring, poly)?];
+        let half_sizes = format!("{} = 0", c.condition);
+        let Some(sub) = &c.analysis else {
+            out.push(DerivedCase {
+                condition,
+                half_sizes,
+                analysed: false,
+                proved: false,
+                note: c.not_analysed.clone(),
+                components: Vec::new(),
+                missing: Vec::new(),
+                cases: Vec::new(),
+            });
+            continue;
+        };
+        let sr = &sub.ring;
+        let mut images: Vec<crate::poly::Poly<Rational>> = (0..4).map(|i| sr.gen(i)).collect();
+        for form in &c.images {
+            let mut p = sr.constant(k.from_rational(&form[0]));
+            for (j, cf) in form[1..].iter().enumerate() {
+                p = sr.add(&p, &sr.scale(&sr.gen(4 + j), &k.from_rational(cf)));
+            }
+            images.push(p);
+        }
+        let mut specialised = Vec::new();
+        for fc in &field.components {
+            let gens =
+                fc.prime.basis.iter().map(|g| field.ring.substitute(g, sr, &images)).collect::<Result<Vec<_>>>()?;
+            let mut conds = Vec::new();
+            specialised.push(
+                match param_groebner(sr, crate::poly::groebner::decompose::Params { nx: 4 }, &gens, opts, &mut conds)? {
+                    ParamBasis::Basis(b) => Some(b),
+                    ParamBasis::Unit(_) => None,
+                },
+            );
+        }
+        let describe = |rank: usize, dim: usize, text: String| {
+            format!("rank {rank}, rotation dimension {}: {text}", dim.saturating_sub(1))
+        };
+        let components = sub
+            .components
+            .iter()
+            .filter(|sc| !specialised.iter().any(|b| b.as_ref() == Some(&sc.prime.basis)))
+            .map(|sc| describe(sc.rank, sc.prime.dimension, sc.prime.to_text(sr)))
+            .collect();
+        let missing = field
+            .components
+            .iter()
+            .zip(&specialised)
+            .filter(|(_, b)| !sub.components.iter().any(|sc| b.as_ref() == Some(&sc.prime.basis)))
+            .map(|(fc, _)| describe(fc.rank, fc.prime.dimension, fc.prime.to_text(&field.ring)))
+            .collect();
+        out.push(DerivedCase {
+            condition,
+            half_sizes,
+            analysed: true,
+            proved: sub.proved(),
+            note: None,
+            components,
+            missing,
+            cases: derived_cases(spec, sub, opts)?,
+        });
+    }
+    Ok(out)
 }
 
 /// The symbolic translation proofs alone (no specialisation of the special

@@ -544,7 +544,11 @@ impl Params {
     }
     /// The leading coefficient over Q(a): the coefficient in Q[a] of the
     /// leading x-monomial (zero for p = 0).
-    pub fn leading_coefficient<Q: RationalField>(&self, ring: &PolyRing<Q>, p: &Poly<Q::Elem>) -> Result<Poly<Q::Elem>> {
+    pub fn leading_coefficient<Q: RationalField>(
+        &self,
+        ring: &PolyRing<Q>,
+        p: &Poly<Q::Elem>,
+    ) -> Result<Poly<Q::Elem>> {
         Ok(self.x_coefficients(ring, p)?.into_iter().next().map(|(_, c)| c).unwrap_or_else(Poly::zero))
     }
     /// The content over Q[a]: the gcd of the coefficients (primitive,
@@ -943,9 +947,10 @@ pub fn param_certify_prime<Q: RationalField>(
 /// element i is u_i²). Then K[rest][u]/(…) is a free K[rest]-module (basis
 /// the u^e, e ∈ {0, 1}^k), so a domain iff K(rest)(√(f_i/c_i)) has degree
 /// 2^k, iff no product of a nonempty subset of the f_i/c_i is a square in
-/// K(rest); it is not when the product of the f_i has an irreducible factor
-/// with main variables of odd multiplicity (checked by `factor`, over Q in
-/// all variables: Gauss's lemma). `false` means "not proved".
+/// K(rest); it is not when the product of the f_i·c_i has an irreducible
+/// factor (with main variables or not) of odd multiplicity, or a rational
+/// content that is not a square (checked by `factor`, over Q in all
+/// variables: Q[rest, a] is a UFD). `false` means "not proved".
 pub fn param_certify_kummer<Q: RationalField>(
     ring: &PolyRing<Q>,
     params: Params,
@@ -955,6 +960,7 @@ pub fn param_certify_kummer<Q: RationalField>(
     let nx = params.nx;
     let mut us = Vec::new();
     let mut fs = Vec::new();
+    let mut cs = Vec::new();
     for g in basis.iter().filter(|g| params.x_degree(ring, g) > 1) {
         let lx = x_exps(ring, g.terms()[0].0, nx);
         let Some(u) = (0..nx).find(|&i| lx[i] == 2) else {
@@ -977,8 +983,11 @@ pub fn param_certify_kummer<Q: RationalField>(
         if f.is_zero() {
             return Ok(false);
         }
+        // c: the coefficient of u² (in Q[a]).
+        let c = ring.exact_div(&ring.sub(g, &ring.neg(&f)), &ring.pow(&ring.gen(u), 2)).ok_or(Error::NotDivisible)?;
         us.push(u);
         fs.push(f);
+        cs.push(c);
     }
     if fs.len() < 2 || fs.len() > 4 {
         return Ok(false);
@@ -989,17 +998,27 @@ pub fn param_certify_kummer<Q: RationalField>(
         }
     }
     for mask in 1u32..(1 << fs.len()) {
+        // ∏ f_i/c_i is a square in K(rest) iff ∏ f_i·c_i is (times the
+        // squares c_i²): in the UFD Q[rest, a], iff every irreducible
+        // factor has an even exponent and the rational content is a square.
         let mut prod = ring.one();
-        for (i, f) in fs.iter().enumerate() {
+        for (i, (f, c)) in fs.iter().zip(&cs).enumerate() {
             if mask & (1 << i) != 0 {
-                prod = ring.mul(&prod, f);
+                prod = ring.mul(&prod, &ring.mul(f, c));
             }
         }
         let fz = factor(ring, &prod)?;
-        let odd = fz.factors.iter().any(|(h, e)| e % 2 == 1 && !params.is_param_only(ring, h));
-        if !odd {
+        let odd = fz.factors.iter().any(|(_, e)| e % 2 == 1);
+        if !odd && rational_square(ring.coeff(), &fz.content) {
             return Ok(false);
         }
     }
     Ok(true)
+}
+
+/// Whether a rational is the square of a rational.
+fn rational_square<Q: RationalField>(k: &Q, c: &Q::Elem) -> bool {
+    use malachite_base::num::arithmetic::traits::CheckedSqrt;
+    let q = k.to_rational(c);
+    q >= 0 && q.numerator_ref().clone().checked_sqrt().is_some() && q.denominator_ref().clone().checked_sqrt().is_some()
 }

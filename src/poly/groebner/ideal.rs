@@ -276,6 +276,7 @@ pub fn radical_contains_params<F: Field>(
     let Some(h) = basis.iter().filter(|p| free(p)).min_by_key(|p| p.nterms()) else {
         return Ok(None);
     };
-    let back: Vec<usize> = (0..big.nvars()).map(|i| if i <= nx { i.min(nx.saturating_sub(1)) } else { i - 1 }).collect();
+    let back: Vec<usize> =
+        (0..big.nvars()).map(|i| if i <= nx { i.min(nx.saturating_sub(1)) } else { i - 1 }).collect();
     Ok(Some(transport(&big, ring, &back, h)?))
 }

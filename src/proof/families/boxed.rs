@@ -8,10 +8,12 @@
 //! rational field ([`run_in`]); [`run`] uses malachite.
 
 use crate::error::Result;
-use crate::field::{QMal, RationalField};
+use crate::field::{QMal, RationalField, Ring};
+use crate::mechanism::boxed::function_field::{self, ParamBox};
 use crate::mechanism::boxed::{self, symbolic, BoxSpec};
 use crate::mechanism::constraints;
 use crate::mechanism::manifold::{self, ManifoldBudget};
+use crate::poly::{Order, PolyRing};
 use crate::proof::family::{FamilyOutcome, Formula};
 use crate::proof::verdict::{decide, ClaimResult, Exactness, Fact, Obligation, Verdict};
 use std::time::Instant;
@@ -25,6 +27,10 @@ pub struct Input {
     pub numeric: Vec<String>,
     /// The number of cube components B02 compares with (C03's ten).
     pub cube_components: usize,
+    /// How deep B03 analyses special cases over their function fields
+    /// ([`function_field::MAX_CASE_DEPTH`]; smaller only to save time in
+    /// mutation tests, which then leave B03 open).
+    pub case_depth: usize,
 }
 
 impl Input {
@@ -34,6 +40,7 @@ impl Input {
             symbolic: "a, b, c".into(),
             numeric: vec!["1, 2, 3".into(), "2, 2, 3".into(), "1, 1, 2".into()],
             cube_components: 10,
+            case_depth: function_field::MAX_CASE_DEPTH,
         }
     }
 }
@@ -131,12 +138,25 @@ pub fn run_in<Q: RationalField>(coeff: Q, input: &Input) -> Result<FamilyOutcome
         obligations,
     ));
 
-    // B03: all finite motions determined. Ours: computed; theirs: unknown
-    // to us (only the abstract was found), so the comparison is open.
+    // B03: all finite motions determined: the case analysis over the
+    // function field Q(a1, a2, a3), proved complete, its special cases
+    // derived and analysed; cross-checked at the numeric boxes.
     let start = Instant::now();
     let mut facts = Vec::new();
     let mut obligations = Vec::new();
+    let opts = budget.groebner();
+    let bx = ParamBox::of_spec(&spec);
+    let field = function_field::analyse_with(&bx, coeff.clone(), &opts, input.case_depth)?;
+    obligations.push(Obligation::check(
+        format!(
+            "over Q(a1, a2, a3): each of the {} decompositions of the case analysis is complete (every prime contains its generators; every product of one generator per prime lies in the radical, Rabinowitsch over Q(a))",
+            field.decompositions.len()
+        ),
+        field.complete(),
+    ));
     let mut conics = 0;
+    let target = PolyRing::new(coeff.clone(), &["w", "x", "y", "z"], Order::Grevlex)?;
+    let k = coeff.clone();
     for b in &input.numeric {
         let spec = BoxSpec::parse(b).map_err(|e| crate::error::Error::Unsupported { what: e.to_string() })?;
         let an = boxed::analyse(&spec, coeff.clone(), &budget)?;
@@ -149,24 +169,102 @@ pub fn run_in<Q: RationalField>(coeff: Q, input: &Input) -> Result<FamilyOutcome
             format!("components of the box {b}"),
             an.components.iter().map(|c| format!("{} (dim {})", c.name, c.dimension)).collect::<Vec<_>>().join("; "),
         ));
+        let at: Vec<Q::Elem> = an.mechanism.half_sizes().iter().map(|h| k.from_rational(h)).collect();
+        let numeric: Vec<_> =
+            an.analysis.cases.components.iter().map(|c| (c.rank, c.piece.prime.basis.clone())).collect();
+        match field.covering(&at)? {
+            Some((cover, vals)) => {
+                let (all, extra) = cover.cross_check(&target, &vals, &numeric, &opts)?;
+                obligations.push(Obligation::check(
+                    format!(
+                        "box {b}: every numeric component is the specialisation of a component over the function field of half-sizes ({})",
+                        cover.box_.half_texts().join(", ")
+                    ),
+                    all,
+                ));
+                if !extra.is_empty() {
+                    facts.push(Fact::new(
+                        format!("box {b}: components over the function field the numeric pipeline does not list"),
+                        extra.join("; "),
+                    ));
+                }
+            }
+            None => facts.push(Fact::new(format!("box {b}"), "on a special case not analysed")),
+        }
     }
-    let s = symbolic::analyse(&spec, &budget)?;
-    obligations.push(Obligation::check("symbolic box: the specialisations agree and every proof holds", s.proved()));
-    facts.push(Fact::new("generic components (by specialisation)", s.components.len()));
-    for sc in &s.special_cases {
-        facts.push(Fact::new(format!("special case {}", sc.condition.join(", ")), sc.components.join("; ")));
+    // Negative controls: a decomposition with a prime dropped, or with a
+    // prime replaced by one that does not contain the generators, is
+    // rejected by the completeness proof.
+    if let Some(d) = field.decompositions.iter().find(|d| d.primes.len() > 1) {
+        let ring = &field.ring;
+        let params = crate::poly::groebner::decompose::Params { nx: 4 };
+        let mut sink = Vec::new();
+        let dropped = function_field::completeness(ring, params, &d.gens, &d.primes[1..], &opts, &mut sink)?;
+        obligations.push(Obligation::check(
+            format!(
+                "negative control: the first decomposition without its prime {} is not complete (the radical membership fails)",
+                d.primes[0].to_text(ring)
+            ),
+            !dropped.radical,
+        ));
+        let mut wrong = d.primes.clone();
+        let x = ring.gen(1);
+        let y = ring.gen(2);
+        wrong[0].basis = vec![ring.sub(&x, &y)];
+        let perturbed = function_field::completeness(ring, params, &d.gens, &wrong, &opts, &mut sink)?;
+        obligations.push(Obligation::check(
+            format!("negative control: the first decomposition with {} replaced by [x - y] is rejected (x - y does not contain the generators)", d.primes[0].to_text(ring)),
+            !perturbed.contains,
+        ));
     }
+    facts.push(Fact::new(
+        "components over Q(a1, a2, a3)",
+        field
+            .components
+            .iter()
+            .map(|c| {
+                format!(
+                    "rank {}, rotation dimension {}: {}",
+                    c.rank,
+                    c.rotation_dimension(),
+                    c.prime.to_text(&field.ring)
+                )
+            })
+            .collect::<Vec<_>>()
+            .join("; "),
+    ));
+    facts.push(Fact::new("every prime over Q(a1, a2, a3) certified", field.certified));
+    facts.push(Fact::new(
+        "special conditions (irreducible factors in Q[a] that may vanish at positive sizes)",
+        field.conditions.iter().map(|p| format!("{} = 0", field.ring.fmt_elem(p))).collect::<Vec<_>>().join("; "),
+    ));
+    facts.push(Fact::new(
+        "factors set aside (no zero at positive sizes)",
+        field.excluded.iter().map(|p| field.ring.fmt_elem(p)).collect::<Vec<_>>().join("; "),
+    ));
+    facts.push(Fact::new("boxes analysed over their function fields (generic and special cases)", field.boxes()));
+    let missing = field.missing();
+    facts.push(Fact::new(
+        "what stands in the way of completeness for every box",
+        if missing.is_empty() { "nothing".to_string() } else { missing.join("; ") },
+    ));
     facts.push(Fact::new("conic components with a proved rational parameterisation and short b(q)", conics));
-    let reason = format!(
-        "Makai and Tarnai state that they determine all finite motions; their list was not available to compare (only the abstract was found). Computed, every component proved at the numeric boxes ({}): a generic box has 6 components (the three type I planes and the three half-turn translation planes); a box with a square face gets two more 1-dimensional components (rotations about axes in the two diagonal planes of that face, on a conic, not through BP), rationally parameterised through a rational point when there is one (2 × 2 × 3: (w, y, z) = (3, ∓2, 3)) with a short translation b(q); the cube gets the four body-diagonal lines instead. The symbolic list is by specialisation at {} random boxes; completeness over Q(a, b, c) is not proved.",
-        input.numeric.join("; "),
-        s.generic_at.len()
-    );
+    let ok = obligations.iter().all(|o| o.checked());
+    let proved = ok && field.proved();
+    let reason = if proved {
+        "Computed over Q(a1, a2, a3) and proved complete, every special case analysed: the list of components is complete for every box.".to_string()
+    } else {
+        format!(
+            "Computed over Q(a1, a2, a3), not by specialisation: the generic box has {} components, every decomposition proved complete over the function field; among them a 1-dimensional rank-3 component on two quadrics (not through BP; a curve of genus 1 of rotations) that the numeric pipeline discards (its sampler finds no real point; real at 1 × 2 × 3, see the facts); at a square face a1 = a2 it becomes the two conics x = ±y, and at the cube the four body-diagonal lines. Not proved for every box: {}. Makai and Tarnai's list was not available to compare.",
+            field.components.len(),
+            missing.join("; ")
+        )
+    };
     claims.push(
         ClaimResult::new(
             "B03",
-            decide(None, false),
-            "box pipeline at numeric boxes; symbolic by specialisation",
+            decide(if proved { Some(true) } else { None }, false),
+            "case analysis over Q(a1, a2, a3), proved complete; cross-checked at numeric boxes",
             Exactness::Exact,
             start.elapsed().as_secs_f64(),
             reason,
