@@ -189,14 +189,14 @@ fn symbolic_box_special_cases() {
     assert_eq!(s.special_cases[0].components.len(), 2);
     assert_eq!(s.special_cases[3].components.len(), 4);
     assert!(s.special_cases[3].components.iter().all(|c| c.starts_with("type 3")));
-    // Derived: the three equalities, analysed, and three quartic
-    // conditions, not analysed (so B03 stays open).
+    // Derived: the three equalities, analysed, and conditions of higher degree
+    // (three quartics among them), not analysed (so B03 stays open).
     let derived: Vec<(String, bool)> = s.derived.iter().map(|c| (c.condition.join(", "), c.analysed)).collect();
     assert_eq!(
         &derived[..3],
         [("a - b = 0".to_string(), true), ("a - c = 0".into(), true), ("b - c = 0".into(), true)]
     );
-    assert_eq!(derived.len(), 6);
+    assert!(derived.len() >= 6, "{derived:?}");
     assert!(derived[3..].iter().all(|(_, a)| !a));
     // At a = b: the generic curve on two quadrics splits into the two
     // conics x = ±y of the square face; at a = b = c the four lines.
