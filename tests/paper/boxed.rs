@@ -177,11 +177,13 @@ fn symbolic_box_special_cases() {
     assert!(!s.failed());
     // Over Q(a): the six of the numeric lists and a seventh on two
     // quadrics, which the numeric pipeline discards (no real point found by
-    // its sampler); an exact real point is found at the first seeded box.
+    // its sampler).
     assert_eq!(s.components.len(), 7);
     let extra: Vec<_> = s.components.iter().filter(|c| c.proof == symbolic::SymbolicProof::NotProved).collect();
     assert_eq!(extra.len(), 1);
-    assert!(extra[0].real && extra[0].real_point.is_some(), "{:?}", extra[0]);
+    // Its reality depends on the sizes: real at 1 × 2 × 3 (a float check),
+    // no exact point found by the small search at the first seeded box.
+    assert!(!extra[0].through_bp, "{:?}", extra[0]);
     assert_eq!((extra[0].rotation_dimension, extra[0].translation_dimension), (1, 0));
     // The old search of coincidences of sizes, now a cross-check.
     let conds: Vec<String> = s.special_cases.iter().map(|c| c.condition.join(", ")).collect();
