@@ -1,0 +1,873 @@
+//! The box over the function field Q(a) of its half-sizes (issue #12
+//! §1–2, claim B03): the case analysis of [`crate::mechanism::manifold::strata`]
+//! computed with the half-sizes as parameters, never by specialisation.
+//!
+//! The ring is Q[w, x, y, z, a…] with the block order w..z ≫ a
+//! ([`Params`]): the linear model of [`super::geometry::linear_rows`] with
+//! the half-sizes as polynomials, the minors of [A|c] and of A, and at each
+//! rank r = 3, 2, 1, 0 the minimal primes over Q(a) of L + I_{r+1}([A|c])
+//! for the pieces L of the level above ([`param_minimal_primes`]: Gröbner
+//! bases over Q(a), factors over Q in all seven variables by Gauss's
+//! lemma). Every decomposition is proved complete over Q(a)
+//! ([`Completeness`]): each prime contains the generators (normal forms
+//! over Q(a) vanish) and every product of one generator from each prime
+//! lies in the radical of the generators (Rabinowitsch with parameters,
+//! [`radical_contains_params`]), so V(generators) is exactly the union of
+//! the primes' zero sets.
+//!
+//! *Special cases, derived*: every polynomial of Q[a] the computation met
+//! (leading coefficients of the bases over Q(a), contents dropped as
+//! units, witnesses of unit ideals and of the radical memberships, contents
+//! of nonzero remainders that decided a non-containment, determinants of
+//! the quadratic forms among the primes' generators) is factored; off the
+//! zero sets of those factors the whole computation specialises
+//! (Gianni–Kalkbrener). Factors with all coefficients of one sign have no
+//! zero with positive sizes and are set aside; each other factor is a
+//! special case: a linear one (a1 = a2, a3 = 1/2, …) is substituted and
+//! analysed the same way over the smaller function field (to depth
+//! [`MAX_CASE_DEPTH`]); a nonlinear one is reported as not analysed.
+//!
+//! Canonical form: components in the order of the case analysis (rank
+//! descending, then dimension descending, then text), bases as
+//! [`crate::poly::groebner::decompose::ParamBasis::Basis`] (unique), conditions sorted by text.
+
+use super::geometry::linear_rows;
+use super::spec::{BoxSpec, Size};
+use crate::error::{Error, Result};
+use crate::field::{RationalField, Ring};
+use crate::matrix::{minors, Matrix};
+use crate::poly::factor;
+use crate::poly::groebner::decompose::{param_contains_all, param_minimal_primes, ParamPrime, Params};
+use crate::poly::groebner::ideal::radical_contains_params;
+use crate::poly::groebner::Options;
+use crate::poly::{Order, Poly, PolyRing};
+use malachite_q::Rational;
+
+/// How deep special cases of special cases are analysed.
+pub const MAX_CASE_DEPTH: usize = 3;
+
+/// The largest number of generator products checked in one completeness
+/// proof (beyond it the obligation is not proved).
+pub const MAX_PRODUCTS: usize = 512;
+
+/// Above this many generator products, the completeness proof checks the
+/// generators of the intersection of the primes instead (the same radical).
+pub const PRODUCTS_BY_INTERSECTION: usize = 8;
+
+/// Generators of P1 ∩ … ∩ Pk in Q[x, a] (the ideals of the bases), by
+/// elimination: P ∩ Q = (t·P + (1 − t)·Q) ∩ Q[x, a]. Extension to Q(a)
+/// commutes with finite intersections, so they generate the intersection
+/// over Q(a) too.
+pub fn intersection<Q: RationalField>(
+    ring: &PolyRing<Q>,
+    primes: &[ParamPrime<Q::Elem>],
+    opts: &Options,
+) -> Result<Vec<Poly<Q::Elem>>> {
+    let Some(first) = primes.first() else {
+        return Ok(vec![ring.one()]);
+    };
+    let mut acc = first.basis.clone();
+    let mut names: Vec<String> = vec!["intersection_t".into()];
+    names.extend(ring.vars().iter().cloned());
+    let refs: Vec<&str> = names.iter().map(|s| s.as_str()).collect();
+    let big = PolyRing::new(ring.coeff().clone(), &refs, Order::Grevlex)?;
+    let up: Vec<Poly<Q::Elem>> = (0..ring.nvars()).map(|i| big.gen(i + 1)).collect();
+    let t = big.gen(0);
+    let one_minus_t = big.sub(&big.one(), &t);
+    for p in &primes[1..] {
+        let mut gs = Vec::new();
+        for g in &acc {
+            gs.push(big.mul(&t, &ring.substitute(g, &big, &up)?));
+        }
+        for g in &p.basis {
+            gs.push(big.mul(&one_minus_t, &ring.substitute(g, &big, &up)?));
+        }
+        if p.basis.is_empty() || acc.is_empty() {
+            // The zero ideal: the intersection is zero.
+            return Ok(Vec::new());
+        }
+        let ideal = crate::poly::groebner::eliminate(&big, &gs, &["intersection_t"], opts)?;
+        let small = ideal.ring();
+        let back: Vec<Poly<Q::Elem>> = (0..small.nvars()).map(|i| ring.gen(i)).collect();
+        acc = ideal.basis().iter().map(|g| small.substitute(g, ring, &back)).collect::<Result<_>>()?;
+    }
+    Ok(acc)
+}
+
+/// A box whose half-sizes are affine in parameters: half-size i is
+/// `half[i][0] + Σ_j half[i][j + 1]·names[j]`.
+#[derive(Clone, Debug, PartialEq)]
+pub struct ParamBox {
+    /// The parameter names (a1, a2, a3 for the sizes of positions 1, 2, 3).
+    pub names: Vec<String>,
+    /// The half-sizes as affine forms (constant first).
+    pub half: [Vec<Rational>; 3],
+}
+
+impl ParamBox {
+    /// The box of a spec: each name becomes the half-size parameter `ai`
+    /// of its first position i; numbers are constants (their halves).
+    pub fn of_spec(spec: &BoxSpec) -> ParamBox {
+        let names = spec.names();
+        let first: Vec<usize> = names
+            .iter()
+            .map(|n| spec.sizes().iter().position(|s| matches!(s, Size::Name(m) if m == n)).expect("a name"))
+            .collect();
+        let half = std::array::from_fn(|i| {
+            let mut v = vec![Rational::from(0); names.len() + 1];
+            match &spec.sizes()[i] {
+                Size::Number(r) => v[0] = r / Rational::from(2),
+                Size::Name(n) => v[names.iter().position(|m| m == n).expect("a name") + 1] = Rational::from(1),
+            }
+            v
+        });
+        ParamBox { names: first.iter().map(|p| format!("a{}", p + 1)).collect(), half }
+    }
+    /// The ring Q[w, x, y, z, names…] with the block order (4 main variables).
+    pub fn ring<Q: RationalField>(&self, coeff: Q) -> Result<PolyRing<Q>> {
+        let mut vars = vec!["w".to_string(), "x".into(), "y".into(), "z".into()];
+        vars.extend(self.names.iter().cloned());
+        let refs: Vec<&str> = vars.iter().map(|s| s.as_str()).collect();
+        PolyRing::new(coeff, &refs, Order::Block { first: 4 })
+    }
+    /// The half-sizes as polynomials of `ring` (from [`ParamBox::ring`]).
+    pub fn half_polys<Q: RationalField>(&self, ring: &PolyRing<Q>) -> [Poly<Q::Elem>; 3] {
+        let k = ring.coeff();
+        std::array::from_fn(|i| {
+            let mut p = ring.constant(k.from_rational(&self.half[i][0]));
+            for (j, c) in self.half[i][1..].iter().enumerate() {
+                p = ring.add(&p, &ring.scale(&ring.gen(4 + j), &k.from_rational(c)));
+            }
+            p
+        })
+    }
+    /// The half-sizes as text (`a1`, `1/2`, `a1 + 1/2`).
+    pub fn half_texts(&self) -> Vec<String> {
+        let ring = self.ring(crate::field::QMal).expect("valid names");
+        self.half_polys(&ring).iter().map(|p| ring.fmt_elem(p)).collect()
+    }
+    /// The box on the hyperplane `form` = 0 of the parameters (`form`
+    /// affine, constant first): its last parameter with a nonzero
+    /// coefficient is solved for and substituted. `None` for a constant
+    /// form.
+    pub fn on_hyperplane(&self, form: &[Rational]) -> Option<ParamBox> {
+        self.on_hyperplane_with_images(form).map(|(b, _)| b)
+    }
+    /// [`ParamBox::on_hyperplane`] and the images of this box's parameters
+    /// as affine forms in the new box's parameters (constant first).
+    pub fn on_hyperplane_with_images(&self, form: &[Rational]) -> Option<(ParamBox, Vec<Vec<Rational>>)> {
+        let j = (1..form.len()).rev().find(|&j| form[j] != 0)?;
+        // a_j = −(form[0] + Σ_{i≠j} form[i]·a_i) / form[j].
+        let sol: Vec<Rational> =
+            (0..form.len()).map(|i| if i == j { Rational::from(0) } else { -(&form[i] / &form[j]) }).collect();
+        let half = std::array::from_fn(|h| {
+            let v = &self.half[h];
+            let cj = v[j].clone();
+            let mut out: Vec<Rational> = (0..v.len()).map(|i| &v[i] + &cj * &sol[i]).collect();
+            out.remove(j);
+            out
+        });
+        let mut names = self.names.clone();
+        names.remove(j - 1);
+        let images = (1..form.len())
+            .map(|i| {
+                let mut v = vec![Rational::from(0); form.len()];
+                if i == j {
+                    v.clone_from(&sol);
+                } else {
+                    v[i] = Rational::from(1);
+                }
+                v.remove(j);
+                v
+            })
+            .collect();
+        Some((ParamBox { names, half }, images))
+    }
+}
+
+/// One decomposition over Q(a) and its completeness proof.
+#[derive(Clone, Debug)]
+pub struct Decomposed<E> {
+    /// The rank level r (the generators are L + I_{r+1}([A|c]), or a hole's
+    /// P + I_r(A)).
+    pub level: usize,
+    /// What was decomposed (`level` or `hole`).
+    pub what: &'static str,
+    /// The generators.
+    pub gens: Vec<Poly<E>>,
+    /// The minimal primes over Q(a).
+    pub primes: Vec<ParamPrime<E>>,
+    /// The proof that V(gens) is the union of the primes' zero sets.
+    pub completeness: Completeness,
+    /// Wall-clock seconds of the decomposition and of its completeness
+    /// proof (for the timing example; not part of any report).
+    pub seconds: (f64, f64),
+}
+
+/// The completeness of one decomposition over Q(a).
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct Completeness {
+    /// Every prime contains every generator (normal forms over Q(a) zero).
+    pub contains: bool,
+    /// Every product of one generator of each prime lies in the radical of
+    /// the generators over Q(a) (so their product ideal does).
+    pub radical: bool,
+    /// How many products were checked.
+    pub products: usize,
+}
+
+impl Completeness {
+    /// Whether both halves hold.
+    pub fn holds(&self) -> bool {
+        self.contains && self.radical
+    }
+}
+
+/// The completeness of a decomposition of V(gens) into the primes
+/// `primes` over Q(a) (see [`Completeness`]); the Q[a] witnesses of the
+/// radical memberships are pushed to `conditions`. Used by the analysis
+/// and, with a prime dropped or perturbed, by its negative controls.
+pub fn completeness<Q: RationalField>(
+    ring: &PolyRing<Q>,
+    params: Params,
+    gens: &[Poly<Q::Elem>],
+    primes: &[ParamPrime<Q::Elem>],
+    opts: &Options,
+    conditions: &mut Vec<Poly<Q::Elem>>,
+) -> Result<Completeness> {
+    let mut contains = true;
+    for p in primes {
+        contains &= param_contains_all(ring, params, &p.basis, gens, conditions)?;
+    }
+    let total: usize = primes.iter().map(|p| p.basis.len().max(1)).product();
+    if total > MAX_PRODUCTS {
+        return Ok(Completeness { contains, radical: false, products: 0 });
+    }
+    if total > PRODUCTS_BY_INTERSECTION {
+        // The same radical: √(P1⋯Pk) = √(P1 ∩ … ∩ Pk); the intersection
+        // has far fewer generators than the product.
+        let gs = intersection(ring, primes, opts)?;
+        let mut radical = true;
+        for f in &gs {
+            match radical_contains_params(ring, params.nx, gens, f, opts)? {
+                Some(h) => conditions.push(h),
+                None => {
+                    radical = false;
+                    break;
+                }
+            }
+        }
+        return Ok(Completeness { contains, radical, products: gs.len() });
+    }
+    let mut products = vec![ring.one()];
+    for p in primes {
+        let mut next = Vec::new();
+        for a in &products {
+            for g in &p.basis {
+                next.push(ring.mul(a, g));
+            }
+            if p.basis.is_empty() {
+                next.push(a.clone());
+            }
+        }
+        products = next;
+    }
+    let mut radical = true;
+    for f in &products {
+        match radical_contains_params(ring, params.nx, gens, f, opts)? {
+            Some(h) => conditions.push(h),
+            None => {
+                radical = false;
+                break;
+            }
+        }
+    }
+    Ok(Completeness { contains, radical, products: products.len() })
+}
+
+/// A component over Q(a): generic rank r of A on it.
+#[derive(Clone, Debug)]
+pub struct FieldComponent<E> {
+    /// The generic rank of A.
+    pub rank: usize,
+    /// Its prime over Q(a).
+    pub prime: ParamPrime<E>,
+    /// Where the rank drops (components of P + I_r(A) with real points).
+    pub holes: Vec<ParamPrime<E>>,
+    /// Whether its rotations contain the identity (every generator vanishes
+    /// at q = (1, 0, 0, 0) identically in a).
+    pub through_bp: bool,
+    /// Real: `Some(true)` for a linear prime (a real subspace of dimension
+    /// ≥ 1 for every real a); `None` when not decided over Q(a).
+    pub real: Option<bool>,
+}
+
+impl<E> FieldComponent<E> {
+    /// The dimension of its set of rotations (projective).
+    pub fn rotation_dimension(&self) -> usize {
+        self.prime.dimension.saturating_sub(1)
+    }
+}
+
+/// A condition on the sizes and what happens there.
+#[derive(Clone, Debug)]
+pub struct FieldCase<Q: RationalField> {
+    /// The irreducible polynomial of Q[a] (as text, `= 0`).
+    pub condition: String,
+    /// The analysis on its zero set, when it is linear (substituted).
+    pub analysis: Option<Box<FieldAnalysis<Q>>>,
+    /// The images of the parameters in the case's parameters (affine
+    /// forms, constant first), when analysed.
+    pub images: Vec<Vec<Rational>>,
+    /// The parameter solved for (index into the box's names), when
+    /// analysed.
+    pub solved: Option<usize>,
+    /// Why it was not analysed, when not.
+    pub not_analysed: Option<String>,
+}
+
+/// The analysis of a box over Q(a).
+#[derive(Clone, Debug)]
+pub struct FieldAnalysis<Q: RationalField> {
+    /// The box.
+    pub box_: ParamBox,
+    /// The ring Q[w, x, y, z, a…] (block order).
+    pub ring: PolyRing<Q>,
+    /// The components with real rotations.
+    pub components: Vec<FieldComponent<Q::Elem>>,
+    /// Components whose only real point is q = 0 (n2 in the prime).
+    pub discarded: Vec<(usize, ParamPrime<Q::Elem>)>,
+    /// Every decomposition made, with its completeness proof.
+    pub decompositions: Vec<Decomposed<Q::Elem>>,
+    /// The special conditions (irreducible, with possible positive zeros).
+    pub conditions: Vec<Poly<Q::Elem>>,
+    /// The conditions set aside: no zero with positive sizes (all
+    /// coefficients of one sign).
+    pub excluded: Vec<Poly<Q::Elem>>,
+    /// Whether every kept prime and hole is certified prime over Q(a).
+    pub certified: bool,
+    /// Nonlinear prime generators whose specialisation is not controlled
+    /// by the conditions (not quadratic forms).
+    pub uncontrolled: Vec<String>,
+    /// The special cases (one per condition).
+    pub cases: Vec<FieldCase<Q>>,
+}
+
+impl<Q: RationalField> FieldAnalysis<Q> {
+    /// Whether every decomposition is proved complete over Q(a).
+    pub fn complete(&self) -> bool {
+        self.decompositions.iter().all(|d| d.completeness.holds())
+    }
+    /// Whether the analysis is proved for every box off the conditions:
+    /// complete, certified, nothing uncontrolled.
+    pub fn generic_proved(&self) -> bool {
+        self.complete() && self.certified && self.uncontrolled.is_empty()
+    }
+    /// Whether it is proved here and in every special case, recursively.
+    pub fn proved(&self) -> bool {
+        self.generic_proved() && self.cases.iter().all(|c| c.analysis.as_ref().is_some_and(|a| a.proved()))
+    }
+    /// The conditions not analysed (text), recursively, with the box they
+    /// arose in.
+    pub fn missing(&self) -> Vec<String> {
+        let mut out = Vec::new();
+        for c in &self.cases {
+            match &c.analysis {
+                Some(a) => out.extend(a.missing()),
+                None => out.push(format!(
+                    "{} = 0 at half-sizes ({}): {}",
+                    c.condition,
+                    self.box_.half_texts().join(", "),
+                    c.not_analysed.as_deref().unwrap_or("not analysed")
+                )),
+            }
+        }
+        if !self.complete() {
+            out.push(format!("completeness at half-sizes ({}) not proved", self.box_.half_texts().join(", ")));
+        }
+        if !self.certified {
+            out.push(format!("a prime at half-sizes ({}) not certified", self.box_.half_texts().join(", ")));
+        }
+        for u in &self.uncontrolled {
+            out.push(format!("specialisation of {u} not controlled"));
+        }
+        out
+    }
+    /// A component as text: `rank r: [basis]`.
+    pub fn prime_text(&self, c: &FieldComponent<Q::Elem>) -> String {
+        format!("rank {}: {}", c.rank, c.prime.to_text(&self.ring))
+    }
+    /// The component's rotations as text.
+    pub fn rotations(&self, c: &FieldComponent<Q::Elem>) -> Vec<String> {
+        c.prime.basis.iter().map(|g| self.ring.fmt_elem(g)).collect()
+    }
+    /// The analysis that covers the numeric half-sizes `at` (one value per
+    /// parameter): this one when no condition vanishes there, else the
+    /// analysed case whose condition vanishes (recursively, with the solved
+    /// parameter dropped). `None` when a vanishing condition was not
+    /// analysed. Returns the analysis and the values of its parameters.
+    pub fn covering(&self, at: &[Q::Elem]) -> Result<Option<(&FieldAnalysis<Q>, Vec<Q::Elem>)>> {
+        let k = self.ring.coeff();
+        let mut pt = vec![k.zero(); 4];
+        pt.extend(at.iter().cloned());
+        for (c, p) in self.cases.iter().zip(&self.conditions) {
+            if k.is_zero(&self.ring.eval(p, &pt)?) {
+                let (Some(sub), Some(j)) = (&c.analysis, c.solved) else {
+                    return Ok(None);
+                };
+                let mut rest = at.to_vec();
+                rest.remove(j);
+                return sub.covering(&rest);
+            }
+        }
+        Ok(Some((self, at.to_vec())))
+    }
+    /// The cross-check at a numeric box: the components of this analysis
+    /// (the one covering `at`) specialised at `at`, against the numeric
+    /// primes `numeric` (rank and reduced basis in `target` = Q[w, x, y,
+    /// z]): (every numeric prime is a specialisation, the components over
+    /// Q(a) with no numeric counterpart, as text).
+    pub fn cross_check(
+        &self,
+        target: &PolyRing<Q>,
+        at: &[Q::Elem],
+        numeric: &[(usize, Vec<Poly<Q::Elem>>)],
+        opts: &Options,
+    ) -> Result<(bool, Vec<String>)> {
+        let mut seen = vec![false; numeric.len()];
+        let mut extra = Vec::new();
+        for c in &self.components {
+            let b = specialise(&self.ring, target, &c.prime.basis, at, opts)?;
+            match numeric.iter().position(|(r, n)| *r == c.rank && *n == b) {
+                Some(j) => seen[j] = true,
+                None => extra.push(format!(
+                    "rank {}: {} (at the box: [{}])",
+                    c.rank,
+                    c.prime.to_text(&self.ring),
+                    b.iter().map(|g| target.fmt_elem(g)).collect::<Vec<_>>().join(", ")
+                )),
+            }
+        }
+        Ok((seen.iter().all(|x| *x), extra))
+    }
+    /// The number of boxes analysed (this one and every special case).
+    pub fn boxes(&self) -> usize {
+        1 + self.cases.iter().filter_map(|c| c.analysis.as_ref()).map(|a| a.boxes()).sum::<usize>()
+    }
+}
+
+/// The nonzero k×k minors of `m`, primitive over Q[a], without repeats
+/// (the dropped contents are conditions); `[1]` for k = 0.
+fn minor_ideal<Q: RationalField>(
+    ring: &PolyRing<Q>,
+    params: Params,
+    m: &Matrix<Poly<Q::Elem>>,
+    k: usize,
+    conditions: &mut Vec<Poly<Q::Elem>>,
+) -> Result<Vec<Poly<Q::Elem>>> {
+    if k == 0 {
+        return Ok(vec![ring.one()]);
+    }
+    let mut out: Vec<Poly<Q::Elem>> = Vec::new();
+    for mi in minors(ring, m, k)? {
+        if mi.value().is_zero() {
+            continue;
+        }
+        let (v, c) = params.primitive(ring, mi.value())?;
+        conditions.push(c);
+        if !out.contains(&v) {
+            out.push(v);
+        }
+    }
+    Ok(out)
+}
+
+/// The linear model [A|c] over Q[w, x, y, z, a]: the rows of
+/// [`linear_rows`], each divided by n2 while it divides all four entries
+/// (as the numeric pipeline's model) and by its content over Q[a] (a
+/// condition).
+fn model<Q: RationalField>(
+    ring: &PolyRing<Q>,
+    params: Params,
+    half: &[Poly<Q::Elem>; 3],
+    conditions: &mut Vec<Poly<Q::Elem>>,
+) -> Result<Matrix<Poly<Q::Elem>>> {
+    let q: [Poly<Q::Elem>; 4] = std::array::from_fn(|i| ring.gen(i));
+    let n2 = (0..4).fold(ring.zero(), |s, i| ring.add(&s, &ring.mul(&q[i], &q[i])));
+    let mut rows = Vec::new();
+    for (a, c) in linear_rows(ring, half, &q) {
+        let mut row = vec![a[0].clone(), a[1].clone(), a[2].clone(), c];
+        while row.iter().any(|p| !p.is_zero()) && row.iter().all(|p| ring.exact_div(p, &n2).is_some()) {
+            row = row.iter().map(|p| ring.exact_div(p, &n2).expect("checked")).collect();
+        }
+        let cs: Vec<Poly<Q::Elem>> = row.iter().map(|p| params.content(ring, p)).collect::<Result<_>>()?;
+        let g = crate::poly::gcd::gcd_list(ring, &cs);
+        if !g.is_zero() && !ring.is_constant(&g) {
+            conditions.push(g.clone());
+            row = row.iter().map(|p| ring.exact_div(p, &g).ok_or(Error::NotDivisible)).collect::<Result<_>>()?;
+        }
+        rows.push(row);
+    }
+    Ok(Matrix::from_fn(rows.len(), 4, |i, j| rows[i][j].clone()))
+}
+
+/// The analysis over Q(a) of `bx` (see the module documentation),
+/// special cases analysed to depth [`MAX_CASE_DEPTH`].
+pub fn analyse<Q: RationalField>(bx: &ParamBox, coeff: Q, opts: &Options) -> Result<FieldAnalysis<Q>> {
+    analyse_at_depth(bx, coeff, opts, 0, MAX_CASE_DEPTH, &mut Vec::new())
+}
+
+/// [`analyse`] with special cases analysed to depth `max_depth` only (0:
+/// the generic box alone, its conditions listed, none analysed).
+pub fn analyse_with<Q: RationalField>(
+    bx: &ParamBox,
+    coeff: Q,
+    opts: &Options,
+    max_depth: usize,
+) -> Result<FieldAnalysis<Q>> {
+    analyse_at_depth(bx, coeff, opts, 0, max_depth, &mut Vec::new())
+}
+
+/// Analyses already made in one run (the cube is reached from three
+/// square faces): the box, and the analysis.
+type Memo<Q> = Vec<(ParamBox, FieldAnalysis<Q>)>;
+
+/// [`analyse`] with the depth of the special case.
+fn analyse_at_depth<Q: RationalField>(
+    bx: &ParamBox,
+    coeff: Q,
+    opts: &Options,
+    depth: usize,
+    max_depth: usize,
+    memo: &mut Memo<Q>,
+) -> Result<FieldAnalysis<Q>> {
+    if let Some((_, a)) = memo.iter().find(|(b, _)| b == bx) {
+        return Ok(a.clone());
+    }
+    let ring = bx.ring(coeff.clone())?;
+    let params = Params { nx: 4 };
+    let k = ring.coeff().clone();
+    let fac = |r: &PolyRing<Q>, p: &Poly<Q::Elem>| factor::factor(r, p);
+    let mut raw: Vec<Poly<Q::Elem>> = Vec::new();
+    let half = bx.half_polys(&ring);
+    let ac = model(&ring, params, &half, &mut raw)?;
+    let a = Matrix::from_fn(ac.nrows(), 3, |i, j| ac.get(i, j).expect("in range").clone());
+    let q: [Poly<Q::Elem>; 4] = std::array::from_fn(|i| ring.gen(i));
+    let n2 = (0..4).fold(ring.zero(), |s, i| ring.add(&s, &ring.mul(&q[i], &q[i])));
+    let mut bp: Vec<Poly<Q::Elem>> = (0..ring.nvars()).map(|i| ring.gen(i)).collect();
+    bp[0] = ring.one();
+    for v in bp.iter_mut().take(4).skip(1) {
+        *v = ring.zero();
+    }
+    let mut components = Vec::new();
+    let mut discarded = Vec::new();
+    let mut decompositions = Vec::new();
+    let mut certified = true;
+    let mut low: Vec<Vec<Poly<Q::Elem>>> = vec![Vec::new()];
+    for rank_r in (0..=3usize).rev() {
+        let gens = minor_ideal(&ring, params, &ac, rank_r + 1, &mut raw)?;
+        let ia = minor_ideal(&ring, params, &a, rank_r, &mut raw)?;
+        let mut found: Vec<ParamPrime<Q::Elem>> = Vec::new();
+        for l in &low {
+            let mut g = l.clone();
+            g.extend(gens.iter().cloned());
+            let t = std::time::Instant::now();
+            let primes = param_minimal_primes(&ring, params, &g, &fac, opts, &mut raw)?;
+            let t1 = t.elapsed().as_secs_f64();
+            let completeness = completeness(&ring, params, &g, &primes, opts, &mut raw)?;
+            let seconds = (t1, t.elapsed().as_secs_f64() - t1);
+            for p in &primes {
+                if !found.iter().any(|f| f.basis == p.basis) {
+                    found.push(p.clone());
+                }
+            }
+            decompositions.push(Decomposed { level: rank_r, what: "level", gens: g, primes, completeness, seconds });
+        }
+        let mut primes = Vec::new();
+        for (i, p) in found.iter().enumerate() {
+            let mut redundant = false;
+            for (j, f) in found.iter().enumerate() {
+                if i != j && param_contains_all(&ring, params, &p.basis, &f.basis, &mut raw)? {
+                    redundant = true;
+                }
+            }
+            if !redundant {
+                primes.push(p.clone());
+            }
+        }
+        primes.sort_by_cached_key(|p| (std::cmp::Reverse(p.dimension), p.to_text(&ring)));
+        let mut next_low = Vec::new();
+        for p in primes {
+            let only_origin = param_contains_all(&ring, params, &p.basis, std::slice::from_ref(&n2), &mut raw)?;
+            if rank_r > 0 && param_contains_all(&ring, params, &p.basis, &ia, &mut raw)? {
+                if !only_origin {
+                    next_low.push(p.basis.clone());
+                }
+                continue;
+            }
+            if only_origin {
+                discarded.push((rank_r, p));
+                continue;
+            }
+            let mut holes = Vec::new();
+            if rank_r > 0 {
+                let mut g = p.basis.clone();
+                g.extend(ia.iter().cloned());
+                let t = std::time::Instant::now();
+                let hs = param_minimal_primes(&ring, params, &g, &fac, opts, &mut raw)?;
+                let t1 = t.elapsed().as_secs_f64();
+                let completeness = completeness(&ring, params, &g, &hs, opts, &mut raw)?;
+                let seconds = (t1, t.elapsed().as_secs_f64() - t1);
+                for h in &hs {
+                    if !param_contains_all(&ring, params, &h.basis, std::slice::from_ref(&n2), &mut raw)? {
+                        certified &= h.certified;
+                        next_low.push(h.basis.clone());
+                        holes.push(h.clone());
+                    }
+                }
+                decompositions.push(Decomposed {
+                    level: rank_r,
+                    what: "hole",
+                    gens: g,
+                    primes: hs,
+                    completeness,
+                    seconds,
+                });
+            }
+            certified &= p.certified;
+            let mut through_bp = true;
+            for g in &p.basis {
+                through_bp &= ring.substitute(g, &ring, &bp)?.is_zero();
+            }
+            let linear = p.basis.iter().all(|g| params.x_degree(&ring, g) <= 1);
+            components.push(FieldComponent { rank: rank_r, real: linear.then_some(true), through_bp, holes, prime: p });
+        }
+        low = next_low;
+    }
+    // The quadratic forms among the primes' generators: where their
+    // determinant vanishes they may split.
+    let mut uncontrolled = Vec::new();
+    for c in &components {
+        for g in c.prime.basis.iter().chain(c.holes.iter().flat_map(|h| h.basis.iter())) {
+            match params.x_degree(&ring, g) {
+                0 | 1 => {}
+                2 if is_form(&ring, g, 2) => raw.push(quadratic_form_det(&ring, g)?),
+                _ => uncontrolled.push(ring.fmt_elem(g)),
+            }
+        }
+    }
+    let (conditions, excluded) = conditions_of(&ring, params, raw)?;
+    let _ = k;
+    let mut cases = Vec::new();
+    for c in &conditions {
+        let text = ring.fmt_elem(c);
+        if depth >= max_depth {
+            cases.push(FieldCase {
+                condition: text,
+                analysis: None,
+                images: Vec::new(),
+                solved: None,
+                not_analysed: Some("deeper than the case depth".into()),
+            });
+            continue;
+        }
+        match affine_form(&ring, c) {
+            Some(form) => {
+                let (sub, images) = bx.on_hyperplane_with_images(&form).expect("a nonconstant form");
+                let an = analyse_at_depth(&sub, coeff.clone(), opts, depth + 1, max_depth, memo)?;
+                let solved = (1..form.len()).rev().find(|&j| form[j] != 0).map(|j| j - 1);
+                cases.push(FieldCase {
+                    condition: text,
+                    analysis: Some(Box::new(an)),
+                    images,
+                    solved,
+                    not_analysed: None,
+                });
+            }
+            None => cases.push(FieldCase {
+                condition: text,
+                analysis: None,
+                images: Vec::new(),
+                solved: None,
+                not_analysed: Some("not linear in the sizes: not substituted".into()),
+            }),
+        }
+    }
+    let out = FieldAnalysis {
+        box_: bx.clone(),
+        ring,
+        components,
+        discarded,
+        decompositions,
+        conditions,
+        excluded,
+        certified,
+        uncontrolled,
+        cases,
+    };
+    memo.push((bx.clone(), out.clone()));
+    Ok(out)
+}
+
+/// Whether `g` is homogeneous of degree `d` in the main variables.
+fn is_form<Q: RationalField>(ring: &PolyRing<Q>, g: &Poly<Q::Elem>, d: u32) -> bool {
+    g.terms().iter().all(|(m, _)| (0..4).map(|i| ring.exp(*m, i)).sum::<u32>() == d)
+}
+
+/// The determinant (in Q[a]) of the symmetric matrix of a quadratic form
+/// in the main variables w, x, y, z (times 2⁴, to stay integral).
+fn quadratic_form_det<Q: RationalField>(ring: &PolyRing<Q>, g: &Poly<Q::Elem>) -> Result<Poly<Q::Elem>> {
+    let params = Params { nx: 4 };
+    let mut m: Vec<Vec<Poly<Q::Elem>>> = vec![vec![ring.zero(); 4]; 4];
+    for (x, c) in params.x_coefficients(ring, g)? {
+        let vars: Vec<usize> = (0..4).flat_map(|i| std::iter::repeat_n(i, x[i] as usize)).collect();
+        match vars.as_slice() {
+            [i, j] if i == j => m[*i][*i] = ring.add(&m[*i][*i], &ring.mul(&ring.int(2), &c)),
+            [i, j] => {
+                m[*i][*j] = ring.add(&m[*i][*j], &c);
+                m[*j][*i] = ring.add(&m[*j][*i], &c);
+            }
+            _ => return Err(Error::Unsupported { what: "not a quadratic form".into() }),
+        }
+    }
+    // Only the variables that occur: the form's own determinant.
+    let occur: Vec<usize> = (0..4).filter(|&i| (0..4).any(|j| !m[i][j].is_zero())).collect();
+    let sub = Matrix::from_fn(occur.len(), occur.len(), |i, j| m[occur[i]][occur[j]].clone());
+    crate::matrix::det(ring, &sub)
+}
+
+/// The affine form (constant first, one coefficient per parameter) of a
+/// polynomial of Q[a] of degree 1; `None` otherwise.
+fn affine_form<Q: RationalField>(ring: &PolyRing<Q>, c: &Poly<Q::Elem>) -> Option<Vec<Rational>> {
+    if ring.degree(c) != Some(1) {
+        return None;
+    }
+    let k = ring.coeff();
+    let np = ring.nvars() - 4;
+    let mut form = vec![Rational::from(0); np + 1];
+    for (m, cf) in c.terms() {
+        match (4..ring.nvars()).find(|&i| ring.exp(*m, i) > 0) {
+            Some(i) => form[i - 3] = k.to_rational(cf),
+            None => form[0] = k.to_rational(cf),
+        }
+    }
+    Some(form)
+}
+
+/// The irreducible factors of the collected polynomials of Q[a]
+/// (primitive, positive leading coefficient, sorted by text, without
+/// repeats), split into those that may vanish at positive sizes and those
+/// with all coefficients of one sign (no positive zero).
+type Conditions<E> = (Vec<Poly<E>>, Vec<Poly<E>>);
+
+/// See [`Conditions`].
+fn conditions_of<Q: RationalField>(
+    ring: &PolyRing<Q>,
+    params: Params,
+    raw: Vec<Poly<Q::Elem>>,
+) -> Result<Conditions<Q::Elem>> {
+    let k = ring.coeff();
+    let mut polys: Vec<Poly<Q::Elem>> = Vec::new();
+    for p in raw {
+        if p.is_zero() || ring.is_constant(&p) || !params.is_param_only(ring, &p) {
+            continue;
+        }
+        let p = ring.primitive_part(&p);
+        if !polys.contains(&p) {
+            polys.push(p);
+        }
+    }
+    let mut factors: Vec<Poly<Q::Elem>> = Vec::new();
+    for p in &polys {
+        for (f, _) in factor::factor(ring, p)?.factors {
+            let f = ring.primitive_part(&f);
+            if !ring.is_constant(&f) && !factors.contains(&f) {
+                factors.push(f);
+            }
+        }
+    }
+    factors.sort_by_cached_key(|f| (ring.degree(f), ring.fmt_elem(f)));
+    let one_sign = |f: &Poly<Q::Elem>| {
+        let s: Vec<std::cmp::Ordering> = f.terms().iter().map(|(_, c)| k.sign(c)).collect();
+        s.windows(2).all(|w| w[0] == w[1])
+    };
+    let (excluded, conditions) = factors.into_iter().partition(|f| one_sign(f));
+    Ok((conditions, excluded))
+}
+
+/// The specialisation of a basis over Q(a) at the half-size values `at`
+/// (one per parameter) as polynomials of `target` = Q[w, x, y, z]: its
+/// reduced Gröbner basis there (what the numeric pipeline would hold, where
+/// no condition vanishes). For the cross-check against the numeric
+/// analyses and the names of the components.
+pub fn specialise<Q: RationalField>(
+    ring: &PolyRing<Q>,
+    target: &PolyRing<Q>,
+    basis: &[Poly<Q::Elem>],
+    at: &[Q::Elem],
+    opts: &Options,
+) -> Result<Vec<Poly<Q::Elem>>> {
+    let mut images: Vec<Poly<Q::Elem>> = (0..4).map(|i| target.gen(i)).collect();
+    images.extend(at.iter().map(|v| target.constant(v.clone())));
+    let gens = basis.iter().map(|g| ring.substitute(g, target, &images)).collect::<Result<Vec<_>>>()?;
+    crate::poly::groebner::groebner_with(target, &gens, opts)
+}
+
+/// An exact real point, with q ≠ 0, of the ideal with reduced Gröbner
+/// basis `basis` of Q[w, x, y, z] (a numeric box) when its nonlinear
+/// elements are u_i² − f_i (distinct variables u_i, occurring nowhere
+/// else) and its linear elements are solved for their leading variables:
+/// small integer values v of the remaining variables (not all zero) with
+/// every f_i(v) ≥ 0 give the real point u_i = √f_i(v). Returned as text
+/// (`y = 1, z = 1, w^2 = 13/5, x^2 = 2/7`); `None` when the basis has
+/// another shape or no values up to 3 work. The ranks of A and [A|c] are
+/// not recomputed there (they are generic on the component).
+pub fn real_point_by_squares<Q: RationalField>(ring: &PolyRing<Q>, basis: &[Poly<Q::Elem>]) -> Result<Option<String>> {
+    let k = ring.coeff();
+    let n = ring.nvars();
+    let mut led = Vec::new();
+    let mut squares: Vec<(usize, Poly<Q::Elem>)> = Vec::new();
+    for g in basis {
+        let e0 = ring.exps(g.terms()[0].0);
+        match ring.degree(g) {
+            Some(1) => led.push((0..n).find(|&i| e0[i] == 1).expect("linear")),
+            Some(2) => {
+                let Some(u) = (0..n).find(|&i| e0[i] == 2) else {
+                    return Ok(None);
+                };
+                if !k.is_one(&g.terms()[0].1) || g.terms()[1..].iter().any(|(m, _)| ring.exp(*m, u) > 0) {
+                    return Ok(None);
+                }
+                let f = ring.neg(&ring.sub(g, &ring.pow(&ring.gen(u), 2)));
+                squares.push((u, f));
+            }
+            _ => return Ok(None),
+        }
+    }
+    let us: Vec<usize> = squares.iter().map(|(u, _)| *u).collect();
+    let rest: Vec<usize> = (0..n).filter(|i| !led.contains(i) && !us.contains(i)).collect();
+    if squares.iter().any(|(_, f)| us.iter().chain(&led).any(|&v| ring.degree_in(f, v).unwrap_or(0) > 0)) {
+        return Ok(None);
+    }
+    let m = rest.len() as u32;
+    for code in 0..7u32.pow(m) {
+        let vals: Vec<i64> = (0..m).map(|i| (code / 7u32.pow(i) % 7) as i64 - 3).collect();
+        if vals.iter().all(|v| *v == 0) {
+            continue;
+        }
+        let mut pt = vec![k.zero(); n];
+        for (j, &i) in rest.iter().enumerate() {
+            pt[i] = k.from_i64(vals[j]);
+        }
+        let fv: Vec<Q::Elem> = squares.iter().map(|(_, f)| ring.eval(f, &pt)).collect::<Result<_>>()?;
+        if fv.iter().all(|v| k.sign(v) != std::cmp::Ordering::Less) {
+            let mut parts: Vec<String> =
+                rest.iter().zip(&vals).map(|(&i, v)| format!("{} = {v}", ring.vars()[i])).collect();
+            for ((u, _), v) in squares.iter().zip(&fv) {
+                parts.push(format!("{}^2 = {}", ring.vars()[*u], k.fmt_elem(v)));
+            }
+            return Ok(Some(parts.join(", ")));
+        }
+    }
+    Ok(None)
+}
