@@ -18,12 +18,14 @@
 
 use super::{eval_in, LinearModel};
 use crate::error::Result;
-use crate::field::{NumberField, RationalField, Ring};
+use crate::field::biquad::{Biquad, Elem};
+use crate::field::{Field, NumberField, RationalField, Ring};
 use crate::matrix::{minors, rank, Matrix};
 use crate::poly::dense;
 use crate::poly::groebner::decompose::{contains_all, minimal_primes, Factorer, Prime};
 use crate::poly::groebner::{normal_form, Options};
 use crate::poly::Poly;
+use std::cmp::Ordering;
 
 /// An exact real point of a component, with the ranks there.
 #[derive(Clone, Debug, PartialEq)]
@@ -236,7 +238,7 @@ pub fn reality<Q: RationalField>(model: &LinearModel<Q>, p: &Prime<Q::Elem>) -> 
     let led: Vec<usize> = linear.iter().filter_map(|g| lead_var(g)).collect();
     let free: Vec<usize> = (0..n).filter(|i| !led.contains(i)).collect();
     if nonlinear.len() > 1 {
-        return Ok(Reality::NotFound);
+        return separated_point(model, &linear, &nonlinear, &free);
     }
     for tries in TRIES {
         let mut vals: Vec<Option<Q::Elem>> = vec![None; n];
@@ -373,18 +375,225 @@ fn point_algebraic<Q: RationalField>(
         let inv = k.inv(&g.terms()[0].1)?;
         pt[lead] = nf.neg(&nf.mul(&rest, &nf.from_base(inv)));
     }
-    let ev = |p: &Poly<Q::Elem>| eval_in(r, nf, |c| nf.from_base(c.clone()), p, &pt);
+    let poly = dense::to_text(k, nf.minimal_polynomial(), "t");
+    let field = format!("a: {poly} = 0, a ≈ {:.6}", nf.to_f64(&nf.gen()));
+    point_in(model, nf, |c| nf.from_base(c.clone()), |v| nf.to_f64(v), &pt, field)
+}
+
+/// The point `pt` of K⁴ (K a real field holding Q) with its exact ranks;
+/// `field` names K for the report.
+fn point_in<Q: RationalField, K: Field>(
+    model: &LinearModel<Q>,
+    kf: &K,
+    lift: impl Fn(&Q::Elem) -> K::Elem,
+    approx: impl Fn(&K::Elem) -> f64,
+    pt: &[K::Elem],
+    field: String,
+) -> Result<RealPoint<Q::Elem>> {
+    let r = &model.ring;
+    let ev = |p: &Poly<Q::Elem>| eval_in(r, kf, &lift, p, pt);
     let a = model.a();
     let ac = model.ac();
     let am = Matrix::from_rows(a.rows().map(|row| row.iter().map(ev).collect()).collect())?;
     let acm = Matrix::from_rows(ac.rows().map(|row| row.iter().map(ev).collect()).collect())?;
-    let poly = dense::to_text(k, nf.minimal_polynomial(), "t");
     Ok(RealPoint {
         rational: None,
-        coords: pt.iter().map(|v| nf.fmt_elem(v)).collect(),
-        field: Some(format!("a: {poly} = 0, a ≈ {:.6}", nf.to_f64(&nf.gen()))),
-        approx: pt.iter().map(|v| nf.to_f64(v)).collect(),
-        rank_a: rank(nf, &am),
-        rank_ac: rank(nf, &acm),
+        coords: pt.iter().map(|v| kf.fmt_elem(v)).collect(),
+        field: Some(field),
+        approx: pt.iter().map(approx).collect(),
+        rank_a: rank(kf, &am),
+        rank_ac: rank(kf, &acm),
     })
+}
+
+/// `f` with every variable but `u` set to its value in `vals`, as a dense
+/// polynomial in `u`; `None` when `f` involves a variable without a value.
+fn restrict<Q: RationalField>(
+    r: &crate::poly::PolyRing<Q>,
+    f: &Poly<Q::Elem>,
+    vals: &[Option<Q::Elem>],
+    u: usize,
+) -> Option<Vec<Q::Elem>> {
+    let k = r.coeff();
+    let mut dense_f = vec![k.zero(); r.degree_in(f, u).unwrap_or(0) as usize + 1];
+    for (m, c) in f.terms() {
+        let mut t = c.clone();
+        for (i, v) in vals.iter().enumerate() {
+            let e = r.exp(*m, i);
+            if e > 0 && i != u {
+                t = k.mul(&t, &k.pow(v.as_ref()?, e as u64));
+            }
+        }
+        let e = r.exp(*m, u) as usize;
+        dense_f[e] = k.add(&dense_f[e], &t);
+    }
+    dense::trim(k, &mut dense_f);
+    Some(dense_f)
+}
+
+/// The values tried for the `m` free coordinates that are no element's own
+/// variable (the primes are homogeneous in q, so one coordinate may be 1):
+/// with two, (1, p/q) and (p/q, 1) for every fraction of height ≤
+/// [`SEPARATED_HEIGHT`] by increasing height — the real locus of the
+/// generic box's curve is a narrow band of such ratios; else [`TRIES`].
+fn separated_tries<Q: RationalField>(k: &Q, m: usize) -> Vec<Vec<Q::Elem>> {
+    match m {
+        0 => vec![Vec::new()],
+        1 => vec![vec![k.one()]],
+        2 => {
+            let mut ratios: Vec<(i64, i64)> = Vec::new();
+            for h in 1..=SEPARATED_HEIGHT {
+                for q in 1..=h {
+                    for p in [h, -h] {
+                        if num_integer::gcd(p, q) == 1 {
+                            ratios.push((p, q));
+                        }
+                    }
+                    if q < h {
+                        for p in [q, -q] {
+                            if num_integer::gcd(p, h) == 1 {
+                                ratios.push((p, h));
+                            }
+                        }
+                    }
+                }
+            }
+            let mut out = vec![vec![k.one(), k.zero()], vec![k.zero(), k.one()]];
+            for (p, q) in ratios {
+                let v = k.from_ratio(p, q).expect("q > 0");
+                out.push(vec![k.one(), v.clone()]);
+                out.push(vec![v, k.one()]);
+            }
+            out
+        }
+        _ => TRIES.iter().map(|t| (0..m).map(|j| k.from_i64(t[j % 4])).collect()).collect(),
+    }
+}
+
+/// The largest height max(|p|, q) of the ratios [`separated_tries`] tries.
+pub const SEPARATED_HEIGHT: i64 = 24;
+
+/// A root of one restricted element: rational, or the larger real root
+/// (−b + √d)/(2a) of a quadratic a·u² + b·u + c with d = b² − 4ac > 0.
+enum Root<E> {
+    Rational(E),
+    Quadratic { a: E, b: E, d: E },
+}
+
+/// A real point of a prime whose several nonlinear basis elements
+/// *separate*: each has a variable of its own (free of the linear
+/// elements' leading variables, absent from the other nonlinear elements).
+/// The other free coordinates take the small values of [`TRIES`]; each
+/// element is then univariate in its own variable and is solved exactly
+/// (a rational root, else a real root of a quadratic), the point lying in
+/// Q, or in Q(√m) or Q(√m, √n) ([`Biquad`]). [`Reality::NotFound`] when
+/// the elements do not separate or no try gives a real point (the
+/// generic box's genus-1 curve, two quadrics in (w, y, z) and (x, y, z),
+/// is found here).
+fn separated_point<Q: RationalField>(
+    model: &LinearModel<Q>,
+    linear: &[&Poly<Q::Elem>],
+    nonlinear: &[&Poly<Q::Elem>],
+    free: &[usize],
+) -> Result<Reality<Q::Elem>> {
+    let r = &model.ring;
+    let k = r.coeff();
+    let n = r.nvars();
+    let involves = |g: &Poly<Q::Elem>, i: usize| r.degree_in(g, i).unwrap_or(0) > 0;
+    let mut own: Vec<usize> = Vec::new();
+    for (j, g) in nonlinear.iter().enumerate() {
+        let u = free
+            .iter()
+            .copied()
+            .filter(|&i| {
+                involves(g, i)
+                    && !own.contains(&i)
+                    && nonlinear.iter().enumerate().all(|(l, h)| l == j || !involves(h, i))
+            })
+            .max_by_key(|&i| r.degree_in(g, i).unwrap_or(0));
+        match u {
+            Some(u) => own.push(u),
+            None => return Ok(Reality::NotFound),
+        }
+    }
+    let others: Vec<usize> = free.iter().copied().filter(|i| !own.contains(i)).collect();
+    'tries: for values in separated_tries(k, others.len()) {
+        let mut vals: Vec<Option<Q::Elem>> = vec![None; n];
+        for (&i, v) in others.iter().zip(values) {
+            vals[i] = Some(v);
+        }
+        let mut roots = Vec::new();
+        for (g, &u) in nonlinear.iter().zip(&own) {
+            let Some(f) = restrict(r, g, &vals, u) else { return Ok(Reality::NotFound) };
+            if dense::degree(&f).unwrap_or(0) == 0 {
+                continue 'tries;
+            }
+            if let Some(root) = dense::rational_roots(k, &f).into_iter().next() {
+                roots.push(Root::Rational(root));
+                continue;
+            }
+            let sf = dense::squarefree_part(k, &f);
+            if dense::degree(&sf) != Some(2) {
+                continue 'tries;
+            }
+            let (c, b, a) = (sf[0].clone(), sf[1].clone(), sf[2].clone());
+            let d = k.sub(&k.mul(&b, &b), &k.mul(&k.from_i64(4), &k.mul(&a, &c)));
+            if k.sign(&d) != Ordering::Greater {
+                continue 'tries;
+            }
+            roots.push(Root::Quadratic { a, b, d });
+        }
+        // √(p/q) = √(p·q)/q: the integer radicands p·q.
+        let mut radicands = Vec::new();
+        for root in &roots {
+            if let Root::Quadratic { d, .. } = root {
+                let (p, q) = k.numer_denom(d);
+                match k.to_small_int(&k.mul(&p, &q)).and_then(|v| u64::try_from(v).ok()) {
+                    Some(v) => radicands.push(v),
+                    None => continue 'tries,
+                }
+            }
+        }
+        if radicands.is_empty() {
+            for (root, &u) in roots.iter().zip(&own) {
+                if let Root::Rational(v) = root {
+                    vals[u] = Some(v.clone());
+                }
+            }
+            let point = complete(model, linear, &vals, &[])?;
+            return Ok(Reality::Point(point_rational(model, &point)?));
+        }
+        let Ok(bq) = Biquad::for_radicands(k.clone(), &radicands) else { continue 'tries };
+        let lift = |c: &Q::Elem| bq.from_base(c.clone());
+        let mut pt: Vec<Elem<Q>> = (0..n).map(|i| lift(vals[i].as_ref().unwrap_or(&k.zero()))).collect();
+        for (root, &u) in roots.iter().zip(&own) {
+            pt[u] = match root {
+                Root::Rational(v) => lift(v),
+                Root::Quadratic { a, b, d } => {
+                    let (p, q) = k.numer_denom(d);
+                    let pq = k.to_small_int(&k.mul(&p, &q)).and_then(|v| u64::try_from(v).ok());
+                    let Some(s) = pq.and_then(|v| bq.sqrt_int(v)) else { continue 'tries };
+                    let sqrt_d = bq.mul(&s, &lift(&k.inv(&q)?));
+                    let two_a = lift(&k.mul(&k.from_i64(2), a));
+                    bq.div(&bq.sub(&sqrt_d, &lift(b)), &two_a)?
+                }
+            };
+        }
+        for g in linear {
+            let lead = (0..n).find(|&i| r.exp(g.terms()[0].0, i) > 0).expect("linear");
+            let mut rest = bq.zero();
+            for (m, c) in g.terms().iter().skip(1) {
+                let term = match (0..n).find(|&i| r.exp(*m, i) > 0) {
+                    Some(v) => bq.mul(&lift(c), &pt[v]),
+                    None => lift(c),
+                };
+                rest = bq.add(&rest, &term);
+            }
+            pt[lead] = bq.neg(&bq.div(&rest, &lift(&g.terms()[0].1))?);
+        }
+        let (m1, m2) = bq.radicands();
+        let field = format!("Q(sqrt({m1}), sqrt({m2}))");
+        return Ok(Reality::Point(point_in(model, &bq, lift, |v| bq.to_f64(v), &pt, field)?));
+    }
+    Ok(Reality::NotFound)
 }
