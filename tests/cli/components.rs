@@ -38,7 +38,12 @@ fn numeric_boxes() {
     let (code, out, _) = tetrapair(&["components", "--box", "1, 2, 3", "--format", "json"]);
     assert_eq!(code, 0);
     let v: serde_json::Value = serde_json::from_str(&out).unwrap();
-    assert_eq!(v["components"].as_array().unwrap().len(), 6);
+    // Three type I planes, three half-turn planes and the curve of rotations
+    // on two quadrics (real at 1 × 2 × 3), proved by normal forms.
+    let comps = v["components"].as_array().unwrap();
+    assert_eq!(comps.len(), 7, "{out}");
+    assert_eq!(comps[3]["rotations"].as_array().unwrap().len(), 2, "{out}");
+    assert_eq!((&comps[3]["real"], &comps[3]["through_bp"]), (&serde_json::json!(true), &serde_json::json!(false)));
     let (code, out, _) = tetrapair(&["components", "--box", "2, 2, 3"]);
     assert_eq!(code, 0, "{out}");
     assert!(out.contains("8 components"));

@@ -216,7 +216,9 @@ fn box_report_markdown_snapshot_and_formats() {
     let r = build(&an, &cube).unwrap();
     assert_eq!(r.verdict, "proved");
     assert_eq!(r.components_only_on_cube.len(), 4, "{:?}", r.components_only_on_cube);
-    assert!(r.components_only_on_box.is_empty());
+    // The box's curve of rotations on two quadrics (real at 2 × 3 × 4),
+    // which the cube does not have.
+    assert_eq!(r.components_only_on_box.len(), 1, "{:?}", r.components_only_on_box);
     let md = markdown(&r);
     assert_snap!("box_report_2x3x4_md", md);
     let v: serde_json::Value = serde_json::from_str(&json(&r)).unwrap();

@@ -11,6 +11,7 @@ use tetrapair::field::{QMal, Ring};
 use tetrapair::mechanism::boxed::proofs::{prove, residuals_on, Method};
 use tetrapair::mechanism::boxed::{self, certify_kummer, symbolic, BoxSpec};
 use tetrapair::mechanism::constraints;
+use tetrapair::mechanism::manifold::strata::Reality;
 use tetrapair::mechanism::manifold::{self, linear_model, ManifoldBudget};
 use tetrapair::poly::{Order, PolyRing};
 
@@ -103,13 +104,37 @@ fn box_2_2_3_square_base_has_two_conic_components() {
 }
 
 #[test]
-fn box_1_2_3_generic_has_three_planes_and_three_half_turns() {
+fn box_1_2_3_generic_has_three_planes_a_curve_on_two_quadrics_and_three_half_turns() {
     let cbp = |a: &str| format!("CBP {a} (half-turn about the {a} axis) with a 2-dimensional set of translations");
     let (z, y, x) = (cbp("z"), cbp("y"), cbp("x"));
     check_box(
         "1, 2, 3",
-        &[("type I yz", 2, 0), ("type I zx", 2, 0), ("type I xy", 2, 0), (&z, 0, 2), (&y, 0, 2), (&x, 0, 2)],
+        &[
+            ("type I yz", 2, 0),
+            ("type I zx", 2, 0),
+            ("type I xy", 2, 0),
+            ("new component 1", 1, 0),
+            (&z, 0, 2),
+            (&y, 0, 2),
+            (&x, 0, 2),
+        ],
     );
+    // The curve of rotations on two quadrics (genus 1, not through BP) is
+    // real: an exact point in a biquadratic field, where rank A = 3 =
+    // rank [A|c]. Before, the case analysis discarded it as "no real point
+    // found" (its sampler took one nonlinear element only).
+    let an = analyse("1, 2, 3");
+    let c = &an.components[3];
+    assert_eq!(c.rotations.len(), 2, "{:?}", c.rotations);
+    assert!(c.real && !c.through_bp);
+    let piece = &an.analysis.cases.components[3].piece;
+    match &piece.reality {
+        Reality::Point(p) => {
+            assert!(p.field.as_deref().is_some_and(|f| f.starts_with("Q(sqrt(")), "{:?}", p.field);
+            assert_eq!((p.rank_a, p.rank_ac), (3, 3));
+        }
+        other => panic!("no exact real point: {other:?}"),
+    }
 }
 
 #[test]

@@ -353,6 +353,10 @@ pub struct FieldAnalysis<Q: RationalField> {
     pub cases: Vec<FieldCase<Q>>,
 }
 
+/// The analysis that covers a size vector, with the values of its
+/// parameters there ([`FieldAnalysis::covering`]).
+pub type Covering<'a, Q> = (&'a FieldAnalysis<Q>, Vec<<Q as crate::field::Ring>::Elem>);
+
 impl<Q: RationalField> FieldAnalysis<Q> {
     /// Whether every decomposition is proved complete over Q(a).
     pub fn complete(&self) -> bool {
@@ -406,7 +410,7 @@ impl<Q: RationalField> FieldAnalysis<Q> {
     /// analysed case whose condition vanishes (recursively, with the solved
     /// parameter dropped). `None` when a vanishing condition was not
     /// analysed. Returns the analysis and the values of its parameters.
-    pub fn covering(&self, at: &[Q::Elem]) -> Result<Option<(&FieldAnalysis<Q>, Vec<Q::Elem>)>> {
+    pub fn covering(&self, at: &[Q::Elem]) -> Result<Option<Covering<'_, Q>>> {
         let k = self.ring.coeff();
         let mut pt = vec![k.zero(); 4];
         pt.extend(at.iter().cloned());
