@@ -254,21 +254,9 @@ pub fn reality<Q: RationalField>(model: &LinearModel<Q>, p: &Prime<Q::Elem>) -> 
             let point = complete(model, &linear, &vals, &[])?;
             return Ok(Reality::Point(point_rational(model, &point)?));
         };
-        // f restricted: univariate in u.
-        let f = nonlinear[0];
-        let mut dense_f = vec![k.zero(); r.degree_in(f, u).unwrap_or(0) as usize + 1];
-        for (m, c) in f.terms() {
-            let mut t = c.clone();
-            for (i, v) in vals.iter().enumerate() {
-                let e = r.exp(*m, i);
-                if e > 0 && i != u {
-                    t = k.mul(&t, &k.pow(v.as_ref().expect("assigned"), e as u64));
-                }
-            }
-            let e = r.exp(*m, u) as usize;
-            dense_f[e] = k.add(&dense_f[e], &t);
-        }
-        dense::trim(k, &mut dense_f);
+        // f restricted: univariate in u (every other variable of f has a
+        // value: the basis is reduced).
+        let Some(dense_f) = restrict(r, nonlinear[0], &vals, u) else { return Ok(Reality::NotFound) };
         if dense::degree(&dense_f).unwrap_or(0) == 0 {
             continue;
         }

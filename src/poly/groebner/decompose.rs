@@ -1024,9 +1024,8 @@ pub fn param_certify_kummer<Q: RationalField>(
     Ok(true)
 }
 
-/// Whether a rational is the square of a rational.
+/// Whether a rational is the square of a rational: t² − c has a rational
+/// root (on the backend's own arithmetic).
 fn rational_square<Q: RationalField>(k: &Q, c: &Q::Elem) -> bool {
-    use malachite_base::num::arithmetic::traits::CheckedSqrt;
-    let q = k.to_rational(c);
-    q >= 0 && q.numerator_ref().clone().checked_sqrt().is_some() && q.denominator_ref().clone().checked_sqrt().is_some()
+    k.is_zero(c) || !crate::field::dense::rational_roots(k, &[k.neg(c), k.zero(), k.one()]).is_empty()
 }
