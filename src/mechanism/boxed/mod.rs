@@ -30,6 +30,7 @@ use crate::mechanism::manifold::{self, Analysis, LinearModel, ManifoldBudget};
 use crate::mechanism::rotation::rotation;
 use crate::mechanism::{mat_vec, Mechanism, Vec3};
 use crate::poly::gcd::gcd_list;
+use crate::poly::groebner::decompose;
 use crate::poly::print::to_latex;
 use crate::poly::{Order, Poly, PolyRing};
 use crate::rng::SplitMix64;
@@ -104,19 +105,16 @@ pub struct BoxAnalysis<Q: RationalField> {
 }
 
 impl<Q: RationalField> BoxAnalysis<Q> {
-    /// Whether every kept component and hole is certified prime: by the
-    /// pipeline's [`crate::poly::groebner::decompose::certify_prime`], or
-    /// else by [`certify_kummer`].
+    /// Whether every kept component and hole is certified prime by the
+    /// pipeline's [`decompose::certify_prime`] (which includes the Kummer
+    /// test of [`certify_kummer`]).
     pub fn primes_certified(&self) -> Result<bool> {
-        let r = &self.model.ring;
-        for c in &self.analysis.cases.components {
-            for p in std::iter::once(&c.piece.prime).chain(c.holes.iter().map(|h| &h.prime)) {
-                if !p.certified && !certify_kummer(r, &p.basis)? {
-                    return Ok(false);
-                }
-            }
-        }
-        Ok(true)
+        Ok(self
+            .analysis
+            .cases
+            .components
+            .iter()
+            .all(|c| c.piece.prime.certified && c.holes.iter().all(|h| h.prime.certified)))
     }
     /// Whether some component's proof or sampled check fails (a refuted
     /// closed form; exit status 1). An uncertified prime is not a failure:
@@ -133,73 +131,15 @@ impl<Q: RationalField> BoxAnalysis<Q> {
     }
 }
 
-/// Whether a homogeneous ideal with reduced Gröbner basis `basis` is proved
-/// prime by Kummer theory: the basis is linear forms (eliminating their
-/// leading variables) and k ≥ 2 binomial quadrics uᵢ² − cᵢ·t² in distinct
-/// variables uᵢ and one common variable t, none of them a leading variable
-/// of a linear form. Then, after the linear forms, Q[u, t, rest]/(uᵢ² − cᵢt²)
-/// is a domain iff Q(√c₁, …, √c_k) has degree 2^k, iff no product of a
-/// nonempty subset of the cᵢ is a square in Q (every such product is
-/// checked). `false` means "not proved". (The ideal is a complete
-/// intersection, reduced where t ≠ 0; where t = 0 all uᵢ vanish, a set of
-/// smaller dimension, so it is no component.)
+/// Whether the ideal with reduced Gröbner basis `basis` (linear forms and
+/// k ≥ 2 quadrics uᵢ² − fᵢ in distinct variables uᵢ, such as the binomials
+/// uᵢ² − cᵢ·t² of a box's conics) is proved prime by Kummer theory: the
+/// shared test [`decompose::param_certify_kummer`] with no parameters,
+/// which [`decompose::certify_prime`] also runs. `false` means "not
+/// proved".
 pub fn certify_kummer<Q: RationalField>(ring: &PolyRing<Q>, basis: &[Poly<Q::Elem>]) -> Result<bool> {
-    use malachite_base::num::arithmetic::traits::CheckedSqrt;
-    let k = ring.coeff();
-    let n = ring.nvars();
-    let lead_of = |g: &Poly<Q::Elem>| (0..n).find(|&i| ring.exp(g.terms()[0].0, i) > 0);
-    let linear_leads: Vec<usize> = basis.iter().filter(|g| ring.degree(g) == Some(1)).filter_map(lead_of).collect();
-    let quadrics: Vec<&Poly<Q::Elem>> = basis.iter().filter(|g| ring.degree(g) != Some(1)).collect();
-    if quadrics.len() < 2 {
-        return Ok(false);
-    }
-    let mut us = Vec::new();
-    let mut t_var = None;
-    let mut cs: Vec<malachite_q::Rational> = Vec::new();
-    for g in &quadrics {
-        // Exactly u² − c·t²: two terms, u² with coefficient 1.
-        if g.terms().len() != 2 || !k.is_one(&g.terms()[0].1) {
-            return Ok(false);
-        }
-        let e0 = ring.exps(g.terms()[0].0);
-        let e1 = ring.exps(g.terms()[1].0);
-        let (Some(u), Some(t)) = ((0..n).find(|&i| e0[i] == 2), (0..n).find(|&i| e1[i] == 2)) else {
-            return Ok(false);
-        };
-        if e0.iter().sum::<u32>() != 2 || e1.iter().sum::<u32>() != 2 || u == t {
-            return Ok(false);
-        }
-        if t_var.is_some_and(|tv| tv != t) || us.contains(&u) || linear_leads.contains(&u) || linear_leads.contains(&t)
-        {
-            return Ok(false);
-        }
-        t_var = Some(t);
-        us.push(u);
-        cs.push(-k.to_rational(&g.terms()[1].1));
-    }
-    if t_var.is_some_and(|t| us.contains(&t)) {
-        return Ok(false);
-    }
-    let is_square = |q: &malachite_q::Rational| -> bool {
-        if *q < 0 {
-            return false;
-        }
-        let (num, den) = (q.numerator_ref().clone(), q.denominator_ref().clone());
-        num.checked_sqrt().is_some() && den.checked_sqrt().is_some()
-    };
-    let m = cs.len();
-    for mask in 1u32..(1 << m) {
-        let mut prod = malachite_q::Rational::from(1);
-        for (i, c) in cs.iter().enumerate() {
-            if mask & (1 << i) != 0 {
-                prod *= c;
-            }
-        }
-        if is_square(&prod) {
-            return Ok(false);
-        }
-    }
-    Ok(true)
+    let factor = |r: &PolyRing<Q>, f: &Poly<Q::Elem>| crate::poly::factor::multivariate::factor(r, f);
+    decompose::param_certify_kummer(ring, decompose::Params { nx: ring.nvars() }, basis, &factor)
 }
 
 /// Names of the free translation parameters.

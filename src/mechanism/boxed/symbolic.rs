@@ -113,7 +113,7 @@ impl std::fmt::Display for SymbolicProof {
         f.write_str(match self {
             SymbolicProof::Identity => "proved: identity in the half-sizes (all twelve residual numerators are the zero polynomial of Q[parameters, a]), for every box",
             SymbolicProof::PerSpecialisation => "proved at each specialisation (normal form modulo the rotation ideal); no proof for every box",
-            SymbolicProof::NotProved => "not proved: no chart (the numeric pipeline does not list it, its sampler finds no real point)",
+            SymbolicProof::NotProved => "not proved: no chart over the function field (no rational parameterisation; at a numeric box it is proved by normal forms)",
             SymbolicProof::Failed => "FAILED",
         })
     }
@@ -369,13 +369,9 @@ impl SymbolicAnalysis {
                 c.condition.join(", "),
                 c.half_sizes,
                 if c.analysed {
-                    if c.proved {
-                        "analysed, proved"
-                    } else {
-                        "analysed, not proved"
-                    }
+                    format!("analysed, every decomposition complete and every closed form holding: {}", c.proved)
                 } else {
-                    c.note.as_deref().unwrap_or("not analysed")
+                    c.note.clone().unwrap_or_else(|| "not analysed".into())
                 }
             );
             for e in &c.components {
