@@ -14,6 +14,7 @@
 //! Canonical form of a [`BoxAnalysis`]: components in the order of the
 //! case analysis (rank descending, then dimension descending, then text).
 
+pub mod curve;
 pub mod function_field;
 pub mod geometry;
 pub mod poses;
