@@ -204,7 +204,7 @@ fn symbolic_box_special_cases() {
     // quadrics, which the numeric pipeline discards (no real point found by
     // its sampler).
     assert_eq!(s.components.len(), 7);
-    let extra: Vec<_> = s.components.iter().filter(|c| c.proof == symbolic::SymbolicProof::NotProved).collect();
+    let extra: Vec<_> = s.components.iter().filter(|c| c.proof == symbolic::SymbolicProof::NormalForm).collect();
     assert_eq!(extra.len(), 1);
     // Its reality depends on the sizes: real at 1 × 2 × 3 (a float check),
     // no exact point found by the small search at the first seeded box.

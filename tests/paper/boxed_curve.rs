@@ -1,29 +1,146 @@
 //! The box's components with no rational chart, proved over the function
-//! field Q(a) (issue #12 §3): the curve of rotations on two quadrics of
-//! the generic box, its derived translation, negative controls and the
-//! specialisation at a numeric box.
+//! field Q(a) (issue #12 §3, [`tetrapair::mechanism::boxed::curve`]): the
+//! curve of rotations on two quadrics of the generic box (genus 1, no
+//! rational parameterisation), its derived translation b(q) (snapshot),
+//! negative controls (a perturbed quadric, a perturbed translation, each
+//! rejected with a nonzero normal form), and the specialisation of b at
+//! the numeric box 1 × 2 × 3, where it must be the translation the
+//! numeric pipeline derives (the same rational function on the curve).
 
-use tetrapair::field::QMal;
-use tetrapair::mechanism::boxed::curve::{prove_on_field, FieldCurve};
+use tetrapair::field::{Field, QMal, QNum, RationalField, Ring};
+use tetrapair::mechanism::boxed::curve::{normal_form, prove_on_field, FieldCurve, FieldProof};
 use tetrapair::mechanism::boxed::function_field::{analyse_with, ParamBox};
-use tetrapair::mechanism::boxed::BoxSpec;
+use tetrapair::mechanism::boxed::{self, BoxSpec};
 use tetrapair::mechanism::manifold::ManifoldBudget;
+use tetrapair::poly::groebner::normal_form as groebner_nf;
+
+/// The generic box's curve on two quadrics, over Q(a1, a2, a3) (the
+/// analysis alone, no special cases), on the field `k`.
+fn generic_curve<Q: RationalField>(k: Q) -> FieldCurve<Q> {
+    let opts = ManifoldBudget::default().groebner();
+    let bx = ParamBox::of_spec(&BoxSpec::parse("a, b, c").unwrap());
+    let f = analyse_with(&bx, k, &opts, 0).unwrap();
+    let c = f.components.iter().find(|c| c.rank == 3 && c.prime.basis.len() == 2).expect("the curve");
+    assert_eq!(c.rotation_dimension(), 1);
+    FieldCurve { ring: f.ring.clone(), basis: c.prime.basis.clone(), half: bx.half_polys(&f.ring), rank: c.rank }
+}
 
 #[test]
 fn generic_curve_proved_over_the_function_field() {
-    let opts = ManifoldBudget::default().groebner();
-    let bx = ParamBox::of_spec(&BoxSpec::parse("a, b, c").unwrap());
-    let t = std::time::Instant::now();
-    let f = analyse_with(&bx, QMal, &opts, 0).unwrap();
-    eprintln!("analysis {:?}", t.elapsed());
-    let c = f.components.iter().find(|c| c.rank == 3 && c.prime.basis.len() == 2).unwrap();
-    let curve =
-        FieldCurve { ring: f.ring.clone(), basis: c.prime.basis.clone(), half: bx.half_polys(&f.ring), rank: c.rank };
-    let t = std::time::Instant::now();
+    let curve = generic_curve(QMal);
+    let r = &curve.ring;
+    let quadrics: Vec<String> = curve.basis.iter().map(|g| r.fmt_elem(g)).collect();
     let p = prove_on_field(&curve).unwrap();
-    eprintln!("proof {:?}", t.elapsed());
-    eprintln!("{}", p.minor_text());
-    eprintln!("{}", p.translation_text());
-    eprintln!("{:?}", p.counterexample());
+    assert!(p.holds(), "{:?}", p.counterexample());
+    assert!(p.rank_exact && p.free.is_empty() && !p.den_normal_form.is_zero());
+    assert_eq!(p.residuals.len(), 12);
+    let out = format!(
+        "rotations: [{}]\n{}\n{}\n{}\n",
+        quadrics.join(", "),
+        p.minor_text(),
+        p.translation_text(),
+        p.translation_latex()
+    );
+    assert_snap!("symbolic_curve_translation_abc", out);
+    // The Cramer quotient in lowest terms is shorter here than its normal
+    // form modulo the prime (whose coefficients grow in a).
+    assert!(!p.modulo);
+    lazy_normal_form_agrees(&p);
+    negative_controls(&curve, &p);
+    specialises_to_the_numeric_translation(&p);
+}
+
+/// The lazy-denominator normal form of `curve` is the pseudo-division
+/// normal form of `Params::normal_form` up to a factor in Q[a]: the same
+/// primitive part over Q[a] (differential test on a few polynomials).
+fn lazy_normal_form_agrees(p: &FieldProof<QMal>) {
+    let r = &p.ring;
+    let parse = |t: &str| tetrapair::poly::parse::parse(r, t).unwrap();
+    let mut fs = vec![parse("w^3*y*a1 + x^4*z - w^2*x^2*a2"), parse("w^2*x^2*y^2 + a3*z^6"), p.num[0].clone()];
+    fs.push(r.mul(&p.basis[0], &parse("w*x + a1*y^3")));
+    for f in &fs {
+        let (_, lazy) = normal_form(r, p.params, &p.basis, f).unwrap();
+        let pseudo = p.params.normal_form(r, f, &p.basis).unwrap();
+        assert_eq!(lazy.is_zero(), pseudo.is_zero(), "{}", r.fmt_elem(f));
+        if !lazy.is_zero() {
+            let (a, _) = p.params.primitive(r, &lazy).unwrap();
+            let (b, _) = p.params.primitive(r, &pseudo).unwrap();
+            assert!(a == b || a == r.neg(&b), "{}", r.fmt_elem(f));
+        }
+    }
+    assert!(normal_form(r, p.params, &p.basis, &fs[3]).unwrap().1.is_zero());
+}
+
+/// A perturbed quadric and a perturbed translation are rejected, each
+/// with a nonzero normal form shown.
+fn negative_controls(curve: &FieldCurve<QMal>, p: &FieldProof<QMal>) {
+    let r = &curve.ring;
+    let k = r.coeff();
+    // The sign of one coefficient of the first quadric flipped: the two
+    // quadrics still form a Gröbner basis over Q(a) (coprime leading
+    // monomials), but not the component's: the derived b fails.
+    let g = &curve.basis[0];
+    let mut terms: Vec<(Vec<u32>, _)> = g.terms().iter().map(|(m, c)| (r.exps(*m), c.clone())).collect();
+    let last = terms.len() - 1;
+    terms[last].1 = k.neg(&terms[last].1);
+    let mut wrong = curve.clone();
+    wrong.basis[0] = r.from_terms(terms).unwrap();
+    let bad = prove_on_field(&wrong).unwrap();
+    assert!(!bad.holds());
+    let (name, nf) = bad.counterexample().expect("a nonzero normal form");
+    assert!(!nf.is_empty() && nf != "0", "{name}: {nf}");
+    // One term of b's first coordinate with its sign flipped.
+    let pr = &p.ring;
+    let mut num = p.num.clone();
+    let mut terms: Vec<(Vec<u32>, _)> = num[0].terms().iter().map(|(m, c)| (pr.exps(*m), c.clone())).collect();
+    terms[0].1 = k.neg(&terms[0].1);
+    num[0] = pr.from_terms(terms).unwrap();
+    let res = p.residuals_of(&num, &p.den).unwrap();
+    let (name, nf) = res.iter().find(|(_, f)| !f.is_zero()).expect("rejected");
+    assert!(!nf.is_zero(), "{name}");
+    // The derived b itself passes the same check.
+    assert!(p.residuals_of(&p.num, &p.den).unwrap().iter().all(|(_, f)| f.is_zero()));
+}
+
+/// At 1 × 2 × 3 (half-sizes 1/2, 1, 3/2) the derived b is the numeric
+/// pipeline's translation on its curve: N·D' − N'·D reduces to zero
+/// modulo the numeric rotation ideal, coordinate by coordinate, and D
+/// does not.
+fn specialises_to_the_numeric_translation(p: &FieldProof<QMal>) {
+    let k = QMal;
+    let an = boxed::analyse(&BoxSpec::parse("1, 2, 3").unwrap(), QMal, &ManifoldBudget::default()).unwrap();
+    let c = an.components.iter().find(|c| c.rank == 3 && c.rotations.len() == 2).expect("the curve at 1 x 2 x 3");
+    assert!(c.proved());
+    let ch = &c.proof.chart;
+    let t = &ch.ring;
+    assert_eq!(t.vars()[..4], ["w", "x", "y", "z"]);
+    let pr = &p.ring;
+    let half = |n: i64, d: i64| t.constant(k.div(&k.from_i64(n), &k.from_i64(d)).unwrap());
+    let mut images: Vec<_> = (0..4).map(|i| t.gen(i)).collect();
+    images.extend([half(1, 2), half(1, 1), half(3, 2)]);
+    assert_eq!(pr.nvars(), 7);
+    let at = |f: &tetrapair::poly::Poly<_>| pr.substitute(f, t, &images).unwrap();
+    let (num, den) = (p.num.clone().map(|f| at(&f)), at(&p.den));
+    assert!(!groebner_nf(t, &den, &ch.ideal).unwrap().is_zero());
+    for i in 0..3 {
+        let cross = t.sub(&t.mul(&num[i], &c.proof.den), &t.mul(&c.proof.num[i], &den));
+        assert!(groebner_nf(t, &cross, &ch.ideal).unwrap().is_zero(), "coordinate {i}");
+    }
+    // A wrong specialisation (the sizes permuted) does not match.
+    let mut swapped = images.clone();
+    swapped.swap(4, 6);
+    let bad: Vec<_> = p.num.iter().map(|f| pr.substitute(f, t, &swapped).unwrap()).collect();
+    let bad_den = pr.substitute(&p.den, t, &swapped).unwrap();
+    let cross = t.sub(&t.mul(&bad[0], &c.proof.den), &t.mul(&c.proof.num[0], &bad_den));
+    assert!(!groebner_nf(t, &cross, &ch.ideal).unwrap().is_zero());
+}
+
+/// The same proof on the other backend (num's rationals).
+#[test]
+fn generic_curve_on_qnum() {
+    let curve = generic_curve(QNum);
+    let p = prove_on_field(&curve).unwrap();
     assert!(p.holds());
+    let m = prove_on_field(&generic_curve(QMal)).unwrap();
+    assert_eq!(p.translation_text(), m.translation_text());
 }

@@ -19,8 +19,10 @@
 //!    coordinates of B = n2·b are free parameters s1, s2, … (main
 //!    variables of an extended ring, after z), and Cramer's rule gives
 //!    B_C = adj(A_RC)·(c_R − A_RF·s_F): b = num/den with den = m·n2
-//!    (n2 = w² + x² + y² + z²), divided by the gcd of num and den in
-//!    Q[w, x, y, z, s, a].
+//!    (n2 = w² + x² + y² + z²), in lowest terms (divided by the gcd in
+//!    Q[w, x, y, z, s, a]); or, when shorter, num and den reduced modulo P
+//!    over Q(a) ([`normal_form`], brought to one unit factor of Q[a], so
+//!    b is the same function on the component) in lowest terms.
 //! 3. *The conditions*: the twelve residual numerators of
 //!    [`residuals`] (six coplanarities, six edge lengths, cleared of the
 //!    denominator) reduce to zero modulo P over Q(a), and den does not.
@@ -35,8 +37,9 @@
 //! on the component ([`FieldProof::counterexample`]).
 //!
 //! Canonical form: the minor is the first (rows, then columns, in
-//! lexicographic order) with a nonzero normal form; num and den are
-//! divided by their gcd, den has a positive leading coefficient.
+//! lexicographic order) with a nonzero normal form; b is the shorter (in
+//! terms) of the Cramer quotient and its normal form modulo P, in lowest
+//! terms, den primitive with a positive leading coefficient.
 
 use super::geometry::{linear_rows, residuals};
 use crate::error::{Error, Result};
@@ -94,6 +97,9 @@ pub struct FieldProof<Q: RationalField> {
     pub residuals: Vec<(String, Poly<Q::Elem>)>,
     /// Whether every (r+1)×(r+1) minor of A reduces to zero modulo P.
     pub rank_exact: bool,
+    /// Whether num/den is the form reduced modulo P (chosen when it has
+    /// fewer terms than the Cramer quotient in lowest terms).
+    pub modulo: bool,
 }
 
 impl<Q: RationalField> FieldProof<Q> {
@@ -157,8 +163,166 @@ fn residual_normal_forms<Q: RationalField>(
     let q: [Poly<Q::Elem>; 4] = std::array::from_fn(|i| ring.gen(i));
     residuals(ring, half, &q, num, den)
         .into_iter()
-        .map(|(n, p)| Ok((n, params.normal_form(ring, &p, basis)?)))
+        .map(|(n, p)| Ok((n, normal_form(ring, params, basis, &p)?.1)))
         .collect()
+}
+
+/// A power product ∏ l_j^{e_j} of the leading coefficients l_j ∈ Q[a] of
+/// a basis over Q(a), by its exponents.
+pub type LcPower = Vec<u32>;
+
+/// One pending term of [`normal_form`]: the coefficient c ∈ Q[a] of an
+/// x-monomial, standing for c / ∏ l_j^{e_j}.
+struct Lazy<E> {
+    mono: crate::poly::Mono,
+    coeff: Poly<E>,
+    power: LcPower,
+}
+
+/// The normal form over Q(a) of `f` modulo `basis` (a Gröbner basis over
+/// Q(a), [`Params`]), with lazy denominators: each x-monomial's
+/// coefficient is kept as c / ∏ l_j^{e_j} (l_j the leading coefficient
+/// in Q[a] of basis element j), so a reduction step touches only the
+/// terms it changes, instead of multiplying all of f by l_j as
+/// pseudo-division does; a numerator is divided by l_j whenever l_j
+/// divides it. Returns (E, r) with ∏ l_j^{E_j}·f ≡ r modulo the basis
+/// (r ∈ Q[x, a], no term of r divisible by a leading x-monomial): r is
+/// zero exactly when f lies in the ideal over Q(a), and r is the normal
+/// form over Q(a) times the unit ∏ l_j^{E_j}. (The same normal form as
+/// [`Params::normal_form`] up to a factor in Q[a] \ {0}.)
+pub fn normal_form<Q: RationalField>(
+    ring: &PolyRing<Q>,
+    params: Params,
+    basis: &[Poly<Q::Elem>],
+    f: &Poly<Q::Elem>,
+) -> Result<(LcPower, Poly<Q::Elem>)> {
+    let nx = params.nx;
+    let nb = basis.len();
+    let full = |x: &[u32]| -> Vec<u32> {
+        let mut e = vec![0u32; ring.nvars()];
+        e[..nx].copy_from_slice(x);
+        e
+    };
+    // Each basis element: leading x-exponents, l_j, and its tail.
+    let mut heads = Vec::with_capacity(nb);
+    for b in basis {
+        let mut cs = params.x_coefficients(ring, b)?.into_iter();
+        let (hx, l) = cs.next().ok_or(Error::Unsupported { what: "a zero element in a basis over Q(a)".into() })?;
+        heads.push((hx, l, cs.collect::<Vec<_>>()));
+    }
+    let mut powers: Vec<Vec<Poly<Q::Elem>>> = heads.iter().map(|_| vec![ring.one()]).collect();
+    let mut pow = |j: usize, k: u32| -> Poly<Q::Elem> {
+        while powers[j].len() <= k as usize {
+            let next = ring.mul(powers[j].last().expect("l^0"), &heads[j].1);
+            powers[j].push(next);
+        }
+        powers[j][k as usize].clone()
+    };
+    let mut pending: std::collections::HashMap<Vec<u32>, Lazy<Q::Elem>> = std::collections::HashMap::new();
+    for (x, c) in params.x_coefficients(ring, f)? {
+        let mono = ring.mono(&full(&x))?;
+        pending.insert(x, Lazy { mono, coeff: c, power: vec![0; nb] });
+    }
+    let mut rem: Vec<(Vec<u32>, Lazy<Q::Elem>)> = Vec::new();
+    loop {
+        let Some(top) = pending.iter().max_by(|a, b| ring.cmp_mono(a.1.mono, b.1.mono)).map(|(x, _)| x.clone()) else {
+            break;
+        };
+        let t = pending.remove(&top).expect("present");
+        let Some(j) = heads.iter().position(|(h, _, _)| h.iter().zip(&top).all(|(a, b)| a <= b)) else {
+            rem.push((top, t));
+            continue;
+        };
+        // c/L·x^top ≡ −Σ (c·β)/(L·l_j)·x^(top − h + tx) over the tail (tx, β).
+        let mut power = t.power.clone();
+        power[j] += 1;
+        let tail = heads[j].2.clone();
+        for (tx, beta) in tail {
+            let x: Vec<u32> = (0..nx).map(|i| top[i] - heads[j].0[i] + tx[i]).collect();
+            let add = ring.neg(&ring.mul(&t.coeff, &beta));
+            match pending.remove(&x) {
+                None => {
+                    let mono = ring.mono(&full(&x))?;
+                    pending.insert(x, Lazy { mono, coeff: add, power: power.clone() });
+                }
+                Some(old) => {
+                    let e: LcPower = (0..nb).map(|i| old.power[i].max(power[i])).collect();
+                    let mut a = old.coeff;
+                    let mut b = add;
+                    for i in 0..nb {
+                        if e[i] > old.power[i] {
+                            a = ring.mul(&a, &pow(i, e[i] - old.power[i]));
+                        }
+                        if e[i] > power[i] {
+                            b = ring.mul(&b, &pow(i, e[i] - power[i]));
+                        }
+                    }
+                    let mut c = ring.add(&a, &b);
+                    if c.is_zero() {
+                        continue;
+                    }
+                    let mut e = e;
+                    for i in 0..nb {
+                        while e[i] > 0 && !ring.is_constant(&heads[i].1) {
+                            match ring.exact_div(&c, &heads[i].1) {
+                                Some(d) => {
+                                    c = d;
+                                    e[i] -= 1;
+                                }
+                                None => break,
+                            }
+                        }
+                    }
+                    pending.insert(x, Lazy { mono: old.mono, coeff: c, power: e });
+                }
+            }
+        }
+    }
+    let top: LcPower = (0..nb).map(|i| rem.iter().map(|(_, t)| t.power[i]).max().unwrap_or(0)).collect();
+    let mut r = Poly::zero();
+    for (x, t) in rem {
+        let mut c = t.coeff;
+        for i in 0..nb {
+            if top[i] > t.power[i] {
+                c = ring.mul(&c, &pow(i, top[i] - t.power[i]));
+            }
+        }
+        let m = ring.from_terms(vec![(full(&x), ring.coeff().one())])?;
+        r = ring.add(&r, &ring.mul(&c, &m));
+    }
+    Ok((top, r))
+}
+
+/// b = num/den reduced modulo the basis over Q(a): with ∏ l^{e_i}·num_i ≡
+/// r_i and ∏ l^{e_D}·den ≡ r_D ([`normal_form`]) and E = max_i e_i,
+/// b ≡ (r_i·l^{E − e_i + e_D}) / (r_D·l^E) wherever no l_j vanishes.
+fn reduce_fraction<Q: RationalField>(
+    ring: &PolyRing<Q>,
+    params: Params,
+    basis: &[Poly<Q::Elem>],
+    num: &Vec3<Q::Elem>,
+    den: &Poly<Q::Elem>,
+) -> Result<(Vec3<Q::Elem>, Poly<Q::Elem>)> {
+    let lcs: Vec<Poly<Q::Elem>> = basis.iter().map(|b| params.leading_coefficient(ring, b)).collect::<Result<_>>()?;
+    let times = |p: &Poly<Q::Elem>, e: &[u32]| -> Poly<Q::Elem> {
+        let mut p = p.clone();
+        for (l, &k) in lcs.iter().zip(e) {
+            for _ in 0..k {
+                p = ring.mul(&p, l);
+            }
+        }
+        p
+    };
+    let (ed, rd) = normal_form(ring, params, basis, den)?;
+    let parts: Vec<(LcPower, Poly<Q::Elem>)> =
+        num.iter().map(|p| normal_form(ring, params, basis, p)).collect::<Result<_>>()?;
+    let top: LcPower = (0..lcs.len()).map(|i| parts.iter().map(|(e, _)| e[i]).max().unwrap_or(0)).collect();
+    let out: Vec3<Q::Elem> = std::array::from_fn(|c| {
+        let (e, r) = &parts[c];
+        let k: Vec<u32> = (0..lcs.len()).map(|i| top[i] - e[i] + ed[i]).collect();
+        times(r, &k)
+    });
+    Ok((out, times(&rd, &top)))
 }
 
 /// Subsets of size k of 0..n, in lexicographic order.
@@ -214,7 +378,7 @@ pub fn prove_on_field<Q: RationalField>(curve: &FieldCurve<Q>) -> Result<FieldPr
     let basis: Vec<Poly<Q::Elem>> = curve.basis.iter().map(map).collect::<Result<_>>()?;
     let half: Vec3<Q::Elem> = [map(&curve.half[0])?, map(&curve.half[1])?, map(&curve.half[2])?];
     let free: Vec<usize> = (MAIN..MAIN + f).collect();
-    let nf = |p: &Poly<Q::Elem>| params.normal_form(&r, p, &basis);
+    let nf = |p: &Poly<Q::Elem>| normal_form(&r, params, &basis, p).map(|(_, f)| f);
     let q: [Poly<Q::Elem>; 4] = std::array::from_fn(|i| r.gen(i));
     let rows = linear_rows(&r, &half, &q);
     let a = Matrix::from_fn(rows.len(), 3, |i, j| rows[i].0[j].clone());
@@ -253,6 +417,7 @@ pub fn prove_on_field<Q: RationalField>(curve: &FieldCurve<Q>) -> Result<FieldPr
             den_normal_form: r.zero(),
             residuals: res,
             rank_exact,
+            modulo: false,
         });
     };
     let fcols: Vec<usize> = (0..3).filter(|c| !cs.contains(c)).collect();
@@ -275,24 +440,13 @@ pub fn prove_on_field<Q: RationalField>(curve: &FieldCurve<Q>) -> Result<FieldPr
         let sub = Matrix::from_fn(k, k, |i, j| if j == jj { rhs[i].clone() } else { rows[rs[i]].0[cs[j]].clone() });
         num[cj] = det(&r, &sub)?;
     }
-    let mut den = r.mul(&m, &rotation(&r, &q).n2);
-    let mut all: Vec<Poly<Q::Elem>> = num.to_vec();
-    all.push(den.clone());
-    let g = gcd_list(&r, &all);
-    if !g.is_zero() && !r.is_constant(&g) {
-        for p in num.iter_mut() {
-            *p = r.exact_div(p, &g).ok_or(Error::NotDivisible)?;
-        }
-        den = r.exact_div(&den, &g).ok_or(Error::NotDivisible)?;
-    }
-    // Normalise: den primitive with a positive leading coefficient.
-    let kf = r.coeff();
-    let lc = r.leading_coeff(&den);
-    let scale = kf.div(&r.leading_coeff(&r.primitive_part(&den)), &lc)?;
-    den = r.scale(&den, &scale);
-    for p in num.iter_mut() {
-        *p = r.scale(p, &scale);
-    }
+    let den = r.mul(&m, &rotation(&r, &q).n2);
+    let plain = lowest_terms(&r, &num, &den)?;
+    let (rnum, rden) = reduce_fraction(&r, params, &basis, &num, &den)?;
+    let reduced = lowest_terms(&r, &rnum, &rden)?;
+    let size = |(n, d): &(Vec3<Q::Elem>, Poly<Q::Elem>)| n.iter().map(|p| p.nterms()).sum::<usize>() + d.nterms();
+    let modulo = size(&reduced) < size(&plain);
+    let (num, den) = if modulo { reduced } else { plain };
     let den_normal_form = nf(&den)?;
     let res = residual_normal_forms(&r, params, &basis, &half, &num, &den)?;
     Ok(FieldProof {
@@ -307,5 +461,31 @@ pub fn prove_on_field<Q: RationalField>(curve: &FieldCurve<Q>) -> Result<FieldPr
         den_normal_form,
         residuals: res,
         rank_exact,
+        modulo,
     })
+}
+
+/// num/den divided by the gcd of its four polynomials, den primitive with
+/// a positive leading coefficient.
+fn lowest_terms<Q: RationalField>(
+    r: &PolyRing<Q>,
+    num: &Vec3<Q::Elem>,
+    den: &Poly<Q::Elem>,
+) -> Result<(Vec3<Q::Elem>, Poly<Q::Elem>)> {
+    let (mut num, mut den) = (num.clone(), den.clone());
+    let mut all: Vec<Poly<Q::Elem>> = num.to_vec();
+    all.push(den.clone());
+    let g = gcd_list(r, &all);
+    if !g.is_zero() && !r.is_constant(&g) {
+        for p in num.iter_mut() {
+            *p = r.exact_div(p, &g).ok_or(Error::NotDivisible)?;
+        }
+        den = r.exact_div(&den, &g).ok_or(Error::NotDivisible)?;
+    }
+    if den.is_zero() {
+        return Ok((num, den));
+    }
+    let kf = r.coeff();
+    let scale = kf.div(&r.leading_coeff(&r.primitive_part(&den)), &r.leading_coeff(&den))?;
+    Ok((num.map(|p| r.scale(&p, &scale)), r.scale(&den, &scale)))
 }

@@ -38,7 +38,8 @@
 //! special cases in the order: pairs of names, names against numbers, all
 //! equal.
 
-use super::function_field::{self, FieldAnalysis, ParamBox};
+use super::curve::{prove_on_field, FieldCurve};
+use super::function_field::{self, FieldAnalysis, FieldComponent, ParamBox};
 use super::proofs::{prove, Chart, ComponentProof, Method};
 use super::{analyse as analyse_numeric, BoxAnalysis, BoxSpec, Size};
 use crate::error::Result;
@@ -90,6 +91,14 @@ pub struct SymbolicComponent {
     /// point at the first specialisation, when one is found.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub real_point: Option<String>,
+    /// For a normal-form proof over Q(a): the minor of A the translation
+    /// is derived from (`rows 1, 2, 3 and columns 1, 2, 3 of A`).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub minor: Option<String>,
+    /// For a failed proof: the first residual whose normal form is not
+    /// zero, and that normal form (the counterexample).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub counterexample: Option<String>,
 }
 
 /// How a component of the symbolic box is proved.
@@ -98,6 +107,11 @@ pub enum SymbolicProof {
     /// The derived closed form is an identity in the half-sizes: it holds
     /// for every box.
     Identity,
+    /// The derived translation's twelve residual numerators reduce to zero
+    /// modulo the component's prime over Q(a) (pseudo-division normal
+    /// forms, [`super::curve`]): it holds for every box off the special
+    /// conditions, wherever the denominator does not vanish.
+    NormalForm,
     /// Proved at each specialisation only (normal form modulo the rotation
     /// ideal, or an identity per box).
     PerSpecialisation,
@@ -112,8 +126,9 @@ impl std::fmt::Display for SymbolicProof {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         f.write_str(match self {
             SymbolicProof::Identity => "proved: identity in the half-sizes (all twelve residual numerators are the zero polynomial of Q[parameters, a]), for every box",
+            SymbolicProof::NormalForm => "proved over Q(a): all twelve residual numerators reduce to zero modulo the component's prime over the function field (pseudo-division normal forms), for every box off the special conditions, wherever the denominator does not vanish",
             SymbolicProof::PerSpecialisation => "proved at each specialisation (normal form modulo the rotation ideal); no proof for every box",
-            SymbolicProof::NotProved => "not proved: no chart over the function field (no rational parameterisation; at a numeric box it is proved by normal forms)",
+            SymbolicProof::NotProved => "not proved: no chart over the function field and no normal-form proof",
             SymbolicProof::Failed => "FAILED",
         })
     }
@@ -248,21 +263,25 @@ impl SymbolicAnalysis {
         !self.failed()
             && self.numeric_proved
             && self.field.proved()
-            && self
-                .components
-                .iter()
-                .all(|c| matches!(c.proof, SymbolicProof::Identity | SymbolicProof::PerSpecialisation))
+            && self.components.iter().all(|c| {
+                matches!(
+                    c.proof,
+                    SymbolicProof::Identity | SymbolicProof::NormalForm | SymbolicProof::PerSpecialisation
+                )
+            })
     }
     /// The method line.
     pub fn method(&self) -> String {
         format!(
-            "over Q({}): case analysis by rank with Groebner bases in the block order (w, x, y, z) >> ({}), factors over Q in all variables (Gauss's lemma), every decomposition proved complete over Q({}) (normal forms; Rabinowitsch with parameters); special cases derived from the polynomials of Q[{}] met; cross-checked by the numeric pipeline at {} seeded random boxes ({}), which names the components; closed forms with a linear rotation ideal proved as identities in the half-sizes",
+            "over Q({}): case analysis by rank with Groebner bases in the block order (w, x, y, z) >> ({}), factors over Q in all variables (Gauss's lemma), every decomposition proved complete over Q({}) (normal forms; Rabinowitsch with parameters); special cases derived from the polynomials of Q[{}] met; cross-checked by the numeric pipeline at {} seeded random boxes ({}), which names the components; closed forms with a linear rotation ideal proved as identities in the half-sizes, the components over Q({}) with no chart by normal forms modulo their primes over Q({})",
             self.field.box_.names.join(", "),
             self.field.box_.names.join(", "),
             self.field.box_.names.join(", "),
             self.field.box_.names.join(", "),
             self.generic_at.len(),
             self.generic_at.iter().map(|s| s.texts().join(" x ")).collect::<Vec<_>>().join("; "),
+            self.field.box_.names.join(", "),
+            self.field.box_.names.join(", "),
         )
     }
     /// The completeness summary.
@@ -334,13 +353,21 @@ impl SymbolicAnalysis {
                 if c.real { "yes" } else { "no" },
                 if c.through_bp { "yes" } else { "no" }
             );
-            if let (Some(q), Some(t)) = (&c.quaternion, &c.translation) {
-                out += &format!("  {q}, {t}\n");
+            match (&c.quaternion, &c.translation) {
+                (Some(q), Some(t)) => out += &format!("  {q}, {t}\n"),
+                (None, Some(t)) => out += &format!("  q on the component (its rotations above), {t}\n"),
+                _ => {}
+            }
+            if let Some(m) = &c.minor {
+                out += &format!("  derived from the minor of {m}\n");
             }
             if let Some(l) = &c.translation_latex {
                 out += &format!("  LaTeX: {l}\n");
             }
             out += &format!("  proof: {}\n", c.proof);
+            if let Some(e) = &c.counterexample {
+                out += &format!("  counterexample: {e}\n");
+            }
         }
         if let Some(p) = self.components.iter().find_map(|c| c.real_point.as_ref().map(|p| (c, p))) {
             out += &format!("  ({}: real point at {}: {})\n", p.0.name, self.generic_at[0].texts().join(" x "), p.1);
@@ -577,6 +604,8 @@ pub fn analyse(spec: &BoxSpec, budget: &ManifoldBudget) -> Result<SymbolicAnalys
             quaternion,
             proof: proof_text,
             real_point: None,
+            minor: None,
+            counterexample: None,
         });
     }
     // Special cases: coincidences of sizes.
@@ -674,8 +703,7 @@ pub fn analyse(spec: &BoxSpec, budget: &ManifoldBudget) -> Result<SymbolicAnalys
         }
         cross_check &= seen.iter().all(|x| *x);
     }
-    let mut listed = Vec::new();
-    let mut extra = 0;
+    let mut listed: Vec<SymbolicComponent> = Vec::new();
     for (fi, fc) in field.components.iter().enumerate() {
         let rotations = Some(field.rotations(fc));
         match first_match[fi] {
@@ -687,10 +715,21 @@ pub fn analyse(spec: &BoxSpec, budget: &ManifoldBudget) -> Result<SymbolicAnalys
                 listed.push(c);
             }
             None => {
-                extra += 1;
                 let real_point = function_field::real_point_by_squares(&target, &first_basis[fi])?;
+                let p = prove_on_field(&FieldCurve {
+                    ring: field.ring.clone(),
+                    basis: fc.prime.basis.clone(),
+                    half: bx.half_polys(&field.ring),
+                    rank: fc.rank,
+                })?;
+                let holds = p.holds();
+                let mut name = field_name(&field.ring, fc);
+                let same = listed.iter().filter(|c: &&SymbolicComponent| c.name.starts_with(&name)).count();
+                if same > 0 {
+                    name = format!("{name} ({})", same + 1);
+                }
                 listed.push(SymbolicComponent {
-                    name: format!("new component over Q(a) {extra}"),
+                    name,
                     rotations,
                     rotations_at: Vec::new(),
                     rotation_dimension: fc.rotation_dimension(),
@@ -698,11 +737,13 @@ pub fn analyse(spec: &BoxSpec, budget: &ManifoldBudget) -> Result<SymbolicAnalys
                     dimension: fc.rotation_dimension() + 3 - fc.rank,
                     real: real_point.is_some() || fc.real == Some(true),
                     through_bp: fc.through_bp,
-                    translation: None,
-                    translation_latex: None,
+                    translation: holds.then(|| p.translation_text()),
+                    translation_latex: holds.then(|| p.translation_latex()),
                     quaternion: None,
-                    proof: SymbolicProof::NotProved,
+                    proof: if holds { SymbolicProof::NormalForm } else { SymbolicProof::Failed },
                     real_point: real_point.map(|p| format!("{p} (at {})", generic_at[0].texts().join(" x "))),
+                    minor: holds.then(|| p.minor_text()),
+                    counterexample: p.counterexample().map(|(n, r)| format!("{n}: normal form {r}")),
                 });
             }
         }
@@ -745,6 +786,47 @@ fn in_names(spec: &BoxSpec, ring: &PolyRing<QMal>, p: &crate::poly::Poly<Rationa
     }
     let q = ring.substitute(p, &nr, &images)?;
     Ok(format!("{} = 0", nr.fmt_elem(&nr.primitive_part(&q))))
+}
+
+/// A name for a component over Q(a) the numeric pipeline does not name,
+/// from its computed properties: the dimension of its rotations (a point,
+/// curve or surface of rotations), the degrees of its prime's generators
+/// in w, x, y, z (planes, quadrics, …) and the rank of A (`curve of
+/// rotations on two quadrics, rank 3`).
+pub fn field_name(ring: &PolyRing<QMal>, fc: &FieldComponent<Rational>) -> String {
+    let params = crate::poly::groebner::decompose::Params { nx: 4 };
+    let kind = match fc.rotation_dimension() {
+        0 => "point of rotations".to_string(),
+        1 => "curve of rotations".into(),
+        2 => "surface of rotations".into(),
+        d => format!("{d}-fold of rotations"),
+    };
+    let mut degrees: Vec<u32> = fc.prime.basis.iter().map(|g| params.x_degree(ring, g)).collect();
+    degrees.sort_unstable();
+    let word = |d: u32, n: usize| -> String {
+        let base = match d {
+            1 => "plane",
+            2 => "quadric",
+            3 => "cubic",
+            4 => "quartic",
+            _ => "surface",
+        };
+        let count = ["", "a", "two", "three", "four"].get(n).map(|s| s.to_string()).unwrap_or_else(|| n.to_string());
+        let plural = if n == 1 { base.to_string() } else { format!("{base}s") };
+        match (d, n) {
+            (d, _) if d > 4 => format!("{count} surfaces of degree {d}"),
+            _ => format!("{count} {plural}"),
+        }
+    };
+    let mut parts = Vec::new();
+    let mut i = 0;
+    while i < degrees.len() {
+        let n = degrees[i..].iter().take_while(|d| **d == degrees[i]).count();
+        parts.push(word(degrees[i], n));
+        i += n;
+    }
+    let on = if parts.is_empty() { "everything".to_string() } else { parts.join(" and ") };
+    format!("{kind} on {on}, rank {}", fc.rank)
 }
 
 /// The derived special cases of `field` (recursively), each compared
