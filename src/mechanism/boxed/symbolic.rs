@@ -150,7 +150,8 @@ pub struct DerivedCase {
     pub half_sizes: String,
     /// Whether it was analysed over its own function field.
     pub analysed: bool,
-    /// Proved there (complete, certified, and all its own cases analysed).
+    /// Proved there (complete, certified, all its own cases analysed, and
+    /// each of its extra components proved by normal forms).
     pub proved: bool,
     /// Why not analysed.
     #[serde(skip_serializing_if = "Option::is_none")]
@@ -158,10 +159,57 @@ pub struct DerivedCase {
     /// Components there that are not the specialisation of a generic one
     /// (rank, dimension, rotations over the smaller function field).
     pub components: Vec<String>,
+    /// The proof of each of `components` over its own function field, in
+    /// the same order (normal forms modulo its prime, [`super::curve`]).
+    pub proofs: Vec<CaseProof>,
     /// Generic components that do not specialise to one there.
     pub missing: Vec<String>,
     /// Its own special cases.
     pub cases: Vec<DerivedCase>,
+}
+
+impl DerivedCase {
+    /// Whether the proof of an extra component fails here or in one of its
+    /// own cases (recursively).
+    pub fn failed(&self) -> bool {
+        self.proofs.iter().any(|p| p.proof == SymbolicProof::Failed) || self.cases.iter().any(DerivedCase::failed)
+    }
+}
+
+/// The proof over the function field of a special case of a component
+/// that is not the specialisation of a generic one.
+#[derive(Clone, Debug, Serialize)]
+pub struct CaseProof {
+    /// How it is proved ([`SymbolicProof::NormalForm`] or `Failed`).
+    pub proof: SymbolicProof,
+    /// The derived translation (text), when proved and unique.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub translation: Option<String>,
+    /// The same in LaTeX.
+    #[serde(skip)]
+    pub translation_latex: Option<String>,
+    /// The minor of A it is derived from.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub minor: Option<String>,
+    /// For a failed proof: the first residual whose normal form is not
+    /// zero, and that normal form.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub counterexample: Option<String>,
+}
+
+impl CaseProof {
+    /// The proof of `p`: its translation where unique (rank 3), with the
+    /// free parameters s1, s2 otherwise.
+    fn of(p: &super::curve::FieldProof<QMal>) -> CaseProof {
+        let holds = p.holds();
+        CaseProof {
+            proof: if holds { SymbolicProof::NormalForm } else { SymbolicProof::Failed },
+            translation: holds.then(|| p.translation_text()),
+            translation_latex: holds.then(|| p.translation_latex()),
+            minor: holds.then(|| p.minor_text()),
+            counterexample: p.counterexample().map(|(n, r)| format!("{n}: normal form {r}")),
+        }
+    }
 }
 
 /// The components that change on a coincidence of sizes, by
@@ -255,6 +303,7 @@ impl SymbolicAnalysis {
             || !self.cross_check
             || !self.field.complete()
             || self.components.iter().any(|c| c.proof == SymbolicProof::Failed)
+            || self.derived.iter().any(DerivedCase::failed)
     }
     /// Whether everything is proved: the list over Q(a) complete and
     /// certified with every special case analysed ([`FieldAnalysis::proved`]),
@@ -401,8 +450,17 @@ impl SymbolicAnalysis {
                     c.note.clone().unwrap_or_else(|| "not analysed".into())
                 }
             );
-            for e in &c.components {
+            for (i, e) in c.components.iter().enumerate() {
                 *out += &format!("{indent}  extra: {e}\n");
+                if let Some(p) = c.proofs.get(i) {
+                    if let Some(t) = &p.translation {
+                        *out += &format!("{indent}    {t}\n");
+                    }
+                    *out += &format!("{indent}    proof: {}\n", p.proof);
+                    if let Some(e) = &p.counterexample {
+                        *out += &format!("{indent}    counterexample: {e}\n");
+                    }
+                }
             }
             for m in &c.missing {
                 *out += &format!("{indent}  missing: {m}\n");
@@ -849,6 +907,7 @@ fn derived_cases(
                 proved: false,
                 note: c.not_analysed.clone(),
                 components: Vec::new(),
+                proofs: Vec::new(),
                 missing: Vec::new(),
                 cases: Vec::new(),
             });
@@ -878,12 +937,23 @@ fn derived_cases(
         let describe = |rank: usize, dim: usize, text: String| {
             format!("rank {rank}, rotation dimension {}: {text}", dim.saturating_sub(1))
         };
-        let components = sub
+        let new: Vec<_> = sub
             .components
             .iter()
             .filter(|sc| !specialised.iter().any(|b| b.as_ref() == Some(&sc.prime.basis)))
-            .map(|sc| describe(sc.rank, sc.prime.dimension, sc.prime.to_text(sr)))
             .collect();
+        let components = new.iter().map(|sc| describe(sc.rank, sc.prime.dimension, sc.prime.to_text(sr))).collect();
+        let mut proofs = Vec::new();
+        for sc in &new {
+            let curve = FieldCurve {
+                ring: sr.clone(),
+                basis: sc.prime.basis.clone(),
+                half: sub.box_.half_polys(sr),
+                rank: sc.rank,
+            };
+            proofs.push(CaseProof::of(&prove_on_field(&curve)?));
+        }
+        let all_hold = proofs.iter().all(|p| p.proof == SymbolicProof::NormalForm);
         let missing = field
             .components
             .iter()
@@ -895,9 +965,10 @@ fn derived_cases(
             condition,
             half_sizes,
             analysed: true,
-            proved: sub.proved(),
+            proved: sub.proved() && all_hold,
             note: None,
             components,
+            proofs,
             missing,
             cases: derived_cases(spec, sub, opts)?,
         });
