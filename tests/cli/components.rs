@@ -2,6 +2,7 @@
 //! symbolic boxes, the JSON shape, and bad `--box` input (exit 2).
 
 use super::tetrapair;
+use crate::assert_snap;
 
 #[test]
 fn cube_by_default_ten_components() {
@@ -214,4 +215,44 @@ fn a_valid_mechanism_that_is_not_a_box_is_refused() {
     assert!(matches!(err, MechanismFileError::NotABox { .. }), "{err}");
     let ok = parse_json(&v.to_string()).unwrap();
     assert_eq!(ok.mechanism(), tetrapair::mechanism::Mechanism::cube());
+}
+
+#[test]
+fn symbolic_box_curve_proved_over_the_function_field() {
+    // The generic box: the seventh component (rotations on two quadrics, no
+    // rational parameterisation) proved by normal forms over Q(a1, a2, a3),
+    // with its derived translation; named from its computed properties.
+    let (code, out, err) = tetrapair(&["components", "--box", "a, b, c", "--format", "json"]);
+    // Open, not failed: some special conditions are not analysed.
+    assert_eq!(code, 0, "{err}");
+    let v: serde_json::Value = serde_json::from_str(&out).unwrap();
+    let comps = v["components"].as_array().unwrap();
+    assert_eq!(comps.len(), 7);
+    let curve = comps.iter().find(|c| c["rotations"].as_array().unwrap().len() == 2).expect("the curve");
+    assert_eq!(curve["name"], "curve of rotations on two quadrics, rank 3");
+    assert!(curve["proof"].as_str().unwrap().starts_with("proved over Q(a)"), "{curve}");
+    assert!(curve["translation"].as_str().unwrap().starts_with("b = ("), "{curve}");
+    assert_eq!(curve["minor"], "rows 1, 2, 3 and columns 1, 2, 3 of A");
+    assert!(curve.get("counterexample").is_none());
+    // No component is left unproved, and no proof fails.
+    assert!(comps.iter().all(|c| c["proof"].as_str().unwrap().starts_with("proved")), "{out}");
+    // The square face a = b: its two conics, proved over Q(a1, a3).
+    let ab = &v["special_cases"][0];
+    assert_eq!(ab["condition"], serde_json::json!(["a - b = 0"]));
+    let proofs = ab["proofs"].as_array().unwrap();
+    assert_eq!(proofs.len(), 2);
+    assert!(proofs.iter().all(|p| p["proof"].as_str().unwrap().starts_with("proved over Q(a)")), "{ab}");
+    let (_, text, _) = tetrapair(&["components", "--box", "a, b, c"]);
+    assert!(text.contains("curve of rotations on two quadrics, rank 3\n"));
+    assert!(text.contains("  derived from the minor of rows 1, 2, 3 and columns 1, 2, 3 of A\n"));
+    assert!(text.contains("  LaTeX: b = \\frac{1}{"));
+    // The curve's block of the text report (its rotations, translation,
+    // LaTeX, minor and proof).
+    let block: Vec<&str> = text
+        .lines()
+        .skip_while(|l| !l.starts_with("curve of rotations"))
+        .take_while(|l| l.starts_with("curve of rotations") || l.starts_with("  "))
+        .collect();
+    assert_eq!(block.len(), 7, "{block:?}");
+    assert_snap!("components_symbolic_curve_abc", block.join("\n"));
 }
