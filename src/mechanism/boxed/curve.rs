@@ -167,6 +167,12 @@ fn residual_normal_forms<Q: RationalField>(
         .collect()
 }
 
+/// A translation b = num/den: the three numerators and the denominator.
+pub type Fraction<E> = (Vec3<E>, Poly<E>);
+
+/// A ring and the images of another ring's variables in it.
+type Extension<Q> = (PolyRing<Q>, Vec<Poly<<Q as Ring>::Elem>>);
+
 /// A power product ∏ l_j^{e_j} of the leading coefficients l_j ∈ Q[a] of
 /// a basis over Q(a), by its exponents.
 pub type LcPower = Vec<u32>;
@@ -224,10 +230,7 @@ pub fn normal_form<Q: RationalField>(
         pending.insert(x, Lazy { mono, coeff: c, power: vec![0; nb] });
     }
     let mut rem: Vec<(Vec<u32>, Lazy<Q::Elem>)> = Vec::new();
-    loop {
-        let Some(top) = pending.iter().max_by(|a, b| ring.cmp_mono(a.1.mono, b.1.mono)).map(|(x, _)| x.clone()) else {
-            break;
-        };
+    while let Some(top) = pending.iter().max_by(|a, b| ring.cmp_mono(a.1.mono, b.1.mono)).map(|(x, _)| x.clone()) {
         let t = pending.remove(&top).expect("present");
         let Some(j) = heads.iter().position(|(h, _, _)| h.iter().zip(&top).all(|(a, b)| a <= b)) else {
             rem.push((top, t));
@@ -282,9 +285,9 @@ pub fn normal_form<Q: RationalField>(
     let mut r = Poly::zero();
     for (x, t) in rem {
         let mut c = t.coeff;
-        for i in 0..nb {
-            if top[i] > t.power[i] {
-                c = ring.mul(&c, &pow(i, top[i] - t.power[i]));
+        for (i, (&hi, &lo)) in top.iter().zip(&t.power).enumerate() {
+            if hi > lo {
+                c = ring.mul(&c, &pow(i, hi - lo));
             }
         }
         let m = ring.from_terms(vec![(full(&x), ring.coeff().one())])?;
@@ -302,7 +305,7 @@ fn reduce_fraction<Q: RationalField>(
     basis: &[Poly<Q::Elem>],
     num: &Vec3<Q::Elem>,
     den: &Poly<Q::Elem>,
-) -> Result<(Vec3<Q::Elem>, Poly<Q::Elem>)> {
+) -> Result<Fraction<Q::Elem>> {
     let lcs: Vec<Poly<Q::Elem>> = basis.iter().map(|b| params.leading_coefficient(ring, b)).collect::<Result<_>>()?;
     let times = |p: &Poly<Q::Elem>, e: &[u32]| -> Poly<Q::Elem> {
         let mut p = p.clone();
@@ -346,7 +349,7 @@ fn subsets(n: usize, k: usize) -> Vec<Vec<usize>> {
 /// The ring of the proof: the component's ring with the free translation
 /// parameters s1…s_f inserted after z in the main block, and the images
 /// of the component ring's variables there.
-fn extended<Q: RationalField>(ring: &PolyRing<Q>, f: usize) -> Result<(PolyRing<Q>, Vec<Poly<Q::Elem>>)> {
+fn extended<Q: RationalField>(ring: &PolyRing<Q>, f: usize) -> Result<Extension<Q>> {
     let mut vars: Vec<String> = ring.vars()[..MAIN].to_vec();
     vars.extend((1..=f).map(|i| format!("s{i}")));
     vars.extend(ring.vars()[MAIN..].iter().cloned());
@@ -444,7 +447,7 @@ pub fn prove_on_field<Q: RationalField>(curve: &FieldCurve<Q>) -> Result<FieldPr
     let plain = lowest_terms(&r, &num, &den)?;
     let (rnum, rden) = reduce_fraction(&r, params, &basis, &num, &den)?;
     let reduced = lowest_terms(&r, &rnum, &rden)?;
-    let size = |(n, d): &(Vec3<Q::Elem>, Poly<Q::Elem>)| n.iter().map(|p| p.nterms()).sum::<usize>() + d.nterms();
+    let size = |(n, d): &Fraction<Q::Elem>| n.iter().map(|p| p.nterms()).sum::<usize>() + d.nterms();
     let modulo = size(&reduced) < size(&plain);
     let (num, den) = if modulo { reduced } else { plain };
     let den_normal_form = nf(&den)?;
@@ -471,7 +474,7 @@ fn lowest_terms<Q: RationalField>(
     r: &PolyRing<Q>,
     num: &Vec3<Q::Elem>,
     den: &Poly<Q::Elem>,
-) -> Result<(Vec3<Q::Elem>, Poly<Q::Elem>)> {
+) -> Result<Fraction<Q::Elem>> {
     let (mut num, mut den) = (num.clone(), den.clone());
     let mut all: Vec<Poly<Q::Elem>> = num.to_vec();
     all.push(den.clone());

@@ -32,6 +32,13 @@
 //!   half-sizes as variables) and [`super::proofs::prove`] checks that all
 //!   twelve residual numerators are the zero polynomial there: the derived
 //!   translation, a formula in the sizes, holds identically for every box.
+//!   Every other component over Q(a) (no chart over the sizes: the generic
+//!   box's curve on two quadrics, of genus 1; a conic whose rational point
+//!   depends on the sizes), and every extra component of a derived special
+//!   case, is proved by [`super::curve`]: the translation derived over
+//!   Q(a)[q] and the twelve residual numerators reduced to zero modulo its
+//!   prime over Q(a) (normal forms), for every box off the special
+//!   conditions.
 //!
 //! Canonical form: names in order of appearance; the half-size variable of
 //! the size at position i (1-based) of a name's first appearance is `ai`;
@@ -616,10 +623,20 @@ pub fn analyse(spec: &BoxSpec, budget: &ManifoldBudget) -> Result<SymbolicAnalys
     let shapes: Vec<Vec<_>> = generic.iter().map(|g| g.components.iter().map(shape).collect()).collect();
     let consistent = shapes.windows(2).all(|w| w[0] == w[1]);
     let first = &generic[0];
+    // The component of a specialisation named as the first one's i-th (the
+    // lists may differ in length: a component real at one box only).
+    fn same_name<'a>(
+        first: &BoxAnalysis<QMal>,
+        g: &'a BoxAnalysis<QMal>,
+        i: usize,
+    ) -> Option<&'a super::BoxComponent<QMal>> {
+        let name = &first.components[i].name;
+        g.components.iter().find(|d| &d.name == name)
+    }
     let mut components = Vec::new();
     for (i, c) in first.components.iter().enumerate() {
         let at: Vec<Vec<String>> =
-            generic.iter().map(|g| g.components.get(i).map(|d| d.rotations.clone()).unwrap_or_default()).collect();
+            generic.iter().map(|g| same_name(first, g, i).map(|d| d.rotations.clone()).unwrap_or_default()).collect();
         let same = at.windows(2).all(|w| w[0] == w[1]);
         let mut proof: Option<ComponentProof<QMal>> = None;
         if same {
@@ -627,7 +644,7 @@ pub fn analyse(spec: &BoxSpec, budget: &ManifoldBudget) -> Result<SymbolicAnalys
                 proof = Some(prove(&ch)?);
             }
         }
-        let all_real = generic.iter().all(|g| g.components.get(i).is_some_and(|d| d.real));
+        let all_real = generic.iter().all(|g| same_name(first, g, i).is_some_and(|d| d.real));
         let (translation, latex, quaternion, proof_text) = match &proof {
             Some(p) if p.holds() && p.method == Method::Identity => (
                 (c.translation_dimension == 0).then(|| p.translation_text()),
@@ -640,7 +657,7 @@ pub fn analyse(spec: &BoxSpec, budget: &ManifoldBudget) -> Result<SymbolicAnalys
                 None,
                 None,
                 None,
-                if generic.iter().all(|g| g.components.get(i).is_some_and(|d| d.proved())) {
+                if generic.iter().all(|g| same_name(first, g, i).is_none_or(|d| d.proved())) {
                     SymbolicProof::PerSpecialisation
                 } else {
                     SymbolicProof::Failed
@@ -770,6 +787,24 @@ pub fn analyse(spec: &BoxSpec, budget: &ManifoldBudget) -> Result<SymbolicAnalys
                 c.rotations = rotations;
                 c.rotations_at = Vec::new();
                 c.through_bp = fc.through_bp;
+                if c.proof == SymbolicProof::PerSpecialisation {
+                    // No chart over the sizes (a conic's rational point
+                    // depends on them): the normal-form proof over Q(a).
+                    let p = prove_on_field(&FieldCurve {
+                        ring: field.ring.clone(),
+                        basis: fc.prime.basis.clone(),
+                        half: bx.half_polys(&field.ring),
+                        rank: fc.rank,
+                    })?;
+                    if p.holds() {
+                        c.proof = SymbolicProof::NormalForm;
+                        c.translation = Some(p.translation_text());
+                        c.translation_latex = Some(p.translation_latex());
+                        c.minor = Some(p.minor_text());
+                    } else {
+                        c.counterexample = p.counterexample().map(|(n, r)| format!("{n}: normal form {r}"));
+                    }
+                }
                 listed.push(c);
             }
             None => {
