@@ -67,6 +67,32 @@ fn case_analysis_known_answer() {
 }
 
 #[test]
+fn discarded_pieces_contain_n2_and_an_unknown_one_is_caught() {
+    use tetrapair::mechanism::manifold::strata::Reality;
+    let (model, mut ca) = analysis(QMal);
+    // Every discarded prime (none at the cube) contains n2, checked here
+    // by normal forms too.
+    let r = &model.ring;
+    let n2 = (0..4).fold(r.zero(), |s, i| r.add(&s, &r.mul(&r.gen(i), &r.gen(i))));
+    for (_, p) in &ca.discarded {
+        assert!(contains_all(r, &p.prime.basis, std::slice::from_ref(&n2)).unwrap());
+    }
+    assert!(ca.discarded_only_origin());
+    assert!(ca.reality_unknown().is_empty());
+    // A piece discarded because n2 lies in it keeps the predicate.
+    let mut piece = ca.components[0].piece.clone();
+    piece.reality = Reality::OnlyOrigin;
+    ca.discarded.push((3, piece.clone()));
+    assert!(ca.discarded_only_origin());
+    // Negative control: a piece discarded because no real point was found
+    // is not a proved absence, and the predicate (C03's obligation) fails.
+    piece.reality = Reality::NotFound;
+    ca.discarded.push((3, piece));
+    assert!(!ca.discarded_only_origin());
+    assert_eq!(ca.reality_unknown().len(), 1);
+}
+
+#[test]
 fn component_list_known_answer() {
     let (model, ca) = analysis(QMal);
     let sys = constraints::derive(QMal).unwrap();

@@ -122,11 +122,14 @@ impl<Q: RationalField> BoxAnalysis<Q> {
     pub fn failed(&self) -> bool {
         self.components.iter().any(|c| !c.proved())
     }
-    /// Whether every component is proved and every factorisation and prime
-    /// certified.
+    /// Whether every component is proved, every factorisation and prime
+    /// certified, and every discarded piece proved to have no rotation (n2
+    /// lies in it; a piece with no real point found leaves the list
+    /// unproved).
     pub fn proved(&self) -> bool {
         self.analysis.minors.certified()
             && self.primes_certified().unwrap_or(false)
+            && self.analysis.cases.discarded_only_origin()
             && self.components.iter().all(|c| c.proved())
     }
 }

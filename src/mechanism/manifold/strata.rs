@@ -118,6 +118,22 @@ pub struct CaseAnalysis<E> {
     pub certified: bool,
 }
 
+impl<E: PartialEq> CaseAnalysis<E> {
+    /// Whether every discarded component is discarded for a proved reason:
+    /// n2 lies in it, so its only real point is q = 0. A component whose
+    /// real points the sampler did not find ([`Reality::NotFound`]) is
+    /// discarded too, but is not proved absent: where one exists the list
+    /// of components with real rotations is not proved complete.
+    pub fn discarded_only_origin(&self) -> bool {
+        self.discarded.iter().all(|(_, p)| p.reality == Reality::OnlyOrigin)
+    }
+    /// The discarded components whose reality is unknown (no real point
+    /// found, n2 not in them), as canonical text of their primes.
+    pub fn reality_unknown(&self) -> Vec<&Piece<E>> {
+        self.discarded.iter().filter(|(_, p)| p.reality != Reality::OnlyOrigin).map(|(_, p)| p).collect()
+    }
+}
+
 /// The nonzero entries of the k×k minors of `m`.
 fn minor_ideal<Q: RationalField>(
     model: &LinearModel<Q>,

@@ -220,6 +220,14 @@ pub fn run_on<Q: RationalField>(q: Q, input: &Input) -> Result<FamilyOutcome> {
         ),
         ca.certified,
     ));
+    obligations.push(Obligation::check(
+        format!(
+            "every discarded piece of the case analysis contains n2 (so its only real point is q = 0); {} of {} discarded with no real point found and n2 not in them",
+            ca.reality_unknown().len(),
+            ca.discarded.len()
+        ),
+        ca.discarded_only_origin(),
+    ));
     // Claimed families: principal planes and body-diagonal lines.
     let families = components::known_families(q.clone())?;
     let claimed: Vec<&components::Family<Q>> = families
