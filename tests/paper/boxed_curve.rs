@@ -122,8 +122,8 @@ fn specialises_to_the_numeric_translation(p: &FieldProof<QMal>) {
     let at = |f: &tetrapair::poly::Poly<_>| pr.substitute(f, t, &images).unwrap();
     let (num, den) = (p.num.clone().map(|f| at(&f)), at(&p.den));
     assert!(!groebner_nf(t, &den, &ch.ideal).unwrap().is_zero());
-    for i in 0..3 {
-        let cross = t.sub(&t.mul(&num[i], &c.proof.den), &t.mul(&c.proof.num[i], &den));
+    for (i, (n, m)) in num.iter().zip(&c.proof.num).enumerate() {
+        let cross = t.sub(&t.mul(n, &c.proof.den), &t.mul(m, &den));
         assert!(groebner_nf(t, &cross, &ch.ideal).unwrap().is_zero(), "coordinate {i}");
     }
     // A wrong specialisation (the sizes permuted) does not match.
