@@ -17,9 +17,10 @@ use super::svg::boxed::box_figures;
 use super::svg::{escape, Figure};
 use crate::error::{Error, Result};
 use crate::field::RationalField;
+use crate::mechanism::boxed::physical::{self, PhysicalSearch};
 use crate::mechanism::boxed::poses::{box_catalog, BoxCatalog, BoxPose};
 use crate::mechanism::boxed::proofs::Method;
-use crate::mechanism::boxed::BoxAnalysis;
+use crate::mechanism::boxed::{BoxAnalysis, Size};
 use serde::Serialize;
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
@@ -51,6 +52,10 @@ pub struct ComponentRow {
     pub method: &'static str,
     /// The proof's verdict (computed by [`crate::proof::decide`]).
     pub verdict: String,
+    /// For a component not through BP with a unique translation: the
+    /// floating-point search for physical poses on it
+    /// ([`physical::search`]; a search, never a proof).
+    pub physical_search: Option<PhysicalSearch>,
 }
 
 /// One row of the comparison with the cube.
@@ -93,10 +98,48 @@ pub struct BoxReport {
     pub figures: Vec<Figure>,
 }
 
+/// Starts of the physical-pose search on each component not through BP.
+const PHYSICAL_STARTS: usize = 2000;
+/// Its seed.
+const PHYSICAL_SEED: u64 = 20261217;
+
+/// The floating-point search for physical poses on `c` (the component of
+/// the case analysis `piece`), for a component not through BP with a
+/// unique translation.
+fn physical_of<Q: RationalField>(
+    an: &BoxAnalysis<Q>,
+    c: &crate::mechanism::boxed::BoxComponent<Q>,
+    piece: &crate::mechanism::manifold::strata::StratumComponent<Q::Elem>,
+) -> Option<PhysicalSearch> {
+    if c.through_bp || c.translation_dimension != 0 {
+        return None;
+    }
+    let r = &an.model.ring;
+    let k = r.coeff();
+    let gens: Vec<physical::FloatPoly> = piece
+        .piece
+        .prime
+        .basis
+        .iter()
+        .map(|g| g.terms().iter().map(|(m, c)| (std::array::from_fn(|i| r.exp(*m, i)), k.to_f64(c))).collect())
+        .collect();
+    let half: Vec<f64> = an
+        .spec
+        .sizes()
+        .iter()
+        .map(|s| match s {
+            Size::Number(x) => k.to_f64(&k.from_rational(x)) / 2.0,
+            Size::Name(_) => f64::NAN,
+        })
+        .collect();
+    Some(physical::search([half[0], half[1], half[2]], &gens, PHYSICAL_STARTS, PHYSICAL_SEED))
+}
+
 fn component_rows<Q: RationalField>(an: &BoxAnalysis<Q>) -> Vec<ComponentRow> {
     an.components
         .iter()
-        .map(|c| ComponentRow {
+        .zip(&an.analysis.cases.components)
+        .map(|(c, piece)| ComponentRow {
             name: c.name.clone(),
             rotations: c.rotations.clone(),
             rotation_dimension: c.rotation_dimension,
@@ -112,6 +155,7 @@ fn component_rows<Q: RationalField>(an: &BoxAnalysis<Q>) -> Vec<ComponentRow> {
                 Method::NormalForm => "normal form",
             },
             verdict: crate::proof::decide(Some(c.proved()), false).verdict().to_string(),
+            physical_search: physical_of(an, c, piece),
         })
         .collect()
 }
@@ -227,6 +271,15 @@ pub fn markdown(r: &BoxReport) -> String {
             c.method
         );
     }
+    let off: Vec<&ComponentRow> = r.components.iter().filter(|c| c.physical_search.is_some()).collect();
+    if !off.is_empty() {
+        o.push_str("\n## Components not through BP: physical poses\n\n");
+        o.push_str("A pose is physical when each pair of edges meets inside both segments (as in C18). **Floating point (nalgebra), a search, not a proof:** seeded rotations projected onto the component by Gauss–Newton, the translation by least squares; the margin is the smallest of λ, 1 − λ, μ, 1 − μ over the six pairs (≥ 0: physical).\n\n");
+        for c in off {
+            let s = c.physical_search.as_ref().expect("filtered");
+            let _ = writeln!(o, "- {}: {}", markdown_inline(&c.name), s.text());
+        }
+    }
     o.push_str("\n## Derived translations\n\n");
     for c in &r.components {
         let _ = writeln!(o, "**{}**", markdown_inline(&c.name));
@@ -331,7 +384,17 @@ pub fn html(r: &BoxReport) -> String {
             c.method
         );
     }
-    o.push_str("</table>\n<h2>Derived translations</h2>\n");
+    o.push_str("</table>\n");
+    let off: Vec<&ComponentRow> = r.components.iter().filter(|c| c.physical_search.is_some()).collect();
+    if !off.is_empty() {
+        o.push_str("<h2>Components not through BP: physical poses</h2>\n<p>A pose is physical when each pair of edges meets inside both segments (as in C18). <strong>Floating point (nalgebra), a search, not a proof.</strong></p>\n<ul>\n");
+        for c in off {
+            let s = c.physical_search.as_ref().expect("filtered");
+            let _ = writeln!(o, "<li>{}: {}</li>", escape(&c.name), escape(&s.text()));
+        }
+        o.push_str("</ul>\n");
+    }
+    o.push_str("<h2>Derived translations</h2>\n");
     for c in &r.components {
         let _ = writeln!(
             o,

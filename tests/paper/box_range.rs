@@ -261,3 +261,41 @@ fn tan_half_outside_biquadratic_fields_is_described() {
     assert!(exact);
     assert_eq!(text, "sqrt(6)");
 }
+
+/// The floating-point search for physical poses on the components not
+/// through BP (`mechanism::boxed::physical`, labelled a search in the
+/// report): the square face's conics at 2 × 2 × 3 have physical poses, the
+/// generic box's curve on two quadrics at 1 × 2 × 3 none among 2000
+/// (every pair of edges still coplanar there). A control: on the type I
+/// plane z = 0 (through BP) the search finds physical poses, and a wrong
+/// component (a quadric off the configuration space) gives no pose at all.
+#[test]
+fn physical_search_on_components_not_through_bp() {
+    use tetrapair::mechanism::boxed::physical::{search, FloatPoly};
+    use tetrapair::report::boxed::build;
+    let cube = analyse("2, 2, 2", QMal);
+    let rows = |text: &str| {
+        let r = build(&analyse(text, QMal), &cube).unwrap();
+        r.components.into_iter().filter_map(|c| c.physical_search.map(|s| (c.name, s))).collect::<Vec<_>>()
+    };
+    let conics = rows("2, 2, 3");
+    assert_eq!(conics.len(), 2, "{conics:?}");
+    assert!(conics.iter().all(|(_, s)| s.physical > 0 && s.best_margin.unwrap() > 0.0), "{conics:?}");
+    let curve = rows("1, 2, 3");
+    assert_eq!(curve.len(), 1, "{curve:?}");
+    let s = &curve[0].1;
+    assert!(s.on_component > 1000 && s.physical == 0 && s.best_margin.unwrap() < -0.5, "{s:?}");
+    assert!(s.text().starts_with("floating-point search (not a proof): 0 physical of"));
+    // Controls.
+    let z: FloatPoly = vec![([0, 0, 0, 1], 1.0)];
+    let plane = search([0.5, 1.0, 1.5], &[z], 500, 1);
+    assert!(plane.physical > 0 && plane.best_margin.unwrap() > 0.4, "{plane:?}");
+    // The rotation q = (1, 1, 2, 3) admits no translation (C03's example).
+    let line = |k: u32, c: f64| -> FloatPoly {
+        let mut e = [0; 4];
+        e[k as usize] = 1;
+        vec![(e, 1.0), ([1, 0, 0, 0], -c)]
+    };
+    let none = search([0.5, 1.0, 1.5], &[line(1, 1.0), line(2, 2.0), line(3, 3.0)], 200, 1);
+    assert_eq!((none.on_component, none.physical, none.best_margin), (0, 0, None), "{none:?}");
+}

@@ -17,6 +17,7 @@
 pub mod curve;
 pub mod function_field;
 pub mod geometry;
+pub mod physical;
 pub mod poses;
 pub mod proofs;
 pub mod range;

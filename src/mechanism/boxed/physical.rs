@@ -1,0 +1,198 @@
+//! A floating-point search for physical poses on a component of a box
+//! that does not pass through BP (issue #12 §4: "which components pass
+//! through BP at all", and whether the others can be reached by the bar
+//! structure). **Floating point (nalgebra, f64): a search, never a
+//! proof.** It decides no verdict; the report prints it labelled as such.
+//!
+//! A pose (R, b) is *physical* when each of the six paired edges PrPs and
+//! Q'tQ'u = R·QtQu + b meet inside both segments: the meeting point
+//! Pr + λ(Ps − Pr) = Q't + μ(Q'u − Q't) has λ, μ ∈ [0, 1] (as in C18 and
+//! [`super::range`]). Seeded random quaternions are projected onto the
+//! component (its prime's generators and |q| = 1) by Gauss–Newton; at each
+//! converged rotation the translation is the least-squares solution of
+//! the six coplanarity rows (checked to satisfy them), and the pose's
+//! *margin* is min over the six pairs of min(λ, 1 − λ, μ, 1 − μ): ≥ 0 for
+//! a physical pose. The best margin found is reported.
+//!
+//! Canonical form of a [`PhysicalSearch`]: counts, the seed, and the best
+//! margin rounded to 6 decimals (so reports are byte-stable).
+
+use crate::rng::SplitMix64;
+use nalgebra::{DMatrix, DVector, Matrix3, Vector3};
+use serde::Serialize;
+
+/// A generator as f64 terms: (exponents of w, x, y, z; coefficient).
+pub type FloatPoly = Vec<([u32; 4], f64)>;
+
+/// What the search found on one component.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct PhysicalSearch {
+    /// Random start quaternions tried.
+    pub tried: usize,
+    /// Starts that converged to a rotation of the component with a
+    /// translation satisfying the six coplanarity rows.
+    pub on_component: usize,
+    /// Of those, the physical poses (margin ≥ −1e-9).
+    pub physical: usize,
+    /// The largest margin met (≥ 0: physical), rounded to 6 decimals;
+    /// `None` when no start converged.
+    pub best_margin: Option<f64>,
+    /// The seed of the start quaternions.
+    pub seed: u64,
+}
+
+impl PhysicalSearch {
+    /// One line: `floating point search: 0 physical of 1987 poses on the
+    /// component (2000 starts, seed 7), best margin -0.1234`.
+    pub fn text(&self) -> String {
+        format!(
+            "floating-point search (not a proof): {} physical of {} poses on the component ({} starts, seed {}), best margin {}",
+            self.physical,
+            self.on_component,
+            self.tried,
+            self.seed,
+            self.best_margin.map_or("—".to_string(), |m| format!("{m:.6}"))
+        )
+    }
+}
+
+fn eval(g: &FloatPoly, q: &[f64; 4]) -> f64 {
+    g.iter().map(|(e, c)| c * (0..4).map(|i| q[i].powi(e[i] as i32)).product::<f64>()).sum()
+}
+
+fn grad(g: &FloatPoly, q: &[f64; 4]) -> [f64; 4] {
+    let mut out = [0.0; 4];
+    for (e, c) in g {
+        for (k, o) in out.iter_mut().enumerate() {
+            if e[k] == 0 {
+                continue;
+            }
+            let mut t = c * e[k] as f64;
+            for i in 0..4 {
+                let p = if i == k { e[i] - 1 } else { e[i] };
+                t *= q[i].powi(p as i32);
+            }
+            *o += t;
+        }
+    }
+    out
+}
+
+/// The rotation matrix of a unit quaternion (the Euler–Rodrigues matrix
+/// of [`crate::mechanism::rotation::quaternion_matrix`]).
+fn rotation(q: &[f64; 4]) -> Matrix3<f64> {
+    let [w, x, y, z] = *q;
+    Matrix3::new(
+        w * w + x * x - y * y - z * z,
+        2.0 * (x * y - w * z),
+        2.0 * (x * z + w * y),
+        2.0 * (x * y + w * z),
+        w * w - x * x + y * y - z * z,
+        2.0 * (y * z - w * x),
+        2.0 * (x * z - w * y),
+        2.0 * (y * z + w * x),
+        w * w - x * x - y * y + z * z,
+    )
+}
+
+/// Gauss–Newton projection of `q` onto the generators and |q|² = 1.
+fn project(gens: &[FloatPoly], mut q: [f64; 4]) -> Option<[f64; 4]> {
+    for _ in 0..60 {
+        let n = gens.len() + 1;
+        let mut f = DVector::zeros(n);
+        let mut j = DMatrix::zeros(n, 4);
+        for (i, g) in gens.iter().enumerate() {
+            let scale = g.iter().map(|(_, c)| c.abs()).sum::<f64>().max(1e-300);
+            f[i] = eval(g, &q) / scale;
+            let d = grad(g, &q);
+            for k in 0..4 {
+                j[(i, k)] = d[k] / scale;
+            }
+        }
+        f[n - 1] = q.iter().map(|v| v * v).sum::<f64>() - 1.0;
+        for k in 0..4 {
+            j[(n - 1, k)] = 2.0 * q[k];
+        }
+        if f.norm() < 1e-13 {
+            return Some(q);
+        }
+        let step = j.svd(true, true).solve(&f, 1e-12).ok()?;
+        for k in 0..4 {
+            q[k] -= step[k];
+        }
+        if q.iter().any(|v| !v.is_finite()) {
+            return None;
+        }
+    }
+    None
+}
+
+/// The margin of the pose at rotation `q` of the box with half-sizes
+/// `half` (`None` when the least-squares translation does not satisfy
+/// the coplanarity rows, or a pair of edges is parallel).
+fn margin(half: [f64; 3], q: &[f64; 4]) -> Option<f64> {
+    let signs = [[1.0, -1.0, -1.0], [-1.0, 1.0, -1.0], [-1.0, -1.0, 1.0], [1.0, 1.0, 1.0]];
+    let p: Vec<Vector3<f64>> =
+        signs.iter().map(|s| Vector3::new(s[0] * half[0], s[1] * half[1], s[2] * half[2])).collect();
+    let r = rotation(q);
+    let q0: Vec<Vector3<f64>> = p.iter().map(|v| r * (-v)).collect();
+    let mut pairs = Vec::new();
+    for a in 0..4 {
+        for b in a + 1..4 {
+            let rest: Vec<usize> = (0..4).filter(|i| *i != a && *i != b).collect();
+            pairs.push((a, b, rest[0], rest[1]));
+        }
+    }
+    let mut m = DMatrix::zeros(6, 3);
+    let mut c = DVector::zeros(6);
+    for (i, &(a, b, t, u)) in pairs.iter().enumerate() {
+        let n = (p[b] - p[a]).cross(&(q0[u] - q0[t]));
+        for k in 0..3 {
+            m[(i, k)] = n[k];
+        }
+        c[i] = -(q0[t] - p[a]).dot(&n);
+    }
+    let bvec = m.clone().svd(true, true).solve(&c, 1e-10).ok()?;
+    let scale = half.iter().fold(0.0f64, |s, h| s.max(*h)).powi(2);
+    if (&m * &bvec - &c).amax() > 1e-8 * scale {
+        return None;
+    }
+    let b = Vector3::new(bvec[0], bvec[1], bvec[2]);
+    let mut worst = f64::INFINITY;
+    for &(a, bb, t, u) in &pairs {
+        let d1 = p[bb] - p[a];
+        let d2 = q0[u] - q0[t];
+        let cr = d1.cross(&d2);
+        let n2 = cr.norm_squared();
+        if n2 < 1e-18 * d1.norm_squared() * d2.norm_squared() {
+            return None;
+        }
+        let w = q0[t] + b - p[a];
+        let lambda = w.cross(&d2).dot(&cr) / n2;
+        let mu = w.cross(&d1).dot(&cr) / n2;
+        worst = worst.min(lambda).min(1.0 - lambda).min(mu).min(1.0 - mu);
+    }
+    Some(worst)
+}
+
+/// Search `tried` seeded starts for physical poses on the component with
+/// rotation generators `gens` (a component with a unique translation) of
+/// the box with half-sizes `half`.
+pub fn search(half: [f64; 3], gens: &[FloatPoly], tried: usize, seed: u64) -> PhysicalSearch {
+    let mut rng = SplitMix64::new(seed);
+    let (mut on, mut physical, mut best) = (0, 0, None::<f64>);
+    for _ in 0..tried {
+        let start = [rng.signed_unit(), rng.signed_unit(), rng.signed_unit(), rng.signed_unit()];
+        let Some(q) = project(gens, start) else { continue };
+        if gens.iter().any(|g| eval(g, &q).abs() > 1e-9 * g.iter().map(|(_, c)| c.abs()).sum::<f64>()) {
+            continue;
+        }
+        let Some(m) = margin(half, &q) else { continue };
+        on += 1;
+        if m >= -1e-9 {
+            physical += 1;
+        }
+        best = Some(best.map_or(m, |b| b.max(m)));
+    }
+    PhysicalSearch { tried, on_component: on, physical, best_margin: best.map(|m| (m * 1e6).round() / 1e6), seed }
+}
