@@ -297,6 +297,13 @@ pub fn reality<Q: RationalField>(model: &LinearModel<Q>, p: &Prime<Q::Elem>) -> 
         };
         return Ok(Reality::Point(point_algebraic(model, &linear, &vals, u, &nf)?));
     }
+    // The small tries give no real value (a conic whose real points need
+    // a larger ratio of the other coordinates, as at the box
+    // 30/7 × 30/7 × 1): the wider search of the separated case, for which
+    // one nonlinear element always separates.
+    if nonlinear.len() == 1 {
+        return separated_point(model, &linear, &nonlinear, &free);
+    }
     Ok(Reality::NotFound)
 }
 
@@ -435,6 +442,97 @@ fn restrict<Q: RationalField>(
     Some(dense_f)
 }
 
+/// Directions of the float scan of [`guided_tries`].
+const GUIDED_STEPS: usize = 3600;
+/// At most this many guided candidates.
+const GUIDED_MAX: usize = 240;
+
+/// More values for two free coordinates (y, z), guided by a
+/// floating-point scan: the directions (cos θ, sin θ) where, in f64, every
+/// nonlinear element restricted to its own variable has a positive
+/// discriminant (a real root), each turned into rationals by the
+/// convergents of its continued fraction (1, p/q) or (p/q, 1). Floating
+/// point only proposes: every candidate is then solved exactly by
+/// [`separated_point`], so a bad proposal costs a try, never a wrong
+/// point. This finds the generic box's curve where its real band of z/y
+/// is narrower than the ratios of [`SEPARATED_HEIGHT`] (at 1 × 9/4 × 11/4
+/// it lies in [1.0284, 1.0399]).
+fn guided_tries<Q: RationalField>(
+    r: &crate::poly::PolyRing<Q>,
+    nonlinear: &[&Poly<Q::Elem>],
+    own: &[usize],
+    others: &[usize],
+) -> Vec<Vec<Q::Elem>> {
+    let k = r.coeff();
+    let feasible = |v: [f64; 2]| -> bool {
+        nonlinear.iter().zip(own).all(|(g, &u)| {
+            let mut c = [0.0f64; 3];
+            for (m, coef) in g.terms() {
+                let e = r.exp(*m, u) as usize;
+                if e > 2 {
+                    return false;
+                }
+                let mut t = k.to_f64(coef);
+                for (j, &i) in others.iter().enumerate() {
+                    t *= v[j].powi(r.exp(*m, i) as i32);
+                }
+                c[e] += t;
+            }
+            c[2] != 0.0 && c[1] * c[1] - 4.0 * c[2] * c[0] > 0.0
+        })
+    };
+    let mut out: Vec<Vec<Q::Elem>> = Vec::new();
+    let mut seen: Vec<(i64, i64, bool)> = Vec::new();
+    for step in 1..GUIDED_STEPS {
+        let theta = std::f64::consts::PI * step as f64 / GUIDED_STEPS as f64;
+        let (c, s) = (theta.cos(), theta.sin());
+        if !feasible([c, s]) {
+            continue;
+        }
+        let (t, first) = if c.abs() >= s.abs() { (s / c, true) } else { (c / s, false) };
+        for (p, q) in convergents(t, 12) {
+            if seen.contains(&(p, q, first)) || out.len() >= GUIDED_MAX {
+                continue;
+            }
+            seen.push((p, q, first));
+            let v = k.from_ratio(p, q).expect("q > 0");
+            out.push(if first { vec![k.one(), v] } else { vec![v, k.one()] });
+        }
+    }
+    out
+}
+
+/// The convergents p/q (q > 0, |p|, q < 10⁹) of the continued fraction of
+/// `t`, at most `depth` of them.
+fn convergents(t: f64, depth: usize) -> Vec<(i64, i64)> {
+    let (mut h0, mut h1, mut k0, mut k1) = (0i64, 1i64, 1i64, 0i64);
+    let mut x = t;
+    let mut out = Vec::new();
+    for _ in 0..depth {
+        let a = x.floor();
+        if !a.is_finite() || a.abs() > 1e9 {
+            break;
+        }
+        let a = a as i64;
+        let (Some(h), Some(kk)) =
+            (a.checked_mul(h1).and_then(|v| v.checked_add(h0)), a.checked_mul(k1).and_then(|v| v.checked_add(k0)))
+        else {
+            break;
+        };
+        if kk <= 0 || kk > 1_000_000_000 || h.abs() > 1_000_000_000 {
+            break;
+        }
+        out.push((h, kk));
+        (h0, h1, k0, k1) = (h1, h, k1, kk);
+        let frac = x - a as f64;
+        if frac.abs() < 1e-12 {
+            break;
+        }
+        x = 1.0 / frac;
+    }
+    out
+}
+
 /// The values tried for the `m` free coordinates that are no element's own
 /// variable (the primes are homogeneous in q, so one coordinate may be 1):
 /// with two, (1, p/q) and (p/q, 1) for every fraction of height ≤
@@ -521,7 +619,11 @@ fn separated_point<Q: RationalField>(
         }
     }
     let others: Vec<usize> = free.iter().copied().filter(|i| !own.contains(i)).collect();
-    'tries: for values in separated_tries(k, others.len()) {
+    let mut tries = separated_tries(k, others.len());
+    if others.len() == 2 {
+        tries.extend(guided_tries(r, nonlinear, &own, &others));
+    }
+    'tries: for values in tries {
         let mut vals: Vec<Option<Q::Elem>> = vec![None; n];
         for (&i, v) in others.iter().zip(values) {
             vals[i] = Some(v);
