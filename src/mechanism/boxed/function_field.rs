@@ -94,14 +94,26 @@ pub fn intersection<Q: RationalField>(
     Ok(acc)
 }
 
-/// A box whose half-sizes are affine in parameters: half-size i is
-/// `half[i][0] + Σ_j half[i][j + 1]·names[j]`.
+/// One term of a half-size polynomial: the exponents of the parameters
+/// (one per name) and the coefficient.
+pub type SizeTerm = (Vec<u32>, Rational);
+
+/// A box whose half-sizes are polynomials in parameters: half-size i is
+/// `Σ c·∏_j names[j]^e_j` over the terms `(e, c)` of `half[i]`. The case
+/// analysis substitutes affine forms (a hyperplane a1 = a2) and, on a
+/// rational curve of sizes, polynomials in one parameter t
+/// ([`ParamBox::on_curve`]).
+///
+/// Canonical form: the terms of each half-size in the order of the
+/// polynomial of [`ParamBox::ring`] (block order), zero terms dropped, so
+/// equal boxes compare equal.
 #[derive(Clone, Debug, PartialEq)]
 pub struct ParamBox {
-    /// The parameter names (a1, a2, a3 for the sizes of positions 1, 2, 3).
+    /// The parameter names (a1, a2, a3 for the sizes of positions 1, 2, 3;
+    /// t on a curve).
     pub names: Vec<String>,
-    /// The half-sizes as affine forms (constant first).
-    pub half: [Vec<Rational>; 3],
+    /// The half-sizes as polynomials (terms in canonical order).
+    pub half: [Vec<SizeTerm>; 3],
 }
 
 impl ParamBox {
@@ -113,15 +125,34 @@ impl ParamBox {
             .iter()
             .map(|n| spec.sizes().iter().position(|s| matches!(s, Size::Name(m) if m == n)).expect("a name"))
             .collect();
-        let half = std::array::from_fn(|i| {
-            let mut v = vec![Rational::from(0); names.len() + 1];
-            match &spec.sizes()[i] {
-                Size::Number(r) => v[0] = r / Rational::from(2),
-                Size::Name(n) => v[names.iter().position(|m| m == n).expect("a name") + 1] = Rational::from(1),
-            }
-            v
+        let ring = Self::names_ring(&first.iter().map(|p| format!("a{}", p + 1)).collect::<Vec<_>>());
+        let half: [Poly<Rational>; 3] = std::array::from_fn(|i| match &spec.sizes()[i] {
+            Size::Number(r) => ring.constant(r / Rational::from(2)),
+            Size::Name(n) => ring.gen(4 + names.iter().position(|m| m == n).expect("a name")),
         });
-        ParamBox { names: first.iter().map(|p| format!("a{}", p + 1)).collect(), half }
+        ParamBox::from_polys(&ring, &half)
+    }
+    /// The ring Q[w, x, y, z, names…] over malachite in which the
+    /// half-sizes are kept (block order).
+    fn names_ring(names: &[String]) -> PolyRing<crate::field::QMal> {
+        let mut vars = vec!["w".to_string(), "x".into(), "y".into(), "z".into()];
+        vars.extend(names.iter().cloned());
+        let refs: Vec<&str> = vars.iter().map(|s| s.as_str()).collect();
+        PolyRing::new(crate::field::QMal, &refs, Order::Block { first: 4 }).expect("valid names")
+    }
+    /// The box with half-sizes `half`, polynomials of `ring` = Q[w, x, y,
+    /// z, names…] (from [`ParamBox::ring`]) free of w, x, y, z.
+    pub fn from_polys(ring: &PolyRing<crate::field::QMal>, half: &[Poly<Rational>; 3]) -> ParamBox {
+        let names: Vec<String> = ring.vars()[4..].to_vec();
+        let half = std::array::from_fn(|i| {
+            half[i].terms().iter().map(|(m, c)| (ring.exps(*m)[4..].to_vec(), c.clone())).collect()
+        });
+        ParamBox { names, half }
+    }
+    /// Whether every half-size is affine in the parameters (the boxes of a
+    /// spec and their hyperplane sections).
+    pub fn is_affine(&self) -> bool {
+        self.half.iter().all(|h| h.iter().all(|(e, _)| e.iter().sum::<u32>() <= 1))
     }
     /// The ring Q[w, x, y, z, names…] with the block order (4 main variables).
     pub fn ring<Q: RationalField>(&self, coeff: Q) -> Result<PolyRing<Q>> {
@@ -134,11 +165,15 @@ impl ParamBox {
     pub fn half_polys<Q: RationalField>(&self, ring: &PolyRing<Q>) -> [Poly<Q::Elem>; 3] {
         let k = ring.coeff();
         std::array::from_fn(|i| {
-            let mut p = ring.constant(k.from_rational(&self.half[i][0]));
-            for (j, c) in self.half[i][1..].iter().enumerate() {
-                p = ring.add(&p, &ring.scale(&ring.gen(4 + j), &k.from_rational(c)));
-            }
-            p
+            let terms = self.half[i]
+                .iter()
+                .map(|(e, c)| {
+                    let mut full = vec![0; 4];
+                    full.extend(e.iter().copied());
+                    (full, k.from_rational(c))
+                })
+                .collect();
+            ring.from_terms(terms).expect("exponents within the ring's bounds")
         })
     }
     /// The half-sizes as text (`a1`, `1/2`, `a1 + 1/2`).
@@ -160,16 +195,9 @@ impl ParamBox {
         // a_j = −(form[0] + Σ_{i≠j} form[i]·a_i) / form[j].
         let sol: Vec<Rational> =
             (0..form.len()).map(|i| if i == j { Rational::from(0) } else { -(&form[i] / &form[j]) }).collect();
-        let half = std::array::from_fn(|h| {
-            let v = &self.half[h];
-            let cj = v[j].clone();
-            let mut out: Vec<Rational> = (0..v.len()).map(|i| &v[i] + &cj * &sol[i]).collect();
-            out.remove(j);
-            out
-        });
         let mut names = self.names.clone();
         names.remove(j - 1);
-        let images = (1..form.len())
+        let images: Vec<Vec<Rational>> = (1..form.len())
             .map(|i| {
                 let mut v = vec![Rational::from(0); form.len()];
                 if i == j {
@@ -181,7 +209,35 @@ impl ParamBox {
                 v
             })
             .collect();
-        Some((ParamBox { names, half }, images))
+        let old = Self::names_ring(&self.names);
+        let new = Self::names_ring(&names);
+        let mut subs: Vec<Poly<Rational>> = (0..4).map(|i| new.gen(i)).collect();
+        for form in &images {
+            let mut p = new.constant(form[0].clone());
+            for (i, c) in form[1..].iter().enumerate() {
+                p = new.add(&p, &new.scale(&new.gen(4 + i), c));
+            }
+            subs.push(p);
+        }
+        let half: [Poly<Rational>; 3] = std::array::from_fn(|h| {
+            old.substitute(&self.half_polys(&old)[h], &new, &subs).expect("the same coefficient field")
+        });
+        Some((ParamBox::from_polys(&new, &half), images))
+    }
+    /// The box whose parameters are the polynomials `images` (one per
+    /// parameter of this box) of `ring` = Q[w, x, y, z, t…] (free of w, x,
+    /// y, z): the box on a parameterised curve (or surface) of sizes.
+    pub fn on_curve(&self, ring: &PolyRing<crate::field::QMal>, images: &[Poly<Rational>]) -> Result<ParamBox> {
+        let old = Self::names_ring(&self.names);
+        let mut subs: Vec<Poly<Rational>> = (0..4).map(|i| ring.gen(i)).collect();
+        subs.extend(images.iter().cloned());
+        let half_old = self.half_polys(&old);
+        let half: [Poly<Rational>; 3] = [
+            old.substitute(&half_old[0], ring, &subs)?,
+            old.substitute(&half_old[1], ring, &subs)?,
+            old.substitute(&half_old[2], ring, &subs)?,
+        ];
+        Ok(ParamBox::from_polys(ring, &half))
     }
 }
 
