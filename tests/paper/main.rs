@@ -9,6 +9,7 @@ mod common;
 
 mod box_range;
 mod boxed;
+mod boxed_special;
 mod browser;
 mod claims;
 mod convexity;

@@ -378,8 +378,43 @@ pub struct FieldCase<Q: RationalField> {
     /// The parameter solved for (index into the box's names), when
     /// analysed.
     pub solved: Option<usize>,
-    /// Why it was not analysed, when not.
+    /// Why it was not substituted, when not.
     pub not_analysed: Option<String>,
+    /// The analysis on a rational parameterisation of its zero set, when
+    /// it is a rational curve of sizes ([`rational_curve`]).
+    pub curve: Option<Box<CurveCase<Q>>>,
+}
+
+/// A special condition analysed on a rational parameterisation a(t) of
+/// its zero set: the box a(t) over Q(t), recursively (its own conditions
+/// are polynomials in t: those with no admissible real root are set
+/// aside by an exact root count, rational roots are boxes with sizes in
+/// Q analysed over Q), and the point t = ∞.
+#[derive(Clone, Debug)]
+pub struct CurveCase<Q: RationalField> {
+    /// The parameterisation and its exact checks.
+    pub param: CurveParam<Q>,
+    /// The box a(t) (half-sizes polynomials in t).
+    pub box_: ParamBox,
+    /// The analysis of the box a(t) over Q(t), when run
+    /// ([`analyse_with_curves`]).
+    pub analysis: Option<FieldAnalysis<Q>>,
+    /// The admissible intervals of t (all sizes of one sign), as text.
+    pub admissible: String,
+    /// Whether the sizes at t = ∞ are admissible.
+    pub infinity_admissible: bool,
+    /// The analysis over Q of the box at t = ∞, when admissible.
+    pub at_infinity: Option<FieldAnalysis<Q>>,
+}
+
+impl<Q: RationalField> CurveCase<Q> {
+    /// Whether the parameterisation is verified and the analyses on it are
+    /// proved (recursively), t = ∞ included when admissible.
+    pub fn proved(&self) -> bool {
+        self.param.holds()
+            && self.analysis.as_ref().is_some_and(|a| a.proved())
+            && (!self.infinity_admissible || self.at_infinity.as_ref().is_some_and(|a| a.proved()))
+    }
 }
 
 /// The analysis of a box over Q(a).
@@ -400,6 +435,9 @@ pub struct FieldAnalysis<Q: RationalField> {
     /// The conditions set aside: no zero with positive sizes (all
     /// coefficients of one sign).
     pub excluded: Vec<Poly<Q::Elem>>,
+    /// On a curve box a(t): the conditions (polynomials in t) set aside
+    /// because none of their real roots is admissible ([`admissible_roots`]).
+    pub no_admissible_root: Vec<Poly<Q::Elem>>,
     /// Whether every kept prime and hole is certified prime over Q(a).
     pub certified: bool,
     /// Nonlinear prime generators whose specialisation is not controlled
@@ -425,16 +463,42 @@ impl<Q: RationalField> FieldAnalysis<Q> {
     }
     /// Whether it is proved here and in every special case, recursively.
     pub fn proved(&self) -> bool {
-        self.generic_proved() && self.cases.iter().all(|c| c.analysis.as_ref().is_some_and(|a| a.proved()))
+        self.generic_proved()
+            && self.cases.iter().all(|c| {
+                c.analysis.as_ref().is_some_and(|a| a.proved()) || c.curve.as_ref().is_some_and(|cc| cc.proved())
+            })
     }
     /// The conditions not analysed (text), recursively, with the box they
     /// arose in.
     pub fn missing(&self) -> Vec<String> {
         let mut out = Vec::new();
         for c in &self.cases {
-            match &c.analysis {
-                Some(a) => out.extend(a.missing()),
-                None => out.push(format!(
+            match (&c.analysis, &c.curve) {
+                (Some(a), _) => out.extend(a.missing()),
+                (None, Some(cc)) => {
+                    if !cc.param.holds() {
+                        out.push(format!("{}: the parameterisation is not verified", c.condition));
+                    }
+                    match &cc.analysis {
+                        Some(a) => out.extend(a.missing()),
+                        // The same words as an unparameterised condition
+                        // (the symbolic report prints them); box-claims
+                        // lists the parameterisation beside them.
+                        None => out.push(format!(
+                            "{} = 0 at half-sizes ({}): {}",
+                            c.condition,
+                            self.box_.half_texts().join(", "),
+                            c.not_analysed.as_deref().unwrap_or("not analysed")
+                        )),
+                    }
+                    if cc.infinity_admissible {
+                        match &cc.at_infinity {
+                            Some(a) => out.extend(a.missing()),
+                            None => out.push(format!("{}: the box at t = oo not analysed", c.condition)),
+                        }
+                    }
+                }
+                (None, None) => out.push(format!(
                     "{} = 0 at half-sizes ({}): {}",
                     c.condition,
                     self.box_.half_texts().join(", "),
@@ -513,6 +577,14 @@ impl<Q: RationalField> FieldAnalysis<Q> {
     /// The number of boxes analysed (this one and every special case).
     pub fn boxes(&self) -> usize {
         1 + self.cases.iter().filter_map(|c| c.analysis.as_ref()).map(|a| a.boxes()).sum::<usize>()
+            + self
+                .cases
+                .iter()
+                .filter_map(|c| c.curve.as_ref())
+                .map(|cc| {
+                    cc.analysis.as_ref().map_or(0, |a| a.boxes()) + cc.at_infinity.as_ref().map_or(0, |a| a.boxes())
+                })
+                .sum::<usize>()
     }
 }
 
@@ -574,7 +646,7 @@ fn model<Q: RationalField>(
 /// The analysis over Q(a) of `bx` (see the module documentation),
 /// special cases analysed to depth [`MAX_CASE_DEPTH`].
 pub fn analyse<Q: RationalField>(bx: &ParamBox, coeff: Q, opts: &Options) -> Result<FieldAnalysis<Q>> {
-    analyse_at_depth(bx, coeff, opts, 0, MAX_CASE_DEPTH, &mut Vec::new())
+    analyse_at_depth(bx, coeff, opts, 0, MAX_CASE_DEPTH, false, &mut Vec::new())
 }
 
 /// [`analyse`] with special cases analysed to depth `max_depth` only (0:
@@ -585,7 +657,24 @@ pub fn analyse_with<Q: RationalField>(
     opts: &Options,
     max_depth: usize,
 ) -> Result<FieldAnalysis<Q>> {
-    analyse_at_depth(bx, coeff, opts, 0, max_depth, &mut Vec::new())
+    analyse_at_depth(bx, coeff, opts, 0, max_depth, false, &mut Vec::new())
+}
+
+/// [`analyse_with`], and when `curves` is set the special conditions that
+/// are rational curves of sizes analysed over Q(t) on their
+/// parameterisations ([`CurveCase`]). Without it they are parameterised
+/// and the parameterisations verified, but the box a(t) is not analysed:
+/// the analysis over Q(t) costs minutes (coefficient growth in the
+/// Gröbner bases over Q(t); over 5 minutes for the quadric
+/// 2·a1² − 2·a2² + 3·a3² = 0 in session 7), beyond the budget of CI.
+pub fn analyse_with_curves<Q: RationalField>(
+    bx: &ParamBox,
+    coeff: Q,
+    opts: &Options,
+    max_depth: usize,
+    curves: bool,
+) -> Result<FieldAnalysis<Q>> {
+    analyse_at_depth(bx, coeff, opts, 0, max_depth, curves, &mut Vec::new())
 }
 
 /// Analyses already made in one run (the cube is reached from three
@@ -599,6 +688,7 @@ fn analyse_at_depth<Q: RationalField>(
     opts: &Options,
     depth: usize,
     max_depth: usize,
+    curves: bool,
     memo: &mut Memo<Q>,
 ) -> Result<FieldAnalysis<Q>> {
     if let Some((_, a)) = memo.iter().find(|(b, _)| b == bx) {
@@ -717,7 +807,22 @@ fn analyse_at_depth<Q: RationalField>(
         }
     }
     let (conditions, excluded) = conditions_of(&ring, params, raw)?;
-    let _ = k;
+    // On a curve box a(t): only conditions with an admissible real root.
+    let (conditions, no_admissible_root) = if bx.names.len() == 1 && !bx.is_affine() {
+        let sizes: Vec<Vec<Q::Elem>> = half.iter().map(|h| dense_in(&ring, h, 4)).collect();
+        let mut keep = Vec::new();
+        let mut aside = Vec::new();
+        for c in conditions {
+            if admissible_roots(&k, &sizes, &dense_in(&ring, &c, 4))?.is_empty() {
+                aside.push(c);
+            } else {
+                keep.push(c);
+            }
+        }
+        (keep, aside)
+    } else {
+        (conditions, Vec::new())
+    };
     let mut cases = Vec::new();
     for c in &conditions {
         let text = ring.fmt_elem(c);
@@ -728,13 +833,14 @@ fn analyse_at_depth<Q: RationalField>(
                 images: Vec::new(),
                 solved: None,
                 not_analysed: Some("deeper than the case depth".into()),
+                curve: None,
             });
             continue;
         }
         match affine_form(&ring, c) {
             Some(form) => {
                 let (sub, images) = bx.on_hyperplane_with_images(&form).expect("a nonconstant form");
-                let an = analyse_at_depth(&sub, coeff.clone(), opts, depth + 1, max_depth, memo)?;
+                let an = analyse_at_depth(&sub, coeff.clone(), opts, depth + 1, max_depth, curves, memo)?;
                 let solved = (1..form.len()).rev().find(|&j| form[j] != 0).map(|j| j - 1);
                 cases.push(FieldCase {
                     condition: text,
@@ -742,15 +848,36 @@ fn analyse_at_depth<Q: RationalField>(
                     images,
                     solved,
                     not_analysed: None,
+                    curve: None,
                 });
             }
-            None => cases.push(FieldCase {
-                condition: text,
-                analysis: None,
-                images: Vec::new(),
-                solved: None,
-                not_analysed: Some("not linear in the sizes: not substituted".into()),
-            }),
+            None => {
+                let generic =
+                    bx.names.len() == 3 && bx.half.iter().all(|h| h.iter().all(|(e, _)| e.iter().sum::<u32>() == 1));
+                let curve = if generic { rational_curve(&ring, c)? } else { None };
+                let curve = match curve {
+                    Some(param) => {
+                        Some(Box::new(curve_case(bx, param, &coeff, opts, (depth, max_depth, curves), memo)?))
+                    }
+                    None => None,
+                };
+                let note = if bx.names.len() == 1 && !bx.is_affine() {
+                    format!(
+                        "an irrational point of the curve of sizes (an admissible real root of an irreducible polynomial of degree {} in t): not substituted",
+                        ring.degree(c).unwrap_or(0)
+                    )
+                } else {
+                    "not linear in the sizes: not substituted".to_string()
+                };
+                cases.push(FieldCase {
+                    condition: text,
+                    analysis: None,
+                    images: Vec::new(),
+                    solved: None,
+                    not_analysed: Some(note),
+                    curve,
+                })
+            }
         }
     }
     let out = FieldAnalysis {
@@ -761,12 +888,51 @@ fn analyse_at_depth<Q: RationalField>(
         decompositions,
         conditions,
         excluded,
+        no_admissible_root,
         certified,
         uncontrolled,
         cases,
     };
     memo.push((bx.clone(), out.clone()));
     Ok(out)
+}
+
+/// The analysis of a special condition on its rational parameterisation
+/// (see [`CurveCase`]).
+fn curve_case<Q: RationalField>(
+    bx: &ParamBox,
+    param: CurveParam<Q>,
+    coeff: &Q,
+    opts: &Options,
+    (depth, max_depth, curves): (usize, usize, bool),
+    memo: &mut Memo<Q>,
+) -> Result<CurveCase<Q>> {
+    let k = param.ring.coeff().clone();
+    let to_mal = |mal: &PolyRing<crate::field::QMal>, p: &Poly<Q::Elem>| {
+        mal.from_terms(p.terms().iter().map(|(m, c)| (param.ring.exps(*m), k.to_rational(c))).collect())
+    };
+    let mal = ParamBox::names_ring(&["t".to_string()]);
+    let images = param.images.iter().map(|p| to_mal(&mal, p)).collect::<Result<Vec<_>>>()?;
+    let sub = bx.on_curve(&mal, &images)?;
+    let analysis = if curves {
+        Some(analyse_at_depth(&sub, coeff.clone(), opts, depth + 1, max_depth, curves, memo)?)
+    } else {
+        None
+    };
+    let dense = param.dense();
+    let admissible = admissible_text(&k, &dense)?;
+    let inf = param.at_infinity();
+    let s: Vec<std::cmp::Ordering> = inf.iter().map(|v| k.sign(v)).collect();
+    let infinity_admissible = s[0] != std::cmp::Ordering::Equal && s.iter().all(|x| *x == s[0]);
+    let at_infinity = if infinity_admissible && curves {
+        let mal0 = ParamBox::names_ring(&[]);
+        let consts: Vec<Poly<Rational>> = inf.iter().map(|v| mal0.constant(k.to_rational(v))).collect();
+        let b = bx.on_curve(&mal0, &consts)?;
+        Some(analyse_at_depth(&b, coeff.clone(), opts, depth + 1, max_depth, curves, memo)?)
+    } else {
+        None
+    };
+    Ok(CurveCase { param, box_: sub, analysis, admissible, infinity_admissible, at_infinity })
 }
 
 /// Whether `g` is homogeneous of degree `d` in the main variables.
@@ -930,4 +1096,331 @@ pub fn real_point_by_squares<Q: RationalField>(ring: &PolyRing<Q>, basis: &[Poly
         }
     }
     Ok(None)
+}
+
+/// A rational parameterisation t ↦ a(t) of a special condition f(a) = 0
+/// of a box whose half-sizes are homogeneous linear forms in three
+/// parameters (the generic box): a curve in the projective plane of sizes
+/// (the analysis is homogeneous in the sizes, [`model_is_homogeneous`],
+/// so a curve up to scale is one parameter).
+///
+/// Two shapes are parameterised: a quadric form Q(a) of rank 3, and a
+/// condition that becomes one after a_i → 1/c_i (f(1/c)·∏c_i^{m_i} a
+/// quadric form Q(c) of rank 3; then a = (c2·c3, c1·c3, c1·c2) up to
+/// scale). Through a rational point P0 of the conic (found among the
+/// integer vectors of height ≤ [`POINT_HEIGHT`]) every line with
+/// direction v(t) = e_i + t·e_j meets it once more, at
+/// c(t) = −Q(v)·P0 + 2·B(P0, v)·v (B the polar form): so every point of
+/// the conic, P0 included (its tangent), is c(t) for one t ∈ R ∪ {∞}.
+/// Checked exactly, not assumed: f(a(t)) is the zero polynomial
+/// (`on_condition`), the inverse t = γ/β (the coordinates of c along
+/// e_j and e_i in the basis P0, e_i, e_j) holds identically
+/// (`birational`), and the conic has rank 3 (`rank3`).
+#[derive(Clone, Debug)]
+pub struct CurveParam<Q: RationalField> {
+    /// The condition, as text (`… = 0`).
+    pub condition: String,
+    /// The ring Q[w, x, y, z, t] (block order) of the images.
+    pub ring: PolyRing<Q>,
+    /// Whether the conic is in the inverse sizes c_i = 1/a_i.
+    pub inverse: bool,
+    /// The rational point P0 of the conic (in a, or in c when inverse).
+    pub point: Vec<Q::Elem>,
+    /// The images a(t) of the box's three parameters (polynomials in t).
+    pub images: Vec<Poly<Q::Elem>>,
+    /// f(a(t)) is the zero polynomial.
+    pub on_condition: bool,
+    /// γ(c(a(t))) − t·β(c(a(t))) is zero and β(c(a(t))) is not: t ↦ a(t)
+    /// is injective with a rational inverse (birational onto the curve).
+    pub birational: bool,
+    /// The conic's Gram determinant is nonzero (a smooth conic).
+    pub rank3: bool,
+}
+
+/// The largest height of the integer points tried on a conic.
+pub const POINT_HEIGHT: i64 = 6;
+
+impl<Q: RationalField> CurveParam<Q> {
+    /// The images as text (`a1 = …`).
+    pub fn texts(&self) -> Vec<String> {
+        self.images.iter().map(|p| self.ring.fmt_elem(p)).collect()
+    }
+    /// Whether every exact check holds.
+    pub fn holds(&self) -> bool {
+        self.on_condition && self.birational && self.rank3
+    }
+    /// The images in dense form (ascending coefficients in t).
+    pub fn dense(&self) -> Vec<Vec<Q::Elem>> {
+        self.images.iter().map(|p| dense_in(&self.ring, p, 4)).collect()
+    }
+    /// The value of the images at t = ∞ (the coefficients of t^D, D the
+    /// largest degree): the point of the curve the affine t misses.
+    pub fn at_infinity(&self) -> Vec<Q::Elem> {
+        let k = self.ring.coeff();
+        let d = self.dense();
+        let top = d.iter().map(|p| p.len()).max().unwrap_or(0);
+        d.iter().map(|p| if p.len() == top { p[top - 1].clone() } else { k.zero() }).collect()
+    }
+}
+
+/// The coefficients of `p` (a polynomial in the single variable of index
+/// `v` of `ring`) in ascending order of degree.
+pub fn dense_in<Q: RationalField>(ring: &PolyRing<Q>, p: &Poly<Q::Elem>, v: usize) -> Vec<Q::Elem> {
+    let k = ring.coeff();
+    let d = ring.degree_in(p, v).unwrap_or(0) as usize;
+    let mut out = vec![k.zero(); if p.is_zero() { 0 } else { d + 1 }];
+    for (m, c) in p.terms() {
+        let e = ring.exp(*m, v) as usize;
+        out[e] = k.add(&out[e], c);
+    }
+    while out.last().is_some_and(|c| k.is_zero(c)) {
+        out.pop();
+    }
+    out
+}
+
+/// The symmetric Gram matrix of a quadratic form in three variables given
+/// by its terms (exponent triples, coefficients): Q(c) = cᵀ·G·c.
+fn gram3<Q: RationalField>(k: &Q, terms: &[(Vec<u32>, Q::Elem)]) -> Option<[[Q::Elem; 3]; 3]> {
+    let mut g: [[Q::Elem; 3]; 3] = std::array::from_fn(|_| std::array::from_fn(|_| k.zero()));
+    let half = k.inv(&k.from_i64(2)).expect("2 is nonzero");
+    for (e, c) in terms {
+        let vars: Vec<usize> = (0..3).flat_map(|i| std::iter::repeat_n(i, e[i] as usize)).collect();
+        match vars.as_slice() {
+            [i, j] if i == j => g[*i][*i] = k.add(&g[*i][*i], c),
+            [i, j] => {
+                let h = k.mul(c, &half);
+                g[*i][*j] = k.add(&g[*i][*j], &h);
+                g[*j][*i] = k.add(&g[*j][*i], &h);
+            }
+            _ => return None,
+        }
+    }
+    Some(g)
+}
+
+/// The determinant of a 3 × 3 matrix.
+fn det3<Q: RationalField>(k: &Q, g: &[[Q::Elem; 3]; 3]) -> Q::Elem {
+    let m = |a: &Q::Elem, b: &Q::Elem| k.mul(a, b);
+    let minor = |c1: usize, c2: usize| k.sub(&m(&g[1][c1], &g[2][c2]), &m(&g[1][c2], &g[2][c1]));
+    k.add(&k.sub(&m(&g[0][0], &minor(1, 2)), &m(&g[0][1], &minor(0, 2))), &m(&g[0][2], &minor(0, 1)))
+}
+
+/// The rational parameterisation of the special condition `f` (a
+/// polynomial of `ring` = Q[w, x, y, z, a1, a2, a3] in the parameters
+/// alone) of a generic box, when it is one of the two shapes of
+/// [`CurveParam`] with a rational point of height ≤ [`POINT_HEIGHT`];
+/// `None` otherwise (another shape, a singular conic, no point found).
+pub fn rational_curve<Q: RationalField>(ring: &PolyRing<Q>, f: &Poly<Q::Elem>) -> Result<Option<CurveParam<Q>>> {
+    if ring.nvars() != 7 {
+        return Ok(None);
+    }
+    let k = ring.coeff().clone();
+    let exps: Vec<(Vec<u32>, Q::Elem)> =
+        f.terms().iter().map(|(m, c)| (ring.exps(*m)[4..].to_vec(), c.clone())).collect();
+    let deg2 = |ts: &[(Vec<u32>, Q::Elem)]| ts.iter().all(|(e, _)| e.iter().sum::<u32>() == 2);
+    let (inverse, qterms) = if deg2(&exps) {
+        (false, exps)
+    } else {
+        let mx: Vec<u32> = (0..3).map(|i| exps.iter().map(|(e, _)| e[i]).max().unwrap_or(0)).collect();
+        let inv: Vec<(Vec<u32>, Q::Elem)> =
+            exps.iter().map(|(e, c)| ((0..3).map(|i| mx[i] - e[i]).collect(), c.clone())).collect();
+        if !deg2(&inv) {
+            return Ok(None);
+        }
+        (true, inv)
+    };
+    let Some(g) = gram3(&k, &qterms) else {
+        return Ok(None);
+    };
+    let rank3 = !k.is_zero(&det3(&k, &g));
+    if !rank3 {
+        return Ok(None);
+    }
+    let qform = |v: &[Q::Elem; 3]| {
+        let mut s = k.zero();
+        for i in 0..3 {
+            for j in 0..3 {
+                s = k.add(&s, &k.mul(&g[i][j], &k.mul(&v[i], &v[j])));
+            }
+        }
+        s
+    };
+    // The first integer point of height h = 1, 2, … (lexicographic).
+    let mut point = None;
+    'search: for h in 1..=POINT_HEIGHT {
+        for a in -h..=h {
+            for b in -h..=h {
+                for c in -h..=h {
+                    if a.abs().max(b.abs()).max(c.abs()) != h {
+                        continue;
+                    }
+                    let v = [k.from_i64(a), k.from_i64(b), k.from_i64(c)];
+                    if k.is_zero(&qform(&v)) {
+                        point = Some(v);
+                        break 'search;
+                    }
+                }
+            }
+        }
+    }
+    let Some(p0) = point else {
+        return Ok(None);
+    };
+    let t_ring = PolyRing::new(k.clone(), &["w", "x", "y", "z", "t"], Order::Block { first: 4 })?;
+    let t = t_ring.gen(4);
+    // P0's last nonzero coordinate is kp; e_i, e_j the other two.
+    let kp = (0..3).rev().find(|&i| !k.is_zero(&p0[i])).expect("a nonzero point");
+    let (ei, ej) = match kp {
+        0 => (1, 2),
+        1 => (0, 2),
+        _ => (0, 1),
+    };
+    let mut v: Vec<Poly<Q::Elem>> = vec![t_ring.zero(); 3];
+    v[ei] = t_ring.one();
+    v[ej] = t.clone();
+    let mut qv = t_ring.zero();
+    let mut bv = t_ring.zero();
+    for i in 0..3 {
+        for j in 0..3 {
+            qv = t_ring.add(&qv, &t_ring.scale(&t_ring.mul(&v[i], &v[j]), &g[i][j]));
+            bv = t_ring.add(&bv, &t_ring.scale(&v[j], &k.mul(&p0[i], &g[i][j])));
+        }
+    }
+    let two_b = t_ring.scale(&bv, &k.from_i64(2));
+    let mut c: Vec<Poly<Q::Elem>> =
+        (0..3).map(|i| t_ring.sub(&t_ring.mul(&two_b, &v[i]), &t_ring.scale(&qv, &p0[i]))).collect();
+    let divide = |ps: &mut Vec<Poly<Q::Elem>>| -> Result<()> {
+        let gc = crate::poly::gcd::gcd_list(&t_ring, ps);
+        if !gc.is_zero() && !t_ring.is_constant(&gc) {
+            for p in ps.iter_mut() {
+                *p = t_ring.exact_div(p, &gc).ok_or(Error::NotDivisible)?;
+            }
+        }
+        Ok(())
+    };
+    divide(&mut c)?;
+    let mut a = if inverse {
+        vec![t_ring.mul(&c[1], &c[2]), t_ring.mul(&c[0], &c[2]), t_ring.mul(&c[0], &c[1])]
+    } else {
+        c.clone()
+    };
+    divide(&mut a)?;
+    // f(a(t)) = 0 identically.
+    let mut subs: Vec<Poly<Q::Elem>> = (0..4).map(|i| t_ring.gen(i)).collect();
+    subs.extend(a.iter().cloned());
+    let on_condition = ring.substitute(f, &t_ring, &subs)?.is_zero();
+    // The inverse: c' = c up to scale from a; t = γ(c')/β(c').
+    let cp = if inverse {
+        vec![t_ring.mul(&a[1], &a[2]), t_ring.mul(&a[0], &a[2]), t_ring.mul(&a[0], &a[1])]
+    } else {
+        a.clone()
+    };
+    let alpha_num = &cp[kp];
+    let coord = |i: usize| {
+        // c'_i·P0_kp − c'_kp·P0_i = P0_kp·(c'_i − α·P0_i).
+        t_ring.sub(&t_ring.scale(&cp[i], &p0[kp]), &t_ring.scale(alpha_num, &p0[i]))
+    };
+    let beta = coord(ei);
+    let gamma = coord(ej);
+    let birational = !beta.is_zero() && t_ring.sub(&gamma, &t_ring.mul(&t, &beta)).is_zero();
+    Ok(Some(CurveParam {
+        condition: format!("{} = 0", ring.fmt_elem(f)),
+        ring: t_ring,
+        inverse,
+        point: p0.to_vec(),
+        images: a,
+        on_condition,
+        birational,
+        rank3,
+    }))
+}
+
+/// Whether the linear model of [`linear_rows`] is homogeneous in the
+/// half-sizes: at h = λ·a every row's A is λ² times, and its c λ³ times,
+/// the row at h = a, identically in q, a and λ (computed over
+/// Q[w, x, y, z, a1, a2, a3, λ]). Then [A(λa) | c(λa)] = λ²·[A(a) | λ·c(a)],
+/// so for λ ≠ 0 the ranks of A and [A|c] at every rotation, and the
+/// rotations of each stratum, are those of the box a, and the
+/// translations scale by λ: the case analysis of a curve of sizes up to
+/// scale needs one parameter.
+pub fn model_is_homogeneous<Q: RationalField>(coeff: Q) -> Result<bool> {
+    let ring = PolyRing::new(coeff, &["w", "x", "y", "z", "a1", "a2", "a3", "l"], Order::Grevlex)?;
+    let q: [Poly<Q::Elem>; 4] = std::array::from_fn(|i| ring.gen(i));
+    let l = ring.gen(7);
+    let h: [Poly<Q::Elem>; 3] = std::array::from_fn(|i| ring.gen(4 + i));
+    let hl: [Poly<Q::Elem>; 3] = std::array::from_fn(|i| ring.mul(&l, &h[i]));
+    let l2 = ring.mul(&l, &l);
+    let l3 = ring.mul(&l2, &l);
+    let base = linear_rows(&ring, &h, &q);
+    let scaled = linear_rows(&ring, &hl, &q);
+    Ok(base.len() == scaled.len()
+        && base.iter().zip(&scaled).all(|((a, c), (al, cl))| {
+            (0..3).all(|i| ring.sub(&al[i], &ring.mul(&l2, &a[i])).is_zero())
+                && ring.sub(cl, &ring.mul(&l3, c)).is_zero()
+        }))
+}
+
+/// Where the sizes of a curve box a(t) (dense polynomials in t) are
+/// admissible: all nonzero and of one sign (a box up to scale, λ = −1
+/// included by [`model_is_homogeneous`]). The admissible real roots of
+/// `g` (dense), by exact real root isolation (Sturm) and exact signs of
+/// the sizes at each root.
+pub fn admissible_roots<Q: RationalField>(
+    k: &Q,
+    sizes: &[Vec<Q::Elem>],
+    g: &[Q::Elem],
+) -> Result<Vec<crate::field::RealAlg<Q>>> {
+    let mut out = Vec::new();
+    for r in crate::field::real::real_roots(k, g)? {
+        let s: Vec<std::cmp::Ordering> = sizes.iter().map(|a| r.sign_of(a)).collect();
+        if s[0] != std::cmp::Ordering::Equal && s.iter().all(|x| *x == s[0]) {
+            out.push(r);
+        }
+    }
+    Ok(out)
+}
+
+/// The admissible intervals of t for sizes a(t) (dense): the open
+/// intervals between consecutive real roots of the sizes where all have
+/// one sign, as text (endpoints exact when rational, else a decimal
+/// approximation marked ≈, for display only).
+pub fn admissible_text<Q: RationalField>(k: &Q, sizes: &[Vec<Q::Elem>]) -> Result<String> {
+    let mut prod = vec![k.one()];
+    for a in sizes {
+        prod = crate::field::dense::mul(k, &prod, a);
+    }
+    let mut roots = crate::field::real::real_roots(k, &prod)?;
+    for r in roots.iter_mut() {
+        let w = k.inv(&k.from_i64(1 << 20))?;
+        r.refine(&w)?;
+    }
+    let rational = crate::field::dense::rational_roots(k, &prod);
+    let show = |r: &crate::field::RealAlg<Q>| {
+        let (lo, hi) = r.interval();
+        let exact = rational.iter().find(|x| k.cmp(lo, x).is_le() && k.cmp(x, hi).is_le());
+        match exact {
+            Some(p) => k.fmt_elem(p),
+            None => format!("≈{:.6}", r.to_f64()),
+        }
+    };
+    // A rational point strictly between consecutive roots (or beyond).
+    let mut out = Vec::new();
+    let n = roots.len();
+    for i in 0..=n {
+        let probe = match (i.checked_sub(1).map(|j| &roots[j]), roots.get(i)) {
+            (None, None) => k.zero(),
+            (None, Some(b)) => k.sub(b.interval().0, &k.one()),
+            (Some(a), None) => k.add(a.interval().1, &k.one()),
+            (Some(a), Some(b)) => k.div(&k.add(a.interval().1, b.interval().0), &k.from_i64(2))?,
+        };
+        let s: Vec<std::cmp::Ordering> =
+            sizes.iter().map(|a| k.sign(&crate::field::dense::eval(k, a, &probe))).collect();
+        if s[0] != std::cmp::Ordering::Equal && s.iter().all(|x| *x == s[0]) {
+            let lo = i.checked_sub(1).map(|j| show(&roots[j])).unwrap_or_else(|| "-inf".into());
+            let hi = roots.get(i).map(show).unwrap_or_else(|| "+inf".into());
+            out.push(format!("({lo}, {hi})"));
+        }
+    }
+    Ok(if out.is_empty() { "none".into() } else { out.join(" ∪ ") })
 }

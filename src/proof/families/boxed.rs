@@ -154,6 +154,11 @@ pub fn run_in<Q: RationalField>(coeff: Q, input: &Input) -> Result<FamilyOutcome
         ),
         field.complete(),
     ));
+    obligations.push(Obligation::check(
+        "the linear model is homogeneous in the half-sizes: at h = l*a every row's A is l^2 times and its c l^3 times the row at a, identically (so ranks and rotations depend on the sizes up to scale only; a curve of sizes is one parameter t)",
+        function_field::model_is_homogeneous(coeff.clone())?,
+    ));
+    special_curves(&field, &opts, &mut obligations, &mut facts)?;
     let mut conics = 0;
     let target = PolyRing::new(coeff.clone(), &["w", "x", "y", "z"], Order::Grevlex)?;
     let k = coeff.clone();
@@ -279,6 +284,149 @@ pub fn run_in<Q: RationalField>(coeff: Q, input: &Input) -> Result<FamilyOutcome
         "the abstract's three further generalisations of the cube (with examples of finite motions) are not stated in the text available to us; not attempted",
     ));
     Ok(FamilyOutcome::new("boxed", claims, formulas))
+}
+
+/// The special conditions of `field` (recursively) analysed on a rational
+/// parameterisation ([`function_field::CurveCase`]): their obligations
+/// (the parameterisation lies on the condition, is birational onto a
+/// smooth conic, every decomposition over Q(t) complete), facts, and two
+/// negative controls (a perturbed parameterisation leaves a nonzero
+/// value at an integer t; a decomposition over Q(t) with a prime dropped
+/// is not complete).
+fn special_curves<Q: RationalField>(
+    field: &function_field::FieldAnalysis<Q>,
+    opts: &crate::poly::groebner::Options,
+    obligations: &mut Vec<Obligation>,
+    facts: &mut Vec<Fact>,
+) -> Result<()> {
+    let mut controlled = false;
+    for (case, f) in field.cases.iter().zip(&field.conditions) {
+        let Some(cc) = &case.curve else {
+            if let Some(sub) = &case.analysis {
+                special_curves(sub, opts, obligations, facts)?;
+            }
+            continue;
+        };
+        let p = &cc.param;
+        let cond = &case.condition;
+        let shape = if p.inverse {
+            "a conic in the inverse sizes c_i = 1/a_i, a = (c2*c3, c1*c3, c1*c2)"
+        } else {
+            "a conic in the sizes"
+        };
+        let k = p.ring.coeff();
+        obligations.push(Obligation::check(
+            format!(
+                "{cond} = 0 ({shape}): a(t) = ({}) lies on it (f(a(t)) is the zero polynomial)",
+                p.texts().join(", ")
+            ),
+            p.on_condition,
+        ));
+        obligations.push(Obligation::check(
+            format!(
+                "{cond} = 0: the conic is smooth (Gram determinant nonzero) and t -> a(t), through its rational point ({}), is birational (t = gamma/beta identically)",
+                p.point.iter().map(|v| k.fmt_elem(v)).collect::<Vec<_>>().join(", ")
+            ),
+            p.rank3 && p.birational,
+        ));
+        facts.push(Fact::new(format!("{cond} = 0: admissible t (all sizes of one sign)"), cc.admissible.clone()));
+        facts.push(Fact::new(
+            format!("{cond} = 0: t = oo"),
+            if cc.infinity_admissible {
+                format!("admissible, analysed over Q, proved: {}", cc.at_infinity.as_ref().is_some_and(|a| a.proved()))
+            } else {
+                "not admissible (a size zero or of the other sign)".to_string()
+            },
+        ));
+        if !controlled {
+            // Negative control: a1(t) + 1 instead of a1(t).
+            let ring = &field.ring;
+            let tr = &p.ring;
+            let mut subs: Vec<_> = (0..4).map(|i| tr.gen(i)).collect();
+            subs.extend(p.images.iter().cloned());
+            subs[4] = tr.add(&subs[4], &tr.one());
+            let r = ring.substitute(f, tr, &subs)?;
+            let witness = (0..=10i64).find_map(|t| {
+                let v = tr.eval(&r, &[k.zero(), k.zero(), k.zero(), k.zero(), k.from_i64(t)]).ok()?;
+                (!k.is_zero(&v)).then(|| format!("t = {t}: f = {}", k.fmt_elem(&v)))
+            });
+            obligations.push(Obligation::check(
+                format!(
+                    "negative control: the wrong parameterisation (a1(t) + 1, a2(t), a3(t)) of {cond} = 0 is rejected, counterexample {}",
+                    witness.as_deref().unwrap_or("none found")
+                ),
+                !r.is_zero() && witness.is_some(),
+            ));
+        }
+        let Some(an) = &cc.analysis else {
+            facts.push(Fact::new(
+                format!("{cond} = 0: the box a(t) over Q(t)"),
+                "not analysed (over 5 minutes per curve in the engine's Groebner bases over Q(t); not run by box-claims)",
+            ));
+            controlled = true;
+            continue;
+        };
+        obligations.push(Obligation::check(
+            format!(
+                "{cond} = 0: each of the {} decompositions over Q(t) of the box a(t) is complete",
+                an.decompositions.len()
+            ),
+            an.complete(),
+        ));
+        facts.push(Fact::new(
+            format!("{cond} = 0: components over Q(t)"),
+            an.components
+                .iter()
+                .map(|c| {
+                    format!(
+                        "rank {}, rotation dimension {}: {}",
+                        c.rank,
+                        c.rotation_dimension(),
+                        c.prime.to_text(&an.ring)
+                    )
+                })
+                .collect::<Vec<_>>()
+                .join("; "),
+        ));
+        facts.push(Fact::new(
+            format!("{cond} = 0: conditions in t set aside (no admissible real root, exact root count)"),
+            an.no_admissible_root.iter().map(|g| an.ring.fmt_elem(g)).collect::<Vec<_>>().join("; "),
+        ));
+        facts.push(Fact::new(
+            format!("{cond} = 0: conditions in t with an admissible root"),
+            an.cases
+                .iter()
+                .map(|c| match &c.analysis {
+                    Some(a) => format!(
+                        "{} = 0 (the box ({}) analysed over Q, proved: {})",
+                        c.condition,
+                        a.box_.half_texts().join(", "),
+                        a.proved()
+                    ),
+                    None => format!("{} = 0 ({})", c.condition, c.not_analysed.as_deref().unwrap_or("not analysed")),
+                })
+                .collect::<Vec<_>>()
+                .join("; "),
+        ));
+        if controlled {
+            continue;
+        }
+        controlled = true;
+        // Negative control 2: a decomposition over Q(t) with a prime dropped.
+        if let Some(d) = an.decompositions.iter().find(|d| d.primes.len() > 1) {
+            let params = crate::poly::groebner::decompose::Params { nx: 4 };
+            let mut sink = Vec::new();
+            let dropped = function_field::completeness(&an.ring, params, &d.gens, &d.primes[1..], opts, &mut sink)?;
+            obligations.push(Obligation::check(
+                format!(
+                    "negative control: a decomposition over Q(t) on {cond} = 0 without its prime {} is not complete",
+                    d.primes[0].to_text(&an.ring)
+                ),
+                !dropped.radical,
+            ));
+        }
+    }
+    Ok(())
 }
 
 /// The statements of B01–B04 (data/BOX_CLAIMS.md), for the text report.
