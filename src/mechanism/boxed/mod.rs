@@ -14,8 +14,10 @@
 //! Canonical form of a [`BoxAnalysis`]: components in the order of the
 //! case analysis (rank descending, then dimension descending, then text).
 
+pub mod curve;
 pub mod function_field;
 pub mod geometry;
+pub mod physical;
 pub mod poses;
 pub mod proofs;
 pub mod range;
@@ -122,11 +124,14 @@ impl<Q: RationalField> BoxAnalysis<Q> {
     pub fn failed(&self) -> bool {
         self.components.iter().any(|c| !c.proved())
     }
-    /// Whether every component is proved and every factorisation and prime
-    /// certified.
+    /// Whether every component is proved, every factorisation and prime
+    /// certified, and every discarded piece proved to have no rotation (n2
+    /// lies in it; a piece with no real point found leaves the list
+    /// unproved).
     pub fn proved(&self) -> bool {
         self.analysis.minors.certified()
             && self.primes_certified().unwrap_or(false)
+            && self.analysis.cases.discarded_only_origin()
             && self.components.iter().all(|c| c.proved())
     }
 }
