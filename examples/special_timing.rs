@@ -15,14 +15,25 @@ fn main() {
     let t = std::time::Instant::now();
     let field = function_field::analyse_with(&bx, QMal, &opts, 0).expect("the analysis");
     println!("generic analysis: {:.2} s", t.elapsed().as_secs_f64());
+    let t = std::time::Instant::now();
+    assert!(function_field::model_is_homogeneous(QMal).expect("the model"));
+    println!("model_is_homogeneous: {:.3} s", t.elapsed().as_secs_f64());
+    // Without an argument only the parameterisations (cheap); with one,
+    // the box a(t) over Q(t) of the conditions whose text contains it.
     let only = std::env::args().nth(1);
     for c in &field.conditions {
+        let t = std::time::Instant::now();
         let Some(p) = function_field::rational_curve(&field.ring, c).expect("a parameterisation") else {
             continue;
         };
         let name = field.ring.fmt_elem(c);
-        println!("{name} = 0: a(t) = ({}), holds {}", p.texts().join(", "), p.holds());
-        if only.as_deref().is_some_and(|o| !name.contains(o)) {
+        println!(
+            "{name} = 0: a(t) = ({}), holds {}, {:.3} s",
+            p.texts().join(", "),
+            p.holds(),
+            t.elapsed().as_secs_f64()
+        );
+        if only.as_deref().is_none_or(|o| !name.contains(o)) {
             continue;
         }
         let mal = tetrapair::poly::PolyRing::new(
