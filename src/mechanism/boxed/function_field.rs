@@ -664,9 +664,10 @@ pub fn analyse_with<Q: RationalField>(
 /// are rational curves of sizes analysed over Q(t) on their
 /// parameterisations ([`CurveCase`]). Without it they are parameterised
 /// and the parameterisations verified, but the box a(t) is not analysed:
-/// the analysis over Q(t) costs minutes (coefficient growth in the
-/// Gröbner bases over Q(t); over 5 minutes for the quadric
-/// 2·a1² − 2·a2² + 3·a3² = 0 in session 7), beyond the budget of CI.
+/// the analysis over Q(t) does not finish within the default budget
+/// (coefficient growth in the Gröbner bases over Q(t): for the quadric
+/// 2·a1² − 2·a2² + 3·a3² = 0 one basis exceeded the 20 s per-call limit
+/// after 475 s of the analysis, session 7), far beyond the budget of CI.
 pub fn analyse_with_curves<Q: RationalField>(
     bx: &ParamBox,
     coeff: Q,

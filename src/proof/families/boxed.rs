@@ -361,7 +361,7 @@ fn special_curves<Q: RationalField>(
         let Some(an) = &cc.analysis else {
             facts.push(Fact::new(
                 format!("{cond} = 0: the box a(t) over Q(t)"),
-                "not analysed (over 5 minutes per curve in the engine's Groebner bases over Q(t); not run by box-claims)",
+                "not analysed by box-claims (analyse_with_curves: for the quadric case a Groebner basis over Q(t) exceeded the 20 s per-call budget after 475 s, session 7)",
             ));
             controlled = true;
             continue;
