@@ -32,6 +32,13 @@
 //!   half-sizes as variables) and [`super::proofs::prove`] checks that all
 //!   twelve residual numerators are the zero polynomial there: the derived
 //!   translation, a formula in the sizes, holds identically for every box.
+//!   Every other component over Q(a) (no chart over the sizes: the generic
+//!   box's curve on two quadrics, of genus 1; a conic whose rational point
+//!   depends on the sizes), and every extra component of a derived special
+//!   case, is proved by [`super::curve`]: the translation derived over
+//!   Q(a)[q] and the twelve residual numerators reduced to zero modulo its
+//!   prime over Q(a) (normal forms), for every box off the special
+//!   conditions.
 //!
 //! Canonical form: names in order of appearance; the half-size variable of
 //! the size at position i (1-based) of a name's first appearance is `ai`;
@@ -150,7 +157,8 @@ pub struct DerivedCase {
     pub half_sizes: String,
     /// Whether it was analysed over its own function field.
     pub analysed: bool,
-    /// Proved there (complete, certified, and all its own cases analysed).
+    /// Proved there (complete, certified, all its own cases analysed, and
+    /// each of its extra components proved by normal forms).
     pub proved: bool,
     /// Why not analysed.
     #[serde(skip_serializing_if = "Option::is_none")]
@@ -158,10 +166,57 @@ pub struct DerivedCase {
     /// Components there that are not the specialisation of a generic one
     /// (rank, dimension, rotations over the smaller function field).
     pub components: Vec<String>,
+    /// The proof of each of `components` over its own function field, in
+    /// the same order (normal forms modulo its prime, [`super::curve`]).
+    pub proofs: Vec<CaseProof>,
     /// Generic components that do not specialise to one there.
     pub missing: Vec<String>,
     /// Its own special cases.
     pub cases: Vec<DerivedCase>,
+}
+
+impl DerivedCase {
+    /// Whether the proof of an extra component fails here or in one of its
+    /// own cases (recursively).
+    pub fn failed(&self) -> bool {
+        self.proofs.iter().any(|p| p.proof == SymbolicProof::Failed) || self.cases.iter().any(DerivedCase::failed)
+    }
+}
+
+/// The proof over the function field of a special case of a component
+/// that is not the specialisation of a generic one.
+#[derive(Clone, Debug, Serialize)]
+pub struct CaseProof {
+    /// How it is proved ([`SymbolicProof::NormalForm`] or `Failed`).
+    pub proof: SymbolicProof,
+    /// The derived translation (text), when proved and unique.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub translation: Option<String>,
+    /// The same in LaTeX.
+    #[serde(skip)]
+    pub translation_latex: Option<String>,
+    /// The minor of A it is derived from.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub minor: Option<String>,
+    /// For a failed proof: the first residual whose normal form is not
+    /// zero, and that normal form.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub counterexample: Option<String>,
+}
+
+impl CaseProof {
+    /// The proof of `p`: its translation where unique (rank 3), with the
+    /// free parameters s1, s2 otherwise.
+    fn of(p: &super::curve::FieldProof<QMal>) -> CaseProof {
+        let holds = p.holds();
+        CaseProof {
+            proof: if holds { SymbolicProof::NormalForm } else { SymbolicProof::Failed },
+            translation: holds.then(|| p.translation_text()),
+            translation_latex: holds.then(|| p.translation_latex()),
+            minor: holds.then(|| p.minor_text()),
+            counterexample: p.counterexample().map(|(n, r)| format!("{n}: normal form {r}")),
+        }
+    }
 }
 
 /// The components that change on a coincidence of sizes, by
@@ -255,6 +310,7 @@ impl SymbolicAnalysis {
             || !self.cross_check
             || !self.field.complete()
             || self.components.iter().any(|c| c.proof == SymbolicProof::Failed)
+            || self.derived.iter().any(DerivedCase::failed)
     }
     /// Whether everything is proved: the list over Q(a) complete and
     /// certified with every special case analysed ([`FieldAnalysis::proved`]),
@@ -401,8 +457,17 @@ impl SymbolicAnalysis {
                     c.note.clone().unwrap_or_else(|| "not analysed".into())
                 }
             );
-            for e in &c.components {
+            for (i, e) in c.components.iter().enumerate() {
                 *out += &format!("{indent}  extra: {e}\n");
+                if let Some(p) = c.proofs.get(i) {
+                    if let Some(t) = &p.translation {
+                        *out += &format!("{indent}    {t}\n");
+                    }
+                    *out += &format!("{indent}    proof: {}\n", p.proof);
+                    if let Some(e) = &p.counterexample {
+                        *out += &format!("{indent}    counterexample: {e}\n");
+                    }
+                }
             }
             for m in &c.missing {
                 *out += &format!("{indent}  missing: {m}\n");
@@ -558,10 +623,20 @@ pub fn analyse(spec: &BoxSpec, budget: &ManifoldBudget) -> Result<SymbolicAnalys
     let shapes: Vec<Vec<_>> = generic.iter().map(|g| g.components.iter().map(shape).collect()).collect();
     let consistent = shapes.windows(2).all(|w| w[0] == w[1]);
     let first = &generic[0];
+    // The component of a specialisation named as the first one's i-th (the
+    // lists may differ in length: a component real at one box only).
+    fn same_name<'a>(
+        first: &BoxAnalysis<QMal>,
+        g: &'a BoxAnalysis<QMal>,
+        i: usize,
+    ) -> Option<&'a super::BoxComponent<QMal>> {
+        let name = &first.components[i].name;
+        g.components.iter().find(|d| &d.name == name)
+    }
     let mut components = Vec::new();
     for (i, c) in first.components.iter().enumerate() {
         let at: Vec<Vec<String>> =
-            generic.iter().map(|g| g.components.get(i).map(|d| d.rotations.clone()).unwrap_or_default()).collect();
+            generic.iter().map(|g| same_name(first, g, i).map(|d| d.rotations.clone()).unwrap_or_default()).collect();
         let same = at.windows(2).all(|w| w[0] == w[1]);
         let mut proof: Option<ComponentProof<QMal>> = None;
         if same {
@@ -569,7 +644,7 @@ pub fn analyse(spec: &BoxSpec, budget: &ManifoldBudget) -> Result<SymbolicAnalys
                 proof = Some(prove(&ch)?);
             }
         }
-        let all_real = generic.iter().all(|g| g.components.get(i).is_some_and(|d| d.real));
+        let all_real = generic.iter().all(|g| same_name(first, g, i).is_some_and(|d| d.real));
         let (translation, latex, quaternion, proof_text) = match &proof {
             Some(p) if p.holds() && p.method == Method::Identity => (
                 (c.translation_dimension == 0).then(|| p.translation_text()),
@@ -582,7 +657,7 @@ pub fn analyse(spec: &BoxSpec, budget: &ManifoldBudget) -> Result<SymbolicAnalys
                 None,
                 None,
                 None,
-                if generic.iter().all(|g| g.components.get(i).is_some_and(|d| d.proved())) {
+                if generic.iter().all(|g| same_name(first, g, i).is_none_or(|d| d.proved())) {
                     SymbolicProof::PerSpecialisation
                 } else {
                     SymbolicProof::Failed
@@ -712,6 +787,24 @@ pub fn analyse(spec: &BoxSpec, budget: &ManifoldBudget) -> Result<SymbolicAnalys
                 c.rotations = rotations;
                 c.rotations_at = Vec::new();
                 c.through_bp = fc.through_bp;
+                if c.proof == SymbolicProof::PerSpecialisation {
+                    // No chart over the sizes (a conic's rational point
+                    // depends on them): the normal-form proof over Q(a).
+                    let p = prove_on_field(&FieldCurve {
+                        ring: field.ring.clone(),
+                        basis: fc.prime.basis.clone(),
+                        half: bx.half_polys(&field.ring),
+                        rank: fc.rank,
+                    })?;
+                    if p.holds() {
+                        c.proof = SymbolicProof::NormalForm;
+                        c.translation = Some(p.translation_text());
+                        c.translation_latex = Some(p.translation_latex());
+                        c.minor = Some(p.minor_text());
+                    } else {
+                        c.counterexample = p.counterexample().map(|(n, r)| format!("{n}: normal form {r}"));
+                    }
+                }
                 listed.push(c);
             }
             None => {
@@ -849,6 +942,7 @@ fn derived_cases(
                 proved: false,
                 note: c.not_analysed.clone(),
                 components: Vec::new(),
+                proofs: Vec::new(),
                 missing: Vec::new(),
                 cases: Vec::new(),
             });
@@ -878,12 +972,23 @@ fn derived_cases(
         let describe = |rank: usize, dim: usize, text: String| {
             format!("rank {rank}, rotation dimension {}: {text}", dim.saturating_sub(1))
         };
-        let components = sub
+        let new: Vec<_> = sub
             .components
             .iter()
             .filter(|sc| !specialised.iter().any(|b| b.as_ref() == Some(&sc.prime.basis)))
-            .map(|sc| describe(sc.rank, sc.prime.dimension, sc.prime.to_text(sr)))
             .collect();
+        let components = new.iter().map(|sc| describe(sc.rank, sc.prime.dimension, sc.prime.to_text(sr))).collect();
+        let mut proofs = Vec::new();
+        for sc in &new {
+            let curve = FieldCurve {
+                ring: sr.clone(),
+                basis: sc.prime.basis.clone(),
+                half: sub.box_.half_polys(sr),
+                rank: sc.rank,
+            };
+            proofs.push(CaseProof::of(&prove_on_field(&curve)?));
+        }
+        let all_hold = proofs.iter().all(|p| p.proof == SymbolicProof::NormalForm);
         let missing = field
             .components
             .iter()
@@ -895,9 +1000,10 @@ fn derived_cases(
             condition,
             half_sizes,
             analysed: true,
-            proved: sub.proved(),
+            proved: sub.proved() && all_hold,
             note: None,
             components,
+            proofs,
             missing,
             cases: derived_cases(spec, sub, opts)?,
         });
