@@ -88,8 +88,8 @@ fn box_2_2_3_square_base_has_two_conic_components() {
             ("type I yz", 2, 0),
             ("type I zx", 2, 0),
             ("type I xy", 2, 0),
-            ("new component 1", 1, 0),
-            ("new component 2", 1, 0),
+            ("curve of rotations on x + y = 0 and a quadric, rank 3", 1, 0),
+            ("curve of rotations on x - y = 0 and a quadric, rank 3", 1, 0),
             ("CBP z (half-turn about the z axis) with a 2-dimensional set of translations", 0, 2),
             ("CBP y (half-turn about the y axis) with a 2-dimensional set of translations", 0, 2),
             ("CBP x (half-turn about the x axis) with a 2-dimensional set of translations", 0, 2),
@@ -113,7 +113,7 @@ fn box_1_2_3_generic_has_three_planes_a_curve_on_two_quadrics_and_three_half_tur
             ("type I yz", 2, 0),
             ("type I zx", 2, 0),
             ("type I xy", 2, 0),
-            ("new component 1", 1, 0),
+            ("curve of rotations on two quadrics, rank 3", 1, 0),
             (&z, 0, 2),
             (&y, 0, 2),
             (&x, 0, 2),
@@ -322,9 +322,11 @@ fn boxed_family_decides_b01_to_b04() {
     // Mutation: claiming 7 cube components turns B02 against the count.
     let mut bad = Input::paper();
     bad.cube_components = 7;
-    bad.case_depth = 0;
+    bad.only = vec!["B02".into()];
     let out = run_in(tetrapair::field::QNum, &bad).unwrap();
-    assert_ne!(out.claims[1].verdict().to_string(), "proved");
+    assert_eq!(out.claims.len(), 1);
+    assert_eq!(out.claims[0].id(), "B02");
+    assert_ne!(out.claims[0].verdict().to_string(), "proved");
 }
 
 /// The bug of session 4: at 1 × 1 × 2 the decomposition returned
@@ -451,10 +453,16 @@ fn box_claims_binary() {
         .map(|c| (c["id"].as_str().unwrap(), c["verdict"].as_str().unwrap()))
         .collect();
     assert_eq!(verdicts, [("B01", "proved"), ("B02", "proved"), ("B03", "open"), ("B04", "open")]);
-    let (code, out, _) = run(&["--no-timings"]);
+    // The text form on the claims that skip B03's analysis over Q(a) (the
+    // JSON above has all four).
+    let (code, out, _) = run(&["--no-timings", "--claim", "B01,b02", "--claim", "B04"]);
     assert_eq!(code, 0);
-    assert!(out.contains("4 box claims: 2 proved, 0 corrected, 0 refuted, 2 open;"), "{out}");
+    assert!(out.contains("3 box claims: 2 proved, 0 corrected, 0 refuted, 1 open;"), "{out}");
     assert!(out.contains(", 0 failed"));
+    assert!(out.contains("B01  proved") && !out.contains("B03"), "{out}");
+    let (code, _, err) = run(&["--claim", "B9"]);
+    assert_eq!(code, 2);
+    assert!(err.contains("unknown claim id `B9`") && err.contains("B01, B02, B03, B04"), "{err}");
     let (code, _, err) = run(&["--format", "yaml"]);
     assert_eq!(code, 2);
     assert!(err.contains("--format"));

@@ -42,7 +42,7 @@ pub use spec::{BoxError, BoxSpec, Size};
 /// One component of a box's configuration space {(R, b)}.
 #[derive(Clone, Debug)]
 pub struct BoxComponent<Q: RationalField> {
-    /// Its name (the known family it is, or `new component k`).
+    /// Its name (the known family it is, or a name from its computed shape, [`crate::mechanism::manifold::components::shape_name`]).
     pub name: String,
     /// Generators of the prime ideal of its rotations, in w, x, y, z.
     pub rotations: Vec<String>,

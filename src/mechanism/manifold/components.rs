@@ -158,10 +158,46 @@ pub struct Meeting {
     pub along: Vec<String>,
 }
 
+/// A name for a component no known family identifies, from its computed
+/// properties: the dimension of its rotations (a point, curve or surface
+/// of rotations, projectively), its linear generators spelled out, its
+/// other generators counted by degree, and the generic rank of A:
+/// `curve of rotations on two quadrics, rank 3`, `curve of rotations on
+/// x + y = 0 and a quadric, rank 3` (the names of the symbolic box's
+/// components over Q(a) read the same way).
+pub fn shape_name<Q: RationalField>(r: &PolyRing<Q>, basis: &[Poly<Q::Elem>], dimension: usize, rank: usize) -> String {
+    let kind = match dimension.saturating_sub(1) {
+        0 => "point of rotations".to_string(),
+        1 => "curve of rotations".into(),
+        2 => "surface of rotations".into(),
+        d => format!("{d}-fold of rotations"),
+    };
+    let mut parts: Vec<String> =
+        basis.iter().filter(|g| r.degree(g) == Some(1)).map(|g| format!("{} = 0", r.fmt_elem(g))).collect();
+    let mut degrees: Vec<u64> = basis.iter().filter_map(|g| r.degree(g)).filter(|d| *d > 1).collect();
+    degrees.sort_unstable();
+    let mut i = 0;
+    while i < degrees.len() {
+        let d = degrees[i];
+        let n = degrees[i..].iter().take_while(|e| **e == d).count();
+        let base = match d {
+            2 => "quadric",
+            3 => "cubic",
+            4 => "quartic",
+            _ => "hypersurface",
+        };
+        let count = ["", "a", "two", "three", "four"].get(n).map_or_else(|| n.to_string(), |s| s.to_string());
+        parts.push(if n == 1 { format!("{count} {base}") } else { format!("{count} {base}s") });
+        i += n;
+    }
+    let on = if parts.is_empty() { "every rotation".to_string() } else { parts.join(" and ") };
+    format!("{kind} on {on}, rank {rank}")
+}
+
 /// One component of {(R, b)}.
 #[derive(Clone, Debug, PartialEq, Eq, Serialize)]
 pub struct Component {
-    /// Its name (the identified family, or `new component k`).
+    /// Its name (the identified family, or a name from its computed shape, [`crate::mechanism::manifold::components::shape_name`]).
     pub name: String,
     /// Its dimension in (R, b).
     pub dimension: usize,
@@ -269,7 +305,11 @@ pub fn components_with<Q: RationalField>(
             Some(f) => format!("{} with a {}-dimensional set of translations", f.name, 3 - c.rank),
             None => {
                 unknown += 1;
-                format!("new component {unknown}")
+                let mut name = shape_name(r, &p.basis, p.dimension, c.rank);
+                if out.iter().any(|(_, o): &(_, Component)| o.name == name) {
+                    name = format!("{name} ({unknown})");
+                }
+                name
             }
         };
         let dimension = p.dimension.saturating_sub(1) + (3 - c.rank);

@@ -31,7 +31,14 @@ pub struct Input {
     /// ([`function_field::MAX_CASE_DEPTH`]; smaller only to save time in
     /// mutation tests, which then leave B03 open).
     pub case_depth: usize,
+    /// The claims to decide (`B01` …); empty: all. A claim left out is not
+    /// computed (B03's analysis over Q(a) is most of the cost) and not
+    /// reported.
+    pub only: Vec<String>,
 }
+
+/// The box claims' identifiers, in order.
+pub const CLAIM_IDS: [&str; 4] = ["B01", "B02", "B03", "B04"];
 
 impl Input {
     /// The inputs of BOX_CLAIMS.md.
@@ -41,7 +48,12 @@ impl Input {
             numeric: vec!["1, 2, 3".into(), "2, 2, 3".into(), "1, 1, 2".into()],
             cube_components: 10,
             case_depth: function_field::MAX_CASE_DEPTH,
+            only: Vec::new(),
         }
+    }
+    /// Whether the claim `id` is to be decided.
+    pub fn wants(&self, id: &str) -> bool {
+        self.only.is_empty() || self.only.iter().any(|c| c == id)
     }
 }
 
@@ -141,148 +153,155 @@ pub fn run_in<Q: RationalField>(coeff: Q, input: &Input) -> Result<FamilyOutcome
     // B03: all finite motions determined: the case analysis over the
     // function field Q(a1, a2, a3), proved complete, its special cases
     // derived and analysed; cross-checked at the numeric boxes.
-    let start = Instant::now();
-    let mut facts = Vec::new();
-    let mut obligations = Vec::new();
-    let opts = budget.groebner();
-    let bx = ParamBox::of_spec(&spec);
-    let field = function_field::analyse_with(&bx, coeff.clone(), &opts, input.case_depth)?;
-    obligations.push(Obligation::check(
+    if input.wants("B03") {
+        let start = Instant::now();
+        let mut facts = Vec::new();
+        let mut obligations = Vec::new();
+        let opts = budget.groebner();
+        let bx = ParamBox::of_spec(&spec);
+        let field = function_field::analyse_with(&bx, coeff.clone(), &opts, input.case_depth)?;
+        obligations.push(Obligation::check(
         format!(
             "over Q(a1, a2, a3): each of the {} decompositions of the case analysis is complete (every prime contains its generators; every product of one generator per prime lies in the radical, Rabinowitsch over Q(a))",
             field.decompositions.len()
         ),
         field.complete(),
     ));
-    obligations.push(Obligation::check(
+        obligations.push(Obligation::check(
         "the linear model is homogeneous in the half-sizes: at h = l*a every row's A is l^2 times and its c l^3 times the row at a, identically (so ranks and rotations depend on the sizes up to scale only; a curve of sizes is one parameter t)",
         function_field::model_is_homogeneous(coeff.clone())?,
     ));
-    special_curves(&field, &opts, &mut obligations, &mut facts)?;
-    let mut conics = 0;
-    let target = PolyRing::new(coeff.clone(), &["w", "x", "y", "z"], Order::Grevlex)?;
-    let k = coeff.clone();
-    for b in &input.numeric {
-        let spec = BoxSpec::parse(b).map_err(|e| crate::error::Error::Unsupported { what: e.to_string() })?;
-        let an = boxed::analyse(&spec, coeff.clone(), &budget)?;
-        conics += an.components.iter().filter(|c| c.short.as_ref().is_some_and(|s| s.holds)).count();
-        obligations.push(Obligation::check(
-            format!("box {b}: every component proved, minors and primes certified"),
-            an.proved(),
-        ));
-        facts.push(Fact::new(
-            format!("components of the box {b}"),
-            an.components.iter().map(|c| format!("{} (dim {})", c.name, c.dimension)).collect::<Vec<_>>().join("; "),
-        ));
-        let at: Vec<Q::Elem> = an.mechanism.half_sizes().iter().map(|h| k.from_rational(h)).collect();
-        let numeric: Vec<_> =
-            an.analysis.cases.components.iter().map(|c| (c.rank, c.piece.prime.basis.clone())).collect();
-        match field.covering(&at)? {
-            Some((cover, vals)) => {
-                let (all, extra) = cover.cross_check(&target, &vals, &numeric, &opts)?;
-                obligations.push(Obligation::check(
+        special_curves(&field, &opts, &mut obligations, &mut facts)?;
+        let mut conics = 0;
+        let target = PolyRing::new(coeff.clone(), &["w", "x", "y", "z"], Order::Grevlex)?;
+        let k = coeff.clone();
+        for b in &input.numeric {
+            let spec = BoxSpec::parse(b).map_err(|e| crate::error::Error::Unsupported { what: e.to_string() })?;
+            let an = boxed::analyse(&spec, coeff.clone(), &budget)?;
+            conics += an.components.iter().filter(|c| c.short.as_ref().is_some_and(|s| s.holds)).count();
+            obligations.push(Obligation::check(
+                format!("box {b}: every component proved, minors and primes certified"),
+                an.proved(),
+            ));
+            facts.push(Fact::new(
+                format!("components of the box {b}"),
+                an.components
+                    .iter()
+                    .map(|c| format!("{} (dim {})", c.name, c.dimension))
+                    .collect::<Vec<_>>()
+                    .join("; "),
+            ));
+            let at: Vec<Q::Elem> = an.mechanism.half_sizes().iter().map(|h| k.from_rational(h)).collect();
+            let numeric: Vec<_> =
+                an.analysis.cases.components.iter().map(|c| (c.rank, c.piece.prime.basis.clone())).collect();
+            match field.covering(&at)? {
+                Some((cover, vals)) => {
+                    let (all, extra) = cover.cross_check(&target, &vals, &numeric, &opts)?;
+                    obligations.push(Obligation::check(
                     format!(
                         "box {b}: every numeric component is the specialisation of a component over the function field of half-sizes ({})",
                         cover.box_.half_texts().join(", ")
                     ),
                     all,
                 ));
-                if !extra.is_empty() {
-                    facts.push(Fact::new(
-                        format!("box {b}: components over the function field the numeric pipeline does not list"),
-                        extra.join("; "),
-                    ));
+                    if !extra.is_empty() {
+                        facts.push(Fact::new(
+                            format!("box {b}: components over the function field the numeric pipeline does not list"),
+                            extra.join("; "),
+                        ));
+                    }
                 }
+                None => facts.push(Fact::new(format!("box {b}"), "on a special case not analysed")),
             }
-            None => facts.push(Fact::new(format!("box {b}"), "on a special case not analysed")),
         }
-    }
-    // Negative controls: a decomposition with a prime dropped, or with a
-    // prime replaced by one that does not contain the generators, is
-    // rejected by the completeness proof.
-    if let Some(d) = field.decompositions.iter().find(|d| d.primes.len() > 1) {
-        let ring = &field.ring;
-        let params = crate::poly::groebner::decompose::Params { nx: 4 };
-        let mut sink = Vec::new();
-        let dropped = function_field::completeness(ring, params, &d.gens, &d.primes[1..], &opts, &mut sink)?;
-        obligations.push(Obligation::check(
+        // Negative controls: a decomposition with a prime dropped, or with a
+        // prime replaced by one that does not contain the generators, is
+        // rejected by the completeness proof.
+        if let Some(d) = field.decompositions.iter().find(|d| d.primes.len() > 1) {
+            let ring = &field.ring;
+            let params = crate::poly::groebner::decompose::Params { nx: 4 };
+            let mut sink = Vec::new();
+            let dropped = function_field::completeness(ring, params, &d.gens, &d.primes[1..], &opts, &mut sink)?;
+            obligations.push(Obligation::check(
             format!(
                 "negative control: the first decomposition without its prime {} is not complete (the radical membership fails)",
                 d.primes[0].to_text(ring)
             ),
             !dropped.radical,
         ));
-        let mut wrong = d.primes.clone();
-        let x = ring.gen(1);
-        let y = ring.gen(2);
-        wrong[0].basis = vec![ring.sub(&x, &y)];
-        let perturbed = function_field::completeness(ring, params, &d.gens, &wrong, &opts, &mut sink)?;
-        obligations.push(Obligation::check(
+            let mut wrong = d.primes.clone();
+            let x = ring.gen(1);
+            let y = ring.gen(2);
+            wrong[0].basis = vec![ring.sub(&x, &y)];
+            let perturbed = function_field::completeness(ring, params, &d.gens, &wrong, &opts, &mut sink)?;
+            obligations.push(Obligation::check(
             format!("negative control: the first decomposition with {} replaced by [x - y] is rejected (x - y does not contain the generators)", d.primes[0].to_text(ring)),
             !perturbed.contains,
         ));
-    }
-    facts.push(Fact::new(
-        "components over Q(a1, a2, a3)",
-        field
-            .components
-            .iter()
-            .map(|c| {
-                format!(
-                    "rank {}, rotation dimension {}: {}",
-                    c.rank,
-                    c.rotation_dimension(),
-                    c.prime.to_text(&field.ring)
-                )
-            })
-            .collect::<Vec<_>>()
-            .join("; "),
-    ));
-    facts.push(Fact::new("every prime over Q(a1, a2, a3) certified", field.certified));
-    facts.push(Fact::new(
-        "special conditions (irreducible factors in Q[a] that may vanish at positive sizes)",
-        field.conditions.iter().map(|p| format!("{} = 0", field.ring.fmt_elem(p))).collect::<Vec<_>>().join("; "),
-    ));
-    facts.push(Fact::new(
-        "factors set aside (no zero at positive sizes)",
-        field.excluded.iter().map(|p| field.ring.fmt_elem(p)).collect::<Vec<_>>().join("; "),
-    ));
-    facts.push(Fact::new("boxes analysed over their function fields (generic and special cases)", field.boxes()));
-    let missing = field.missing();
-    facts.push(Fact::new(
-        "what stands in the way of completeness for every box",
-        if missing.is_empty() { "nothing".to_string() } else { missing.join("; ") },
-    ));
-    facts.push(Fact::new("conic components with a proved rational parameterisation and short b(q)", conics));
-    let ok = obligations.iter().all(|o| o.checked());
-    let proved = ok && field.proved();
-    let reason = if proved {
-        "Computed over Q(a1, a2, a3) and proved complete, every special case analysed: the list of components is complete for every box.".to_string()
-    } else {
-        format!(
-            "Computed over Q(a1, a2, a3), not by specialisation: the generic box has {} components, every decomposition proved complete over the function field; among them a 1-dimensional rank-3 component on two quadrics (not through BP; a curve of genus 1 of rotations) which the numeric pipeline lists and proves at 1 × 2 × 3 (real: an exact point in a biquadratic field; by normal forms modulo its two quadrics; until this session the numeric case analysis discarded it as \"no real point found\"); at a square face a1 = a2 it becomes the two conics x = ±y, and at the cube the four body-diagonal lines. Not proved for every box: {}. Makai and Tarnai's list was not available to compare.",
+        }
+        facts.push(Fact::new(
+            "components over Q(a1, a2, a3)",
+            field
+                .components
+                .iter()
+                .map(|c| {
+                    format!(
+                        "rank {}, rotation dimension {}: {}",
+                        c.rank,
+                        c.rotation_dimension(),
+                        c.prime.to_text(&field.ring)
+                    )
+                })
+                .collect::<Vec<_>>()
+                .join("; "),
+        ));
+        facts.push(Fact::new("every prime over Q(a1, a2, a3) certified", field.certified));
+        facts.push(Fact::new(
+            "special conditions (irreducible factors in Q[a] that may vanish at positive sizes)",
+            field.conditions.iter().map(|p| format!("{} = 0", field.ring.fmt_elem(p))).collect::<Vec<_>>().join("; "),
+        ));
+        facts.push(Fact::new(
+            "factors set aside (no zero at positive sizes)",
+            field.excluded.iter().map(|p| field.ring.fmt_elem(p)).collect::<Vec<_>>().join("; "),
+        ));
+        facts.push(Fact::new("boxes analysed over their function fields (generic and special cases)", field.boxes()));
+        let missing = field.missing();
+        facts.push(Fact::new(
+            "what stands in the way of completeness for every box",
+            if missing.is_empty() { "nothing".to_string() } else { missing.join("; ") },
+        ));
+        facts.push(Fact::new("conic components with a proved rational parameterisation and short b(q)", conics));
+        let ok = obligations.iter().all(|o| o.checked());
+        let proved = ok && field.proved();
+        let reason = if proved {
+            "Computed over Q(a1, a2, a3) and proved complete, every special case analysed: the list of components is complete for every box.".to_string()
+        } else {
+            format!(
+            "Computed over Q(a1, a2, a3), not by specialisation: the generic box has {} components, every decomposition proved complete over the function field; among them a 1-dimensional rank-3 component on two quadrics (not through BP; a curve of genus 1 of rotations) which the numeric pipeline lists and proves at 1 × 2 × 3 (real: an exact point in a biquadratic field; by normal forms modulo its two quadrics; until session 6 the numeric case analysis discarded it as \"no real point found\"); at a square face a1 = a2 it becomes the two conics x = ±y, and at the cube the four body-diagonal lines. Not proved for every box: {}. Makai and Tarnai's list was not available to compare.",
             field.components.len(),
             missing.join("; ")
         )
-    };
-    claims.push(
-        ClaimResult::new(
-            "B03",
-            decide(if proved { Some(true) } else { None }, false),
-            "case analysis over Q(a1, a2, a3), proved complete; cross-checked at numeric boxes",
-            Exactness::Exact,
-            start.elapsed().as_secs_f64(),
-            reason,
-            obligations,
-        )
-        .with_facts(facts),
-    );
+        };
+        claims.push(
+            ClaimResult::new(
+                "B03",
+                decide(if proved { Some(true) } else { None }, false),
+                "case analysis over Q(a1, a2, a3), proved complete; cross-checked at numeric boxes",
+                Exactness::Exact,
+                start.elapsed().as_secs_f64(),
+                reason,
+                obligations,
+            )
+            .with_facts(facts),
+        );
+    }
 
     // B04: the three further generalisations of the abstract: not attempted.
     claims.push(ClaimResult::open(
         "B04",
         "the abstract's three further generalisations of the cube (with examples of finite motions) are not stated in the text available to us; not attempted",
     ));
+    claims.retain(|c| input.wants(c.id()));
     Ok(FamilyOutcome::new("boxed", claims, formulas))
 }
 
@@ -487,6 +506,7 @@ pub fn main_with_args(args: &[String]) -> i32 {
     let mut json_out = false;
     let mut num = false;
     let mut timings = true;
+    let mut input = Input::paper();
     let mut it = args.iter();
     while let Some(a) = it.next() {
         let (key, inline) = match a.split_once('=') {
@@ -505,16 +525,32 @@ pub fn main_with_args(args: &[String]) -> i32 {
                 Some("num") => num = true,
                 v => return usage(&format!("--backend: expected malachite or num, got {v:?}")),
             },
+            "--claim" => match value() {
+                Some(v) => {
+                    for id in v.split(',').map(|s| s.trim().to_ascii_uppercase()) {
+                        if !CLAIM_IDS.contains(&id.as_str()) {
+                            return usage(&format!(
+                                "--claim: unknown claim id `{id}`; the box claims are {}",
+                                CLAIM_IDS.join(", ")
+                            ));
+                        }
+                        if !input.only.contains(&id) {
+                            input.only.push(id);
+                        }
+                    }
+                }
+                None => return usage("--claim: expected a claim id (B01 ... B04)"),
+            },
             "--no-timings" => timings = false,
             "--quiet" => {}
             "-h" | "--help" => {
-                println!("box-claims: decide the box claims B01-B04 of data/BOX_CLAIMS.md\n\nOptions: --format text|json, --backend malachite|num, --no-timings, --quiet");
+                println!("box-claims: decide the box claims B01-B04 of data/BOX_CLAIMS.md\n\nUsage: box-claims [--claim ID]... [--format text|json] [--backend malachite|num] [--no-timings] [--quiet]\n\n  --claim ID    decide only this claim (repeatable, or comma-separated: --claim B01,B02);\n                B03 (the case analysis over Q(a1, a2, a3)) takes most of the time\n  --format      text (default) or json\n  --backend     malachite (default) or num: the same verdicts and JSON on both\n  --no-timings  omit the seconds (byte-stable output)\n\nExit status: 0 every obligation checked (open claims included), 1 one failed, 2 bad input or internal error");
                 return 0;
             }
             other => return usage(&format!("unknown argument `{other}`")),
         }
     }
-    let outcome = if num { run_in(crate::field::QNum, &Input::paper()) } else { run_in(QMal, &Input::paper()) };
+    let outcome = if num { run_in(crate::field::QNum, &input) } else { run_in(QMal, &input) };
     let o = match outcome {
         Ok(o) => o,
         Err(e) => {
