@@ -42,6 +42,7 @@
 //! terms, den primitive with a positive leading coefficient.
 
 use super::geometry::{linear_rows, residuals};
+use super::proofs::subsets;
 use crate::error::{Error, Result};
 use crate::field::{RationalField, Ring};
 use crate::matrix::{det, minors, Matrix};
@@ -49,7 +50,6 @@ use crate::mechanism::rotation::rotation;
 use crate::mechanism::Vec3;
 use crate::poly::gcd::gcd_list;
 use crate::poly::groebner::decompose::Params;
-use crate::poly::print::to_latex;
 use crate::poly::{Order, Poly, PolyRing};
 
 /// The number of main variables of the component's ring (w, x, y, z).
@@ -115,25 +115,11 @@ impl<Q: RationalField> FieldProof<Q> {
     }
     /// The translation as text `b = (N1, N2, N3) / (D)`.
     pub fn translation_text(&self) -> String {
-        let r = &self.ring;
-        format!(
-            "b = ({}, {}, {}) / ({})",
-            r.fmt_elem(&self.num[0]),
-            r.fmt_elem(&self.num[1]),
-            r.fmt_elem(&self.num[2]),
-            r.fmt_elem(&self.den)
-        )
+        super::proofs::translation_text(&self.ring, &self.num, &self.den)
     }
     /// The translation in LaTeX: `b = \frac{1}{D}(N1, N2, N3)`.
     pub fn translation_latex(&self) -> String {
-        let r = &self.ring;
-        format!(
-            "b = \\frac{{1}}{{{}}}\\left({}, {}, {}\\right)",
-            to_latex(r, &self.den),
-            to_latex(r, &self.num[0]),
-            to_latex(r, &self.num[1]),
-            to_latex(r, &self.num[2])
-        )
+        super::proofs::translation_latex(&self.ring, &self.num, &self.den)
     }
     /// The minor used, as text (`rows 1, 2, 4 of A`, 1-based).
     pub fn minor_text(&self) -> String {
@@ -326,24 +312,6 @@ fn reduce_fraction<Q: RationalField>(
         times(r, &k)
     });
     Ok((out, times(&rd, &top)))
-}
-
-/// Subsets of size k of 0..n, in lexicographic order.
-fn subsets(n: usize, k: usize) -> Vec<Vec<usize>> {
-    fn go(start: usize, n: usize, k: usize, cur: &mut Vec<usize>, out: &mut Vec<Vec<usize>>) {
-        if cur.len() == k {
-            out.push(cur.clone());
-            return;
-        }
-        for i in start..n {
-            cur.push(i);
-            go(i + 1, n, k, cur, out);
-            cur.pop();
-        }
-    }
-    let mut out = Vec::new();
-    go(0, n, k, &mut Vec::new(), &mut out);
-    out
 }
 
 /// The ring of the proof: the component's ring with the free translation

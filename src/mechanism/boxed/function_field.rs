@@ -517,6 +517,22 @@ impl<Q: RationalField> FieldAnalysis<Q> {
         }
         out
     }
+    /// The components as one canonical line: `rank r, rotation dimension
+    /// d: [prime]` joined by `; ` (a fact of B03 and of its special cases).
+    pub fn components_text(&self) -> String {
+        self.components
+            .iter()
+            .map(|c| {
+                format!(
+                    "rank {}, rotation dimension {}: {}",
+                    c.rank,
+                    c.rotation_dimension(),
+                    c.prime.to_text(&self.ring)
+                )
+            })
+            .collect::<Vec<_>>()
+            .join("; ")
+    }
     /// A component as text: `rank r: [basis]`.
     pub fn prime_text(&self, c: &FieldComponent<Q::Elem>) -> String {
         format!("rank {}: {}", c.rank, c.prime.to_text(&self.ring))

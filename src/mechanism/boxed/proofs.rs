@@ -70,6 +70,23 @@ pub enum Method {
     NormalForm,
 }
 
+/// A translation b = num/den as text `b = (N1, N2, N3) / (D)` (the
+/// canonical text of every derived translation of the box).
+pub fn translation_text<Q: RationalField>(r: &PolyRing<Q>, num: &Vec3<Q::Elem>, den: &Poly<Q::Elem>) -> String {
+    format!("b = ({}, {}, {}) / ({})", r.fmt_elem(&num[0]), r.fmt_elem(&num[1]), r.fmt_elem(&num[2]), r.fmt_elem(den))
+}
+
+/// The same translation in LaTeX: `b = \frac{1}{D}(N1, N2, N3)`.
+pub fn translation_latex<Q: RationalField>(r: &PolyRing<Q>, num: &Vec3<Q::Elem>, den: &Poly<Q::Elem>) -> String {
+    format!(
+        "b = \\frac{{1}}{{{}}}\\left({}, {}, {}\\right)",
+        to_latex(r, den),
+        to_latex(r, &num[0]),
+        to_latex(r, &num[1]),
+        to_latex(r, &num[2])
+    )
+}
+
 /// The derived translation and the proof on one chart.
 #[derive(Clone, Debug)]
 pub struct ComponentProof<Q: RationalField> {
@@ -98,25 +115,11 @@ impl<Q: RationalField> ComponentProof<Q> {
     }
     /// The translation as text `b = (N1, N2, N3) / (D)`.
     pub fn translation_text(&self) -> String {
-        let r = &self.chart.ring;
-        format!(
-            "b = ({}, {}, {}) / ({})",
-            r.fmt_elem(&self.num[0]),
-            r.fmt_elem(&self.num[1]),
-            r.fmt_elem(&self.num[2]),
-            r.fmt_elem(&self.den)
-        )
+        translation_text(&self.chart.ring, &self.num, &self.den)
     }
     /// The translation in LaTeX: `b = \frac{1}{D}(N1, N2, N3)`.
     pub fn translation_latex(&self) -> String {
-        let r = &self.chart.ring;
-        format!(
-            "b = \\frac{{1}}{{{}}}\\left({}, {}, {}\\right)",
-            to_latex(r, &self.den),
-            to_latex(r, &self.num[0]),
-            to_latex(r, &self.num[1]),
-            to_latex(r, &self.num[2])
-        )
+        translation_latex(&self.chart.ring, &self.num, &self.den)
     }
     /// The quaternion as text `q = (…)`.
     pub fn quaternion_text(&self) -> String {
@@ -149,7 +152,7 @@ pub fn residuals_on<Q: RationalField>(
 }
 
 /// Subsets of size k of 0..n, in lexicographic order.
-fn subsets(n: usize, k: usize) -> Vec<Vec<usize>> {
+pub(crate) fn subsets(n: usize, k: usize) -> Vec<Vec<usize>> {
     let mut out = Vec::new();
     let mut cur = Vec::new();
     fn go(start: usize, n: usize, k: usize, cur: &mut Vec<usize>, out: &mut Vec<Vec<usize>>) {

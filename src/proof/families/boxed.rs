@@ -239,22 +239,7 @@ pub fn run_in<Q: RationalField>(coeff: Q, input: &Input) -> Result<FamilyOutcome
             !perturbed.contains,
         ));
         }
-        facts.push(Fact::new(
-            "components over Q(a1, a2, a3)",
-            field
-                .components
-                .iter()
-                .map(|c| {
-                    format!(
-                        "rank {}, rotation dimension {}: {}",
-                        c.rank,
-                        c.rotation_dimension(),
-                        c.prime.to_text(&field.ring)
-                    )
-                })
-                .collect::<Vec<_>>()
-                .join("; "),
-        ));
+        facts.push(Fact::new("components over Q(a1, a2, a3)", field.components_text()));
         facts.push(Fact::new("every prime over Q(a1, a2, a3) certified", field.certified));
         facts.push(Fact::new(
             "special conditions (irreducible factors in Q[a] that may vanish at positive sizes)",
@@ -392,21 +377,7 @@ fn special_curves<Q: RationalField>(
             ),
             an.complete(),
         ));
-        facts.push(Fact::new(
-            format!("{cond} = 0: components over Q(t)"),
-            an.components
-                .iter()
-                .map(|c| {
-                    format!(
-                        "rank {}, rotation dimension {}: {}",
-                        c.rank,
-                        c.rotation_dimension(),
-                        c.prime.to_text(&an.ring)
-                    )
-                })
-                .collect::<Vec<_>>()
-                .join("; "),
-        ));
+        facts.push(Fact::new(format!("{cond} = 0: components over Q(t)"), an.components_text()));
         facts.push(Fact::new(
             format!("{cond} = 0: conditions in t set aside (no admissible real root, exact root count)"),
             an.no_admissible_root.iter().map(|g| an.ring.fmt_elem(g)).collect::<Vec<_>>().join("; "),
