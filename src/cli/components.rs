@@ -172,11 +172,35 @@ pub fn to_text(an: &BoxAnalysis<QMal>) -> String {
 
 /// The JSON answer of a symbolic box, with `special_cases`.
 pub fn symbolic_json(s: &SymbolicAnalysis) -> serde_json::Value {
-    serde_json::to_value(s.report()).expect("plain data serializes")
+    let mut v = serde_json::to_value(s.report()).expect("plain data serializes");
+    render_proofs(&mut v);
+    v
+}
+
+/// The verdict word of a component's proof, computed by `proof::decide`.
+fn verdict_of(holds: Option<bool>) -> String {
+    crate::proof::decide(holds, false).verdict().to_string()
+}
+
+/// Every `"proof": {"holds", "method"}` of the report becomes the sentence
+/// `{verdict}{method}` (`proved over Q(a): …`), the verdict computed.
+fn render_proofs(v: &mut serde_json::Value) {
+    match v {
+        serde_json::Value::Object(m) => {
+            if let Some(p) = m.get_mut("proof") {
+                if let (Some(h), Some(method)) = (p.get("holds"), p.get("method").and_then(|x| x.as_str())) {
+                    *p = serde_json::Value::String(format!("{}{method}", verdict_of(h.as_bool())));
+                }
+            }
+            m.values_mut().for_each(render_proofs);
+        }
+        serde_json::Value::Array(a) => a.iter_mut().for_each(render_proofs),
+        _ => {}
+    }
 }
 
 /// The text answer of a symbolic box.
 pub fn symbolic_text(s: &SymbolicAnalysis) -> String {
     let verdict = if s.failed() { Some(false) } else { s.proved().then_some(true) };
-    s.text(&crate::proof::decide(verdict, false).verdict())
+    s.text(&crate::proof::decide(verdict, false).verdict(), &verdict_of)
 }

@@ -147,3 +147,17 @@ fn generic_curve_on_qnum() {
     assert!(snap.lines().any(|l| l == p.translation_text()), "{}", p.translation_text());
     assert!(snap.lines().any(|l| l == p.translation_latex()));
 }
+
+/// A component's proof carries whether it holds, never a verdict word: the
+/// front end computes the word (`proof::decide`) and writes the sentence.
+#[test]
+fn symbolic_proof_verdict_is_computed_by_the_caller() {
+    use tetrapair::mechanism::boxed::symbolic::SymbolicProof;
+    let word = |h: Option<bool>| tetrapair::proof::decide(h, false).verdict().to_string();
+    assert_eq!(SymbolicProof::NormalForm.holds(), Some(true));
+    assert!(SymbolicProof::NormalForm.sentence(&word).starts_with("proved over Q(a): "));
+    assert_eq!(SymbolicProof::Failed.holds(), Some(false));
+    assert!(SymbolicProof::Failed.sentence(&word).starts_with("refuted: "));
+    assert_eq!(SymbolicProof::NotProved.holds(), None);
+    assert!(SymbolicProof::NotProved.sentence(&word).starts_with("open: "));
+}

@@ -92,7 +92,8 @@ pub struct SymbolicComponent {
     /// The quaternion of the proved closed form.
     #[serde(skip)]
     pub quaternion: Option<String>,
-    /// How it is proved (serialized as its sentence).
+    /// How it is proved (serialized as `{"holds", "method"}`; the front
+    /// end writes the sentence with the computed verdict).
     pub proof: SymbolicProof,
     /// For a component over Q(a) with no numeric counterpart: an exact real
     /// point at the first specialisation, when one is found.
@@ -129,21 +130,46 @@ pub enum SymbolicProof {
     Failed,
 }
 
-impl std::fmt::Display for SymbolicProof {
-    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        f.write_str(match self {
-            SymbolicProof::Identity => "proved: identity in the half-sizes (all twelve residual numerators are the zero polynomial of Q[parameters, a]), for every box",
-            SymbolicProof::NormalForm => "proved over Q(a): all twelve residual numerators reduce to zero modulo the component's prime over the function field (pseudo-division normal forms), for every box off the special conditions, wherever the denominator does not vanish",
-            SymbolicProof::PerSpecialisation => "proved at each specialisation (normal form modulo the rotation ideal); no proof for every box",
-            SymbolicProof::NotProved => "not proved: no chart over the function field and no normal-form proof",
-            SymbolicProof::Failed => "FAILED",
-        })
+impl SymbolicProof {
+    /// Whether the component's proof holds: `Some(true)` for a proof (an
+    /// identity, normal forms over Q(a), or a proof at each
+    /// specialisation), `Some(false)` for a failed one, `None` where none
+    /// was made. The front end turns this into the verdict word
+    /// (`proof::decide`); this layer never writes one.
+    pub fn holds(&self) -> Option<bool> {
+        match self {
+            SymbolicProof::Identity | SymbolicProof::NormalForm | SymbolicProof::PerSpecialisation => Some(true),
+            SymbolicProof::Failed => Some(false),
+            SymbolicProof::NotProved => None,
+        }
+    }
+    /// How, written after the verdict word (so it begins with its
+    /// separator): `: identity in the half-sizes …`, ` over Q(a): …`.
+    pub fn method(&self) -> &'static str {
+        match self {
+            SymbolicProof::Identity => ": identity in the half-sizes (all twelve residual numerators are the zero polynomial of Q[parameters, a]), for every box",
+            SymbolicProof::NormalForm => " over Q(a): all twelve residual numerators reduce to zero modulo the component's prime over the function field (pseudo-division normal forms), for every box off the special conditions, wherever the denominator does not vanish",
+            SymbolicProof::PerSpecialisation => " at each specialisation (normal form modulo the rotation ideal); no proof for every box",
+            SymbolicProof::NotProved => ": no chart over the function field and no normal-form proof",
+            SymbolicProof::Failed => ": a residual numerator does not reduce to zero (counterexample below)",
+        }
+    }
+    /// The sentence `{verdict}{method}`, the verdict word given by the
+    /// caller's `verdict` from [`SymbolicProof::holds`].
+    pub fn sentence(&self, verdict: &dyn Fn(Option<bool>) -> String) -> String {
+        format!("{}{}", verdict(self.holds()), self.method())
     }
 }
 
+/// How the JSON carries a [`SymbolicProof`] until the front end renders
+/// it (`{"holds": …, "method": …}`; the CLI replaces it by the sentence).
 impl Serialize for SymbolicProof {
     fn serialize<S: serde::Serializer>(&self, s: S) -> std::result::Result<S::Ok, S::Error> {
-        s.collect_str(self)
+        use serde::ser::SerializeStruct;
+        let mut st = s.serialize_struct("SymbolicProof", 2)?;
+        st.serialize_field("holds", &self.holds())?;
+        st.serialize_field("method", self.method())?;
+        st.end()
     }
 }
 
@@ -379,7 +405,7 @@ impl SymbolicAnalysis {
     }
     /// The text report; `verdict` is decided by the caller (the front end,
     /// through `proof::decide`).
-    pub fn text(&self, verdict: &dyn std::fmt::Display) -> String {
+    pub fn text(&self, verdict: &dyn std::fmt::Display, verdict_of: &dyn Fn(Option<bool>) -> String) -> String {
         let mut out = format!("box: {} (symbolic)\n", self.spec.texts().join(" x "));
         out += &format!("half-sizes: {}\n", half_size_legend(&self.spec).join(", "));
         out += &format!("method: {}\n", self.method());
@@ -420,7 +446,7 @@ impl SymbolicAnalysis {
             if let Some(l) = &c.translation_latex {
                 out += &format!("  LaTeX: {l}\n");
             }
-            out += &format!("  proof: {}\n", c.proof);
+            out += &format!("  proof: {}\n", c.proof.sentence(verdict_of));
             if let Some(e) = &c.counterexample {
                 out += &format!("  counterexample: {e}\n");
             }
@@ -446,7 +472,7 @@ impl SymbolicAnalysis {
         if self.derived.is_empty() {
             out += "  none\n";
         }
-        fn case_text(c: &DerivedCase, indent: &str, out: &mut String) {
+        fn case_text(c: &DerivedCase, indent: &str, out: &mut String, verdict_of: &dyn Fn(Option<bool>) -> String) {
             *out += &format!(
                 "{indent}{} ({}): {}\n",
                 c.condition.join(", "),
@@ -463,7 +489,7 @@ impl SymbolicAnalysis {
                     if let Some(t) = &p.translation {
                         *out += &format!("{indent}    {t}\n");
                     }
-                    *out += &format!("{indent}    proof: {}\n", p.proof);
+                    *out += &format!("{indent}    proof: {}\n", p.proof.sentence(verdict_of));
                     if let Some(e) = &p.counterexample {
                         *out += &format!("{indent}    counterexample: {e}\n");
                     }
@@ -473,11 +499,11 @@ impl SymbolicAnalysis {
                 *out += &format!("{indent}  missing: {m}\n");
             }
             for d in &c.cases {
-                case_text(d, &format!("{indent}  "), out);
+                case_text(d, &format!("{indent}  "), out, verdict_of);
             }
         }
         for c in &self.derived {
-            case_text(c, "  ", &mut out);
+            case_text(c, "  ", &mut out, verdict_of);
         }
         out += "\ncross-check, coincidences of sizes by specialisation:\n";
         if self.special_cases.is_empty() {
@@ -790,12 +816,7 @@ pub fn analyse(spec: &BoxSpec, budget: &ManifoldBudget) -> Result<SymbolicAnalys
                 if c.proof == SymbolicProof::PerSpecialisation {
                     // No chart over the sizes (a conic's rational point
                     // depends on them): the normal-form proof over Q(a).
-                    let p = prove_on_field(&FieldCurve {
-                        ring: field.ring.clone(),
-                        basis: fc.prime.basis.clone(),
-                        half: bx.half_polys(&field.ring),
-                        rank: fc.rank,
-                    })?;
+                    let p = prove_on_field(&FieldCurve::of(&field, fc))?;
                     if p.holds() {
                         c.proof = SymbolicProof::NormalForm;
                         c.translation = Some(p.translation_text());
@@ -809,12 +830,7 @@ pub fn analyse(spec: &BoxSpec, budget: &ManifoldBudget) -> Result<SymbolicAnalys
             }
             None => {
                 let real_point = function_field::real_point_by_squares(&target, &first_basis[fi])?;
-                let p = prove_on_field(&FieldCurve {
-                    ring: field.ring.clone(),
-                    basis: fc.prime.basis.clone(),
-                    half: bx.half_polys(&field.ring),
-                    rank: fc.rank,
-                })?;
+                let p = prove_on_field(&FieldCurve::of(&field, fc))?;
                 let holds = p.holds();
                 let mut name = field_name(&field.ring, fc);
                 let same = listed.iter().filter(|c: &&SymbolicComponent| c.name.starts_with(&name)).count();
@@ -980,13 +996,7 @@ fn derived_cases(
         let components = new.iter().map(|sc| describe(sc.rank, sc.prime.dimension, sc.prime.to_text(sr))).collect();
         let mut proofs = Vec::new();
         for sc in &new {
-            let curve = FieldCurve {
-                ring: sr.clone(),
-                basis: sc.prime.basis.clone(),
-                half: sub.box_.half_polys(sr),
-                rank: sc.rank,
-            };
-            proofs.push(CaseProof::of(&prove_on_field(&curve)?));
+            proofs.push(CaseProof::of(&prove_on_field(&FieldCurve::of(sub, sc))?));
         }
         let all_hold = proofs.iter().all(|p| p.proof == SymbolicProof::NormalForm);
         let missing = field
