@@ -123,15 +123,16 @@ fn physical_of<Q: RationalField>(
         .iter()
         .map(|g| g.terms().iter().map(|(m, c)| (std::array::from_fn(|i| r.exp(*m, i)), k.to_f64(c))).collect())
         .collect();
+    // A numeric box only (a symbolic one has no report).
     let half: Vec<f64> = an
         .spec
         .sizes()
         .iter()
         .map(|s| match s {
-            Size::Number(x) => k.to_f64(&k.from_rational(x)) / 2.0,
-            Size::Name(_) => f64::NAN,
+            Size::Number(x) => Some(k.to_f64(&k.from_rational(x)) / 2.0),
+            Size::Name(_) => None,
         })
-        .collect();
+        .collect::<Option<_>>()?;
     Some(physical::search([half[0], half[1], half[2]], &gens, PHYSICAL_STARTS, PHYSICAL_SEED))
 }
 

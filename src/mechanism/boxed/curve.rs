@@ -69,6 +69,21 @@ pub struct FieldCurve<Q: RationalField> {
     pub rank: usize,
 }
 
+impl<Q: RationalField> FieldCurve<Q> {
+    /// The component `c` of the analysis over a function field `field`.
+    pub fn of(
+        field: &super::function_field::FieldAnalysis<Q>,
+        c: &super::function_field::FieldComponent<Q::Elem>,
+    ) -> Self {
+        FieldCurve {
+            ring: field.ring.clone(),
+            basis: c.prime.basis.clone(),
+            half: field.box_.half_polys(&field.ring),
+            rank: c.rank,
+        }
+    }
+}
+
 /// The derived translation on a [`FieldCurve`] and its proof by normal
 /// forms over Q(a).
 #[derive(Clone, Debug)]

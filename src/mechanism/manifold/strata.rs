@@ -619,11 +619,11 @@ fn separated_point<Q: RationalField>(
         }
     }
     let others: Vec<usize> = free.iter().copied().filter(|i| !own.contains(i)).collect();
-    let mut tries = separated_tries(k, others.len());
-    if others.len() == 2 {
-        tries.extend(guided_tries(r, nonlinear, &own, &others));
-    }
-    'tries: for values in tries {
+    // The guided values are computed only when the small ratios fail.
+    let guided =
+        std::iter::once_with(|| if others.len() == 2 { guided_tries(r, nonlinear, &own, &others) } else { Vec::new() })
+            .flatten();
+    'tries: for values in separated_tries(k, others.len()).into_iter().chain(guided) {
         let mut vals: Vec<Option<Q::Elem>> = vec![None; n];
         for (&i, v) in others.iter().zip(values) {
             vals[i] = Some(v);
