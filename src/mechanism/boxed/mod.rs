@@ -15,6 +15,7 @@
 //! case analysis (rank descending, then dimension descending, then text).
 
 pub mod curve;
+pub mod descent;
 pub mod function_field;
 pub mod geometry;
 pub mod physical;
