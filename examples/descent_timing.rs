@@ -17,13 +17,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         let a = analyse_sqrt2_box(axis, QMal, &budget)?;
         let secs = t.elapsed().as_secs_f64();
         total += secs;
-        println!(
-            "axis {axis} {}: {} components, proved {}, {:.3} s (QMal)",
-            a.box_text(),
-            a.components.len(),
-            a.proved(),
-            secs
-        );
+        println!("axis {axis}: {secs:.3} s (QMal): {}", a.summary());
         if text {
             println!("{}", a.text());
         }

@@ -10,6 +10,7 @@ mod common;
 mod box_range;
 mod boxed;
 mod boxed_curve;
+mod boxed_descent;
 mod boxed_special;
 mod browser;
 mod claims;

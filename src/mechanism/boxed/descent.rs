@@ -62,6 +62,10 @@ use std::cmp::Ordering;
 /// A half-size p + q·√2 (p, q rational): `[p, q]`.
 pub type Sqrt2Size<E> = [E; 2];
 
+/// The name of the polynomial variable that stands for √2 (reduced
+/// modulo its square minus 2) in every ring of this module.
+pub const SQRT2: &str = "sqrt2";
+
 /// The variable names of the descended ring for `axis`: the scaled
 /// coordinates (divided by √2) in capitals, e.g. (w, X, Y, z) for axis 2.
 pub fn descended_names(axis: usize) -> [&'static str; 4] {
@@ -100,7 +104,7 @@ impl DescentCheck {
     pub fn text(&self) -> String {
         if self.holds() {
             format!(
-                "descent identity M' = T*M verified in Q[w, x, y, z, s]/(s^2 - 2) ({} entries, det T = {} != 0)",
+                "descent identity M' = T*M verified in Q[w, x, y, z, sqrt2]/(sqrt2^2 - 2) ({} entries, det T = {} != 0)",
                 self.entries, self.det_t
             )
         } else {
@@ -206,7 +210,7 @@ pub fn descend_with<Q: RationalField>(
 ) -> Result<Descent<Q>> {
     validate(&coeff, half, axis)?;
     let k = coeff.clone();
-    let ring_s = PolyRing::new(coeff.clone(), &["w", "x", "y", "z", "s"], Order::Grevlex)?;
+    let ring_s = PolyRing::new(coeff.clone(), &["w", "x", "y", "z", SQRT2], Order::Grevlex)?;
     let rel = [s_relation(&ring_s)];
     let red = |p: &Poly<Q::Elem>| normal_form(&ring_s, p, &rel);
     let s = ring_s.gen(4);
@@ -333,7 +337,7 @@ impl<Q: RationalField> DescentProof<Q> {
 fn chart_s<Q: RationalField>(chart: &Chart<Q>) -> Result<(PolyRing<Q>, Vec<Poly<Q::Elem>>, Vec<Poly<Q::Elem>>)> {
     let r = &chart.ring;
     let mut names: Vec<&str> = r.vars().iter().map(|s| s.as_str()).collect();
-    names.push("s");
+    names.push(SQRT2);
     let rs = PolyRing::new(r.coeff().clone(), &names, Order::Grevlex)?;
     let gens: Vec<Poly<Q::Elem>> = (0..r.nvars()).map(|i| rs.gen(i)).collect();
     let mut ideal = chart.ideal.iter().map(|g| r.substitute(g, &rs, &gens)).collect::<Result<Vec<_>>>()?;
@@ -539,6 +543,8 @@ pub struct DescentComponent<Q: RationalField> {
     pub chart: String,
     /// The derived translation and its proof.
     pub proof: DescentProof<Q>,
+    /// The descent's axis (the unscaled coordinate).
+    pub axis: usize,
 }
 
 impl<Q: RationalField> DescentComponent<Q> {
@@ -552,10 +558,48 @@ impl<Q: RationalField> DescentComponent<Q> {
         let t = super::proofs::translation_text(&self.proof.chart.ring, &self.proof.num, &self.proof.den);
         t.replacen("b = ", "b' = ", 1)
     }
+    /// The translation in the original coordinates, b = D·b′ with each
+    /// scaled coordinate X = x/√2 (= s·x/2) substituted, reduced modulo
+    /// s² − 2: `b = (N1, N2, N3) / (D)` in (w, x, y, z, s…), s = √2.
+    pub fn translation_original_text(&self) -> Result<String> {
+        let chart = &self.proof.chart;
+        let r = &chart.ring;
+        let k = r.coeff();
+        let axis = self.axis;
+        let scaled = |v: &str| ["X", "Y", "Z"].iter().position(|n| *n == v).filter(|&j| j != axis);
+        let lower: Vec<String> = r
+            .vars()
+            .iter()
+            .map(|v| match scaled(v) {
+                Some(j) => ["x", "y", "z"][j].to_string(),
+                None => v.clone(),
+            })
+            .collect();
+        let mut names: Vec<&str> = lower.iter().map(|v| v.as_str()).collect();
+        names.push(SQRT2);
+        let ro = PolyRing::new(k.clone(), &names, Order::Grevlex)?;
+        let s = ro.gen(ro.nvars() - 1);
+        let half_s = ro.scale(&s, &k.from_ratio(1, 2)?);
+        let images: Vec<Poly<Q::Elem>> = r
+            .vars()
+            .iter()
+            .enumerate()
+            .map(|(i, v)| if scaled(v).is_some() { ro.mul(&half_s, &ro.gen(i)) } else { ro.gen(i) })
+            .collect();
+        let rel = [s_relation(&ro)];
+        let d = scaling(&ro, axis);
+        let mut num: Vec3<Q::Elem> = std::array::from_fn(|_| ro.zero());
+        for j in 0..3 {
+            let p = ro.mul(&d[j], &r.substitute(&self.proof.num[j], &ro, &images)?);
+            num[j] = normal_form(&ro, &p, &rel)?;
+        }
+        let den = normal_form(&ro, &r.substitute(&self.proof.den, &ro, &images)?, &rel)?;
+        Ok(super::proofs::translation_text(&ro, &num, &den))
+    }
     /// The component as canonical text (several lines).
     pub fn text(&self) -> String {
         let mut out = format!(
-            "{}\n  rotations (descended): [{}]\n  rotations (original, s = sqrt(2)): [{}]\n  dimension {} + {} = {}, rank {}, real: {}, through BP: {}, holes: {}\n  real point (descended): {}\n  chart: {}: q' = ({})\n  {}\n  proof: {}",
+            "{}\n  rotations (descended): [{}]\n  rotations (original): [{}]\n  dimension {} + {} = {}, rank {}, real: {}, through BP: {}, holes: {}\n  real point (descended): {}\n  chart: {}: q' = ({})\n  {}\n  original: {}\n  proof: {}",
             self.name,
             self.rotations.join(", "),
             self.rotations_original.join(", "),
@@ -570,6 +614,7 @@ impl<Q: RationalField> DescentComponent<Q> {
             self.chart,
             self.proof.chart.q.iter().map(|p| self.proof.chart.ring.fmt_elem(p)).collect::<Vec<_>>().join(", "),
             self.translation_text(),
+            self.translation_original_text().unwrap_or_else(|e| format!("b: {e}")),
             self.proof_text(),
         );
         out.push_str(match self.absolutely_prime {
@@ -585,7 +630,7 @@ impl<Q: RationalField> DescentComponent<Q> {
     /// One sentence on the proof.
     pub fn proof_text(&self) -> String {
         let p = &self.proof;
-        let how = if p.chart.ideal.is_empty() { "identically" } else { "modulo the prime and s^2 - 2" };
+        let how = if p.chart.ideal.is_empty() { "identically" } else { "modulo the prime and sqrt2^2 - 2" };
         let bad: Vec<&str> = p.residuals.iter().filter(|(_, r)| !r.is_zero()).map(|(n, _)| n.as_str()).collect();
         if p.holds() {
             format!("the six descended rows and all twelve original residuals vanish {how} (b = D*b')")
@@ -646,6 +691,35 @@ impl<Q: RationalField> DescentAnalysis<Q> {
         };
         format!("({})", self.half.iter().map(one).collect::<Vec<_>>().join(", "))
     }
+    /// One line for a family's finding: the box, the count of components
+    /// grouped by (rotation + translation dimension, rank, through BP) in
+    /// the order of the case analysis, and whether everything is proved.
+    pub fn summary(&self) -> String {
+        let mut groups: Vec<((usize, usize, usize, bool), usize)> = Vec::new();
+        for c in &self.components {
+            let key = (c.rotation_dimension, c.translation_dimension, c.rank, c.through_bp);
+            match groups.iter_mut().find(|(k, _)| *k == key) {
+                Some((_, n)) => *n += 1,
+                None => groups.push((key, 1)),
+            }
+        }
+        let parts: Vec<String> = groups
+            .iter()
+            .map(|((r, t, rank, bp), n)| {
+                format!("{n} of dimension {r} + {t}, rank {rank}{}", if *bp { ", through BP" } else { "" })
+            })
+            .collect();
+        let verdict = if self.proved() { "proved" } else { "not proved" };
+        if self.cases.is_none() {
+            return format!("box {}: the descent does not hold; {verdict}", self.box_text());
+        }
+        format!(
+            "box {} (descended to Q): {} components ({}); {verdict}",
+            self.box_text(),
+            self.components.len(),
+            parts.join("; ")
+        )
+    }
     /// The finding as canonical text: the box, the descent, the
     /// components, the discarded pieces, the verdict.
     pub fn text(&self) -> String {
@@ -691,7 +765,7 @@ impl<Q: RationalField> DescentAnalysis<Q> {
 /// primitive with a positive leading coefficient.
 fn to_original<Q: RationalField>(model: &LinearModel<Q>, axis: usize, g: &Poly<Q::Elem>) -> Result<String> {
     let k = model.ring.coeff();
-    let ro = PolyRing::new(k.clone(), &["w", "x", "y", "z", "s"], Order::Grevlex)?;
+    let ro = PolyRing::new(k.clone(), &["w", "x", "y", "z", SQRT2], Order::Grevlex)?;
     let s = ro.gen(4);
     let half_s = ro.scale(&s, &k.from_ratio(1, 2)?);
     let images: Vec<Poly<Q::Elem>> =
@@ -822,6 +896,7 @@ fn component<Q: RationalField>(
         absolutely_prime: absolutely_prime(r, &p.basis)?,
         chart: kind,
         proof,
+        axis,
     })
 }
 
