@@ -44,7 +44,7 @@
 //! descending, dimension descending, text); generators in the descended
 //! ring's grevlex order.
 
-use super::geometry::{linear_rows, residuals};
+use super::geometry::{linear_rows, residuals, LinearRow};
 use super::proofs::{subsets, Chart};
 use crate::error::{Error, Result};
 use crate::field::{RationalField, Ring};
@@ -79,7 +79,8 @@ pub fn descended_names(axis: usize) -> [&'static str; 4] {
 }
 
 /// The result of the descent check: M′ = T·M entry by entry in
-/// Q[w, x, y, z, s]/(s² − 2), and det T ≠ 0 there.
+/// Q[w, x, y, z, s]/(s² − 2), and det T ≠ 0, det D ≠ 0 there (M is
+/// [A(q)·D | c(q)] at q = (w, D·X): the column change is in M).
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub struct DescentCheck {
     /// The axis whose half-size is not scaled.
@@ -92,30 +93,47 @@ pub struct DescentCheck {
     pub det_t: String,
     /// Whether det T ≠ 0 in K.
     pub det_t_nonzero: bool,
+    /// det D of the column change B = D·B′ (and q = (w, D·X)), as text.
+    pub det_d: String,
+    /// Whether det D ≠ 0 in K.
+    pub det_d_nonzero: bool,
 }
 
 impl DescentCheck {
     /// Whether the descent identity holds: every entry agrees and
     /// det T ≠ 0.
     pub fn holds(&self) -> bool {
-        self.failures.is_empty() && self.det_t_nonzero
+        self.failures.is_empty() && self.det_t_nonzero && self.det_d_nonzero
     }
     /// One sentence.
     pub fn text(&self) -> String {
         if self.holds() {
             format!(
-                "descent identity M' = T*M verified in Q[w, x, y, z, sqrt2]/(sqrt2^2 - 2) ({} entries, det T = {} != 0)",
-                self.entries, self.det_t
+                "descent identity M' = T*M verified in Q[w, x, y, z, sqrt2]/(sqrt2^2 - 2) ({} entries, det T = {} != 0, det D = {} != 0)",
+                self.entries, self.det_t, self.det_d
             )
         } else {
             let mut parts = self.failures.clone();
             if !self.det_t_nonzero {
                 parts.push("det T = 0".into());
             }
+            if !self.det_d_nonzero {
+                parts.push("det D = 0".into());
+            }
             format!("descent identity FAILS: {}", parts.join("; "))
         }
     }
 }
+
+/// A 6×6 matrix over K as constants of Q[w, x, y, z, s].
+pub type TMatrix<E> = Vec<Vec<Poly<E>>>;
+
+/// A replacement of the computed T (the negative controls of [`descend_with`]).
+pub type TOverride<'a, Q> = &'a dyn Fn(&PolyRing<Q>, TMatrix<<Q as Ring>::Elem>) -> TMatrix<<Q as Ring>::Elem>;
+
+/// The chart ring S[s], the images of S's variables in it, and the
+/// chart's ideal with s² − 2.
+type ChartS<Q> = (PolyRing<Q>, Vec<Poly<<Q as Ring>::Elem>>, Vec<Poly<<Q as Ring>::Elem>>);
 
 /// The descended model and the evidence of its descent.
 #[derive(Clone, Debug)]
@@ -129,7 +147,7 @@ pub struct Descent<Q: RationalField> {
     /// M: the six rows of [A(q)·D | c(q)] in `ring_s`, reduced mod s² − 2.
     pub m: Vec<[Poly<Q::Elem>; 4]>,
     /// T: the 6×6 matrix over K (constants of `ring_s`).
-    pub t: Vec<Vec<Poly<Q::Elem>>>,
+    pub t: TMatrix<Q::Elem>,
     /// The descended model over Q (rows M′).
     pub model: LinearModel<Q>,
     /// The check of M′ = T·M.
@@ -181,7 +199,7 @@ fn scaling<Q: RationalField>(ring_s: &PolyRing<Q>, axis: usize) -> Vec3<Q::Elem>
 
 /// The s-free part u and the s-part v of p = u + s·v (p reduced modulo
 /// s² − 2, so of degree ≤ 1 in s, the last variable).
-fn split_s<Q: RationalField>(ring_s: &PolyRing<Q>, p: &Poly<Q::Elem>) -> Result<(Poly<Q::Elem>, Poly<Q::Elem>)> {
+fn split_s<Q: RationalField>(ring_s: &PolyRing<Q>, p: &Poly<Q::Elem>) -> Result<[Poly<Q::Elem>; 2]> {
     let n = ring_s.nvars();
     let (mut u, mut v) = (Vec::new(), Vec::new());
     for (m, c) in p.terms() {
@@ -195,7 +213,7 @@ fn split_s<Q: RationalField>(ring_s: &PolyRing<Q>, p: &Poly<Q::Elem>) -> Result<
             _ => return Err(Error::Unsupported { what: "a polynomial not reduced modulo s^2 - 2".into() }),
         }
     }
-    Ok((ring_s.from_terms(u)?, ring_s.from_terms(v)?))
+    Ok([ring_s.from_terms(u)?, ring_s.from_terms(v)?])
 }
 
 /// The descent of the box with half-sizes `half` (each p + q√2) along
@@ -206,7 +224,7 @@ pub fn descend_with<Q: RationalField>(
     coeff: Q,
     half: &[Sqrt2Size<Q::Elem>; 3],
     axis: usize,
-    t_override: Option<&dyn Fn(&PolyRing<Q>, Vec<Vec<Poly<Q::Elem>>>) -> Vec<Vec<Poly<Q::Elem>>>>,
+    t_override: Option<TOverride<'_, Q>>,
 ) -> Result<Descent<Q>> {
     validate(&coeff, half, axis)?;
     let k = coeff.clone();
@@ -235,7 +253,7 @@ pub fn descend_with<Q: RationalField>(
     let mut mp: Vec<[Poly<Q::Elem>; 4]> = Vec::new();
     let mut t = vec![vec![ring_s.zero(); 6]; 6];
     for (i, row) in m_rows.iter().enumerate() {
-        let u: Vec<Poly<Q::Elem>> = row.iter().map(|p| split_s(&ring_s, p).map(|x| x.0)).collect::<Result<_>>()?;
+        let u: Vec<Poly<Q::Elem>> = row.iter().map(|p| split_s(&ring_s, p).map(|[u, _]| u)).collect::<Result<_>>()?;
         let nonzero: Vec<&Poly<Q::Elem>> = u.iter().filter(|p| !p.is_zero()).collect();
         let content = match nonzero.first() {
             None => k.one(),
@@ -277,8 +295,16 @@ pub fn descend_with<Q: RationalField>(
     }
     let tmat = Matrix::from_fn(6, 6, |i, j| t[i][j].clone());
     let det_t = red(&det(&ring_s, &tmat)?)?;
-    let check =
-        DescentCheck { axis, entries: 24, failures, det_t: ring_s.fmt_elem(&det_t), det_t_nonzero: !det_t.is_zero() };
+    let det_d = red(&d.iter().fold(ring_s.one(), |acc, p| ring_s.mul(&acc, p)))?;
+    let check = DescentCheck {
+        axis,
+        entries: 24,
+        failures,
+        det_t: ring_s.fmt_elem(&det_t),
+        det_t_nonzero: !det_t.is_zero(),
+        det_d: ring_s.fmt_elem(&det_d),
+        det_d_nonzero: !det_d.is_zero(),
+    };
     // The descended model over Q in (w, X, Y, z): s ↦ 0 (M′ is s-free).
     let ring = PolyRing::new(coeff, &descended_names(axis), Order::Grevlex)?;
     let mut images: Vec<Poly<Q::Elem>> = (0..4).map(|i| ring.gen(i)).collect();
@@ -334,7 +360,7 @@ impl<Q: RationalField> DescentProof<Q> {
 
 /// The chart ring with s appended, the embedding of the chart ring, and
 /// the ideal with s² − 2.
-fn chart_s<Q: RationalField>(chart: &Chart<Q>) -> Result<(PolyRing<Q>, Vec<Poly<Q::Elem>>, Vec<Poly<Q::Elem>>)> {
+fn chart_s<Q: RationalField>(chart: &Chart<Q>) -> Result<ChartS<Q>> {
     let r = &chart.ring;
     let mut names: Vec<&str> = r.vars().iter().map(|s| s.as_str()).collect();
     names.push(SQRT2);
@@ -395,7 +421,7 @@ pub fn prove_descended<Q: RationalField>(
     let k = r.coeff();
     let g = &chart.ideal;
     let on = |p: &Poly<Q::Elem>| model.ring.substitute(p, r, &chart.q);
-    let rows: Vec<(Vec3<Q::Elem>, Poly<Q::Elem>)> = model
+    let rows: Vec<LinearRow<Q::Elem>> = model
         .rows
         .iter()
         .map(|row| Ok(([on(&row.a[0])?, on(&row.a[1])?, on(&row.a[2])?], on(&row.c)?)))
