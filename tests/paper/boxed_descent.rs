@@ -5,9 +5,12 @@
 
 use tetrapair::field::{QMal, QNum, RationalField, Ring};
 use tetrapair::mechanism::boxed::descent::{
-    analyse_descent, analyse_sqrt2_box, descend, descend_with, original_residuals, sqrt2_half_sizes, Sqrt2Size,
+    analyse_descent, analyse_sqrt2_box, descend, descend_with, original_residuals, sample_check, sqrt2_half_sizes,
+    Sqrt2Size,
 };
 use tetrapair::mechanism::manifold::ManifoldBudget;
+use tetrapair::poly::groebner::normal_form;
+use tetrapair::poly::parse;
 
 fn half<Q: RationalField>(k: &Q, v: [(i64, i64, i64); 3]) -> [Sqrt2Size<Q::Elem>; 3] {
     // (p_num, p_den, q): p + q·√2 with p = p_num/p_den.
@@ -110,6 +113,35 @@ fn a_wrong_translation_is_rejected() {
         // At most 3 − rank unit directions lie in the admissible family.
         assert!(shifted.iter().filter(|f| !**f).count() <= 3 - c.rank, "{}: {shifted:?}", c.name);
         assert!(shifted.iter().any(|f| *f), "{}", c.name);
+        // The exact sampled check in Q(sqrt(2)) rejects the shifted translation too.
+        if let Some((_, ok)) = &c.sample {
+            assert!(ok, "{}", c.name);
+            let j = shifted.iter().position(|f| *f).unwrap();
+            let mut wrong = p.clone();
+            wrong.num[j] = r.add(&wrong.num[j], &wrong.den);
+            let (pt, ok) = sample_check(&wrong, &h, 2, 7).unwrap().unwrap();
+            assert!(!ok, "{}: a wrong translation passed the sampled check at {pt}", c.name);
+        }
+    }
+}
+
+/// The four isolated rotations (rank 2, the quartic's components) are
+/// quarter-turns, cos(theta) = 0, i.e. w^2 = x^2 + y^2 + z^2 (in the
+/// descended coordinates w^2 = 2X^2 + 2Y^2 + z^2), about axes in the xy
+/// plane; the other components are not.
+#[test]
+fn the_isolated_rotations_are_quarter_turns() {
+    let a = analyse_sqrt2_box(2, QMal, &ManifoldBudget::default()).unwrap();
+    let r = &a.descent.model.ring;
+    let quarter = parse(r, "w^2 - 2*X^2 - 2*Y^2 - z^2").unwrap();
+    let z = parse(r, "z").unwrap();
+    for (c, sc) in a.components.iter().zip(&a.cases.as_ref().unwrap().components) {
+        let basis = &sc.piece.prime.basis;
+        let is_quarter = normal_form(r, &quarter, basis).unwrap().is_zero();
+        assert_eq!(is_quarter, c.rank == 2, "{}", c.name);
+        if c.rank == 2 {
+            assert!(normal_form(r, &z, basis).unwrap().is_zero(), "{}", c.name);
+        }
     }
 }
 

@@ -47,7 +47,7 @@
 use super::geometry::{linear_rows, residuals, LinearRow};
 use super::proofs::{subsets, Chart};
 use crate::error::{Error, Result};
-use crate::field::{RationalField, Ring};
+use crate::field::{Field, RationalField, Ring};
 use crate::matrix::{det, minors, Matrix};
 use crate::mechanism::manifold::minors::FactoredMinors;
 use crate::mechanism::manifold::strata::{CaseAnalysis, Reality, StratumComponent};
@@ -571,13 +571,19 @@ pub struct DescentComponent<Q: RationalField> {
     pub proof: DescentProof<Q>,
     /// The descent's axis (the unscaled coordinate).
     pub axis: usize,
+    /// On a rational chart: an exact check in Q(√2) at a sampled point
+    /// ([`sample_check`]), the point and whether all twelve hold.
+    pub sample: Option<(String, bool)>,
 }
 
 impl<Q: RationalField> DescentComponent<Q> {
     /// Whether the proof holds, the primes are certified over Q and the
     /// prime is absolutely prime (so the component is one over Q(√2)).
     pub fn proved(&self) -> bool {
-        self.certified && self.absolutely_prime == Some(true) && self.proof.holds()
+        self.certified
+            && self.absolutely_prime == Some(true)
+            && self.proof.holds()
+            && self.sample.as_ref().is_none_or(|(_, ok)| *ok)
     }
     /// The descended translation `b' = (N1, N2, N3) / (D)` (b = D·b′).
     pub fn translation_text(&self) -> String {
@@ -648,6 +654,10 @@ impl<Q: RationalField> DescentComponent<Q> {
             Some(false) => "\n  NOT absolutely prime (a singular conic)",
             None => "\n  absolute primality not decided (shape not handled)",
         });
+        if let Some((pt, ok)) = &self.sample {
+            let verdict = if *ok { "the twelve conditions hold exactly in Q(sqrt(2))" } else { "FAILS" };
+            out.push_str(&format!("\n  sampled point {pt}: {verdict}"));
+        }
         if !self.certified {
             out.push_str("\n  prime not certified");
         }
@@ -884,6 +894,7 @@ fn component<Q: RationalField>(
     half: &[Sqrt2Size<Q::Elem>; 3],
     axis: usize,
     c: &StratumComponent<Q::Elem>,
+    index: usize,
 ) -> Result<DescentComponent<Q>> {
     let r = &model.ring;
     let k = r.coeff();
@@ -921,6 +932,7 @@ fn component<Q: RationalField>(
         holes: c.holes.len(),
         absolutely_prime: absolutely_prime(r, &p.basis)?,
         chart: kind,
+        sample: sample_check(&proof, half, axis, 0xD5C3_0000 + index as u64)?,
         proof,
         axis,
     })
@@ -944,7 +956,12 @@ pub fn analyse_descent<Q: RationalField>(
     let model = &descent.model;
     let minors = budget.minors(model)?;
     let cases = budget.cases(model)?;
-    let components = cases.components.iter().map(|c| component(model, half, axis, c)).collect::<Result<Vec<_>>>()?;
+    let components = cases
+        .components
+        .iter()
+        .enumerate()
+        .map(|(i, c)| component(model, half, axis, c, i))
+        .collect::<Result<Vec<_>>>()?;
     Ok(DescentAnalysis { half: half.clone(), descent, minors: Some(minors), cases: Some(cases), components })
 }
 
@@ -961,4 +978,119 @@ pub fn analyse_sqrt2_box<Q: RationalField>(
     }
     let half = sqrt2_half_sizes(&coeff, axis);
     analyse_descent(coeff, &half, axis, budget)
+}
+
+/// An exact check at a seeded random rational point of a rational chart
+/// (an empty ideal), independent of the polynomial residuals: in the
+/// number field Q(√2) ([`NumberField::sqrt`]), the rotation R(q) of the
+/// original quaternion q = (w, D·X) by the Euler–Rodrigues formula written
+/// out here, the translation b = D·b′, the moved vertices
+/// Q′i = R·Qi + b, and then directly the six coplanarities
+/// det[Ps − Pr, Q′t − Pr, Q′u − Pr] = 0 and the six edge lengths
+/// |Q′t − Q′u| = |Qt − Qu|. The point as text and whether all twelve
+/// hold; `None` for a normal-form chart (or when 32 tries all hit a
+/// zero denominator).
+pub fn sample_check<Q: RationalField>(
+    proof: &DescentProof<Q>,
+    half: &[Sqrt2Size<Q::Elem>; 3],
+    axis: usize,
+    seed: u64,
+) -> Result<Option<(String, bool)>> {
+    use crate::field::NumberField;
+    let chart = &proof.chart;
+    if !chart.ideal.is_empty() {
+        return Ok(None);
+    }
+    let r = &chart.ring;
+    let k = r.coeff();
+    let kf = NumberField::sqrt(k.clone(), 2)?;
+    let lift = |c: &Q::Elem| kf.from_base(c.clone());
+    let s = kf.gen();
+    let d: Vec<Vec<Q::Elem>> = (0..3).map(|j| if j == axis { kf.one() } else { s.clone() }).collect();
+    let h: Vec<Vec<Q::Elem>> = half.iter().map(|[p, q]| kf.add(&lift(p), &kf.mul(&lift(q), &s))).collect();
+    let mut rng = crate::rng::SplitMix64::new(seed);
+    for _ in 0..32 {
+        let pt: Vec<Q::Elem> = (0..r.nvars())
+            .map(|_| {
+                let n = (rng.next_u64() % 11) as i64 - 5;
+                let dd = (rng.next_u64() % 4) as i64 + 1;
+                k.div(&k.from_i64(n), &k.from_i64(dd)).expect("dd > 0")
+            })
+            .collect();
+        let den = r.eval(&proof.den, &pt)?;
+        if k.is_zero(&den) {
+            continue;
+        }
+        let qd: Vec<Q::Elem> = chart.q.iter().map(|p| r.eval(p, &pt)).collect::<Result<_>>()?;
+        let [w, x, y, z]: [Vec<Q::Elem>; 4] =
+            std::array::from_fn(|i| if i == 0 { lift(&qd[0]) } else { kf.mul(&d[i - 1], &lift(&qd[i])) });
+        let n2 = [&w, &x, &y, &z].iter().fold(kf.zero(), |acc, c| kf.add(&acc, &kf.mul(c, c)));
+        if kf.is_zero(&n2) {
+            continue;
+        }
+        let two = kf.from_base(k.from_i64(2));
+        let sq = |a: &Vec<Q::Elem>| kf.mul(a, a);
+        let p2 = |a: &Vec<Q::Elem>, b: &Vec<Q::Elem>| kf.mul(&two, &kf.mul(a, b));
+        let m = [
+            [
+                kf.sub(&kf.add(&sq(&w), &sq(&x)), &kf.add(&sq(&y), &sq(&z))),
+                kf.sub(&p2(&x, &y), &p2(&w, &z)),
+                kf.add(&p2(&x, &z), &p2(&w, &y)),
+            ],
+            [
+                kf.add(&p2(&x, &y), &p2(&w, &z)),
+                kf.sub(&kf.add(&sq(&w), &sq(&y)), &kf.add(&sq(&x), &sq(&z))),
+                kf.sub(&p2(&y, &z), &p2(&w, &x)),
+            ],
+            [
+                kf.sub(&p2(&x, &z), &p2(&w, &y)),
+                kf.add(&p2(&y, &z), &p2(&w, &x)),
+                kf.sub(&kf.add(&sq(&w), &sq(&z)), &kf.add(&sq(&x), &sq(&y))),
+            ],
+        ];
+        let b: Vec<Vec<Q::Elem>> = (0..3)
+            .map(|j| Ok(kf.mul(&d[j], &lift(&k.div(&r.eval(&proof.num[j], &pt)?, &den)?))))
+            .collect::<Result<_>>()?;
+        let p_vertex = |i: usize| -> Vec<Vec<Q::Elem>> {
+            (0..3).map(|c| kf.mul(&kf.from_base(k.from_i64(super::geometry::SIGNS[i - 1][c])), &h[c])).collect()
+        };
+        let q_vertex = |i: usize| -> Vec<Vec<Q::Elem>> { p_vertex(i).iter().map(|c| kf.neg(c)).collect() };
+        let moved = |i: usize| -> Result<Vec<Vec<Q::Elem>>> {
+            let qv = q_vertex(i);
+            (0..3)
+                .map(|row| {
+                    let mut acc = kf.zero();
+                    for c in 0..3 {
+                        acc = kf.add(&acc, &kf.mul(&m[row][c], &qv[c]));
+                    }
+                    Ok(kf.add(&kf.div(&acc, &n2)?, &b[row]))
+                })
+                .collect()
+        };
+        let sub = |a: &[Vec<Q::Elem>], b: &[Vec<Q::Elem>]| -> Vec<Vec<Q::Elem>> {
+            (0..3).map(|c| kf.sub(&a[c], &b[c])).collect()
+        };
+        let det3 = |a: &[Vec<Q::Elem>], b: &[Vec<Q::Elem>], c: &[Vec<Q::Elem>]| {
+            let minor = |i: usize, j: usize| kf.sub(&kf.mul(&b[i], &c[j]), &kf.mul(&b[j], &c[i]));
+            kf.add(&kf.sub(&kf.mul(&a[0], &minor(1, 2)), &kf.mul(&a[1], &minor(0, 2))), &kf.mul(&a[2], &minor(0, 1)))
+        };
+        let dot = |a: &[Vec<Q::Elem>], b: &[Vec<Q::Elem>]| {
+            (0..3).fold(kf.zero(), |acc, c| kf.add(&acc, &kf.mul(&a[c], &b[c])))
+        };
+        let mech = Mechanism::cube();
+        let mut ok = true;
+        for e in mech.edge_pairs() {
+            let pr = p_vertex(e.r);
+            let edge = sub(&p_vertex(e.s), &pr);
+            ok &= kf.is_zero(&det3(&edge, &sub(&moved(e.t)?, &pr), &sub(&moved(e.u)?, &pr)));
+        }
+        for (t, u) in mech.edges() {
+            let dm = sub(&moved(t)?, &moved(u)?);
+            let d0 = sub(&q_vertex(t), &q_vertex(u));
+            ok &= kf.is_zero(&kf.sub(&dot(&dm, &dm), &dot(&d0, &d0)));
+        }
+        let text = r.vars().iter().zip(&pt).map(|(n, v)| format!("{n} = {}", k.fmt_elem(v))).collect::<Vec<_>>();
+        return Ok(Some((text.join(", "), ok)));
+    }
+    Ok(None)
 }
