@@ -6,7 +6,7 @@
 //! the function field of its sizes, with derived special cases.
 
 use super::{json_text, Format, Output};
-use crate::field::QMal;
+use crate::field::{QMal, Ring};
 use crate::mechanism::boxed::symbolic::{self, SymbolicAnalysis};
 use crate::mechanism::boxed::{self, BoxAnalysis, BoxComponent, BoxSpec};
 use crate::mechanism::manifold::ManifoldBudget;
@@ -88,12 +88,26 @@ pub fn component_json(c: &BoxComponent<QMal>) -> serde_json::Value {
     })
 }
 
-/// The JSON answer: `{"box": [..], "components": [..]}`.
+/// The JSON answer: `{"box": [..], "components": [..]}`, and
+/// `"unproved_discards"` (the generators of each discarded prime whose
+/// real points were neither found nor proved absent) when there is one:
+/// the reason the verdict is `open`.
 pub fn to_json(an: &BoxAnalysis<QMal>) -> serde_json::Value {
-    serde_json::json!({
+    let mut v = serde_json::json!({
         "box": an.spec.texts(),
         "components": an.components.iter().map(component_json).collect::<Vec<_>>(),
-    })
+    });
+    let unknown = unproved_discards(an);
+    if !unknown.is_empty() {
+        v["unproved_discards"] = serde_json::json!(unknown);
+    }
+    v
+}
+
+/// The discarded primes whose reality is unknown, as generator texts.
+fn unproved_discards(an: &BoxAnalysis<QMal>) -> Vec<Vec<String>> {
+    let r = &an.model.ring;
+    an.analysis.cases.reality_unknown().iter().map(|p| p.prime.basis.iter().map(|g| r.fmt_elem(g)).collect()).collect()
 }
 
 /// One component as text: name, rotations, dimensions, translation, proof.
@@ -164,6 +178,15 @@ pub fn to_text(an: &BoxAnalysis<QMal>) -> String {
         an.primes_certified().unwrap_or(false),
         crate::proof::decide(an.proved().then_some(true), false).verdict()
     );
+    for basis in unproved_discards(an) {
+        out += &format!(
+            "not proved complete: the prime [{}] was discarded with no real point found and none proved absent\n",
+            basis.join(", ")
+        );
+    }
+    if !an.analysis.cases.discarded_only_origin() {
+        out += "\n";
+    }
     for c in &an.components {
         out += &component_text(c);
     }

@@ -138,6 +138,59 @@ fn box_1_2_3_generic_has_three_planes_a_curve_on_two_quadrics_and_three_half_tur
 }
 
 #[test]
+fn the_curve_is_found_in_a_narrow_band_at_a_box_on_the_special_quadric() {
+    // Half-sizes 1, 5, 4 lie on B03's special quadric 2·a1² − 2·a2² + 3·a3² = 0.
+    // The curve's real points need (z/y)² in [125/128, 416/425]: the float
+    // scan of directions missed this band, the curve was discarded as "no
+    // real point found" and the verdict was `open` with 6 components. The
+    // exact band search (Sturm isolation of the discriminants' roots) finds it.
+    let an = analyse("2, 10, 8");
+    assert_eq!(an.components.len(), 7);
+    let c = &an.components[3];
+    assert_eq!(c.name, "curve of rotations on two quadrics, rank 3");
+    assert_eq!(c.rotations, ["w^2 - 416/9*y^2 + 425/9*z^2", "x^2 + 125/3*y^2 - 128/3*z^2"]);
+    assert!(c.real && c.proof.holds());
+    assert!(an.analysis.cases.reality_unknown().is_empty());
+    assert!(an.proved());
+}
+
+#[test]
+fn a_box_on_the_special_quartic_has_four_more_components_lines_of_translations() {
+    // Half-sizes 12, 20, 15: 1/a1² = 1/a2² + 1/a3² (1/144 = 1/400 + 1/225),
+    // one of B03's special quartics a1²a2² + a1²a3² = a2²a3². The curve meets
+    // the type I yz plane at four rotations (±5, 0, ±4, 3) where rank A =
+    // rank [A|c] = 2: at each, a line of translations, a component of its own.
+    let an = analyse("24, 40, 30");
+    assert_eq!(an.components.len(), 11);
+    let lines: Vec<&boxed::BoxComponent<QMal>> = an.components.iter().filter(|c| c.rank == 2).collect();
+    assert_eq!(lines.len(), 4);
+    for c in &lines {
+        assert_eq!((c.rotation_dimension, c.translation_dimension), (0, 1), "{}", c.name);
+        assert!(c.real && !c.through_bp && c.proof.holds(), "{}", c.name);
+        assert!(c.rotations.iter().any(|g| g == "x"), "{:?}", c.rotations);
+    }
+    assert_eq!(lines[0].rotations, ["w + 5/3*z", "x", "y + 4/3*z"]);
+    assert!(an.proved());
+    // A generic box nearby has none of them.
+    assert_eq!(analyse("24, 40, 31").components.iter().filter(|c| c.rank == 2).count(), 0);
+}
+
+#[test]
+fn the_text_answer_says_why_a_box_is_open() {
+    let mut an = analyse("2, 4, 6");
+    assert!(tetrapair::cli::components::to_text(&an).contains("verdict: proved"));
+    // A prime discarded with no real point found: not a proved absence.
+    let mut piece = an.analysis.cases.components[3].piece.clone();
+    piece.reality = Reality::NotFound;
+    an.analysis.cases.discarded.push((3, piece));
+    let text = tetrapair::cli::components::to_text(&an);
+    assert!(text.contains("verdict: open"), "{text}");
+    assert!(text.contains("not proved complete: the prime [w^2"), "{text}");
+    let json = tetrapair::cli::components::to_json(&an);
+    assert_eq!(json["unproved_discards"].as_array().map(|a| a.len()), Some(1));
+}
+
+#[test]
 fn a_wrong_box_geometry_fails_the_proof() {
     // The 1 × 2 × 3 box's type I xy translation checked on the 1 × 2 × 4 box.
     let good = analyse("1, 2, 3");

@@ -46,12 +46,11 @@ use malachite_q::Rational;
 /// How deep special cases of special cases are analysed.
 pub const MAX_CASE_DEPTH: usize = 3;
 
-/// The largest number of generator products checked in one completeness
-/// proof (beyond it the obligation is not proved).
-pub const MAX_PRODUCTS: usize = 512;
-
 /// Above this many generator products, the completeness proof checks the
-/// generators of the intersection of the primes instead (the same radical).
+/// generators of the intersection of the primes instead (the same radical;
+/// at the special quartic's box a(t) one hole has 8 primes of 3
+/// generators each, 3⁸ = 6561 products but an intersection of 11
+/// generators).
 pub const PRODUCTS_BY_INTERSECTION: usize = 8;
 
 /// Generators of P1 ∩ … ∩ Pk in Q[x, a] (the ideals of the bases), by
@@ -295,10 +294,7 @@ pub fn completeness<Q: RationalField>(
     for p in primes {
         contains &= param_contains_all(ring, params, &p.basis, gens, conditions)?;
     }
-    let total: usize = primes.iter().map(|p| p.basis.len().max(1)).product();
-    if total > MAX_PRODUCTS {
-        return Ok(Completeness { contains, radical: false, products: 0 });
-    }
+    let total: usize = primes.iter().map(|p| p.basis.len().max(1)).fold(1, usize::saturating_mul);
     if total > PRODUCTS_BY_INTERSECTION {
         // The same radical: √(P1⋯Pk) = √(P1 ∩ … ∩ Pk); the intersection
         // has far fewer generators than the product.

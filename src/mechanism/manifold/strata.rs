@@ -442,95 +442,167 @@ fn restrict<Q: RationalField>(
     Some(dense_f)
 }
 
-/// Directions of the float scan of [`guided_tries`].
-const GUIDED_STEPS: usize = 3600;
-/// At most this many guided candidates.
-const GUIDED_MAX: usize = 240;
+/// At most this many bisections while separating the real roots of the
+/// critical polynomial of [`band_tries`] (a safeguard: distinct roots of
+/// a squarefree polynomial always separate).
+const BAND_MAX_STEPS: usize = 4000;
 
-/// More values for two free coordinates (y, z), guided by a
-/// floating-point scan: the directions (cos θ, sin θ) where, in f64, every
-/// nonlinear element restricted to its own variable has a positive
-/// discriminant (a real root), each turned into rationals by the
-/// convergents of its continued fraction (1, p/q) or (p/q, 1). Floating
-/// point only proposes: every candidate is then solved exactly by
-/// [`separated_point`], so a bad proposal costs a try, never a wrong
-/// point. This finds the generic box's curve where its real band of z/y
-/// is narrower than the ratios of [`SEPARATED_HEIGHT`] (at 1 × 9/4 × 11/4
-/// it lies in [1.0284, 1.0399]).
-fn guided_tries<Q: RationalField>(
+/// More values for two free coordinates (v0, v1), exact and complete for
+/// the chart v0 = 1: every nonlinear element g, quadratic in its own
+/// variable u, restricted to (1, t) is c2(t)·u² + c1(t)·u + c0(t), and it
+/// has a real root u exactly where its discriminant c1² − 4·c0·c2 is ≥ 0.
+/// The real roots of the discriminants and leading coefficients are
+/// isolated by Sturm sequences; between two consecutive ones (and beyond
+/// the extreme ones) every discriminant has one sign, so one rational t
+/// per gap (the simplest in it) decides that whole gap: the candidates
+/// returned are those gaps' rationals where every discriminant is
+/// positive, each to be solved exactly by [`separated_point`]. So a band
+/// of real points of any width is found (the generic box's curve at half
+/// sizes 1, 5, 4 has (z/y)² in [125/128, 416/425]); the float scan this
+/// replaces missed it. Empty when an element is not of that shape.
+fn band_tries<Q: RationalField>(
     r: &crate::poly::PolyRing<Q>,
     nonlinear: &[&Poly<Q::Elem>],
     own: &[usize],
     others: &[usize],
 ) -> Vec<Vec<Q::Elem>> {
     let k = r.coeff();
-    let feasible = |v: [f64; 2]| -> bool {
-        nonlinear.iter().zip(own).all(|(g, &u)| {
-            let mut c = [0.0f64; 3];
-            for (m, coef) in g.terms() {
-                let e = r.exp(*m, u) as usize;
-                if e > 2 {
-                    return false;
-                }
-                let mut t = k.to_f64(coef);
-                for (j, &i) in others.iter().enumerate() {
-                    t *= v[j].powi(r.exp(*m, i) as i32);
-                }
-                c[e] += t;
+    let [v0, v1] = [others[0], others[1]];
+    // Per element: (discriminant, leading coefficient) in t.
+    let mut conds: Vec<[Vec<Q::Elem>; 2]> = Vec::new();
+    for (g, &u) in nonlinear.iter().zip(own) {
+        let mut c: Vec<Vec<Q::Elem>> = vec![Vec::new(); 3];
+        for (m, coef) in g.terms() {
+            let e = r.exp(*m, u) as usize;
+            if e > 2 || (0..r.nvars()).any(|i| i != u && i != v0 && i != v1 && r.exp(*m, i) > 0) {
+                return Vec::new();
             }
-            c[2] != 0.0 && c[1] * c[1] - 4.0 * c[2] * c[0] > 0.0
-        })
-    };
-    let mut out: Vec<Vec<Q::Elem>> = Vec::new();
-    let mut seen: Vec<(i64, i64, bool)> = Vec::new();
-    for step in 1..GUIDED_STEPS {
-        let theta = std::f64::consts::PI * step as f64 / GUIDED_STEPS as f64;
-        let (c, s) = (theta.cos(), theta.sin());
-        if !feasible([c, s]) {
-            continue;
+            let d = r.exp(*m, v1) as usize;
+            if c[e].len() <= d {
+                c[e].resize(d + 1, k.zero());
+            }
+            c[e][d] = k.add(&c[e][d], coef);
         }
-        let (t, first) = if c.abs() >= s.abs() { (s / c, true) } else { (c / s, false) };
-        for (p, q) in convergents(t, 12) {
-            if seen.contains(&(p, q, first)) || out.len() >= GUIDED_MAX {
+        for ce in &mut c {
+            dense::trim(k, ce);
+        }
+        if c[2].is_empty() {
+            return Vec::new();
+        }
+        let disc =
+            dense::sub(k, &dense::mul(k, &c[1], &c[1]), &dense::scale(k, &dense::mul(k, &c[0], &c[2]), &k.from_i64(4)));
+        if disc.is_empty() {
+            return Vec::new();
+        }
+        conds.push([disc, c[2].clone()]);
+    }
+    let critical = conds.iter().fold(vec![k.one()], |acc, [d, c2]| dense::mul(k, &dense::mul(k, &acc, d), c2));
+    let critical = dense::squarefree_part(k, &critical);
+    let mut samples: Vec<Q::Elem> = Vec::new();
+    if dense::degree(&critical).unwrap_or(0) == 0 {
+        samples.push(k.zero());
+    } else {
+        let seq = dense::sturm_sequence(k, &critical);
+        let bound = dense::cauchy_bound(k, &critical);
+        let half = |a: &Q::Elem, b: &Q::Elem| k.div(&k.add(a, b), &k.from_i64(2)).expect("2 is nonzero");
+        // Cells (lo, hi] with exactly one root each, endpoints not roots.
+        let mut stack = vec![(k.neg(&bound), bound.clone())];
+        let mut cells: Vec<(Q::Elem, Q::Elem)> = Vec::new();
+        let mut steps = 0;
+        while let Some((lo, hi)) = stack.pop() {
+            match dense::count_roots(k, &seq, &lo, &hi) {
+                0 => {}
+                1 => cells.push((lo, hi)),
+                _ => {
+                    steps += 1;
+                    if steps > BAND_MAX_STEPS {
+                        return Vec::new();
+                    }
+                    let mut mid = half(&lo, &hi);
+                    if dense::sign_at(k, &critical, &mid) == Ordering::Equal {
+                        mid = half(&mid, &hi);
+                    }
+                    stack.push((mid.clone(), hi));
+                    stack.push((lo, mid));
+                }
+            }
+        }
+        cells.sort_by(|a, b| k.cmp(&a.0, &b.0));
+        // Shrink adjacent cells until consecutive roots have a gap.
+        let mut i = 0;
+        while i + 1 < cells.len() {
+            if k.cmp(&cells[i].1, &cells[i + 1].0) == Ordering::Less {
+                i += 1;
                 continue;
             }
-            seen.push((p, q, first));
-            let v = k.from_ratio(p, q).expect("q > 0");
-            out.push(if first { vec![k.one(), v] } else { vec![v, k.one()] });
+            steps += 1;
+            if steps > BAND_MAX_STEPS {
+                return Vec::new();
+            }
+            for j in [i, i + 1] {
+                let (lo, hi) = cells[j].clone();
+                let mut mid = half(&lo, &hi);
+                if dense::sign_at(k, &critical, &mid) == Ordering::Equal {
+                    mid = half(&mid, &hi);
+                }
+                cells[j] = if dense::count_roots(k, &seq, &lo, &mid) == 1 { (lo, mid) } else { (mid, hi) };
+            }
         }
+        samples.push(k.sub(&cells[0].0, &k.one()));
+        for w in cells.windows(2) {
+            samples.push(simplest_between(k, &w[0].1, &w[1].0));
+        }
+        samples.push(k.add(&cells[cells.len() - 1].1, &k.one()));
     }
-    out
+    let mut out: Vec<(usize, Vec<Q::Elem>)> = samples
+        .into_iter()
+        .filter(|t| {
+            conds.iter().all(|[d, c2]| {
+                dense::sign_at(k, d, t) == Ordering::Greater && dense::sign_at(k, c2, t) != Ordering::Equal
+            })
+        })
+        .map(|t| (k.fmt_elem(&t).len(), vec![k.one(), t]))
+        .collect();
+    out.sort_by_key(|(h, _)| *h);
+    out.into_iter().map(|(_, v)| v).collect()
 }
 
-/// The convergents p/q (q > 0, |p|, q < 10⁹) of the continued fraction of
-/// `t`, at most `depth` of them.
-fn convergents(t: f64, depth: usize) -> Vec<(i64, i64)> {
-    let (mut h0, mut h1, mut k0, mut k1) = (0i64, 1i64, 1i64, 0i64);
-    let mut x = t;
-    let mut out = Vec::new();
-    for _ in 0..depth {
-        let a = x.floor();
-        if !a.is_finite() || a.abs() > 1e9 {
-            break;
+/// The rational of least denominator (then least absolute numerator) in
+/// the closed interval [lo, hi] (lo ≤ hi), by the continued fractions of
+/// the Stern–Brocot tree; `lo` itself after 64 steps (never reached for
+/// the intervals of [`band_tries`]).
+fn simplest_between<Q: RationalField>(k: &Q, lo: &Q::Elem, hi: &Q::Elem) -> Q::Elem {
+    let floor = |x: &Q::Elem| -> Option<Q::Elem> {
+        let (n, d) = k.numer_denom(x);
+        let (n, d) = (k.to_small_int(&n)?, k.to_small_int(&d)?);
+        Some(k.from_i64(n.div_euclid(d)))
+    };
+    // lo + (1 / simplest(1/(hi − f), 1/(lo − f))) recursively, with f = ⌊lo⌋.
+    fn go<Q: RationalField>(
+        k: &Q,
+        lo: &Q::Elem,
+        hi: &Q::Elem,
+        depth: usize,
+        floor: &dyn Fn(&Q::Elem) -> Option<Q::Elem>,
+    ) -> Option<Q::Elem> {
+        if depth > 64 {
+            return None;
         }
-        let a = a as i64;
-        let (Some(h), Some(kk)) =
-            (a.checked_mul(h1).and_then(|v| v.checked_add(h0)), a.checked_mul(k1).and_then(|v| v.checked_add(k0)))
-        else {
-            break;
-        };
-        if kk <= 0 || kk > 1_000_000_000 || h.abs() > 1_000_000_000 {
-            break;
+        let f = floor(lo)?;
+        if k.is_zero(&k.sub(&f, lo)) {
+            return Some(f);
         }
-        out.push((h, kk));
-        (h0, h1, k0, k1) = (h1, h, k1, kk);
-        let frac = x - a as f64;
-        if frac.abs() < 1e-12 {
-            break;
+        let f1 = k.add(&f, &k.one());
+        if k.cmp(&f1, hi) != Ordering::Greater {
+            return Some(f1);
         }
-        x = 1.0 / frac;
+        // lo, hi in (f, f + 1): f + 1/x with x in [1/(hi − f), 1/(lo − f)].
+        let a = k.inv(&k.sub(hi, &f)).ok()?;
+        let b = k.inv(&k.sub(lo, &f)).ok()?;
+        let x = go(k, &a, &b, depth + 1, floor)?;
+        Some(k.add(&f, &k.inv(&x).ok()?))
     }
-    out
+    go(k, lo, hi, 0, &floor).unwrap_or_else(|| lo.clone())
 }
 
 /// The values tried for the `m` free coordinates that are no element's own
@@ -619,11 +691,11 @@ fn separated_point<Q: RationalField>(
         }
     }
     let others: Vec<usize> = free.iter().copied().filter(|i| !own.contains(i)).collect();
-    // The guided values are computed only when the small ratios fail.
-    let guided =
-        std::iter::once_with(|| if others.len() == 2 { guided_tries(r, nonlinear, &own, &others) } else { Vec::new() })
+    // The exact band values are computed only when the small ratios fail.
+    let band =
+        std::iter::once_with(|| if others.len() == 2 { band_tries(r, nonlinear, &own, &others) } else { Vec::new() })
             .flatten();
-    'tries: for values in separated_tries(k, others.len()).into_iter().chain(guided) {
+    'tries: for values in separated_tries(k, others.len()).into_iter().chain(band) {
         let mut vals: Vec<Option<Q::Elem>> = vec![None; n];
         for (&i, v) in others.iter().zip(values) {
             vals[i] = Some(v);
