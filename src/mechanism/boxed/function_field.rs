@@ -37,11 +37,21 @@ use crate::error::{Error, Result};
 use crate::field::{RationalField, Ring};
 use crate::matrix::{minors, Matrix};
 use crate::poly::factor;
-use crate::poly::groebner::decompose::{param_contains_all, param_minimal_primes, ParamPrime, Params};
+use crate::poly::groebner::decompose::{
+    param_contains_all, param_groebner, param_minimal_primes, ParamBasis, ParamPrime, Params,
+};
 use crate::poly::groebner::ideal::radical_contains_params;
 use crate::poly::groebner::Options;
 use crate::poly::{Order, Poly, PolyRing};
 use malachite_q::Rational;
+
+/// The parameter names of a box on a rational curve of sizes: the
+/// homogeneous coordinates (t : s) of the curve's parameter. The model is
+/// homogeneous in the sizes (B03's obligation), so the box a(t) and the
+/// box s^d·a(t/s) have the same analysis; in the homogeneous form the
+/// Gröbner bases over Q(t, s) stay homogeneous in the parameters and
+/// small (the quadric's box: 37 s, against more than 475 s over Q(t)).
+pub const CURVE_NAMES: [&str; 2] = ["t", "s"];
 
 /// How deep special cases of special cases are analysed.
 pub const MAX_CASE_DEPTH: usize = 3;
@@ -91,6 +101,54 @@ pub fn intersection<Q: RationalField>(
         acc = ideal.basis().iter().map(|g| small.substitute(g, ring, &back)).collect::<Result<_>>()?;
     }
     Ok(acc)
+}
+
+/// Whether every polynomial of `fs` lies in the radical of `gens` over
+/// Q(a). First the ideal itself (f ∈ I·Q(a)[x] implies f ∈ √(I·Q(a)[x])):
+/// a normal form modulo `basis`, the reduced basis over Q(a) of the
+/// generators (when not the unit ideal); Rabinowitsch
+/// (one Gröbner basis each, with one more variable, its witness in Q[a]
+/// pushed) only for those that do not reduce to zero.
+fn all_in_radical<Q: RationalField>(
+    ring: &PolyRing<Q>,
+    params: Params,
+    gens: &[Poly<Q::Elem>],
+    basis: Option<&[Poly<Q::Elem>]>,
+    fs: &[Poly<Q::Elem>],
+    opts: &Options,
+    conditions: &mut Vec<Poly<Q::Elem>>,
+) -> Result<bool> {
+    for f in fs {
+        if let Some(b) = basis {
+            if params.normal_form(ring, f, b)?.is_zero() {
+                continue;
+            }
+        }
+        match radical_contains_params(ring, params.nx, gens, f, opts)? {
+            Some(h) => conditions.push(h),
+            None => return Ok(false),
+        }
+    }
+    Ok(true)
+}
+
+/// The generators made primitive over Q[a] (contents pushed to
+/// `conditions`), without repeats, as the decomposition takes them.
+fn primitive_gens<Q: RationalField>(
+    ring: &PolyRing<Q>,
+    params: Params,
+    gens: &[Poly<Q::Elem>],
+    conditions: &mut Vec<Poly<Q::Elem>>,
+) -> Result<Vec<Poly<Q::Elem>>> {
+    let mut out: Vec<Poly<Q::Elem>> = Vec::new();
+    for g in gens.iter().filter(|g| !g.is_zero()) {
+        let (p, c) = params.primitive(ring, g)?;
+        conditions.push(c);
+        if !out.contains(&p) {
+            out.push(p);
+        }
+    }
+    Ok(out)
 }
 
 /// One term of a half-size polynomial: the exponents of the parameters
@@ -147,6 +205,11 @@ impl ParamBox {
             half[i].terms().iter().map(|(m, c)| (ring.exps(*m)[4..].to_vec(), c.clone())).collect()
         });
         ParamBox { names, half }
+    }
+    /// Whether this is a box on a rational curve of sizes, with the
+    /// homogeneous parameters [`CURVE_NAMES`] (from [`CurveCase`]).
+    pub fn is_curve(&self) -> bool {
+        self.names == CURVE_NAMES
     }
     /// Whether every half-size is affine in the parameters (the boxes of a
     /// spec and their hyperplane sections).
@@ -223,6 +286,23 @@ impl ParamBox {
         });
         Some((ParamBox::from_polys(&new, &half), images))
     }
+    /// The box on a curve a(t) (one parameter t) in homogeneous form: the
+    /// parameters (t : s) of [`CURVE_NAMES`], each half-size s^d·a_i(t/s)
+    /// with d the largest degree in t (the same analysis, the model being
+    /// homogeneous in the sizes).
+    pub fn homogenised(&self) -> Result<ParamBox> {
+        if self.names.len() != 1 {
+            return Err(Error::Unsupported { what: format!("homogenising a box with parameters {:?}", self.names) });
+        }
+        let d = self.half.iter().flat_map(|h| h.iter().map(|(e, _)| e[0])).max().unwrap_or(0);
+        let half =
+            std::array::from_fn(|i| self.half[i].iter().map(|(e, c)| (vec![e[0], d - e[0]], c.clone())).collect());
+        let names = CURVE_NAMES.map(String::from).to_vec();
+        // Canonical term order: through the ring of the new names.
+        let raw = ParamBox { names, half };
+        let ring = Self::names_ring(&raw.names);
+        Ok(ParamBox::from_polys(&ring, &raw.half_polys(&ring)))
+    }
     /// The box whose parameters are the polynomials `images` (one per
     /// parameter of this box) of `ring` = Q[w, x, y, z, t…] (free of w, x,
     /// y, z): the box on a parameterised curve (or surface) of sizes.
@@ -290,25 +370,30 @@ pub fn completeness<Q: RationalField>(
     opts: &Options,
     conditions: &mut Vec<Poly<Q::Elem>>,
 ) -> Result<Completeness> {
+    // The reduced basis over Q(a) of the generators (its leading
+    // coefficients pushed to the conditions, as the decomposition of these
+    // generators pushed them): it generates the same ideal over Q(a) as
+    // the generators, with far fewer and smaller elements, so "P contains
+    // the generators" is checked on it, and the memberships below reduce
+    // modulo it. `None`: the unit ideal over Q(a).
+    let basis = match param_groebner(ring, params, &primitive_gens(ring, params, gens, conditions)?, opts, conditions)?
+    {
+        ParamBasis::Basis(b) => Some(b),
+        ParamBasis::Unit(_) => None,
+    };
     let mut contains = true;
     for p in primes {
-        contains &= param_contains_all(ring, params, &p.basis, gens, conditions)?;
+        contains &= match &basis {
+            Some(b) => param_contains_all(ring, params, &p.basis, b, conditions)?,
+            None => param_contains_all(ring, params, &p.basis, gens, conditions)?,
+        };
     }
     let total: usize = primes.iter().map(|p| p.basis.len().max(1)).fold(1, usize::saturating_mul);
     if total > PRODUCTS_BY_INTERSECTION {
         // The same radical: √(P1⋯Pk) = √(P1 ∩ … ∩ Pk); the intersection
         // has far fewer generators than the product.
         let gs = intersection(ring, primes, opts)?;
-        let mut radical = true;
-        for f in &gs {
-            match radical_contains_params(ring, params.nx, gens, f, opts)? {
-                Some(h) => conditions.push(h),
-                None => {
-                    radical = false;
-                    break;
-                }
-            }
-        }
+        let radical = all_in_radical(ring, params, gens, basis.as_deref(), &gs, opts, conditions)?;
         return Ok(Completeness { contains, radical, products: gs.len() });
     }
     let mut products = vec![ring.one()];
@@ -324,16 +409,7 @@ pub fn completeness<Q: RationalField>(
         }
         products = next;
     }
-    let mut radical = true;
-    for f in &products {
-        match radical_contains_params(ring, params.nx, gens, f, opts)? {
-            Some(h) => conditions.push(h),
-            None => {
-                radical = false;
-                break;
-            }
-        }
-    }
+    let radical = all_in_radical(ring, params, gens, basis.as_deref(), &products, opts, conditions)?;
     Ok(Completeness { contains, radical, products: products.len() })
 }
 
@@ -821,7 +897,7 @@ fn analyse_at_depth<Q: RationalField>(
     }
     let (conditions, excluded) = conditions_of(&ring, params, raw)?;
     // On a curve box a(t): only conditions with an admissible real root.
-    let (conditions, no_admissible_root) = if bx.names.len() == 1 && !bx.is_affine() {
+    let (conditions, no_admissible_root) = if bx.is_curve() {
         let sizes: Vec<Vec<Q::Elem>> = half.iter().map(|h| dense_in(&ring, h, 4)).collect();
         let mut keep = Vec::new();
         let mut aside = Vec::new();
@@ -851,6 +927,22 @@ fn analyse_at_depth<Q: RationalField>(
             continue;
         }
         match affine_form(&ring, c) {
+            Some(form) if bx.is_curve() => {
+                // α·t + β·s = 0: the single box at (t : s) = (−β : α), over Q.
+                let mal0 = ParamBox::names_ring(&[]);
+                let at = [-&form[2], form[1].clone()];
+                let point: Vec<Poly<Rational>> = at.iter().map(|v| mal0.constant(v.clone())).collect();
+                let single = bx.on_curve(&mal0, &point)?;
+                let an = analyse_at_depth(&single, coeff.clone(), opts, depth + 1, max_depth, curves, memo)?;
+                cases.push(FieldCase {
+                    condition: text,
+                    analysis: Some(Box::new(an)),
+                    images: Vec::new(),
+                    solved: None,
+                    not_analysed: None,
+                    curve: None,
+                });
+            }
             Some(form) => {
                 let (sub, images) = bx.on_hyperplane_with_images(&form).expect("a nonconstant form");
                 let an = analyse_at_depth(&sub, coeff.clone(), opts, depth + 1, max_depth, curves, memo)?;
@@ -874,7 +966,7 @@ fn analyse_at_depth<Q: RationalField>(
                     }
                     None => None,
                 };
-                let note = if bx.names.len() == 1 && !bx.is_affine() {
+                let note = if bx.is_curve() {
                     format!(
                         "an irrational point of the curve of sizes (an admissible real root of an irreducible polynomial of degree {} in t): not substituted",
                         ring.degree(c).unwrap_or(0)
@@ -926,7 +1018,7 @@ fn curve_case<Q: RationalField>(
     };
     let mal = ParamBox::names_ring(&["t".to_string()]);
     let images = param.images.iter().map(|p| to_mal(&mal, p)).collect::<Result<Vec<_>>>()?;
-    let sub = bx.on_curve(&mal, &images)?;
+    let sub = bx.on_curve(&mal, &images)?.homogenised()?;
     let analysis = if curves {
         Some(analyse_at_depth(&sub, coeff.clone(), opts, depth + 1, max_depth, curves, memo)?)
     } else {

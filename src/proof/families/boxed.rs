@@ -31,6 +31,10 @@ pub struct Input {
     /// ([`function_field::MAX_CASE_DEPTH`]; smaller only to save time in
     /// mutation tests, which then leave B03 open).
     pub case_depth: usize,
+    /// Whether B03 analyses the special conditions that are rational
+    /// curves of sizes over their function fields Q(t) (the paper's input;
+    /// off only to save time in tests, which then leave B03 open).
+    pub curves: bool,
     /// The claims to decide (`B01` …); empty: all. A claim left out is not
     /// computed (B03's analysis over Q(a) is most of the cost) and not
     /// reported.
@@ -48,6 +52,7 @@ impl Input {
             numeric: vec!["1, 2, 3".into(), "2, 2, 3".into(), "1, 1, 2".into()],
             cube_components: 10,
             case_depth: function_field::MAX_CASE_DEPTH,
+            curves: true,
             only: Vec::new(),
         }
     }
@@ -159,7 +164,7 @@ pub fn run_in<Q: RationalField>(coeff: Q, input: &Input) -> Result<FamilyOutcome
         let mut obligations = Vec::new();
         let opts = budget.groebner();
         let bx = ParamBox::of_spec(&spec);
-        let field = function_field::analyse_with(&bx, coeff.clone(), &opts, input.case_depth)?;
+        let field = function_field::analyse_with_curves(&bx, coeff.clone(), &opts, input.case_depth, input.curves)?;
         obligations.push(Obligation::check(
         format!(
             "over Q(a1, a2, a3): each of the {} decompositions of the case analysis is complete (every prime contains its generators; every product of one generator per prime lies in the radical, Rabinowitsch over Q(a))",
@@ -365,7 +370,7 @@ fn special_curves<Q: RationalField>(
         let Some(an) = &cc.analysis else {
             facts.push(Fact::new(
                 format!("{cond} = 0: the box a(t) over Q(t)"),
-                "not analysed by box-claims (analyse_with_curves: for the quadric case a Groebner basis over Q(t) exceeded the 20 s per-call budget after 475 s, session 7)",
+                "not analysed (curves off in the input)",
             ));
             controlled = true;
             continue;
