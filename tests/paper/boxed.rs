@@ -139,7 +139,9 @@ fn box_1_2_3_generic_has_three_planes_a_curve_on_two_quadrics_and_three_half_tur
 
 #[test]
 fn the_curve_is_found_in_a_narrow_band_at_a_box_on_the_special_quadric() {
-    // Half-sizes 1, 5, 4 lie on B03's special quadric 2·a1² − 2·a2² + 3·a3² = 0.
+    // Half-sizes 1, 5, 4 lie on 2·a1² − 2·a2² + 3·a3² = 0, which session 7's
+    // analysis over Q(a) listed as special (a witness of a Rabinowitsch
+    // proof; with memberships proved in the ideal itself it no longer arises).
     // The curve's real points need (z/y)² in [125/128, 416/425]: the float
     // scan of directions missed this band, the curve was discarded as "no
     // real point found" and the verdict was `open` with 6 components. The
@@ -368,10 +370,17 @@ fn boxed_family_decides_b01_to_b04() {
         [
             ("B01".to_string(), "proved".to_string()),
             ("B02".into(), "proved".into()),
-            ("B03".into(), "open".into()),
+            ("B03".into(), "proved".into()),
             ("B04".into(), "open".into())
         ]
     );
+    // Mutation: without the special curves of sizes analysed over Q(t),
+    // B03 is no longer proved (the quartics and their points are open).
+    let mut bad = Input::paper();
+    bad.curves = false;
+    bad.only = vec!["B03".into()];
+    let out = run_in(QMal, &bad).unwrap();
+    assert_eq!(out.claims[0].verdict().to_string(), "open");
     // Mutation: claiming 7 cube components turns B02 against the count.
     let mut bad = Input::paper();
     bad.cube_components = 7;
@@ -484,7 +493,7 @@ fn conic_components_have_proved_rational_closed_forms() {
     }
 }
 
-/// The proof binary `box-claims`: B01–B04 decided (B01, B02 proved; B03,
+/// The proof binary `box-claims`: B01–B04 decided (B01, B02, B03 proved;
 /// B04 open), exit 0, JSON with the four claims; a bad argument is exit 2.
 #[test]
 fn box_claims_binary() {
@@ -505,7 +514,7 @@ fn box_claims_binary() {
         .iter()
         .map(|c| (c["id"].as_str().unwrap(), c["verdict"].as_str().unwrap()))
         .collect();
-    assert_eq!(verdicts, [("B01", "proved"), ("B02", "proved"), ("B03", "open"), ("B04", "open")]);
+    assert_eq!(verdicts, [("B01", "proved"), ("B02", "proved"), ("B03", "proved"), ("B04", "open")]);
     // The text form on the claims that skip B03's analysis over Q(a) (the
     // JSON above has all four).
     let (code, out, _) = run(&["--no-timings", "--claim", "B01,b02", "--claim", "B04"]);
@@ -558,4 +567,42 @@ fn square_face_conics_for_every_square_faced_box() {
     ch.ideal[1] = tetrapair::poly::parse::parse(&r, "(a1^2 - a3^2)*w^2 + 2*a1^2*y^2 - (a1^2 + a3^2)*z^2").unwrap();
     let bad = prove(&ch).unwrap();
     assert!(!bad.holds());
+}
+
+/// B03's analysis with the special curves of sizes over Q(t : s): every
+/// decomposition complete, everything proved except finitely many boxes up
+/// to scale, and those special points are exactly three orbits of size
+/// ratios, the boxes (√2, √2, 1), (√2, 1, √2), (1, √2, √2) (each reached
+/// from a square face and from a quartic). A curve box is homogeneous.
+#[test]
+fn special_points_of_the_box_analysis_are_the_three_sqrt2_boxes() {
+    use tetrapair::mechanism::boxed::function_field::{self, ParamBox, CURVE_NAMES};
+    let opts = ManifoldBudget::default().groebner();
+    let bx = ParamBox::of_spec(&BoxSpec::parse("a, b, c").unwrap());
+    let an = function_field::analyse_with_curves(&bx, QMal, &opts, function_field::MAX_CASE_DEPTH, true).unwrap();
+    assert!(an.proved_except_points());
+    assert!(!an.proved(), "the special points are not analysed over Q(a)");
+    let quartics: Vec<_> = an.cases.iter().filter_map(|c| c.curve.as_ref()).collect();
+    assert_eq!(quartics.len(), 3);
+    for q in &quartics {
+        assert!(q.box_.is_curve() && q.box_.names == CURVE_NAMES);
+        let a = q.analysis.as_ref().unwrap();
+        assert_eq!(a.components.len(), 11);
+        assert_eq!(a.components.iter().filter(|c| c.rank == 2).count(), 4);
+    }
+    let pts = an.special_points(&opts).unwrap();
+    let mut orbits: Vec<Vec<String>> = pts.iter().map(|p| p.ratios.clone()).collect();
+    assert_eq!(orbits.len(), 6);
+    orbits.sort();
+    orbits.dedup();
+    assert_eq!(
+        orbits,
+        [vec!["r1^2 - 1/2", "r2 - 1"], vec!["r2^2 - 1/2", "r1 - 1"], vec!["r2^2 - 2", "r1 - r2"]]
+    );
+    // Negative control: a box that is no special point has another orbit.
+    let ring = PolyRing::new(QMal, &["w", "x", "y", "z", "s"], Order::Block { first: 4 }).unwrap();
+    let s = ring.gen(4);
+    let sq = ParamBox::from_polys(&ring, &[s.clone(), s.clone(), ring.one()]);
+    let three = ring.sub(&ring.mul(&s, &s), &ring.int(3));
+    assert_eq!(function_field::orbit_ideal(&sq, &ring, &three, &opts).unwrap(), ["r2^2 - 3", "r1 - r2"]);
 }

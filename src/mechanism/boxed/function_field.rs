@@ -766,6 +766,107 @@ pub fn analyse_with_curves<Q: RationalField>(
     analyse_at_depth(bx, coeff, opts, 0, max_depth, curves, &mut Vec::new())
 }
 
+/// A special condition left at a box with two parameters (a plane of
+/// sizes such as (a1, a1, a3), or a curve box a(t : s)): its zero set is
+/// finitely many boxes up to scale, one Galois orbit of size ratios,
+/// described exactly by its ideal in Q[r1, r2] (r1 = a1/a3, r2 = a2/a3).
+/// Two such points are the same boxes exactly when their ideals (reduced
+/// Gröbner bases, canonical) are equal.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct SpecialPoint {
+    /// The condition, as text (`t^2 - 2*t*s - s^2`).
+    pub condition: String,
+    /// The half-sizes of the box it was found at, as text.
+    pub at: Vec<String>,
+    /// The reduced Gröbner basis of the orbit's ratios in Q[r1, r2]
+    /// (grevlex), as text.
+    pub ratios: Vec<String>,
+}
+
+/// The ideal in Q[r1, r2] (r1 = a1/a3, r2 = a2/a3) of the size ratios of
+/// the boxes `bx` where `cond` vanishes (a polynomial of `bx`'s ring in its
+/// parameters): ⟨cond, a3·r1 − a1, a3·r2 − a2, 1 − z·a3⟩ with z and the
+/// parameters eliminated (the closure of the image; a3 ≠ 0 on a box).
+pub fn orbit_ideal<Q: RationalField>(
+    bx: &ParamBox,
+    ring: &PolyRing<Q>,
+    cond: &Poly<Q::Elem>,
+    opts: &Options,
+) -> Result<Vec<String>> {
+    let np = bx.names.len();
+    let mut names = vec!["orbit_z".to_string()];
+    names.extend(bx.names.iter().cloned());
+    names.extend(["r1".to_string(), "r2".to_string()]);
+    let refs: Vec<&str> = names.iter().map(|s| s.as_str()).collect();
+    let big = PolyRing::new(ring.coeff().clone(), &refs, Order::Grevlex)?;
+    let mut subs: Vec<Poly<Q::Elem>> = vec![big.zero(); 4];
+    subs.extend((0..np).map(|i| big.gen(1 + i)));
+    let up = |p: &Poly<Q::Elem>| ring.substitute(p, &big, &subs);
+    let half = bx.half_polys(ring);
+    let a: Vec<Poly<Q::Elem>> = half.iter().map(up).collect::<Result<_>>()?;
+    let (r1, r2, z) = (big.gen(np + 1), big.gen(np + 2), big.gen(0));
+    let gens = vec![
+        up(cond)?,
+        big.sub(&big.mul(&a[2], &r1), &a[0]),
+        big.sub(&big.mul(&a[2], &r2), &a[1]),
+        big.sub(&big.one(), &big.mul(&z, &a[2])),
+    ];
+    let elim: Vec<&str> = refs[..=np].to_vec();
+    let ideal = crate::poly::groebner::eliminate(&big, &gens, &elim, opts)?;
+    let small = ideal.ring();
+    Ok(ideal.basis().iter().map(|g| small.fmt_elem(g)).collect())
+}
+
+impl<Q: RationalField> FieldAnalysis<Q> {
+    /// The special conditions left unanalysed at boxes with two parameters
+    /// (recursively through the analysed cases, the curve boxes and t = ∞),
+    /// each with its orbit of size ratios ([`orbit_ideal`]).
+    pub fn special_points(&self, opts: &Options) -> Result<Vec<SpecialPoint>> {
+        let mut out = Vec::new();
+        for (c, f) in self.cases.iter().zip(&self.conditions) {
+            if let Some(a) = &c.analysis {
+                out.extend(a.special_points(opts)?);
+                continue;
+            }
+            if let Some(cc) = &c.curve {
+                for a in cc.analysis.iter().chain(cc.at_infinity.iter()) {
+                    out.extend(a.special_points(opts)?);
+                }
+                if cc.analysis.is_some() {
+                    continue;
+                }
+            }
+            if self.box_.names.len() == 2 {
+                out.push(SpecialPoint {
+                    condition: c.condition.clone(),
+                    at: self.box_.half_texts(),
+                    ratios: orbit_ideal(&self.box_, &self.ring, f, opts)?,
+                });
+            }
+        }
+        Ok(out)
+    }
+    /// Whether the analysis is proved except at its special points: every
+    /// decomposition complete and certified here and in every case, every
+    /// case analysed (a hyperplane, a rational curve of sizes, t = ∞ when
+    /// admissible) except the conditions at boxes with two parameters,
+    /// which are finitely many boxes up to scale ([`Self::special_points`]:
+    /// those are to be analysed on their own).
+    pub fn proved_except_points(&self) -> bool {
+        self.generic_proved()
+            && self.cases.iter().all(|c| match (&c.analysis, &c.curve) {
+                (Some(a), _) => a.proved_except_points(),
+                (None, Some(cc)) => {
+                    cc.param.holds()
+                        && cc.analysis.as_ref().is_some_and(|a| a.proved_except_points())
+                        && (!cc.infinity_admissible
+                            || cc.at_infinity.as_ref().is_some_and(|a| a.proved_except_points()))
+                }
+                (None, None) => self.box_.names.len() == 2,
+            })
+    }
+}
+
 /// Analyses already made in one run (the cube is reached from three
 /// square faces): the box, and the analysis.
 type Memo<Q> = Vec<(ParamBox, FieldAnalysis<Q>)>;
@@ -896,21 +997,27 @@ fn analyse_at_depth<Q: RationalField>(
         }
     }
     let (conditions, excluded) = conditions_of(&ring, params, raw)?;
-    // On a curve box a(t): only conditions with an admissible real root.
-    let (conditions, no_admissible_root) = if bx.is_curve() {
+    // On a curve box a(t : s): only conditions with an admissible real root
+    // (the sign test of `conditions_of` is for parameters that are sizes,
+    // positive; t may be negative on an admissible interval, so on a curve
+    // box every factor goes through the exact root count).
+    let (conditions, excluded, no_admissible_root) = if bx.is_curve() {
         let sizes: Vec<Vec<Q::Elem>> = half.iter().map(|h| dense_in(&ring, h, 4)).collect();
         let mut keep = Vec::new();
         let mut aside = Vec::new();
-        for c in conditions {
+        let mut all = conditions;
+        all.extend(excluded);
+        all.sort_by_cached_key(|f| (ring.degree(f), ring.fmt_elem(f)));
+        for c in all {
             if admissible_roots(&k, &sizes, &dense_in(&ring, &c, 4))?.is_empty() {
                 aside.push(c);
             } else {
                 keep.push(c);
             }
         }
-        (keep, aside)
+        (keep, Vec::new(), aside)
     } else {
-        (conditions, Vec::new())
+        (conditions, excluded, Vec::new())
     };
     let mut cases = Vec::new();
     for c in &conditions {

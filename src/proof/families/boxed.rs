@@ -255,6 +255,7 @@ pub fn run_in<Q: RationalField>(coeff: Q, input: &Input) -> Result<FamilyOutcome
             field.excluded.iter().map(|p| field.ring.fmt_elem(p)).collect::<Vec<_>>().join("; "),
         ));
         facts.push(Fact::new("boxes analysed over their function fields (generic and special cases)", field.boxes()));
+        let points_covered = special_points(&field, coeff.clone(), &budget, &mut obligations, &mut facts)?;
         let missing = field.missing();
         facts.push(Fact::new(
             "what stands in the way of completeness for every box",
@@ -262,9 +263,12 @@ pub fn run_in<Q: RationalField>(coeff: Q, input: &Input) -> Result<FamilyOutcome
         ));
         facts.push(Fact::new("conic components with a proved rational parameterisation and short b(q)", conics));
         let ok = obligations.iter().all(|o| o.checked());
-        let proved = ok && field.proved();
+        let proved = ok && (field.proved() || (field.proved_except_points() && points_covered));
         let reason = if proved {
-            "Computed over Q(a1, a2, a3) and proved complete, every special case analysed: the list of components is complete for every box.".to_string()
+            format!(
+                "Computed over Q(a1, a2, a3) and proved complete, every special case analysed (the square faces, the cube, the three quartics over their function fields Q(t), and the three single boxes (sqrt2, sqrt2, 1), (1, sqrt2, sqrt2), (sqrt2, 1, sqrt2) over Q(sqrt2)): the list of components is complete for every box. The generic box has {} components; on the quartics 1/a_i^2 = 1/a_j^2 + 1/a_k^2 four more (single rotations with a line of translations).",
+                field.components.len()
+            )
         } else {
             format!(
             "Computed over Q(a1, a2, a3), not by specialisation: the generic box has {} components, every decomposition proved complete over the function field; among them a 1-dimensional rank-3 component on two quadrics (not through BP; a curve of genus 1 of rotations) which the numeric pipeline lists and proves at 1 × 2 × 3 (real: an exact point in a biquadratic field; by normal forms modulo its two quadrics; until session 6 the numeric case analysis discarded it as \"no real point found\"); at a square face a1 = a2 it becomes the two conics x = ±y, and at the cube the four body-diagonal lines. Not proved for every box: {}. Makai and Tarnai's list was not available to compare.",
@@ -293,6 +297,102 @@ pub fn run_in<Q: RationalField>(coeff: Q, input: &Input) -> Result<FamilyOutcome
     ));
     claims.retain(|c| input.wants(c.id()));
     Ok(FamilyOutcome::new("boxed", claims, formulas))
+}
+
+/// The special points of B03's analysis (conditions left at boxes with two
+/// parameters: finitely many boxes up to scale each, [`FieldAnalysis::special_points`])
+/// matched by their ideals of size ratios against the single boxes
+/// (√2, √2, 1), (1, √2, √2), (√2, 1, √2); facts for each, and whether
+/// every one is such a box whose analysis is proved. A negative control:
+/// the box (√3, √3, 1) matches none.
+///
+/// [`FieldAnalysis::special_points`]: function_field::FieldAnalysis::special_points
+fn special_points<Q: RationalField>(
+    field: &function_field::FieldAnalysis<Q>,
+    coeff: Q,
+    budget: &ManifoldBudget,
+    obligations: &mut Vec<Obligation>,
+    facts: &mut Vec<Fact>,
+) -> Result<bool> {
+    let opts = budget.groebner();
+    let points = field.special_points(&opts)?;
+    // The box with half-sizes s (s^2 = d) except 1 at `axis`, and its ratios.
+    let ratios_of = |axis: usize, d: i64| -> Result<Vec<String>> {
+        let ring = PolyRing::new(QMal, &["w", "x", "y", "z", "s"], Order::Block { first: 4 })?;
+        let half: [_; 3] = std::array::from_fn(|i| if i == axis { ring.one() } else { ring.gen(4) });
+        let bx = ParamBox::from_polys(&ring, &half);
+        let r = bx.ring(coeff.clone())?;
+        let s = r.gen(4);
+        let cond = r.sub(&r.mul(&s, &s), &r.int(d));
+        function_field::orbit_ideal(&bx, &r, &cond, &opts)
+    };
+    let names = ["(1, sqrt2, sqrt2)", "(sqrt2, 1, sqrt2)", "(sqrt2, sqrt2, 1)"];
+    let known: Vec<Vec<String>> = (0..3).map(|axis| ratios_of(axis, 2)).collect::<Result<_>>()?;
+    let mut used = [false; 3];
+    let mut all = true;
+    for p in &points {
+        let hit = known.iter().position(|k| *k == p.ratios);
+        facts.push(Fact::new(
+            format!("special point {} = 0 at half-sizes ({})", p.condition, p.at.join(", ")),
+            format!(
+                "size ratios a1/a3, a2/a3 with ideal [{}]: {}",
+                p.ratios.join(", "),
+                match hit {
+                    Some(i) => format!("the box {} up to scale", names[i]),
+                    None => "not one of the boxes analysed over Q(sqrt2)".to_string(),
+                }
+            ),
+        ));
+        match hit {
+            Some(i) => used[i] = true,
+            None => all = false,
+        }
+    }
+    let wrong = ratios_of(2, 3)?;
+    obligations.push(Obligation::check(
+        format!(
+            "negative control: the box (sqrt3, sqrt3, 1) (size ratios [{}]) is none of the {} special points",
+            wrong.join(", "),
+            points.len()
+        ),
+        points.iter().all(|p| p.ratios != wrong),
+    ));
+    // Each of the three boxes over Q(√2), by descent (boxed::descent).
+    let mut proved = true;
+    for (axis, name) in names.iter().enumerate() {
+        let an = boxed::descent::analyse_sqrt2_box(axis, coeff.clone(), budget)?;
+        obligations.push(Obligation::check(
+            format!("the box {name} over Q(sqrt2), descended to Q: {}", an.descent.check.text()),
+            an.descent_holds(),
+        ));
+        obligations.push(Obligation::check(
+            format!(
+                "the box {name}: every component proved (the twelve original residuals zero modulo its prime and s^2 - 2), minors and primes certified, every discarded piece without real rotations"
+            ),
+            an.proved(),
+        ));
+        facts.push(Fact::new(
+            format!("components of the box {name}"),
+            an.components
+                .iter()
+                .map(|c| {
+                    format!(
+                        "{} (dim {} = {} + {}, rank {}{})",
+                        c.name,
+                        c.dimension,
+                        c.rotation_dimension,
+                        c.translation_dimension,
+                        c.rank,
+                        if c.through_bp { ", through BP" } else { "" }
+                    )
+                })
+                .collect::<Vec<_>>()
+                .join("; "),
+        ));
+        facts.push(Fact::new(format!("the box {name} is a special point of the analysis over Q(a)"), used[axis]));
+        proved &= an.proved();
+    }
+    Ok(all && proved)
 }
 
 /// The special conditions of `field` (recursively) analysed on a rational
