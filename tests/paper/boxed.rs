@@ -271,8 +271,10 @@ fn symbolic_box_special_cases() {
     assert_eq!(s.special_cases[0].components.len(), 2);
     assert_eq!(s.special_cases[3].components.len(), 4);
     assert!(s.special_cases[3].components.iter().all(|c| c.starts_with("type 3")));
-    // Derived: the three equalities, analysed, and conditions of higher degree
-    // (three quartics among them), not analysed (so B03 stays open).
+    // Derived: the three equalities, analysed by substitution, and the three
+    // quartics, not substituted (they are analysed on their
+    // parameterisations over Q(t : s), and their special points are the
+    // boxes (√2, √2, 1) …, analysed over Q(√2): see `special_points`).
     let derived: Vec<(String, bool)> = s.derived.iter().map(|c| (c.condition.join(", "), c.analysed)).collect();
     assert_eq!(
         &derived[..3],
@@ -292,7 +294,16 @@ fn symbolic_box_special_cases() {
     let report = serde_json::to_value(s.report()).unwrap();
     assert_eq!(report["special_cases"][0]["condition"], serde_json::json!(["a - b = 0"]));
     assert_eq!(report["completeness"]["complete"], serde_json::json!(true));
-    assert_eq!(report["completeness"]["proved"], serde_json::json!(false));
+    assert_eq!(report["completeness"]["proved"], serde_json::json!(true));
+    assert_eq!(report["completeness"]["missing"], serde_json::json!([]));
+    let points = report["completeness"]["special_points"].as_array().unwrap();
+    assert_eq!(points.len(), 6);
+    assert!(points.iter().all(|p| p.as_str().unwrap().contains("every one proved: yes")), "{points:?}");
+    assert!(s.proved());
+    // Without the single boxes over Q(√2) the list is not proved for every box.
+    let mut without = s.clone();
+    without.special = None;
+    assert!(!without.proved() && !without.field_proved());
 }
 
 /// The case analysis over Q(a1, a2, a3) of the generic box alone: seven
@@ -595,10 +606,7 @@ fn special_points_of_the_box_analysis_are_the_three_sqrt2_boxes() {
     assert_eq!(orbits.len(), 6);
     orbits.sort();
     orbits.dedup();
-    assert_eq!(
-        orbits,
-        [vec!["r1^2 - 1/2", "r2 - 1"], vec!["r2^2 - 1/2", "r1 - 1"], vec!["r2^2 - 2", "r1 - r2"]]
-    );
+    assert_eq!(orbits, [vec!["r1^2 - 1/2", "r2 - 1"], vec!["r2^2 - 1/2", "r1 - 1"], vec!["r2^2 - 2", "r1 - r2"]]);
     // Negative control: a box that is no special point has another orbit.
     let ring = PolyRing::new(QMal, &["w", "x", "y", "z", "s"], Order::Block { first: 4 }).unwrap();
     let s = ring.gen(4);

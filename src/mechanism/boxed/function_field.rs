@@ -766,9 +766,10 @@ pub fn analyse_with_curves<Q: RationalField>(
     analyse_at_depth(bx, coeff, opts, 0, max_depth, curves, &mut Vec::new())
 }
 
-/// A special condition left at a box with two parameters (a plane of
-/// sizes such as (a1, a1, a3), or a curve box a(t : s)): its zero set is
-/// finitely many boxes up to scale, one Galois orbit of size ratios,
+/// A special condition left at a box with at most two parameters (a plane
+/// of sizes such as (a1, a1, a3), a curve box a(t : s), or a line of
+/// sizes such as (1, 1, a3)): its zero set is finitely many boxes up to
+/// scale, one Galois orbit of size ratios,
 /// described exactly by its ideal in Q[r1, r2] (r1 = a1/a3, r2 = a2/a3).
 /// Two such points are the same boxes exactly when their ideals (reduced
 /// Gröbner bases, canonical) are equal.
@@ -818,7 +819,8 @@ pub fn orbit_ideal<Q: RationalField>(
 }
 
 impl<Q: RationalField> FieldAnalysis<Q> {
-    /// The special conditions left unanalysed at boxes with two parameters
+    /// The special conditions left unanalysed at boxes with at most two
+    /// parameters
     /// (recursively through the analysed cases, the curve boxes and t = ∞),
     /// each with its orbit of size ratios ([`orbit_ideal`]).
     pub fn special_points(&self, opts: &Options) -> Result<Vec<SpecialPoint>> {
@@ -836,7 +838,7 @@ impl<Q: RationalField> FieldAnalysis<Q> {
                     continue;
                 }
             }
-            if self.box_.names.len() == 2 {
+            if self.box_.names.len() <= 2 {
                 out.push(SpecialPoint {
                     condition: c.condition.clone(),
                     at: self.box_.half_texts(),
@@ -849,8 +851,8 @@ impl<Q: RationalField> FieldAnalysis<Q> {
     /// Whether the analysis is proved except at its special points: every
     /// decomposition complete and certified here and in every case, every
     /// case analysed (a hyperplane, a rational curve of sizes, t = ∞ when
-    /// admissible) except the conditions at boxes with two parameters,
-    /// which are finitely many boxes up to scale ([`Self::special_points`]:
+    /// admissible) except the conditions at boxes with at most two
+    /// parameters, which are finitely many boxes up to scale ([`Self::special_points`]:
     /// those are to be analysed on their own).
     pub fn proved_except_points(&self) -> bool {
         self.generic_proved()
@@ -862,9 +864,79 @@ impl<Q: RationalField> FieldAnalysis<Q> {
                         && (!cc.infinity_admissible
                             || cc.at_infinity.as_ref().is_some_and(|a| a.proved_except_points()))
                 }
-                (None, None) => self.box_.names.len() == 2,
+                (None, None) => self.box_.names.len() <= 2,
             })
     }
+}
+
+/// The names of the three single boxes with irrational sizes that the
+/// analysis over Q(a) leaves as special points, by the axis whose
+/// half-size is 1 ([`super::descent::analyse_sqrt2_box`]).
+pub const SQRT2_BOXES: [&str; 3] = ["(1, sqrt2, sqrt2)", "(sqrt2, 1, sqrt2)", "(sqrt2, sqrt2, 1)"];
+
+/// The special points of an analysis ([`FieldAnalysis::special_points`])
+/// matched against the single boxes of [`SQRT2_BOXES`], and those boxes
+/// analysed over Q(√2) by descent.
+#[derive(Clone, Debug)]
+pub struct SpecialBoxes<Q: RationalField> {
+    /// Each special point and the index (into `boxes`) of the box it is up
+    /// to scale (equal ideals of size ratios), if any.
+    pub points: Vec<(SpecialPoint, Option<usize>)>,
+    /// The three boxes: their ideals of size ratios and their analyses.
+    pub boxes: Vec<(Vec<String>, super::descent::DescentAnalysis<Q>)>,
+    /// Negative control: the ratios of the box (√3, √3, 1), equal to no
+    /// special point's.
+    pub control: Vec<String>,
+}
+
+impl<Q: RationalField> SpecialBoxes<Q> {
+    /// Whether every special point is one of the boxes and every box is
+    /// proved.
+    pub fn covered(&self) -> bool {
+        self.points.iter().all(|(_, b)| b.is_some()) && self.boxes.iter().all(|(_, a)| a.proved())
+    }
+    /// Whether the negative control holds: (√3, √3, 1) is no special point.
+    pub fn control_holds(&self) -> bool {
+        self.points.iter().all(|(p, _)| p.ratios != self.control)
+    }
+}
+
+/// The ideal of size ratios of the box with half-size 1 at `axis` and
+/// √d at the two others ([`orbit_ideal`] of s² − d).
+pub fn sqrt_box_ratios<Q: RationalField>(coeff: Q, axis: usize, d: i64, opts: &Options) -> Result<Vec<String>> {
+    let ring = ParamBox::names_ring(&["s".to_string()]);
+    let half: [Poly<Rational>; 3] = std::array::from_fn(|i| if i == axis { ring.one() } else { ring.gen(4) });
+    let bx = ParamBox::from_polys(&ring, &half);
+    let r = bx.ring(coeff)?;
+    let s = r.gen(4);
+    let cond = r.sub(&r.mul(&s, &s), &r.int(d));
+    orbit_ideal(&bx, &r, &cond, opts)
+}
+
+/// The special points of `field`, matched by their ideals of size ratios
+/// with the boxes of [`SQRT2_BOXES`], each box analysed by descent within
+/// `budget` (see [`SpecialBoxes`]).
+pub fn special_boxes<Q: RationalField>(
+    field: &FieldAnalysis<Q>,
+    coeff: Q,
+    budget: &crate::mechanism::manifold::ManifoldBudget,
+) -> Result<SpecialBoxes<Q>> {
+    let opts = budget.groebner();
+    let mut boxes = Vec::new();
+    for axis in 0..3 {
+        let ratios = sqrt_box_ratios(coeff.clone(), axis, 2, &opts)?;
+        boxes.push((ratios, super::descent::analyse_sqrt2_box(axis, coeff.clone(), budget)?));
+    }
+    let points = field
+        .special_points(&opts)?
+        .into_iter()
+        .map(|p| {
+            let hit = boxes.iter().position(|(r, _)| *r == p.ratios);
+            (p, hit)
+        })
+        .collect();
+    let control = sqrt_box_ratios(coeff, 2, 3, &opts)?;
+    Ok(SpecialBoxes { points, boxes, control })
 }
 
 /// Analyses already made in one run (the cube is reached from three

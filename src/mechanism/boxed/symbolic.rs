@@ -281,6 +281,9 @@ pub struct SymbolicAnalysis {
     pub special_cases_tried: usize,
     /// The analysis over Q(a).
     pub field: FieldAnalysis<QMal>,
+    /// Its special points (single boxes up to scale), matched with the
+    /// boxes analysed over Q(√2), when the rest is proved.
+    pub special: Option<function_field::SpecialBoxes<QMal>>,
     /// The special cases derived over Q(a).
     pub derived: Vec<DerivedCase>,
     /// Whether every numeric component at every specialisation is the
@@ -304,6 +307,9 @@ pub struct CompletenessReport {
     pub decompositions: usize,
     /// What stands in the way of `proved`.
     pub missing: Vec<String>,
+    /// The special points (single boxes up to scale, irrational sizes) and
+    /// how each is analysed.
+    pub special_points: Vec<String>,
     /// Factors set aside: no zero with positive sizes.
     pub no_positive_zero: Vec<String>,
 }
@@ -344,7 +350,7 @@ impl SymbolicAnalysis {
     pub fn proved(&self) -> bool {
         !self.failed()
             && self.numeric_proved
-            && self.field.proved()
+            && self.field_proved()
             && self.components.iter().all(|c| {
                 matches!(
                     c.proof,
@@ -369,15 +375,61 @@ impl SymbolicAnalysis {
     /// The completeness summary.
     pub fn completeness(&self) -> CompletenessReport {
         let f = &self.field;
+        let covered = self.covered_points();
         CompletenessReport {
-            proved: f.proved(),
+            proved: self.field_proved(),
             complete: f.complete(),
             certified: f.certified,
             boxes_analysed: f.boxes(),
             decompositions: f.decompositions.len(),
-            missing: f.missing(),
+            missing: f.missing().into_iter().filter(|m| !covered.iter().any(|c| m.starts_with(c.as_str()))).collect(),
+            special_points: self.special_point_lines(),
             no_positive_zero: f.excluded.iter().map(|p| f.ring.fmt_elem(p)).collect(),
         }
+    }
+    /// Whether the list over Q(a) is proved for every box: proved with
+    /// every special case analysed, or proved except at special points
+    /// that are all single boxes proved over Q(√2).
+    pub fn field_proved(&self) -> bool {
+        self.field.proved() || (self.field.proved_except_points() && self.special.as_ref().is_some_and(|s| s.covered()))
+    }
+    /// The special points that are analysed single boxes, each as the
+    /// beginning of its entry in [`FieldAnalysis::missing`].
+    fn covered_points(&self) -> Vec<String> {
+        let Some(sb) = &self.special else { return Vec::new() };
+        sb.points
+            .iter()
+            .filter(|(_, hit)| hit.is_some_and(|i| sb.boxes[i].1.proved()))
+            .map(|(p, _)| format!("{} = 0 at half-sizes ({})", p.condition, p.at.join(", ")))
+            .collect()
+    }
+    /// One line per special point: where, its size ratios, and the box it
+    /// is with that box's components over Q(√2).
+    pub fn special_point_lines(&self) -> Vec<String> {
+        let Some(sb) = &self.special else { return Vec::new() };
+        sb.points
+            .iter()
+            .map(|(p, hit)| {
+                let what = match hit {
+                    Some(i) => {
+                        let an = &sb.boxes[*i].1;
+                        format!(
+                            "the box {} up to scale, analysed over Q(sqrt2) by descent: {} components, every one proved: {}",
+                            function_field::SQRT2_BOXES[*i],
+                            an.components.len(),
+                            yes(an.proved())
+                        )
+                    }
+                    None => "not a box analysed over Q(sqrt2)".to_string(),
+                };
+                format!(
+                    "{} = 0 at half-sizes ({}): size ratios [{}]: {what}",
+                    p.condition,
+                    p.at.join(", "),
+                    p.ratios.join(", ")
+                )
+            })
+            .collect()
     }
     /// The JSON report.
     pub fn report(&self) -> SymbolicReport {
@@ -504,6 +556,13 @@ impl SymbolicAnalysis {
         }
         for c in &self.derived {
             case_text(c, "  ", &mut out, verdict_of);
+        }
+        let lines = self.special_point_lines();
+        if !lines.is_empty() {
+            out += "\nspecial points (single boxes up to scale, irrational sizes):\n";
+            for l in &lines {
+                out += &format!("  {l}\n");
+            }
         }
         out += "\ncross-check, coincidences of sizes by specialisation:\n";
         if self.special_cases.is_empty() {
@@ -769,7 +828,13 @@ pub fn analyse(spec: &BoxSpec, budget: &ManifoldBudget) -> Result<SymbolicAnalys
     // The list over Q(a), cross-checked against the numeric lists.
     let opts = budget.groebner();
     let bx = ParamBox::of_spec(spec);
-    let field = function_field::analyse(&bx, QMal, &opts)?;
+    let field = function_field::analyse_with_curves(&bx, QMal, &opts, function_field::MAX_CASE_DEPTH, true)?;
+    // The single boxes left as special points, over Q(√2) by descent.
+    let special = if !field.proved() && field.proved_except_points() {
+        Some(function_field::special_boxes(&field, QMal, budget)?)
+    } else {
+        None
+    };
     let target = PolyRing::new(QMal, &["w", "x", "y", "z"], Order::Grevlex)?;
     let mut cross_check = true;
     // matched[s][j]: the field component the numeric component j of
@@ -868,6 +933,7 @@ pub fn analyse(spec: &BoxSpec, budget: &ManifoldBudget) -> Result<SymbolicAnalys
         numeric_failed,
         special_cases_tried,
         field,
+        special,
         derived,
         cross_check,
     })

@@ -314,53 +314,32 @@ fn special_points<Q: RationalField>(
     obligations: &mut Vec<Obligation>,
     facts: &mut Vec<Fact>,
 ) -> Result<bool> {
-    let opts = budget.groebner();
-    let points = field.special_points(&opts)?;
-    // The box with half-sizes s (s^2 = d) except 1 at `axis`, and its ratios.
-    let ratios_of = |axis: usize, d: i64| -> Result<Vec<String>> {
-        let ring = PolyRing::new(QMal, &["w", "x", "y", "z", "s"], Order::Block { first: 4 })?;
-        let half: [_; 3] = std::array::from_fn(|i| if i == axis { ring.one() } else { ring.gen(4) });
-        let bx = ParamBox::from_polys(&ring, &half);
-        let r = bx.ring(coeff.clone())?;
-        let s = r.gen(4);
-        let cond = r.sub(&r.mul(&s, &s), &r.int(d));
-        function_field::orbit_ideal(&bx, &r, &cond, &opts)
-    };
-    let names = ["(1, sqrt2, sqrt2)", "(sqrt2, 1, sqrt2)", "(sqrt2, sqrt2, 1)"];
-    let known: Vec<Vec<String>> = (0..3).map(|axis| ratios_of(axis, 2)).collect::<Result<_>>()?;
-    let mut used = [false; 3];
-    let mut all = true;
-    for p in &points {
-        let hit = known.iter().position(|k| *k == p.ratios);
+    let names = function_field::SQRT2_BOXES;
+    let sb = function_field::special_boxes(field, coeff, budget)?;
+    for (p, hit) in &sb.points {
         facts.push(Fact::new(
             format!("special point {} = 0 at half-sizes ({})", p.condition, p.at.join(", ")),
             format!(
                 "size ratios a1/a3, a2/a3 with ideal [{}]: {}",
                 p.ratios.join(", "),
                 match hit {
-                    Some(i) => format!("the box {} up to scale", names[i]),
+                    Some(i) => format!("the box {} up to scale", names[*i]),
                     None => "not one of the boxes analysed over Q(sqrt2)".to_string(),
                 }
             ),
         ));
-        match hit {
-            Some(i) => used[i] = true,
-            None => all = false,
-        }
     }
-    let wrong = ratios_of(2, 3)?;
     obligations.push(Obligation::check(
         format!(
             "negative control: the box (sqrt3, sqrt3, 1) (size ratios [{}]) is none of the {} special points",
-            wrong.join(", "),
-            points.len()
+            sb.control.join(", "),
+            sb.points.len()
         ),
-        points.iter().all(|p| p.ratios != wrong),
+        sb.control_holds(),
     ));
     // Each of the three boxes over Q(√2), by descent (boxed::descent).
-    let mut proved = true;
-    for (axis, name) in names.iter().enumerate() {
-        let an = boxed::descent::analyse_sqrt2_box(axis, coeff.clone(), budget)?;
+    for (axis, (_, an)) in sb.boxes.iter().enumerate() {
+        let name = names[axis];
         obligations.push(Obligation::check(
             format!("the box {name} over Q(sqrt2), descended to Q: {}", an.descent.check.text()),
             an.descent_holds(),
@@ -389,10 +368,12 @@ fn special_points<Q: RationalField>(
                 .collect::<Vec<_>>()
                 .join("; "),
         ));
-        facts.push(Fact::new(format!("the box {name} is a special point of the analysis over Q(a)"), used[axis]));
-        proved &= an.proved();
+        facts.push(Fact::new(
+            format!("the box {name} is a special point of the analysis over Q(a)"),
+            sb.points.iter().any(|(_, h)| *h == Some(axis)),
+        ));
     }
-    Ok(all && proved)
+    Ok(sb.covered())
 }
 
 /// The special conditions of `field` (recursively) analysed on a rational
