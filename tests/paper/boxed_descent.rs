@@ -191,3 +191,41 @@ fn the_components_of_the_sqrt2_box() {
     let a = analyse_sqrt2_box(2, QMal, &ManifoldBudget::default()).unwrap();
     assert_snap!("box_descent_sqrt2_sqrt2_1", a.text());
 }
+
+/// In the original coordinates the conjugation sqrt2 -> -sqrt2 only
+/// relabels the box (P1 <-> P2, P3 <-> P4: the half-turn about z maps the
+/// vertex set to itself, so no twist of q is needed): each row of
+/// [A | c] of the box (sqrt2, sqrt2, 1) at the general q = (w, x, y, z)
+/// goes to plus or minus the row of the relabelled edge pair, at the same
+/// q. (In the scaled coordinates of the descent the rows are rational
+/// outright.) A wrong relabelling (the identity) is rejected.
+#[test]
+fn conjugation_relabels_the_box() {
+    use tetrapair::mechanism::boxed::descent::SQRT2;
+    use tetrapair::mechanism::boxed::geometry::linear_rows;
+    use tetrapair::poly::{Order, PolyRing};
+    let rs = PolyRing::new(QMal, &["w", "x", "y", "z", SQRT2], Order::Grevlex).unwrap();
+    let s = rs.gen(4);
+    let rel = [rs.sub(&rs.mul(&s, &s), &rs.int(2))];
+    let h = [s.clone(), s.clone(), rs.one()];
+    let q = [rs.gen(0), rs.gen(1), rs.gen(2), rs.gen(3)];
+    let red = |p: &tetrapair::poly::Poly<_>| normal_form(&rs, p, &rel).unwrap();
+    let rows: Vec<_> =
+        linear_rows(&rs, &h, &q).iter().map(|(a, c)| ([red(&a[0]), red(&a[1]), red(&a[2])], red(c))).collect();
+    let conj_images = [rs.gen(0), rs.gen(1), rs.gen(2), rs.gen(3), rs.neg(&s)];
+    let entries = |(a, c): &(tetrapair::mechanism::Vec3<_>, tetrapair::poly::Poly<_>)| {
+        [a[0].clone(), a[1].clone(), a[2].clone(), c.clone()]
+    };
+    // Edge pairs in order 12, 13, 14, 23, 24, 34; the relabelling maps them to 12, 24, 23, 14, 13, 34.
+    let matches = |perm: [usize; 6]| {
+        (0..6).all(|i| {
+            let conj: Vec<_> =
+                entries(&rows[i]).iter().map(|p| red(&rs.substitute(p, &rs, &conj_images).unwrap())).collect();
+            let target: Vec<_> = entries(&rows[perm[i]]).to_vec();
+            let neg: Vec<_> = target.iter().map(|p| rs.neg(p)).collect();
+            conj == target || conj == neg
+        })
+    };
+    assert!(matches([0, 4, 3, 2, 1, 5]));
+    assert!(!matches([0, 1, 2, 3, 4, 5]));
+}
