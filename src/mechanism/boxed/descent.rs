@@ -23,10 +23,12 @@
 //! (w, X, Y, z) for axis 2, n2′ = w² + 2X² + 2Y² + z², positive definite,
 //! so "n2′ in a prime ⇒ no real rotation" still holds) are those of the
 //! box. (In the original coordinates the conjugation s → −s only
-//! relabels the box, P1 ↔ P2, P3 ↔ P4 for axis 2, so the u/v pairing of
-//! conjugate rows would descend there too; in the scaled coordinates the
-//! s-parts vanish and no pairing is needed. Either way the check is the
-//! obligation.)
+//! relabels the box, P1 ↔ P2, P3 ↔ P4 for axis 2, at the same q — the
+//! test `conjugation_relabels_the_box` checks it row by row — so the u/v
+//! pairing of conjugate rows would descend there too, to another Q-form;
+//! the twist σ(w, x, y, z) = (w, −x, −y, z) appears only in the scaled
+//! coordinates, where the s-parts vanish and no pairing is needed.
+//! Either way the check is the obligation.)
 //!
 //! **The components.** The case analysis ([`ManifoldBudget::cases`]) of
 //! the descended model gives primes over Q in (w, X, Y, z). Every kept
@@ -38,7 +40,12 @@
 //! *original* coordinates (q = (w, d·X), b = D·b′, half-sizes with s)
 //! reduce to zero in S[s] modulo the prime and s² − 2 (the prime's basis
 //! and s² − 2 have coprime leading monomials, so together they are a
-//! Gröbner basis and the normal form decides membership).
+//! Gröbner basis and the normal form decides membership). On a rational
+//! chart, also an exact check at a sampled point in the number field
+//! Q(√2), independent of the polynomial residuals ([`sample_check`]).
+//! The primes are primes over Q; each kept one is shown absolutely prime
+//! by its shape (a linear space or a smooth conic, [`absolutely_prime`]),
+//! so the components over Q(√2) are the same.
 //!
 //! Canonical form: components in the order of the case analysis (rank
 //! descending, dimension descending, text); generators in the descended
@@ -702,10 +709,11 @@ impl<Q: RationalField> DescentAnalysis<Q> {
     pub fn descent_holds(&self) -> bool {
         self.descent.check.holds()
     }
-    /// Whether everything is proved: the descent identity (det T ≠ 0),
-    /// the minors' factorisations certified, every kept prime and hole
-    /// certified, every discarded piece only-origin (n2′ in it), every
-    /// component proved.
+    /// Whether everything is proved: the descent identity (det T ≠ 0,
+    /// det D ≠ 0), the minors' factorisations certified, every kept prime
+    /// and hole certified, every discarded piece only-origin (n2′ in it),
+    /// every component proved ([`DescentComponent::proved`]: its proof,
+    /// its sampled check, its absolute primality).
     pub fn proved(&self) -> bool {
         let (Some(minors), Some(cases)) = (&self.minors, &self.cases) else { return false };
         self.descent_holds()
@@ -982,7 +990,7 @@ pub fn analyse_sqrt2_box<Q: RationalField>(
 
 /// An exact check at a seeded random rational point of a rational chart
 /// (an empty ideal), independent of the polynomial residuals: in the
-/// number field Q(√2) ([`NumberField::sqrt`]), the rotation R(q) of the
+/// number field Q(√2) ([`crate::field::NumberField::sqrt`]), the rotation R(q) of the
 /// original quaternion q = (w, D·X) by the Euler–Rodrigues formula written
 /// out here, the translation b = D·b′, the moved vertices
 /// Q′i = R·Qi + b, and then directly the six coplanarities
