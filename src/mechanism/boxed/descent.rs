@@ -38,7 +38,7 @@
 //! rows vanish (identically, or modulo the prime), and — the proof — the
 //! twelve residual numerators of [`super::geometry::residuals`] in the
 //! *original* coordinates (q = (w, d·X), b = D·b′, half-sizes with s)
-//! reduce to zero in S[s] modulo the prime and s² − 2 (the prime's basis
+//! reduce to zero in S\[s\] modulo the prime and s² − 2 (the prime's basis
 //! and s² − 2 have coprime leading monomials, so together they are a
 //! Gröbner basis and the normal form decides membership). On a rational
 //! chart, also an exact check at a sampled point in the number field
@@ -340,9 +340,9 @@ pub fn descend<Q: RationalField>(coeff: Q, half: &[Sqrt2Size<Q::Elem>; 3], axis:
 pub struct DescentProof<Q: RationalField> {
     /// The chart, in the descended coordinates.
     pub chart: Chart<Q>,
-    /// The ring S[s] of the check in the original coordinates.
+    /// The ring S\[s\] of the check in the original coordinates.
     pub ring_s: PolyRing<Q>,
-    /// The ideal of the chart with s² − 2 (a Gröbner basis of S[s]).
+    /// The ideal of the chart with s² − 2 (a Gröbner basis of S\[s\]).
     pub ideal_s: Vec<Poly<Q::Elem>>,
     /// The descended translation b′ = num/den (b = D·b′).
     pub num: Vec3<Q::Elem>,
