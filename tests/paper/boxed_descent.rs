@@ -59,6 +59,8 @@ fn a_wrong_descent_is_rejected() {
         let a = analyse_descent(QMal, &h, axis, &ManifoldBudget::default()).unwrap();
         assert!(!a.proved() && a.components.is_empty() && a.cases.is_none());
         assert!(a.text().contains("not analysed"), "{}", a.text());
+        let reasons = a.unproved_reasons();
+        assert!(reasons.iter().any(|r| r.contains("FAILS")), "{reasons:?}");
     }
 }
 
@@ -78,6 +80,7 @@ fn perturbed_boxes_change_the_verdict() {
     assert_eq!(a.components.len(), 8, "{}", a.text());
     assert!(a.components.iter().all(|c| c.rank != 2), "{}", a.text());
     let on = analyse_sqrt2_box(2, QMal, &b).unwrap();
+    assert!(on.unproved_reasons().is_empty(), "{:?}", on.unproved_reasons());
     assert_eq!(on.components.iter().filter(|c| c.rank == 2).count(), 4);
 }
 

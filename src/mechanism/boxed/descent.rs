@@ -138,7 +138,7 @@ pub type TMatrix<E> = Vec<Vec<Poly<E>>>;
 /// A replacement of the computed T (the negative controls of [`descend_with`]).
 pub type TOverride<'a, Q> = &'a dyn Fn(&PolyRing<Q>, TMatrix<<Q as Ring>::Elem>) -> TMatrix<<Q as Ring>::Elem>;
 
-/// The chart ring S[s], the images of S's variables in it, and the
+/// The chart ring S\[s\], the images of S's variables in it, and the
 /// chart's ideal with s² − 2.
 type ChartS<Q> = (PolyRing<Q>, Vec<Poly<<Q as Ring>::Elem>>, Vec<Poly<<Q as Ring>::Elem>>);
 
@@ -721,6 +721,32 @@ impl<Q: RationalField> DescentAnalysis<Q> {
             && cases.certified
             && cases.discarded_only_origin()
             && self.components.iter().all(|c| c.proved())
+    }
+    /// Why [`Self::proved`] fails, one reason a line (empty when proved):
+    /// for a family's finding or an `open` verdict's explanation.
+    pub fn unproved_reasons(&self) -> Vec<String> {
+        let mut out = Vec::new();
+        if !self.descent_holds() {
+            out.push(self.descent.check.text());
+        }
+        let (Some(minors), Some(cases)) = (&self.minors, &self.cases) else {
+            out.push("not analysed".into());
+            return out;
+        };
+        if !minors.certified() {
+            out.push("a factorisation of the minors is not certified".into());
+        }
+        if !cases.certified {
+            out.push("a kept prime or hole is not certified prime".into());
+        }
+        let r = &self.descent.model.ring;
+        for p in cases.reality_unknown() {
+            out.push(format!("discarded without proof (no real point found): {}", p.prime.to_text(r)));
+        }
+        for c in self.components.iter().filter(|c| !c.proved()) {
+            out.push(format!("{}: {}", c.name, c.proof_text()));
+        }
+        out
     }
     /// The box as text: `(p + q*sqrt(2), …)`.
     pub fn box_text(&self) -> String {
