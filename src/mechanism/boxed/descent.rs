@@ -23,10 +23,12 @@
 //! (w, X, Y, z) for axis 2, n2′ = w² + 2X² + 2Y² + z², positive definite,
 //! so "n2′ in a prime ⇒ no real rotation" still holds) are those of the
 //! box. (In the original coordinates the conjugation s → −s only
-//! relabels the box, P1 ↔ P2, P3 ↔ P4 for axis 2, so the u/v pairing of
-//! conjugate rows would descend there too; in the scaled coordinates the
-//! s-parts vanish and no pairing is needed. Either way the check is the
-//! obligation.)
+//! relabels the box, P1 ↔ P2, P3 ↔ P4 for axis 2, at the same q — the
+//! test `conjugation_relabels_the_box` checks it row by row — so the u/v
+//! pairing of conjugate rows would descend there too, to another Q-form;
+//! the twist σ(w, x, y, z) = (w, −x, −y, z) appears only in the scaled
+//! coordinates, where the s-parts vanish and no pairing is needed.
+//! Either way the check is the obligation.)
 //!
 //! **The components.** The case analysis ([`ManifoldBudget::cases`]) of
 //! the descended model gives primes over Q in (w, X, Y, z). Every kept
@@ -36,9 +38,14 @@
 //! rows vanish (identically, or modulo the prime), and — the proof — the
 //! twelve residual numerators of [`super::geometry::residuals`] in the
 //! *original* coordinates (q = (w, d·X), b = D·b′, half-sizes with s)
-//! reduce to zero in S[s] modulo the prime and s² − 2 (the prime's basis
+//! reduce to zero in S\[s\] modulo the prime and s² − 2 (the prime's basis
 //! and s² − 2 have coprime leading monomials, so together they are a
-//! Gröbner basis and the normal form decides membership).
+//! Gröbner basis and the normal form decides membership). On a rational
+//! chart, also an exact check at a sampled point in the number field
+//! Q(√2), independent of the polynomial residuals ([`sample_check`]).
+//! The primes are primes over Q; each kept one is shown absolutely prime
+//! by its shape (a linear space or a smooth conic, [`absolutely_prime`]),
+//! so the components over Q(√2) are the same.
 //!
 //! Canonical form: components in the order of the case analysis (rank
 //! descending, dimension descending, text); generators in the descended
@@ -131,7 +138,7 @@ pub type TMatrix<E> = Vec<Vec<Poly<E>>>;
 /// A replacement of the computed T (the negative controls of [`descend_with`]).
 pub type TOverride<'a, Q> = &'a dyn Fn(&PolyRing<Q>, TMatrix<<Q as Ring>::Elem>) -> TMatrix<<Q as Ring>::Elem>;
 
-/// The chart ring S[s], the images of S's variables in it, and the
+/// The chart ring S\[s\], the images of S's variables in it, and the
 /// chart's ideal with s² − 2.
 type ChartS<Q> = (PolyRing<Q>, Vec<Poly<<Q as Ring>::Elem>>, Vec<Poly<<Q as Ring>::Elem>>);
 
@@ -333,9 +340,9 @@ pub fn descend<Q: RationalField>(coeff: Q, half: &[Sqrt2Size<Q::Elem>; 3], axis:
 pub struct DescentProof<Q: RationalField> {
     /// The chart, in the descended coordinates.
     pub chart: Chart<Q>,
-    /// The ring S[s] of the check in the original coordinates.
+    /// The ring S\[s\] of the check in the original coordinates.
     pub ring_s: PolyRing<Q>,
-    /// The ideal of the chart with s² − 2 (a Gröbner basis of S[s]).
+    /// The ideal of the chart with s² − 2 (a Gröbner basis of S\[s\]).
     pub ideal_s: Vec<Poly<Q::Elem>>,
     /// The descended translation b′ = num/den (b = D·b′).
     pub num: Vec3<Q::Elem>,
@@ -702,10 +709,11 @@ impl<Q: RationalField> DescentAnalysis<Q> {
     pub fn descent_holds(&self) -> bool {
         self.descent.check.holds()
     }
-    /// Whether everything is proved: the descent identity (det T ≠ 0),
-    /// the minors' factorisations certified, every kept prime and hole
-    /// certified, every discarded piece only-origin (n2′ in it), every
-    /// component proved.
+    /// Whether everything is proved: the descent identity (det T ≠ 0,
+    /// det D ≠ 0), the minors' factorisations certified, every kept prime
+    /// and hole certified, every discarded piece only-origin (n2′ in it),
+    /// every component proved ([`DescentComponent::proved`]: its proof,
+    /// its sampled check, its absolute primality).
     pub fn proved(&self) -> bool {
         let (Some(minors), Some(cases)) = (&self.minors, &self.cases) else { return false };
         self.descent_holds()
@@ -713,6 +721,32 @@ impl<Q: RationalField> DescentAnalysis<Q> {
             && cases.certified
             && cases.discarded_only_origin()
             && self.components.iter().all(|c| c.proved())
+    }
+    /// Why [`Self::proved`] fails, one reason a line (empty when proved):
+    /// for a family's finding or an `open` verdict's explanation.
+    pub fn unproved_reasons(&self) -> Vec<String> {
+        let mut out = Vec::new();
+        if !self.descent_holds() {
+            out.push(self.descent.check.text());
+        }
+        let (Some(minors), Some(cases)) = (&self.minors, &self.cases) else {
+            out.push("not analysed".into());
+            return out;
+        };
+        if !minors.certified() {
+            out.push("a factorisation of the minors is not certified".into());
+        }
+        if !cases.certified {
+            out.push("a kept prime or hole is not certified prime".into());
+        }
+        let r = &self.descent.model.ring;
+        for p in cases.reality_unknown() {
+            out.push(format!("discarded without proof (no real point found): {}", p.prime.to_text(r)));
+        }
+        for c in self.components.iter().filter(|c| !c.proved()) {
+            out.push(format!("{}: {}", c.name, c.proof_text()));
+        }
+        out
     }
     /// The box as text: `(p + q*sqrt(2), …)`.
     pub fn box_text(&self) -> String {
@@ -982,7 +1016,7 @@ pub fn analyse_sqrt2_box<Q: RationalField>(
 
 /// An exact check at a seeded random rational point of a rational chart
 /// (an empty ideal), independent of the polynomial residuals: in the
-/// number field Q(√2) ([`NumberField::sqrt`]), the rotation R(q) of the
+/// number field Q(√2) ([`crate::field::NumberField::sqrt`]), the rotation R(q) of the
 /// original quaternion q = (w, D·X) by the Euler–Rodrigues formula written
 /// out here, the translation b = D·b′, the moved vertices
 /// Q′i = R·Qi + b, and then directly the six coplanarities
