@@ -779,15 +779,15 @@ impl<Q: RationalField> DescentAnalysis<Q> {
                 format!("{n} of dimension {r} + {t}, rank {rank}{}", if *bp { ", through BP" } else { "" })
             })
             .collect();
-        let verdict = if self.proved() { "proved" } else { "not proved" };
         if self.cases.is_none() {
-            return format!("box {}: the descent does not hold; {verdict}", self.box_text());
+            return format!("box {}: the descent does not hold", self.box_text());
         }
         format!(
-            "box {} (descended to Q): {} components ({}); {verdict}",
+            "box {} (descended to Q): {} components ({}); every obligation holds: {}",
             self.box_text(),
             self.components.len(),
-            parts.join("; ")
+            parts.join("; "),
+            self.proved()
         )
     }
     /// The finding as canonical text: the box, the descent, the
