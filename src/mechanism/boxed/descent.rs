@@ -52,10 +52,10 @@
 //! ring's grevlex order.
 
 use super::geometry::{linear_rows, residuals, LinearRow};
-use super::proofs::{subsets, Chart};
+use super::proofs::{cramer, rank_and_minor, reduce, Chart};
 use crate::error::{Error, Result};
 use crate::field::{Field, RationalField, Ring};
-use crate::matrix::{det, minors, Matrix};
+use crate::matrix::{det, Matrix};
 use crate::mechanism::manifold::minors::FactoredMinors;
 use crate::mechanism::manifold::strata::{CaseAnalysis, Reality, StratumComponent};
 use crate::mechanism::manifold::{components::shape_name, LinearModel, ManifoldBudget};
@@ -408,14 +408,6 @@ pub fn original_residuals<Q: RationalField>(
     residuals(&rs, &h, &q, &b, &up(den)?).into_iter().map(|(n, p)| Ok((n, normal_form(&rs, &p, &ideal)?))).collect()
 }
 
-fn reduce<Q: RationalField>(r: &PolyRing<Q>, p: &Poly<Q::Elem>, g: &[Poly<Q::Elem>]) -> Result<Poly<Q::Elem>> {
-    if g.is_empty() {
-        Ok(p.clone())
-    } else {
-        normal_form(r, p, g)
-    }
-}
-
 /// Derive the descended translation on `chart` by Cramer's rule on the
 /// descended rows and prove it (see [`DescentProof`]).
 pub fn prove_descended<Q: RationalField>(
@@ -434,28 +426,8 @@ pub fn prove_descended<Q: RationalField>(
         .map(|row| Ok(([on(&row.a[0])?, on(&row.a[1])?, on(&row.a[2])?], on(&row.c)?)))
         .collect::<Result<_>>()?;
     let n2 = on(&model.n2)?;
-    let a = Matrix::from_fn(rows.len(), 3, |i, j| rows[i].0[j].clone());
-    let mut rank_exact = true;
-    if chart.rank < 3 {
-        for mi in minors(r, &a, chart.rank + 1)? {
-            if !reduce(r, mi.value(), g)?.is_zero() {
-                rank_exact = false;
-                break;
-            }
-        }
-    }
     let rk = chart.rank;
-    let mut choice = None;
-    'search: for rsub in subsets(rows.len(), rk) {
-        for csub in subsets(3, rk) {
-            let sub = Matrix::from_fn(rk, rk, |i, j| rows[rsub[i]].0[csub[j]].clone());
-            let m = if rk == 0 { r.one() } else { det(r, &sub)? };
-            if !reduce(r, &m, g)?.is_zero() {
-                choice = Some((rsub, csub, m));
-                break 'search;
-            }
-        }
-    }
+    let (rank_exact, choice) = rank_and_minor(r, &rows, rk, g)?;
     let (rs_ring, _, ideal_s) = chart_s(chart)?;
     let Some((rsub, csub, m)) = choice else {
         return Ok(DescentProof {
@@ -469,26 +441,7 @@ pub fn prove_descended<Q: RationalField>(
             residuals: Vec::new(),
         });
     };
-    let fcols: Vec<usize> = (0..3).filter(|c| !csub.contains(c)).collect();
-    let mut bnum: Vec3<Q::Elem> = std::array::from_fn(|_| r.zero());
-    for (j, &f) in fcols.iter().enumerate() {
-        bnum[f] = r.mul(&m, &r.gen(chart.free[j]));
-    }
-    let rhs: Vec<Poly<Q::Elem>> = rsub
-        .iter()
-        .map(|&i| {
-            let mut v = rows[i].1.clone();
-            for (j, &f) in fcols.iter().enumerate() {
-                v = r.sub(&v, &r.mul(&rows[i].0[f], &r.gen(chart.free[j])));
-            }
-            v
-        })
-        .collect();
-    for (jj, &cj) in csub.iter().enumerate() {
-        let sub =
-            Matrix::from_fn(rk, rk, |i, j| if j == jj { rhs[i].clone() } else { rows[rsub[i]].0[csub[j]].clone() });
-        bnum[cj] = det(r, &sub)?;
-    }
+    let bnum = cramer(r, &rows, (&rsub, &csub, &m), &chart.free)?;
     let mut num = bnum;
     let mut den = r.mul(&m, &n2);
     if g.is_empty() {

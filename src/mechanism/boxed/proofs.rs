@@ -27,7 +27,7 @@
 //! den = m·n2. Every (r+1)×(r+1) minor of A is checked to vanish modulo G
 //! (so the translations form exactly a (3 − r)-dimensional family).
 
-use super::geometry::{linear_rows, residuals};
+use super::geometry::{linear_rows, residuals, LinearRow};
 use crate::error::Result;
 use crate::field::{RationalField, Ring};
 use crate::matrix::{det, minors, Matrix};
@@ -128,12 +128,85 @@ impl<Q: RationalField> ComponentProof<Q> {
     }
 }
 
-fn reduce<Q: RationalField>(ring: &PolyRing<Q>, p: &Poly<Q::Elem>, g: &[Poly<Q::Elem>]) -> Result<Poly<Q::Elem>> {
+/// `p` reduced modulo the Gröbner basis `g` (itself when `g` is empty).
+pub(crate) fn reduce<Q: RationalField>(
+    ring: &PolyRing<Q>,
+    p: &Poly<Q::Elem>,
+    g: &[Poly<Q::Elem>],
+) -> Result<Poly<Q::Elem>> {
     if g.is_empty() {
         Ok(p.clone())
     } else {
         normal_form(ring, p, g)
     }
+}
+
+/// The rank `k` of A on a chart, checked, and the minor Cramer's rule
+/// uses: whether every (k+1)-minor of A (from `rows`) reduces to zero
+/// modulo `g`, and the first k×k minor (rows, columns, value) that does
+/// not (`None`: every one vanishes there).
+pub(crate) type MinorChoice<E> = Option<(Vec<usize>, Vec<usize>, Poly<E>)>;
+
+/// The numerator of B = n2·b by Cramer's rule on the rows `rs` and the
+/// columns `cs` of A with nonzero minor `m`: B_F = m·s_F on the free
+/// columns F (the chart's free translation variables `free`, in order),
+/// B_C the determinants with rhs = c_R − A_{R,F}·s_F; the denominator is m.
+pub(crate) fn cramer<Q: RationalField>(
+    r: &PolyRing<Q>,
+    rows: &[LinearRow<Q::Elem>],
+    (rs, cs, m): (&[usize], &[usize], &Poly<Q::Elem>),
+    free: &[usize],
+) -> Result<Vec3<Q::Elem>> {
+    let k = rs.len();
+    let fcols: Vec<usize> = (0..3).filter(|c| !cs.contains(c)).collect();
+    let mut bnum: Vec3<Q::Elem> = std::array::from_fn(|_| r.zero());
+    for (j, &f) in fcols.iter().enumerate() {
+        bnum[f] = r.mul(m, &r.gen(free[j]));
+    }
+    let rhs: Vec<Poly<Q::Elem>> = rs
+        .iter()
+        .map(|&i| {
+            let mut v = rows[i].1.clone();
+            for (j, &f) in fcols.iter().enumerate() {
+                v = r.sub(&v, &r.mul(&rows[i].0[f], &r.gen(free[j])));
+            }
+            v
+        })
+        .collect();
+    for (jj, &cj) in cs.iter().enumerate() {
+        let sub = Matrix::from_fn(k, k, |i, j| if j == jj { rhs[i].clone() } else { rows[rs[i]].0[cs[j]].clone() });
+        bnum[cj] = det(r, &sub)?;
+    }
+    Ok(bnum)
+}
+
+/// See [`MinorChoice`].
+pub(crate) fn rank_and_minor<Q: RationalField>(
+    r: &PolyRing<Q>,
+    rows: &[LinearRow<Q::Elem>],
+    k: usize,
+    g: &[Poly<Q::Elem>],
+) -> Result<(bool, MinorChoice<Q::Elem>)> {
+    let a = Matrix::from_fn(rows.len(), 3, |i, j| rows[i].0[j].clone());
+    let mut rank_exact = true;
+    if k < 3 {
+        for m in minors(r, &a, k + 1)? {
+            if !reduce(r, m.value(), g)?.is_zero() {
+                rank_exact = false;
+                break;
+            }
+        }
+    }
+    for rs in subsets(rows.len(), k) {
+        for cs in subsets(3, k) {
+            let sub = Matrix::from_fn(k, k, |i, j| rows[rs[i]].0[cs[j]].clone());
+            let m = if k == 0 { r.one() } else { det(r, &sub)? };
+            if !reduce(r, &m, g)?.is_zero() {
+                return Ok((rank_exact, Some((rs, cs, m))));
+            }
+        }
+    }
+    Ok((rank_exact, None))
 }
 
 /// The twelve residuals of the candidate translation b = num/den on
@@ -178,29 +251,9 @@ pub fn prove<Q: RationalField>(chart: &Chart<Q>) -> Result<ComponentProof<Q>> {
     let r = &chart.ring;
     let g = &chart.ideal;
     let rows = linear_rows(r, &chart.half, &chart.q);
-    let a = Matrix::from_fn(rows.len(), 3, |i, j| rows[i].0[j].clone());
-    // rank exact: every (rank+1)-minor of A vanishes modulo G.
-    let mut rank_exact = true;
-    if chart.rank < 3 {
-        for m in minors(r, &a, chart.rank + 1)? {
-            if !reduce(r, m.value(), g)?.is_zero() {
-                rank_exact = false;
-                break;
-            }
-        }
-    }
     let k = chart.rank;
-    let mut choice = None;
-    'search: for rs in subsets(rows.len(), k) {
-        for cs in subsets(3, k) {
-            let sub = Matrix::from_fn(k, k, |i, j| rows[rs[i]].0[cs[j]].clone());
-            let m = if k == 0 { r.one() } else { det(r, &sub)? };
-            if !reduce(r, &m, g)?.is_zero() {
-                choice = Some((rs, cs, m));
-                break 'search;
-            }
-        }
-    }
+    // rank exact: every (rank+1)-minor of A vanishes modulo G.
+    let (rank_exact, choice) = rank_and_minor(r, &rows, k, g)?;
     let rot = rotation(r, &chart.q);
     let Some((rs, cs, m)) = choice else {
         let res = residuals(r, &chart.half, &chart.q, &std::array::from_fn(|_| r.zero()), &r.zero());
@@ -214,26 +267,7 @@ pub fn prove<Q: RationalField>(chart: &Chart<Q>) -> Result<ComponentProof<Q>> {
             rank_exact,
         });
     };
-    let fcols: Vec<usize> = (0..3).filter(|c| !cs.contains(c)).collect();
-    // B_F = m·s_F; B_C by Cramer with rhs = c_R − A_{R,F}·s_F.
-    let mut bnum: Vec3<Q::Elem> = std::array::from_fn(|_| r.zero());
-    for (j, &f) in fcols.iter().enumerate() {
-        bnum[f] = r.mul(&m, &r.gen(chart.free[j]));
-    }
-    let rhs: Vec<Poly<Q::Elem>> = rs
-        .iter()
-        .map(|&i| {
-            let mut v = rows[i].1.clone();
-            for (j, &f) in fcols.iter().enumerate() {
-                v = r.sub(&v, &r.mul(&rows[i].0[f], &r.gen(chart.free[j])));
-            }
-            v
-        })
-        .collect();
-    for (jj, &cj) in cs.iter().enumerate() {
-        let sub = Matrix::from_fn(k, k, |i, j| if j == jj { rhs[i].clone() } else { rows[rs[i]].0[cs[j]].clone() });
-        bnum[cj] = det(r, &sub)?;
-    }
+    let bnum = cramer(r, &rows, (&rs, &cs, &m), &chart.free)?;
     // b = B/n2 = bnum/(m·n2).
     let mut den = r.mul(&m, &rot.n2);
     let mut num = bnum;
