@@ -26,7 +26,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     let t = Instant::now();
     let a = analyse_sqrt2_box(2, QNum, &budget)?;
     println!(
-        "axis 2 (QNum): {} components, proved {}, {:.3} s",
+        "axis 2 (QNum): {} components, every obligation holds: {}, {:.3} s",
         a.components.len(),
         a.proved(),
         t.elapsed().as_secs_f64()

@@ -180,7 +180,7 @@ pub fn to_text(an: &BoxAnalysis<QMal>) -> String {
     );
     for basis in unproved_discards(an) {
         out += &format!(
-            "not proved complete: the prime [{}] was discarded with no real point found and none proved absent\n",
+            "incomplete list: the prime [{}] was discarded with no real point found and none shown absent\n",
             basis.join(", ")
         );
     }

@@ -187,7 +187,7 @@ fn the_text_answer_says_why_a_box_is_open() {
     an.analysis.cases.discarded.push((3, piece));
     let text = tetrapair::cli::components::to_text(&an);
     assert!(text.contains("verdict: open"), "{text}");
-    assert!(text.contains("not proved complete: the prime [w^2"), "{text}");
+    assert!(text.contains("incomplete list: the prime [w^2"), "{text}");
     let json = tetrapair::cli::components::to_json(&an);
     assert_eq!(json["unproved_discards"].as_array().map(|a| a.len()), Some(1));
 }
@@ -298,7 +298,7 @@ fn symbolic_box_special_cases() {
     assert_eq!(report["completeness"]["missing"], serde_json::json!([]));
     let points = report["completeness"]["special_points"].as_array().unwrap();
     assert_eq!(points.len(), 6);
-    assert!(points.iter().all(|p| p.as_str().unwrap().contains("every one proved: yes")), "{points:?}");
+    assert!(points.iter().all(|p| p.as_str().unwrap().contains("every obligation holds: yes")), "{points:?}");
     assert!(s.proved());
     // Without the single boxes over Q(√2) the list is not proved for every box.
     let mut without = s.clone();

@@ -50,7 +50,7 @@ fn a_wrong_descent_is_rejected() {
     assert!(!d.check.holds());
     assert!(!d.check.failures.is_empty());
     assert!(d.check.failures.iter().all(|f| f.starts_with("row P1P4")), "{:?}", d.check.failures);
-    assert!(d.check.text().contains("FAILS"), "{}", d.check.text());
+    assert!(d.check.text().contains("does not hold"), "{}", d.check.text());
     // The wrong axis: the rows keep a √2 part.
     for axis in [0, 1] {
         let d = descend(QMal, &h, axis).unwrap();
@@ -60,7 +60,7 @@ fn a_wrong_descent_is_rejected() {
         assert!(!a.proved() && a.components.is_empty() && a.cases.is_none());
         assert!(a.text().contains("not analysed"), "{}", a.text());
         let reasons = a.unproved_reasons();
-        assert!(reasons.iter().any(|r| r.contains("FAILS")), "{reasons:?}");
+        assert!(reasons.iter().any(|r| r.contains("does not hold")), "{reasons:?}");
     }
 }
 

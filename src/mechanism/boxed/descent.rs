@@ -127,7 +127,7 @@ impl DescentCheck {
             if !self.det_d_nonzero {
                 parts.push("det D = 0".into());
             }
-            format!("descent identity FAILS: {}", parts.join("; "))
+            format!("descent identity does not hold: {}", parts.join("; "))
         }
     }
 }
@@ -615,8 +615,12 @@ impl<Q: RationalField> DescentComponent<Q> {
             None => "\n  absolute primality not decided (shape not handled)",
         });
         if let Some((pt, ok)) = &self.sample {
-            let verdict = if *ok { "the twelve conditions hold exactly in Q(sqrt(2))" } else { "FAILS" };
-            out.push_str(&format!("\n  sampled point {pt}: {verdict}"));
+            let what = if *ok {
+                "the twelve conditions hold exactly in Q(sqrt(2))"
+            } else {
+                "some of the twelve conditions do not hold in Q(sqrt(2))"
+            };
+            out.push_str(&format!("\n  sampled point {pt}: {what}"));
         }
         if !self.certified {
             out.push_str("\n  prime not certified");
@@ -632,7 +636,7 @@ impl<Q: RationalField> DescentComponent<Q> {
             format!("the six descended rows and all twelve original residuals vanish {how} (b = D*b')")
         } else {
             format!(
-                "FAILS (rank exact: {}, rows vanish: {}, nonzero residuals: [{}])",
+                "the proof does not hold (rank exact: {}, rows vanish: {}, nonzero residuals: [{}])",
                 p.rank_exact,
                 p.rows_vanish,
                 bad.join(", ")
@@ -778,7 +782,7 @@ impl<Q: RationalField> DescentAnalysis<Q> {
                 }
             }
         }
-        out.push_str(&format!("proved: {}\n", self.proved()));
+        out.push_str(&format!("every obligation holds: {}\n", self.proved()));
         out
     }
 }

@@ -414,7 +414,7 @@ impl SymbolicAnalysis {
                     Some(i) => {
                         let an = &sb.boxes[*i].1;
                         format!(
-                            "the box {} up to scale, analysed over Q(sqrt2) by descent: {} components, every one proved: {}",
+                            "the box {} up to scale, analysed over Q(sqrt2) by descent: {} components, every obligation holds: {}",
                             function_field::SQRT2_BOXES[*i],
                             an.components.len(),
                             yes(an.proved())
