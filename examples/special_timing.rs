@@ -1,7 +1,7 @@
 //! Timing of B03's special conditions (issue #12): the analysis over
 //! Q(a1, a2, a3) without special cases, then each special condition that
 //! is a rational curve of sizes analysed on its parameterisation over
-//! Q(t), alone (depth 0: its own conditions listed, not analysed), in
+//! Q(t, s) in homogeneous form, alone (depth 0: its own conditions listed, not analysed), in
 //! wall seconds. Run with `cargo run --release --example special_timing`.
 
 use tetrapair::field::{QMal, Ring};
@@ -19,7 +19,7 @@ fn main() {
     assert!(function_field::model_is_homogeneous(QMal).expect("the model"));
     println!("model_is_homogeneous: {:.3} s", t.elapsed().as_secs_f64());
     // Without an argument only the parameterisations (cheap); with one,
-    // the box a(t) over Q(t) of the conditions whose text contains it.
+    // the box a(t : s) over Q(t, s) of the conditions whose text contains it.
     let only = std::env::args().nth(1);
     for c in &field.conditions {
         let t = std::time::Instant::now();
@@ -42,12 +42,13 @@ fn main() {
             tetrapair::poly::Order::Block { first: 4 },
         )
         .expect("a ring");
-        let sub = bx.on_curve(&mal, &p.images).expect("the curve box");
+        // The homogeneous form (t : s), as the analysis runs it.
+        let sub = bx.on_curve(&mal, &p.images).and_then(|b| b.homogenised()).expect("the curve box");
         let t = std::time::Instant::now();
         match function_field::analyse_with(&sub, QMal, &opts, 0) {
             Ok(an) => {
                 println!(
-                    "  over Q(t): {:.2} s, {} decompositions, complete {}, {} components, conditions {:?}, set aside {}",
+                    "  over Q(t, s): {:.2} s, {} decompositions, complete {}, {} components, conditions {:?}, set aside {}",
                     t.elapsed().as_secs_f64(),
                     an.decompositions.len(),
                     an.complete(),
@@ -66,7 +67,7 @@ fn main() {
                     );
                 }
             }
-            Err(e) => println!("  over Q(t): error after {:.2} s: {e}", t.elapsed().as_secs_f64()),
+            Err(e) => println!("  over Q(t, s): error after {:.2} s: {e}", t.elapsed().as_secs_f64()),
         }
     }
 }

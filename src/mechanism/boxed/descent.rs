@@ -52,7 +52,7 @@
 //! ring's grevlex order.
 
 use super::geometry::{linear_rows, residuals, LinearRow};
-use super::proofs::{cramer, rank_and_minor, reduce, Chart};
+use super::proofs::{cancel_gcd, cramer, rank_and_minor, reduce, Chart};
 use crate::error::{Error, Result};
 use crate::field::{Field, RationalField, Ring};
 use crate::matrix::{det, Matrix};
@@ -445,15 +445,7 @@ pub fn prove_descended<Q: RationalField>(
     let mut num = bnum;
     let mut den = r.mul(&m, &n2);
     if g.is_empty() {
-        let mut all: Vec<Poly<Q::Elem>> = num.to_vec();
-        all.push(den.clone());
-        let gcd = gcd_list(r, &all);
-        if !r.is_constant(&gcd) && !gcd.is_zero() {
-            for p in num.iter_mut() {
-                *p = r.exact_div(p, &gcd).ok_or(Error::NotDivisible)?;
-            }
-            den = r.exact_div(&den, &gcd).ok_or(Error::NotDivisible)?;
-        }
+        cancel_gcd(r, &mut num, &mut den)?;
         // Integer coefficients with content 1, positive leading coefficient of den.
         let mut l = k.one();
         for p in num.iter().chain(std::iter::once(&den)) {

@@ -458,17 +458,18 @@ pub struct FieldCase<Q: RationalField> {
 }
 
 /// A special condition analysed on a rational parameterisation a(t) of
-/// its zero set: the box a(t) over Q(t), recursively (its own conditions
-/// are polynomials in t: those with no admissible real root are set
-/// aside by an exact root count, rational roots are boxes with sizes in
-/// Q analysed over Q), and the point t = ∞.
+/// its zero set: the box s^d·a(t/s) over Q(t, s), recursively (its own
+/// conditions are binary forms in (t, s): those with no admissible real
+/// root are set aside by an exact root count, linear ones are single
+/// boxes with sizes in Q analysed over Q, the others are special points,
+/// [`FieldAnalysis::special_points`]), and the point t = ∞.
 #[derive(Clone, Debug)]
 pub struct CurveCase<Q: RationalField> {
     /// The parameterisation and its exact checks.
     pub param: CurveParam<Q>,
-    /// The box a(t) (half-sizes polynomials in t).
+    /// The box s^d·a(t/s) (half-sizes binary forms in t, s).
     pub box_: ParamBox,
-    /// The analysis of the box a(t) over Q(t), when run
+    /// The analysis of that box over Q(t, s), when run
     /// ([`analyse_with_curves`]).
     pub analysis: Option<FieldAnalysis<Q>>,
     /// The admissible intervals of t (all sizes of one sign), as text.
@@ -507,7 +508,7 @@ pub struct FieldAnalysis<Q: RationalField> {
     /// The conditions set aside: no zero with positive sizes (all
     /// coefficients of one sign).
     pub excluded: Vec<Poly<Q::Elem>>,
-    /// On a curve box a(t): the conditions (polynomials in t) set aside
+    /// On a curve box a(t : s): the conditions (binary forms) set aside
     /// because none of their real roots is admissible ([`admissible_roots`]).
     pub no_admissible_root: Vec<Poly<Q::Elem>>,
     /// Whether every kept prime and hole is certified prime over Q(a).
@@ -749,13 +750,11 @@ pub fn analyse_with<Q: RationalField>(
 }
 
 /// [`analyse_with`], and when `curves` is set the special conditions that
-/// are rational curves of sizes analysed over Q(t) on their
-/// parameterisations ([`CurveCase`]). Without it they are parameterised
-/// and the parameterisations verified, but the box a(t) is not analysed:
-/// the analysis over Q(t) does not finish within the default budget
-/// (coefficient growth in the Gröbner bases over Q(t): for the quadric
-/// 2·a1² − 2·a2² + 3·a3² = 0 one basis exceeded the 20 s per-call limit
-/// after 475 s of the analysis, session 7), far beyond the budget of CI.
+/// are rational curves of sizes analysed on their parameterisations, in
+/// homogeneous parameters (t : s) ([`CurveCase`], [`CURVE_NAMES`]).
+/// Without it they are parameterised and the parameterisations verified,
+/// but the box a(t) is not analysed (the three quartics of the generic
+/// box cost about 3 s each, session 8).
 pub fn analyse_with_curves<Q: RationalField>(
     bx: &ParamBox,
     coeff: Q,

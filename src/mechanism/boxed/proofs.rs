@@ -180,6 +180,25 @@ pub(crate) fn cramer<Q: RationalField>(
     Ok(bnum)
 }
 
+/// Divide `num` and `den` by the gcd of all four (on a rational chart,
+/// where the translation is a quotient of polynomials).
+pub(crate) fn cancel_gcd<Q: RationalField>(
+    r: &PolyRing<Q>,
+    num: &mut Vec3<Q::Elem>,
+    den: &mut Poly<Q::Elem>,
+) -> Result<()> {
+    let mut all: Vec<Poly<Q::Elem>> = num.to_vec();
+    all.push(den.clone());
+    let gcd = gcd_list(r, &all);
+    if !r.is_constant(&gcd) && !gcd.is_zero() {
+        for p in num.iter_mut() {
+            *p = r.exact_div(p, &gcd).ok_or(crate::error::Error::NotDivisible)?;
+        }
+        *den = r.exact_div(den, &gcd).ok_or(crate::error::Error::NotDivisible)?;
+    }
+    Ok(())
+}
+
 /// See [`MinorChoice`].
 pub(crate) fn rank_and_minor<Q: RationalField>(
     r: &PolyRing<Q>,
@@ -272,15 +291,7 @@ pub fn prove<Q: RationalField>(chart: &Chart<Q>) -> Result<ComponentProof<Q>> {
     let mut den = r.mul(&m, &rot.n2);
     let mut num = bnum;
     if g.is_empty() {
-        let mut all: Vec<Poly<Q::Elem>> = num.to_vec();
-        all.push(den.clone());
-        let gcd = gcd_list(r, &all);
-        if !r.is_constant(&gcd) && !gcd.is_zero() {
-            for p in num.iter_mut() {
-                *p = r.exact_div(p, &gcd).expect("the gcd divides");
-            }
-            den = r.exact_div(&den, &gcd).expect("the gcd divides");
-        }
+        cancel_gcd(r, &mut num, &mut den)?;
         // Normalise: positive leading coefficient of den, primitive.
         let lc = r.leading_coeff(&den);
         let k = r.coeff();
