@@ -81,7 +81,8 @@ fn bench_det(c: &mut Criterion) {
     g.finish();
 }
 
-/// The proof families in-process: the closed-form identities of issue 4.
+/// The proof families in-process: the closed-form identities of issue 4,
+/// and every family warm (the process-wide pose catalog reused).
 fn bench_proofs(c: &mut Criterion) {
     use tetrapair::mechanism::{constraints, motions};
     let mut g = c.benchmark_group("proofs");
@@ -101,8 +102,12 @@ fn bench_proofs(c: &mut Criterion) {
             }
         })
     });
+    // Warm, and labelled so: the pose catalog is built once per process
+    // (`cube_catalog_in`, a process-wide cache that cannot be cleared), so
+    // every iteration after the first reuses it. A cold figure of a family
+    // is one run of its binary (`time target/release/<family>`).
     for f in tetrapair::proof::registry::families() {
-        g.bench_function(format!("family {}", f.name), |b| {
+        g.bench_function(format!("family {} (warm: pose catalog reused)", f.name), |b| {
             b.iter(|| (f.run)(tetrapair::proof::Backend::Malachite).unwrap())
         });
     }

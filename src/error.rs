@@ -196,6 +196,9 @@ pub enum BudgetKind {
     Degree,
     /// Subsets of modular factors tried in a factor recombination.
     Subsets,
+    /// Bits of an input number (a box's size, an axis component, a
+    /// mechanism file's coordinate).
+    Bits,
 }
 
 impl std::fmt::Display for BudgetKind {
@@ -207,6 +210,7 @@ impl std::fmt::Display for BudgetKind {
             BudgetKind::Time => "the wall-clock time (ms)",
             BudgetKind::Degree => "the total degree of the input",
             BudgetKind::Subsets => "the number of recombination subsets",
+            BudgetKind::Bits => "the bit length of an input number",
         };
         f.write_str(s)
     }

@@ -62,8 +62,10 @@ enum Cmd {
     /// formulas, inline SVG) and figures/*.svg under --out (default `report`).
     ///
     /// The output directory is checked first: exit 2 before any proof runs
-    /// when it cannot be written.
-    Report(cli::verify::VerifyArgs),
+    /// when it cannot be written. The files are written all or nothing
+    /// (temporary names, renamed when every file is complete). With --box
+    /// "A, B, C": the report of that box instead.
+    Report(cli::verify::ReportArgs),
     /// Print the exact catalog of singular poses: BP, CBP, CP, TV, TF, RBP.
     ///
     /// Each distinct pose with its quaternion (unnormalised), translation b,
@@ -95,10 +97,7 @@ fn main() -> ExitCode {
     let out: Output = match cli.cmd {
         None => cli::verify::run("tetrapair verify", &cli::verify::VerifyArgs::default()),
         Some(Cmd::Verify(a)) => cli::verify::run("tetrapair verify", &a),
-        Some(Cmd::Report(mut a)) => {
-            a.out.get_or_insert_with(|| "report".into());
-            cli::verify::run("tetrapair report", &a)
-        }
+        Some(Cmd::Report(a)) => cli::verify::run_report(&a),
         Some(Cmd::Check(a)) => cli::check::run(&a),
         Some(Cmd::Poses(a)) => cli::poses::run(&a),
         Some(Cmd::Pose(a)) => cli::pose::run(&a),

@@ -45,9 +45,10 @@ pub fn run(a: &CertificateArgs) -> Output {
         Err(e) => return fail(e.to_string()),
     };
     match &a.out {
-        Some(path) => match std::fs::write(path, text) {
+        // All or nothing: a failed write leaves no partial file.
+        Some(path) => match crate::report::files::write_one(path, &text) {
             Ok(()) => Output::new(String::new(), 0),
-            Err(e) => fail(format!("cannot write {}: {e}", path.display())),
+            Err(e) => fail(e.to_string()),
         },
         None => Output::new(format!("{text}\n"), 0),
     }

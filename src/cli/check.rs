@@ -27,7 +27,8 @@ pub struct CheckArgs {
     #[arg(long, value_enum, default_value_t = Format::Text)]
     pub format: Format,
     /// The box "A, B, C" whose mechanism the motion must satisfy (positive
-    /// rationals; default: the paper's cube 2, 2, 2). Issue #12.
+    /// rationals, each numerator and denominator below 2^32; default: the
+    /// paper's cube 2, 2, 2).
     #[arg(long = "box", allow_hyphen_values = true)]
     pub box_: Option<String>,
     /// Rational backend for the arithmetic (the same choice as `verify

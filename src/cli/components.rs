@@ -14,13 +14,20 @@ use crate::mechanism::manifold::ManifoldBudget;
 /// Arguments of `components`.
 #[derive(clap::Args, Debug)]
 pub struct ComponentsArgs {
-    /// The box "A, B, C": positive rationals (3, 1/2, 0.25) or names for
-    /// symbolic sizes ("a, b, c", "1, 1, c"). Default: the cube 2, 2, 2.
+    /// The box "A, B, C": positive rationals (3, 1/2, 0.25; each numerator
+    /// and denominator below 2^32, exit 2 naming the budget past it) or
+    /// names for symbolic sizes ("a, b, c", "1, 1, c"). Default: the cube
+    /// 2, 2, 2.
     #[arg(long = "box", allow_hyphen_values = true, conflicts_with = "mechanism")]
     pub box_: Option<String>,
-    /// A mechanism file (JSON, or TOML by the extension `.toml`): the
-    /// vertices P1..P4, Q1..Q4 as exact expressions and the six pairs
-    /// "PrPs|QtQu" (see `mechanism::file`).
+    /// A mechanism file, JSON or TOML (by the extension `.json` or
+    /// `.toml` in any case, else by the content: `{` first is JSON), at
+    /// most 1 MiB: a table `vertices` with P1..P4, Q1..Q4, each a list of
+    /// three coordinates (integers or strings of exact expressions, "1/2",
+    /// "0.5"; no floats), and `pairs`, six strings "PrPs|QtQu"; for
+    /// example data/mechanisms/cube.json and data/mechanisms/box_2_2_3.toml.
+    /// The mechanism must be a box (Pi = (±a1, ±a2, ±a3), Qi = -Pi, the
+    /// complement pairing).
     #[arg(long)]
     pub mechanism: Option<String>,
     /// Output format.
@@ -42,7 +49,13 @@ pub fn run(a: &ComponentsArgs) -> Output {
     let fail = |msg: String| Output::error("tetrapair components", &msg, a.format);
     let spec = match &a.mechanism {
         Some(path) => match super::mechanism_file::load(path) {
-            Ok(m) => BoxSpec::numeric(m.sizes).expect("validated: positive sizes"),
+            Ok(m) => {
+                let spec = BoxSpec::numeric(m.sizes).expect("validated: positive sizes");
+                if let Err(e) = spec.check_bits() {
+                    return fail(format!("--mechanism {path}: {e}"));
+                }
+                spec
+            }
             Err(e) => return fail(format!("--mechanism {path}: {e}")),
         },
         None => match parse_box(a.box_.as_deref()) {

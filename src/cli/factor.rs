@@ -29,10 +29,16 @@ use std::time::Instant;
 #[derive(clap::Parser, Debug, Clone)]
 #[command(name = "factor", verbatim_doc_comment)]
 pub struct FactorArgs {
-    /// The largest total degree of an input polynomial.
+    /// The largest total degree of an input polynomial, checked on the
+    /// parsed expression before it is expanded (`(x+1)^100000` is refused
+    /// at once).
     #[arg(long, default_value_t = 2000)]
     pub max_degree: u64,
-    /// The most wall-clock seconds per polynomial.
+    /// The most terms of an input polynomial, bounded on the parsed
+    /// expression before it is expanded.
+    #[arg(long, default_value_t = 1_000_000)]
+    pub max_terms: u64,
+    /// The most wall-clock seconds per polynomial, its expansion included.
     #[arg(long, default_value_t = 30)]
     pub time_limit: u64,
 }
@@ -59,7 +65,19 @@ pub fn run(args: &FactorArgs, input: &[u8]) -> Output {
         if line.trim().is_empty() {
             continue;
         }
-        match factor_line(line, &budget) {
+        // The time limit covers the expansion too, which checks no clock:
+        // the line runs on a worker, abandoned when the time is up.
+        let (text, b) = (line.to_string(), budget);
+        let max_terms = args.max_terms;
+        let answer =
+            super::within_seconds(args.time_limit.saturating_add(1), move || factor_line_bounded(&text, &b, max_terms))
+                .unwrap_or_else(|| {
+                    Err(crate::Error::BudgetExceeded {
+                        what: crate::error::BudgetKind::Time,
+                        limit: args.time_limit.saturating_mul(1000),
+                    })
+                });
+        match answer {
             Ok(text) => {
                 out += &text;
                 out.push('\n');
@@ -71,12 +89,42 @@ pub fn run(args: &FactorArgs, input: &[u8]) -> Output {
     Output::new(out, 0)
 }
 
-/// The message after `line N` for an error.
+/// The message after `line N` for an error; an exceeded budget names its
+/// flag.
 fn message(e: &crate::Error) -> String {
+    use crate::error::BudgetKind;
     match e {
         crate::Error::Parse { at, expected } => format!(", column {at}: expected {expected}"),
+        e @ crate::Error::BudgetExceeded { what, .. } => {
+            let flag = match what {
+                BudgetKind::Degree => " (--max-degree)",
+                BudgetKind::Terms => " (--max-terms)",
+                BudgetKind::Time => " (--time-limit, seconds)",
+                _ => "",
+            };
+            format!(": {e}{flag}")
+        }
         e => format!(": {e}"),
     }
+}
+
+/// [`factor_line`] with the degree (`budget.degree`) and `max_terms`
+/// checked on the parsed expression before it is expanded.
+pub fn factor_line_bounded(line: &str, budget: &FactorBudget, max_terms: u64) -> crate::Result<String> {
+    use crate::error::BudgetKind;
+    let e = Expr::parse(line)?;
+    // A saturated bound is an exponent of 2^64 or more (or an overflowing
+    // product of exponents): the evaluator refuses it by name, at once.
+    if let Some(max) = budget.degree {
+        let d = e.degree_bound().0;
+        if d > max && d < u64::MAX {
+            return Err(crate::Error::BudgetExceeded { what: BudgetKind::Degree, limit: max });
+        }
+    }
+    if e.term_bound(e.names().len() as u64) > max_terms {
+        return Err(crate::Error::BudgetExceeded { what: BudgetKind::Terms, limit: max_terms });
+    }
+    factor_line(line, budget)
 }
 
 /// The factorisation of one line, as text: the variables are the names

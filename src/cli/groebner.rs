@@ -11,8 +11,9 @@ use super::{utf8_lines, Format, Output};
 use crate::error::{BudgetKind, Error};
 use crate::field::{Field, QMal};
 use crate::poly::groebner::{groebner_with, Budget, Options};
+use crate::poly::parse::Expr;
 use crate::poly::print::to_text;
-use crate::poly::{parse, Order, PolyRing};
+use crate::poly::{Order, PolyRing};
 use std::time::{Duration, Instant};
 
 /// The monomial orders the example offers.
@@ -58,10 +59,12 @@ pub struct GroebnerArgs {
     /// `x,y,z`); every name used on standard input must be listed.
     #[arg(long, value_delimiter = ',', required = true)]
     pub vars: Vec<String>,
-    /// The largest total degree of an input polynomial.
+    /// The largest total degree of an input polynomial, checked on the
+    /// parsed expression before it is expanded.
     #[arg(long, default_value_t = 1000)]
     pub max_degree: u64,
-    /// The most terms of any intermediate polynomial.
+    /// The most terms of any intermediate polynomial (and of an input
+    /// polynomial, bounded before it is expanded).
     #[arg(long, default_value_t = 1_000_000)]
     pub max_terms: u64,
     /// The most wall-clock seconds for the basis.
@@ -69,10 +72,18 @@ pub struct GroebnerArgs {
     pub time_limit: u64,
 }
 
-/// Parse the generators and compute the basis: the output lines.
+/// Parse the generators and compute the basis: the output lines. The
+/// whole run (the expansion of the input included, which checks no clock)
+/// is bounded by `--time-limit`.
 pub fn run(args: &GroebnerArgs, input: &[u8]) -> Output {
     let start = Instant::now();
-    match basis(QMal, args, input) {
+    let (a, data) = (args.clone(), input.to_vec());
+    let answer = super::within_seconds(args.time_limit.saturating_add(1), move || basis(QMal, &a, &data))
+        .unwrap_or_else(|| {
+            let e = Error::BudgetExceeded { what: BudgetKind::Time, limit: args.time_limit.saturating_mul(1000) };
+            Err(format!("{e} (--time-limit, seconds)"))
+        });
+    match answer {
         Ok(lines) => {
             let mut out: String = lines.iter().map(|l| format!("{l}\n")).collect();
             out += &format!("seconds={:.6}\n", start.elapsed().as_secs_f64());
@@ -97,11 +108,26 @@ pub fn basis<F: Field>(k: F, args: &GroebnerArgs, input: &[u8]) -> Result<Vec<St
             continue;
         }
         let line_no = i + 1;
-        let g = parse(&ring, line).map_err(|e| match e {
+        let msg = |e: Error| match e {
             Error::Parse { at, expected } => format!("line {line_no}, column {at}: expected {expected}"),
             Error::UnknownVariable { name } => format!("line {line_no}: unknown variable `{name}` (not in --vars)"),
             e => format!("line {line_no}: {e}"),
-        })?;
+        };
+        // The degree and the terms are bounded on the parsed expression,
+        // before it is expanded: `(x+y)^100000` is refused at once.
+        let expr = Expr::parse(line).map_err(msg)?;
+        // A saturated bound (an exponent of 2^64 or more) is left to the
+        // evaluator, which refuses it by name, at once.
+        let d = expr.degree_bound().0;
+        if d > args.max_degree && d < u64::MAX {
+            let e = Error::BudgetExceeded { what: BudgetKind::Degree, limit: args.max_degree };
+            return Err(format!("line {line_no}: {e} (--max-degree)"));
+        }
+        if expr.term_bound(names.len() as u64) > args.max_terms {
+            let e = Error::BudgetExceeded { what: BudgetKind::Terms, limit: args.max_terms };
+            return Err(format!("line {line_no}: {e} (--max-terms)"));
+        }
+        let g = expr.eval_with(&ring, &|_, _| None).map_err(msg)?;
         if ring.degree(&g).unwrap_or(0) > args.max_degree {
             let e = Error::BudgetExceeded { what: BudgetKind::Degree, limit: args.max_degree };
             return Err(format!("line {line_no}: {e} (--max-degree)"));

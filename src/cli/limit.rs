@@ -2,12 +2,14 @@
 //! ([`crate::mechanism::range`], Eq. (5), claim C18), as text or JSON;
 //! with `--box "A, B, C"` the range of that box's mechanism, computed by
 //! the generic engine of [`crate::mechanism::boxed::range`] on the box's
-//! components through BP (issue #12 §5).
+//! components through BP, about the axis as a primitive integer vector
+//! (`0, 0, 10^30` is `(0, 0, 1)`), whose components may have at most
+//! [`MAX_AXIS_BITS`] bits.
 
 use super::components::parse_box;
 use super::{joined_or_none, json_text, list, Format, Output};
 use crate::field::QMal;
-use crate::mechanism::boxed::range::{box_range, BoxRange};
+use crate::mechanism::boxed::range::{box_axis, box_range, BoxRange, MAX_AXIS_BITS};
 use crate::mechanism::boxed::{self, BoxSpec};
 use crate::mechanism::manifold::ManifoldBudget;
 use crate::mechanism::range::{range, Range, RangeEnd};
@@ -15,12 +17,16 @@ use crate::mechanism::range::{range, Range, RangeEnd};
 /// Arguments of `limit`.
 #[derive(clap::Args, Debug)]
 pub struct LimitArgs {
-    /// The rotation axis "AX, AY, AZ": exact expressions (1, sqrt(2), 1/2)
-    /// or decimals (0.25, exact); rational with --box.
+    /// The rotation axis "AX, AY, AZ": exact expressions (1, sqrt(2), 1/2,
+    /// 10^30) or decimals (0.25, exact); rational with --box. A rational
+    /// axis is printed as the primitive integer vector of its direction.
+    /// With --box each component of that vector may have at most 768
+    /// bits, about 10^231 (exit 2 naming the budget past it).
     #[arg(long, allow_hyphen_values = true)]
     pub axis: String,
-    /// A box "A, B, C" (positive rationals): the range of that box's
-    /// mechanism (default: the paper's cube by its closed forms).
+    /// A box "A, B, C" (positive rationals, each numerator and
+    /// denominator below 2^32): the range of that box's mechanism
+    /// (default: the paper's cube by its closed forms).
     #[arg(long = "box", allow_hyphen_values = true)]
     pub box_: Option<String>,
     /// Output format.
@@ -40,9 +46,14 @@ pub fn run(a: &LimitArgs) -> Output {
             Ok(s) => s,
             Err(e) => return fail(e),
         };
+        // The axis first (cheap): a bad or oversized axis is refused before
+        // the box's analysis runs.
+        if let Err(e) = box_axis(&QMal, &axis) {
+            return fail(axis_message(e));
+        }
         let r = match boxed::analyse(&spec, QMal, &ManifoldBudget::default()).and_then(|an| box_range(&an, &axis)) {
             Ok(r) => r,
-            Err(e) => return fail(e.to_string()),
+            Err(e) => return fail(axis_message(e)),
         };
         let text = match a.format {
             Format::Json => json_text(&box_json(&r)),
@@ -59,6 +70,17 @@ pub fn run(a: &LimitArgs) -> Output {
         Format::Text => to_text(&r),
     };
     Output::new(text, 0)
+}
+
+/// The message of a box range error; the bit budget of the axis is named
+/// with the flag it concerns.
+fn axis_message(e: crate::Error) -> String {
+    match e {
+        e @ crate::Error::BudgetExceeded { what: crate::error::BudgetKind::Bits, .. } => format!(
+            "--axis: {e}: a component of the axis, as a primitive integer vector, may have at most {MAX_AXIS_BITS} bits (the exact range along it grows with them)"
+        ),
+        e => e.to_string(),
+    }
 }
 
 /// Parse `--box` for a command that needs numeric sizes (exit 2 message
@@ -97,13 +119,17 @@ pub fn to_text(r: &Range) -> String {
     head(&r.family.to_string(), &r.axis, r.theta_max_deg, &r.tan_half, &r.ends_at)
 }
 
-/// The three lines every range answer starts with (the cube's and a box's).
+/// The three lines every range answer starts with (the cube's and a box's);
+/// the vertex coincidences at the end in parentheses, when there are any
+/// (an end by an edge contact or parallel edges has none: the lines after
+/// name what meets).
 fn head(family: &str, axis: &[String], theta: f64, tan_half: &str, end: &RangeEnd) -> String {
+    let coincident =
+        if end.coincident.is_empty() { String::new() } else { format!(" ({})", end.coincident.join(", ")) };
     format!(
-        "family: {family}; axis: ({})\ntheta_max = {theta:.6} deg, tan(theta/2) = {tan_half}\nends at: {} ({})\n",
+        "family: {family}; axis: ({})\ntheta_max = {theta:.6} deg, tan(theta/2) = {tan_half}\nends at: {}{coincident}\n",
         axis.join(", "),
         end.kind,
-        joined_or_none(&end.coincident)
     )
 }
 

@@ -1,19 +1,68 @@
 //! The edge of `tetrapair components --mechanism FILE`: the file read as
-//! JSON or TOML (by its extension: `.toml` is TOML, anything else JSON) into
-//! the format-free [`Datum`] tree, which [`crate::mechanism::file::validate`]
-//! checks. JSON and TOML stay here, at the front end; the mechanism layer
-//! sees plain data.
+//! JSON or TOML into the format-free [`Datum`] tree, which
+//! [`crate::mechanism::file::validate`] checks. The format is the
+//! extension's (`.json`, `.toml`, in any case); for any other name it is
+//! sniffed from the content (a first character `{` is JSON, else TOML),
+//! and a syntax error says which format was assumed and why. At most
+//! [`MAX_FILE_BYTES`] are read. JSON and TOML stay here, at the front end;
+//! the mechanism layer sees plain data.
 
 use crate::mechanism::file::{validate, Datum, MechanismFile, MechanismFileError};
+use std::io::Read;
 
-/// Read and validate the file at `path`.
+/// The largest mechanism file read (1 MiB; the cube's file has under 1 KB):
+/// a larger file, or an endless one such as `/dev/zero`, is refused after
+/// reading this much.
+pub const MAX_FILE_BYTES: u64 = 1 << 20;
+
+/// The format a mechanism file is read in.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum FileFormat {
+    /// JSON.
+    Json,
+    /// TOML.
+    Toml,
+}
+
+/// The format of the file at `path` with contents `text`, and why: its
+/// extension in any case, else the content (see the module docs).
+pub fn format_of(path: &str, text: &str) -> (FileFormat, &'static str) {
+    let ext = std::path::Path::new(path).extension().map(|e| e.to_string_lossy().to_ascii_lowercase());
+    match ext.as_deref() {
+        Some("toml") => (FileFormat::Toml, "by its extension"),
+        Some("json") => (FileFormat::Json, "by its extension"),
+        _ if text.trim_start().starts_with('{') => {
+            (FileFormat::Json, "the name has no .json or .toml extension and the text starts with `{`")
+        }
+        _ => (FileFormat::Toml, "the name has no .json or .toml extension and the text does not start with `{`"),
+    }
+}
+
+/// Read and validate the file at `path` (at most [`MAX_FILE_BYTES`]).
 pub fn load(path: &str) -> Result<MechanismFile, MechanismFileError> {
-    let text = std::fs::read_to_string(path)
-        .map_err(|e| MechanismFileError::Io { path: path.into(), error: e.to_string() })?;
-    if path.ends_with(".toml") {
-        parse_toml(&text)
-    } else {
-        parse_json(&text)
+    let io = |e: std::io::Error| MechanismFileError::Io { path: path.into(), error: e.to_string() };
+    let mut bytes = Vec::new();
+    std::fs::File::open(path).and_then(|f| f.take(MAX_FILE_BYTES + 1).read_to_end(&mut bytes)).map_err(io)?;
+    if bytes.len() as u64 > MAX_FILE_BYTES {
+        return Err(MechanismFileError::Io {
+            path: path.into(),
+            error: format!(
+                "budget exceeded: the file is larger than {MAX_FILE_BYTES} bytes (1 MiB), the most a mechanism file may have"
+            ),
+        });
+    }
+    let text = String::from_utf8(bytes)
+        .map_err(|e| MechanismFileError::Io { path: path.into(), error: format!("not UTF-8 text ({e})") })?;
+    let (format, why) = format_of(path, &text);
+    let hint = |e: MechanismFileError| match e {
+        MechanismFileError::Syntax { format, error } if why != "by its extension" => {
+            MechanismFileError::Syntax { format, error: format!("{error} (read as {format}: {why})") }
+        }
+        e => e,
+    };
+    match format {
+        FileFormat::Toml => parse_toml(&text).map_err(hint),
+        FileFormat::Json => parse_json(&text).map_err(hint),
     }
 }
 

@@ -86,6 +86,18 @@ impl Output {
     }
 }
 
+/// Run `f` on a worker thread and wait at most `seconds` for its answer:
+/// `None` when the time is up (the worker is abandoned; the command then
+/// exits, which ends it). This is how `--time-limit` bounds a step that
+/// checks no clock itself, such as the expansion of a parsed power.
+pub fn within_seconds<T: Send + 'static>(seconds: u64, f: impl FnOnce() -> T + Send + 'static) -> Option<T> {
+    let (tx, rx) = std::sync::mpsc::channel();
+    std::thread::spawn(move || {
+        let _ = tx.send(f());
+    });
+    rx.recv_timeout(std::time::Duration::from_secs(seconds)).ok()
+}
+
 /// The lines of `input` (split at `\n`, a final `\r` dropped), each
 /// checked to be UTF-8: the error names the first bad line (1-based).
 pub fn utf8_lines(input: &[u8]) -> Result<Vec<&str>, String> {

@@ -13,11 +13,8 @@ use crate::report::boxed::{build, write};
 /// Write the report of the box `text` under `out` (`cmd` names the
 /// command in messages). Exit 0 when every component is proved, 1 when a
 /// component's proof fails, 2 on bad input or a failed write.
-pub fn run(cmd: &str, text: &str, out: Option<&std::path::Path>, format: Format) -> Output {
+pub fn run(cmd: &str, text: &str, dir: &std::path::Path, format: Format) -> Output {
     let fail = |msg: String| Output::error(cmd, &msg, format);
-    let Some(dir) = out else {
-        return fail("--box writes the report of a box: use `tetrapair report --box \"A, B, C\" --out DIR`".into());
-    };
     let spec = match numeric_box(Some(text)) {
         Ok(s) => s,
         Err(e) => return fail(e),

@@ -23,9 +23,10 @@ pub struct VerifyArgs {
     /// Omit timings (deterministic output).
     #[arg(long)]
     pub no_timings: bool,
-    /// Only the families deciding these claims (e.g. `--claim C05`); the
-    /// other claims are reported as not run.
-    #[arg(long = "claim", value_name = "ID")]
+    /// Only the families deciding these claims (`--claim C05`, `--claim
+    /// C05,C06` or the flag repeated); the other claims are reported as
+    /// not run.
+    #[arg(long = "claim", value_name = "ID", value_delimiter = ',')]
     pub claims: Vec<String>,
     /// Also write the report bundle (report.md, report.json, report.html,
     /// figures/) into this directory.
@@ -38,24 +39,44 @@ pub struct VerifyArgs {
     /// progress lines on stderr do.
     #[arg(long, value_enum, default_value_t = Backend::Malachite)]
     pub backend: Backend,
-    /// With `report`: the report of the box "A, B, C" (positive
-    /// rationals) instead of the paper's verification: its components,
+}
+
+/// Arguments of `report`: those of `verify` (with `--out` defaulting to
+/// `report`) and `--box`.
+#[derive(clap::Args, Debug, Default)]
+pub struct ReportArgs {
+    /// The arguments shared with `verify`.
+    #[command(flatten)]
+    pub verify: VerifyArgs,
+    /// The report of the box "A, B, C" (positive rationals, each numerator
+    /// and denominator below 2^32) instead of the paper's verification: its
+    /// components,
     /// derived translations, singular poses and ranges, and a comparison
     /// with the cube.
     #[arg(long = "box", allow_hyphen_values = true)]
     pub box_: Option<String>,
 }
 
-/// Run `verify` (or `report`, which sets `out`; `cmd` names the command
-/// in messages).
+/// Run `report` (the bundle under `--out`, default `report`; with `--box`
+/// the report of that box).
+pub fn run_report(a: &ReportArgs) -> Output {
+    let cmd = "tetrapair report";
+    let out = a.verify.out.clone().unwrap_or_else(|| "report".into());
+    if let Some(b) = &a.box_ {
+        if !a.verify.claims.is_empty() {
+            let msg = "--claim selects claims of the paper; it does not apply with --box";
+            return Output::error(cmd, msg, a.verify.format);
+        }
+        return super::report_box::run(cmd, b, &out, a.verify.format);
+    }
+    let v = VerifyArgs { out: Some(out), claims: a.verify.claims.clone(), ..a.verify };
+    run(cmd, &v)
+}
+
+/// Run `verify` (`cmd` names the command in messages; `report` runs it
+/// with `out` set).
 pub fn run(cmd: &str, a: &VerifyArgs) -> Output {
     let fail = |msg: String| Output::error(cmd, &msg, a.format);
-    if let Some(b) = &a.box_ {
-        if !a.claims.is_empty() {
-            return fail("--claim selects claims of the paper; it does not apply with --box".into());
-        }
-        return super::report_box::run(cmd, b, a.out.as_deref(), a.format);
-    }
     if let Some(dir) = &a.out {
         if let Err(e) = check_writable_dir(dir) {
             return fail(e);

@@ -199,7 +199,12 @@ fn coordinate(vertex: &str, index: usize, v: &Datum) -> Result<Rational, Mechani
         Datum::Str(s) => s.clone(),
         Datum::Int(n) => n.to_string(),
         Datum::Float(f) => {
-            return Err(err(f.clone(), "a float is inexact; write the number as a string (\"1/2\")".into()))
+            return Err(err(
+                f.clone(),
+                format!(
+                "a float is inexact; write the number as a string: \"{f}\" (a decimal string is exact) or a fraction"
+            ),
+            ))
         }
         other => return Err(err(other.text(), "expected a string or an integer".into())),
     };

@@ -242,6 +242,18 @@ fn physical_at<Q: RationalField>(
 pub fn range<Q: RationalField>(sys: &ConstraintSystem<Q>, axis: &[String; 3]) -> Result<Range> {
     let q0 = sys.ring.coeff();
     let (f0, a0) = parse_axis(q0, axis, &[])?;
+    // A rational axis as the primitive integer vector of its direction (the
+    // range depends on the direction only): `0, 0, 10^30` is printed, and
+    // computed, as `(0, 0, 1)`.
+    let rational: Option<Vec<Q::Elem>> = a0.iter().map(|x| f0.as_rational(x)).collect();
+    if let Some(r) = rational {
+        let r: [Q::Elem; 3] = r.try_into().expect("three components");
+        let p = super::boxed::range::primitive_axis(q0, &r);
+        if p != r {
+            let texts: [String; 3] = std::array::from_fn(|i| q0.fmt_elem(&p[i]));
+            return range(sys, &texts);
+        }
+    }
     // |a|² and the discriminant of Eq. (5) in the axis' plane: when both
     // are rational, choose K to hold their square roots too.
     let k0 = f0.k();

@@ -345,12 +345,14 @@ impl Expr {
     /// [`MAX_DEPTH`].
     pub fn parse(text: &str) -> Result<Expr> {
         let mut p = Lexer { chars: text.chars().collect(), pos: 0, depth: 0 };
-        let e = p.expr()?;
-        let (tok, col, _) = p.peek();
-        if tok != Tok::End {
-            return perr(col, "an operator or end of input");
-        }
-        Ok(e)
+        let parsed = p.expr().and_then(|e| {
+            let (tok, col, _) = p.peek();
+            if tok != Tok::End {
+                return perr(col, "an operator or end of input");
+            }
+            Ok(e)
+        });
+        parsed.map_err(|e| scientific_hint(&p.chars, e))
     }
 
     /// Every part of the tree, depth first, left to right.
@@ -435,6 +437,81 @@ impl Expr {
             Expr::Neg(e) => e.degree_bound(),
             Expr::Pow(base, tower) => {
                 let (n, d) = base.degree_bound();
+                let digits: Vec<String> = tower.iter().map(|(d, _)| d.clone()).collect();
+                let e = fold_tower(&digits).0.unwrap_or(u64::MAX);
+                (n.saturating_mul(e), d.saturating_mul(e))
+            }
+        }
+    }
+
+    /// An upper bound of the number of terms of the expression expanded
+    /// as a polynomial in `nvars` variables (bare names; calls and numbers
+    /// are constants), saturating: a sum adds, a product multiplies, a
+    /// power of a t-term base to the e is at most C(t + e − 1, e), and
+    /// nothing exceeds the monomials of its degree bound, C(nvars + d,
+    /// nvars). Cheap, so that `(x + y + z)^2000` is refused before its
+    /// expansion.
+    pub fn term_bound(&self, nvars: u64) -> u64 {
+        let cap = |e: &Expr, t: u64| t.min(binomial(nvars.saturating_add(e.degree_bound().0), nvars));
+        match self {
+            Expr::Num { .. } | Expr::Call { .. } | Expr::Name { .. } => 1,
+            Expr::Sum(parts) => {
+                let t = parts.iter().fold(0u64, |acc, (_, e)| acc.saturating_add(e.term_bound(nvars)));
+                cap(self, t)
+            }
+            Expr::Product(first, rest) => {
+                let t =
+                    rest.iter().fold(first.term_bound(nvars), |acc, (_, e, _)| acc.saturating_mul(e.term_bound(nvars)));
+                cap(self, t)
+            }
+            Expr::Neg(e) => e.term_bound(nvars),
+            Expr::Pow(base, tower) => {
+                let t = base.term_bound(nvars);
+                let digits: Vec<String> = tower.iter().map(|(d, _)| d.clone()).collect();
+                // A tower of 2^64 or more is left to the evaluator, which
+                // refuses it by name.
+                let Some(e) = fold_tower(&digits).0 else { return t };
+                if t <= 1 || e <= 1 {
+                    return if e == 0 { 1 } else { t };
+                }
+                cap(self, binomial(t.saturating_add(e - 1), e))
+            }
+        }
+    }
+
+    /// Upper bounds `(numerator, denominator)` of the bit lengths of the
+    /// expression's value as a rational number, with names and calls
+    /// counted as 1 bit (so the bound is meant for constant expressions);
+    /// saturating. Cheap (no arithmetic on numbers), so a front end can
+    /// refuse an input such as `(10^1000)^100000` before evaluating it: a
+    /// literal of n digits has at most ⌈n·log2 10⌉ bits, a sum adds a bit
+    /// per part to the largest cross product, a product adds the bits, a
+    /// power multiplies them.
+    pub fn bit_bound(&self) -> (u64, u64) {
+        let digit_bits = |n: usize| (n as u64).saturating_mul(3322).div_ceil(1000).max(1);
+        match self {
+            Expr::Num { int, frac, .. } => {
+                let num = digit_bits(int.len() + frac.len());
+                (num, if frac.is_empty() { 1 } else { digit_bits(frac.len() + 1) })
+            }
+            Expr::Name { .. } | Expr::Call { .. } => (1, 1),
+            Expr::Sum(parts) => {
+                let bounds: Vec<(u64, u64)> = parts.iter().map(|(_, e)| e.bit_bound()).collect();
+                let den = bounds.iter().fold(0u64, |acc, b| acc.saturating_add(b.1));
+                let widest = bounds.iter().map(|b| b.0.saturating_add(den - b.1)).max().unwrap_or(0);
+                (widest.saturating_add(bounds.len() as u64), den)
+            }
+            Expr::Product(first, rest) => rest.iter().fold(first.bit_bound(), |(an, ad), (div, e, _)| {
+                let (bn, bd) = e.bit_bound();
+                if *div {
+                    (an.saturating_add(bd), ad.saturating_add(bn))
+                } else {
+                    (an.saturating_add(bn), ad.saturating_add(bd))
+                }
+            }),
+            Expr::Neg(e) => e.bit_bound(),
+            Expr::Pow(base, tower) => {
+                let (n, d) = base.bit_bound();
                 let digits: Vec<String> = tower.iter().map(|(d, _)| d.clone()).collect();
                 let e = fold_tower(&digits).0.unwrap_or(u64::MAX);
                 (n.saturating_mul(e), d.saturating_mul(e))
@@ -710,6 +787,44 @@ impl<F: Field, S: Sem<F>> Eval<'_, F, S> {
 /// The value of a tower `d1 ^ d2 ^ … ^ dn` of decimal literals, folded
 /// from the right: `(Some(v), _)` when it fits in `u64`, `(None, odd)`
 /// beyond, with `odd` its parity (the tower is then at least 2^64).
+/// The binomial coefficient C(n, k), saturating at `u64::MAX`.
+fn binomial(n: u64, k: u64) -> u64 {
+    if k > n {
+        return 0;
+    }
+    let k = k.min(n - k);
+    let mut acc: u128 = 1;
+    for i in 0..k {
+        // Exact: C(n, i)·(n − i) = C(n, i + 1)·(i + 1).
+        acc = acc * u128::from(n - i) / u128::from(i + 1);
+        if acc > u128::from(u64::MAX) {
+            return u64::MAX;
+        }
+    }
+    acc as u64
+}
+
+/// A parse error at the `e` of a number in scientific notation (`1e30`,
+/// `2.5E-3`) says that the notation is not accepted and what to write.
+fn scientific_hint(chars: &[char], e: Error) -> Error {
+    if let Error::Parse { at, .. } = &e {
+        let i = at.saturating_sub(1);
+        let is_e = chars.get(i).is_some_and(|c| *c == 'e' || *c == 'E');
+        let after_digit = i > 0 && chars[i - 1].is_ascii_digit();
+        let digit = |j: usize| chars.get(j).is_some_and(|c| c.is_ascii_digit());
+        let exponent = digit(i + 1) || (chars.get(i + 1).is_some_and(|c| *c == '+' || *c == '-') && digit(i + 2));
+        if is_e && after_digit && exponent {
+            return Error::Parse {
+                at: *at,
+                expected:
+                    "an operator (scientific notation such as 1e30 is not accepted: write 10^30, or 25/10^4 for 2.5e-3)"
+                        .to_string(),
+            };
+        }
+    }
+    e
+}
+
 fn fold_tower(tower: &[String]) -> (Option<u64>, bool) {
     let lit = |d: &String| (d.parse::<u64>().ok(), d.ends_with(['1', '3', '5', '7', '9']));
     let (mut value, mut odd) = lit(tower.last().expect("a tower has a literal"));

@@ -15,7 +15,7 @@ use super::math::{markdown_inline, unicode};
 use super::mathml::to_mathml;
 use super::svg::boxed::box_figures;
 use super::svg::{escape, Figure};
-use crate::error::{Error, Result};
+use crate::error::Result;
 use crate::field::RationalField;
 use crate::mechanism::boxed::physical::{self, PhysicalSearch};
 use crate::mechanism::boxed::poses::{box_catalog, BoxCatalog, BoxPose};
@@ -246,8 +246,8 @@ pub fn markdown(r: &BoxReport) -> String {
     let _ = writeln!(o, "# tetrapair: the box {dims}\n");
     let _ = writeln!(
         o,
-        "Two congruent tetrahedra on the face diagonals of the box {dims} (issue #12; the paper's cube is \
-         2 × 2 × 2). Verdict: **{}** ({} components; minors certified: {}, primes certified: {}).\n",
+        "Two congruent tetrahedra on the face diagonals of the box {dims} (the generalisation of Makai and \
+         Tarnai, arXiv 1807.01548; the paper's cube is 2 × 2 × 2). Verdict: **{}** ({} components; minors certified: {}, primes certified: {}).\n",
         r.verdict,
         r.components.len(),
         yes(r.minors_certified),
@@ -448,17 +448,9 @@ pub fn render(r: &BoxReport) -> Vec<(String, String)> {
     files
 }
 
-/// Write the box report under `dir` (created if missing); the paths
+/// Write the box report under `dir` (created if missing), all or nothing
+/// ([`super::files::write_all`]: no file is left half written); the paths
 /// written.
 pub fn write(r: &BoxReport, dir: &Path) -> Result<Vec<PathBuf>> {
-    let io = |p: &Path, e: std::io::Error| Error::Io { path: p.display().to_string(), kind: e.kind() };
-    let figures = dir.join("figures");
-    std::fs::create_dir_all(&figures).map_err(|e| io(&figures, e))?;
-    let mut out = Vec::new();
-    for (name, text) in render(r) {
-        let p = dir.join(&name);
-        std::fs::write(&p, text).map_err(|e| io(&p, e))?;
-        out.push(p);
-    }
-    Ok(out)
+    super::files::write_all(dir, &render(r))
 }

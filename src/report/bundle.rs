@@ -7,7 +7,7 @@
 
 use super::svg::{all_figures, Figure};
 use super::{errata, html, json, markdown};
-use crate::error::{Error, Result};
+use crate::error::Result;
 use crate::proof::VerifyReport;
 use std::path::{Path, PathBuf};
 
@@ -27,19 +27,9 @@ pub fn render(r: &VerifyReport, timings: bool) -> Result<Vec<(String, String)>> 
     Ok(files)
 }
 
-/// Render and write the bundle under `dir` (created if missing); returns
-/// the paths written.
+/// Render and write the bundle under `dir` (created if missing), all or
+/// nothing ([`super::files::write_all`]: no file is left half written);
+/// returns the paths written.
 pub fn write(r: &VerifyReport, dir: &Path, timings: bool) -> Result<Vec<PathBuf>> {
-    fn io(p: &Path) -> impl Fn(std::io::Error) -> Error + '_ {
-        move |e| Error::Io { path: p.display().to_string(), kind: e.kind() }
-    }
-    let figs = dir.join("figures");
-    std::fs::create_dir_all(&figs).map_err(io(&figs))?;
-    let mut out = Vec::new();
-    for (name, text) in render(r, timings)? {
-        let p = dir.join(&name);
-        std::fs::write(&p, text).map_err(io(&p))?;
-        out.push(p);
-    }
-    Ok(out)
+    super::files::write_all(dir, &render(r, timings)?)
 }

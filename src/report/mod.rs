@@ -5,6 +5,7 @@ pub mod boxed;
 pub mod bundle;
 pub mod console;
 pub mod errata;
+pub mod files;
 pub mod html;
 pub mod json;
 pub mod markdown;

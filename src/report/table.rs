@@ -28,25 +28,20 @@ pub fn verdict_table(r: &VerifyReport, timings: bool) -> String {
         let _ = write!(out, " {:>9}", "seconds");
     }
     out.push('\n');
+    // Claims outside `--claim` are listed as open with the reason
+    // `NOT_RUN`; the table says `not run` for them, and the count line
+    // names them apart, so that "open" counts only claims that ran and
+    // stayed undecided.
+    let not_run = |c: &&crate::proof::ClaimResult| c.finding() == crate::proof::family::NOT_RUN;
     for c in &r.claims {
         let method: String = c.method().chars().take(method_w).collect();
-        let _ = write!(
-            out,
-            "{:<5} {:<9} {:<method_w$} {:<7}",
-            c.id(),
-            c.verdict().to_string(),
-            method,
-            c.exactness().to_string()
-        );
+        let verdict = if not_run(&c) { "not run".to_string() } else { c.verdict().to_string() };
+        let _ = write!(out, "{:<5} {:<9} {:<method_w$} {:<7}", c.id(), verdict, method, c.exactness().to_string());
         if timings {
             let _ = write!(out, " {:>9.4}", c.seconds());
         }
         out.push('\n');
     }
-    // Claims outside `--claim` are listed as open with the reason
-    // `NOT_RUN`; the count line names them apart, so that "open" counts only
-    // claims that ran and stayed undecided.
-    let not_run = |c: &&crate::proof::ClaimResult| c.finding() == crate::proof::family::NOT_RUN;
     let count = |v: crate::proof::Verdict| r.claims.iter().filter(|c| c.verdict() == v && !not_run(c)).count();
     use crate::proof::Verdict::*;
     let (total, failed) = r.obligation_totals();

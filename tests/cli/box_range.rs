@@ -153,7 +153,7 @@ fn report_box_bad_input_is_exit_2() {
     let cases: [(&[&str], &str); 4] = [
         (&["report", "--box", "0, 1, 1", "--out", d], "positive"),
         (&["report", "--box", "a, 1, 1", "--out", d], "symbolic"),
-        (&["verify", "--box", "1, 2, 3"], "--out"),
+        (&["verify", "--box", "1, 2, 3"], "--box"),
         (&["report", "--box", "1, 2, 3", "--out", "/dev/null/x"], "cannot write"),
     ];
     for (args, want) in cases {

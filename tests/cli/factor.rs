@@ -68,3 +68,31 @@ fn zero_factors_as_zero_and_errors_name_line_and_column() {
     assert_eq!(code, 2);
     assert!(err.contains("budget exceeded"), "{err}");
 }
+
+#[test]
+fn budgets_are_checked_before_expansion_and_named() {
+    // `(x+1)^100000` ran 100 s under `--time-limit 5`, `(x+1)^8000` over
+    // 30 s: the degree is bounded on the parsed expression, at once.
+    for input in [&b"(x+1)^100000\n"[..], b"(x+1)^8000\n", b"((x+1)^100)^100\n"] {
+        let (code, _, err) = run(&["--time-limit", "5"], input);
+        assert_eq!(code, 2);
+        assert!(err.contains("budget exceeded") && err.contains("--max-degree"), "{err}");
+    }
+    // Terms: (x+y+z+w)^500 has C(503, 3) > 10^6 terms, within the degree.
+    let (code, _, err) = run(&[], b"(x+y+z+w)^500\n");
+    assert_eq!(code, 2);
+    assert!(err.contains("the number of terms") && err.contains("--max-terms"), "{err}");
+    // Negative control: within both budgets it is factored.
+    let (code, out, err) = run(&["--max-terms", "100"], b"(x+y)^3\n");
+    assert_eq!(code, 0, "{err}");
+    assert_eq!(lines(&out), ["1 * (x + y)^3"]);
+}
+
+#[test]
+fn the_time_limit_covers_the_expansion() {
+    // With the degree budget lifted, the expansion of (x+1)^6000 (seconds)
+    // is bounded by --time-limit, which it did not check before.
+    let (code, _, err) = run(&["--max-degree", "100000", "--time-limit", "1"], b"(x+1)^6000\n");
+    assert_eq!(code, 2);
+    assert!(err.contains("budget exceeded") && err.contains("--time-limit"), "{err}");
+}

@@ -128,3 +128,14 @@ fn help_teaches() {
         assert!(out.contains(word), "help mentions {word}:\n{out}");
     }
 }
+
+#[test]
+fn the_degree_and_terms_are_bounded_before_expansion() {
+    // `(x+y)^100000` was expanded before its degree was checked.
+    let (code, _, err) = run(&["--vars", "x,y"], "(x+y)^100000\n");
+    assert_eq!(code, 2);
+    assert!(err.contains("line 1") && err.contains("--max-degree"), "{err}");
+    let (code, _, err) = run(&["--vars", "x,y,z,w"], "(x+y+z+w)^900\n");
+    assert_eq!(code, 2);
+    assert!(err.contains("the number of terms") && err.contains("--max-terms"), "{err}");
+}

@@ -25,7 +25,8 @@ fn item1_limit_theta_of_extreme_axes_is_not_zero() {
     let (_, v, _) = json(&["limit", "--axis", "0, 0.5, 1", "--format", "json"]);
     let want = 2.0 * (5f64.sqrt() / 4.0).atan().to_degrees();
     assert!((v["theta_max_deg"].as_f64().unwrap() - want).abs() < 1e-6, "{v}");
-    assert_eq!(v["axis"], serde_json::json!(["0", "1/2", "1"]));
+    // The axis is printed as the primitive integer vector of its direction.
+    assert_eq!(v["axis"], serde_json::json!(["0", "1", "2"]));
     let (code, out, _) = tetrapair(&["limit", "--axis", "0,1,10^17"]);
     assert_eq!(code, 0);
     assert!(out.contains("theta_max = 90.000000 deg"), "{out}");

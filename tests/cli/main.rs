@@ -16,6 +16,7 @@ mod factor;
 mod groebner;
 mod hostile;
 mod topology;
+mod trust;
 
 use std::process::Command;
 

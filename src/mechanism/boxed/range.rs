@@ -23,10 +23,10 @@
 //! t the root of m(t) in [lo, hi]" with m the minimal polynomial of τ.
 
 use super::BoxAnalysis;
-use crate::error::{Error, Result};
+use crate::error::{BudgetKind, Error, Result};
 use crate::field::biquad::{Biquad, Elem};
 use crate::field::real::real_roots;
-use crate::field::{dense, Field, RationalField, RealAlg, Ring};
+use crate::field::{dense, BigInteger, Field, RationalField, RealAlg, Ring};
 use crate::mechanism::constraints::{self, ConstraintSystem};
 use crate::mechanism::frames::EdgePair;
 use crate::mechanism::range::{EndKind, RangeEnd};
@@ -622,6 +622,65 @@ pub fn end_kind<Q: RationalField>(end: &ExactEnd<Q>) -> EndKind {
     }
 }
 
+/// tan(θ/2) = τ·|a| at the end as an `f64` (display only), free of
+/// cancellation and of overflow for any size of the axis: with m the
+/// largest |aᵢ|, τ·m is rounded correctly from its exact interval
+/// ([`RealAlg::eval_f64`]) and |a|/m = √(Σ (aᵢ/m)²) lies in [1, √3], so no
+/// factor is ever huge or tiny (τ alone is, for an axis such as
+/// (0, 1, 10^200)). `None`-free: the zero axis has no range.
+pub fn tan_half_f64<Q: RationalField>(q: &Q, axis: &[Q::Elem; 3], end: &ExactEnd<Q>) -> f64 {
+    let abs = |x: &Q::Elem| if q.sign(x) == Ordering::Less { q.neg(x) } else { x.clone() };
+    let m = axis.iter().map(abs).fold(q.zero(), |m, x| if q.cmp(&x, &m) == Ordering::Greater { x } else { m });
+    let Ok(unit) = axis.iter().map(|x| q.div(x, &m)).collect::<Result<Vec<_>>>() else {
+        return f64::NAN;
+    };
+    let n2 = unit.iter().fold(q.zero(), |acc, x| q.add(&acc, &q.mul(x, x)));
+    end.tau.eval_f64(&[q.zero(), m]) * q.to_f64(&n2).sqrt()
+}
+
+/// The axis as the primitive integer vector of its direction (times the
+/// lcm of its denominators, divided by the gcd of the integers; signs and
+/// direction kept): `(0, 0, 10^30)` and `(0, 0, 1/2)` are `(0, 0, 1)`. A
+/// motion from BP about an axis depends only on its direction, so the
+/// range is computed and printed on this axis.
+pub fn primitive_axis<Q: RationalField>(q: &Q, a: &[Q::Elem; 3]) -> [Q::Elem; 3] {
+    let den = a.iter().fold(q.one(), |l, x| q.lcm_int(&l, &q.numer_denom(x).1));
+    let ints: Vec<Q::Elem> = a.iter().map(|x| q.mul(x, &den)).collect();
+    let g = ints.iter().fold(q.zero(), |g, x| q.gcd_int(&g, x));
+    if q.is_zero(&g) {
+        return a.clone();
+    }
+    let g = if q.sign(&g) == Ordering::Less { q.neg(&g) } else { g };
+    std::array::from_fn(|i| q.div(&ints[i], &g).expect("a nonzero gcd"))
+}
+
+/// The most bits of a component of the (primitive integer) axis that
+/// `tetrapair limit --box` takes: every polynomial along the motion has
+/// coefficients of this size, and the exact root isolation grows with
+/// them (about the cube of the bit length: at load 11 on two cores,
+/// `0, 1, 10^200` took 8.8 s and `0, 1, 10^300` 23 s); past it the answer
+/// is [`Error::BudgetExceeded`] naming the budget ([`BudgetKind::Bits`]),
+/// at once.
+pub const MAX_AXIS_BITS: u64 = 768;
+
+/// The axis of `tetrapair limit --box`: rational components
+/// ([`parse_rational_axis`]) as the primitive integer vector
+/// ([`primitive_axis`]), each of at most [`MAX_AXIS_BITS`] bits
+/// ([`Error::BudgetExceeded`] otherwise). Cheap: a front end calls it
+/// before the box's analysis.
+pub fn box_axis<Q: RationalField>(q: &Q, axis: &[String; 3]) -> Result<[Q::Elem; 3]> {
+    let a = primitive_axis(q, &parse_rational_axis(q, axis)?);
+    if a.iter().any(|x| int_bits(q, x) > MAX_AXIS_BITS) {
+        return Err(Error::BudgetExceeded { what: BudgetKind::Bits, limit: MAX_AXIS_BITS });
+    }
+    Ok(a)
+}
+
+/// The bit length of the integer `z` (0 for 0).
+fn int_bits<Q: RationalField>(q: &Q, z: &Q::Elem) -> u64 {
+    q.to_int(z).map_or(0, |n| n.bits())
+}
+
 /// The presentation of a range along a motion (family = `name`).
 pub fn present<Q: RationalField>(q: &Q, name: &str, axis: &[Q::Elem; 3], r: &AxisRange<Q>) -> BoxRange {
     let n2 = axis.iter().fold(q.zero(), |acc, x| q.add(&acc, &q.mul(x, x)));
@@ -643,7 +702,7 @@ pub fn present<Q: RationalField>(q: &Q, name: &str, axis: &[Q::Elem; 3], r: &Axi
         },
         Some(e) => {
             let (tan_half, exact) = tan_half_text(q, e, &n2);
-            let tan_f = e.tau.to_f64() * q.to_f64(&n2).sqrt();
+            let tan_f = tan_half_f64(q, axis, e);
             BoxRange {
                 family: name.to_string(),
                 axis: axis_text,
@@ -740,7 +799,7 @@ pub fn motions_about<Q: RationalField>(an: &BoxAnalysis<Q>, a: &[Q::Elem; 3]) ->
 /// through BP (the message names the components through BP).
 pub fn box_range<Q: RationalField>(an: &BoxAnalysis<Q>, axis: &[String; 3]) -> Result<BoxRange> {
     let q = an.system.ring.coeff();
-    let a = parse_rational_axis(q, axis)?;
+    let a = box_axis(q, axis)?;
     let motions = motions_about(an, &a)?;
     if motions.is_empty() {
         let through: Vec<String> = an.components.iter().filter(|c| c.through_bp).map(|c| c.name.clone()).collect();

@@ -69,6 +69,17 @@ pub enum BoxError {
         /// The name as given.
         name: String,
     },
+    /// A size whose numerator or denominator has more than
+    /// [`MAX_SIZE_BITS`] bits: the exact analysis grows with the sizes'
+    /// bit length (a box of 64-bit sizes took 35 s at load 12), so the
+    /// input is refused at once, naming the budget.
+    #[error("edge length {entry} (`{text}`): budget exceeded: the bit length of an input number reached the limit {MAX_SIZE_BITS} (a size's numerator and denominator must be below 2^32)")]
+    TooLarge {
+        /// 1-based entry number.
+        entry: usize,
+        /// The entry as given (or the size's value).
+        text: String,
+    },
     /// An entry with names that is not a single name.
     #[error("edge length {entry} (`{text}`) is neither a positive rational nor a single name (a symbolic size)")]
     NotASize {
@@ -89,6 +100,19 @@ impl BoxSpec {
     /// The paper's cube, 2 × 2 × 2.
     pub fn cube() -> BoxSpec {
         BoxSpec { sizes: std::array::from_fn(|_| Size::Number(Rational::from(2))) }
+    }
+
+    /// Check the sizes of a box built from data (a mechanism file) against
+    /// [`MAX_SIZE_BITS`], as [`BoxSpec::parse`] does.
+    pub fn check_bits(&self) -> Result<(), BoxError> {
+        for (i, s) in self.sizes.iter().enumerate() {
+            if let Size::Number(r) = s {
+                if !size_fits(r) {
+                    return Err(BoxError::TooLarge { entry: i + 1, text: r.to_string() });
+                }
+            }
+        }
+        Ok(())
     }
 
     /// A numeric box; `None` unless all three are positive.
@@ -178,12 +202,32 @@ impl BoxSpec {
 /// conic's parameter (t). A symbolic size may not take one of them.
 pub const RESERVED: [&str; 10] = ["w", "x", "y", "z", "a1", "a2", "a3", "s1", "s2", "t"];
 
+/// The most bits of the numerator and of the denominator of a numeric
+/// size (see [`BoxError::TooLarge`]). At the bound, the slowest box
+/// measured (4294967291/4294967279, 4294967231/4294967197,
+/// 4294967189/4294967161) took 53 s of `components` at load 10 on two
+/// cores, 2, 3, 4 took 3.5 s; 10^30, 2, 3 ran past 60 s.
+pub const MAX_SIZE_BITS: u64 = 32;
+
+/// Whether a size's numerator and denominator fit [`MAX_SIZE_BITS`].
+pub fn size_fits(r: &Rational) -> bool {
+    use malachite_base::num::logic::traits::SignificantBits;
+    r.numerator_ref().significant_bits() <= MAX_SIZE_BITS && r.denominator_ref().significant_bits() <= MAX_SIZE_BITS
+}
+
 fn parse_size(entry: usize, text: &str) -> Result<Size, BoxError> {
     let perr = |e: String| BoxError::Parse { entry, text: text.to_string(), error: e };
     let expr = Expr::parse(text).map_err(|e| perr(e.to_string()))?;
     let names = expr.names();
     if !expr.calls().is_empty() {
         return Err(BoxError::NotASize { entry, text: text.to_string() });
+    }
+    // Refuse a size that cannot fit before evaluating it (`(1+1)^100000`,
+    // `(10^1000)^100000`): the bound on the parse tree is generous, the
+    // exact check follows on the value.
+    let (nb, db) = expr.bit_bound();
+    if names.is_empty() && nb.max(db) > 64 * MAX_SIZE_BITS {
+        return Err(BoxError::TooLarge { entry, text: text.to_string() });
     }
     if names.is_empty() {
         let ring = PolyRing::new(QMal, &["t"], crate::poly::Order::Grevlex).map_err(|e| perr(e.to_string()))?;
@@ -196,6 +240,9 @@ fn parse_size(entry: usize, text: &str) -> Result<Size, BoxError> {
         let value = k.div(&n, &d).map_err(|e| perr(e.to_string()))?;
         if value <= 0 {
             return Err(BoxError::NotPositive { entry, text: text.to_string(), value: value.to_string() });
+        }
+        if !size_fits(&value) {
+            return Err(BoxError::TooLarge { entry, text: text.to_string() });
         }
         return Ok(Size::Number(value));
     }

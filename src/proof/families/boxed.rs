@@ -271,7 +271,7 @@ pub fn run_in<Q: RationalField>(coeff: Q, input: &Input) -> Result<FamilyOutcome
             )
         } else {
             format!(
-            "Computed over Q(a1, a2, a3), not by specialisation: the generic box has {} components, every decomposition proved complete over the function field; among them a 1-dimensional rank-3 component on two quadrics (not through BP; a curve of genus 1 of rotations) which the numeric pipeline lists and proves at 1 × 2 × 3 (real: an exact point in a biquadratic field; by normal forms modulo its two quadrics; until session 6 the numeric case analysis discarded it as \"no real point found\"); at a square face a1 = a2 it becomes the two conics x = ±y, and at the cube the four body-diagonal lines. Not proved for every box: {}. Makai and Tarnai's list was not available to compare.",
+            "Computed over Q(a1, a2, a3), not by specialisation: the generic box has {} components, every decomposition proved complete over the function field; among them a 1-dimensional rank-3 component on two quadrics (not through BP; a curve of genus 1 of rotations) which the numeric pipeline lists and proves at 1 × 2 × 3 (real: an exact point in a biquadratic field; by normal forms modulo its two quadrics; until commit 6eb774a (2026-12-17) the numeric case analysis discarded it as \"no real point found\"); at a square face a1 = a2 it becomes the two conics x = ±y, and at the cube the four body-diagonal lines. Not proved for every box: {}. Makai and Tarnai's list was not available to compare.",
             field.components.len(),
             missing.join("; ")
         )

@@ -44,6 +44,9 @@ fn c20<Q: RationalField>(k: Q, input: &Input) -> Result<ClaimResult> {
     let mut on_lines = true;
     let mut found = Vec::new();
     let mut facts = Vec::new();
+    // The mobilities computed on the lines and in the planes: the finding
+    // states these values, not the expected ones.
+    let (mut line_values, mut plane_values): (Vec<usize>, Vec<usize>) = (Vec::new(), Vec::new());
     for axis in Axis::ALL {
         let (m, _) = motions::type_1(&sys, axis)?;
         let g = generic_mobility(&m)?;
@@ -53,6 +56,7 @@ fn c20<Q: RationalField>(k: Q, input: &Input) -> Result<ClaimResult> {
         let cbp = mobility_at(&m, &[k.zero(), k.one()])?;
         let want = input.on_lines;
         on_lines &= g == want && bp == want && cbp == want;
+        line_values.extend([g, bp, cbp]);
         obligations.push(Obligation::count(
             format!("{}: generic infinitesimal mobility (rank over Q(w, t))", m.name),
             want,
@@ -68,6 +72,7 @@ fn c20<Q: RationalField>(k: Q, input: &Input) -> Result<ClaimResult> {
         let (m, _) = motions::type_i(&sys, plane)?;
         let g = generic_mobility(&m)?;
         in_planes &= g == input.in_planes;
+        plane_values.push(g);
         obligations.push(Obligation::count(
             format!("{}: generic infinitesimal mobility (rank over Q(w, x, y))", m.name),
             input.in_planes,
@@ -78,6 +83,7 @@ fn c20<Q: RationalField>(k: Q, input: &Input) -> Result<ClaimResult> {
             let (m2, _) = motions::type_2(&sys, plane, sign)?;
             let g2 = generic_mobility(&m2)?;
             in_planes &= g2 == input.in_planes;
+            plane_values.push(g2);
             obligations.push(Obligation::count(
                 format!("{}: generic infinitesimal mobility", m2.name),
                 input.in_planes,
@@ -115,8 +121,23 @@ fn c20<Q: RationalField>(k: Q, input: &Input) -> Result<ClaimResult> {
         format!("BP from its vertex coordinates directly: mobility {bp_direct} (agrees with the families)"),
         bp_direct == input.on_lines,
     ));
-    let finding = String::from(
-            "Definition: infinitesimal mobility = 6 − rank of the Jacobian of the six coplanarity conditions with respect to a twist of Q. Along the type 1 lines (where two planes meet), at BP and at CBP it is 3; at generic points of each plane (type I) and along type 2 it is 2 — the three-freedom region has no extent within the planes (table)."
+    let values = |v: &mut Vec<usize>| {
+        v.sort_unstable();
+        v.dedup();
+        v.iter().map(|g| g.to_string()).collect::<Vec<_>>().join(" or ")
+    };
+    let conclusion = if on_lines && in_planes {
+        "the three-freedom region has no extent within the planes (table)".to_string()
+    } else {
+        format!(
+            "not the mobilities expected ({} on the lines, {} in the planes; table)",
+            input.on_lines, input.in_planes
+        )
+    };
+    let finding = format!(
+        "Definition: infinitesimal mobility = 6 − rank of the Jacobian of the six coplanarity conditions with respect to a twist of Q. Along the type 1 lines (where two planes meet), at BP and at CBP it is {}; at generic points of each plane (type I) and along type 2 it is {} — {conclusion}.",
+        values(&mut line_values),
+        values(&mut plane_values),
     );
     Ok(ClaimResult::new(
         "C20",
