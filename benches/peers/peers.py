@@ -131,14 +131,25 @@ def groebner_tasks(bin_dir, repeat, long_):
 
 
 def factor_task(bin_dir, repeat):
-    ours = float(kv(run(bin_dir, "minors", "--time", repeat))["factor_seconds"])
+    """Two rows. The headline compares equal work: `cold_seconds`, each of
+    the 15 minors factored alone (no shared cache), as FLINT factors each
+    from scratch. The batch figure, `factor_seconds`, reuses the factors
+    found in one minor by trial division in the next (as the manifold
+    pipeline does); FLINT has no such cache, so that row is labelled and
+    is not the comparison of equal work."""
+    r = kv(run(bin_dir, "minors", "--time", repeat))
+    cold, batch = float(r["cold_seconds"]), float(r["factor_seconds"])
     ref = None
     if flint is not None:
         ctx = ctx_of(["w", "x", "y", "z"])
         gens = dict(zip(["w", "x", "y", "z"], ctx.gens()))
         ms = [to_flint(line, gens) for line in run(bin_dir, "minors").splitlines() if line.strip()]
         ref = best(lambda: [m.factor() for m in ms], repeat)
-    return [("factor the 15 uncancelled minors (degree 16)", ours, "FLINT fmpq_mpoly.factor", ref, "")]
+    return [
+        ("factor the 15 uncancelled minors (degree 16), each alone (cold)", cold, "FLINT fmpq_mpoly.factor", ref, ""),
+        ("factor the 15 minors as a batch (shared factor cache; not equal work)", batch,
+         "FLINT fmpq_mpoly.factor, each alone", ref, ""),
+    ]
 
 
 def closed_form_tasks(bin_dir, repeat):
