@@ -9,6 +9,7 @@ use super::{json_text, Format, Output};
 use crate::field::{QMal, Ring};
 use crate::mechanism::boxed::symbolic::{self, SymbolicAnalysis};
 use crate::mechanism::boxed::{self, BoxAnalysis, BoxComponent, BoxSpec};
+use crate::mechanism::manifold::strata::Reality;
 use crate::mechanism::manifold::ManifoldBudget;
 
 /// Arguments of `components`.
@@ -83,31 +84,57 @@ pub fn component_json(c: &BoxComponent<QMal>) -> serde_json::Value {
         "translation_dimension": c.translation_dimension,
         "dimension": c.dimension,
         "real": c.real,
+        "reality": c.reality,
         "through_bp": c.through_bp,
         "translation": c.translation(),
     })
 }
 
-/// The JSON answer: `{"box": [..], "components": [..]}`, and
-/// `"unproved_discards"` (the generators of each discarded prime whose
+/// The JSON answer: `{"box": [..], "components": [..], "set_aside": [..]}`
+/// (each component with `"reality"`, how it was decided; each prime set
+/// aside with its generators and why it has no real point but q = 0), and
+/// `"reality_not_decided"` (the generators of each kept component whose
 /// real points were neither found nor proved absent) when there is one:
 /// the reason the verdict is `open`.
 pub fn to_json(an: &BoxAnalysis<QMal>) -> serde_json::Value {
     let mut v = serde_json::json!({
         "box": an.spec.texts(),
         "components": an.components.iter().map(component_json).collect::<Vec<_>>(),
+        "set_aside": set_aside(an)
+            .into_iter()
+            .map(|(gens, why)| serde_json::json!({"rotations": gens, "no_real_point": why}))
+            .collect::<Vec<_>>(),
     });
-    let unknown = unproved_discards(an);
+    let unknown = undecided(an);
     if !unknown.is_empty() {
-        v["unproved_discards"] = serde_json::json!(unknown);
+        v["reality_not_decided"] = serde_json::json!(unknown);
     }
     v
 }
 
-/// The discarded primes whose reality is unknown, as generator texts.
-fn unproved_discards(an: &BoxAnalysis<QMal>) -> Vec<Vec<String>> {
+/// The kept components whose reality is not decided, as generator texts.
+fn undecided(an: &BoxAnalysis<QMal>) -> Vec<Vec<String>> {
     let r = &an.model.ring;
     an.analysis.cases.reality_unknown().iter().map(|p| p.prime.basis.iter().map(|g| r.fmt_elem(g)).collect()).collect()
+}
+
+/// The primes set aside as having no real point but q = 0, as generator
+/// texts with the reason (`n2 in the prime`, or the certificate's text).
+fn set_aside(an: &BoxAnalysis<QMal>) -> Vec<(Vec<String>, String)> {
+    let r = &an.model.ring;
+    an.analysis
+        .cases
+        .discarded
+        .iter()
+        .map(|(_, p)| {
+            let why = match &p.reality {
+                Reality::OnlyOrigin => "n2 = w^2 + x^2 + y^2 + z^2 lies in the prime".to_string(),
+                Reality::Absent(c) => c.text(r),
+                Reality::Point(_) | Reality::Undecided => "not proved (a defect)".to_string(),
+            };
+            (p.prime.basis.iter().map(|g| r.fmt_elem(g)).collect(), why)
+        })
+        .collect()
 }
 
 /// One component as text: name, rotations, dimensions, translation, proof.
@@ -123,6 +150,7 @@ pub fn component_text(c: &BoxComponent<QMal>) -> String {
         if c.real { "yes" } else { "no" },
         if c.through_bp { "yes" } else { "no" }
     );
+    out += &format!("  reality: {}\n", c.reality);
     let p = &c.proof;
     let free = if c.translation_dimension > 0 {
         let names: Vec<&str> = p.chart.free.iter().map(|&i| p.chart.ring.vars()[i].as_str()).collect();
@@ -172,21 +200,25 @@ pub fn component_text(c: &BoxComponent<QMal>) -> String {
 pub fn to_text(an: &BoxAnalysis<QMal>) -> String {
     let mut out = format!("box: {}\n", an.spec.texts().join(" x "));
     out += &format!(
-        "{} components (minors certified: {}, primes certified: {}); verdict: {}\n\n",
+        "{} components (minors certified: {}, primes certified: {}); verdict: {}\n",
         an.components.len(),
         an.analysis.minors.certified(),
         an.primes_certified().unwrap_or(false),
         crate::proof::decide(an.proved().then_some(true), false).verdict()
     );
-    for basis in unproved_discards(an) {
+    let aside = set_aside(an);
+    let n2 = aside.iter().filter(|(_, why)| why.starts_with("n2 =")).count();
+    out += &format!("set aside as having no real rotation: {n2} primes containing n2 = w^2 + x^2 + y^2 + z^2\n");
+    for (gens, why) in aside.iter().filter(|(_, why)| !why.starts_with("n2 =")) {
+        out += &format!("set aside: [{}]: {why}\n", gens.join(", "));
+    }
+    for basis in undecided(an) {
         out += &format!(
-            "incomplete list: the prime [{}] was discarded with no real point found and none shown absent\n",
+            "incomplete list: the reality of the component [{}] is not decided (no exact real point found, none shown absent)\n",
             basis.join(", ")
         );
     }
-    if !an.analysis.cases.discarded_only_origin() {
-        out += "\n";
-    }
+    out += "\n";
     for c in &an.components {
         out += &component_text(c);
     }

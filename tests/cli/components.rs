@@ -20,6 +20,7 @@ fn cube_by_default_ten_components() {
                 "dimension",
                 "name",
                 "real",
+                "reality",
                 "rotation_dimension",
                 "rotations",
                 "through_bp",

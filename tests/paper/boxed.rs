@@ -181,15 +181,13 @@ fn a_box_on_the_special_quartic_has_four_more_components_lines_of_translations()
 fn the_text_answer_says_why_a_box_is_open() {
     let mut an = analyse("2, 4, 6");
     assert!(tetrapair::cli::components::to_text(&an).contains("verdict: proved"));
-    // A prime discarded with no real point found: not a proved absence.
-    let mut piece = an.analysis.cases.components[3].piece.clone();
-    piece.reality = Reality::NotFound;
-    an.analysis.cases.discarded.push((3, piece));
+    // A kept component whose reality is not decided: the list is open.
+    an.analysis.cases.components[3].piece.reality = Reality::Undecided;
     let text = tetrapair::cli::components::to_text(&an);
     assert!(text.contains("verdict: open"), "{text}");
-    assert!(text.contains("incomplete list: the prime [w^2"), "{text}");
+    assert!(text.contains("incomplete list: the reality of the component [w^2"), "{text}");
     let json = tetrapair::cli::components::to_json(&an);
-    assert_eq!(json["unproved_discards"].as_array().map(|a| a.len()), Some(1));
+    assert_eq!(json["reality_not_decided"].as_array().map(|a| a.len()), Some(1));
 }
 
 #[test]

@@ -21,5 +21,6 @@ mod mechanism;
 mod mutation;
 mod poses;
 mod proofs;
+mod reality;
 mod report;
 mod topology;

@@ -79,17 +79,21 @@ fn discarded_pieces_contain_n2_and_an_unknown_one_is_caught() {
     }
     assert!(ca.discarded_only_origin());
     assert!(ca.reality_unknown().is_empty());
-    // A piece discarded because n2 lies in it keeps the predicate.
+    assert!(ca.reality_decided(&model).unwrap());
+    // A piece labelled as containing n2 keeps the label's predicate, but
+    // the recheck of `reality_decided` finds n2 is not in it (negative
+    // control: a tampered label is rejected).
+    let mut tampered = ca.clone();
     let mut piece = ca.components[0].piece.clone();
     piece.reality = Reality::OnlyOrigin;
-    ca.discarded.push((3, piece.clone()));
-    assert!(ca.discarded_only_origin());
-    // Negative control: a piece discarded because no real point was found
-    // is not a proved absence, and the predicate (C03's obligation) fails.
-    piece.reality = Reality::NotFound;
-    ca.discarded.push((3, piece));
-    assert!(!ca.discarded_only_origin());
+    tampered.discarded.push((3, piece));
+    assert!(tampered.discarded_only_origin());
+    assert!(!tampered.reality_decided(&model).unwrap());
+    // Negative control: a kept component whose reality is not decided is
+    // not a proved list, and the predicates (C03's obligation) fail.
+    ca.components[0].piece.reality = Reality::Undecided;
     assert_eq!(ca.reality_unknown().len(), 1);
+    assert!(!ca.reality_decided(&model).unwrap());
 }
 
 #[test]

@@ -660,7 +660,8 @@ impl<Q: RationalField> DescentAnalysis<Q> {
     }
     /// Whether everything is proved: the descent identity (det T ≠ 0,
     /// det D ≠ 0), the minors' factorisations certified, every kept prime
-    /// and hole certified, every discarded piece only-origin (n2′ in it),
+    /// and hole certified, every discarded piece only-origin (n2′ in it, or
+    /// a certificate rechecked), every kept one with an exact real point,
     /// every component proved ([`DescentComponent::proved`]: its proof,
     /// its sampled check, its absolute primality).
     pub fn proved(&self) -> bool {
@@ -668,7 +669,7 @@ impl<Q: RationalField> DescentAnalysis<Q> {
         self.descent_holds()
             && minors.certified()
             && cases.certified
-            && cases.discarded_only_origin()
+            && cases.reality_decided(&self.descent.model).unwrap_or(false)
             && self.components.iter().all(|c| c.proved())
     }
     /// Why [`Self::proved`] fails, one reason a line (empty when proved):
@@ -690,7 +691,7 @@ impl<Q: RationalField> DescentAnalysis<Q> {
         }
         let r = &self.descent.model.ring;
         for p in cases.reality_unknown() {
-            out.push(format!("discarded without proof (no real point found): {}", p.prime.to_text(r)));
+            out.push(format!("reality not decided (no real point found, none shown absent): {}", p.prime.to_text(r)));
         }
         for c in self.components.iter().filter(|c| !c.proved()) {
             out.push(format!("{}: {}", c.name, c.proof_text()));
@@ -764,9 +765,20 @@ impl<Q: RationalField> DescentAnalysis<Q> {
                 let r = &self.descent.model.ring;
                 let only: usize = cases.discarded.iter().filter(|(_, p)| p.reality == Reality::OnlyOrigin).count();
                 out.push_str(&format!("discarded: {} pieces with n2' in the prime (no real rotation)", only));
+                let certified: Vec<String> = cases
+                    .discarded
+                    .iter()
+                    .filter_map(|(_, p)| match &p.reality {
+                        Reality::Absent(c) => Some(format!("{} ({})", p.prime.to_text(r), c.text(r))),
+                        _ => None,
+                    })
+                    .collect();
+                if !certified.is_empty() {
+                    out.push_str(&format!("; no real point but q = 0 by a certificate on {}", certified.join(", ")));
+                }
                 let unknown: Vec<String> = cases.reality_unknown().iter().map(|p| p.prime.to_text(r)).collect();
                 if !unknown.is_empty() {
-                    out.push_str(&format!("; no real point found on {}", unknown.join(", ")));
+                    out.push_str(&format!("; reality not decided on {}", unknown.join(", ")));
                 }
                 out.push('\n');
                 if let Some(m) = &self.minors {

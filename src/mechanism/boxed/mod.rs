@@ -57,6 +57,10 @@ pub struct BoxComponent<Q: RationalField> {
     pub dimension: usize,
     /// Whether it has an exact real point with q ≠ 0 (ranks checked there).
     pub real: bool,
+    /// How its reality was decided, as text: `exact real point q = (…)
+    /// [(field)], rank A = …, rank [A|c] = …`, or `not decided: …` (then
+    /// the verdict is `open`).
+    pub reality: String,
     /// Whether its rotations contain the identity (BP).
     pub through_bp: bool,
     /// The generic rank of A.
@@ -126,13 +130,14 @@ impl<Q: RationalField> BoxAnalysis<Q> {
         self.components.iter().any(|c| !c.proved())
     }
     /// Whether every component is proved, every factorisation and prime
-    /// certified, and every discarded piece proved to have no rotation (n2
-    /// lies in it; a piece with no real point found leaves the list
-    /// unproved).
+    /// certified, every discarded piece proved to have no rotation (n2 in
+    /// it, or a certificate rechecked) and every kept component real (an
+    /// exact point; a component whose reality is not decided leaves the
+    /// list unproved).
     pub fn proved(&self) -> bool {
         self.analysis.minors.certified()
             && self.primes_certified().unwrap_or(false)
-            && self.analysis.cases.discarded_only_origin()
+            && self.analysis.cases.reality_decided(&self.model).unwrap_or(false)
             && self.components.iter().all(|c| c.proved())
     }
 }
@@ -586,6 +591,7 @@ pub fn analyse<Q: RationalField>(spec: &BoxSpec, coeff: Q, budget: &ManifoldBudg
             translation_dimension: 3 - c.rank,
             dimension: rotation_dimension + 3 - c.rank,
             real: matches!(c.piece.reality, Reality::Point(_)),
+            reality: reality_text(&c.piece.reality, c.piece.reality_text()),
             through_bp,
             rank: c.rank,
             proof,
@@ -594,6 +600,16 @@ pub fn analyse<Q: RationalField>(spec: &BoxSpec, coeff: Q, budget: &ManifoldBudg
         });
     }
     Ok(BoxAnalysis { spec: spec.clone(), mechanism, system, model, analysis, components })
+}
+
+/// How a kept component's reality was decided, as the text of
+/// [`BoxComponent::reality`] (`text` is [`manifold::strata::Piece::reality_text`]).
+fn reality_text<E>(reality: &Reality<E>, text: String) -> String {
+    match reality {
+        Reality::Point(_) => format!("exact real point {text}"),
+        Reality::Undecided => "not decided: no exact real point found and none shown absent".into(),
+        Reality::OnlyOrigin | Reality::Absent(_) => format!("no real point but q = 0: {text}"),
+    }
 }
 
 /// The constraint system of a box (re-exported for the front ends).

@@ -353,7 +353,7 @@ pub fn components_with<Q: RationalField>(
             let dec = with_factorer(|f| minimal_primes(r, &g, f, opts))?;
             let mut along = Vec::new();
             for q in &dec.primes {
-                if super::strata::reality(model, q)? != Reality::OnlyOrigin {
+                if !super::strata::reality(model, q)?.absent() {
                     along.push(describe(&q.basis, q.dimension)?);
                 }
             }
@@ -386,7 +386,8 @@ fn hole_text<Q: RationalField>(r: &PolyRing<Q>, h: &super::strata::Piece<Q::Elem
             if pt.admissible() { "" } else { ": no translation" }
         ),
         Reality::OnlyOrigin => format!("{basis}: no real rotation"),
-        Reality::NotFound => format!("{basis}: no real point found"),
+        Reality::Absent(c) => format!("{basis}: no real rotation ({})", c.text(r)),
+        Reality::Undecided => format!("{basis}: reality not decided"),
     }
 }
 

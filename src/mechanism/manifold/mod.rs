@@ -12,13 +12,15 @@
 //! [`translation::linear_system`] leaves it.
 //!
 //! Submodules: [`minors`] (the 15 factored 4×4 minors), [`strata`] (the case
-//! analysis by rank), [`components`] (the components of {(R, b)} and where
+//! analysis by rank), [`reality`] (exact real points and certificates of
+//! their absence), [`components`] (the components of {(R, b)} and where
 //! they meet), [`sampling`] (a numeric cross-check), [`certificate`]
 //! (SymPy and Singular scripts that recheck everything independently).
 
 pub mod certificate;
 pub mod components;
 pub mod minors;
+pub mod reality;
 pub mod sampling;
 pub mod strata;
 

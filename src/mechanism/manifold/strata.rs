@@ -8,14 +8,18 @@
 //! are the stratum's components (rank A = r on a dense open subset); the
 //! *holes* of P are the components of P + I_r(A), where the rank drops.
 //! Real points: n2 = w² + x² + y² + z² vanishes at no real q ≠ 0, so a
-//! component containing n2 has no rotation and is discarded; every kept
-//! component gets an exact real sample point (rational, or with one
-//! coordinate algebraic in a [`NumberField`]) at which both ranks are
-//! recomputed exactly.
+//! component containing n2 has no rotation and is discarded; so is one
+//! with another checkable certificate of that ([`super::reality`]). Every
+//! other component is kept: with an exact real sample point (rational, or
+//! algebraic in a [`NumberField`] or a [`Biquad`]) at which both ranks are
+//! recomputed exactly, or, when none is found, as *reality not decided*
+//! ([`Reality::Undecided`]; the list is then not proved complete). No
+//! prime leaves the list on a failed search.
 //!
 //! Canonical form: strata listed by rank descending, components within a
 //! stratum in the order of [`Decomposition`].
 
+use super::reality::Certificate;
 use super::{eval_in, LinearModel};
 use crate::error::Result;
 use crate::field::biquad::{Biquad, Elem};
@@ -59,8 +63,21 @@ pub enum Reality<E> {
     Point(RealPoint<E>),
     /// n2 lies in the prime: its only real point is q = 0 (no rotation).
     OnlyOrigin,
-    /// No real point was found by the sampler (not a proof of absence).
-    NotFound,
+    /// No real point but q = 0, by a checkable [`Certificate`] other than
+    /// n2 ([`Certificate::check`] recomputes it).
+    Absent(Certificate<E>),
+    /// Neither an exact real point nor a certificate of absence was found:
+    /// the component stays in the list, its reality not decided (the
+    /// verdict is then `open`).
+    Undecided,
+}
+
+impl<E> Reality<E> {
+    /// Whether the prime is proved to have no real point but q = 0 (n2
+    /// in it, or a certificate): only such a prime leaves the list.
+    pub fn absent(&self) -> bool {
+        matches!(self, Reality::OnlyOrigin | Reality::Absent(_))
+    }
 }
 
 /// A component of one stratum, or a hole of one.
@@ -74,7 +91,8 @@ pub struct Piece<E> {
 
 impl<E> Piece<E> {
     /// Its real points as canonical text: `q = (…) [field], rank A = …,
-    /// rank [A|c] = …`, `only q = 0` or `no real point found`.
+    /// rank [A|c] = …`, `only q = 0` (with the certificate's kind when it
+    /// is not n2) or `reality not decided`.
     pub fn reality_text(&self) -> String {
         match &self.reality {
             Reality::Point(p) => format!(
@@ -85,7 +103,8 @@ impl<E> Piece<E> {
                 p.rank_ac
             ),
             Reality::OnlyOrigin => "only q = 0".into(),
-            Reality::NotFound => "no real point found".into(),
+            Reality::Absent(c) => format!("only q = 0 ({})", c.kind()),
+            Reality::Undecided => "reality not decided".into(),
         }
     }
 }
@@ -104,10 +123,12 @@ pub struct StratumComponent<E> {
 /// The whole case analysis.
 #[derive(Clone, Debug, PartialEq)]
 pub struct CaseAnalysis<E> {
-    /// Admissible components with real rotations, by rank descending.
+    /// Admissible components not proved free of real rotations, by rank
+    /// descending: each with an exact real point, or (reality not
+    /// decided) with none found and none shown absent.
     pub components: Vec<StratumComponent<E>>,
-    /// Components discarded because their only real point is q = 0 (or no
-    /// real point was found), with their stratum rank.
+    /// Components discarded because their only real point is q = 0, proved
+    /// (n2 in the prime, or a [`Certificate`]), with their stratum rank.
     pub discarded: Vec<(usize, Piece<E>)>,
     /// Every minimal prime found at each level r (of L + I_{r+1}([A|c])
     /// over the pieces L), before filtering: what the certificates compare
@@ -119,18 +140,41 @@ pub struct CaseAnalysis<E> {
 }
 
 impl<E: PartialEq> CaseAnalysis<E> {
-    /// Whether every discarded component is discarded for a proved reason:
-    /// n2 lies in it, so its only real point is q = 0. A component whose
-    /// real points the sampler did not find ([`Reality::NotFound`]) is
-    /// discarded too, but is not proved absent: where one exists the list
-    /// of components with real rotations is not proved complete.
+    /// Whether every discarded component contains n2, so its only real
+    /// point is q = 0 (a piece set aside by another [`Certificate`] is
+    /// not counted here: see [`Self::reality_decided`]).
     pub fn discarded_only_origin(&self) -> bool {
         self.discarded.iter().all(|(_, p)| p.reality == Reality::OnlyOrigin)
     }
-    /// The discarded components whose reality is unknown (no real point
-    /// found, n2 not in them), as canonical text of their primes.
+    /// The kept components whose reality is not decided
+    /// ([`Reality::Undecided`]: no exact real point found, none shown
+    /// absent): where there is one the list is not proved to be the list
+    /// of components with real rotations.
     pub fn reality_unknown(&self) -> Vec<&Piece<E>> {
-        self.discarded.iter().filter(|(_, p)| p.reality != Reality::OnlyOrigin).map(|(_, p)| p).collect()
+        self.components.iter().map(|c| &c.piece).filter(|p| p.reality == Reality::Undecided).collect()
+    }
+}
+
+impl<E: PartialEq + Clone> CaseAnalysis<E> {
+    /// Whether reality is decided everywhere: every kept component has an
+    /// exact real point, and every discarded one n2 in it or a certificate
+    /// that [`Certificate::check`] accepts against its prime (recomputed
+    /// here, so a tampered certificate is rejected).
+    pub fn reality_decided<Q: RationalField<Elem = E>>(&self, model: &LinearModel<Q>) -> Result<bool> {
+        if !self.reality_unknown().is_empty() {
+            return Ok(false);
+        }
+        for (_, p) in &self.discarded {
+            let ok = match &p.reality {
+                Reality::OnlyOrigin => normal_form(&model.ring, &model.n2, &p.prime.basis)?.is_zero(),
+                Reality::Absent(c) => c.check(&model.ring, &p.prime.basis)?,
+                _ => false,
+            };
+            if !ok {
+                return Ok(false);
+            }
+        }
+        Ok(true)
     }
 }
 
@@ -205,13 +249,15 @@ pub fn case_analysis<Q: RationalField>(
         for p in primes {
             let real = reality(model, &p)?;
             if rank_r > 0 && contains_all(r, &p.basis, &ia)? {
-                if real != Reality::OnlyOrigin {
+                if !real.absent() {
                     next_low.push(p.basis.clone());
                 }
                 continue;
             }
             let piece = Piece { prime: p.clone(), reality: real.clone() };
-            if !matches!(real, Reality::Point(_)) {
+            // Only a proved absence leaves the list; a piece whose reality
+            // is not decided stays, as a component.
+            if real.absent() {
                 discarded.push((rank_r, piece));
                 continue;
             }
@@ -222,7 +268,7 @@ pub fn case_analysis<Q: RationalField>(
                 let hd = minimal_primes(r, &g, factor, opts)?;
                 for h in hd.primes {
                     let re = reality(model, &h)?;
-                    if re != Reality::OnlyOrigin {
+                    if !re.absent() {
                         certified &= h.certified;
                         next_low.push(h.basis.clone());
                         holes.push(Piece { prime: h, reality: re });
@@ -240,8 +286,30 @@ pub fn case_analysis<Q: RationalField>(
 /// Small values tried for the free coordinates of a sample point.
 const TRIES: [[i64; 4]; 4] = [[1, 2, 3, 5], [2, 1, 5, 3], [3, 5, 1, 2], [1, 1, 1, 1]];
 
-/// An exact real point of the prime (see [`Reality`]).
+/// What is known of the real points of the prime (see [`Reality`]): n2
+/// in it ([`Reality::OnlyOrigin`]); else an exact real point by the small
+/// tries and the separated band search below; where they find none, a
+/// certificate of absence ([`reality::certificate`]) or an exact point by
+/// the cell decomposition of [`reality::exact_point`] (curves of any
+/// genus); else [`Reality::Undecided`]. The searches run first so that
+/// the points they find, and every text built on them, are as before.
 pub fn reality<Q: RationalField>(model: &LinearModel<Q>, p: &Prime<Q::Elem>) -> Result<Reality<Q::Elem>> {
+    let found = search(model, p)?;
+    if found != Reality::Undecided {
+        return Ok(found);
+    }
+    if let Some(c) = super::reality::certificate(&model.ring, &p.basis)? {
+        return Ok(Reality::Absent(c));
+    }
+    match super::reality::exact_point(model, &p.basis, p.dimension)? {
+        Some(pt) => Ok(Reality::Point(pt)),
+        None => Ok(Reality::Undecided),
+    }
+}
+
+/// The small tries and the separated band search: n2 in the prime, an
+/// exact real point, or [`Reality::Undecided`] when they find none.
+fn search<Q: RationalField>(model: &LinearModel<Q>, p: &Prime<Q::Elem>) -> Result<Reality<Q::Elem>> {
     let r = &model.ring;
     let k = r.coeff();
     if normal_form(r, &model.n2, &p.basis)?.is_zero() {
@@ -272,7 +340,7 @@ pub fn reality<Q: RationalField>(model: &LinearModel<Q>, p: &Prime<Q::Elem>) -> 
         };
         // f restricted: univariate in u (every other variable of f has a
         // value: the basis is reduced).
-        let Some(dense_f) = restrict(r, nonlinear[0], &vals, u) else { return Ok(Reality::NotFound) };
+        let Some(dense_f) = restrict(r, nonlinear[0], &vals, u) else { return Ok(Reality::Undecided) };
         if dense::degree(&dense_f).unwrap_or(0) == 0 {
             continue;
         }
@@ -304,7 +372,7 @@ pub fn reality<Q: RationalField>(model: &LinearModel<Q>, p: &Prime<Q::Elem>) -> 
     if nonlinear.len() == 1 {
         return separated_point(model, &linear, &nonlinear, &free);
     }
-    Ok(Reality::NotFound)
+    Ok(Reality::Undecided)
 }
 
 /// Fill the led variables of the linear elements from the assigned ones.
@@ -336,7 +404,7 @@ fn complete<Q: RationalField>(
 }
 
 /// A rational point with its exact ranks.
-fn point_rational<Q: RationalField>(model: &LinearModel<Q>, pt: &[Q::Elem]) -> Result<RealPoint<Q::Elem>> {
+pub(super) fn point_rational<Q: RationalField>(model: &LinearModel<Q>, pt: &[Q::Elem]) -> Result<RealPoint<Q::Elem>> {
     let r = &model.ring;
     let k = r.coeff();
     let ev = |p: &Poly<Q::Elem>| r.eval(p, pt);
@@ -393,7 +461,7 @@ fn point_algebraic<Q: RationalField>(
 
 /// The point `pt` of K⁴ (K a real field holding Q) with its exact ranks;
 /// `field` names K for the report.
-fn point_in<Q: RationalField, K: Field>(
+pub(super) fn point_in<Q: RationalField, K: Field>(
     model: &LinearModel<Q>,
     kf: &K,
     lift: impl Fn(&Q::Elem) -> K::Elem,
@@ -571,7 +639,7 @@ fn band_tries<Q: RationalField>(
 /// the closed interval [lo, hi] (lo ≤ hi), by the continued fractions of
 /// the Stern–Brocot tree; `lo` itself after 64 steps (never reached for
 /// the intervals of [`band_tries`]).
-fn simplest_between<Q: RationalField>(k: &Q, lo: &Q::Elem, hi: &Q::Elem) -> Q::Elem {
+pub(super) fn simplest_between<Q: RationalField>(k: &Q, lo: &Q::Elem, hi: &Q::Elem) -> Q::Elem {
     let floor = |x: &Q::Elem| -> Option<Q::Elem> {
         let (n, d) = k.numer_denom(x);
         let (n, d) = (k.to_small_int(&n)?, k.to_small_int(&d)?);
@@ -660,7 +728,7 @@ enum Root<E> {
 /// The other free coordinates take the small values of [`TRIES`]; each
 /// element is then univariate in its own variable and is solved exactly
 /// (a rational root, else a real root of a quadratic), the point lying in
-/// Q, or in Q(√m) or Q(√m, √n) ([`Biquad`]). [`Reality::NotFound`] when
+/// Q, or in Q(√m) or Q(√m, √n) ([`Biquad`]). [`Reality::Undecided`] when
 /// the elements do not separate or no try gives a real point (the
 /// generic box's genus-1 curve, two quadrics in (w, y, z) and (x, y, z),
 /// is found here).
@@ -687,7 +755,7 @@ fn separated_point<Q: RationalField>(
             .max_by_key(|&i| r.degree_in(g, i).unwrap_or(0));
         match u {
             Some(u) => own.push(u),
-            None => return Ok(Reality::NotFound),
+            None => return Ok(Reality::Undecided),
         }
     }
     let others: Vec<usize> = free.iter().copied().filter(|i| !own.contains(i)).collect();
@@ -702,7 +770,7 @@ fn separated_point<Q: RationalField>(
         }
         let mut roots = Vec::new();
         for (g, &u) in nonlinear.iter().zip(&own) {
-            let Some(f) = restrict(r, g, &vals, u) else { return Ok(Reality::NotFound) };
+            let Some(f) = restrict(r, g, &vals, u) else { return Ok(Reality::Undecided) };
             if dense::degree(&f).unwrap_or(0) == 0 {
                 continue 'tries;
             }
@@ -773,5 +841,5 @@ fn separated_point<Q: RationalField>(
         let field = format!("Q(sqrt({m1}), sqrt({m2}))");
         return Ok(Reality::Point(point_in(model, &bq, lift, |v| bq.to_f64(v), &pt, field)?));
     }
-    Ok(Reality::NotFound)
+    Ok(Reality::Undecided)
 }

@@ -226,7 +226,7 @@ pub fn run_on<Q: RationalField>(q: Q, input: &Input) -> Result<FamilyOutcome> {
             ca.reality_unknown().len(),
             ca.discarded.len()
         ),
-        ca.discarded_only_origin(),
+        ca.discarded_only_origin() && ca.reality_unknown().is_empty(),
     ));
     // Claimed families: principal planes and body-diagonal lines.
     let families = components::known_families(q.clone())?;
