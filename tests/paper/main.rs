@@ -22,6 +22,7 @@ mod mechanism;
 mod mutation;
 mod poses;
 mod proofs;
+mod reality;
 mod report;
 mod texts;
 mod topology;
