@@ -28,8 +28,16 @@ pub struct CheckArgs {
     pub format: Format,
     /// The box "A, B, C" whose mechanism the motion must satisfy (positive
     /// rationals; default: the paper's cube 2, 2, 2). Issue #12.
-    #[arg(long = "box", allow_hyphen_values = true)]
+    #[arg(long = "box", allow_hyphen_values = true, conflicts_with_all = ["mechanism", "parallelepiped"])]
     pub box_: Option<String>,
+    /// A mechanism file (see `components --mechanism`): any two rigid
+    /// frames with their edge pairs; the motion moves its frame Q.
+    #[arg(long, conflicts_with = "parallelepiped")]
+    pub mechanism: Option<String>,
+    /// The parallelepiped "u1,u2,u3; v1,v2,v3; t1,t2,t3" (see `components
+    /// --parallelepiped`).
+    #[arg(long, allow_hyphen_values = true)]
+    pub parallelepiped: Option<String>,
     /// Rational backend for the arithmetic (the same choice as `verify
     /// --backend`).
     #[arg(long, value_enum, default_value_t = Backend::Malachite)]
@@ -66,12 +74,19 @@ pub fn run(a: &CheckArgs) -> Output {
         Err(e) => return fail(e),
     };
     let backend = a.backend;
-    let mechanism = match super::components::parse_box(a.box_.as_deref()).and_then(|b| {
-        b.mechanism()
-            .ok_or_else(|| "--box: check needs a numeric box (positive rationals), not symbolic sizes".to_string())
-    }) {
-        Ok(m) => m,
+    let given = match super::mechanism_file::mechanism_arg(a.mechanism.as_deref(), a.parallelepiped.as_deref()) {
+        Ok(g) => g,
         Err(e) => return fail(e),
+    };
+    let mechanism = match given {
+        Some((_, m)) => m,
+        None => match super::components::parse_box(a.box_.as_deref()).and_then(|b| {
+            b.mechanism()
+                .ok_or_else(|| "--box: check needs a numeric box (positive rationals), not symbolic sizes".to_string())
+        }) {
+            Ok(m) => m,
+            Err(e) => return fail(e),
+        },
     };
     let report = match check_for(&mechanism, &CheckInput { rotation, translation }, backend) {
         Ok(r) => r,

@@ -3,7 +3,10 @@
 //! derived translation and its proof on each, as text or JSON. The default
 //! box is the paper's cube 2 × 2 × 2. A box with names (`"a, b, c"`,
 //! `"1, 1, c"`) is analysed by [`crate::mechanism::boxed::symbolic`]: over
-//! the function field of its sizes, with derived special cases.
+//! the function field of its sizes, with derived special cases. Any
+//! mechanism of two rigid frames (`--mechanism FILE`, `--parallelepiped
+//! "u; v; t"`, issue #23) goes through the same case analysis over Q; a
+//! file that is a box prints exactly what `--box` prints.
 
 use super::{json_text, Format, Output};
 use crate::field::{QMal, Ring};
@@ -16,13 +19,19 @@ use crate::mechanism::manifold::ManifoldBudget;
 pub struct ComponentsArgs {
     /// The box "A, B, C": positive rationals (3, 1/2, 0.25) or names for
     /// symbolic sizes ("a, b, c", "1, 1, c"). Default: the cube 2, 2, 2.
-    #[arg(long = "box", allow_hyphen_values = true, conflicts_with = "mechanism")]
+    #[arg(long = "box", allow_hyphen_values = true, conflicts_with_all = ["mechanism", "parallelepiped"])]
     pub box_: Option<String>,
     /// A mechanism file (JSON, or TOML by the extension `.toml`): the
-    /// vertices P1..P4, Q1..Q4 as exact expressions and the six pairs
+    /// vertices P1..Pn, Q1..Qm as exact expressions and the edge pairs
     /// "PrPs|QtQu" (see `mechanism::file`).
-    #[arg(long)]
+    #[arg(long, conflicts_with = "parallelepiped")]
     pub mechanism: Option<String>,
+    /// The parallelepiped mechanism of the edge vectors
+    /// "u1,u2,u3; v1,v2,v3; t1,t2,t3" (exact rationals): P its corners
+    /// (u − v − t)/2, (−u + v − t)/2, (−u − v + t)/2, (u + v + t)/2, Q = −P,
+    /// each pair the two diagonals of one face.
+    #[arg(long, allow_hyphen_values = true)]
+    pub parallelepiped: Option<String>,
     /// Output format.
     #[arg(long, value_enum, default_value_t = Format::Text)]
     pub format: Format,
@@ -40,11 +49,18 @@ pub fn parse_box(text: Option<&str>) -> Result<BoxSpec, String> {
 /// Run `components`.
 pub fn run(a: &ComponentsArgs) -> Output {
     let fail = |msg: String| Output::error("tetrapair components", &msg, a.format);
-    let spec = match &a.mechanism {
-        Some(path) => match super::mechanism_file::load(path) {
-            Ok(m) => BoxSpec::numeric(m.sizes).expect("validated: positive sizes"),
-            Err(e) => return fail(format!("--mechanism {path}: {e}")),
-        },
+    let given = match super::mechanism_file::mechanism_arg(a.mechanism.as_deref(), a.parallelepiped.as_deref()) {
+        Ok(g) => g,
+        Err(e) => return fail(e),
+    };
+    let spec = match given {
+        // A box given as a file or a parallelepiped: the box's answer.
+        Some((_, m)) if m.is_box() => {
+            let two = malachite_q::Rational::from(2);
+            let h = m.box_half_sizes().expect("a box");
+            BoxSpec::numeric(std::array::from_fn(|i| &h[i] * &two)).expect("a recognised box has positive sizes")
+        }
+        Some((label, m)) => return run_mechanism(&label, &m, a.format),
         None => match parse_box(a.box_.as_deref()) {
             Ok(s) => s,
             Err(e) => return fail(e),
@@ -74,6 +90,124 @@ pub fn run(a: &ComponentsArgs) -> Output {
     Output::new(text, code)
 }
 
+/// `components` on a mechanism that is not a box (issue #23 item 5): the
+/// case analysis over Q of [`boxed::analyse_mechanism`], each component
+/// with its derived translation and proof.
+fn run_mechanism(label: &str, m: &crate::mechanism::Mechanism, format: Format) -> Output {
+    let an = match boxed::analyse_mechanism(m, QMal, &ManifoldBudget::default()) {
+        Ok(an) => an,
+        Err(e) => return Output::error("tetrapair components", &e.to_string(), format),
+    };
+    let code = if an.failed() { 1 } else { 0 };
+    let text = match format {
+        Format::Json => json_text(&mechanism_json(label, &an)),
+        Format::Text => mechanism_text(label, &an),
+    };
+    Output::new(text, code)
+}
+
+/// A mechanism's vertices and pairs as JSON.
+fn mechanism_value(label: &str, m: &crate::mechanism::Mechanism) -> serde_json::Value {
+    let pt = |v: &crate::mechanism::linkage::RatPoint| v.iter().map(|c| c.to_string()).collect::<Vec<_>>();
+    serde_json::json!({
+        "name": label,
+        "p": (1..=m.p_count()).map(|i| pt(m.p(i))).collect::<Vec<_>>(),
+        "q": (1..=m.q_count()).map(|i| pt(m.q(i))).collect::<Vec<_>>(),
+        "pairs": m.edge_pairs().iter().map(|e| e.name()).collect::<Vec<_>>(),
+    })
+}
+
+/// The overall verdict word of an analysis, computed by `proof::decide`.
+fn analysis_verdict(an: &BoxAnalysis<QMal>) -> String {
+    crate::proof::decide(an.proved().then_some(true), false).verdict().to_string()
+}
+
+/// The JSON answer for a mechanism that is not a box: its vertices and
+/// pairs, the verdict and certifications, the components (the keys of
+/// [`component_json`], and each component's `proof` verdict and `kind`:
+/// rotation and translation dimensions, linear generators, degrees), and
+/// `unproved_discards` as for a box.
+pub fn mechanism_json(label: &str, an: &BoxAnalysis<QMal>) -> serde_json::Value {
+    let comps: Vec<serde_json::Value> = an
+        .components
+        .iter()
+        .map(|c| {
+            let mut v = component_json(c);
+            v["proof"] = serde_json::json!(crate::proof::decide(Some(c.proved()), false).verdict().to_string());
+            v["kind"] = serde_json::to_value(&c.shape).expect("plain data serializes");
+            v
+        })
+        .collect();
+    let mut v = serde_json::json!({
+        "mechanism": mechanism_value(label, &an.mechanism),
+        "verdict": analysis_verdict(an),
+        "minors_certified": an.analysis.minors.certified(),
+        "primes_certified": an.primes_certified().unwrap_or(false),
+        "components": comps,
+    });
+    let unknown = unproved_discards(an);
+    if !unknown.is_empty() {
+        v["unproved_discards"] = serde_json::json!(unknown);
+    }
+    v
+}
+
+/// The text answer for a mechanism that is not a box.
+pub fn mechanism_text(label: &str, an: &BoxAnalysis<QMal>) -> String {
+    let m = &an.mechanism;
+    let mut out = format!(
+        "mechanism: {label}
+"
+    );
+    let pt = |v: &crate::mechanism::linkage::RatPoint| v.iter().map(|c| c.to_string()).collect::<Vec<_>>().join(", ");
+    let frame = |name: &str, n: usize, f: &dyn Fn(usize) -> String| -> String {
+        (1..=n).map(|i| format!("{name}{i} = ({})", f(i))).collect::<Vec<_>>().join(", ")
+    };
+    out += &format!(
+        "  P: {}
+",
+        frame("P", m.p_count(), &|i| pt(m.p(i)))
+    );
+    out += &format!(
+        "  Q: {}
+",
+        frame("Q", m.q_count(), &|i| pt(m.q(i)))
+    );
+    out += &format!(
+        "  {} pairs: {}
+",
+        m.edge_pairs().len(),
+        m.edge_pairs().iter().map(|e| e.name()).collect::<Vec<_>>().join(", ")
+    );
+    out += &summary(an);
+    out
+}
+
+/// The verdict line, the unproved discards and the components (shared by
+/// the box's and any mechanism's text).
+fn summary(an: &BoxAnalysis<QMal>) -> String {
+    let mut out = format!(
+        "{} components (minors certified: {}, primes certified: {}); verdict: {}\n\n",
+        an.components.len(),
+        an.analysis.minors.certified(),
+        an.primes_certified().unwrap_or(false),
+        analysis_verdict(an)
+    );
+    for basis in unproved_discards(an) {
+        out += &format!(
+            "incomplete list: the prime [{}] was discarded with no real point found and none shown absent\n",
+            basis.join(", ")
+        );
+    }
+    if !an.analysis.cases.discarded_only_origin() {
+        out += "\n";
+    }
+    for c in &an.components {
+        out += &component_text(c);
+    }
+    out
+}
+
 /// One component as the JSON object of the issue.
 pub fn component_json(c: &BoxComponent<QMal>) -> serde_json::Value {
     serde_json::json!({
@@ -94,7 +228,7 @@ pub fn component_json(c: &BoxComponent<QMal>) -> serde_json::Value {
 /// the reason the verdict is `open`.
 pub fn to_json(an: &BoxAnalysis<QMal>) -> serde_json::Value {
     let mut v = serde_json::json!({
-        "box": an.spec.texts(),
+        "box": an.spec.as_ref().map(|s| s.texts()),
         "components": an.components.iter().map(component_json).collect::<Vec<_>>(),
     });
     let unknown = unproved_discards(an);
@@ -108,6 +242,34 @@ pub fn to_json(an: &BoxAnalysis<QMal>) -> serde_json::Value {
 fn unproved_discards(an: &BoxAnalysis<QMal>) -> Vec<Vec<String>> {
     let r = &an.model.ring;
     an.analysis.cases.reality_unknown().iter().map(|p| p.prime.basis.iter().map(|g| r.fmt_elem(g)).collect()).collect()
+}
+
+/// A count as an English word up to twenty, else digits.
+fn count_word(n: usize) -> String {
+    const WORDS: [&str; 21] = [
+        "zero",
+        "one",
+        "two",
+        "three",
+        "four",
+        "five",
+        "six",
+        "seven",
+        "eight",
+        "nine",
+        "ten",
+        "eleven",
+        "twelve",
+        "thirteen",
+        "fourteen",
+        "fifteen",
+        "sixteen",
+        "seventeen",
+        "eighteen",
+        "nineteen",
+        "twenty",
+    ];
+    WORDS.get(n).map_or_else(|| n.to_string(), |w| w.to_string())
 }
 
 /// One component as text: name, rotations, dimensions, translation, proof.
@@ -124,6 +286,9 @@ pub fn component_text(c: &BoxComponent<QMal>) -> String {
         if c.through_bp { "yes" } else { "no" }
     );
     let p = &c.proof;
+    // The number of conditions in words ("twelve" for a tetrahedral
+    // mechanism with six pairs).
+    let n = count_word(p.residuals.len());
     let free = if c.translation_dimension > 0 {
         let names: Vec<&str> = p.chart.free.iter().map(|&i| p.chart.ring.vars()[i].as_str()).collect();
         format!(" (free translation parameters {})", names.join(", "))
@@ -140,7 +305,7 @@ pub fn component_text(c: &BoxComponent<QMal>) -> String {
                         out += &format!("  {} (degree {} in q; on the component)\n", s.text(), s.degree);
                         out += &format!("  LaTeX: {}\n", s.latex());
                         out += &format!(
-                            "  short translation: {}: its twelve residual numerators at q(t) are the zero polynomial\n",
+                            "  short translation: {}: its {n} residual numerators at q(t) are the zero polynomial\n",
                             crate::proof::decide(Some(s.holds), false).verdict()
                         );
                     }
@@ -155,13 +320,15 @@ pub fn component_text(c: &BoxComponent<QMal>) -> String {
         }
     }
     let how = match p.method {
-        boxed::proofs::Method::Identity => "all twelve residual numerators are the zero polynomial",
-        boxed::proofs::Method::NormalForm => "all twelve residual numerators reduce to zero modulo the rotation ideal",
+        boxed::proofs::Method::Identity => format!("all {n} residual numerators are the zero polynomial"),
+        boxed::proofs::Method::NormalForm => {
+            format!("all {n} residual numerators reduce to zero modulo the rotation ideal")
+        }
     };
     out += &format!("  proof: {}: {how}\n", crate::proof::decide(Some(p.holds()), false).verdict());
     if let Some((pt, ok)) = &c.sample {
         out += &format!(
-            "  sampled point {pt}: the twelve derived conditions {}\n",
+            "  sampled point {pt}: the {n} derived conditions {}\n",
             if *ok { "vanish exactly" } else { "DO NOT vanish" }
         );
     }
@@ -170,27 +337,8 @@ pub fn component_text(c: &BoxComponent<QMal>) -> String {
 
 /// The text answer.
 pub fn to_text(an: &BoxAnalysis<QMal>) -> String {
-    let mut out = format!("box: {}\n", an.spec.texts().join(" x "));
-    out += &format!(
-        "{} components (minors certified: {}, primes certified: {}); verdict: {}\n\n",
-        an.components.len(),
-        an.analysis.minors.certified(),
-        an.primes_certified().unwrap_or(false),
-        crate::proof::decide(an.proved().then_some(true), false).verdict()
-    );
-    for basis in unproved_discards(an) {
-        out += &format!(
-            "incomplete list: the prime [{}] was discarded with no real point found and none shown absent\n",
-            basis.join(", ")
-        );
-    }
-    if !an.analysis.cases.discarded_only_origin() {
-        out += "\n";
-    }
-    for c in &an.components {
-        out += &component_text(c);
-    }
-    out
+    let texts = an.spec.as_ref().map(|s| s.texts().join(" x ")).unwrap_or_default();
+    format!("box: {texts}\n{}", summary(an))
 }
 
 /// The JSON answer of a symbolic box, with `special_cases`.

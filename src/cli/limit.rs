@@ -21,8 +21,12 @@ pub struct LimitArgs {
     pub axis: String,
     /// A box "A, B, C" (positive rationals): the range of that box's
     /// mechanism (default: the paper's cube by its closed forms).
-    #[arg(long = "box", allow_hyphen_values = true)]
+    #[arg(long = "box", allow_hyphen_values = true, conflicts_with = "mechanism")]
     pub box_: Option<String>,
+    /// A mechanism file (see `components --mechanism`): its range when it is
+    /// a box; any other mechanism is refused (exit 2; not computed yet).
+    #[arg(long)]
+    pub mechanism: Option<String>,
     /// Output format.
     #[arg(long, value_enum, default_value_t = Format::Text)]
     pub format: Format,
@@ -35,8 +39,12 @@ pub fn run(a: &LimitArgs) -> Output {
         Ok(v) => v,
         Err(e) => return fail(e),
     };
-    if a.box_.is_some() {
-        let spec = match numeric_box(a.box_.as_deref()) {
+    let from_file = match super::mechanism_file::box_sizes_of(a.mechanism.as_deref(), None, "the range of motion") {
+        Ok(s) => s,
+        Err(e) => return fail(e),
+    };
+    if a.box_.is_some() || from_file.is_some() {
+        let spec = match numeric_box(a.box_.as_deref().or(from_file.as_deref())) {
             Ok(s) => s,
             Err(e) => return fail(e),
         };

@@ -68,3 +68,48 @@ fn value_datum(v: &toml_edit::Value) -> Datum {
         V::InlineTable(t) => Datum::Table(t.iter().map(|(k, v)| (k.to_string(), value_datum(v))).collect()),
     }
 }
+
+/// The mechanism of `--mechanism FILE` or `--parallelepiped "u; v; t"`
+/// (at most one is given; clap enforces it): `Ok(None)` when neither is,
+/// else the mechanism with a label for the output (the file's `name`, else
+/// its path; the flag's text). The error is the message of exit status 2.
+pub fn mechanism_arg(
+    mechanism: Option<&str>,
+    parallelepiped: Option<&str>,
+) -> Result<Option<(String, crate::mechanism::Mechanism)>, String> {
+    if let Some(path) = mechanism {
+        let f = load(path).map_err(|e| format!("--mechanism {path}: {e}"))?;
+        return Ok(Some((f.name.clone().unwrap_or_else(|| path.to_string()), f.mechanism)));
+    }
+    if let Some(text) = parallelepiped {
+        let m = crate::mechanism::file::parallelepiped_from_text(text).map_err(|e| format!("--parallelepiped: {e}"))?;
+        return Ok(Some((format!("the parallelepiped u, v, t = {text}"), m)));
+    }
+    Ok(None)
+}
+
+/// For a command computed for boxes only so far (`poses`, `limit`,
+/// `report`): the sizes "A, B, C" of the box that `--mechanism FILE` (or
+/// `--parallelepiped`) is, so that the command runs its `--box` path;
+/// otherwise the message of exit status 2 naming what is not computed.
+pub fn box_sizes_of(
+    mechanism: Option<&str>,
+    parallelepiped: Option<&str>,
+    what: &str,
+) -> Result<Option<String>, String> {
+    let Some((label, m)) = mechanism_arg(mechanism, parallelepiped)? else {
+        return Ok(None);
+    };
+    match m.box_half_sizes() {
+        Some(h) => {
+            let two = malachite_q::Rational::from(2);
+            Ok(Some(h.iter().map(|x| (x * &two).to_string()).collect::<Vec<_>>().join(", ")))
+        }
+        None => Err(format!(
+            "{label}: {what} is computed for the box of Makai and Tarnai only so far, and this mechanism ({} + {} vertices, {} pairs) is not a box; `tetrapair components` and `tetrapair check` take any mechanism",
+            m.p_count(),
+            m.q_count(),
+            m.edge_pairs().len()
+        )),
+    }
+}

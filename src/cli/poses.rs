@@ -17,8 +17,12 @@ use crate::mechanism::poses::catalog::catalog;
 pub struct PosesArgs {
     /// A box "A, B, C" (positive rationals): the catalog of that box
     /// (default: the paper's cube by its closed forms).
-    #[arg(long = "box", allow_hyphen_values = true)]
+    #[arg(long = "box", allow_hyphen_values = true, conflicts_with = "mechanism")]
     pub box_: Option<String>,
+    /// A mechanism file (see `components --mechanism`): its catalog when it
+    /// is a box; any other mechanism is refused (exit 2; not computed yet).
+    #[arg(long)]
+    pub mechanism: Option<String>,
     /// Output format.
     #[arg(long, value_enum, default_value_t = Format::Text)]
     pub format: Format,
@@ -40,9 +44,13 @@ pub fn run(a: &PosesArgs) -> Output {
         let msg = "--axis, --angle and --tan-half belong to `tetrapair pose` (one pose); `poses` prints the catalog";
         return Output::error("tetrapair poses", msg, a.format);
     }
-    if a.box_.is_some() {
+    let from_file = match super::mechanism_file::box_sizes_of(a.mechanism.as_deref(), None, "the catalog of poses") {
+        Ok(s) => s,
+        Err(e) => return Output::error("tetrapair poses", &e, a.format),
+    };
+    if a.box_.is_some() || from_file.is_some() {
         let fail = |msg: String| Output::error("tetrapair poses", &msg, a.format);
-        let spec = match numeric_box(a.box_.as_deref()) {
+        let spec = match numeric_box(a.box_.as_deref().or(from_file.as_deref())) {
             Ok(s) => s,
             Err(e) => return fail(e),
         };

@@ -42,15 +42,24 @@ pub struct VerifyArgs {
     /// rationals) instead of the paper's verification: its components,
     /// derived translations, singular poses and ranges, and a comparison
     /// with the cube.
-    #[arg(long = "box", allow_hyphen_values = true)]
+    #[arg(long = "box", allow_hyphen_values = true, conflicts_with = "mechanism")]
     pub box_: Option<String>,
+    /// With `report`: the report of a mechanism file (see `components
+    /// --mechanism`) when it is a box; any other mechanism is refused
+    /// (exit 2; not computed yet).
+    #[arg(long)]
+    pub mechanism: Option<String>,
 }
 
 /// Run `verify` (or `report`, which sets `out`; `cmd` names the command
 /// in messages).
 pub fn run(cmd: &str, a: &VerifyArgs) -> Output {
     let fail = |msg: String| Output::error(cmd, &msg, a.format);
-    if let Some(b) = &a.box_ {
+    let from_file = match super::mechanism_file::box_sizes_of(a.mechanism.as_deref(), None, "the report") {
+        Ok(s) => s,
+        Err(e) => return fail(e),
+    };
+    if let Some(b) = a.box_.as_ref().or(from_file.as_ref()) {
         if !a.claims.is_empty() {
             return fail("--claim selects claims of the paper; it does not apply with --box".into());
         }

@@ -22,7 +22,6 @@
 //! of squares fold, `sqrt(8) = 2*sqrt(2)`); the coefficients then lie in
 //! Q(√n), a [`NumberField`] with an exact real embedding.
 
-use super::frames::{edge_pairs, edges};
 use super::linkage::Mechanism;
 use super::rotation::quaternion_matrix;
 use crate::error::BudgetKind;
@@ -291,9 +290,13 @@ struct Job<'a> {
 /// embeds them with [`Field::from_ratio`]).
 struct Geometry {
     /// Pi and Qi (1-based in `p[i - 1]`), each coordinate (num, den).
-    p: [[(i64, i64); 3]; 4],
-    q: [[(i64, i64); 3]; 4],
-    /// |Qt − Qu|² for the edges in the order of [`edges`].
+    p: Vec<[(i64, i64); 3]>,
+    q: Vec<[(i64, i64); 3]>,
+    /// The paired edges of the mechanism.
+    pairs: Vec<crate::mechanism::frames::EdgePair>,
+    /// The edges of Q ([`Mechanism::edges`]).
+    edges: Vec<(usize, usize)>,
+    /// |Qt − Qu|² for the edges in that order.
     lengths: Vec<(i64, i64)>,
 }
 
@@ -309,16 +312,14 @@ impl Geometry {
                 }),
             }
         };
-        let mut p = [[(0, 1); 3]; 4];
-        let mut q = [[(0, 1); 3]; 4];
-        for i in 0..4 {
-            for c in 0..3 {
-                p[i][c] = ratio(&m.p(i + 1)[c])?;
-                q[i][c] = ratio(&m.q(i + 1)[c])?;
-            }
-        }
-        let lengths = edges().into_iter().map(|(t, u)| ratio(&m.edge_length_squared(t, u))).collect::<Result<_>>()?;
-        Ok(Geometry { p, q, lengths })
+        let point = |v: &crate::mechanism::linkage::RatPoint| -> Result<[(i64, i64); 3]> {
+            Ok([ratio(&v[0])?, ratio(&v[1])?, ratio(&v[2])?])
+        };
+        let p = (1..=m.p_count()).map(|i| point(m.p(i))).collect::<Result<_>>()?;
+        let q = (1..=m.q_count()).map(|i| point(m.q(i))).collect::<Result<_>>()?;
+        let edges = m.edges();
+        let lengths = edges.iter().map(|&(t, u)| ratio(&m.edge_length_squared(t, u))).collect::<Result<_>>()?;
+        Ok(Geometry { p, q, pairs: m.edge_pairs().to_vec(), edges, lengths })
     }
 }
 
@@ -520,7 +521,7 @@ fn residuals<F: Field>(
     afford(rmost, most(&bn).max(bd.nterms()))?;
     let den = ring.try_mul(&rd, &bd)?;
     // Moved vertices N_i / den with N_i = rn·Q_i·bd + rd·bn.
-    let moved: Vec<[Poly<F::Elem>; 3]> = (1..=4)
+    let moved: Vec<[Poly<F::Elem>; 3]> = (1..=geometry.q.len())
         .map(|i| {
             let v = geometry.q[i - 1];
             let mut out = Vec::with_capacity(3);
@@ -535,7 +536,7 @@ fn residuals<F: Field>(
         })
         .collect::<Result<_>>()?;
     let mut residuals: Vec<(String, Poly<F::Elem>)> = Vec::new();
-    for pair in edge_pairs() {
+    for pair in &geometry.pairs {
         let k = ring.coeff();
         let (pr, ps) = (geometry.p[pair.r - 1], geometry.p[pair.s - 1]);
         let prk: Vec<F::Elem> = pr.iter().map(|&(n, d)| k.from_ratio(n, d)).collect::<Result<_>>()?;
@@ -549,7 +550,7 @@ fn residuals<F: Field>(
         let m = Matrix::from_fn(3, 3, |r, c| [&a, &t, &u][c][r].clone());
         residuals.push((pair.name(), det3(ring, &m)?));
     }
-    for ((t, u), &(ln, ld)) in edges().into_iter().zip(&geometry.lengths) {
+    for (&(t, u), &(ln, ld)) in geometry.edges.iter().zip(&geometry.lengths) {
         afford(most(&moved[t - 1]).max(den.nterms()), most(&moved[u - 1]).max(den.nterms()))?;
         let mut acc = ring.neg(&ring.scale(&ring.try_mul(&den, &den)?, &ring.coeff().from_ratio(ln, ld)?));
         for (a, b) in moved[t - 1].iter().zip(&moved[u - 1]) {

@@ -2,6 +2,9 @@
 //! Q[x1, y1, z1, …, x4, y4, z4] (the coordinates of the moved Q), six
 //! coplanarity conditions det[Ps − Pr, Qt − Pr, Qu − Pr] = 0 and six
 //! edge-length conditions |Qt − Qu|² − 8 = 0 (Tarnai's twelve equations).
+//! For any mechanism ([`derive_for`], issue #23) the ring has the 3m
+//! coordinates of the m vertices of Q, one coplanarity condition per edge
+//! pair and one length condition per edge of Q.
 //!
 //! Canonical form: each condition is a [`Poly`] in canonical form, named
 //! after its edge pair or edge; nothing is typed in, every coefficient comes
@@ -34,14 +37,20 @@ pub struct Condition<E> {
     pub poly: Poly<E>,
 }
 
-/// The twelve derived conditions and the ring they live in.
+/// The names of the 3m coordinates of the moved Q1..Qm: x1, y1, z1, …, xm,
+/// ym, zm ([`Q_VARS`] for m = 4).
+pub fn q_var_names(m: usize) -> Vec<String> {
+    (1..=m).flat_map(|i| ["x", "y", "z"].map(|c| format!("{c}{i}"))).collect()
+}
+
+/// The derived conditions (twelve for a tetrahedral mechanism) and the ring they live in.
 #[derive(Clone, Debug)]
 pub struct ConstraintSystem<Q: RationalField> {
-    /// Q[x1, …, z4] (and `sc` for the scaled system, as the last variable).
+    /// Q[x1, …, zm] (and `sc` for the scaled system, as the last variable).
     pub ring: PolyRing<Q>,
-    /// The six coplanarity conditions, in the order of [`edge_pairs`].
+    /// The coplanarity conditions, in the order of [`Mechanism::edge_pairs`].
     pub coplanarity: Vec<Condition<Q::Elem>>,
-    /// The six edge-length conditions, in the order of [`edges`].
+    /// The edge-length conditions, in the order of [`Mechanism::edges`].
     pub lengths: Vec<Condition<Q::Elem>>,
     /// Whether the frames carry the symbolic scale `sc`.
     pub scaled: bool,
@@ -54,7 +63,12 @@ impl<Q: RationalField> ConstraintSystem<Q> {
     pub fn all(&self) -> impl Iterator<Item = &Condition<Q::Elem>> {
         self.coplanarity.iter().chain(self.lengths.iter())
     }
-    /// The coordinates of Qi (1..=4) as variables of the ring.
+    /// The number of coordinates of the moved Q (3m), the variables before
+    /// `sc`.
+    pub fn ncoords(&self) -> usize {
+        3 * self.mechanism.q_count()
+    }
+    /// The coordinates of Qi (1..=m) as variables of the ring.
     pub fn q_point(&self, i: usize) -> [Poly<Q::Elem>; 3] {
         std::array::from_fn(|c| self.ring.gen(3 * (i - 1) + c))
     }
@@ -65,7 +79,7 @@ impl<Q: RationalField> ConstraintSystem<Q> {
         std::array::from_fn(|c| {
             let n = self.ring.constant(k.from_rational(&v[c]));
             if self.scaled {
-                self.ring.mul(&n, &self.ring.gen(12))
+                self.ring.mul(&n, &self.ring.gen(self.ncoords()))
             } else {
                 n
             }
@@ -79,9 +93,9 @@ pub fn derive<Q: RationalField>(coeff: Q) -> Result<ConstraintSystem<Q>> {
     build(&Mechanism::cube(), coeff, false)
 }
 
-/// Derive the twelve conditions for any mechanism (a box of
-/// [`Mechanism::boxed`]): coplanarity of each paired edge, and every edge
-/// of Q keeping its length in BP.
+/// Derive the conditions of any mechanism (issue #23: two rigid frames
+/// and k edge pairs, read from the value): coplanarity of each paired edge,
+/// and every edge of Q keeping its length from the start pose.
 pub fn derive_for<Q: RationalField>(mechanism: &Mechanism, coeff: Q) -> Result<ConstraintSystem<Q>> {
     build(mechanism, coeff, false)
 }
@@ -93,10 +107,11 @@ pub fn derive_scaled<Q: RationalField>(coeff: Q) -> Result<ConstraintSystem<Q>> 
 }
 
 fn build<Q: RationalField>(mechanism: &Mechanism, coeff: Q, scaled: bool) -> Result<ConstraintSystem<Q>> {
-    let mut names: Vec<&str> = Q_VARS.to_vec();
+    let mut names: Vec<String> = q_var_names(mechanism.q_count());
     if scaled {
-        names.push(SCALE_VAR);
+        names.push(SCALE_VAR.into());
     }
+    let names: Vec<&str> = names.iter().map(String::as_str).collect();
     let ring = PolyRing::new(coeff, &names, Order::Grevlex)?;
     let mut sys =
         ConstraintSystem { ring, coplanarity: Vec::new(), lengths: Vec::new(), scaled, mechanism: mechanism.clone() };
@@ -116,7 +131,7 @@ fn build<Q: RationalField>(mechanism: &Mechanism, coeff: Q, scaled: bool) -> Res
     let mut lens = Vec::new();
     for (t, u) in mechanism.edges() {
         let l2 = r.constant(r.coeff().from_rational(&mechanism.edge_length_squared(t, u)));
-        let len2 = if scaled { r.mul(&l2, &r.pow(&r.gen(12), 2)) } else { l2 };
+        let len2 = if scaled { r.mul(&l2, &r.pow(&r.gen(sys.ncoords()), 2)) } else { l2 };
         let d = sub3(r, &sys.q_point(t), &sys.q_point(u));
         let sq = super::dot3(r, &d, &d);
         lens.push(Condition { name: format!("Q{t}Q{u} length"), pair: None, poly: r.sub(&sq, &len2) });
@@ -177,9 +192,9 @@ pub fn compare<Q: RationalField>(
 /// Claim C02: the size of the system and its value at a point.
 #[derive(Clone, Debug)]
 pub struct PointCheck<E> {
-    /// Number of equations (12).
+    /// Number of equations (12 for a tetrahedral mechanism).
     pub equations: usize,
-    /// Number of unknowns (12).
+    /// Number of unknowns (3m: 12 for a tetrahedral mechanism).
     pub unknowns: usize,
     /// The value of each condition at the point, as a constant residual.
     pub checks: Vec<Identity<E>>,
@@ -197,14 +212,14 @@ impl<E> PointCheck<E> {
 pub fn check_basic_position<Q: RationalField>(sys: &ConstraintSystem<Q>) -> Result<PointCheck<Q::Elem>> {
     let k = sys.ring.coeff();
     let m = &sys.mechanism;
-    let mut point: Vec<Q::Elem> = (1..=4).flat_map(|i| m.q(i).iter().map(|c| k.from_rational(c))).collect();
+    let mut point: Vec<Q::Elem> = (1..=m.q_count()).flat_map(|i| m.q(i).iter().map(|c| k.from_rational(c))).collect();
     if sys.scaled {
         point.push(k.one());
     }
     check_point(sys, &point)
 }
 
-/// The value of every condition at a point (12 coordinates, and the scale
+/// The value of every condition at a point (3m coordinates, and the scale
 /// for the scaled system).
 pub fn check_point<Q: RationalField>(sys: &ConstraintSystem<Q>, point: &[Q::Elem]) -> Result<PointCheck<Q::Elem>> {
     let mut checks = Vec::new();
@@ -216,7 +231,7 @@ pub fn check_point<Q: RationalField>(sys: &ConstraintSystem<Q>, point: &[Q::Elem
             witness: None,
         });
     }
-    Ok(PointCheck { equations: sys.coplanarity.len() + sys.lengths.len(), unknowns: Q_VARS.len(), checks })
+    Ok(PointCheck { equations: sys.coplanarity.len() + sys.lengths.len(), unknowns: sys.ncoords(), checks })
 }
 
 /// The numerators of all twelve conditions at moved points Qi = Vi/den
@@ -227,7 +242,7 @@ pub fn check_point<Q: RationalField>(sys: &ConstraintSystem<Q>, point: &[Q::Elem
 pub fn residuals<Q: RationalField>(
     sys: &ConstraintSystem<Q>,
     target: &PolyRing<Q>,
-    points: &[[Poly<Q::Elem>; 3]; 4],
+    points: &[[Poly<Q::Elem>; 3]],
     den: &Poly<Q::Elem>,
     scale: Option<&Poly<Q::Elem>>,
 ) -> Result<Vec<Poly<Q::Elem>>> {
@@ -240,13 +255,15 @@ pub fn residuals_of<'a, Q: RationalField>(
     sys: &ConstraintSystem<Q>,
     conditions: impl IntoIterator<Item = &'a Condition<Q::Elem>>,
     target: &PolyRing<Q>,
-    points: &[[Poly<Q::Elem>; 3]; 4],
+    points: &[[Poly<Q::Elem>; 3]],
     den: &Poly<Q::Elem>,
     scale: Option<&Poly<Q::Elem>>,
 ) -> Result<Vec<Poly<Q::Elem>>>
 where
     Q::Elem: 'a,
 {
+    let nc = sys.ncoords();
+    assert_eq!(points.len() * 3, nc, "one point per vertex of Q");
     let mut images: Vec<Poly<Q::Elem>> = points.iter().flat_map(|p| p.iter().cloned()).collect();
     if sys.scaled {
         images.push(scale.cloned().unwrap_or_else(|| target.one()));
@@ -264,7 +281,7 @@ where
             let mut factors: Vec<&Poly<Q::Elem>> = Vec::with_capacity(2);
             for (v, image) in images.iter().enumerate() {
                 let e = sys.ring.exp(*m, v);
-                if e > 0 && v >= 12 {
+                if e > 0 && v >= nc {
                     plain = false;
                 }
                 for _ in 0..e {
@@ -290,7 +307,7 @@ where
         let mut parts: [Vec<(Vec<u32>, Q::Elem)>; 3] = Default::default();
         for (m, coef) in c.poly.terms() {
             let e = sys.ring.exps(*m);
-            let d: u32 = e[..12].iter().sum();
+            let d: u32 = e[..nc].iter().sum();
             assert!(d <= 2, "conditions have degree at most 2 in the coordinates");
             parts[d as usize].push((e, coef.clone()));
         }
@@ -321,9 +338,9 @@ pub struct PrintedMatch<E> {
     pub comparison: Comparison<E>,
 }
 
-/// The Q vertices (1..=4) whose coordinates occur in `p`.
+/// The Q vertices (1..=m) whose coordinates occur in `p`.
 fn q_support<Q: RationalField>(sys: &ConstraintSystem<Q>, p: &Poly<Q::Elem>) -> Vec<usize> {
-    let mut used = [false; 4];
+    let mut used = vec![false; sys.mechanism.q_count()];
     for (m, _) in p.terms() {
         for (v, u) in used.iter_mut().enumerate() {
             if (0..3).any(|c| sys.ring.exp(*m, 3 * v + c) > 0) {
@@ -331,7 +348,7 @@ fn q_support<Q: RationalField>(sys: &ConstraintSystem<Q>, p: &Poly<Q::Elem>) -> 
             }
         }
     }
-    (0..4).filter(|&i| used[i]).map(|i| i + 1).collect()
+    (0..used.len()).filter(|&i| used[i]).map(|i| i + 1).collect()
 }
 
 /// Claim C01: match each printed equation with the derived coplanarity

@@ -1,36 +1,94 @@
-//! Mechanism files (issue #12): a user's mechanism as data, JSON or TOML,
-//! read into the same [`Mechanism`] value the box constructor builds, so
-//! that it goes through the same pipeline (`tetrapair components
-//! --mechanism FILE`).
+//! Mechanism files (issue #12, generalised by issue #23): a user's
+//! mechanism as data, JSON or TOML, read into the same [`Mechanism`] value
+//! the constructors build, so that it goes through the same pipeline
+//! (`tetrapair components --mechanism FILE`).
 //!
 //! The format (JSON; TOML the same keys):
 //!
 //! ```json
-//! { "vertices": { "P1": ["1", "-1", "-1"], …, "Q4": ["-1", "-1", "-1"] },
+//! { "vertices": { "P1": ["1", "-1", "-1"], …, "Pn": […],
+//!                 "Q1": ["-1", "1", "1"], …, "Qm": […] },
 //!   "pairs": ["P1P2|Q3Q4", "P1P3|Q2Q4", …] }
 //! ```
 //!
-//! Coordinates are exact expressions of the engine's syntax (`"1/2"`,
-//! `"3*2^-1"`) or integers; names and function calls (`"sqrt(2)"`) are
-//! refused with a message: the pipeline is over Q. The file is validated,
-//! each failure a typed [`MechanismFileError`] (exit status 2 in the
-//! command line): eight vertices P1..P4, Q1..Q4; P not degenerate; the
-//! tetrahedra congruent (|QiQj| = |PiPj|, so Pi ↦ Qi is an isometry); six
-//! pairs using each edge of P and of Q once; paired edges coplanar in the
-//! basic position. The pipeline's [`Mechanism`] is the box value, so a
-//! valid file must finally be a box centred at the origin, Pi = (±a1, ±a2,
-//! ±a3) with the sign pattern of [`Mechanism::boxed`], Qi = −Pi and the
-//! complement pairing ([`MechanismFileError::NotABox`] otherwise).
+//! or, for the parallelepiped of issue #23 item 4 (P the corners
+//! (u − v − t)/2, (−u + v − t)/2, (−u − v + t)/2, (u + v + t)/2, Q = −P, the
+//! complement pairing; [`Mechanism::parallelepiped`]):
 //!
-//! Canonical form: the [`MechanismFile`] keeps the vertices in the order
-//! P1..P4, Q1..Q4 and the pairs sorted by (r, s).
+//! ```json
+//! { "parallelepiped": { "u": ["2", "0", "0"], "v": [0, 2, 0], "t": [1, 0, 2] } }
+//! ```
+//!
+//! Frame P (fixed) has the vertices P1..Pn, frame Q (moving) Q1..Qm, each
+//! numbered from 1 without gaps (n, m ≥ 2); `pairs` lists k ≥ 1 edge pairs
+//! `PrPs|QtQu` whose lines must stay coplanar. Coordinates are exact
+//! expressions of the engine's syntax (`"1/2"`, `"3*2^-1"`) or integers;
+//! names and function calls (`"sqrt(2)"`) are refused with a message: the
+//! pipeline is over Q. The file is validated at the start pose (q = (1, 0,
+//! 0, 0), b = 0) by [`Mechanism::new`]: every pair coplanar, no paired edge
+//! degenerate, no pair twice, every named vertex present; **every** defect
+//! of the file is reported at once ([`MechanismFileError::Defects`], exit
+//! status 2 in the command line). The frames need not be congruent,
+//! centred or a box: a file that is a box is recognised as one
+//! ([`Mechanism::box_half_sizes`]).
+//!
+//! Canonical form: the [`MechanismFile`] holds the validated
+//! [`Mechanism`] (vertices in index order, pairs sorted).
 
 use super::frames::EdgePair;
+use super::linkage::{Defect, RatPoint};
 use super::Mechanism;
 use crate::field::{Field, QMal};
 use crate::poly::parse::Expr;
 use crate::poly::{Order, PolyRing};
 use malachite_q::Rational;
+
+/// One defect of a mechanism file; a file's defects are all reported
+/// together ([`MechanismFileError::Defects`]).
+#[derive(Clone, Debug, PartialEq, Eq, thiserror::Error)]
+pub enum FileDefect {
+    /// A vertex name that is not `P<i>` or `Q<i>` (i ≥ 1).
+    #[error("unknown vertex `{name}` (expected P1..Pn and Q1..Qm)")]
+    UnknownVertex {
+        /// The name given.
+        name: String,
+    },
+    /// A gap in the numbering: Pi is missing though a later P is given.
+    #[error("vertex {name} is missing (vertices are numbered from 1 without gaps)")]
+    MissingVertex {
+        /// The vertex name.
+        name: String,
+    },
+    /// A vertex value that is not a list of three coordinates.
+    #[error("{name}: {what}")]
+    VertexShape {
+        /// The vertex name.
+        name: String,
+        /// What is wrong.
+        what: String,
+    },
+    /// A coordinate that is not an exact rational expression.
+    #[error("{vertex} coordinate {index} (`{text}`): {error}")]
+    Coordinate {
+        /// The vertex (or edge vector).
+        vertex: String,
+        /// 1-based coordinate number.
+        index: usize,
+        /// The text given.
+        text: String,
+        /// Why.
+        error: String,
+    },
+    /// A pair text that is not `PrPs|QtQu`.
+    #[error("pairing: `{text}` is not of the form PrPs|QtQu (r, s, t, u positive integers)")]
+    PairText {
+        /// The text given.
+        text: String,
+    },
+    /// A defect of the mechanism at its start pose.
+    #[error("{0}")]
+    Mechanism(Defect),
+}
 
 /// Why a mechanism file was refused.
 #[derive(Clone, Debug, PartialEq, Eq, thiserror::Error)]
@@ -52,87 +110,46 @@ pub enum MechanismFileError {
         /// The parser's message.
         error: String,
     },
-    /// A key or value of the wrong shape.
+    /// A key or value of the wrong shape at the top level.
     #[error("{what}")]
     Shape {
         /// What is wrong.
         what: String,
     },
-    /// A vertex is missing.
-    #[error("vertex {name} is missing (a mechanism has P1..P4 and Q1..Q4)")]
-    MissingVertex {
-        /// The vertex name.
-        name: String,
-    },
-    /// A coordinate that is not an exact rational expression.
-    #[error("{vertex} coordinate {index} (`{text}`): {error}")]
-    Coordinate {
-        /// The vertex.
-        vertex: String,
-        /// 1-based coordinate number.
-        index: usize,
-        /// The text given.
-        text: String,
-        /// Why.
-        error: String,
-    },
-    /// The four vertices of P are coplanar.
-    #[error("the tetrahedron P is degenerate: P1..P4 are coplanar")]
-    Degenerate,
-    /// Edge lengths differ: the tetrahedra are not congruent under Pi ↦ Qi.
-    #[error("the tetrahedra are not congruent: |P{i}P{j}|² = {p} but |Q{i}Q{j}|² = {q}")]
-    NotCongruent {
-        /// First vertex index.
-        i: usize,
-        /// Second vertex index.
-        j: usize,
-        /// |PiPj|².
-        p: String,
-        /// |QiQj|².
-        q: String,
-    },
-    /// A pair text that is not `PrPs|QtQu`, or a pairing that is not a
-    /// bijection between the edges of P and of Q.
-    #[error("pairing: {what}")]
-    Pairing {
-        /// What is wrong.
-        what: String,
-    },
-    /// Paired edges that are not coplanar in the basic position.
-    #[error("the paired edges {pair} are not coplanar in the basic position (det = {det})")]
-    NotCoplanar {
-        /// The pair `PrPs|QtQu`.
-        pair: String,
-        /// det[Ps − Pr, Qt − Pr, Qu − Pr].
-        det: String,
-    },
-    /// A valid mechanism that is not a box of [`Mechanism::boxed`].
-    #[error("not a box mechanism: {why}; the pipeline's mechanism is the box of Makai and Tarnai (Pi = (±a1, ±a2, ±a3) with P1 = (a1, -a2, -a3), P2 = (-a1, a2, -a3), P3 = (-a1, -a2, a3), P4 = (a1, a2, a3), Qi = -Pi, PrPs paired with the complementary QtQu)")]
-    NotABox {
-        /// What differs.
-        why: String,
-    },
+    /// Every defect found in the vertices, the coordinates and the pairs.
+    #[error("{}", file_defects_text(.0))]
+    Defects(Vec<FileDefect>),
+}
+
+impl MechanismFileError {
+    /// The defects, for [`MechanismFileError::Defects`] (empty otherwise).
+    pub fn defects(&self) -> &[FileDefect] {
+        match self {
+            MechanismFileError::Defects(d) => d,
+            _ => &[],
+        }
+    }
+}
+
+fn file_defects_text(d: &[FileDefect]) -> String {
+    let n = d.len();
+    let list: Vec<String> = d.iter().map(|x| format!("  - {x}")).collect();
+    format!("{n} defect{}:\n{}", if n == 1 { "" } else { "s" }, list.join("\n"))
 }
 
 /// A validated mechanism file.
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub struct MechanismFile {
-    /// P1..P4.
-    pub p: [[Rational; 3]; 4],
-    /// Q1..Q4.
-    pub q: [[Rational; 3]; 4],
-    /// The six pairs.
-    pub pairs: Vec<EdgePair>,
-    /// The box edge lengths (A, B, C) = 2·(a1, a2, a3).
-    pub sizes: [Rational; 3],
+    /// The file's `name`, if it has one.
+    pub name: Option<String>,
+    /// The mechanism.
+    pub mechanism: Mechanism,
 }
 
 impl MechanismFile {
-    /// The pipeline's mechanism ([`Mechanism::boxed`] at [`Self::sizes`]),
-    /// equal to the file's vertices and pairing (checked by [`parse`]).
+    /// The pipeline's mechanism.
     pub fn mechanism(&self) -> Mechanism {
-        let [a, b, c] = self.sizes.clone();
-        Mechanism::boxed(a, b, c).expect("validated: positive sizes")
+        self.mechanism.clone()
     }
 }
 
@@ -192,9 +209,8 @@ fn shape(what: impl Into<String>) -> MechanismFileError {
 
 /// One coordinate: an integer, or a string with an exact rational
 /// expression.
-fn coordinate(vertex: &str, index: usize, v: &Datum) -> Result<Rational, MechanismFileError> {
-    let err =
-        |text: String, error: String| MechanismFileError::Coordinate { vertex: vertex.into(), index, text, error };
+fn coordinate(vertex: &str, index: usize, v: &Datum) -> Result<Rational, FileDefect> {
+    let err = |text: String, error: String| FileDefect::Coordinate { vertex: vertex.into(), index, text, error };
     let text = match v {
         Datum::Str(s) => s.clone(),
         Datum::Int(n) => n.to_string(),
@@ -221,147 +237,198 @@ fn coordinate(vertex: &str, index: usize, v: &Datum) -> Result<Rational, Mechani
     QMal.div(&n, &d).map_err(|e| err(text.clone(), e.to_string()))
 }
 
-type Point = [Rational; 3];
-
-fn sub(a: &Point, b: &Point) -> Point {
-    std::array::from_fn(|i| &a[i] - &b[i])
-}
-
-fn det(a: &Point, b: &Point, c: &Point) -> Rational {
-    &a[0] * (&b[1] * &c[2] - &b[2] * &c[1]) - &a[1] * (&b[0] * &c[2] - &b[2] * &c[0])
-        + &a[2] * (&b[0] * &c[1] - &b[1] * &c[0])
-}
-
-fn norm2(a: &Point) -> Rational {
-    a.iter().map(|x| x * x).sum()
-}
-
-/// Parse `PrPs|QtQu` (r ≠ s, t ≠ u in 1..=4) into an edge pair with r < s,
-/// t < u.
-fn pair(text: &str) -> Result<EdgePair, MechanismFileError> {
-    let bad =
-        || MechanismFileError::Pairing { what: format!("`{text}` is not of the form PrPs|QtQu (r, s, t, u in 1..4)") };
+/// Parse `PrPs|QtQu` (positive indices) into an edge pair; the order of
+/// the indices is kept ([`Mechanism::new`] sorts them and reports a
+/// degenerate edge).
+fn pair(text: &str) -> Result<EdgePair, FileDefect> {
+    let bad = || FileDefect::PairText { text: text.into() };
     let compact: String = text.chars().filter(|c| !c.is_whitespace()).collect();
     let (l, r) = compact.split_once('|').ok_or_else(bad)?;
     let edge = |s: &str, frame: char| -> Option<(usize, usize)> {
-        let c: Vec<char> = s.chars().collect();
-        if c.len() != 4 || c[0] != frame || c[2] != frame {
-            return None;
-        }
-        let (i, j) = (c[1].to_digit(10)? as usize, c[3].to_digit(10)? as usize);
-        ((1..=4).contains(&i) && (1..=4).contains(&j) && i != j).then_some((i.min(j), i.max(j)))
+        let rest = s.strip_prefix(frame)?;
+        let (i, j) = rest.split_once(frame)?;
+        let num = |x: &str| -> Option<usize> {
+            (!x.is_empty() && x.chars().all(|c| c.is_ascii_digit())).then(|| x.parse().ok()).flatten()
+        };
+        let (i, j) = (num(i)?, num(j)?);
+        (i >= 1 && j >= 1).then_some((i, j))
     };
     let (r_, s_) = edge(l, 'P').ok_or_else(bad)?;
     let (t_, u_) = edge(r, 'Q').ok_or_else(bad)?;
     Ok(EdgePair { r: r_, s: s_, t: t_, u: u_ })
 }
 
+/// A vertex name `P<i>` / `Q<i>` as (frame letter, i ≥ 1).
+fn vertex_name(k: &str) -> Option<(char, usize)> {
+    let mut c = k.chars();
+    let f = c.next().filter(|f| *f == 'P' || *f == 'Q')?;
+    let rest = c.as_str();
+    if rest.is_empty() || !rest.chars().all(|d| d.is_ascii_digit()) || rest.starts_with('0') {
+        return None;
+    }
+    Some((f, rest.parse().ok()?))
+}
+
+/// A point: a list of three coordinates; its defects pushed to `defects`.
+fn point(name: &str, v: &Datum, defects: &mut Vec<FileDefect>) -> Option<RatPoint> {
+    let Some(arr) = v.list() else {
+        defects.push(FileDefect::VertexShape { name: name.into(), what: "must be a list of three coordinates".into() });
+        return None;
+    };
+    if arr.len() != 3 {
+        defects
+            .push(FileDefect::VertexShape { name: name.into(), what: format!("has {} coordinates, not 3", arr.len()) });
+        return None;
+    }
+    let mut out = Vec::new();
+    for (i, x) in arr.iter().enumerate() {
+        match coordinate(name, i + 1, x) {
+            Ok(c) => out.push(c),
+            Err(e) => defects.push(e),
+        }
+    }
+    out.try_into().ok()
+}
+
 /// Validate the contents of a mechanism file (see the module
-/// documentation for the checks and their order).
+/// documentation): every defect is collected, and the file is refused
+/// with all of them.
 pub fn validate(v: &Datum) -> Result<MechanismFile, MechanismFileError> {
     let obj = v.table().ok_or_else(|| shape("the file must be an object with `vertices` and `pairs`"))?;
     for (k, _) in obj {
-        if !["vertices", "pairs", "name", "description"].contains(&k.as_str()) {
+        if !["vertices", "pairs", "parallelepiped", "name", "description"].contains(&k.as_str()) {
             return Err(shape(format!(
-                "unknown key `{k}` (expected vertices, pairs, and optionally name, description)"
+                "unknown key `{k}` (expected vertices and pairs, or parallelepiped; and optionally name, description)"
             )));
         }
     }
+    let name = match Datum::get(obj, "name") {
+        Some(Datum::Str(s)) => Some(s.clone()),
+        Some(other) => return Err(shape(format!("`name` must be a string, not {}", other.text()))),
+        None => None,
+    };
+    if let Some(par) = Datum::get(obj, "parallelepiped") {
+        if Datum::get(obj, "vertices").is_some() || Datum::get(obj, "pairs").is_some() {
+            return Err(shape("a file gives either `parallelepiped` or `vertices` and `pairs`, not both"));
+        }
+        let t = par.table().ok_or_else(|| shape("`parallelepiped` must be a table of the edge vectors u, v, t"))?;
+        for (k, _) in t {
+            if !["u", "v", "t"].contains(&k.as_str()) {
+                return Err(shape(format!("unknown edge vector `{k}` (expected u, v, t)")));
+            }
+        }
+        let mut defects = Vec::new();
+        let mut vecs = Vec::new();
+        for key in ["u", "v", "t"] {
+            match Datum::get(t, key) {
+                Some(x) => vecs.push(point(key, x, &mut defects)),
+                None => {
+                    defects.push(FileDefect::MissingVertex { name: key.into() });
+                    vecs.push(None);
+                }
+            }
+        }
+        if !defects.is_empty() {
+            return Err(MechanismFileError::Defects(defects));
+        }
+        let [Some(u), Some(v), Some(t)] = <[Option<RatPoint>; 3]>::try_from(vecs).expect("three") else {
+            unreachable!("no defect: every vector parsed")
+        };
+        let mechanism = Mechanism::parallelepiped(&u, &v, &t)
+            .map_err(|d| MechanismFileError::Defects(d.into_iter().map(FileDefect::Mechanism).collect()))?;
+        return Ok(MechanismFile { name, mechanism });
+    }
     let verts = Datum::get(obj, "vertices")
         .and_then(Datum::table)
-        .ok_or_else(|| shape("`vertices` must be a table of P1..P4, Q1..Q4"))?;
-    for (k, _) in verts {
-        let ok = k.len() == 2 && (k.starts_with('P') || k.starts_with('Q')) && ("1"..="4").contains(&&k[1..]);
-        if !ok {
-            return Err(shape(format!("unknown vertex `{k}` (expected P1..P4, Q1..Q4)")));
-        }
-    }
-    let point = |name: String| -> Result<Point, MechanismFileError> {
-        let arr = Datum::get(verts, &name)
-            .ok_or_else(|| MechanismFileError::MissingVertex { name: name.clone() })?
-            .list()
-            .ok_or_else(|| shape(format!("{name} must be a list of three coordinates")))?;
-        if arr.len() != 3 {
-            return Err(shape(format!("{name} has {} coordinates, not 3", arr.len())));
-        }
-        Ok([coordinate(&name, 1, &arr[0])?, coordinate(&name, 2, &arr[1])?, coordinate(&name, 3, &arr[2])?])
-    };
-    let mut p = Vec::new();
-    let mut q = Vec::new();
-    for i in 1..=4 {
-        p.push(point(format!("P{i}"))?);
-    }
-    for i in 1..=4 {
-        q.push(point(format!("Q{i}"))?);
-    }
-    let p: [Point; 4] = p.try_into().expect("four");
-    let q: [Point; 4] = q.try_into().expect("four");
-    if det(&sub(&p[1], &p[0]), &sub(&p[2], &p[0]), &sub(&p[3], &p[0])) == 0 {
-        return Err(MechanismFileError::Degenerate);
-    }
-    for i in 0..4 {
-        for j in i + 1..4 {
-            let (lp, lq) = (norm2(&sub(&p[i], &p[j])), norm2(&sub(&q[i], &q[j])));
-            if lp != lq {
-                return Err(MechanismFileError::NotCongruent {
-                    i: i + 1,
-                    j: j + 1,
-                    p: lp.to_string(),
-                    q: lq.to_string(),
-                });
-            }
-        }
-    }
+        .ok_or_else(|| shape("`vertices` must be a table of P1..Pn, Q1..Qm"))?;
     let list = Datum::get(obj, "pairs")
         .and_then(Datum::list)
-        .ok_or_else(|| shape("`pairs` must be a list of six \"PrPs|QtQu\""))?;
+        .ok_or_else(|| shape("`pairs` must be a list of \"PrPs|QtQu\""))?;
+    let mut defects = Vec::new();
+    let mut p: Vec<(usize, Option<RatPoint>)> = Vec::new();
+    let mut q: Vec<(usize, Option<RatPoint>)> = Vec::new();
+    for (k, x) in verts {
+        match vertex_name(k) {
+            Some((f, i)) => {
+                let pt = point(k, x, &mut defects);
+                if f == 'P' {
+                    p.push((i, pt))
+                } else {
+                    q.push((i, pt))
+                }
+            }
+            None => defects.push(FileDefect::UnknownVertex { name: k.clone() }),
+        }
+    }
+    let mut frame = |letter: char, mut v: Vec<(usize, Option<RatPoint>)>| -> Vec<Option<RatPoint>> {
+        v.sort_by_key(|(i, _)| *i);
+        let n = v.last().map_or(0, |(i, _)| *i);
+        let mut out: Vec<Option<RatPoint>> = vec![None; n];
+        let mut given = vec![false; n];
+        for (i, pt) in v {
+            given[i - 1] = true;
+            out[i - 1] = pt;
+        }
+        for (i, g) in given.iter().enumerate() {
+            if !g {
+                defects.push(FileDefect::MissingVertex { name: format!("{letter}{}", i + 1) });
+            }
+        }
+        out
+    };
+    let p = frame('P', p);
+    let q = frame('Q', q);
     let mut pairs = Vec::new();
     for x in list {
-        let Datum::Str(t) = x else {
-            return Err(MechanismFileError::Pairing { what: format!("{} is not a string \"PrPs|QtQu\"", x.text()) });
-        };
-        pairs.push(pair(t)?);
+        match x {
+            Datum::Str(t) => match pair(t) {
+                Ok(e) => pairs.push(e),
+                Err(e) => defects.push(e),
+            },
+            other => defects.push(FileDefect::PairText { text: other.text() }),
+        }
     }
-    if pairs.len() != 6 {
-        return Err(MechanismFileError::Pairing { what: format!("{} pairs, not 6", pairs.len()) });
-    }
-    for (a, e) in pairs.iter().enumerate() {
-        for f in &pairs[a + 1..] {
-            if (e.r, e.s) == (f.r, f.s) {
-                return Err(MechanismFileError::Pairing { what: format!("the edge P{}P{} is paired twice", e.r, e.s) });
+    let all = |v: Vec<Option<RatPoint>>| -> Option<Vec<RatPoint>> { v.into_iter().collect() };
+    match (all(p), all(q)) {
+        (Some(p), Some(q)) if defects.is_empty() => match Mechanism::new(p, q, pairs) {
+            Ok(mechanism) => Ok(MechanismFile { name, mechanism }),
+            Err(d) => Err(MechanismFileError::Defects(d.into_iter().map(FileDefect::Mechanism).collect())),
+        },
+        (Some(p), Some(q)) => {
+            // Report the geometric defects too, where the vertices parsed.
+            if let Err(d) = Mechanism::new(p, q, pairs) {
+                defects.extend(d.into_iter().map(FileDefect::Mechanism));
             }
-            if (e.t, e.u) == (f.t, f.u) {
-                return Err(MechanismFileError::Pairing { what: format!("the edge Q{}Q{} is paired twice", e.t, e.u) });
-            }
+            Err(MechanismFileError::Defects(defects))
         }
+        _ => Err(MechanismFileError::Defects(defects)),
     }
-    pairs.sort_by_key(|e| (e.r, e.s));
-    for e in &pairs {
-        let pr = &p[e.r - 1];
-        let d = det(&sub(&p[e.s - 1], pr), &sub(&q[e.t - 1], pr), &sub(&q[e.u - 1], pr));
-        if d != 0 {
-            return Err(MechanismFileError::NotCoplanar { pair: e.name(), det: d.to_string() });
-        }
+}
+
+/// The edge vectors "u1,u2,u3; v1,v2,v3; t1,t2,t3" of a parallelepiped
+/// (the `--parallelepiped` flag of the command line), each coordinate an
+/// exact expression as in a file, into [`Mechanism::parallelepiped`]; every
+/// defect reported at once.
+pub fn parallelepiped_from_text(text: &str) -> Result<Mechanism, MechanismFileError> {
+    let parts: Vec<&str> = text.split(';').collect();
+    if parts.len() != 3 {
+        return Err(shape(format!(
+            "`{text}`: expected three edge vectors \"u1,u2,u3; v1,v2,v3; t1,t2,t3\" separated by `;`, found {}",
+            parts.len()
+        )));
     }
-    // The box form.
-    let half: Point = std::array::from_fn(|c| p[3][c].clone());
-    if half.iter().any(|h| *h <= 0) {
-        return Err(MechanismFileError::NotABox { why: "P4 does not have three positive coordinates".into() });
+    let mut defects = Vec::new();
+    let mut vecs = Vec::new();
+    for (name, part) in ["u", "v", "t"].iter().zip(&parts) {
+        let coords = Datum::List(part.split(',').map(|c| Datum::Str(c.trim().to_string())).collect());
+        vecs.push(point(name, &coords, &mut defects));
     }
-    let two = Rational::from(2);
-    let sizes: [Rational; 3] = std::array::from_fn(|c| &half[c] * &two);
-    let [a, b, c] = sizes.clone();
-    let m = Mechanism::boxed(a, b, c).expect("positive");
-    for i in 1..=4 {
-        if p[i - 1] != *m.p(i) {
-            return Err(MechanismFileError::NotABox { why: format!("P{i} is not the box vertex of P4's half-sizes") });
-        }
-        if q[i - 1] != *m.q(i) {
-            return Err(MechanismFileError::NotABox { why: format!("Q{i} is not -P{i}") });
-        }
+    if !defects.is_empty() {
+        return Err(MechanismFileError::Defects(defects));
     }
-    if pairs.as_slice() != m.edge_pairs() {
-        return Err(MechanismFileError::NotABox { why: "the pairing is not the complement pairing".into() });
-    }
-    Ok(MechanismFile { p, q, pairs, sizes })
+    let [Some(u), Some(v), Some(t)] = <[Option<RatPoint>; 3]>::try_from(vecs).expect("three") else {
+        unreachable!("no defect: every vector parsed")
+    };
+    Mechanism::parallelepiped(&u, &v, &t)
+        .map_err(|d| MechanismFileError::Defects(d.into_iter().map(FileDefect::Mechanism).collect()))
 }

@@ -65,16 +65,19 @@ pub fn linear_system<Q: RationalField>(
     rot: &Rotation<Q::Elem>,
     scale: Option<&Poly<Q::Elem>>,
 ) -> Result<Vec<Row<Q::Elem>>> {
-    let base: [Vec3<Q::Elem>; 4] = std::array::from_fn(|i| {
-        // The vertices of Q in BP from the constraint system's mechanism
-        // (the paper's cube by default; any box of issue #12).
-        let v = sys.mechanism.q(i + 1);
-        let mut q: Vec3<Q::Elem> = std::array::from_fn(|c| ring.constant(ring.coeff().from_rational(&v[c])));
-        if let Some(s) = scale {
-            q = scale3(ring, s, &q);
-        }
-        mat_vec(ring, &rot.m, &q)
-    });
+    let base: Vec<Vec3<Q::Elem>> = (1..=sys.mechanism.q_count())
+        .map(|i| {
+            // The vertices of Q at the start pose from the constraint
+            // system's mechanism (the paper's cube by default; any
+            // mechanism of issue #23).
+            let v = sys.mechanism.q(i);
+            let mut q: Vec3<Q::Elem> = std::array::from_fn(|c| ring.constant(ring.coeff().from_rational(&v[c])));
+            if let Some(s) = scale {
+                q = scale3(ring, s, &q);
+            }
+            mat_vec(ring, &rot.m, &q)
+        })
+        .collect();
     // The residual with b = n2·e_k minus the one with b = 0 is the residual
     // of the difference h_k(Q) = f(Q + e_k) − f(Q) (every Qi shifted by the
     // unit vector e_k), at the same points: den²·f(V/den + e_k) − den²·f(V/den)
@@ -84,7 +87,7 @@ pub fn linear_system<Q: RationalField>(
     let shifted = |k: usize| -> Vec<Condition<Q::Elem>> {
         sys.coplanarity
             .iter()
-            .map(|c| Condition { poly: shift_difference(&sys.ring, &c.poly, k), ..c.clone() })
+            .map(|c| Condition { poly: shift_difference(&sys.ring, &c.poly, k, sys.ncoords()), ..c.clone() })
             .collect()
     };
     let r0 = residuals_of(sys, &sys.coplanarity, ring, &base, &rot.n2, scale)?;
@@ -104,12 +107,12 @@ pub fn linear_system<Q: RationalField>(
 }
 
 /// `f(Q + e_k) − f(Q)` for a polynomial `f` of the coordinate ring
-/// `x1, y1, z1, …, x4, y4, z4` (and `sc`): every coordinate with component
-/// `k` shifted by 1, by the binomial expansion of each term.
-fn shift_difference<Q: RationalField>(sr: &PolyRing<Q>, f: &Poly<Q::Elem>, k: usize) -> Poly<Q::Elem> {
+/// `x1, y1, z1, …, xm, ym, zm` (its first `n` = 3m variables, then `sc`):
+/// every coordinate with component `k` shifted by 1, by the binomial
+/// expansion of each term.
+fn shift_difference<Q: RationalField>(sr: &PolyRing<Q>, f: &Poly<Q::Elem>, k: usize, n: usize) -> Poly<Q::Elem> {
     let kf = sr.coeff();
     let lay = sr.layout();
-    let n = sr.nvars().min(12);
     let mut out: Vec<(Mono, Q::Elem)> = Vec::with_capacity(4 * f.nterms());
     for (m, c) in f.terms() {
         // A term free of the shifted coordinates cancels in the difference.

@@ -126,6 +126,7 @@ fn physical_of<Q: RationalField>(
     // A numeric box only (a symbolic one has no report).
     let half: Vec<f64> = an
         .spec
+        .as_ref()?
         .sizes()
         .iter()
         .map(|s| match s {
@@ -206,7 +207,7 @@ pub fn build<Q: RationalField>(an: &BoxAnalysis<Q>, cube: &BoxAnalysis<Q>) -> Re
     let proved = an.proved();
     let figures = box_figures(an, &catalog)?;
     Ok(BoxReport {
-        box_: an.spec.texts(),
+        box_: an.box_spec("the report")?.texts(),
         verdict: crate::proof::decide(proved.then_some(true), false).verdict().to_string(),
         minors_certified: an.analysis.minors.certified(),
         primes_certified: an.primes_certified()?,

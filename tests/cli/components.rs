@@ -168,20 +168,35 @@ fn bad_mechanism_files_exit_2() {
         ("name.json", cube.replace(r#""P1": ["1", "-1", "-1"]"#, r#""P1": ["a", "-1", "-1"]"#), "the name `a`"),
         ("float.json", cube.replace(r#""P1": ["1", "-1", "-1"]"#, r#""P1": [0.5, "-1", "-1"]"#), "inexact"),
         (
-            "missing.json",
+            "gap.json",
             cube.replace(r#""Q4": ["-1", "-1", "-1"]"#, r#""Q5": ["-1", "-1", "-1"]"#),
-            "unknown vertex `Q5`",
+            "vertex Q4 is missing",
         ),
-        ("noncongruent.json", cube.replace(r#""Q1": ["-1", "1", "1"]"#, r#""Q1": ["-1", "1", "2"]"#), "not congruent"),
-        ("degenerate.json", cube.replace(r#""P4": ["1", "1", "1"]"#, r#""P4": ["-1", "-1", "-3"]"#), "degenerate"),
+        (
+            "unknown.json",
+            cube.replace(r#""Q4": ["-1", "-1", "-1"]"#, r#""R4": ["-1", "-1", "-1"]"#),
+            "unknown vertex `R4`",
+        ),
+        (
+            "moved.json",
+            cube.replace(r#""Q1": ["-1", "1", "1"]"#, r#""Q1": ["-1", "1", "2"]"#),
+            "P3P4|Q1Q2: the paired edges are not coplanar",
+        ),
+        (
+            "degenerate.json",
+            cube.replace(r#""P4": ["1", "1", "1"]"#, r#""P4": ["1", "-1", "-1"]"#),
+            "P1P4|Q2Q3: the edge of frame P is degenerate",
+        ),
         (
             "noncoplanar.json",
             cube.replace(r#""P1P2|Q3Q4", "P1P3|Q2Q4""#, r#""P1P2|Q2Q4", "P1P3|Q3Q4""#),
             "not coplanar",
         ),
-        ("twice.json", cube.replace(r#""P1P3|Q2Q4""#, r#""P1P2|Q2Q4""#), "paired twice"),
-        ("five.json", cube.replace(r#", "P3P4|Q1Q2""#, ""), "5 pairs, not 6"),
-        ("badpair.json", cube.replace(r#""P3P4|Q1Q2""#, r#""P3P3|Q1Q2""#), "not of the form"),
+        ("twice.json", cube.replace(r#""P1P3|Q2Q4""#, r#""P1P2|Q3Q4""#), "P1P2|Q3Q4 is listed twice"),
+        ("nopairs.json", cube.replace(r#""pairs": ["#, r#""pairs": [], "old": ["#), "unknown key `old`"),
+        ("badpair.json", cube.replace(r#""P3P4|Q1Q2""#, r#""P3P3|Q1Q2""#), "the edge of frame P is degenerate"),
+        ("badtext.json", cube.replace(r#""P3P4|Q1Q2""#, r#""P3P4-Q1Q2""#), "not of the form"),
+        ("novertex.json", cube.replace(r#""P3P4|Q1Q2""#, r#""P3P9|Q1Q2""#), "the frame P has no vertex 9"),
         ("syntax.json", "{\"vertices\": {".into(), "JSON syntax"),
         ("syntax.toml", "vertices = [".into(), "TOML syntax"),
     ];
@@ -200,21 +215,158 @@ fn bad_mechanism_files_exit_2() {
 }
 
 #[test]
-fn a_valid_mechanism_that_is_not_a_box_is_refused() {
+fn every_defect_of_a_file_is_listed_at_once() {
     use tetrapair::cli::mechanism_file::parse_json;
-    use tetrapair::mechanism::file::MechanismFileError;
-    // The cube translated by (1, 0, 0): congruent, paired edges coplanar,
-    // but not centred (not the box value of the pipeline).
+    use tetrapair::mechanism::file::FileDefect;
+    use tetrapair::mechanism::linkage::Defect;
+    let cube = std::fs::read_to_string(CUBE_FILE).unwrap();
+    // Four defects in one file: a bad coordinate, an unknown vertex, a pair
+    // of the wrong form, and (after them) nothing hides the others.
+    let bad = cube
+        .replace(r#""P1": ["1", "-1", "-1"]"#, r#""P1": ["sqrt(2)", "-1", "x"]"#)
+        .replace(r#""Q4": ["-1", "-1", "-1"]"#, r#""Q4": ["-1", "-1", "-1"], "X1": [0, 0, 0]"#)
+        .replace(r#""P3P4|Q1Q2""#, r#""P3P4Q1Q2""#);
+    let err = parse_json(&bad).unwrap_err();
+    let d = err.defects();
+    assert_eq!(d.len(), 4, "{err}");
+    assert!(matches!(d[0], FileDefect::Coordinate { index: 1, .. }), "{err}");
+    assert!(matches!(d[1], FileDefect::Coordinate { index: 3, .. }), "{err}");
+    assert!(d.iter().any(|x| matches!(x, FileDefect::UnknownVertex { .. })), "{err}");
+    assert!(d.iter().any(|x| matches!(x, FileDefect::PairText { .. })), "{err}");
+    assert!(err.to_string().starts_with("4 defects:"), "{err}");
+    // Geometric defects together: Q1 moved off the plane of P3P4|Q1Q2 (it
+    // stays in the planes x = -1 and y = 1 of its two other pairs), and a
+    // pair listed twice.
+    let bad = cube
+        .replace(r#""Q1": ["-1", "1", "1"]"#, r#""Q1": ["-1", "1", "2"]"#)
+        .replace(r#""P1P3|Q2Q4""#, r#""P1P2|Q3Q4""#);
+    let err = parse_json(&bad).unwrap_err();
+    let geo: Vec<&Defect> = err
+        .defects()
+        .iter()
+        .map(|x| match x {
+            FileDefect::Mechanism(d) => d,
+            other => panic!("not a geometric defect: {other}"),
+        })
+        .collect();
+    assert_eq!(geo.iter().filter(|d| matches!(d, Defect::DuplicatePair { .. })).count(), 1, "{err}");
+    assert_eq!(geo.len(), 2, "{err}");
+    assert!(matches!(geo[1], Defect::NotCoplanar { pair, .. } if pair == "P3P4|Q1Q2"), "{err}");
+    // The text lists them all.
+    let path = temp_file("defects.json", &bad);
+    let (code, _, msg) = tetrapair(&["components", "--mechanism", &path]);
+    assert_eq!(code, 2);
+    assert!(msg.contains("2 defects:") && msg.contains("listed twice"), "{msg}");
+}
+
+#[test]
+fn a_moved_cube_is_a_mechanism_not_a_box() {
+    use tetrapair::cli::mechanism_file::parse_json;
+    // The cube translated by (1, 0, 0): every pair still coplanar, so a
+    // valid mechanism, but not the box value (the box is centred).
     let v: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(CUBE_FILE).unwrap()).unwrap();
     let mut moved = v.clone();
     for (_, p) in moved["vertices"].as_object_mut().unwrap() {
         let x: i64 = p[0].as_str().unwrap().parse().unwrap();
         p[0] = serde_json::Value::String((x + 1).to_string());
     }
-    let err = parse_json(&moved.to_string()).unwrap_err();
-    assert!(matches!(err, MechanismFileError::NotABox { .. }), "{err}");
+    let m = parse_json(&moved.to_string()).unwrap().mechanism();
+    assert!(m.is_valid() && !m.is_box());
     let ok = parse_json(&v.to_string()).unwrap();
     assert_eq!(ok.mechanism(), tetrapair::mechanism::Mechanism::cube());
+}
+
+/// The kinds (computed shapes) of the components in a `components` JSON
+/// answer: (rotation dimension, translation dimension, through BP), sorted.
+fn kinds(v: &serde_json::Value) -> Vec<(u64, u64, bool)> {
+    let mut k: Vec<(u64, u64, bool)> = v["components"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|c| {
+            (
+                c["rotation_dimension"].as_u64().unwrap(),
+                c["translation_dimension"].as_u64().unwrap(),
+                c["through_bp"].as_bool().unwrap(),
+            )
+        })
+        .collect();
+    k.sort();
+    k
+}
+
+const ROTATED: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/data/mechanisms/cube_rotated.json");
+
+#[test]
+fn the_rotated_cube_has_the_cube_s_ten_components() {
+    let (code, out, err) = tetrapair(&["components", "--mechanism", ROTATED, "--format", "json"]);
+    assert_eq!(code, 0, "{err}");
+    let v: serde_json::Value = serde_json::from_str(&out).unwrap();
+    assert_eq!(v["verdict"], "proved", "{out}");
+    let (_, cube, _) = tetrapair(&["components", "--format", "json"]);
+    let cube: serde_json::Value = serde_json::from_str(&cube).unwrap();
+    // 3 planes, 4 lines through BP; 3 half-turns with a plane of translations.
+    assert_eq!(kinds(&v), kinds(&cube));
+    let k = kinds(&v);
+    assert_eq!(k.iter().filter(|c| **c == (2, 0, true)).count(), 3);
+    assert_eq!(k.iter().filter(|c| **c == (1, 0, true)).count(), 4);
+    assert_eq!(k.iter().filter(|c| **c == (0, 2, false)).count(), 3);
+    let comps = v["components"].as_array().unwrap();
+    for c in comps {
+        assert_eq!(c["proof"], "proved", "{c}");
+    }
+    // The rotation acts on the ideals: the cube's plane x = 0 (rotations
+    // about axes ⟂ e1) becomes the plane of axes ⟂ S·e1, S the rotation of
+    // q = (2, 1, 2, 4): S·e1 = (-15, 20, 0)/25, the ideal x - 4/3*y.
+    let rot: Vec<&serde_json::Value> = comps.iter().map(|c| &c["rotations"]).collect();
+    assert!(rot.contains(&&serde_json::json!(["x - 4/3*y"])), "{rot:?}");
+    assert!(!rot.contains(&&serde_json::json!(["x"])), "{rot:?}");
+    // The text carries the same.
+    let (code, text, _) = tetrapair(&["components", "--mechanism", ROTATED]);
+    assert_eq!(code, 0);
+    assert!(text.contains("10 components (minors certified: true, primes certified: true); verdict: proved"), "{text}");
+    assert!(text.contains("rotations: [x - 4/3*y]"), "{text}");
+}
+
+#[test]
+fn five_pairs_and_a_perturbed_vertex_change_the_result() {
+    let five = concat!(env!("CARGO_MANIFEST_DIR"), "/data/mechanisms/cube_five_pairs.json");
+    let (code, out, err) = tetrapair(&["components", "--mechanism", five, "--format", "json"]);
+    assert!(code == 0, "{err}");
+    let v: serde_json::Value = serde_json::from_str(&out).unwrap();
+    assert_eq!(v["mechanism"]["pairs"].as_array().unwrap().len(), 5);
+    let (_, cube, _) = tetrapair(&["components", "--format", "json"]);
+    let cube: serde_json::Value = serde_json::from_str(&cube).unwrap();
+    // A finding: the sixth pair is implied by the other five, the
+    // configuration space is the cube's (the same ten components, proved
+    // with the eleven conditions left).
+    assert_eq!(v["verdict"], "proved", "{out}");
+    assert_eq!(v["components"].as_array().unwrap().len(), 10);
+    let rot = |x: &serde_json::Value| -> Vec<serde_json::Value> {
+        x["components"].as_array().unwrap().iter().map(|c| c["rotations"].clone()).collect()
+    };
+    assert_eq!(rot(&v), rot(&cube));
+    let (_, text, _) = tetrapair(&["components", "--mechanism", five]);
+    assert!(text.contains("all eleven residual numerators are the zero polynomial"), "{text}");
+    // Perturbed vertices: the cube's edge vector t = (0, 0, 2) moved to
+    // (1, 0, 2) (every vertex moves: a right prism) changes the components
+    // (the cube's ten become four). (Moving Q1 of the five-pair cube along
+    // the line of its two planes, to (-1, 1, 2), exceeds the 20 s step
+    // budget of the case analysis on the shared machine.)
+    let (code, out2, err) = tetrapair(&["components", "--parallelepiped", "2,0,0; 0,2,0; 1,0,2", "--format", "json"]);
+    assert!(code == 0, "{err}");
+    let v2: serde_json::Value = serde_json::from_str(&out2).unwrap();
+    assert_eq!(v2["components"].as_array().unwrap().len(), 4, "{out2}");
+    assert_ne!(kinds(&v2), kinds(&cube));
+    // Moved off its planes, the vertex is refused (every pair through it
+    // listed).
+    let text = std::fs::read_to_string(ROTATED).unwrap();
+    let bad = text.replace(r#""6/25","#, r#""7/25","#);
+    assert_ne!(bad, text);
+    let path = temp_file("rotated_perturbed.json", &bad);
+    let (code, _, msg) = tetrapair(&["components", "--mechanism", &path]);
+    assert_eq!(code, 2, "{msg}");
+    assert!(msg.contains("not coplanar"), "{msg}");
 }
 
 #[test]
@@ -255,4 +407,73 @@ fn symbolic_box_curve_proved_over_the_function_field() {
         .collect();
     assert_eq!(block.len(), 7, "{block:?}");
     assert_snap!("components_symbolic_curve_abc", block.join("\n"));
+}
+
+#[test]
+fn every_command_takes_a_mechanism_or_says_it_cannot() {
+    // check: any mechanism. The rotated cube's start pose is a motion (the
+    // identity), a half-turn about the z axis is not.
+    let (code, out, err) =
+        tetrapair(&["check", "--mechanism", ROTATED, "--quaternion", "1, 0, 0, 0", "--translation", "0, 0, 0"]);
+    assert_eq!(code, 0, "{out}{err}");
+    let (code, _, _) =
+        tetrapair(&["check", "--mechanism", ROTATED, "--quaternion", "0, 0, 0, 1", "--translation", "0, 0, 0"]);
+    assert_eq!(code, 1);
+    // A box given as a file runs the box's commands; any other mechanism is
+    // refused with exit 2 and a message, never a silent pass.
+    let toml = concat!(env!("CARGO_MANIFEST_DIR"), "/data/mechanisms/box_2_2_3.toml");
+    let (code, from_file, _) = tetrapair(&["poses", "--mechanism", toml, "--format", "json"]);
+    assert_eq!(code, 0);
+    let (_, boxed, _) = tetrapair(&["poses", "--box", "2, 2, 3", "--format", "json"]);
+    assert_eq!(from_file, boxed);
+    for args in [
+        vec!["poses", "--mechanism", ROTATED],
+        vec!["limit", "--mechanism", ROTATED, "--axis", "0, 0, 1"],
+        vec!["report", "--mechanism", ROTATED, "--out", "/tmp/tetrapair-mech-report"],
+    ] {
+        let (code, out, err) = tetrapair(&args);
+        assert_eq!(code, 2, "{args:?}: {out}");
+        assert!(err.contains("is not a box"), "{args:?}: {err}");
+    }
+    // Fewer than four pairs: the case analysis says it cannot.
+    let three = std::fs::read_to_string(CUBE_FILE)
+        .unwrap()
+        .replace(r#", "P2P4|Q1Q3", "P3P4|Q1Q2""#, "")
+        .replace(r#", "P2P3|Q1Q4""#, "");
+    let path = temp_file("three_pairs.json", &three);
+    let (code, _, err) = tetrapair(&["components", "--mechanism", &path]);
+    assert_eq!(code, 2);
+    assert!(err.contains("3 edge pairs"), "{err}");
+}
+
+#[test]
+fn parallelepipeds_by_flag_and_file() {
+    // An orthogonal parallelepiped is the box.
+    let (code, flag, _) = tetrapair(&["components", "--parallelepiped", "1,0,0; 0,2,0; 0,0,3", "--format", "json"]);
+    assert_eq!(code, 0);
+    let (_, boxed, _) = tetrapair(&["components", "--box", "1, 2, 3", "--format", "json"]);
+    assert_eq!(flag, boxed);
+    // The rhombohedron: a screw about its three-fold axis through BP, proved.
+    let rh = concat!(env!("CARGO_MANIFEST_DIR"), "/data/mechanisms/parallelepiped_rhombohedron.json");
+    let (code, out, err) = tetrapair(&["components", "--mechanism", rh, "--format", "json"]);
+    assert_eq!(code, 0, "{err}");
+    let v: serde_json::Value = serde_json::from_str(&out).unwrap();
+    assert_eq!(v["verdict"], "proved");
+    let through: Vec<&serde_json::Value> =
+        v["components"].as_array().unwrap().iter().filter(|c| c["through_bp"] == true).collect();
+    assert_eq!(through.len(), 1, "{out}");
+    assert_eq!(through[0]["rotations"], serde_json::json!(["x - z", "y - z"]));
+    assert_eq!(through[0]["translation"], "b = (-8*z^2, -8*z^2, -8*z^2) / (w^2 - 3*z^2)");
+    // The flag gives what the file gives.
+    let (code, flag, _) = tetrapair(&["components", "--parallelepiped", "2,1,1; 1,2,1; 1,1,2", "--format", "json"]);
+    assert_eq!(code, 0);
+    let f: serde_json::Value = serde_json::from_str(&flag).unwrap();
+    assert_eq!(f["components"], v["components"]);
+    // Bad flags: every defect listed, exit 2.
+    let (code, _, err) = tetrapair(&["components", "--parallelepiped", "1,0,x; 0,1; 1,1,0"]);
+    assert_eq!(code, 2);
+    assert!(err.contains("2 defects:") && err.contains("the name `x`") && err.contains("has 2 coordinates"), "{err}");
+    let (code, _, err) = tetrapair(&["components", "--parallelepiped", "1,0,0; 0,1,0; 1,1,0"]);
+    assert_eq!(code, 2);
+    assert!(err.contains("flat"), "{err}");
 }

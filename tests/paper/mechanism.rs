@@ -628,3 +628,111 @@ proptest! {
         prop_assert!(a.iter().all(|v| v == "0"), "{:?}", a);
     }
 }
+
+// ---------------------------------------------------------------------
+// Any mechanism of two rigid frames (issue #23): the value, its
+// derivation, and the one pipeline over Q.
+
+mod any_mechanism {
+    use malachite_q::Rational;
+    use tetrapair::field::{QMal, QNum, RationalField, Ring};
+    use tetrapair::mechanism::boxed::{analyse_mechanism, proofs::residuals_on};
+    use tetrapair::mechanism::constraints;
+    use tetrapair::mechanism::linkage::{Defect, RatPoint};
+    use tetrapair::mechanism::manifold::ManifoldBudget;
+    use tetrapair::mechanism::Mechanism;
+
+    fn r(n: i64, d: i64) -> Rational {
+        Rational::from_signeds(n, d)
+    }
+
+    /// Both frames of `m` placed by the rotation of the quaternion `s` and
+    /// the translation `d` (exact rationals).
+    fn placed(m: &Mechanism, s: [i64; 4], d: [Rational; 3]) -> Mechanism {
+        let [w, x, y, z] = s;
+        let n2 = w * w + x * x + y * y + z * z;
+        let rm = [
+            [w * w + x * x - y * y - z * z, 2 * (x * y - w * z), 2 * (x * z + w * y)],
+            [2 * (x * y + w * z), w * w - x * x + y * y - z * z, 2 * (y * z - w * x)],
+            [2 * (x * z - w * y), 2 * (y * z + w * x), w * w - x * x - y * y + z * z],
+        ];
+        let mv = |v: &RatPoint| -> RatPoint {
+            std::array::from_fn(|i| (0..3).map(|j| r(rm[i][j], n2) * &v[j]).sum::<Rational>() + &d[i])
+        };
+        let p = (1..=m.p_count()).map(|i| mv(m.p(i))).collect();
+        let q = (1..=m.q_count()).map(|i| mv(m.q(i))).collect();
+        Mechanism::new(p, q, m.edge_pairs().to_vec()).expect("a placement keeps every pair coplanar")
+    }
+
+    fn rotated_cube() -> Mechanism {
+        placed(&Mechanism::cube(), [1, 2, 2, 0], [r(1, 2), r(-3, 1), r(2, 3)])
+    }
+
+    #[test]
+    fn the_derivation_reads_the_value() {
+        fn at<Q: RationalField>(k: Q) {
+            let m = rotated_cube();
+            assert!(m.is_valid() && !m.is_box());
+            let sys = constraints::derive_for(&m, k.clone()).unwrap();
+            assert_eq!((sys.coplanarity.len(), sys.lengths.len()), (6, 6));
+            assert!(constraints::check_basic_position(&sys).unwrap().holds());
+            // A wrong start point (Q1 and Q2 swapped) fails.
+            let kk = sys.ring.coeff();
+            let pt: Vec<Q::Elem> = [2, 1, 3, 4]
+                .iter()
+                .flat_map(|&i| m.q(i).iter().map(|c| kk.from_rational(c)).collect::<Vec<_>>())
+                .collect();
+            assert!(!constraints::check_point(&sys, &pt).unwrap().holds());
+            // Five pairs: five coplanarity conditions, the six lengths.
+            let five = Mechanism::cube().with_pairs(&[0, 1, 2, 3, 4]).unwrap();
+            let sys5 = constraints::derive_for(&five, k).unwrap();
+            assert_eq!((sys5.coplanarity.len(), sys5.lengths.len()), (5, 6));
+        }
+        at(QMal);
+        at(QNum);
+    }
+
+    #[test]
+    fn a_placed_cube_has_the_cube_s_components_proved() {
+        let budget = ManifoldBudget::default();
+        let cube = analyse_mechanism(&Mechanism::cube(), QMal, &budget).unwrap();
+        let m = rotated_cube();
+        let an = analyse_mechanism(&m, QMal, &budget).unwrap();
+        assert!(an.spec.is_none());
+        assert!(an.proved(), "every component proved, every prime certified");
+        let shapes = |a: &tetrapair::mechanism::boxed::BoxAnalysis<QMal>| {
+            let mut s: Vec<_> = a.components.iter().map(|c| c.shape.clone()).collect();
+            s.sort();
+            s
+        };
+        assert_eq!(an.components.len(), 10);
+        assert_eq!(shapes(&an), shapes(&cube));
+        // The same on num, byte for byte.
+        let num = analyse_mechanism(&m, QNum, &budget).unwrap();
+        let texts = |rs: Vec<Vec<String>>| rs;
+        assert_eq!(
+            texts(an.components.iter().map(|c| c.rotations.clone()).collect()),
+            texts(num.components.iter().map(|c| c.rotations.clone()).collect())
+        );
+        // Negative control: a wrong translation (first coordinate negated)
+        // on a component with a unique translation is rejected.
+        let c = an.components.iter().find(|c| c.translation_dimension == 0).unwrap();
+        let p = &c.proof;
+        let mut num_bad = p.num.clone();
+        num_bad[0] = p.chart.ring.neg(&num_bad[0]);
+        assert!(residuals_on(&p.chart, &p.num, &p.den).unwrap().iter().all(|(_, f)| f.is_zero()));
+        assert!(residuals_on(&p.chart, &num_bad, &p.den).unwrap().iter().any(|(_, f)| !f.is_zero()));
+    }
+
+    #[test]
+    fn parallelepipeds_and_their_defects() {
+        let pt = |v: [i64; 3]| -> RatPoint { v.map(Rational::from) };
+        let b = Mechanism::parallelepiped(&pt([2, 0, 0]), &pt([0, 2, 0]), &pt([0, 0, 2])).unwrap();
+        assert_eq!(b, Mechanism::cube());
+        let prism = Mechanism::parallelepiped(&pt([2, 0, 0]), &pt([0, 2, 0]), &pt([1, 0, 2])).unwrap();
+        assert!(prism.is_valid() && !prism.is_box());
+        assert_eq!(prism.edge_pairs().len(), 6);
+        let flat = Mechanism::parallelepiped(&pt([1, 0, 0]), &pt([0, 1, 0]), &pt([1, -1, 0]));
+        assert_eq!(flat, Err(vec![Defect::FlatParallelepiped]));
+    }
+}

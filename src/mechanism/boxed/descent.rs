@@ -827,8 +827,8 @@ fn renamed<Q: RationalField>(chart: Chart<Q>, axis: usize) -> Result<Chart<Q>> {
     let map = |p: &Poly<Q::Elem>| r.substitute(p, &ring, &gens);
     let q = [map(&chart.q[0])?, map(&chart.q[1])?, map(&chart.q[2])?, map(&chart.q[3])?];
     let ideal = chart.ideal.iter().map(map).collect::<Result<Vec<_>>>()?;
-    let half = [map(&chart.half[0])?, map(&chart.half[1])?, map(&chart.half[2])?];
-    Ok(Chart { ring, q, half, ideal, free: chart.free, rank: chart.rank, conic: chart.conic })
+    let frames = chart.frames.map(map)?;
+    Ok(Chart { ring, q, frames, ideal, free: chart.free, rank: chart.rank, conic: chart.conic })
 }
 
 /// Whether the prime (reduced basis `basis`) is absolutely prime by its

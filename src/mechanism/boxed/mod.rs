@@ -28,6 +28,7 @@ pub mod symbolic;
 use crate::error::Result;
 use crate::field::{RationalField, Ring};
 use crate::mechanism::constraints::{self, check_point, ConstraintSystem};
+use crate::mechanism::manifold::components::{ComponentId, Shape};
 use crate::mechanism::manifold::strata::{Reality, StratumComponent};
 use crate::mechanism::manifold::{self, Analysis, LinearModel, ManifoldBudget};
 use crate::mechanism::rotation::rotation;
@@ -37,12 +38,18 @@ use crate::poly::groebner::decompose;
 use crate::poly::print::to_latex;
 use crate::poly::{Order, Poly, PolyRing};
 use crate::rng::SplitMix64;
+use geometry::Frames;
 use proofs::{prove, Chart, ComponentProof};
 pub use spec::{BoxError, BoxSpec, Size};
 
 /// One component of a box's configuration space {(R, b)}.
 #[derive(Clone, Debug)]
 pub struct BoxComponent<Q: RationalField> {
+    /// Its typed identity (the known family, or the computed shape and
+    /// ordinal).
+    pub id: ComponentId,
+    /// Its computed shape (dimensions and degrees of the rotation ideal).
+    pub shape: Shape,
     /// Its name (the known family it is, or a name from its computed shape, [`crate::mechanism::manifold::components::shape_name`]).
     pub name: String,
     /// Generators of the prime ideal of its rotations, in w, x, y, z.
@@ -90,11 +97,13 @@ impl<Q: RationalField> BoxComponent<Q> {
     }
 }
 
-/// The analysis of one numeric box.
+/// The analysis of one mechanism over Q: a numeric box, or any mechanism
+/// of two rigid frames (issue #23, [`analyse_mechanism`]).
 #[derive(Clone, Debug)]
 pub struct BoxAnalysis<Q: RationalField> {
-    /// The box.
-    pub spec: BoxSpec,
+    /// The box, when the mechanism is one ([`Mechanism::box_half_sizes`]);
+    /// `None` for any other mechanism.
+    pub spec: Option<BoxSpec>,
     /// Its mechanism.
     pub mechanism: Mechanism,
     /// The derived constraint system.
@@ -108,6 +117,14 @@ pub struct BoxAnalysis<Q: RationalField> {
 }
 
 impl<Q: RationalField> BoxAnalysis<Q> {
+    /// The box, for the commands that need one (the catalog of poses, the
+    /// range, the report): [`crate::error::Error::Unsupported`] naming
+    /// `what` for a mechanism that is not a box.
+    pub fn box_spec(&self, what: &str) -> Result<&BoxSpec> {
+        self.spec.as_ref().ok_or_else(|| crate::error::Error::Unsupported {
+            what: format!("{what} of a mechanism that is not a box (only the box of Makai and Tarnai has one so far)"),
+        })
+    }
     /// Whether every kept component and hole is certified prime by the
     /// pipeline's [`decompose::certify_prime`] (which includes the Kummer
     /// test of [`certify_kummer`]).
@@ -294,9 +311,7 @@ pub fn chart_of<Q: RationalField>(
     let k = r.coeff().clone();
     let basis = &c.piece.prime.basis;
     let nfree = 3 - c.rank;
-    let half_const = |ring: &PolyRing<Q>| -> Vec3<Q::Elem> {
-        std::array::from_fn(|i| ring.constant(k.from_rational(&mechanism.half_sizes()[i])))
-    };
+    let frames_in = |ring: &PolyRing<Q>| Frames::of_mechanism(ring, mechanism);
     let linear: Vec<&Poly<Q::Elem>> = basis.iter().filter(|g| r.degree(g) == Some(1)).collect();
     let nonlinear: Vec<&Poly<Q::Elem>> = basis.iter().filter(|g| r.degree(g) != Some(1)).collect();
     let lead: Vec<usize> = linear.iter().map(|g| lead_var(r, g)).collect();
@@ -307,9 +322,9 @@ pub fn chart_of<Q: RationalField>(
         let ring = PolyRing::new(k.clone(), &names, Order::Grevlex)?;
         let images: Vec<Poly<Q::Elem>> = (0..free.len()).map(|j| ring.gen(j)).collect();
         let q = q_from_linear(r, &linear, &free, &ring, &images)?;
-        let half = half_const(&ring);
+        let frames = frames_in(&ring);
         let free_s = (free.len()..free.len() + nfree).collect();
-        return Ok(Chart { ring, q, half, ideal: Vec::new(), free: free_s, rank: c.rank, conic: None });
+        return Ok(Chart { ring, q, frames, ideal: Vec::new(), free: free_s, rank: c.rank, conic: None });
     }
     if let [f] = nonlinear.as_slice() {
         let homogeneous = f.terms().iter().all(|(m, _)| ring_degree(r, *m) == 2);
@@ -327,11 +342,11 @@ pub fn chart_of<Q: RationalField>(
                     r.fmt_elem(f),
                     pnames.join(", ")
                 );
-                let half = half_const(&ring);
+                let frames = frames_in(&ring);
                 return Ok(Chart {
                     ring,
                     q,
-                    half,
+                    frames,
                     ideal: Vec::new(),
                     free: (1..1 + nfree).collect(),
                     rank: c.rank,
@@ -346,8 +361,8 @@ pub fn chart_of<Q: RationalField>(
     let gens: Vec<Poly<Q::Elem>> = (0..4).map(|i| ring.gen(i)).collect();
     let ideal = basis.iter().map(|g| r.substitute(g, &ring, &gens)).collect::<Result<Vec<_>>>()?;
     let q = std::array::from_fn(|i| ring.gen(i));
-    let half = half_const(&ring);
-    Ok(Chart { ring, q, half, ideal, free: (4..4 + nfree).collect(), rank: c.rank, conic: None })
+    let frames = frames_in(&ring);
+    Ok(Chart { ring, q, frames, ideal, free: (4..4 + nfree).collect(), rank: c.rank, conic: None })
 }
 
 /// The largest degree tried for a short translation ([`short_translation`]).
@@ -502,7 +517,7 @@ fn ring_degree<Q: RationalField>(r: &PolyRing<Q>, m: crate::poly::Mono) -> u32 {
 }
 
 /// An exact check at a seeded random rational point of a rational chart:
-/// the moved vertices Q'i = R·Qi + b substituted into the twelve
+/// the moved vertices Q'i = R·Qi + b substituted into the derived
 /// conditions of [`constraints::derive_for`] (the library's first
 /// derivation; the proof used the second, [`geometry`]).
 pub fn sample_check<Q: RationalField>(
@@ -542,7 +557,7 @@ pub fn sample_check<Q: RationalField>(
             out
         };
         let mut coords = Vec::new();
-        for i in 1..=4 {
+        for i in 1..=system.mechanism.q_count() {
             let qv: [Q::Elem; 3] = std::array::from_fn(|c| k.from_rational(&system.mechanism.q(i)[c]));
             let mv = mat_vec(k, &m, &qv);
             for c in 0..3 {
@@ -556,13 +571,39 @@ pub fn sample_check<Q: RationalField>(
     Ok(None)
 }
 
-/// The analysis of a numeric box: the manifold pipeline on its mechanism,
-/// then a chart, a proof and (for a rational chart) a sampled exact check
-/// on every component.
+/// The analysis of a numeric box: [`analyse_mechanism`] on its mechanism.
 pub fn analyse<Q: RationalField>(spec: &BoxSpec, coeff: Q, budget: &ManifoldBudget) -> Result<BoxAnalysis<Q>> {
     let mechanism = spec.mechanism().ok_or_else(|| crate::error::Error::Unsupported {
         what: "a symbolic box in the numeric analysis (use boxed::symbolic)".into(),
     })?;
+    let mut an = analyse_mechanism(&mechanism, coeff, budget)?;
+    an.spec = Some(spec.clone());
+    Ok(an)
+}
+
+/// The analysis of any mechanism over Q (issue #23 item 5): the manifold
+/// pipeline on its linear model (the case analysis by rank), then a chart,
+/// a proof and (for a rational chart) a sampled exact check on every
+/// component, each proof substituting into the residuals of the
+/// mechanism's own frames ([`geometry::Frames::of_mechanism`]). A box is
+/// recognised ([`BoxAnalysis::spec`]); the components of a box are named
+/// by the known families, those of any other mechanism by their computed
+/// shape.
+pub fn analyse_mechanism<Q: RationalField>(
+    mechanism: &Mechanism,
+    coeff: Q,
+    budget: &ManifoldBudget,
+) -> Result<BoxAnalysis<Q>> {
+    let mechanism = mechanism.clone();
+    let k = mechanism.edge_pairs().len();
+    if k < 4 {
+        return Err(crate::error::Error::Unsupported {
+            what: format!(
+                "the case analysis of a mechanism with {k} edge pair{} (it decomposes the 4×4 minors of [A|c], which need at least 4 pairs)",
+                if k == 1 { "" } else { "s" }
+            ),
+        });
+    }
     let (system, model, analysis) = manifold::analyse_mechanism(&mechanism, coeff, budget)?;
     let r = &model.ring;
     let k = r.coeff();
@@ -580,6 +621,8 @@ pub fn analyse<Q: RationalField>(spec: &BoxSpec, coeff: Q, budget: &ManifoldBudg
         }
         let rotation_dimension = p.dimension.saturating_sub(1);
         components.push(BoxComponent {
+            id: comp.id.clone(),
+            shape: comp.shape.clone(),
             name: comp.name.clone(),
             rotations: p.basis.iter().map(|g| r.fmt_elem(g)).collect(),
             rotation_dimension,
@@ -593,7 +636,11 @@ pub fn analyse<Q: RationalField>(spec: &BoxSpec, coeff: Q, budget: &ManifoldBudg
             short,
         });
     }
-    Ok(BoxAnalysis { spec: spec.clone(), mechanism, system, model, analysis, components })
+    let spec = mechanism.box_half_sizes().map(|h| {
+        let two = malachite_q::Rational::from(2);
+        BoxSpec::numeric(std::array::from_fn(|i| &h[i] * &two)).expect("a recognised box has positive sizes")
+    });
+    Ok(BoxAnalysis { spec, mechanism, system, model, analysis, components })
 }
 
 /// The constraint system of a box (re-exported for the front ends).

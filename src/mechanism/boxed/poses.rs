@@ -184,6 +184,7 @@ fn direction_text<Q: RationalField>(q: &Q, a: &[Q::Elem; 3]) -> String {
 
 /// The catalog of a box (see the module documentation).
 pub fn box_catalog<Q: RationalField>(an: &BoxAnalysis<Q>) -> Result<BoxCatalog> {
+    let spec = an.box_spec("the catalog of poses")?;
     let q = an.system.ring.coeff();
     let sys = &an.system;
     let f = Biquad::standard(q.clone())?;
@@ -252,7 +253,10 @@ pub fn box_catalog<Q: RationalField>(an: &BoxAnalysis<Q>) -> Result<BoxCatalog> 
         });
     }
     // Range ends along the principal directions.
-    let h: [Q::Elem; 3] = std::array::from_fn(|i| q.from_rational(&an.mechanism.half_sizes()[i]));
+    let half = an.mechanism.box_half_sizes().ok_or_else(|| crate::error::Error::Unsupported {
+        what: "the catalog of poses of a mechanism that is not a box".into(),
+    })?;
+    let h: [Q::Elem; 3] = std::array::from_fn(|i| q.from_rational(&half[i]));
     let mut seen: Vec<[Q::Elem; 3]> = Vec::new();
     let mut not_fixed_axis = Vec::new();
     for (i, c) in an.components.iter().enumerate() {
@@ -278,7 +282,7 @@ pub fn box_catalog<Q: RationalField>(an: &BoxAnalysis<Q>) -> Result<BoxCatalog> 
             }
         }
     }
-    Ok(BoxCatalog { box_: an.spec.texts(), poses, not_fixed_axis })
+    Ok(BoxCatalog { box_: spec.texts(), poses, not_fixed_axis })
 }
 
 /// The pose at the end of a range (exact in K when τ lies there).

@@ -4,7 +4,8 @@
 //! [`super::geometry::residuals`].
 //!
 //! A component is given on a *chart*: a ring S, the quaternion q(S), the
-//! half-sizes h(S) and an ideal basis G (a Gröbner basis in S). Two kinds:
+//! frames with coordinates in S (a box's half-sizes h(S), or any
+//! mechanism's vertices) and an ideal basis G (a Gröbner basis in S). Two kinds:
 //!
 //! - a rational parameterisation (G empty): the rotation ideal is linear,
 //!   q is the linear parameterisation by its free coordinates, and every
@@ -27,7 +28,7 @@
 //! den = m·n2. Every (r+1)×(r+1) minor of A is checked to vanish modulo G
 //! (so the translations form exactly a (3 − r)-dimensional family).
 
-use super::geometry::{linear_rows, residuals, LinearRow};
+use super::geometry::{frame_residuals as residuals, frame_rows, Frames, LinearRow};
 use crate::error::Result;
 use crate::field::{RationalField, Ring};
 use crate::matrix::{det, minors, Matrix};
@@ -45,8 +46,9 @@ pub struct Chart<Q: RationalField> {
     pub ring: PolyRing<Q>,
     /// q(S).
     pub q: [Poly<Q::Elem>; 4],
-    /// The half-sizes (a1, a2, a3) in S.
-    pub half: Vec3<Q::Elem>,
+    /// The mechanism's frames with coordinates in S (a box's from its
+    /// half-sizes, [`Frames::of_box`]; any mechanism's from its vertices).
+    pub frames: Frames<Q::Elem>,
     /// The ideal basis G (empty for a rational parameterisation).
     pub ideal: Vec<Poly<Q::Elem>>,
     /// The variables of S that are the free translation parameters s.
@@ -237,7 +239,7 @@ pub fn residuals_on<Q: RationalField>(
     num: &Vec3<Q::Elem>,
     den: &Poly<Q::Elem>,
 ) -> Result<Vec<(String, Poly<Q::Elem>)>> {
-    residuals(&chart.ring, &chart.half, &chart.q, num, den)
+    residuals(&chart.ring, &chart.frames, &chart.q, num, den)
         .into_iter()
         .map(|(n, p)| Ok((n, reduce(&chart.ring, &p, &chart.ideal)?)))
         .collect()
@@ -269,13 +271,13 @@ pub(crate) fn subsets(n: usize, k: usize) -> Vec<Vec<usize>> {
 pub fn prove<Q: RationalField>(chart: &Chart<Q>) -> Result<ComponentProof<Q>> {
     let r = &chart.ring;
     let g = &chart.ideal;
-    let rows = linear_rows(r, &chart.half, &chart.q);
+    let rows = frame_rows(r, &chart.frames, &chart.q);
     let k = chart.rank;
     // rank exact: every (rank+1)-minor of A vanishes modulo G.
     let (rank_exact, choice) = rank_and_minor(r, &rows, k, g)?;
     let rot = rotation(r, &chart.q);
     let Some((rs, cs, m)) = choice else {
-        let res = residuals(r, &chart.half, &chart.q, &std::array::from_fn(|_| r.zero()), &r.zero());
+        let res = residuals(r, &chart.frames, &chart.q, &std::array::from_fn(|_| r.zero()), &r.zero());
         return Ok(ComponentProof {
             chart: chart.clone(),
             method: if g.is_empty() { Method::Identity } else { Method::NormalForm },
@@ -322,7 +324,7 @@ pub fn prove<Q: RationalField>(chart: &Chart<Q>) -> Result<ComponentProof<Q>> {
         den = normal_form(r, &den, g)?;
     }
     let mut res = Vec::new();
-    for (name, p) in residuals(r, &chart.half, &chart.q, &num, &den) {
+    for (name, p) in residuals(r, &chart.frames, &chart.q, &num, &den) {
         res.push((name, reduce(r, &p, g)?));
     }
     Ok(ComponentProof {

@@ -739,6 +739,7 @@ pub fn motions_about<Q: RationalField>(an: &BoxAnalysis<Q>, a: &[Q::Elem; 3]) ->
 /// ` = `). Errors: an irrational or zero axis, or an axis on no component
 /// through BP (the message names the components through BP).
 pub fn box_range<Q: RationalField>(an: &BoxAnalysis<Q>, axis: &[String; 3]) -> Result<BoxRange> {
+    an.box_spec("the range")?;
     let q = an.system.ring.coeff();
     let a = parse_rational_axis(q, axis)?;
     let motions = motions_about(an, &a)?;
@@ -748,7 +749,7 @@ pub fn box_range<Q: RationalField>(an: &BoxAnalysis<Q>, axis: &[String; 3]) -> R
             what: format!(
                 "the axis ({}) lies on no component through BP of the box {} (components through BP: {})",
                 a.iter().map(|x| q.fmt_elem(x)).collect::<Vec<_>>().join(", "),
-                an.spec.texts().join(" x "),
+                an.spec.as_ref().map_or_else(|| "(not a box)".to_string(), |s| s.texts().join(" x ")),
                 if through.is_empty() { "none".to_string() } else { through.join(", ") }
             ),
         });

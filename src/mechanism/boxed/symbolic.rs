@@ -47,6 +47,7 @@
 
 use super::curve::{prove_on_field, FieldCurve};
 use super::function_field::{self, FieldAnalysis, FieldComponent, ParamBox};
+use super::geometry::Frames;
 use super::proofs::{prove, Chart, ComponentProof, Method};
 use super::{analyse as analyse_numeric, BoxAnalysis, BoxSpec, Size};
 use crate::error::Result;
@@ -679,7 +680,8 @@ fn symbolic_chart(spec: &BoxSpec, numeric: &Chart<QMal>) -> Result<Option<Chart<
         Size::Number(r) => ring.constant(k.from_rational(&(r / Rational::from(2)))),
         Size::Name(n) => ring.gen(base + names.iter().position(|m| m == n).expect("a name")),
     });
-    Ok(Some(Chart { ring, q, half, ideal: Vec::new(), free: numeric.free.clone(), rank: numeric.rank, conic: None }))
+    let frames = Frames::of_box(&ring, &half);
+    Ok(Some(Chart { ring, q, frames, ideal: Vec::new(), free: numeric.free.clone(), rank: numeric.rank, conic: None }))
 }
 
 /// A special shape: its text, the groups of names set equal, the names
@@ -1124,7 +1126,7 @@ pub fn square_face_conics() -> Result<Vec<(Vec<String>, ComponentProof<QMal>)>> 
         let chart = Chart {
             ring: ring.clone(),
             q: std::array::from_fn(|i| ring.gen(i)),
-            half: [ring.gen(4), ring.gen(4), ring.gen(5)],
+            frames: Frames::of_box(&ring, &[ring.gen(4), ring.gen(4), ring.gen(5)]),
             ideal: ideal.clone(),
             free: Vec::new(),
             rank: 3,

@@ -66,10 +66,18 @@ pub fn known_families<Q: RationalField>(coeff: Q) -> Result<Vec<Family<Q>>> {
 
 /// [`known_families`] for any box (issue #12): the type 3 lines follow the
 /// box's body diagonals (e₁a₁, e₂a₂, a₃) (for the cube, e itself); the
-/// other families are the same rotation sets for every box.
+/// other families are the same rotation sets for every box. A mechanism
+/// that is not a box (issue #23) has only the identity: Chen's families
+/// are named by the box's axes, and its components are named by their
+/// computed shape ([`shape_name`]).
 pub fn known_families_for<Q: RationalField>(mechanism: &Mechanism, coeff: Q) -> Result<Vec<Family<Q>>> {
-    let half = mechanism.half_sizes();
     let mut out = Vec::new();
+    let Some(half) = mechanism.box_half_sizes() else {
+        let ring = motions::param_ring(coeff, &["t"])?;
+        let q = [ring.gen(0), ring.zero(), ring.zero(), ring.zero()];
+        out.push(Family { name: "BP (identity)".into(), ring, q, kind: None, id: FamilyId::Bp });
+        return Ok(out);
+    };
     for plane in motions::PLANES {
         let ring = motions::param_ring(coeff.clone(), &["w", "s", "t"])?;
         let mut q = [ring.gen(0), ring.gen(1), ring.gen(2), ring.zero()];
@@ -194,9 +202,63 @@ pub fn shape_name<Q: RationalField>(r: &PolyRing<Q>, basis: &[Poly<Q::Elem>], di
     format!("{kind} on {on}, rank {rank}")
 }
 
+/// The computed shape of a component, the same for a mechanism and for
+/// any rigid placement of it (a rotation of the frames acts linearly on
+/// the rotation ideals, keeping degrees and dimensions): what the tests
+/// compare, never a name.
+#[derive(Clone, Debug, PartialEq, Eq, PartialOrd, Ord, Hash, Serialize)]
+pub struct Shape {
+    /// The dimension of its set of rotations (projective).
+    pub rotation_dimension: usize,
+    /// The dimension of its translations at a generic rotation (3 − rank A).
+    pub translation_dimension: usize,
+    /// The number of linear generators of the rotation ideal's basis.
+    pub linear: usize,
+    /// The degrees of the other generators, ascending.
+    pub degrees: Vec<u64>,
+}
+
+impl Shape {
+    /// The shape of the stratum component with reduced basis `basis`, affine
+    /// dimension `dimension` and generic rank `rank`.
+    pub fn of<Q: RationalField>(r: &PolyRing<Q>, basis: &[Poly<Q::Elem>], dimension: usize, rank: usize) -> Shape {
+        let mut degrees: Vec<u64> = basis.iter().filter_map(|g| r.degree(g)).filter(|d| *d > 1).collect();
+        degrees.sort_unstable();
+        Shape {
+            rotation_dimension: dimension.saturating_sub(1),
+            translation_dimension: 3 - rank,
+            linear: basis.iter().filter(|g| r.degree(g) == Some(1)).count(),
+            degrees,
+        }
+    }
+}
+
+/// The typed identity of a component: the known family it is, or its
+/// computed shape with its place among the components of that shape (in
+/// the order of the case analysis).
+#[derive(Clone, Debug, PartialEq, Eq, Hash)]
+pub enum ComponentId {
+    /// One of the known families ([`known_families_for`]).
+    Family(FamilyId),
+    /// A component no family identifies: its shape and its 1-based
+    /// ordinal among the unidentified components.
+    Computed {
+        /// The shape.
+        shape: Shape,
+        /// The ordinal.
+        ordinal: usize,
+    },
+}
+
 /// One component of {(R, b)}.
 #[derive(Clone, Debug, PartialEq, Eq, Serialize)]
 pub struct Component {
+    /// Its typed identity.
+    #[serde(skip)]
+    pub id: ComponentId,
+    /// Its computed shape.
+    #[serde(skip)]
+    pub shape: Shape,
     /// Its name (the identified family, or a name from its computed shape, [`crate::mechanism::manifold::components::shape_name`]).
     pub name: String,
     /// Its dimension in (R, b).
@@ -300,6 +362,11 @@ pub fn components_with<Q: RationalField>(
     for c in &analysis.components {
         let p = &c.piece.prime;
         let fam = identify(model, &p.basis, p.dimension, &families)?;
+        let shape = Shape::of(r, &p.basis, p.dimension, c.rank);
+        let id = match fam {
+            Some(f) => ComponentId::Family(f.id),
+            None => ComponentId::Computed { shape: shape.clone(), ordinal: unknown + 1 },
+        };
         let name = match fam {
             Some(f) if c.rank == 3 => f.name.clone(),
             Some(f) => format!("{} with a {}-dimensional set of translations", f.name, 3 - c.rank),
@@ -332,6 +399,8 @@ pub fn components_with<Q: RationalField>(
         out.push((
             c,
             Component {
+                id,
+                shape,
                 name,
                 dimension,
                 description,

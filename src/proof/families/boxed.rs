@@ -196,7 +196,10 @@ pub fn run_in<Q: RationalField>(coeff: Q, input: &Input) -> Result<FamilyOutcome
                     .collect::<Vec<_>>()
                     .join("; "),
             ));
-            let at: Vec<Q::Elem> = an.mechanism.half_sizes().iter().map(|h| k.from_rational(h)).collect();
+            let half = an.mechanism.box_half_sizes().ok_or_else(|| crate::error::Error::Unsupported {
+                what: "the box family on a mechanism that is not a box".into(),
+            })?;
+            let at: Vec<Q::Elem> = half.iter().map(|h| k.from_rational(h)).collect();
             let numeric: Vec<_> =
                 an.analysis.cases.components.iter().map(|c| (c.rank, c.piece.prime.basis.clone())).collect();
             match field.covering(&at)? {

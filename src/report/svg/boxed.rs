@@ -62,9 +62,12 @@ pub fn box_figures<Q: RationalField>(an: &BoxAnalysis<Q>, catalog: &BoxCatalog) 
     let f = |r: &<QMal as Ring>::Elem| QMal.to_f64(r);
     let p: Pts = std::array::from_fn(|i| std::array::from_fn(|c| f(&m.p(i + 1)[c])));
     let q0: Pts = std::array::from_fn(|i| std::array::from_fn(|c| f(&m.q(i + 1)[c])));
-    let h: [f64; 3] = std::array::from_fn(|c| f(&m.half_sizes()[c]));
+    let half = m.box_half_sizes().ok_or_else(|| crate::error::Error::Unsupported {
+        what: "the figures of a mechanism that is not a box".into(),
+    })?;
+    let h: [f64; 3] = std::array::from_fn(|c| f(&half[c]));
     let size = h.iter().fold(0.0f64, |a, &b| a.max(b)).max(1e-9);
-    let dims = an.spec.texts().join(" × ");
+    let dims = an.box_spec("the figures")?.texts().join(" × ");
     let mut d = Doc::new(320.0, 300.0);
     let scale = 80.0 / size;
     draw_box(&mut d, h, scale, (160.0, 150.0));
