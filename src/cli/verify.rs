@@ -53,8 +53,13 @@ pub struct ReportArgs {
     /// components,
     /// derived translations, singular poses and ranges, and a comparison
     /// with the cube.
-    #[arg(long = "box", allow_hyphen_values = true)]
+    #[arg(long = "box", allow_hyphen_values = true, conflicts_with = "mechanism")]
     pub box_: Option<String>,
+    /// The report of a mechanism file (see `components
+    /// --mechanism`) when it is a box; any other mechanism is refused
+    /// (exit 2; not computed yet).
+    #[arg(long)]
+    pub mechanism: Option<String>,
 }
 
 /// Run `report` (the bundle under `--out`, default `report`; with `--box`
@@ -62,7 +67,11 @@ pub struct ReportArgs {
 pub fn run_report(a: &ReportArgs) -> Output {
     let cmd = "tetrapair report";
     let out = a.verify.out.clone().unwrap_or_else(|| "report".into());
-    if let Some(b) = &a.box_ {
+    let from_file = match super::mechanism_file::box_sizes_of(a.mechanism.as_deref(), None, "the report") {
+        Ok(s) => s,
+        Err(e) => return Output::error(cmd, &e, a.verify.format),
+    };
+    if let Some(b) = a.box_.as_ref().or(from_file.as_ref()) {
         if !a.verify.claims.is_empty() {
             let msg = "--claim selects claims of the paper; it does not apply with --box";
             return Output::error(cmd, msg, a.verify.format);

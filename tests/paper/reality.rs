@@ -33,7 +33,7 @@ fn curve_of<Q: RationalField>(text: &str, q: Q) -> (LinearModel<Q>, Prime<Q::Ele
     let r = &model.ring;
     let k = r.coeff();
     let a: Vec<Q::Elem> =
-        mechanism.half_sizes().iter().map(|h| k.mul(&k.from_rational(h), &k.from_rational(h))).collect();
+        mechanism.box_half_sizes().expect("a box").iter().map(|h| k.mul(&k.from_rational(h), &k.from_rational(h))).collect();
     let (a1, a2, a3) = (&a[0], &a[1], &a[2]);
     let sq = |i: usize, c: Q::Elem| r.scale(&r.mul(&r.gen(i), &r.gen(i)), &c);
     let sum = |ps: [Poly<Q::Elem>; 3]| ps.iter().fold(r.zero(), |s, p| r.add(&s, p));
