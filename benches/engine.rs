@@ -103,7 +103,13 @@ fn bench_proofs(c: &mut Criterion) {
     });
     for f in tetrapair::proof::registry::families() {
         g.bench_function(format!("family {}", f.name), |b| {
-            b.iter(|| (f.run)(tetrapair::proof::Backend::Malachite).unwrap())
+            b.iter(|| {
+                (f.run)(
+                    tetrapair::proof::Backend::Malachite,
+                    tetrapair::mechanism::rotation::RotationModel::EULER_RODRIGUES,
+                )
+                .unwrap()
+            })
         });
     }
     g.finish();

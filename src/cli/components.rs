@@ -74,27 +74,65 @@ pub fn run(a: &ComponentsArgs) -> Output {
     Output::new(text, code)
 }
 
-/// One component as the JSON object of the issue.
+/// One component as the JSON object of the issue, carrying everything
+/// [`component_text`] says: dimensions, rank, the translation (with its
+/// free parameters for a line of translations or a half-turn family), the
+/// rational parameterisation and short translation of a conic, the proof
+/// (verdict computed by `proof::decide`, and how) and the sampled check.
 pub fn component_json(c: &BoxComponent<QMal>) -> serde_json::Value {
-    serde_json::json!({
+    let p = &c.proof;
+    let free: Vec<&str> = p.chart.free.iter().map(|&i| p.chart.ring.vars()[i].as_str()).collect();
+    let how = match p.method {
+        boxed::proofs::Method::Identity => "all twelve residual numerators are the zero polynomial",
+        boxed::proofs::Method::NormalForm => "all twelve residual numerators reduce to zero modulo the rotation ideal",
+    };
+    let mut v = serde_json::json!({
         "name": c.name,
         "rotations": c.rotations,
         "rotation_dimension": c.rotation_dimension,
         "translation_dimension": c.translation_dimension,
         "dimension": c.dimension,
+        "rank": c.rank,
         "real": c.real,
         "through_bp": c.through_bp,
-        "translation": c.translation(),
-    })
+        "translation": c.translation().unwrap_or_else(|| p.translation_text()),
+        "free_translation_parameters": free,
+        "quaternion": p.quaternion_text(),
+        "proof": {
+            "verdict": crate::proof::decide(Some(p.holds()), false).verdict().to_string(),
+            "method": how,
+            "modulo_rotation_ideal": p.method == boxed::proofs::Method::NormalForm,
+        },
+        "proved": crate::proof::decide(Some(c.proved()), false).verdict().to_string(),
+    });
+    if let Some(conic) = &p.chart.conic {
+        v["rational_parameterisation"] = serde_json::json!(conic);
+    }
+    if let Some(sh) = &c.short {
+        v["short_translation"] = serde_json::json!({
+            "text": sh.text(),
+            "latex": sh.latex(),
+            "degree": sh.degree,
+            "verdict": crate::proof::decide(Some(sh.holds), false).verdict().to_string(),
+        });
+    }
+    if let Some((pt, ok)) = &c.sample {
+        v["sampled_point"] = serde_json::json!({ "point": pt, "conditions_vanish": ok });
+    }
+    v
 }
 
-/// The JSON answer: `{"box": [..], "components": [..]}`, and
-/// `"unproved_discards"` (the generators of each discarded prime whose
-/// real points were neither found nor proved absent) when there is one:
-/// the reason the verdict is `open`.
+/// The JSON answer: `{"box": [..], "components": [..]}` with what the text
+/// says above the components (`verdict`, `minors_certified`,
+/// `primes_certified`), and `"unproved_discards"` (the generators of each
+/// discarded prime whose real points were neither found nor proved absent)
+/// when there is one: the reason the verdict is `open`.
 pub fn to_json(an: &BoxAnalysis<QMal>) -> serde_json::Value {
     let mut v = serde_json::json!({
         "box": an.spec.texts(),
+        "verdict": crate::proof::decide(an.proved().then_some(true), false).verdict().to_string(),
+        "minors_certified": an.analysis.minors.certified(),
+        "primes_certified": an.primes_certified().unwrap_or(false),
         "components": an.components.iter().map(component_json).collect::<Vec<_>>(),
     });
     let unknown = unproved_discards(an);
@@ -193,11 +231,26 @@ pub fn to_text(an: &BoxAnalysis<QMal>) -> String {
     out
 }
 
-/// The JSON answer of a symbolic box, with `special_cases`.
+/// The JSON answer of a symbolic box, with `special_cases` (each with how
+/// it was decided) and what the text says above the components: the
+/// verdict (computed by `proof::decide`, as the text's) and why, whether
+/// the specialisations are consistent and whether every numeric component
+/// is the specialisation of one over Q(a).
 pub fn symbolic_json(s: &SymbolicAnalysis) -> serde_json::Value {
     let mut v = serde_json::to_value(s.report()).expect("plain data serializes");
     render_proofs(&mut v);
+    v["verdict"] = serde_json::json!(symbolic_verdict(s).to_string());
+    v["verdict_note"] = serde_json::json!(s.verdict_note());
+    v["specialisations_consistent"] = serde_json::json!(s.consistent);
+    v["numeric_components_specialise"] = serde_json::json!(s.cross_check);
     v
+}
+
+/// The verdict of a symbolic box: refuted when a proof fails, proved when
+/// everything is proved for every box, open otherwise.
+fn symbolic_verdict(s: &SymbolicAnalysis) -> crate::proof::Verdict {
+    let verdict = if s.failed() { Some(false) } else { s.proved().then_some(true) };
+    crate::proof::decide(verdict, false).verdict()
 }
 
 /// The verdict word of a component's proof, computed by `proof::decide`.
@@ -224,6 +277,5 @@ fn render_proofs(v: &mut serde_json::Value) {
 
 /// The text answer of a symbolic box.
 pub fn symbolic_text(s: &SymbolicAnalysis) -> String {
-    let verdict = if s.failed() { Some(false) } else { s.proved().then_some(true) };
-    s.text(&crate::proof::decide(verdict, false).verdict(), &verdict_of)
+    s.text(&symbolic_verdict(s), &verdict_of)
 }

@@ -92,6 +92,12 @@ pub fn derive_scaled<Q: RationalField>(coeff: Q) -> Result<ConstraintSystem<Q>> 
     build(&Mechanism::cube(), coeff, true)
 }
 
+/// [`derive_scaled`] for `mechanism` (the cube with another rotation model
+/// in the mutation tests).
+pub fn derive_scaled_for<Q: RationalField>(mechanism: &Mechanism, coeff: Q) -> Result<ConstraintSystem<Q>> {
+    build(mechanism, coeff, true)
+}
+
 fn build<Q: RationalField>(mechanism: &Mechanism, coeff: Q, scaled: bool) -> Result<ConstraintSystem<Q>> {
     let mut names: Vec<&str> = Q_VARS.to_vec();
     if scaled {

@@ -11,6 +11,7 @@
 //! face of the box).
 
 use super::frames::EdgePair;
+use super::rotation::RotationModel;
 use malachite_q::Rational;
 
 /// A point with exact rational coordinates.
@@ -28,6 +29,9 @@ pub struct Mechanism {
     q: [RatPoint; 4],
     /// The paired edges, in canonical order.
     pairs: Vec<EdgePair>,
+    /// How a quaternion gives the rotation of Q (the Euler–Rodrigues
+    /// matrix; a faulty model only in mutation tests).
+    rotation: RotationModel,
 }
 
 impl Mechanism {
@@ -53,7 +57,7 @@ impl Mechanism {
                 pairs.push(EdgePair { r, s, t: rest[0], u: rest[1] });
             }
         }
-        Some(Mechanism { half, p, q, pairs })
+        Some(Mechanism { half, p, q, pairs, rotation: RotationModel::EULER_RODRIGUES })
     }
 
     /// The paper's mechanism: the box 2 × 2 × 2 (the conceptual cube CC of
@@ -61,6 +65,34 @@ impl Mechanism {
     /// [`crate::mechanism::frames`]).
     pub fn cube() -> Mechanism {
         Mechanism::boxed(Rational::from(2), Rational::from(2), Rational::from(2)).expect("2 > 0")
+    }
+
+    /// The same mechanism with the rotation model `model` (a faulty model
+    /// is the seam through which the mutation tests run the proof families
+    /// on a wrong model; issue #24 section 1).
+    pub fn with_rotation(self, model: RotationModel) -> Mechanism {
+        Mechanism { rotation: model, ..self }
+    }
+
+    /// The same mechanism with the vertex P`index` (1..=4) moved by
+    /// `delta` and Q`index` = −P`index` with it: a box with one vertex off
+    /// its corner, no longer [valid](Self::is_valid). The mutation tests
+    /// run the box pipeline on it. `None` unless `index` is in 1..=4.
+    pub fn with_vertex_moved(self, index: usize, delta: [Rational; 3]) -> Option<Mechanism> {
+        if !(1..=4).contains(&index) {
+            return None;
+        }
+        let mut m = self;
+        for (j, d) in delta.iter().enumerate() {
+            m.p[index - 1][j] += d;
+            m.q[index - 1][j] = -m.p[index - 1][j].clone();
+        }
+        Some(m)
+    }
+
+    /// The rotation model (how a quaternion gives the rotation of Q).
+    pub fn rotation_model(&self) -> RotationModel {
+        self.rotation
     }
 
     /// The half-sizes (a1, a2, a3).

@@ -12,7 +12,7 @@
 use super::constraints::{residuals, ConstraintSystem};
 use super::frames::{vertex, Frame};
 use super::labels::{Axis, Plane};
-use super::rotation::{int_matrix, rotation, t_matrix, Rotation};
+use super::rotation::{int_matrix, t_matrix, Rotation};
 use super::translation::{self, Translation};
 use super::{add3, identity, mat_mul, mat_vec, scale3, transpose, Identity, Vec3};
 use crate::error::Result;
@@ -172,7 +172,7 @@ pub fn from_quaternion<Q: RationalField>(
     ring: PolyRing<Q>,
     q: [Poly<Q::Elem>; 4],
 ) -> Result<(Motion<Q>, Translation<Q::Elem>)> {
-    let rot = rotation(&ring, &q);
+    let rot = sys.mechanism.rotation_model().rotation(&ring, &q);
     let t = translation::derive(sys, &ring, &rot, None)?;
     let m = Motion {
         name: name.into(),

@@ -25,31 +25,95 @@ pub struct Rotation<E> {
     pub n2: Poly<E>,
 }
 
+/// The formula that turns a quaternion into a rotation matrix: the
+/// Euler–Rodrigues matrix (what every command uses), or the same matrix with
+/// the sign of the `w` term of one off-diagonal entry flipped — a faulty
+/// model, which the mutation tests run the proof families on to see that a
+/// wrong model fails obligations (and changes verdicts) without a panic
+/// (issue #24 section 1). A [`Mechanism`](super::linkage::Mechanism)
+/// carries its model.
+///
+/// **Invariant:** a flipped entry is off the diagonal (row ≠ column, both
+/// below 3); [`RotationModel::flipped`] checks it.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash, PartialOrd, Ord)]
+pub struct RotationModel {
+    /// The off-diagonal entry (row, column) whose `w` term has its sign
+    /// flipped, if any.
+    flip: Option<(usize, usize)>,
+}
+
+impl RotationModel {
+    /// The Euler–Rodrigues matrix M(w, x, y, z).
+    pub const EULER_RODRIGUES: RotationModel = RotationModel { flip: None };
+
+    /// The Euler–Rodrigues matrix with the sign of the `w` term of the
+    /// entry (`row`, `col`) (0-based) flipped; `None` unless the entry is
+    /// off the diagonal of a 3 × 3 matrix.
+    pub fn flipped(row: usize, col: usize) -> Option<RotationModel> {
+        (row < 3 && col < 3 && row != col).then_some(RotationModel { flip: Some((row, col)) })
+    }
+
+    /// Whether this is the Euler–Rodrigues matrix (no entry flipped).
+    pub fn is_euler_rodrigues(&self) -> bool {
+        self.flip.is_none()
+    }
+
+    /// The flipped entry (row, column), if any.
+    pub fn flipped_entry(&self) -> Option<(usize, usize)> {
+        self.flip
+    }
+
+    /// The matrix M(w, x, y, z) of this model and n2 = w² + x² + y² + z²
+    /// of a quaternion whose components are elements of `ring`.
+    pub fn matrix<R: Ring>(&self, ring: &R, q: &[R::Elem; 4]) -> ([[R::Elem; 3]; 3], R::Elem) {
+        let [w, x, y, z] = q;
+        let sq = |a: &R::Elem| ring.mul(a, a);
+        let (ww, xx, yy, zz) = (sq(w), sq(x), sq(y), sq(z));
+        let two = ring.from_i64(2);
+        let sign = |i: usize, j: usize, plus: bool| plus != (self.flip == Some((i, j)));
+        let tw = |a: &R::Elem, b: &R::Elem, c: &R::Elem, d: &R::Elem, plus: bool| {
+            let p = ring.mul(a, b);
+            let q = ring.mul(c, d);
+            ring.mul(&two, &if plus { ring.add(&p, &q) } else { ring.sub(&p, &q) })
+        };
+        let m = [
+            [
+                ring.sub(&ring.add(&ww, &xx), &ring.add(&yy, &zz)),
+                tw(x, y, w, z, sign(0, 1, false)),
+                tw(x, z, w, y, sign(0, 2, true)),
+            ],
+            [
+                tw(x, y, w, z, sign(1, 0, true)),
+                ring.sub(&ring.add(&ww, &yy), &ring.add(&xx, &zz)),
+                tw(y, z, w, x, sign(1, 2, false)),
+            ],
+            [
+                tw(x, z, w, y, sign(2, 0, false)),
+                tw(y, z, w, x, sign(2, 1, true)),
+                ring.sub(&ring.add(&ww, &zz), &ring.add(&xx, &yy)),
+            ],
+        ];
+        let n2 = ring.add(&ring.add(&ww, &xx), &ring.add(&yy, &zz));
+        (m, n2)
+    }
+
+    /// The rotation of this model of a quaternion given by polynomials of
+    /// `ring`.
+    pub fn rotation<Q: RationalField>(&self, ring: &PolyRing<Q>, q: &[Poly<Q::Elem>; 4]) -> Rotation<Q::Elem> {
+        let (m, n2) = self.matrix(ring, q);
+        Rotation { m, n2 }
+    }
+}
+
 /// The Euler–Rodrigues matrix M(w, x, y, z) and n2 of a quaternion whose
-/// components are polynomials of `ring`.
+/// components are polynomials of `ring` ([`RotationModel::EULER_RODRIGUES`]).
 pub fn quaternion_matrix<R: Ring>(ring: &R, q: &[R::Elem; 4]) -> ([[R::Elem; 3]; 3], R::Elem) {
-    let [w, x, y, z] = q;
-    let sq = |a: &R::Elem| ring.mul(a, a);
-    let (ww, xx, yy, zz) = (sq(w), sq(x), sq(y), sq(z));
-    let two = ring.from_i64(2);
-    let tw = |a: &R::Elem, b: &R::Elem, c: &R::Elem, d: &R::Elem, plus: bool| {
-        let p = ring.mul(a, b);
-        let q = ring.mul(c, d);
-        ring.mul(&two, &if plus { ring.add(&p, &q) } else { ring.sub(&p, &q) })
-    };
-    let m = [
-        [ring.sub(&ring.add(&ww, &xx), &ring.add(&yy, &zz)), tw(x, y, w, z, false), tw(x, z, w, y, true)],
-        [tw(x, y, w, z, true), ring.sub(&ring.add(&ww, &yy), &ring.add(&xx, &zz)), tw(y, z, w, x, false)],
-        [tw(x, z, w, y, false), tw(y, z, w, x, true), ring.sub(&ring.add(&ww, &zz), &ring.add(&xx, &yy))],
-    ];
-    let n2 = ring.add(&ring.add(&ww, &xx), &ring.add(&yy, &zz));
-    (m, n2)
+    RotationModel::EULER_RODRIGUES.matrix(ring, q)
 }
 
 /// The rotation of a quaternion given by polynomials of `ring`.
 pub fn rotation<Q: RationalField>(ring: &PolyRing<Q>, q: &[Poly<Q::Elem>; 4]) -> Rotation<Q::Elem> {
-    let (m, n2) = quaternion_matrix(ring, q);
-    Rotation { m, n2 }
+    RotationModel::EULER_RODRIGUES.rotation(ring, q)
 }
 
 /// The first nonzero entry of a list (or zero): one residual for a
@@ -81,9 +145,15 @@ pub type TrigSetting<Q> = (QuadExt<Q>, Trig<<Q as Ring>::Elem>, Rotation<<Q as R
 
 /// The ring Q[w, x, y, z] of a general quaternion and its rotation.
 pub fn general<Q: RationalField>(coeff: Q) -> Result<General<Q>> {
+    general_in(coeff, RotationModel::EULER_RODRIGUES)
+}
+
+/// The ring Q[w, x, y, z] of a general quaternion and its rotation under
+/// `model`.
+pub fn general_in<Q: RationalField>(coeff: Q, model: RotationModel) -> Result<General<Q>> {
     let ring = PolyRing::new(coeff, &["w", "x", "y", "z"], Order::Grevlex)?;
     let q: [Poly<Q::Elem>; 4] = std::array::from_fn(|i| ring.gen(i));
-    let rot = rotation(&ring, &q);
+    let rot = model.rotation(&ring, &q);
     Ok((ring, q, rot))
 }
 
@@ -91,7 +161,13 @@ pub fn general<Q: RationalField>(coeff: Q) -> Result<General<Q>> {
 /// Rodrigues form M = (w² − |v|²) I + 2w [v]ₓ + 2 v vᵀ (so R is the
 /// right-handed rotation with cos θ = (w² − |v|²)/n2, sin θ = 2w|v|/n2).
 pub fn quaternion_identities<Q: RationalField>(coeff: Q) -> Result<Vec<Identity<Q::Elem>>> {
-    let (ring, q, rot) = general(coeff)?;
+    quaternion_identities_in(coeff, RotationModel::EULER_RODRIGUES)
+}
+
+/// [`quaternion_identities`] for the rotation of `model` (they fail for a
+/// flipped entry).
+pub fn quaternion_identities_in<Q: RationalField>(coeff: Q, model: RotationModel) -> Result<Vec<Identity<Q::Elem>>> {
+    let (ring, q, rot) = general_in(coeff, model)?;
     let mut out = orthogonality(&ring, &rot);
     let [w, x, y, z] = &q;
     let v = [x.clone(), y.clone(), z.clone()];
@@ -219,10 +295,15 @@ pub fn compare_matrix<Q: RationalField>(
 /// quaternion (w, x, y, 0), and cos θ = (w² − r²)/n2, sin θ = 2wr/n2,
 /// axis (x/r, y/r, 0).
 pub fn xy_trig<Q: RationalField>(coeff: Q) -> Result<TrigSetting<Q>> {
+    xy_trig_in(coeff, RotationModel::EULER_RODRIGUES)
+}
+
+/// [`xy_trig`] with the rotation of `model`.
+pub fn xy_trig_in<Q: RationalField>(coeff: Q, model: RotationModel) -> Result<TrigSetting<Q>> {
     let ring = PolyRing::new(coeff, &["r", "w", "x", "y"], Order::Lex)?;
     let (r, w, x, y) = (ring.gen(0), ring.gen(1), ring.gen(2), ring.gen(3));
     let d = ring.add(&ring.mul(&x, &x), &ring.mul(&y, &y));
-    let rot = rotation(&ring, &[w.clone(), x.clone(), y.clone(), ring.zero()]);
+    let rot = model.rotation(&ring, &[w.clone(), x.clone(), y.clone(), ring.zero()]);
     let candidates = vec![d.clone(), rot.n2.clone(), w.clone(), x.clone(), y.clone(), ring.int(2)];
     let k = QuadExt { ring: ring.clone(), d: d.clone(), candidates };
     let ww = ring.mul(&w, &w);
@@ -240,6 +321,11 @@ pub fn xy_trig<Q: RationalField>(coeff: Q) -> Result<TrigSetting<Q>> {
 /// the ring Q[r, s] with r² = 3, the quaternion (1, s·e), f = e/√3 = e·r/3,
 /// cos θ = (1 − 3s²)/(1 + 3s²), sin θ = 2√3 s/(1 + 3s²) (tan(θ/2) = √3·s).
 pub fn type3_trig<Q: RationalField>(coeff: Q, e: [i64; 3]) -> Result<TrigSetting<Q>> {
+    type3_trig_in(coeff, e, RotationModel::EULER_RODRIGUES)
+}
+
+/// [`type3_trig`] with the rotation of `model`.
+pub fn type3_trig_in<Q: RationalField>(coeff: Q, e: [i64; 3], model: RotationModel) -> Result<TrigSetting<Q>> {
     let ring = PolyRing::new(coeff, &["r", "s"], Order::Lex)?;
     let (r, s) = (ring.gen(0), ring.gen(1));
     let q = [
@@ -248,7 +334,7 @@ pub fn type3_trig<Q: RationalField>(coeff: Q, e: [i64; 3]) -> Result<TrigSetting
         ring.scale(&s, &ring.coeff().from_i64(e[1])),
         ring.scale(&s, &ring.coeff().from_i64(e[2])),
     ];
-    let rot = rotation(&ring, &q);
+    let rot = model.rotation(&ring, &q);
     let three_ss = ring.mul(&ring.int(3), &ring.mul(&s, &s));
     let candidates = vec![rot.n2.clone(), s.clone(), ring.sub(&ring.int(1), &three_ss)];
     let k = QuadExt { ring: ring.clone(), d: ring.int(3), candidates };

@@ -15,6 +15,7 @@ use super::data::FamilyData;
 use super::registry::Backend;
 use super::verdict::{ClaimResult, Obligation, Verdict};
 use crate::error::Result;
+use crate::mechanism::rotation::RotationModel;
 use serde::Serialize;
 use std::time::Instant;
 
@@ -85,10 +86,12 @@ pub struct Family {
     pub description: &'static str,
     /// The claims it decides.
     pub claims: &'static [&'static str],
-    /// The computation, over the rational backend given. It returns the
-    /// claims' results; an `Err` means the computation itself broke, and
-    /// its claims' obligations fail.
-    pub run: fn(Backend) -> Result<FamilyOutcome>,
+    /// The computation, over the rational backend given, with the rotation
+    /// model given (the Euler–Rodrigues matrix in `verify`; a faulty model
+    /// only in the mutation tests, the seam of issue #24 section 1). It
+    /// returns the claims' results; an `Err` means the computation itself
+    /// broke, and its claims' obligations fail.
+    pub run: fn(Backend, RotationModel) -> Result<FamilyOutcome>,
 }
 
 /// Run one family over malachite (see [`run_family_on`]).
@@ -96,11 +99,28 @@ pub fn run_family(f: &Family) -> FamilyOutcome {
     run_family_on(f, Backend::Malachite)
 }
 
-/// Run one family over `backend`, timing it and turning an error into
-/// failed obligations.
+/// Run one family over `backend` on the paper's model (see
+/// [`run_family_in`]).
 pub fn run_family_on(f: &Family, backend: Backend) -> FamilyOutcome {
+    run_family_in(f, backend, RotationModel::EULER_RODRIGUES)
+}
+
+/// Run one family over `backend` with the rotation model `model`, timing
+/// it and turning an error into failed obligations. A panic inside the
+/// family (a bug: the families check what they index) is caught and
+/// reported the same way, as a failed obligation that says so, so that
+/// `verify` still reports every family.
+pub fn run_family_in(f: &Family, backend: Backend, model: RotationModel) -> FamilyOutcome {
     let start = Instant::now();
-    let outcome = (f.run)(backend);
+    let caught = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| (f.run)(backend, model)));
+    let outcome = caught.unwrap_or_else(|p| {
+        let msg = p
+            .downcast_ref::<&str>()
+            .map(|s| s.to_string())
+            .or_else(|| p.downcast_ref::<String>().cloned())
+            .unwrap_or_else(|| "no message".into());
+        Err(crate::error::Error::Unsupported { what: format!("the family panicked: {msg}") })
+    });
     let seconds = start.elapsed().as_secs_f64();
     let completed = outcome.is_ok();
     match outcome {
@@ -255,7 +275,19 @@ pub fn verify_on(
     backend: Backend,
     progress: &mut dyn FnMut(&FamilyOutcome),
 ) -> Result<VerifyReport> {
-    let outcomes = run_concurrently(families, backend, progress);
+    verify_in(families, backend, RotationModel::EULER_RODRIGUES, progress)
+}
+
+/// [`verify_on`] with the rotation model `model` (the seam through which
+/// the mutation tests run every family on a faulty model; `verify` runs
+/// the Euler–Rodrigues matrix).
+pub fn verify_in(
+    families: &[Family],
+    backend: Backend,
+    model: RotationModel,
+    progress: &mut dyn FnMut(&FamilyOutcome),
+) -> Result<VerifyReport> {
+    let outcomes = run_concurrently(families, backend, model, progress);
     VerifyReport::assemble(&outcomes)
 }
 
@@ -270,6 +302,7 @@ pub fn verify_on(
 fn run_concurrently(
     families: &[Family],
     backend: Backend,
+    model: RotationModel,
     progress: &mut dyn FnMut(&FamilyOutcome),
 ) -> Vec<FamilyOutcome> {
     let (tx, rx) = std::sync::mpsc::channel::<(usize, FamilyOutcome)>();
@@ -280,7 +313,7 @@ fn run_concurrently(
                     let tx = tx.clone();
                     sc.spawn_fifo(move |_| {
                         // The receiver lives until every family reported.
-                        let _ = tx.send((i, run_family_on(f, backend)));
+                        let _ = tx.send((i, run_family_in(f, backend, model)));
                     });
                 }
             });

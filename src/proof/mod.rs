@@ -10,6 +10,9 @@ pub mod verdict;
 
 pub use claims::{all_claims, claim, Claim};
 pub use data::{FamilyData, TopologyData};
-pub use family::{run_family, run_family_on, verify, verify_on, Family, FamilyOutcome, Formula, VerifyReport};
+pub use family::{
+    run_family, run_family_in, run_family_on, verify, verify_in, verify_on, Family, FamilyOutcome, Formula,
+    VerifyReport,
+};
 pub use registry::Backend;
 pub use verdict::{decide, Block, ClaimResult, Decision, Exactness, Fact, Obligation, Reading, Verdict, Witness};

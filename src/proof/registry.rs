@@ -4,21 +4,24 @@ use super::families;
 use super::family::Family;
 use crate::field::{QMal, QNum};
 pub use crate::mechanism::check::Backend;
+use crate::mechanism::rotation::RotationModel;
 
-/// The `run` of a family module: its `run_on` on the paper's inputs, over
-/// the backend asked for (monomorphised once per backend, so num runs
-/// every algorithm on num's own integers).
+/// The `run` of a family module: its `run_on` on the paper's inputs with
+/// the rotation model given, over the backend asked for (monomorphised once
+/// per backend, so num runs every algorithm on num's own integers). A
+/// family that computes no rotation (`no_rotation`) runs on the paper's
+/// inputs whatever the model.
 macro_rules! on_backend {
     ($m:ident) => {
-        |b: Backend| match b {
-            Backend::Malachite => families::$m::run_on(QMal, &families::$m::Input::paper()),
-            Backend::Num => families::$m::run_on(QNum, &families::$m::Input::paper()),
+        |b: Backend, r: RotationModel| match b {
+            Backend::Malachite => families::$m::run_on(QMal, &families::$m::Input::paper().with_rotation(r)),
+            Backend::Num => families::$m::run_on(QNum, &families::$m::Input::paper().with_rotation(r)),
         }
     };
-    ($m:ident, no_input) => {
-        |b: Backend| match b {
-            Backend::Malachite => families::$m::run_on(QMal),
-            Backend::Num => families::$m::run_on(QNum),
+    ($m:ident, no_rotation) => {
+        |b: Backend, _: RotationModel| match b {
+            Backend::Malachite => families::$m::run_on(QMal, &families::$m::Input::paper()),
+            Backend::Num => families::$m::run_on(QNum, &families::$m::Input::paper()),
         }
     };
 }
@@ -31,7 +34,8 @@ pub fn families() -> Vec<Family> {
             name: "constraints",
             description: "derive the twelve constraints from the geometry; compare with Eqs. (1a)-(1f); BP",
             claims: &["C01", "C02"],
-            run: on_backend!(constraints),
+            // The constraints are derived from the geometry alone: no rotation.
+            run: on_backend!(constraints, no_rotation),
         },
         Family {
             name: "closed-forms",
@@ -75,7 +79,7 @@ pub fn families() -> Vec<Family> {
             name: "convexity",
             description: "C22: exact convex hull of the TF configuration; face stability; |b| extreme at TF",
             claims: &["C22"],
-            run: on_backend!(convexity, no_input),
+            run: on_backend!(convexity),
         },
     ]
 }

@@ -14,21 +14,30 @@ fn cube_by_default_ten_components() {
     assert_eq!(comps.len(), 10);
     for c in comps {
         let keys: Vec<&str> = c.as_object().unwrap().keys().map(|k| k.as_str()).collect();
-        assert_eq!(
-            keys,
-            [
-                "dimension",
-                "name",
-                "real",
-                "rotation_dimension",
-                "rotations",
-                "through_bp",
-                "translation",
-                "translation_dimension"
-            ]
-        );
-        let unique = c["translation_dimension"] == 0;
-        assert_eq!(c["translation"].is_string(), unique, "{c}");
+        // The keys of the first version stay; the JSON carries what the
+        // text says besides (issue #24 section 5).
+        for key in [
+            "dimension",
+            "name",
+            "real",
+            "rotation_dimension",
+            "rotations",
+            "through_bp",
+            "translation",
+            "translation_dimension",
+            "rank",
+            "proof",
+            "proved",
+            "quaternion",
+            "free_translation_parameters",
+        ] {
+            assert!(keys.contains(&key), "{key} in {keys:?}");
+        }
+        // Every component has its translation, with free parameters when
+        // it is not unique (it was null for the lines and half-turns).
+        assert!(c["translation"].is_string(), "{c}");
+        let free = c["free_translation_parameters"].as_array().unwrap().len();
+        assert_eq!(free == 0, c["translation_dimension"] == 0, "{c}");
     }
     assert_eq!(comps[0]["name"], "type I yz");
     assert_eq!(comps[0]["rotations"], serde_json::json!(["x"]));
@@ -45,6 +54,24 @@ fn numeric_boxes() {
     assert_eq!(comps.len(), 7, "{out}");
     assert_eq!(comps[3]["rotations"].as_array().unwrap().len(), 2, "{out}");
     assert_eq!((&comps[3]["real"], &comps[3]["through_bp"]), (&serde_json::json!(true), &serde_json::json!(false)));
+    // The JSON carries what the text says (issue #24 section 5): the
+    // verdict and certified flags, and per component the rank, the proof
+    // and a translation (with its free parameters for the half-turns).
+    assert_eq!(v["verdict"], "proved", "{out}");
+    assert_eq!((&v["minors_certified"], &v["primes_certified"]), (&serde_json::json!(true), &serde_json::json!(true)));
+    for c in comps {
+        assert!(c["rank"].as_u64().is_some_and(|r| (1..=3).contains(&r)), "{c}");
+        assert_eq!(c["proof"]["verdict"], "proved", "{c}");
+        assert!(c["proof"]["method"].as_str().unwrap().starts_with("all twelve residual numerators"), "{c}");
+        assert!(c["translation"].as_str().is_some_and(|t| !t.is_empty()), "no translation: {c}");
+        let free = c["free_translation_parameters"].as_array().unwrap().len() as u64;
+        assert_eq!(free, c["translation_dimension"].as_u64().unwrap(), "{c}");
+    }
+    assert!(comps.iter().any(|c| c["translation_dimension"] != 0), "a family of translations: {out}");
+    let (_, text, _) = tetrapair(&["components", "--box", "1, 2, 3"]);
+    for c in comps {
+        assert!(text.contains(&format!("rank A = {}", c["rank"])), "{text}");
+    }
     let (code, out, _) = tetrapair(&["components", "--box", "2, 2, 3"]);
     assert_eq!(code, 0, "{out}");
     assert!(out.contains("8 components"));
@@ -242,7 +269,21 @@ fn symbolic_box_curve_proved_over_the_function_field() {
     let proofs = ab["proofs"].as_array().unwrap();
     assert_eq!(proofs.len(), 2);
     assert!(proofs.iter().all(|p| p["proof"].as_str().unwrap().starts_with("proved over Q(a)")), "{ab}");
+    // What the text says above the components, and how each special case
+    // was decided: all six proved, as the verdict counts them.
+    assert_eq!(v["verdict"], "proved", "{out}");
+    assert_eq!(
+        (&v["specialisations_consistent"], &v["numeric_components_specialise"]),
+        (&serde_json::json!(true), &serde_json::json!(true))
+    );
+    let special = v["special_cases"].as_array().unwrap();
+    assert_eq!(special.len(), 6, "{out}");
+    assert!(special.iter().all(|c| c["proved"] == true && c["analysed"] == true), "{out}");
+    assert!(special.iter().all(|c| c["decided"].as_str().is_some_and(|d| d.ends_with(": true"))), "{out}");
     let (_, text, _) = tetrapair(&["components", "--box", "a, b, c"]);
+    assert!(text.contains("verdict: proved ("), "{text}");
+    assert!(!text.contains("closed form holding: false"), "{text}");
+    assert!(!text.contains("not linear in the sizes: not substituted"), "{text}");
     assert!(text.contains("curve of rotations on two quadrics, rank 3\n"));
     assert!(text.contains("  derived from the minor of rows 1, 2, 3 and columns 1, 2, 3 of A\n"));
     assert!(text.contains("  LaTeX: b = \\frac{1}{"));

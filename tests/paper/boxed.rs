@@ -281,7 +281,15 @@ fn symbolic_box_special_cases() {
         [("a - b = 0".to_string(), true), ("a - c = 0".into(), true), ("b - c = 0".into(), true)]
     );
     assert!(derived.len() >= 6, "{derived:?}");
-    assert!(derived[3..].iter().all(|(_, a)| !a));
+    // The quartics are analysed on their rational parameterisations over
+    // Q(t : s) (not "not substituted"), and every special case is proved
+    // as the verdict counts it (issue #24 section 5: the report said
+    // "proved: false" for all six while the verdict was proved).
+    assert!(derived[3..].iter().all(|(_, a)| *a), "{derived:?}");
+    assert!(s.derived.iter().all(|c| c.proved), "{:?}", s.derived.iter().map(|c| &c.decided).collect::<Vec<_>>());
+    assert!(s.derived[..3].iter().all(|c| c.decided.starts_with("substituted (a linear condition)")));
+    assert!(s.derived[3..].iter().all(|c| c.decided.starts_with("analysed on its rational parameterisation")));
+    assert!(s.derived.iter().all(|c| c.decided.ends_with(": true")));
     // At a = b: the generic curve on two quadrics splits into the two
     // conics x = ±y of the square face; at a = b = c the four lines.
     let ab = &s.derived[0];
@@ -304,6 +312,13 @@ fn symbolic_box_special_cases() {
     let mut without = s.clone();
     without.special = None;
     assert!(!without.proved() && !without.field_proved());
+    // A closed form proved only at the sampled boxes is no proof for every
+    // box: it leaves the verdict open (issue #24 section 5).
+    let mut sampled = s.clone();
+    sampled.components[0].proof = symbolic::SymbolicProof::PerSpecialisation;
+    assert!(!sampled.proved() && !sampled.failed());
+    assert_eq!(symbolic::SymbolicProof::PerSpecialisation.holds(), None);
+    assert_eq!(symbolic::SymbolicProof::NormalForm.holds(), Some(true));
 }
 
 /// The case analysis over Q(a1, a2, a3) of the generic box alone: seven

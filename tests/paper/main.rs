@@ -15,6 +15,7 @@ mod boxed_special;
 mod browser;
 mod claims;
 mod convexity;
+mod fault;
 mod layering;
 mod manifold;
 mod mechanism;

@@ -1,11 +1,14 @@
 //! Mutation tests: every proof family, run on a perturbed input (a label of
-//! the geometry, a coefficient of a closed form, an expected count), must
-//! fail at least one obligation and change at least one verdict — so no
-//! family's checks are blind to its input. Plus a scan of `src/` for
+//! the geometry, a sign of the rotation, a coefficient of a closed form, an
+//! expected count), must fail at least one obligation and change at least
+//! one verdict — so no family's checks are blind to its input. Each family
+//! has at least one mutation of what it computes from, not only of an
+//! expected number (the box family's: a vertex of the box moved). Plus a scan of `src/` for
 //! obligations or decisions written with a literal `true`/`false`.
 
 use std::collections::BTreeMap;
-use tetrapair::proof::families::{closed_forms, constraints, limit, manifold, mobility, poses, topology};
+use tetrapair::mechanism::rotation::RotationModel;
+use tetrapair::proof::families::{closed_forms, constraints, convexity, limit, manifold, mobility, poses, topology};
 use tetrapair::proof::{FamilyOutcome, Verdict};
 
 fn verdicts(o: &FamilyOutcome) -> BTreeMap<String, Verdict> {
@@ -58,7 +61,8 @@ fn constraints_catches_a_wrong_equation_count() {
 fn closed_forms_catches_a_wrong_coefficient() {
     let paper = closed_forms::run_with(&closed_forms::Input::paper()).unwrap();
     // The correction of Eq. (18) with 3/4 in place of 2/3.
-    let bad = closed_forms::run_with(&closed_forms::Input { c11_coefficient: (3, 4) }).unwrap();
+    let bad = closed_forms::run_with(&closed_forms::Input { c11_coefficient: (3, 4), ..closed_forms::Input::paper() })
+        .unwrap();
     assert_mutation_caught(paper, bad, "C11", Verdict::Corrected, Verdict::Refuted);
 }
 
@@ -95,8 +99,8 @@ fn mobility_catches_a_wrong_mobility() {
 #[test]
 fn limit_catches_a_wrong_special_value() {
     let paper = limit::run_with(&limit::Input::paper()).unwrap();
-    let bad = limit::run_with(&limit::Input { diagonal_tan2: 3 }).unwrap();
-    assert_mutation_caught(paper, bad, "C18", Verdict::Proved, Verdict::Refuted);
+    let bad = limit::run_with(&limit::Input { diagonal_tan2: 3, ..limit::Input::paper() }).unwrap();
+    assert_mutation_caught(paper, bad, "C18", Verdict::Open, Verdict::Refuted);
 }
 
 #[test]
@@ -115,8 +119,92 @@ fn singular_poses_catch_a_wrong_count() {
 #[test]
 fn topology_catches_a_wrong_tangent_dimension() {
     let paper = topology::run_with(&topology::Input::paper()).unwrap();
-    let bad = topology::run_with(&topology::Input { tangent_dim: 4 }).unwrap();
+    let bad = topology::run_with(&topology::Input { tangent_dim: 4, ..topology::Input::paper() }).unwrap();
     assert_mutation_caught(paper, bad, "C21", Verdict::Proved, Verdict::Refuted);
+}
+
+/// The sign of the `w` term of R[3][2] flipped: a sign of the geometry
+/// every family computes its motions and poses from (issue #24 section 6).
+/// The rotational manifold's run on it is in `fault.rs` (the whole
+/// `verify`).
+fn flipped() -> RotationModel {
+    RotationModel::flipped(2, 1).expect("off the diagonal")
+}
+
+#[test]
+fn closed_forms_catch_a_flipped_rotation_sign() {
+    let paper = closed_forms::run_with(&closed_forms::Input::paper()).unwrap();
+    let bad = closed_forms::run_with(&closed_forms::Input::paper().with_rotation(flipped())).unwrap();
+    assert_mutation_caught(paper, bad, "C08", Verdict::Proved, Verdict::Refuted);
+}
+
+#[test]
+fn mobility_catches_a_flipped_rotation_sign() {
+    let paper = mobility::run_with(&mobility::Input::paper()).unwrap();
+    let bad = mobility::run_with(&mobility::Input::paper().with_rotation(flipped())).unwrap();
+    assert_mutation_caught(paper, bad, "C20", Verdict::Proved, Verdict::Refuted);
+}
+
+/// C18 is open, not proved: the interior of the conic is checked at exact
+/// points on rays only (issue #24 section 5); its finding says so.
+#[test]
+fn c18_says_what_was_shown() {
+    let paper = limit::run_with(&limit::Input::paper()).unwrap();
+    let c18 = &paper.claims[0];
+    assert_eq!(c18.verdict(), Verdict::Open);
+    assert!(c18.all_checked());
+    assert!(c18.finding().starts_with("Open: what is proved exactly is the conic"), "{}", c18.finding());
+    assert!(c18.method().contains("not proved for every point"), "{}", c18.method());
+}
+
+#[test]
+fn limit_catches_a_flipped_rotation_sign() {
+    let paper = limit::run_with(&limit::Input::paper()).unwrap();
+    let bad = limit::run_with(&limit::Input::paper().with_rotation(flipped())).unwrap();
+    assert_mutation_caught(paper, bad, "C18", Verdict::Open, Verdict::Refuted);
+}
+
+#[test]
+fn singular_poses_catch_a_flipped_rotation_sign() {
+    for claim in ["C13", "C15", "C16"] {
+        let paper = poses::run_with(&poses::Input::paper()).unwrap();
+        let bad = poses::run_with(&poses::Input::paper().with_rotation(flipped())).unwrap();
+        assert_mutation_caught(paper, bad, claim, Verdict::Corrected, Verdict::Refuted);
+    }
+}
+
+#[test]
+fn topology_catches_a_flipped_rotation_sign() {
+    let paper = topology::run_with(&topology::Input::paper()).unwrap();
+    let bad = topology::run_with(&topology::Input::paper().with_rotation(flipped())).unwrap();
+    assert!(bad.checks.iter().any(|o| !o.checked()), "an edge of the pose graph fails its exact check");
+    assert_mutation_caught(paper, bad, "C21", Verdict::Proved, Verdict::Refuted);
+}
+
+#[test]
+fn convexity_catches_a_flipped_rotation_sign() {
+    let paper = convexity::run_with(&convexity::Input::paper()).unwrap();
+    let bad = convexity::run_with(&convexity::Input::paper().with_rotation(flipped())).unwrap();
+    assert_mutation_caught(paper, bad, "C22", Verdict::Corrected, Verdict::Refuted);
+}
+
+/// The box pipeline run as the box 2 × 2 × 2 on a cube whose vertex P1
+/// (and Q1 = −P1 with it) is moved by (1/2, 0, 0): a vertex of the box,
+/// what B02 computes from. Its components are no longer C03's ten.
+#[test]
+fn boxed_catches_a_moved_box_vertex() {
+    use malachite_q::Rational;
+    use tetrapair::mechanism::linkage::Mechanism;
+    use tetrapair::proof::families::boxed;
+    let only = vec!["B02".to_string()];
+    let paper =
+        boxed::run_in(tetrapair::field::QMal, &boxed::Input { only: only.clone(), ..boxed::Input::paper() }).unwrap();
+    let half = Rational::from_signeds(1i64, 2i64);
+    let moved = Mechanism::cube().with_vertex_moved(1, [half, Rational::from(0), Rational::from(0)]).unwrap();
+    assert!(!moved.is_valid(), "a moved vertex is no box");
+    let bad =
+        boxed::run_in(tetrapair::field::QMal, &boxed::Input { cube: moved, only, ..boxed::Input::paper() }).unwrap();
+    assert_mutation_caught(paper, bad, "B02", Verdict::Proved, Verdict::Refuted);
 }
 
 /// The top-level arguments of the call starting at `open` (the index of

@@ -74,8 +74,11 @@ fn verify_json_has_claims_formulas_and_schema() {
         for key in ["id", "verdict", "method", "seconds"] {
             assert!(c.get(key).is_some(), "claim lacks {key}: {c}");
         }
+        // An open claim says why: not implemented, or (C18) what was shown
+        // and what was not.
         if c["verdict"] == "open" {
-            assert_eq!(c["finding"], "not yet implemented");
+            let finding = c["finding"].as_str().unwrap();
+            assert!(finding == "not yet implemented" || finding.starts_with("Open: "), "{c}");
         }
     }
     let formulas = v["formulas"].as_array().expect("formulas");

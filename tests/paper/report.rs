@@ -136,7 +136,8 @@ fn every_svg_is_well_formed_and_deterministic() {
     }
     let m = &a[0];
     assert!(
-        m.svg.contains("Eq. (5) as read (|θi|, |θj|); C18 proved") && !m.svg.contains("not yet verified"),
+        m.svg.contains("Eq. (5) as read (|θi|, |θj|); C18 open: a vertex of Q meets a vertex of P on it (proved)")
+            && !m.svg.contains("not yet verified"),
         "the legend states C18's verdict"
     );
     assert!(!m.caption.contains("not yet verified"));

@@ -563,6 +563,18 @@ pub fn analyse<Q: RationalField>(spec: &BoxSpec, coeff: Q, budget: &ManifoldBudg
     let mechanism = spec.mechanism().ok_or_else(|| crate::error::Error::Unsupported {
         what: "a symbolic box in the numeric analysis (use boxed::symbolic)".into(),
     })?;
+    analyse_mechanism(spec, mechanism, coeff, budget)
+}
+
+/// [`analyse`] on the mechanism `mechanism` given for `spec` (the box's own
+/// mechanism in [`analyse`]; a box with a vertex moved in the mutation
+/// tests, whose components then differ from the box's).
+pub fn analyse_mechanism<Q: RationalField>(
+    spec: &BoxSpec,
+    mechanism: Mechanism,
+    coeff: Q,
+    budget: &ManifoldBudget,
+) -> Result<BoxAnalysis<Q>> {
     let (system, model, analysis) = manifold::analyse_mechanism(&mechanism, coeff, budget)?;
     let r = &model.ring;
     let k = r.coeff();

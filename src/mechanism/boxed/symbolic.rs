@@ -131,16 +131,18 @@ pub enum SymbolicProof {
 }
 
 impl SymbolicProof {
-    /// Whether the component's proof holds: `Some(true)` for a proof (an
-    /// identity, normal forms over Q(a), or a proof at each
-    /// specialisation), `Some(false)` for a failed one, `None` where none
-    /// was made. The front end turns this into the verdict word
-    /// (`proof::decide`); this layer never writes one.
+    /// Whether the component's proof holds for every box: `Some(true)`
+    /// for a proof (an identity, or normal forms over Q(a)), `Some(false)`
+    /// for a failed one, `None` where none was made for every box — no
+    /// proof at all, or a proof at the sampled specialisations only (which
+    /// is no proof for every box, issue #24 section 5). The front end turns
+    /// this into the verdict word (`proof::decide`); this layer never
+    /// writes one.
     pub fn holds(&self) -> Option<bool> {
         match self {
-            SymbolicProof::Identity | SymbolicProof::NormalForm | SymbolicProof::PerSpecialisation => Some(true),
+            SymbolicProof::Identity | SymbolicProof::NormalForm => Some(true),
             SymbolicProof::Failed => Some(false),
-            SymbolicProof::NotProved => None,
+            SymbolicProof::PerSpecialisation | SymbolicProof::NotProved => None,
         }
     }
     /// How, written after the verdict word (so it begins with its
@@ -183,9 +185,15 @@ pub struct DerivedCase {
     pub half_sizes: String,
     /// Whether it was analysed over its own function field.
     pub analysed: bool,
-    /// Proved there (complete, certified, all its own cases analysed, and
-    /// each of its extra components proved by normal forms).
+    /// Proved there (complete, certified, all its own cases analysed — its
+    /// special points as the boxes over Q(√2) —, and each of its extra
+    /// components proved by normal forms): what the verdict counts.
     pub proved: bool,
+    /// How the case was decided, in words (substituted and analysed over
+    /// its own function field, analysed on a rational parameterisation
+    /// over Q(t : s), or why not analysed), ending with whether it is
+    /// proved.
+    pub decided: String,
     /// Why not analysed.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub note: Option<String>,
@@ -346,17 +354,14 @@ impl SymbolicAnalysis {
     }
     /// Whether everything is proved: the list over Q(a) complete and
     /// certified with every special case analysed ([`FieldAnalysis::proved`]),
-    /// every component's closed form proved, and the cross-checks agree.
+    /// every component's closed form proved for every box (an identity or
+    /// normal forms over Q(a); a proof at the sampled specialisations only
+    /// is not one), and the cross-checks agree.
     pub fn proved(&self) -> bool {
         !self.failed()
             && self.numeric_proved
             && self.field_proved()
-            && self.components.iter().all(|c| {
-                matches!(
-                    c.proof,
-                    SymbolicProof::Identity | SymbolicProof::NormalForm | SymbolicProof::PerSpecialisation
-                )
-            })
+            && self.components.iter().all(|c| c.proof.holds() == Some(true))
     }
     /// The method line.
     pub fn method(&self) -> String {
@@ -525,16 +530,7 @@ impl SymbolicAnalysis {
             out += "  none\n";
         }
         fn case_text(c: &DerivedCase, indent: &str, out: &mut String, verdict_of: &dyn Fn(Option<bool>) -> String) {
-            *out += &format!(
-                "{indent}{} ({}): {}\n",
-                c.condition.join(", "),
-                c.half_sizes,
-                if c.analysed {
-                    format!("analysed, every decomposition complete and every closed form holding: {}", c.proved)
-                } else {
-                    c.note.clone().unwrap_or_else(|| "not analysed".into())
-                }
-            );
+            *out += &format!("{indent}{} ({}): {}\n", c.condition.join(", "), c.half_sizes, c.decided);
             for (i, e) in c.components.iter().enumerate() {
                 *out += &format!("{indent}  extra: {e}\n");
                 if let Some(p) = c.proofs.get(i) {
@@ -922,7 +918,8 @@ pub fn analyse(spec: &BoxSpec, budget: &ManifoldBudget) -> Result<SymbolicAnalys
             }
         }
     }
-    let derived = derived_cases(spec, &field, &opts)?;
+    let points_covered = special.as_ref().is_some_and(|sb| sb.covered());
+    let derived = derived_cases(spec, &field, &opts, points_covered)?;
     Ok(SymbolicAnalysis {
         spec: spec.clone(),
         generic_at,
@@ -1006,23 +1003,55 @@ pub fn field_name(ring: &PolyRing<QMal>, fc: &FieldComponent<Rational>) -> Strin
 
 /// The derived special cases of `field` (recursively), each compared
 /// with the generic components specialised to it.
+///
+/// `points_covered`: whether the special points (single boxes up to scale)
+/// are analysed and proved as the boxes over Q(√2); a case whose analysis
+/// is proved but for such points is then proved, as the verdict counts it.
 fn derived_cases(
     spec: &BoxSpec,
     field: &FieldAnalysis<QMal>,
     opts: &crate::poly::groebner::Options,
+    points_covered: bool,
 ) -> Result<Vec<DerivedCase>> {
     let k = QMal;
     let mut out = Vec::new();
+    let proved_with_points = |a: &FieldAnalysis<QMal>| a.proved() || (a.proved_except_points() && points_covered);
     for (c, poly) in field.cases.iter().zip(&field.conditions) {
         let condition = vec![in_names(spec, &field.ring, poly)?];
         let half_sizes = format!("{} = 0", c.condition);
         let Some(sub) = &c.analysis else {
+            // A condition that is a rational curve of sizes is analysed on
+            // its parameterisation over Q(t : s), not substituted.
+            let curve = c.curve.as_ref().filter(|cc| cc.analysis.is_some());
+            // A condition of a box with at most two parameters is a special
+            // point: finitely many boxes up to scale, the single boxes
+            // analysed over Q(√2) (as `proved_except_points` counts it).
+            let point = curve.is_none() && field.box_.names.len() <= 2;
+            let proved = curve.is_some_and(|cc| {
+                cc.param.holds()
+                    && cc.analysis.as_ref().is_some_and(proved_with_points)
+                    && (!cc.infinity_admissible || cc.at_infinity.as_ref().is_some_and(proved_with_points))
+            }) || (point && points_covered);
+            let decided = match curve {
+                Some(cc) => format!(
+                    "analysed on its rational parameterisation ({}) over Q(t : s), the parameterisation verified: {}; every decomposition complete, every prime certified and every closed form proved there{}: {}",
+                    cc.param.texts().join(", "),
+                    cc.param.holds(),
+                    if points_covered { " (its special points: the boxes over Q(sqrt2))" } else { "" },
+                    proved
+                ),
+                None if point => format!(
+                    "a special point (single boxes up to scale): not substituted; analysed as the boxes over Q(sqrt2) (see the special points): {proved}"
+                ),
+                None => c.not_analysed.clone().unwrap_or_else(|| "not analysed".into()),
+            };
             out.push(DerivedCase {
                 condition,
                 half_sizes,
-                analysed: false,
-                proved: false,
-                note: c.not_analysed.clone(),
+                analysed: curve.is_some() || (point && points_covered),
+                proved,
+                decided,
+                note: if curve.is_some() { None } else { c.not_analysed.clone() },
                 components: Vec::new(),
                 proofs: Vec::new(),
                 missing: Vec::new(),
@@ -1065,6 +1094,13 @@ fn derived_cases(
             proofs.push(CaseProof::of(&prove_on_field(&FieldCurve::of(sub, sc))?));
         }
         let all_hold = proofs.iter().all(|p| p.proof == SymbolicProof::NormalForm);
+        let proved = proved_with_points(sub) && all_hold;
+        let decided = format!(
+            "substituted (a linear condition) and analysed over Q({}); every decomposition complete, every prime certified, every special case analysed and every extra component's closed form proved{}: {}",
+            sub.box_.names.join(", "),
+            if points_covered { " (special points: the boxes over Q(sqrt2))" } else { "" },
+            proved
+        );
         let missing = field
             .components
             .iter()
@@ -1076,12 +1112,13 @@ fn derived_cases(
             condition,
             half_sizes,
             analysed: true,
-            proved: sub.proved() && all_hold,
+            proved,
+            decided,
             note: None,
             components,
             proofs,
             missing,
-            cases: derived_cases(spec, sub, opts)?,
+            cases: derived_cases(spec, sub, opts, points_covered)?,
         });
     }
     Ok(out)

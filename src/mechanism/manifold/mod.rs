@@ -82,7 +82,7 @@ pub fn linear_model<Q: RationalField>(coeff: Q) -> Result<LinearModel<Q>> {
 /// [`linear_model`].
 pub fn linear_model_for<Q: RationalField>(mechanism: &Mechanism, coeff: Q) -> Result<LinearModel<Q>> {
     let sys = constraints::derive_for(mechanism, coeff.clone())?;
-    let (ring, _, rot) = rotation::general(coeff)?;
+    let (ring, _, rot) = rotation::general_in(coeff, mechanism.rotation_model())?;
     linear_model_of(&sys, ring, &rot)
 }
 

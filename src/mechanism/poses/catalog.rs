@@ -18,6 +18,7 @@ use crate::field::biquad::{Biquad, Elem};
 use crate::field::{Field, RationalField, Ring};
 use crate::mechanism::constraints::ConstraintSystem;
 use crate::mechanism::labels::{Axis, Origin, OriginKind, PoseId, Target, Turn};
+use crate::mechanism::rotation::RotationModel;
 
 /// The twelve face-diagonal directions (one zero component, the others
 /// ±1), in a fixed order: plane xy, yz, zx; signs (+,+), (+,−), (−,+), (−,−).
@@ -191,6 +192,8 @@ pub struct Catalog<Q: RationalField> {
     pub entries: Vec<Entry<Q>>,
     /// Candidates that are not poses.
     pub rejected: Vec<Rejected>,
+    /// The rotation model the poses were built with.
+    pub model: RotationModel,
 }
 
 impl<Q: RationalField> Catalog<Q> {
@@ -272,28 +275,52 @@ fn motions<Q: RationalField>(f: &Biquad<Q>, from_bp: bool) -> Result<Vec<Candida
 
 /// Build the catalog over Q(√2, √3) on the rational backend `q`.
 pub fn catalog<Q: RationalField>(q: Q) -> Result<Catalog<Q>> {
+    catalog_in(q, RotationModel::EULER_RODRIGUES)
+}
+
+/// Build the catalog of the cube whose rotations follow `model` (a faulty
+/// model only in the mutation tests: its candidates may then fail the
+/// constraints, lose their coincidences or admit no translation, which the
+/// families report as failed obligations).
+pub fn catalog_in<Q: RationalField>(q: Q, model: RotationModel) -> Result<Catalog<Q>> {
     let f = Biquad::standard(q.clone())?;
-    let sys = crate::mechanism::constraints::derive(q)?;
+    let sys = crate::mechanism::constraints::derive_for(
+        &crate::mechanism::linkage::Mechanism::cube().with_rotation(model),
+        q,
+    )?;
     let k = f.k().clone();
     let zero: Point<Q> = std::array::from_fn(|_| k.zero());
-    let mut cat = Catalog { field: f.clone(), entries: Vec::new(), rejected: Vec::new() };
+    let mut cat = Catalog { field: f.clone(), entries: Vec::new(), rejected: Vec::new(), model };
     let identity = [f.int(1), k.zero(), k.zero(), k.zero()];
     push(
         &mut cat,
         &sys,
-        Pose::new(&f, PoseId::BP, PoseClass::Bp, Origin::Bp, identity, zero.clone(), BSource::ClosedForm)?,
+        Pose::new_in(model, &f, PoseId::BP, PoseClass::Bp, Origin::Bp, identity, zero.clone(), BSource::ClosedForm)?,
     )?;
     for ax in Axis::ALL {
         let q = q_cbp(&f, ax);
         let name = PoseId::from_bp(Target::Cbp(ax));
-        push(&mut cat, &sys, Pose::new(&f, name, PoseClass::Cbp, Origin::Bp, q, zero.clone(), BSource::ClosedForm)?)?;
+        push(
+            &mut cat,
+            &sys,
+            Pose::new_in(model, &f, name, PoseClass::Cbp, Origin::Bp, q, zero.clone(), BSource::ClosedForm)?,
+        )?;
     }
     for cand in motions(&f, true)? {
         let b = cand.closed_b.clone().expect("closed form from BP");
         push(
             &mut cat,
             &sys,
-            Pose::new(&f, PoseId::from_bp(cand.name), cand.class, Origin::Bp, cand.motion, b, BSource::ClosedForm)?,
+            Pose::new_in(
+                model,
+                &f,
+                PoseId::from_bp(cand.name),
+                cand.class,
+                Origin::Bp,
+                cand.motion,
+                b,
+                BSource::ClosedForm,
+            )?,
         )?;
     }
     for ax in Axis::ALL {
@@ -301,11 +328,13 @@ pub fn catalog<Q: RationalField>(q: Q) -> Result<Catalog<Q>> {
         for cand in motions(&f, false)? {
             let q = quat_mul(&k, &cand.motion, &q_cbp(&f, ax));
             let name = PoseId::new(cand.name, origin);
-            let rot = super::geometry::rotation_matrix(&f, &q)?;
+            let rot = super::geometry::rotation_matrix_in(model, &f, &q)?;
             match solve_translation(&f, &rot) {
-                Ok(Some(b)) => {
-                    push(&mut cat, &sys, Pose::new(&f, name.clone(), cand.class, origin, q, b, BSource::Solved)?)?
-                }
+                Ok(Some(b)) => push(
+                    &mut cat,
+                    &sys,
+                    Pose::new_in(model, &f, name.clone(), cand.class, origin, q, b, BSource::Solved)?,
+                )?,
                 Ok(None) => cat.rejected.push(Rejected { name, class: cand.class, reason: "inconsistent" }),
                 Err(Error::SingularSystem { .. }) => {
                     cat.rejected.push(Rejected { name, class: cand.class, reason: "undetermined" })
@@ -330,24 +359,31 @@ pub fn cube_catalog() -> Result<&'static Catalog<crate::field::QMal>> {
 /// reads a catalog computed with malachite. An error is returned, not
 /// cached: a later call tries again.
 pub fn cube_catalog_in<Q: RationalField + 'static>(q: Q) -> Result<&'static Catalog<Q>> {
+    cube_catalog_model(q, RotationModel::EULER_RODRIGUES)
+}
+
+/// The catalog of the cube under the rotation model `model`, built once
+/// per process, backend and model and shared (as [`cube_catalog_in`]; a
+/// faulty model, in the mutation tests, never reads the paper's catalog).
+pub fn cube_catalog_model<Q: RationalField + 'static>(q: Q, model: RotationModel) -> Result<&'static Catalog<Q>> {
     use std::any::{Any, TypeId};
     use std::collections::HashMap;
     use std::sync::{Mutex, OnceLock};
-    type Cache = Mutex<HashMap<TypeId, &'static (dyn Any + Send + Sync)>>;
+    type Cache = Mutex<HashMap<(TypeId, RotationModel), &'static (dyn Any + Send + Sync)>>;
     static CUBES: OnceLock<Cache> = OnceLock::new();
     let cache = CUBES.get_or_init(|| Mutex::new(HashMap::new()));
     let cached = |c: &Cache| {
         let map = c.lock().unwrap_or_else(|p| p.into_inner());
-        map.get(&TypeId::of::<Q>()).map(|a| a.downcast_ref::<Catalog<Q>>().expect("keyed by its type"))
+        map.get(&(TypeId::of::<Q>(), model)).map(|a| a.downcast_ref::<Catalog<Q>>().expect("keyed by its type"))
     };
     if let Some(c) = cached(cache) {
         return Ok(c);
     }
     // Built outside the lock (it takes a while); a racing builder's copy
     // is kept only if none was stored meanwhile.
-    let built: &'static Catalog<Q> = Box::leak(Box::new(catalog(q)?));
+    let built: &'static Catalog<Q> = Box::leak(Box::new(catalog_in(q, model)?));
     let mut map = cache.lock().unwrap_or_else(|p| p.into_inner());
-    let entry = *map.entry(TypeId::of::<Q>()).or_insert(built);
+    let entry = *map.entry((TypeId::of::<Q>(), model)).or_insert(built);
     Ok(entry.downcast_ref::<Catalog<Q>>().expect("keyed by its type"))
 }
 

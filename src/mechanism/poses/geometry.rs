@@ -12,7 +12,7 @@ use crate::field::{Field, RationalField, Ring};
 use crate::mechanism::constraints::ConstraintSystem;
 use crate::mechanism::frames::{edge_pairs, vertex, EdgePair, Frame};
 use crate::mechanism::linkage::Mechanism;
-use crate::mechanism::rotation::quaternion_matrix;
+use crate::mechanism::rotation::RotationModel;
 use crate::mechanism::{cross3, dot3, mat_vec, sub3};
 use std::cmp::Ordering;
 
@@ -104,7 +104,16 @@ impl<E> Analysis<E> {
 /// The rotation matrix R = M(q)/|q|² of a nonzero quaternion over K.
 /// Errors: [`Error::DivisionByZero`] for the zero quaternion.
 pub fn rotation_matrix<Q: RationalField>(f: &Biquad<Q>, q: &[Elem<Q>; 4]) -> Result<[Point<Q>; 3]> {
-    let (m, n2) = quaternion_matrix(f, q);
+    rotation_matrix_in(RotationModel::EULER_RODRIGUES, f, q)
+}
+
+/// [`rotation_matrix`] under the rotation model `model`.
+pub fn rotation_matrix_in<Q: RationalField>(
+    model: RotationModel,
+    f: &Biquad<Q>,
+    q: &[Elem<Q>; 4],
+) -> Result<[Point<Q>; 3]> {
+    let (m, n2) = model.matrix(f, q);
     let inv = f.inv(&n2)?;
     Ok(m.map(|row| row.map(|e| f.mul(&e, &inv))))
 }

@@ -21,7 +21,8 @@ use crate::field::biquad::{Biquad, Elem};
 use crate::field::{RationalField, Ring};
 use crate::mechanism::constraints::ConstraintSystem;
 use crate::mechanism::labels::{Origin, PoseId};
-use geometry::{analyse, moved, rotation_matrix, Analysis, Point};
+use crate::mechanism::rotation::RotationModel;
+use geometry::{analyse, moved, rotation_matrix_in, Analysis, Point};
 use serde::{Serialize, Serializer};
 
 /// The paper's names of singular poses (Section 3). Serialized as its
@@ -114,7 +115,21 @@ impl<Q: RationalField> Pose<Q> {
         b: Point<Q>,
         b_source: BSource,
     ) -> Result<Self> {
-        let rotation = rotation_matrix(f, &quaternion)?;
+        Self::new_in(RotationModel::EULER_RODRIGUES, f, name, class, origin, quaternion, b, b_source)
+    }
+    /// [`Pose::new`] with R = M(q)/|q|² of the rotation model `model`.
+    #[allow(clippy::too_many_arguments)]
+    pub fn new_in(
+        model: RotationModel,
+        f: &Biquad<Q>,
+        name: PoseId,
+        class: PoseClass,
+        origin: Origin,
+        quaternion: [Elem<Q>; 4],
+        b: Point<Q>,
+        b_source: BSource,
+    ) -> Result<Self> {
+        let rotation = rotation_matrix_in(model, f, &quaternion)?;
         let vertices = moved(f, &rotation, &b);
         Ok(Pose { name, class, origin, quaternion, rotation, b, b_source, vertices })
     }

@@ -30,7 +30,6 @@ use crate::mechanism::poses::catalog::{self, face_diagonals, vec_name, Catalog, 
 use crate::mechanism::poses::geometry::quat_mul;
 use crate::mechanism::poses::geometry::Point;
 use crate::mechanism::poses::PoseClass;
-use crate::mechanism::rotation::rotation;
 use crate::poly::Poly;
 use serde::{Serialize, Serializer};
 
@@ -417,7 +416,7 @@ pub fn translation_edge<Q: RationalField>(
     let k = ring.coeff().clone();
     let mut q = [ring.zero(), ring.zero(), ring.zero(), ring.zero()];
     q[c.index() + 1] = ring.one();
-    let rot = rotation(&ring, &q);
+    let rot = sys.mechanism.rotation_model().rotation(&ring, &q);
     let beta = ring.gen(0);
     let b_num: [Poly<Q::Elem>; 3] = std::array::from_fn(|i| ring.scale(&beta, &b[i]));
     // A pure translation has no motion type of its own; the rotation is the

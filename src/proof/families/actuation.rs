@@ -24,8 +24,10 @@ use crate::mechanism::actuation::{
 };
 use crate::mechanism::constraints::{self, ConstraintSystem};
 use crate::mechanism::frames::{vertex, Frame};
+use crate::mechanism::linkage::Mechanism;
 use crate::mechanism::mobility::jacobian;
 use crate::mechanism::motions::{self, Motion};
+use crate::mechanism::rotation::RotationModel;
 use crate::mechanism::topology::MotionFamily;
 use crate::poly::Poly;
 use crate::proof::verdict::{decide, ClaimResult, Obligation, Witness};
@@ -332,12 +334,19 @@ pub struct Input {
     /// The dimension of the tangent space at BP, the number of actuator
     /// rates that determine a motion there: 3 (three freedoms at BP).
     pub tangent_dim: usize,
+    /// How a quaternion gives a rotation (the Euler–Rodrigues matrix; a
+    /// flipped sign only in the mutation tests).
+    pub rotation: RotationModel,
 }
 
 impl Input {
     /// The value of the paper.
     pub fn paper() -> Self {
-        Input { tangent_dim: 3 }
+        Input { tangent_dim: 3, rotation: RotationModel::EULER_RODRIGUES }
+    }
+    /// These inputs with the rotation model `rotation`.
+    pub fn with_rotation(self, rotation: RotationModel) -> Self {
+        Input { rotation, ..self }
     }
 }
 
@@ -351,7 +360,7 @@ pub fn c21(input: &Input) -> Result<ClaimResult> {
 /// backend; the same text on both).
 pub fn c21_on<Q: RationalField>(q: Q, input: &Input) -> Result<ClaimResult> {
     let start = Instant::now();
-    let sys = constraints::derive(q.clone())?;
+    let sys = constraints::derive_for(&Mechanism::cube().with_rotation(input.rotation), q.clone())?;
     let acts = actuators();
     let bp = at_bp(&q)?;
     let mut ob = Vec::new();

@@ -12,6 +12,7 @@ use crate::field::{QMal, RationalField, Ring};
 use crate::mechanism::boxed::function_field::{self, ParamBox};
 use crate::mechanism::boxed::{self, symbolic, BoxSpec};
 use crate::mechanism::constraints;
+use crate::mechanism::linkage::Mechanism;
 use crate::mechanism::manifold::{self, ManifoldBudget};
 use crate::poly::{Order, PolyRing};
 use crate::proof::family::{FamilyOutcome, Formula};
@@ -27,6 +28,9 @@ pub struct Input {
     pub numeric: Vec<String>,
     /// The number of cube components B02 compares with (C03's ten).
     pub cube_components: usize,
+    /// The mechanism B02 runs the box pipeline on as the box 2 × 2 × 2
+    /// (the cube; a vertex moved only in the mutation tests).
+    pub cube: Mechanism,
     /// How deep B03 analyses special cases over their function fields
     /// ([`function_field::MAX_CASE_DEPTH`]; smaller only to save time in
     /// mutation tests, which then leave B03 open).
@@ -51,6 +55,7 @@ impl Input {
             symbolic: "a, b, c".into(),
             numeric: vec!["1, 2, 3".into(), "2, 2, 3".into(), "1, 1, 2".into()],
             cube_components: 10,
+            cube: Mechanism::cube(),
             case_depth: function_field::MAX_CASE_DEPTH,
             curves: true,
             only: Vec::new(),
@@ -131,19 +136,29 @@ pub fn run_in<Q: RationalField>(coeff: Q, input: &Input) -> Result<FamilyOutcome
 
     // B02: the cube is the special case.
     let start = Instant::now();
-    let cube = boxed::analyse(&BoxSpec::cube(), coeff.clone(), &budget)?;
     let model = manifold::linear_model(coeff.clone())?;
     let sys = constraints::derive(coeff.clone())?;
     let c03 = manifold::analyse(&model, &sys, &budget)?;
-    let same_names = cube.components.iter().map(|c| &c.name).eq(c03.components.iter().map(|c| &c.name));
-    let obligations = vec![
-        Obligation::count("components of the box 2 × 2 × 2", input.cube_components, cube.components.len()),
-        Obligation::check(
-            "the box 2 × 2 × 2 has the minors, case analysis and component names of C03's cube",
-            same_names && cube.analysis.minors == c03.minors && cube.analysis.cases == c03.cases,
-        ),
-        Obligation::check("every component of the box 2 × 2 × 2 is proved", cube.proved()),
-    ];
+    // A box pipeline that breaks on its input (a faulty mechanism) fails
+    // B02's obligations, naming the error, rather than the family.
+    let result = boxed::analyse_mechanism(&BoxSpec::cube(), input.cube.clone(), coeff.clone(), &budget);
+    let completed = result.is_ok();
+    let obligations = match result {
+        Ok(cube) => {
+            let same_names = cube.components.iter().map(|c| &c.name).eq(c03.components.iter().map(|c| &c.name));
+            vec![
+                Obligation::count("components of the box 2 × 2 × 2", input.cube_components, cube.components.len()),
+                Obligation::check(
+                    "the box 2 × 2 × 2 has the minors, case analysis and component names of C03's cube",
+                    same_names && cube.analysis.minors == c03.minors && cube.analysis.cases == c03.cases,
+                ),
+                Obligation::check("every component of the box 2 × 2 × 2 is proved", cube.proved()),
+            ]
+        }
+        Err(e) => {
+            vec![Obligation::check(format!("the box pipeline runs on the box 2 × 2 × 2 ({e})"), completed)]
+        }
+    };
     let ok = obligations.iter().all(|o| o.checked());
     claims.push(ClaimResult::new(
         "B02",

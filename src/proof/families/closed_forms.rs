@@ -8,9 +8,11 @@ use crate::error::Result;
 use crate::field::{QMal, QNum, RationalField, Ring};
 use crate::mechanism::constraints::{self, ConstraintSystem};
 use crate::mechanism::labels::{Axis, Plane};
+use crate::mechanism::linkage::Mechanism;
 use crate::mechanism::motions::{self, Motion, MotionKind, MotionProof};
 use crate::mechanism::paper::{self, eq13_readings, RatVec};
 use crate::mechanism::properties::properties;
+use crate::mechanism::rotation::RotationModel;
 use crate::mechanism::translation::Translation;
 use crate::mechanism::{rotation, translation};
 use crate::poly::{Poly, PolyRing};
@@ -25,12 +27,19 @@ pub struct Input {
     /// Eq. (18), as a fraction: 2/3 (the printed coefficient; the correction
     /// changes only the sign).
     pub c11_coefficient: (i64, i64),
+    /// How a quaternion gives a rotation (the Euler–Rodrigues matrix; a
+    /// flipped sign only in the mutation tests).
+    pub rotation: RotationModel,
 }
 
 impl Input {
     /// The closed forms of the paper.
     pub fn paper() -> Self {
-        Input { c11_coefficient: (2, 3) }
+        Input { c11_coefficient: (2, 3), rotation: RotationModel::EULER_RODRIGUES }
+    }
+    /// The paper's inputs with the rotation model `rotation`.
+    pub fn with_rotation(self, rotation: RotationModel) -> Self {
+        Input { rotation, ..self }
     }
 }
 
@@ -94,13 +103,13 @@ fn equal<Q: RationalField>(r: &PolyRing<Q>, a: &RatVec<Q::Elem>, t: &Translation
     paper::difference(r, a, &t.num, &t.den).iter().all(|d| d.is_zero())
 }
 
-fn c08<Q: RationalField>(q: Q) -> Result<ClaimResult> {
+fn c08<Q: RationalField>(q: Q, model: RotationModel) -> Result<ClaimResult> {
     let start = Instant::now();
-    let (k, t, rot) = rotation::xy_trig(q.clone())?;
+    let (k, t, rot) = rotation::xy_trig_in(q.clone(), model)?;
     let ok = rotation::compare_matrix(&k, "Eq. (10)", &rotation::eq10(&k, &t), &rot)?;
     let mut obligations: Vec<Obligation> =
         ok.iter().map(|i| Obligation::check(format!("{} equals the quaternion rotation", i.name), i.holds())).collect();
-    let general = rotation::quaternion_identities(q)?;
+    let general = rotation::quaternion_identities_in(q, model)?;
     obligations.extend(general.iter().map(holds::<Q>));
     let bad = rotation::compare_matrix(&k, "Eq. (10) transposed", &rotation::eq10_transposed(&k, &t), &rot)?;
     let bad_ok = bad.iter().any(|i| !i.holds() && i.witness.is_some());
@@ -253,7 +262,7 @@ fn c11<Q: RationalField>(input: &Input, sys: &ConstraintSystem<Q>, formulas: &mu
     let (mut holds_dirs, mut fails_dirs) = (Vec::new(), Vec::new());
     let mut corrected_all = true;
     for e in motions::body_diagonals() {
-        let (k, tr, rot) = rotation::type3_trig(q.clone(), e)?;
+        let (k, tr, rot) = rotation::type3_trig_in(q.clone(), e, sys.mechanism.rotation_model())?;
         let ids = rotation::compare_matrix(&k, "Eq. (17)", &rotation::eq17(&k, &tr), &rot)?;
         obligations.push(Obligation::check(
             format!("e = {e:?}: Eq. (17) equals the quaternion rotation (1, s e), tan(θ/2) = √3 s"),
@@ -307,15 +316,15 @@ fn c11<Q: RationalField>(input: &Input, sys: &ConstraintSystem<Q>, formulas: &mu
     )]))
 }
 
-fn c12<Q: RationalField>(q: Q) -> Result<ClaimResult> {
+fn c12<Q: RationalField>(q: Q, mechanism: &Mechanism) -> Result<ClaimResult> {
     let start = Instant::now();
-    let sys = constraints::derive_scaled(q.clone())?;
-    let unscaled = constraints::derive(q.clone())?;
+    let sys = constraints::derive_scaled_for(mechanism, q.clone())?;
+    let unscaled = constraints::derive_for(mechanism, q.clone())?;
     let (xy, t) = motions::type_i(&unscaled, Plane::Xy)?;
     let ring = motions::param_ring(q, &["w", "x", "y", "sc"])?;
     let emb = |p: &Poly<Q::Elem>| xy.ring.substitute(p, &ring, &[ring.gen(0), ring.gen(1), ring.gen(2)]);
     let sc = ring.gen(3);
-    let rot = rotation::rotation(&ring, &[ring.gen(0), ring.gen(1), ring.gen(2), ring.zero()]);
+    let rot = mechanism.rotation_model().rotation(&ring, &[ring.gen(0), ring.gen(1), ring.gen(2), ring.zero()]);
     let derived = translation::derive(&sys, &ring, &rot, Some(&sc))?;
     let num = t.num.iter().map(|p| Ok(ring.mul(&sc, &emb(p)?))).collect::<Result<Vec<_>>>()?;
     let bstar = RatVec { num: num.try_into().expect("three"), den: emb(&t.den)? };
@@ -469,14 +478,15 @@ pub fn run_with(input: &Input) -> Result<FamilyOutcome> {
 /// The family on the inputs `input`, with coefficients in `q` (either
 /// backend; the report is the same text on both).
 pub fn run_on<Q: RationalField>(q: Q, input: &Input) -> Result<FamilyOutcome> {
-    let sys = constraints::derive(q.clone())?;
+    let mechanism = Mechanism::cube().with_rotation(input.rotation);
+    let sys = constraints::derive_for(&mechanism, q.clone())?;
     let (xy, _) = motions::type_i(&sys, Plane::Xy)?;
     let mut formulas = Vec::new();
     let mut claims = c04_to_c07(&sys)?;
-    claims.push(c08(q.clone())?);
+    claims.push(c08(q.clone(), input.rotation)?);
     claims.push(c09(&sys, &xy)?);
     claims.push(c10(&sys, &mut formulas)?);
     claims.push(c11(input, &sys, &mut formulas)?);
-    claims.push(c12(q)?);
+    claims.push(c12(q, &mechanism)?);
     Ok(FamilyOutcome::new("closed-forms", claims, formulas))
 }

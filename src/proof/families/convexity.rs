@@ -37,6 +37,7 @@ use crate::mechanism::labels::{PoseId, Target};
 use crate::mechanism::poses::catalog::{self, Catalog, Entry};
 use crate::mechanism::poses::geometry::{corner, Point};
 use crate::mechanism::poses::PoseClass;
+use crate::mechanism::rotation::RotationModel;
 use crate::mechanism::{cross3, dot3, sub3};
 use crate::poly::{dense, Poly, PolyRing};
 use crate::proof::family::{FamilyOutcome, Formula};
@@ -448,16 +449,41 @@ fn mass_centre<Q: RationalField>(f: &Biquad<Q>, b: &Point<Q>) -> Point<Q> {
     std::array::from_fn(|c| f.k().mul(&b[c], &half))
 }
 
+/// The perturbable inputs of the family (see [`run_with`]).
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct Input {
+    /// How a quaternion gives a rotation (the Euler–Rodrigues matrix; a
+    /// flipped sign only in the mutation tests): the catalog's TF poses and
+    /// the type 3 closed forms are computed with it.
+    pub rotation: RotationModel,
+}
+
+impl Input {
+    /// The paper's inputs.
+    pub fn paper() -> Self {
+        Input { rotation: RotationModel::EULER_RODRIGUES }
+    }
+    /// These inputs with the rotation model `rotation`.
+    pub fn with_rotation(self, rotation: RotationModel) -> Self {
+        let _ = self;
+        Input { rotation }
+    }
+}
+
 fn c22<Q: RationalField + 'static>(
     q: Q,
+    input: &Input,
     formulas: &mut Vec<Formula>,
     data: &mut Option<ConvexityData>,
 ) -> Result<ClaimResult> {
     let start = Instant::now();
-    let cat = catalog::cube_catalog_in(q.clone())?;
+    let cat = catalog::cube_catalog_model(q.clone(), input.rotation)?;
     let f = cat.field.clone();
     let k = f.k();
-    let sys = crate::mechanism::constraints::derive(q.clone())?;
+    let sys = crate::mechanism::constraints::derive_for(
+        &crate::mechanism::linkage::Mechanism::cube().with_rotation(input.rotation),
+        q.clone(),
+    )?;
     let tfs = tf_entries(cat);
     let mut ob = Vec::new();
     ob.push(Obligation::check(
@@ -744,15 +770,20 @@ pub struct Part {
 
 /// The family: C22, over malachite.
 pub fn run() -> Result<FamilyOutcome> {
-    run_on(QMal)
+    run_with(&Input::paper())
 }
 
-/// The family: C22, with coefficients in `q` (either backend; the report
-/// is the same text on both).
-pub fn run_on<Q: RationalField + 'static>(q: Q) -> Result<FamilyOutcome> {
+/// The family on the inputs `input`, over malachite.
+pub fn run_with(input: &Input) -> Result<FamilyOutcome> {
+    run_on(QMal, input)
+}
+
+/// The family: C22 on the inputs `input`, with coefficients in `q` (either
+/// backend; the report is the same text on both).
+pub fn run_on<Q: RationalField + 'static>(q: Q, input: &Input) -> Result<FamilyOutcome> {
     let mut formulas = Vec::new();
     let mut data = None;
-    let claims = vec![c22(q, &mut formulas, &mut data)?];
+    let claims = vec![c22(q, input, &mut formulas, &mut data)?];
     let mut o = FamilyOutcome::new("convexity", claims, formulas);
     if let Some(d) = data {
         o.data.set_convexity(d)?;

@@ -7,7 +7,9 @@ use crate::field::{Field, NumberField, QMal, RationalField, Ring};
 use crate::mechanism::constraints;
 use crate::mechanism::labels::Plane;
 use crate::mechanism::limit::{eq5_conic, eq5_squared_is_conic, quadrant_limit};
+use crate::mechanism::linkage::Mechanism;
 use crate::mechanism::motions;
+use crate::mechanism::rotation::RotationModel;
 use crate::proof::family::{FamilyOutcome, Formula};
 use crate::proof::verdict::{decide, Block, ClaimResult, Exactness, Obligation};
 use std::time::Instant;
@@ -17,18 +19,25 @@ use std::time::Instant;
 pub struct Input {
     /// tan²θ where the limit conic meets θi = θj: 2 (tan θ = √2, the TV).
     pub diagonal_tan2: i64,
+    /// How a quaternion gives a rotation (the Euler–Rodrigues matrix; a
+    /// flipped sign only in the mutation tests).
+    pub rotation: RotationModel,
 }
 
 impl Input {
     /// The values of C18 (Eq. (5) as read).
     pub fn paper() -> Self {
-        Input { diagonal_tan2: 2 }
+        Input { diagonal_tan2: 2, rotation: RotationModel::EULER_RODRIGUES }
+    }
+    /// These inputs with the rotation model `rotation`.
+    pub fn with_rotation(self, rotation: RotationModel) -> Self {
+        Input { rotation, ..self }
     }
 }
 
 fn c18<Q: RationalField>(q0: Q, input: &Input, formulas: &mut Vec<Formula>) -> Result<ClaimResult> {
     let start = Instant::now();
-    let sys = constraints::derive(q0.clone())?;
+    let sys = constraints::derive_for(&Mechanism::cube().with_rotation(input.rotation), q0.clone())?;
     let mut obligations = Vec::new();
     let (xy, _) = motions::type_i(&sys, Plane::Xy)?;
     let ring = &xy.ring;
@@ -43,14 +52,15 @@ fn c18<Q: RationalField>(q0: Q, input: &Input, formulas: &mut Vec<Formula>) -> R
         text: format!("{} = 0", ring.fmt_elem(&conic)),
         latex: format!("{} = 0", ring.fmt_latex(&conic)),
     });
-    let mut all = true;
+    let (mut coincide_all, mut rays_all) = (true, true);
     let mut found = Vec::new();
     for plane in motions::PLANES {
         for signs in [(1, 1), (1, -1), (-1, 1), (-1, -1)] {
             let q = quadrant_limit(&sys, plane, signs)?;
             let coin = q.coincidence.map(|(a, b)| format!("Q{a}=P{b}"));
             let rays_ok = q.rays_checked.iter().all(|(_, inside, outside)| *inside && !*outside);
-            all &= coin.is_some() && rays_ok;
+            coincide_all &= coin.is_some();
+            rays_all &= rays_ok;
             obligations.push(Obligation::check(
                 format!(
                     "{plane} quadrant {signs:?}: every coordinate of Qk − Pl is divisible by the Eq. (5) conic: {}",
@@ -103,14 +113,26 @@ fn c18<Q: RationalField>(q0: Q, input: &Input, formulas: &mut Vec<Formula>) -> R
         "negative control: the perturbed conic 2xy + w(x + y) − 2w² makes no vertex coincide",
         !coincides,
     ));
-    let verdict = decide(Some(squared && all && diag && axis), false);
-    let finding = String::from(
-            "Eq. (5) as read is, in quaternion terms q = (w, x, y, 0), the conic 2|x||y| + w(|x| + |y|) − w² = 0. On it a vertex of Q meets a vertex of P exactly (every coordinate of Qk − Pl is a multiple of the conic), so the two edge pairs through those vertices cross at the common vertex — the frames stop there. Inside the conic every edge pair meets inside both segments, outside some does not (checked exactly on rays from BP). For θi = θj the conic gives tan θ = √2 (the TV), for θi = 0 it gives θ = π/2 (the CP). Coincidences per plane and quadrant: see the table. The sampling of the interior is exact but finite; that no other boundary is met earlier is checked on the rays only."
+    // Proved exactly: Eq. (5) is the conic on which a vertex of Q meets a
+    // vertex of P (the frames stop there), with its special values. That
+    // it is the physical limit — every pose inside it physical, no other
+    // boundary met earlier — is checked at exact points on rays only: a
+    // failing point refutes it exactly, passing points prove it for no
+    // region, so the claim stays open (issue #24 section 5).
+    let exact = squared && coincide_all && diag && axis;
+    let verdict = decide(if exact && rays_all { None } else { Some(false) }, false);
+    let status = match (exact, rays_all) {
+        (true, true) => "Open: what is proved exactly is the conic and what happens on it; that the region inside it is the physical one is checked at exact points on rays from BP only, not proved over the whole plane.",
+        (false, _) => "Refuted: an exact identity of the conic or of its special values fails (see the obligations).",
+        (true, false) => "Refuted: an exact point on a ray from BP inside the conic is not physical, or one outside is (see the obligations).",
+    };
+    let finding = format!(
+        "{status} Eq. (5) as read is, in quaternion terms q = (w, x, y, 0), the conic 2|x||y| + w(|x| + |y|) − w² = 0. On it a vertex of Q meets a vertex of P exactly (every coordinate of Qk − Pl is a multiple of the conic), so the two edge pairs through those vertices cross at the common vertex — the frames stop there. Inside the conic every edge pair meets inside both segments, outside some does not: checked exactly at points on rays from BP, not for every point. For θi = θj the conic gives tan θ = √2 (the TV), for θi = 0 it gives θ = π/2 (the CP). Coincidences per plane and quadrant: see the table."
     );
     Ok(ClaimResult::new(
         "C18",
         verdict,
-        "exact identities; interior at exact samples",
+        "exact identities on the conic; the interior at exact points on rays only (not proved for every point)",
         Exactness::Exact,
         start.elapsed().as_secs_f64(),
         finding,

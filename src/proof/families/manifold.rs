@@ -33,11 +33,13 @@ use crate::field::{QMal, RationalField, Ring};
 use crate::matrix::{rank, Matrix};
 use crate::mechanism::constraints::{self, check_point};
 use crate::mechanism::frames::{vertex, Frame};
+use crate::mechanism::linkage::Mechanism;
 use crate::mechanism::manifold::components::{self, Component};
 use crate::mechanism::manifold::strata::{CaseAnalysis, Reality};
-use crate::mechanism::manifold::{self, linear_model, sampling, LinearModel, ManifoldBudget};
+use crate::mechanism::manifold::{self, sampling, LinearModel, ManifoldBudget};
 use crate::mechanism::mobility::{generic_mobility, mobility_of_points};
 use crate::mechanism::motions;
+use crate::mechanism::rotation::RotationModel;
 use crate::poly::groebner::decompose::contains_all;
 use crate::proof::family::FamilyOutcome;
 use crate::proof::verdict::{decide, Block, Obligation, Reading, Witness};
@@ -160,12 +162,19 @@ pub struct Input {
     /// Whether the body-diagonal lines (type 3) are among the claimed
     /// families; the paper's claim names them.
     pub body_diagonals: bool,
+    /// How a quaternion gives a rotation (the Euler–Rodrigues matrix; a
+    /// flipped sign only in the mutation tests).
+    pub rotation: RotationModel,
 }
 
 impl Input {
     /// The families of C03.
     pub fn paper() -> Self {
-        Input { claimed_families: 7, body_diagonals: true }
+        Input { claimed_families: 7, body_diagonals: true, rotation: RotationModel::EULER_RODRIGUES }
+    }
+    /// These inputs with the rotation model `rotation`.
+    pub fn with_rotation(self, rotation: RotationModel) -> Self {
+        Input { rotation, ..self }
     }
 }
 
@@ -183,8 +192,9 @@ pub fn run_with(input: &Input) -> Result<FamilyOutcome> {
 /// backend; the report is the same text on both).
 pub fn run_on<Q: RationalField>(q: Q, input: &Input) -> Result<FamilyOutcome> {
     let start = Instant::now();
-    let model = linear_model(q.clone())?;
-    let sys = constraints::derive(q.clone())?;
+    let mechanism = Mechanism::cube().with_rotation(input.rotation);
+    let model = manifold::linear_model_for(&mechanism, q.clone())?;
+    let sys = constraints::derive_for(&mechanism, q.clone())?;
     let r = &model.ring;
     // Four independent computations side by side (issue #13 goal 5): the
     // exact analysis, the negative control's analysis of a flipped model,

@@ -14,8 +14,10 @@ use crate::error::Result;
 use crate::field::{QMal, RationalField};
 use crate::mechanism::constraints;
 use crate::mechanism::labels::{Axis, Plane};
+use crate::mechanism::linkage::Mechanism;
 use crate::mechanism::mobility::{generic_mobility, mobility_at, mobility_of_points};
 use crate::mechanism::motions;
+use crate::mechanism::rotation::RotationModel;
 use crate::proof::family::FamilyOutcome;
 use crate::proof::verdict::{decide, Block, ClaimResult, Exactness, Fact, Obligation};
 use std::time::Instant;
@@ -28,18 +30,25 @@ pub struct Input {
     pub on_lines: usize,
     /// The mobility at a generic point of a plane (type I, type 2): 2.
     pub in_planes: usize,
+    /// How a quaternion gives a rotation (the Euler–Rodrigues matrix; a
+    /// flipped sign only in the mutation tests).
+    pub rotation: RotationModel,
 }
 
 impl Input {
     /// The mobilities of C20.
     pub fn paper() -> Self {
-        Input { on_lines: 3, in_planes: 2 }
+        Input { on_lines: 3, in_planes: 2, rotation: RotationModel::EULER_RODRIGUES }
+    }
+    /// These inputs with the rotation model `rotation`.
+    pub fn with_rotation(self, rotation: RotationModel) -> Self {
+        Input { rotation, ..self }
     }
 }
 
 fn c20<Q: RationalField>(k: Q, input: &Input) -> Result<ClaimResult> {
     let start = Instant::now();
-    let sys = constraints::derive(k.clone())?;
+    let sys = constraints::derive_for(&Mechanism::cube().with_rotation(input.rotation), k.clone())?;
     let mut obligations = Vec::new();
     let mut on_lines = true;
     let mut found = Vec::new();

@@ -9,7 +9,7 @@
 //! the coplanarity conditions. Every verdict is computed from the counts.
 
 use super::exact_claim as result;
-use crate::error::Result;
+use crate::error::{Error, Result};
 use crate::field::biquad::Biquad;
 use crate::field::{Field, QMal, RationalField, Ring};
 use crate::mechanism::frames::{vertex, Frame};
@@ -17,6 +17,7 @@ use crate::mechanism::labels::{Axis, Origin, OriginKind, PoseId, Target, Turn};
 use crate::mechanism::poses::catalog::{self, body_diagonals, q_type1, q_type2, q_type3, Catalog, Entry};
 use crate::mechanism::poses::geometry::{corner, Point};
 use crate::mechanism::poses::{BSource, Pose, PoseClass};
+use crate::mechanism::rotation::RotationModel;
 use crate::proof::family::{FamilyOutcome, Formula};
 use crate::proof::verdict::{decide, ClaimResult, Fact, Obligation, Witness};
 use std::time::Instant;
@@ -41,6 +42,9 @@ pub struct Input {
     pub tf_from_bp: usize,
     /// C16: TF reached from the CBPs: 8 (16 in all).
     pub tf_from_cbp: usize,
+    /// How a quaternion gives a rotation (the Euler–Rodrigues matrix; a
+    /// flipped sign only in the mutation tests).
+    pub rotation: RotationModel,
 }
 
 impl Input {
@@ -54,8 +58,20 @@ impl Input {
             tv_from_cbp: 12,
             tf_from_bp: 8,
             tf_from_cbp: 8,
+            rotation: RotationModel::EULER_RODRIGUES,
         }
     }
+    /// These inputs with the rotation model `rotation`.
+    pub fn with_rotation(self, rotation: RotationModel) -> Self {
+        Input { rotation, ..self }
+    }
+}
+
+/// The obligation that a list the claim reads is not empty (under a faulty
+/// model a catalog class can be empty; the claim then fails this
+/// obligation instead of indexing blindly).
+fn nonempty<T>(what: &str, items: &[T]) -> Obligation {
+    Obligation::check(format!("the catalog has {} {what} (at least one)", items.len()), !items.is_empty())
 }
 
 type F<Q> = Biquad<Q>;
@@ -68,7 +84,16 @@ fn state<Q: RationalField>(
     q: [Vec<Q::Elem>; 4],
     b: Point<Q>,
 ) -> Result<(bool, bool, usize)> {
-    let p = Pose::new(f, PoseId::other("probe"), PoseClass::General, Origin::Bp, q, b, BSource::ClosedForm)?;
+    let p = Pose::new_in(
+        sys.mechanism.rotation_model(),
+        f,
+        PoseId::other("probe"),
+        PoseClass::General,
+        Origin::Bp,
+        q,
+        b,
+        BSource::ClosedForm,
+    )?;
     let a = p.analyse(f, sys);
     Ok((a.satisfied(|v| v.is_empty()), a.physical(), a.coincident.len()))
 }
@@ -178,21 +203,30 @@ fn c13<Q: RationalField>(
         range,
     ));
     // Negative control: a perturbed CP fails a constraint.
-    let cp = &bp_cps[0].pose;
-    let mut b = zero.clone();
-    b[0] = f.ratio(1, 7);
-    let bad = Pose::new(
-        f,
-        PoseId::other(format!("{} with b = (1/7, 0, 0)", cp.name)),
-        PoseClass::General,
-        Origin::Bp,
-        cp.quaternion.clone(),
-        b,
-        BSource::ClosedForm,
-    )?;
-    let w = failing(f, sys, &bad);
-    let mut neg =
-        Obligation::check("negative control: the CP x+90 translated by (1/7, 0, 0) violates a constraint", w.is_some());
+    ob.push(nonempty("CP from BP", &bp_cps));
+    let w = match bp_cps.first() {
+        Some(e) => {
+            let cp = &e.pose;
+            let mut b = zero.clone();
+            b[0] = f.ratio(1, 7);
+            let bad = Pose::new_in(
+                sys.mechanism.rotation_model(),
+                f,
+                PoseId::other(format!("{} with b = (1/7, 0, 0)", cp.name)),
+                PoseClass::General,
+                Origin::Bp,
+                cp.quaternion.clone(),
+                b,
+                BSource::ClosedForm,
+            )?;
+            failing(f, sys, &bad)
+        }
+        None => None,
+    };
+    let mut neg = Obligation::check(
+        "negative control: the first CP from BP translated by (1/7, 0, 0) violates a constraint",
+        w.is_some(),
+    );
     if let Some(w) = w {
         neg = neg.with_witness(w);
     }
@@ -204,7 +238,8 @@ fn c13<Q: RationalField>(
         &q_type1(f, Axis::Y, &f.int(1)),
         &catalog::q_cbp(f, Axis::X),
     );
-    let probe = Pose::new(
+    let probe = Pose::new_in(
+        sys.mechanism.rotation_model(),
         f,
         PoseId::other("CP y+90 @CBP x with b = 0"),
         PoseClass::General,
@@ -254,7 +289,13 @@ fn c14<Q: RationalField>(f: &F<Q>, cat: &C<Q>) -> Result<ClaimResult> {
         "at each CBP the vertex set of P and Q' is the eight corners of the cube (a stella octangula)",
         stella,
     ));
-    let distinct = cbps.iter().all(|e| e.duplicate_of.is_none() && e.pose.vertices != cat.entries[0].pose.vertices);
+    let bp = cat.get(&PoseId::BP);
+    ob.push(Obligation::check(
+        format!("the catalog has BP and {} CBP (three)", cbps.len()),
+        bp.is_some() && cbps.len() == 3,
+    ));
+    let distinct =
+        bp.is_some_and(|bp| cbps.iter().all(|e| e.duplicate_of.is_none() && e.pose.vertices != bp.pose.vertices));
     ob.push(Obligation::check("each CBP differs from BP (labelled) and from the other CBPs", distinct));
     let parallel: Vec<usize> = cbps
         .iter()
@@ -270,14 +311,14 @@ fn c14<Q: RationalField>(f: &F<Q>, cat: &C<Q>) -> Result<ClaimResult> {
         ),
         !physical,
     ));
-    let cp = cat.get(&PoseId::from_bp(Target::Cp(Axis::X, Turn::Plus))).expect("built");
+    let cp = cat.get(&PoseId::from_bp(Target::Cp(Axis::X, Turn::Plus)));
     ob.push(Obligation::check(
-        "negative control: CP x+90 is not a stella octangula (P and Q' share their corners)",
-        !is_stella(f, cp),
+        "negative control: CP x+90 is in the catalog and is not a stella octangula (P and Q' share their corners)",
+        cp.is_some_and(|cp| !is_stella(f, cp)),
     ));
     let perm: Vec<String> =
         cbps.iter().map(|e| format!("{}: {}", e.pose.name, vertex_map(f, &e.pose.vertices))).collect();
-    let verdict = decide(Some(valid && stella && distinct), false);
+    let verdict = decide(Some(valid && stella && distinct && cbps.len() == 3), false);
     let finding = format!(
         "Type 1 by 180 deg (+180 and -180 give the same pose) about each cube axis gives a valid pose with b = 0 whose vertices, with P's, are the cube's eight corners: three CBP, with Q's vertices exchanged in pairs ({}). Note: at a CBP four of the six paired edges are parallel on opposite faces, so under the closed-segment definition a CBP is not physical (the type 1 motion leaves the physical range at CP, 90 deg).",
         perm.join("; ")
@@ -336,7 +377,10 @@ fn c15<Q: RationalField>(
         "at each TV from BP the closed-form b equals the b solved from the coplanarity conditions",
         agree,
     ));
-    let mut pairs: Vec<(usize, usize)> = bp.iter().map(|e| e.analysis.coincident[0]).collect();
+    ob.push(nonempty("TV candidates from BP", &bp));
+    // A TV with other than one coincidence fails `single` above; its first
+    // coincidence, if any, is still listed here.
+    let mut pairs: Vec<(usize, usize)> = bp.iter().filter_map(|e| e.analysis.coincident.first().copied()).collect();
     pairs.sort();
     pairs.dedup();
     let cbp: Vec<&&Entry<Q>> = tvs.iter().filter(|e| !e.pose.origin.is_bp()).collect();
@@ -374,7 +418,7 @@ fn c15<Q: RationalField>(
         "negative control: at half the TV parameter no vertex pair coincides (not singular)",
         inside.2 == 0,
     ));
-    let reached = angle_ok && single && from_bp == input.tv_from_bp;
+    let reached = angle_ok && single && !bp.is_empty() && from_bp == input.tv_from_bp;
     let printed = reached && cbp_tv == input.tv_from_cbp;
     let correction = reached && cbp_tv == 0 && total == from_bp + cbp.len();
     let verdict = decide(Some(printed), correction);
@@ -431,7 +475,8 @@ fn c16<Q: RationalField>(
         Fact::new("TF from the CBPs", from_cbp),
         Fact::new("candidates type 3 by 60 deg from a CBP with no translation (inconsistent)", rejected),
     ];
-    let reached = three && face && hexa && from_bp == input.tf_from_bp;
+    ob.push(nonempty("TF candidates from BP", &bp));
+    let reached = three && face && hexa && !bp.is_empty() && from_bp == input.tf_from_bp;
     let printed = reached && from_cbp == input.tf_from_cbp;
     let correction = reached && from_cbp == 0;
     let finding = format!(
@@ -455,8 +500,12 @@ fn c17<Q: RationalField>(f: &F<Q>, cat: &C<Q>) -> Result<ClaimResult> {
     let bp: Vec<&Entry<Q>> = cat.of_class(PoseClass::Tf).filter(|e| e.pose.origin.is_bp()).collect();
     let d2: Vec<Vec<Q::Elem>> = bp.iter().map(|e| e.pose.centroid_distance_squared(f)).collect();
     let same = d2.windows(2).all(|w| w[0] == w[1]);
-    let d2 = d2[0].clone();
-    ob.push(Obligation::check(format!("at all 8 TF the centroid separation squared is |b|^2 = {}", f.text(&d2)), same));
+    ob.push(nonempty("TF from BP", &bp));
+    let d2 = d2.first().cloned().unwrap_or_else(|| k.zero());
+    ob.push(Obligation::check(
+        format!("at all {} TF the centroid separation squared is |b|^2 = {}", bp.len(), f.text(&d2)),
+        same && !bp.is_empty(),
+    ));
     // Along the axis: b × e = 0.
     let along = bp.iter().all(|e| {
         let v = &e.pose.quaternion;
@@ -467,7 +516,8 @@ fn c17<Q: RationalField>(f: &F<Q>, cat: &C<Q>) -> Result<ClaimResult> {
         "at each TF b is parallel to the type 3 axis (the centroid moves along the axis)",
         along,
     ));
-    let sqrt3 = f.sqrt_int(3).expect("in the field");
+    let sqrt3 =
+        f.sqrt_int(3).ok_or_else(|| Error::Unsupported { what: "sqrt(3) is not in the catalog field".into() })?;
     let dist = k.mul(&f.ratio(2, 3), &sqrt3);
     ob.push(Obligation::check(
         format!("|b| = {} (positive, squares to |b|^2)", f.text(&dist)),
@@ -513,7 +563,7 @@ fn c17<Q: RationalField>(f: &F<Q>, cat: &C<Q>) -> Result<ClaimResult> {
     );
     Ok(result(
         "C17",
-        decide(Some(glyph_match), !matched.is_empty()),
+        decide(Some(glyph_match && !bp.is_empty()), !matched.is_empty() && !bp.is_empty()),
         "exact |b| at the eight TF vs candidate readings",
         start,
         finding,
@@ -549,7 +599,8 @@ fn c19<Q: RationalField>(
     let mut printed_dirs = Vec::new();
     let mut witness = None;
     for e in body_diagonals() {
-        let pure = Pose::new(
+        let pure = Pose::new_in(
+            sys.mechanism.rotation_model(),
             f,
             PoseId::other(format!("rotation by 2pi/3 about {} with b = 0", catalog::vec_name(&e))),
             PoseClass::General,
@@ -583,23 +634,33 @@ fn c19<Q: RationalField>(
         ),
         !printed_dirs.is_empty(),
     ));
-    let pole = catalog::type_3_b(f, [1, 1, 1], &k.inv(&f.sqrt_int(3).expect("in the field"))?).is_err();
+    let sqrt3 =
+        f.sqrt_int(3).ok_or_else(|| Error::Unsupported { what: "sqrt(3) is not in the catalog field".into() })?;
+    let pole = catalog::type_3_b(f, [1, 1, 1], &k.inv(&sqrt3)?).is_err();
     ob.push(Obligation::check("the type 3 translation 4s^2/(3s^2 - 1) has a pole at s = 1/sqrt(3) (theta = pi/2), between TF (60 deg) and 2pi/3", pole));
     // Negative control: a perturbed continued pose fails.
-    let mut b = rbp[0].pose.b.clone();
-    b[2] = k.add(&b[2], &f.ratio(1, 5));
-    let bad = Pose::new(
-        f,
-        PoseId::other(format!("{} with bz + 1/5", rbp[0].pose.name)),
-        PoseClass::General,
-        Origin::Bp,
-        rbp[0].pose.quaternion.clone(),
-        b,
-        BSource::ClosedForm,
-    )?;
+    ob.push(nonempty("continued poses at 2pi/3", &rbp));
+    let perturbed_fails = match rbp.first() {
+        Some(first) => {
+            let mut b = first.pose.b.clone();
+            b[2] = k.add(&b[2], &f.ratio(1, 5));
+            let bad = Pose::new_in(
+                sys.mechanism.rotation_model(),
+                f,
+                PoseId::other(format!("{} with bz + 1/5", first.pose.name)),
+                PoseClass::General,
+                Origin::Bp,
+                first.pose.quaternion.clone(),
+                b,
+                BSource::ClosedForm,
+            )?;
+            failing(f, sys, &bad).is_some()
+        }
+        None => false,
+    };
     ob.push(Obligation::check(
         "negative control: the continued pose with bz + 1/5 violates a constraint",
-        failing(f, sys, &bad).is_some(),
+        perturbed_fails,
     ));
     let examples: Vec<String> = rbp
         .iter()
@@ -619,7 +680,7 @@ fn c19<Q: RationalField>(
         cycles.join("; "),
         printed_dirs.join(" and "),
         witness.as_ref().map(|w| format!("{} = {} there", w.what, w.value)).unwrap_or_default(),
-        f.text(&rbp[0].pose.centroid_distance_squared(f)),
+        rbp.first().map(|e| f.text(&e.pose.centroid_distance_squared(f))).unwrap_or_else(|| "(no continued pose)".into()),
         examples.join("; ")
     );
     Ok(result("C19", decide(Some(printed), false), "exact poses at 2pi/3: closed form vs b = 0", start, finding, ob)
@@ -639,9 +700,12 @@ pub fn run_with(input: &Input) -> Result<FamilyOutcome> {
 /// The family on the inputs `input`, with coefficients in `q` (either
 /// backend; the report is the same text on both).
 pub fn run_on<Q: RationalField + 'static>(q: Q, input: &Input) -> Result<FamilyOutcome> {
-    let cat = catalog::cube_catalog_in(q.clone())?;
+    let cat = catalog::cube_catalog_model(q.clone(), input.rotation)?;
     let f = cat.field.clone();
-    let sys = crate::mechanism::constraints::derive(q)?;
+    let sys = crate::mechanism::constraints::derive_for(
+        &crate::mechanism::linkage::Mechanism::cube().with_rotation(input.rotation),
+        q,
+    )?;
     // The catalog itself is printed by `tetrapair poses`; no formulas here.
     let formulas: Vec<Formula> = Vec::new();
     let claims = vec![

@@ -25,7 +25,8 @@ pub use super::actuation::Input;
 /// The topology graph with its circles and components (the typed value of
 /// key `topology`), and the family-level obligations.
 pub fn topology_data<Q: RationalField>(cat: &Catalog<Q>) -> Result<(Graph<Q>, TopologyData, Vec<Obligation>)> {
-    let sys = constraints::derive(cat.field.q().clone())?;
+    let mechanism = crate::mechanism::linkage::Mechanism::cube().with_rotation(cat.model);
+    let sys = constraints::derive_for(&mechanism, cat.field.q().clone())?;
     let (graph, fams) = topology::graph(&sys, cat)?;
     let mut checks = Vec::new();
     for e in &graph.edges {
@@ -63,10 +64,16 @@ pub fn topology_data<Q: RationalField>(cat: &Catalog<Q>) -> Result<(Graph<Q>, To
     let f = &cat.field;
     let k = f.k();
     use crate::field::Ring;
-    let s45 = k.sub(&f.sqrt_int(6).expect("in K"), &f.sqrt_int(3).expect("in K"));
+    let root = |n: u64| {
+        f.sqrt_int(n).ok_or_else(|| crate::error::Error::Unsupported { what: format!("sqrt({n}) is not in K") })
+    };
+    let s45 = k.sub(&root(6)?, &root(3)?);
     let s45 = k.mul(&s45, &f.ratio(1, 3));
+    let type3 = fams.type3.first().ok_or_else(|| crate::error::Error::Unsupported {
+        what: "the topology graph has no type 3 family for the negative control".into(),
+    })?;
     let wrong = EdgeSpec {
-        family: &fams.type3[0],
+        family: type3,
         from: PoseId::BP,
         from_param: (f.int(1), f.int(0)),
         to: PoseId::from_bp(Target::Tf([1, 1, 1])),
@@ -103,7 +110,7 @@ pub fn run_with(input: &Input) -> Result<FamilyOutcome> {
 /// Run the family on the inputs `input`, with coefficients in `q` (either
 /// backend; the report is the same text on both).
 pub fn run_on<Q: RationalField + 'static>(q: Q, input: &Input) -> Result<FamilyOutcome> {
-    let cat = catalog::cube_catalog_in(q.clone())?;
+    let cat = catalog::cube_catalog_model(q.clone(), input.rotation)?;
     let (_graph, data, checks) = topology_data(cat)?;
     let claims = vec![super::actuation::c21_on(q, input)?];
     let mut out = FamilyOutcome::new("topology", claims, Vec::new());

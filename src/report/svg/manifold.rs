@@ -48,7 +48,10 @@ fn eq5_status(c18: Option<&ClaimResult>) -> String {
         Some(Verdict::Proved) => {
             "C18 proved: the boundary of the physical region, where a vertex of Q meets a vertex of P".into()
         }
-        Some(Verdict::Open) | None => "C18 not decided in this run".into(),
+        Some(Verdict::Open) => {
+            "C18 open: a vertex of Q meets a vertex of P on it (proved); that it bounds the physical region is checked on rays only".into()
+        }
+        None => "C18 not decided in this run".into(),
         Some(v) => format!("C18 {v}: see its finding"),
     }
 }
