@@ -108,7 +108,13 @@ fn bench_proofs(c: &mut Criterion) {
     // is one run of its binary (`time target/release/<family>`).
     for f in tetrapair::proof::registry::families() {
         g.bench_function(format!("family {} (warm: pose catalog reused)", f.name), |b| {
-            b.iter(|| (f.run)(tetrapair::proof::Backend::Malachite).unwrap())
+            b.iter(|| {
+                (f.run)(
+                    tetrapair::proof::Backend::Malachite,
+                    tetrapair::mechanism::rotation::RotationModel::EULER_RODRIGUES,
+                )
+                .unwrap()
+            })
         });
     }
     g.finish();

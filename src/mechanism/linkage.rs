@@ -22,6 +22,7 @@
 //! that box ([`Mechanism::box_half_sizes`]), whichever constructor made it.
 
 use super::frames::EdgePair;
+use super::rotation::RotationModel;
 use malachite_q::Rational;
 
 /// The type of one vertex coordinate: an exact rational.
@@ -111,6 +112,9 @@ pub struct Mechanism {
     /// The half-sizes (a1, a2, a3) when the value is the box of
     /// [`Mechanism::boxed`].
     half: Option<[Rational; 3]>,
+    /// How a quaternion gives the rotation of Q (the Euler–Rodrigues
+    /// matrix; a faulty model only in mutation tests).
+    rotation: RotationModel,
 }
 
 fn sub(a: &RatPoint, b: &RatPoint) -> RatPoint {
@@ -196,7 +200,7 @@ impl Mechanism {
         if !defects.is_empty() {
             return Err(defects);
         }
-        let mut m = Mechanism { p, q, pairs: sorted, half: None };
+        let mut m = Mechanism { p, q, pairs: sorted, half: None, rotation: RotationModel::EULER_RODRIGUES };
         m.half = m.recognise_box();
         Ok(m)
     }
@@ -221,7 +225,13 @@ impl Mechanism {
         let signs: [[i64; 3]; 4] = [[1, -1, -1], [-1, 1, -1], [-1, -1, 1], [1, 1, 1]];
         let p: Vec<RatPoint> = signs.iter().map(|s| std::array::from_fn(|i| Rational::from(s[i]) * &half[i])).collect();
         let q: Vec<RatPoint> = p.iter().map(|v| std::array::from_fn(|j| -v[j].clone())).collect();
-        Mechanism { p, q, pairs: complement_pairs(), half: Some(half.clone()) }
+        Mechanism {
+            p,
+            q,
+            pairs: complement_pairs(),
+            half: Some(half.clone()),
+            rotation: RotationModel::EULER_RODRIGUES,
+        }
     }
 
     /// The mechanism on the face diagonals of an A × B × C box centred at
@@ -265,6 +275,36 @@ impl Mechanism {
     /// [`crate::mechanism::frames`]).
     pub fn cube() -> Mechanism {
         Mechanism::boxed(Rational::from(2), Rational::from(2), Rational::from(2)).expect("2 > 0")
+    }
+
+    /// The same mechanism with the rotation model `model` (a faulty model
+    /// is the seam through which the mutation tests run the proof families
+    /// on a wrong model; issue #24 section 1).
+    pub fn with_rotation(self, model: RotationModel) -> Mechanism {
+        Mechanism { rotation: model, ..self }
+    }
+
+    /// The same mechanism with the vertex P`index` moved by `delta` and
+    /// Q`index` = −P`index` with it: for a box, one vertex off its corner,
+    /// no longer [valid](Self::is_valid) — a test seam only: the value keeps
+    /// the box's half-sizes, so the box pipeline (whose chart proofs read
+    /// them) runs on a faulty geometry and must fail its obligations (the
+    /// mutation tests). `None` unless `index` names a vertex of both frames.
+    pub fn with_vertex_moved(self, index: usize, delta: [Rational; 3]) -> Option<Mechanism> {
+        if index == 0 || index > self.p.len() || index > self.q.len() {
+            return None;
+        }
+        let mut m = self;
+        for (j, d) in delta.iter().enumerate() {
+            m.p[index - 1][j] += d;
+            m.q[index - 1][j] = -m.p[index - 1][j].clone();
+        }
+        Some(m)
+    }
+
+    /// The rotation model (how a quaternion gives the rotation of Q).
+    pub fn rotation_model(&self) -> RotationModel {
+        self.rotation
     }
 
     /// The half-sizes (a1, a2, a3) when this mechanism is the box of
@@ -325,7 +365,7 @@ impl Mechanism {
     /// recognition agrees with the vertices.
     pub fn is_valid(&self) -> bool {
         match Mechanism::new(self.p.clone(), self.q.clone(), self.pairs.clone()) {
-            Ok(m) => m == *self,
+            Ok(m) => m.with_rotation(self.rotation) == *self,
             Err(_) => false,
         }
     }
@@ -337,14 +377,14 @@ impl Mechanism {
         let mut q = self.q.clone();
         assert!((1..=q.len()).contains(&index), "vertex index {index} not in 1..={}", q.len());
         q[index - 1] = point;
-        Mechanism::new(self.p.clone(), q, self.pairs.clone())
+        Mechanism::new(self.p.clone(), q, self.pairs.clone()).map(|m| m.with_rotation(self.rotation))
     }
 
     /// The same mechanism with the pairs `keep` only (indices into
     /// [`Mechanism::edge_pairs`]); checked like [`Mechanism::new`].
     pub fn with_pairs(&self, keep: &[usize]) -> Result<Mechanism, Vec<Defect>> {
         let pairs = keep.iter().filter_map(|&i| self.pairs.get(i).copied()).collect();
-        Mechanism::new(self.p.clone(), self.q.clone(), pairs)
+        Mechanism::new(self.p.clone(), self.q.clone(), pairs).map(|m| m.with_rotation(self.rotation))
     }
 }
 
