@@ -27,7 +27,7 @@ pub struct CheckArgs {
     #[arg(long, value_enum, default_value_t = Format::Text)]
     pub format: Format,
     /// The box "A, B, C" whose mechanism the motion must satisfy (positive
-    /// rationals, each numerator and denominator below 2^32; default: the
+    /// rationals, each numerator and denominator below 2^100; default: the
     /// paper's cube 2, 2, 2).
     #[arg(long = "box", allow_hyphen_values = true, conflicts_with_all = ["mechanism", "parallelepiped"])]
     pub box_: Option<String>,

@@ -19,7 +19,7 @@ use crate::mechanism::manifold::ManifoldBudget;
 #[derive(clap::Args, Debug)]
 pub struct ComponentsArgs {
     /// The box "A, B, C": positive rationals (3, 1/2, 0.25; each numerator
-    /// and denominator below 2^32, exit 2 naming the budget past it) or
+    /// and denominator below 2^100, exit 2 naming the budget past it) or
     /// names for symbolic sizes ("a, b, c", "1, 1, c"). Default: the cube
     /// 2, 2, 2.
     #[arg(long = "box", allow_hyphen_values = true, conflicts_with_all = ["mechanism", "parallelepiped"])]

@@ -25,7 +25,7 @@ pub struct LimitArgs {
     #[arg(long, allow_hyphen_values = true)]
     pub axis: String,
     /// A box "A, B, C" (positive rationals, each numerator and
-    /// denominator below 2^32): the range of that box's mechanism
+    /// denominator below 2^100): the range of that box's mechanism
     /// (default: the paper's cube by its closed forms).
     #[arg(long = "box", allow_hyphen_values = true, conflicts_with = "mechanism")]
     pub box_: Option<String>,

@@ -49,7 +49,7 @@ pub struct ReportArgs {
     #[command(flatten)]
     pub verify: VerifyArgs,
     /// The report of the box "A, B, C" (positive rationals, each numerator
-    /// and denominator below 2^32) instead of the paper's verification: its
+    /// and denominator below 2^100) instead of the paper's verification: its
     /// components,
     /// derived translations, singular poses and ranges, and a comparison
     /// with the cube.

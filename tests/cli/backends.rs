@@ -23,13 +23,19 @@ fn finish(child: std::process::Child) -> (i32, String, String) {
     (out.status.code().unwrap_or(-1), s(out.stdout), s(out.stderr))
 }
 
-/// Every claim decided (none open) and no family failed an obligation.
+/// The claims that stay `open`: C18, whose interior is checked at exact
+/// points on rays only (issue #24 section 5). Any other open claim fails.
+const OPEN: [&str; 1] = ["C18"];
+
+/// Every claim but those of [`OPEN`] decided, those still open, and no
+/// family failed an obligation.
 fn assert_all_decided(backend: &str, json: &str) {
     let v: serde_json::Value = serde_json::from_str(json).expect("valid JSON");
     let claims = v["claims"].as_array().expect("claims");
     assert_eq!(claims.len(), 22, "{backend}");
     for c in claims {
-        assert_ne!(c["verdict"], "open", "{backend}: {} is open: {}", c["id"], c["finding"]);
+        let open = OPEN.contains(&c["id"].as_str().unwrap_or(""));
+        assert_eq!(c["verdict"] == "open", open, "{backend}: {} is {}: {}", c["id"], c["verdict"], c["finding"]);
     }
     let families = v["families"].as_array().expect("families");
     assert_eq!(families.len(), 8, "{backend}: every family ran");

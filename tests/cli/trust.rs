@@ -67,15 +67,15 @@ fn limit_box_edge_contact_end_prints_no_empty_coincidences() {
 #[test]
 fn box_sizes_past_the_bit_budget_are_exit_2_at_once() {
     // Each ran past 60 s (or without end) before.
-    for size in ["10^1000, 2, 3", "1/10^1000, 2, 3", "(1+1)^100000, 3, 4", "(10^1000)^100000, 1, 1", "2^32, 1, 1"] {
+    for size in ["10^1000, 2, 3", "1/10^1000, 2, 3", "(1+1)^100000, 3, 4", "(10^1000)^100000, 1, 1", "2^100, 1, 1"] {
         for cmd in ["components", "poses"] {
             let (code, out, err) = tetrapair(&[cmd, "--box", size]);
             assert_eq!(code, 2, "{cmd} {size}: {out}");
-            assert!(err.contains("budget exceeded") && err.contains("below 2^32"), "{cmd} {size}: {err}");
+            assert!(err.contains("budget exceeded") && err.contains("below 2^100"), "{cmd} {size}: {err}");
         }
     }
     let (code, _, err) = tetrapair(&["limit", "--box", "10^1000, 2, 3", "--axis", "0, 0, 1"]);
-    assert!(code == 2 && err.contains("below 2^32"), "{err}");
+    assert!(code == 2 && err.contains("below 2^100"), "{err}");
     // The largest size within the budget is accepted (parsed, not run).
     let (code, _, err) = tetrapair(&["limit", "--box", "4294967295, 2, 3", "--axis", "0, 1, 10^1000"]);
     assert!(code == 2 && err.contains("--axis") && !err.contains("edge length"), "{err}");

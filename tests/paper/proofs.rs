@@ -118,7 +118,7 @@ fn verify_one_claim_and_unknown_claim() {
     let (code, out, _) = run(TETRAPAIR, &["verify", "--claim", "c11", "--quiet", "--no-timings"]);
     assert_eq!(code, 0);
     assert!(out.contains("C11   corrected"), "{out}");
-    assert!(out.contains("C01   open"), "other families were not run: {out}");
+    assert!(out.contains("C01   not run"), "other families were not run: {out}");
     let (code, _, err) = run(TETRAPAIR, &["verify", "--claim", "C99"]);
     assert_eq!(code, 2);
     assert!(err.contains("unknown claim `C99`"), "{err}");

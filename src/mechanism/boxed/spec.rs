@@ -73,7 +73,7 @@ pub enum BoxError {
     /// [`MAX_SIZE_BITS`] bits: the exact analysis grows with the sizes'
     /// bit length (a box of 64-bit sizes took 35 s at load 12), so the
     /// input is refused at once, naming the budget.
-    #[error("edge length {entry} (`{text}`): budget exceeded: the bit length of an input number reached the limit {MAX_SIZE_BITS} (a size's numerator and denominator must be below 2^32)")]
+    #[error("edge length {entry} (`{text}`): budget exceeded: the bit length of an input number reached the limit {MAX_SIZE_BITS} (a size's numerator and denominator must be below 2^100)")]
     TooLarge {
         /// 1-based entry number.
         entry: usize,
@@ -203,11 +203,12 @@ impl BoxSpec {
 pub const RESERVED: [&str; 10] = ["w", "x", "y", "z", "a1", "a2", "a3", "s1", "s2", "t"];
 
 /// The most bits of the numerator and of the denominator of a numeric
-/// size (see [`BoxError::TooLarge`]). At the bound, the slowest box
-/// measured (4294967291/4294967279, 4294967231/4294967197,
-/// 4294967189/4294967161) took 53 s of `components` at load 10 on two
-/// cores, 2, 3, 4 took 3.5 s; 10^30, 2, 3 ran past 60 s.
-pub const MAX_SIZE_BITS: u64 = 32;
+/// size (see [`BoxError::TooLarge`]): 100, so that the box 2^64 × 3 × 4 of
+/// issue #23 (7 components, proved) is accepted and 10^1000 × 2 × 3 is
+/// refused at once. Within the bound the analysis is not bounded in time:
+/// measured at load 10 on two cores, three 32-bit fractions took 53 s of
+/// `components`, 2^64 × 3 × 4 69 s, 2 × 3 × 4 3.5 s.
+pub const MAX_SIZE_BITS: u64 = 100;
 
 /// Whether a size's numerator and denominator fit [`MAX_SIZE_BITS`].
 pub fn size_fits(r: &Rational) -> bool {
