@@ -35,6 +35,7 @@ use crate::error::{Error, Result};
 use crate::field::{dense, real::real_roots, RationalField, Ring};
 use crate::matrix::{det, rank, resultant, solve, Matrix, Solution};
 use crate::poly::algebraic::{minimal_polynomial, to_number_field};
+use crate::poly::groebner::decompose::linear_split;
 use crate::poly::groebner::{eliminate, groebner_with, normal_form, Budget, Options};
 use crate::poly::{Poly, PolyRing};
 use std::cmp::Ordering;
@@ -93,19 +94,6 @@ impl<E> Certificate<E> {
 /// Whether every term of `f` has total degree 2.
 fn is_form<Q: RationalField>(ring: &PolyRing<Q>, f: &Poly<Q::Elem>) -> bool {
     f.terms().iter().all(|(m, _)| ring.exps(*m).iter().sum::<u32>() == 2)
-}
-
-/// The linear elements of a reduced basis, their leading variables, and
-/// the free variables (led by none).
-fn linear_split<Q: RationalField>(ring: &PolyRing<Q>, basis: &[Poly<Q::Elem>]) -> (Vec<usize>, Vec<usize>) {
-    let n = ring.nvars();
-    let led: Vec<usize> = basis
-        .iter()
-        .filter(|g| ring.degree(g) == Some(1))
-        .filter_map(|g| (0..n).find(|&i| ring.exp(g.terms()[0].0, i) > 0))
-        .collect();
-    let free = (0..n).filter(|i| !led.contains(i)).collect();
-    (led, free)
 }
 
 /// Whether the quadratic form `f`, restricted to the subspace cut out by

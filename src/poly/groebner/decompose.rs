@@ -186,13 +186,20 @@ fn split<Q: RationalField>(
 /// the reduced basis `basis` (the coordinates of V(basis) after the
 /// linear elements are solved).
 fn free_variables<Q: RationalField>(ring: &PolyRing<Q>, basis: &[Poly<Q::Elem>]) -> Vec<usize> {
+    linear_split(ring, basis).1
+}
+
+/// The leading variables of the linear elements of a reduced basis, and
+/// the free variables (led by none).
+pub fn linear_split<Q: RationalField>(ring: &PolyRing<Q>, basis: &[Poly<Q::Elem>]) -> (Vec<usize>, Vec<usize>) {
     let n = ring.nvars();
     let led: Vec<usize> = basis
         .iter()
         .filter(|g| ring.degree(g) == Some(1))
         .filter_map(|g| (0..n).find(|&i| ring.exp(g.terms()[0].0, i) > 0))
         .collect();
-    (0..n).filter(|i| !led.contains(i)).collect()
+    let free = (0..n).filter(|i| !led.contains(i)).collect();
+    (led, free)
 }
 
 /// The generators of one ideal.
