@@ -284,24 +284,6 @@ impl Mechanism {
         Mechanism { rotation: model, ..self }
     }
 
-    /// The same mechanism with the vertex P`index` moved by `delta` and
-    /// Q`index` = −P`index` with it: for a box, one vertex off its corner,
-    /// no longer [valid](Self::is_valid) — a test seam only: the value keeps
-    /// the box's half-sizes, so the box pipeline (whose chart proofs read
-    /// them) runs on a faulty geometry and must fail its obligations (the
-    /// mutation tests). `None` unless `index` names a vertex of both frames.
-    pub fn with_vertex_moved(self, index: usize, delta: [Rational; 3]) -> Option<Mechanism> {
-        if index == 0 || index > self.p.len() || index > self.q.len() {
-            return None;
-        }
-        let mut m = self;
-        for (j, d) in delta.iter().enumerate() {
-            m.p[index - 1][j] += d;
-            m.q[index - 1][j] = -m.p[index - 1][j].clone();
-        }
-        Some(m)
-    }
-
     /// The rotation model (how a quaternion gives the rotation of Q).
     pub fn rotation_model(&self) -> RotationModel {
         self.rotation

@@ -517,8 +517,12 @@ fn conic_components_have_proved_rational_closed_forms() {
     }
 }
 
-/// The proof binary `box-claims`: B01–B04 decided (B01, B02, B03 proved;
-/// B04 open), exit 0, JSON with the four claims; a bad argument is exit 2.
+/// The proof binary `box-claims`: exit 0, JSON with the claims asked for
+/// (B01, B02 proved; B04 open), the text form, and exit 2 on a bad
+/// argument. The binary is a thin main over `boxed::run_in`, whose four
+/// verdicts on the paper's inputs (B03's analysis over Q(a) included) are
+/// asserted in-process by `boxed_family_decides_b01_to_b04`; `.ci/run`
+/// runs the binary on every claim as well.
 #[test]
 fn box_claims_binary() {
     let run = |args: &[&str]| {
@@ -529,7 +533,7 @@ fn box_claims_binary() {
             String::from_utf8(out.stderr).unwrap(),
         )
     };
-    let (code, out, _) = run(&["--no-timings", "--format", "json"]);
+    let (code, out, _) = run(&["--no-timings", "--format", "json", "--claim", "B01,B02,B04"]);
     assert_eq!(code, 0, "{out}");
     let v: serde_json::Value = serde_json::from_str(&out).unwrap();
     let verdicts: Vec<(&str, &str)> = v["claims"]
@@ -538,9 +542,8 @@ fn box_claims_binary() {
         .iter()
         .map(|c| (c["id"].as_str().unwrap(), c["verdict"].as_str().unwrap()))
         .collect();
-    assert_eq!(verdicts, [("B01", "proved"), ("B02", "proved"), ("B03", "proved"), ("B04", "open")]);
-    // The text form on the claims that skip B03's analysis over Q(a) (the
-    // JSON above has all four).
+    assert_eq!(verdicts, [("B01", "proved"), ("B02", "proved"), ("B04", "open")]);
+    // The text form on the same claims (they skip B03's analysis over Q(a)).
     let (code, out, _) = run(&["--no-timings", "--claim", "B01,b02", "--claim", "B04"]);
     assert_eq!(code, 0);
     assert!(out.contains("3 box claims: 2 proved, 0 corrected, 0 refuted, 1 open;"), "{out}");

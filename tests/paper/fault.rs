@@ -49,8 +49,9 @@ fn run_faulty() -> VerifyReport {
 /// The whole `verify` run on the faulty model: every family is reported
 /// (none panicked: a caught panic would be a failed obligation saying
 /// "panicked"), every family that computes a rotation fails an obligation
-/// of its own and changes a verdict, and the run's exit status is 1. (Its
-/// time is measured, not tested: about 75 s on the shared machine.)
+/// of its own and changes a verdict, and the run's exit status is 1. (The
+/// manifold family refuses the model at its first step, the orthogonality
+/// identities, instead of running its case analysis into the budgets.)
 #[test]
 fn a_flipped_rotation_sign_fails_every_family_without_a_panic() {
     let r = run_faulty();

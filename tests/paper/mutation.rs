@@ -188,22 +188,28 @@ fn convexity_catches_a_flipped_rotation_sign() {
     assert_mutation_caught(paper, bad, "C22", Verdict::Corrected, Verdict::Refuted);
 }
 
-/// The box pipeline run as the box 2 × 2 × 2 on a cube whose vertex P1
-/// (and Q1 = −P1 with it) is moved by (1/2, 0, 0): a vertex of the box,
-/// what B02 computes from. Its components are no longer C03's ten.
+/// The box pipeline given the box 2 × 2 × 3 where B02 expects the cube
+/// (the mechanism B02 computes from): it has 8 components, not C03's ten,
+/// so B02 goes from proved to refuted. (Until 2026-12-24 this test moved
+/// the vertex P1 by (1/2, 0, 0); that mechanism's case analysis ran into
+/// its 20 s budget, so the test was caught by a timeout after about a
+/// minute, not by a computed count.)
 #[test]
-fn boxed_catches_a_moved_box_vertex() {
+fn boxed_catches_a_wrong_box_given_as_the_cube() {
     use malachite_q::Rational;
     use tetrapair::mechanism::linkage::Mechanism;
     use tetrapair::proof::families::boxed;
     let only = vec!["B02".to_string()];
     let paper =
         boxed::run_in(tetrapair::field::QMal, &boxed::Input { only: only.clone(), ..boxed::Input::paper() }).unwrap();
-    let half = Rational::from_signeds(1i64, 2i64);
-    let moved = Mechanism::cube().with_vertex_moved(1, [half, Rational::from(0), Rational::from(0)]).unwrap();
-    assert!(!moved.is_valid(), "a moved vertex is no box");
+    let wrong = Mechanism::boxed(Rational::from(2), Rational::from(2), Rational::from(3)).expect("positive sizes");
     let bad =
-        boxed::run_in(tetrapair::field::QMal, &boxed::Input { cube: moved, only, ..boxed::Input::paper() }).unwrap();
+        boxed::run_in(tetrapair::field::QMal, &boxed::Input { cube: wrong, only, ..boxed::Input::paper() }).unwrap();
+    let b02 = bad.claims.iter().find(|c| c.id() == "B02").expect("B02");
+    assert!(
+        b02.obligations().iter().any(|o| !o.checked() && o.statement().contains("components of the box 2 × 2 × 2")),
+        "the count of components is what fails"
+    );
     assert_mutation_caught(paper, bad, "B02", Verdict::Proved, Verdict::Refuted);
 }
 

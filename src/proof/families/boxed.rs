@@ -29,7 +29,7 @@ pub struct Input {
     /// The number of cube components B02 compares with (C03's ten).
     pub cube_components: usize,
     /// The mechanism B02 runs the box pipeline on as the box 2 × 2 × 2
-    /// (the cube; a vertex moved only in the mutation tests).
+    /// (the cube; another box only in the mutation tests).
     pub cube: Mechanism,
     /// How deep B03 analyses special cases over their function fields
     /// ([`function_field::MAX_CASE_DEPTH`]; smaller only to save time in

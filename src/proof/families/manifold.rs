@@ -28,7 +28,7 @@
 //! with its correction (holes, CBP translation planes), is reported beside
 //! it with its own verdict.
 
-use crate::error::Result;
+use crate::error::{Error, Result};
 use crate::field::{QMal, RationalField, Ring};
 use crate::matrix::{rank, Matrix};
 use crate::mechanism::constraints::{self, check_point};
@@ -39,7 +39,7 @@ use crate::mechanism::manifold::strata::{CaseAnalysis, Reality};
 use crate::mechanism::manifold::{self, sampling, LinearModel, ManifoldBudget};
 use crate::mechanism::mobility::{generic_mobility, mobility_of_points};
 use crate::mechanism::motions;
-use crate::mechanism::rotation::RotationModel;
+use crate::mechanism::rotation::{self, RotationModel};
 use crate::poly::groebner::decompose::contains_all;
 use crate::proof::family::FamilyOutcome;
 use crate::proof::verdict::{decide, Block, Obligation, Reading, Witness};
@@ -192,6 +192,18 @@ pub fn run_with(input: &Input) -> Result<FamilyOutcome> {
 /// backend; the report is the same text on both).
 pub fn run_on<Q: RationalField>(q: Q, input: &Input) -> Result<FamilyOutcome> {
     let start = Instant::now();
+    // The analysis presumes that the model's M(q) is n2 times a rotation
+    // (MᵀM = n2²·I, det M = n2³, proved as polynomial identities in
+    // w, x, y, z). A model that fails them is refused here, naming the
+    // identity, before the case analysis would spend its budgets on a
+    // system that describes no motion (a flipped sign took 80 s).
+    let (qring, _, qrot) = rotation::general_in(q.clone(), input.rotation)?;
+    if let Some(bad) = rotation::orthogonality(&qring, &qrot).into_iter().find(|i| !i.holds()) {
+        return Err(Error::Step {
+            step: "rotation model",
+            error: Box::new(Error::ImproperRotation { what: format!("{} fails identically", bad.name) }),
+        });
+    }
     let mechanism = Mechanism::cube().with_rotation(input.rotation);
     let model = manifold::linear_model_for(&mechanism, q.clone())?;
     let sys = constraints::derive_for(&mechanism, q.clone())?;
