@@ -97,6 +97,29 @@ quit;
     return int(out[0]) / 1e6, int(out[1])
 
 
+def singular_modstd(vars_, gens):
+    """Wall time (s) of one modStd over Q in dp (modstd.lib: multimodular,
+    its own verification), and the basis size; None when Singular is
+    missing."""
+    if SINGULAR is None:
+        return None
+    script = f"""system("--ticks-per-sec", 1000000);
+LIB "modstd.lib";
+ring r = 0, ({",".join(vars_)}), dp;
+ideal i = {", ".join(gens)};
+int t = rtimer; ideal g = modStd(i); t = rtimer - t;
+print(t); print(size(g));
+quit;
+"""
+    with tempfile.NamedTemporaryFile("w", suffix=".sing", delete=False) as f:
+        f.write(script)
+    try:
+        out = subprocess.run([SINGULAR, "-q", f.name], check=True, capture_output=True, text=True).stdout.split()
+    finally:
+        os.unlink(f.name)
+    return int(out[-2]) / 1e6, int(out[-1])
+
+
 # --- tetrapair text to FLINT --------------------------------------------------
 
 NUM = re.compile(r"(?<![\w^])(\d+)")
@@ -127,6 +150,37 @@ def groebner_tasks(bin_dir, repeat, long_):
         ref = singular_std(vars_, gens, repeat if n < 7 else 1)
         note = "" if ref is None or ref[1] == size else f" (sizes differ: {size} vs {ref[1]})"
         rows.append((f"Groebner {fam}-{n}, grevlex (F4, checked over Q)", ours, "Singular std", ref and ref[0], note))
+    return rows
+
+
+def groebner_cli_tasks(bin_dir, repeat, long_):
+    """The user's path: `examples/groebner --vars ...` with the generators on
+    standard input, the wall time of the whole process (parse, basis,
+    print; best of N, one run for cyclic-7), the default `--algorithm auto`
+    (F4 over Q, proved), beside Singular's std (and modStd for cyclic-7)."""
+    systems = [("cyclic", 6), ("katsura", 6)] + ([("cyclic", 7)] if long_ else [])
+    rows = []
+    exe = os.path.join(bin_dir, "groebner")
+    for fam, n in systems:
+        vars_, gens = (cyclic if fam == "cyclic" else katsura)(n)
+        text = "\n".join(gens) + "\n"
+        reps = repeat if n < 7 else 1
+        size = None
+
+        def once():
+            nonlocal size
+            out = subprocess.run([exe, "--vars", ",".join(vars_), "--time-limit", "600"], input=text,
+                                 check=True, capture_output=True, text=True).stdout
+            size = len(out.splitlines()) - 1
+
+        ours = best(once, reps)
+        ref = singular_std(vars_, gens, reps)
+        note = "" if ref is None or ref[1] == size else f" (sizes differ: {size} vs {ref[1]})"
+        rows.append((f"`examples/groebner` {fam}-{n}, grevlex, whole process", ours, "Singular std", ref and ref[0], note))
+        if n >= 7:
+            ref = singular_modstd(vars_, gens)
+            note = "" if ref is None or ref[1] == size else f" (sizes differ: {size} vs {ref[1]})"
+            rows.append((f"`examples/groebner` {fam}-{n}, grevlex, whole process", ours, "Singular modStd", ref and ref[0], note))
     return rows
 
 
@@ -237,15 +291,18 @@ def main():
     ap.add_argument("--bin", required=True, help="directory of tetrapair's release examples")
     ap.add_argument("--repeat", type=int, default=5)
     ap.add_argument("--long", action="store_true", help="also cyclic-7 (one run each)")
+    ap.add_argument("--only", choices=["groebner"], help="only the Groebner rows")
     a = ap.parse_args()
     print(f"# python-flint {getattr(flint, '__version__', 'missing')}; Singular {'at ' + SINGULAR if SINGULAR else 'missing'}; "
           f"best of {a.repeat}; load average {os.getloadavg()[0]:.2f} at start", flush=True)
     rows = []
     rows += groebner_tasks(a.bin, a.repeat, a.long)
-    rows += factor_task(a.bin, a.repeat)
-    rows += closed_form_tasks(a.bin, a.repeat)
-    rows += fateman_tasks(a.bin, a.repeat)
-    rows += verify_task(a.bin, a.repeat)
+    rows += groebner_cli_tasks(a.bin, a.repeat, a.long)
+    if a.only is None:
+        rows += factor_task(a.bin, a.repeat)
+        rows += closed_form_tasks(a.bin, a.repeat)
+        rows += fateman_tasks(a.bin, a.repeat)
+        rows += verify_task(a.bin, a.repeat)
     print("| task | tetrapair | reference | ratio |")
     print("|---|---|---|---|")
     for task, ours, refname, ref, note in rows:

@@ -10,7 +10,7 @@
 use super::{utf8_lines, Format, Output};
 use crate::error::{BudgetKind, Error};
 use crate::field::{Field, QMal};
-use crate::poly::groebner::{groebner_with, Budget, Options};
+use crate::poly::groebner::{groebner_with, Algorithm, Budget, Options};
 use crate::poly::parse::Expr;
 use crate::poly::print::to_text;
 use crate::poly::{Order, PolyRing};
@@ -27,6 +27,18 @@ pub enum OrderArg {
     Lex,
 }
 
+/// The algorithms the example offers (the basis is the same with each).
+#[derive(Clone, Copy, Debug, clap::ValueEnum)]
+pub enum AlgorithmArg {
+    /// F4 modulo primes with the lifted basis proved over Q, Buchberger
+    /// when F4 cannot finish.
+    Auto,
+    /// F4 only.
+    F4,
+    /// Buchberger's algorithm only.
+    Buchberger,
+}
+
 /// Reduced Gröbner bases over Q.
 ///
 /// Reads the generators from standard input, one polynomial per line, in
@@ -37,6 +49,11 @@ pub enum OrderArg {
 ///   x0 + x1 + x2 + x3
 ///
 ///   (x - 1)^2 * y - 1/2
+///
+/// The basis is computed by F4 modulo primes, lifted and proved over Q,
+/// with Buchberger's algorithm when F4 cannot finish (--algorithm auto,
+/// the default); --algorithm f4 or buchberger runs one alone. The reduced
+/// basis is unique, so the output is the same with each.
 ///
 /// Prints the reduced basis (monic, one element per line, sorted by leading
 /// monomial, descending), then `seconds=<total>`. Exit status 0 on success,
@@ -70,6 +87,10 @@ pub struct GroebnerArgs {
     /// The most wall-clock seconds for the basis.
     #[arg(long, default_value_t = 30)]
     pub time_limit: u64,
+    /// The algorithm: F4 with a Buchberger fallback (auto), F4 alone, or
+    /// Buchberger alone.
+    #[arg(long, value_enum, default_value = "auto")]
+    pub algorithm: AlgorithmArg,
 }
 
 /// Parse the generators and compute the basis: the output lines. The
@@ -141,7 +162,12 @@ pub fn basis<F: Field>(k: F, args: &GroebnerArgs, input: &[u8]) -> Result<Vec<St
         Error::BudgetExceeded { what: BudgetKind::Time, .. } => " (--time-limit, seconds)",
         _ => "",
     };
-    let mut basis = groebner_with(&ring, &gens, &Options::with_budget(budget))
+    let algorithm = match args.algorithm {
+        AlgorithmArg::Auto => Algorithm::Auto,
+        AlgorithmArg::F4 => Algorithm::F4,
+        AlgorithmArg::Buchberger => Algorithm::Buchberger,
+    };
+    let mut basis = groebner_with(&ring, &gens, &Options::with_budget(budget).with_algorithm(algorithm))
         .map_err(|e| format!("Gröbner basis: {e}{}", hint(&e)))?;
     // The basis is already reduced; make the output contract explicit.
     let kf = ring.coeff();

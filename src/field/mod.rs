@@ -31,10 +31,12 @@ use std::cmp::Ordering;
 use std::fmt::Debug;
 
 /// A commutative ring with unity, given by a ring object whose methods act on
-/// plain-data elements.
-pub trait Ring: Clone + Debug + Send + Sync {
+/// plain-data elements. Ring objects and elements own their data
+/// (`'static`), so that an algorithm may pick a faster route for one
+/// concrete field at run time (the Gröbner entry point sends Q to F4).
+pub trait Ring: Clone + Debug + Send + Sync + 'static {
     /// The element type. `==` is equality in the ring (canonical forms).
-    type Elem: Clone + Debug + PartialEq + Send + Sync;
+    type Elem: Clone + Debug + PartialEq + Send + Sync + 'static;
 
     /// The additive identity.
     fn zero(&self) -> Self::Elem;

@@ -2,7 +2,7 @@
 //! the example's thin `main` calls): cyclic-4 in grevlex against the stored
 //! reference basis, a small lex basis, malformed input, an unknown
 //! variable, a bad order, a line that is not UTF-8 and an exceeded budget
-//! rejected with exit status 2. No `cargo build` from inside a test: the
+//! rejected with exit status 2; the same basis by each `--algorithm`. No `cargo build` from inside a test: the
 //! library function is the example minus reading stdin and writing stdout,
 //! and clap's parsing is checked with `try_parse_from`.
 
@@ -121,10 +121,30 @@ fn hostile_inputs_exit_2_naming_the_problem() {
 }
 
 #[test]
+fn every_algorithm_gives_the_same_basis() {
+    for alg in ["auto", "f4", "buchberger"] {
+        let (code, out, err) = run(&["--algorithm", alg, "--vars", "x0,x1,x2,x3"], CYCLIC4);
+        assert_eq!(code, 0, "{alg}: {err}");
+        assert_eq!(basis_lines(&out), reference("cyclic4_grevlex"), "{alg}");
+        let (code, out, err) =
+            run(&["--algorithm", alg, "--order", "lex", "--vars", "x,y"], "2*x^2 + 2*y^2 - 2\nx - y\n");
+        assert_eq!(code, 0, "{alg}: {err}");
+        assert_eq!(basis_lines(&out), ["x - y", "y^2 - 1/2"], "{alg}");
+        // The term budget binds every algorithm.
+        let (code, _, err) = run(&["--algorithm", alg, "--vars", "x0,x1,x2,x3", "--max-terms", "3"], CYCLIC4);
+        assert_eq!(code, 2, "{alg}");
+        assert!(err.contains("--max-terms"), "{alg}: {err}");
+    }
+    let (code, _, err) = run(&["--algorithm", "magma", "--vars", "x"], "x\n");
+    assert_eq!(code, 2);
+    assert!(err.contains("magma") && err.contains("buchberger"), "{err}");
+}
+
+#[test]
 fn help_teaches() {
     let (code, out, _) = run(&["--help"], "");
     assert_eq!(code, 0);
-    for word in ["--order", "--vars", "grevlex", "lex", "one polynomial per line", "seconds="] {
+    for word in ["--order", "--vars", "--algorithm", "f4", "grevlex", "lex", "one polynomial per line", "seconds="] {
         assert!(out.contains(word), "help mentions {word}:\n{out}");
     }
 }

@@ -10,7 +10,7 @@ use tetrapair::error::{BudgetKind, Error};
 use tetrapair::field::{Field, QMal, QNum, Ring};
 use tetrapair::poly::groebner::{
     eliminate, groebner, groebner_with, is_groebner, is_reduced, normal_form, radical_contains, s_polynomial, systems,
-    Budget, Ideal, Options, Selection,
+    Algorithm, Budget, Ideal, Options, Selection,
 };
 use tetrapair::poly::print::to_text;
 use tetrapair::poly::{Order, Poly, PolyRing};
@@ -296,7 +296,7 @@ proptest! {
         prop_assert!(is_groebner(&r, &basis).unwrap());
         // The reduced basis is unique: plain Buchberger (normal selection, no
         // criteria) must find the same one.
-        let plain = Options { selection: Selection::Normal, criteria: false, budget: Budget::unlimited() };
+        let plain = Options { algorithm: Algorithm::Buchberger, selection: Selection::Normal, criteria: false, budget: Budget::unlimited() };
         let basis2 = groebner_with(&r, &g, &plain).unwrap();
         prop_assert_eq!(texts(&r, &basis), texts(&r, &basis2));
         // Same ideal in another order: each grevlex element reduces to zero

@@ -1,11 +1,11 @@
-//! F4 with multi-modular lifting against the reference engine: known
+//! F4 with multi-modular lifting against Buchberger: known
 //! answers (data/groebner), Buchberger on random small ideals (proptest),
 //! malachite against num, inputs that trip the modular images (an
 //! unlucky prime), and the edge cases (zero ideal, unit ideal).
 
 use proptest::prelude::*;
 use tetrapair::field::{Field, QMal, QNum, RationalField};
-use tetrapair::poly::groebner::{groebner, groebner_f4, is_groebner, is_reduced, normal_form};
+use tetrapair::poly::groebner::{buchberger, groebner_f4, is_groebner, is_reduced, normal_form};
 use tetrapair::poly::print::to_text;
 use tetrapair::poly::{parse, Order, Poly, PolyRing};
 
@@ -34,7 +34,7 @@ fn f4_checked<F: RationalField>(ring: &PolyRing<F>, gens: &[P<F>]) -> Vec<String
     for f in gens {
         assert!(normal_form(ring, f, &b).unwrap().is_zero(), "{} not in the ideal of the basis", to_text(ring, f));
     }
-    let reference = groebner(ring, gens).unwrap();
+    let reference = buchberger(ring, gens).unwrap();
     assert_eq!(texts(ring, &b), texts(ring, &reference), "F4 and Buchberger differ");
     texts(ring, &b)
 }
@@ -61,7 +61,7 @@ fn katsura4_grevlex_matches_the_reference_and_buchberger() {
 
 #[test]
 fn lex_inputs_take_a_route_that_gives_the_reference() {
-    // Inhomogeneous under lex: the Buchberger route.
+    // Inhomogeneous under lex: homogenized, F4 in lex with h last.
     let (r, g) = cyclic(QMal, 4, Order::Lex);
     assert_eq!(f4_checked(&r, &g), reference("cyclic4_lex"));
     // Homogeneous under lex: the F4 route.

@@ -17,6 +17,7 @@ mod factor_real;
 mod gcd;
 mod groebner;
 mod groebner_f4;
+mod groebner_route;
 mod matrix;
 mod mono_order;
 mod numfield;

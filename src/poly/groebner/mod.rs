@@ -8,9 +8,13 @@
 //! basis is unique for the ideal and the order, so two bases compare with
 //! `==` and print to the same bytes whatever the strategy that found them.
 //!
-//! Procedures: [`groebner`] (Buchberger's algorithm with the
-//! Gebauer–Möller criteria and the sugar strategy, in [`buchberger`]),
-//! [`normal_form`], [`s_polynomial`], the checks [`is_groebner`] and
+//! Procedures: [`groebner`], the entry point, which picks the algorithm
+//! ([`Algorithm`], in [`route`]): over Q ([`QMal`](crate::field::QMal),
+//! [`QNum`](crate::field::QNum)) F4 modulo primes with the lifted basis
+//! proved over Q ([`f4`]), elsewhere — number fields, function fields,
+//! Z/p — and as a fallback Buchberger's algorithm with the Gebauer–Möller
+//! criteria and the sugar strategy ([`buchberger`]). Both give the same
+//! reduced basis. Then [`normal_form`], [`s_polynomial`], the checks [`is_groebner`] and
 //! [`is_reduced`]; ideal membership, radical membership, elimination and
 //! dimension live in [`ideal`]; the benchmark systems cyclic-n and
 //! katsura-n in [`systems`]. Every computation takes a [`Budget`] so that
@@ -21,11 +25,13 @@ pub mod buchberger;
 pub mod decompose;
 pub mod f4;
 pub mod ideal;
+pub mod route;
 pub mod systems;
 
-pub use buchberger::{groebner, groebner_with};
+pub use buchberger::{buchberger, buchberger_with};
 pub use f4::{groebner_f4, groebner_f4_with};
 pub use ideal::{eliminate, radical_contains, Ideal};
+pub use route::{groebner, groebner_with};
 
 use super::budget::Limits;
 pub(crate) use super::budget::Meter;
@@ -91,10 +97,31 @@ pub enum Selection {
     Normal,
 }
 
+/// Which algorithm [`groebner_with`] runs. Every choice gives the same
+/// reduced basis (it is unique); they differ in speed and in the fields
+/// they accept.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
+pub enum Algorithm {
+    /// F4 where its proof holds (coefficients in Q: [`f4`]), Buchberger
+    /// otherwise, and Buchberger again when F4 cannot finish (exponents too
+    /// large for the homogenized ring, a pair or basis budget, no verified
+    /// lift). The default.
+    #[default]
+    Auto,
+    /// F4 only: over a field other than Q an
+    /// [`Error::Unsupported`](crate::error::Error::Unsupported), and its
+    /// own errors as they come.
+    F4,
+    /// Buchberger's algorithm only ([`buchberger`]), over any field.
+    Buchberger,
+}
+
 /// Options of a Gröbner computation.
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub struct Options {
-    /// Pair selection strategy.
+    /// The algorithm.
+    pub algorithm: Algorithm,
+    /// Pair selection strategy (Buchberger's).
     pub selection: Selection,
     /// Whether to discard pairs by the Gebauer–Möller criteria (product,
     /// chain: B_k, M and F). Turning them off gives plain Buchberger, a
@@ -106,7 +133,7 @@ pub struct Options {
 
 impl Default for Options {
     fn default() -> Self {
-        Options { selection: Selection::Sugar, criteria: true, budget: Budget::unlimited() }
+        Options { algorithm: Algorithm::Auto, selection: Selection::Sugar, criteria: true, budget: Budget::unlimited() }
     }
 }
 
@@ -114,6 +141,10 @@ impl Options {
     /// The default options with the given budget.
     pub fn with_budget(budget: Budget) -> Options {
         Options { budget, ..Options::default() }
+    }
+    /// These options with the given algorithm.
+    pub fn with_algorithm(self, algorithm: Algorithm) -> Options {
+        Options { algorithm, ..self }
     }
 }
 

@@ -297,6 +297,7 @@ pub(super) fn reduced_basis(
         // leading monomial divides it retires it from the active basis.
         new.sort_by(|a, b| mo.cmp(b[0].0, a[0].0));
         for h in new {
+            st.meter.terms(h.len())?;
             if st.add(h) {
                 return Ok(vec![vec![(Mono(0), 1)]]);
             }
