@@ -10,7 +10,7 @@ use clap::{Parser, ValueEnum};
 use std::process::ExitCode;
 use std::time::Instant;
 use tetrapair::field::QMal;
-use tetrapair::poly::groebner::{groebner, groebner_f4, systems};
+use tetrapair::poly::groebner::{buchberger, groebner_f4, systems};
 use tetrapair::poly::Order;
 
 /// The benchmark families.
@@ -66,7 +66,7 @@ fn main() -> ExitCode {
     print!("system={name}-{} order=grevlex elements={} f4_seconds={best:.6}", args.n, basis.len());
     if args.buchberger {
         let t = Instant::now();
-        let b = match groebner(&ring, &gens) {
+        let b = match buchberger(&ring, &gens) {
             Ok(b) => b,
             Err(e) => {
                 eprintln!("groebner_timing: {e}");

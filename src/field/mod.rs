@@ -140,6 +140,41 @@ pub trait Field: Ring {
     }
 }
 
+/// A procedure generic over the backends of Q, to run on a field known
+/// only as a [`Field`] when that field is Q ([`as_rational`]).
+pub trait OnRational {
+    /// What the procedure returns.
+    type Out;
+    /// Run with `Q`, the caller's field's own type.
+    fn run<Q: RationalField>(self) -> Self::Out;
+}
+
+/// `Some(v.run::<Q>())` when `F` is Q on one of the backends ([`QMal`],
+/// [`QNum`]), `None` for any other field: the run-time choice that lets a
+/// generic algorithm take a route proved over Q only (the Gröbner entry
+/// point's F4) without naming a backend.
+pub fn as_rational<F: Field, V: OnRational>(v: V) -> Option<V::Out> {
+    use std::any::TypeId;
+    let id = TypeId::of::<F>();
+    if id == TypeId::of::<QMal>() {
+        Some(v.run::<QMal>())
+    } else if id == TypeId::of::<QNum>() {
+        Some(v.run::<QNum>())
+    } else {
+        None
+    }
+}
+
+/// Whether `F` is Q on one of the backends (see [`as_rational`]).
+pub fn is_rational<F: Field>() -> bool {
+    struct Yes;
+    impl OnRational for Yes {
+        type Out = ();
+        fn run<Q: RationalField>(self) {}
+    }
+    as_rational::<F, Yes>(Yes).is_some()
+}
+
 /// The rational numbers on some bignum backend: ordered, with exact sign,
 /// and convertible to the lingua franca [`Rational`] (malachite) for
 /// interchange (intervals, printing of witnesses). Computations stay inside

@@ -10,9 +10,10 @@
 //!
 //! Procedures: [`groebner`], the entry point, which picks the algorithm
 //! ([`Algorithm`], in [`route`]): over Q ([`QMal`](crate::field::QMal),
-//! [`QNum`](crate::field::QNum)) F4 modulo primes with the lifted basis
-//! proved over Q ([`f4`]), elsewhere — number fields, function fields,
-//! Z/p — and as a fallback Buchberger's algorithm with the Gebauer–Möller
+//! [`QNum`](crate::field::QNum)) in grevlex and lex F4 modulo primes with
+//! the lifted basis proved over Q ([`f4`]), elsewhere — block orders,
+//! number fields, function fields, Z/p — and as a fallback Buchberger's
+//! algorithm with the Gebauer–Möller
 //! criteria and the sugar strategy ([`buchberger`]). Both give the same
 //! reduced basis. Then [`normal_form`], [`s_polynomial`], the checks [`is_groebner`] and
 //! [`is_reduced`]; ideal membership, radical membership, elimination and
@@ -102,10 +103,11 @@ pub enum Selection {
 /// they accept.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
 pub enum Algorithm {
-    /// F4 where its proof holds (coefficients in Q: [`f4`]), Buchberger
-    /// otherwise, and Buchberger again when F4 cannot finish (exponents too
-    /// large for the homogenized ring, a pair or basis budget, no verified
-    /// lift). The default.
+    /// F4 where its proof holds (coefficients in Q: [`f4`]) and it pays
+    /// (grevlex and lex; block orders run Buchberger, measured faster
+    /// there: [`route`]), Buchberger otherwise, and Buchberger again when
+    /// F4 cannot finish (exponents too large for the homogenized ring, a
+    /// pair or basis budget, no verified lift). The default.
     #[default]
     Auto,
     /// F4 only: over a field other than Q an
@@ -264,7 +266,6 @@ pub(crate) fn reduce<F: Field>(
     let mut p = f;
     let mut start = 0;
     let mut rem: Vec<(Mono, F::Elem)> = Vec::new();
-    let mut steps = 0u32;
     while start < p.len() {
         let m = p[start].0;
         let deg = lay.degree(m);
@@ -278,10 +279,10 @@ pub(crate) fn reduce<F: Field>(
                 p = sub_shifted(ring, &p[start + 1..], &c, t, &g.poly.terms[1..]);
                 start = 0;
                 meter.terms(p.len() + rem.len())?;
-                steps += 1;
-                if steps.is_multiple_of(32) {
-                    meter.time()?;
-                }
+                // The clock at every step: one step on grown coefficients
+                // (lex) can take seconds, and a clock reading costs nothing
+                // beside it.
+                meter.time()?;
             }
             None if full => {
                 rem.push(p[start].clone());

@@ -466,7 +466,14 @@ impl State<'_> {
             })
             .collect();
         let masks: Vec<u64> = reducers.iter().map(|&r| self.elems[r as usize].mask).collect();
+        let mut popped = 0u32;
         while let Some(c) = queue.pop() {
+            // The clock is read every few thousand columns and rows: a
+            // large matrix must not outlast the time limit.
+            popped = popped.wrapping_add(1);
+            if popped.is_multiple_of(4096) {
+                self.meter.time()?;
+            }
             if piv[c as usize] != NONE {
                 continue;
             }
@@ -530,6 +537,9 @@ impl State<'_> {
         let mut acc = vec![0u64; ncols];
         let mut out: Vec<Terms> = if echelon { Vec::new() } else { vec![Vec::new(); rows.len()] };
         for (k, row) in rows {
+            if k.is_multiple_of(64) {
+                self.meter.time()?;
+            }
             let Some(&first) = row.cols.first() else { continue };
             for (&c, &v) in row.cols.iter().zip(row.coefs.iter()) {
                 acc[c as usize] = v;
