@@ -31,10 +31,12 @@ use std::cmp::Ordering;
 use std::fmt::Debug;
 
 /// A commutative ring with unity, given by a ring object whose methods act on
-/// plain-data elements.
-pub trait Ring: Clone + Debug + Send + Sync {
+/// plain-data elements. Ring objects and elements own their data
+/// (`'static`), so that an algorithm may pick a faster route for one
+/// concrete field at run time (the Gröbner entry point sends Q to F4).
+pub trait Ring: Clone + Debug + Send + Sync + 'static {
     /// The element type. `==` is equality in the ring (canonical forms).
-    type Elem: Clone + Debug + PartialEq + Send + Sync;
+    type Elem: Clone + Debug + PartialEq + Send + Sync + 'static;
 
     /// The additive identity.
     fn zero(&self) -> Self::Elem;
@@ -136,6 +138,41 @@ pub trait Field: Ring {
     fn from_ratio(&self, n: i64, d: i64) -> Result<Self::Elem> {
         self.div(&self.from_i64(n), &self.from_i64(d))
     }
+}
+
+/// A procedure generic over the backends of Q, to run on a field known
+/// only as a [`Field`] when that field is Q ([`as_rational`]).
+pub trait OnRational {
+    /// What the procedure returns.
+    type Out;
+    /// Run with `Q`, the caller's field's own type.
+    fn run<Q: RationalField>(self) -> Self::Out;
+}
+
+/// `Some(v.run::<Q>())` when `F` is Q on one of the backends ([`QMal`],
+/// [`QNum`]), `None` for any other field: the run-time choice that lets a
+/// generic algorithm take a route proved over Q only (the Gröbner entry
+/// point's F4) without naming a backend.
+pub fn as_rational<F: Field, V: OnRational>(v: V) -> Option<V::Out> {
+    use std::any::TypeId;
+    let id = TypeId::of::<F>();
+    if id == TypeId::of::<QMal>() {
+        Some(v.run::<QMal>())
+    } else if id == TypeId::of::<QNum>() {
+        Some(v.run::<QNum>())
+    } else {
+        None
+    }
+}
+
+/// Whether `F` is Q on one of the backends (see [`as_rational`]).
+pub fn is_rational<F: Field>() -> bool {
+    struct Yes;
+    impl OnRational for Yes {
+        type Out = ();
+        fn run<Q: RationalField>(self) {}
+    }
+    as_rational::<F, Yes>(Yes).is_some()
 }
 
 /// The rational numbers on some bignum backend: ordered, with exact sign,
