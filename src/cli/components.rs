@@ -259,6 +259,23 @@ pub fn component_json(c: &BoxComponent<QMal>) -> serde_json::Value {
             "verdict": crate::proof::decide(Some(sh.holds), false).verdict().to_string(),
         });
     }
+    if let Some(l) = &c.least {
+        let one_based = |v: &[usize]| v.iter().map(|i| i + 1).collect::<Vec<_>>();
+        v["least_degree_translation"] = serde_json::json!({
+            "text": l.text(),
+            "latex": l.latex(),
+            "degree": l.degree,
+            "verdict": crate::proof::decide(Some(l.holds()), false).verdict().to_string(),
+            "check": format!("all {n} residual numerators reduce to zero modulo the rotation ideal, the denominator does not"),
+        });
+        v["cramer_translation"] = serde_json::json!({
+            "text": p.translation_text(),
+            "latex": p.translation_latex(),
+            "degree": l.cramer_degree,
+            "minor_rows": one_based(&p.minor.0),
+            "minor_columns": one_based(&p.minor.1),
+        });
+    }
     if let Some((pt, ok)) = &c.sample {
         v["sampled_point"] = serde_json::json!({ "point": pt, "conditions_vanish": ok });
     }
@@ -389,9 +406,21 @@ pub fn component_text(c: &BoxComponent<QMal>) -> String {
                 out += &format!("  {}, {}{free}\n", p.quaternion_text(), p.translation_text());
             }
         }
-        boxed::proofs::Method::NormalForm => {
-            out += &format!("  {} modulo the rotation ideal{free}\n", p.translation_text());
-        }
+        boxed::proofs::Method::NormalForm => match &c.least {
+            Some(l) => {
+                out += &format!(
+                    "  {} modulo the rotation ideal (least degree {} in q; the derived Cramer quotient, degree {}, is in --format json)\n",
+                    l.text(),
+                    l.degree,
+                    l.cramer_degree
+                );
+                out += &format!(
+                    "  least degree translation: {}: its {n} residual numerators reduce to zero modulo the rotation ideal and its denominator does not\n",
+                    crate::proof::decide(Some(l.holds()), false).verdict()
+                );
+            }
+            None => out += &format!("  {} modulo the rotation ideal{free}\n", p.translation_text()),
+        },
     }
     let how = match p.method {
         boxed::proofs::Method::Identity => format!("all {n} residual numerators are the zero polynomial"),

@@ -44,10 +44,17 @@ pub struct ComponentRow {
     pub through_bp: bool,
     /// The quaternion of a rational chart (`q = (w, x, y, 0)`).
     pub quaternion: Option<String>,
-    /// The derived translation, engine text (`b = (…) / (…)`).
+    /// The translation, engine text (`b = (…) / (…)`): the least degree
+    /// form modulo the prime where there is one ([`crate::mechanism::boxed::BoxComponent::least`]),
+    /// else the derived one.
     pub translation: String,
-    /// The derived translation in LaTeX.
+    /// The same in LaTeX.
     pub translation_latex: String,
+    /// Where `translation` is the least degree form: its degree.
+    pub least_degree: Option<u32>,
+    /// Where `translation` is the least degree form: the derivation's
+    /// Cramer quotient it replaces, engine text.
+    pub cramer_translation: Option<String>,
     /// How it is proved: `identity` or `normal form`.
     pub method: &'static str,
     /// The proof's verdict (computed by [`crate::proof::decide`]).
@@ -150,8 +157,10 @@ fn component_rows<Q: RationalField>(an: &BoxAnalysis<Q>) -> Vec<ComponentRow> {
             real: c.real,
             through_bp: c.through_bp,
             quaternion: (c.proof.method == Method::Identity).then(|| c.proof.quaternion_text()),
-            translation: c.proof.translation_text(),
-            translation_latex: c.proof.translation_latex(),
+            translation: c.least.as_ref().map_or_else(|| c.proof.translation_text(), |l| l.text()),
+            translation_latex: c.least.as_ref().map_or_else(|| c.proof.translation_latex(), |l| l.latex()),
+            least_degree: c.least.as_ref().map(|l| l.degree),
+            cramer_translation: c.least.as_ref().map(|_| c.proof.translation_text()),
             method: match c.proof.method {
                 Method::Identity => "identity",
                 Method::NormalForm => "normal form",
@@ -294,9 +303,18 @@ pub fn markdown(r: &BoxReport) -> String {
                 let q = q.strip_prefix("q = ").unwrap_or(q);
                 let _ = writeln!(o, "\nq = {}, {} ({how}).\n", unicode(q), formula(&c.translation));
             }
-            None => {
-                let _ = writeln!(o, "\n{} modulo the rotation ideal ({how}).\n", formula(&c.translation));
-            }
+            None => match c.least_degree {
+                Some(d) => {
+                    let _ = writeln!(
+                        o,
+                        "\n{} modulo the rotation ideal: the form of least degree ({d} in q), found by linear algebra on the residues modulo the prime and checked there ({how}, the denominator does not; the derivation's Cramer quotient is in the JSON).\n",
+                        formula(&c.translation)
+                    );
+                }
+                None => {
+                    let _ = writeln!(o, "\n{} modulo the rotation ideal ({how}).\n", formula(&c.translation));
+                }
+            },
         }
         let _ = writeln!(o, "$$\n{}\n$$\n", c.translation_latex);
     }

@@ -11,6 +11,7 @@ mod box_range;
 mod boxed;
 mod boxed_curve;
 mod boxed_descent;
+mod boxed_least;
 mod boxed_special;
 mod browser;
 mod claims;

@@ -18,6 +18,7 @@ pub mod curve;
 pub mod descent;
 pub mod function_field;
 pub mod geometry;
+pub mod least;
 pub mod physical;
 pub mod poses;
 pub mod proofs;
@@ -81,14 +82,22 @@ pub struct BoxComponent<Q: RationalField> {
     /// On a conic component with a rational point: the translation as a
     /// short rational function of q, proved ([`short_translation`]).
     pub short: Option<ShortTranslation<Q>>,
+    /// On a normal-form chart of rank 3: the translation of least degree
+    /// modulo the component's prime, checked there ([`least`]); the
+    /// derivation's Cramer quotient stays in [`BoxComponent::proof`].
+    pub least: Option<least::LeastTranslation<Q>>,
 }
 
 impl<Q: RationalField> BoxComponent<Q> {
-    /// The translation where it is unique (translation_dimension 0)
-    /// (the short formula in q where there is one).
+    /// The translation where it is unique (translation_dimension 0): the
+    /// short formula in q on a conic, the least degree form modulo the
+    /// prime on a normal-form chart, else the derived Cramer quotient.
     pub fn translation(&self) -> Option<String> {
         if let Some(s) = &self.short {
             return Some(s.text());
+        }
+        if let Some(l) = &self.least {
+            return Some(l.text());
         }
         (self.translation_dimension == 0).then(|| self.proof.translation_text())
     }
@@ -98,6 +107,7 @@ impl<Q: RationalField> BoxComponent<Q> {
         self.proof.holds()
             && self.sample.as_ref().is_none_or(|(_, ok)| *ok)
             && self.short.as_ref().is_none_or(|s| s.holds)
+            && self.least.as_ref().is_none_or(|l| l.holds())
     }
 }
 
@@ -620,6 +630,7 @@ pub fn analyse_mechanism<Q: RationalField>(
         let proof = prove(&chart)?;
         let sample = sample_check(&proof, &system, 0xB0C5_0000 + i as u64)?;
         let short = short_translation(&model, c, &proof)?;
+        let least = least::least_translation(&proof)?;
         let mut through_bp = true;
         for g in &p.basis {
             through_bp &= k.is_zero(&r.eval(g, &bp)?);
@@ -640,6 +651,7 @@ pub fn analyse_mechanism<Q: RationalField>(
             proof,
             sample,
             short,
+            least,
         });
     }
     let spec = mechanism.box_half_sizes().map(|h| {
