@@ -276,6 +276,23 @@ pub fn component_json(c: &BoxComponent<QMal>) -> serde_json::Value {
             "minor_columns": one_based(&p.minor.1),
         });
     }
+    if let Some(s) = &c.single {
+        let k = &s.coeff;
+        let vec = |v: &[<QMal as Ring>::Elem]| v.iter().map(|x| k.fmt_elem(x)).collect::<Vec<_>>();
+        v["single_rotation"] = serde_json::json!({
+            "quaternion": vec(&s.quaternion),
+            "axis": vec(&s.axis),
+            "cos_theta": s.cos_text(),
+            "tan_half_theta": s.tan_half.as_ref().map(|_| s.tan_half_text()),
+            "theta_degrees": s.degrees,
+            "text": s.rotation_text(),
+            "translation_point": vec(&s.point),
+            "translation_span": s.span.iter().map(|d| vec(d)).collect::<Vec<_>>(),
+            "translations": s.translation_text(),
+            "along_axis": s.along_axis(),
+            "verdict": crate::proof::decide(Some(s.holds), false).verdict().to_string(),
+        });
+    }
     if let Some((pt, ok)) = &c.sample {
         v["sampled_point"] = serde_json::json!({ "point": pt, "conditions_vanish": ok });
     }
@@ -404,6 +421,15 @@ pub fn component_text(c: &BoxComponent<QMal>) -> String {
                 }
             } else {
                 out += &format!("  {}, {}{free}\n", p.quaternion_text(), p.translation_text());
+                if let Some(s) = &c.single {
+                    out += &format!("  single rotation: {}\n", s.rotation_text());
+                    out += &format!(
+                        "  translations: {}{}: {}: its {n} residual numerators are the zero polynomial in the span's parameters\n",
+                        s.translation_text(),
+                        if s.along_axis() { " (a line along the axis)" } else { "" },
+                        crate::proof::decide(Some(s.holds), false).verdict()
+                    );
+                }
             }
         }
         boxed::proofs::Method::NormalForm => match &c.least {

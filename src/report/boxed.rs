@@ -52,6 +52,9 @@ pub struct ComponentRow {
     pub translation_latex: String,
     /// Where `translation` is the least degree form: its degree.
     pub least_degree: Option<u32>,
+    /// For a single rotation: its axis and angle, and its translations as
+    /// point + span ([`crate::mechanism::boxed::single`]).
+    pub single_rotation: Option<(String, String)>,
     /// Where `translation` is the least degree form: the derivation's
     /// Cramer quotient it replaces, engine text.
     pub cramer_translation: Option<String>,
@@ -161,6 +164,7 @@ fn component_rows<Q: RationalField>(an: &BoxAnalysis<Q>) -> Vec<ComponentRow> {
             translation_latex: c.least.as_ref().map_or_else(|| c.proof.translation_latex(), |l| l.latex()),
             least_degree: c.least.as_ref().map(|l| l.degree),
             cramer_translation: c.least.as_ref().map(|_| c.proof.translation_text()),
+            single_rotation: c.single.as_ref().map(|s| (s.rotation_text(), s.translation_text())),
             method: match c.proof.method {
                 Method::Identity => "identity",
                 Method::NormalForm => "normal form",
@@ -317,6 +321,9 @@ pub fn markdown(r: &BoxReport) -> String {
             },
         }
         let _ = writeln!(o, "$$\n{}\n$$\n", c.translation_latex);
+        if let Some((rot, tr)) = &c.single_rotation {
+            let _ = writeln!(o, "A single rotation: {}; translations {} (checked: the twelve residual numerators are the zero polynomial in the span's parameters).\n", unicode(rot), formula(tr));
+        }
     }
     o.push_str("## Singular poses and ranges from BP\n\n");
     o.push_str("| pose | class | on | θ | tan(θ/2) | coincident | at a segment end | physical |\n");
@@ -422,6 +429,9 @@ pub fn html(r: &BoxReport) -> String {
             escape(&c.name),
             to_mathml(&c.translation_latex)
         );
+        if let Some((rot, tr)) = &c.single_rotation {
+            let _ = writeln!(o, "<p>A single rotation: {}; translations {}.</p>", escape(rot), escape(tr));
+        }
     }
     o.push_str("<h2>Singular poses and ranges from BP</h2>\n<table>\n<tr><th>pose</th><th>class</th><th>on</th><th>θ</th><th>tan(θ/2)</th><th>coincident</th><th>physical</th></tr>\n");
     for p in &r.catalog.poses {

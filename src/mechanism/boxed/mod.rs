@@ -23,6 +23,7 @@ pub mod physical;
 pub mod poses;
 pub mod proofs;
 pub mod range;
+pub mod single;
 pub mod spec;
 pub mod symbolic;
 
@@ -86,6 +87,10 @@ pub struct BoxComponent<Q: RationalField> {
     /// modulo the component's prime, checked there ([`least`]); the
     /// derivation's Cramer quotient stays in [`BoxComponent::proof`].
     pub least: Option<least::LeastTranslation<Q>>,
+    /// On a component that is a single rotation (a rational chart with one
+    /// quaternion variable): its axis, angle and translations as point +
+    /// span, checked on their own ([`single`]).
+    pub single: Option<single::SingleRotation<Q>>,
 }
 
 impl<Q: RationalField> BoxComponent<Q> {
@@ -108,6 +113,7 @@ impl<Q: RationalField> BoxComponent<Q> {
             && self.sample.as_ref().is_none_or(|(_, ok)| *ok)
             && self.short.as_ref().is_none_or(|s| s.holds)
             && self.least.as_ref().is_none_or(|l| l.holds())
+            && self.single.as_ref().is_none_or(|s| s.holds)
     }
 }
 
@@ -631,6 +637,7 @@ pub fn analyse_mechanism<Q: RationalField>(
         let sample = sample_check(&proof, &system, 0xB0C5_0000 + i as u64)?;
         let short = short_translation(&model, c, &proof)?;
         let least = least::least_translation(&proof)?;
+        let single = single::single_rotation(&mechanism, &proof)?;
         let mut through_bp = true;
         for g in &p.basis {
             through_bp &= k.is_zero(&r.eval(g, &bp)?);
@@ -652,6 +659,7 @@ pub fn analyse_mechanism<Q: RationalField>(
             sample,
             short,
             least,
+            single,
         });
     }
     let spec = mechanism.box_half_sizes().map(|h| {
