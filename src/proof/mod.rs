@@ -15,4 +15,6 @@ pub use family::{
     VerifyReport,
 };
 pub use registry::Backend;
-pub use verdict::{decide, Block, ClaimResult, Decision, Exactness, Fact, Obligation, Reading, Verdict, Witness};
+pub use verdict::{
+    decide, Block, ClaimResult, Decision, EquationVerdict, Exactness, Fact, Obligation, Reading, Verdict, Witness,
+};

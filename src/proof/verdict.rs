@@ -257,6 +257,35 @@ impl Reading {
     }
 }
 
+/// The verdict of one equation of the paper that a claim rules on by
+/// itself (C11: Eq. (17) right, Eq. (18) corrected), with the reason; a
+/// claim that rules on its equations only as a whole has none.
+#[derive(Clone, Debug, PartialEq, Eq, Serialize)]
+pub struct EquationVerdict {
+    label: String,
+    verdict: Verdict,
+    reason: String,
+}
+
+impl EquationVerdict {
+    /// The equation `label` (`17`) decided by `decision`, for `reason`.
+    pub fn new(label: &str, decision: Decision, reason: impl Into<String>) -> Self {
+        EquationVerdict { label: label.to_string(), verdict: decision.verdict, reason: reason.into() }
+    }
+    /// The equation's label (`17`, `1a`).
+    pub fn label(&self) -> &str {
+        &self.label
+    }
+    /// Its verdict.
+    pub fn verdict(&self) -> Verdict {
+        self.verdict
+    }
+    /// Why (a sentence).
+    pub fn reason(&self) -> &str {
+        &self.reason
+    }
+}
+
 /// The outcome of one claim, built only from a [`Decision`] and its
 /// obligations ([`ClaimResult::new`]) or as `open` ([`ClaimResult::open`]).
 #[derive(Clone, Debug, Serialize)]
@@ -274,6 +303,10 @@ pub struct ClaimResult {
     readings: Vec<Reading>,
     #[serde(skip_serializing_if = "Vec::is_empty")]
     details: Vec<Block>,
+    /// The equations it rules on one by one (in the errata table, not in
+    /// the verify JSON).
+    #[serde(skip)]
+    equations: Vec<EquationVerdict>,
 }
 
 impl ClaimResult {
@@ -298,6 +331,7 @@ impl ClaimResult {
             facts: Vec::new(),
             readings: Vec::new(),
             details: Vec::new(),
+            equations: Vec::new(),
         }
     }
     /// An `open` result with its reason.
@@ -313,6 +347,7 @@ impl ClaimResult {
             facts: Vec::new(),
             readings: Vec::new(),
             details: Vec::new(),
+            equations: Vec::new(),
         }
     }
     /// The same result with more obligations (for example "the family ran
@@ -325,6 +360,16 @@ impl ClaimResult {
     pub fn with_facts(mut self, facts: impl IntoIterator<Item = Fact>) -> Self {
         self.facts.extend(facts);
         self
+    }
+    /// The same result with verdicts of single equations it covers.
+    pub fn with_equations(mut self, equations: impl IntoIterator<Item = EquationVerdict>) -> Self {
+        self.equations.extend(equations);
+        self
+    }
+    /// The verdict of the equation `label` where the claim rules on it by
+    /// itself.
+    pub fn equation(&self, label: &str) -> Option<&EquationVerdict> {
+        self.equations.iter().find(|e| e.label == label)
     }
     /// The same result with lists and tables shown after its finding.
     pub fn with_details(mut self, details: impl IntoIterator<Item = Block>) -> Self {

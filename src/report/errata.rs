@@ -1,6 +1,8 @@
 //! The errata table: every equation of the paper, as printed or read in
 //! `data/EQUATIONS.md` (a copy of `../shared/paper/EQUATIONS.md`, embedded),
-//! beside what the toolkit derived and the verdict of the claim covering it.
+//! beside what the toolkit derived and its status: the verdict of the claim
+//! covering it, or the claim's own verdict of that equation where the claim
+//! rules on its equations one by one ([`crate::proof::EquationVerdict`]).
 //!
 //! Canonical form: one [`Entry`] per *defining block* of EQUATIONS.md (a
 //! bullet or paragraph that introduces one or more equation labels such as
@@ -192,8 +194,26 @@ pub struct Entry {
     pub claims: Vec<String>,
     /// The verdict of each covering claim, in the order of `claims`.
     pub verdicts: Vec<Verdict>,
+    /// The status of each equation of `labels`, in their order: the
+    /// covering claim's verdict of that equation where the claim rules on
+    /// it by itself ([`crate::proof::ClaimResult::equation`]), else the
+    /// claim's verdict.
+    pub status: Vec<Verdict>,
     /// A sentence: what the verdicts say about this equation.
     pub note: String,
+}
+
+impl Entry {
+    /// The status column: each distinct status of the row's equations.
+    pub fn status_text(&self) -> String {
+        let mut v: Vec<String> = Vec::new();
+        for s in &self.status {
+            if !v.contains(&s.to_string()) {
+                v.push(s.to_string());
+            }
+        }
+        v.join(", ")
+    }
 }
 
 /// The defining blocks of EQUATIONS.md with their labels.
@@ -322,8 +342,45 @@ pub fn errata(r: &VerifyReport) -> Vec<Entry> {
                 })
                 .collect::<Vec<_>>()
                 .join(" ");
+            let own: Vec<Option<(Verdict, String)>> = labels
+                .iter()
+                .map(|l| {
+                    let c = claim_of(l).expect("labels are known");
+                    r.claims
+                        .iter()
+                        .find(|x| x.id() == c)
+                        .and_then(|x| x.equation(l))
+                        .map(|e| (e.verdict(), e.reason().to_string()))
+                })
+                .collect();
+            let status: Vec<Verdict> = labels
+                .iter()
+                .zip(&own)
+                .map(|(l, o)| match o {
+                    Some((v, _)) => *v,
+                    None => {
+                        let c = claim_of(l).expect("labels are known");
+                        claims.iter().zip(&verdicts).find(|(x, _)| x.as_str() == c).map_or(Verdict::Open, |(_, v)| *v)
+                    }
+                })
+                .collect();
+            let note = if own.iter().all(|o| o.is_some()) {
+                let parts: Vec<String> = labels
+                    .iter()
+                    .zip(&own)
+                    .map(|(l, o)| {
+                        let (v, why) = o.as_ref().expect("all some");
+                        format!("({l}) {v}: {why}.")
+                    })
+                    .collect();
+                let whole: Vec<String> =
+                    claims.iter().zip(&verdicts).map(|(c, v)| format!("{c} as a whole: {v}.")).collect();
+                format!("{} {}", parts.join(" "), whole.join(" "))
+            } else {
+                note
+            };
             let derived = derived_for(&labels, &printed, r);
-            Entry { labels, section: b.section, reading, printed, derived, claims, verdicts, note }
+            Entry { labels, section: b.section, reading, printed, derived, claims, verdicts, status, note }
         })
         .collect()
 }

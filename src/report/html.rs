@@ -24,7 +24,8 @@ border-left:3px solid #ccc;margin:0.5em 0;padding-left:1em}code{font-size:12px}f
 figcaption{font-style:italic;font-size:13px}.formula{margin:0.8em 0}\
 canvas{border:1px solid #bbb;touch-action:none;cursor:grab}.view{display:flex;gap:1em;flex-wrap:wrap}\
 .readout dt{font-weight:bold;font-size:12px}.readout dd{margin:0 0 0.5em 0;font-size:13px}\
-.sliders input{width:260px}p.detail{font-style:italic;margin-bottom:0}button{margin:2px;font-size:12px}svg{max-width:100%;height:auto}";
+.sliders input{width:260px}p.detail{font-style:italic;margin-bottom:0}button{margin:2px;font-size:12px}svg{max-width:100%;height:auto}\
+math[display=inline]{math-style:normal}math[display=inline] mfrac>*{font-size:inherit}";
 
 /// The whole page. `timings` adds the seconds column.
 pub fn render(r: &VerifyReport, errata: &[Entry], figures: &[Figure], view: &ViewData, timings: bool) -> String {
@@ -116,7 +117,7 @@ pub fn render(r: &VerifyReport, errata: &[Entry], figures: &[Figure], view: &Vie
     for f in &r.formulas {
         let _ = writeln!(o, "<div class=\"formula\"><strong>{}</strong>\n{}</div>", hi(&f.name), to_mathml(&f.latex));
     }
-    o.push_str("<h2>Errata</h2>\n<p>Each equation of the paper as printed or read (EQUATIONS.md), beside what the toolkit derived and the verdict of the claim covering it.</p>\n");
+    o.push_str("<h2>Errata</h2>\n<p>Each equation of the paper as printed or read (EQUATIONS.md), beside what the toolkit derived and its status: the verdict of the claim covering it, or the claim's verdict of this equation where it rules on each equation by itself.</p>\n");
     o.push_str("<table>\n<tr><th>equation</th><th>reading</th><th>printed / read form</th><th>derived</th><th>claim</th><th>verdict</th></tr>\n");
     for e in errata {
         let labels: Vec<String> = e.labels.iter().map(|l| format!("({l})")).collect();
@@ -125,7 +126,13 @@ pub fn render(r: &VerifyReport, errata: &[Entry], figures: &[Figure], view: &Vie
         } else {
             e.derived.iter().map(|d| hi(d)).collect::<Vec<_>>().join("<br>")
         };
-        let verdicts: Vec<String> = e.verdicts.iter().map(|v| format!("<span class=\"{v}\">{v}</span>")).collect();
+        let mut verdicts: Vec<String> = Vec::new();
+        for v in &e.status {
+            let span = format!("<span class=\"{v}\">{v}</span>");
+            if !verdicts.contains(&span) {
+                verdicts.push(span);
+            }
+        }
         let _ = writeln!(
             o,
             "<tr><td>{}</td><td>{}</td><td>{}</td><td>{derived}</td><td>{}</td><td>{}<br>{}</td></tr>",

@@ -100,8 +100,9 @@ pub fn render(r: &VerifyReport, errata: &[Entry], figures: &[Figure], timings: b
     }
     o.push_str("## Errata\n\n");
     o.push_str(
-        "Each equation of the paper as printed or read (EQUATIONS.md), beside what the toolkit derived and the \
-         verdict of the claim covering it.\n\n",
+        "Each equation of the paper as printed or read (EQUATIONS.md), beside what the toolkit derived and its \
+         status: the verdict of the claim covering it, or the claim's verdict of this equation where it rules on \
+         each equation by itself.\n\n",
     );
     o.push_str("| equation | reading | printed / read form | derived | claim | verdict |\n|---|---|---|---|---|---|\n");
     for e in errata {
@@ -111,7 +112,6 @@ pub fn render(r: &VerifyReport, errata: &[Entry], figures: &[Figure], timings: b
         } else {
             e.derived.iter().map(|d| md(d)).collect::<Vec<_>>().join("; ")
         };
-        let verdicts: Vec<String> = e.verdicts.iter().map(|v| v.to_string()).collect();
         let _ = writeln!(
             o,
             "| {} | {} | {} | {} | {} | {} |",
@@ -120,7 +120,7 @@ pub fn render(r: &VerifyReport, errata: &[Entry], figures: &[Figure], timings: b
             cell(&e.printed),
             cell(&derived),
             e.claims.join(", "),
-            cell(&format!("{} — {}", verdicts.join(", "), md(&e.note)))
+            cell(&format!("{} — {}", e.status_text(), md(&e.note)))
         );
     }
     if let Some(t) = r.data.topology() {

@@ -178,6 +178,11 @@ fn html_is_self_contained() {
     assert_eq!(html.matches("<math display=\"block\"").count(), r.formulas.len(), "one display formula per formula");
     assert_eq!(html.matches("<svg ").count(), svg::all_figures(report()).unwrap().len(), "every figure inline");
     assert!(html.contains("<th>seconds</th>"));
+    // Inline fractions (C10, the errata table) at the text size (issue #25
+    // §3): inline math in display style, its fraction parts not shrunk.
+    assert!(html.contains("math[display=inline]{math-style:normal}"));
+    assert!(html.contains("math[display=inline] mfrac>*{font-size:inherit}"));
+    assert!(html.contains("<mfrac>") && html.contains("<math display=\"inline\">"));
 }
 
 #[test]
@@ -203,6 +208,37 @@ fn errata_cover_every_equation_and_say_when_open() {
     assert_eq!(a.derived.len(), 1);
     assert!(a.derived[0].starts_with("coplanarity P3P4|Q1Q2"), "{:?}", a.derived);
     assert_eq!(a.reading, errata::Reading::Reading);
+}
+
+/// Issue #25 §3: each equation's row carries its own status. C11 is
+/// corrected as a whole, but its finding says Eq. (17) is right and only
+/// Eq. (18) needs the correction: (17) is proved, (18) corrected, and a row
+/// of a claim that rules only as a whole keeps the claim's verdict.
+#[test]
+fn errata_rows_carry_each_equations_own_status() {
+    let e = errata::errata(report());
+    let row = |l: &str| e.iter().find(|x| x.labels == [l]).unwrap();
+    let c11 = report().claims.iter().find(|x| x.id() == "C11").unwrap();
+    assert_eq!(c11.verdict(), Verdict::Corrected);
+    assert_eq!(row("17").status, [Verdict::Proved]);
+    assert_eq!(row("17").verdicts, [Verdict::Corrected], "the claim's verdict is kept beside");
+    assert!(row("17").note.starts_with("(17) proved: "), "{}", row("17").note);
+    assert_eq!(row("18").status, [Verdict::Corrected]);
+    assert!(row("18").note.contains("fails (wrong sign) for 4"), "{}", row("18").note);
+    for l in ["16", "19"] {
+        assert_eq!(row(l).status, [Verdict::Proved], "({l})");
+    }
+    // Every status is the claim's own verdict of the equation, else the
+    // claim's verdict.
+    for r in &e {
+        for (l, s) in r.labels.iter().zip(&r.status) {
+            let c = report().claims.iter().find(|x| x.id() == errata::claim_of(l).unwrap()).unwrap();
+            assert_eq!(*s, c.equation(l).map_or(c.verdict(), |q| q.verdict()), "({l})");
+        }
+    }
+    let md = tetrapair::report::markdown::render(report(), &e, &[], false);
+    let line = md.lines().find(|x| x.starts_with("| (17) |")).unwrap();
+    assert!(line.contains("| proved — (17) proved"), "{line}");
 }
 
 #[test]

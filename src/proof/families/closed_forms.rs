@@ -17,7 +17,7 @@ use crate::mechanism::translation::Translation;
 use crate::mechanism::{rotation, translation};
 use crate::poly::{Poly, PolyRing};
 use crate::proof::family::{FamilyOutcome, Formula};
-use crate::proof::verdict::{decide, Block, ClaimResult, Fact, Obligation};
+use crate::proof::verdict::{decide, Block, ClaimResult, EquationVerdict, Fact, Obligation};
 use std::time::Instant;
 
 /// The perturbable inputs of the family (see [`run_with`]).
@@ -261,15 +261,19 @@ fn c11<Q: RationalField>(input: &Input, sys: &ConstraintSystem<Q>, formulas: &mu
     let mut obligations = Vec::new();
     let (mut holds_dirs, mut fails_dirs) = (Vec::new(), Vec::new());
     let mut corrected_all = true;
+    let (mut eq17_all, mut derived_all) = (true, true);
     for e in motions::body_diagonals() {
         let (k, tr, rot) = rotation::type3_trig_in(q.clone(), e, sys.mechanism.rotation_model())?;
         let ids = rotation::compare_matrix(&k, "Eq. (17)", &rotation::eq17(&k, &tr), &rot)?;
+        eq17_all &= ids.iter().all(|i| i.holds());
         obligations.push(Obligation::check(
             format!("e = {e:?}: Eq. (17) equals the quaternion rotation (1, s e), tan(θ/2) = √3 s"),
             ids.iter().all(|i| i.holds()),
         ));
         let (m, t) = motions::type_3(sys, e)?;
-        obligations.push(proves(&motions::prove(sys, &m)?));
+        let derived = proves(&motions::prove(sys, &m)?);
+        derived_all &= derived.checked();
+        obligations.push(derived);
         let (text, latex) = vec_text(&m.ring, &t.num, &t.den);
         formulas.push(Formula { name: format!("b {} (derived), {}", m.name, quaternion_text(&m)), text, latex });
         let (ring, b18) = paper::eq18(q.clone(), e)?;
@@ -313,7 +317,34 @@ fn c11<Q: RationalField>(input: &Input, sys: &ConstraintSystem<Q>, formulas: &mu
             .chain(fails_dirs.iter().map(|e| (e, "fails (wrong sign)")))
             .map(|(e, v)| vec![format!("$({}, {}, {})$", e[0], e[1], e[2]), v.to_string()])
             .collect(),
-    )]))
+    )])
+    .with_equations([
+        EquationVerdict::new(
+            "16",
+            decide(Some(derived_all), false),
+            "the form q' = R q + b of the eight type 3 motions, each derived and proved",
+        ),
+        EquationVerdict::new(
+            "17",
+            decide(Some(eq17_all), false),
+            "Eq. (17) equals the quaternion rotation for all eight directions",
+        ),
+        EquationVerdict::new(
+            "18",
+            decide(Some(printed_all), corrected_all),
+            format!(
+                "Eq. (18) as read holds for {} directions and fails (wrong sign) for {}; the correction −e1e2e3 · {cn}Le/({cd} cos θ) equals the derived b for all eight: {}",
+                holds_dirs.len(),
+                fails_dirs.len(),
+                if corrected_all { "yes" } else { "no" }
+            ),
+        ),
+        EquationVerdict::new(
+            "19",
+            decide(Some(eq17_all), false),
+            "the axis f = e/√3 of the check of Eq. (17), right for all eight directions",
+        ),
+    ]))
 }
 
 fn c12<Q: RationalField>(q: Q, mechanism: &Mechanism) -> Result<ClaimResult> {
