@@ -6,11 +6,14 @@
 //! denominator in the prime) that the check rejects.
 
 use tetrapair::field::{QMal, QNum, RationalField, Ring};
-use tetrapair::mechanism::boxed::least::{check, LeastTranslation};
+use tetrapair::mechanism::boxed::geometry::Frames;
+use tetrapair::mechanism::boxed::least::{check, least_translation, LeastTranslation};
+use tetrapair::mechanism::boxed::proofs::{prove, Chart};
 use tetrapair::mechanism::boxed::{self, BoxSpec};
 use tetrapair::mechanism::manifold::ManifoldBudget;
 use tetrapair::poly::groebner::normal_form;
 use tetrapair::poly::parse::parse;
+use tetrapair::poly::{Order, PolyRing};
 
 fn curve<Q: RationalField>(text: &str, q: Q) -> boxed::BoxComponent<Q> {
     let an = boxed::analyse(&BoxSpec::parse(text).unwrap(), q, &ManifoldBudget::default()).unwrap();
@@ -76,12 +79,33 @@ fn a_perturbed_least_degree_translation_is_rejected() {
     assert!(!worse.holds());
 }
 
+/// The chart of the curve of `c` rebuilt over another backend from its
+/// text (the prime's basis): the same generic code, run on num.
+fn chart_on_num(c: &boxed::BoxComponent<QMal>, m: &tetrapair::mechanism::Mechanism) -> Chart<QNum> {
+    let ring = PolyRing::new(QNum, &["w", "x", "y", "z"], Order::Grevlex).unwrap();
+    let ideal = c.rotations.iter().map(|g| parse(&ring, g).unwrap()).collect();
+    Chart {
+        q: std::array::from_fn(|i| ring.gen(i)),
+        frames: Frames::of_mechanism(&ring, m),
+        ring,
+        ideal,
+        free: Vec::new(),
+        rank: 3,
+        conic: None,
+    }
+}
+
 #[test]
 fn least_degree_translation_is_the_same_on_both_backends() {
-    let (m, n) = (curve("2, 4, 6", QMal), curve("2, 4, 6", QNum));
-    assert_eq!(least(&m).text(), least(&n).text());
-    assert_eq!(least(&m).latex(), least(&n).latex());
-    assert_eq!(m.proof.translation_text(), n.proof.translation_text());
+    let an = boxed::analyse(&BoxSpec::parse("2, 4, 6").unwrap(), QMal, &ManifoldBudget::default()).unwrap();
+    let m = an.components.iter().find(|c| c.name.starts_with("curve of rotations on two quadrics")).unwrap();
+    let p = prove(&chart_on_num(m, &an.mechanism)).unwrap();
+    assert!(p.holds());
+    let n = least_translation(&p).unwrap().expect("a least degree form on num");
+    assert!(n.holds());
+    assert_eq!(least(m).text(), n.text());
+    assert_eq!(least(m).latex(), n.latex());
+    assert_eq!(m.proof.translation_text(), p.translation_text());
 }
 
 #[test]
