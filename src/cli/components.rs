@@ -259,6 +259,40 @@ pub fn component_json(c: &BoxComponent<QMal>) -> serde_json::Value {
             "verdict": crate::proof::decide(Some(sh.holds), false).verdict().to_string(),
         });
     }
+    if let Some(l) = &c.least {
+        let one_based = |v: &[usize]| v.iter().map(|i| i + 1).collect::<Vec<_>>();
+        v["least_degree_translation"] = serde_json::json!({
+            "text": l.text(),
+            "latex": l.latex(),
+            "degree": l.degree,
+            "verdict": crate::proof::decide(Some(l.holds()), false).verdict().to_string(),
+            "check": format!("all {n} residual numerators reduce to zero modulo the rotation ideal, the denominator does not"),
+        });
+        v["cramer_translation"] = serde_json::json!({
+            "text": p.translation_text(),
+            "latex": p.translation_latex(),
+            "degree": l.cramer_degree,
+            "minor_rows": one_based(&p.minor.0),
+            "minor_columns": one_based(&p.minor.1),
+        });
+    }
+    if let Some(s) = &c.single {
+        let k = &s.coeff;
+        let vec = |v: &[<QMal as Ring>::Elem]| v.iter().map(|x| k.fmt_elem(x)).collect::<Vec<_>>();
+        v["single_rotation"] = serde_json::json!({
+            "quaternion": vec(&s.quaternion),
+            "axis": vec(&s.axis),
+            "cos_theta": s.cos_text(),
+            "tan_half_theta": s.tan_half.as_ref().map(|_| s.tan_half_text()),
+            "theta_degrees": s.degrees,
+            "text": s.rotation_text(),
+            "translation_point": vec(&s.point),
+            "translation_span": s.span.iter().map(|d| vec(d)).collect::<Vec<_>>(),
+            "translations": s.translation_text(),
+            "along_axis": s.along_axis(),
+            "verdict": crate::proof::decide(Some(s.holds), false).verdict().to_string(),
+        });
+    }
     if let Some((pt, ok)) = &c.sample {
         v["sampled_point"] = serde_json::json!({ "point": pt, "conditions_vanish": ok });
     }
@@ -387,11 +421,32 @@ pub fn component_text(c: &BoxComponent<QMal>) -> String {
                 }
             } else {
                 out += &format!("  {}, {}{free}\n", p.quaternion_text(), p.translation_text());
+                if let Some(s) = &c.single {
+                    out += &format!("  single rotation: {}\n", s.rotation_text());
+                    out += &format!(
+                        "  translations: {}{}: {}: its {n} residual numerators are the zero polynomial in the span's parameters\n",
+                        s.translation_text(),
+                        if s.along_axis() { " (a line along the axis)" } else { "" },
+                        crate::proof::decide(Some(s.holds), false).verdict()
+                    );
+                }
             }
         }
-        boxed::proofs::Method::NormalForm => {
-            out += &format!("  {} modulo the rotation ideal{free}\n", p.translation_text());
-        }
+        boxed::proofs::Method::NormalForm => match &c.least {
+            Some(l) => {
+                out += &format!(
+                    "  {} modulo the rotation ideal (least degree {} in q; the derived Cramer quotient, degree {}, is in --format json)\n",
+                    l.text(),
+                    l.degree,
+                    l.cramer_degree
+                );
+                out += &format!(
+                    "  least degree translation: {}: its {n} residual numerators reduce to zero modulo the rotation ideal and its denominator does not\n",
+                    crate::proof::decide(Some(l.holds()), false).verdict()
+                );
+            }
+            None => out += &format!("  {} modulo the rotation ideal{free}\n", p.translation_text()),
+        },
     }
     let how = match p.method {
         boxed::proofs::Method::Identity => format!("all {n} residual numerators are the zero polynomial"),

@@ -11,6 +11,8 @@ mod box_range;
 mod boxed;
 mod boxed_curve;
 mod boxed_descent;
+mod boxed_least;
+mod boxed_single;
 mod boxed_special;
 mod browser;
 mod claims;
