@@ -281,7 +281,14 @@ impl<'a, I: BigInteger> Group<'a, I> {
         }
         // Bits of scaling since the content was last divided out.
         let mut grown = 0u64;
-        for c in lo..self.ncols.min(hi + 1) {
+        // `hi` grows as reducer rows reach lower monomials: the bound is
+        // read at every step (a range fixed at the start skipped the
+        // columns a reduction filled past the item's own last column, and
+        // accepted nonzero remainders there).
+        let mut c = lo;
+        while c <= hi && c < self.ncols {
+            c += 1;
+            let c = c - 1;
             if acc[c].is_zero() {
                 continue;
             }
