@@ -262,10 +262,12 @@ fn c11<Q: RationalField>(input: &Input, sys: &ConstraintSystem<Q>, formulas: &mu
     let (mut holds_dirs, mut fails_dirs) = (Vec::new(), Vec::new());
     let mut corrected_all = true;
     let (mut eq17_all, mut derived_all) = (true, true);
+    let (mut eq17_count, mut derived_count) = (0usize, 0usize);
     for e in motions::body_diagonals() {
         let (k, tr, rot) = rotation::type3_trig_in(q.clone(), e, sys.mechanism.rotation_model())?;
         let ids = rotation::compare_matrix(&k, "Eq. (17)", &rotation::eq17(&k, &tr), &rot)?;
         eq17_all &= ids.iter().all(|i| i.holds());
+        eq17_count += usize::from(ids.iter().all(|i| i.holds()));
         obligations.push(Obligation::check(
             format!("e = {e:?}: Eq. (17) equals the quaternion rotation (1, s e), tan(θ/2) = √3 s"),
             ids.iter().all(|i| i.holds()),
@@ -273,6 +275,7 @@ fn c11<Q: RationalField>(input: &Input, sys: &ConstraintSystem<Q>, formulas: &mu
         let (m, t) = motions::type_3(sys, e)?;
         let derived = proves(&motions::prove(sys, &m)?);
         derived_all &= derived.checked();
+        derived_count += usize::from(derived.checked());
         obligations.push(derived);
         let (text, latex) = vec_text(&m.ring, &t.num, &t.den);
         formulas.push(Formula { name: format!("b {} (derived), {}", m.name, quaternion_text(&m)), text, latex });
@@ -322,12 +325,16 @@ fn c11<Q: RationalField>(input: &Input, sys: &ConstraintSystem<Q>, formulas: &mu
         EquationVerdict::new(
             "16",
             decide(Some(derived_all), false),
-            "the form q' = R q + b of the eight type 3 motions, each derived and proved",
+            if derived_all {
+                "the form q' = R q + b of the eight type 3 motions, each derived and proved".to_string()
+            } else {
+                format!("the form q' = R q + b of the type 3 motions: derived and proved for {derived_count} of the eight only")
+            },
         ),
         EquationVerdict::new(
             "17",
             decide(Some(eq17_all), false),
-            "Eq. (17) equals the quaternion rotation for all eight directions",
+            format!("Eq. (17) equals the quaternion rotation for {}", directions(eq17_count)),
         ),
         EquationVerdict::new(
             "18",
@@ -342,9 +349,19 @@ fn c11<Q: RationalField>(input: &Input, sys: &ConstraintSystem<Q>, formulas: &mu
         EquationVerdict::new(
             "19",
             decide(Some(eq17_all), false),
-            "the axis f = e/√3 of the check of Eq. (17), right for all eight directions",
+            format!("the axis f = e/√3 of the check of Eq. (17), right for {}", directions(eq17_count)),
         ),
     ]))
+}
+
+/// "all eight directions" when `n` is 8, else "n of the eight directions
+/// only" (the reasons of the equation verdicts state what was counted).
+fn directions(n: usize) -> String {
+    if n == 8 {
+        "all eight directions".to_string()
+    } else {
+        format!("{n} of the eight directions only")
+    }
 }
 
 fn c12<Q: RationalField>(q: Q, mechanism: &Mechanism) -> Result<ClaimResult> {
