@@ -97,12 +97,14 @@ fn symbolic_box_has_special_cases() {
     assert!(v["method"].as_str().unwrap().starts_with("over Q(a3)"), "{}", v["method"]);
     // Derived over Q(a3): c = 1 (the cube) is a special case, analysed.
     let special = v["special_cases"].as_array().unwrap();
-    let cube = special.iter().find(|s| s["condition"] == serde_json::json!(["c - 1 = 0"])).expect("c = 1");
+    let cube = special.iter().find(|s| s["condition"] == serde_json::json!(["2*a3 - 1 = 0"])).expect("c = 1");
     assert_eq!(cube["analysed"], serde_json::json!(true));
     assert_eq!(v["completeness"]["complete"], serde_json::json!(true));
     // The coincidences of sizes by specialisation, as the cross-check.
     let cross = v["cross_check"].as_array().unwrap();
-    assert!(cross.iter().any(|s| s["condition"] == serde_json::json!(["c = 1"])), "{cross:?}");
+    assert!(cross.iter().any(|s| s["condition"] == serde_json::json!(["a3 = 1/2"])), "{cross:?}");
+    // Every condition in the half-sizes, the legend once at the top.
+    assert_eq!(v["half_sizes"], serde_json::json!(["a1 = 1/2", "a2 = 1/2", "a3 = c/2"]));
 }
 
 #[test]
@@ -418,7 +420,7 @@ fn symbolic_box_curve_proved_over_the_function_field() {
     assert!(comps.iter().all(|c| c["proof"].as_str().unwrap().starts_with("proved")), "{out}");
     // The square face a = b: its two conics, proved over Q(a1, a3).
     let ab = &v["special_cases"][0];
-    assert_eq!(ab["condition"], serde_json::json!(["a - b = 0"]));
+    assert_eq!(ab["condition"], serde_json::json!(["a1 - a2 = 0"]));
     let proofs = ab["proofs"].as_array().unwrap();
     assert_eq!(proofs.len(), 2);
     assert!(proofs.iter().all(|p| p["proof"].as_str().unwrap().starts_with("proved over Q(a)")), "{ab}");
@@ -449,6 +451,16 @@ fn symbolic_box_curve_proved_over_the_function_field() {
         .collect();
     assert_eq!(block.len(), 7, "{block:?}");
     assert_snap!("components_symbolic_curve_abc", block.join("\n"));
+    // One set of names (issue #25): the legend says once how the
+    // half-sizes map to the sizes a, b, c; every condition after it is in
+    // the half-sizes (no `a - b = 0 (a1 - a2 = 0)`, no `a = b`).
+    let conditions: Vec<String> = text
+        .lines()
+        .filter(|l| l.starts_with("half-sizes:") || l.contains(" = 0: ") || l.contains("(at the box "))
+        .map(|l| if l.starts_with("half-sizes:") { l } else { l.split(": ").next().unwrap_or(l) }.to_string())
+        .collect();
+    assert!(!text.contains("= 0 (a") && !text.contains("a = b"), "{conditions:?}");
+    assert_snap!("components_symbolic_conditions_abc", conditions.join("\n"));
 }
 
 #[test]

@@ -265,7 +265,7 @@ fn symbolic_box_special_cases() {
     assert_eq!((extra[0].rotation_dimension, extra[0].translation_dimension), (1, 0));
     // The old search of coincidences of sizes, now a cross-check.
     let conds: Vec<String> = s.special_cases.iter().map(|c| c.condition.join(", ")).collect();
-    assert_eq!(conds, ["a = b", "a = c", "b = c", "a = b = c"]);
+    assert_eq!(conds, ["a1 = a2", "a1 = a3", "a2 = a3", "a1 = a2 = a3"]);
     assert_eq!(s.special_cases[0].components.len(), 2);
     assert_eq!(s.special_cases[3].components.len(), 4);
     assert!(s.special_cases[3].components.iter().all(|c| c.starts_with("type 3")));
@@ -276,7 +276,7 @@ fn symbolic_box_special_cases() {
     let derived: Vec<(String, bool)> = s.derived.iter().map(|c| (c.condition.join(", "), c.analysed)).collect();
     assert_eq!(
         &derived[..3],
-        [("a - b = 0".to_string(), true), ("a - c = 0".into(), true), ("b - c = 0".into(), true)]
+        [("a1 - a2 = 0".to_string(), true), ("a1 - a3 = 0".into(), true), ("a2 - a3 = 0".into(), true)]
     );
     assert!(derived.len() >= 6, "{derived:?}");
     // The quartics are analysed on their rational parameterisations over
@@ -294,11 +294,12 @@ fn symbolic_box_special_cases() {
     assert_eq!(ab.components.len(), 2, "{ab:?}");
     assert!(ab.components.iter().all(|c| c.contains("x + y") || c.contains("x - y")), "{ab:?}");
     assert_eq!(ab.missing.len(), 1);
-    let cube = ab.cases.iter().find(|c| c.condition == ["a - c = 0"]).expect("the cube below a = b");
+    let cube = ab.cases.iter().find(|c| c.condition == ["a1 - a3 = 0"]).expect("the cube below a = b");
     assert!(cube.analysed && cube.proved);
     assert_eq!(cube.components.len(), 4, "{cube:?}");
     let report = serde_json::to_value(s.report()).unwrap();
-    assert_eq!(report["special_cases"][0]["condition"], serde_json::json!(["a - b = 0"]));
+    assert_eq!(report["special_cases"][0]["condition"], serde_json::json!(["a1 - a2 = 0"]));
+    assert_eq!(report["half_sizes"], serde_json::json!(["a1 = a/2", "a2 = b/2", "a3 = c/2"]));
     assert_eq!(report["completeness"]["complete"], serde_json::json!(true));
     assert_eq!(report["completeness"]["proved"], serde_json::json!(true));
     assert_eq!(report["completeness"]["missing"], serde_json::json!([]));

@@ -180,10 +180,10 @@ impl Serialize for SymbolicProof {
 /// computation may not specialise, and the analysis there.
 #[derive(Clone, Debug, Serialize)]
 pub struct DerivedCase {
-    /// The condition in the box's names (`a - b = 0`).
+    /// The condition in the half-sizes (`a1 - a2 = 0`), as every formula
+    /// of the report: the legend [`half_size_legend`] at its top says how
+    /// they map to the box's names.
     pub condition: Vec<String>,
-    /// The same in the half-sizes (`a1 - a2 = 0`).
-    pub half_sizes: String,
     /// Whether it was analysed over its own function field.
     pub analysed: bool,
     /// Proved there (complete, certified, all its own cases analysed — its
@@ -258,7 +258,7 @@ impl CaseProof {
 /// specialisation (the cross-check).
 #[derive(Clone, Debug, Serialize)]
 pub struct SpecialCase {
-    /// The equalities, as text (`a = b`).
+    /// The equalities in the half-sizes, as text (`a1 = a2`, `a3 = 1/2`).
     pub condition: Vec<String>,
     /// The box specialised (the sizes used).
     pub specialised_at: Vec<String>,
@@ -329,6 +329,10 @@ pub struct SymbolicReport {
     /// The box as given.
     #[serde(rename = "box")]
     pub box_: Vec<String>,
+    /// How the half-sizes a1, a2, a3 map to the box's names
+    /// ([`half_size_legend`]): every condition, generator and translation
+    /// of the report is in the half-sizes.
+    pub half_sizes: Vec<String>,
     /// The generic components.
     pub components: Vec<SymbolicComponent>,
     /// The special shapes, derived over Q(a).
@@ -441,6 +445,7 @@ impl SymbolicAnalysis {
     pub fn report(&self) -> SymbolicReport {
         SymbolicReport {
             box_: self.spec.texts(),
+            half_sizes: half_size_legend(&self.spec),
             components: self.components.clone(),
             special_cases: self.derived.clone(),
             completeness: self.completeness(),
@@ -465,7 +470,10 @@ impl SymbolicAnalysis {
     /// through `proof::decide`).
     pub fn text(&self, verdict: &dyn std::fmt::Display, verdict_of: &dyn Fn(Option<bool>) -> String) -> String {
         let mut out = format!("box: {} (symbolic)\n", self.spec.texts().join(" x "));
-        out += &format!("half-sizes: {}\n", half_size_legend(&self.spec).join(", "));
+        out += &format!(
+            "half-sizes: {} (every condition, generator and translation below is in the half-sizes)\n",
+            half_size_legend(&self.spec).join(", ")
+        );
         out += &format!("method: {}\n", self.method());
         out += &format!("verdict: {verdict} ({})\n", self.verdict_note());
         out += &format!(
@@ -531,7 +539,7 @@ impl SymbolicAnalysis {
             out += "  none\n";
         }
         fn case_text(c: &DerivedCase, indent: &str, out: &mut String, verdict_of: &dyn Fn(Option<bool>) -> String) {
-            *out += &format!("{indent}{} ({}): {}\n", c.condition.join(", "), c.half_sizes, c.decided);
+            *out += &format!("{indent}{}: {}\n", c.condition.join(", "), c.decided);
             for (i, e) in c.components.iter().enumerate() {
                 *out += &format!("{indent}  extra: {e}\n");
                 if let Some(p) = c.proofs.get(i) {
@@ -566,7 +574,7 @@ impl SymbolicAnalysis {
             out += "  none among the coincidences of sizes\n";
         }
         for s in &self.special_cases {
-            out += &format!("  {} (at {}):\n", s.condition.join(", "), s.specialised_at.join(" x "));
+            out += &format!("  {} (at the box {}):\n", s.condition.join(", "), s.specialised_at.join(" x "));
             for c in &s.components {
                 out += &format!("    extra: {c}\n");
             }
@@ -776,10 +784,20 @@ pub fn analyse(spec: &BoxSpec, budget: &ManifoldBudget) -> Result<SymbolicAnalys
         })
         .enumerate()
         .collect();
+    // Each name as its half-size (the first position it takes: `a1` for
+    // the a of "a, a, c"), a number as its half.
+    let half: Vec<String> = names
+        .iter()
+        .map(|n| {
+            let i = spec.sizes().iter().position(|s| matches!(s, Size::Name(m) if m == n)).expect("a name of the box");
+            format!("a{}", i + 1)
+        })
+        .collect();
+    let halved = |v: &Rational| (v / Rational::from(2)).to_string();
     let mut conditions: Vec<Condition> = Vec::new();
     for i in 0..names.len() {
         for j in i + 1..names.len() {
-            conditions.push((vec![format!("{} = {}", names[i], names[j])], vec![vec![i, j]], Vec::new()));
+            conditions.push((vec![format!("{} = {}", half[i], half[j])], vec![vec![i, j]], Vec::new()));
         }
     }
     let mut distinct_numbers: Vec<Rational> = Vec::new();
@@ -788,17 +806,17 @@ pub fn analyse(spec: &BoxSpec, budget: &ManifoldBudget) -> Result<SymbolicAnalys
             distinct_numbers.push(v.clone());
         }
     }
-    for (i, n) in names.iter().enumerate() {
+    for (i, n) in half.iter().enumerate() {
         for v in &distinct_numbers {
-            conditions.push((vec![format!("{n} = {v}")], Vec::new(), vec![(i, v.clone())]));
+            conditions.push((vec![format!("{n} = {}", halved(v))], Vec::new(), vec![(i, v.clone())]));
         }
     }
     if names.len() == 3 {
-        conditions.push((vec![format!("{} = {} = {}", names[0], names[1], names[2])], vec![vec![0, 1, 2]], Vec::new()));
+        conditions.push((vec![format!("{} = {} = {}", half[0], half[1], half[2])], vec![vec![0, 1, 2]], Vec::new()));
     }
     if names.len() >= 2 && !distinct_numbers.is_empty() {
         let fixed: Vec<(usize, Rational)> = (0..names.len()).map(|i| (i, distinct_numbers[0].clone())).collect();
-        let cond = names.iter().map(|n| format!("{n} = {}", distinct_numbers[0])).collect();
+        let cond = half.iter().map(|n| format!("{n} = {}", halved(&distinct_numbers[0]))).collect();
         conditions.push((cond, Vec::new(), fixed));
     }
     let generic_shapes = &shapes[0];
@@ -921,7 +939,7 @@ pub fn analyse(spec: &BoxSpec, budget: &ManifoldBudget) -> Result<SymbolicAnalys
         }
     }
     let points_covered = special.as_ref().is_some_and(|sb| sb.covered());
-    let derived = derived_cases(spec, &field, &opts, points_covered)?;
+    let derived = derived_cases(&field, &opts, points_covered)?;
     Ok(SymbolicAnalysis {
         spec: spec.clone(),
         generic_at,
@@ -936,30 +954,6 @@ pub fn analyse(spec: &BoxSpec, budget: &ManifoldBudget) -> Result<SymbolicAnalys
         derived,
         cross_check,
     })
-}
-
-/// A polynomial of Q[a] (a ring of [`FieldAnalysis`]) in the box's names:
-/// each half-size parameter `ai` replaced by name/2 (name of position i),
-/// primitive, `… = 0`.
-fn in_names(spec: &BoxSpec, ring: &PolyRing<QMal>, p: &crate::poly::Poly<Rational>) -> Result<String> {
-    let names = spec.names();
-    let refs: Vec<&str> = names.iter().map(|s| s.as_str()).collect();
-    let nr = PolyRing::new(QMal, &refs, Order::Grevlex)?;
-    let k = QMal;
-    let mut images: Vec<crate::poly::Poly<Rational>> = vec![nr.zero(); 4];
-    for v in &ring.vars()[4..] {
-        let i: usize = v[1..].parse().expect("a half-size name ai");
-        let img = match &spec.sizes()[i - 1] {
-            Size::Name(n) => nr.scale(
-                &nr.gen(names.iter().position(|m| m == n).expect("a name")),
-                &k.from_rational(&(Rational::from(1) / Rational::from(2))),
-            ),
-            Size::Number(r) => nr.constant(k.from_rational(&(r / Rational::from(2)))),
-        };
-        images.push(img);
-    }
-    let q = ring.substitute(p, &nr, &images)?;
-    Ok(format!("{} = 0", nr.fmt_elem(&nr.primitive_part(&q))))
 }
 
 /// A name for a component over Q(a) the numeric pipeline does not name,
@@ -1010,7 +1004,6 @@ pub fn field_name(ring: &PolyRing<QMal>, fc: &FieldComponent<Rational>) -> Strin
 /// are analysed and proved as the boxes over Q(√2); a case whose analysis
 /// is proved but for such points is then proved, as the verdict counts it.
 fn derived_cases(
-    spec: &BoxSpec,
     field: &FieldAnalysis<QMal>,
     opts: &crate::poly::groebner::Options,
     points_covered: bool,
@@ -1018,9 +1011,8 @@ fn derived_cases(
     let k = QMal;
     let mut out = Vec::new();
     let proved_with_points = |a: &FieldAnalysis<QMal>| a.proved() || (a.proved_except_points() && points_covered);
-    for (c, poly) in field.cases.iter().zip(&field.conditions) {
-        let condition = vec![in_names(spec, &field.ring, poly)?];
-        let half_sizes = format!("{} = 0", c.condition);
+    for c in &field.cases {
+        let condition = vec![format!("{} = 0", c.condition)];
         let Some(sub) = &c.analysis else {
             // A condition that is a rational curve of sizes is analysed on
             // its parameterisation over Q(t : s), not substituted.
@@ -1049,7 +1041,6 @@ fn derived_cases(
             };
             out.push(DerivedCase {
                 condition,
-                half_sizes,
                 analysed: curve.is_some() || (point && points_covered),
                 proved,
                 decided,
@@ -1112,7 +1103,6 @@ fn derived_cases(
             .collect();
         out.push(DerivedCase {
             condition,
-            half_sizes,
             analysed: true,
             proved,
             decided,
@@ -1120,7 +1110,7 @@ fn derived_cases(
             components,
             proofs,
             missing,
-            cases: derived_cases(spec, sub, opts, points_covered)?,
+            cases: derived_cases(sub, opts, points_covered)?,
         });
     }
     Ok(out)
