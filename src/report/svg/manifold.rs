@@ -61,7 +61,7 @@ fn eq5_status(c18: Option<&ClaimResult>) -> String {
 pub fn manifold(c18: Option<&ClaimResult>) -> Figure {
     let status = eq5_status(c18);
     let planes = [("θx", "θy"), ("θy", "θz"), ("θz", "θx")];
-    let mut d = Doc::new(3.0 * PANEL, PANEL + 150.0);
+    let mut d = Doc::new(3.0 * PANEL, PANEL + 180.0);
     let eq5: Option<Vec<(f64, f64)>> = (0..=360)
         .map(|k| k as f64 * PI / 180.0)
         .map(|p| eq5_as_read(p.cos(), p.sin()).map(|r| (r * p.cos(), r * p.sin())))
@@ -118,8 +118,10 @@ pub fn manifold(c18: Option<&ClaimResult>) -> Figure {
             d.circle(q, 3.0, "fill=\"#d9822b\"");
             d.text(q, "TF", "dx=\"-18\" dy=\"-4\" fill=\"#d9822b\"");
         }
+        // BP, the black dot at the origin, named once in the legend: a
+        // label beside it met the TF and TV labels of the diagonals, a few
+        // pixels away.
         d.circle(at(0.0, 0.0), 4.0, "fill=\"#000000\"");
-        d.text(at(0.0, 0.0), "BP", "dx=\"5\" dy=\"14\"");
         d.raw("</g>");
     }
     let ly = TOP + PANEL + 20.0;
@@ -143,7 +145,12 @@ pub fn manifold(c18: Option<&ClaimResult>) -> Figure {
         d.line((20.0, y), (60.0, y), style);
         d.text((70.0, y + 4.0), label, "");
     }
-    d.text((20.0, ly + 22.0 * legend.len() as f64 + 6.0), "Circle: θ = π (ball boundary). BP at the origin.", "");
+    // BP in the legend: its dot, its name, where it is.
+    let by = ly + 22.0 * legend.len() as f64;
+    d.circle((40.0, by), 4.0, "fill=\"#000000\"");
+    d.text((70.0, by + 4.0), "BP", "");
+    d.text((92.0, by + 4.0), "at the origin of each plane", "");
+    d.text((20.0, by + 28.0), "Circle: θ = π (ball boundary).", "");
     Figure {
         name: "manifold.svg".into(),
         caption: format!(

@@ -4,9 +4,10 @@
 //! CBP between its two CPs, each RBP outward of its TF); the translated
 //! CBPs on the third ring and the poses reached from them by type 2 on the
 //! fourth, each family in its CBP's sector. Edges are straight lines,
-//! coloured by motion type, dashed where the motion passes a pole of its
+//! coloured by kind, dashed where the motion passes a pole of its
 //! translation on the way; the legend lists each kind of edge with its
-//! angles, so no label sits on an edge.
+//! angles and its own colour (one colour per kind), so no label sits on
+//! an edge.
 //!
 //! **Invariant:** no two node boxes or texts overlap and no edge crosses a
 //! node box other than its own two ends (`tests/paper/report.rs` measures
@@ -167,13 +168,23 @@ fn layout(t: &TopologyData) -> Layout {
     l
 }
 
-fn colour(motion: &str) -> &'static str {
-    match motion {
-        "type1" => "#1f77b4",
-        "type2" => "#2ca02c",
-        "type3" => "#d62728",
-        _ => "#7f7f7f",
-    }
+/// One colour per kind of edge (a line of the legend), in legend order;
+/// kinds past the palette repeat it (the paper's cube has nine).
+const PALETTE: [&str; 12] = [
+    "#1f77b4", "#2ca02c", "#d62728", "#9467bd", "#ff7f0e", "#17becf", "#8c564b", "#e377c2", "#7f7f7f", "#bcbd22",
+    "#393b79", "#637939",
+];
+
+/// The kind of an edge: its motion and the layout classes of its ends.
+type Kind = (String, String, String);
+
+fn kind(class: &BTreeMap<&str, &str>, e: &TopologyEdge) -> Option<Kind> {
+    let (a, b) = (class.get(e.from.as_str())?, class.get(e.to.as_str())?);
+    Some((e.motion.name().to_string(), a.to_string(), b.to_string()))
+}
+
+fn classes(t: &TopologyData) -> BTreeMap<&str, &str> {
+    t.nodes.iter().map(|n| (n.name.as_str(), layer_class(&n.name, n.class.name()))).collect()
 }
 
 fn fill(class: &str) -> &'static str {
@@ -208,11 +219,11 @@ fn angle_text(angles: &[f64]) -> String {
         .join(", ")
 }
 
-/// The legend lines: one per (motion, source class, target class), with
-/// the angles of its edges and whether it passes a pole, in edge order.
-fn legend(t: &TopologyData) -> Vec<(String, &'static str, bool)> {
-    let class: BTreeMap<&str, &str> =
-        t.nodes.iter().map(|n| (n.name.as_str(), layer_class(&n.name, n.class.name()))).collect();
+/// The legend lines: one per kind of edge (motion, source class, target
+/// class), with the angles of its edges, whether it passes a pole, and its
+/// own colour, in edge order.
+fn legend(t: &TopologyData) -> Vec<(Kind, String, &'static str, bool)> {
+    let class = classes(t);
     let label = |c: &str| {
         match c {
             "CBP+b" => "translated CBP",
@@ -224,8 +235,7 @@ fn legend(t: &TopologyData) -> Vec<(String, &'static str, bool)> {
     let mut keys: Vec<(String, String, String)> = Vec::new();
     let mut angles: BTreeMap<(String, String, String), (Vec<f64>, bool)> = BTreeMap::new();
     for e in &t.edges {
-        let (Some(a), Some(b)) = (class.get(e.from.as_str()), class.get(e.to.as_str())) else { continue };
-        let key = (e.motion.name().to_string(), a.to_string(), b.to_string());
+        let Some(key) = kind(&class, e) else { continue };
         if !angles.contains_key(&key) {
             keys.push(key.clone());
         }
@@ -237,7 +247,8 @@ fn legend(t: &TopologyData) -> Vec<(String, &'static str, bool)> {
         slot.1 |= !e.continuous;
     }
     keys.into_iter()
-        .map(|k| {
+        .enumerate()
+        .map(|(i, k)| {
             let (mut a, pole) = angles[&k].clone();
             a.sort_by(|x, y| x.abs().total_cmp(&y.abs()).then(x.total_cmp(y)));
             let what = if k.0 == "translation" {
@@ -252,7 +263,7 @@ fn legend(t: &TopologyData) -> Vec<(String, &'static str, bool)> {
                     angle_text(&a)
                 )
             };
-            (what, colour(&k.0), pole)
+            (k, what, PALETTE[i % PALETTE.len()], pole)
         })
         .collect()
 }
@@ -292,7 +303,7 @@ pub fn topology_figure(topology: &TopologyData) -> Option<Figure> {
         "font-size=\"14\"",
     );
     // The legend, in the upper left corner (empty in this layout).
-    for (k, (text, colour, dashed)) in legend.iter().enumerate() {
+    for (k, (_, text, colour, dashed)) in legend.iter().enumerate() {
         let y = MARGIN + HEAD + 14.0 * k as f64;
         let dash = if *dashed { " stroke-dasharray=\"4,3\"" } else { "" };
         doc.line(
@@ -303,10 +314,12 @@ pub fn topology_figure(topology: &TopologyData) -> Option<Figure> {
         doc.text((MARGIN + 30.0, y), text, "font-size=\"10\" fill=\"#333333\"");
     }
     doc.raw("<g id=\"topology-edges\">");
+    let class = classes(topology);
     for e in &topology.edges {
         let (Some(a), Some(b)) = (at(&e.from), at(&e.to)) else { continue };
         let dash = if !e.continuous { " stroke-dasharray=\"4,3\"" } else { "" };
-        doc.line(a, b, &format!("stroke=\"{}\" stroke-width=\"1\"{dash}", colour(e.motion.name())));
+        let colour = kind(&class, e).and_then(|k| legend.iter().find(|l| l.0 == k).map(|l| l.2)).unwrap_or("#7f7f7f");
+        doc.line(a, b, &format!("stroke=\"{colour}\" stroke-width=\"1\"{dash}"));
     }
     doc.raw("</g>\n<g id=\"topology-nodes\">");
     for n in &topology.nodes {
