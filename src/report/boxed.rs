@@ -106,6 +106,10 @@ pub struct BoxReport {
     /// The figures (in the JSON as file names and captions).
     #[serde(skip)]
     pub figures: Vec<Figure>,
+    /// The data of the interactive 3D view of report.html
+    /// ([`super::box_view`]; rounded, display only).
+    #[serde(skip)]
+    pub view: super::view::ViewData,
 }
 
 /// Starts of the physical-pose search on each component not through BP.
@@ -219,6 +223,7 @@ pub fn build<Q: RationalField>(an: &BoxAnalysis<Q>, cube: &BoxAnalysis<Q>) -> Re
     }
     let proved = an.proved();
     let figures = box_figures(an, &catalog)?;
+    let view = super::box_view::box_view(an, &catalog)?;
     Ok(BoxReport {
         box_: an.box_spec("the report")?.texts(),
         verdict: crate::proof::decide(proved.then_some(true), false).verdict().to_string(),
@@ -230,6 +235,7 @@ pub fn build<Q: RationalField>(an: &BoxAnalysis<Q>, cube: &BoxAnalysis<Q>) -> Re
         components_only_on_box: mine.iter().filter(|n| !theirs.contains(n)).cloned().collect(),
         comparison,
         figures,
+        view,
     })
 }
 
@@ -376,16 +382,24 @@ pub fn json(r: &BoxReport) -> String {
     serde_json::to_string_pretty(&v).expect("a JSON value serializes") + "\n"
 }
 
+/// The page's style: long formulas scroll inside their own box and long
+/// table cells wrap, so the page itself never scrolls sideways.
 const STYLE: &str = "body{font-family:sans-serif;max-width:70em;margin:2em auto;padding:0 1em}\
-table{border-collapse:collapse}td,th{border:1px solid #ccc;padding:.2em .5em;text-align:left}\
-.formula{margin:.5em 0 1em}";
+table{border-collapse:collapse;max-width:100%}td,th{border:1px solid #ccc;padding:.2em .5em;text-align:left;\
+overflow-wrap:anywhere}.formula{margin:.5em 0 1em;max-width:100%;overflow-x:auto}svg{max-width:100%;height:auto}";
 
 /// The HTML report (self-contained; formulas as MathML).
 pub fn html(r: &BoxReport) -> String {
     let mut o = String::new();
     let dims = r.box_.join(" × ");
     o.push_str("<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n");
-    let _ = writeln!(o, "<title>tetrapair: the box {}</title>\n<style>{STYLE}</style>\n</head>\n<body>", escape(&dims));
+    let _ = writeln!(
+        o,
+        "<title>tetrapair: the box {}</title>\n<style>{STYLE}{}</style>\n{}</head>\n<body>",
+        escape(&dims),
+        super::html::VIEW_STYLE,
+        super::html::ERROR_HOOK.trim_end()
+    );
     let _ = writeln!(o, "<h1>tetrapair: the box {}</h1>", escape(&dims));
     let _ = writeln!(
         o,
@@ -458,10 +472,26 @@ pub fn html(r: &BoxReport) -> String {
             escape(&c.cube)
         );
     }
-    o.push_str("</table>\n<h2>Figures</h2>\n");
+    o.push_str("</table>\n");
+    super::html::view_markup(
+        &mut o,
+        &r.view,
+        "<p>P (grey, fixed) and Q (red) in 3D: drag to rotate (mouse or touch). A slider per range from BP moves Q \
+         along the proved motion about the range's axis, the vertices computed exactly at rational τ (τ_end·i/60 \
+         rounded to 10⁻⁶) and rounded for display; its last sample is the end so rounded, named with the exact \
+         end's coincidences. A slider per real branch of a curve of rotations not through BP is <strong>floating \
+         point</strong> (traced numerically, display only). Gold rings: coincident vertices Q′ᵢ = Pⱼ; dashed purple: \
+         the line of translations of a single rotation; each pair's two edges carry one colour in their middle \
+         (hover a pair below to highlight it). A pose button sets its slider to the pose (the others to their \
+         start).</p>\n",
+    );
+    o.push_str("<h2>Figures</h2>\n");
     for f in &r.figures {
         let _ = writeln!(o, "<figure>\n{}\n<figcaption>{}</figcaption>\n</figure>", f.inline(), escape(&f.caption));
     }
+    let json = serde_json::to_string(&r.view).expect("view data serializes").replace('<', "\\u003c");
+    let _ = writeln!(o, "<script type=\"application/json\" id=\"view-data\">{json}</script>");
+    let _ = writeln!(o, "<script>\n{}</script>", super::html::VIEW_JS);
     o.push_str("</body>\n</html>\n");
     o
 }

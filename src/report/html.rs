@@ -21,11 +21,25 @@ table{border-collapse:collapse;margin:1em 0}td,th{border:1px solid #bbb;padding:
 font-size:13px}th{background:#eee}.proved{color:#1a7f37;font-weight:bold}.corrected{color:#b35900;\
 font-weight:bold}.refuted{color:#c0392b;font-weight:bold}.open{color:#777}blockquote{color:#555;\
 border-left:3px solid #ccc;margin:0.5em 0;padding-left:1em}code{font-size:12px}figure{margin:1.5em 0}\
-figcaption{font-style:italic;font-size:13px}.formula{margin:0.8em 0}\
-canvas{border:1px solid #bbb;touch-action:none;cursor:grab}.view{display:flex;gap:1em;flex-wrap:wrap}\
-.readout dt{font-weight:bold;font-size:12px}.readout dd{margin:0 0 0.5em 0;font-size:13px}\
-.sliders input{width:260px}p.detail{font-style:italic;margin-bottom:0}button{margin:2px;font-size:12px}svg{max-width:100%;height:auto}\
+figcaption{font-style:italic;font-size:13px}.formula{margin:0.8em 0;max-width:100%;overflow-x:auto}\
+p.detail{font-style:italic;margin-bottom:0}svg{max-width:100%;height:auto}.wide{overflow-x:auto;max-width:100%}\
+.wide svg{max-width:none}\
 math[display=inline]{math-style:normal}math[display=inline] mfrac>*{font-size:inherit}";
+
+/// The style of the interactive view (the cube's and a box's page): the
+/// readout keeps a fixed basis beside the canvas, so its text never moves
+/// it below; long texts wrap inside it.
+pub(crate) const VIEW_STYLE: &str = "canvas{border:1px solid #bbb;touch-action:none;cursor:grab;max-width:100%}\
+.view{display:flex;gap:1em;flex-wrap:wrap;align-items:flex-start}\
+.readout{flex:1 1 18em;min-width:0;margin:0;overflow-wrap:anywhere}\
+.readout dt{font-weight:bold;font-size:12px}.readout dd{margin:0 0 0.5em 0;font-size:13px}\
+.sliders input{width:260px}.sliders td{overflow-wrap:anywhere}.sliders td:nth-child(3){min-width:16em}button{margin:2px;font-size:12px}\
+.pairs span{display:inline-block;margin:2px 6px 2px 0;padding:1px 6px;border-left:6px solid;font-size:12px;cursor:default}\
+.pairs span.hl{background:#eee}";
+
+/// The six colours of the paired edges in the view (pair i of the data's
+/// `pairs` takes colour i), shared by the legend and view.js.
+pub(crate) const PAIR_COLOURS: [&str; 6] = ["#1f77b4", "#2ca02c", "#9467bd", "#ff7f0e", "#17becf", "#8c564b"];
 
 /// The whole page. `timings` adds the seconds column.
 pub fn render(r: &VerifyReport, errata: &[Entry], figures: &[Figure], view: &ViewData, timings: bool) -> String {
@@ -33,7 +47,7 @@ pub fn render(r: &VerifyReport, errata: &[Entry], figures: &[Figure], view: &Vie
     let mut o = String::new();
     o.push_str("<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n");
     o.push_str("<title>tetrapair: verification report</title>\n");
-    let _ = writeln!(o, "<style>{STYLE}</style>");
+    let _ = writeln!(o, "<style>{STYLE}{VIEW_STYLE}</style>");
     // Errors of any later script are recorded for the browser test.
     o.push_str(ERROR_HOOK);
     o.push_str("</head>\n<body>\n");
@@ -146,11 +160,18 @@ pub fn render(r: &VerifyReport, errata: &[Entry], figures: &[Figure], view: &Vie
     }
     o.push_str("</table>\n<h2>Figures</h2>\n");
     for f in figures {
+        // The topology figure is wider than the page: shown at a readable
+        // scale (node labels 9 × 1.15 ≈ 10.4 px) in a box that scrolls
+        // sideways on its own, so the page does not.
+        let svg = if f.name == "topology.svg" {
+            format!("<div class=\"wide\">{}</div>", at_scale(f.inline().trim_end(), TOPOLOGY_SCALE))
+        } else {
+            f.inline().trim_end().to_string()
+        };
         let _ = writeln!(
             o,
-            "<figure id=\"{}\">\n{}\n<figcaption>{}</figcaption>\n</figure>",
+            "<figure id=\"{}\">\n{svg}\n<figcaption>{}</figcaption>\n</figure>",
             escape(&f.name),
-            f.inline().trim_end(),
             hi(&f.caption)
         );
     }
@@ -184,30 +205,76 @@ fn block(o: &mut String, b: &Block) {
     }
 }
 
+/// The scale of the topology figure on the page (its node labels are 9
+/// units high; at 1.15 they are above 10 px at 100 %).
+pub const TOPOLOGY_SCALE: f64 = 1.15;
+
+/// `svg` (an inline `<svg width="W" height="H" …>`) with its displayed
+/// width and height multiplied by `scale` (the viewBox unchanged).
+fn at_scale(svg: &str, scale: f64) -> String {
+    let end = svg.find('>').unwrap_or(svg.len());
+    let (head, rest) = svg.split_at(end);
+    let mut head = head.to_string();
+    for attr in ["width", "height"] {
+        let key = format!(" {attr}=\"");
+        if let Some(i) = head.find(&key) {
+            let from = i + key.len();
+            if let Some(len) = head[from..].find('"') {
+                if let Ok(v) = head[from..from + len].parse::<f64>() {
+                    head.replace_range(from..from + len, &super::svg::num(v * scale));
+                }
+            }
+        }
+    }
+    head + rest
+}
+
 /// The page's own script: draws the view from the embedded data.
-const VIEW_JS: &str = include_str!("view.js");
+pub(crate) const VIEW_JS: &str = include_str!("view.js");
 
 /// Records uncaught errors and `console.error` calls in `window.__errors`
 /// (read by the browser test); first in `<head>`, so it sees every later
 /// script.
-const ERROR_HOOK: &str = "<script>window.__errors=[];window.addEventListener('error',function(e){window.__errors.push(String(e.message))});\
+pub(crate) const ERROR_HOOK: &str = "<script>window.__errors=[];window.addEventListener('error',function(e){window.__errors.push(String(e.message))});\
 (function(){var o=console.error;console.error=function(){window.__errors.push(Array.prototype.join.call(arguments,' '));return o.apply(console,arguments)}})();</script>\n";
 
 /// The interactive view: a canvas, the readout, a slider per motion and a
 /// button per pose (the script attaches to them; without it the markup
 /// still lists every motion and pose).
 fn view_section(o: &mut String, view: &ViewData) {
-    o.push_str("<h2 id=\"view\">The motions in 3D</h2>\n");
-    o.push_str(
+    view_markup(
+        o,
+        view,
         "<p>P (grey, fixed) and Q (red) in 3D: drag to rotate (mouse or touch). Each slider moves Q along the exact \
          closed form of one motion from its origin to the end of its range; the poses were computed exactly (in \
-         Q(√2, √3)) and rounded for display. Gold rings: coincident vertices Q′ᵢ = Pⱼ; blue dots: the meeting points \
-         of the six paired edges.</p>\n",
+         Q(√2, √3)) and rounded for display. Gold rings: coincident vertices Q′ᵢ = Pⱼ; black dots: the meeting points \
+         of the six paired edges; each pair's two edges carry one colour in their middle (hover a pair below to \
+         highlight it). A pose button sets its slider to the pose (the others to their start).</p>\n",
     );
+}
+
+/// The markup of an interactive view (the cube's or a box's): the title,
+/// `intro`, the canvas with its readout, the legend of the paired edges,
+/// a slider per motion and a button per pose.
+pub(crate) fn view_markup(o: &mut String, view: &ViewData, intro: &str) {
+    o.push_str("<h2 id=\"view\">The motions in 3D</h2>\n");
+    o.push_str(intro);
     o.push_str("<div class=\"view\"><canvas id=\"view-canvas\" width=\"640\" height=\"480\" data-hash=\"\" data-pose=\"\"></canvas>\n");
     o.push_str("<dl class=\"readout\"><dt>motion</dt><dd id=\"view-motion\">—</dd><dt>parameter</dt><dd id=\"view-param\">—</dd>\
 <dt>angle</dt><dd id=\"view-theta\">—</dd><dt>pose</dt><dd id=\"view-name\">—</dd><dt>coincident</dt><dd id=\"view-coincident\">—</dd></dl></div>\n");
-    o.push_str("<table class=\"sliders\">\n");
+    o.push_str("<p class=\"pairs\" id=\"view-pairs\">Paired edges: ");
+    for (i, p) in view.pairs.iter().enumerate() {
+        let _ = write!(
+            o,
+            "<span data-pair=\"{i}\" style=\"border-color:{}\">P{}P{} | Q{}′Q{}′</span>",
+            PAIR_COLOURS[i % PAIR_COLOURS.len()],
+            p[0],
+            p[1],
+            p[2],
+            p[3]
+        );
+    }
+    o.push_str("</p>\n<table class=\"sliders\">\n");
     for m in &view.motions {
         let last = m.samples.len().saturating_sub(1);
         let end = m.samples.last().and_then(|s| s.pose.name.clone()).unwrap_or_else(|| {

@@ -1,6 +1,7 @@
 //! Reports: the verdict table (text), JSON, Markdown, HTML with MathML, the
 //! errata table of the paper's equations, and SVG figures.
 
+pub mod box_view;
 pub mod boxed;
 pub mod bundle;
 pub mod console;

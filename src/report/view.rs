@@ -45,6 +45,10 @@ pub struct Drawn {
     /// The pose's name, where the vertices equal a named pose exactly.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub name: Option<String>,
+    /// Lines to draw with the pose (display): a single rotation's lines
+    /// of translations, each as two points.
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    pub lines: Vec<[[f64; 3]; 2]>,
 }
 
 /// One sample of a motion.
@@ -82,6 +86,10 @@ pub struct ViewPose {
     /// The pose.
     #[serde(flatten)]
     pub pose: Drawn,
+    /// The slider (motion id) and sample that show this pose, where one
+    /// does: its button sets that slider there.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub at: Option<(String, usize)>,
 }
 
 /// Everything the page draws.
@@ -97,6 +105,17 @@ pub struct ViewData {
     pub motions: Vec<ViewMotion>,
     /// The distinct poses of the catalog and the translated CBPs.
     pub poses: Vec<ViewPose>,
+    /// A box's half-sizes (its faint outline); `None` for the cube, whose
+    /// outline is the cube [−1, 1]³.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub half: Option<[f64; 3]>,
+}
+
+/// The first motion and sample showing the pose named `name`.
+fn shown_at(motions: &[ViewMotion], name: &str) -> Option<(String, usize)> {
+    motions
+        .iter()
+        .find_map(|m| m.samples.iter().position(|s| s.pose.name.as_deref() == Some(name)).map(|i| (m.id.clone(), i)))
 }
 
 fn round(x: f64) -> f64 {
@@ -139,6 +158,7 @@ fn drawn(f: &Biquad<QMal>, sys: &ConstraintSystem<QMal>, pts: &[Point<QMal>; 4],
         coincident: a.coincident.iter().map(|&(i, j)| [i, j]).collect(),
         meets,
         name: names.name(pts),
+        lines: Vec::new(),
     }
 }
 
@@ -302,14 +322,15 @@ pub fn view_data() -> Result<ViewData> {
         .distinct()
         .map(|e| {
             let mut d = drawn(f, &sys, &e.pose.vertices, &names);
-            d.name = Some(node_name(e));
-            ViewPose { class: e.singular_class().name().to_string(), pose: d }
+            let name = node_name(e);
+            d.name = Some(name.clone());
+            ViewPose { class: e.singular_class().name().to_string(), pose: d, at: shown_at(&motions, &name) }
         })
         .collect();
     for x in &g.extra {
         let mut d = drawn(f, &sys, &x.2, &names);
         d.name = Some(x.0.to_string());
-        poses.push(ViewPose { class: "CBP".into(), pose: d });
+        poses.push(ViewPose { class: "CBP".into(), pose: d, at: shown_at(&motions, &x.0.to_string()) });
     }
     let pf = |i: usize| vertex(Frame::P, i).map(|c| c as f64);
     Ok(ViewData {
@@ -318,6 +339,7 @@ pub fn view_data() -> Result<ViewData> {
         pairs: crate::mechanism::frames::edge_pairs().into_iter().map(|p| [p.r, p.s, p.t, p.u]).collect(),
         motions,
         poses,
+        half: None,
     })
 }
 

@@ -6,8 +6,9 @@
 //! plain HTTP), that the interactive view runs without errors, that moving
 //! a slider changes the drawing, that a pose button shows its pose, and
 //! that the rendered topology figure has no overlapping boxes or texts and
-//! no edge through a node box. Without the tools a test prints a visible
-//! `SKIP` and passes, except under `CI=true`, where it fails.
+//! no edge through a node box; then, in the same browser, the box report's
+//! view at 2 × 3 × 4. Without the tools a test prints a visible `SKIP` and
+//! passes, except under `CI=true`, where it fails.
 
 use crate::common::layout::{self, Bx};
 use std::path::{Path, PathBuf};
@@ -361,6 +362,18 @@ fn interactive_view_and_topology_in_chromedriver() {
     d.call("POST", &format!("/element/{id}/click"), serde_json::json!({}));
     assert_eq!(d.text("view-name"), "TV (1,1,0)");
     assert_ne!(hash(&d), before, "the button redraws");
+    // The button sets the sliders to the pose it shows: type 2's to its end
+    // (TV), the others (type 3 and type 1, moved above) back to their start.
+    let value = |d: &Driver, id: &str| {
+        d.script(&format!("return document.getElementById('slider-{id}').value;")).as_str().unwrap_or("").to_string()
+    };
+    assert_eq!(
+        (value(&d, "type2-110"), value(&d, "type3-111"), value(&d, "type1-z")),
+        ("60".to_string(), "0".to_string(), "0".to_string())
+    );
+    // No page scrolls sideways at 1400 px.
+    let wide = d.script("return [document.documentElement.scrollWidth, window.innerWidth];");
+    assert!(wide[0].as_f64() <= wide[1].as_f64(), "the cube's page scrolls sideways: {wide}");
     let errors = d.script("return window.__errors;");
     assert_eq!(errors, serde_json::json!([]), "errors after interaction: {errors}");
 
@@ -376,8 +389,21 @@ fn interactive_view_and_topology_in_chromedriver() {
          var tr = function (x, y) { pt.x = x; pt.y = y; var q = pt.matrixTransform(m); return [q.x, q.y]; };\
          var lines = Array.prototype.map.call(svg.querySelectorAll('#topology-edges line'), function (l) {\
            return [tr(l.x1.baseVal.value, l.y1.baseVal.value), tr(l.x2.baseVal.value, l.y2.baseVal.value)]; });\
-         return {rects: rects, texts: texts, lines: lines};",
+         var legend = Array.prototype.map.call(svg.querySelectorAll(':scope > line'), function (l) { return l.getAttribute('stroke'); });\
+         var nodeText = svg.querySelector('#topology-nodes text');\
+         return {rects: rects, texts: texts, lines: lines, legend: legend, scale: m.a,\
+                 node_px: nodeText.getBoundingClientRect().height};",
     );
+    // Readable at 100 %: node labels (font size 9 in the figure's units)
+    // at least 10 px; one colour per kind of edge in the legend.
+    let scale = geo["scale"].as_f64().unwrap();
+    assert!(9.0 * scale >= 10.0, "topology labels {:.1} px (scale {scale})", 9.0 * scale);
+    let legend: Vec<&str> = geo["legend"].as_array().unwrap().iter().map(|c| c.as_str().unwrap()).collect();
+    assert!(legend.len() >= 3, "{legend:?}");
+    let mut distinct = legend.clone();
+    distinct.sort_unstable();
+    distinct.dedup();
+    assert_eq!(distinct.len(), legend.len(), "legend colours shared: {legend:?}");
     let rects: Vec<_> = geo["rects"].as_array().unwrap().iter().map(bx).collect();
     let texts: Vec<(_, String)> =
         geo["texts"].as_array().unwrap().iter().map(|t| (bx(&t[0]), t[1].as_str().unwrap().to_string())).collect();
@@ -408,6 +434,94 @@ fn interactive_view_and_topology_in_chromedriver() {
         }
     }
     assert!(bad.is_empty(), "{} problems in the rendered topology figure:\n{}", bad.len(), bad.join("\n"));
+    // The manifold figure: no label of a plane over another (BP and TF met).
+    let planes = d.script(
+        "var r = function (e) { var b = e.getBoundingClientRect(); return [b.x, b.y, b.width, b.height]; };\
+         return [0, 1, 2].map(function (n) { var g = document.getElementById('plane-' + n);\
+           return g ? Array.prototype.map.call(g.querySelectorAll('text'), function (t) { return [r(t), t.textContent]; }) : []; });",
+    );
+    for texts in planes.as_array().unwrap() {
+        let texts: Vec<(Bx, String)> =
+            texts.as_array().unwrap().iter().map(|t| (bx(&t[0]), t[1].as_str().unwrap().to_string())).collect();
+        assert!(!texts.is_empty(), "the manifold figure's planes are drawn");
+        for i in 0..texts.len() {
+            for j in i + 1..texts.len() {
+                assert!(
+                    !overlap(texts[i].0, texts[j].0),
+                    "manifold labels `{}` and `{}` overlap",
+                    texts[i].1,
+                    texts[j].1
+                );
+            }
+        }
+    }
+    // The box report's view, in the same browser.
+    box_report_view(&d);
     drop(d);
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+/// The box report's 3D view (issue #25 §4) at 2 × 3 × 4, in the driver's
+/// session `d` (one browser for both pages): no errors, no sideways scroll
+/// at 1400 px, a slider on the curve of rotations moves the frames, a
+/// range slider ends at the pose the report names, a pose button sets the
+/// sliders, a pair of the legend highlights.
+fn box_report_view(d: &Driver) {
+    use tetrapair::field::QMal;
+    use tetrapair::mechanism::boxed::{self, BoxSpec};
+    use tetrapair::mechanism::manifold::ManifoldBudget;
+    let an = |t: &str| boxed::analyse(&BoxSpec::parse(t).unwrap(), QMal, &ManifoldBudget::default()).unwrap();
+    let r = tetrapair::report::boxed::build(&an("2, 3, 4"), &an("2, 2, 2")).unwrap();
+    let dir = tmp("webdriver-box");
+    tetrapair::report::boxed::write(&r, &dir).unwrap();
+    d.call("POST", "/url", serde_json::json!({"url": format!("file://{}", dir.join("report.html").display())}));
+    let errors = d.script("return window.__errors;");
+    assert_eq!(errors, serde_json::json!([]), "errors on the page: {errors}");
+    let wide = d.script("return [document.documentElement.scrollWidth, window.innerWidth];");
+    assert!(wide[0].as_f64() <= wide[1].as_f64(), "the box's page scrolls sideways: {wide}");
+    assert_eq!(d.text("view-name"), "BP", "the view opens at BP");
+    let hash = |d: &Driver| d.script("return document.getElementById('view-canvas').getAttribute('data-hash');");
+    let slide = |d: &Driver, id: &str, v: usize| {
+        d.script(&format!(
+            "var e = document.getElementById('slider-{id}'); e.value = {v}; e.dispatchEvent(new Event('input')); return e.value;"
+        ))
+    };
+    let value = |d: &Driver, id: &str| {
+        d.script(&format!("return document.getElementById('slider-{id}').value;")).as_str().unwrap_or("").to_string()
+    };
+    // The curve of rotations on two quadrics (real at 2 × 3 × 4): a
+    // slider per real branch, and moving it moves the frames.
+    let curve = r.view.motions.iter().find(|m| m.id.starts_with("curve-")).expect("a real branch of the curve");
+    slide(d, &curve.id, 0);
+    let start = hash(d);
+    slide(d, &curve.id, 20);
+    assert_ne!(hash(d), start, "the curve's slider moves the frames");
+    assert!(d.text("view-motion").contains("floating point"), "{}", d.text("view-motion"));
+    // A range from BP ends at the pose the report names.
+    let range = r.view.motions.iter().find(|m| m.id.starts_with("range-")).expect("a range from BP");
+    let end = range.samples.last().unwrap().pose.name.clone().expect("the end is named");
+    assert!(r.catalog.poses.iter().any(|p| p.name == end), "{end} is a pose of the catalog");
+    slide(d, &range.id, range.samples.len() - 1);
+    assert_eq!(d.text("view-name"), end);
+    assert_eq!(value(d, &curve.id), "0", "moving one slider resets the others");
+    // A pose button sets the sliders: the range end's slider to its end.
+    let pose =
+        r.view.poses.iter().find(|p| p.at.as_ref().is_some_and(|a| a.0 != range.id && a.1 > 0)).expect("another end");
+    let (at, i) = pose.at.clone().unwrap();
+    let name = pose.pose.name.clone().unwrap();
+    d.script(&format!(
+        "Array.prototype.filter.call(document.querySelectorAll('button[data-pose]'), function (b) {{ return b.getAttribute('data-pose') === {}; }})[0].click(); return 0;",
+        serde_json::json!(name)
+    ));
+    assert_eq!(d.text("view-name"), name);
+    assert_eq!((value(d, &at), value(d, &range.id)), (i.to_string(), "0".to_string()));
+    // Hovering a pair highlights its two edges.
+    let before = hash(d);
+    d.script(
+        "document.querySelector('#view-pairs [data-pair=\"0\"]').dispatchEvent(new Event('mouseenter')); return 0;",
+    );
+    assert_ne!(hash(d), before, "hovering a pair redraws it highlighted");
+    let errors = d.script("return window.__errors;");
+    assert_eq!(errors, serde_json::json!([]), "errors after interaction: {errors}");
     let _ = std::fs::remove_dir_all(&dir);
 }

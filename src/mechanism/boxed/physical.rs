@@ -127,10 +127,11 @@ fn project(gens: &[FloatPoly], mut q: [f64; 4]) -> Option<[f64; 4]> {
     None
 }
 
-/// The margin of the pose at rotation `q` of the box with half-sizes
-/// `half` (`None` when the least-squares translation does not satisfy
-/// the coplanarity rows, or a pair of edges is parallel).
-fn margin(half: [f64; 3], q: &[f64; 4]) -> Option<f64> {
+/// The box's P vertices, the rotated Q vertices R·Qᵢ (Q = −P) and the six
+/// pairs (PaPb with QtQu, 0-based) at the rotation `q`.
+type Posed = (Vec<Vector3<f64>>, Vec<Vector3<f64>>, Vec<(usize, usize, usize, usize)>);
+
+fn posed(half: [f64; 3], q: &[f64; 4]) -> Posed {
     let signs = [[1.0, -1.0, -1.0], [-1.0, 1.0, -1.0], [-1.0, -1.0, 1.0], [1.0, 1.0, 1.0]];
     let p: Vec<Vector3<f64>> =
         signs.iter().map(|s| Vector3::new(s[0] * half[0], s[1] * half[1], s[2] * half[2])).collect();
@@ -143,6 +144,23 @@ fn margin(half: [f64; 3], q: &[f64; 4]) -> Option<f64> {
             pairs.push((a, b, rest[0], rest[1]));
         }
     }
+    (p, q0, pairs)
+}
+
+/// The least-squares translation of the six coplanarity rows at the unit
+/// rotation `q` of the box with half-sizes `half`, when it satisfies them
+/// (to 1e-8 of the box's squared size).
+pub fn translation(half: [f64; 3], q: &[f64; 4]) -> Option<[f64; 3]> {
+    let (p, q0, pairs) = posed(half, q);
+    least_squares(half, &p, &q0, &pairs).map(|b| [b[0], b[1], b[2]])
+}
+
+fn least_squares(
+    half: [f64; 3],
+    p: &[Vector3<f64>],
+    q0: &[Vector3<f64>],
+    pairs: &[(usize, usize, usize, usize)],
+) -> Option<Vector3<f64>> {
     let mut m = DMatrix::zeros(6, 3);
     let mut c = DVector::zeros(6);
     for (i, &(a, b, t, u)) in pairs.iter().enumerate() {
@@ -157,7 +175,113 @@ fn margin(half: [f64; 3], q: &[f64; 4]) -> Option<f64> {
     if (&m * &bvec - &c).amax() > 1e-8 * scale {
         return None;
     }
-    let b = Vector3::new(bvec[0], bvec[1], bvec[2]);
+    Some(Vector3::new(bvec[0], bvec[1], bvec[2]))
+}
+
+/// The real branches of a curve of rotations (a component whose rotations
+/// have dimension 1, generators `gens`) of the box with half-sizes `half`,
+/// traced numerically: seeded starts projected onto the curve and |q| = 1,
+/// then predictor–corrector steps of arc length `step` along the tangent
+/// (orthogonal to the generators' gradients and to q) until the branch
+/// closes, at most `max_steps` steps. Each branch is a list of unit
+/// quaternions with their least-squares translations ([`translation`]);
+/// a branch and its antipode −q are one set of rotations, traced once.
+/// **Floating point: for display, never a proof.**
+pub fn trace(
+    half: [f64; 3],
+    gens: &[FloatPoly],
+    starts: usize,
+    seed: u64,
+    step: f64,
+    max_steps: usize,
+) -> Vec<Vec<([f64; 4], [f64; 3])>> {
+    let mut rng = SplitMix64::new(seed);
+    let mut branches: Vec<Vec<([f64; 4], [f64; 3])>> = Vec::new();
+    let dist = |a: &[f64; 4], b: &[f64; 4]| {
+        let d1: f64 = (0..4).map(|i| (a[i] - b[i]).powi(2)).sum();
+        let d2: f64 = (0..4).map(|i| (a[i] + b[i]).powi(2)).sum();
+        d1.min(d2).sqrt()
+    };
+    let on = |q: &[f64; 4]| gens.iter().all(|g| eval(g, q).abs() <= 1e-9 * g.iter().map(|(_, c)| c.abs()).sum::<f64>());
+    for _ in 0..starts {
+        let start = [rng.signed_unit(), rng.signed_unit(), rng.signed_unit(), rng.signed_unit()];
+        let Some(q) = project(gens, start) else { continue };
+        if !on(&q) || branches.iter().flatten().any(|(p, _)| dist(p, &q) < 2.0 * step) {
+            continue;
+        }
+        let mut pts = vec![q];
+        let mut dir: Option<[f64; 4]> = None;
+        let mut cur = q;
+        for n in 0..max_steps {
+            let Some(mut t) = tangent(gens, &cur) else { break };
+            if let Some(d) = dir {
+                if (0..4).map(|i| t[i] * d[i]).sum::<f64>() < 0.0 {
+                    t = t.map(|v| -v);
+                }
+            }
+            let guess: [f64; 4] = std::array::from_fn(|i| cur[i] + step * t[i]);
+            let Some(next) = project(gens, guess) else { break };
+            if !on(&next) {
+                break;
+            }
+            dir = Some(t);
+            if n > 3 && dist(&next, &q) < 0.75 * step {
+                break;
+            }
+            pts.push(next);
+            cur = next;
+        }
+        if pts.len() < 4 {
+            continue;
+        }
+        let traced: Vec<([f64; 4], [f64; 3])> =
+            pts.into_iter().filter_map(|q| translation(half, &q).map(|b| (q, b))).collect();
+        if traced.len() >= 4 {
+            branches.push(traced);
+        }
+    }
+    branches
+}
+
+/// The unit tangent of the curve at `q`: orthogonal to the gradients of
+/// the (first two independent) generators and to q itself (the 4D cross
+/// product of three vectors), `None` where they are dependent.
+fn tangent(gens: &[FloatPoly], q: &[f64; 4]) -> Option<[f64; 4]> {
+    let mut rows: Vec<[f64; 4]> = vec![*q];
+    for g in gens {
+        let d = grad(g, q);
+        let n = d.iter().map(|v| v * v).sum::<f64>().sqrt();
+        if n > 0.0 {
+            rows.push(d.map(|v| v / n));
+        }
+    }
+    // The null direction of the rows: the smallest right singular vector.
+    let m = DMatrix::from_fn(rows.len().max(4), 4, |i, j| if i < rows.len() { rows[i][j] } else { 0.0 });
+    let svd = m.svd(false, true);
+    let vt = svd.v_t?;
+    let k = (0..svd.singular_values.len())
+        .min_by(|&a, &b| {
+            svd.singular_values[a].partial_cmp(&svd.singular_values[b]).unwrap_or(std::cmp::Ordering::Equal)
+        })
+        .unwrap_or(0);
+    let mut sorted: Vec<f64> = svd.singular_values.iter().copied().collect();
+    sorted.sort_by(|a, b| a.partial_cmp(b).unwrap_or(std::cmp::Ordering::Equal));
+    // A curve: exactly one direction left (the second smallest clearly
+    // nonzero).
+    if sorted.len() < 2 || sorted[1] < 1e-6 {
+        return None;
+    }
+    let t: [f64; 4] = std::array::from_fn(|j| vt[(k, j)]);
+    let n = t.iter().map(|v| v * v).sum::<f64>().sqrt();
+    (n > 0.0).then(|| t.map(|v| v / n))
+}
+
+/// The margin of the pose at rotation `q` of the box with half-sizes
+/// `half` (`None` when the least-squares translation does not satisfy
+/// the coplanarity rows, or a pair of edges is parallel).
+fn margin(half: [f64; 3], q: &[f64; 4]) -> Option<f64> {
+    let (p, q0, pairs) = posed(half, q);
+    let b = least_squares(half, &p, &q0, &pairs)?;
     let mut worst = f64::INFINITY;
     for &(a, bb, t, u) in &pairs {
         let d1 = p[bb] - p[a];

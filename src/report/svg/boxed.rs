@@ -26,16 +26,23 @@ fn project(p: [f64; 3], scale: f64, origin: (f64, f64)) -> (f64, f64) {
     (origin.0 + scale * (p[0] - p[1]) * c, origin.1 + scale * ((p[0] + p[1]) * 0.5 - p[2]))
 }
 
-/// P (blue) and Q (red) as wireframes at `origin`.
+/// P (grey) and Q (red) as wireframes at `origin`, the colours of the
+/// 3D view, with the vertex labels P1..P4 and Q1′..Q4′.
 fn draw_pair(d: &mut Doc, p: &Pts, q: &Pts, scale: f64, origin: (f64, f64)) {
     for (verts, style) in
-        [(p, "stroke=\"#1f5fbf\" stroke-width=\"1.5\""), (q, "stroke=\"#c0392b\" stroke-width=\"1.5\"")]
+        [(p, "stroke=\"#555555\" stroke-width=\"1.5\""), (q, "stroke=\"#c0392b\" stroke-width=\"1.5\"")]
     {
         for i in 0..4 {
             for j in i + 1..4 {
                 d.line(project(verts[i], scale, origin), project(verts[j], scale, origin), style);
             }
         }
+    }
+    for i in 0..4 {
+        let a = project(p[i], scale, origin);
+        d.text((a.0 + 3.0, a.1 - 3.0), &format!("P{}", i + 1), "font-size=\"9\" fill=\"#333333\"");
+        let b = project(q[i], scale, origin);
+        d.text((b.0 + 3.0, b.1 + 9.0), &format!("Q{}′", i + 1), "font-size=\"9\" fill=\"#c0392b\"");
     }
 }
 
@@ -72,11 +79,11 @@ pub fn box_figures<Q: RationalField>(an: &BoxAnalysis<Q>, catalog: &BoxCatalog) 
     let scale = 80.0 / size;
     draw_box(&mut d, h, scale, (160.0, 150.0));
     draw_pair(&mut d, &p, &q0, scale, (160.0, 150.0));
-    d.text((10.0, 290.0), &format!("box {dims} at BP: P blue, Q red"), "font-size=\"12\"");
+    d.text((10.0, 290.0), &format!("box {dims} at BP: P grey, Q red"), "font-size=\"12\"");
     let mut out = vec![Figure {
         name: "box_bp.svg".into(),
         caption: format!(
-            "The box {dims} at the basic position: P (blue) and Q (red) on its face diagonals. Isometric \
+            "The box {dims} at the basic position: P (grey) and Q (red) on its face diagonals. Isometric \
              projection, floating point (display)."
         ),
         svg: d.finish(&format!("The box {dims} at BP")),
