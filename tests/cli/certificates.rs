@@ -4,7 +4,6 @@
 //! terminal (written past the test harness's capture), except under
 //! `CI=true`, where CI installs both systems and a skip FAILS the run.
 
-use crate::assert_snap;
 use std::io::Write;
 use std::process::Command;
 use tetrapair::mechanism::manifold::certificate::{certificate_text, System};
@@ -43,9 +42,12 @@ fn a_missing_system_skips_visibly_and_fails_under_ci() {
         return;
     }
     let exe = std::env::current_exe().expect("this test binary");
+    // The test's name in the harness: its module path without the crate's name.
+    let module = module_path!().split_once("::").map_or("", |(_, m)| m);
+    let name = format!("{module}::a_missing_system_skips_visibly_and_fails_under_ci");
     for (ci, want_success) in [("true", false), ("", true)] {
         let out = Command::new(&exe)
-            .args(["--exact", "certificates::a_missing_system_skips_visibly_and_fails_under_ci", "--nocapture"])
+            .args(["--exact", &name, "--nocapture"])
             .env("TETRAPAIR_PROBE_MISSING", "1")
             .env("CI", ci)
             .output()

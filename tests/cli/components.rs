@@ -2,7 +2,6 @@
 //! symbolic boxes, the JSON shape, and bad `--box` input (exit 2).
 
 use super::tetrapair;
-use crate::assert_snap;
 
 #[test]
 fn cube_by_default_ten_components() {

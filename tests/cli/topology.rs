@@ -3,7 +3,6 @@
 //! topology JSON, the DOT output and the text graph.
 
 use super::tetrapair as run;
-use crate::assert_snap;
 use std::process::Command;
 
 const TOPOLOGY: &str = env!("CARGO_BIN_EXE_topology");

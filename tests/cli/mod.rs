@@ -1,11 +1,8 @@
-//! The command-line test crate: every front end of `tetrapair` (run as the
+//! The command-line tests: every front end of `tetrapair` (run as the
 //! built binary, `env!("CARGO_BIN_EXE_tetrapair")`) and the front ends of
 //! the `factor` and `groebner` examples (as the library functions their
 //! thin mains call), one module per command, plus the regressions of the
 //! hostile-user defects of issue 11 §3 and the external C03 certificates.
-
-#[path = "../common/mod.rs"]
-mod common;
 
 mod backends;
 mod box_range;

@@ -1,11 +1,7 @@
 //! Engine tests: fields, polynomials, gcd, factorisation, Gröbner bases, matrices.
 //!
-//! One test crate (one link of the library) with a module per area; shared
-//! support lives in `tests/common`.
-
-#[macro_use]
-#[path = "../common/mod.rs"]
-mod common;
+//! A module of the one test crate (`tests/suite.rs`), a module per area;
+//! shared support lives in `tests/common`.
 
 mod backends;
 mod biquad;
