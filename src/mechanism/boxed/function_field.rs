@@ -6,9 +6,9 @@
 //! ([`Params`]): the linear model of [`super::geometry::linear_rows`] with
 //! the half-sizes as polynomials, the minors of [A|c] and of A, and at each
 //! rank r = 3, 2, 1, 0 the minimal primes over Q(a) of L + I_{r+1}([A|c])
-//! for the pieces L of the level above ([`param_minimal_primes`]: Gröbner
-//! bases over Q(a), factors over Q in all seven variables by Gauss's
-//! lemma). Every decomposition is proved complete over Q(a)
+//! for the pieces L of the level above ([`minimal_primes_over`] on
+//! [`Params`]: Gröbner bases over Q(a), factors over Q in all seven
+//! variables by Gauss's lemma). Every decomposition is proved complete over Q(a)
 //! ([`Completeness`]): each prime contains the generators (normal forms
 //! over Q(a) vanish) and every product of one generator from each prime
 //! lies in the radical of the generators (Rabinowitsch with parameters,
@@ -29,7 +29,8 @@
 //!
 //! Canonical form: components in the order of the case analysis (rank
 //! descending, then dimension descending, then text), bases as
-//! [`crate::poly::groebner::decompose::ParamBasis::Basis`] (unique), conditions sorted by text.
+//! reduced bases over Q(a) ([`CoefficientDomain::groebner`] on [`Params`],
+//! unique), conditions sorted by text.
 
 use super::geometry::linear_rows;
 use super::spec::{BoxSpec, Size};
@@ -37,9 +38,7 @@ use crate::error::{Error, Result};
 use crate::field::{RationalField, Ring};
 use crate::matrix::{minors, Matrix};
 use crate::poly::factor;
-use crate::poly::groebner::decompose::{
-    param_contains_all, param_groebner, param_minimal_primes, ParamBasis, ParamPrime, Params,
-};
+use crate::poly::groebner::decompose::{contains_all_over, minimal_primes_over, CoefficientDomain, Params, Prime};
 use crate::poly::groebner::ideal::radical_contains_params;
 use crate::poly::groebner::Options;
 use crate::poly::{Order, Poly, PolyRing};
@@ -69,7 +68,7 @@ pub const PRODUCTS_BY_INTERSECTION: usize = 8;
 /// over Q(a) too.
 pub fn intersection<Q: RationalField>(
     ring: &PolyRing<Q>,
-    primes: &[ParamPrime<Q::Elem>],
+    primes: &[Prime<Q::Elem>],
     opts: &Options,
 ) -> Result<Vec<Poly<Q::Elem>>> {
     let Some(first) = primes.first() else {
@@ -331,7 +330,7 @@ pub struct Decomposed<E> {
     /// The generators.
     pub gens: Vec<Poly<E>>,
     /// The minimal primes over Q(a).
-    pub primes: Vec<ParamPrime<E>>,
+    pub primes: Vec<Prime<E>>,
     /// The proof that V(gens) is the union of the primes' zero sets.
     pub completeness: Completeness,
     /// Wall-clock seconds of the decomposition and of its completeness
@@ -366,7 +365,7 @@ pub fn completeness<Q: RationalField>(
     ring: &PolyRing<Q>,
     params: Params,
     gens: &[Poly<Q::Elem>],
-    primes: &[ParamPrime<Q::Elem>],
+    primes: &[Prime<Q::Elem>],
     opts: &Options,
     conditions: &mut Vec<Poly<Q::Elem>>,
 ) -> Result<Completeness> {
@@ -376,16 +375,12 @@ pub fn completeness<Q: RationalField>(
     // the generators, with far fewer and smaller elements, so "P contains
     // the generators" is checked on it, and the memberships below reduce
     // modulo it. `None`: the unit ideal over Q(a).
-    let basis = match param_groebner(ring, params, &primitive_gens(ring, params, gens, conditions)?, opts, conditions)?
-    {
-        ParamBasis::Basis(b) => Some(b),
-        ParamBasis::Unit(_) => None,
-    };
+    let basis = params.groebner(ring, &primitive_gens(ring, params, gens, conditions)?, opts, conditions)?;
     let mut contains = true;
     for p in primes {
         contains &= match &basis {
-            Some(b) => param_contains_all(ring, params, &p.basis, b, conditions)?,
-            None => param_contains_all(ring, params, &p.basis, gens, conditions)?,
+            Some(b) => contains_all_over(&params, ring, &p.basis, b, conditions)?,
+            None => contains_all_over(&params, ring, &p.basis, gens, conditions)?,
         };
     }
     let total: usize = primes.iter().map(|p| p.basis.len().max(1)).fold(1, usize::saturating_mul);
@@ -419,9 +414,9 @@ pub struct FieldComponent<E> {
     /// The generic rank of A.
     pub rank: usize,
     /// Its prime over Q(a).
-    pub prime: ParamPrime<E>,
+    pub prime: Prime<E>,
     /// Where the rank drops (components of P + I_r(A) with real points).
-    pub holes: Vec<ParamPrime<E>>,
+    pub holes: Vec<Prime<E>>,
     /// Whether its rotations contain the identity (every generator vanishes
     /// at q = (1, 0, 0, 0) identically in a).
     pub through_bp: bool,
@@ -500,7 +495,7 @@ pub struct FieldAnalysis<Q: RationalField> {
     /// The components with real rotations.
     pub components: Vec<FieldComponent<Q::Elem>>,
     /// Components whose only real point is q = 0 (n2 in the prime).
-    pub discarded: Vec<(usize, ParamPrime<Q::Elem>)>,
+    pub discarded: Vec<(usize, Prime<Q::Elem>)>,
     /// Every decomposition made, with its completeness proof.
     pub decompositions: Vec<Decomposed<Q::Elem>>,
     /// The special conditions (irreducible, with possible positive zeros).
@@ -978,12 +973,12 @@ fn analyse_at_depth<Q: RationalField>(
     for rank_r in (0..=3usize).rev() {
         let gens = minor_ideal(&ring, params, &ac, rank_r + 1, &mut raw)?;
         let ia = minor_ideal(&ring, params, &a, rank_r, &mut raw)?;
-        let mut found: Vec<ParamPrime<Q::Elem>> = Vec::new();
+        let mut found: Vec<Prime<Q::Elem>> = Vec::new();
         for l in &low {
             let mut g = l.clone();
             g.extend(gens.iter().cloned());
             let t = std::time::Instant::now();
-            let primes = param_minimal_primes(&ring, params, &g, &fac, opts, &mut raw)?;
+            let primes = minimal_primes_over(&params, &ring, &g, &fac, opts, &mut raw)?.primes;
             let t1 = t.elapsed().as_secs_f64();
             let completeness = completeness(&ring, params, &g, &primes, opts, &mut raw)?;
             let seconds = (t1, t.elapsed().as_secs_f64() - t1);
@@ -998,7 +993,7 @@ fn analyse_at_depth<Q: RationalField>(
         for (i, p) in found.iter().enumerate() {
             let mut redundant = false;
             for (j, f) in found.iter().enumerate() {
-                if i != j && param_contains_all(&ring, params, &p.basis, &f.basis, &mut raw)? {
+                if i != j && contains_all_over(&params, &ring, &p.basis, &f.basis, &mut raw)? {
                     redundant = true;
                 }
             }
@@ -1009,8 +1004,8 @@ fn analyse_at_depth<Q: RationalField>(
         primes.sort_by_cached_key(|p| (std::cmp::Reverse(p.dimension), p.to_text(&ring)));
         let mut next_low = Vec::new();
         for p in primes {
-            let only_origin = param_contains_all(&ring, params, &p.basis, std::slice::from_ref(&n2), &mut raw)?;
-            if rank_r > 0 && param_contains_all(&ring, params, &p.basis, &ia, &mut raw)? {
+            let only_origin = contains_all_over(&params, &ring, &p.basis, std::slice::from_ref(&n2), &mut raw)?;
+            if rank_r > 0 && contains_all_over(&params, &ring, &p.basis, &ia, &mut raw)? {
                 if !only_origin {
                     next_low.push(p.basis.clone());
                 }
@@ -1025,12 +1020,12 @@ fn analyse_at_depth<Q: RationalField>(
                 let mut g = p.basis.clone();
                 g.extend(ia.iter().cloned());
                 let t = std::time::Instant::now();
-                let hs = param_minimal_primes(&ring, params, &g, &fac, opts, &mut raw)?;
+                let hs = minimal_primes_over(&params, &ring, &g, &fac, opts, &mut raw)?.primes;
                 let t1 = t.elapsed().as_secs_f64();
                 let completeness = completeness(&ring, params, &g, &hs, opts, &mut raw)?;
                 let seconds = (t1, t.elapsed().as_secs_f64() - t1);
                 for h in &hs {
-                    if !param_contains_all(&ring, params, &h.basis, std::slice::from_ref(&n2), &mut raw)? {
+                    if !contains_all_over(&params, &ring, &h.basis, std::slice::from_ref(&n2), &mut raw)? {
                         certified &= h.certified;
                         next_low.push(h.basis.clone());
                         holes.push(h.clone());

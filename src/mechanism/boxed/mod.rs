@@ -178,12 +178,12 @@ impl<Q: RationalField> BoxAnalysis<Q> {
 /// Whether the ideal with reduced Gröbner basis `basis` (linear forms and
 /// k ≥ 2 quadrics uᵢ² − fᵢ in distinct variables uᵢ, such as the binomials
 /// uᵢ² − cᵢ·t² of a box's conics) is proved prime by Kummer theory: the
-/// shared test [`decompose::param_certify_kummer`] with no parameters,
+/// shared test [`decompose::certify_kummer`] with no parameters,
 /// which [`decompose::certify_prime`] also runs. `false` means "not
 /// proved".
 pub fn certify_kummer<Q: RationalField>(ring: &PolyRing<Q>, basis: &[Poly<Q::Elem>]) -> Result<bool> {
     let factor = |r: &PolyRing<Q>, f: &Poly<Q::Elem>| crate::poly::factor::multivariate::factor(r, f);
-    decompose::param_certify_kummer(ring, decompose::Params { nx: ring.nvars() }, basis, &factor)
+    decompose::certify_kummer(ring, decompose::Params { nx: ring.nvars() }, basis, &factor)
 }
 
 /// Names of the free translation parameters.

@@ -53,7 +53,7 @@ use super::{analyse as analyse_numeric, BoxAnalysis, BoxSpec, Size};
 use crate::error::Result;
 use crate::field::{QMal, RationalField, Ring};
 use crate::mechanism::manifold::ManifoldBudget;
-use crate::poly::groebner::decompose::{param_groebner, ParamBasis};
+use crate::poly::groebner::decompose::CoefficientDomain;
 use crate::poly::{Order, PolyRing};
 use crate::rng::SplitMix64;
 use malachite_q::Rational;
@@ -1075,12 +1075,7 @@ fn derived_cases(
             let gens =
                 fc.prime.basis.iter().map(|g| field.ring.substitute(g, sr, &images)).collect::<Result<Vec<_>>>()?;
             let mut conds = Vec::new();
-            specialised.push(
-                match param_groebner(sr, crate::poly::groebner::decompose::Params { nx: 4 }, &gens, opts, &mut conds)? {
-                    ParamBasis::Basis(b) => Some(b),
-                    ParamBasis::Unit(_) => None,
-                },
-            );
+            specialised.push(crate::poly::groebner::decompose::Params { nx: 4 }.groebner(sr, &gens, opts, &mut conds)?);
         }
         let describe = |rank: usize, dim: usize, text: String| {
             format!("rank {rank}, rotation dimension {}: {text}", dim.saturating_sub(1))
