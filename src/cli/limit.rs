@@ -105,7 +105,7 @@ pub fn numeric_box(text: Option<&str>) -> Result<BoxSpec, String> {
 }
 
 /// The JSON answer; θ in degrees rounded to 6 decimals (display).
-pub fn to_json(r: &Range) -> serde_json::Value {
+pub fn to_json<F: std::fmt::Display>(r: &Range<F>) -> serde_json::Value {
     let mut v = serde_json::to_value(r).expect("plain data serializes");
     v["theta_max_deg"] = serde_json::json!((r.theta_max_deg * 1e6).round() / 1e6);
     v
@@ -115,7 +115,7 @@ pub fn to_json(r: &Range) -> serde_json::Value {
 /// at the end; θ rounded to 6 decimals (display), also in `alternatives`.
 pub fn box_json(r: &BoxRange) -> serde_json::Value {
     let mut v = serde_json::to_value(r).expect("plain data serializes");
-    v["theta_max_deg"] = serde_json::json!((r.theta_max_deg * 1e6).round() / 1e6);
+    v["theta_max_deg"] = to_json(&r.range)["theta_max_deg"].take();
     if !r.alternatives.is_empty() {
         v["alternatives"] = serde_json::Value::Array(r.alternatives.iter().map(box_json).collect());
     }
@@ -123,7 +123,7 @@ pub fn box_json(r: &BoxRange) -> serde_json::Value {
 }
 
 /// The text answer.
-pub fn to_text(r: &Range) -> String {
+pub fn to_text<F: std::fmt::Display>(r: &Range<F>) -> String {
     head(&r.family.to_string(), &r.axis, r.theta_max_deg, &r.tan_half, &r.ends_at)
 }
 
@@ -154,12 +154,12 @@ pub fn box_text(spec: &BoxSpec, r: &BoxRange) -> String {
 }
 
 fn box_range_text(r: &BoxRange) -> String {
-    let mut out = head(&r.family, &r.axis, r.theta_max_deg, &r.tan_half, &r.ends_at);
+    let mut out = to_text(&r.range);
     out += &format!("contacts at a segment end: {}\n", joined_or_none(&r.contacts_at_end));
     if !r.parallel_at_end.is_empty() {
         out += &format!("parallel edges at the end: {}\n", r.parallel_at_end.join(", "));
     }
-    if let (Some(i), Some(o)) = (r.physical_just_inside, r.not_physical_just_outside) {
+    if let (Some(i), Some(o)) = (r.range.physical_just_inside, r.range.not_physical_just_outside) {
         let yn = |b: bool| if b { "yes" } else { "no" };
         out += &format!("physical just inside: {}; not physical just outside: {}\n", yn(i), yn(o));
     }

@@ -46,12 +46,18 @@ pub fn parse_axis<Q: RationalField>(q: &Q, axis: &[String; 3], extra: &[u64]) ->
 }
 
 /// The physical range from BP about one axis (the answer of `tetrapair
-/// limit`; the front end renders it as text or JSON).
+/// limit`; the front end renders it as text or JSON). `F` names what
+/// moves: the cube's motion family ([`MotionKind`], the default), or for
+/// a box the component(s) carrying the motion (the box's answer
+/// [`crate::mechanism::boxed::range::BoxRange`] adds what meets at the
+/// end).
 #[derive(Clone, Debug, Serialize)]
-pub struct Range {
-    /// The motion family of the axis (serialized as `type 1`, `type I`, …).
-    #[serde(serialize_with = "crate::mechanism::motions::serialize_paper_name")]
-    pub family: MotionKind,
+#[serde(bound(serialize = "F: std::fmt::Display"))]
+pub struct Range<F = MotionKind> {
+    /// The motion family of the axis (serialized as its text: `type 1`,
+    /// `type I`, …, or the box component's name).
+    #[serde(serialize_with = "serialize_display")]
+    pub family: F,
     /// The axis components, canonical text.
     pub axis: Vec<String>,
     /// The largest physical angle (degrees, display only: computed in
@@ -68,6 +74,11 @@ pub struct Range {
     pub physical_just_inside: Option<bool>,
     /// Not physical just outside the end (exact, when the end pose is in K).
     pub not_physical_just_outside: Option<bool>,
+}
+
+/// Serialize a value by its text (`Display`).
+fn serialize_display<T: std::fmt::Display, S: serde::Serializer>(t: &T, s: S) -> std::result::Result<S::Ok, S::Error> {
+    s.collect_str(t)
 }
 
 /// What kind of pose ends a range (C18 and the pose catalog; the box's

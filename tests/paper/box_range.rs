@@ -39,13 +39,13 @@ fn agrees_on_cube<Q: RationalField>(q: Q) {
     for a in AXES {
         let cube = range(&sys, &axis(a)).unwrap();
         let generic = box_range(&an, &axis(a)).unwrap();
-        assert_eq!(generic.tan_half, cube.tan_half, "{a}");
-        assert_eq!(generic.ends_at.coincident, cube.ends_at.coincident, "{a}");
-        assert_eq!(generic.ends_at.kind, generic_kind(cube.ends_at.kind), "{a}");
-        assert!((generic.theta_max_deg - cube.theta_max_deg).abs() < 1e-9, "{a}");
-        assert_eq!(generic.physical_just_inside, Some(true), "{a}");
-        assert_eq!(generic.not_physical_just_outside, Some(true), "{a}");
-        assert!(generic.end_pose_exact, "{a}");
+        assert_eq!(generic.range.tan_half, cube.tan_half, "{a}");
+        assert_eq!(generic.range.ends_at.coincident, cube.ends_at.coincident, "{a}");
+        assert_eq!(generic.range.ends_at.kind, generic_kind(cube.ends_at.kind), "{a}");
+        assert!((generic.range.theta_max_deg - cube.theta_max_deg).abs() < 1e-9, "{a}");
+        assert_eq!(generic.range.physical_just_inside, Some(true), "{a}");
+        assert_eq!(generic.range.not_physical_just_outside, Some(true), "{a}");
+        assert!(generic.range.end_pose_exact, "{a}");
         assert!(generic.alternatives.is_empty(), "{a}");
     }
 }
@@ -63,7 +63,7 @@ fn cube_range_agrees_with_the_closed_forms_num() {
 #[test]
 fn cube_families_are_the_components() {
     let an = analyse("2, 2, 2", QMal);
-    let f = |a: &str| box_range(&an, &axis(a)).unwrap().family;
+    let f = |a: &str| box_range(&an, &axis(a)).unwrap().range.family;
     assert_eq!(f("0, 0, 1"), "type I yz = type I zx");
     assert_eq!(f("1, 2, 0"), "type I xy");
     assert_eq!(f("1, 1, 1"), "type 3 e=(1,1,1)");
@@ -108,9 +108,9 @@ fn non_cube_box_ranges() {
     let an = analyse("2, 3, 4", QMal);
     for a in ["0, 0, 1", "1, 0, 0", "1, 2, 0", "0, 1, 1", "1, 1, 0"] {
         let r = box_range(&an, &axis(a)).unwrap();
-        assert!(r.theta_max_deg > 0.0 && r.theta_max_deg <= 180.0, "{a}: {r:?}");
-        assert_eq!(r.physical_just_inside, Some(true), "{a}");
-        assert_eq!(r.not_physical_just_outside, Some(true), "{a}");
+        assert!(r.range.theta_max_deg > 0.0 && r.range.theta_max_deg <= 180.0, "{a}: {r:?}");
+        assert_eq!(r.range.physical_just_inside, Some(true), "{a}");
+        assert_eq!(r.range.not_physical_just_outside, Some(true), "{a}");
     }
     // The body diagonal is on no component through BP of this box.
     let e = box_range(&an, &axis("1, 1, 1")).unwrap_err().to_string();

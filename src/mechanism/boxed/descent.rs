@@ -1003,15 +1003,7 @@ pub fn sample_check<Q: RationalField>(
     let s = kf.gen();
     let d: Vec<Vec<Q::Elem>> = (0..3).map(|j| if j == axis { kf.one() } else { s.clone() }).collect();
     let h: Vec<Vec<Q::Elem>> = half.iter().map(|[p, q]| kf.add(&lift(p), &kf.mul(&lift(q), &s))).collect();
-    let mut rng = crate::rng::SplitMix64::new(seed);
-    for _ in 0..32 {
-        let pt: Vec<Q::Elem> = (0..r.nvars())
-            .map(|_| {
-                let n = (rng.next_u64() % 11) as i64 - 5;
-                let dd = (rng.next_u64() % 4) as i64 + 1;
-                k.div(&k.from_i64(n), &k.from_i64(dd)).expect("dd > 0")
-            })
-            .collect();
+    for pt in super::sample_points(k, r.nvars(), seed) {
         let den = r.eval(&proof.den, &pt)?;
         if k.is_zero(&den) {
             continue;
@@ -1084,8 +1076,7 @@ pub fn sample_check<Q: RationalField>(
             let d0 = sub(&q_vertex(t), &q_vertex(u));
             ok &= kf.is_zero(&kf.sub(&dot(&dm, &dm), &dot(&d0, &d0)));
         }
-        let text = r.vars().iter().zip(&pt).map(|(n, v)| format!("{n} = {}", k.fmt_elem(v))).collect::<Vec<_>>();
-        return Ok(Some((text.join(", "), ok)));
+        return Ok(Some((super::point_text(r, &pt), ok)));
     }
     Ok(None)
 }

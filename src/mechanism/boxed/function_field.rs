@@ -36,7 +36,8 @@ use super::geometry::linear_rows;
 use super::spec::{BoxSpec, Size};
 use crate::error::{Error, Result};
 use crate::field::{RationalField, Ring};
-use crate::matrix::{minors, Matrix};
+use crate::matrix::Matrix;
+use crate::mechanism::manifold::minors::minor_ideal;
 use crate::poly::factor;
 use crate::poly::groebner::decompose::{contains_all_over, minimal_primes_over, CoefficientDomain, Params, Prime};
 use crate::poly::groebner::ideal::radical_contains_params;
@@ -672,32 +673,6 @@ impl<Q: RationalField> FieldAnalysis<Q> {
     }
 }
 
-/// The nonzero k×k minors of `m`, primitive over Q[a], without repeats
-/// (the dropped contents are conditions); `[1]` for k = 0.
-fn minor_ideal<Q: RationalField>(
-    ring: &PolyRing<Q>,
-    params: Params,
-    m: &Matrix<Poly<Q::Elem>>,
-    k: usize,
-    conditions: &mut Vec<Poly<Q::Elem>>,
-) -> Result<Vec<Poly<Q::Elem>>> {
-    if k == 0 {
-        return Ok(vec![ring.one()]);
-    }
-    let mut out: Vec<Poly<Q::Elem>> = Vec::new();
-    for mi in minors(ring, m, k)? {
-        if mi.value().is_zero() {
-            continue;
-        }
-        let (v, c) = params.primitive(ring, mi.value())?;
-        conditions.push(c);
-        if !out.contains(&v) {
-            out.push(v);
-        }
-    }
-    Ok(out)
-}
-
 /// The linear model [A|c] over Q[w, x, y, z, a]: the rows of
 /// [`linear_rows`], each divided by n2 while it divides all four entries
 /// (as the numeric pipeline's model) and by its content over Q[a] (a
@@ -971,8 +946,8 @@ fn analyse_at_depth<Q: RationalField>(
     let mut certified = true;
     let mut low: Vec<Vec<Poly<Q::Elem>>> = vec![Vec::new()];
     for rank_r in (0..=3usize).rev() {
-        let gens = minor_ideal(&ring, params, &ac, rank_r + 1, &mut raw)?;
-        let ia = minor_ideal(&ring, params, &a, rank_r, &mut raw)?;
+        let gens = minor_ideal(&params, &ring, &ac, rank_r + 1, &mut raw)?;
+        let ia = minor_ideal(&params, &ring, &a, rank_r, &mut raw)?;
         let mut found: Vec<Prime<Q::Elem>> = Vec::new();
         for l in &low {
             let mut g = l.clone();

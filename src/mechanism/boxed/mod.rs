@@ -537,6 +537,28 @@ fn ring_degree<Q: RationalField>(r: &PolyRing<Q>, m: crate::poly::Mono) -> u32 {
     r.exps(m).iter().sum()
 }
 
+/// The seeded random points of a sampled check (this module's and the
+/// descent's): 32 points of `n` rational coordinates u/d, u ∈ [−5, 5],
+/// d ∈ [1, 4], from [`SplitMix64`] (the same points on every backend);
+/// a check takes the first that avoids its zero denominators.
+pub fn sample_points<Q: RationalField>(k: &Q, n: usize, seed: u64) -> impl Iterator<Item = Vec<Q::Elem>> + '_ {
+    let mut rng = SplitMix64::new(seed);
+    (0..32).map(move |_| {
+        (0..n)
+            .map(|_| {
+                let u = (rng.next_u64() % 11) as i64 - 5;
+                let d = (rng.next_u64() % 4) as i64 + 1;
+                k.div(&k.from_i64(u), &k.from_i64(d)).expect("d > 0")
+            })
+            .collect()
+    })
+}
+
+/// A sample point as text `w = 1/2, x = -3, …` (the chart's variables).
+pub fn point_text<Q: RationalField>(r: &PolyRing<Q>, pt: &[Q::Elem]) -> String {
+    r.vars().iter().zip(pt).map(|(n, v)| format!("{n} = {}", r.coeff().fmt_elem(v))).collect::<Vec<_>>().join(", ")
+}
+
 /// An exact check at a seeded random rational point of a rational chart:
 /// the moved vertices Q'i = R·Qi + b substituted into the derived
 /// conditions of [`constraints::derive_for`] (the library's first
@@ -552,15 +574,7 @@ pub fn sample_check<Q: RationalField>(
     }
     let r = &chart.ring;
     let k = r.coeff();
-    let mut rng = SplitMix64::new(seed);
-    for _ in 0..32 {
-        let pt: Vec<Q::Elem> = (0..r.nvars())
-            .map(|_| {
-                let n = (rng.next_u64() % 11) as i64 - 5;
-                let d = (rng.next_u64() % 4) as i64 + 1;
-                k.div(&k.from_i64(n), &k.from_i64(d)).expect("d > 0")
-            })
-            .collect();
+    for pt in sample_points(k, r.nvars(), seed) {
         let den = r.eval(&proof.den, &pt)?;
         let rot = rotation(r, &chart.q);
         let n2 = r.eval(&rot.n2, &pt)?;
@@ -586,8 +600,7 @@ pub fn sample_check<Q: RationalField>(
             }
         }
         let ok = check_point(system, &coords)?.holds();
-        let text = r.vars().iter().zip(&pt).map(|(n, v)| format!("{n} = {}", k.fmt_elem(v))).collect::<Vec<_>>();
-        return Ok(Some((text.join(", "), ok)));
+        return Ok(Some((point_text(r, &pt), ok)));
     }
     Ok(None)
 }

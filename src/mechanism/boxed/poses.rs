@@ -297,16 +297,16 @@ fn end_pose<Q: RationalField>(
     let view = present(q, family, &m.axis, r);
     let dir = direction_text(q, &m.axis);
     let mut pose = BoxPose {
-        name: format!("{} {dir}", view.ends_at.kind),
+        name: format!("{} {dir}", view.range.ends_at.kind),
         class: "range end",
-        kind: view.ends_at.kind.to_string(),
+        kind: view.range.ends_at.kind.to_string(),
         component: family.to_string(),
-        axis: Some(view.axis.clone()),
-        tan_half: Some(view.tan_half.clone()),
-        theta_deg: Some(view.theta_max_deg),
+        axis: Some(view.range.axis.clone()),
+        tan_half: Some(view.range.tan_half.clone()),
+        theta_deg: Some(view.range.theta_max_deg),
         quaternion: None,
         b: None,
-        coincident: view.ends_at.coincident.clone(),
+        coincident: view.range.ends_at.coincident.clone(),
         at_endpoint: view.contacts_at_end.iter().map(|s| s.split(':').next().unwrap_or(s).to_string()).collect(),
         constraints_satisfied: None,
         physical: None,

@@ -29,7 +29,7 @@ use crate::field::real::real_roots;
 use crate::field::{dense, BigInteger, Field, RationalField, RealAlg, Ring};
 use crate::mechanism::constraints::{self, ConstraintSystem};
 use crate::mechanism::frames::EdgePair;
-use crate::mechanism::range::{EndKind, RangeEnd};
+use crate::mechanism::range::{EndKind, Range, RangeEnd};
 use crate::poly::algebraic::minimal_polynomial;
 use crate::poly::{Order, Poly, PolyRing};
 use serde::Serialize;
@@ -574,31 +574,21 @@ pub fn tan_half_text<Q: RationalField>(q: &Q, end: &ExactEnd<Q>, n2: &Q::Elem) -
     }
 }
 
-/// The answer of `tetrapair limit --box`: the fields of
-/// [`crate::mechanism::range::Range`] (`family` is the box component's
-/// name; on several components that share the motion, their names joined
-/// by ` = `), and what else meets at the end.
+/// The answer of `tetrapair limit --box`: a [`Range`] whose `family` is
+/// the box component's name (on several components that share the
+/// motion, their names joined by ` = `), and what else meets at the end.
+/// Serialised with the range's keys at the top level.
 #[derive(Clone, Debug, Serialize)]
 pub struct BoxRange {
-    /// The component(s) carrying the motion.
-    pub family: String,
-    /// The axis components, canonical text.
-    pub axis: Vec<String>,
-    /// The largest physical angle, degrees (display only, from f64).
-    pub theta_max_deg: f64,
-    /// tan(θ_max/2), exact (see [`tan_half_text`]); `infinity` when the
-    /// pose stays physical up to the half-turn.
-    pub tan_half: String,
-    /// What ends the range: `CP` (all four vertices of Q on those of P),
-    /// `TF` (three: a face of Q on a face of P), `vertex coincidence`,
-    /// `edge contact at a segment end`, `parallel edges`, or `half-turn`.
-    pub ends_at: RangeEnd,
-    /// Whether tan_half is canonical text of a field Q(√m, √n).
-    pub end_pose_exact: bool,
-    /// Physical just inside the end (exact, at a rational τ).
-    pub physical_just_inside: Option<bool>,
-    /// Not physical just outside the end (exact, at a rational τ).
-    pub not_physical_just_outside: Option<bool>,
+    /// The range: `tan_half` exact (see [`tan_half_text`]; `infinity` when
+    /// the pose stays physical up to the half-turn), `ends_at` one of `CP`
+    /// (all four vertices of Q on those of P), `TF` (three: a face of Q on
+    /// a face of P), `vertex coincidence`, `edge contact at a segment
+    /// end`, `parallel edges` or `half-turn`; `end_pose_exact` whether
+    /// tan_half is canonical text of a field Q(√m, √n); the two checks
+    /// either side of the end exact, at a rational τ.
+    #[serde(flatten)]
+    pub range: Range<String>,
     /// The contacts at a segment end at the end pose.
     pub contacts_at_end: Vec<String>,
     /// The pairs whose edges are parallel at the end pose.
@@ -687,14 +677,16 @@ pub fn present<Q: RationalField>(q: &Q, name: &str, axis: &[Q::Elem; 3], r: &Axi
     let axis_text = axis.iter().map(|x| q.fmt_elem(x)).collect();
     match &r.end {
         None => BoxRange {
-            family: name.to_string(),
-            axis: axis_text,
-            theta_max_deg: 180.0,
-            tan_half: "infinity".into(),
-            ends_at: RangeEnd { kind: EndKind::HalfTurn, coincident: Vec::new() },
-            end_pose_exact: false,
-            physical_just_inside: None,
-            not_physical_just_outside: None,
+            range: Range {
+                family: name.to_string(),
+                axis: axis_text,
+                theta_max_deg: 180.0,
+                tan_half: "infinity".into(),
+                ends_at: RangeEnd { kind: EndKind::HalfTurn, coincident: Vec::new() },
+                end_pose_exact: false,
+                physical_just_inside: None,
+                not_physical_just_outside: None,
+            },
             contacts_at_end: Vec::new(),
             parallel_at_end: Vec::new(),
             tau_minimal_polynomial: None,
@@ -704,17 +696,19 @@ pub fn present<Q: RationalField>(q: &Q, name: &str, axis: &[Q::Elem; 3], r: &Axi
             let (tan_half, exact) = tan_half_text(q, e, &n2);
             let tan_f = tan_half_f64(q, axis, e);
             BoxRange {
-                family: name.to_string(),
-                axis: axis_text,
-                theta_max_deg: 2.0 * tan_f.atan().to_degrees(),
-                tan_half,
-                ends_at: RangeEnd {
-                    kind: end_kind(e),
-                    coincident: e.coincident.iter().map(|(i, j)| format!("Q{i}=P{j}")).collect(),
+                range: Range {
+                    family: name.to_string(),
+                    axis: axis_text,
+                    theta_max_deg: 2.0 * tan_f.atan().to_degrees(),
+                    tan_half,
+                    ends_at: RangeEnd {
+                        kind: end_kind(e),
+                        coincident: e.coincident.iter().map(|(i, j)| format!("Q{i}=P{j}")).collect(),
+                    },
+                    end_pose_exact: exact,
+                    physical_just_inside: Some(e.before.1),
+                    not_physical_just_outside: Some(!e.after.1),
                 },
-                end_pose_exact: exact,
-                physical_just_inside: Some(e.before.1),
-                not_physical_just_outside: Some(!e.after.1),
                 contacts_at_end: e.at_endpoint.clone(),
                 parallel_at_end: e.parallel.clone(),
                 tau_minimal_polynomial: Some(dense::to_text(q, &e.minimal_polynomial, "t")),

@@ -10,10 +10,40 @@ use super::LinearModel;
 use crate::error::{Error, Result};
 use crate::field::{RationalField, Ring};
 use crate::matrix::minors;
+use crate::matrix::Matrix;
 use crate::poly::factor::{FactorCache, Factorization};
 use crate::poly::gcd::gcd_list;
-use crate::poly::groebner::decompose::Factorer;
-use crate::poly::Poly;
+use crate::poly::groebner::decompose::{CoefficientDomain, Factorer};
+use crate::poly::{Poly, PolyRing};
+
+/// The generators of the ideal of the k×k minors of `m` over `domain`:
+/// the nonzero minors, each made primitive over the domain (over Q(a) the
+/// dropped contents are conditions), without repeats; `[1]` for k = 0.
+/// The case analysis by rank ([`super::strata`], and over Q(a)
+/// [`crate::mechanism::boxed::function_field`]) takes I_{r+1}([A|c]) and
+/// I_r(A) from here.
+pub fn minor_ideal<Q: RationalField, D: CoefficientDomain<Q>>(
+    domain: &D,
+    ring: &PolyRing<Q>,
+    m: &Matrix<Poly<Q::Elem>>,
+    k: usize,
+    conditions: &mut Vec<Poly<Q::Elem>>,
+) -> Result<Vec<Poly<Q::Elem>>> {
+    if k == 0 {
+        return Ok(vec![ring.one()]);
+    }
+    let mut out: Vec<Poly<Q::Elem>> = Vec::new();
+    for mi in minors(ring, m, k)? {
+        if mi.value().is_zero() {
+            continue;
+        }
+        let v = domain.make_primitive(ring, mi.value(), conditions)?;
+        if !out.contains(&v) {
+            out.push(v);
+        }
+    }
+    Ok(out)
+}
 
 /// One minor with its factorisation.
 #[derive(Clone, Debug, PartialEq)]

@@ -19,14 +19,15 @@
 //! Canonical form: strata listed by rank descending, components within a
 //! stratum in the order of [`Decomposition`].
 
+use super::minors::minor_ideal;
 use super::reality::Certificate;
 use super::{eval_in, LinearModel};
 use crate::error::Result;
 use crate::field::biquad::{Biquad, Elem};
 use crate::field::{Field, NumberField, RationalField, Ring};
-use crate::matrix::{minors, rank, Matrix};
+use crate::matrix::{rank, Matrix};
 use crate::poly::dense;
-use crate::poly::groebner::decompose::{contains_all, minimal_primes, Factorer, Prime};
+use crate::poly::groebner::decompose::{contains_all, minimal_primes, Factorer, Prime, Rationals};
 use crate::poly::groebner::{normal_form, Options};
 use crate::poly::Poly;
 use std::cmp::Ordering;
@@ -178,25 +179,6 @@ impl<E: PartialEq + Clone> CaseAnalysis<E> {
     }
 }
 
-/// The nonzero entries of the k×k minors of `m`.
-fn minor_ideal<Q: RationalField>(
-    model: &LinearModel<Q>,
-    m: &Matrix<Poly<Q::Elem>>,
-    k: usize,
-) -> Result<Vec<Poly<Q::Elem>>> {
-    if k == 0 {
-        return Ok(vec![model.ring.one()]);
-    }
-    let mut out: Vec<Poly<Q::Elem>> = Vec::new();
-    for mi in minors(&model.ring, m, k)? {
-        let v = model.ring.primitive_part(mi.value());
-        if !v.is_zero() && !out.contains(&v) {
-            out.push(v);
-        }
-    }
-    Ok(out)
-}
-
 /// Run the case analysis (see the module documentation). Level by level:
 /// V(I_{r+1}([A|c])) lies in V(I_{r+1}(A)), which is covered by the pieces
 /// of the level above where rank A ≤ r (its holes and its primes that
@@ -217,8 +199,8 @@ pub fn case_analysis<Q: RationalField>(
     let mut low: Vec<Vec<Poly<Q::Elem>>> = vec![Vec::new()];
     let mut levels = Vec::new();
     for rank_r in (0..=3usize).rev() {
-        let gens = minor_ideal(model, &ac, rank_r + 1)?;
-        let ia = minor_ideal(model, &a, rank_r)?;
+        let gens = minor_ideal(&Rationals, r, &ac, rank_r + 1, &mut Vec::new())?;
+        let ia = minor_ideal(&Rationals, r, &a, rank_r, &mut Vec::new())?;
         let mut found: Vec<Prime<Q::Elem>> = Vec::new();
         for l in &low {
             let mut g = l.clone();

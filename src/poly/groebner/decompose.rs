@@ -84,76 +84,52 @@ const MAX_DEPTH: usize = 64;
 /// main variables, and the irreducibility tests it can certify. Every
 /// polynomial of Q[a] met on the way over Q(a) is pushed to `conditions`
 /// (see [`Params`]); over Q nothing is pushed.
-pub trait CoefficientDomain {
+pub trait CoefficientDomain<Q: RationalField> {
     /// The number of main variables (the first ones of the ring; the rest
     /// are parameters).
-    fn main_vars<Q: RationalField>(&self, ring: &PolyRing<Q>) -> usize;
+    fn main_vars(&self, ring: &PolyRing<Q>) -> usize;
     /// The total degree of `p` in the main variables.
-    fn main_degree<Q: RationalField>(&self, ring: &PolyRing<Q>, p: &Poly<Q::Elem>) -> u64;
+    fn main_degree(&self, ring: &PolyRing<Q>, p: &P<Q>) -> u64;
+    /// `p` made primitive over the domain: its rational content dropped
+    /// (positive leading coefficient); over Q(a) also its content over
+    /// Q[a], a unit there, pushed to `conditions`.
+    fn make_primitive(&self, ring: &PolyRing<Q>, p: &P<Q>, conditions: &mut Basis<Q>) -> Result<P<Q>>;
     /// The nonzero generators of `gens`, normalised for splitting, or
     /// `None` when one of them is a unit (the set is empty).
-    fn prepare<Q: RationalField>(
-        &self,
-        ring: &PolyRing<Q>,
-        gens: &[Poly<Q::Elem>],
-        conditions: &mut Vec<Poly<Q::Elem>>,
-    ) -> Result<Option<Basis<Q>>>;
+    fn prepare(&self, ring: &PolyRing<Q>, gens: &[P<Q>], conditions: &mut Basis<Q>) -> Gens<Q>;
     /// The reduced Gröbner basis over the domain of the ideal of `gens`,
     /// or `None` for the unit ideal.
-    fn groebner<Q: RationalField>(
-        &self,
-        ring: &PolyRing<Q>,
-        gens: &[Poly<Q::Elem>],
-        opts: &Options,
-        conditions: &mut Vec<Poly<Q::Elem>>,
-    ) -> Result<Option<Basis<Q>>>;
+    fn groebner(&self, ring: &PolyRing<Q>, gens: &[P<Q>], opts: &Options, conditions: &mut Basis<Q>) -> Gens<Q>;
     /// The normal form of `f` modulo the Gröbner basis `basis` over the
     /// domain (up to a unit): zero exactly when `f` lies in the ideal.
-    fn reduce<Q: RationalField>(
-        &self,
-        ring: &PolyRing<Q>,
-        f: &Poly<Q::Elem>,
-        basis: &[Poly<Q::Elem>],
-    ) -> Result<Poly<Q::Elem>>;
+    fn reduce(&self, ring: &PolyRing<Q>, f: &P<Q>, basis: &[P<Q>]) -> Result<P<Q>>;
     /// Record the nonzero remainder `r` of a membership test (where its
     /// content over Q[a] vanishes, the answer may change).
-    fn note_remainder<Q: RationalField>(
-        &self,
-        ring: &PolyRing<Q>,
-        r: &Poly<Q::Elem>,
-        conditions: &mut Vec<Poly<Q::Elem>>,
-    ) -> Result<()>;
-    /// The factors of `p` over the domain (the units among the factors
-    /// of `factor` are pushed to `conditions`).
-    fn main_factors<Q: RationalField>(
-        &self,
-        ring: &PolyRing<Q>,
-        p: &Poly<Q::Elem>,
-        factor: Factorer<'_, Q>,
-        conditions: &mut Vec<Poly<Q::Elem>>,
-    ) -> Result<Vec<(Poly<Q::Elem>, u32)>>;
+    /// Over Q, nothing.
+    fn note_remainder(&self, _ring: &PolyRing<Q>, _r: &P<Q>, _conditions: &mut Basis<Q>) -> Result<()> {
+        Ok(())
+    }
+    /// The factors over the domain of a factorisation `f` over Q in all
+    /// variables (over Q(a) its factors in Q[a] are units, pushed to
+    /// `conditions`); over Q all of them.
+    fn main_factors(&self, ring: &PolyRing<Q>, f: Factorization<Q::Elem>, conditions: &mut Basis<Q>) -> Factors<Q> {
+        let _ = (ring, conditions);
+        f.factors
+    }
     /// A further split of a candidate none of whose basis elements
     /// factors, or `None`: over Q by the elimination ideals onto sets of
     /// free variables; over Q(a) none.
-    fn split_further<Q: RationalField>(
-        &self,
-        ring: &PolyRing<Q>,
-        basis: &[Poly<Q::Elem>],
-        factor: Factorer<'_, Q>,
-        opts: &Options,
-    ) -> Result<Option<Vec<Basis<Q>>>>;
+    fn split_further(&self, ring: &PolyRing<Q>, basis: &[P<Q>], factor: Factorer<'_, Q>, opts: &Options) -> Splits<Q> {
+        let _ = (ring, basis, factor, opts);
+        Ok(None)
+    }
     /// The Krull dimension over the domain of the ideal with reduced
     /// basis `basis`.
-    fn dimension_of<Q: RationalField>(
-        &self,
-        ring: &PolyRing<Q>,
-        basis: &[Poly<Q::Elem>],
-        opts: &Options,
-    ) -> Result<usize>;
+    fn dimension_of(&self, ring: &PolyRing<Q>, basis: &[P<Q>], opts: &Options) -> Result<usize>;
     /// Whether `f` (the one nonlinear element of a reduced basis) is
     /// irreducible over the domain by the domain's own tests: `Some` when
     /// decided, `None` to ask the factorisation.
-    fn irreducible<Q: RationalField>(&self, ring: &PolyRing<Q>, f: &Poly<Q::Elem>) -> Result<Option<bool>>;
+    fn irreducible(&self, ring: &PolyRing<Q>, f: &P<Q>) -> Result<Option<bool>>;
 }
 
 /// The rationals as the coefficient domain: no parameters, every variable
@@ -162,74 +138,33 @@ pub trait CoefficientDomain {
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 pub struct Rationals;
 
-impl CoefficientDomain for Rationals {
-    fn main_vars<Q: RationalField>(&self, ring: &PolyRing<Q>) -> usize {
+impl<Q: RationalField> CoefficientDomain<Q> for Rationals {
+    fn main_vars(&self, ring: &PolyRing<Q>) -> usize {
         ring.nvars()
     }
-    fn main_degree<Q: RationalField>(&self, ring: &PolyRing<Q>, p: &Poly<Q::Elem>) -> u64 {
+    fn main_degree(&self, ring: &PolyRing<Q>, p: &P<Q>) -> u64 {
         ring.degree(p).unwrap_or(0)
     }
-    fn prepare<Q: RationalField>(
-        &self,
-        _ring: &PolyRing<Q>,
-        gens: &[Poly<Q::Elem>],
-        _conditions: &mut Vec<Poly<Q::Elem>>,
-    ) -> Result<Option<Basis<Q>>> {
+    fn make_primitive(&self, ring: &PolyRing<Q>, p: &P<Q>, _conditions: &mut Basis<Q>) -> Result<P<Q>> {
+        Ok(ring.primitive_part(p))
+    }
+    fn prepare(&self, _ring: &PolyRing<Q>, gens: &[P<Q>], _conditions: &mut Basis<Q>) -> Gens<Q> {
         Ok(Some(gens.iter().filter(|g| !g.is_zero()).cloned().collect()))
     }
-    fn groebner<Q: RationalField>(
-        &self,
-        ring: &PolyRing<Q>,
-        gens: &[Poly<Q::Elem>],
-        opts: &Options,
-        _conditions: &mut Vec<Poly<Q::Elem>>,
-    ) -> Result<Option<Basis<Q>>> {
+    fn groebner(&self, ring: &PolyRing<Q>, gens: &[P<Q>], opts: &Options, _conditions: &mut Basis<Q>) -> Gens<Q> {
         let basis = groebner_with(ring, gens, opts)?;
         Ok((!(basis.len() == 1 && ring.is_constant(&basis[0]))).then_some(basis))
     }
-    fn reduce<Q: RationalField>(
-        &self,
-        ring: &PolyRing<Q>,
-        f: &Poly<Q::Elem>,
-        basis: &[Poly<Q::Elem>],
-    ) -> Result<Poly<Q::Elem>> {
+    fn reduce(&self, ring: &PolyRing<Q>, f: &P<Q>, basis: &[P<Q>]) -> Result<P<Q>> {
         normal_form(ring, f, basis)
     }
-    fn note_remainder<Q: RationalField>(
-        &self,
-        _ring: &PolyRing<Q>,
-        _r: &Poly<Q::Elem>,
-        _conditions: &mut Vec<Poly<Q::Elem>>,
-    ) -> Result<()> {
-        Ok(())
-    }
-    fn main_factors<Q: RationalField>(
-        &self,
-        ring: &PolyRing<Q>,
-        p: &Poly<Q::Elem>,
-        factor: Factorer<'_, Q>,
-        _conditions: &mut Vec<Poly<Q::Elem>>,
-    ) -> Result<Vec<(Poly<Q::Elem>, u32)>> {
-        Ok(factor(ring, p)?.factors)
-    }
-    fn split_further<Q: RationalField>(
-        &self,
-        ring: &PolyRing<Q>,
-        basis: &[Poly<Q::Elem>],
-        factor: Factorer<'_, Q>,
-        opts: &Options,
-    ) -> Result<Option<Vec<Basis<Q>>>> {
+    fn split_further(&self, ring: &PolyRing<Q>, basis: &[P<Q>], factor: Factorer<'_, Q>, opts: &Options) -> Splits<Q> {
         split_by_elimination(ring, basis, factor, opts)
     }
-    fn dimension_of<Q: RationalField>(
-        &self,
-        ring: &PolyRing<Q>,
-        basis: &[Poly<Q::Elem>],
-        opts: &Options,
-    ) -> Result<usize> {
+    fn dimension_of(&self, ring: &PolyRing<Q>, basis: &[P<Q>], opts: &Options) -> Result<usize> {
         Ok(Ideal::with_options(ring, basis, opts)?.dimension().unwrap_or(0))
     }
-    fn irreducible<Q: RationalField>(&self, ring: &PolyRing<Q>, f: &Poly<Q::Elem>) -> Result<Option<bool>> {
+    fn irreducible(&self, ring: &PolyRing<Q>, f: &P<Q>) -> Result<Option<bool>> {
         Ok(certify_irreducible(ring, f)?.then_some(true))
     }
 }
@@ -253,7 +188,7 @@ pub fn minimal_primes<Q: RationalField>(
 /// prime ([`certify_prime_over`]). Over Q(a) the factors over Q in all
 /// variables are the factors over Q(a) (Gauss's lemma; those in Q[a] are
 /// units and become conditions).
-pub fn minimal_primes_over<D: CoefficientDomain, Q: RationalField>(
+pub fn minimal_primes_over<Q: RationalField, D: CoefficientDomain<Q>>(
     domain: &D,
     ring: &PolyRing<Q>,
     gens: &[Poly<Q::Elem>],
@@ -304,7 +239,7 @@ pub fn contains_all<Q: RationalField>(
 /// `basis` over `domain`; over Q(a) the content of the first nonzero
 /// remainder is pushed to `conditions` (where it vanishes, the answer may
 /// change).
-pub fn contains_all_over<D: CoefficientDomain, Q: RationalField>(
+pub fn contains_all_over<Q: RationalField, D: CoefficientDomain<Q>>(
     domain: &D,
     ring: &PolyRing<Q>,
     basis: &[Poly<Q::Elem>],
@@ -323,7 +258,7 @@ pub fn contains_all_over<D: CoefficientDomain, Q: RationalField>(
 
 /// Collect the candidate bases of V(gens) over `domain` into `out`.
 #[allow(clippy::too_many_arguments)]
-fn split<D: CoefficientDomain, Q: RationalField>(
+fn split<Q: RationalField, D: CoefficientDomain<Q>>(
     domain: &D,
     ring: &PolyRing<Q>,
     gens: &[Poly<Q::Elem>],
@@ -358,7 +293,7 @@ fn split<D: CoefficientDomain, Q: RationalField>(
     let mut order: Vec<usize> = (0..basis.len()).collect();
     order.sort_by_key(|&i| (domain.main_degree(ring, &basis[i]), basis[i].nterms()));
     for i in order {
-        let fs = domain.main_factors(ring, &basis[i], factor, conditions)?;
+        let fs = domain.main_factors(ring, factor(ring, &basis[i])?, conditions);
         if fs.len() > 1 || fs.iter().any(|(_, e)| *e > 1) {
             for (fi, _) in &fs {
                 let mut next = basis.clone();
@@ -401,7 +336,19 @@ pub fn linear_split<Q: RationalField>(ring: &PolyRing<Q>, basis: &[Poly<Q::Elem>
 }
 
 /// The generators of one ideal (a basis, when reduced).
-pub type Basis<Q> = Vec<Poly<<Q as Ring>::Elem>>;
+pub type Basis<Q> = Vec<P<Q>>;
+
+/// The factors with their multiplicities.
+pub type Factors<Q> = Vec<(P<Q>, u32)>;
+
+/// Generators, or `None` for the unit ideal (over the domain).
+pub type Gens<Q> = Result<Option<Basis<Q>>>;
+
+/// The alternative generator sets of a split, if any.
+pub type Splits<Q> = Result<Option<Vec<Basis<Q>>>>;
+
+/// A polynomial over the rational field `Q`.
+pub type P<Q> = Poly<<Q as Ring>::Elem>;
 
 /// A split of a candidate whose reduced basis has two or more nonlinear
 /// elements, none of which factors: for every set S of 2 to (m − 1) of its
@@ -500,7 +447,7 @@ pub fn certify_prime<Q: RationalField>(
 /// Q(a)); several quadrics c_i·u_i² − f_i in distinct main variables u_i
 /// by Kummer theory ([`certify_kummer`]). Anything else is not certified
 /// (`false` means "not proved").
-pub fn certify_prime_over<D: CoefficientDomain, Q: RationalField>(
+pub fn certify_prime_over<Q: RationalField, D: CoefficientDomain<Q>>(
     domain: &D,
     ring: &PolyRing<Q>,
     basis: &[Poly<Q::Elem>],
@@ -536,23 +483,10 @@ pub fn certify_irreducible<Q: RationalField>(ring: &PolyRing<Q>, f: &Poly<Q::Ele
     if d > 4 {
         return Ok(false);
     }
-    let vars: Vec<usize> = (0..ring.nvars()).filter(|&i| ring.degree_in(f, i).unwrap_or(0) > 0).collect();
-    let k = ring.coeff();
-    let homogeneous = f.terms().iter().all(|(m, _)| ring.exps(*m).iter().sum::<u32>() as u64 == d);
-    let (u, t) = match vars.as_slice() {
-        [u] => (*u, None),
-        [u, t] if homogeneous => (*u, Some(*t)),
-        _ => return Ok(false),
-    };
-    // Dense coefficients in u (t set to 1 when homogeneous).
-    if ring.degree_in(f, u).unwrap_or(0) as u64 != d {
+    let Some((_, t, dense)) = dense_in_one(ring, f, d) else {
         return Ok(false);
-    }
-    let mut dense = vec![k.zero(); d as usize + 1];
-    for (m, c) in f.terms() {
-        let e = ring.exp(*m, u) as usize;
-        dense[e] = k.add(&dense[e], c);
-    }
+    };
+    let k = ring.coeff();
     // Homogeneous in (u, t) with deg_u = d: t ∤ f... unless t divides every
     // term, excluded since the term u^d occurs; the dehomogenised
     // polynomial must also keep a nonzero constant term (else t | f after
@@ -561,6 +495,34 @@ pub fn certify_irreducible<Q: RationalField>(ring: &PolyRing<Q>, f: &Poly<Q::Ele
         return Ok(false);
     }
     Ok(matches!(irreducibility(k, &dense)?, Irreducibility::Irreducible))
+}
+
+/// `f`, of total degree `d`, as dense coefficients in one variable u (the
+/// variable of f, or the first of two when f is homogeneous in them; the
+/// other, t, set to 1) when f has degree d in u: `(u, t, coefficients)`;
+/// `None` otherwise. The shape [`certify_irreducible`] and the splitting of
+/// [`trial_factor`] decide by [`irreducibility`].
+type DenseInOne<E> = (usize, Option<usize>, Vec<E>);
+
+/// See [`DenseInOne`].
+fn dense_in_one<Q: RationalField>(ring: &PolyRing<Q>, f: &Poly<Q::Elem>, d: u64) -> Option<DenseInOne<Q::Elem>> {
+    let vars: Vec<usize> = (0..ring.nvars()).filter(|&i| ring.degree_in(f, i).unwrap_or(0) > 0).collect();
+    let homogeneous = f.terms().iter().all(|(m, _)| ring.exps(*m).iter().sum::<u32>() as u64 == d);
+    let (u, t) = match vars.as_slice() {
+        [u] => (*u, None),
+        [u, t] if homogeneous => (*u, Some(*t)),
+        _ => return None,
+    };
+    if ring.degree_in(f, u).unwrap_or(0) as u64 != d {
+        return None;
+    }
+    let k = ring.coeff();
+    let mut dense = vec![k.zero(); d as usize + 1];
+    for (m, c) in f.terms() {
+        let e = ring.exp(*m, u) as usize;
+        dense[e] = k.add(&dense[e], c);
+    }
+    Some((u, t, dense))
 }
 
 /// A factorer by elementary means: the squarefree decomposition, each part
@@ -643,22 +605,10 @@ fn split_small<Q: RationalField>(ring: &PolyRing<Q>, f: &Poly<Q::Elem>) -> Resul
     if !(2..=4).contains(&d) {
         return Ok(None);
     }
-    let vars: Vec<usize> = (0..ring.nvars()).filter(|&i| ring.degree_in(f, i).unwrap_or(0) > 0).collect();
-    let homogeneous = f.terms().iter().all(|(m, _)| ring.exps(*m).iter().sum::<u32>() as u64 == d);
-    let (u, t) = match vars.as_slice() {
-        [u] => (*u, None),
-        [u, t] if homogeneous => (*u, Some(*t)),
-        _ => return Ok(None),
-    };
-    if ring.degree_in(f, u).unwrap_or(0) as u64 != d {
+    let Some((u, t, dense)) = dense_in_one(ring, f, d) else {
         return Ok(None);
-    }
+    };
     let k = ring.coeff();
-    let mut dense = vec![k.zero(); d as usize + 1];
-    for (m, c) in f.terms() {
-        let e = ring.exp(*m, u) as usize;
-        dense[e] = k.add(&dense[e], c);
-    }
     let Irreducibility::Factor(g) = irreducibility(k, &dense)? else {
         return Ok(None);
     };
@@ -922,20 +872,20 @@ impl Params {
 /// The function field Q(a) as the coefficient domain (see [`Params`]):
 /// Gröbner bases by the block order, each element pseudo-reduced and
 /// primitive over Q[a]; every polynomial of Q[a] met is a condition.
-impl CoefficientDomain for Params {
-    fn main_vars<Q: RationalField>(&self, _ring: &PolyRing<Q>) -> usize {
+impl<Q: RationalField> CoefficientDomain<Q> for Params {
+    fn main_vars(&self, _ring: &PolyRing<Q>) -> usize {
         self.nx
     }
-    fn main_degree<Q: RationalField>(&self, ring: &PolyRing<Q>, p: &Poly<Q::Elem>) -> u64 {
+    fn main_degree(&self, ring: &PolyRing<Q>, p: &P<Q>) -> u64 {
         u64::from(self.x_degree(ring, p))
     }
-    fn prepare<Q: RationalField>(
-        &self,
-        ring: &PolyRing<Q>,
-        gens: &[Poly<Q::Elem>],
-        conditions: &mut Vec<Poly<Q::Elem>>,
-    ) -> Result<Option<Basis<Q>>> {
-        let mut out: Vec<Poly<Q::Elem>> = Vec::new();
+    fn make_primitive(&self, ring: &PolyRing<Q>, p: &P<Q>, conditions: &mut Basis<Q>) -> Result<P<Q>> {
+        let (q, c) = self.primitive(ring, p)?;
+        conditions.push(c);
+        Ok(q)
+    }
+    fn prepare(&self, ring: &PolyRing<Q>, gens: &[P<Q>], conditions: &mut Basis<Q>) -> Gens<Q> {
+        let mut out: Basis<Q> = Vec::new();
         for g in gens.iter().filter(|g| !g.is_zero()) {
             if self.is_param_only(ring, g) {
                 // A unit over Q(a): the set is empty off its zeros.
@@ -958,13 +908,7 @@ impl CoefficientDomain for Params {
     /// are pushed to `conditions`; for the unit ideal over Q(a), the
     /// shortest element of I ∩ Q[a] (the ideal may be proper where it
     /// vanishes).
-    fn groebner<Q: RationalField>(
-        &self,
-        ring: &PolyRing<Q>,
-        gens: &[Poly<Q::Elem>],
-        opts: &Options,
-        conditions: &mut Vec<Poly<Q::Elem>>,
-    ) -> Result<Option<Basis<Q>>> {
+    fn groebner(&self, ring: &PolyRing<Q>, gens: &[P<Q>], opts: &Options, conditions: &mut Basis<Q>) -> Gens<Q> {
         let g = groebner_with(ring, gens, opts)?;
         if let Some(h) = g.iter().filter(|p| self.is_param_only(ring, p)).min_by_key(|p| p.nterms()) {
             conditions.push(h.clone());
@@ -973,7 +917,7 @@ impl CoefficientDomain for Params {
         let nx = self.nx;
         let lx: Vec<Vec<u32>> = g.iter().map(|p| x_exps(ring, p.terms()[0].0, nx)).collect();
         let divides = |a: &[u32], b: &[u32]| a.iter().zip(b).all(|(u, v)| u <= v);
-        let mut minimal: Vec<Poly<Q::Elem>> = Vec::new();
+        let mut minimal: Basis<Q> = Vec::new();
         for i in 0..g.len() {
             let dominated = (0..g.len()).any(|j| j != i && divides(&lx[j], &lx[i]) && (lx[j] != lx[i] || j < i));
             if !dominated {
@@ -982,7 +926,7 @@ impl CoefficientDomain for Params {
         }
         let mut out = Vec::new();
         for i in 0..minimal.len() {
-            let others: Vec<Poly<Q::Elem>> =
+            let others: Basis<Q> =
                 minimal.iter().enumerate().filter(|(j, _)| *j != i).map(|(_, p)| p.clone()).collect();
             let r = self.normal_form(ring, &minimal[i], &others)?;
             let (p, _) = self.primitive(ring, &r)?;
@@ -992,60 +936,30 @@ impl CoefficientDomain for Params {
         out.sort_by(|a, b| ring.cmp_mono(b.terms()[0].0, a.terms()[0].0));
         Ok(Some(out))
     }
-    fn reduce<Q: RationalField>(
-        &self,
-        ring: &PolyRing<Q>,
-        f: &Poly<Q::Elem>,
-        basis: &[Poly<Q::Elem>],
-    ) -> Result<Poly<Q::Elem>> {
+    fn reduce(&self, ring: &PolyRing<Q>, f: &P<Q>, basis: &[P<Q>]) -> Result<P<Q>> {
         self.normal_form(ring, f, basis)
     }
-    fn note_remainder<Q: RationalField>(
-        &self,
-        ring: &PolyRing<Q>,
-        r: &Poly<Q::Elem>,
-        conditions: &mut Vec<Poly<Q::Elem>>,
-    ) -> Result<()> {
+    fn note_remainder(&self, ring: &PolyRing<Q>, r: &P<Q>, conditions: &mut Basis<Q>) -> Result<()> {
         conditions.push(self.content(ring, r)?);
         Ok(())
     }
-    fn main_factors<Q: RationalField>(
-        &self,
-        ring: &PolyRing<Q>,
-        p: &Poly<Q::Elem>,
-        factor: Factorer<'_, Q>,
-        conditions: &mut Vec<Poly<Q::Elem>>,
-    ) -> Result<Vec<(Poly<Q::Elem>, u32)>> {
+    fn main_factors(&self, ring: &PolyRing<Q>, f: Factorization<Q::Elem>, conditions: &mut Basis<Q>) -> Factors<Q> {
         let mut out = Vec::new();
-        for (g, e) in factor(ring, p)?.factors {
+        for (g, e) in f.factors {
             if self.is_param_only(ring, &g) {
                 conditions.push(g);
             } else {
                 out.push((g, e));
             }
         }
-        Ok(out)
+        out
     }
-    fn split_further<Q: RationalField>(
-        &self,
-        _ring: &PolyRing<Q>,
-        _basis: &[Poly<Q::Elem>],
-        _factor: Factorer<'_, Q>,
-        _opts: &Options,
-    ) -> Result<Option<Vec<Basis<Q>>>> {
-        Ok(None)
-    }
-    fn dimension_of<Q: RationalField>(
-        &self,
-        ring: &PolyRing<Q>,
-        basis: &[Poly<Q::Elem>],
-        _opts: &Options,
-    ) -> Result<usize> {
+    fn dimension_of(&self, ring: &PolyRing<Q>, basis: &[P<Q>], _opts: &Options) -> Result<usize> {
         Ok(self.dimension(ring, basis))
     }
     /// A content over Q[a] makes `f` reducible over Q[a] (not proved
     /// prime); a quadratic form of rank ≥ 3 is irreducible.
-    fn irreducible<Q: RationalField>(&self, ring: &PolyRing<Q>, f: &Poly<Q::Elem>) -> Result<Option<bool>> {
+    fn irreducible(&self, ring: &PolyRing<Q>, f: &P<Q>) -> Result<Option<bool>> {
         if !ring.is_constant(&self.content(ring, f)?) {
             return Ok(Some(false));
         }
