@@ -992,23 +992,21 @@ pub fn sample_check<Q: RationalField>(
     seed: u64,
 ) -> Result<Option<(String, bool)>> {
     use crate::field::NumberField;
-    let chart = &proof.chart;
-    if !chart.ideal.is_empty() {
+    let Some(points) = super::chart_points(&proof.chart, seed) else {
         return Ok(None);
-    }
-    let r = &chart.ring;
-    let k = r.coeff();
+    };
+    let (r, k) = (&proof.chart.ring, proof.chart.ring.coeff());
     let kf = NumberField::sqrt(k.clone(), 2)?;
     let lift = |c: &Q::Elem| kf.from_base(c.clone());
     let s = kf.gen();
     let d: Vec<Vec<Q::Elem>> = (0..3).map(|j| if j == axis { kf.one() } else { s.clone() }).collect();
     let h: Vec<Vec<Q::Elem>> = half.iter().map(|[p, q]| kf.add(&lift(p), &kf.mul(&lift(q), &s))).collect();
-    for pt in super::sample_points(k, r.nvars(), seed) {
+    for pt in points {
         let den = r.eval(&proof.den, &pt)?;
         if k.is_zero(&den) {
             continue;
         }
-        let qd: Vec<Q::Elem> = chart.q.iter().map(|p| r.eval(p, &pt)).collect::<Result<_>>()?;
+        let qd: Vec<Q::Elem> = proof.chart.q.iter().map(|p| r.eval(p, &pt)).collect::<Result<_>>()?;
         let [w, x, y, z]: [Vec<Q::Elem>; 4] =
             std::array::from_fn(|i| if i == 0 { lift(&qd[0]) } else { kf.mul(&d[i - 1], &lift(&qd[i])) });
         let n2 = [&w, &x, &y, &z].iter().fold(kf.zero(), |acc, c| kf.add(&acc, &kf.mul(c, c)));

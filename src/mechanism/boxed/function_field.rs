@@ -6,9 +6,9 @@
 //! ([`Params`]): the linear model of [`super::geometry::linear_rows`] with
 //! the half-sizes as polynomials, the minors of [A|c] and of A, and at each
 //! rank r = 3, 2, 1, 0 the minimal primes over Q(a) of L + I_{r+1}([A|c])
-//! for the pieces L of the level above ([`minimal_primes_over`] on
-//! [`Params`]: Gröbner bases over Q(a), factors over Q in all seven
-//! variables by Gauss's lemma). Every decomposition is proved complete over Q(a)
+//! for the pieces L of the level above: the one case analysis of
+//! [`by_rank`] run over the coefficient domain [`Params`] (Gröbner bases
+//! over Q(a), factors over Q in all seven variables by Gauss's lemma). Every decomposition is proved complete over Q(a)
 //! ([`Completeness`]): each prime contains the generators (normal forms
 //! over Q(a) vanish) and every product of one generator from each prime
 //! lies in the radical of the generators (Rabinowitsch with parameters,
@@ -37,9 +37,9 @@ use super::spec::{BoxSpec, Size};
 use crate::error::{Error, Result};
 use crate::field::{RationalField, Ring};
 use crate::matrix::Matrix;
-use crate::mechanism::manifold::minors::minor_ideal;
+use crate::mechanism::manifold::strata::{by_rank, RankCases};
 use crate::poly::factor;
-use crate::poly::groebner::decompose::{contains_all_over, minimal_primes_over, CoefficientDomain, Params, Prime};
+use crate::poly::groebner::decompose::{contains_all_over, CoefficientDomain, Params, Prime};
 use crate::poly::groebner::ideal::radical_contains_params;
 use crate::poly::groebner::Options;
 use crate::poly::{Order, Poly, PolyRing};
@@ -908,6 +908,44 @@ pub fn special_boxes<Q: RationalField>(
     Ok(SpecialBoxes { points, boxes, control })
 }
 
+/// The case analysis by rank over Q(a) ([`by_rank`] on [`Params`]): a
+/// prime is set aside when n2 lies in it (its only real point is q = 0;
+/// the reality is that `bool`), and every decomposition is recorded with
+/// its completeness proof ([`completeness`]).
+struct FieldSteps<'a, Q: RationalField> {
+    ring: &'a PolyRing<Q>,
+    params: Params,
+    n2: Poly<Q::Elem>,
+    opts: &'a Options,
+    decompositions: Vec<Decomposed<Q::Elem>>,
+}
+
+impl<Q: RationalField> RankCases<Q> for FieldSteps<'_, Q> {
+    type Reality = bool;
+    fn reality(&mut self, p: &Prime<Q::Elem>, conditions: &mut Vec<Poly<Q::Elem>>) -> Result<bool> {
+        contains_all_over(&self.params, self.ring, &p.basis, std::slice::from_ref(&self.n2), conditions)
+    }
+    fn absent(&self, only_origin: &bool) -> bool {
+        *only_origin
+    }
+    fn decomposed(
+        &mut self,
+        level: usize,
+        hole: bool,
+        gens: Vec<Poly<Q::Elem>>,
+        primes: Vec<Prime<Q::Elem>>,
+        seconds: f64,
+        conditions: &mut Vec<Poly<Q::Elem>>,
+    ) -> Result<()> {
+        let t = std::time::Instant::now();
+        let completeness = completeness(self.ring, self.params, &gens, &primes, self.opts, conditions)?;
+        let what = if hole { "hole" } else { "level" };
+        let seconds = (seconds, t.elapsed().as_secs_f64());
+        self.decompositions.push(Decomposed { level, what, gens, primes, completeness, seconds });
+        Ok(())
+    }
+}
+
 /// Analyses already made in one run (the cube is reached from three
 /// square faces): the box, and the analysis.
 type Memo<Q> = Vec<(ParamBox, FieldAnalysis<Q>)>;
@@ -940,90 +978,21 @@ fn analyse_at_depth<Q: RationalField>(
     for v in bp.iter_mut().take(4).skip(1) {
         *v = ring.zero();
     }
+    let mut steps = FieldSteps { ring: &ring, params, n2, opts, decompositions: Vec::new() };
+    let cases = by_rank(&params, &ring, (&a, &ac), &fac, opts, &mut steps, &mut raw)?;
+    let decompositions = steps.decompositions;
+    let certified = cases.certified;
+    let discarded: Vec<(usize, Prime<Q::Elem>)> = cases.discarded.into_iter().map(|(r, p)| (r, p.prime)).collect();
     let mut components = Vec::new();
-    let mut discarded = Vec::new();
-    let mut decompositions = Vec::new();
-    let mut certified = true;
-    let mut low: Vec<Vec<Poly<Q::Elem>>> = vec![Vec::new()];
-    for rank_r in (0..=3usize).rev() {
-        let gens = minor_ideal(&params, &ring, &ac, rank_r + 1, &mut raw)?;
-        let ia = minor_ideal(&params, &ring, &a, rank_r, &mut raw)?;
-        let mut found: Vec<Prime<Q::Elem>> = Vec::new();
-        for l in &low {
-            let mut g = l.clone();
-            g.extend(gens.iter().cloned());
-            let t = std::time::Instant::now();
-            let primes = minimal_primes_over(&params, &ring, &g, &fac, opts, &mut raw)?.primes;
-            let t1 = t.elapsed().as_secs_f64();
-            let completeness = completeness(&ring, params, &g, &primes, opts, &mut raw)?;
-            let seconds = (t1, t.elapsed().as_secs_f64() - t1);
-            for p in &primes {
-                if !found.iter().any(|f| f.basis == p.basis) {
-                    found.push(p.clone());
-                }
-            }
-            decompositions.push(Decomposed { level: rank_r, what: "level", gens: g, primes, completeness, seconds });
+    for c in cases.components {
+        let p = c.piece.prime;
+        let mut through_bp = true;
+        for g in &p.basis {
+            through_bp &= ring.substitute(g, &ring, &bp)?.is_zero();
         }
-        let mut primes = Vec::new();
-        for (i, p) in found.iter().enumerate() {
-            let mut redundant = false;
-            for (j, f) in found.iter().enumerate() {
-                if i != j && contains_all_over(&params, &ring, &p.basis, &f.basis, &mut raw)? {
-                    redundant = true;
-                }
-            }
-            if !redundant {
-                primes.push(p.clone());
-            }
-        }
-        primes.sort_by_cached_key(|p| (std::cmp::Reverse(p.dimension), p.to_text(&ring)));
-        let mut next_low = Vec::new();
-        for p in primes {
-            let only_origin = contains_all_over(&params, &ring, &p.basis, std::slice::from_ref(&n2), &mut raw)?;
-            if rank_r > 0 && contains_all_over(&params, &ring, &p.basis, &ia, &mut raw)? {
-                if !only_origin {
-                    next_low.push(p.basis.clone());
-                }
-                continue;
-            }
-            if only_origin {
-                discarded.push((rank_r, p));
-                continue;
-            }
-            let mut holes = Vec::new();
-            if rank_r > 0 {
-                let mut g = p.basis.clone();
-                g.extend(ia.iter().cloned());
-                let t = std::time::Instant::now();
-                let hs = minimal_primes_over(&params, &ring, &g, &fac, opts, &mut raw)?.primes;
-                let t1 = t.elapsed().as_secs_f64();
-                let completeness = completeness(&ring, params, &g, &hs, opts, &mut raw)?;
-                let seconds = (t1, t.elapsed().as_secs_f64() - t1);
-                for h in &hs {
-                    if !contains_all_over(&params, &ring, &h.basis, std::slice::from_ref(&n2), &mut raw)? {
-                        certified &= h.certified;
-                        next_low.push(h.basis.clone());
-                        holes.push(h.clone());
-                    }
-                }
-                decompositions.push(Decomposed {
-                    level: rank_r,
-                    what: "hole",
-                    gens: g,
-                    primes: hs,
-                    completeness,
-                    seconds,
-                });
-            }
-            certified &= p.certified;
-            let mut through_bp = true;
-            for g in &p.basis {
-                through_bp &= ring.substitute(g, &ring, &bp)?.is_zero();
-            }
-            let linear = p.basis.iter().all(|g| params.x_degree(&ring, g) <= 1);
-            components.push(FieldComponent { rank: rank_r, real: linear.then_some(true), through_bp, holes, prime: p });
-        }
-        low = next_low;
+        let linear = p.basis.iter().all(|g| params.x_degree(&ring, g) <= 1);
+        let holes = c.holes.into_iter().map(|h| h.prime).collect();
+        components.push(FieldComponent { rank: c.rank, real: linear.then_some(true), through_bp, holes, prime: p });
     }
     // The quadratic forms among the primes' generators: where their
     // determinant vanishes they may split.

@@ -554,6 +554,12 @@ pub fn sample_points<Q: RationalField>(k: &Q, n: usize, seed: u64) -> impl Itera
     })
 }
 
+/// The [`sample_points`] of a rational chart (an empty ideal), in its
+/// variables; `None` for a normal-form chart (no point to sample).
+pub fn chart_points<Q: RationalField>(chart: &Chart<Q>, seed: u64) -> Option<impl Iterator<Item = Vec<Q::Elem>> + '_> {
+    chart.ideal.is_empty().then(|| sample_points(chart.ring.coeff(), chart.ring.nvars(), seed))
+}
+
 /// A sample point as text `w = 1/2, x = -3, …` (the chart's variables).
 pub fn point_text<Q: RationalField>(r: &PolyRing<Q>, pt: &[Q::Elem]) -> String {
     r.vars().iter().zip(pt).map(|(n, v)| format!("{n} = {}", r.coeff().fmt_elem(v))).collect::<Vec<_>>().join(", ")
@@ -569,12 +575,11 @@ pub fn sample_check<Q: RationalField>(
     seed: u64,
 ) -> Result<Option<(String, bool)>> {
     let chart = &proof.chart;
-    if !chart.ideal.is_empty() {
+    let Some(points) = chart_points(chart, seed) else {
         return Ok(None);
-    }
-    let r = &chart.ring;
-    let k = r.coeff();
-    for pt in sample_points(k, r.nvars(), seed) {
+    };
+    let (r, k) = (&chart.ring, chart.ring.coeff());
+    for pt in points {
         let den = r.eval(&proof.den, &pt)?;
         let rot = rotation(r, &chart.q);
         let n2 = r.eval(&rot.n2, &pt)?;

@@ -4,7 +4,7 @@
 //! for the ideal of the k×k minors, the admissible set is the union over
 //! r = 3, 2, 1, 0 of V(I_{r+1}([A|c])) \ V(I_r(A)) (I_0 = (1)): at such q the
 //! translations B form an affine space of dimension 3 − r. For each r the
-//! minimal primes P of I_{r+1}([A|c]) ([`minimal_primes`]) with I_r(A) ⊄ P
+//! minimal primes P of I_{r+1}([A|c]) ([`minimal_primes_over`]) with I_r(A) ⊄ P
 //! are the stratum's components (rank A = r on a dense open subset); the
 //! *holes* of P are the components of P + I_r(A), where the rank drops.
 //! Real points: n2 = w² + x² + y² + z² vanishes at no real q ≠ 0, so a
@@ -27,9 +27,11 @@ use crate::field::biquad::{Biquad, Elem};
 use crate::field::{Field, NumberField, RationalField, Ring};
 use crate::matrix::{rank, Matrix};
 use crate::poly::dense;
-use crate::poly::groebner::decompose::{contains_all, minimal_primes, Factorer, Prime, Rationals};
+use crate::poly::groebner::decompose::{
+    contains_all_over, minimal_primes_over, CoefficientDomain, Factorer, Prime, Rationals,
+};
 use crate::poly::groebner::{normal_form, Options};
-use crate::poly::Poly;
+use crate::poly::{Poly, PolyRing};
 use std::cmp::Ordering;
 
 /// An exact real point of a component, with the ranks there.
@@ -81,13 +83,15 @@ impl<E> Reality<E> {
     }
 }
 
-/// A component of one stratum, or a hole of one.
+/// A component of one stratum, or a hole of one. `R` is what is known of
+/// its real points: over Q a [`Reality`]; over Q(a) whether n2 lies in the
+/// prime (`bool`, only q = 0).
 #[derive(Clone, Debug, PartialEq)]
-pub struct Piece<E> {
+pub struct Piece<E, R = Reality<E>> {
     /// The prime.
     pub prime: Prime<E>,
     /// Its real points.
-    pub reality: Reality<E>,
+    pub reality: R,
 }
 
 impl<E> Piece<E> {
@@ -112,25 +116,25 @@ impl<E> Piece<E> {
 
 /// A component of the admissible set: rank A = r generically on it.
 #[derive(Clone, Debug, PartialEq)]
-pub struct StratumComponent<E> {
+pub struct StratumComponent<E, R = Reality<E>> {
     /// The generic rank r of A (and of [A|c]).
     pub rank: usize,
     /// The component.
-    pub piece: Piece<E>,
+    pub piece: Piece<E, R>,
     /// Where the rank of A drops (components of P + I_r(A)).
-    pub holes: Vec<Piece<E>>,
+    pub holes: Vec<Piece<E, R>>,
 }
 
 /// The whole case analysis.
 #[derive(Clone, Debug, PartialEq)]
-pub struct CaseAnalysis<E> {
+pub struct CaseAnalysis<E, R = Reality<E>> {
     /// Admissible components not proved free of real rotations, by rank
     /// descending: each with an exact real point, or (reality not
     /// decided) with none found and none shown absent.
-    pub components: Vec<StratumComponent<E>>,
+    pub components: Vec<StratumComponent<E, R>>,
     /// Components discarded because their only real point is q = 0, proved
     /// (n2 in the prime, or a [`Certificate`]), with their stratum rank.
-    pub discarded: Vec<(usize, Piece<E>)>,
+    pub discarded: Vec<(usize, Piece<E, R>)>,
     /// Every minimal prime found at each level r (of L + I_{r+1}([A|c])
     /// over the pieces L), before filtering: what the certificates compare
     /// with an independent primary decomposition.
@@ -179,19 +183,85 @@ impl<E: PartialEq + Clone> CaseAnalysis<E> {
     }
 }
 
-/// Run the case analysis (see the module documentation). Level by level:
-/// V(I_{r+1}([A|c])) lies in V(I_{r+1}(A)), which is covered by the pieces
-/// of the level above where rank A ≤ r (its holes and its primes that
-/// contain I_{r+1}(A)); so each level decomposes L + I_{r+1}([A|c]) for
-/// those pieces L only (pieces whose only real point is q = 0 are dropped:
-/// so are all their subvarieties' real points).
+/// What the case analysis by rank ([`by_rank`]) asks of its caller besides
+/// the coefficient domain: what is known of a prime's real points, whether
+/// that proves it has no real rotation, and what to record of each
+/// decomposition. Over Q: [`reality`] ([`RealPoints`]); over Q(a): n2 in
+/// the prime, and a completeness proof of every decomposition
+/// ([`crate::mechanism::boxed::function_field`]).
+pub trait RankCases<Q: RationalField> {
+    /// What is known of a prime's real points.
+    type Reality: Clone;
+    /// The real points of the prime `p` (conditions met over Q(a) pushed
+    /// to `conditions`).
+    fn reality(&mut self, p: &Prime<Q::Elem>, conditions: &mut Vec<Poly<Q::Elem>>) -> Result<Self::Reality>;
+    /// Whether `r` proves the prime free of real rotations (it leaves the
+    /// list; so do the real points of its subvarieties).
+    fn absent(&self, r: &Self::Reality) -> bool;
+    /// Called after each decomposition of `gens` into `primes` at rank
+    /// `level` (`hole`: P + I_r(A) of a component P, else L +
+    /// I_{r+1}([A|c])), which took `seconds`.
+    #[allow(clippy::too_many_arguments)]
+    fn decomposed(
+        &mut self,
+        level: usize,
+        hole: bool,
+        gens: Vec<Poly<Q::Elem>>,
+        primes: Vec<Prime<Q::Elem>>,
+        seconds: f64,
+        conditions: &mut Vec<Poly<Q::Elem>>,
+    ) -> Result<()> {
+        let _ = (level, hole, gens, primes, seconds, conditions);
+        Ok(())
+    }
+}
+
+/// The real points over Q of the linear model's primes ([`reality`]).
+pub struct RealPoints<'a, Q: RationalField> {
+    /// The linear model.
+    pub model: &'a LinearModel<Q>,
+}
+
+impl<Q: RationalField> RankCases<Q> for RealPoints<'_, Q> {
+    type Reality = Reality<Q::Elem>;
+    fn reality(&mut self, p: &Prime<Q::Elem>, _conditions: &mut Vec<Poly<Q::Elem>>) -> Result<Reality<Q::Elem>> {
+        reality(self.model, p)
+    }
+    fn absent(&self, r: &Reality<Q::Elem>) -> bool {
+        r.absent()
+    }
+}
+
+/// Run the case analysis over Q (see the module documentation):
+/// [`by_rank`] over [`Rationals`] with the real points of [`reality`].
 pub fn case_analysis<Q: RationalField>(
     model: &LinearModel<Q>,
     factor: Factorer<'_, Q>,
     opts: &Options,
 ) -> Result<CaseAnalysis<Q::Elem>> {
-    let r = &model.ring;
     let (a, ac) = (model.a(), model.ac());
+    by_rank(&Rationals, &model.ring, (&a, &ac), factor, opts, &mut RealPoints { model }, &mut Vec::new())
+}
+
+/// The case analysis by rank of the linear model A·B = c, `a` = A and `ac`
+/// = [A|c], over `domain` (Q, or Q(a) with its conditions pushed to
+/// `conditions`). Level by level: V(I_{r+1}([A|c])) lies in
+/// V(I_{r+1}(A)), which is covered by the pieces of the level above where
+/// rank A ≤ r (its holes and its primes that contain I_{r+1}(A)); so each
+/// level decomposes L + I_{r+1}([A|c]) for those pieces L only (pieces
+/// with no real rotation by [`RankCases::absent`] are dropped: so are all
+/// their subvarieties' real points). The primes at a level are the
+/// minimal ones among all found there, sorted by dimension descending
+/// then text.
+pub fn by_rank<Q: RationalField, D: CoefficientDomain<Q>, S: RankCases<Q>>(
+    domain: &D,
+    ring: &PolyRing<Q>,
+    (a, ac): (&Matrix<Poly<Q::Elem>>, &Matrix<Poly<Q::Elem>>),
+    factor: Factorer<'_, Q>,
+    opts: &Options,
+    cases: &mut S,
+    conditions: &mut Vec<Poly<Q::Elem>>,
+) -> Result<CaseAnalysis<Q::Elem, S::Reality>> {
     let mut components = Vec::new();
     let mut discarded = Vec::new();
     let mut certified = true;
@@ -199,25 +269,28 @@ pub fn case_analysis<Q: RationalField>(
     let mut low: Vec<Vec<Poly<Q::Elem>>> = vec![Vec::new()];
     let mut levels = Vec::new();
     for rank_r in (0..=3usize).rev() {
-        let gens = minor_ideal(&Rationals, r, &ac, rank_r + 1, &mut Vec::new())?;
-        let ia = minor_ideal(&Rationals, r, &a, rank_r, &mut Vec::new())?;
+        let gens = minor_ideal(domain, ring, ac, rank_r + 1, conditions)?;
+        let ia = minor_ideal(domain, ring, a, rank_r, conditions)?;
         let mut found: Vec<Prime<Q::Elem>> = Vec::new();
         for l in &low {
             let mut g = l.clone();
             g.extend(gens.iter().cloned());
-            let dec = minimal_primes(r, &g, factor, opts)?;
-            for p in dec.primes {
+            let t = std::time::Instant::now();
+            let dec = minimal_primes_over(domain, ring, &g, factor, opts, conditions)?;
+            let seconds = t.elapsed().as_secs_f64();
+            for p in &dec.primes {
                 if !found.iter().any(|q| q.basis == p.basis) {
-                    found.push(p);
+                    found.push(p.clone());
                 }
             }
+            cases.decomposed(rank_r, false, g, dec.primes, seconds, conditions)?;
         }
         // Keep the minimal ones.
         let mut primes = Vec::new();
         for (i, p) in found.iter().enumerate() {
             let mut redundant = false;
             for (j, q) in found.iter().enumerate() {
-                if i != j && contains_all(r, &p.basis, &q.basis)? {
+                if i != j && contains_all_over(domain, ring, &p.basis, &q.basis, conditions)? {
                     redundant = true;
                 }
             }
@@ -225,32 +298,34 @@ pub fn case_analysis<Q: RationalField>(
                 primes.push(p.clone());
             }
         }
-        primes.sort_by_cached_key(|p| (std::cmp::Reverse(p.dimension), p.to_text(r)));
+        primes.sort_by_cached_key(|p| (std::cmp::Reverse(p.dimension), p.to_text(ring)));
         levels.push((rank_r, primes.clone()));
         let mut next_low = Vec::new();
         for p in primes {
-            let real = reality(model, &p)?;
-            if rank_r > 0 && contains_all(r, &p.basis, &ia)? {
-                if !real.absent() {
+            let real = cases.reality(&p, conditions)?;
+            if rank_r > 0 && contains_all_over(domain, ring, &p.basis, &ia, conditions)? {
+                if !cases.absent(&real) {
                     next_low.push(p.basis.clone());
                 }
                 continue;
             }
-            let piece = Piece { prime: p.clone(), reality: real.clone() };
             // Only a proved absence leaves the list; a piece whose reality
             // is not decided stays, as a component.
-            if real.absent() {
-                discarded.push((rank_r, piece));
+            if cases.absent(&real) {
+                discarded.push((rank_r, Piece { prime: p, reality: real }));
                 continue;
             }
             let mut holes = Vec::new();
             if rank_r > 0 {
                 let mut g = p.basis.clone();
                 g.extend(ia.iter().cloned());
-                let hd = minimal_primes(r, &g, factor, opts)?;
+                let t = std::time::Instant::now();
+                let hd = minimal_primes_over(domain, ring, &g, factor, opts, conditions)?;
+                let seconds = t.elapsed().as_secs_f64();
+                cases.decomposed(rank_r, true, g, hd.primes.clone(), seconds, conditions)?;
                 for h in hd.primes {
-                    let re = reality(model, &h)?;
-                    if !re.absent() {
+                    let re = cases.reality(&h, conditions)?;
+                    if !cases.absent(&re) {
                         certified &= h.certified;
                         next_low.push(h.basis.clone());
                         holes.push(Piece { prime: h, reality: re });
@@ -258,7 +333,7 @@ pub fn case_analysis<Q: RationalField>(
                 }
             }
             certified &= p.certified;
-            components.push(StratumComponent { rank: rank_r, piece, holes });
+            components.push(StratumComponent { rank: rank_r, piece: Piece { prime: p, reality: real }, holes });
         }
         low = next_low;
     }
