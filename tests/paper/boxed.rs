@@ -11,6 +11,8 @@ use tetrapair::field::{QMal, Ring};
 use tetrapair::mechanism::boxed::proofs::{prove, residuals_on, Method};
 use tetrapair::mechanism::boxed::{self, certify_kummer, symbolic, BoxSpec};
 use tetrapair::mechanism::constraints;
+use tetrapair::mechanism::labels::Plane;
+use tetrapair::mechanism::manifold::components::{ComponentId, FamilyId};
 use tetrapair::mechanism::manifold::strata::Reality;
 use tetrapair::mechanism::manifold::{self, linear_model, ManifoldBudget};
 use tetrapair::poly::{Order, PolyRing};
@@ -217,7 +219,7 @@ fn symbolic_translation_formulas_in_the_half_sizes() {
     let spec = BoxSpec::parse("a, b, c").unwrap();
     let f = symbolic::formulas(&spec, &ManifoldBudget::default()).unwrap();
     let mut out = String::new();
-    for (name, p) in &f {
+    for (_, name, p) in &f {
         assert!(p.holds(), "{name}");
         assert_eq!(p.method, Method::Identity);
         out += &format!("{name}\n  {}\n  {}\n  {}\n", p.quaternion_text(), p.translation_text(), p.translation_latex());
@@ -225,7 +227,7 @@ fn symbolic_translation_formulas_in_the_half_sizes() {
     assert_eq!(f.len(), 6);
     assert_snap!("box_translations_abc", out);
     // Specialised at the cube (a1 = a2 = a3 = 1) the xy formula is Chen's.
-    let xy = &f.iter().find(|(n, _)| n == "type I xy").unwrap().1;
+    let xy = &f.iter().find(|(id, _, _)| *id == ComponentId::Family(FamilyId::TypeI(Plane::Xy))).unwrap().2;
     let r = &xy.chart.ring;
     let cube = PolyRing::new(QMal, &["w", "x", "y"], Order::Grevlex).unwrap();
     let at_cube = [cube.gen(0), cube.gen(1), cube.gen(2), cube.one(), cube.one(), cube.one()];

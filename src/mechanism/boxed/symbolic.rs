@@ -52,6 +52,7 @@ use super::proofs::{prove, Chart, ComponentProof, Method};
 use super::{analyse as analyse_numeric, BoxAnalysis, BoxSpec, Size};
 use crate::error::Result;
 use crate::field::{QMal, RationalField, Ring};
+use crate::mechanism::manifold::components::ComponentId;
 use crate::mechanism::manifold::ManifoldBudget;
 use crate::poly::groebner::decompose::CoefficientDomain;
 use crate::poly::{Order, PolyRing};
@@ -706,20 +707,23 @@ pub fn analyse(spec: &BoxSpec, budget: &ManifoldBudget) -> Result<SymbolicAnalys
     let shapes: Vec<Vec<_>> = generic.iter().map(|g| g.components.iter().map(shape).collect()).collect();
     let consistent = shapes.windows(2).all(|w| w[0] == w[1]);
     let first = &generic[0];
-    // The component of a specialisation named as the first one's i-th (the
-    // lists may differ in length: a component real at one box only).
-    fn same_name<'a>(
+    // The component of a specialisation with the first one's i-th typed
+    // identity (the lists may differ in length: a component real at one
+    // box only).
+    fn same_component<'a>(
         first: &BoxAnalysis<QMal>,
         g: &'a BoxAnalysis<QMal>,
         i: usize,
     ) -> Option<&'a super::BoxComponent<QMal>> {
-        let name = &first.components[i].name;
-        g.components.iter().find(|d| &d.name == name)
+        let id = &first.components[i].id;
+        g.components.iter().find(|d| &d.id == id)
     }
     let mut components = Vec::new();
     for (i, c) in first.components.iter().enumerate() {
-        let at: Vec<Vec<String>> =
-            generic.iter().map(|g| same_name(first, g, i).map(|d| d.rotations.clone()).unwrap_or_default()).collect();
+        let at: Vec<Vec<String>> = generic
+            .iter()
+            .map(|g| same_component(first, g, i).map(|d| d.rotations.clone()).unwrap_or_default())
+            .collect();
         let same = at.windows(2).all(|w| w[0] == w[1]);
         let mut proof: Option<ComponentProof<QMal>> = None;
         if same {
@@ -727,7 +731,7 @@ pub fn analyse(spec: &BoxSpec, budget: &ManifoldBudget) -> Result<SymbolicAnalys
                 proof = Some(prove(&ch)?);
             }
         }
-        let all_real = generic.iter().all(|g| same_name(first, g, i).is_some_and(|d| d.real));
+        let all_real = generic.iter().all(|g| same_component(first, g, i).is_some_and(|d| d.real));
         let (translation, latex, quaternion, proof_text) = match &proof {
             Some(p) if p.holds() && p.method == Method::Identity => (
                 (c.translation_dimension == 0).then(|| p.translation_text()),
@@ -740,7 +744,7 @@ pub fn analyse(spec: &BoxSpec, budget: &ManifoldBudget) -> Result<SymbolicAnalys
                 None,
                 None,
                 None,
-                if generic.iter().all(|g| same_name(first, g, i).is_none_or(|d| d.proved())) {
+                if generic.iter().all(|g| same_component(first, g, i).is_none_or(|d| d.proved())) {
                     SymbolicProof::PerSpecialisation
                 } else {
                     SymbolicProof::Failed
@@ -1121,9 +1125,13 @@ fn derived_cases(
     Ok(out)
 }
 
+/// One symbolic translation proof: the component's typed identity, its
+/// name (for text) and the proof.
+pub type FormulaProof = (ComponentId, String, ComponentProof<QMal>);
+
 /// The symbolic translation proofs alone (no specialisation of the special
 /// cases): for the benches and the snapshot of the formulas.
-pub fn formulas(spec: &BoxSpec, budget: &ManifoldBudget) -> Result<Vec<(String, ComponentProof<QMal>)>> {
+pub fn formulas(spec: &BoxSpec, budget: &ManifoldBudget) -> Result<Vec<FormulaProof>> {
     let mut rng = SplitMix64::new(SEED);
     let vals = values(spec, &mut rng, &[], &[]);
     let s = spec.specialise(&vals).expect("positive sizes");
@@ -1131,7 +1139,7 @@ pub fn formulas(spec: &BoxSpec, budget: &ManifoldBudget) -> Result<Vec<(String, 
     let mut out = Vec::new();
     for c in &an.components {
         if let Some(ch) = symbolic_chart(spec, &c.proof.chart)? {
-            out.push((c.name.clone(), prove(&ch)?));
+            out.push((c.id.clone(), c.name.clone(), prove(&ch)?));
         }
     }
     Ok(out)

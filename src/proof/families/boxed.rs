@@ -12,7 +12,9 @@ use crate::field::{QMal, RationalField, Ring};
 use crate::mechanism::boxed::function_field::{self, ParamBox};
 use crate::mechanism::boxed::{self, symbolic, BoxSpec};
 use crate::mechanism::constraints;
+use crate::mechanism::labels::Plane;
 use crate::mechanism::linkage::Mechanism;
+use crate::mechanism::manifold::components::{ComponentId, FamilyId};
 use crate::mechanism::manifold::{self, ManifoldBudget};
 use crate::poly::{Order, PolyRing};
 use crate::proof::family::{FamilyOutcome, Formula};
@@ -85,7 +87,7 @@ pub fn run_in<Q: RationalField>(coeff: Q, input: &Input) -> Result<FamilyOutcome
     let f = symbolic::formulas(&spec, &budget)?;
     let mut obligations = Vec::new();
     let mut planes = 0;
-    for (name, p) in &f {
+    for (id, name, p) in &f {
         obligations.push(Obligation::check(
             format!(
                 "{name}: {}, {}: all twelve residual numerators are the zero polynomial in the parameters and a1, a2, a3",
@@ -94,7 +96,7 @@ pub fn run_in<Q: RationalField>(coeff: Q, input: &Input) -> Result<FamilyOutcome
             ),
             p.holds(),
         ));
-        if name.starts_with("type I") && p.holds() {
+        if matches!(id, ComponentId::Family(FamilyId::TypeI(_))) && p.holds() {
             planes += 1;
             formulas.push(Formula {
                 name: format!("box translation on {name} (half-sizes a1, a2, a3)"),
@@ -106,7 +108,7 @@ pub fn run_in<Q: RationalField>(coeff: Q, input: &Input) -> Result<FamilyOutcome
     obligations.push(Obligation::count("type I planes of rotations proved for every box", 3, planes));
     // Negative control: the xy translation with a1 and a3 swapped (a1 and
     // a2 would be a symmetry of it).
-    if let Some((_, xy)) = f.iter().find(|(n, _)| n == "type I xy") {
+    if let Some((_, _, xy)) = f.iter().find(|(id, _, _)| *id == ComponentId::Family(FamilyId::TypeI(Plane::Xy))) {
         let r = &xy.chart.ring;
         let n = r.nvars();
         let sw: Vec<_> = (0..n)
