@@ -37,7 +37,7 @@ use super::spec::{BoxSpec, Size};
 use crate::error::{Error, Result};
 use crate::field::{RationalField, Ring};
 use crate::matrix::Matrix;
-use crate::mechanism::manifold::strata::{by_rank, RankCases};
+use crate::mechanism::manifold::strata::{by_rank, RankCases, Step};
 use crate::poly::factor;
 use crate::poly::groebner::decompose::{contains_all_over, CoefficientDomain, Params, Prime};
 use crate::poly::groebner::ideal::radical_contains_params;
@@ -928,15 +928,8 @@ impl<Q: RationalField> RankCases<Q> for FieldSteps<'_, Q> {
     fn absent(&self, only_origin: &bool) -> bool {
         *only_origin
     }
-    fn decomposed(
-        &mut self,
-        level: usize,
-        hole: bool,
-        gens: Vec<Poly<Q::Elem>>,
-        primes: Vec<Prime<Q::Elem>>,
-        seconds: f64,
-        conditions: &mut Vec<Poly<Q::Elem>>,
-    ) -> Result<()> {
+    fn decomposed(&mut self, step: Step<Q::Elem>, conditions: &mut Vec<Poly<Q::Elem>>) -> Result<()> {
+        let Step { level, hole, gens, primes, seconds } = step;
         let t = std::time::Instant::now();
         let completeness = completeness(self.ring, self.params, &gens, &primes, self.opts, conditions)?;
         let what = if hole { "hole" } else { "level" };

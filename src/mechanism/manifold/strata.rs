@@ -198,22 +198,29 @@ pub trait RankCases<Q: RationalField> {
     /// Whether `r` proves the prime free of real rotations (it leaves the
     /// list; so do the real points of its subvarieties).
     fn absent(&self, r: &Self::Reality) -> bool;
-    /// Called after each decomposition of `gens` into `primes` at rank
-    /// `level` (`hole`: P + I_r(A) of a component P, else L +
-    /// I_{r+1}([A|c])), which took `seconds`.
-    #[allow(clippy::too_many_arguments)]
-    fn decomposed(
-        &mut self,
-        level: usize,
-        hole: bool,
-        gens: Vec<Poly<Q::Elem>>,
-        primes: Vec<Prime<Q::Elem>>,
-        seconds: f64,
-        conditions: &mut Vec<Poly<Q::Elem>>,
-    ) -> Result<()> {
-        let _ = (level, hole, gens, primes, seconds, conditions);
+    /// Called after each decomposition of the case analysis.
+    fn decomposed(&mut self, step: Step<Q::Elem>, conditions: &mut Vec<Poly<Q::Elem>>) -> Result<()> {
+        let _ = (step, conditions);
         Ok(())
     }
+}
+
+/// A matrix of the linear model (A or [A|c]) over the polynomials of Q.
+pub type Model<Q> = Matrix<Poly<<Q as Ring>::Elem>>;
+
+/// One decomposition of the case analysis ([`RankCases::decomposed`]).
+pub struct Step<E> {
+    /// The rank level r.
+    pub level: usize,
+    /// Whether the generators are P + I_r(A) of a component P (a hole),
+    /// else L + I_{r+1}([A|c]) of a piece L of the level above.
+    pub hole: bool,
+    /// The generators.
+    pub gens: Vec<Poly<E>>,
+    /// Their minimal primes.
+    pub primes: Vec<Prime<E>>,
+    /// Wall-clock seconds of the decomposition.
+    pub seconds: f64,
 }
 
 /// The real points over Q of the linear model's primes ([`reality`]).
@@ -256,7 +263,7 @@ pub fn case_analysis<Q: RationalField>(
 pub fn by_rank<Q: RationalField, D: CoefficientDomain<Q>, S: RankCases<Q>>(
     domain: &D,
     ring: &PolyRing<Q>,
-    (a, ac): (&Matrix<Poly<Q::Elem>>, &Matrix<Poly<Q::Elem>>),
+    (a, ac): (&Model<Q>, &Model<Q>),
     factor: Factorer<'_, Q>,
     opts: &Options,
     cases: &mut S,
@@ -283,7 +290,7 @@ pub fn by_rank<Q: RationalField, D: CoefficientDomain<Q>, S: RankCases<Q>>(
                     found.push(p.clone());
                 }
             }
-            cases.decomposed(rank_r, false, g, dec.primes, seconds, conditions)?;
+            cases.decomposed(Step { level: rank_r, hole: false, gens: g, primes: dec.primes, seconds }, conditions)?;
         }
         // Keep the minimal ones.
         let mut primes = Vec::new();
@@ -322,7 +329,8 @@ pub fn by_rank<Q: RationalField, D: CoefficientDomain<Q>, S: RankCases<Q>>(
                 let t = std::time::Instant::now();
                 let hd = minimal_primes_over(domain, ring, &g, factor, opts, conditions)?;
                 let seconds = t.elapsed().as_secs_f64();
-                cases.decomposed(rank_r, true, g, hd.primes.clone(), seconds, conditions)?;
+                let step = Step { level: rank_r, hole: true, gens: g, primes: hd.primes.clone(), seconds };
+                cases.decomposed(step, conditions)?;
                 for h in hd.primes {
                     let re = cases.reality(&h, conditions)?;
                     if !cases.absent(&re) {
