@@ -178,12 +178,12 @@ impl<Q: RationalField> BoxAnalysis<Q> {
 /// Whether the ideal with reduced Gröbner basis `basis` (linear forms and
 /// k ≥ 2 quadrics uᵢ² − fᵢ in distinct variables uᵢ, such as the binomials
 /// uᵢ² − cᵢ·t² of a box's conics) is proved prime by Kummer theory: the
-/// shared test [`decompose::param_certify_kummer`] with no parameters,
+/// shared test [`decompose::certify_kummer`] with no parameters,
 /// which [`decompose::certify_prime`] also runs. `false` means "not
 /// proved".
 pub fn certify_kummer<Q: RationalField>(ring: &PolyRing<Q>, basis: &[Poly<Q::Elem>]) -> Result<bool> {
     let factor = |r: &PolyRing<Q>, f: &Poly<Q::Elem>| crate::poly::factor::multivariate::factor(r, f);
-    decompose::param_certify_kummer(ring, decompose::Params { nx: ring.nvars() }, basis, &factor)
+    decompose::certify_kummer(ring, decompose::Params { nx: ring.nvars() }, basis, &factor)
 }
 
 /// Names of the free translation parameters.
@@ -537,6 +537,34 @@ fn ring_degree<Q: RationalField>(r: &PolyRing<Q>, m: crate::poly::Mono) -> u32 {
     r.exps(m).iter().sum()
 }
 
+/// The seeded random points of a sampled check (this module's and the
+/// descent's): 32 points of `n` rational coordinates u/d, u ∈ [−5, 5],
+/// d ∈ [1, 4], from [`SplitMix64`] (the same points on every backend);
+/// a check takes the first that avoids its zero denominators.
+pub fn sample_points<Q: RationalField>(k: &Q, n: usize, seed: u64) -> impl Iterator<Item = Vec<Q::Elem>> + '_ {
+    let mut rng = SplitMix64::new(seed);
+    (0..32).map(move |_| {
+        (0..n)
+            .map(|_| {
+                let u = (rng.next_u64() % 11) as i64 - 5;
+                let d = (rng.next_u64() % 4) as i64 + 1;
+                k.div(&k.from_i64(u), &k.from_i64(d)).expect("d > 0")
+            })
+            .collect()
+    })
+}
+
+/// The [`sample_points`] of a rational chart (an empty ideal), in its
+/// variables; `None` for a normal-form chart (no point to sample).
+pub fn chart_points<Q: RationalField>(chart: &Chart<Q>, seed: u64) -> Option<impl Iterator<Item = Vec<Q::Elem>> + '_> {
+    chart.ideal.is_empty().then(|| sample_points(chart.ring.coeff(), chart.ring.nvars(), seed))
+}
+
+/// A sample point as text `w = 1/2, x = -3, …` (the chart's variables).
+pub fn point_text<Q: RationalField>(r: &PolyRing<Q>, pt: &[Q::Elem]) -> String {
+    r.vars().iter().zip(pt).map(|(n, v)| format!("{n} = {}", r.coeff().fmt_elem(v))).collect::<Vec<_>>().join(", ")
+}
+
 /// An exact check at a seeded random rational point of a rational chart:
 /// the moved vertices Q'i = R·Qi + b substituted into the derived
 /// conditions of [`constraints::derive_for`] (the library's first
@@ -547,20 +575,11 @@ pub fn sample_check<Q: RationalField>(
     seed: u64,
 ) -> Result<Option<(String, bool)>> {
     let chart = &proof.chart;
-    if !chart.ideal.is_empty() {
+    let Some(points) = chart_points(chart, seed) else {
         return Ok(None);
-    }
-    let r = &chart.ring;
-    let k = r.coeff();
-    let mut rng = SplitMix64::new(seed);
-    for _ in 0..32 {
-        let pt: Vec<Q::Elem> = (0..r.nvars())
-            .map(|_| {
-                let n = (rng.next_u64() % 11) as i64 - 5;
-                let d = (rng.next_u64() % 4) as i64 + 1;
-                k.div(&k.from_i64(n), &k.from_i64(d)).expect("d > 0")
-            })
-            .collect();
+    };
+    let (r, k) = (&chart.ring, chart.ring.coeff());
+    for pt in points {
         let den = r.eval(&proof.den, &pt)?;
         let rot = rotation(r, &chart.q);
         let n2 = r.eval(&rot.n2, &pt)?;
@@ -586,8 +605,7 @@ pub fn sample_check<Q: RationalField>(
             }
         }
         let ok = check_point(system, &coords)?.holds();
-        let text = r.vars().iter().zip(&pt).map(|(n, v)| format!("{n} = {}", k.fmt_elem(v))).collect::<Vec<_>>();
-        return Ok(Some((text.join(", "), ok)));
+        return Ok(Some((point_text(r, &pt), ok)));
     }
     Ok(None)
 }
