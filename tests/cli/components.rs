@@ -434,7 +434,14 @@ fn symbolic_box_curve_proved_over_the_function_field() {
     assert_eq!(special.len(), 6, "{out}");
     assert!(special.iter().all(|c| c["proved"] == true && c["analysed"] == true), "{out}");
     assert!(special.iter().all(|c| c["decided"].as_str().is_some_and(|d| d.ends_with(": true"))), "{out}");
-    let (_, text, _) = tetrapair(&["components", "--box", "a, b, c"]);
+}
+
+/// The text form of the same analysis as the test above (a test of its own,
+/// so that the two runs of the generic box go on side by side).
+#[test]
+fn symbolic_box_curve_in_the_text_report() {
+    let (code, text, err) = tetrapair(&["components", "--box", "a, b, c"]);
+    assert_eq!(code, 0, "{err}");
     assert!(text.contains("verdict: proved ("), "{text}");
     assert!(!text.contains("closed form holding: false"), "{text}");
     assert!(!text.contains("not linear in the sizes: not substituted"), "{text}");
