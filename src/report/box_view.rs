@@ -29,6 +29,7 @@ use crate::mechanism::boxed::physical;
 use crate::mechanism::boxed::poses::BoxCatalog;
 use crate::mechanism::boxed::range::{component_motion, parse_rational_axis};
 use crate::mechanism::boxed::BoxAnalysis;
+use crate::mechanism::manifold::sampling::float_terms;
 
 /// Starts of the numeric tracing of a curve, its seed, step (arc length
 /// on the unit quaternions) and step bound.
@@ -168,18 +169,7 @@ pub fn box_view<Q: RationalField>(an: &BoxAnalysis<Q>, catalog: &BoxCatalog) -> 
             continue;
         }
         let piece = &an.analysis.cases.components[ci];
-        let gens: Vec<physical::FloatPoly> = piece
-            .piece
-            .prime
-            .basis
-            .iter()
-            .map(|g| {
-                g.terms()
-                    .iter()
-                    .map(|(mm, cc)| (std::array::from_fn(|i| r.exp(*mm, i)), r.coeff().to_f64(cc)))
-                    .collect()
-            })
-            .collect();
+        let gens: Vec<physical::FloatPoly> = piece.piece.prime.basis.iter().map(|g| float_terms(r, g)).collect();
         let branches = physical::trace(h, &gens, TRACE_STARTS, TRACE_SEED, TRACE_STEP, TRACE_MAX_STEPS);
         for (bi, branch) in branches.iter().enumerate() {
             let samples = (0..=SAMPLES)

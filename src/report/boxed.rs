@@ -21,6 +21,7 @@ use crate::mechanism::boxed::physical::{self, PhysicalSearch};
 use crate::mechanism::boxed::poses::{box_catalog, BoxCatalog, BoxPose};
 use crate::mechanism::boxed::proofs::Method;
 use crate::mechanism::boxed::{BoxAnalysis, Size};
+use crate::mechanism::manifold::sampling::float_terms;
 use serde::Serialize;
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
@@ -130,13 +131,7 @@ fn physical_of<Q: RationalField>(
     }
     let r = &an.model.ring;
     let k = r.coeff();
-    let gens: Vec<physical::FloatPoly> = piece
-        .piece
-        .prime
-        .basis
-        .iter()
-        .map(|g| g.terms().iter().map(|(m, c)| (std::array::from_fn(|i| r.exp(*m, i)), k.to_f64(c))).collect())
-        .collect();
+    let gens: Vec<physical::FloatPoly> = piece.piece.prime.basis.iter().map(|g| float_terms(r, g)).collect();
     // A numeric box only (a symbolic one has no report).
     let half: Vec<f64> = an
         .spec

@@ -8,7 +8,9 @@
 //! Canonical form of a [`SamplingReport`]: counts per component in a
 //! `BTreeMap` (sorted by name), the seed and the tolerance recorded.
 
+use crate::field::RationalField;
 use crate::mechanism::frames::{edge_pairs, vertex, Frame};
+use crate::poly::{Poly, PolyRing};
 use nalgebra::{Matrix3, Matrix6, Rotation3, UnitQuaternion, Vector3, Vector6};
 use serde::Serialize;
 use std::collections::BTreeMap;
@@ -16,6 +18,15 @@ use std::collections::BTreeMap;
 /// The seeded generator of the start poses (the crate's one splitmix64),
 /// re-exported where the sampling's callers have always found it.
 pub use crate::rng::SplitMix64;
+
+/// A polynomial in the quaternion (w, x, y, z) as floating-point terms
+/// (exponents, coefficient): the form the numeric sampling, the physical
+/// search and the reports' plots evaluate (floating point, for display and
+/// search only; nothing proved rests on it).
+pub fn float_terms<Q: RationalField>(r: &PolyRing<Q>, g: &Poly<Q::Elem>) -> Vec<([u32; 4], f64)> {
+    let k = r.coeff();
+    g.terms().iter().map(|(m, c)| (std::array::from_fn(|i| r.exp(*m, i)), k.to_f64(c))).collect()
+}
 
 /// A component to classify into: its name and its prime's generators as
 /// f64 polynomials in (w, x, y, z) (exponent vector, coefficient).

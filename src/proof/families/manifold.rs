@@ -100,28 +100,13 @@ fn targets<Q: RationalField>(
     comps: &[Component],
 ) -> Vec<sampling::Target> {
     let r = &model.ring;
-    let k = r.coeff();
     let mut out: Vec<sampling::Target> = ca
         .components
         .iter()
         .zip(comps)
         .map(|(c, comp)| sampling::Target {
             name: comp.name.clone(),
-            generators: c
-                .piece
-                .prime
-                .basis
-                .iter()
-                .map(|g| {
-                    g.terms()
-                        .iter()
-                        .map(|(m, c)| {
-                            let e = r.exps(*m);
-                            ([e[0], e[1], e[2], e[3]], k.to_f64(c))
-                        })
-                        .collect()
-                })
-                .collect(),
+            generators: c.piece.prime.basis.iter().map(|g| sampling::float_terms(r, g)).collect(),
         })
         .collect();
     // Lower-dimensional (more special) components first.
