@@ -1,6 +1,8 @@
 //! Proptest strategies as plain bounded functions, and fixed edge cases.
 
 use proptest::prelude::*;
+use tetrapair::field::Field;
+use tetrapair::poly::{Poly, PolyRing};
 
 /// Decimal text of an integer of up to `digits` digits, possibly negative.
 pub fn big_int_text(digits: usize) -> impl Strategy<Value = String> {
@@ -49,4 +51,22 @@ pub fn edge_rationals<Q: tetrapair::field::RationalField>(q: &Q) -> Vec<Q::Elem>
         .iter()
         .map(|(n, d)| q.div(&q.from_decimal_str(n).unwrap(), &q.from_decimal_str(d).unwrap()).unwrap())
         .collect()
+}
+
+/// The terms of a random polynomial in x, y, z: ((a, b, c), n, d) is the
+/// term (n/d)·x^a y^b z^c.
+pub type XyzSpec = Vec<((u32, u32, u32), i64, i64)>;
+
+/// A random polynomial in x, y, z: one to four terms with exponents below
+/// (3, 3, 2), coefficients n/d with n in -5..=5 and d in 1..=3.
+pub fn xyz_poly() -> impl Strategy<Value = XyzSpec> {
+    proptest::collection::vec(((0u32..3, 0u32..3, 0u32..2), -5i64..=5, 1i64..=3), 1..=4)
+}
+
+/// The polynomial of `spec` (see [`xyz_poly`]) in a ring whose first three
+/// variables are x, y, z.
+pub fn xyz_build<F: Field>(ring: &PolyRing<F>, spec: &[((u32, u32, u32), i64, i64)]) -> Poly<F::Elem> {
+    let k = ring.coeff();
+    let terms = spec.iter().map(|&((a, b, c), n, d)| (vec![a, b, c], k.from_ratio(n, d).unwrap())).collect();
+    ring.from_terms(terms).unwrap()
 }

@@ -3,6 +3,7 @@
 //! malachite against num, inputs that trip the modular images (an
 //! unlucky prime), and the edge cases (zero ideal, unit ideal).
 
+use crate::common::strategies::{xyz_build as build, xyz_poly as arb_poly};
 use proptest::prelude::*;
 use tetrapair::field::{Field, QMal, QNum, RationalField};
 use tetrapair::poly::groebner::{buchberger, groebner_f4, is_groebner, is_reduced, normal_form};
@@ -101,18 +102,6 @@ fn zero_and_unit_ideals() {
     assert_eq!(texts(&r, &groebner_f4(&r, &g).unwrap()), vec!["1"]);
     let g = vec![parse(&r, "3").unwrap()];
     assert_eq!(texts(&r, &groebner_f4(&r, &g).unwrap()), vec!["1"]);
-}
-
-/// A random polynomial in x, y, z: up to four terms of degree at most 3,
-/// coefficients in -5..=5 (some with denominators).
-fn arb_poly() -> impl Strategy<Value = Vec<((u32, u32, u32), i64, i64)>> {
-    prop::collection::vec(((0u32..3, 0u32..3, 0u32..2), -5i64..=5, 1i64..=3), 1..=4)
-}
-
-fn build<F: Field>(ring: &PolyRing<F>, spec: &[((u32, u32, u32), i64, i64)]) -> P<F> {
-    let k = ring.coeff();
-    let terms = spec.iter().map(|&((a, b, c), n, d)| (vec![a, b, c], k.from_ratio(n, d).unwrap())).collect();
-    ring.from_terms(terms).unwrap()
 }
 
 /// Homogeneous cubics in x, y, z: term `i` of a spec `(a, c)` is

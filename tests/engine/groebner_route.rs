@@ -7,6 +7,7 @@
 //! error, and the automatic choice computes the bases that F4 cannot
 //! homogenize.
 
+use crate::common::strategies::{xyz_build as build, xyz_poly as arb_poly, XyzSpec};
 use proptest::prelude::*;
 use std::time::Duration;
 use tetrapair::error::{BudgetKind, Error};
@@ -119,16 +120,18 @@ fn the_automatic_choice_computes_what_f4_alone_cannot_homogenize() {
     assert_eq!(texts(&r, &groebner(&r, &g).unwrap()), vec!["x^67108864 - y", "y^2 - 1"]);
 }
 
-/// A random polynomial in x, y, z: up to four terms of degree at most 4,
-/// coefficients in -5..=5 over 1..=3.
-fn arb_poly() -> impl Strategy<Value = Vec<((u32, u32, u32), i64, i64)>> {
-    prop::collection::vec(((0u32..3, 0u32..3, 0u32..2), -5i64..=5, 1i64..=3), 1..=4)
-}
+/// A ring and generators in it.
+type Ideal<F> = (PolyRing<F>, Vec<P<F>>);
 
-fn build<F: Field>(ring: &PolyRing<F>, spec: &[((u32, u32, u32), i64, i64)]) -> P<F> {
-    let k = ring.coeff();
-    let terms = spec.iter().map(|&((a, b, c), n, d)| (vec![a, b, c], k.from_ratio(n, d).unwrap())).collect();
-    ring.from_terms(terms).unwrap()
+/// The generators of `specs` in Q[x, y, z] under the order `which` (lex,
+/// block 1 | 2, block 2 | 1), on malachite and on num.
+fn on_both_backends(specs: &[XyzSpec], which: usize) -> (Ideal<QMal>, Ideal<QNum>) {
+    let order = [Order::Lex, Order::Block { first: 1 }, Order::Block { first: 2 }][which];
+    let r = PolyRing::new(QMal, &["x", "y", "z"], order).unwrap();
+    let rn = PolyRing::new(QNum, &["x", "y", "z"], order).unwrap();
+    let g = specs.iter().map(|s| build(&r, s)).collect();
+    let gn = specs.iter().map(|s| build(&rn, s)).collect();
+    ((r, g), (rn, gn))
 }
 
 /// The basis by `algorithm` within a bound on the test (pairs and
@@ -171,11 +174,7 @@ proptest! {
         specs in prop::collection::vec(arb_poly(), 1..=2),
         which in 0usize..3,
     ) {
-        let order = [Order::Lex, Order::Block { first: 1 }, Order::Block { first: 2 }][which];
-        let r = PolyRing::new(QMal, &["x", "y", "z"], order).unwrap();
-        let rn = PolyRing::new(QNum, &["x", "y", "z"], order).unwrap();
-        let g: Vec<P<QMal>> = specs.iter().map(|s| build(&r, s)).collect();
-        let gn: Vec<P<QNum>> = specs.iter().map(|s| build(&rn, s)).collect();
+        let ((r, g), (rn, gn)) = on_both_backends(&specs, which);
         let bb = bounded(&r, &g, Algorithm::Buchberger);
         let f4 = bounded(&r, &g, Algorithm::F4);
         let f4n = bounded(&rn, &gn, Algorithm::F4);
@@ -199,11 +198,7 @@ proptest! {
         specs in prop::collection::vec(arb_poly(), 3..=3),
         which in 0usize..3,
     ) {
-        let order = [Order::Lex, Order::Block { first: 1 }, Order::Block { first: 2 }][which];
-        let r = PolyRing::new(QMal, &["x", "y", "z"], order).unwrap();
-        let rn = PolyRing::new(QNum, &["x", "y", "z"], order).unwrap();
-        let g: Vec<P<QMal>> = specs.iter().map(|s| build(&r, s)).collect();
-        let gn: Vec<P<QNum>> = specs.iter().map(|s| build(&rn, s)).collect();
+        let ((r, g), (rn, gn)) = on_both_backends(&specs, which);
         let b = groebner_with(&r, &g, &with(Algorithm::F4)).unwrap();
         let bn = groebner_with(&rn, &gn, &with(Algorithm::F4)).unwrap();
         prop_assert!(is_reduced(&r, &b));
