@@ -27,12 +27,20 @@ pub struct LimitArgs {
     /// A box "A, B, C" (positive rationals, each numerator and
     /// denominator below 2^100): the range of that box's mechanism
     /// (default: the paper's cube by its closed forms).
-    #[arg(long = "box", allow_hyphen_values = true, conflicts_with = "mechanism")]
+    #[arg(long = "box", allow_hyphen_values = true, conflicts_with_all = ["mechanism", "parallelepiped"])]
     pub box_: Option<String>,
-    /// A mechanism file (see `components --mechanism`): its range when it is
-    /// a box; any other mechanism is refused (exit 2; not computed yet).
-    #[arg(long)]
+    /// A mechanism file (see `components --mechanism`): the range about the
+    /// axis of any two frames, on the components through the start pose
+    /// (BP) found by its case analysis (a box's file gives the box's
+    /// answer). The axis must lie on such a component with a unique
+    /// translation, and the start pose must be physical (each paired edge
+    /// meeting its partner inside both segments).
+    #[arg(long, conflicts_with = "parallelepiped")]
     pub mechanism: Option<String>,
+    /// The parallelepiped "u1,u2,u3; v1,v2,v3; t1,t2,t3" (see `components
+    /// --parallelepiped`): its range about the axis, as for `--mechanism`.
+    #[arg(long, allow_hyphen_values = true)]
+    pub parallelepiped: Option<String>,
     /// Output format.
     #[arg(long, value_enum, default_value_t = Format::Text)]
     pub format: Format,
@@ -45,9 +53,14 @@ pub fn run(a: &LimitArgs) -> Output {
         Ok(v) => v,
         Err(e) => return fail(e),
     };
-    let from_file = match super::mechanism_file::box_sizes_of(a.mechanism.as_deref(), None, "the range of motion") {
-        Ok(s) => s,
+    let given = match super::mechanism_file::mechanism_arg(a.mechanism.as_deref(), a.parallelepiped.as_deref()) {
+        Ok(g) => g,
         Err(e) => return fail(e),
+    };
+    let from_file = match &given {
+        Some((_, m)) if m.is_box() => super::mechanism_file::box_text(m),
+        Some((label, m)) => return mechanism_range(label, m, &axis, a.format),
+        None => None,
     };
     if a.box_.is_some() || from_file.is_some() {
         let spec = match numeric_box(a.box_.as_deref().or(from_file.as_deref())) {
@@ -76,6 +89,31 @@ pub fn run(a: &LimitArgs) -> Output {
     let text = match a.format {
         Format::Json => json_text(&to_json(&r)),
         Format::Text => to_text(&r),
+    };
+    Output::new(text, 0)
+}
+
+/// `limit` on a mechanism that is not a box: its case analysis over Q
+/// ([`boxed::analyse_mechanism`]), then the range of [`box_range`] on its
+/// components through the start pose.
+fn mechanism_range(label: &str, m: &crate::mechanism::Mechanism, axis: &[String; 3], format: Format) -> Output {
+    let fail = |msg: String| Output::error("tetrapair limit", &msg, format);
+    if let Err(e) = box_axis(&QMal, axis) {
+        return fail(axis_message(e));
+    }
+    let r = match boxed::analyse_mechanism(m, QMal, &ManifoldBudget::default()).and_then(|an| box_range(&an, axis)) {
+        Ok(r) => r,
+        Err(e) => return fail(format!("{label}: {}", axis_message(e))),
+    };
+    let text = match format {
+        Format::Json => {
+            let mut v = box_json(&r);
+            v["mechanism"] = serde_json::json!(label);
+            json_text(&v)
+        }
+        Format::Text => {
+            format!("mechanism: {label}\n{}", ranges_text(&r))
+        }
     };
     Output::new(text, 0)
 }
@@ -145,7 +183,13 @@ fn head(family: &str, axis: &[String], theta: f64, tan_half: &str, end: &RangeEn
 /// at a segment end and the exact checks either side of the end.
 pub fn box_text(spec: &BoxSpec, r: &BoxRange) -> String {
     let mut out = format!("box: {}\n", spec.texts().join(" x "));
-    out += &box_range_text(r);
+    out += &ranges_text(r);
+    out
+}
+
+/// The range and every other motion about the same axis.
+fn ranges_text(r: &BoxRange) -> String {
+    let mut out = box_range_text(r);
     for alt in &r.alternatives {
         out += "another motion about this axis:\n";
         out += &box_range_text(alt);

@@ -137,6 +137,14 @@ pub fn mechanism_arg(
     Ok(None)
 }
 
+/// The sizes "A, B, C" of a mechanism that is the box of Makai and
+/// Tarnai (twice its half-sizes), for a command's `--box` path; `None` for
+/// any other mechanism.
+pub fn box_text(m: &crate::mechanism::Mechanism) -> Option<String> {
+    let two = malachite_q::Rational::from(2);
+    m.box_half_sizes().map(|h| h.iter().map(|x| (x * &two).to_string()).collect::<Vec<_>>().join(", "))
+}
+
 /// For a command computed for boxes only so far (`poses`, `limit`,
 /// `report`): the sizes "A, B, C" of the box that `--mechanism FILE` (or
 /// `--parallelepiped`) is, so that the command runs its `--box` path;
@@ -149,13 +157,10 @@ pub fn box_sizes_of(
     let Some((label, m)) = mechanism_arg(mechanism, parallelepiped)? else {
         return Ok(None);
     };
-    match m.box_half_sizes() {
-        Some(h) => {
-            let two = malachite_q::Rational::from(2);
-            Ok(Some(h.iter().map(|x| (x * &two).to_string()).collect::<Vec<_>>().join(", ")))
-        }
+    match box_text(&m) {
+        Some(t) => Ok(Some(t)),
         None => Err(format!(
-            "{label}: {what} is computed for the box of Makai and Tarnai only so far, and this mechanism ({} + {} vertices, {} pairs) is not a box; `tetrapair components` and `tetrapair check` take any mechanism",
+            "{label}: {what} is computed for the box of Makai and Tarnai only so far, and this mechanism ({} + {} vertices, {} pairs) is not a box; `tetrapair components`, `tetrapair check` and `tetrapair limit` take any mechanism",
             m.p_count(),
             m.q_count(),
             m.edge_pairs().len()

@@ -43,6 +43,37 @@ fn limit_box_non_cube_known_answer() {
     assert!(out.contains("tan(theta/2) = 2/3"), "{out}");
 }
 
+/// `limit --mechanism` on a mechanism that is not a box (issue #23 item
+/// 5): the cube moved by the rotation R of q = (2, 1, 2, 4) (|q|² = 25) and
+/// a translation has, about R·a, the cube's range about a, exactly: the
+/// same tan(θ/2) and the same vertices meeting. R·(0, 4, 3) = (0, 0, 1)
+/// (type I) and R·(1, 1, 1) ∝ (−11, 23, 35) (type 2, to TF).
+#[test]
+fn limit_on_any_mechanism_is_the_range_of_the_cube_in_another_placement() {
+    let rotated = concat!(env!("CARGO_MANIFEST_DIR"), "/data/mechanisms/cube_rotated.json");
+    for (moved, cube_axis) in [("0, 0, 1", "0, 4, 3"), ("-11, 23, 35", "1, 1, 1")] {
+        let (c1, m, e1) = json(&["limit", "--mechanism", rotated, "--axis", moved, "--format", "json"]);
+        let (c2, cube, e2) = json(&["limit", "--box", "2, 2, 2", "--axis", cube_axis, "--format", "json"]);
+        assert_eq!((c1, c2), (0, 0), "{moved}: {e1} {e2}");
+        for key in ["tan_half", "theta_max_deg", "physical_just_inside", "not_physical_just_outside"] {
+            assert_eq!(m[key], cube[key], "{moved}: {key}");
+        }
+        assert_eq!(m["ends_at"], cube["ends_at"], "{moved}");
+        assert_eq!(m["mechanism"], "the cube rotated by q = (2, 1, 2, 4) and moved by (1, -2, 3/2)");
+    }
+    // Negative control: the cube's own axis (0, 4, 3) is on no component of
+    // the moved cube through BP (its planes of axes moved with it).
+    let (code, out, err) = tetrapair(&["limit", "--mechanism", rotated, "--axis", "0, 4, 3"]);
+    assert_eq!((code, out.as_str()), (2, ""));
+    assert!(err.contains("no component through BP of the mechanism"), "{err}");
+    // The rhombohedron's screw about its three-fold axis ends at TF, as
+    // the cube's type 2 does, at 60 degrees.
+    let (code, out, err) = tetrapair(&["limit", "--parallelepiped", "2,1,1; 1,2,1; 1,1,2", "--axis", "1, 1, 1"]);
+    assert_eq!(code, 0, "{err}");
+    assert!(out.starts_with("mechanism: the parallelepiped u, v, t = 2,1,1; 1,2,1; 1,1,2\n"), "{out}");
+    assert!(out.contains("tan(theta/2) = 1/3*sqrt(3)\nends at: TF (Q1=P3, Q2=P1, Q3=P2)"), "{out}");
+}
+
 #[test]
 fn limit_box_axis_on_no_component_names_those_through_bp() {
     let (code, out, err) = tetrapair(&["limit", "--box", "2, 3, 4", "--axis", "1, 1, 1"]);

@@ -488,7 +488,6 @@ fn every_command_takes_a_mechanism_or_says_it_cannot() {
     assert_eq!(from_file, boxed);
     for args in [
         vec!["poses", "--mechanism", ROTATED],
-        vec!["limit", "--mechanism", ROTATED, "--axis", "0, 0, 1"],
         vec!["report", "--mechanism", ROTATED, "--out", "/tmp/tetrapair-mech-report"],
     ] {
         let (code, out, err) = tetrapair(&args);

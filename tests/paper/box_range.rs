@@ -247,6 +247,7 @@ fn tan_half_outside_biquadratic_fields_is_described() {
             tau,
             minimal_polynomial: p,
             coincident: vec![],
+            q_vertices: 4,
             at_endpoint: vec![],
             parallel: vec![],
             before: (k.zero(), true),

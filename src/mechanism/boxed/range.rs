@@ -83,7 +83,7 @@ pub enum Rejection {
 /// the denominator.
 pub type Translation<'a, Q> = (&'a PolyRing<Q>, &'a [Poly<<Q as Ring>::Elem>; 3], &'a Poly<<Q as Ring>::Elem>);
 
-/// A motion along an axis, proved: the twelve derived conditions vanish
+/// A motion along an axis, proved: every derived condition (twelve for a box) vanishes
 /// identically in τ at the moved vertices Q'ᵢ(τ) = vertices[i]/den.
 #[derive(Clone, Debug)]
 pub struct AxisMotion<Q: RationalField> {
@@ -91,8 +91,9 @@ pub struct AxisMotion<Q: RationalField> {
     pub axis: [Q::Elem; 3],
     /// b(τ), each coordinate a reduced rational function.
     pub b: [RatT<Q>; 3],
-    /// Numerators of the moved vertices Q'1..Q'4 (over `den`).
-    pub vertices: [[UPoly<Q>; 3]; 4],
+    /// Numerators of the moved vertices Q'1..Q'm (over `den`), one per
+    /// vertex of the mechanism's frame Q.
+    pub vertices: Vec<[UPoly<Q>; 3]>,
     /// The common denominator (1 + τ²|a|²)·(denominator of b).
     pub den: UPoly<Q>,
 }
@@ -146,8 +147,8 @@ fn upoly_text<Q: RationalField>(k: &Q, p: &[Q::Elem]) -> String {
 /// rotation ideal (in a ring whose variables are w, x, y, z), `b` = num/den
 /// its derived translation (in a ring whose variables are some of w, x, y,
 /// z). Checks that the axis is on the component (every generator vanishes
-/// on q(τ) = (1, τ·a)), then builds Q'ᵢ(τ) and proves all twelve derived
-/// conditions of `sys` identically in τ ([`constraints::residuals`]). A
+/// on q(τ) = (1, τ·a)), then builds Q'ᵢ(τ) and proves every derived
+/// condition of `sys` identically in τ ([`constraints::residuals`]). A
 /// failed check is a [`Rejection`]; `Err` is an engine error.
 pub fn motion_along<Q: RationalField>(
     sys: &ConstraintSystem<Q>,
@@ -191,28 +192,27 @@ pub fn motion_along<Q: RationalField>(
     let (m, n2) = crate::mechanism::rotation::quaternion_matrix(&UniRing(k.clone()), &q);
     let den = dense::mul(k, &n2, &bd);
     let mech = &sys.mechanism;
-    let vertices: [[UPoly<Q>; 3]; 4] = std::array::from_fn(|i| {
-        let qi: [Q::Elem; 3] = std::array::from_fn(|c| k.from_rational(&mech.q(i + 1)[c]));
-        std::array::from_fn(|r| {
-            let mut acc = dense::mul(k, &n2, &bn[r]);
-            for (c, qc) in qi.iter().enumerate() {
-                acc = dense::add(k, &acc, &dense::scale(k, &dense::mul(k, &m[r][c], &bd), qc));
-            }
-            acc
+    let vertices: Vec<[UPoly<Q>; 3]> = (1..=mech.q_count())
+        .map(|i| {
+            let qi: [Q::Elem; 3] = std::array::from_fn(|c| k.from_rational(&mech.q(i)[c]));
+            std::array::from_fn(|r| {
+                let mut acc = dense::mul(k, &n2, &bn[r]);
+                for (c, qc) in qi.iter().enumerate() {
+                    acc = dense::add(k, &acc, &dense::scale(k, &dense::mul(k, &m[r][c], &bd), qc));
+                }
+                acc
+            })
         })
-    });
-    // The twelve derived conditions, identically in t.
+        .collect();
+    // Every derived condition (the twelve of a box), identically in t.
     let ring = PolyRing::new(k.clone(), &["t"], Order::Grevlex)?;
     let to_poly = |p: &UPoly<Q>| -> Result<Poly<Q::Elem>> {
         ring.from_terms(p.iter().enumerate().map(|(i, c)| (vec![i as u32], c.clone())).collect())
     };
-    let pts: [[Poly<Q::Elem>; 3]; 4] = {
-        let mut out: Vec<[Poly<Q::Elem>; 3]> = Vec::new();
-        for v in &vertices {
-            out.push([to_poly(&v[0])?, to_poly(&v[1])?, to_poly(&v[2])?]);
-        }
-        out.try_into().expect("four vertices")
-    };
+    let mut pts: Vec<[Poly<Q::Elem>; 3]> = Vec::with_capacity(vertices.len());
+    for v in &vertices {
+        pts.push([to_poly(&v[0])?, to_poly(&v[1])?, to_poly(&v[2])?]);
+    }
     let res = constraints::residuals(sys, &ring, &pts, &to_poly(&den)?, None)?;
     if let Some((c, r)) = sys.all().zip(&res).find(|(_, r)| !r.is_zero()) {
         return Ok(Err(Rejection::ConditionFails { condition: c.name.clone(), residual: ring.fmt_elem(r) }));
@@ -285,6 +285,9 @@ pub struct ExactEnd<Q: RationalField> {
     pub minimal_polynomial: UPoly<Q>,
     /// The vertex coincidences Q'ᵢ = Pⱼ there, as (i, j), sorted.
     pub coincident: Vec<(usize, usize)>,
+    /// The number of vertices of the frame Q (four for a tetrahedron): an
+    /// end where every one of them meets a vertex of P is a `CP`.
+    pub q_vertices: usize,
     /// The contacts at a segment end there (`P1P3|Q2Q4: lambda = 0`).
     pub at_endpoint: Vec<String>,
     /// The pairs whose edges are parallel (or on one line) there.
@@ -444,7 +447,7 @@ pub fn range_along<Q: RationalField>(
         let s = between(k, Some(r), roots.get(i + 1));
         let ok = physical_at(k, &cs, &s);
         if !ok {
-            let end = end_at(k, &cs, &coin, r.clone(), prev, (s, ok))?;
+            let end = end_at(k, &cs, &coin, sys.mechanism.q_count(), r.clone(), prev, (s, ok))?;
             return Ok(Ok(AxisRange { contacts: cs, end: Some(end) }));
         }
         prev = (s, ok);
@@ -461,8 +464,8 @@ fn coincidence_polys<Q: RationalField>(
 ) -> Vec<((usize, usize), UPoly<Q>)> {
     let k = sys.ring.coeff();
     let mut out = Vec::new();
-    for i in 1..=4 {
-        for j in 1..=4 {
+    for i in 1..=sys.mechanism.q_count() {
+        for j in 1..=sys.mechanism.p_count() {
             let p = sys.mechanism.p(j);
             let g = (0..3).fold(Vec::new(), |g, c| {
                 let d = dense::sub(k, &m.vertices[i - 1][c], &dense::scale(k, &m.den, &k.from_rational(&p[c])));
@@ -478,6 +481,7 @@ fn end_at<Q: RationalField>(
     k: &Q,
     cs: &[Contact<Q>],
     coin: &[((usize, usize), UPoly<Q>)],
+    q_vertices: usize,
     tau: RealAlg<Q>,
     before: (Q::Elem, bool),
     after: (Q::Elem, bool),
@@ -505,7 +509,7 @@ fn end_at<Q: RationalField>(
         }
     }
     let minimal_polynomial = minimal_polynomial(&tau)?;
-    Ok(ExactEnd { tau, minimal_polynomial, coincident, at_endpoint, parallel, before, after })
+    Ok(ExactEnd { tau, minimal_polynomial, coincident, q_vertices, at_endpoint, parallel, before, after })
 }
 
 /// The integer n·d for a positive rational n/d (so √(n/d) = √(nd)/d).
@@ -582,8 +586,8 @@ pub fn tan_half_text<Q: RationalField>(q: &Q, end: &ExactEnd<Q>, n2: &Q::Elem) -
 pub struct BoxRange {
     /// The range: `tan_half` exact (see [`tan_half_text`]; `infinity` when
     /// the pose stays physical up to the half-turn), `ends_at` one of `CP`
-    /// (all four vertices of Q on those of P), `TF` (three: a face of Q on
-    /// a face of P), `vertex coincidence`, `edge contact at a segment
+    /// (every vertex of Q on one of P), `TF` (three of a tetrahedron's
+    /// four: a face of Q on a face of P), `vertex coincidence`, `edge contact at a segment
     /// end`, `parallel edges` or `half-turn`; `end_pose_exact` whether
     /// tan_half is canonical text of a field Q(√m, √n); the two checks
     /// either side of the end exact, at a rational τ.
@@ -601,12 +605,14 @@ pub struct BoxRange {
     pub alternatives: Vec<BoxRange>,
 }
 
-/// The kind of an end from what meets there.
+/// The kind of an end from what meets there: `CP` when every vertex of Q
+/// is on one of P, `TF` when three of a tetrahedron's four are (a face of
+/// Q on a face of P), a vertex coincidence when fewer are.
 pub fn end_kind<Q: RationalField>(end: &ExactEnd<Q>) -> EndKind {
     match end.coincident.len() {
-        4 => EndKind::Cp,
-        3 => EndKind::Tf,
-        1 | 2 => EndKind::VertexCoincidence,
+        n if n > 0 && n == end.q_vertices => EndKind::Cp,
+        3 if end.q_vertices == 4 => EndKind::Tf,
+        n if n > 0 => EndKind::VertexCoincidence,
         _ if !end.parallel.is_empty() && end.at_endpoint.is_empty() => EndKind::ParallelEdges,
         _ => EndKind::EdgeContact,
     }
@@ -786,13 +792,14 @@ pub fn motions_about<Q: RationalField>(an: &BoxAnalysis<Q>, a: &[Q::Elem; 3]) ->
     Ok(out)
 }
 
-/// The physical range about `axis` of a box (`tetrapair limit --box`):
-/// the motion on every component through BP containing the axis; those
-/// with the same b(τ) are one motion (family: their names joined by
-/// ` = `). Errors: an irrational or zero axis, or an axis on no component
-/// through BP (the message names the components through BP).
+/// The physical range about `axis` of a box or of any mechanism
+/// (`tetrapair limit --box`, `--mechanism`, `--parallelepiped`): the
+/// motion on every component through BP (the start pose) containing the
+/// axis; those with the same b(τ) are one motion (family: their names
+/// joined by ` = `). Errors: an irrational or zero axis, an axis on no
+/// component through BP (the message names the components through BP),
+/// or a start pose after which the motion is not physical at once.
 pub fn box_range<Q: RationalField>(an: &BoxAnalysis<Q>, axis: &[String; 3]) -> Result<BoxRange> {
-    an.box_spec("the range")?;
     let q = an.system.ring.coeff();
     let a = box_axis(q, axis)?;
     let motions = motions_about(an, &a)?;
@@ -800,9 +807,11 @@ pub fn box_range<Q: RationalField>(an: &BoxAnalysis<Q>, axis: &[String; 3]) -> R
         let through: Vec<String> = an.components.iter().filter(|c| c.through_bp).map(|c| c.name.clone()).collect();
         return Err(Error::Unsupported {
             what: format!(
-                "the axis ({}) lies on no component through BP of the box {} (components through BP: {})",
+                "the axis ({}) lies on no component through BP of {} (components through BP: {})",
                 a.iter().map(|x| q.fmt_elem(x)).collect::<Vec<_>>().join(", "),
-                an.spec.as_ref().map_or_else(|| "(not a box)".to_string(), |s| s.texts().join(" x ")),
+                an.spec
+                    .as_ref()
+                    .map_or_else(|| "the mechanism".to_string(), |s| format!("the box {}", s.texts().join(" x "))),
                 if through.is_empty() { "none".to_string() } else { through.join(", ") }
             ),
         });
