@@ -160,7 +160,7 @@ pub fn box_sizes_of(
     match box_text(&m) {
         Some(t) => Ok(Some(t)),
         None => Err(format!(
-            "{label}: {what} is computed for the box of Makai and Tarnai only so far, and this mechanism ({} + {} vertices, {} pairs) is not a box; `tetrapair components`, `tetrapair check` and `tetrapair limit` take any mechanism",
+            "{label}: {what} is computed for the box of Makai and Tarnai only so far, and this mechanism ({} + {} vertices, {} pairs) is not a box; `tetrapair components`, `check`, `limit` and `poses` take any mechanism",
             m.p_count(),
             m.q_count(),
             m.edge_pairs().len()

@@ -17,12 +17,19 @@ use crate::mechanism::poses::catalog::catalog;
 pub struct PosesArgs {
     /// A box "A, B, C" (positive rationals): the catalog of that box
     /// (default: the paper's cube by its closed forms).
-    #[arg(long = "box", allow_hyphen_values = true, conflicts_with = "mechanism")]
+    #[arg(long = "box", allow_hyphen_values = true, conflicts_with_all = ["mechanism", "parallelepiped"])]
     pub box_: Option<String>,
-    /// A mechanism file (see `components --mechanism`): its catalog when it
-    /// is a box; any other mechanism is refused (exit 2; not computed yet).
-    #[arg(long)]
+    /// A mechanism file (see `components --mechanism`): the catalog of any
+    /// two frames (a box's file gives the box's): the start pose BP, the
+    /// half-turns, and the ends of the range from BP along the directions
+    /// {-1, 0, 1}^3, P's edges and the vertices of P and Q that lie on a
+    /// component through BP about fixed axes.
+    #[arg(long, conflicts_with = "parallelepiped")]
     pub mechanism: Option<String>,
+    /// The parallelepiped "u1,u2,u3; v1,v2,v3; t1,t2,t3" (see `components
+    /// --parallelepiped`): its catalog, as for `--mechanism`.
+    #[arg(long, allow_hyphen_values = true)]
+    pub parallelepiped: Option<String>,
     /// Output format.
     #[arg(long, value_enum, default_value_t = Format::Text)]
     pub format: Format,
@@ -44,9 +51,14 @@ pub fn run(a: &PosesArgs) -> Output {
         let msg = "--axis, --angle and --tan-half belong to `tetrapair pose` (one pose); `poses` prints the catalog";
         return Output::error("tetrapair poses", msg, a.format);
     }
-    let from_file = match super::mechanism_file::box_sizes_of(a.mechanism.as_deref(), None, "the catalog of poses") {
-        Ok(s) => s,
+    let given = match super::mechanism_file::mechanism_arg(a.mechanism.as_deref(), a.parallelepiped.as_deref()) {
+        Ok(g) => g,
         Err(e) => return Output::error("tetrapair poses", &e, a.format),
+    };
+    let from_file = match &given {
+        Some((_, m)) if m.is_box() => super::mechanism_file::box_text(m),
+        Some((label, m)) => return mechanism_poses(label, m, a.format),
+        None => None,
     };
     if a.box_.is_some() || from_file.is_some() {
         let fail = |msg: String| Output::error("tetrapair poses", &msg, a.format);
@@ -73,6 +85,28 @@ pub fn run(a: &PosesArgs) -> Output {
     let text = match a.format {
         Format::Json => json_text(&view),
         Format::Text => to_text(&view),
+    };
+    Output::new(text, 0)
+}
+
+/// `poses` on a mechanism that is not a box: its case analysis over Q
+/// ([`crate::mechanism::boxed::analyse_mechanism`]), then the catalog of
+/// [`box_catalog`].
+fn mechanism_poses(label: &str, m: &crate::mechanism::Mechanism, format: Format) -> Output {
+    let fail = |msg: String| Output::error("tetrapair poses", &format!("{label}: {msg}"), format);
+    let cat = match crate::mechanism::boxed::analyse_mechanism(m, QMal, &ManifoldBudget::default())
+        .and_then(|an| box_catalog(&an))
+    {
+        Ok(c) => c,
+        Err(e) => return fail(e.to_string()),
+    };
+    let text = match format {
+        Format::Json => {
+            let mut v = box_json(&cat);
+            v["mechanism"] = serde_json::json!(label);
+            json_text(&v)
+        }
+        Format::Text => format!("mechanism: {label}\n{}", poses_text(&cat)),
     };
     Output::new(text, 0)
 }
@@ -109,7 +143,12 @@ pub fn box_json(c: &BoxCatalog) -> serde_json::Value {
 
 /// The text of a box's catalog: one block per pose.
 pub fn box_text(c: &BoxCatalog) -> String {
-    let mut out = format!("box: {}; {} poses\n", c.box_.join(" x "), c.poses.len());
+    format!("box: {}; {}", c.box_.join(" x "), poses_text(c))
+}
+
+/// The pose count and one block per pose (a box's or any mechanism's).
+fn poses_text(c: &BoxCatalog) -> String {
+    let mut out = format!("{} poses\n", c.poses.len());
     let opt = |b: Option<bool>| b.map_or("not built exactly".to_string(), |b| b.to_string());
     for p in &c.poses {
         out += &format!("{:<30} {:<10} on {}\n", p.name, p.class, p.component);

@@ -74,6 +74,51 @@ fn limit_on_any_mechanism_is_the_range_of_the_cube_in_another_placement() {
     assert!(out.contains("tan(theta/2) = 1/3*sqrt(3)\nends at: TF (Q1=P3, Q2=P1, Q3=P2)"), "{out}");
 }
 
+/// `poses --mechanism` on a mechanism that is not a box (issue #23 item
+/// 5): every range end of the cube's catalog about an axis a is in the
+/// moved cube's catalog about R·a (R the rotation of q = (2, 1, 2, 4)),
+/// with the same kind, tan(θ/2) and vertices meeting; the half-turns are
+/// as many. A control: with Rᵀ for R some end is missed.
+#[test]
+fn poses_on_any_mechanism_are_the_cube_s_in_another_placement() {
+    let rotated = concat!(env!("CARGO_MANIFEST_DIR"), "/data/mechanisms/cube_rotated.json");
+    let (c1, m, e1) = json(&["poses", "--mechanism", rotated, "--format", "json"]);
+    let (c2, cube, e2) = json(&["poses", "--box", "2, 2, 2", "--format", "json"]);
+    assert_eq!((c1, c2), (0, 0), "{e1} {e2}");
+    assert!(m.get("box").is_none(), "a mechanism's catalog names no box");
+    let poses = |v: &serde_json::Value| v["poses"].as_array().unwrap().clone();
+    let class = |v: &serde_json::Value, c: &str| poses(v).iter().filter(|p| p["class"] == c).count();
+    assert_eq!((class(&m, "BP"), class(&m, "half-turn")), (1, class(&cube, "half-turn")));
+    let r: [[i64; 3]; 3] = [[-15, -12, 16], [20, -9, 12], [0, 20, 15]];
+    let axis = |p: &serde_json::Value| -> Vec<i64> {
+        p["axis"].as_array().unwrap().iter().map(|x| x.as_str().unwrap().parse().unwrap()).collect()
+    };
+    let misses = |r: [[i64; 3]; 3]| {
+        let mut misses = 0;
+        for p in poses(&cube).iter().filter(|p| p["class"] == "range end") {
+            let a = axis(p);
+            let ra: Vec<i64> = (0..3).map(|i| (0..3).map(|j| r[i][j] * a[j]).sum()).collect();
+            let found = poses(&m).iter().any(|q| {
+                q["class"] == "range end"
+                    && {
+                        let b = axis(q);
+                        let cross =
+                            [ra[1] * b[2] - ra[2] * b[1], ra[2] * b[0] - ra[0] * b[2], ra[0] * b[1] - ra[1] * b[0]];
+                        cross == [0, 0, 0] && (0..3).map(|i| ra[i] * b[i]).sum::<i64>() > 0
+                    }
+                    && q["kind"] == p["kind"]
+                    && q["tan_half"] == p["tan_half"]
+                    && q["coincident"] == p["coincident"]
+            });
+            misses += usize::from(!found);
+        }
+        misses
+    };
+    assert_eq!(misses(r), 0);
+    let rt: [[i64; 3]; 3] = std::array::from_fn(|i| std::array::from_fn(|j| r[j][i]));
+    assert!(misses(rt) > 0, "the control must miss");
+}
+
 #[test]
 fn limit_box_axis_on_no_component_names_those_through_bp() {
     let (code, out, err) = tetrapair(&["limit", "--box", "2, 3, 4", "--axis", "1, 1, 1"]);

@@ -486,10 +486,7 @@ fn every_command_takes_a_mechanism_or_says_it_cannot() {
     assert_eq!(code, 0);
     let (_, boxed, _) = tetrapair(&["poses", "--box", "2, 2, 3", "--format", "json"]);
     assert_eq!(from_file, boxed);
-    for args in [
-        vec!["poses", "--mechanism", ROTATED],
-        vec!["report", "--mechanism", ROTATED, "--out", "/tmp/tetrapair-mech-report"],
-    ] {
+    for args in [vec!["report", "--mechanism", ROTATED, "--out", "/tmp/tetrapair-mech-report"]] {
         let (code, out, err) = tetrapair(&args);
         assert_eq!(code, 2, "{args:?}: {out}");
         assert!(err.contains("is not a box"), "{args:?}: {err}");

@@ -7,7 +7,12 @@
 //! axes (a linear rotation ideal in x, y, z): the directions with entries
 //! in {−1, 0, 1}, the box's face and body diagonals (±a_i, ±a_j),
 //! (±a1, ±a2, ±a3), and a line's own direction, each kept when it lies in
-//! the component's set of axes.
+//! the component's set of axes. For a mechanism that is not a box (issue
+//! #23 item 5) the directions are those of {−1, 0, 1}³, then those of P's
+//! edges (both ways), of the midpoints of P's edges and of P's vertices
+//! about P's centroid, and of Q's vertices about Q's centroid, as primitive
+//! integer vectors: at a box these are its face diagonals, face normals and
+//! body diagonals.
 //!
 //! Every pose with coordinates in K = Q(√m, √n) is built exactly and
 //! analysed with the box's own vertices: the twelve derived conditions,
@@ -68,11 +73,12 @@ pub struct BoxPose {
     pub translation_dimension: usize,
 }
 
-/// The catalog of a box.
+/// The catalog of a box, or of any mechanism.
 #[derive(Clone, Debug, Serialize)]
 pub struct BoxCatalog {
-    /// The box's edge lengths.
-    #[serde(rename = "box")]
+    /// The box's edge lengths (empty, and not serialised, for a mechanism
+    /// that is not a box).
+    #[serde(rename = "box", skip_serializing_if = "Vec::is_empty")]
     pub box_: Vec<String>,
     /// The poses.
     pub poses: Vec<BoxPose>,
@@ -134,6 +140,51 @@ fn candidates<Q: RationalField>(q: &Q, h: &[Q::Elem; 3]) -> Vec<[Q::Elem; 3]> {
     out
 }
 
+/// The candidate directions for a mechanism that is not a box (see the
+/// module documentation): {−1, 0, 1}³ ∖ 0 in the box's order, then P's
+/// edges Ps − Pr and Pr − Ps, the midpoints of P's edges, the vertices of P
+/// (both about P's centroid) and the vertices of Q (about Q's centroid),
+/// each as its primitive integer vector; zero vectors skipped. All but the
+/// first set move with the frames, so a mechanism placed by a rotation R
+/// has the directions R·a of its first placement's.
+fn mechanism_candidates<Q: RationalField>(q: &Q, mech: &crate::mechanism::Mechanism) -> Vec<[Q::Elem; 3]> {
+    let zero = [q.zero(), q.zero(), q.zero()];
+    let mut out: Vec<[Q::Elem; 3]> =
+        candidates(q, &zero).into_iter().filter(|v| v.iter().any(|x| !q.is_zero(x))).collect();
+    let pt =
+        |v: &crate::mechanism::linkage::RatPoint| -> [Q::Elem; 3] { std::array::from_fn(|c| q.from_rational(&v[c])) };
+    let sub = |a: &[Q::Elem; 3], b: &[Q::Elem; 3]| -> [Q::Elem; 3] { std::array::from_fn(|c| q.sub(&a[c], &b[c])) };
+    let centroid = |pts: &[[Q::Elem; 3]]| -> [Q::Elem; 3] {
+        let n = q.from_i64(pts.len() as i64);
+        std::array::from_fn(|c| {
+            let s = pts.iter().fold(q.zero(), |acc, p| q.add(&acc, &p[c]));
+            q.div(&s, &n).expect("a frame has vertices")
+        })
+    };
+    let ps: Vec<[Q::Elem; 3]> = (1..=mech.p_count()).map(|i| pt(mech.p(i))).collect();
+    let qs: Vec<[Q::Elem; 3]> = (1..=mech.q_count()).map(|i| pt(mech.q(i))).collect();
+    let (cp, cq) = (centroid(&ps), centroid(&qs));
+    let half = q.from_ratio(1, 2).expect("2 is nonzero");
+    let mut more: Vec<[Q::Elem; 3]> = Vec::new();
+    let n = ps.len();
+    let edges: Vec<(usize, usize)> = (0..n).flat_map(|r| (r + 1..n).map(move |s| (r, s))).collect();
+    for &(r, s) in &edges {
+        let d = sub(&ps[s], &ps[r]);
+        more.push(d.clone());
+        more.push(d.map(|x| q.neg(&x)));
+    }
+    for &(r, s) in &edges {
+        let mid: [Q::Elem; 3] = std::array::from_fn(|c| q.mul(&q.add(&ps[r][c], &ps[s][c]), &half));
+        more.push(sub(&mid, &cp));
+    }
+    more.extend(ps.iter().map(|p| sub(p, &cp)));
+    more.extend(qs.iter().map(|p| sub(p, &cq)));
+    out.extend(
+        more.into_iter().filter(|v| v.iter().any(|x| !q.is_zero(x))).map(|v| super::range::primitive_axis(q, &v)),
+    );
+    out
+}
+
 /// Whether two nonzero vectors point the same way (positive multiples).
 fn same_direction<Q: RationalField>(q: &Q, a: &[Q::Elem; 3], b: &[Q::Elem; 3]) -> bool {
     let c = crate::mechanism::cross3(q, a, b);
@@ -182,9 +233,9 @@ fn direction_text<Q: RationalField>(q: &Q, a: &[Q::Elem; 3]) -> String {
     format!("({})", a.iter().map(|x| q.fmt_elem(x)).collect::<Vec<_>>().join(","))
 }
 
-/// The catalog of a box (see the module documentation).
+/// The catalog of a box, or of any mechanism (see the module
+/// documentation).
 pub fn box_catalog<Q: RationalField>(an: &BoxAnalysis<Q>) -> Result<BoxCatalog> {
-    let spec = an.box_spec("the catalog of poses")?;
     let q = an.system.ring.coeff();
     let sys = &an.system;
     let f = Biquad::standard(q.clone())?;
@@ -253,10 +304,10 @@ pub fn box_catalog<Q: RationalField>(an: &BoxAnalysis<Q>) -> Result<BoxCatalog> 
         });
     }
     // Range ends along the principal directions.
-    let half = an.mechanism.box_half_sizes().ok_or_else(|| crate::error::Error::Unsupported {
-        what: "the catalog of poses of a mechanism that is not a box".into(),
-    })?;
-    let h: [Q::Elem; 3] = std::array::from_fn(|i| q.from_rational(&half[i]));
+    let principal = match an.mechanism.box_half_sizes() {
+        Some(half) => candidates(q, &std::array::from_fn(|i| q.from_rational(&half[i]))),
+        None => mechanism_candidates(q, &an.mechanism),
+    };
     let mut seen: Vec<[Q::Elem; 3]> = Vec::new();
     let mut not_fixed_axis = Vec::new();
     for (i, c) in an.components.iter().enumerate() {
@@ -267,7 +318,7 @@ pub fn box_catalog<Q: RationalField>(an: &BoxAnalysis<Q>) -> Result<BoxCatalog> 
             not_fixed_axis.push(c.name.clone());
             continue;
         };
-        let mut dirs = candidates(q, &h);
+        let mut dirs = principal.clone();
         if let Some(d) = line_direction(q, &rows) {
             dirs.push(d.clone());
             dirs.push(d.map(|x| q.neg(&x)));
@@ -282,7 +333,8 @@ pub fn box_catalog<Q: RationalField>(an: &BoxAnalysis<Q>) -> Result<BoxCatalog> 
             }
         }
     }
-    Ok(BoxCatalog { box_: spec.texts(), poses, not_fixed_axis })
+    let box_ = an.spec.as_ref().map(|s| s.texts()).unwrap_or_default();
+    Ok(BoxCatalog { box_, poses, not_fixed_axis })
 }
 
 /// The pose at the end of a range (exact in K when τ lies there).

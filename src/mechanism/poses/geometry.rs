@@ -76,18 +76,18 @@ pub struct PairMeet<E> {
 /// Everything computed at one pose.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Analysis<E> {
-    /// The value of each of the twelve derived constraints (name, value), in system order.
+    /// The value of each derived constraint (the twelve of a box: name, value), in system order.
     pub constraints: Vec<(String, E)>,
     /// The coincidences Q'i = Pj, as (i, j), sorted.
     pub coincident: Vec<(usize, usize)>,
     /// Whether two moved Q vertices coincide (never, for a rigid motion).
     pub qq_coincident: bool,
-    /// The six paired edges.
+    /// The paired edges (the six of a box).
     pub pairs: Vec<PairMeet<E>>,
 }
 
 impl<E> Analysis<E> {
-    /// Whether all twelve constraints vanish (given the values are canonical, zero is empty).
+    /// Whether every constraint vanishes (given the values are canonical, zero is empty).
     pub fn satisfied(&self, is_zero: impl Fn(&E) -> bool) -> bool {
         self.constraints.iter().all(|(_, v)| is_zero(v))
     }
@@ -153,12 +153,15 @@ pub fn corner_of<Q: RationalField>(f: &Biquad<Q>, mech: &Mechanism, frame: Frame
     std::array::from_fn(|c| f.from_base(f.q().from_rational(&v[c])))
 }
 
-/// The moved vertices Q'ᵢ = R·Qᵢ + b, i = 1..4, of any mechanism.
-pub fn moved_of<Q: RationalField>(f: &Biquad<Q>, mech: &Mechanism, r: &[Point<Q>; 3], b: &Point<Q>) -> [Point<Q>; 4] {
-    std::array::from_fn(|i| {
-        let rq = mat_vec(f, r, &corner_of(f, mech, Frame::Q, i + 1));
-        std::array::from_fn(|c| f.add(&rq[c], &b[c]))
-    })
+/// The moved vertices Q'ᵢ = R·Qᵢ + b, i = 1..m, of any mechanism (one per
+/// vertex of its frame Q).
+pub fn moved_of<Q: RationalField>(f: &Biquad<Q>, mech: &Mechanism, r: &[Point<Q>; 3], b: &Point<Q>) -> Vec<Point<Q>> {
+    (1..=mech.q_count())
+        .map(|i| {
+            let rq = mat_vec(f, r, &corner_of(f, mech, Frame::Q, i));
+            std::array::from_fn(|c| f.add(&rq[c], &b[c]))
+        })
+        .collect()
 }
 
 /// The moved vertices Q'ᵢ = R·Qᵢ + b, i = 1..4, of the paper's cube.
@@ -236,11 +239,11 @@ fn eval_at<Q: RationalField>(
     acc
 }
 
-/// The twelve derived constraints at the moved vertices.
+/// The derived constraints (the twelve of a box) at the moved vertices.
 pub fn constraint_values<Q: RationalField>(
     f: &Biquad<Q>,
     sys: &ConstraintSystem<Q>,
-    pts: &[Point<Q>; 4],
+    pts: &[Point<Q>],
 ) -> Vec<(String, Elem<Q>)> {
     let point: Vec<Elem<Q>> = pts.iter().flat_map(|p| p.iter().cloned()).collect();
     sys.all().map(|c| (c.name.clone(), eval_at(f, sys, &c.poly, &point))).collect()
@@ -296,12 +299,12 @@ pub fn meet<Q: RationalField>(
     (m, Some((lambda, mu)))
 }
 
-/// The analysis of a pose with moved vertices `pts`, against the fixed
-/// frame and the pairing of the system's mechanism (the paper's cube, a
-/// box, a mechanism file).
-pub fn analyse<Q: RationalField>(f: &Biquad<Q>, sys: &ConstraintSystem<Q>, pts: &[Point<Q>; 4]) -> Analysis<Elem<Q>> {
+/// The analysis of a pose with moved vertices `pts` (one per vertex of Q),
+/// against the fixed frame and the pairing of the system's mechanism (the
+/// paper's cube, a box, a mechanism file).
+pub fn analyse<Q: RationalField>(f: &Biquad<Q>, sys: &ConstraintSystem<Q>, pts: &[Point<Q>]) -> Analysis<Elem<Q>> {
     let mech = &sys.mechanism;
-    let p: [Point<Q>; 4] = std::array::from_fn(|i| corner_of(f, mech, Frame::P, i + 1));
+    let p: Vec<Point<Q>> = (1..=mech.p_count()).map(|i| corner_of(f, mech, Frame::P, i)).collect();
     let mut coincident = Vec::new();
     for (i, qi) in pts.iter().enumerate() {
         for (j, pj) in p.iter().enumerate() {
@@ -310,7 +313,8 @@ pub fn analyse<Q: RationalField>(f: &Biquad<Q>, sys: &ConstraintSystem<Q>, pts: 
             }
         }
     }
-    let qq_coincident = (0..4).any(|i| (i + 1..4).any(|j| pts[i] == pts[j]));
+    let n = pts.len();
+    let qq_coincident = (0..n).any(|i| (i + 1..n).any(|j| pts[i] == pts[j]));
     let pairs = mech
         .edge_pairs()
         .iter()
