@@ -387,6 +387,10 @@ fn five_pairs_and_a_perturbed_vertex_change_the_result() {
     let v2: serde_json::Value = serde_json::from_str(&out2).unwrap();
     assert_eq!(v2["components"].as_array().unwrap().len(), 4, "{out2}");
     assert_ne!(kinds(&v2), kinds(&cube));
+    // Its curve on a quadric and a quartic (and the curve's holes over
+    // Q(√19)) are proved prime as double covers of plane curves
+    // (poly::groebner::double_cover): the list is proved.
+    assert_eq!((&v2["primes_certified"], &v2["verdict"]), (&serde_json::json!(true), &serde_json::json!("proved")));
     // Moved off its planes, the vertex is refused (every pair through it
     // listed).
     let text = std::fs::read_to_string(ROTATED).unwrap();

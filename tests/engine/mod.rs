@@ -6,6 +6,7 @@
 mod backends;
 mod biquad;
 mod dense;
+mod double_cover;
 mod factor;
 mod factor_cache;
 mod factor_minors;

@@ -445,8 +445,10 @@ pub fn certify_prime<Q: RationalField>(
 /// [`certify_irreducible`]; over Q(a) a primitive quadric of rank ≥ 3 —
 /// or by `factor`, over Q in all variables, so by Gauss's lemma over
 /// Q(a)); several quadrics c_i·u_i² − f_i in distinct main variables u_i
-/// by Kummer theory ([`certify_kummer`]). Anything else is not certified
-/// (`false` means "not proved").
+/// by Kummer theory ([`certify_kummer`]); over Q two elements f and
+/// c·u² − g, a double cover of the plane curve f = 0
+/// ([`super::double_cover`]). Anything else is not certified (`false`
+/// means "not proved").
 pub fn certify_prime_over<Q: RationalField, D: CoefficientDomain<Q>>(
     domain: &D,
     ring: &PolyRing<Q>,
@@ -463,8 +465,12 @@ pub fn certify_prime_over<Q: RationalField, D: CoefficientDomain<Q>>(
             let fz = factor(ring, f)?;
             Ok(fz.irreducible && fz.factors.len() == 1 && fz.factors[0].1 == 1)
         }
-        // Several quadrics c_i·u_i² − f_i (a box's genus-1 curve).
-        _ => certify_kummer(ring, Params { nx: domain.main_vars(ring) }, basis, factor),
+        // Several quadrics c_i·u_i² − f_i (a box's genus-1 curve); over Q
+        // also a double cover u² = g of an irreducible plane curve f = 0
+        // (a right prism's curve on a quadric and a quartic).
+        _ => Ok(certify_kummer(ring, Params { nx: domain.main_vars(ring) }, basis, factor)?
+            || (domain.main_vars(ring) == ring.nvars()
+                && super::double_cover::certify_double_cover(ring, basis, factor)?)),
     }
 }
 
@@ -1045,6 +1051,6 @@ pub fn certify_kummer<Q: RationalField>(
 
 /// Whether a rational is the square of a rational: t² − c has a rational
 /// root (on the backend's own arithmetic).
-fn rational_square<Q: RationalField>(k: &Q, c: &Q::Elem) -> bool {
+pub(crate) fn rational_square<Q: RationalField>(k: &Q, c: &Q::Elem) -> bool {
     k.is_zero(c) || !crate::field::dense::rational_roots(k, &[k.neg(c), k.zero(), k.one()]).is_empty()
 }

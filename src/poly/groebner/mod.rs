@@ -24,6 +24,7 @@
 
 pub mod buchberger;
 pub mod decompose;
+pub mod double_cover;
 pub mod f4;
 pub mod ideal;
 pub mod route;
