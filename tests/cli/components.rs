@@ -414,12 +414,28 @@ fn symbolic_box_curve_proved_over_the_function_field() {
     assert!(curve["proof"].as_str().unwrap().starts_with("proved over Q(a)"), "{curve}");
     assert!(curve["translation"].as_str().unwrap().starts_with("b = ("), "{curve}");
     assert_eq!(curve["minor"], "rows 1, 2, 3 and columns 1, 2, 3 of A");
+    // The translation is the least degree form (issue #25), checked over
+    // Q(a); the derivation's Cramer quotient and its minor stay in the JSON.
+    let least = &curve["least_degree_translation"];
+    assert_eq!(least["degree"], 4, "{curve}");
+    assert!(least["proof"].as_str().unwrap().starts_with("proved over Q(a)"), "{curve}");
+    assert_eq!(curve["translation"], least["text"]);
+    let cramer = &curve["cramer_translation"];
+    assert_eq!(cramer["minor"], "rows 1, 2, 3 and columns 1, 2, 3 of A");
+    assert_eq!(
+        (&cramer["numerator_degree"], &cramer["denominator_degree"]),
+        (&serde_json::json!(6), &serde_json::json!(6))
+    );
+    assert!(cramer["text"].as_str().unwrap().len() > 4 * curve["translation"].as_str().unwrap().len(), "{curve}");
     assert!(curve.get("counterexample").is_none());
     // No component is left unproved, and no proof fails.
     assert!(comps.iter().all(|c| c["proof"].as_str().unwrap().starts_with("proved")), "{out}");
     // The square face a = b: its two conics, proved over Q(a1, a3).
     let ab = &v["special_cases"][0];
     assert_eq!(ab["condition"], serde_json::json!(["a1 - a2 = 0"]));
+    // A nested case carries its full condition: under a1 = a2, a1 = a3
+    // is a1 = a2 = a3.
+    assert_eq!(ab["cases"][0]["condition"], serde_json::json!(["a1 - a2 = 0", "a1 - a3 = 0"]));
     let proofs = ab["proofs"].as_array().unwrap();
     assert_eq!(proofs.len(), 2);
     assert!(proofs.iter().all(|p| p["proof"].as_str().unwrap().starts_with("proved over Q(a)")), "{ab}");
@@ -446,16 +462,19 @@ fn symbolic_box_curve_in_the_text_report() {
     assert!(!text.contains("closed form holding: false"), "{text}");
     assert!(!text.contains("not linear in the sizes: not substituted"), "{text}");
     assert!(text.contains("curve of rotations on two quadrics, rank 3\n"));
-    assert!(text.contains("  derived from the minor of rows 1, 2, 3 and columns 1, 2, 3 of A\n"));
+    assert!(text.contains(
+        "  derived from the minor of rows 1, 2, 3 and columns 1, 2, 3 of A: the derivation's Cramer quotient has degree 6/6 in q (it is in --format json)\n"
+    ));
+    assert!(text.contains("  least degree translation (degree 4 in q, support found at a1 = 7/3, a2 = 11/5, a3 = 17/7): proved over Q(a): "));
     assert!(text.contains("  LaTeX: b = \\frac{1}{"));
     // The curve's block of the text report (its rotations, translation,
-    // LaTeX, minor and proof).
+    // LaTeX, the least form's check, the minor and proof).
     let block: Vec<&str> = text
         .lines()
         .skip_while(|l| !l.starts_with("curve of rotations"))
         .take_while(|l| l.starts_with("curve of rotations") || l.starts_with("  "))
         .collect();
-    assert_eq!(block.len(), 7, "{block:?}");
+    assert_eq!(block.len(), 8, "{block:?}");
     assert_snap!("components_symbolic_curve_abc", block.join("\n"));
     // One set of names (issue #25): the legend says once how the
     // half-sizes map to the sizes a, b, c; every condition after it is in

@@ -296,7 +296,7 @@ fn symbolic_box_special_cases() {
     assert_eq!(ab.components.len(), 2, "{ab:?}");
     assert!(ab.components.iter().all(|c| c.contains("x + y") || c.contains("x - y")), "{ab:?}");
     assert_eq!(ab.missing.len(), 1);
-    let cube = ab.cases.iter().find(|c| c.condition == ["a1 - a3 = 0"]).expect("the cube below a = b");
+    let cube = ab.cases.iter().find(|c| c.condition == ["a1 - a2 = 0", "a1 - a3 = 0"]).expect("the cube below a = b");
     assert!(cube.analysed && cube.proved);
     assert_eq!(cube.components.len(), 4, "{cube:?}");
     let report = serde_json::to_value(s.report()).unwrap();

@@ -5,11 +5,14 @@
 //! negative controls (a perturbed quadric, a perturbed translation, each
 //! rejected with a nonzero normal form), and the specialisation of b at
 //! the numeric box 1 × 2 × 3, where it must be the translation the
-//! numeric pipeline derives (the same rational function on the curve).
+//! numeric pipeline derives (the same rational function on the curve);
+//! its least degree form over Q(a) (snapshot), checked there, with a
+//! perturbed coefficient rejected.
 
 use tetrapair::field::{Field, QMal, QNum, RationalField, Ring};
 use tetrapair::mechanism::boxed::curve::{normal_form, prove_on_field, FieldCurve, FieldProof};
 use tetrapair::mechanism::boxed::function_field::{analyse_with, ParamBox};
+use tetrapair::mechanism::boxed::least_params::{check_on_field, least_on_field, FieldLeast};
 use tetrapair::mechanism::boxed::{self, BoxSpec};
 use tetrapair::mechanism::manifold::ManifoldBudget;
 use tetrapair::poly::groebner::normal_form as groebner_nf;
@@ -48,6 +51,71 @@ fn generic_curve_proved_over_the_function_field() {
     lazy_normal_form_agrees(&p);
     negative_controls(&curve, &p);
     specialises_to_the_numeric_translation(&p);
+    least_degree_form(&p);
+}
+
+/// The translation of least degree over Q(a) (issue #25 §1): degree 4
+/// in q against the Cramer quotient's 6, checked over Q(a) (snapshot), in
+/// canonical form; one coefficient changed, the check rejects it with a
+/// named residual; at 1 × 2 × 3 it is the same function on the curve as
+/// the numeric pipeline's least degree form.
+fn least_degree_form(p: &FieldProof<QMal>) {
+    let l = least_on_field(p).unwrap().expect("a form of lower degree");
+    assert!(l.holds(), "{:?}", l.counterexample());
+    assert_eq!((l.degree, l.cramer_degree), (4, 6));
+    assert_eq!(l.residuals.len(), 12);
+    let out = format!("found at: {}\ndegree {}\n{}\n{}\n", l.found_at.join(", "), l.degree, l.text(), l.latex());
+    assert_snap!("symbolic_curve_least_abc", out);
+    canonical(&l);
+    // One coefficient of N1 changed (doubled): rejected, a residual named.
+    let r = &l.ring;
+    let k = r.coeff();
+    let mut num = l.num.clone();
+    let mut terms: Vec<(Vec<u32>, _)> = num[0].terms().iter().map(|(m, c)| (r.exps(*m), c.clone())).collect();
+    terms[0].1 = k.add(&terms[0].1, &terms[0].1);
+    num[0] = r.from_terms(terms).unwrap();
+    let (res, den_nf) = check_on_field(p, &num, &l.den).unwrap();
+    assert!(!den_nf.is_zero());
+    let (name, nf) = res.iter().find(|(_, f)| !f.is_zero()).expect("the perturbed form is rejected");
+    assert!(name.contains('|'), "a named residual: {name}");
+    assert!(!nf.is_zero());
+    // The unperturbed form passes the same check.
+    let (res, _) = check_on_field(p, &l.num, &l.den).unwrap();
+    assert!(res.iter().all(|(_, f)| f.is_zero()));
+    // A denominator in the prime is rejected: D times the first quadric.
+    let (_, den_nf) = check_on_field(p, &l.num, &r.mul(&l.den, &p.basis[0])).unwrap();
+    assert!(den_nf.is_zero());
+    // At 1 x 2 x 3: the numeric least form is the same function.
+    let an = boxed::analyse(&BoxSpec::parse("1, 2, 3").unwrap(), QMal, &ManifoldBudget::default()).unwrap();
+    let c = an.components.iter().find(|c| c.rank == 3 && c.rotations.len() == 2).expect("the curve at 1 x 2 x 3");
+    let nl = c.least.as_ref().expect("the numeric least form");
+    assert_eq!(nl.degree, l.degree);
+    let t = &nl.ring;
+    let half = |n: i64, d: i64| t.constant(k.div(&k.from_i64(n), &k.from_i64(d)).unwrap());
+    let mut images: Vec<_> = (0..4).map(|i| t.gen(i)).collect();
+    images.extend([half(1, 2), half(1, 1), half(3, 2)]);
+    let at = |f: &tetrapair::poly::Poly<_>| r.substitute(f, t, &images).unwrap();
+    let den = at(&l.den);
+    let ideal = &c.proof.chart.ideal;
+    assert!(!groebner_nf(t, &den, ideal).unwrap().is_zero());
+    for (i, (n, m)) in l.num.iter().map(at).zip(&nl.num).enumerate() {
+        let cross = t.sub(&t.mul(&n, &nl.den), &t.mul(m, &den));
+        assert!(groebner_nf(t, &cross, ideal).unwrap().is_zero(), "coordinate {i}");
+    }
+}
+
+/// The canonical form of a least degree form over Q(a): integer
+/// coefficients of content 1 over all four polynomials, the leading
+/// coefficient of D positive.
+fn canonical<Q: RationalField>(l: &FieldLeast<Q>) {
+    let r = &l.ring;
+    let k = r.coeff();
+    let all: Vec<Q::Elem> =
+        l.num.iter().chain(std::iter::once(&l.den)).flat_map(|p| p.terms().iter().map(|(_, c)| c.clone())).collect();
+    assert!(all.iter().all(|c| k.is_integer(c)));
+    let g = all.iter().fold(k.zero(), |acc, c| k.gcd_int(&acc, c));
+    assert!(k.is_one(&g), "content {}", k.fmt_elem(&g));
+    assert_eq!(k.sign(&r.leading_coeff(&l.den)), std::cmp::Ordering::Greater);
 }
 
 /// The lazy-denominator normal form of `curve` is the pseudo-division
@@ -146,6 +214,14 @@ fn generic_curve_on_qnum() {
     let snap = include_str!("../../snapshots/symbolic_curve_translation_abc.snap");
     assert!(snap.lines().any(|l| l == p.translation_text()), "{}", p.translation_text());
     assert!(snap.lines().any(|l| l == p.translation_latex()));
+    // The least degree form: the same bytes as malachite's snapshot.
+    let l = least_on_field(&p).unwrap().expect("a form of lower degree");
+    assert!(l.holds());
+    canonical(&l);
+    let path = concat!(env!("CARGO_MANIFEST_DIR"), "/snapshots/symbolic_curve_least_abc.snap");
+    let snap = std::fs::read_to_string(path).expect("the reviewed snapshot");
+    assert!(snap.lines().any(|x| x == l.text()), "{}", l.text());
+    assert!(snap.lines().any(|x| x == l.latex()));
 }
 
 /// A component's proof carries whether it holds, never a verdict word: the
@@ -155,6 +231,8 @@ fn symbolic_proof_verdict_is_computed_by_the_caller() {
     use tetrapair::mechanism::boxed::symbolic::SymbolicProof;
     let word = |h: Option<bool>| tetrapair::proof::decide(h, false).verdict().to_string();
     assert_eq!(SymbolicProof::NormalForm.holds(), Some(true));
+    assert_eq!(SymbolicProof::LeastNormalForm.holds(), Some(true));
+    assert!(SymbolicProof::LeastNormalForm.sentence(&word).starts_with("proved over Q(a): "));
     assert!(SymbolicProof::NormalForm.sentence(&word).starts_with("proved over Q(a): "));
     assert_eq!(SymbolicProof::Failed.holds(), Some(false));
     assert!(SymbolicProof::Failed.sentence(&word).starts_with("refuted: "));

@@ -128,10 +128,54 @@ pub fn least_translation<Q: RationalField>(proof: &ComponentProof<Q>) -> Result<
         return Ok(None);
     }
     let r = &chart.ring;
+    let Some(found) = search(r, &chart.ideal, &proof.num, &proof.den)? else {
+        return Ok(None);
+    };
+    let (num, den) = normalise(r, &found.monomials, &found.vector)?;
+    let (residuals, den_normal_form) = check(chart, &num, &den)?;
+    Ok(Some(LeastTranslation {
+        ring: r.clone(),
+        num,
+        den,
+        degree: found.degree,
+        cramer_degree: found.cramer_degree,
+        residuals,
+        den_normal_form,
+    }))
+}
+
+/// What the search of [`search`] finds: the least degree, the standard
+/// monomials of that degree and the chosen kernel vector on the columns
+/// N1, N2, N3, D (each on `monomials`).
+#[derive(Clone, Debug)]
+pub struct Found<E> {
+    /// The least degree d.
+    pub degree: u32,
+    /// The degree of the quotient num/den searched from.
+    pub cramer_degree: u32,
+    /// The standard monomials of degree d (in the ring searched).
+    pub monomials: Vec<Poly<E>>,
+    /// The kernel vector with the fewest nonzero coefficients and D ≠ 0,
+    /// of length 4·`monomials.len()`.
+    pub vector: Vec<E>,
+}
+
+/// Steps 1–3 of the module documentation on the ring `r` with the
+/// reduced Gröbner basis `ideal` of a prime: for d below the degree of
+/// num/den, the linear system NF(D·num_i − N_i·den) = 0 on the standard
+/// monomials of degree d, its exact kernel, the first d with a vector
+/// whose D is nonzero (the one with fewest nonzero coefficients among the
+/// canonical kernel basis). `None` when no degree below works.
+pub fn search<Q: RationalField>(
+    r: &PolyRing<Q>,
+    ideal: &[Poly<Q::Elem>],
+    num: &Vec3<Q::Elem>,
+    den: &Poly<Q::Elem>,
+) -> Result<Option<Found<Q::Elem>>> {
     let k = r.coeff();
     let n = r.nvars();
-    let heads: Vec<Vec<u32>> = chart.ideal.iter().filter_map(|g| g.terms().first()).map(|(m, _)| r.exps(*m)).collect();
-    let cramer_degree = proof.num.iter().chain(std::iter::once(&proof.den)).filter_map(|p| r.degree(p)).max();
+    let heads: Vec<Vec<u32>> = ideal.iter().filter_map(|g| g.terms().first()).map(|(m, _)| r.exps(*m)).collect();
+    let cramer_degree = num.iter().chain(std::iter::once(den)).filter_map(|p| r.degree(p)).max();
     let Some(cramer_degree) = cramer_degree.map(|d| d as u32) else {
         return Ok(None);
     };
@@ -156,10 +200,10 @@ pub fn least_translation<Q: RationalField>(proof: &ComponentProof<Q>) -> Result<
             }
         };
         for (j, mono) in polys.iter().enumerate() {
-            let times_den = r.neg(&normal_form(r, &r.mul(mono, &proof.den), &chart.ideal)?);
-            for i in 0..3 {
+            let times_den = r.neg(&normal_form(r, &r.mul(mono, den), ideal)?);
+            for (i, ni) in num.iter().enumerate() {
                 put(i, i * m + j, &times_den);
-                put(i, 3 * m + j, &normal_form(r, &r.mul(mono, &proof.num[i]), &chart.ideal)?);
+                put(i, 3 * m + j, &normal_form(r, &r.mul(mono, ni), ideal)?);
             }
         }
         if rows.is_empty() {
@@ -172,17 +216,7 @@ pub fn least_translation<Q: RationalField>(proof: &ComponentProof<Q>) -> Result<
         else {
             continue;
         };
-        let (num, den) = normalise(r, &polys, &v)?;
-        let (residuals, den_normal_form) = check(chart, &num, &den)?;
-        return Ok(Some(LeastTranslation {
-            ring: r.clone(),
-            num,
-            den,
-            degree: d,
-            cramer_degree,
-            residuals,
-            den_normal_form,
-        }));
+        return Ok(Some(Found { degree: d, cramer_degree, monomials: polys, vector: v }));
     }
     Ok(None)
 }

@@ -19,6 +19,7 @@ pub mod descent;
 pub mod function_field;
 pub mod geometry;
 pub mod least;
+pub mod least_params;
 pub mod physical;
 pub mod poses;
 pub mod proofs;

@@ -109,6 +109,53 @@ pub struct SymbolicComponent {
     /// zero, and that normal form (the counterexample).
     #[serde(skip_serializing_if = "Option::is_none")]
     pub counterexample: Option<String>,
+    /// For a normal-form proof over Q(a): the translation of least degree
+    /// in q found and checked there ([`super::least_params`]); when its
+    /// check holds, `translation` is this form.
+    #[serde(rename = "least_degree_translation", skip_serializing_if = "Option::is_none")]
+    pub least: Option<SymbolicLeast>,
+    /// Where `least` is set: the derivation's Cramer quotient (the form
+    /// `proof` proves) and the minor it came from.
+    #[serde(rename = "cramer_translation", skip_serializing_if = "Option::is_none")]
+    pub cramer: Option<CramerForm>,
+}
+
+/// The least degree form over Q(a) of a component's translation and its
+/// check ([`super::least_params::FieldLeast`]), for the reports.
+#[derive(Clone, Debug, Serialize)]
+pub struct SymbolicLeast {
+    /// `b = (N1, N2, N3) / (D)` in the half-sizes.
+    pub text: String,
+    /// The same in LaTeX.
+    pub latex: String,
+    /// The degree of N and D in q.
+    pub degree: u32,
+    /// The parameter point where its support was found (how it was found;
+    /// the check below is what proves it).
+    pub support_found_at: Vec<String>,
+    /// Its check over Q(a) ([`SymbolicProof::LeastNormalForm`], or
+    /// `Failed`: then `translation` stays the Cramer quotient).
+    pub proof: SymbolicProof,
+    /// For a rejected candidate: the first residual whose normal form is
+    /// not zero, and that normal form.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub counterexample: Option<String>,
+}
+
+/// The translation as derived (Cramer's rule on a minor of A), kept next
+/// to its least degree form.
+#[derive(Clone, Debug, Serialize)]
+pub struct CramerForm {
+    /// `b = (N1, N2, N3) / (D)` in the half-sizes.
+    pub text: String,
+    /// The same in LaTeX.
+    pub latex: String,
+    /// The degree of the numerators in q.
+    pub numerator_degree: u32,
+    /// The degree of the denominator in q.
+    pub denominator_degree: u32,
+    /// The minor of A it is derived from.
+    pub minor: String,
 }
 
 /// How a component of the symbolic box is proved.
@@ -122,6 +169,10 @@ pub enum SymbolicProof {
     /// forms, [`super::curve`]): it holds for every box off the special
     /// conditions, wherever the denominator does not vanish.
     NormalForm,
+    /// The least degree form of a translation ([`SymbolicLeast`]): its
+    /// twelve residual numerators reduce to zero modulo the component's
+    /// prime over Q(a) and its denominator does not.
+    LeastNormalForm,
     /// Proved at each specialisation only (normal form modulo the rotation
     /// ideal, or an identity per box).
     PerSpecialisation,
@@ -142,7 +193,7 @@ impl SymbolicProof {
     /// writes one.
     pub fn holds(&self) -> Option<bool> {
         match self {
-            SymbolicProof::Identity | SymbolicProof::NormalForm => Some(true),
+            SymbolicProof::Identity | SymbolicProof::NormalForm | SymbolicProof::LeastNormalForm => Some(true),
             SymbolicProof::Failed => Some(false),
             SymbolicProof::PerSpecialisation | SymbolicProof::NotProved => None,
         }
@@ -153,6 +204,7 @@ impl SymbolicProof {
         match self {
             SymbolicProof::Identity => ": identity in the half-sizes (all twelve residual numerators are the zero polynomial of Q[parameters, a]), for every box",
             SymbolicProof::NormalForm => " over Q(a): all twelve residual numerators reduce to zero modulo the component's prime over the function field (pseudo-division normal forms), for every box off the special conditions, wherever the denominator does not vanish",
+            SymbolicProof::LeastNormalForm => " over Q(a): its twelve residual numerators reduce to zero modulo the component's prime over the function field and its denominator does not (pseudo-division normal forms), for every box off the special conditions, wherever the denominator does not vanish",
             SymbolicProof::PerSpecialisation => " at each specialisation (normal form modulo the rotation ideal); no proof for every box",
             SymbolicProof::NotProved => ": no chart over the function field and no normal-form proof",
             SymbolicProof::Failed => ": a residual numerator does not reduce to zero (counterexample below)",
@@ -181,9 +233,11 @@ impl Serialize for SymbolicProof {
 /// computation may not specialise, and the analysis there.
 #[derive(Clone, Debug, Serialize)]
 pub struct DerivedCase {
-    /// The condition in the half-sizes (`a1 - a2 = 0`), as every formula
-    /// of the report: the legend [`half_size_legend`] at its top says how
-    /// they map to the box's names.
+    /// The full condition in the half-sizes, one equation an entry
+    /// (`a1 - a2 = 0`; a nested case also lists its parents' equations
+    /// first: `a1 - a2 = 0`, `a1 - a3 = 0`, that is a1 = a2 = a3), as
+    /// every formula of the report: the legend [`half_size_legend`] at its
+    /// top says how they map to the box's names.
     pub condition: Vec<String>,
     /// Whether it was analysed over its own function field.
     pub analysed: bool,
@@ -507,11 +561,38 @@ impl SymbolicAnalysis {
                 (None, Some(t)) => out += &format!("  q on the component (its rotations above), {t}\n"),
                 _ => {}
             }
-            if let Some(m) = &c.minor {
-                out += &format!("  derived from the minor of {m}\n");
-            }
-            if let Some(l) = &c.translation_latex {
-                out += &format!("  LaTeX: {l}\n");
+            match (&c.least, &c.cramer) {
+                (Some(l), Some(cf)) => {
+                    if let Some(t) = &c.translation_latex {
+                        out += &format!("  LaTeX: {t}\n");
+                    }
+                    let role = if l.proof == SymbolicProof::LeastNormalForm {
+                        "least degree translation"
+                    } else {
+                        "least degree candidate (rejected: the translation above is the derivation's Cramer quotient)"
+                    };
+                    out += &format!(
+                        "  {role} (degree {} in q, support found at {}): {}\n",
+                        l.degree,
+                        l.support_found_at.join(", "),
+                        l.proof.sentence(verdict_of)
+                    );
+                    if let Some(e) = &l.counterexample {
+                        out += &format!("    counterexample: {e}\n");
+                    }
+                    out += &format!(
+                        "  derived from the minor of {}: the derivation's Cramer quotient has degree {}/{} in q (it is in --format json)\n",
+                        cf.minor, cf.numerator_degree, cf.denominator_degree
+                    );
+                }
+                _ => {
+                    if let Some(m) = &c.minor {
+                        out += &format!("  derived from the minor of {m}\n");
+                    }
+                    if let Some(l) = &c.translation_latex {
+                        out += &format!("  LaTeX: {l}\n");
+                    }
+                }
             }
             out += &format!("  proof: {}\n", c.proof.sentence(verdict_of));
             if let Some(e) = &c.counterexample {
@@ -540,7 +621,7 @@ impl SymbolicAnalysis {
             out += "  none\n";
         }
         fn case_text(c: &DerivedCase, indent: &str, out: &mut String, verdict_of: &dyn Fn(Option<bool>) -> String) {
-            *out += &format!("{indent}{}: {}\n", c.condition.join(", "), c.decided);
+            *out += &format!("{indent}{}: {}\n", c.condition.join(" and "), c.decided);
             for (i, e) in c.components.iter().enumerate() {
                 *out += &format!("{indent}  extra: {e}\n");
                 if let Some(p) = c.proofs.get(i) {
@@ -776,6 +857,8 @@ pub fn analyse(spec: &BoxSpec, budget: &ManifoldBudget) -> Result<SymbolicAnalys
             real_point: None,
             minor: None,
             counterexample: None,
+            least: None,
+            cramer: None,
         });
     }
     // Special cases: coincidences of sizes.
@@ -907,6 +990,7 @@ pub fn analyse(spec: &BoxSpec, budget: &ManifoldBudget) -> Result<SymbolicAnalys
                         c.translation = Some(p.translation_text());
                         c.translation_latex = Some(p.translation_latex());
                         c.minor = Some(p.minor_text());
+                        least_form(&mut c, &p)?;
                     } else {
                         c.counterexample = p.counterexample().map(|(n, r)| format!("{n}: normal form {r}"));
                     }
@@ -922,7 +1006,7 @@ pub fn analyse(spec: &BoxSpec, budget: &ManifoldBudget) -> Result<SymbolicAnalys
                 if same > 0 {
                     name = format!("{name} ({})", same + 1);
                 }
-                listed.push(SymbolicComponent {
+                let mut c = SymbolicComponent {
                     name,
                     rotations,
                     rotations_at: Vec::new(),
@@ -938,12 +1022,18 @@ pub fn analyse(spec: &BoxSpec, budget: &ManifoldBudget) -> Result<SymbolicAnalys
                     real_point: real_point.map(|p| format!("{p} (at {})", generic_at[0].texts().join(" x "))),
                     minor: holds.then(|| p.minor_text()),
                     counterexample: p.counterexample().map(|(n, r)| format!("{n}: normal form {r}")),
-                });
+                    least: None,
+                    cramer: None,
+                };
+                if holds {
+                    least_form(&mut c, &p)?;
+                }
+                listed.push(c);
             }
         }
     }
     let points_covered = special.as_ref().is_some_and(|sb| sb.covered());
-    let derived = derived_cases(&field, &opts, points_covered)?;
+    let derived = derived_cases(&field, &opts, points_covered, &[])?;
     Ok(SymbolicAnalysis {
         spec: spec.clone(),
         generic_at,
@@ -958,6 +1048,40 @@ pub fn analyse(spec: &BoxSpec, budget: &ManifoldBudget) -> Result<SymbolicAnalys
         derived,
         cross_check,
     })
+}
+
+/// The least degree form of the translation of `c`, proved over Q(a) by
+/// `p` ([`super::least_params`]): when found, it and the derivation's
+/// Cramer form are recorded, and where its check holds it becomes the
+/// component's translation (otherwise the Cramer form stays, and the
+/// rejected candidate is reported with its counterexample).
+fn least_form(c: &mut SymbolicComponent, p: &super::curve::FieldProof<QMal>) -> Result<()> {
+    let Some(l) = super::least_params::least_on_field(p)? else {
+        return Ok(());
+    };
+    let r = &p.ring;
+    let x_degree = |q: &crate::poly::Poly<Rational>| p.params.x_degree(r, q);
+    c.cramer = Some(CramerForm {
+        text: p.translation_text(),
+        latex: p.translation_latex(),
+        numerator_degree: p.num.iter().map(x_degree).max().unwrap_or(0),
+        denominator_degree: x_degree(&p.den),
+        minor: p.minor_text(),
+    });
+    let holds = l.holds();
+    if holds {
+        c.translation = Some(l.text());
+        c.translation_latex = Some(l.latex());
+    }
+    c.least = Some(SymbolicLeast {
+        text: l.text(),
+        latex: l.latex(),
+        degree: l.degree,
+        support_found_at: l.found_at.clone(),
+        proof: if holds { SymbolicProof::LeastNormalForm } else { SymbolicProof::Failed },
+        counterexample: l.counterexample().map(|(n, r)| format!("{n}: normal form {r}")),
+    });
+    Ok(())
 }
 
 /// A name for a component over Q(a) the numeric pipeline does not name,
@@ -1004,6 +1128,12 @@ pub fn field_name(ring: &PolyRing<QMal>, fc: &FieldComponent<Rational>) -> Strin
 /// The derived special cases of `field` (recursively), each compared
 /// with the generic components specialised to it.
 ///
+/// `parent`: the full condition of the case `field` is the analysis of
+/// (empty for the generic box); each case's condition is that and its own
+/// (its polynomial is in the case's parameters, a subset of the box's
+/// half-sizes keeping their meaning, so the conjunction is the condition
+/// in the half-sizes of the box: `a1 - a2 = 0 and a1 - a3 = 0`).
+///
 /// `points_covered`: whether the special points (single boxes up to scale)
 /// are analysed and proved as the boxes over Q(√2); a case whose analysis
 /// is proved but for such points is then proved, as the verdict counts it.
@@ -1011,12 +1141,14 @@ fn derived_cases(
     field: &FieldAnalysis<QMal>,
     opts: &crate::poly::groebner::Options,
     points_covered: bool,
+    parent: &[String],
 ) -> Result<Vec<DerivedCase>> {
     let k = QMal;
     let mut out = Vec::new();
     let proved_with_points = |a: &FieldAnalysis<QMal>| a.proved() || (a.proved_except_points() && points_covered);
     for c in &field.cases {
-        let condition = vec![format!("{} = 0", c.condition)];
+        let mut condition = parent.to_vec();
+        condition.push(format!("{} = 0", c.condition));
         let Some(sub) = &c.analysis else {
             // A condition that is a rational curve of sizes is analysed on
             // its parameterisation over Q(t : s), not substituted.
@@ -1100,6 +1232,7 @@ fn derived_cases(
             .filter(|(_, b)| !sub.components.iter().any(|sc| b.as_ref() == Some(&sc.prime.basis)))
             .map(|(fc, _)| describe(fc.rank, fc.prime.dimension, fc.prime.to_text(&field.ring)))
             .collect();
+        let cases = derived_cases(sub, opts, points_covered, &condition)?;
         out.push(DerivedCase {
             condition,
             analysed: true,
@@ -1109,7 +1242,7 @@ fn derived_cases(
             components,
             proofs,
             missing,
-            cases: derived_cases(sub, opts, points_covered)?,
+            cases,
         });
     }
     Ok(out)
