@@ -256,7 +256,7 @@ pub fn component_json(c: &BoxComponent<QMal>) -> serde_json::Value {
             "text": sh.text(),
             "latex": sh.latex(),
             "degree": sh.degree,
-            "verdict": crate::proof::decide(Some(sh.holds), false).verdict().to_string(),
+            "verdict": crate::proof::decide(Some(sh.holds()), false).verdict().to_string(),
         });
     }
     if let Some(l) = &c.least {
@@ -414,7 +414,7 @@ pub fn component_text(c: &BoxComponent<QMal>) -> String {
                         out += &format!("  LaTeX: {}\n", s.latex());
                         out += &format!(
                             "  short translation: {}: its {n} residual numerators at q(t) are the zero polynomial\n",
-                            crate::proof::decide(Some(s.holds), false).verdict()
+                            crate::proof::decide(Some(s.holds()), false).verdict()
                         );
                     }
                     None => out += &format!("  {}{free}\n", p.translation_text()),

@@ -483,7 +483,7 @@ fn conic_components_have_proved_rational_closed_forms() {
         let (pt, ok) = c.sample.as_ref().expect("sampled");
         assert!(ok, "{pt}");
         let s = c.short.as_ref().expect("a short translation");
-        assert!(s.holds);
+        assert!(s.holds());
         assert_eq!(c.translation(), Some(s.text()));
         out += &format!(
             "{}\n  rotations: [{}]\n  {}\n  {}\n  {}\n  {}\n",

@@ -39,11 +39,15 @@ use crate::poly::groebner::normal_form;
 use crate::poly::{Poly, PolyRing};
 use std::collections::BTreeMap;
 
-/// A translation b = N/D of least degree on a normal-form chart, with its
-/// check modulo the component's prime (see the module documentation).
+/// A translation b = N/D of least degree on a chart, with its check (see
+/// the module documentation): on a normal-form chart modulo the
+/// component's prime ([`least_translation`]), on a conic's rational
+/// parameterisation by substituting q(t) ([`super::short_translation`]).
+/// One type and one search ([`search`]) for both.
 #[derive(Clone, Debug)]
 pub struct LeastTranslation<Q: RationalField> {
-    /// The chart's ring S = Q[w, x, y, z].
+    /// The quaternion ring S = Q[w, x, y, z] (the chart's, or the model's
+    /// for a rational parameterisation).
     pub ring: PolyRing<Q>,
     /// N (standard monomials of degree `degree` only).
     pub num: Vec3<Q::Elem>,
@@ -51,11 +55,14 @@ pub struct LeastTranslation<Q: RationalField> {
     pub den: Poly<Q::Elem>,
     /// The common degree of N and D.
     pub degree: u32,
-    /// The degree of the derivation's Cramer quotient it replaces.
+    /// The degree of the derived quotient it replaces (in q, or in t on a
+    /// rational parameterisation).
     pub cramer_degree: u32,
-    /// The twelve residual numerators of N/D reduced modulo the prime.
+    /// The twelve residual numerators of N/D reduced modulo the prime (at
+    /// q(t) on a rational parameterisation; empty when D(q(t)) = 0).
     pub residuals: Vec<(String, Poly<Q::Elem>)>,
-    /// The normal form of D modulo the prime.
+    /// The normal form of D modulo the prime (D(q(t)) on a rational
+    /// parameterisation).
     pub den_normal_form: Poly<Q::Elem>,
 }
 
@@ -63,7 +70,7 @@ impl<Q: RationalField> LeastTranslation<Q> {
     /// Whether the check holds: every residual numerator reduces to zero
     /// modulo the prime and D does not.
     pub fn holds(&self) -> bool {
-        self.residuals.iter().all(|(_, p)| p.is_zero()) && !self.den_normal_form.is_zero()
+        !self.residuals.is_empty() && self.residuals.iter().all(|(_, p)| p.is_zero()) && !self.den_normal_form.is_zero()
     }
     /// `b = (N1, N2, N3) / (D)`.
     pub fn text(&self) -> String {
@@ -85,7 +92,8 @@ pub type Check<E> = (Vec<(String, Poly<E>)>, Poly<E>);
 
 /// The check of a candidate b = num/den on a normal-form chart: its twelve
 /// residual numerators and the normal form of den, modulo the prime (what
-/// [`LeastTranslation::holds`] reads; for the negative controls).
+/// [`LeastTranslation::holds`] reads; for the negative controls). On a
+/// rational parameterisation: [`check_on_parameterisation`].
 pub fn check<Q: RationalField>(chart: &Chart<Q>, num: &Vec3<Q::Elem>, den: &Poly<Q::Elem>) -> Result<Check<Q::Elem>> {
     Ok((residuals_on(chart, num, den)?, normal_form(&chart.ring, den, &chart.ideal)?))
 }
@@ -128,12 +136,22 @@ pub fn least_translation<Q: RationalField>(proof: &ComponentProof<Q>) -> Result<
         return Ok(None);
     }
     let r = &chart.ring;
-    let Some(found) = search(r, &chart.ideal, &proof.num, &proof.den)? else {
+    let Some(found) = modulo(r, &chart.ideal, &proof.num, &proof.den)? else {
         return Ok(None);
     };
+    from_found(r, &found, |num, den| check(chart, num, den)).map(Some)
+}
+
+/// The translation of a search's result: N and D in canonical form
+/// ([`normalise`]) and the chart's `check` of them.
+pub fn from_found<Q: RationalField>(
+    r: &PolyRing<Q>,
+    found: &Found<Q::Elem>,
+    check: impl FnOnce(&Vec3<Q::Elem>, &Poly<Q::Elem>) -> Result<Check<Q::Elem>>,
+) -> Result<LeastTranslation<Q>> {
     let (num, den) = normalise(r, &found.monomials, &found.vector)?;
-    let (residuals, den_normal_form) = check(chart, &num, &den)?;
-    Ok(Some(LeastTranslation {
+    let (residuals, den_normal_form) = check(&num, &den)?;
+    Ok(LeastTranslation {
         ring: r.clone(),
         num,
         den,
@@ -141,7 +159,7 @@ pub fn least_translation<Q: RationalField>(proof: &ComponentProof<Q>) -> Result<
         cramer_degree: found.cramer_degree,
         residuals,
         den_normal_form,
-    }))
+    })
 }
 
 /// What the search of [`search`] finds: the least degree, the standard
@@ -155,33 +173,58 @@ pub struct Found<E> {
     pub cramer_degree: u32,
     /// The standard monomials of degree d (in the ring searched).
     pub monomials: Vec<Poly<E>>,
-    /// The kernel vector with the fewest nonzero coefficients and D ≠ 0,
-    /// of length 4·`monomials.len()`.
+    /// The chosen kernel vector with D ≠ 0, of length 4·`monomials.len()`.
     pub vector: Vec<E>,
 }
 
-/// Steps 1–3 of the module documentation on the ring `r` with the
-/// reduced Gröbner basis `ideal` of a prime: for d below the degree of
-/// num/den, the linear system NF(D·num_i − N_i·den) = 0 on the standard
-/// monomials of degree d, its exact kernel, the first d with a vector
-/// whose D is nonzero (the one with fewest nonzero coefficients among the
-/// canonical kernel basis). `None` when no degree below works.
+/// Which kernel vector with D ≠ 0 the search takes at the least degree.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Pick {
+    /// The one with the fewest nonzero coefficients among the canonical
+    /// kernel basis (the first such).
+    Sparsest,
+    /// The first of the canonical kernel basis.
+    First,
+}
+
+/// The images whose coefficients must cancel for a monomial m of N and D:
+/// (the image of m·den, the images of m·num_i), polynomials of the ring of
+/// the conditions; the row of coordinate i reads D·image(m·num_i) −
+/// N_i·image(m·den) (up to one sign for all rows).
+pub type Images<E> = (Poly<E>, Vec3<E>);
+
+/// The one search of this module (steps 1–3 of the module documentation)
+/// over an image map: N1, N2, N3, D with unknown coefficients on the
+/// monomials of degree d in the variables `vars` of `r` divisible by no
+/// exponent vector of `heads` (the leading monomials of the prime's
+/// basis in `r`), for d in `degrees`; the conditions D·num_i − N_i·den ↦ 0
+/// read through `image` (normal forms modulo the prime on a normal-form
+/// chart, [`modulo`]; substitution of a rational parameterisation on a
+/// conic, [`on_parameterisation`]), one row per (i, monomial of the
+/// ring `cond` of the images); the first d whose exact kernel has a
+/// vector with D ≠ 0, chosen by `pick`. `cramer_degree` is recorded.
+#[allow(clippy::too_many_arguments)]
 pub fn search<Q: RationalField>(
     r: &PolyRing<Q>,
-    ideal: &[Poly<Q::Elem>],
-    num: &Vec3<Q::Elem>,
-    den: &Poly<Q::Elem>,
+    vars: &[usize],
+    heads: &[Vec<u32>],
+    degrees: impl Iterator<Item = u32>,
+    pick: Pick,
+    cond: &PolyRing<Q>,
+    cramer_degree: u32,
+    mut image: impl FnMut(&Poly<Q::Elem>) -> Result<Images<Q::Elem>>,
 ) -> Result<Option<Found<Q::Elem>>> {
     let k = r.coeff();
-    let n = r.nvars();
-    let heads: Vec<Vec<u32>> = ideal.iter().filter_map(|g| g.terms().first()).map(|(m, _)| r.exps(*m)).collect();
-    let cramer_degree = num.iter().chain(std::iter::once(den)).filter_map(|p| r.degree(p)).max();
-    let Some(cramer_degree) = cramer_degree.map(|d| d as u32) else {
-        return Ok(None);
-    };
-    for d in 0..cramer_degree {
-        let monos: Vec<Vec<u32>> = monomials(n, n, d)
+    for d in degrees {
+        let monos: Vec<Vec<u32>> = monomials(vars.len(), vars.len(), d)
             .into_iter()
+            .map(|e| {
+                let mut full = vec![0; r.nvars()];
+                for (j, &v) in vars.iter().enumerate() {
+                    full[v] = e[j];
+                }
+                full
+            })
             .filter(|e| !heads.iter().any(|h| h.iter().zip(e).all(|(a, b)| a <= b)))
             .collect();
         let m = monos.len();
@@ -190,20 +233,21 @@ pub fn search<Q: RationalField>(
         }
         let polys: Vec<Poly<Q::Elem>> =
             monos.iter().map(|e| r.from_terms(vec![(e.clone(), k.one())])).collect::<Result<_>>()?;
-        // Columns: N1 (m), N2 (m), N3 (m), D (m); rows: (i, monomial) of
-        // NF(D·num_i − N_i·den).
+        // Columns: N1 (m), N2 (m), N3 (m), D (m); rows: (i, monomial of the
+        // images).
         let mut rows: BTreeMap<(usize, Vec<u32>), Vec<Q::Elem>> = BTreeMap::new();
         let mut put = |i: usize, col: usize, p: &Poly<Q::Elem>| {
             for (mono, cf) in p.terms() {
-                let row = rows.entry((i, r.exps(*mono))).or_insert_with(|| vec![k.zero(); 4 * m]);
+                let row = rows.entry((i, cond.exps(*mono))).or_insert_with(|| vec![k.zero(); 4 * m]);
                 row[col] = k.add(&row[col], cf);
             }
         };
         for (j, mono) in polys.iter().enumerate() {
-            let times_den = r.neg(&normal_form(r, &r.mul(mono, den), ideal)?);
-            for (i, ni) in num.iter().enumerate() {
+            let (times_den, times_num) = image(mono)?;
+            let times_den = cond.neg(&times_den);
+            for (i, ni) in times_num.iter().enumerate() {
                 put(i, i * m + j, &times_den);
-                put(i, 3 * m + j, &normal_form(r, &r.mul(mono, ni), ideal)?);
+                put(i, 3 * m + j, ni);
             }
         }
         if rows.is_empty() {
@@ -211,14 +255,96 @@ pub fn search<Q: RationalField>(
         }
         let mat = Matrix::from_rows(rows.into_values().collect())?;
         let support = |v: &Vec<Q::Elem>| v.iter().filter(|x| !k.is_zero(x)).count();
-        let Some(v) =
-            kernel(k, &mat).into_iter().filter(|v| v[3 * m..].iter().any(|x| !k.is_zero(x))).min_by_key(|v| support(v))
-        else {
+        let mut with_d = kernel(k, &mat).into_iter().filter(|v| v[3 * m..].iter().any(|x| !k.is_zero(x)));
+        let chosen = match pick {
+            Pick::Sparsest => with_d.min_by_key(|v| support(v)),
+            Pick::First => with_d.next(),
+        };
+        let Some(v) = chosen else {
             continue;
         };
         return Ok(Some(Found { degree: d, cramer_degree, monomials: polys, vector: v }));
     }
     Ok(None)
+}
+
+/// The leading exponent vectors of a basis in `r`.
+pub fn heads<Q: RationalField>(r: &PolyRing<Q>, basis: &[Poly<Q::Elem>]) -> Vec<Vec<u32>> {
+    basis.iter().filter_map(|g| g.terms().first()).map(|(m, _)| r.exps(*m)).collect()
+}
+
+/// The largest degree in q of num and den (0 for all zero).
+pub fn degree_of<Q: RationalField>(r: &PolyRing<Q>, num: &Vec3<Q::Elem>, den: &Poly<Q::Elem>) -> u32 {
+    num.iter().chain(std::iter::once(den)).filter_map(|p| r.degree(p)).max().unwrap_or(0) as u32
+}
+
+/// The search on a normal-form chart: every variable of `r`, the
+/// conditions NF(D·num_i − N_i·den) modulo the reduced Gröbner basis
+/// `ideal`, degrees below that of num/den, the sparsest kernel vector.
+pub fn modulo<Q: RationalField>(
+    r: &PolyRing<Q>,
+    ideal: &[Poly<Q::Elem>],
+    num: &Vec3<Q::Elem>,
+    den: &Poly<Q::Elem>,
+) -> Result<Option<Found<Q::Elem>>> {
+    if num.iter().all(|p| p.is_zero()) && den.is_zero() {
+        return Ok(None);
+    }
+    let cramer_degree = degree_of(r, num, den);
+    let vars: Vec<usize> = (0..r.nvars()).collect();
+    search(r, &vars, &heads(r, ideal), 0..cramer_degree, Pick::Sparsest, r, cramer_degree, |mono| {
+        let times_den = normal_form(r, &r.mul(mono, den), ideal)?;
+        let times_num = [
+            normal_form(r, &r.mul(mono, &num[0]), ideal)?,
+            normal_form(r, &r.mul(mono, &num[1]), ideal)?,
+            normal_form(r, &r.mul(mono, &num[2]), ideal)?,
+        ];
+        Ok((times_den, times_num))
+    })
+}
+
+/// The search on a rational parameterisation q(t) of a conic (the
+/// chart's `q`, polynomials of its ring): N and D polynomials of the
+/// quaternion ring `r` in its free coordinates `vars` (standard for the
+/// prime's `basis`), the conditions N_i(q(t))·den(t) − num_i(t)·D(q(t)) = 0
+/// in the chart's ring, degrees 1 to `max_degree`, the first kernel
+/// vector.
+pub fn on_parameterisation<Q: RationalField>(
+    r: &PolyRing<Q>,
+    vars: &[usize],
+    basis: &[Poly<Q::Elem>],
+    chart: &Chart<Q>,
+    num: &Vec3<Q::Elem>,
+    den: &Poly<Q::Elem>,
+    max_degree: u32,
+) -> Result<Option<Found<Q::Elem>>> {
+    let cr = &chart.ring;
+    let cramer_degree = degree_of(cr, num, den);
+    search(r, vars, &heads(r, basis), 1..=max_degree, Pick::First, cr, cramer_degree, |mono| {
+        let at_t = r.substitute(mono, cr, &chart.q)?;
+        let times_num = [cr.mul(&at_t, &num[0]), cr.mul(&at_t, &num[1]), cr.mul(&at_t, &num[2])];
+        // The rows read N_i·den − num_i·D: the negated convention of
+        // `search` (the same kernel).
+        Ok((cr.neg(&cr.mul(&at_t, den)), times_num.map(|p| cr.neg(&p))))
+    })
+}
+
+/// The check of a candidate b = N(q)/D(q) on a rational chart: q(t)
+/// substituted, the twelve residual numerators of
+/// [`super::proofs::residuals_on`] and D(q(t)) (zero residuals and a
+/// nonzero D(q(t)) prove it there).
+pub fn check_on_parameterisation<Q: RationalField>(
+    r: &PolyRing<Q>,
+    chart: &Chart<Q>,
+    num: &Vec3<Q::Elem>,
+    den: &Poly<Q::Elem>,
+) -> Result<Check<Q::Elem>> {
+    let on = |p: &Poly<Q::Elem>| r.substitute(p, &chart.ring, &chart.q);
+    let (nt, dt) = ([on(&num[0])?, on(&num[1])?, on(&num[2])?], on(den)?);
+    if dt.is_zero() {
+        return Ok((Vec::new(), dt));
+    }
+    Ok((residuals_on(chart, &nt, &dt)?, dt))
 }
 
 /// N and D from a kernel vector on the monomials `polys`: integer

@@ -11,7 +11,7 @@
 //!
 //! 1. At a rational parameter point a* where no leading coefficient (in
 //!    Q[a]) of P's basis vanishes and den does not lie in the specialised
-//!    prime, the numeric search of [`super::least::search`] on the
+//!    prime, the numeric search of [`super::least::modulo`] on the
 //!    specialised basis and quotient gives the least degree d there and a
 //!    kernel vector: its nonzero coordinates are the *support* (which
 //!    monomials of N1, N2, N3, D occur).
@@ -37,7 +37,7 @@
 //! [`RationalField`], so the backends give the same bytes.
 
 use super::curve::{normal_form, FieldProof, LcPower};
-use super::least::search;
+use super::least::modulo;
 use crate::error::{Error, Result};
 use crate::field::{RationalField, Ring};
 use crate::matrix::{echelon::rref, Matrix};
@@ -149,7 +149,7 @@ pub fn least_on_field<Q: RationalField>(proof: &FieldProof<Q>) -> Result<Option<
         if crate::poly::groebner::normal_form(&target, &den, &basis)?.is_zero() {
             continue;
         }
-        let Some(found) = search(&target, &basis, &num, &den)? else {
+        let Some(found) = modulo(&target, &basis, &num, &den)? else {
             return Ok(None);
         };
         let found_at: Vec<String> =

@@ -38,7 +38,6 @@ use crate::mechanism::rotation::rotation;
 use crate::mechanism::{mat_vec, Mechanism, Vec3};
 use crate::poly::gcd::gcd_list;
 use crate::poly::groebner::decompose;
-use crate::poly::print::to_latex;
 use crate::poly::{Order, Poly, PolyRing};
 use crate::rng::SplitMix64;
 use geometry::Frames;
@@ -83,7 +82,7 @@ pub struct BoxComponent<Q: RationalField> {
     pub sample: Option<(String, bool)>,
     /// On a conic component with a rational point: the translation as a
     /// short rational function of q, proved ([`short_translation`]).
-    pub short: Option<ShortTranslation<Q>>,
+    pub short: Option<least::LeastTranslation<Q>>,
     /// On a normal-form chart of rank 3: the translation of least degree
     /// modulo the component's prime, checked there ([`least`]); the
     /// derivation's Cramer quotient stays in [`BoxComponent::proof`].
@@ -112,7 +111,7 @@ impl<Q: RationalField> BoxComponent<Q> {
     pub fn proved(&self) -> bool {
         self.proof.holds()
             && self.sample.as_ref().is_none_or(|(_, ok)| *ok)
-            && self.short.as_ref().is_none_or(|s| s.holds)
+            && self.short.as_ref().is_none_or(|s| s.holds())
             && self.least.as_ref().is_none_or(|l| l.holds())
             && self.single.as_ref().is_none_or(|s| s.holds)
     }
@@ -390,147 +389,51 @@ pub fn chart_of<Q: RationalField>(
 /// The largest degree tried for a short translation ([`short_translation`]).
 pub const SHORT_MAX_DEGREE: u32 = 4;
 
-/// A translation b = N(q)/D(q) of low degree on a component with a conic
-/// chart: N₁, N₂, N₃, D homogeneous of one degree in the quaternion's free
-/// coordinates, reduced modulo the rotation ideal (standard monomials
-/// only), found by linear algebra from the derived b(t) and proved by
-/// substituting q(t) into all twelve residual numerators.
-#[derive(Clone, Debug)]
-pub struct ShortTranslation<Q: RationalField> {
-    /// The quaternion ring Q[w, x, y, z].
-    pub ring: PolyRing<Q>,
-    /// N(q).
-    pub num: Vec3<Q::Elem>,
-    /// D(q).
-    pub den: Poly<Q::Elem>,
-    /// The degree of N and D.
-    pub degree: u32,
-    /// Whether all twelve residual numerators of N(q(t))/D(q(t)) are the
-    /// zero polynomial of Q[t] (and D(q(t)) ≠ 0).
-    pub holds: bool,
-}
-
-impl<Q: RationalField> ShortTranslation<Q> {
-    /// `b = (N1, N2, N3) / (D)`.
-    pub fn text(&self) -> String {
-        let r = &self.ring;
-        let n: Vec<String> = self.num.iter().map(|p| r.fmt_elem(p)).collect();
-        format!("b = ({}) / ({})", n.join(", "), r.fmt_elem(&self.den))
-    }
-    /// `b = \frac{1}{D}(N1, N2, N3)`.
-    pub fn latex(&self) -> String {
-        let r = &self.ring;
-        let n: Vec<String> = self.num.iter().map(|p| to_latex(r, p)).collect();
-        format!("b = \\frac{{1}}{{{}}}\\left({}\\right)", to_latex(r, &self.den), n.join(", "))
-    }
-}
-
 /// The short translation of a component whose chart is a conic's rational
-/// parameterisation and whose translation is unique (see
-/// [`ShortTranslation`]): the least degree d ≤ [`SHORT_MAX_DEGREE`] with
-/// N(q(t))·den(t) − num_i(t)·D(q(t)) = 0 for the derived b = num/den, the
-/// first vector of the canonical kernel. `None` for other charts or when
-/// no degree up to the bound works.
+/// parameterisation and whose translation is unique: N(q)/D(q),
+/// homogeneous of one degree d ≤ [`SHORT_MAX_DEGREE`] in the quaternion's
+/// free coordinates (standard monomials modulo the rotation ideal), the
+/// least d with N(q(t))·den(t) − num_i(t)·D(q(t)) = 0 for the derived
+/// b = num/den, the first vector of the canonical kernel
+/// ([`least::on_parameterisation`], the one search of [`least`]), proved
+/// by substituting q(t) into all twelve residual numerators. `None` for
+/// other charts or when no degree up to the bound works.
 pub fn short_translation<Q: RationalField>(
     model: &LinearModel<Q>,
     c: &StratumComponent<Q::Elem>,
     proof: &ComponentProof<Q>,
-) -> Result<Option<ShortTranslation<Q>>> {
-    use crate::matrix::{echelon::kernel, Matrix};
-    use std::collections::BTreeMap;
+) -> Result<Option<least::LeastTranslation<Q>>> {
     let chart = &proof.chart;
     if chart.conic.is_none() || c.rank != 3 || !proof.holds() {
         return Ok(None);
     }
     let r = &model.ring;
-    let k = r.coeff();
-    let cr = &chart.ring;
     let basis = &c.piece.prime.basis;
-    let Some(f) = basis.iter().find(|g| r.degree(g) != Some(1)) else {
+    if !basis.iter().any(|g| r.degree(g) != Some(1)) {
         return Ok(None);
-    };
+    }
     let lead: Vec<usize> = basis.iter().filter(|g| r.degree(g) == Some(1)).map(|g| lead_var(r, g)).collect();
     let free: Vec<usize> = (0..4).filter(|i| !lead.contains(i)).collect();
-    let lm = r.exps(f.terms()[0].0);
-    for d in 1..=SHORT_MAX_DEGREE {
-        // Standard monomials of degree d in the free coordinates.
-        let mut monos: Vec<[u32; 3]> = Vec::new();
-        for e0 in (0..=d).rev() {
-            for e1 in (0..=d - e0).rev() {
-                let e = [e0, e1, d - e0 - e1];
-                if !(0..3).all(|j| e[j] >= lm[free[j]]) {
-                    monos.push(e);
-                }
-            }
-        }
-        let m = monos.len();
-        let at_t: Vec<Poly<Q::Elem>> = monos
-            .iter()
-            .map(|e| (0..3).fold(cr.one(), |acc, j| cr.mul(&acc, &cr.pow(&chart.q[free[j]], e[j] as u64))))
-            .collect();
-        // Columns: N1 (m), N2 (m), N3 (m), D (m); rows: (i, monomial of t).
-        let mut rows: BTreeMap<(usize, Vec<u32>), Vec<Q::Elem>> = BTreeMap::new();
-        for i in 0..3 {
-            let mut put = |col: usize, p: &Poly<Q::Elem>| {
-                for (mono, cf) in p.terms() {
-                    let row = rows.entry((i, cr.exps(*mono))).or_insert_with(|| vec![k.zero(); 4 * m]);
-                    row[col] = k.add(&row[col], cf);
-                }
-            };
-            for (j, mt) in at_t.iter().enumerate() {
-                put(i * m + j, &cr.mul(mt, &proof.den));
-                put(3 * m + j, &cr.neg(&cr.mul(mt, &proof.num[i])));
-            }
-        }
-        let mat = Matrix::from_rows(rows.into_values().collect())?;
-        let Some(v) = kernel(k, &mat).into_iter().find(|v| v[3 * m..].iter().any(|x| !k.is_zero(x))) else {
-            continue;
-        };
-        // Integer coefficients, content 1, positive leading coefficient of D.
-        let mut l = k.one();
-        for x in &v {
-            l = k.lcm_int(&l, &k.numer_denom(x).1);
-        }
-        let ints: Vec<Q::Elem> = v.iter().map(|x| k.mul(x, &l)).collect();
-        let g = ints.iter().fold(k.zero(), |acc, x| k.gcd_int(&acc, x));
-        let poly_of = |coeffs: &[Q::Elem]| -> Result<Poly<Q::Elem>> {
-            let mut p = r.zero();
-            for (e, cf) in monos.iter().zip(coeffs) {
-                let mono = (0..3).fold(r.one(), |acc, j| r.mul(&acc, &r.pow(&r.gen(free[j]), e[j] as u64)));
-                p = r.add(&p, &r.scale(&mono, &k.div(cf, &g)?));
-            }
-            Ok(p)
-        };
-        let mut num: Vec3<Q::Elem> = [poly_of(&ints[..m])?, poly_of(&ints[m..2 * m])?, poly_of(&ints[2 * m..3 * m])?];
-        let mut den = poly_of(&ints[3 * m..])?;
-        if k.sign(&r.leading_coeff(&den)) == std::cmp::Ordering::Less {
-            den = r.neg(&den);
-            num = num.map(|p| r.neg(&p));
-        }
-        let holds = short_translation_holds(model, chart, &num, &den)?;
-        return Ok(Some(ShortTranslation { ring: r.clone(), num, den, degree: d, holds }));
-    }
-    Ok(None)
+    let Some(found) = least::on_parameterisation(r, &free, basis, chart, &proof.num, &proof.den, SHORT_MAX_DEGREE)?
+    else {
+        return Ok(None);
+    };
+    least::from_found(r, &found, |num, den| least::check_on_parameterisation(r, chart, num, den)).map(Some)
 }
 
 /// Whether b = num(q)/den(q) (polynomials of the quaternion ring) satisfies
 /// all twelve conditions on the rational chart `chart`: q(t) substituted,
 /// every residual numerator of [`proofs::residuals_on`] the zero
-/// polynomial and den(q(t)) ≠ 0. The check of a [`ShortTranslation`], and
-/// of its negative controls.
+/// polynomial and den(q(t)) ≠ 0 ([`least::check_on_parameterisation`]).
+/// The check of a short translation, and of its negative controls.
 pub fn short_translation_holds<Q: RationalField>(
     model: &LinearModel<Q>,
     chart: &Chart<Q>,
     num: &Vec3<Q::Elem>,
     den: &Poly<Q::Elem>,
 ) -> Result<bool> {
-    let r = &model.ring;
-    let on = |p: &Poly<Q::Elem>| r.substitute(p, &chart.ring, &chart.q);
-    let (nt, dt) = ([on(&num[0])?, on(&num[1])?, on(&num[2])?], on(den)?);
-    if dt.is_zero() {
-        return Ok(false);
-    }
-    Ok(proofs::residuals_on(chart, &nt, &dt)?.iter().all(|(_, p)| p.is_zero()))
+    let (residuals, den_image) = least::check_on_parameterisation(&model.ring, chart, num, den)?;
+    Ok(!den_image.is_zero() && residuals.iter().all(|(_, p)| p.is_zero()))
 }
 
 /// The total degree of a monomial.

@@ -203,7 +203,7 @@ pub fn run_in<Q: RationalField>(coeff: Q, input: &Input) -> Result<FamilyOutcome
         for b in &input.numeric {
             let spec = BoxSpec::parse(b).map_err(|e| crate::error::Error::Unsupported { what: e.to_string() })?;
             let an = boxed::analyse(&spec, coeff.clone(), &budget)?;
-            conics += an.components.iter().filter(|c| c.short.as_ref().is_some_and(|s| s.holds)).count();
+            conics += an.components.iter().filter(|c| c.short.as_ref().is_some_and(|s| s.holds())).count();
             obligations.push(Obligation::check(
                 format!("box {b}: every component proved, minors and primes certified"),
                 an.proved(),
