@@ -149,7 +149,17 @@ pub fn from_found<Q: RationalField>(
     found: &Found<Q::Elem>,
     check: impl FnOnce(&Vec3<Q::Elem>, &Poly<Q::Elem>) -> Result<Check<Q::Elem>>,
 ) -> Result<LeastTranslation<Q>> {
-    let (num, den) = normalise(r, &found.monomials, &found.vector)?;
+    checked(r, normalise(r, &found.monomials, &found.vector)?, found, check)
+}
+
+/// The translation N/D (of `ring`, in canonical form) of degree and
+/// derived degree those of `found`, with the chart's `check` of it.
+pub fn checked<Q: RationalField>(
+    r: &PolyRing<Q>,
+    (num, den): Fraction<Q::Elem>,
+    found: &Found<Q::Elem>,
+    check: impl FnOnce(&Vec3<Q::Elem>, &Poly<Q::Elem>) -> Result<Check<Q::Elem>>,
+) -> Result<LeastTranslation<Q>> {
     let (residuals, den_normal_form) = check(&num, &den)?;
     Ok(LeastTranslation {
         ring: r.clone(),

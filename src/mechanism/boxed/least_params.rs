@@ -27,7 +27,7 @@
 //! What makes it *proved* is the check over Q(a), the standard of the
 //! Cramer form's proof: the twelve residual numerators of N/D
 //! ([`super::curve::FieldProof::residuals_of`]) reduce to zero modulo P
-//! over Q(a), and D's normal form does not ([`FieldLeast::holds`]). It then
+//! over Q(a), and D's normal form does not ([`LeastTranslation::holds`]). It then
 //! holds for every box off the special conditions (the zero sets of the
 //! leading coefficients) wherever D does not vanish, like the Cramer form.
 //!
@@ -37,7 +37,7 @@
 //! [`RationalField`], so the backends give the same bytes.
 
 use super::curve::{normal_form, FieldProof, LcPower};
-use super::least::modulo;
+use super::least::{checked, modulo, LeastTranslation};
 use crate::error::{Error, Result};
 use crate::field::{RationalField, Ring};
 use crate::matrix::{echelon::rref, Matrix};
@@ -56,52 +56,38 @@ const POINTS: [(i64, i64); 8] = [(7, 3), (11, 5), (17, 7), (23, 11), (29, 13), (
 
 /// A translation b = N/D of least degree over Q(a) on a component with a
 /// [`FieldProof`], with its check modulo the prime over Q(a) (see the
-/// module documentation).
+/// module documentation): the one [`LeastTranslation`] type of the
+/// numeric charts (its `ring` the proof's Q[w, x, y, z, a…], its
+/// `residuals` and `den_normal_form` modulo the prime over Q(a)), and the
+/// point its support was found at. Reads as the [`LeastTranslation`]
+/// (`Deref`).
 #[derive(Clone, Debug)]
 pub struct FieldLeast<Q: RationalField> {
-    /// The ring of the proof, Q[w, x, y, z, a…] (block order).
-    pub ring: PolyRing<Q>,
-    /// N (homogeneous of degree `degree` in w, x, y, z).
-    pub num: Vec3<Q::Elem>,
-    /// D.
-    pub den: Poly<Q::Elem>,
-    /// The degree of N and D in w, x, y, z.
-    pub degree: u32,
-    /// The degree of the derivation's Cramer quotient it replaces.
-    pub cramer_degree: u32,
+    /// The form and its check.
+    pub form: LeastTranslation<Q>,
     /// The parameter point the support was found at (as text, `a1 = 7/3`).
     pub found_at: Vec<String>,
-    /// The twelve residual numerators of N/D reduced modulo the prime over
-    /// Q(a).
-    pub residuals: Vec<(String, Poly<Q::Elem>)>,
-    /// The normal form of D modulo the prime over Q(a).
-    pub den_normal_form: Poly<Q::Elem>,
 }
 
 impl<Q: RationalField> FieldLeast<Q> {
-    /// Whether the check holds: every residual numerator reduces to zero
-    /// modulo the prime over Q(a) and D does not.
-    pub fn holds(&self) -> bool {
-        self.residuals.iter().all(|(_, p)| p.is_zero()) && !self.den_normal_form.is_zero()
-    }
-    /// The first residual whose normal form is nonzero, with that normal
-    /// form as text (a rejected candidate's counterexample).
+    /// The first residual whose normal form over Q(a) is nonzero, with that
+    /// normal form as text (a rejected candidate's counterexample).
     pub fn counterexample(&self) -> Option<(String, String)> {
-        self.residuals.iter().find(|(_, p)| !p.is_zero()).map(|(n, p)| (n.clone(), self.ring.fmt_elem(p)))
+        let r = &self.form.ring;
+        self.form.residuals.iter().find(|(_, p)| !p.is_zero()).map(|(n, p)| (n.clone(), r.fmt_elem(p)))
     }
-    /// `b = (N1, N2, N3) / (D)`.
-    pub fn text(&self) -> String {
-        super::proofs::translation_text(&self.ring, &self.num, &self.den)
-    }
-    /// `b = \frac{1}{D}(N1, N2, N3)`.
-    pub fn latex(&self) -> String {
-        super::proofs::translation_latex(&self.ring, &self.num, &self.den)
+}
+
+impl<Q: RationalField> std::ops::Deref for FieldLeast<Q> {
+    type Target = LeastTranslation<Q>;
+    fn deref(&self) -> &LeastTranslation<Q> {
+        &self.form
     }
 }
 
 /// The check over Q(a) of a candidate b = num/den on the component of
 /// `proof`: its twelve residual numerators and D's normal form modulo the
-/// prime over Q(a) (what [`FieldLeast::holds`] reads; for the negative
+/// prime over Q(a) (what [`LeastTranslation::holds`] reads; for the negative
 /// controls too).
 pub fn check_on_field<Q: RationalField>(
     proof: &FieldProof<Q>,
@@ -118,7 +104,7 @@ pub fn check_on_field<Q: RationalField>(
 /// where the proof does not hold, the translation is not unique (rank
 /// below 3), no point of [`POINTS`] gives a degree below the Cramer
 /// quotient's, or no tried point gives a solution over Q(a). A returned
-/// candidate is proved only when [`FieldLeast::holds`].
+/// candidate is proved only when [`LeastTranslation::holds`].
 pub fn least_on_field<Q: RationalField>(proof: &FieldProof<Q>) -> Result<Option<FieldLeast<Q>>> {
     if !proof.holds() || !proof.free.is_empty() || proof.params.nx != MAIN {
         return Ok(None);
@@ -154,18 +140,9 @@ pub fn least_on_field<Q: RationalField>(proof: &FieldProof<Q>) -> Result<Option<
         };
         let found_at: Vec<String> =
             (0..np).map(|i| format!("{} = {}", r.vars()[MAIN + i], k.fmt_elem(&at[i]))).collect();
-        if let Some((num, den)) = solve(proof, &target, &found, &at)? {
-            let (residuals, den_normal_form) = check_on_field(proof, &num, &den)?;
-            return Ok(Some(FieldLeast {
-                ring: r.clone(),
-                num,
-                den,
-                degree: found.degree,
-                cramer_degree: found.cramer_degree,
-                found_at,
-                residuals,
-                den_normal_form,
-            }));
+        if let Some(fraction) = solve(proof, &target, &found, &at)? {
+            let form = checked(r, fraction, &found, |num, den| check_on_field(proof, num, den))?;
+            return Ok(Some(FieldLeast { form, found_at }));
         }
     }
     Ok(None)
