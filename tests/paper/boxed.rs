@@ -296,7 +296,7 @@ fn symbolic_box_special_cases() {
     assert_eq!(ab.components.len(), 2, "{ab:?}");
     assert!(ab.components.iter().all(|c| c.contains("x + y") || c.contains("x - y")), "{ab:?}");
     assert_eq!(ab.missing.len(), 1);
-    let cube = ab.cases.iter().find(|c| c.condition == ["a1 - a3 = 0"]).expect("the cube below a = b");
+    let cube = ab.cases.iter().find(|c| c.condition == ["a1 - a2 = 0", "a1 - a3 = 0"]).expect("the cube below a = b");
     assert!(cube.analysed && cube.proved);
     assert_eq!(cube.components.len(), 4, "{cube:?}");
     let report = serde_json::to_value(s.report()).unwrap();
@@ -483,7 +483,7 @@ fn conic_components_have_proved_rational_closed_forms() {
         let (pt, ok) = c.sample.as_ref().expect("sampled");
         assert!(ok, "{pt}");
         let s = c.short.as_ref().expect("a short translation");
-        assert!(s.holds);
+        assert!(s.holds());
         assert_eq!(c.translation(), Some(s.text()));
         out += &format!(
             "{}\n  rotations: [{}]\n  {}\n  {}\n  {}\n  {}\n",
