@@ -43,6 +43,11 @@ pub struct ComponentsArgs {
     /// Output format.
     #[arg(long, value_enum, default_value_t = Format::Text)]
     pub format: Format,
+    /// Threads for the independent analyses of a symbolic box (default:
+    /// `RAYON_NUM_THREADS`, else one per core); the output is the same
+    /// for any number.
+    #[arg(long, value_parser = clap::value_parser!(u16).range(1..))]
+    pub threads: Option<u16>,
 }
 
 /// Parse `--box` (the cube when absent); the error is the message of exit
@@ -57,6 +62,11 @@ pub fn parse_box(text: Option<&str>) -> Result<BoxSpec, String> {
 /// Run `components`.
 pub fn run(a: &ComponentsArgs) -> Output {
     let fail = |msg: String| Output::error("tetrapair components", &msg, a.format);
+    if let Some(n) = a.threads {
+        if let Err(e) = crate::proof::family::use_threads(usize::from(n)) {
+            return fail(format!("--threads: {e}"));
+        }
+    }
     let given = match super::mechanism_file::mechanism_arg(a.mechanism.as_deref(), a.parallelepiped.as_deref()) {
         Ok(g) => g,
         Err(e) => return fail(e),

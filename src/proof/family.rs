@@ -291,6 +291,16 @@ pub fn verify_in(
     VerifyReport::assemble(&outcomes)
 }
 
+/// Run the independent work of this process (the families of `verify`,
+/// the analyses of a symbolic box) on `threads` threads: rayon's global
+/// pool, built once before any work starts. Without a call the pool has
+/// rayon's default size (`RAYON_NUM_THREADS`, else one thread per core).
+/// Every result is the same for any number of threads (only the timings
+/// differ). Errors when the pool was already built (a second call).
+pub fn use_threads(threads: usize) -> std::result::Result<(), rayon::ThreadPoolBuildError> {
+    rayon::ThreadPoolBuilder::new().num_threads(threads).build_global()
+}
+
 /// Run `families` side by side on rayon's pool (they are independent: each
 /// computes from the paper's inputs, and the one shared value, the pose
 /// catalog, is built once and read by all), started in registry order

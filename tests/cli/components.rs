@@ -436,6 +436,23 @@ fn symbolic_box_curve_proved_over_the_function_field() {
     assert!(special.iter().all(|c| c["decided"].as_str().is_some_and(|d| d.ends_with(": true"))), "{out}");
 }
 
+/// `--threads` (issue #26 goal 5): the numeric analyses, the analysis over
+/// Q(a) and its special cases and completeness proofs run side by side,
+/// and the report is byte-identical on one thread and on two (the box
+/// 1 × 1 × c: the generic box takes far longer; its reports are compared
+/// with those of the sequential code by hand, BENCHMARKS.md). A thread
+/// count of 0 is refused (exit 2).
+#[test]
+fn symbolic_box_same_on_one_and_two_threads() {
+    let one = tetrapair(&["components", "--box", "1, 1, c", "--format", "json", "--threads", "1"]);
+    let two = tetrapair(&["components", "--box", "1, 1, c", "--format", "json", "--threads", "2"]);
+    assert_eq!(one.0, 0, "{}", one.2);
+    assert_eq!(one, two);
+    let (code, _, err) = tetrapair(&["components", "--box", "1, 1, c", "--threads", "0"]);
+    assert_eq!(code, 2, "{err}");
+    assert!(err.contains("--threads"), "{err}");
+}
+
 /// The text form of the same analysis as the test above (a test of its own,
 /// so that the two runs of the generic box go on side by side).
 #[test]

@@ -560,6 +560,17 @@ fn box_claims_binary() {
     assert!(err.contains("--format"));
     let (code, _, _) = run(&["--bogus"]);
     assert_eq!(code, 2);
+    // --threads (issue #26 goal 5): a positive number of threads; the same
+    // verdicts on one thread and on two.
+    for bad in ["0", "two", "-1"] {
+        let (code, _, err) = run(&["--threads", bad, "--claim", "B01"]);
+        assert_eq!(code, 2, "{bad}");
+        assert!(err.contains("--threads"), "{err}");
+    }
+    let one = run(&["--no-timings", "--format", "json", "--claim", "B01,B02,B04", "--threads", "1"]);
+    let two = run(&["--no-timings", "--format", "json", "--claim", "B01,B02,B04", "--threads", "2"]);
+    assert_eq!(one.0, 0, "{}", one.2);
+    assert_eq!(one, two);
 }
 
 /// The conics of every square-faced box a1 = a2, as formulas in the

@@ -44,6 +44,8 @@ use crate::poly::groebner::ideal::radical_contains_params;
 use crate::poly::groebner::Options;
 use crate::poly::{Order, Poly, PolyRing};
 use malachite_q::Rational;
+use rayon::prelude::*;
+use std::sync::Mutex;
 
 /// The parameter names of a box on a rational curve of sizes: the
 /// homogeneous coordinates (t : s) of the curve's parameter. The model is
@@ -118,15 +120,24 @@ fn all_in_radical<Q: RationalField>(
     opts: &Options,
     conditions: &mut Vec<Poly<Q::Elem>>,
 ) -> Result<bool> {
-    for f in fs {
-        if let Some(b) = basis {
-            if params.normal_form(ring, f, b)?.is_zero() {
-                continue;
+    // Each membership on rayon's pool (independent); read in the order of
+    // `fs`, so the witnesses pushed and the answer are a sequential run's.
+    let witnesses: Vec<Result<Option<Option<Poly<Q::Elem>>>>> = fs
+        .par_iter()
+        .map(|f| {
+            if let Some(b) = basis {
+                if params.normal_form(ring, f, b)?.is_zero() {
+                    return Ok(None);
+                }
             }
-        }
-        match radical_contains_params(ring, params.nx, gens, f, opts)? {
-            Some(h) => conditions.push(h),
-            None => return Ok(false),
+            Ok(Some(radical_contains_params(ring, params.nx, gens, f, opts)?))
+        })
+        .collect();
+    for w in witnesses {
+        match w? {
+            None => {}
+            Some(Some(h)) => conditions.push(h),
+            Some(None) => return Ok(false),
         }
     }
     Ok(true)
@@ -370,13 +381,28 @@ pub fn completeness<Q: RationalField>(
     opts: &Options,
     conditions: &mut Vec<Poly<Q::Elem>>,
 ) -> Result<Completeness> {
+    completeness_in(ring, &params, gens, primes, opts, conditions)
+}
+
+/// [`completeness`] with the reduced basis of the generators from
+/// `domain` ([`Params`], or [`Remembering`] where the decomposition of
+/// the same generators already computed it).
+fn completeness_in<Q: RationalField, D: CoefficientDomain<Q> + HasParams>(
+    ring: &PolyRing<Q>,
+    domain: &D,
+    gens: &[Poly<Q::Elem>],
+    primes: &[Prime<Q::Elem>],
+    opts: &Options,
+    conditions: &mut Vec<Poly<Q::Elem>>,
+) -> Result<Completeness> {
+    let params = domain.params();
     // The reduced basis over Q(a) of the generators (its leading
     // coefficients pushed to the conditions, as the decomposition of these
     // generators pushed them): it generates the same ideal over Q(a) as
     // the generators, with far fewer and smaller elements, so "P contains
     // the generators" is checked on it, and the memberships below reduce
     // modulo it. `None`: the unit ideal over Q(a).
-    let basis = params.groebner(ring, &primitive_gens(ring, params, gens, conditions)?, opts, conditions)?;
+    let basis = domain.groebner(ring, &primitive_gens(ring, params, gens, conditions)?, opts, conditions)?;
     let mut contains = true;
     for p in primes {
         contains &= match &basis {
@@ -705,7 +731,7 @@ fn model<Q: RationalField>(
 /// The analysis over Q(a) of `bx` (see the module documentation),
 /// special cases analysed to depth [`MAX_CASE_DEPTH`].
 pub fn analyse<Q: RationalField>(bx: &ParamBox, coeff: Q, opts: &Options) -> Result<FieldAnalysis<Q>> {
-    analyse_at_depth(bx, coeff, opts, 0, MAX_CASE_DEPTH, false, &mut Vec::new())
+    analyse_at_depth(bx, coeff, opts, 0, MAX_CASE_DEPTH, false, &Mutex::new(Vec::new()))
 }
 
 /// [`analyse`] with special cases analysed to depth `max_depth` only (0:
@@ -716,7 +742,7 @@ pub fn analyse_with<Q: RationalField>(
     opts: &Options,
     max_depth: usize,
 ) -> Result<FieldAnalysis<Q>> {
-    analyse_at_depth(bx, coeff, opts, 0, max_depth, false, &mut Vec::new())
+    analyse_at_depth(bx, coeff, opts, 0, max_depth, false, &Mutex::new(Vec::new()))
 }
 
 /// [`analyse_with`], and when `curves` is set the special conditions that
@@ -732,7 +758,7 @@ pub fn analyse_with_curves<Q: RationalField>(
     max_depth: usize,
     curves: bool,
 ) -> Result<FieldAnalysis<Q>> {
-    analyse_at_depth(bx, coeff, opts, 0, max_depth, curves, &mut Vec::new())
+    analyse_at_depth(bx, coeff, opts, 0, max_depth, curves, &Mutex::new(Vec::new()))
 }
 
 /// A special condition left at a box with at most two parameters (a plane
@@ -908,39 +934,185 @@ pub fn special_boxes<Q: RationalField>(
     Ok(SpecialBoxes { points, boxes, control })
 }
 
+/// A coefficient domain that is Q(a) by [`Params`] ([`completeness_in`]).
+trait HasParams {
+    /// The parameters' split of the ring.
+    fn params(&self) -> Params;
+}
+
+impl HasParams for Params {
+    fn params(&self) -> Params {
+        *self
+    }
+}
+
+/// One reduced basis over Q(a) remembered: the generators, the basis
+/// (`None`: the unit ideal) and the polynomials of Q[a] its computation
+/// pushed to the conditions.
+type Remembered<E> = (Vec<Poly<E>>, Option<Vec<Poly<E>>>, Vec<Poly<E>>);
+
+/// Q(a) by [`Params`], with every reduced basis it computes remembered for
+/// one analysis (one ring, one set of options): the completeness proof of
+/// a decomposition starts from the reduced basis of the same generators
+/// that the decomposition computed first, and the case analysis meets the
+/// same ideals more than once. A basis is a function of the generators (in
+/// the one ring and order), and a hit pushes to the conditions what the
+/// computation pushed, so every result is that of [`Params`] itself; only
+/// the time differs. Local to the analysis (never global: no result can
+/// depend on what ran before).
+struct Remembering<E> {
+    params: Params,
+    bases: Mutex<Vec<Remembered<E>>>,
+}
+
+impl<E> Remembering<E> {
+    fn new(params: Params) -> Remembering<E> {
+        Remembering { params, bases: Mutex::new(Vec::new()) }
+    }
+}
+
+impl<E> HasParams for Remembering<E> {
+    fn params(&self) -> Params {
+        self.params
+    }
+}
+
+impl<Q: RationalField> CoefficientDomain<Q> for Remembering<Q::Elem> {
+    fn main_vars(&self, ring: &PolyRing<Q>) -> usize {
+        CoefficientDomain::<Q>::main_vars(&self.params, ring)
+    }
+    fn main_degree(&self, ring: &PolyRing<Q>, p: &Poly<Q::Elem>) -> u64 {
+        self.params.main_degree(ring, p)
+    }
+    fn make_primitive(
+        &self,
+        ring: &PolyRing<Q>,
+        p: &Poly<Q::Elem>,
+        conditions: &mut Vec<Poly<Q::Elem>>,
+    ) -> Result<Poly<Q::Elem>> {
+        self.params.make_primitive(ring, p, conditions)
+    }
+    fn prepare(
+        &self,
+        ring: &PolyRing<Q>,
+        gens: &[Poly<Q::Elem>],
+        conditions: &mut Vec<Poly<Q::Elem>>,
+    ) -> Result<Option<Vec<Poly<Q::Elem>>>> {
+        self.params.prepare(ring, gens, conditions)
+    }
+    fn groebner(
+        &self,
+        ring: &PolyRing<Q>,
+        gens: &[Poly<Q::Elem>],
+        opts: &Options,
+        conditions: &mut Vec<Poly<Q::Elem>>,
+    ) -> Result<Option<Vec<Poly<Q::Elem>>>> {
+        let hit = self.bases.lock().expect("no panic while held").iter().find(|(g, _, _)| g == gens).cloned();
+        if let Some((_, basis, pushed)) = hit {
+            conditions.extend(pushed);
+            return Ok(basis);
+        }
+        let mut pushed = Vec::new();
+        let basis = self.params.groebner(ring, gens, opts, &mut pushed)?;
+        conditions.extend(pushed.iter().cloned());
+        let mut bases = self.bases.lock().expect("no panic while held");
+        if !bases.iter().any(|(g, _, _)| g == gens) {
+            bases.push((gens.to_vec(), basis.clone(), pushed));
+        }
+        Ok(basis)
+    }
+    fn reduce(&self, ring: &PolyRing<Q>, f: &Poly<Q::Elem>, basis: &[Poly<Q::Elem>]) -> Result<Poly<Q::Elem>> {
+        self.params.reduce(ring, f, basis)
+    }
+    fn note_remainder(&self, ring: &PolyRing<Q>, r: &Poly<Q::Elem>, conditions: &mut Vec<Poly<Q::Elem>>) -> Result<()> {
+        self.params.note_remainder(ring, r, conditions)
+    }
+    fn main_factors(
+        &self,
+        ring: &PolyRing<Q>,
+        f: crate::poly::factor::Factorization<Q::Elem>,
+        conditions: &mut Vec<Poly<Q::Elem>>,
+    ) -> Vec<(Poly<Q::Elem>, u32)> {
+        self.params.main_factors(ring, f, conditions)
+    }
+    fn dimension_of(&self, ring: &PolyRing<Q>, basis: &[Poly<Q::Elem>], opts: &Options) -> Result<usize> {
+        self.params.dimension_of(ring, basis, opts)
+    }
+    fn irreducible(&self, ring: &PolyRing<Q>, f: &Poly<Q::Elem>) -> Result<Option<bool>> {
+        CoefficientDomain::<Q>::irreducible(&self.params, ring, f)
+    }
+}
+
 /// The case analysis by rank over Q(a) ([`by_rank`] on [`Params`]): a
 /// prime is set aside when n2 lies in it (its only real point is q = 0;
-/// the reality is that `bool`), and every decomposition is recorded with
-/// its completeness proof ([`completeness`]).
+/// the reality is that `bool`), and every decomposition is recorded, for
+/// its completeness proof ([`completeness`]) once the case analysis is
+/// done ([`FieldSteps::prove`]).
 struct FieldSteps<'a, Q: RationalField> {
     ring: &'a PolyRing<Q>,
-    params: Params,
+    domain: &'a Remembering<Q::Elem>,
     n2: Poly<Q::Elem>,
-    opts: &'a Options,
-    decompositions: Vec<Decomposed<Q::Elem>>,
+    steps: Vec<Step<Q::Elem>>,
+}
+
+impl<Q: RationalField> FieldSteps<'_, Q> {
+    /// The completeness proof of every decomposition recorded, side by side
+    /// on rayon's pool (they are independent: each reads its generators
+    /// and primes only), in the order of the case analysis; the Q[a]
+    /// witnesses each pushes go to `conditions` in that order too. The
+    /// case analysis only pushes to `conditions` (it never reads them), and
+    /// the special cases are derived from them as a set
+    /// ([`conditions_of`]), so proving after the case analysis rather than
+    /// between its decompositions changes nothing but the wall time.
+    fn prove(self, opts: &Options, conditions: &mut Vec<Poly<Q::Elem>>) -> Result<Vec<Decomposed<Q::Elem>>> {
+        let (ring, domain) = (self.ring, self.domain);
+        let proofs: Vec<Result<(Completeness, Vec<Poly<Q::Elem>>, f64)>> = self
+            .steps
+            .par_iter()
+            .map(|step| {
+                let t = std::time::Instant::now();
+                let mut met = Vec::new();
+                let c = completeness_in(ring, domain, &step.gens, &step.primes, opts, &mut met)?;
+                Ok((c, met, t.elapsed().as_secs_f64()))
+            })
+            .collect();
+        let mut decompositions = Vec::with_capacity(proofs.len());
+        for (step, proof) in self.steps.into_iter().zip(proofs) {
+            let (completeness, met, proof_seconds) = proof?;
+            conditions.extend(met);
+            let Step { level, hole, gens, primes, seconds } = step;
+            let what = if hole { "hole" } else { "level" };
+            decompositions.push(Decomposed {
+                level,
+                what,
+                gens,
+                primes,
+                completeness,
+                seconds: (seconds, proof_seconds),
+            });
+        }
+        Ok(decompositions)
+    }
 }
 
 impl<Q: RationalField> RankCases<Q> for FieldSteps<'_, Q> {
     type Reality = bool;
     fn reality(&mut self, p: &Prime<Q::Elem>, conditions: &mut Vec<Poly<Q::Elem>>) -> Result<bool> {
-        contains_all_over(&self.params, self.ring, &p.basis, std::slice::from_ref(&self.n2), conditions)
+        contains_all_over(self.domain, self.ring, &p.basis, std::slice::from_ref(&self.n2), conditions)
     }
     fn absent(&self, only_origin: &bool) -> bool {
         *only_origin
     }
-    fn decomposed(&mut self, step: Step<Q::Elem>, conditions: &mut Vec<Poly<Q::Elem>>) -> Result<()> {
-        let Step { level, hole, gens, primes, seconds } = step;
-        let t = std::time::Instant::now();
-        let completeness = completeness(self.ring, self.params, &gens, &primes, self.opts, conditions)?;
-        let what = if hole { "hole" } else { "level" };
-        let seconds = (seconds, t.elapsed().as_secs_f64());
-        self.decompositions.push(Decomposed { level, what, gens, primes, completeness, seconds });
+    fn decomposed(&mut self, step: Step<Q::Elem>, _conditions: &mut Vec<Poly<Q::Elem>>) -> Result<()> {
+        self.steps.push(step);
         Ok(())
     }
 }
 
 /// Analyses already made in one run (the cube is reached from three
-/// square faces): the box, and the analysis.
+/// square faces): the box, and the analysis. Behind a lock, as the special
+/// cases run side by side; the analysis of a box is a function of the box,
+/// so whichever case stores it first, every reader gets the same value.
 type Memo<Q> = Vec<(ParamBox, FieldAnalysis<Q>)>;
 
 /// [`analyse`] with the depth of the special case.
@@ -951,9 +1123,9 @@ fn analyse_at_depth<Q: RationalField>(
     depth: usize,
     max_depth: usize,
     curves: bool,
-    memo: &mut Memo<Q>,
+    memo: &Mutex<Memo<Q>>,
 ) -> Result<FieldAnalysis<Q>> {
-    if let Some((_, a)) = memo.iter().find(|(b, _)| b == bx) {
+    if let Some((_, a)) = memo.lock().expect("no panic while held").iter().find(|(b, _)| b == bx) {
         return Ok(a.clone());
     }
     let ring = bx.ring(coeff.clone())?;
@@ -971,9 +1143,10 @@ fn analyse_at_depth<Q: RationalField>(
     for v in bp.iter_mut().take(4).skip(1) {
         *v = ring.zero();
     }
-    let mut steps = FieldSteps { ring: &ring, params, n2, opts, decompositions: Vec::new() };
-    let cases = by_rank(&params, &ring, (&a, &ac), &fac, opts, &mut steps, &mut raw)?;
-    let decompositions = steps.decompositions;
+    let domain = Remembering::new(params);
+    let mut steps = FieldSteps { ring: &ring, domain: &domain, n2, steps: Vec::new() };
+    let cases = by_rank(&domain, &ring, (&a, &ac), &fac, opts, &mut steps, &mut raw)?;
+    let decompositions = steps.prove(opts, &mut raw)?;
     let certified = cases.certified;
     let discarded: Vec<(usize, Prime<Q::Elem>)> = cases.discarded.into_iter().map(|(r, p)| (r, p.prime)).collect();
     let mut components = Vec::new();
@@ -1022,11 +1195,13 @@ fn analyse_at_depth<Q: RationalField>(
     } else {
         (conditions, excluded, Vec::new())
     };
-    let mut cases = Vec::new();
-    for c in &conditions {
+    // The special cases side by side on rayon's pool (independent: each
+    // analyses its own box; the memo only saves repeats), in the order of
+    // the conditions; the first error in that order is the one returned.
+    let one_case = |c: &Poly<Q::Elem>| -> Result<FieldCase<Q>> {
         let text = ring.fmt_elem(c);
         if depth >= max_depth {
-            cases.push(FieldCase {
+            return Ok(FieldCase {
                 condition: text,
                 analysis: None,
                 images: Vec::new(),
@@ -1034,7 +1209,6 @@ fn analyse_at_depth<Q: RationalField>(
                 not_analysed: Some("deeper than the case depth".into()),
                 curve: None,
             });
-            continue;
         }
         match affine_form(&ring, c) {
             Some(form) if bx.is_curve() => {
@@ -1044,27 +1218,27 @@ fn analyse_at_depth<Q: RationalField>(
                 let point: Vec<Poly<Rational>> = at.iter().map(|v| mal0.constant(v.clone())).collect();
                 let single = bx.on_curve(&mal0, &point)?;
                 let an = analyse_at_depth(&single, coeff.clone(), opts, depth + 1, max_depth, curves, memo)?;
-                cases.push(FieldCase {
+                Ok(FieldCase {
                     condition: text,
                     analysis: Some(Box::new(an)),
                     images: Vec::new(),
                     solved: None,
                     not_analysed: None,
                     curve: None,
-                });
+                })
             }
             Some(form) => {
                 let (sub, images) = bx.on_hyperplane_with_images(&form).expect("a nonconstant form");
                 let an = analyse_at_depth(&sub, coeff.clone(), opts, depth + 1, max_depth, curves, memo)?;
                 let solved = (1..form.len()).rev().find(|&j| form[j] != 0).map(|j| j - 1);
-                cases.push(FieldCase {
+                Ok(FieldCase {
                     condition: text,
                     analysis: Some(Box::new(an)),
                     images,
                     solved,
                     not_analysed: None,
                     curve: None,
-                });
+                })
             }
             None => {
                 let generic =
@@ -1084,7 +1258,7 @@ fn analyse_at_depth<Q: RationalField>(
                 } else {
                     "not linear in the sizes: not substituted".to_string()
                 };
-                cases.push(FieldCase {
+                Ok(FieldCase {
                     condition: text,
                     analysis: None,
                     images: Vec::new(),
@@ -1094,7 +1268,8 @@ fn analyse_at_depth<Q: RationalField>(
                 })
             }
         }
-    }
+    };
+    let cases = conditions.par_iter().map(one_case).collect::<Vec<_>>().into_iter().collect::<Result<Vec<_>>>()?;
     let out = FieldAnalysis {
         box_: bx.clone(),
         ring,
@@ -1108,7 +1283,10 @@ fn analyse_at_depth<Q: RationalField>(
         uncontrolled,
         cases,
     };
-    memo.push((bx.clone(), out.clone()));
+    let mut memo = memo.lock().expect("no panic while held");
+    if !memo.iter().any(|(b, _)| b == bx) {
+        memo.push((bx.clone(), out.clone()));
+    }
     Ok(out)
 }
 
@@ -1120,7 +1298,7 @@ fn curve_case<Q: RationalField>(
     coeff: &Q,
     opts: &Options,
     (depth, max_depth, curves): (usize, usize, bool),
-    memo: &mut Memo<Q>,
+    memo: &Mutex<Memo<Q>>,
 ) -> Result<CurveCase<Q>> {
     let k = param.ring.coeff().clone();
     let to_mal = |mal: &PolyRing<crate::field::QMal>, p: &Poly<Q::Elem>| {
@@ -1129,24 +1307,31 @@ fn curve_case<Q: RationalField>(
     let mal = ParamBox::names_ring(&["t".to_string()]);
     let images = param.images.iter().map(|p| to_mal(&mal, p)).collect::<Result<Vec<_>>>()?;
     let sub = bx.on_curve(&mal, &images)?.homogenised()?;
-    let analysis = if curves {
-        Some(analyse_at_depth(&sub, coeff.clone(), opts, depth + 1, max_depth, curves, memo)?)
-    } else {
-        None
-    };
-    let dense = param.dense();
-    let admissible = admissible_text(&k, &dense)?;
     let inf = param.at_infinity();
     let s: Vec<std::cmp::Ordering> = inf.iter().map(|v| k.sign(v)).collect();
     let infinity_admissible = s[0] != std::cmp::Ordering::Equal && s.iter().all(|x| *x == s[0]);
-    let at_infinity = if infinity_admissible && curves {
-        let mal0 = ParamBox::names_ring(&[]);
-        let consts: Vec<Poly<Rational>> = inf.iter().map(|v| mal0.constant(k.to_rational(v))).collect();
-        let b = bx.on_curve(&mal0, &consts)?;
-        Some(analyse_at_depth(&b, coeff.clone(), opts, depth + 1, max_depth, curves, memo)?)
-    } else {
-        None
-    };
+    // The box on the curve and the box at t = ∞ side by side (independent).
+    let (analysis, at_infinity) = rayon::join(
+        || -> Result<Option<FieldAnalysis<Q>>> {
+            if !curves {
+                return Ok(None);
+            }
+            Ok(Some(analyse_at_depth(&sub, coeff.clone(), opts, depth + 1, max_depth, curves, memo)?))
+        },
+        || -> Result<Option<FieldAnalysis<Q>>> {
+            if !(infinity_admissible && curves) {
+                return Ok(None);
+            }
+            let mal0 = ParamBox::names_ring(&[]);
+            let consts: Vec<Poly<Rational>> = inf.iter().map(|v| mal0.constant(k.to_rational(v))).collect();
+            let b = bx.on_curve(&mal0, &consts)?;
+            Ok(Some(analyse_at_depth(&b, coeff.clone(), opts, depth + 1, max_depth, curves, memo)?))
+        },
+    );
+    let analysis = analysis?;
+    let dense = param.dense();
+    let admissible = admissible_text(&k, &dense)?;
+    let at_infinity = at_infinity?;
     Ok(CurveCase { param, box_: sub, analysis, admissible, infinity_admissible, at_infinity })
 }
 

@@ -58,6 +58,7 @@ use crate::poly::groebner::decompose::CoefficientDomain;
 use crate::poly::{Order, PolyRing};
 use crate::rng::SplitMix64;
 use malachite_q::Rational;
+use rayon::prelude::*;
 use serde::Serialize;
 
 /// How many random boxes the generic list is computed at.
@@ -693,6 +694,57 @@ fn symbolic_chart(spec: &BoxSpec, numeric: &Chart<QMal>) -> Result<Option<Chart<
 /// pinned to numbers.
 type Condition = (Vec<String>, Vec<Vec<usize>>, Vec<(usize, Rational)>);
 
+/// The special shapes of `spec` (coincidences of sizes) to analyse
+/// numerically: pairs of names set equal, names pinned to the box's
+/// numbers, all three names equal, all names pinned to the first number.
+fn conditions(spec: &BoxSpec, names: &[String]) -> Vec<Condition> {
+    let numbers: Vec<(usize, Rational)> = spec
+        .sizes()
+        .iter()
+        .filter_map(|s| match s {
+            Size::Number(r) => Some(r.clone()),
+            Size::Name(_) => None,
+        })
+        .enumerate()
+        .collect();
+    // Each name as its half-size (the first position it takes: `a1` for
+    // the a of "a, a, c"), a number as its half.
+    let half: Vec<String> = names
+        .iter()
+        .map(|n| {
+            let i = spec.sizes().iter().position(|s| matches!(s, Size::Name(m) if m == n)).expect("a name of the box");
+            format!("a{}", i + 1)
+        })
+        .collect();
+    let halved = |v: &Rational| (v / Rational::from(2)).to_string();
+    let mut conditions: Vec<Condition> = Vec::new();
+    for i in 0..names.len() {
+        for j in i + 1..names.len() {
+            conditions.push((vec![format!("{} = {}", half[i], half[j])], vec![vec![i, j]], Vec::new()));
+        }
+    }
+    let mut distinct_numbers: Vec<Rational> = Vec::new();
+    for (_, v) in &numbers {
+        if !distinct_numbers.contains(v) {
+            distinct_numbers.push(v.clone());
+        }
+    }
+    for (i, n) in half.iter().enumerate() {
+        for v in &distinct_numbers {
+            conditions.push((vec![format!("{n} = {}", halved(v))], Vec::new(), vec![(i, v.clone())]));
+        }
+    }
+    if names.len() == 3 {
+        conditions.push((vec![format!("{} = {} = {}", half[0], half[1], half[2])], vec![vec![0, 1, 2]], Vec::new()));
+    }
+    if names.len() >= 2 && !distinct_numbers.is_empty() {
+        let fixed: Vec<(usize, Rational)> = (0..names.len()).map(|i| (i, distinct_numbers[0].clone())).collect();
+        let cond = half.iter().map(|n| format!("{n} = {}", halved(&distinct_numbers[0]))).collect();
+        conditions.push((cond, Vec::new(), fixed));
+    }
+    conditions
+}
+
 /// The symbolic analysis of `spec` (see the module documentation).
 /// Errors: a numeric box (use [`super::analyse`]), or a failure of the
 /// numeric pipeline at a specialisation.
@@ -702,12 +754,36 @@ pub fn analyse(spec: &BoxSpec, budget: &ManifoldBudget) -> Result<SymbolicAnalys
         return Err(crate::error::Error::Unsupported { what: "a numeric box in the symbolic analysis".into() });
     }
     let mut rng = SplitMix64::new(SEED);
+    let generic_values: Vec<Vec<Rational>> = (0..SPECIALISATIONS).map(|_| values(spec, &mut rng, &[], &[])).collect();
+    let conditions = conditions(spec, &names);
+    let condition_values: Vec<Vec<Rational>> =
+        conditions.iter().map(|(_, equal, fixed)| values(spec, &mut rng, equal, fixed)).collect();
+    // The numeric analyses (the generic boxes, then the special shapes) and
+    // the analysis over Q(a) side by side on rayon's pool: they are
+    // independent, and each is a function of its box alone, so the results
+    // (and which error comes first, taken below in the sequential order)
+    // are those of a sequential run.
+    let opts = budget.groebner();
+    let bx = ParamBox::of_spec(spec);
+    let (numeric, field) = rayon::join(
+        || {
+            generic_values
+                .par_iter()
+                .chain(condition_values.par_iter())
+                .map(|vals| {
+                    let s = spec.specialise(vals).expect("positive sizes");
+                    analyse_numeric(&s, QMal, budget).map(|a| (s, a))
+                })
+                .collect::<Vec<_>>()
+        },
+        || function_field::analyse_with_curves(&bx, QMal, &opts, function_field::MAX_CASE_DEPTH, true),
+    );
+    let mut numeric = numeric.into_iter();
     let mut generic: Vec<BoxAnalysis<QMal>> = Vec::new();
     let mut generic_at = Vec::new();
-    for _ in 0..SPECIALISATIONS {
-        let vals = values(spec, &mut rng, &[], &[]);
-        let s = spec.specialise(&vals).expect("positive sizes");
-        generic.push(analyse_numeric(&s, QMal, budget)?);
+    for r in numeric.by_ref().take(SPECIALISATIONS) {
+        let (s, a) = r?;
+        generic.push(a);
         generic_at.push(s);
     }
     let mut numeric_proved = generic.iter().all(|g| g.proved());
@@ -778,58 +854,11 @@ pub fn analyse(spec: &BoxSpec, budget: &ManifoldBudget) -> Result<SymbolicAnalys
             counterexample: None,
         });
     }
-    // Special cases: coincidences of sizes.
-    let numbers: Vec<(usize, Rational)> = spec
-        .sizes()
-        .iter()
-        .filter_map(|s| match s {
-            Size::Number(r) => Some(r.clone()),
-            Size::Name(_) => None,
-        })
-        .enumerate()
-        .collect();
-    // Each name as its half-size (the first position it takes: `a1` for
-    // the a of "a, a, c"), a number as its half.
-    let half: Vec<String> = names
-        .iter()
-        .map(|n| {
-            let i = spec.sizes().iter().position(|s| matches!(s, Size::Name(m) if m == n)).expect("a name of the box");
-            format!("a{}", i + 1)
-        })
-        .collect();
-    let halved = |v: &Rational| (v / Rational::from(2)).to_string();
-    let mut conditions: Vec<Condition> = Vec::new();
-    for i in 0..names.len() {
-        for j in i + 1..names.len() {
-            conditions.push((vec![format!("{} = {}", half[i], half[j])], vec![vec![i, j]], Vec::new()));
-        }
-    }
-    let mut distinct_numbers: Vec<Rational> = Vec::new();
-    for (_, v) in &numbers {
-        if !distinct_numbers.contains(v) {
-            distinct_numbers.push(v.clone());
-        }
-    }
-    for (i, n) in half.iter().enumerate() {
-        for v in &distinct_numbers {
-            conditions.push((vec![format!("{n} = {}", halved(v))], Vec::new(), vec![(i, v.clone())]));
-        }
-    }
-    if names.len() == 3 {
-        conditions.push((vec![format!("{} = {} = {}", half[0], half[1], half[2])], vec![vec![0, 1, 2]], Vec::new()));
-    }
-    if names.len() >= 2 && !distinct_numbers.is_empty() {
-        let fixed: Vec<(usize, Rational)> = (0..names.len()).map(|i| (i, distinct_numbers[0].clone())).collect();
-        let cond = half.iter().map(|n| format!("{n} = {}", halved(&distinct_numbers[0]))).collect();
-        conditions.push((cond, Vec::new(), fixed));
-    }
     let generic_shapes = &shapes[0];
     let mut special_cases = Vec::new();
     let special_cases_tried = conditions.len();
-    for (cond, equal, fixed) in conditions {
-        let vals = values(spec, &mut rng, &equal, &fixed);
-        let s = spec.specialise(&vals).expect("positive sizes");
-        let an = analyse_numeric(&s, QMal, budget)?;
+    for ((cond, _, _), r) in conditions.into_iter().zip(numeric) {
+        let (s, an) = r?;
         numeric_proved &= an.proved();
         numeric_failed |= an.failed();
         let here: Vec<_> = an.components.iter().map(shape).collect();
@@ -846,9 +875,7 @@ pub fn analyse(spec: &BoxSpec, budget: &ManifoldBudget) -> Result<SymbolicAnalys
         }
     }
     // The list over Q(a), cross-checked against the numeric lists.
-    let opts = budget.groebner();
-    let bx = ParamBox::of_spec(spec);
-    let field = function_field::analyse_with_curves(&bx, QMal, &opts, function_field::MAX_CASE_DEPTH, true)?;
+    let field = field?;
     // The single boxes left as special points, over Q(√2) by descent.
     let special = if !field.proved() && field.proved_except_points() {
         Some(function_field::special_boxes(&field, QMal, budget)?)

@@ -622,9 +622,22 @@ pub fn main_with_args(args: &[String]) -> i32 {
                 None => return usage("--claim: expected a claim id (B01 ... B04)"),
             },
             "--no-timings" => timings = false,
+            "--threads" => {
+                let v = value();
+                match v.as_deref().and_then(|t| t.parse::<u16>().ok()).filter(|n| *n >= 1) {
+                    Some(n) => {
+                        if let Err(e) = crate::proof::family::use_threads(usize::from(n)) {
+                            return usage(&format!("--threads: {e}"));
+                        }
+                    }
+                    None => {
+                        return usage(&format!("--threads: expected a number of threads from 1 to 65535, got {v:?}"))
+                    }
+                }
+            }
             "--quiet" => {}
             "-h" | "--help" => {
-                println!("box-claims: decide the box claims B01-B04 of data/BOX_CLAIMS.md\n\nUsage: box-claims [--claim ID]... [--format text|json] [--backend malachite|num] [--no-timings] [--quiet]\n\n  --claim ID    decide only this claim (repeatable, or comma-separated: --claim B01,B02);\n                B03 (the case analysis over Q(a1, a2, a3)) takes most of the time\n  --format      text (default) or json\n  --backend     malachite (default) or num: the same verdicts and JSON on both\n  --no-timings  omit the seconds (byte-stable output)\n\nExit status: 0 every obligation checked (open claims included), 1 one failed, 2 bad input or internal error");
+                println!("box-claims: decide the box claims B01-B04 of data/BOX_CLAIMS.md\n\nUsage: box-claims [--claim ID]... [--format text|json] [--backend malachite|num] [--no-timings] [--threads N] [--quiet]\n\n  --claim ID    decide only this claim (repeatable, or comma-separated: --claim B01,B02);\n                B03 (the case analysis over Q(a1, a2, a3)) takes most of the time\n  --format      text (default) or json\n  --backend     malachite (default) or num: the same verdicts and JSON on both\n  --no-timings  omit the seconds (byte-stable output)\n  --threads N   threads for the independent analyses (default: RAYON_NUM_THREADS, else one\n                per core); the verdicts and JSON are the same for any number\n\nExit status: 0 every obligation checked (open claims included), 1 one failed, 2 bad input or internal error");
                 return 0;
             }
             other => return usage(&format!("unknown argument `{other}`")),
