@@ -122,25 +122,39 @@ fn all_in_radical<Q: RationalField>(
 ) -> Result<bool> {
     // Each membership on rayon's pool (independent); read in the order of
     // `fs`, so the witnesses pushed and the answer are a sequential run's.
-    let witnesses: Vec<Result<Option<Option<Poly<Q::Elem>>>>> = fs
+    let memberships: Vec<Result<Membership<Q::Elem>>> = fs
         .par_iter()
         .map(|f| {
             if let Some(b) = basis {
                 if params.normal_form(ring, f, b)?.is_zero() {
-                    return Ok(None);
+                    return Ok(Membership::InIdeal);
                 }
             }
-            Ok(Some(radical_contains_params(ring, params.nx, gens, f, opts)?))
+            Ok(match radical_contains_params(ring, params.nx, gens, f, opts)? {
+                Some(h) => Membership::InRadical(h),
+                None => Membership::Outside,
+            })
         })
         .collect();
-    for w in witnesses {
-        match w? {
-            None => {}
-            Some(Some(h)) => conditions.push(h),
-            Some(None) => return Ok(false),
+    for m in memberships {
+        match m? {
+            Membership::InIdeal => {}
+            Membership::InRadical(h) => conditions.push(h),
+            Membership::Outside => return Ok(false),
         }
     }
     Ok(true)
+}
+
+/// How a polynomial lies in the radical of the generators over Q(a)
+/// ([`all_in_radical`]).
+enum Membership<E> {
+    /// In the ideal itself (normal form zero).
+    InIdeal,
+    /// In the radical by Rabinowitsch, with its witness in Q[a].
+    InRadical(Poly<E>),
+    /// Not shown in the radical.
+    Outside,
 }
 
 /// The generators made primitive over Q[a] (contents pushed to
@@ -1055,6 +1069,9 @@ struct FieldSteps<'a, Q: RationalField> {
     steps: Vec<Step<Q::Elem>>,
 }
 
+/// A completeness proof, the Q[a] witnesses it met, and its seconds.
+type ProvedStep<E> = (Completeness, Vec<Poly<E>>, f64);
+
 impl<Q: RationalField> FieldSteps<'_, Q> {
     /// The completeness proof of every decomposition recorded, side by side
     /// on rayon's pool (they are independent: each reads its generators
@@ -1066,7 +1083,7 @@ impl<Q: RationalField> FieldSteps<'_, Q> {
     /// between its decompositions changes nothing but the wall time.
     fn prove(self, opts: &Options, conditions: &mut Vec<Poly<Q::Elem>>) -> Result<Vec<Decomposed<Q::Elem>>> {
         let (ring, domain) = (self.ring, self.domain);
-        let proofs: Vec<Result<(Completeness, Vec<Poly<Q::Elem>>, f64)>> = self
+        let proofs: Vec<Result<ProvedStep<Q::Elem>>> = self
             .steps
             .par_iter()
             .map(|step| {
