@@ -24,7 +24,9 @@
 //!    neither curve), the multiplicity of each root of the binary form
 //!    Res_v(f, g) is the sum of I_P(f, g) over the points P on the line
 //!    through e_v and that root. An irreducible factor of multiplicity 1
-//!    over Q gives simple roots, so a single point with I_P = 1.
+//!    over Q gives simple roots, so a single point with I_P = 1. g is a
+//!    quadratic form (the conic of the cover), so the resultant is a norm
+//!    from the quadratic extension of g ([`resultant_with_quadric`]).
 //!
 //! When f and g involve only two variables, f = 0 is a set of points
 //! over a number field L and the test is a norm: see [`binary`].
@@ -34,8 +36,7 @@
 
 use super::decompose::Factorer;
 use crate::error::Result;
-use crate::field::RationalField;
-use crate::matrix::resultant::resultant;
+use crate::field::{RationalField, Ring};
 use crate::poly::{Poly, PolyRing};
 
 /// Whether the reduced basis over Q is proved prime as a double cover of a
@@ -102,33 +103,71 @@ fn pure_power<Q: RationalField>(ring: &PolyRing<Q>, p: &Poly<Q::Elem>, v: usize,
     })
 }
 
-/// f an irreducible binary form in (v, z) (the two variables of W, v the
-/// first): A = Q[v, z]/(f) has fraction field L(z), L = Q(α) with
-/// f(α, 1) = 0 and v = α·z, so g = g(α, 1)·z^deg g. An odd degree is not a
-/// square (z has valuation 1); an even one is a square iff g(α, 1) is one
-/// in L, which it is not when its norm ∏ g(αᵢ, 1) = Res_v(f, g)(z = 1) /
-/// lc_v(f)^(deg_v g) is not a square in Q (N(γ²) = N(γ)²).
-fn binary<Q: RationalField>(
+/// Res_v(f, g) for g = c2·v² + c1·v + c0 with c2 a nonzero rational (the
+/// caller checks v² occurs in g, homogeneous of degree 2): with f ≡ A·v + B
+/// modulo g (division in v by a constant leading coefficient) and d =
+/// deg_v f, Res_v(f, g) = c2^d·∏_{g(β)=0} f(β) = c2^(d−1)·(A²·c0 − A·B·c1 +
+/// B²·c2) (the sign (−1)^(2d) is 1). Written here, in `poly`, rather than
+/// through the Sylvester determinant of `matrix`, which this layer does not
+/// reach.
+fn resultant_with_quadric<Q: RationalField>(
     ring: &PolyRing<Q>,
     f: &Poly<Q::Elem>,
     g: &Poly<Q::Elem>,
     v: usize,
-    dg: u64,
-) -> Result<bool> {
-    if dg % 2 == 1 {
-        return Ok(true);
-    }
+) -> Result<Poly<Q::Elem>> {
     let k = ring.coeff();
-    let res = resultant(ring, f, g, v)?;
+    let dense = |p: &Poly<Q::Elem>| {
+        let d = ring.degree_in(p, v).unwrap_or(0) as usize;
+        let mut c = vec![Poly::zero(); d + 1];
+        for (e, ce) in ring.coefficients_in(p, v) {
+            c[e as usize] = ce;
+        }
+        c
+    };
+    let gc = dense(g);
+    let c2 = match gc.get(2).map(|c| c.terms()) {
+        Some([(_, c)]) if ring.is_constant(&gc[2]) => c.clone(),
+        _ => return Err(crate::error::Error::NotDivisible),
+    };
+    let inv = k.inv(&c2)?;
+    let mut fc = dense(f);
+    let d = fc.len() - 1;
+    for e in (2..fc.len()).rev() {
+        let t = ring.scale(&fc[e], &inv);
+        fc[e] = Poly::zero();
+        fc[e - 1] = ring.sub(&fc[e - 1], &ring.mul(&t, &gc[1]));
+        fc[e - 2] = ring.sub(&fc[e - 2], &ring.mul(&t, &gc[0]));
+    }
+    let (a, b) = (fc.get(1).cloned().unwrap_or_else(Poly::zero), fc[0].clone());
+    let sum = ring.add(
+        &ring.sub(&ring.mul(&ring.mul(&a, &a), &gc[0]), &ring.mul(&ring.mul(&a, &b), &gc[1])),
+        &ring.scale(&ring.mul(&b, &b), &c2),
+    );
+    Ok(ring.scale(&sum, &k.pow(&c2, d.saturating_sub(1) as u64)))
+}
+
+/// f an irreducible binary form in W = (v, z) (either order): A = Q[v,
+/// z]/(f) has fraction field L(z), L = Q(α) with f(α, 1) = 0 and v = α·z,
+/// so g = g(α, 1)·z², a square iff g(α, 1) is one in L, which it is not
+/// when its norm ∏ g(αᵢ, 1) = Res_v(f, g)(z = 1) / lc_v(f)² is not a square
+/// in Q (N(γ²) = N(γ)²). v is a variable of W whose square occurs in g (an
+/// irreducible f of degree ≥ 2 has both pure powers).
+fn binary<Q: RationalField>(ring: &PolyRing<Q>, f: &Poly<Q::Elem>, g: &Poly<Q::Elem>, w: &[usize]) -> Result<bool> {
+    let k = ring.coeff();
+    let df = ring.degree(f).unwrap_or(0);
+    let Some(&v) = w.iter().find(|&&v| pure_power(ring, g, v, 2) && pure_power(ring, f, v, df)) else {
+        return Ok(false);
+    };
+    let res = resultant_with_quadric(ring, f, g, v)?;
     let at_one = res.terms().iter().fold(k.zero(), |acc, (_, c)| k.add(&acc, c));
-    let df = ring.degree_in(f, v).unwrap_or(0);
     let lc = f
         .terms()
         .iter()
-        .find(|(m, _)| ring.exps(*m)[v] == df)
+        .find(|(m, _)| u64::from(ring.exps(*m)[v]) == df)
         .map(|(_, c)| c.clone())
         .ok_or(crate::error::Error::NotDivisible)?;
-    let norm = k.div(&at_one, &k.pow(&lc, u64::from(ring.degree_in(g, v).unwrap_or(0))))?;
+    let norm = k.div(&at_one, &k.mul(&lc, &lc))?;
     Ok(!k.is_zero(&norm) && !super::decompose::rational_square(k, &norm))
 }
 
@@ -156,7 +195,7 @@ fn try_cover<Q: RationalField>(
     }
     w.sort_unstable();
     let (df, dg) = (ring.degree(f).unwrap_or(0), ring.degree(&g).unwrap_or(0));
-    if !(2..=3).contains(&w.len()) || dg == 0 || !homogeneous(ring, f, df) || !homogeneous(ring, &g, dg) {
+    if !(2..=3).contains(&w.len()) || dg != 2 || !homogeneous(ring, f, df) || !homogeneous(ring, &g, dg) {
         return Ok(None);
     }
     let fz = factor(ring, f)?;
@@ -164,13 +203,13 @@ fn try_cover<Q: RationalField>(
         return Ok(Some(false));
     }
     if w.len() == 2 {
-        return binary(ring, f, &g, w[0], dg).map(Some);
+        return binary(ring, f, &g, &w).map(Some);
     }
     for &v in &w {
         if !pure_power(ring, f, v, df) || !pure_power(ring, &g, v, dg) {
             continue;
         }
-        let res = resultant(ring, f, &g, v)?;
+        let res = resultant_with_quadric(ring, f, &g, v)?;
         if res.is_zero() {
             return Ok(Some(false));
         }
