@@ -39,6 +39,11 @@ pub struct VerifyArgs {
     /// progress lines on stderr do.
     #[arg(long, value_enum, default_value_t = Backend::Malachite)]
     pub backend: Backend,
+    /// Threads for the families, which run side by side (default:
+    /// `RAYON_NUM_THREADS`, else one per core); the report is the same for
+    /// any number (issue #26 goal 5).
+    #[arg(long, value_parser = clap::value_parser!(u16).range(1..))]
+    pub threads: Option<u16>,
 }
 
 /// Arguments of `report`: those of `verify` (with `--out` defaulting to
@@ -86,6 +91,11 @@ pub fn run_report(a: &ReportArgs) -> Output {
 /// with `out` set).
 pub fn run(cmd: &str, a: &VerifyArgs) -> Output {
     let fail = |msg: String| Output::error(cmd, &msg, a.format);
+    if let Some(n) = a.threads {
+        if let Err(e) = crate::proof::family::use_threads(usize::from(n)) {
+            return fail(format!("--threads: {e}"));
+        }
+    }
     if let Some(dir) = &a.out {
         if let Err(e) = check_writable_dir(dir) {
             return fail(e);

@@ -456,6 +456,19 @@ fn symbolic_box_curve_proved_over_the_function_field() {
     assert!(special.iter().all(|c| c["decided"].as_str().is_some_and(|d| d.ends_with(": true"))), "{out}");
 }
 
+/// `verify --threads` (issue #26 goal 5): the families run side by side;
+/// the JSON is the same bytes on one thread and on two, and 0 is refused.
+#[test]
+fn verify_same_on_one_and_two_threads() {
+    let one = tetrapair(&["verify", "--format", "json", "--no-timings", "--threads", "1"]);
+    let two = tetrapair(&["verify", "--format", "json", "--no-timings", "--threads", "2"]);
+    assert_eq!(one.0, 0, "{}", one.2);
+    assert_eq!(one.1, two.1);
+    let (code, _, err) = tetrapair(&["verify", "--threads", "0"]);
+    assert_eq!(code, 2);
+    assert!(err.contains("--threads"), "{err}");
+}
+
 /// `--threads` (issue #26 goal 5): the numeric analyses, the analysis over
 /// Q(a) and its special cases and completeness proofs run side by side,
 /// and the report is byte-identical on one thread and on two (the box
