@@ -3,7 +3,7 @@
 //! box, the JSON keys, bad input (exit 2, a message, never a panic), and
 //! without `--box` the output unchanged.
 
-use super::tetrapair;
+use super::{tetrapair, ROTATED};
 
 fn json(args: &[&str]) -> (i32, serde_json::Value, String) {
     let (code, out, err) = tetrapair(args);
@@ -50,7 +50,7 @@ fn limit_box_non_cube_known_answer() {
 /// (type I) and R·(1, 1, 1) ∝ (−11, 23, 35) (type 2, to TF).
 #[test]
 fn limit_on_any_mechanism_is_the_range_of_the_cube_in_another_placement() {
-    let rotated = concat!(env!("CARGO_MANIFEST_DIR"), "/data/mechanisms/cube_rotated.json");
+    let rotated = ROTATED;
     for (moved, cube_axis) in [("0, 0, 1", "0, 4, 3"), ("-11, 23, 35", "1, 1, 1")] {
         let (c1, m, e1) = json(&["limit", "--mechanism", rotated, "--axis", moved, "--format", "json"]);
         let (c2, cube, e2) = json(&["limit", "--box", "2, 2, 2", "--axis", cube_axis, "--format", "json"]);
@@ -81,7 +81,7 @@ fn limit_on_any_mechanism_is_the_range_of_the_cube_in_another_placement() {
 /// as many. A control: with Rᵀ for R some end is missed.
 #[test]
 fn poses_on_any_mechanism_are_the_cube_s_in_another_placement() {
-    let rotated = concat!(env!("CARGO_MANIFEST_DIR"), "/data/mechanisms/cube_rotated.json");
+    let rotated = ROTATED;
     let (c1, m, e1) = json(&["poses", "--mechanism", rotated, "--format", "json"]);
     let (c2, cube, e2) = json(&["poses", "--box", "2, 2, 2", "--format", "json"]);
     assert_eq!((c1, c2), (0, 0), "{e1} {e2}");

@@ -1,7 +1,7 @@
 //! `tetrapair components` (issue #12): the cube by default, numeric and
 //! symbolic boxes, the JSON shape, and bad `--box` input (exit 2).
 
-use super::tetrapair;
+use super::{tetrapair, ROTATED};
 
 #[test]
 fn cube_by_default_ten_components() {
@@ -323,8 +323,6 @@ fn kinds(v: &serde_json::Value) -> Vec<(u64, u64, bool)> {
     k.sort();
     k
 }
-
-const ROTATED: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/data/mechanisms/cube_rotated.json");
 
 #[test]
 fn the_rotated_cube_has_the_cube_s_ten_components() {

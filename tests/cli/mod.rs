@@ -20,6 +20,10 @@ use std::process::Command;
 /// The built `tetrapair` binary.
 pub const TETRAPAIR: &str = env!("CARGO_BIN_EXE_tetrapair");
 
+/// The paper's cube rotated by q = (2, 1, 2, 4) and moved off the origin:
+/// the mechanism file the commands on any mechanism are checked on.
+pub const ROTATED: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/data/mechanisms/cube_rotated.json");
+
 /// Run `tetrapair args`: (exit code, stdout, stderr).
 pub fn tetrapair(args: &[&str]) -> (i32, String, String) {
     let out = Command::new(TETRAPAIR).args(args).output().expect("tetrapair runs");
