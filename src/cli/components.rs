@@ -129,15 +129,9 @@ fn run_mechanism(label: &str, m: &crate::mechanism::Mechanism, format: Format) -
     Output::new(text, code)
 }
 
-/// A mechanism's vertices and pairs as JSON.
+/// A mechanism's vertices and pairs as JSON (as in its report).
 fn mechanism_value(label: &str, m: &crate::mechanism::Mechanism) -> serde_json::Value {
-    let pt = |v: &crate::mechanism::linkage::RatPoint| v.iter().map(|c| c.to_string()).collect::<Vec<_>>();
-    serde_json::json!({
-        "name": label,
-        "p": (1..=m.p_count()).map(|i| pt(m.p(i))).collect::<Vec<_>>(),
-        "q": (1..=m.q_count()).map(|i| pt(m.q(i))).collect::<Vec<_>>(),
-        "pairs": m.edge_pairs().iter().map(|e| e.name()).collect::<Vec<_>>(),
-    })
+    serde_json::to_value(crate::report::boxed::MechanismRow::of(label, m)).expect("plain data serializes")
 }
 
 /// The overall verdict word of an analysis, computed by `proof::decide`.
@@ -231,7 +225,7 @@ fn summary(an: &BoxAnalysis<QMal>) -> String {
 pub fn component_json(c: &BoxComponent<QMal>) -> serde_json::Value {
     let p = &c.proof;
     let free: Vec<&str> = p.chart.free.iter().map(|&i| p.chart.ring.vars()[i].as_str()).collect();
-    let n = count_word(p.residuals.len());
+    let n = crate::report::math::count_word(p.residuals.len());
     let how = match p.method {
         boxed::proofs::Method::Identity => format!("all {n} residual numerators are the zero polynomial"),
         boxed::proofs::Method::NormalForm => {
@@ -361,34 +355,6 @@ fn set_aside(an: &BoxAnalysis<QMal>) -> Vec<(Vec<String>, String)> {
         .collect()
 }
 
-/// A count as an English word up to twenty, else digits.
-fn count_word(n: usize) -> String {
-    const WORDS: [&str; 21] = [
-        "zero",
-        "one",
-        "two",
-        "three",
-        "four",
-        "five",
-        "six",
-        "seven",
-        "eight",
-        "nine",
-        "ten",
-        "eleven",
-        "twelve",
-        "thirteen",
-        "fourteen",
-        "fifteen",
-        "sixteen",
-        "seventeen",
-        "eighteen",
-        "nineteen",
-        "twenty",
-    ];
-    WORDS.get(n).map_or_else(|| n.to_string(), |w| w.to_string())
-}
-
 /// One component as text: name, rotations, dimensions, translation, proof.
 pub fn component_text(c: &BoxComponent<QMal>) -> String {
     let mut out = format!("{}\n", c.name);
@@ -406,7 +372,7 @@ pub fn component_text(c: &BoxComponent<QMal>) -> String {
     let p = &c.proof;
     // The number of conditions in words ("twelve" for a tetrahedral
     // mechanism with six pairs).
-    let n = count_word(p.residuals.len());
+    let n = crate::report::math::count_word(p.residuals.len());
     let free = if c.translation_dimension > 0 {
         let names: Vec<&str> = p.chart.free.iter().map(|&i| p.chart.ring.vars()[i].as_str()).collect();
         format!(" (free translation parameters {})", names.join(", "))

@@ -144,26 +144,3 @@ pub fn box_text(m: &crate::mechanism::Mechanism) -> Option<String> {
     let two = malachite_q::Rational::from(2);
     m.box_half_sizes().map(|h| h.iter().map(|x| (x * &two).to_string()).collect::<Vec<_>>().join(", "))
 }
-
-/// For a command computed for boxes only so far (`poses`, `limit`,
-/// `report`): the sizes "A, B, C" of the box that `--mechanism FILE` (or
-/// `--parallelepiped`) is, so that the command runs its `--box` path;
-/// otherwise the message of exit status 2 naming what is not computed.
-pub fn box_sizes_of(
-    mechanism: Option<&str>,
-    parallelepiped: Option<&str>,
-    what: &str,
-) -> Result<Option<String>, String> {
-    let Some((label, m)) = mechanism_arg(mechanism, parallelepiped)? else {
-        return Ok(None);
-    };
-    match box_text(&m) {
-        Some(t) => Ok(Some(t)),
-        None => Err(format!(
-            "{label}: {what} is computed for the box of Makai and Tarnai only so far, and this mechanism ({} + {} vertices, {} pairs) is not a box; `tetrapair components`, `check`, `limit` and `poses` take any mechanism",
-            m.p_count(),
-            m.q_count(),
-            m.edge_pairs().len()
-        )),
-    }
-}

@@ -60,11 +60,16 @@ pub struct ReportArgs {
     /// with the cube.
     #[arg(long = "box", allow_hyphen_values = true, conflicts_with = "mechanism")]
     pub box_: Option<String>,
-    /// The report of a mechanism file (see `components
-    /// --mechanism`) when it is a box; any other mechanism is refused
-    /// (exit 2; not computed yet).
-    #[arg(long)]
+    /// The report of a mechanism file (see `components --mechanism`): a
+    /// box gets the box's report; any other pair of frames its components,
+    /// derived translations, singular poses and ranges, figures and 3D
+    /// view, without the comparison with the cube.
+    #[arg(long, conflicts_with = "parallelepiped")]
     pub mechanism: Option<String>,
+    /// The report of the parallelepiped mechanism with edge vectors
+    /// "u1,u2,u3; v1,v2,v3; t1,t2,t3" (see `components --parallelepiped`).
+    #[arg(long, allow_hyphen_values = true, conflicts_with = "box_")]
+    pub parallelepiped: Option<String>,
 }
 
 /// Run `report` (the bundle under `--out`, default `report`; with `--box`
@@ -72,15 +77,20 @@ pub struct ReportArgs {
 pub fn run_report(a: &ReportArgs) -> Output {
     let cmd = "tetrapair report";
     let out = a.verify.out.clone().unwrap_or_else(|| "report".into());
-    let from_file = match super::mechanism_file::box_sizes_of(a.mechanism.as_deref(), None, "the report") {
-        Ok(s) => s,
+    let given = match super::mechanism_file::mechanism_arg(a.mechanism.as_deref(), a.parallelepiped.as_deref()) {
+        Ok(g) => g,
         Err(e) => return Output::error(cmd, &e, a.verify.format),
     };
+    if (a.box_.is_some() || given.is_some()) && !a.verify.claims.is_empty() {
+        let msg = "--claim selects claims of the paper; it does not apply with --box, --mechanism or --parallelepiped";
+        return Output::error(cmd, msg, a.verify.format);
+    }
+    let from_file = match &given {
+        Some((_, m)) if m.is_box() => super::mechanism_file::box_text(m),
+        Some((label, m)) => return super::report_box::run_mechanism(cmd, label, m, &out, a.verify.format),
+        None => None,
+    };
     if let Some(b) = a.box_.as_ref().or(from_file.as_ref()) {
-        if !a.verify.claims.is_empty() {
-            let msg = "--claim selects claims of the paper; it does not apply with --box";
-            return Output::error(cmd, msg, a.verify.format);
-        }
         return super::report_box::run(cmd, b, &out, a.verify.format);
     }
     let v = VerifyArgs { out: Some(out), claims: a.verify.claims.clone(), ..a.verify };

@@ -78,28 +78,34 @@ fn rotation(q: &[f64; 4]) -> [[f64; 3]; 3] {
 }
 
 /// Q′ᵢ = R·Qᵢ + b in floating point (display).
-fn moved(q0: &[[f64; 3]; 4], q: &[f64; 4], b: &[f64; 3]) -> [[f64; 3]; 4] {
+fn moved(q0: &[[f64; 3]], q: &[f64; 4], b: &[f64; 3]) -> Vec<[f64; 3]> {
     let r = rotation(q);
-    std::array::from_fn(|i| std::array::from_fn(|c| round((0..3).map(|k| r[c][k] * q0[i][k]).sum::<f64>() + b[c])))
+    q0.iter().map(|v| std::array::from_fn(|c| round((0..3).map(|k| r[c][k] * v[k]).sum::<f64>() + b[c]))).collect()
 }
 
-fn drawn(q: [[f64; 3]; 4], coincident: Vec<[usize; 2]>, name: Option<String>) -> Drawn {
+fn drawn(q: Vec<[f64; 3]>, coincident: Vec<[usize; 2]>, name: Option<String>) -> Drawn {
     Drawn { q, coincident, meets: Vec::new(), name, lines: Vec::new() }
 }
 
-/// The view data of the box `an` with its catalog `catalog`.
+/// The view data of the box or mechanism `an` with its catalog `catalog`
+/// (a mechanism that is not a box, issue #23 item 5: its own vertices and
+/// pairs, no outline).
 pub fn box_view<Q: RationalField>(an: &BoxAnalysis<Q>, catalog: &BoxCatalog) -> Result<ViewData> {
     let k = an.system.ring.coeff();
     let m = &an.mechanism;
     let f = |r: &<QMal as Ring>::Elem| QMal.to_f64(r);
-    let p: [[f64; 3]; 4] = std::array::from_fn(|i| std::array::from_fn(|c| f(&m.p(i + 1)[c])));
-    let q0: [[f64; 3]; 4] = std::array::from_fn(|i| std::array::from_fn(|c| f(&m.q(i + 1)[c])));
+    let p: Vec<[f64; 3]> = (1..=m.p_count()).map(|i| std::array::from_fn(|c| f(&m.p(i)[c]))).collect();
+    let q0: Vec<[f64; 3]> = (1..=m.q_count()).map(|i| std::array::from_fn(|c| f(&m.q(i)[c]))).collect();
     let pk: Vec<[Q::Elem; 3]> =
         (1..=m.p_count()).map(|i| std::array::from_fn(|c| k.from_rational(&m.p(i)[c]))).collect();
-    let half = m.box_half_sizes().ok_or_else(|| crate::error::Error::Unsupported {
-        what: "the 3D view of a mechanism that is not a box".into(),
-    })?;
-    let h: [f64; 3] = std::array::from_fn(|c| f(&half[c]));
+    let half: Option<[f64; 3]> = m.box_half_sizes().map(|h| std::array::from_fn(|c| f(&h[c])));
+    let frames = match half {
+        Some(h) => physical::FloatFrames::of_box(h),
+        None => physical::FloatFrames::of_mechanism(m),
+    };
+    // The largest coordinate (a box's largest half-size): the reach of
+    // the drawn lines of translations.
+    let size = p.iter().chain(&q0).flatten().fold(0.0f64, |a, b| a.max(b.abs()));
     let mut motions = Vec::new();
     // The pose of the catalog each range motion ends at (its index there).
     let mut ends: Vec<(usize, String)> = Vec::new();
@@ -108,7 +114,7 @@ pub fn box_view<Q: RationalField>(an: &BoxAnalysis<Q>, catalog: &BoxCatalog) -> 
             continue;
         }
         let (Some(axis), Some(theta)) = (&pose.axis, pose.theta_deg) else { continue };
-        let Some(index) = an.components.iter().position(|c| pose.component.split(" = ").any(|n| n == c.name)) else {
+        let Some(&index) = pose.on.first() else {
             continue;
         };
         let Ok(axis3) = <[String; 3]>::try_from(axis.clone()) else { continue };
@@ -129,7 +135,7 @@ pub fn box_view<Q: RationalField>(an: &BoxAnalysis<Q>, catalog: &BoxCatalog) -> 
                 }
                 exact.push([pt[0].clone(), pt[1].clone(), pt[2].clone()]);
             }
-            let q: [[f64; 3]; 4] = std::array::from_fn(|i| std::array::from_fn(|c| round(k.to_f64(&exact[i][c]))));
+            let q: Vec<[f64; 3]> = exact.iter().map(|v| std::array::from_fn(|c| round(k.to_f64(&v[c])))).collect();
             let mut coincident = Vec::new();
             for (qi, qv) in exact.iter().enumerate() {
                 for (pj, pv) in pk.iter().enumerate() {
@@ -170,7 +176,7 @@ pub fn box_view<Q: RationalField>(an: &BoxAnalysis<Q>, catalog: &BoxCatalog) -> 
         }
         let piece = &an.analysis.cases.components[ci];
         let gens: Vec<physical::FloatPoly> = piece.piece.prime.basis.iter().map(|g| float_terms(r, g)).collect();
-        let branches = physical::trace(h, &gens, TRACE_STARTS, TRACE_SEED, TRACE_STEP, TRACE_MAX_STEPS);
+        let branches = physical::trace(&frames, &gens, TRACE_STARTS, TRACE_SEED, TRACE_STEP, TRACE_MAX_STEPS);
         for (bi, branch) in branches.iter().enumerate() {
             let samples = (0..=SAMPLES)
                 .map(|i| {
@@ -227,7 +233,7 @@ pub fn box_view<Q: RationalField>(an: &BoxAnalysis<Q>, catalog: &BoxCatalog) -> 
         if let Some(s) = an.components.iter().find(|c| c.name == pose.component).and_then(|c| c.single.as_ref()) {
             let sk = &s.coeff;
             let point: [f64; 3] = std::array::from_fn(|c| sk.to_f64(&s.point[c]));
-            let reach = 2.5 * h.iter().fold(0.0f64, |a, b| a.max(*b));
+            let reach = 2.5 * size;
             for dir in &s.span {
                 let d3: [f64; 3] = std::array::from_fn(|c| sk.to_f64(&dir[c]));
                 let n = d3.iter().map(|x| x * x).sum::<f64>().sqrt();
@@ -241,12 +247,15 @@ pub fn box_view<Q: RationalField>(an: &BoxAnalysis<Q>, catalog: &BoxCatalog) -> 
         let at = if pose.class == "BP" { motions.first().map(|mo| (mo.id.clone(), 0)) } else { None };
         poses.push(ViewPose { class: pose.class.to_string(), pose: d, at });
     }
+    let complete = |n: usize| -> Vec<[usize; 2]> { (1..=n).flat_map(|a| (a + 1..=n).map(move |b| [a, b])).collect() };
     Ok(ViewData {
-        p: p.map(|v| v.map(round)),
-        edges: m.edges().into_iter().map(|(a, b)| [a, b]).collect(),
+        p: p.iter().map(|v| v.map(round)).collect(),
+        edges: complete(m.p_count()),
+        q_edges: (m.q_count() != m.p_count()).then(|| complete(m.q_count())),
         pairs: m.edge_pairs().iter().map(|e| [e.r, e.s, e.t, e.u]).collect(),
         motions,
         poses,
-        half: Some(h),
+        half,
+        no_outline: half.is_none(),
     })
 }

@@ -1,5 +1,7 @@
 //! The report of a box (`tetrapair report --box "A, B, C" --out DIR`,
-//! issue #12 §5): `report.md`, `report.json` and a self-contained
+//! issue #12 §5), and of any mechanism (`report --mechanism FILE`, issue
+//! #23 item 5: the same sections but the comparison with the cube, and a
+//! table of the frames' vertices): `report.md`, `report.json` and a self-contained
 //! `report.html` with the box's components and their proofs, the derived
 //! translations (text, and LaTeX rendered as MathML in the HTML), the
 //! catalog of singular poses with the physical ranges from BP
@@ -11,7 +13,7 @@
 //! comparison in the order of the box's catalog, then the cube's poses
 //! the box lacks.
 
-use super::math::{markdown_inline, unicode};
+use super::math::{count_word, markdown_inline, unicode};
 use super::mathml::to_mathml;
 use super::svg::boxed::box_figures;
 use super::svg::{escape, Figure};
@@ -61,6 +63,9 @@ pub struct ComponentRow {
     pub cramer_translation: Option<String>,
     /// How it is proved: `identity` or `normal form`.
     pub method: &'static str,
+    /// The number of conditions its proof reduces (twelve for six pairs).
+    #[serde(skip)]
+    pub residual_count: usize,
     /// The proof's verdict (computed by [`crate::proof::decide`]).
     pub verdict: String,
     /// For a component not through BP with a unique translation: the
@@ -81,12 +86,43 @@ pub struct ComparisonRow {
     pub cube: String,
 }
 
-/// Everything the box report shows.
+/// The frames of a mechanism that is not a box, for its report (issue #23
+/// item 5).
+#[derive(Clone, Debug, Serialize)]
+pub struct MechanismRow {
+    /// Its name (the file's `name`, else its path; the flag's text).
+    pub name: String,
+    /// P's vertices P1…Pn (fixed), exact.
+    pub p: Vec<[String; 3]>,
+    /// Q's vertices Q1…Qm at the start pose, exact.
+    pub q: Vec<[String; 3]>,
+    /// The paired edges `PrPs|QtQu`.
+    pub pairs: Vec<String>,
+}
+
+impl MechanismRow {
+    /// The row of the mechanism `m` named `name`.
+    pub fn of(name: &str, m: &crate::mechanism::Mechanism) -> MechanismRow {
+        let pt = |v: &crate::mechanism::linkage::RatPoint| -> [String; 3] { std::array::from_fn(|c| v[c].to_string()) };
+        MechanismRow {
+            name: name.to_string(),
+            p: (1..=m.p_count()).map(|i| pt(m.p(i))).collect(),
+            q: (1..=m.q_count()).map(|i| pt(m.q(i))).collect(),
+            pairs: m.edge_pairs().iter().map(|e| e.name()).collect(),
+        }
+    }
+}
+
+/// Everything the box report shows (and the report of any mechanism:
+/// `box` empty and `mechanism` set, no comparison with the cube).
 #[derive(Clone, Debug, Serialize)]
 pub struct BoxReport {
-    /// The box's edge lengths.
-    #[serde(rename = "box")]
+    /// The box's edge lengths (empty for a mechanism that is not a box).
+    #[serde(rename = "box", skip_serializing_if = "Vec::is_empty")]
     pub box_: Vec<String>,
+    /// The mechanism, when it is not a box.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub mechanism: Option<MechanismRow>,
     /// The verdict on the whole box (every component proved, minors and
     /// primes certified).
     pub verdict: String,
@@ -98,12 +134,17 @@ pub struct BoxReport {
     pub components: Vec<ComponentRow>,
     /// The catalog of singular poses with the ranges from BP.
     pub catalog: BoxCatalog,
-    /// Components of the cube the box lacks.
-    pub components_only_on_cube: Vec<String>,
-    /// The box's components the cube lacks.
-    pub components_only_on_box: Vec<String>,
-    /// The singular poses compared with the cube's.
-    pub comparison: Vec<ComparisonRow>,
+    /// Components of the cube the box lacks (a box only).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub components_only_on_cube: Option<Vec<String>>,
+    /// The box's components the cube lacks (a box only).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub components_only_on_box: Option<Vec<String>>,
+    /// The singular poses compared with the cube's (a box only: the
+    /// comparison is by axis, which a mechanism in another placement does
+    /// not share).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub comparison: Option<Vec<ComparisonRow>>,
     /// The figures (in the JSON as file names and captions).
     #[serde(skip)]
     pub figures: Vec<Figure>,
@@ -132,18 +173,22 @@ fn physical_of<Q: RationalField>(
     let r = &an.model.ring;
     let k = r.coeff();
     let gens: Vec<physical::FloatPoly> = piece.piece.prime.basis.iter().map(|g| float_terms(r, g)).collect();
-    // A numeric box only (a symbolic one has no report).
-    let half: Vec<f64> = an
-        .spec
-        .as_ref()?
-        .sizes()
-        .iter()
-        .map(|s| match s {
-            Size::Number(x) => Some(k.to_f64(&k.from_rational(x)) / 2.0),
-            Size::Name(_) => None,
-        })
-        .collect::<Option<_>>()?;
-    Some(physical::search([half[0], half[1], half[2]], &gens, PHYSICAL_STARTS, PHYSICAL_SEED))
+    // A numeric box (a symbolic one has no report), or any mechanism.
+    let frames = match an.spec.as_ref() {
+        Some(spec) => {
+            let half: Vec<f64> = spec
+                .sizes()
+                .iter()
+                .map(|s| match s {
+                    Size::Number(x) => Some(k.to_f64(&k.from_rational(x)) / 2.0),
+                    Size::Name(_) => None,
+                })
+                .collect::<Option<_>>()?;
+            physical::FloatFrames::of_box([half[0], half[1], half[2]])
+        }
+        None => physical::FloatFrames::of_mechanism(&an.mechanism),
+    };
+    Some(physical::search(&frames, &gens, PHYSICAL_STARTS, PHYSICAL_SEED))
 }
 
 fn component_rows<Q: RationalField>(an: &BoxAnalysis<Q>) -> Vec<ComponentRow> {
@@ -168,6 +213,7 @@ fn component_rows<Q: RationalField>(an: &BoxAnalysis<Q>) -> Vec<ComponentRow> {
                 Method::Identity => "identity",
                 Method::NormalForm => "normal form",
             },
+            residual_count: c.proof.residuals.len(),
             verdict: crate::proof::decide(Some(c.proved()), false).verdict().to_string(),
             physical_search: physical_of(an, c, piece),
         })
@@ -197,8 +243,8 @@ fn pose_summary(p: &BoxPose) -> String {
     }
 }
 
-/// Build the report of `an`, compared with `cube` (the same pipeline on
-/// the box 2 × 2 × 2).
+/// Build the report of the box `an`, compared with `cube` (the same
+/// pipeline on the box 2 × 2 × 2).
 pub fn build<Q: RationalField>(an: &BoxAnalysis<Q>, cube: &BoxAnalysis<Q>) -> Result<BoxReport> {
     let catalog = box_catalog(an)?;
     let cube_catalog = box_catalog(cube)?;
@@ -216,19 +262,42 @@ pub fn build<Q: RationalField>(an: &BoxAnalysis<Q>, cube: &BoxAnalysis<Q>) -> Re
             comparison.push(ComparisonRow { pose: k, box_: "—".into(), cube: pose_summary(c) });
         }
     }
+    let mut r = assemble(an, catalog)?;
+    r.box_ = an.box_spec("the report")?.texts();
+    r.components_only_on_cube = Some(theirs.iter().filter(|n| !mine.contains(n)).cloned().collect());
+    r.components_only_on_box = Some(mine.iter().filter(|n| !theirs.contains(n)).cloned().collect());
+    r.comparison = Some(comparison);
+    Ok(r)
+}
+
+/// Build the report of the mechanism `an` (any two frames, issue #23
+/// item 5; [`crate::mechanism::boxed::analyse_mechanism`]) named `name`:
+/// its components and proofs, derived translations, the catalog of
+/// singular poses with the ranges from BP, figures and the 3D view; no
+/// comparison with the cube.
+pub fn build_mechanism<Q: RationalField>(an: &BoxAnalysis<Q>, name: &str) -> Result<BoxReport> {
+    let catalog = box_catalog(an)?;
+    let mut r = assemble(an, catalog)?;
+    r.mechanism = Some(MechanismRow::of(name, &an.mechanism));
+    Ok(r)
+}
+
+/// What the box's and the mechanism's reports share.
+fn assemble<Q: RationalField>(an: &BoxAnalysis<Q>, catalog: BoxCatalog) -> Result<BoxReport> {
     let proved = an.proved();
     let figures = box_figures(an, &catalog)?;
     let view = super::box_view::box_view(an, &catalog)?;
     Ok(BoxReport {
-        box_: an.box_spec("the report")?.texts(),
+        box_: Vec::new(),
+        mechanism: None,
         verdict: crate::proof::decide(proved.then_some(true), false).verdict().to_string(),
         minors_certified: an.analysis.minors.certified(),
         primes_certified: an.primes_certified()?,
         components: component_rows(an),
         catalog,
-        components_only_on_cube: theirs.iter().filter(|n| !mine.contains(n)).cloned().collect(),
-        components_only_on_box: mine.iter().filter(|n| !theirs.contains(n)).cloned().collect(),
-        comparison,
+        components_only_on_cube: None,
+        components_only_on_box: None,
+        comparison: None,
         figures,
         view,
     })
@@ -254,20 +323,60 @@ fn cell(s: &str) -> String {
     s.replace('|', "\\|")
 }
 
+/// The title: `the box 2 × 3 × 4` or `the mechanism NAME`.
+fn title(r: &BoxReport) -> String {
+    match &r.mechanism {
+        Some(m) => format!("the mechanism {}", m.name),
+        None => format!("the box {}", r.box_.join(" × ")),
+    }
+}
+
+/// The number of pairs in words (`six` for a box).
+fn pairs_word(r: &BoxReport) -> String {
+    count_word(r.mechanism.as_ref().map_or(6, |m| m.pairs.len()))
+}
+
 /// The Markdown report.
 pub fn markdown(r: &BoxReport) -> String {
     let mut o = String::new();
     let dims = r.box_.join(" × ");
-    let _ = writeln!(o, "# tetrapair: the box {dims}\n");
-    let _ = writeln!(
-        o,
-        "Two congruent tetrahedra on the face diagonals of the box {dims} (the generalisation of Makai and \
-         Tarnai, arXiv 1807.01548; the paper's cube is 2 × 2 × 2). Verdict: **{}** ({} components; minors certified: {}, primes certified: {}).\n",
+    let _ = writeln!(o, "# tetrapair: {}\n", title(r));
+    let summary = format!(
+        "Verdict: **{}** ({} components; minors certified: {}, primes certified: {}).",
         r.verdict,
         r.components.len(),
         yes(r.minors_certified),
         yes(r.primes_certified)
     );
+    match &r.mechanism {
+        None => {
+            let _ = writeln!(
+                o,
+                "Two congruent tetrahedra on the face diagonals of the box {dims} (the generalisation of Makai and \
+                 Tarnai, arXiv 1807.01548; the paper's cube is 2 × 2 × 2). {summary}\n"
+            );
+        }
+        Some(m) => {
+            let _ = writeln!(
+                o,
+                "Two rigid frames: P ({} vertices, fixed) and Q ({} vertices, moved by a rotation and a translation), \
+                 with {} pairs of edges kept coplanar ({}). The same case analysis over Q as the cube's and the \
+                 box's; no comparison with the cube (a box's report pairs its poses with the cube's by rotation \
+                 axis, which only a box in the cube's placement shares). {summary}\n",
+                m.p.len(),
+                m.q.len(),
+                count_word(m.pairs.len()),
+                m.pairs.join(", ")
+            );
+            o.push_str("| vertex | x | y | z |\n|---|---|---|---|\n");
+            for (frame, pts) in [("P", &m.p), ("Q", &m.q)] {
+                for (i, v) in pts.iter().enumerate() {
+                    let _ = writeln!(o, "| {frame}{} | {} | {} | {} |", i + 1, v[0], v[1], v[2]);
+                }
+            }
+            o.push('\n');
+        }
+    }
     o.push_str("## Components\n\n");
     o.push_str("| component | rotations | dim (rot + transl) | rank A | real | through BP | proof |\n");
     o.push_str("|---|---|---|---|---|---|---|\n");
@@ -290,7 +399,7 @@ pub fn markdown(r: &BoxReport) -> String {
     let off: Vec<&ComponentRow> = r.components.iter().filter(|c| c.physical_search.is_some()).collect();
     if !off.is_empty() {
         o.push_str("\n## Components not through BP: physical poses\n\n");
-        o.push_str("A pose is physical when each pair of edges meets inside both segments (as in C18). **Floating point (nalgebra), a search, not a proof:** seeded rotations projected onto the component by Gauss–Newton, the translation by least squares; the margin is the smallest of λ, 1 − λ, μ, 1 − μ over the six pairs (≥ 0: physical).\n\n");
+        let _ = writeln!(o, "A pose is physical when each pair of edges meets inside both segments (as in C18). **Floating point (nalgebra), a search, not a proof:** seeded rotations projected onto the component by Gauss–Newton, the translation by least squares; the margin is the smallest of λ, 1 − λ, μ, 1 − μ over the {} pairs (≥ 0: physical).\n", pairs_word(r));
         for c in off {
             let s = c.physical_search.as_ref().expect("filtered");
             let _ = writeln!(o, "- {}: {}", markdown_inline(&c.name), s.text());
@@ -299,9 +408,10 @@ pub fn markdown(r: &BoxReport) -> String {
     o.push_str("\n## Derived translations\n\n");
     for c in &r.components {
         let _ = writeln!(o, "**{}**", markdown_inline(&c.name));
+        let n = count_word(c.residual_count);
         let how = match c.method {
-            "identity" => "all twelve residual numerators are the zero polynomial",
-            _ => "all twelve residual numerators reduce to zero modulo the rotation ideal",
+            "identity" => format!("all {n} residual numerators are the zero polynomial"),
+            _ => format!("all {n} residual numerators reduce to zero modulo the rotation ideal"),
         };
         match &c.quaternion {
             Some(q) => {
@@ -323,7 +433,7 @@ pub fn markdown(r: &BoxReport) -> String {
         }
         let _ = writeln!(o, "$$\n{}\n$$\n", c.translation_latex);
         if let Some((rot, tr)) = &c.single_rotation {
-            let _ = writeln!(o, "A single rotation: {}; translations {} (checked: the twelve residual numerators are the zero polynomial in the span's parameters).\n", unicode(rot), formula(tr));
+            let _ = writeln!(o, "A single rotation: {}; translations {} (checked: the {n} residual numerators are the zero polynomial in the span's parameters).\n", unicode(rot), formula(tr));
         }
     }
     o.push_str("## Singular poses and ranges from BP\n\n");
@@ -346,13 +456,17 @@ pub fn markdown(r: &BoxReport) -> String {
     if !r.catalog.not_fixed_axis.is_empty() {
         let _ = writeln!(o, "\nComponents through BP not about fixed axes: {}.", r.catalog.not_fixed_axis.join(", "));
     }
-    o.push_str("\n## Compared with the cube\n\n");
-    let list = |v: &[String]| if v.is_empty() { "none".to_string() } else { v.join(", ") };
-    let _ = writeln!(o, "Components of the cube the box lacks: {}.\n", list(&r.components_only_on_cube));
-    let _ = writeln!(o, "Components of the box the cube lacks: {}.\n", list(&r.components_only_on_box));
-    let _ = writeln!(o, "| pose | box {dims} | cube 2 × 2 × 2 |\n|---|---|---|");
-    for c in &r.comparison {
-        let _ = writeln!(o, "| {} | {} | {} |", cell(&c.pose), cell(&c.box_), cell(&c.cube));
+    if let (Some(cube), Some(own), Some(comparison)) =
+        (&r.components_only_on_cube, &r.components_only_on_box, &r.comparison)
+    {
+        o.push_str("\n## Compared with the cube\n\n");
+        let list = |v: &[String]| if v.is_empty() { "none".to_string() } else { v.join(", ") };
+        let _ = writeln!(o, "Components of the cube the box lacks: {}.\n", list(cube));
+        let _ = writeln!(o, "Components of the box the cube lacks: {}.\n", list(own));
+        let _ = writeln!(o, "| pose | box {dims} | cube 2 × 2 × 2 |\n|---|---|---|");
+        for c in comparison {
+            let _ = writeln!(o, "| {} | {} | {} |", cell(&c.pose), cell(&c.box_), cell(&c.cube));
+        }
     }
     o.push_str("\n## Figures\n");
     for f in &r.figures {
@@ -390,12 +504,36 @@ pub fn html(r: &BoxReport) -> String {
     o.push_str("<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n");
     let _ = writeln!(
         o,
-        "<title>tetrapair: the box {}</title>\n<style>{STYLE}{}</style>\n{}</head>\n<body>",
-        escape(&dims),
+        "<title>tetrapair: {}</title>\n<style>{STYLE}{}</style>\n{}</head>\n<body>",
+        escape(&title(r)),
         super::html::VIEW_STYLE,
         super::html::ERROR_HOOK.trim_end()
     );
-    let _ = writeln!(o, "<h1>tetrapair: the box {}</h1>", escape(&dims));
+    let _ = writeln!(o, "<h1>tetrapair: {}</h1>", escape(&title(r)));
+    if let Some(m) = &r.mechanism {
+        let _ = writeln!(
+            o,
+            "<p>Two rigid frames: P ({} vertices, fixed) and Q ({} vertices, moved), with {} pairs of edges kept coplanar ({}); no comparison with the cube.</p>",
+            m.p.len(),
+            m.q.len(),
+            count_word(m.pairs.len()),
+            escape(&m.pairs.join(", "))
+        );
+        o.push_str("<table>\n<tr><th>vertex</th><th>x</th><th>y</th><th>z</th></tr>\n");
+        for (frame, pts) in [("P", &m.p), ("Q", &m.q)] {
+            for (i, v) in pts.iter().enumerate() {
+                let _ = writeln!(
+                    o,
+                    "<tr><td>{frame}{}</td><td>{}</td><td>{}</td><td>{}</td></tr>",
+                    i + 1,
+                    escape(&v[0]),
+                    escape(&v[1]),
+                    escape(&v[2])
+                );
+            }
+        }
+        o.push_str("</table>\n");
+    }
     let _ = writeln!(
         o,
         "<p>Verdict: <strong>{}</strong> ({} components; minors certified: {}, primes certified: {}).</p>",
@@ -456,18 +594,21 @@ pub fn html(r: &BoxReport) -> String {
             p.physical.map_or("—", yes)
         );
     }
-    o.push_str("</table>\n<h2>Compared with the cube</h2>\n<table>\n");
-    let _ = writeln!(o, "<tr><th>pose</th><th>box {}</th><th>cube 2 × 2 × 2</th></tr>", escape(&dims));
-    for c in &r.comparison {
-        let _ = writeln!(
-            o,
-            "<tr><td>{}</td><td>{}</td><td>{}</td></tr>",
-            escape(&c.pose),
-            escape(&c.box_),
-            escape(&c.cube)
-        );
-    }
     o.push_str("</table>\n");
+    if let Some(comparison) = &r.comparison {
+        o.push_str("<h2>Compared with the cube</h2>\n<table>\n");
+        let _ = writeln!(o, "<tr><th>pose</th><th>box {}</th><th>cube 2 × 2 × 2</th></tr>", escape(&dims));
+        for c in comparison {
+            let _ = writeln!(
+                o,
+                "<tr><td>{}</td><td>{}</td><td>{}</td></tr>",
+                escape(&c.pose),
+                escape(&c.box_),
+                escape(&c.cube)
+            );
+        }
+        o.push_str("</table>\n");
+    }
     super::html::view_markup(
         &mut o,
         &r.view,

@@ -567,3 +567,32 @@ pub fn html_inline(text: &str) -> String {
 pub fn plain(text: &str) -> String {
     spans(text).into_iter().map(|(m, s)| if m { unicode(s) } else { s.to_string() }).collect()
 }
+
+/// A count as an English word up to twenty, else digits ("twelve"
+/// residual numerators for a tetrahedral mechanism with six pairs).
+pub fn count_word(n: usize) -> String {
+    const WORDS: [&str; 21] = [
+        "zero",
+        "one",
+        "two",
+        "three",
+        "four",
+        "five",
+        "six",
+        "seven",
+        "eight",
+        "nine",
+        "ten",
+        "eleven",
+        "twelve",
+        "thirteen",
+        "fourteen",
+        "fifteen",
+        "sixteen",
+        "seventeen",
+        "eighteen",
+        "nineteen",
+        "twenty",
+    ];
+    WORDS.get(n).map_or_else(|| n.to_string(), |w| w.to_string())
+}

@@ -18,6 +18,10 @@
   var state = { yaw: -0.55, pitch: 0.35, pose: null, extent: 1.8, hl: -1 };
   // The half-sizes of the faint outline: a box's, or the cube [-1, 1]^3.
   var H = D.half || [1, 1, 1];
+  // A mechanism that is not a box has no outline (D.no_outline), and Q's
+  // edges of their own where Q has another number of vertices (D.q_edges).
+  var outline = !D.no_outline;
+  var QE = D.q_edges || D.edges;
   // The colour of each pair of edges, read from the legend (one source).
   var pairColour = D.pairs.map(function (_, i) {
     var el = document.querySelector('#view-pairs [data-pair="' + i + '"]');
@@ -28,7 +32,7 @@
   // motion (or a pose): the scale of the drawing, fixed while a slider
   // moves, so that the frames fill the canvas whatever the rotation.
   function extent(poses) {
-    var m = norm(H);
+    var m = outline ? norm(H) : 0;
     D.p.forEach(function (v) { m = Math.max(m, norm(v)); });
     poses.forEach(function (p) {
       p.q.forEach(function (v) { m = Math.max(m, norm(v)); });
@@ -56,7 +60,7 @@
     state.dist = 8 * state.extent;
     var bx = 1e-9, bz = 1e-9;
     var corners = [];
-    for (var a = 0; a < 8; a++) { corners.push([a & 1 ? H[0] : -H[0], a & 2 ? H[1] : -H[1], a & 4 ? H[2] : -H[2]]); }
+    for (var a = 0; outline && a < 8; a++) { corners.push([a & 1 ? H[0] : -H[0], a & 2 ? H[1] : -H[1], a & 4 ? H[2] : -H[2]]); }
     var pts = D.p.concat(corners);
     (state.fit || []).forEach(function (p) {
       pts = pts.concat(p.q);
@@ -113,7 +117,7 @@
     ctx.fillStyle = '#ffffff';
     ctx.fillRect(0, 0, cv.width, cv.height);
     // The box of the basic position (the corners of P and Q), faint.
-    for (var a = 0; a < 8; a++) {
+    for (var a = 0; outline && a < 8; a++) {
       for (var b = a + 1; b < 8; b++) {
         var ca = [a & 1 ? H[0] : -H[0], a & 2 ? H[1] : -H[1], a & 4 ? H[2] : -H[2]];
         var cb = [b & 1 ? H[0] : -H[0], b & 2 ? H[1] : -H[1], b & 4 ? H[2] : -H[2]];
@@ -126,7 +130,7 @@
     D.edges.forEach(function (e) {
       line(P[e[0] - 1], P[e[1] - 1], '#555555', 2);
     });
-    D.edges.forEach(function (e) {
+    QE.forEach(function (e) {
       if (Q.length) { line(Q[e[0] - 1], Q[e[1] - 1], '#c0392b', 2); }
     });
     // Each pair's two edges: the middle third in the pair's colour (the

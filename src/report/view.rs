@@ -35,8 +35,9 @@ pub const SAMPLES: usize = 60;
 /// A pose as drawn: Q's vertices, the coincidences, the meeting points.
 #[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct Drawn {
-    /// The moved vertices Q'1..Q'4 (display, rounded to 1e-4).
-    pub q: [[f64; 3]; 4],
+    /// The moved vertices Q'1..Q'm (display, rounded to 1e-4; m = 4 for
+    /// the cube and the box).
+    pub q: Vec<[f64; 3]>,
     /// The coincidences Q'i = Pj as [i, j] (exact).
     pub coincident: Vec<[usize; 2]>,
     /// The meeting points of the paired edges whose lines meet in one
@@ -96,9 +97,14 @@ pub struct ViewPose {
 #[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct ViewData {
     /// P's vertices (fixed).
-    pub p: [[f64; 3]; 4],
-    /// The edges as vertex index pairs (1-based), the same for P and Q.
+    pub p: Vec<[f64; 3]>,
+    /// The edges as vertex index pairs (1-based), P's, and Q's too unless
+    /// `q_edges` is given.
     pub edges: Vec<[usize; 2]>,
+    /// Q's edges where Q has another number of vertices than P (a
+    /// mechanism of issue #23; absent for the cube and the box).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub q_edges: Option<Vec<[usize; 2]>>,
     /// The six paired edges `[r, s, t, u]` (PrPs with QtQu).
     pub pairs: Vec<[usize; 4]>,
     /// The motions.
@@ -109,6 +115,9 @@ pub struct ViewData {
     /// outline is the cube [−1, 1]³.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub half: Option<[f64; 3]>,
+    /// No outline at all: a mechanism that is not a box (issue #23).
+    #[serde(skip_serializing_if = "std::ops::Not::not")]
+    pub no_outline: bool,
 }
 
 /// The first motion and sample showing the pose named `name`.
@@ -154,7 +163,7 @@ fn drawn(f: &Biquad<QMal>, sys: &ConstraintSystem<QMal>, pts: &[Point<QMal>; 4],
         })
         .collect();
     Drawn {
-        q: std::array::from_fn(|i| std::array::from_fn(|c| round(f.to_f64(&pts[i][c])))),
+        q: pts.iter().map(|v| std::array::from_fn(|c| round(f.to_f64(&v[c])))).collect(),
         coincident: a.coincident.iter().map(|&(i, j)| [i, j]).collect(),
         meets,
         name: names.name(pts),
@@ -334,12 +343,14 @@ pub fn view_data() -> Result<ViewData> {
     }
     let pf = |i: usize| vertex(Frame::P, i).map(|c| c as f64);
     Ok(ViewData {
-        p: [pf(1), pf(2), pf(3), pf(4)],
+        p: vec![pf(1), pf(2), pf(3), pf(4)],
         edges: crate::mechanism::frames::edges().into_iter().map(|(a, b)| [a, b]).collect(),
+        q_edges: None,
         pairs: crate::mechanism::frames::edge_pairs().into_iter().map(|p| [p.r, p.s, p.t, p.u]).collect(),
         motions,
         poses,
         half: None,
+        no_outline: false,
     })
 }
 

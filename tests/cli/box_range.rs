@@ -222,6 +222,72 @@ fn report_box_writes_the_bundle() {
     std::fs::remove_dir_all(&dir).unwrap();
 }
 
+/// `report --mechanism` on a mechanism that is not a box (issue #23 item
+/// 5): the moved cube's report lists what `components` and `poses` list
+/// for it, with no comparison with the cube and no box outline; figures
+/// per component through BP. A vertex moved off its planes is refused
+/// (exit 2, the defect named, nothing written), as is `--claim` beside it.
+#[test]
+fn report_mechanism_writes_the_bundle() {
+    let dir = std::env::temp_dir().join(format!("tetrapair-mech-report-{}", std::process::id()));
+    let d = dir.to_str().unwrap();
+    let (code, out, err) = tetrapair(&["report", "--mechanism", ROTATED, "--out", d]);
+    assert_eq!(code, 0, "{err}");
+    assert!(out.starts_with("mechanism the cube rotated by q = (2, 1, 2, 4)"), "{out}");
+    assert!(out.contains(": verdict proved\n"), "{out}");
+    let report: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(dir.join("report.json")).unwrap()).unwrap();
+    let (_, comps, _) = tetrapair(&["components", "--mechanism", ROTATED, "--format", "json"]);
+    let comps: serde_json::Value = serde_json::from_str(&comps).unwrap();
+    let (_, poses, _) = tetrapair(&["poses", "--mechanism", ROTATED, "--format", "json"]);
+    let poses: serde_json::Value = serde_json::from_str(&poses).unwrap();
+    // The same mechanism, the same ten components, the same catalog.
+    assert_eq!(report["mechanism"], comps["mechanism"]);
+    let rows = |v: &serde_json::Value, key: &str| -> Vec<serde_json::Value> {
+        v[key].as_array().unwrap().iter().map(|c| serde_json::json!([c["name"], c["rotations"]])).collect()
+    };
+    assert_eq!(rows(&report, "components").len(), 10);
+    assert_eq!(rows(&report, "components"), rows(&comps, "components"));
+    let names = |v: &serde_json::Value| -> Vec<serde_json::Value> {
+        v["poses"].as_array().unwrap().iter().map(|p| serde_json::json!([p["name"], p["coincident"]])).collect()
+    };
+    assert_eq!(names(&report["catalog"]), names(&poses));
+    assert_eq!(report["verdict"], "proved");
+    for key in ["box", "comparison", "components_only_on_cube"] {
+        assert!(report.get(key).is_none(), "{key} in a mechanism's report");
+    }
+    let md = std::fs::read_to_string(dir.join("report.md")).unwrap();
+    assert!(md.starts_with("# tetrapair: the mechanism the cube rotated"), "{md}");
+    assert!(!md.contains("## Compared with the cube"), "{md}");
+    assert!(md.contains("| Q4 | 36/25 | -73/25 | 1/10 |"), "{md}");
+    // A figure at BP and one per component through BP (the three planes
+    // and four lines of the cube, moved).
+    let figs: Vec<String> = std::fs::read_dir(dir.join("figures"))
+        .unwrap()
+        .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
+        .collect();
+    assert!(figs.contains(&"mechanism_bp.svg".to_string()), "{figs:?}");
+    assert_eq!(figs.iter().filter(|f| f.starts_with("mechanism_motion_")).count(), 7, "{figs:?}");
+    let html = std::fs::read_to_string(dir.join("report.html")).unwrap();
+    assert!(html.contains("\"no_outline\":true"), "the view draws no box outline");
+    assert_eq!(html.matches("<figure>").count(), figs.len(), "every figure inline");
+    std::fs::remove_dir_all(&dir).unwrap();
+    // Refused: a vertex off its planes; --claim beside --mechanism.
+    let text = std::fs::read_to_string(ROTATED).unwrap();
+    let bad = text.replace(r#""6/25","#, r#""7/25","#);
+    assert_ne!(bad, text);
+    let path = std::env::temp_dir().join(format!("tetrapair-mech-report-bad-{}.json", std::process::id()));
+    std::fs::write(&path, bad).unwrap();
+    let (code, _, err) = tetrapair(&["report", "--mechanism", path.to_str().unwrap(), "--out", d]);
+    assert_eq!(code, 2, "{err}");
+    assert!(err.contains("not coplanar") && !err.contains("panicked"), "{err}");
+    assert!(!dir.join("report.md").exists());
+    let (code, _, err) = tetrapair(&["report", "--mechanism", ROTATED, "--claim", "C03", "--out", d]);
+    assert_eq!(code, 2, "{err}");
+    assert!(err.contains("--claim"), "{err}");
+    std::fs::remove_file(&path).unwrap();
+}
+
 #[test]
 fn report_box_bad_input_is_exit_2() {
     let dir = std::env::temp_dir().join(format!("tetrapair-box-report-bad-{}", std::process::id()));

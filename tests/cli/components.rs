@@ -530,16 +530,13 @@ fn every_command_takes_a_mechanism_or_says_it_cannot() {
     let (code, _, _) =
         tetrapair(&["check", "--mechanism", ROTATED, "--quaternion", "0, 0, 0, 1", "--translation", "0, 0, 0"]);
     assert_eq!(code, 1);
-    // A box given as a file runs the box's commands; `report` refuses any
-    // other mechanism with exit 2 and a message, never a silent pass.
+    // A box given as a file runs the box's commands (the report of any
+    // other mechanism: cli::box_range::report_mechanism_writes_the_bundle).
     let toml = concat!(env!("CARGO_MANIFEST_DIR"), "/data/mechanisms/box_2_2_3.toml");
     let (code, from_file, _) = tetrapair(&["poses", "--mechanism", toml, "--format", "json"]);
     assert_eq!(code, 0);
     let (_, boxed, _) = tetrapair(&["poses", "--box", "2, 2, 3", "--format", "json"]);
     assert_eq!(from_file, boxed);
-    let (code, out, err) = tetrapair(&["report", "--mechanism", ROTATED, "--out", "/tmp/tetrapair-mech-report"]);
-    assert_eq!(code, 2, "{out}");
-    assert!(err.contains("is not a box"), "{err}");
     // Fewer than four pairs: the case analysis says it cannot.
     let three = std::fs::read_to_string(CUBE_FILE)
         .unwrap()

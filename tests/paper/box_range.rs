@@ -215,10 +215,10 @@ fn box_report_markdown_snapshot_and_formats() {
     let cube = analyse("2, 2, 2", QMal);
     let r = build(&an, &cube).unwrap();
     assert_eq!(r.verdict, "proved");
-    assert_eq!(r.components_only_on_cube.len(), 4, "{:?}", r.components_only_on_cube);
+    assert_eq!(r.components_only_on_cube.as_ref().map(Vec::len), Some(4), "{:?}", r.components_only_on_cube);
     // The box's curve of rotations on two quadrics (real at 2 × 3 × 4),
     // which the cube does not have.
-    assert_eq!(r.components_only_on_box.len(), 1, "{:?}", r.components_only_on_box);
+    assert_eq!(r.components_only_on_box.as_ref().map(Vec::len), Some(1), "{:?}", r.components_only_on_box);
     let md = markdown(&r);
     assert_snap!("box_report_2x3x4_md", md);
     let v: serde_json::Value = serde_json::from_str(&json(&r)).unwrap();
@@ -229,7 +229,8 @@ fn box_report_markdown_snapshot_and_formats() {
     assert!(h.starts_with("<!DOCTYPE html>") && h.contains("<math") && h.ends_with("</html>\n"));
     // The cube compared with itself: every pose agrees.
     let rc = build(&cube, &cube).unwrap();
-    assert!(rc.comparison.iter().all(|c| c.box_ == c.cube), "{:?}", rc.comparison);
+    let comparison = rc.comparison.as_ref().unwrap();
+    assert!(!comparison.is_empty() && comparison.iter().all(|c| c.box_ == c.cube), "{comparison:?}");
 }
 
 /// An end whose τ has degree 3 over Q lies in no field Q(√m, √n): the
@@ -272,7 +273,7 @@ fn tan_half_outside_biquadratic_fields_is_described() {
 /// component (a quadric off the configuration space) gives no pose at all.
 #[test]
 fn physical_search_on_components_not_through_bp() {
-    use tetrapair::mechanism::boxed::physical::{search, FloatPoly};
+    use tetrapair::mechanism::boxed::physical::{search, FloatFrames, FloatPoly};
     use tetrapair::report::boxed::build;
     let cube = analyse("2, 2, 2", QMal);
     let rows = |text: &str| {
@@ -289,14 +290,46 @@ fn physical_search_on_components_not_through_bp() {
     assert!(s.text().starts_with("floating-point search (not a proof): 0 physical of"));
     // Controls.
     let z: FloatPoly = vec![([0, 0, 0, 1], 1.0)];
-    let plane = search([0.5, 1.0, 1.5], &[z], 500, 1);
+    let half = FloatFrames::of_box([0.5, 1.0, 1.5]);
+    let plane = search(&half, std::slice::from_ref(&z), 500, 1);
     assert!(plane.physical > 0 && plane.best_margin.unwrap() > 0.4, "{plane:?}");
+    // The same box as a mechanism (its vertices and pairs, issue #23): the
+    // same poses found.
+    let r = malachite_q::Rational::from;
+    let m = tetrapair::mechanism::Mechanism::boxed(r(1), r(2), r(3)).unwrap();
+    let as_mechanism = search(&FloatFrames::of_mechanism(&m), &[z], 500, 1);
+    assert_eq!((as_mechanism.on_component, as_mechanism.physical), (plane.on_component, plane.physical));
+    assert_eq!(as_mechanism.best_margin, plane.best_margin);
     // The rotation q = (1, 1, 2, 3) admits no translation (C03's example).
     let line = |k: u32, c: f64| -> FloatPoly {
         let mut e = [0; 4];
         e[k as usize] = 1;
         vec![(e, 1.0), ([1, 0, 0, 0], -c)]
     };
-    let none = search([0.5, 1.0, 1.5], &[line(1, 1.0), line(2, 2.0), line(3, 3.0)], 200, 1);
+    let none = search(&half, &[line(1, 1.0), line(2, 2.0), line(3, 3.0)], 200, 1);
     assert_eq!((none.on_component, none.physical, none.best_margin), (0, 0, None), "{none:?}");
+}
+
+/// The report of a mechanism that is not a box (issue #23 item 5): the
+/// cube with five of its six pairs, its Markdown read as a snapshot (ten
+/// components, each proved by eleven residuals, the catalog, no comparison
+/// with the cube), and the same bytes on both backends.
+#[test]
+fn mechanism_report_snapshot_and_backends() {
+    use tetrapair::report::boxed::{build_mechanism, json, markdown};
+    let path = concat!(env!("CARGO_MANIFEST_DIR"), "/data/mechanisms/cube_five_pairs.json");
+    let file = tetrapair::cli::mechanism_file::load(path).unwrap();
+    let name = file.name.clone().unwrap();
+    let budget = ManifoldBudget::default();
+    let mal = boxed::analyse_mechanism(&file.mechanism, QMal, &budget).unwrap();
+    let r = build_mechanism(&mal, &name).unwrap();
+    assert_eq!(r.verdict, "proved");
+    assert!(r.comparison.is_none() && r.box_.is_empty());
+    let md = markdown(&r);
+    assert!(md.contains("all eleven residual numerators"), "{md}");
+    assert_snap!("mechanism_report_five_pairs_md", md);
+    let num = boxed::analyse_mechanism(&file.mechanism, QNum, &budget).unwrap();
+    let rn = build_mechanism(&num, &name).unwrap();
+    assert_eq!(markdown(&rn), md);
+    assert_eq!(json(&rn), json(&r));
 }

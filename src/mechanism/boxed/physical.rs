@@ -1,5 +1,5 @@
 //! A floating-point search for physical poses on a component of a box
-//! that does not pass through BP (issue #12 §4: "which components pass
+//! (or of any mechanism, [`FloatFrames`]) that does not pass through BP (issue #12 §4: "which components pass
 //! through BP at all", and whether the others can be reached by the bar
 //! structure). **Floating point (nalgebra, f64): a search, never a
 //! proof.** It decides no verdict; the report prints it labelled as such.
@@ -127,43 +127,73 @@ fn project(gens: &[FloatPoly], mut q: [f64; 4]) -> Option<[f64; 4]> {
     None
 }
 
-/// The box's P vertices, the rotated Q vertices R·Qᵢ (Q = −P) and the six
-/// pairs (PaPb with QtQu, 0-based) at the rotation `q`.
-type Posed = (Vec<Vector3<f64>>, Vec<Vector3<f64>>, Vec<(usize, usize, usize, usize)>);
+/// The two frames in floating point, for the search and the traced
+/// curves (display): P's vertices, Q's at the start pose, the pairs
+/// PaPb | QtQu (0-based) and the squared size that scales the residual
+/// check of the least-squares translation. Built from a box's half-sizes
+/// (Q = −P, the six pairs of complementary edges) or from any mechanism
+/// (issue #23 item 5).
+#[derive(Clone, Debug)]
+pub struct FloatFrames {
+    p: Vec<Vector3<f64>>,
+    q: Vec<Vector3<f64>>,
+    pairs: Vec<(usize, usize, usize, usize)>,
+    scale: f64,
+}
 
-fn posed(half: [f64; 3], q: &[f64; 4]) -> Posed {
-    let signs = [[1.0, -1.0, -1.0], [-1.0, 1.0, -1.0], [-1.0, -1.0, 1.0], [1.0, 1.0, 1.0]];
-    let p: Vec<Vector3<f64>> =
-        signs.iter().map(|s| Vector3::new(s[0] * half[0], s[1] * half[1], s[2] * half[2])).collect();
-    let r = rotation(q);
-    let q0: Vec<Vector3<f64>> = p.iter().map(|v| r * (-v)).collect();
-    let mut pairs = Vec::new();
-    for a in 0..4 {
-        for b in a + 1..4 {
-            let rest: Vec<usize> = (0..4).filter(|i| *i != a && *i != b).collect();
-            pairs.push((a, b, rest[0], rest[1]));
+impl FloatFrames {
+    /// The box with half-sizes `half`: P's corners (a1, −a2, −a3), …,
+    /// (a1, a2, a3), Q = −P, PaPb paired with the complementary QtQu.
+    pub fn of_box(half: [f64; 3]) -> FloatFrames {
+        let signs = [[1.0, -1.0, -1.0], [-1.0, 1.0, -1.0], [-1.0, -1.0, 1.0], [1.0, 1.0, 1.0]];
+        let p: Vec<Vector3<f64>> =
+            signs.iter().map(|s| Vector3::new(s[0] * half[0], s[1] * half[1], s[2] * half[2])).collect();
+        let q = p.iter().map(|v| -v).collect();
+        let mut pairs = Vec::new();
+        for a in 0..4 {
+            for b in a + 1..4 {
+                let rest: Vec<usize> = (0..4).filter(|i| *i != a && *i != b).collect();
+                pairs.push((a, b, rest[0], rest[1]));
+            }
         }
+        let scale = half.iter().fold(0.0f64, |s, h| s.max(*h)).powi(2);
+        FloatFrames { p, q, pairs, scale }
     }
-    (p, q0, pairs)
+
+    /// Any mechanism: its vertices and pairs rounded to f64; the scale is
+    /// the largest coordinate's square (a box's largest half-size squared).
+    pub fn of_mechanism(m: &crate::mechanism::Mechanism) -> FloatFrames {
+        use crate::field::{QMal, RationalField};
+        let pt = |v: &crate::mechanism::linkage::RatPoint| {
+            Vector3::new(QMal.to_f64(&v[0]), QMal.to_f64(&v[1]), QMal.to_f64(&v[2]))
+        };
+        let p: Vec<Vector3<f64>> = (1..=m.p_count()).map(|i| pt(m.p(i))).collect();
+        let q: Vec<Vector3<f64>> = (1..=m.q_count()).map(|i| pt(m.q(i))).collect();
+        let pairs = m.edge_pairs().iter().map(|e| (e.r - 1, e.s - 1, e.t - 1, e.u - 1)).collect();
+        let scale = p.iter().chain(&q).flat_map(|v| v.iter().map(|c| c.abs())).fold(0.0f64, f64::max).powi(2);
+        FloatFrames { p, q, pairs, scale }
+    }
+
+    /// The rotated Q vertices R·Qᵢ at the rotation `q`.
+    fn rotated(&self, q: &[f64; 4]) -> Vec<Vector3<f64>> {
+        let r = rotation(q);
+        self.q.iter().map(|v| r * v).collect()
+    }
 }
 
-/// The least-squares translation of the six coplanarity rows at the unit
-/// rotation `q` of the box with half-sizes `half`, when it satisfies them
-/// (to 1e-8 of the box's squared size).
-pub fn translation(half: [f64; 3], q: &[f64; 4]) -> Option<[f64; 3]> {
-    let (p, q0, pairs) = posed(half, q);
-    least_squares(half, &p, &q0, &pairs).map(|b| [b[0], b[1], b[2]])
+/// The least-squares translation of the coplanarity rows at the unit
+/// rotation `q` of `frames`, when it satisfies them (to 1e-8 of the
+/// frames' squared size).
+pub fn translation(frames: &FloatFrames, q: &[f64; 4]) -> Option<[f64; 3]> {
+    least_squares(frames, &frames.rotated(q)).map(|b| [b[0], b[1], b[2]])
 }
 
-fn least_squares(
-    half: [f64; 3],
-    p: &[Vector3<f64>],
-    q0: &[Vector3<f64>],
-    pairs: &[(usize, usize, usize, usize)],
-) -> Option<Vector3<f64>> {
-    let mut m = DMatrix::zeros(6, 3);
-    let mut c = DVector::zeros(6);
-    for (i, &(a, b, t, u)) in pairs.iter().enumerate() {
+fn least_squares(frames: &FloatFrames, q0: &[Vector3<f64>]) -> Option<Vector3<f64>> {
+    let p = &frames.p;
+    let n = frames.pairs.len();
+    let mut m = DMatrix::zeros(n, 3);
+    let mut c = DVector::zeros(n);
+    for (i, &(a, b, t, u)) in frames.pairs.iter().enumerate() {
         let n = (p[b] - p[a]).cross(&(q0[u] - q0[t]));
         for k in 0..3 {
             m[(i, k)] = n[k];
@@ -171,15 +201,14 @@ fn least_squares(
         c[i] = -(q0[t] - p[a]).dot(&n);
     }
     let bvec = m.clone().svd(true, true).solve(&c, 1e-10).ok()?;
-    let scale = half.iter().fold(0.0f64, |s, h| s.max(*h)).powi(2);
-    if (&m * &bvec - &c).amax() > 1e-8 * scale {
+    if (&m * &bvec - &c).amax() > 1e-8 * frames.scale {
         return None;
     }
     Some(Vector3::new(bvec[0], bvec[1], bvec[2]))
 }
 
 /// The real branches of a curve of rotations (a component whose rotations
-/// have dimension 1, generators `gens`) of the box with half-sizes `half`,
+/// have dimension 1, generators `gens`) of `frames`,
 /// traced numerically: seeded starts projected onto the curve and |q| = 1,
 /// then predictor–corrector steps of arc length `step` along the tangent
 /// (orthogonal to the generators' gradients and to q) until the branch
@@ -188,7 +217,7 @@ fn least_squares(
 /// a branch and its antipode −q are one set of rotations, traced once.
 /// **Floating point: for display, never a proof.**
 pub fn trace(
-    half: [f64; 3],
+    frames: &FloatFrames,
     gens: &[FloatPoly],
     starts: usize,
     seed: u64,
@@ -235,7 +264,7 @@ pub fn trace(
             continue;
         }
         let traced: Vec<([f64; 4], [f64; 3])> =
-            pts.into_iter().filter_map(|q| translation(half, &q).map(|b| (q, b))).collect();
+            pts.into_iter().filter_map(|q| translation(frames, &q).map(|b| (q, b))).collect();
         if traced.len() >= 4 {
             branches.push(traced);
         }
@@ -276,14 +305,13 @@ fn tangent(gens: &[FloatPoly], q: &[f64; 4]) -> Option<[f64; 4]> {
     (n > 0.0).then(|| t.map(|v| v / n))
 }
 
-/// The margin of the pose at rotation `q` of the box with half-sizes
-/// `half` (`None` when the least-squares translation does not satisfy
-/// the coplanarity rows, or a pair of edges is parallel).
-fn margin(half: [f64; 3], q: &[f64; 4]) -> Option<f64> {
-    let (p, q0, pairs) = posed(half, q);
-    let b = least_squares(half, &p, &q0, &pairs)?;
+/// The margin of the pose at rotation `q` of `frames` (`None` when the
+/// least-squares translation does not satisfy the coplanarity rows, or a pair of edges is parallel).
+fn margin(frames: &FloatFrames, q: &[f64; 4]) -> Option<f64> {
+    let (p, q0) = (&frames.p, frames.rotated(q));
+    let b = least_squares(frames, &q0)?;
     let mut worst = f64::INFINITY;
-    for &(a, bb, t, u) in &pairs {
+    for &(a, bb, t, u) in &frames.pairs {
         let d1 = p[bb] - p[a];
         let d2 = q0[u] - q0[t];
         let cr = d1.cross(&d2);
@@ -301,8 +329,8 @@ fn margin(half: [f64; 3], q: &[f64; 4]) -> Option<f64> {
 
 /// Search `tried` seeded starts for physical poses on the component with
 /// rotation generators `gens` (a component with a unique translation) of
-/// the box with half-sizes `half`.
-pub fn search(half: [f64; 3], gens: &[FloatPoly], tried: usize, seed: u64) -> PhysicalSearch {
+/// `frames`.
+pub fn search(frames: &FloatFrames, gens: &[FloatPoly], tried: usize, seed: u64) -> PhysicalSearch {
     let mut rng = SplitMix64::new(seed);
     let (mut on, mut physical, mut best) = (0, 0, None::<f64>);
     for _ in 0..tried {
@@ -311,7 +339,7 @@ pub fn search(half: [f64; 3], gens: &[FloatPoly], tried: usize, seed: u64) -> Ph
         if gens.iter().any(|g| eval(g, &q).abs() > 1e-9 * g.iter().map(|(_, c)| c.abs()).sum::<f64>()) {
             continue;
         }
-        let Some(m) = margin(half, &q) else { continue };
+        let Some(m) = margin(frames, &q) else { continue };
         on += 1;
         if m >= -1e-9 {
             physical += 1;

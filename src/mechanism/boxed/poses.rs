@@ -48,6 +48,10 @@ pub struct BoxPose {
     pub kind: String,
     /// The component(s) it lies on.
     pub component: String,
+    /// Their indices in the analysis (not serialised: `component` says the
+    /// same in words; names of components may contain ` = `).
+    #[serde(skip)]
+    pub on: Vec<usize>,
     /// The rotation axis of a range end.
     pub axis: Option<Vec<String>>,
     /// tan(θ/2) of a range end, exact.
@@ -250,6 +254,7 @@ pub fn box_catalog<Q: RationalField>(an: &BoxAnalysis<Q>) -> Result<BoxCatalog> 
         class: "BP",
         kind: String::new(),
         component: through.join(", "),
+        on: (0..an.components.len()).filter(|&i| an.components[i].through_bp).collect(),
         axis: None,
         tan_half: None,
         theta_deg: None,
@@ -262,7 +267,7 @@ pub fn box_catalog<Q: RationalField>(an: &BoxAnalysis<Q>) -> Result<BoxCatalog> 
         translation_dimension: 0,
     });
     // Half-turns: a single rotation on a rational chart, b at s = 0.
-    for c in &an.components {
+    for (ci, c) in an.components.iter().enumerate() {
         let chart = &c.proof.chart;
         if c.rotation_dimension != 0 || !chart.ideal.is_empty() {
             continue;
@@ -291,6 +296,7 @@ pub fn box_catalog<Q: RationalField>(an: &BoxAnalysis<Q>) -> Result<BoxCatalog> 
             class: "half-turn",
             kind: String::new(),
             component: c.name.clone(),
+            on: vec![ci],
             axis: None,
             tan_half: None,
             theta_deg: Some(180.0),
@@ -329,7 +335,8 @@ pub fn box_catalog<Q: RationalField>(an: &BoxAnalysis<Q>) -> Result<BoxCatalog> 
             }
             seen.push(d.clone());
             for (names, m, r) in super::range::motions_about(an, &d)? {
-                poses.push(end_pose(&f, sys, &names.join(" = "), &m, &r)?);
+                let on = an.components.iter().enumerate().filter(|(_, c)| names.contains(&c.name)).map(|(i, _)| i);
+                poses.push(end_pose(&f, sys, (&names.join(" = "), on.collect()), &m, &r)?);
             }
         }
     }
@@ -341,7 +348,7 @@ pub fn box_catalog<Q: RationalField>(an: &BoxAnalysis<Q>) -> Result<BoxCatalog> 
 fn end_pose<Q: RationalField>(
     f0: &Biquad<Q>,
     sys: &ConstraintSystem<Q>,
-    family: &str,
+    (family, on): (&str, Vec<usize>),
     m: &AxisMotion<Q>,
     r: &AxisRange<Q>,
 ) -> Result<BoxPose> {
@@ -353,6 +360,7 @@ fn end_pose<Q: RationalField>(
         class: "range end",
         kind: view.range.ends_at.kind.to_string(),
         component: family.to_string(),
+        on,
         axis: Some(view.range.axis.clone()),
         tan_half: Some(view.range.tan_half.clone()),
         theta_deg: Some(view.range.theta_max_deg),
