@@ -455,8 +455,9 @@ fn interactive_view_and_topology_in_chromedriver() {
             }
         }
     }
-    // The box report's view, in the same browser.
+    // The box report's view, and a mechanism's, in the same browser.
     box_report_view(&d);
+    mechanism_report_view(&d);
     drop(d);
     let _ = std::fs::remove_dir_all(&dir);
 }
@@ -521,6 +522,39 @@ fn box_report_view(d: &Driver) {
         "document.querySelector('#view-pairs [data-pair=\"0\"]').dispatchEvent(new Event('mouseenter')); return 0;",
     );
     assert_ne!(hash(d), before, "hovering a pair redraws it highlighted");
+    let errors = d.script("return window.__errors;");
+    assert_eq!(errors, serde_json::json!([]), "errors after interaction: {errors}");
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+/// The 3D view of a mechanism that is not a box (issue #23 item 5): the
+/// moved cube, drawn from its own vertices with no outline; no errors, no
+/// sideways scroll, a range slider ends at the pose the report names.
+fn mechanism_report_view(d: &Driver) {
+    use tetrapair::field::QMal;
+    use tetrapair::mechanism::boxed;
+    use tetrapair::mechanism::manifold::ManifoldBudget;
+    let path = concat!(env!("CARGO_MANIFEST_DIR"), "/data/mechanisms/cube_rotated.json");
+    let file = tetrapair::cli::mechanism_file::load(path).unwrap();
+    let an = boxed::analyse_mechanism(&file.mechanism, QMal, &ManifoldBudget::default()).unwrap();
+    let r = tetrapair::report::boxed::build_mechanism(&an, "the moved cube").unwrap();
+    assert!(r.view.no_outline && r.view.half.is_none());
+    let dir = tmp("webdriver-mechanism");
+    tetrapair::report::boxed::write(&r, &dir).unwrap();
+    d.call("POST", "/url", serde_json::json!({"url": format!("file://{}", dir.join("report.html").display())}));
+    let errors = d.script("return window.__errors;");
+    assert_eq!(errors, serde_json::json!([]), "errors on the page: {errors}");
+    let wide = d.script("return [document.documentElement.scrollWidth, window.innerWidth];");
+    assert!(wide[0].as_f64() <= wide[1].as_f64(), "the mechanism's page scrolls sideways: {wide}");
+    assert_eq!(d.text("view-name"), "BP", "the view opens at BP");
+    let range = r.view.motions.iter().find(|m| m.id.starts_with("range-")).expect("a range from BP");
+    let end = range.samples.last().unwrap().pose.name.clone().expect("the end is named");
+    d.script(&format!(
+        "var e = document.getElementById('slider-{}'); e.value = {}; e.dispatchEvent(new Event('input')); return 0;",
+        range.id,
+        range.samples.len() - 1
+    ));
+    assert_eq!(d.text("view-name"), end);
     let errors = d.script("return window.__errors;");
     assert_eq!(errors, serde_json::json!([]), "errors after interaction: {errors}");
     let _ = std::fs::remove_dir_all(&dir);
