@@ -16,6 +16,7 @@ pub mod convexity;
 pub mod limit;
 pub mod manifold;
 pub mod mobility;
+pub mod parallelepiped;
 pub mod poses;
 pub mod topology;
 
