@@ -19,6 +19,7 @@ mod layering;
 mod manifold;
 mod mechanism;
 mod mutation;
+mod parallelepiped;
 mod poses;
 mod proofs;
 mod reality;

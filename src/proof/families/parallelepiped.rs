@@ -484,7 +484,6 @@ fn components_fact<Q: RationalField>(an: &BoxAnalysis<Q>) -> String {
 /// The family on `input` over the rational field `coeff`.
 pub fn run_in<Q: RationalField>(coeff: Q, input: &Input) -> Result<FamilyOutcome> {
     let budget = ManifoldBudget::default();
-    let k = coeff.clone();
     // The three case analyses over Q side by side on rayon's pool (the
     // rhombohedron alone is about half of the work).
     let want = |id: &str| input.wants(id);
@@ -510,394 +509,425 @@ pub fn run_in<Q: RationalField>(coeff: Q, input: &Input) -> Result<FamilyOutcome
 
     // P01: the rhombohedron's screw about its three-fold axis.
     if let Some((rh, secs)) = rh {
-        let start = Instant::now() - std::time::Duration::from_secs_f64(secs);
-        let an = rh?;
-        let a = ivec(&k, input.screw_axis);
-        let mut obligations = vec![Obligation::check(
-            "the rhombohedron's case analysis over Q: every component proved, minors and primes certified, reality decided",
+        claims.push(p01(&rh?, input, secs)?);
+    }
+    if let Some((pr, secs)) = pr {
+        claims.push(p02(&pr?, input, secs)?);
+    }
+    if let Some(((orth, s1), (cube, s2))) = orth {
+        claims.push(p03(&orth?, &cube?, input, s1 + s2)?);
+    }
+    if want("P04") {
+        claims.push(p04(coeff.clone(), input)?);
+    }
+    if want("P05") {
+        claims.push(p05(coeff.clone(), input)?);
+    }
+    if want("P06") {
+        claims.push(p06(coeff.clone(), input)?);
+    }
+    claims.retain(|c| input.wants(c.id()));
+    Ok(FamilyOutcome::new("parallelepiped", claims, Vec::new()))
+}
+
+/// P01 on the rhombohedron's analysis `an` (its case analysis over Q took
+/// `seconds`): exactly one component through BP, the rotations about
+/// `input.screw_axis` with a unique nonzero translation along it.
+pub fn p01<Q: RationalField>(an: &BoxAnalysis<Q>, input: &Input, seconds: f64) -> Result<ClaimResult> {
+    let k = an.model.ring.coeff().clone();
+    let start = Instant::now();
+    let a = ivec(&k, input.screw_axis);
+    let mut obligations = vec![Obligation::check(
+        "the rhombohedron's case analysis over Q: every component proved, minors and primes certified, reality decided",
+        an.proved(),
+    )];
+    let through = through_bp(an);
+    obligations.push(Obligation::count("components through BP", 1, through.len()));
+    if let Some(&i) = through.first() {
+        let c = &an.components[i];
+        let r = &an.model.ring;
+        let prime = &an.analysis.cases.components[i].piece.prime.basis;
+        let xyz: [Poly<Q::Elem>; 3] = std::array::from_fn(|j| r.gen(j + 1));
+        let axis_line: Vec<Poly<Q::Elem>> = (0..3)
+            .map(|j| {
+                let (p, q) = ((j + 1) % 3, (j + 2) % 3);
+                r.sub(&r.scale(&xyz[q], &a[p]), &r.scale(&xyz[p], &a[q]))
+            })
+            .collect();
+        obligations.push(Obligation::check(
+            format!(
+                "its rotations [{}] are exactly the rotations about {} (the prime is the ideal of q = (w, s·{}))",
+                c.rotations.join(", "),
+                vector_text(&k, &a),
+                vector_text(&k, &a)
+            ),
+            same_ideal(r, prime, &axis_line)?,
+        ));
+        obligations.push(Obligation::check(
+            "its translation is unique (rank A = 3, dimension 1 = 1 + 0)",
+            c.rank == 3 && c.rotation_dimension == 1 && c.translation_dimension == 0,
+        ));
+        // The translation b = num/den on the component's chart is
+        // parallel to the axis: num × a reduces to zero modulo the chart's
+        // ideal, and num does not (a screw, not a pure rotation).
+        let ch = &c.proof.chart;
+        let cr = &ch.ring;
+        let reduce = |p: &Poly<Q::Elem>| -> Result<Poly<Q::Elem>> {
+            if ch.ideal.is_empty() {
+                Ok(p.clone())
+            } else {
+                normal_form(cr, p, &ch.ideal)
+            }
+        };
+        let num = &c.proof.num;
+        let mut along = true;
+        for j in 0..3 {
+            let (p, q) = ((j + 1) % 3, (j + 2) % 3);
+            let comp = cr.sub(&cr.scale(&num[p], &a[q]), &cr.scale(&num[q], &a[p]));
+            along &= reduce(&comp)?.is_zero();
+        }
+        let mut nonzero = false;
+        for n in num.iter() {
+            nonzero |= !reduce(n)?.is_zero();
+        }
+        obligations.push(Obligation::check(
+            format!(
+                "its translation {} is along {} (b × a reduces to zero on the component) and not zero (a screw)",
+                c.proof.translation_text(),
+                vector_text(&k, &a)
+            ),
+            along && nonzero,
+        ));
+    }
+    let ok = obligations.iter().all(|o| o.checked());
+    Ok(
+        ClaimResult::new(
+            "P01",
+            decide(Some(ok), false),
+            "the case analysis over Q at the rhombohedron; the component through BP compared with the screw",
+            Exactness::Exact,
+            seconds + start.elapsed().as_secs_f64(),
+            format!(
+                "The rhombohedron u, v, t = {} keeps a finite motion through BP, exactly one: a screw about its three-fold axis {}, the rotations q = (w, s·a) with a unique translation along the axis; its other {} components do not pass through BP.",
+                input.rhombohedron.0,
+                vector_text(&k, &a),
+                an.components.len().saturating_sub(through.len())
+            ),
+            obligations,
+        )
+        .with_facts(vec![Fact::new("components of the rhombohedron", components_fact(an))]),
+    )
+}
+
+/// P02 on the right prism's analysis `an` (`seconds` its case analysis):
+/// one edge vector orthogonal to the other two, one component through BP,
+/// the plane of rotations about the axes orthogonal to it (or to
+/// `input.prism_normal`), and one half-turn about it with a plane of
+/// translations orthogonal to it.
+pub fn p02<Q: RationalField>(an: &BoxAnalysis<Q>, input: &Input, seconds: f64) -> Result<ClaimResult> {
+    let k = an.model.ring.coeff().clone();
+    let start = Instant::now();
+    let edges = input.prism.edges()?;
+    let e: Vec<[Q::Elem; 3]> = edges.iter().map(|p| rvec(&k, p)).collect();
+    let lateral: Vec<usize> = (0..3).filter(|&i| (0..3).all(|j| j == i || k.is_zero(&dot(&k, &e[i], &e[j])))).collect();
+    let mut obligations = vec![
+        Obligation::check(
+            "the prism's case analysis over Q: every component proved, minors and primes certified, reality decided",
             an.proved(),
-        )];
-        let through = through_bp(&an);
-        obligations.push(Obligation::count("components through BP", 1, through.len()));
+        ),
+        Obligation::count("edge vectors orthogonal to the other two (a right prism, not a box)", 1, lateral.len()),
+    ];
+    let names = ["u", "v", "t"];
+    let n: Option<[Q::Elem; 3]> = match input.prism_normal {
+        Some(v) => Some(ivec(&k, v)),
+        None => lateral.first().map(|&i| e[i].clone()),
+    };
+    let through = through_bp(an);
+    obligations.push(Obligation::count("components through BP", 1, through.len()));
+    let mut half_turns = 0;
+    if let Some(n) = &n {
         if let Some(&i) = through.first() {
             let c = &an.components[i];
             let r = &an.model.ring;
             let prime = &an.analysis.cases.components[i].piece.prime.basis;
-            let xyz: [Poly<Q::Elem>; 3] = std::array::from_fn(|j| r.gen(j + 1));
-            let axis_line: Vec<Poly<Q::Elem>> = (0..3)
-                .map(|j| {
-                    let (p, q) = ((j + 1) % 3, (j + 2) % 3);
-                    r.sub(&r.scale(&xyz[q], &a[p]), &r.scale(&xyz[p], &a[q]))
-                })
-                .collect();
             obligations.push(Obligation::check(
                 format!(
-                    "its rotations [{}] are exactly the rotations about {} (the prime is the ideal of q = (w, s·{}))",
+                    "the component through BP [{}] is the plane of rotations about the axes orthogonal to {} (its prime is the ideal of n·(x, y, z)), with a unique translation (dimension 2 = 2 + 0)",
                     c.rotations.join(", "),
-                    vector_text(&k, &a),
-                    vector_text(&k, &a)
-                ),
-                same_ideal(r, prime, &axis_line)?,
-            ));
-            obligations.push(Obligation::check(
-                "its translation is unique (rank A = 3, dimension 1 = 1 + 0)",
-                c.rank == 3 && c.rotation_dimension == 1 && c.translation_dimension == 0,
-            ));
-            // The translation b = num/den on the component's chart is
-            // parallel to the axis: num × a reduces to zero modulo the chart's
-            // ideal, and num does not (a screw, not a pure rotation).
-            let ch = &c.proof.chart;
-            let cr = &ch.ring;
-            let reduce = |p: &Poly<Q::Elem>| -> Result<Poly<Q::Elem>> {
-                if ch.ideal.is_empty() {
-                    Ok(p.clone())
-                } else {
-                    normal_form(cr, p, &ch.ideal)
-                }
-            };
-            let num = &c.proof.num;
-            let mut along = true;
-            for j in 0..3 {
-                let (p, q) = ((j + 1) % 3, (j + 2) % 3);
-                let comp = cr.sub(&cr.scale(&num[p], &a[q]), &cr.scale(&num[q], &a[p]));
-                along &= reduce(&comp)?.is_zero();
-            }
-            let mut nonzero = false;
-            for n in num.iter() {
-                nonzero |= !reduce(n)?.is_zero();
-            }
-            obligations.push(Obligation::check(
-                format!(
-                    "its translation {} is along {} (b × a reduces to zero on the component) and not zero (a screw)",
-                    c.proof.translation_text(),
-                    vector_text(&k, &a)
-                ),
-                along && nonzero,
-            ));
-        }
-        let ok = obligations.iter().all(|o| o.checked());
-        claims.push(
-            ClaimResult::new(
-                "P01",
-                decide(Some(ok), false),
-                "the case analysis over Q at the rhombohedron; the component through BP compared with the screw",
-                Exactness::Exact,
-                start.elapsed().as_secs_f64(),
-                format!(
-                    "The rhombohedron u, v, t = {} keeps a finite motion through BP, exactly one: a screw about its three-fold axis {}, the rotations q = (w, s·a) with a unique translation along the axis; its other {} components do not pass through BP.",
-                    input.rhombohedron.0,
-                    vector_text(&k, &a),
-                    an.components.len().saturating_sub(through.len())
-                ),
-                obligations,
-            )
-            .with_facts(vec![Fact::new("components of the rhombohedron", components_fact(&an))]),
-        );
-    }
-
-    // P02: the right prism's plane of rotations through BP and its
-    // half-turn with a plane of translations.
-    if let Some((pr, secs)) = pr {
-        let start = Instant::now() - std::time::Duration::from_secs_f64(secs);
-        let an = pr?;
-        let edges = input.prism.edges()?;
-        let e: Vec<[Q::Elem; 3]> = edges.iter().map(|p| rvec(&k, p)).collect();
-        let lateral: Vec<usize> =
-            (0..3).filter(|&i| (0..3).all(|j| j == i || k.is_zero(&dot(&k, &e[i], &e[j])))).collect();
-        let mut obligations = vec![
-            Obligation::check(
-                "the prism's case analysis over Q: every component proved, minors and primes certified, reality decided",
-                an.proved(),
-            ),
-            Obligation::count("edge vectors orthogonal to the other two (a right prism, not a box)", 1, lateral.len()),
-        ];
-        let names = ["u", "v", "t"];
-        let n: Option<[Q::Elem; 3]> = match input.prism_normal {
-            Some(v) => Some(ivec(&k, v)),
-            None => lateral.first().map(|&i| e[i].clone()),
-        };
-        let through = through_bp(&an);
-        obligations.push(Obligation::count("components through BP", 1, through.len()));
-        let mut half_turns = 0;
-        if let Some(n) = &n {
-            if let Some(&i) = through.first() {
-                let c = &an.components[i];
-                let r = &an.model.ring;
-                let prime = &an.analysis.cases.components[i].piece.prime.basis;
-                obligations.push(Obligation::check(
-                    format!(
-                        "the component through BP [{}] is the plane of rotations about the axes orthogonal to {} (its prime is the ideal of n·(x, y, z)), with a unique translation (dimension 2 = 2 + 0)",
-                        c.rotations.join(", "),
-                        vector_text(&k, n)
-                    ),
-                    same_ideal(r, prime, &[linear_form(r, n)])?
-                        && c.rotation_dimension == 2
-                        && c.translation_dimension == 0,
-                ));
-            }
-            for c in &an.components {
-                let Some(s) = &c.single else { continue };
-                if s.tan_half.is_none()
-                    && parallel(&k, &s.axis, n)
-                    && s.span.len() == 2
-                    && s.span.iter().all(|d| k.is_zero(&dot(&k, d, n)))
-                    && s.holds
-                {
-                    half_turns += 1;
-                }
-            }
-            obligations.push(Obligation::count(
-                format!(
-                    "half-turns about {} with a plane of translations orthogonal to it (b = p + t1·d1 + t2·d2, proved)",
                     vector_text(&k, n)
                 ),
-                1,
-                half_turns,
+                same_ideal(r, prime, &[linear_form(r, n)])?
+                    && c.rotation_dimension == 2
+                    && c.translation_dimension == 0,
             ));
         }
-        let ok = obligations.iter().all(|o| o.checked());
-        let lateral_name = lateral.first().map(|&i| names[i]).unwrap_or("none");
-        claims.push(
-            ClaimResult::new(
-                "P02",
-                decide(Some(ok), false),
-                "the case analysis over Q at a right prism; the plane through BP and the half-turn compared with the lateral edge",
-                Exactness::Exact,
-                start.elapsed().as_secs_f64(),
-                format!(
-                    "The right prism u, v, t = {} ({lateral_name} orthogonal to the other two edge vectors) keeps a whole plane of rotations through BP: the rotations about every axis orthogonal to {lateral_name} (in the plane of the other two), each with a unique translation (2 degrees of freedom); besides, the half-turn about {lateral_name} with a plane of translations orthogonal to it.",
-                    input.prism.0
-                ),
-                obligations,
-            )
-            .with_facts(vec![Fact::new("components of the right prism", components_fact(&an))]),
-        );
-    }
-
-    // P03: the box is the orthogonal case.
-    if let Some(((orth, s1), (cube, s2))) = orth {
-        let start = Instant::now() - std::time::Duration::from_secs_f64(s1 + s2);
-        let an = orth?;
-        let cube = cube?;
-        let spec = BoxSpec::parse(&input.box_sizes).map_err(|e| Error::Unsupported { what: e.to_string() })?;
-        let bx = boxed::analyse(&spec, coeff.clone(), &budget)?;
-        let same = an.components.len() == bx.components.len()
-            && an.components.iter().zip(&bx.components).all(|(a, b)| {
-                a.name == b.name && a.rotations == b.rotations && a.rank == b.rank && a.dimension == b.dimension
-            });
-        let mech = input.orthogonal.mechanism()?;
-        let obligations = vec![
-            Obligation::check(
-                format!("the parallelepiped {} is recognised as a box", input.orthogonal.0),
-                mech.is_box(),
-            ),
-            Obligation::check(
-                format!(
-                    "its case analysis lists the components of the box {} of the box pipeline: the same names, rotation ideals, ranks and dimensions",
-                    input.box_sizes
-                ),
-                same,
-            ),
-            Obligation::check("both analyses proved", an.proved() && bx.proved()),
-            Obligation::count(format!("components of the cube as the parallelepiped {}", input.cube.0), 10, cube.components.len()),
-            Obligation::check("the cube's analysis proved", cube.proved()),
-        ];
-        let ok = obligations.iter().all(|o| o.checked());
-        claims.push(
-            ClaimResult::new(
-                "P03",
-                decide(Some(ok), false),
-                "the case analysis over Q of orthogonal parallelepipeds against the box pipeline",
-                Exactness::Exact,
-                start.elapsed().as_secs_f64(),
-                format!(
-                    "A box is the parallelepiped of orthogonal edge vectors: {} is the box {} (the same {} components as the box pipeline, proved), and the cube {} has C03's ten.",
-                    input.orthogonal.0,
-                    input.box_sizes,
-                    an.components.len(),
-                    input.cube.0
-                ),
-                obligations,
-            )
-            .with_facts(vec![Fact::new(format!("components of the box {}", input.box_sizes), components_fact(&an))]),
-        );
-    }
-
-    // P04: the tangent at BP is the formula's axis, at the shapes analysed.
-    if want("P04") {
-        let start = Instant::now();
-        let mut obligations = Vec::new();
-        let mut facts = Vec::new();
-        for s in &input.tangent_shapes {
-            let f = first_order(coeff.clone(), s, input.formula)?;
-            obligations.push(Obligation::check(
-                format!(
-                    "{}: the initial forms at BP of the {} minors cut out {}, parallel to the formula's axis {}",
-                    s.0,
-                    f.minors,
-                    f.cone_text(&k),
-                    vector_text(&k, &f.formula)
-                ),
-                f.tangent_is_formula(&k),
-            ));
-        }
-        let seeded = seeded_shapes(&k, input.seeded);
-        let mut agree = 0;
-        let mut first_bad = None;
-        for s in &seeded {
-            let f = first_order(coeff.clone(), s, input.formula)?;
-            if f.tangent_is_formula(&k) {
-                agree += 1;
-            } else if first_bad.is_none() {
-                first_bad =
-                    Some(format!("{}: {} against the formula's {}", s.0, f.cone_text(&k), vector_text(&k, &f.formula)));
+        for c in &an.components {
+            let Some(s) = &c.single else { continue };
+            if s.tan_half.is_none()
+                && parallel(&k, &s.axis, n)
+                && s.span.len() == 2
+                && s.span.iter().all(|d| k.is_zero(&dot(&k, d, n)))
+                && s.holds
+            {
+                half_turns += 1;
             }
         }
         obligations.push(Obligation::count(
             format!(
-                "seeded shapes (integer edge vectors in -3..3, formula nonzero) whose first-order cone at BP is the formula's line{}",
-                first_bad.map(|b| format!("; counterexample {b}")).unwrap_or_default()
+                "half-turns about {} with a plane of translations orthogonal to it (b = p + t1·d1 + t2·d2, proved)",
+                vector_text(&k, n)
             ),
-            seeded.len(),
-            agree,
+            1,
+            half_turns,
         ));
-        facts.push(Fact::new("seeded shapes", seeded.iter().map(|s| s.0.clone()).collect::<Vec<_>>().join(" | ")));
-        let formula_zero = |s: &Shape| -> Result<bool> {
-            Ok(formula_axis(&k, &s.edges()?, input.formula).iter().all(|c| k.is_zero(c)))
-        };
-        facts.push(Fact::new(
-            "the formula at the right prism and the box of P02 and P03 (there the motion through BP is a plane, or three)",
+    }
+    let ok = obligations.iter().all(|o| o.checked());
+    let lateral_name = lateral.first().map(|&i| names[i]).unwrap_or("none");
+    Ok(
+        ClaimResult::new(
+            "P02",
+            decide(Some(ok), false),
+            "the case analysis over Q at a right prism; the plane through BP and the half-turn compared with the lateral edge",
+            Exactness::Exact,
+            seconds + start.elapsed().as_secs_f64(),
             format!(
-                "{}: {}; {}: {}",
-                input.prism.0,
-                if formula_zero(&input.prism)? { "zero" } else { "nonzero" },
+                "The right prism u, v, t = {} ({lateral_name} orthogonal to the other two edge vectors) keeps a whole plane of rotations through BP: the rotations about every axis orthogonal to {lateral_name} (in the plane of the other two), each with a unique translation (2 degrees of freedom); besides, the half-turn about {lateral_name} with a plane of translations orthogonal to it.",
+                input.prism.0
+            ),
+            obligations,
+        )
+        .with_facts(vec![Fact::new("components of the right prism", components_fact(an))]),
+    )
+}
+
+/// P03 on the analyses of the orthogonal parallelepiped `an` and of the
+/// cube `cube` (`seconds` both): `an` is recognised as a box and lists the
+/// components of the box pipeline at `input.box_sizes`; the cube has ten.
+pub fn p03<Q: RationalField>(
+    an: &BoxAnalysis<Q>,
+    cube: &BoxAnalysis<Q>,
+    input: &Input,
+    seconds: f64,
+) -> Result<ClaimResult> {
+    let coeff = an.model.ring.coeff().clone();
+    let budget = ManifoldBudget::default();
+    let start = Instant::now();
+    let spec = BoxSpec::parse(&input.box_sizes).map_err(|e| Error::Unsupported { what: e.to_string() })?;
+    let bx = boxed::analyse(&spec, coeff.clone(), &budget)?;
+    let same = an.components.len() == bx.components.len()
+        && an.components.iter().zip(&bx.components).all(|(a, b)| {
+            a.name == b.name && a.rotations == b.rotations && a.rank == b.rank && a.dimension == b.dimension
+        });
+    let mech = input.orthogonal.mechanism()?;
+    let obligations = vec![
+        Obligation::check(
+            format!("the parallelepiped {} is recognised as a box", input.orthogonal.0),
+            mech.is_box(),
+        ),
+        Obligation::check(
+            format!(
+                "its case analysis lists the components of the box {} of the box pipeline: the same names, rotation ideals, ranks and dimensions",
+                input.box_sizes
+            ),
+            same,
+        ),
+        Obligation::check("both analyses proved", an.proved() && bx.proved()),
+        Obligation::count(format!("components of the cube as the parallelepiped {}", input.cube.0), 10, cube.components.len()),
+        Obligation::check("the cube's analysis proved", cube.proved()),
+    ];
+    let ok = obligations.iter().all(|o| o.checked());
+    Ok(
+        ClaimResult::new(
+            "P03",
+            decide(Some(ok), false),
+            "the case analysis over Q of orthogonal parallelepipeds against the box pipeline",
+            Exactness::Exact,
+            seconds + start.elapsed().as_secs_f64(),
+            format!(
+                "A box is the parallelepiped of orthogonal edge vectors: {} is the box {} (the same {} components as the box pipeline, proved), and the cube {} has C03's ten.",
                 input.orthogonal.0,
-                if formula_zero(&input.orthogonal)? { "zero" } else { "nonzero" }
+                input.box_sizes,
+                an.components.len(),
+                input.cube.0
             ),
+            obligations,
+        )
+        .with_facts(vec![Fact::new(format!("components of the box {}", input.box_sizes), components_fact(an))]),
+    )
+}
+
+/// P04: at `input.tangent_shapes` and `input.seeded` seeded shapes, the
+/// first-order cone at BP ([`first_order`]) is one line, parallel to the
+/// formula's axis.
+pub fn p04<Q: RationalField>(coeff: Q, input: &Input) -> Result<ClaimResult> {
+    let k = coeff.clone();
+    let start = Instant::now();
+    let mut obligations = Vec::new();
+    let mut facts = Vec::new();
+    for s in &input.tangent_shapes {
+        let f = first_order(coeff.clone(), s, input.formula)?;
+        obligations.push(Obligation::check(
+            format!(
+                "{}: the initial forms at BP of the {} minors cut out {}, parallel to the formula's axis {}",
+                s.0,
+                f.minors,
+                f.cone_text(&k),
+                vector_text(&k, &f.formula)
+            ),
+            f.tangent_is_formula(&k),
         ));
-        let ok = obligations.iter().all(|o| o.checked());
-        claims.push(
-            ClaimResult::new(
-                "P04",
-                decide(Some(ok), false),
-                "initial forms at BP of the 4×4 minors of [A|c], exactly, at the shapes listed (not a proof over Q(u, v, t))",
-                Exactness::Exact,
-                start.elapsed().as_secs_f64(),
-                format!(
-                    "At each of the {} shapes analysed (the rhombohedron, the generic parallelepiped and {} seeded integer shapes) every motion through BP is tangent at BP to the axis (u·v)(u·t) v×t + (v·u)(v·t) t×u + (t·u)(t·v) u×v, and its rotations near BP lie on one smooth curve germ (at most one branch). At the rhombohedron the axis is the screw's (1, 1, 1). Where the formula vanishes (right prisms, boxes) it says nothing: there the motion through BP is a plane of rotations (P02, P03).",
-                    input.tangent_shapes.len() + seeded.len(),
-                    seeded.len()
-                ),
-                obligations,
-            )
-            .with_facts(facts),
-        );
     }
-
-    // P05: the generic shape's curve through BP (degree 13, a unique
-    // translation): open, its decomposition exceeds the budget; what the
-    // first-order analysis decides is checked.
-    if want("P05") {
-        let start = Instant::now();
-        let f = first_order(coeff.clone(), &input.generic, input.formula)?;
-        let obligations = vec![
-            Obligation::check(
-                format!(
-                    "{}: the rotations near BP lie on one smooth curve germ tangent to {} (two independent linear initial forms, every initial form zero on that line), the formula's axis",
-                    input.generic.0,
-                    f.cone_text(&k)
-                ),
-                f.tangent_is_formula(&k),
-            ),
-            Obligation::check(
-                format!("{}: rank A = 3 at BP (a motion through BP has a unique translation near BP)", input.generic.0),
-                f.rank_a_at_bp == 3,
-            ),
-        ];
-        claims.push(
-            ClaimResult::new(
-                "P05",
-                decide(None, false),
-                "first-order analysis at BP; the decomposition over Q not computed (exceeds the 20 s step budget)",
-                Exactness::Exact,
-                start.elapsed().as_secs_f64(),
-                format!(
-                    "Open. At the generic parallelepiped {} at most one motion passes through BP, smooth there, tangent to the formula's axis {}, with a unique translation near BP (checked below); that it exists, and is a curve of rotations of degree 13 (the issue's independent computation), is not decided: the case analysis over Q exceeds the 20 s step budget (Singular took 7 minutes for one generic decomposition).",
-                    input.generic.0,
-                    vector_text(&k, &f.formula)
-                ),
-                obligations,
-            ),
-        );
-    }
-
-    // P06: exact sweeps of the first-order cone along one-parameter
-    // families (at rational s, not a proof over Q(s)).
-    if want("P06") {
-        let start = Instant::now();
-        let mut obligations = Vec::new();
-        let mut facts = Vec::new();
-        for sw in &input.sweeps {
-            let mut kinds: Vec<(String, &str, String)> = Vec::new();
-            let mut consistent = true;
-            for s in &sw.values {
-                let shape = sw.at(s);
-                let f = first_order(coeff.clone(), &shape, input.formula)?;
-                let formula_zero = f.formula.iter().all(|c| k.is_zero(c));
-                // What the formula predicts: its line where it is nonzero.
-                // Where it vanishes: a plane of axes must be orthogonal to
-                // the one edge vector orthogonal to the other two (a right
-                // prism, P02); otherwise nothing to compare (recorded).
-                let lateral = lateral_edges(&k, &shape.edges()?);
-                let plane_ok = match &f.cone {
-                    Cone::Plane(n) => lateral.len() == 1 && parallel(&k, n, &lateral[0]),
-                    _ => true,
-                };
-                consistent &= f.vanish_at_bp && (formula_zero || f.tangent_is_formula(&k)) && plane_ok;
-                kinds.push((
-                    s.clone(),
-                    f.cone_kind(),
-                    f.cone_text(&k) + if formula_zero { " (formula zero)" } else { "" },
-                ));
-            }
-            let changes: Vec<String> = kinds
-                .windows(2)
-                .filter(|w| w[0].1 != w[1].1)
-                .map(|w| format!("between s = {} ({}) and s = {} ({})", w[0].0, w[0].1, w[1].0, w[1].1))
-                .collect();
-            obligations.push(Obligation::check(
-                format!(
-                    "sweep at s = {} of {}, not a proof over Q(s): every minor vanishes at BP; where the formula is nonzero the first-order cone is its line, and where the cone is a plane its normal is the edge vector orthogonal to the other two",
-                    sw.values.join(", "),
-                    sw.name
-                ),
-                consistent,
-            ));
-            facts.push(Fact::new(
-                format!("{}: first-order cone at BP", sw.name),
-                kinds.iter().map(|(s, _, c)| format!("s = {s}: {c}")).collect::<Vec<_>>().join("; "),
-            ));
-            facts.push(Fact::new(
-                format!("{}: where the kind of the cone changes (between the values swept)", sw.name),
-                if changes.is_empty() { "nowhere".to_string() } else { changes.join("; ") },
-            ));
+    let seeded = seeded_shapes(&k, input.seeded);
+    let mut agree = 0;
+    let mut first_bad = None;
+    for s in &seeded {
+        let f = first_order(coeff.clone(), s, input.formula)?;
+        if f.tangent_is_formula(&k) {
+            agree += 1;
+        } else if first_bad.is_none() {
+            first_bad =
+                Some(format!("{}: {} against the formula's {}", s.0, f.cone_text(&k), vector_text(&k, &f.formula)));
         }
-        let ok = obligations.iter().all(|o| o.checked());
-        claims.push(
-            ClaimResult::new(
-                "P06",
-                decide(Some(ok), false),
-                "exact sweeps at rational s of the first-order cone at BP (sweep at s = ..., not a proof over Q(s))",
-                Exactness::Exact,
-                start.elapsed().as_secs_f64(),
-                "Along the shear of the cube t = (s, 0, 2) and along v = (s, 3, 0) from the generic shape, at the values of s swept (sweep at s = ..., not a proof over Q(s)): the first-order cone at BP is the formula's line wherever the formula is nonzero, and the plane orthogonal to the lateral edge at the right prisms; the facts list the cone at each s and where its kind changes (on the shear: only at the cube s = 0, where no minor has a linear initial form).",
-                obligations,
-            )
-            .with_facts(facts),
-        );
     }
-    claims.retain(|c| input.wants(c.id()));
-    Ok(FamilyOutcome::new("parallelepiped", claims, Vec::new()))
+    obligations.push(Obligation::count(
+        format!(
+            "seeded shapes (integer edge vectors in -3..3, formula nonzero) whose first-order cone at BP is the formula's line{}",
+            first_bad.map(|b| format!("; counterexample {b}")).unwrap_or_default()
+        ),
+        seeded.len(),
+        agree,
+    ));
+    facts.push(Fact::new("seeded shapes", seeded.iter().map(|s| s.0.clone()).collect::<Vec<_>>().join(" | ")));
+    let formula_zero =
+        |s: &Shape| -> Result<bool> { Ok(formula_axis(&k, &s.edges()?, input.formula).iter().all(|c| k.is_zero(c))) };
+    facts.push(Fact::new(
+        "the formula at the right prism and the box of P02 and P03 (there the motion through BP is a plane, or three)",
+        format!(
+            "{}: {}; {}: {}",
+            input.prism.0,
+            if formula_zero(&input.prism)? { "zero" } else { "nonzero" },
+            input.orthogonal.0,
+            if formula_zero(&input.orthogonal)? { "zero" } else { "nonzero" }
+        ),
+    ));
+    let ok = obligations.iter().all(|o| o.checked());
+    Ok(
+        ClaimResult::new(
+            "P04",
+            decide(Some(ok), false),
+            "initial forms at BP of the 4×4 minors of [A|c], exactly, at the shapes listed (not a proof over Q(u, v, t))",
+            Exactness::Exact,
+            start.elapsed().as_secs_f64(),
+            format!(
+                "At each of the {} shapes analysed (the rhombohedron, the generic parallelepiped and {} seeded integer shapes) every motion through BP is tangent at BP to the axis (u·v)(u·t) v×t + (v·u)(v·t) t×u + (t·u)(t·v) u×v, and its rotations near BP lie on one smooth curve germ (at most one branch). At the rhombohedron the axis is the screw's (1, 1, 1). Where the formula vanishes (right prisms, boxes) it says nothing: there the motion through BP is a plane of rotations (P02, P03).",
+                input.tangent_shapes.len() + seeded.len(),
+                seeded.len()
+            ),
+            obligations,
+        )
+        .with_facts(facts),
+    )
+}
+
+/// P05 (`open`): at `input.generic` what the first-order analysis decides
+/// (one smooth germ through BP tangent to the formula, rank A = 3 at BP);
+/// the curve itself is not computed.
+pub fn p05<Q: RationalField>(coeff: Q, input: &Input) -> Result<ClaimResult> {
+    let k = coeff.clone();
+    let start = Instant::now();
+    let f = first_order(coeff.clone(), &input.generic, input.formula)?;
+    let obligations = vec![
+        Obligation::check(
+            format!(
+                "{}: the rotations near BP lie on one smooth curve germ tangent to {} (two independent linear initial forms, every initial form zero on that line), the formula's axis",
+                input.generic.0,
+                f.cone_text(&k)
+            ),
+            f.tangent_is_formula(&k),
+        ),
+        Obligation::check(
+            format!("{}: rank A = 3 at BP (a motion through BP has a unique translation near BP)", input.generic.0),
+            f.rank_a_at_bp == 3,
+        ),
+    ];
+    Ok(
+        ClaimResult::new(
+            "P05",
+            decide(None, false),
+            "first-order analysis at BP; the decomposition over Q not computed (exceeds the 20 s step budget)",
+            Exactness::Exact,
+            start.elapsed().as_secs_f64(),
+            format!(
+                "Open. At the generic parallelepiped {} at most one motion passes through BP, smooth there, tangent to the formula's axis {}, with a unique translation near BP (checked below); that it exists, and is a curve of rotations of degree 13 (the issue's independent computation), is not decided: the case analysis over Q exceeds the 20 s step budget (Singular took 7 minutes for one generic decomposition).",
+                input.generic.0,
+                vector_text(&k, &f.formula)
+            ),
+            obligations,
+        ),
+    )
+}
+
+/// P06: the exact sweeps of `input.sweeps` (at rational s, not a proof
+/// over Q(s)) of the first-order cone at BP.
+pub fn p06<Q: RationalField>(coeff: Q, input: &Input) -> Result<ClaimResult> {
+    let k = coeff.clone();
+    let start = Instant::now();
+    let mut obligations = Vec::new();
+    let mut facts = Vec::new();
+    for sw in &input.sweeps {
+        let mut kinds: Vec<(String, &str, String)> = Vec::new();
+        let mut consistent = true;
+        for s in &sw.values {
+            let shape = sw.at(s);
+            let f = first_order(coeff.clone(), &shape, input.formula)?;
+            let formula_zero = f.formula.iter().all(|c| k.is_zero(c));
+            // What the formula predicts: its line where it is nonzero.
+            // Where it vanishes: a plane of axes must be orthogonal to
+            // the one edge vector orthogonal to the other two (a right
+            // prism, P02); otherwise nothing to compare (recorded).
+            let lateral = lateral_edges(&k, &shape.edges()?);
+            let plane_ok = match &f.cone {
+                Cone::Plane(n) => lateral.len() == 1 && parallel(&k, n, &lateral[0]),
+                _ => true,
+            };
+            consistent &= f.vanish_at_bp && (formula_zero || f.tangent_is_formula(&k)) && plane_ok;
+            kinds.push((s.clone(), f.cone_kind(), f.cone_text(&k) + if formula_zero { " (formula zero)" } else { "" }));
+        }
+        let changes: Vec<String> = kinds
+            .windows(2)
+            .filter(|w| w[0].1 != w[1].1)
+            .map(|w| format!("between s = {} ({}) and s = {} ({})", w[0].0, w[0].1, w[1].0, w[1].1))
+            .collect();
+        obligations.push(Obligation::check(
+            format!(
+                "sweep at s = {} of {}, not a proof over Q(s): every minor vanishes at BP; where the formula is nonzero the first-order cone is its line, and where the cone is a plane its normal is the edge vector orthogonal to the other two",
+                sw.values.join(", "),
+                sw.name
+            ),
+            consistent,
+        ));
+        facts.push(Fact::new(
+            format!("{}: first-order cone at BP", sw.name),
+            kinds.iter().map(|(s, _, c)| format!("s = {s}: {c}")).collect::<Vec<_>>().join("; "),
+        ));
+        facts.push(Fact::new(
+            format!("{}: where the kind of the cone changes (between the values swept)", sw.name),
+            if changes.is_empty() { "nowhere".to_string() } else { changes.join("; ") },
+        ));
+    }
+    let ok = obligations.iter().all(|o| o.checked());
+    Ok(
+        ClaimResult::new(
+            "P06",
+            decide(Some(ok), false),
+            "exact sweeps at rational s of the first-order cone at BP (sweep at s = ..., not a proof over Q(s))",
+            Exactness::Exact,
+            start.elapsed().as_secs_f64(),
+            "Along the shear of the cube t = (s, 0, 2) and along v = (s, 3, 0) from the generic shape, at the values of s swept (sweep at s = ..., not a proof over Q(s)): the first-order cone at BP is the formula's line wherever the formula is nonzero, and the plane orthogonal to the lateral edge at the right prisms; the facts list the cone at each s and where its kind changes (on the shear: only at the cube s = 0, where no minor has a linear initial form).",
+            obligations,
+        )
+        .with_facts(facts),
+    )
 }
 
 /// The statements of P01–P06 (data/PARALLELEPIPED_CLAIMS.md), for the text
