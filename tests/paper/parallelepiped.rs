@@ -162,7 +162,7 @@ fn first_order_cone_at_bp() {
     assert_eq!(n.cone_text(&QNum), rh.cone_text(&QMal));
     let pr = first_order(QMal, &Shape::new("2,0,0; 1,2,0; 0,0,2"), [1, 1, 1]).unwrap();
     assert_eq!(pr.cone_text(&QMal), "the plane of axes orthogonal to (0, 0, 1)");
-    assert!(pr.formula.iter().all(|c| *c == malachite_q::Rational::from(0)));
+    assert!(pr.formula.iter().all(|c| tetrapair::field::Ring::is_zero(&QMal, c)));
     let cube = first_order(QMal, &Shape::new("2,0,0; 0,2,0; 0,0,2"), [1, 1, 1]).unwrap();
     assert_eq!(cube.cone_kind(), "undecided");
     assert!(first_order(QMal, &Shape::new("1,0,0; 2,0,0; 0,0,1"), [1, 1, 1]).is_err(), "a flat shape is refused");
