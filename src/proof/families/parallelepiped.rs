@@ -300,6 +300,9 @@ pub fn first_order<Q: RationalField>(coeff: Q, shape: &Shape, weights: [i64; 3])
         }
         count += 1;
         vanish_at_bp &= k.is_zero(&r.eval(p, &bp)?);
+        // The minor in the chart w = 1 (terms that differ only in w's
+        // exponent summed), then its terms of least degree in x, y, z.
+        let p = &r.substitute(p, r, &[r.one(), r.gen(1), r.gen(2), r.gen(3)])?;
         let order = |e: &[u32]| e[1] + e[2] + e[3];
         let low = p.terms().iter().map(|(mo, _)| order(&r.exps(*mo))).min().unwrap_or(0);
         let terms: Vec<(Vec<u32>, Q::Elem)> = p
