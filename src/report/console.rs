@@ -132,6 +132,11 @@ struct FamilyArgs {
     /// under `--no-timings` is the same on both).
     #[arg(long, value_enum, default_value_t = Backend::Malachite)]
     backend: Backend,
+    /// Threads for the family's independent work (default:
+    /// `RAYON_NUM_THREADS`, else one per core); the output is the same for
+    /// any number (issue #26 goal 5).
+    #[arg(long, value_parser = clap::value_parser!(u16).range(1..))]
+    threads: Option<u16>,
 }
 
 /// The whole `main` of a proof binary: parse its flags, run the family
@@ -150,6 +155,12 @@ pub fn family_main(name: &str) -> i32 {
         eprintln!("no proof family called `{name}`");
         return 2;
     };
+    if let Some(n) = args.threads {
+        if let Err(e) = crate::proof::family::use_threads(usize::from(n)) {
+            eprintln!("error: --threads: {e}");
+            return 2;
+        }
+    }
     let opts = VerifyOptions {
         format: args.format,
         quiet: args.quiet,

@@ -109,6 +109,27 @@ fn a_proof_binary_runs_on_num_with_the_same_report() {
     assert_eq!(out.status.code(), Some(2));
 }
 
+/// `--threads N` on a proof binary (issue #26 goal 5): the manifold
+/// family (C03, whose sampling and F4 check run on the pool) gives the same
+/// report on one and two threads; 0 is refused with exit 2.
+#[test]
+fn a_proof_binary_is_the_same_on_one_and_two_threads() {
+    let bin = env!("CARGO_BIN_EXE_rotational-manifold");
+    let run = |threads: &str| {
+        let out = Command::new(bin)
+            .args(["--no-timings", "--quiet", "--format", "json", "--threads", threads])
+            .output()
+            .unwrap();
+        (out.status.code(), String::from_utf8(out.stdout).unwrap())
+    };
+    let (one, two) = (run("1"), run("2"));
+    assert_eq!(one.0, Some(0), "{}", one.1);
+    assert_eq!(one, two);
+    let out = Command::new(bin).args(["--threads", "0"]).output().unwrap();
+    assert_eq!(out.status.code(), Some(2));
+    assert!(String::from_utf8(out.stderr).unwrap().contains("--threads"));
+}
+
 /// The mechanics behind `tetrapair limit` and `tetrapair pose` are generic
 /// too (the front ends pick malachite): on num they give the same answer.
 #[test]
