@@ -40,6 +40,13 @@ pub struct ComponentsArgs {
     /// each pair the two diagonals of one face.
     #[arg(long, allow_hyphen_values = true)]
     pub parallelepiped: Option<String>,
+    /// A one-parameter family: "s = 0, 1/2, 1, 2" analyses the
+    /// parallelepiped (whose coordinates use the name, "2,0,0; 0,2,0;
+    /// s,0,2") exactly at each value, side by side, and says where the
+    /// kinds of its components change. A sweep at those values, not a
+    /// proof over Q(s).
+    #[arg(long, requires = "parallelepiped", value_name = "NAME = VALUES")]
+    pub sweep: Option<String>,
     /// Output format.
     #[arg(long, value_enum, default_value_t = Format::Text)]
     pub format: Format,
@@ -66,6 +73,9 @@ pub fn run(a: &ComponentsArgs) -> Output {
         if let Err(e) = crate::proof::family::use_threads(usize::from(n)) {
             return fail(format!("--threads: {e}"));
         }
+    }
+    if let (Some(sweep), Some(family)) = (&a.sweep, &a.parallelepiped) {
+        return super::sweep::run(family, sweep, a.format);
     }
     let given = match super::mechanism_file::mechanism_arg(a.mechanism.as_deref(), a.parallelepiped.as_deref()) {
         Ok(g) => g,

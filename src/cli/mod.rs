@@ -22,6 +22,7 @@ pub mod mechanism_file;
 pub mod pose;
 pub mod poses;
 pub mod report_box;
+pub mod sweep;
 pub mod topology;
 pub mod verify;
 

@@ -207,9 +207,14 @@ fn shape(what: impl Into<String>) -> MechanismFileError {
     MechanismFileError::Shape { what: what.into() }
 }
 
+/// A parameter name bound to a rational value, for the coordinates of a
+/// one-parameter family evaluated at one value (`s = 1/2`).
+pub type Binding<'a> = Option<(&'a str, &'a Rational)>;
+
 /// One coordinate: an integer, or a string with an exact rational
-/// expression.
-fn coordinate(vertex: &str, index: usize, v: &Datum) -> Result<Rational, FileDefect> {
+/// expression (in which the name of `binding`, if any, stands for its
+/// value).
+fn coordinate(vertex: &str, index: usize, v: &Datum, binding: Binding<'_>) -> Result<Rational, FileDefect> {
     let err = |text: String, error: String| FileDefect::Coordinate { vertex: vertex.into(), index, text, error };
     let text = match v {
         Datum::Str(s) => s.clone(),
@@ -231,15 +236,28 @@ fn coordinate(vertex: &str, index: usize, v: &Datum) -> Result<Rational, FileDef
             format!("`{}(…)` is not supported: coordinates must be rational (the pipeline works over Q)", c.name),
         ));
     }
-    if let Some(n) = expr.names().first() {
+    if let Some(n) = expr.names().iter().find(|n| binding.is_none_or(|(b, _)| b != n.as_str())) {
         return Err(err(text.clone(), format!("the name `{n}`: coordinates must be numbers")));
     }
     let ring = PolyRing::new(QMal, &["t"], Order::Grevlex).map_err(|e| err(text.clone(), e.to_string()))?;
-    let frac = expr.eval_fraction_with(&ring, &|_, _| None).map_err(|e| err(text.clone(), e.to_string()))?;
+    let value = |name: &str, arg: Option<&str>| match (binding, arg) {
+        (Some((b, v)), None) if b == name => Some(Ok(v.clone())),
+        _ => None,
+    };
+    let frac = expr.eval_fraction_with(&ring, &value).map_err(|e| err(text.clone(), e.to_string()))?;
     let (Some(n), Some(d)) = (ring.as_constant(&frac.num), ring.as_constant(&frac.den)) else {
         return Err(err(text.clone(), "not a number".into()));
     };
     QMal.div(&n, &d).map_err(|e| err(text.clone(), e.to_string()))
+}
+
+/// An exact rational from text as a coordinate is written (`1/2`, `0.25`,
+/// `-3`, `2^-4`); the error says why not (a name, a call, a parse error).
+pub fn exact_rational(text: &str) -> Result<Rational, String> {
+    coordinate("", 0, &Datum::Str(text.trim().to_string()), None).map_err(|e| match e {
+        FileDefect::Coordinate { error, .. } => error,
+        other => other.to_string(),
+    })
 }
 
 /// Parse `PrPs|QtQu` (positive indices) into an edge pair; the order of
@@ -275,7 +293,7 @@ fn vertex_name(k: &str) -> Option<(char, usize)> {
 }
 
 /// A point: a list of three coordinates; its defects pushed to `defects`.
-fn point(name: &str, v: &Datum, defects: &mut Vec<FileDefect>) -> Option<RatPoint> {
+fn point(name: &str, v: &Datum, binding: Binding<'_>, defects: &mut Vec<FileDefect>) -> Option<RatPoint> {
     let Some(arr) = v.list() else {
         defects.push(FileDefect::VertexShape { name: name.into(), what: "must be a list of three coordinates".into() });
         return None;
@@ -287,7 +305,7 @@ fn point(name: &str, v: &Datum, defects: &mut Vec<FileDefect>) -> Option<RatPoin
     }
     let mut out = Vec::new();
     for (i, x) in arr.iter().enumerate() {
-        match coordinate(name, i + 1, x) {
+        match coordinate(name, i + 1, x, binding) {
             Ok(c) => out.push(c),
             Err(e) => defects.push(e),
         }
@@ -326,7 +344,7 @@ pub fn validate(v: &Datum) -> Result<MechanismFile, MechanismFileError> {
         let mut vecs = Vec::new();
         for key in ["u", "v", "t"] {
             match Datum::get(t, key) {
-                Some(x) => vecs.push(point(key, x, &mut defects)),
+                Some(x) => vecs.push(point(key, x, None, &mut defects)),
                 None => {
                     defects.push(FileDefect::MissingVertex { name: key.into() });
                     vecs.push(None);
@@ -355,7 +373,7 @@ pub fn validate(v: &Datum) -> Result<MechanismFile, MechanismFileError> {
     for (k, x) in verts {
         match vertex_name(k) {
             Some((f, i)) => {
-                let pt = point(k, x, &mut defects);
+                let pt = point(k, x, None, &mut defects);
                 if f == 'P' {
                     p.push((i, pt))
                 } else {
@@ -415,6 +433,13 @@ pub fn validate(v: &Datum) -> Result<MechanismFile, MechanismFileError> {
 /// exact expression as in a file, into [`Mechanism::parallelepiped`]; every
 /// defect reported at once.
 pub fn parallelepiped_from_text(text: &str) -> Result<Mechanism, MechanismFileError> {
+    parallelepiped_at(text, None)
+}
+
+/// [`parallelepiped_from_text`] with the name of `binding` standing for
+/// its value in the coordinates: one member of a one-parameter family
+/// (`"2,0,0; 0,2,0; s,0,2"` at s = 1/2, for `components --sweep`).
+pub fn parallelepiped_at(text: &str, binding: Binding<'_>) -> Result<Mechanism, MechanismFileError> {
     let parts: Vec<&str> = text.split(';').collect();
     if parts.len() != 3 {
         return Err(shape(format!(
@@ -426,7 +451,7 @@ pub fn parallelepiped_from_text(text: &str) -> Result<Mechanism, MechanismFileEr
     let mut vecs = Vec::new();
     for (name, part) in ["u", "v", "t"].iter().zip(&parts) {
         let coords = Datum::List(part.split(',').map(|c| Datum::Str(c.trim().to_string())).collect());
-        vecs.push(point(name, &coords, &mut defects));
+        vecs.push(point(name, &coords, binding, &mut defects));
     }
     if !defects.is_empty() {
         return Err(MechanismFileError::Defects(defects));

@@ -579,3 +579,50 @@ fn parallelepipeds_by_flag_and_file() {
     assert_eq!(code, 2);
     assert!(err.contains("flat"), "{err}");
 }
+
+/// `components --parallelepiped "…s…" --sweep "s = …"` (issue #23 item 4):
+/// the box family 2 × s × 2 analysed exactly at each value, labelled a
+/// sweep; the kinds change between the cube (s = 2, ten components) and
+/// the square-faced box (s = 3, eight); a flat value is a row saying so,
+/// and the verdict is then open; bad input exits 2.
+#[test]
+fn parallelepiped_family_sweep() {
+    let (code, out, err) = tetrapair(&[
+        "components",
+        "--parallelepiped",
+        "2,0,0; 0,s,0; 0,0,2",
+        "--sweep",
+        "s = 2, 3, 0, 4",
+        "--format",
+        "json",
+    ]);
+    assert_eq!(code, 0, "{err}");
+    let v: serde_json::Value = serde_json::from_str(&out).unwrap();
+    assert_eq!(v["label"], "sweep at s = 2, 3, 0, 4, not a proof over Q(s)");
+    let counts: Vec<usize> =
+        v["rows"].as_array().unwrap().iter().map(|r| r["kinds"].as_array().unwrap().len()).collect();
+    assert_eq!(counts, [10, 8, 0, 8]);
+    assert_eq!(v["rows"][2]["verdict"], "not analysed");
+    assert!(v["rows"][2]["reason"].as_str().unwrap().contains("flat"), "{}", v["rows"][2]);
+    assert_eq!(v["changes"], serde_json::json!(["between s = 2 (10 components) and s = 3 (8 components)"]));
+    assert_eq!(v["verdict"], "open");
+    // Each row is the analysis of that member alone.
+    let (_, alone, _) = tetrapair(&["components", "--parallelepiped", "2,0,0; 0,3,0; 0,0,2", "--format", "json"]);
+    let alone: serde_json::Value = serde_json::from_str(&alone).unwrap();
+    let names: Vec<&serde_json::Value> = alone["components"].as_array().unwrap().iter().map(|c| &c["name"]).collect();
+    let swept: Vec<&serde_json::Value> = v["rows"][1]["components"].as_array().unwrap().iter().collect();
+    assert_eq!(names, swept);
+    for (sweep, want) in [
+        ("s = 1, x", "the name `x`"),
+        ("s 1, 2", "NAME = v1"),
+        ("s = 1, 1", "twice"),
+        ("2s = 1", "not a parameter name"),
+        ("r = 1", "does not use the parameter `r`"),
+    ] {
+        let (code, _, err) = tetrapair(&["components", "--parallelepiped", "2,0,0; 0,s,0; 0,0,2", "--sweep", sweep]);
+        assert_eq!(code, 2, "{sweep}");
+        assert!(err.contains(want) && !err.contains("panicked"), "{sweep}: {err}");
+    }
+    let (code, _, _) = tetrapair(&["components", "--sweep", "s = 1"]);
+    assert_eq!(code, 2, "--sweep needs --parallelepiped");
+}
