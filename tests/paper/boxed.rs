@@ -644,3 +644,41 @@ fn special_points_of_the_box_analysis_are_the_three_sqrt2_boxes() {
     let three = ring.sub(&ring.mul(&s, &s), &ring.int(3));
     assert_eq!(function_field::orbit_ideal(&sq, &ring, &three, &opts).unwrap(), ["r2^2 - 3", "r1 - r2"]);
 }
+
+/// The three quartic curves of sizes of the generic box: the boxes on
+/// their parameterisations are images of one another under a signed
+/// permutation of (x, y, z) ([`Transport`]), checked exactly on the linear
+/// models; the transport is rejected for a wrong permutation, for a
+/// perturbed box and for a box that is not a curve box; on both backends.
+#[test]
+fn transport_between_the_quartic_curve_boxes_is_checked() {
+    use tetrapair::field::QNum;
+    use tetrapair::mechanism::boxed::function_field::{ParamBox, Transport};
+    let r = PolyRing::new(QMal, &["w", "x", "y", "z", "t", "s"], Order::Block { first: 4 }).unwrap();
+    let curve_box = |half: [&str; 3]| {
+        let h = half.map(|s| tetrapair::poly::parse::parse(&r, s).unwrap());
+        ParamBox::from_polys(&r, &h)
+    };
+    let a = curve_box(["2*t^3*s - 2*t*s^3", "2*t^3*s + 2*t*s^3", "t^4 - s^4"]);
+    let b = curve_box(["-2*t^3*s - 2*t*s^3", "-2*t^3*s + 2*t*s^3", "t^4 - s^4"]);
+    let c = curve_box(["-2*t^3*s - 2*t*s^3", "t^4 - s^4", "-2*t^3*s + 2*t*s^3"]);
+    let ab = Transport::find(&a, &b, QMal).unwrap().expect("a to b");
+    let ac = Transport::find(&a, &c, QMal).unwrap().expect("a to c");
+    assert_eq!(Transport::find(&a, &b, QNum).unwrap().as_ref(), Some(&ab));
+    assert!(ab.verify(&a, &b, QMal).unwrap() && ac.verify(&a, &c, QMal).unwrap());
+    // Negative controls: the other transport, the identity, a perturbed box.
+    assert!(!ab.verify(&a, &c, QMal).unwrap());
+    let identity = Transport { quat: [(0, false), (1, false), (2, false)], params: [false, false] };
+    assert!(!identity.verify(&a, &b, QMal).unwrap());
+    assert!(identity.verify(&a, &a, QMal).unwrap());
+    let perturbed = curve_box(["-2*t^3*s - 2*t*s^3", "-2*t^3*s + 2*t*s^3", "t^4 - s^4 + t*s^3"]);
+    assert_eq!(Transport::find(&a, &perturbed, QMal).unwrap(), None);
+    let generic = ParamBox::of_spec(&BoxSpec::parse("a, b, c").unwrap());
+    assert_eq!(Transport::find(&generic, &generic, QMal).unwrap(), None);
+    // σ itself: x -> -y, y -> x, z -> z maps x^2 - y to y^2 - x.
+    let p = tetrapair::poly::parse::parse(&r, "x^2 - y").unwrap();
+    assert_eq!(
+        r.fmt_elem(&ab.apply(&r, &p).unwrap()),
+        r.fmt_elem(&tetrapair::poly::parse::parse(&r, "y^2 - x").unwrap())
+    );
+}

@@ -1132,6 +1132,69 @@ impl<Q: RationalField> RankCases<Q> for FieldSteps<'_, Q> {
 /// so whichever case stores it first, every reader gets the same value.
 type Memo<Q> = Vec<(ParamBox, FieldAnalysis<Q>)>;
 
+/// What the case analysis of one box computes before its special cases:
+/// the components, the pieces set aside, every decomposition with its
+/// completeness proof, whether every prime is certified, and the
+/// polynomials of Q[a] met (the raw conditions, not yet factored).
+struct Core<Q: RationalField> {
+    components: Vec<FieldComponent<Q::Elem>>,
+    discarded: Vec<(usize, Prime<Q::Elem>)>,
+    decompositions: Vec<Decomposed<Q::Elem>>,
+    certified: bool,
+    raw: Vec<Poly<Q::Elem>>,
+}
+
+/// The case analysis by rank of the box `bx` over Q(a) and the
+/// completeness proofs of its decompositions ([`Core`]).
+fn core_of<Q: RationalField>(bx: &ParamBox, ring: &PolyRing<Q>, opts: &Options) -> Result<Core<Q>> {
+    let params = Params { nx: 4 };
+    let fac = |r: &PolyRing<Q>, p: &Poly<Q::Elem>| factor::factor(r, p);
+    let mut raw: Vec<Poly<Q::Elem>> = Vec::new();
+    let half = bx.half_polys(ring);
+    let ac = model(ring, params, &half, &mut raw)?;
+    let a = Matrix::from_fn(ac.nrows(), 3, |i, j| ac.get(i, j).expect("in range").clone());
+    let domain = Remembering::new(params);
+    let mut steps = FieldSteps { ring, domain: &domain, n2: n2_of(ring), steps: Vec::new() };
+    let cases = by_rank(&domain, ring, (&a, &ac), &fac, opts, &mut steps, &mut raw)?;
+    let decompositions = steps.prove(opts, &mut raw)?;
+    let certified = cases.certified;
+    let discarded: Vec<(usize, Prime<Q::Elem>)> = cases.discarded.into_iter().map(|(r, p)| (r, p.prime)).collect();
+    let mut components = Vec::new();
+    for c in cases.components {
+        let holes = c.holes.into_iter().map(|h| h.prime).collect();
+        components.push(field_component(ring, c.rank, c.piece.prime, holes)?);
+    }
+    Ok(Core { components, discarded, decompositions, certified, raw })
+}
+
+/// n2 = w² + x² + y² + z² in `ring`.
+fn n2_of<Q: RationalField>(ring: &PolyRing<Q>) -> Poly<Q::Elem> {
+    (0..4).fold(ring.zero(), |s, i| ring.add(&s, &ring.mul(&ring.gen(i), &ring.gen(i))))
+}
+
+/// The component of generic rank `rank` on the prime `p` with its holes:
+/// whether it passes through BP (q = (1, 0, 0, 0)) and whether it is
+/// linear (real), read off its basis.
+fn field_component<Q: RationalField>(
+    ring: &PolyRing<Q>,
+    rank: usize,
+    p: Prime<Q::Elem>,
+    holes: Vec<Prime<Q::Elem>>,
+) -> Result<FieldComponent<Q::Elem>> {
+    let params = Params { nx: 4 };
+    let mut bp: Vec<Poly<Q::Elem>> = (0..ring.nvars()).map(|i| ring.gen(i)).collect();
+    bp[0] = ring.one();
+    for v in bp.iter_mut().take(4).skip(1) {
+        *v = ring.zero();
+    }
+    let mut through_bp = true;
+    for g in &p.basis {
+        through_bp &= ring.substitute(g, ring, &bp)?.is_zero();
+    }
+    let linear = p.basis.iter().all(|g| params.x_degree(ring, g) <= 1);
+    Ok(FieldComponent { rank, real: linear.then_some(true), through_bp, holes, prime: p })
+}
+
 /// [`analyse`] with the depth of the special case.
 fn analyse_at_depth<Q: RationalField>(
     bx: &ParamBox,
@@ -1146,37 +1209,26 @@ fn analyse_at_depth<Q: RationalField>(
         return Ok(a.clone());
     }
     let ring = bx.ring(coeff.clone())?;
+    let core = core_of(bx, &ring, opts)?;
+    finish(bx, ring, core, coeff, opts, (depth, max_depth, curves), memo)
+}
+
+/// The analysis of `bx` from its [`Core`]: the quadratic forms' determinants
+/// added to the conditions, the conditions factored and sorted, and the
+/// special cases analysed (side by side); the result remembered in `memo`.
+fn finish<Q: RationalField>(
+    bx: &ParamBox,
+    ring: PolyRing<Q>,
+    core: Core<Q>,
+    coeff: Q,
+    opts: &Options,
+    (depth, max_depth, curves): (usize, usize, bool),
+    memo: &Mutex<Memo<Q>>,
+) -> Result<FieldAnalysis<Q>> {
     let params = Params { nx: 4 };
     let k = ring.coeff().clone();
-    let fac = |r: &PolyRing<Q>, p: &Poly<Q::Elem>| factor::factor(r, p);
-    let mut raw: Vec<Poly<Q::Elem>> = Vec::new();
     let half = bx.half_polys(&ring);
-    let ac = model(&ring, params, &half, &mut raw)?;
-    let a = Matrix::from_fn(ac.nrows(), 3, |i, j| ac.get(i, j).expect("in range").clone());
-    let q: [Poly<Q::Elem>; 4] = std::array::from_fn(|i| ring.gen(i));
-    let n2 = (0..4).fold(ring.zero(), |s, i| ring.add(&s, &ring.mul(&q[i], &q[i])));
-    let mut bp: Vec<Poly<Q::Elem>> = (0..ring.nvars()).map(|i| ring.gen(i)).collect();
-    bp[0] = ring.one();
-    for v in bp.iter_mut().take(4).skip(1) {
-        *v = ring.zero();
-    }
-    let domain = Remembering::new(params);
-    let mut steps = FieldSteps { ring: &ring, domain: &domain, n2, steps: Vec::new() };
-    let cases = by_rank(&domain, &ring, (&a, &ac), &fac, opts, &mut steps, &mut raw)?;
-    let decompositions = steps.prove(opts, &mut raw)?;
-    let certified = cases.certified;
-    let discarded: Vec<(usize, Prime<Q::Elem>)> = cases.discarded.into_iter().map(|(r, p)| (r, p.prime)).collect();
-    let mut components = Vec::new();
-    for c in cases.components {
-        let p = c.piece.prime;
-        let mut through_bp = true;
-        for g in &p.basis {
-            through_bp &= ring.substitute(g, &ring, &bp)?.is_zero();
-        }
-        let linear = p.basis.iter().all(|g| params.x_degree(&ring, g) <= 1);
-        let holes = c.holes.into_iter().map(|h| h.prime).collect();
-        components.push(FieldComponent { rank: c.rank, real: linear.then_some(true), through_bp, holes, prime: p });
-    }
+    let Core { components, discarded, decompositions, certified, mut raw } = core;
     // The quadratic forms among the primes' generators: where their
     // determinant vanishes they may split.
     let mut uncontrolled = Vec::new();
@@ -1215,7 +1267,10 @@ fn analyse_at_depth<Q: RationalField>(
     // The special cases side by side on rayon's pool (independent: each
     // analyses its own box; the memo only saves repeats), in the order of
     // the conditions; the first error in that order is the one returned.
-    let one_case = |c: &Poly<Q::Elem>| -> Result<FieldCase<Q>> {
+    let one_case = |c: &Poly<Q::Elem>,
+                    param: Option<CurveParam<Q>>,
+                    from: Option<(&FieldAnalysis<Q>, &Transport)>|
+     -> Result<FieldCase<Q>> {
         let text = ring.fmt_elem(c);
         if depth >= max_depth {
             return Ok(FieldCase {
@@ -1258,12 +1313,9 @@ fn analyse_at_depth<Q: RationalField>(
                 })
             }
             None => {
-                let generic =
-                    bx.names.len() == 3 && bx.half.iter().all(|h| h.iter().all(|(e, _)| e.iter().sum::<u32>() == 1));
-                let curve = if generic { rational_curve(&ring, c)? } else { None };
-                let curve = match curve {
+                let curve = match param {
                     Some(param) => {
-                        Some(Box::new(curve_case(bx, param, &coeff, opts, (depth, max_depth, curves), memo)?))
+                        Some(Box::new(curve_case(bx, param, &coeff, opts, (depth, max_depth, curves), memo, from)?))
                     }
                     None => None,
                 };
@@ -1286,7 +1338,64 @@ fn analyse_at_depth<Q: RationalField>(
             }
         }
     };
-    let cases = conditions.par_iter().map(one_case).collect::<Vec<_>>().into_iter().collect::<Result<Vec<_>>>()?;
+    // The rational parameterisations of the nonlinear conditions of a
+    // generic box first, and their curve boxes: a curve case whose box is
+    // the image of an earlier curve case's box under a transport checked
+    // on the linear models ([`Transport::find`]) is transported from that
+    // case's analysis once it is done ([`transported`]); the others are
+    // analysed (side by side). Which case is the source is fixed by the
+    // order of the conditions alone.
+    let generic = bx.names.len() == 3 && bx.half.iter().all(|h| h.iter().all(|(e, _)| e.iter().sum::<u32>() == 1));
+    let params_of = conditions
+        .par_iter()
+        .map(|c| {
+            if depth < max_depth && generic && affine_form(&ring, c).is_none() {
+                rational_curve(&ring, c)
+            } else {
+                Ok(None)
+            }
+        })
+        .collect::<Vec<_>>()
+        .into_iter()
+        .collect::<Result<Vec<_>>>()?;
+    let mut sources: Vec<Option<(usize, Transport)>> = vec![None; conditions.len()];
+    if curves {
+        let boxes =
+            params_of.iter().map(|p| p.as_ref().map(|p| curve_box(bx, p)).transpose()).collect::<Result<Vec<_>>>()?;
+        for i in 0..boxes.len() {
+            let Some(target) = &boxes[i] else { continue };
+            for j in 0..i {
+                let Some(source) = boxes[j].as_ref().filter(|_| sources[j].is_none()) else { continue };
+                if let Some(tr) = Transport::find(source, target, coeff.clone())? {
+                    sources[i] = Some((j, tr));
+                    break;
+                }
+            }
+        }
+    }
+    let first = (0..conditions.len())
+        .into_par_iter()
+        .map(|i| match sources[i] {
+            None => one_case(&conditions[i], params_of[i].clone(), None).map(Some),
+            Some(_) => Ok(None),
+        })
+        .collect::<Vec<_>>()
+        .into_iter()
+        .collect::<Result<Vec<_>>>()?;
+    let second = (0..conditions.len())
+        .into_par_iter()
+        .map(|i| match &sources[i] {
+            Some((j, tr)) => {
+                let source = first[*j].as_ref().and_then(|c| c.curve.as_ref()).and_then(|cc| cc.analysis.as_ref());
+                one_case(&conditions[i], params_of[i].clone(), source.map(|a| (a, tr))).map(Some)
+            }
+            None => Ok(None),
+        })
+        .collect::<Vec<_>>()
+        .into_iter()
+        .collect::<Result<Vec<_>>>()?;
+    let cases: Vec<FieldCase<Q>> =
+        first.into_iter().zip(second).map(|(a, b)| a.or(b).expect("one of the two")).collect();
     let out = FieldAnalysis {
         box_: bx.clone(),
         ring,
@@ -1316,14 +1425,10 @@ fn curve_case<Q: RationalField>(
     opts: &Options,
     (depth, max_depth, curves): (usize, usize, bool),
     memo: &Mutex<Memo<Q>>,
+    from: Option<(&FieldAnalysis<Q>, &Transport)>,
 ) -> Result<CurveCase<Q>> {
     let k = param.ring.coeff().clone();
-    let to_mal = |mal: &PolyRing<crate::field::QMal>, p: &Poly<Q::Elem>| {
-        mal.from_terms(p.terms().iter().map(|(m, c)| (param.ring.exps(*m), k.to_rational(c))).collect())
-    };
-    let mal = ParamBox::names_ring(&["t".to_string()]);
-    let images = param.images.iter().map(|p| to_mal(&mal, p)).collect::<Result<Vec<_>>>()?;
-    let sub = bx.on_curve(&mal, &images)?.homogenised()?;
+    let sub = curve_box(bx, &param)?;
     let inf = param.at_infinity();
     let s: Vec<std::cmp::Ordering> = inf.iter().map(|v| k.sign(v)).collect();
     let infinity_admissible = s[0] != std::cmp::Ordering::Equal && s.iter().all(|x| *x == s[0]);
@@ -1332,6 +1437,17 @@ fn curve_case<Q: RationalField>(
         || -> Result<Option<FieldAnalysis<Q>>> {
             if !curves {
                 return Ok(None);
+            }
+            if let Some((source, tr)) = from {
+                return Ok(Some(transported(
+                    source,
+                    tr,
+                    &sub,
+                    coeff.clone(),
+                    opts,
+                    (depth + 1, max_depth, curves),
+                    memo,
+                )?));
             }
             Ok(Some(analyse_at_depth(&sub, coeff.clone(), opts, depth + 1, max_depth, curves, memo)?))
         },
@@ -1350,6 +1466,268 @@ fn curve_case<Q: RationalField>(
     let admissible = admissible_text(&k, &dense)?;
     let at_infinity = at_infinity?;
     Ok(CurveCase { param, box_: sub, analysis, admissible, infinity_admissible, at_infinity })
+}
+
+/// The box s^d·a(t/s) on the parameterisation `param` of a special
+/// condition of `bx` (half-sizes binary forms in (t, s), [`CURVE_NAMES`]).
+fn curve_box<Q: RationalField>(bx: &ParamBox, param: &CurveParam<Q>) -> Result<ParamBox> {
+    let k = param.ring.coeff();
+    let to_mal = |mal: &PolyRing<crate::field::QMal>, p: &Poly<Q::Elem>| {
+        mal.from_terms(p.terms().iter().map(|(m, c)| (param.ring.exps(*m), k.to_rational(c))).collect())
+    };
+    let mal = ParamBox::names_ring(&["t".to_string()]);
+    let images = param.images.iter().map(|p| to_mal(&mal, p)).collect::<Result<Vec<_>>>()?;
+    bx.on_curve(&mal, &images)?.homogenised()
+}
+
+/// A ring automorphism σ of Q[w, x, y, z, t, s] (the ring of a curve box,
+/// [`CURVE_NAMES`]) that fixes w, permutes x, y, z with signs and changes
+/// the signs of t and s: it fixes n2 = w² + x² + y² + z² and the identity
+/// q = (1, 0, 0, 0), and maps monomials to monomials up to sign.
+///
+/// Why: permuting the box's axes (with the sizes) permutes the rotation's
+/// vector part, so the three quartic curves of sizes of the generic box
+/// have boxes that are images of one another. When the linear model
+/// [A|c] of a target box is U·σ([A|c] of a source box)·V with U a signed
+/// permutation of the rows and V a signed permutation of A's three
+/// columns with a sign on c ([`Transport::verify`], exact), every minor
+/// ideal of the target is σ of the source's (I_r(U·M·V) = I_r(M) for
+/// invertible U, V), and σ extends to Q(t, s): the whole case analysis of
+/// the source (primes, completeness proofs, certificates, conditions)
+/// maps by σ to a case analysis of the target ([`transported`]).
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct Transport {
+    /// σ of x, y, z: the index (0, 1, 2 for x, y, z) of the image and
+    /// whether it is negated.
+    pub quat: [(usize, bool); 3],
+    /// Whether σ negates t, s.
+    pub params: [bool; 2],
+}
+
+impl Transport {
+    /// The images of the ring's six variables under σ.
+    fn images<Q: RationalField>(&self, ring: &PolyRing<Q>) -> Vec<Poly<Q::Elem>> {
+        let signed = |i: usize, neg: bool| if neg { ring.neg(&ring.gen(i)) } else { ring.gen(i) };
+        let mut out = vec![ring.gen(0)];
+        out.extend(self.quat.iter().map(|&(i, neg)| signed(1 + i, neg)));
+        out.extend(self.params.iter().enumerate().map(|(i, &neg)| signed(4 + i, neg)));
+        out
+    }
+    /// σ(p), for `p` of a curve box's ring.
+    pub fn apply<Q: RationalField>(&self, ring: &PolyRing<Q>, p: &Poly<Q::Elem>) -> Result<Poly<Q::Elem>> {
+        ring.substitute(p, ring, &self.images(ring))
+    }
+    /// The 192 candidates: the 48 signed permutations of x, y, z times the
+    /// four signs of (t, s), the identity first.
+    fn candidates() -> Vec<Transport> {
+        const PERMS: [[usize; 3]; 6] = [[0, 1, 2], [0, 2, 1], [1, 0, 2], [1, 2, 0], [2, 0, 1], [2, 1, 0]];
+        let mut out = Vec::new();
+        for perm in PERMS {
+            for signs in 0..8u32 {
+                for ps in 0..4u32 {
+                    out.push(Transport {
+                        quat: std::array::from_fn(|i| (perm[i], signs >> i & 1 == 1)),
+                        params: [ps & 1 == 1, ps & 2 == 2],
+                    });
+                }
+            }
+        }
+        out
+    }
+    /// Whether σ carries the linear model of `source` to that of `target`
+    /// (both curve boxes): [A|c] of the target equals U·σ([A|c] of the
+    /// source)·V for a signed permutation U of the rows and V a signed
+    /// permutation of the three columns of A with a sign on c, checked
+    /// polynomial by polynomial (exact). The models are those the analysis
+    /// decomposes ([`model`]: rows divided by n2 and by their contents).
+    pub fn verify<Q: RationalField>(&self, source: &ParamBox, target: &ParamBox, coeff: Q) -> Result<bool> {
+        match Models::of(source, target, coeff)? {
+            Some(m) => m.carried_by(self),
+            None => Ok(false),
+        }
+    }
+    /// The first candidate σ (in the order of [`Transport::candidates`])
+    /// that [`Transport::verify`] accepts from `source` to `target`;
+    /// `None` when none does (or the boxes are not curve boxes).
+    pub fn find<Q: RationalField>(source: &ParamBox, target: &ParamBox, coeff: Q) -> Result<Option<Transport>> {
+        let Some(m) = Models::of(source, target, coeff)? else {
+            return Ok(None);
+        };
+        for tr in Transport::candidates() {
+            if m.carried_by(&tr)? {
+                return Ok(Some(tr));
+            }
+        }
+        Ok(None)
+    }
+}
+
+/// The linear models of two curve boxes in their common ring (for
+/// [`Transport::verify`]).
+struct Models<Q: RationalField> {
+    ring: PolyRing<Q>,
+    source: Matrix<Poly<Q::Elem>>,
+    target: Matrix<Poly<Q::Elem>>,
+}
+
+impl<Q: RationalField> Models<Q> {
+    /// The models of `source` and `target` ([`model`]); `None` unless both
+    /// are curve boxes with as many rows.
+    fn of(source: &ParamBox, target: &ParamBox, coeff: Q) -> Result<Option<Models<Q>>> {
+        if !source.is_curve() || !target.is_curve() {
+            return Ok(None);
+        }
+        let ring = target.ring(coeff)?;
+        let params = Params { nx: 4 };
+        let ms = model(&ring, params, &source.half_polys(&ring), &mut Vec::new())?;
+        let mt = model(&ring, params, &target.half_polys(&ring), &mut Vec::new())?;
+        if ms.nrows() != mt.nrows() {
+            return Ok(None);
+        }
+        Ok(Some(Models { ring, source: ms, target: mt }))
+    }
+    /// Whether the target's model is U·σ(source's model)·V (see
+    /// [`Transport::verify`]).
+    fn carried_by(&self, tr: &Transport) -> Result<bool> {
+        let ring = &self.ring;
+        let images = tr.images(ring);
+        let image: Vec<Vec<Poly<Q::Elem>>> = self
+            .source
+            .rows()
+            .map(|row| row.iter().map(|p| ring.substitute(p, ring, &images)).collect::<Result<Vec<_>>>())
+            .collect::<Result<_>>()?;
+        let target_rows: Vec<&[Poly<Q::Elem>]> = self.target.rows().collect();
+        Ok(column_transforms().iter().any(|v| rows_match(ring, &image, &target_rows, v)))
+    }
+}
+
+/// A column transform V of [A|c]: column j of M·V is `sign_j` times
+/// column `from_j` of M (a permutation of A's columns 0, 1, 2; c stays
+/// column 3).
+type ColumnTransform = [(usize, bool); 4];
+
+/// The 96 column transforms of [`Transport::verify`].
+fn column_transforms() -> Vec<ColumnTransform> {
+    const PERMS: [[usize; 3]; 6] = [[0, 1, 2], [0, 2, 1], [1, 0, 2], [1, 2, 0], [2, 0, 1], [2, 1, 0]];
+    let mut out = Vec::new();
+    for perm in PERMS {
+        for signs in 0..16u32 {
+            out.push(std::array::from_fn(|j| (if j < 3 { perm[j] } else { 3 }, signs >> j & 1 == 1)));
+        }
+    }
+    out
+}
+
+/// Whether the rows of `target` are, up to order and sign, the rows of
+/// `image`·V (each row used once).
+fn rows_match<Q: RationalField>(
+    ring: &PolyRing<Q>,
+    image: &[Vec<Poly<Q::Elem>>],
+    target: &[&[Poly<Q::Elem>]],
+    v: &ColumnTransform,
+) -> bool {
+    let moved: Vec<Vec<Poly<Q::Elem>>> = image
+        .iter()
+        .map(|row| v.iter().map(|&(j, neg)| if neg { ring.neg(&row[j]) } else { row[j].clone() }).collect())
+        .collect();
+    let mut used = vec![false; moved.len()];
+    for row in target {
+        let neg: Vec<Poly<Q::Elem>> = row.iter().map(|p| ring.neg(p)).collect();
+        let hit = (0..moved.len()).find(|&i| !used[i] && (moved[i].as_slice() == *row || moved[i] == neg));
+        match hit {
+            Some(i) => used[i] = true,
+            None => return false,
+        }
+    }
+    true
+}
+
+/// The analysis of the curve box `target` transported from the analysis
+/// `source` of another curve box by σ = `tr` (checked again here by
+/// [`Transport::verify`]; an error if it fails): every prime, hole and
+/// piece set aside is σ of the source's, its basis recomputed as the
+/// reduced basis over Q(t, s) of the image (the canonical form; the
+/// leading coefficients pushed to the conditions), sorted as the case
+/// analysis sorts them (rank descending, then dimension descending, then
+/// text); every decomposition is σ of the source's with its completeness
+/// proof (σ is an automorphism of Q[w, x, y, z, t, s] and of Q(t, s), so
+/// V(σ(gens)) is the union of the V(σ(P)) exactly when V(gens) is the
+/// union of the V(P)); the conditions are σ of the source's (factored and
+/// sorted again, with the target's own admissibility), and the special
+/// cases of the target are analysed as [`analyse_at_depth`] does.
+fn transported<Q: RationalField>(
+    source: &FieldAnalysis<Q>,
+    tr: &Transport,
+    target: &ParamBox,
+    coeff: Q,
+    opts: &Options,
+    depths: (usize, usize, bool),
+    memo: &Mutex<Memo<Q>>,
+) -> Result<FieldAnalysis<Q>> {
+    if let Some((_, a)) = memo.lock().expect("no panic while held").iter().find(|(b, _)| b == target) {
+        return Ok(a.clone());
+    }
+    if !tr.verify(&source.box_, target, coeff.clone())? {
+        return Err(Error::Unsupported {
+            what: format!(
+                "transporting the analysis of the box ({}) to ({}): the transport does not carry the linear model",
+                source.box_.half_texts().join(", "),
+                target.half_texts().join(", ")
+            ),
+        });
+    }
+    let ring = target.ring(coeff.clone())?;
+    let params = Params { nx: 4 };
+    let mut raw: Vec<Poly<Q::Elem>> = Vec::new();
+    let mut done: Vec<(Vec<Poly<Q::Elem>>, Prime<Q::Elem>)> = Vec::new();
+    let mut canon = |p: &Prime<Q::Elem>, raw: &mut Vec<Poly<Q::Elem>>| -> Result<Prime<Q::Elem>> {
+        if let Some((_, q)) = done.iter().find(|(b, _)| *b == p.basis) {
+            return Ok(q.clone());
+        }
+        let image = p.basis.iter().map(|g| tr.apply(&ring, g)).collect::<Result<Vec<_>>>()?;
+        let basis = if image.is_empty() {
+            image
+        } else {
+            CoefficientDomain::<Q>::groebner(&params, &ring, &image, opts, raw)?.ok_or_else(|| Error::Unsupported {
+                what: "a transported prime is the unit ideal over Q(t, s)".into(),
+            })?
+        };
+        let q = Prime { basis, dimension: p.dimension, certified: p.certified };
+        done.push((p.basis.clone(), q.clone()));
+        Ok(q)
+    };
+    let key =
+        |rank: usize, p: &Prime<Q::Elem>| (std::cmp::Reverse(rank), std::cmp::Reverse(p.dimension), p.to_text(&ring));
+    let mut components = Vec::new();
+    for c in &source.components {
+        let prime = canon(&c.prime, &mut raw)?;
+        let mut holes = c.holes.iter().map(|h| canon(h, &mut raw)).collect::<Result<Vec<_>>>()?;
+        holes.sort_by_cached_key(|h| key(0, h));
+        components.push(field_component(&ring, c.rank, prime, holes)?);
+    }
+    components.sort_by_cached_key(|c| key(c.rank, &c.prime));
+    let mut discarded =
+        source.discarded.iter().map(|(r, p)| Ok((*r, canon(p, &mut raw)?))).collect::<Result<Vec<_>>>()?;
+    discarded.sort_by_cached_key(|(r, p)| key(*r, p));
+    let mut decompositions = Vec::new();
+    for d in &source.decompositions {
+        let gens = d.gens.iter().map(|g| tr.apply(&ring, g)).collect::<Result<Vec<_>>>()?;
+        let mut primes = d.primes.iter().map(|p| canon(p, &mut raw)).collect::<Result<Vec<_>>>()?;
+        primes.sort_by_cached_key(|p| key(0, p));
+        decompositions.push(Decomposed {
+            level: d.level,
+            what: d.what,
+            gens,
+            primes,
+            completeness: d.completeness.clone(),
+            seconds: (0.0, 0.0),
+        });
+    }
+    for c in source.conditions.iter().chain(&source.excluded).chain(&source.no_admissible_root) {
+        raw.push(tr.apply(&ring, c)?);
+    }
+    let core = Core { components, discarded, decompositions, certified: source.certified, raw };
+    finish(target, ring, core, coeff, opts, depths, memo)
 }
 
 /// Whether `g` is homogeneous of degree `d` in the main variables.
