@@ -668,7 +668,7 @@ fn transport_between_the_quartic_curve_boxes_is_checked() {
     assert!(ab.verify(&a, &b, QMal).unwrap() && ac.verify(&a, &c, QMal).unwrap());
     // Negative controls: the other transport, the identity, a perturbed box.
     assert!(!ab.verify(&a, &c, QMal).unwrap());
-    let identity = Transport { quat: [(0, false), (1, false), (2, false)], params: [false, false] };
+    let identity = Transport { quat: [(0, false), (1, false), (2, false)], params: vec![(0, false), (1, false)] };
     assert!(!identity.verify(&a, &b, QMal).unwrap());
     assert!(identity.verify(&a, &a, QMal).unwrap());
     let perturbed = curve_box(["-2*t^3*s - 2*t*s^3", "-2*t^3*s + 2*t*s^3", "t^4 - s^4 + t*s^3"]);
@@ -678,7 +678,7 @@ fn transport_between_the_quartic_curve_boxes_is_checked() {
     // σ itself: x -> -y, y -> x, z -> z maps x^2 - y to y^2 - x.
     let p = tetrapair::poly::parse::parse(&r, "x^2 - y").unwrap();
     assert_eq!(
-        r.fmt_elem(&ab.apply(&r, &p).unwrap()),
+        r.fmt_elem(&ab.apply(&r, &r, &p).unwrap()),
         r.fmt_elem(&tetrapair::poly::parse::parse(&r, "y^2 - x").unwrap())
     );
 }

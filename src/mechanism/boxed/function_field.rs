@@ -65,6 +65,10 @@ pub const MAX_CASE_DEPTH: usize = 3;
 /// generators).
 pub const PRODUCTS_BY_INTERSECTION: usize = 8;
 
+/// The powers f, f², …, f^k tried modulo the reduced basis before a
+/// radical membership over Q(a) goes to Rabinowitsch ([`all_in_radical`]).
+pub const RADICAL_POWERS: usize = 3;
+
 /// Generators of P1 ∩ … ∩ Pk in Q[x, a] (the ideals of the bases), by
 /// elimination: P ∩ Q = (t·P + (1 − t)·Q) ∩ Q[x, a]. Extension to Q(a)
 /// commutes with finite intersections, so they generate the intersection
@@ -128,6 +132,17 @@ fn all_in_radical<Q: RationalField>(
             if let Some(b) = basis {
                 if params.normal_form(ring, f, b)?.is_zero() {
                     return Ok(Membership::InIdeal);
+                }
+                // A power of f in the ideal over Q(a) (normal form zero
+                // modulo the reduced basis, whose leading coefficients are
+                // conditions already): f is in the radical, with no
+                // Gröbner basis of ⟨gens, 1 − t·f⟩.
+                let mut power = f.clone();
+                for _ in 1..RADICAL_POWERS {
+                    power = ring.mul(&power, f);
+                    if params.normal_form(ring, &power, b)?.is_zero() {
+                        return Ok(Membership::InIdeal);
+                    }
                 }
             }
             Ok(match radical_contains_params(ring, params.nx, gens, f, opts)? {
@@ -1301,7 +1316,12 @@ fn finish<Q: RationalField>(
             }
             Some(form) => {
                 let (sub, images) = bx.on_hyperplane_with_images(&form).expect("a nonconstant form");
-                let an = analyse_at_depth(&sub, coeff.clone(), opts, depth + 1, max_depth, curves, memo)?;
+                let an = match from {
+                    Some((source, tr)) => {
+                        transported(source, tr, &sub, coeff.clone(), opts, (depth + 1, max_depth, curves), memo)?
+                    }
+                    None => analyse_at_depth(&sub, coeff.clone(), opts, depth + 1, max_depth, curves, memo)?,
+                };
                 let solved = (1..form.len()).rev().find(|&j| form[j] != 0).map(|j| j - 1);
                 Ok(FieldCase {
                     condition: text,
@@ -1359,9 +1379,18 @@ fn finish<Q: RationalField>(
         .into_iter()
         .collect::<Result<Vec<_>>>()?;
     let mut sources: Vec<Option<(usize, Transport)>> = vec![None; conditions.len()];
-    if curves {
-        let boxes =
-            params_of.iter().map(|p| p.as_ref().map(|p| curve_box(bx, p)).transpose()).collect::<Result<Vec<_>>>()?;
+    if depth < max_depth {
+        // The boxes of the cases: a hyperplane section (of a box that is
+        // not a curve box), a curve box when curves are analysed.
+        let boxes = conditions
+            .iter()
+            .zip(&params_of)
+            .map(|(c, p)| match (affine_form(&ring, c), p) {
+                (Some(form), _) if !bx.is_curve() => Ok(bx.on_hyperplane(&form)),
+                (None, Some(p)) if curves => curve_box(bx, p).map(Some),
+                _ => Ok(None),
+            })
+            .collect::<Result<Vec<_>>>()?;
         for i in 0..boxes.len() {
             let Some(target) = &boxes[i] else { continue };
             for j in 0..i {
@@ -1386,7 +1415,9 @@ fn finish<Q: RationalField>(
         .into_par_iter()
         .map(|i| match &sources[i] {
             Some((j, tr)) => {
-                let source = first[*j].as_ref().and_then(|c| c.curve.as_ref()).and_then(|cc| cc.analysis.as_ref());
+                let source = first[*j].as_ref().and_then(|c| {
+                    c.analysis.as_deref().or_else(|| c.curve.as_ref().and_then(|cc| cc.analysis.as_ref()))
+                });
                 one_case(&conditions[i], params_of[i].clone(), source.map(|a| (a, tr))).map(Some)
             }
             None => Ok(None),
@@ -1495,40 +1526,61 @@ fn curve_box<Q: RationalField>(bx: &ParamBox, param: &CurveParam<Q>) -> Result<P
 /// invertible U, V), and σ extends to Q(t, s): the whole case analysis of
 /// the source (primes, completeness proofs, certificates, conditions)
 /// maps by σ to a case analysis of the target ([`transported`]).
+///
+/// The same holds between two boxes of a spec's hyperplane sections with
+/// as many parameters (the square faces a1 = a2, a1 = a3, a2 = a3): σ
+/// then maps the source's parameters to the target's, permuted with signs.
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub struct Transport {
     /// σ of x, y, z: the index (0, 1, 2 for x, y, z) of the image and
     /// whether it is negated.
     pub quat: [(usize, bool); 3],
-    /// Whether σ negates t, s.
-    pub params: [bool; 2],
+    /// σ of the source's parameters (t, s on a curve box): the index of
+    /// the target's parameter that is the image and whether it is negated.
+    pub params: Vec<(usize, bool)>,
 }
 
 impl Transport {
-    /// The images of the ring's six variables under σ.
-    fn images<Q: RationalField>(&self, ring: &PolyRing<Q>) -> Vec<Poly<Q::Elem>> {
-        let signed = |i: usize, neg: bool| if neg { ring.neg(&ring.gen(i)) } else { ring.gen(i) };
-        let mut out = vec![ring.gen(0)];
+    /// The images in `target` (the target box's ring) of the variables of
+    /// the source box's ring under σ.
+    fn images<Q: RationalField>(&self, target: &PolyRing<Q>) -> Vec<Poly<Q::Elem>> {
+        let signed = |i: usize, neg: bool| if neg { target.neg(&target.gen(i)) } else { target.gen(i) };
+        let mut out = vec![target.gen(0)];
         out.extend(self.quat.iter().map(|&(i, neg)| signed(1 + i, neg)));
-        out.extend(self.params.iter().enumerate().map(|(i, &neg)| signed(4 + i, neg)));
+        out.extend(self.params.iter().map(|&(i, neg)| signed(4 + i, neg)));
         out
     }
-    /// σ(p), for `p` of a curve box's ring.
-    pub fn apply<Q: RationalField>(&self, ring: &PolyRing<Q>, p: &Poly<Q::Elem>) -> Result<Poly<Q::Elem>> {
-        ring.substitute(p, ring, &self.images(ring))
+    /// σ(p), for `p` of the source box's ring `source`, in `target`.
+    pub fn apply<Q: RationalField>(
+        &self,
+        source: &PolyRing<Q>,
+        target: &PolyRing<Q>,
+        p: &Poly<Q::Elem>,
+    ) -> Result<Poly<Q::Elem>> {
+        source.substitute(p, target, &self.images(target))
     }
-    /// The 192 candidates: the 48 signed permutations of x, y, z times the
-    /// four signs of (t, s), the identity first.
-    fn candidates() -> Vec<Transport> {
+    /// The candidates for `np` parameters: the 48 signed permutations of
+    /// x, y, z times the signed permutations of the parameters, the
+    /// parameters' identity first (at most 3 parameters).
+    fn candidates(np: usize) -> Vec<Transport> {
         const PERMS: [[usize; 3]; 6] = [[0, 1, 2], [0, 2, 1], [1, 0, 2], [1, 2, 0], [2, 0, 1], [2, 1, 0]];
-        let mut out = Vec::new();
+        let mut param_perms: Vec<Vec<usize>> = Vec::new();
         for perm in PERMS {
-            for signs in 0..8u32 {
-                for ps in 0..4u32 {
-                    out.push(Transport {
-                        quat: std::array::from_fn(|i| (perm[i], signs >> i & 1 == 1)),
-                        params: [ps & 1 == 1, ps & 2 == 2],
-                    });
+            let p: Vec<usize> = perm.iter().copied().filter(|&i| i < np).collect();
+            if p.len() == np && !param_perms.contains(&p) {
+                param_perms.push(p);
+            }
+        }
+        let mut out = Vec::new();
+        for pp in &param_perms {
+            for ps in 0..(1u32 << np) {
+                for perm in PERMS {
+                    for signs in 0..8u32 {
+                        out.push(Transport {
+                            quat: std::array::from_fn(|i| (perm[i], signs >> i & 1 == 1)),
+                            params: pp.iter().enumerate().map(|(i, &j)| (j, ps >> i & 1 == 1)).collect(),
+                        });
+                    }
                 }
             }
         }
@@ -1553,7 +1605,7 @@ impl Transport {
         let Some(m) = Models::of(source, target, coeff)? else {
             return Ok(None);
         };
-        for tr in Transport::candidates() {
+        for tr in Transport::candidates(source.names.len()) {
             if m.carried_by(&tr)? {
                 return Ok(Some(tr));
             }
@@ -1562,9 +1614,10 @@ impl Transport {
     }
 }
 
-/// The linear models of two curve boxes in their common ring (for
+/// The linear models of two boxes in their rings (for
 /// [`Transport::verify`]).
 struct Models<Q: RationalField> {
+    source_ring: PolyRing<Q>,
     ring: PolyRing<Q>,
     source: Matrix<Poly<Q::Elem>>,
     target: Matrix<Poly<Q::Elem>>,
@@ -1572,19 +1625,24 @@ struct Models<Q: RationalField> {
 
 impl<Q: RationalField> Models<Q> {
     /// The models of `source` and `target` ([`model`]); `None` unless both
-    /// are curve boxes with as many rows.
+    /// are curve boxes, or both are boxes with affine half-sizes, with as
+    /// many parameters (1 to 3) and rows.
     fn of(source: &ParamBox, target: &ParamBox, coeff: Q) -> Result<Option<Models<Q>>> {
-        if !source.is_curve() || !target.is_curve() {
+        let kind = |b: &ParamBox| if b.is_curve() { Some(true) } else { b.is_affine().then_some(false) };
+        let np = source.names.len();
+        if kind(source).is_none() || kind(source) != kind(target) || np != target.names.len() || !(1..=3).contains(&np)
+        {
             return Ok(None);
         }
+        let source_ring = source.ring(coeff.clone())?;
         let ring = target.ring(coeff)?;
         let params = Params { nx: 4 };
-        let ms = model(&ring, params, &source.half_polys(&ring), &mut Vec::new())?;
+        let ms = model(&source_ring, params, &source.half_polys(&source_ring), &mut Vec::new())?;
         let mt = model(&ring, params, &target.half_polys(&ring), &mut Vec::new())?;
         if ms.nrows() != mt.nrows() {
             return Ok(None);
         }
-        Ok(Some(Models { ring, source: ms, target: mt }))
+        Ok(Some(Models { source_ring, ring, source: ms, target: mt }))
     }
     /// Whether the target's model is U·σ(source's model)·V (see
     /// [`Transport::verify`]).
@@ -1594,7 +1652,7 @@ impl<Q: RationalField> Models<Q> {
         let image: Vec<Vec<Poly<Q::Elem>>> = self
             .source
             .rows()
-            .map(|row| row.iter().map(|p| ring.substitute(p, ring, &images)).collect::<Result<Vec<_>>>())
+            .map(|row| row.iter().map(|p| self.source_ring.substitute(p, ring, &images)).collect::<Result<Vec<_>>>())
             .collect::<Result<_>>()?;
         let target_rows: Vec<&[Poly<Q::Elem>]> = self.target.rows().collect();
         Ok(column_transforms().iter().any(|v| rows_match(ring, &image, &target_rows, v)))
@@ -1684,7 +1742,7 @@ fn transported<Q: RationalField>(
         if let Some((_, q)) = done.iter().find(|(b, _)| *b == p.basis) {
             return Ok(q.clone());
         }
-        let image = p.basis.iter().map(|g| tr.apply(&ring, g)).collect::<Result<Vec<_>>>()?;
+        let image = p.basis.iter().map(|g| tr.apply(&source.ring, &ring, g)).collect::<Result<Vec<_>>>()?;
         let basis = if image.is_empty() {
             image
         } else {
@@ -1711,7 +1769,7 @@ fn transported<Q: RationalField>(
     discarded.sort_by_cached_key(|(r, p)| key(*r, p));
     let mut decompositions = Vec::new();
     for d in &source.decompositions {
-        let gens = d.gens.iter().map(|g| tr.apply(&ring, g)).collect::<Result<Vec<_>>>()?;
+        let gens = d.gens.iter().map(|g| tr.apply(&source.ring, &ring, g)).collect::<Result<Vec<_>>>()?;
         let mut primes = d.primes.iter().map(|p| canon(p, &mut raw)).collect::<Result<Vec<_>>>()?;
         primes.sort_by_cached_key(|p| key(0, p));
         decompositions.push(Decomposed {
@@ -1724,7 +1782,7 @@ fn transported<Q: RationalField>(
         });
     }
     for c in source.conditions.iter().chain(&source.excluded).chain(&source.no_admissible_root) {
-        raw.push(tr.apply(&ring, c)?);
+        raw.push(tr.apply(&source.ring, &ring, c)?);
     }
     let core = Core { components, discarded, decompositions, certified: source.certified, raw };
     finish(target, ring, core, coeff, opts, depths, memo)
