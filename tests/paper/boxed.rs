@@ -648,8 +648,10 @@ fn special_points_of_the_box_analysis_are_the_three_sqrt2_boxes() {
 /// The three quartic curves of sizes of the generic box: the boxes on
 /// their parameterisations are images of one another under a signed
 /// permutation of (x, y, z) ([`Transport`]), checked exactly on the linear
-/// models; the transport is rejected for a wrong permutation, for a
-/// perturbed box and for a box that is not a curve box; on both backends.
+/// models, and so are two square faces; the transport is rejected for a
+/// wrong permutation, for a perturbed box, between a curve box and the
+/// generic box and between a square face and a box with a fixed size; on
+/// both backends.
 #[test]
 fn transport_between_the_quartic_curve_boxes_is_checked() {
     use tetrapair::field::QNum;
@@ -674,7 +676,11 @@ fn transport_between_the_quartic_curve_boxes_is_checked() {
     let perturbed = curve_box(["-2*t^3*s - 2*t*s^3", "-2*t^3*s + 2*t*s^3", "t^4 - s^4 + t*s^3"]);
     assert_eq!(Transport::find(&a, &perturbed, QMal).unwrap(), None);
     let generic = ParamBox::of_spec(&BoxSpec::parse("a, b, c").unwrap());
-    assert_eq!(Transport::find(&generic, &generic, QMal).unwrap(), None);
+    assert_eq!(Transport::find(&generic, &a, QMal).unwrap(), None);
+    // The square faces: (a1, a1, a3) to (a1, a2, a2), not to (1, a2, a3).
+    let face = |t: &str| ParamBox::of_spec(&BoxSpec::parse(t).unwrap());
+    assert!(Transport::find(&face("a, a, c"), &face("a, b, b"), QMal).unwrap().is_some());
+    assert_eq!(Transport::find(&face("a, a, c"), &face("2, b, c"), QMal).unwrap(), None);
     // σ itself: x -> -y, y -> x, z -> z maps x^2 - y to y^2 - x.
     let p = tetrapair::poly::parse::parse(&r, "x^2 - y").unwrap();
     assert_eq!(
