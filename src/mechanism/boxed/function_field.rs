@@ -1700,8 +1700,13 @@ fn rows_match<Q: RationalField>(
     true
 }
 
-/// The analysis of the curve box `target` transported from the analysis
-/// `source` of another curve box by σ = `tr` (checked again here by
+/// A source prime's basis and its transported prime in canonical form
+/// ([`transported`]).
+type Canonical<E> = (Vec<Poly<E>>, Prime<E>);
+
+/// The analysis of the box `target` (a curve box, or a hyperplane section
+/// with affine half-sizes) transported from the analysis `source` of
+/// another such box by σ = `tr` (checked again here by
 /// [`Transport::verify`]; an error if it fails): every prime, hole and
 /// piece set aside is σ of the source's, its basis recomputed as the
 /// reduced basis over Q(t, s) of the image (the canonical form; the
@@ -1737,7 +1742,7 @@ fn transported<Q: RationalField>(
     let ring = target.ring(coeff.clone())?;
     let params = Params { nx: 4 };
     let mut raw: Vec<Poly<Q::Elem>> = Vec::new();
-    let mut done: Vec<(Vec<Poly<Q::Elem>>, Prime<Q::Elem>)> = Vec::new();
+    let mut done: Vec<Canonical<Q::Elem>> = Vec::new();
     let mut canon = |p: &Prime<Q::Elem>, raw: &mut Vec<Poly<Q::Elem>>| -> Result<Prime<Q::Elem>> {
         if let Some((_, q)) = done.iter().find(|(b, _)| *b == p.basis) {
             return Ok(q.clone());
