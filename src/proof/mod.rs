@@ -6,6 +6,7 @@ pub mod data;
 pub mod families;
 pub mod family;
 pub mod registry;
+pub mod side;
 pub mod verdict;
 
 pub use claims::{all_claims, claim, Claim};

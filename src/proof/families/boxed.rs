@@ -18,7 +18,8 @@ use crate::mechanism::manifold::components::{ComponentId, FamilyId};
 use crate::mechanism::manifold::{self, ManifoldBudget};
 use crate::poly::{Order, PolyRing};
 use crate::proof::family::{FamilyOutcome, Formula};
-use crate::proof::verdict::{decide, ClaimResult, Exactness, Fact, Obligation, Verdict};
+use crate::proof::side::SideClaims;
+use crate::proof::verdict::{decide, ClaimResult, Exactness, Fact, Obligation};
 use std::time::Instant;
 
 /// The perturbable inputs (for the mutation tests).
@@ -536,135 +537,39 @@ pub const STATEMENTS: [(&str, &str); 4] = [
     ("B04", "three further generalisations of the cube, with examples of finite motions"),
 ];
 
-/// The text report of the family: one block per claim (verdict, method,
-/// finding, obligations, facts) and a summary line; wall times unless
-/// `timings` is false.
+/// The binary `box-claims`: its command line, text and JSON
+/// ([`crate::proof::side`], shared with the other side claims).
+pub const CLAIMS: SideClaims = SideClaims {
+    binary: "box-claims",
+    about: "Decide the box claims B01-B04 of data/BOX_CLAIMS.md (Makai and Tarnai).",
+    heading: "box claims (data/BOX_CLAIMS.md; Makai and Tarnai, arXiv 1807.01548), family boxed",
+    family: "boxed",
+    noun: "box claims",
+    statements: &STATEMENTS,
+    claim_help: "B03 (the case analysis over Q(a1, a2, a3)) takes most of the time.",
+};
+
+/// The text report of the family ([`SideClaims::text`]).
 pub fn text(o: &FamilyOutcome, timings: bool) -> String {
-    let mut out = String::from("box claims (data/BOX_CLAIMS.md; Makai and Tarnai, arXiv 1807.01548), family boxed\n\n");
-    for c in &o.claims {
-        let statement = STATEMENTS.iter().find(|(id, _)| *id == c.id()).map(|(_, s)| *s).unwrap_or("");
-        out += &format!("{}  {}: {statement}\n", c.id(), c.verdict());
-        out += &format!("  method: {}", c.method());
-        if timings {
-            out += &format!(" ({:.2} s)", c.seconds());
-        }
-        out += &format!("\n  finding: {}\n", c.finding());
-        for ob in c.obligations() {
-            out += &format!("  [{}] {}\n", if ob.checked() { "ok" } else { "FAILED" }, ob.statement());
-        }
-        for f in c.facts() {
-            out += &format!("  fact: {}: {}\n", f.statement(), f.value());
-        }
-        out += "\n";
-    }
-    let count = |v: Verdict| o.claims.iter().filter(|c| c.verdict() == v).count();
-    let (n, failed) = o.obligation_counts();
-    out += &format!(
-        "{} box claims: {} proved, {} corrected, {} refuted, {} open; {n} obligations, {failed} failed\n",
-        o.claims.len(),
-        count(Verdict::Proved),
-        count(Verdict::Corrected),
-        count(Verdict::Refuted),
-        count(Verdict::Open)
-    );
-    out
+    CLAIMS.text(o, timings)
 }
 
-/// The JSON report: `{"family": "boxed", "claims": [...]}` (the claims as
-/// `verify --format json` writes its own), untimed when `timings` is false.
+/// The JSON report `{"family": "boxed", "claims": [...]}`
+/// ([`SideClaims::json`]).
 pub fn json(o: &FamilyOutcome, timings: bool) -> serde_json::Value {
-    let claims: Vec<ClaimResult> =
-        o.claims.iter().map(|c| if timings { c.clone() } else { c.clone().untimed() }).collect();
-    serde_json::json!({ "family": "boxed", "claims": claims })
+    CLAIMS.json(o, timings)
 }
 
 /// The whole `main` of the proof binary `box-claims` on its arguments
-/// (`--format text|json`, `--backend malachite|num`, `--no-timings`,
-/// `--quiet`): exit status 0 when every obligation checked (open claims
-/// included), 1 when one failed, 2 on a bad argument or an internal error.
+/// ([`SideClaims::main`]): exit status 0 when every obligation checked
+/// (open claims included), 1 when one failed, 2 on a bad argument or an
+/// internal error.
 pub fn main_with_args(args: &[String]) -> i32 {
-    let mut json_out = false;
-    let mut num = false;
-    let mut timings = true;
-    let mut input = Input::paper();
-    let mut it = args.iter();
-    while let Some(a) = it.next() {
-        let (key, inline) = match a.split_once('=') {
-            Some((k, v)) => (k, Some(v.to_string())),
-            None => (a.as_str(), None),
-        };
-        let mut value = || inline.clone().or_else(|| it.next().cloned());
-        match key {
-            "--format" => match value().as_deref() {
-                Some("json") => json_out = true,
-                Some("text") => json_out = false,
-                v => return usage(&format!("--format: expected text or json, got {v:?}")),
-            },
-            "--backend" => match value().as_deref() {
-                Some("malachite") => num = false,
-                Some("num") => num = true,
-                v => return usage(&format!("--backend: expected malachite or num, got {v:?}")),
-            },
-            "--claim" => match value() {
-                Some(v) => {
-                    for id in v.split(',').map(|s| s.trim().to_ascii_uppercase()) {
-                        if !CLAIM_IDS.contains(&id.as_str()) {
-                            return usage(&format!(
-                                "--claim: unknown claim id `{id}`; the box claims are {}",
-                                CLAIM_IDS.join(", ")
-                            ));
-                        }
-                        if !input.only.contains(&id) {
-                            input.only.push(id);
-                        }
-                    }
-                }
-                None => return usage("--claim: expected a claim id (B01 ... B04)"),
-            },
-            "--no-timings" => timings = false,
-            "--threads" => {
-                let v = value();
-                match v.as_deref().and_then(|t| t.parse::<u16>().ok()).filter(|n| *n >= 1) {
-                    Some(n) => {
-                        if let Err(e) = crate::proof::family::use_threads(usize::from(n)) {
-                            return usage(&format!("--threads: {e}"));
-                        }
-                    }
-                    None => {
-                        return usage(&format!("--threads: expected a number of threads from 1 to 65535, got {v:?}"))
-                    }
-                }
-            }
-            "--quiet" => {}
-            "-h" | "--help" => {
-                println!("box-claims: decide the box claims B01-B04 of data/BOX_CLAIMS.md\n\nUsage: box-claims [--claim ID]... [--format text|json] [--backend malachite|num] [--no-timings] [--threads N] [--quiet]\n\n  --claim ID    decide only this claim (repeatable, or comma-separated: --claim B01,B02);\n                B03 (the case analysis over Q(a1, a2, a3)) takes most of the time\n  --format      text (default) or json\n  --backend     malachite (default) or num: the same verdicts and JSON on both\n  --no-timings  omit the seconds (byte-stable output)\n  --threads N   threads for the independent analyses (default: RAYON_NUM_THREADS, else one\n                per core); the verdicts and JSON are the same for any number\n\nExit status: 0 every obligation checked (open claims included), 1 one failed, 2 bad input or internal error");
-                return 0;
-            }
-            other => return usage(&format!("unknown argument `{other}`")),
+    CLAIMS.main(args, &|backend, only| {
+        let input = Input { only, ..Input::paper() };
+        match backend {
+            crate::proof::Backend::Malachite => run_in(QMal, &input),
+            crate::proof::Backend::Num => run_in(crate::field::QNum, &input),
         }
-    }
-    let outcome = if num { run_in(crate::field::QNum, &input) } else { run_in(QMal, &input) };
-    let o = match outcome {
-        Ok(o) => o,
-        Err(e) => {
-            eprintln!("box-claims: internal error: {e}");
-            return 2;
-        }
-    };
-    if json_out {
-        println!("{}", serde_json::to_string_pretty(&json(&o, timings)).expect("plain data serializes"));
-    } else {
-        print!("{}", text(&o, timings));
-    }
-    let (_, failed) = o.obligation_counts();
-    if failed == 0 {
-        0
-    } else {
-        1
-    }
-}
-
-fn usage(msg: &str) -> i32 {
-    eprintln!("box-claims: {msg}");
-    2
+    })
 }

@@ -31,7 +31,8 @@ use crate::mechanism::manifold::{self, ManifoldBudget};
 use crate::poly::groebner::{decompose, groebner, normal_form};
 use crate::poly::{Poly, PolyRing};
 use crate::proof::family::FamilyOutcome;
-use crate::proof::verdict::{decide, ClaimResult, Exactness, Fact, Obligation, Verdict};
+use crate::proof::side::SideClaims;
+use crate::proof::verdict::{decide, ClaimResult, Exactness, Fact, Obligation};
 use malachite_q::Rational;
 use std::str::FromStr;
 use std::time::Instant;
@@ -947,136 +948,39 @@ pub const STATEMENTS: [(&str, &str); 6] = [
     ("P06", "sweeps of the first-order cone at BP along two one-parameter families (at rational s)"),
 ];
 
-/// The text report of the family (as `box-claims` writes its own).
+/// The binary `parallelepiped-claims`: its command line, text and JSON
+/// ([`crate::proof::side`], shared with the other side claims).
+pub const CLAIMS: SideClaims = SideClaims {
+    binary: "parallelepiped-claims",
+    about: "Decide the parallelepiped claims P01-P06 of data/PARALLELEPIPED_CLAIMS.md.",
+    heading: "parallelepiped claims (data/PARALLELEPIPED_CLAIMS.md; issue #23 item 4), family parallelepiped",
+    family: "parallelepiped",
+    noun: "parallelepiped claims",
+    statements: &STATEMENTS,
+    claim_help: "P01-P03 (case analyses over Q) take most of the time.",
+};
+
+/// The text report of the family ([`SideClaims::text`]).
 pub fn text(o: &FamilyOutcome, timings: bool) -> String {
-    let mut out = String::from(
-        "parallelepiped claims (data/PARALLELEPIPED_CLAIMS.md; issue #23 item 4), family parallelepiped\n\n",
-    );
-    for c in &o.claims {
-        let statement = STATEMENTS.iter().find(|(id, _)| *id == c.id()).map(|(_, s)| *s).unwrap_or("");
-        out += &format!("{}  {}: {statement}\n", c.id(), c.verdict());
-        out += &format!("  method: {}", c.method());
-        if timings {
-            out += &format!(" ({:.2} s)", c.seconds());
-        }
-        out += &format!("\n  finding: {}\n", c.finding());
-        for ob in c.obligations() {
-            out += &format!("  [{}] {}\n", if ob.checked() { "ok" } else { "FAILED" }, ob.statement());
-        }
-        for f in c.facts() {
-            out += &format!("  fact: {}: {}\n", f.statement(), f.value());
-        }
-        out += "\n";
-    }
-    let count = |v: Verdict| o.claims.iter().filter(|c| c.verdict() == v).count();
-    let (n, failed) = o.obligation_counts();
-    out += &format!(
-        "{} parallelepiped claims: {} proved, {} corrected, {} refuted, {} open; {n} obligations, {failed} failed\n",
-        o.claims.len(),
-        count(Verdict::Proved),
-        count(Verdict::Corrected),
-        count(Verdict::Refuted),
-        count(Verdict::Open)
-    );
-    out
+    CLAIMS.text(o, timings)
 }
 
-/// The JSON report: `{"family": "parallelepiped", "claims": [...]}`,
-/// untimed when `timings` is false.
+/// The JSON report `{"family": "parallelepiped", "claims": [...]}`
+/// ([`SideClaims::json`]).
 pub fn json(o: &FamilyOutcome, timings: bool) -> serde_json::Value {
-    let claims: Vec<ClaimResult> =
-        o.claims.iter().map(|c| if timings { c.clone() } else { c.clone().untimed() }).collect();
-    serde_json::json!({ "family": "parallelepiped", "claims": claims })
+    CLAIMS.json(o, timings)
 }
 
-/// The whole `main` of the proof binary `parallelepiped-claims` on its
-/// arguments (`--claim P01,P02`, `--format text|json`, `--backend
-/// malachite|num`, `--no-timings`, `--threads N`, `--quiet`): exit status 0
-/// when every obligation checked (open claims included), 1 when one
-/// failed, 2 on a bad argument or an internal error.
+/// The whole `main` of the proof binary `parallelepiped-claims` on its arguments
+/// ([`SideClaims::main`]): exit status 0 when every obligation checked
+/// (open claims included), 1 when one failed, 2 on a bad argument or an
+/// internal error.
 pub fn main_with_args(args: &[String]) -> i32 {
-    let mut json_out = false;
-    let mut num = false;
-    let mut timings = true;
-    let mut input = Input::paper();
-    let mut it = args.iter();
-    while let Some(a) = it.next() {
-        let (key, inline) = match a.split_once('=') {
-            Some((k, v)) => (k, Some(v.to_string())),
-            None => (a.as_str(), None),
-        };
-        let mut value = || inline.clone().or_else(|| it.next().cloned());
-        match key {
-            "--format" => match value().as_deref() {
-                Some("json") => json_out = true,
-                Some("text") => json_out = false,
-                v => return usage(&format!("--format: expected text or json, got {v:?}")),
-            },
-            "--backend" => match value().as_deref() {
-                Some("malachite") => num = false,
-                Some("num") => num = true,
-                v => return usage(&format!("--backend: expected malachite or num, got {v:?}")),
-            },
-            "--claim" => match value() {
-                Some(v) => {
-                    for id in v.split(',').map(|s| s.trim().to_ascii_uppercase()) {
-                        if !CLAIM_IDS.contains(&id.as_str()) {
-                            return usage(&format!(
-                                "--claim: unknown claim id `{id}`; the parallelepiped claims are {}",
-                                CLAIM_IDS.join(", ")
-                            ));
-                        }
-                        if !input.only.contains(&id) {
-                            input.only.push(id);
-                        }
-                    }
-                }
-                None => return usage("--claim: expected a claim id (P01 ... P06)"),
-            },
-            "--no-timings" => timings = false,
-            "--threads" => {
-                let v = value();
-                match v.as_deref().and_then(|t| t.parse::<u16>().ok()).filter(|n| *n >= 1) {
-                    Some(n) => {
-                        if let Err(e) = crate::proof::family::use_threads(usize::from(n)) {
-                            return usage(&format!("--threads: {e}"));
-                        }
-                    }
-                    None => {
-                        return usage(&format!("--threads: expected a number of threads from 1 to 65535, got {v:?}"))
-                    }
-                }
-            }
-            "--quiet" => {}
-            "-h" | "--help" => {
-                println!("parallelepiped-claims: decide the parallelepiped claims P01-P06 of data/PARALLELEPIPED_CLAIMS.md\n\nUsage: parallelepiped-claims [--claim ID]... [--format text|json] [--backend malachite|num] [--no-timings] [--threads N] [--quiet]\n\n  --claim ID    decide only this claim (repeatable, or comma-separated: --claim P01,P04);\n                P01-P03 (case analyses over Q) take most of the time\n  --format      text (default) or json\n  --backend     malachite (default) or num: the same verdicts and JSON on both\n  --no-timings  omit the seconds (byte-stable output)\n  --threads N   threads for the independent analyses (default: RAYON_NUM_THREADS, else one\n                per core); the verdicts and JSON are the same for any number\n\nExit status: 0 every obligation checked (open claims included), 1 one failed, 2 bad input or internal error");
-                return 0;
-            }
-            other => return usage(&format!("unknown argument `{other}`")),
+    CLAIMS.main(args, &|backend, only| {
+        let input = Input { only, ..Input::paper() };
+        match backend {
+            crate::proof::Backend::Malachite => run_in(QMal, &input),
+            crate::proof::Backend::Num => run_in(crate::field::QNum, &input),
         }
-    }
-    let outcome = if num { run_in(crate::field::QNum, &input) } else { run_in(QMal, &input) };
-    let o = match outcome {
-        Ok(o) => o,
-        Err(e) => {
-            eprintln!("parallelepiped-claims: internal error: {e}");
-            return 2;
-        }
-    };
-    if json_out {
-        println!("{}", serde_json::to_string_pretty(&json(&o, timings)).expect("plain data serializes"));
-    } else {
-        print!("{}", text(&o, timings));
-    }
-    let (_, failed) = o.obligation_counts();
-    if failed == 0 {
-        0
-    } else {
-        1
-    }
-}
-
-fn usage(msg: &str) -> i32 {
-    eprintln!("parallelepiped-claims: {msg}");
-    2
+    })
 }
