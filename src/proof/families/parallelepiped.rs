@@ -960,17 +960,6 @@ pub const CLAIMS: SideClaims = SideClaims {
     claim_help: "P01-P03 (case analyses over Q) take most of the time.",
 };
 
-/// The text report of the family ([`SideClaims::text`]).
-pub fn text(o: &FamilyOutcome, timings: bool) -> String {
-    CLAIMS.text(o, timings)
-}
-
-/// The JSON report `{"family": "parallelepiped", "claims": [...]}`
-/// ([`SideClaims::json`]).
-pub fn json(o: &FamilyOutcome, timings: bool) -> serde_json::Value {
-    CLAIMS.json(o, timings)
-}
-
 /// The whole `main` of the proof binary `parallelepiped-claims` on its arguments
 /// ([`SideClaims::main`]): exit status 0 when every obligation checked
 /// (open claims included), 1 when one failed, 2 on a bad argument or an
