@@ -21,6 +21,10 @@
 //! Canonical form: motions in the catalog's order, then the curves in the
 //! analysis' order; poses in the catalog's order; coordinates rounded to
 //! 1e-4 (as the cube's view).
+//!
+//! A mechanism that is not a box (issue #23 item 5) is drawn about P's
+//! centroid (every coordinate shifted by it, display only), so that a
+//! mechanism placed off the origin fills the canvas.
 
 use super::view::{Drawn, Sample, ViewData, ViewMotion, ViewPose, SAMPLES};
 use crate::error::Result;
@@ -77,10 +81,12 @@ fn rotation(q: &[f64; 4]) -> [[f64; 3]; 3] {
     ]
 }
 
-/// Q′ᵢ = R·Qᵢ + b in floating point (display).
-fn moved(q0: &[[f64; 3]], q: &[f64; 4], b: &[f64; 3]) -> Vec<[f64; 3]> {
+/// Q′ᵢ = R·Qᵢ + b in floating point (display), about the display centre.
+fn moved(q0: &[[f64; 3]], q: &[f64; 4], b: &[f64; 3], centre: &[f64; 3]) -> Vec<[f64; 3]> {
     let r = rotation(q);
-    q0.iter().map(|v| std::array::from_fn(|c| round((0..3).map(|k| r[c][k] * v[k]).sum::<f64>() + b[c]))).collect()
+    q0.iter()
+        .map(|v| std::array::from_fn(|c| round((0..3).map(|k| r[c][k] * v[k]).sum::<f64>() + b[c] - centre[c])))
+        .collect()
 }
 
 fn drawn(q: Vec<[f64; 3]>, coincident: Vec<[usize; 2]>, name: Option<String>) -> Drawn {
@@ -99,6 +105,12 @@ pub fn box_view<Q: RationalField>(an: &BoxAnalysis<Q>, catalog: &BoxCatalog) -> 
     let pk: Vec<[Q::Elem; 3]> =
         (1..=m.p_count()).map(|i| std::array::from_fn(|c| k.from_rational(&m.p(i)[c]))).collect();
     let half: Option<[f64; 3]> = m.box_half_sizes().map(|h| std::array::from_fn(|c| f(&h[c])));
+    // The display centre: the origin for a box, else P's centroid (a
+    // mechanism in another placement is drawn about its own middle).
+    let centre: [f64; 3] = match half {
+        Some(_) => [0.0; 3],
+        None => std::array::from_fn(|c| p.iter().map(|v| v[c]).sum::<f64>() / p.len() as f64),
+    };
     let frames = match half {
         Some(h) => physical::FloatFrames::of_box(h),
         None => physical::FloatFrames::of_mechanism(m),
@@ -135,7 +147,8 @@ pub fn box_view<Q: RationalField>(an: &BoxAnalysis<Q>, catalog: &BoxCatalog) -> 
                 }
                 exact.push([pt[0].clone(), pt[1].clone(), pt[2].clone()]);
             }
-            let q: Vec<[f64; 3]> = exact.iter().map(|v| std::array::from_fn(|c| round(k.to_f64(&v[c])))).collect();
+            let q: Vec<[f64; 3]> =
+                exact.iter().map(|v| std::array::from_fn(|c| round(k.to_f64(&v[c]) - centre[c]))).collect();
             let mut coincident = Vec::new();
             for (qi, qv) in exact.iter().enumerate() {
                 for (pj, pv) in pk.iter().enumerate() {
@@ -185,7 +198,7 @@ pub fn box_view<Q: RationalField>(an: &BoxAnalysis<Q>, catalog: &BoxCatalog) -> 
                     Sample {
                         p: format!("{i}/{SAMPLES} of the branch"),
                         theta: round((2.0 * q[0].abs().min(1.0).acos()).to_degrees()),
-                        pose: drawn(moved(&q0, q, b), Vec::new(), None),
+                        pose: drawn(moved(&q0, q, b, &centre), Vec::new(), None),
                     }
                 })
                 .collect();
@@ -224,7 +237,7 @@ pub fn box_view<Q: RationalField>(an: &BoxAnalysis<Q>, catalog: &BoxCatalog) -> 
         let (Some(qv), Some(bv)) = (parse(&pose.quaternion), parse(&pose.b)) else { continue };
         let (q, b): ([f64; 4], [f64; 3]) = (std::array::from_fn(|i| qv[i]), std::array::from_fn(|i| bv[i]));
         let mut d = drawn(
-            moved(&q0, &q, &b),
+            moved(&q0, &q, &b, &centre),
             pose.coincident.iter().filter_map(|c| coincidence(c)).collect(),
             Some(pose.name.clone()),
         );
@@ -238,7 +251,7 @@ pub fn box_view<Q: RationalField>(an: &BoxAnalysis<Q>, catalog: &BoxCatalog) -> 
                 let d3: [f64; 3] = std::array::from_fn(|c| sk.to_f64(&dir[c]));
                 let n = d3.iter().map(|x| x * x).sum::<f64>().sqrt();
                 if n > 0.0 {
-                    let end = |sg: f64| std::array::from_fn(|c| round(point[c] + sg * reach * d3[c] / n));
+                    let end = |sg: f64| std::array::from_fn(|c| round(point[c] + sg * reach * d3[c] / n - centre[c]));
                     d.lines.push([end(-1.0), end(1.0)]);
                 }
             }
@@ -249,7 +262,7 @@ pub fn box_view<Q: RationalField>(an: &BoxAnalysis<Q>, catalog: &BoxCatalog) -> 
     }
     let complete = |n: usize| -> Vec<[usize; 2]> { (1..=n).flat_map(|a| (a + 1..=n).map(move |b| [a, b])).collect() };
     Ok(ViewData {
-        p: p.iter().map(|v| v.map(round)).collect(),
+        p: p.iter().map(|v| std::array::from_fn(|c| round(v[c] - centre[c]))).collect(),
         edges: complete(m.p_count()),
         q_edges: (m.q_count() != m.p_count()).then(|| complete(m.q_count())),
         pairs: m.edge_pairs().iter().map(|e| [e.r, e.s, e.t, e.u]).collect(),
