@@ -19,10 +19,33 @@ use super::{json_text, Format, Output};
 use crate::field::QMal;
 use crate::mechanism::boxed::{self, BoxAnalysis};
 use crate::mechanism::manifold::ManifoldBudget;
+use crate::proof::Verdict;
 use rayon::prelude::*;
 
 /// The most values one sweep takes (each is a full case analysis).
 const MAX_VALUES: usize = 64;
+
+/// How one value's analysis ended.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+enum Outcome {
+    /// Not analysed (flat, a step budget).
+    NotAnalysed,
+    /// A component's proof failed.
+    Failed,
+    /// Decided by [`crate::proof::decide`] on the analysis.
+    Decided(Verdict),
+}
+
+impl Outcome {
+    /// The word of the row: the verdict, `failed` or `not analysed`.
+    fn word(self) -> String {
+        match self {
+            Outcome::NotAnalysed => "not analysed".into(),
+            Outcome::Failed => "failed".into(),
+            Outcome::Decided(v) => v.to_string(),
+        }
+    }
+}
 
 /// What one value of the sweep gave.
 #[derive(Clone, Debug, serde::Serialize)]
@@ -32,9 +55,12 @@ struct Row {
     /// The edge vectors there, as text.
     #[serde(skip_serializing_if = "Option::is_none")]
     shape: Option<String>,
-    /// `proved`, `open`, `failed` (a component's proof failed), or
-    /// `not analysed`.
+    /// [`Outcome::word`]: `proved`, `open`, `failed` (a component's proof
+    /// failed), or `not analysed`.
     verdict: String,
+    /// The same, typed.
+    #[serde(skip)]
+    outcome: Outcome,
     /// Why not analysed (flat, a step budget).
     #[serde(skip_serializing_if = "Option::is_none")]
     reason: Option<String>,
@@ -59,7 +85,7 @@ fn kind(c: &boxed::BoxComponent<QMal>) -> String {
 /// The kinds sorted, for comparing two values (the analysis' order may
 /// differ between values).
 fn signature(r: &Row) -> Option<Vec<String>> {
-    (r.verdict != "not analysed").then(|| {
+    (r.outcome != Outcome::NotAnalysed).then(|| {
         let mut k = r.kinds.clone();
         k.sort();
         k
@@ -98,7 +124,8 @@ fn row(template: &str, name: &str, (text, x): &(String, malachite_q::Rational)) 
     let mut r = Row {
         value: text.clone(),
         shape: None,
-        verdict: "not analysed".into(),
+        verdict: Outcome::NotAnalysed.word(),
+        outcome: Outcome::NotAnalysed,
         reason: None,
         kinds: Vec::new(),
         components: Vec::new(),
@@ -123,11 +150,12 @@ fn row(template: &str, name: &str, (text, x): &(String, malachite_q::Rational)) 
             return r;
         }
     };
-    r.verdict = if an.failed() {
-        "failed".into()
+    r.outcome = if an.failed() {
+        Outcome::Failed
     } else {
-        crate::proof::decide(an.proved().then_some(true), false).verdict().to_string()
+        Outcome::Decided(crate::proof::decide(an.proved().then_some(true), false).verdict())
     };
+    r.verdict = r.outcome.word();
     r.kinds = an.components.iter().map(kind).collect();
     r.components = an.components.iter().map(|c| c.name.clone()).collect();
     r
@@ -166,14 +194,14 @@ pub fn run(template: &str, sweep: &str, format: Format) -> Output {
             ));
         }
     }
-    let failed = rows.iter().any(|r| r.verdict == "failed");
-    let all_proved = rows.iter().all(|r| r.verdict == "proved");
+    let failed = rows.iter().any(|r| r.outcome == Outcome::Failed);
+    let all_proved = rows.iter().all(|r| r.outcome == Outcome::Decided(Verdict::Proved));
     let verdict = if failed {
-        "failed"
+        Outcome::Failed.word()
     } else if all_proved {
-        "proved at every value swept"
+        format!("{} at every value swept", Verdict::Proved)
     } else {
-        "open"
+        Verdict::Open.to_string()
     };
     let label = format!(
         "sweep at {name} = {}, not a proof over Q({name})",
