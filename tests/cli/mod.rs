@@ -15,8 +15,6 @@ mod hostile;
 mod topology;
 mod trust;
 
-use std::process::Command;
-
 /// The built `tetrapair` binary.
 pub const TETRAPAIR: &str = env!("CARGO_BIN_EXE_tetrapair");
 
@@ -26,7 +24,5 @@ pub const ROTATED: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/data/mechanisms/
 
 /// Run `tetrapair args`: (exit code, stdout, stderr).
 pub fn tetrapair(args: &[&str]) -> (i32, String, String) {
-    let out = Command::new(TETRAPAIR).args(args).output().expect("tetrapair runs");
-    let s = |b: Vec<u8>| String::from_utf8(b).expect("UTF-8 output");
-    (out.status.code().unwrap_or(-1), s(out.stdout), s(out.stderr))
+    crate::common::run_binary(TETRAPAIR, args)
 }

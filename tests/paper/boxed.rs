@@ -528,14 +528,7 @@ fn conic_components_have_proved_rational_closed_forms() {
 /// runs the binary on every claim as well.
 #[test]
 fn box_claims_binary() {
-    let run = |args: &[&str]| {
-        let out = std::process::Command::new(env!("CARGO_BIN_EXE_box-claims")).args(args).output().unwrap();
-        (
-            out.status.code().unwrap_or(-1),
-            String::from_utf8(out.stdout).unwrap(),
-            String::from_utf8(out.stderr).unwrap(),
-        )
-    };
+    let run = |args: &[&str]| crate::common::run_binary(env!("CARGO_BIN_EXE_box-claims"), args);
     let (code, out, _) = run(&["--no-timings", "--format", "json", "--claim", "B01,B02,B04"]);
     assert_eq!(code, 0, "{out}");
     let v: serde_json::Value = serde_json::from_str(&out).unwrap();

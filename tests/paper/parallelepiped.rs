@@ -175,14 +175,7 @@ fn first_order_cone_at_bp() {
 /// on an unknown claim id, a bad format or thread count.
 #[test]
 fn parallelepiped_claims_binary() {
-    let run = |args: &[&str]| {
-        let out = std::process::Command::new(env!("CARGO_BIN_EXE_parallelepiped-claims")).args(args).output().unwrap();
-        (
-            out.status.code().unwrap_or(-1),
-            String::from_utf8(out.stdout).unwrap(),
-            String::from_utf8(out.stderr).unwrap(),
-        )
-    };
+    let run = |args: &[&str]| crate::common::run_binary(env!("CARGO_BIN_EXE_parallelepiped-claims"), args);
     let args = ["--no-timings", "--format", "json", "--claim", "P04,P05,P06"];
     let mal = run(&args);
     assert_eq!(mal.0, 0, "{}", mal.2);
