@@ -21,6 +21,7 @@ pub mod labels;
 pub mod limit;
 pub mod linkage;
 pub mod manifold;
+pub mod memo;
 pub mod mobility;
 pub mod motions;
 pub mod paper;

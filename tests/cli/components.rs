@@ -405,8 +405,20 @@ fn symbolic_box_curve_proved_over_the_function_field() {
     // The generic box: the seventh component (rotations on two quadrics, no
     // rational parameterisation) proved by normal forms over Q(a1, a2, a3),
     // with its derived translation; named from its computed properties.
-    let (code, out, err) = tetrapair(&["components", "--box", "a, b, c", "--format", "json"]);
-    // Open, not failed: some special conditions are not analysed.
+    // In process: the front end the binary calls (`cli::components::run`,
+    // all but clap's parsing and the printing), so the analysis is the one
+    // the paper tests of this binary compute (remembered per process); the
+    // text report below runs the binary end to end.
+    use tetrapair::cli::components::{run, ComponentsArgs};
+    let args = ComponentsArgs {
+        box_: Some("a, b, c".into()),
+        mechanism: None,
+        parallelepiped: None,
+        sweep: None,
+        format: tetrapair::cli::Format::Json,
+        threads: None,
+    };
+    let tetrapair::cli::Output { stdout: out, stderr: err, code } = run(&args);
     assert_eq!(code, 0, "{err}");
     let v: serde_json::Value = serde_json::from_str(&out).unwrap();
     let comps = v["components"].as_array().unwrap();

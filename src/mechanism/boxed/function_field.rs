@@ -38,6 +38,7 @@ use crate::error::{Error, Result};
 use crate::field::{RationalField, Ring};
 use crate::matrix::Matrix;
 use crate::mechanism::manifold::strata::{by_rank, RankCases, Step};
+use crate::mechanism::memo;
 use crate::poly::factor;
 use crate::poly::groebner::decompose::{contains_all_over, CoefficientDomain, Params, Prime};
 use crate::poly::groebner::ideal::radical_contains_params;
@@ -760,7 +761,7 @@ fn model<Q: RationalField>(
 /// The analysis over Q(a) of `bx` (see the module documentation),
 /// special cases analysed to depth [`MAX_CASE_DEPTH`].
 pub fn analyse<Q: RationalField>(bx: &ParamBox, coeff: Q, opts: &Options) -> Result<FieldAnalysis<Q>> {
-    analyse_at_depth(bx, coeff, opts, 0, MAX_CASE_DEPTH, false, &Mutex::new(Vec::new()))
+    analyse_with_curves(bx, coeff, opts, MAX_CASE_DEPTH, false)
 }
 
 /// [`analyse`] with special cases analysed to depth `max_depth` only (0:
@@ -771,7 +772,7 @@ pub fn analyse_with<Q: RationalField>(
     opts: &Options,
     max_depth: usize,
 ) -> Result<FieldAnalysis<Q>> {
-    analyse_at_depth(bx, coeff, opts, 0, max_depth, false, &Mutex::new(Vec::new()))
+    analyse_with_curves(bx, coeff, opts, max_depth, false)
 }
 
 /// [`analyse_with`], and when `curves` is set the special conditions that
@@ -787,8 +788,32 @@ pub fn analyse_with_curves<Q: RationalField>(
     max_depth: usize,
     curves: bool,
 ) -> Result<FieldAnalysis<Q>> {
-    analyse_at_depth(bx, coeff, opts, 0, max_depth, curves, &Mutex::new(Vec::new()))
+    let key = MemoKey {
+        field: std::any::TypeId::of::<Q>(),
+        coeff: format!("{coeff:?}"),
+        bx: bx.clone(),
+        opts: opts.clone(),
+        max_depth,
+        curves,
+    };
+    ANALYSED.get_or_compute(key, || analyse_at_depth(bx, coeff, opts, 0, max_depth, curves, &Mutex::new(Vec::new())))
 }
+
+/// What an analysis over Q(a) is a function of: the coefficient field
+/// (its type and value), the box, the Gröbner options, the depth of the
+/// special cases and whether the curve cases are analysed.
+#[derive(Clone, Debug, PartialEq)]
+struct MemoKey {
+    field: std::any::TypeId,
+    coeff: String,
+    bx: ParamBox,
+    opts: Options,
+    max_depth: usize,
+    curves: bool,
+}
+
+/// The analyses over Q(a) this process has finished ([`memo::Memo`]).
+static ANALYSED: memo::Memo<MemoKey> = memo::Memo::new();
 
 /// A special condition left at a box with at most two parameters (a plane
 /// of sizes such as (a1, a1, a3), a curve box a(t : s), or a line of

@@ -54,6 +54,7 @@ use crate::error::Result;
 use crate::field::{QMal, RationalField, Ring};
 use crate::mechanism::manifold::components::ComponentId;
 use crate::mechanism::manifold::ManifoldBudget;
+use crate::mechanism::memo::Memo;
 use crate::poly::groebner::decompose::CoefficientDomain;
 use crate::poly::{Order, PolyRing};
 use crate::rng::SplitMix64;
@@ -826,10 +827,20 @@ fn conditions(spec: &BoxSpec, names: &[String]) -> Vec<Condition> {
     conditions
 }
 
+/// The symbolic analyses this process has finished, by box and budget
+/// ([`Memo`]: a second request, as from two tests of one test binary, is
+/// answered by a clone of the first).
+static SYMBOLIC: Memo<(BoxSpec, ManifoldBudget)> = Memo::new();
+
 /// The symbolic analysis of `spec` (see the module documentation).
 /// Errors: a numeric box (use [`super::analyse`]), or a failure of the
 /// numeric pipeline at a specialisation.
 pub fn analyse(spec: &BoxSpec, budget: &ManifoldBudget) -> Result<SymbolicAnalysis> {
+    SYMBOLIC.get_or_compute((spec.clone(), *budget), || analyse_afresh(spec, budget))
+}
+
+/// [`analyse`], computed.
+fn analyse_afresh(spec: &BoxSpec, budget: &ManifoldBudget) -> Result<SymbolicAnalysis> {
     let names = spec.names();
     if names.is_empty() {
         return Err(crate::error::Error::Unsupported { what: "a numeric box in the symbolic analysis".into() });
