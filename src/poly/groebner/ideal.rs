@@ -139,7 +139,7 @@ impl<F: Field> Ideal<F> {
 
 /// Copy `p` of `from` into `to`, sending variable `i` of `from` to variable
 /// `map[i]` of `to` (exponents re-packed; errors if `to` cannot hold them).
-fn transport<F: Field>(
+pub(super) fn transport<F: Field>(
     from: &PolyRing<F>,
     to: &PolyRing<F>,
     map: &[usize],

@@ -17,7 +17,9 @@
 //! criteria and the sugar strategy ([`buchberger`]). Both give the same
 //! reduced basis. Then [`normal_form`], [`s_polynomial`], the checks [`is_groebner`] and
 //! [`is_reduced`]; ideal membership, radical membership, elimination and
-//! dimension live in [`ideal`]; the benchmark systems cyclic-n and
+//! dimension live in [`ideal`]; the saturation by a variable (Bayer) in
+//! [`saturate`]; the Hilbert series, dimension and degree of a homogeneous
+//! ideal in [`hilbert`]; the benchmark systems cyclic-n and
 //! katsura-n in [`systems`]. Every computation takes a [`Budget`] so that
 //! a hopeless input returns [`Error::BudgetExceeded`] instead of running for
 //! hours.
@@ -26,8 +28,10 @@ pub mod buchberger;
 pub mod decompose;
 pub mod double_cover;
 pub mod f4;
+pub mod hilbert;
 pub mod ideal;
 pub mod route;
+pub mod saturate;
 pub mod systems;
 
 pub use buchberger::{buchberger, buchberger_with};

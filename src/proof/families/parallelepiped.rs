@@ -14,8 +14,10 @@
 //! at BP in the zero set of the initial forms; where that set is one line,
 //! every motion through BP is tangent to it (and, two initial forms being
 //! linear and independent, the rotations near BP lie on one smooth curve
-//! germ: at most one branch). The generic shape's curve itself is not
-//! computed (its decomposition exceeds the budget): P05 stays `open`.
+//! germ: at most one branch). The generic shape's curve through BP is
+//! decided without the case analysis (whose decomposition exceeds the
+//! budget) by [`curve`]: its existence by a saturation, its degree (13) by
+//! a Hilbert polynomial and a factored projection (P05).
 //!
 //! Generic over the rational field ([`run_in`]); [`run`] uses malachite.
 //! The JSON is the same on both backends.
@@ -36,6 +38,8 @@ use crate::proof::verdict::{decide, ClaimResult, Exactness, Fact, Obligation};
 use malachite_q::Rational;
 use std::str::FromStr;
 use std::time::Instant;
+
+pub mod curve;
 
 /// The edge vectors u, v, t of a parallelepiped, as text
 /// `"u1,u2,u3; v1,v2,v3; t1,t2,t3"` (exact rationals), the form of
@@ -131,6 +135,12 @@ pub struct Input {
     pub seeded: usize,
     /// P05's generic shape.
     pub generic: Shape,
+    /// P05's claimed degree of the curve of rotations through BP (13).
+    pub curve_degree: u64,
+    /// P05: the generic shape's linear model with the sign of c flipped
+    /// in this row for the curve's existence and degree (a deliberately
+    /// wrong model, for the mutation tests; `None`: the shape's own).
+    pub generic_flipped_c: Option<usize>,
     /// P06's sweeps.
     pub sweeps: Vec<Sweep>,
     /// The claims to decide (`P01` …); empty: all.
@@ -155,6 +165,8 @@ impl Input {
             tangent_shapes: vec![Shape::new("2,1,1; 1,2,1; 1,1,2"), Shape::new("2,0,0; 1,3,0; 1,1,4")],
             seeded: 24,
             generic: Shape::new("2,0,0; 1,3,0; 1,1,4"),
+            curve_degree: 13,
+            generic_flipped_c: None,
             sweeps: vec![
                 Sweep {
                     name: "the shear of the cube t = (s, 0, 2)".into(),
@@ -833,42 +845,119 @@ pub fn p04<Q: RationalField>(coeff: Q, input: &Input) -> Result<ClaimResult> {
     )
 }
 
-/// P05 (`open`): at `input.generic` what the first-order analysis decides
-/// (one smooth germ through BP tangent to the formula, rank A = 3 at BP);
-/// the curve itself is not computed.
+/// P05 at `input.generic`: the first-order analysis (at most one motion
+/// through BP, a smooth germ tangent to the formula's axis; rank A = 3 at
+/// BP, a unique translation), then [`curve::curve_at_bp`]: the curve
+/// through BP exists (a saturation) and its degree is decided by a Hilbert
+/// polynomial and a projection. Proved when the degree is
+/// `input.curve_degree`, corrected (with the computed degree) when it is
+/// another, open when the bounds do not meet, refuted when a step of the
+/// existence fails.
 pub fn p05<Q: RationalField>(coeff: Q, input: &Input) -> Result<ClaimResult> {
     let k = coeff.clone();
     let start = Instant::now();
-    let f = first_order(coeff.clone(), &input.generic, input.formula)?;
-    let obligations = vec![
+    let shape = &input.generic;
+    let f = first_order(coeff.clone(), shape, input.formula)?;
+    let mut model = manifold::linear_model_for(&shape.mechanism()?, coeff.clone())?;
+    if let Some(row) = input.generic_flipped_c {
+        if row >= model.rows.len() {
+            return Err(Error::Unsupported { what: format!("P05: no row {row} of [A|c] to flip") });
+        }
+        model = model.with_flipped_c(row);
+    }
+    let c = curve::curve_of_model(&model, shape)?;
+    let hp = |h: &crate::poly::groebner::hilbert::HilbertSeries| {
+        h.polynomial_text().unwrap_or_else(|| "none (unit ideal or dimension past 1)".into())
+    };
+    let mut obligations = vec![
         Obligation::check(
             format!(
                 "{}: the rotations near BP lie on one smooth curve germ tangent to {} (two independent linear initial forms, every initial form zero on that line), the formula's axis",
-                input.generic.0,
+                shape.0,
                 f.cone_text(&k)
             ),
             f.tangent_is_formula(&k),
         ),
         Obligation::check(
-            format!("{}: rank A = 3 at BP (a motion through BP has a unique translation near BP)", input.generic.0),
+            format!("{}: rank A = 3 at BP (a motion through BP has a unique translation near BP)", shape.0),
             f.rank_a_at_bp == 3,
         ),
-    ];
-    Ok(
-        ClaimResult::new(
-            "P05",
-            decide(None, false),
-            "first-order analysis at BP; the decomposition over Q not computed (exceeds the 20 s step budget)",
-            Exactness::Exact,
-            start.elapsed().as_secs_f64(),
+        Obligation::check(
             format!(
-                "Open. At the generic parallelepiped {} at most one motion passes through BP, smooth there, tangent to the formula's axis {}, with a unique translation near BP (checked below); that it exists, and is a curve of rotations of degree 13 (the issue's independent computation), is not decided: the case analysis over Q exceeds the 20 s step budget (Singular took 7 minutes for one generic decomposition).",
-                input.generic.0,
-                vector_text(&k, &f.formula)
+                "the minors' common factor {} is nonzero at BP (dividing it out keeps their zero set near BP; J = the minors divided by it)",
+                c.common_factor
             ),
-            obligations,
+            c.common_factor_off_bp,
         ),
+        Obligation::check(
+            format!(
+                "every element of the basis of J : x^∞ (Bayer: grevlex with x last, Hilbert polynomial {}) vanishes at BP, which has x = 0: a component of positive dimension passes through BP; with the germ above, exactly one, a curve C, smooth and real at BP",
+                hp(&c.saturation)
+            ),
+            c.saturation_at_bp,
+        ),
+    ];
+    let support = obligations.iter().all(|o| o.checked());
+    let bounds = c.degree_bounds();
+    obligations.push(Obligation::check(
+        format!(
+            "S' = (J : x^∞) : w^∞ (w = 1 at BP, so C lies on V(S')) is a curve of Hilbert polynomial {}; the centre (0 : 0 : 1 : 0) is off V(S'); the elimination ideal S' ∩ Q[w, x, z] has {} generator(s), of degree {}, factored into irreducibles over Q (proved: {}) of degrees {}; exactly one, simple, vanishes at π(BP) = (1 : 0 : 0)",
+            hp(&c.curve),
+            c.eliminant_generators,
+            c.eliminant_degree,
+            c.factors_irreducible,
+            if c.factors.is_empty() { "none".to_string() } else { c.factors_text() }
+        ),
+        bounds.is_some(),
+    ));
+    let degree = c.degree();
+    if let Some((lo, hi)) = bounds {
+        obligations.push(Obligation::check(
+            format!(
+                "the bounds on deg C meet: deg C ≥ deg π(C) = {lo} (the factor at π(BP), irreducible, C the only component through BP), deg C ≤ {} − {} = {hi} (the other factors' curves, covered by the other components)",
+                c.curve.degree().unwrap_or(0),
+                c.factors.iter().filter(|f| !f.at_bp).map(|f| f.degree).sum::<u64>()
+            ),
+            lo == hi,
+        ));
+    }
+    let decided = support && degree.is_some();
+    let printed = if !support { Some(false) } else { degree.map(|d| d == input.curve_degree) };
+    let finding = match (support, degree) {
+        (false, _) => format!(
+            "Refuted at {}: a step of the existence of a single curve of rotations through BP fails (the obligations below).",
+            shape.0
+        ),
+        (true, None) => format!(
+            "Open. At the generic parallelepiped {} exactly one curve of rotations C passes through BP, smooth and real there, tangent to the formula's axis {}, with a unique translation near BP (proved below); its degree is not decided (the projection argument does not apply or its bounds do not meet).",
+            shape.0,
+            vector_text(&k, &f.formula)
+        ),
+        (true, Some(d)) => format!(
+            "{}At the generic parallelepiped {} exactly one curve of rotations passes through BP: smooth and real there, tangent to the formula's axis {}, of degree {d}, with a unique translation near BP.",
+            if d == input.curve_degree { String::new() } else { format!("Corrected: the degree is {d}, not {}. ", input.curve_degree) },
+            shape.0,
+            vector_text(&k, &f.formula)
+        ),
+    };
+    let mut facts = vec![
+        Fact::new("Hilbert polynomial of J : x^∞ (all the curves of V(J) not inside x = 0)", hp(&c.saturation)),
+        Fact::new("Hilbert polynomial of (J : x^∞) : w^∞", hp(&c.curve)),
+        Fact::new("degrees of the irreducible factors of the eliminant", c.factors_text()),
+    ];
+    if let Some((lo, hi)) = bounds {
+        facts.push(Fact::new("bounds on the degree of the curve through BP", format!("{lo} ≤ deg C ≤ {hi}")));
+    }
+    Ok(ClaimResult::new(
+        "P05",
+        decide(printed, decided),
+        "first-order analysis at BP; exactly over Q: the saturations J : x^∞ and : w^∞ (Bayer), their Hilbert polynomials, and the factored projection to Q[w, x, z]",
+        Exactness::Exact,
+        start.elapsed().as_secs_f64(),
+        finding,
+        obligations,
     )
+    .with_facts(facts))
 }
 
 /// P06: the exact sweeps of `input.sweeps` (at rational s, not a proof
