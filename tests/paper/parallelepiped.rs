@@ -10,6 +10,7 @@ use std::sync::OnceLock;
 use tetrapair::field::{QMal, QNum};
 use tetrapair::mechanism::boxed::{self, BoxAnalysis};
 use tetrapair::mechanism::manifold::ManifoldBudget;
+use tetrapair::proof::families::parallelepiped::curve::{curve_at_bp, CurveAtBp};
 use tetrapair::proof::families::parallelepiped::{self, first_order, Cone, Input, Shape};
 use tetrapair::proof::verdict::ClaimResult;
 
@@ -121,17 +122,42 @@ fn p04_tangent_formula_and_its_mutation() {
     assert!(f.iter().any(|s| s.contains("seeded shapes") && s.contains("counterexample")), "{f:?}");
 }
 
-/// P05 stays open with its obligations checked; with the wrong formula its
-/// first obligation fails (the exit status of the binary would be 1).
+/// The curve argument of P05 at the generic shape (its own model), once.
+fn generic_curve() -> &'static CurveAtBp {
+    static C: OnceLock<CurveAtBp> = OnceLock::new();
+    C.get_or_init(|| curve_at_bp(QMal, &Input::paper().generic).unwrap())
+}
+
+/// P05 proved: the curve through BP exists (the saturation vanishes at
+/// BP) and its degree bounds meet at 13 (the Hilbert polynomials and the
+/// eliminant's factors as Singular finds them: 22s − 54, 19s − 42, 13 · 6).
+/// Mutations: a claimed degree 12 is corrected to 13 (the finding names
+/// it); the wrong formula fails the tangent obligation (refuted); the
+/// model with c flipped in its first row fails the existence obligation
+/// (BP isolated: the saturation's Hilbert polynomial is 3s + 40, its basis
+/// not zero at BP) and is refuted.
 #[test]
-fn p05_open_and_its_mutation() {
-    let c = parallelepiped::p05(QMal, &Input::paper()).unwrap();
-    assert_eq!(verdict(&c), "open");
-    assert!(c.all_checked(), "{:?}", failed(&c));
-    let c = parallelepiped::p05(QMal, &Input { formula: [1, 1, -1], ..Input::paper() }).unwrap();
-    assert_eq!(verdict(&c), "open");
-    assert_eq!(failed(&c).len(), 1);
-    assert!(failed(&c)[0].contains("smooth curve germ"));
+fn p05_curve_and_its_mutations() {
+    let c = generic_curve();
+    assert_eq!(c.saturation.polynomial_text().as_deref(), Some("22s − 54"));
+    assert_eq!(c.curve.polynomial_text().as_deref(), Some("19s − 42"));
+    assert_eq!(c.factors_text(), "13 (at π(BP)), 6");
+    assert_eq!((c.degree_bounds(), c.degree()), (Some((13, 13)), Some(13)));
+    let r = parallelepiped::p05_with(QMal, &Input::paper(), c, 0.0).unwrap();
+    assert_eq!(verdict(&r), "proved", "{:?}", failed(&r));
+    assert!(r.finding().contains("of degree 13"), "{}", r.finding());
+    let wrong = Input { curve_degree: 12, ..Input::paper() };
+    let r = parallelepiped::p05_with(QMal, &wrong, c, 0.0).unwrap();
+    assert_eq!(verdict(&r), "corrected");
+    assert!(r.all_checked() && r.finding().starts_with("Corrected: the degree is 13, not 12."), "{}", r.finding());
+    let r = parallelepiped::p05_with(QMal, &Input { formula: [1, 1, -1], ..Input::paper() }, c, 0.0).unwrap();
+    assert_eq!(verdict(&r), "refuted");
+    assert_eq!(failed(&r).len(), 1);
+    assert!(failed(&r)[0].contains("smooth curve germ"));
+    let r = parallelepiped::p05(QMal, &Input { generic_flipped_c: Some(0), ..Input::paper() }).unwrap();
+    assert_eq!(verdict(&r), "refuted");
+    let f = failed(&r);
+    assert!(f[0].contains("J : x^∞") && f[0].contains("Hilbert polynomial 3s + 40"), "{f:?}");
 }
 
 /// P06 proved (the sweeps at rational s); a flipped sign in the formula
@@ -171,15 +197,16 @@ fn first_order_cone_at_bp() {
 /// The proof binary `parallelepiped-claims` on its cheap claims (P04–P06;
 /// P01–P03 are decided in-process above on the shared analyses, and
 /// `.ci/run` runs the binary on all): exit 0, the verdicts, the same JSON
-/// on both backends and on one and two threads, the text form, and exit 2
-/// on an unknown claim id, a bad format or thread count.
+/// on both backends and on one and two threads (P04 and P06: P05's
+/// Gröbner steps exceed their 20 s budget on the num backend, and take
+/// 2.5 s on malachite), the text form, and exit 2 on an unknown claim id,
+/// a bad format or thread count.
 #[test]
 fn parallelepiped_claims_binary() {
     let run = |args: &[&str]| crate::common::run_binary(env!("CARGO_BIN_EXE_parallelepiped-claims"), args);
-    let args = ["--no-timings", "--format", "json", "--claim", "P04,P05,P06"];
-    let mal = run(&args);
-    assert_eq!(mal.0, 0, "{}", mal.2);
-    let v: serde_json::Value = serde_json::from_str(&mal.1).unwrap();
+    let all = run(&["--no-timings", "--format", "json", "--claim", "P04,P05,P06"]);
+    assert_eq!(all.0, 0, "{}", all.2);
+    let v: serde_json::Value = serde_json::from_str(&all.1).unwrap();
     assert_eq!(v["family"], "parallelepiped");
     let verdicts: Vec<(&str, &str)> = v["claims"]
         .as_array()
@@ -187,17 +214,20 @@ fn parallelepiped_claims_binary() {
         .iter()
         .map(|c| (c["id"].as_str().unwrap(), c["verdict"].as_str().unwrap()))
         .collect();
-    assert_eq!(verdicts, [("P04", "proved"), ("P05", "open"), ("P06", "proved")]);
+    assert_eq!(verdicts, [("P04", "proved"), ("P05", "proved"), ("P06", "proved")]);
+    let args = ["--no-timings", "--format", "json", "--claim", "P04,P06"];
+    let mal = run(&args);
+    assert_eq!(mal.0, 0, "{}", mal.2);
     let num = run(&[&args[..], &["--backend", "num"]].concat());
     assert_eq!(mal, num, "the JSON differs between the backends");
     let two = run(&[&args[..], &["--threads", "2"]].concat());
     let one = run(&[&args[..], &["--threads", "1"]].concat());
     assert_eq!(one, two);
     assert_eq!(one, mal);
-    let (code, out, _) = run(&["--no-timings", "--claim", "p05", "--claim", "P06"]);
+    let (code, out, _) = run(&["--no-timings", "--claim", "p04", "--claim", "P06"]);
     assert_eq!(code, 0);
-    assert!(out.contains("2 parallelepiped claims: 1 proved, 0 corrected, 0 refuted, 1 open;"), "{out}");
-    assert!(out.contains("P05  open") && !out.contains("P01"), "{out}");
+    assert!(out.contains("2 parallelepiped claims: 2 proved, 0 corrected, 0 refuted, 0 open;"), "{out}");
+    assert!(out.contains("P04  proved") && !out.contains("P01"), "{out}");
     let (code, _, err) = run(&["--claim", "P9"]);
     assert_eq!(code, 2);
     assert!(err.contains("unknown claim id `P9`") && err.contains("P01, P02, P03, P04, P05, P06"), "{err}");

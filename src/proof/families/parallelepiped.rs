@@ -854,18 +854,26 @@ pub fn p04<Q: RationalField>(coeff: Q, input: &Input) -> Result<ClaimResult> {
 /// another, open when the bounds do not meet, refuted when a step of the
 /// existence fails.
 pub fn p05<Q: RationalField>(coeff: Q, input: &Input) -> Result<ClaimResult> {
-    let k = coeff.clone();
     let start = Instant::now();
-    let shape = &input.generic;
-    let f = first_order(coeff.clone(), shape, input.formula)?;
-    let mut model = manifold::linear_model_for(&shape.mechanism()?, coeff.clone())?;
+    let mut model = manifold::linear_model_for(&input.generic.mechanism()?, coeff.clone())?;
     if let Some(row) = input.generic_flipped_c {
         if row >= model.rows.len() {
             return Err(Error::Unsupported { what: format!("P05: no row {row} of [A|c] to flip") });
         }
         model = model.with_flipped_c(row);
     }
-    let c = curve::curve_of_model(&model, shape)?;
+    let c = curve::curve_of_model(&model, &input.generic)?;
+    p05_with(coeff, input, &c, start.elapsed().as_secs_f64())
+}
+
+/// P05 on the curve argument `c` already computed at `input.generic`
+/// (`seconds` it took; the tests share one): the first-order obligations,
+/// then those of `c`, and the verdict of [`p05`].
+pub fn p05_with<Q: RationalField>(coeff: Q, input: &Input, c: &curve::CurveAtBp, seconds: f64) -> Result<ClaimResult> {
+    let k = coeff.clone();
+    let start = Instant::now();
+    let shape = &input.generic;
+    let f = first_order(coeff.clone(), shape, input.formula)?;
     let hp = |h: &crate::poly::groebner::hilbert::HilbertSeries| {
         h.polynomial_text().unwrap_or_else(|| "none (unit ideal or dimension past 1)".into())
     };
@@ -953,7 +961,7 @@ pub fn p05<Q: RationalField>(coeff: Q, input: &Input) -> Result<ClaimResult> {
         decide(printed, decided),
         "first-order analysis at BP; exactly over Q: the saturations J : x^∞ and : w^∞ (Bayer), their Hilbert polynomials, and the factored projection to Q[w, x, z]",
         Exactness::Exact,
-        start.elapsed().as_secs_f64(),
+        seconds + start.elapsed().as_secs_f64(),
         finding,
         obligations,
     )
