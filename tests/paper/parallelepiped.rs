@@ -197,10 +197,10 @@ fn first_order_cone_at_bp() {
 /// The proof binary `parallelepiped-claims` on its cheap claims (P04–P06;
 /// P01–P03 are decided in-process above on the shared analyses, and
 /// `.ci/run` runs the binary on all): exit 0, the verdicts, the same JSON
-/// on both backends and on one and two threads (P04 and P06: P05's
-/// Gröbner steps exceed their 20 s budget on the num backend, and take
-/// 2.5 s on malachite), the text form, and exit 2 on an unknown claim id,
-/// a bad format or thread count.
+/// on both backends and on one and two threads (P04 and P06: P05 takes
+/// 0.6 s on malachite but 3.7 s on num, past what the comparison may add
+/// to CI; its JSON was compared by hand, byte-identical), the text form,
+/// and exit 2 on an unknown claim id, a bad format or thread count.
 #[test]
 fn parallelepiped_claims_binary() {
     let run = |args: &[&str]| crate::common::run_binary(env!("CARGO_BIN_EXE_parallelepiped-claims"), args);

@@ -42,7 +42,7 @@ use crate::poly::factor::factor;
 use crate::poly::gcd::gcd_list;
 use crate::poly::groebner::hilbert::HilbertSeries;
 use crate::poly::groebner::saturate::saturate_by_var;
-use crate::poly::groebner::{eliminate, Budget, Options};
+use crate::poly::groebner::{eliminate, Algorithm, Budget, Options};
 use crate::poly::print::to_text;
 use std::time::Duration;
 
@@ -133,7 +133,7 @@ impl CurveAtBp {
 }
 
 /// The limit on each Gröbner computation of [`curve_at_bp`] (the generic
-/// shape needs well under a second).
+/// shape needs 0.3 s on malachite, 1.1 s on num).
 const STEP: Duration = Duration::from_secs(20);
 
 /// The existence and degree argument of the module documentation at
@@ -172,7 +172,10 @@ pub fn curve_of_model<Q: RationalField>(model: &LinearModel<Q>, shape: &Shape) -
     let s2 = saturate_by_var(r, &s, 0, &opts)?;
     let curve = HilbertSeries::of_basis(r, &s2)?;
     let centre_off = !vanish(&s2, &centre)?;
-    let el = eliminate(r, &s2, &["y"], &opts)?;
+    // F4 forced in the block order (y) ≫ (w, x, z): S' is homogeneous, and
+    // F4 takes 0.3 s here where Buchberger, the route's choice for block
+    // orders, takes 1.9 s (20 s on the num backend).
+    let el = eliminate(r, &s2, &["y"], &opts.clone().with_algorithm(Algorithm::F4))?;
     let r3 = el.ring();
     let (mut eliminant_degree, mut factors_irreducible, mut factors) = (0, false, Vec::new());
     if let [f] = el.basis() {
