@@ -22,6 +22,7 @@
 
 mod cache;
 mod hensel;
+mod modlift;
 pub mod multivariate;
 pub mod quadratic;
 mod squarefree;

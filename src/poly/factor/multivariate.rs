@@ -5,7 +5,8 @@
 //! before any factor is lifted: over Z by Yun's algorithm with modular gcds
 //! in one variable; in several, by Hensel lifting of the squarefree
 //! decomposition of a univariate image and `i`-th roots
-//! ([`squarefree_by_lifting`], verified, no multivariate gcd), falling back
+//! ([`squarefree_by_lifting`], modulo a word-size prime first, verified
+//! exactly over Q, no multivariate gcd), falling back
 //! to Yun's algorithm with multivariate gcds ([`super::squarefree`]) where
 //! that does not apply. Then for each squarefree part `f`:
 //!
@@ -69,8 +70,8 @@ type PointImages<E, Z> = (Vec<E>, Vec<ZPoly<Z>>);
 type Parts<E> = Vec<(Poly<E>, u32)>;
 
 /// An evaluation point ranked by (squarefree degree of its image, zero
-/// coordinates), with the image's primitive integer form.
-type RankedPoint<E, Z> = ((usize, usize), Vec<E>, ZPoly<Z>);
+/// coordinates).
+type RankedPoint<E> = ((usize, usize), Vec<E>);
 
 /// The factorisation of `p` over Q into irreducibles, in the canonical
 /// form of [`super`] (content with sign; factors primitive with positive
@@ -139,13 +140,26 @@ fn squarefree_parts<Q: RationalField>(
     }
     let k = ring.coeff();
     let mut rng = SplitMix64::new(0x5f5f);
-    let proved = (0..n).filter(|&v| ring.degree_in(&rest, v).unwrap_or(0) > 0).all(|v| {
-        let lc = lc_in(ring, &rest, v);
+    // The images are taken modulo a word-size prime: an image mod p of
+    // full degree that is squarefree mod p proves the image over Q (and so
+    // `rest`'s leading coefficient at the point) nonzero and squarefree.
+    let zp_ = crate::poly::zp::Zp::new(IMAGE_PRIME);
+    let rest_p = super::modlift::terms_mod(ring, &zp_, &rest);
+    let degs: Vec<u32> = (0..n).map(|i| ring.degree_in(&rest, i).unwrap_or(0)).collect();
+    let proved = (0..n).filter(|&v| degs[v] > 0).all(|v| {
         (0..4u64).any(|attempt| {
             let r = 2 + attempt as i64;
             let point: Vec<Q::Elem> =
                 (0..n).map(|_| k.from_i64((rng.next_u64() % (2 * r as u64 + 1)) as i64 - r)).collect();
-            if ring.eval(&lc, &point).map_or(true, |c| k.is_zero(&c)) {
+            if let Some(rp) = &rest_p {
+                let pt: Option<Vec<u64>> = point.iter().map(|a| super::modlift::elem_mod(k, &zp_, a)).collect();
+                if let Some(pt) = pt {
+                    let img = super::modlift::image_mod(&ring.layout(), &zp_, rp, v, &pt, &degs);
+                    return img.len() == degs[v] as usize + 1
+                        && crate::poly::zp::gcd(&zp_, &img, &crate::poly::zp::derivative(&zp_, &img)).len() == 1;
+                }
+            }
+            if ring.eval(&lc_in(ring, &rest, v), &point).map_or(true, |c| k.is_zero(&c)) {
                 return false;
             }
             let img = image(ring, &rest, v, &point);
@@ -185,7 +199,10 @@ fn squarefree_parts<Q: RationalField>(
 /// `g(x, a) = c Π (aᵢ^i)` is lifted in `I = (y − a)` as in step 4 of the
 /// module documentation (all leading coefficients constant), giving
 /// `g = c Π Gᵢ` with `Gᵢ` monic in `x`, and `Hᵢ` is the `i`-th root of `Gᵢ`
-/// ([`root_in`]).
+/// ([`root_in`]). The lifting runs first modulo a word-size prime
+/// ([`super::modlift`]: no big rationals in the inner loops), its
+/// candidates read back as symmetric residues; when they fail the
+/// verification below (coefficients too large for the prime), over Q.
 ///
 /// **Verification** (so a bad point only costs time): `Π Hᵢ^i` is checked
 /// to equal `g` up to a constant; the images `Hᵢ(x, a)` are squarefree and
@@ -233,7 +250,13 @@ fn squarefree_by_lifting<Q: RationalField>(
     // Points: zero coordinates keep the shifted polynomial sparse.
     let mut rng = SplitMix64::new(0x59f1_0b5e);
     // Ranked by the squarefree part's degree, then by zero coordinates.
-    let mut best: Option<RankedPoint<Q::Elem, Q::Int>> = None;
+    // The images for ranking are taken modulo the prime of
+    // [`squarefree_degree_mod_p`] when their degree does not drop there
+    // (the same score as the integer image's), over Q otherwise.
+    let zp_ = crate::poly::zp::Zp::new(IMAGE_PRIME);
+    let g_p = super::modlift::terms_mod(ring, &zp_, &g);
+    let degs: Vec<u32> = (0..n).map(|i| ring.degree_in(&g, i).unwrap_or(0)).collect();
+    let mut best: Option<RankedPoint<Q::Elem>> = None;
     for attempt in 0..8u64 {
         meter.time()?;
         let point: Vec<Q::Elem> = (0..n)
@@ -247,22 +270,39 @@ fn squarefree_by_lifting<Q: RationalField>(
                 }
             })
             .collect();
-        let img = image(ring, &g, x, &point);
-        let z: ZPoly<Q::Int> = dense::integer_form(k, &img).iter().map(|c| to_integer(k, c)).collect();
-        let score = (squarefree_degree_mod_p(&z), others.iter().filter(|&&i| k.is_zero(&point[i])).count());
+        let pt: Option<Vec<u64>> = point.iter().map(|a| super::modlift::elem_mod(k, &zp_, a)).collect();
+        let img_p = match (&g_p, pt) {
+            (Some(gp), Some(pt)) => Some(super::modlift::image_mod(&ring.layout(), &zp_, gp, x, &pt, &degs)),
+            _ => None,
+        };
+        let sq = match img_p {
+            Some(a) if a.len() == degs[x] as usize + 1 => {
+                let gd = crate::poly::zp::gcd(&zp_, &a, &crate::poly::zp::derivative(&zp_, &a));
+                degs[x] as usize - (gd.len() - 1)
+            }
+            _ => {
+                let img = image(ring, &g, x, &point);
+                let z: ZPoly<Q::Int> = dense::integer_form(k, &img).iter().map(|c| to_integer(k, c)).collect();
+                squarefree_degree_mod_p(&z)
+            }
+        };
+        let score = (sq, others.iter().filter(|&&i| k.is_zero(&point[i])).count());
         if best.as_ref().is_none_or(|b| score > b.0) {
-            best = Some((score, point, z));
+            best = Some((score, point));
         }
     }
-    let (_, point, z) = best.expect("eight attempts");
+    let (_, point) = best.expect("eight attempts");
+    let img = image(ring, &g, x, &point);
+    let z: ZPoly<Q::Int> = dense::integer_form(k, &img).iter().map(|c| to_integer(k, c)).collect();
     let parts = super::zgcd::yun_z(&z);
     if parts.iter().all(|(_, e)| *e == 1) {
         // A squarefree image of full degree: g is squarefree.
         out.push((g, 1));
         return Ok(Some(out));
     }
-    let lifted: Vec<Poly<Q::Elem>> = if parts.len() == 1 {
-        vec![g.clone()]
+    let exps: Vec<u32> = parts.iter().map(|(_, e)| *e).collect();
+    let roots = if parts.len() == 1 {
+        roots_checked(ring, &g, x, &point, std::slice::from_ref(&g), &exps)
     } else {
         let imgs: Vec<Vec<Q::Elem>> = parts
             .iter()
@@ -271,35 +311,62 @@ fn squarefree_by_lifting<Q: RationalField>(
                 (1..*e).fold(a.clone(), |acc, _| dense::mul(k, &acc, &a))
             })
             .collect();
-        match lift_coprime(ring, &g, x, &others, &point, &imgs, meter)? {
-            Some(l) => l,
-            None => return Ok(None),
+        // First modulo a word-size prime (candidates, checked exactly);
+        // over Q when the candidates do not check.
+        let zp_ = crate::poly::zp::Zp::new(crate::poly::zp::primes_below(1 << 62).next().expect("a prime"));
+        let fast = super::modlift::lift_coprime_mod(ring, &zp_, &g, x, &others, &point, &imgs)
+            .and_then(|l| roots_checked(ring, &g, x, &point, &l, &exps));
+        match fast {
+            Some(r) => Some(r),
+            None => match lift_coprime(ring, &g, x, &others, &point, &imgs, meter)? {
+                Some(l) => roots_checked(ring, &g, x, &point, &l, &exps),
+                None => None,
+            },
         }
     };
-    let mut roots = Vec::with_capacity(parts.len());
-    for (gi, (_, e)) in lifted.iter().zip(&parts) {
-        match root_in(ring, gi, *e, x) {
-            Some(h) => roots.push((ring.primitive_part(&h), *e)),
-            None => return Ok(None),
-        }
-    }
-    // Verification (see above).
-    let prod = roots.iter().fold(ring.one(), |acc, (h, e)| ring.mul(&acc, &ring.pow(h, *e as u64)));
-    if ring.primitive_part(&prod) != g {
-        return Ok(None);
-    }
-    let imgs: Vec<Vec<Q::Elem>> = roots.iter().map(|(h, _)| image(ring, h, x, &point)).collect();
-    for (i, a) in imgs.iter().enumerate() {
-        if dense::gcd(k, a, &dense::derivative(k, a)).len() != 1 {
-            return Ok(None);
-        }
-        if imgs[i + 1..].iter().any(|b| dense::gcd(k, a, b).len() != 1) {
-            return Ok(None);
-        }
-    }
+    let Some(roots) = roots else { return Ok(None) };
     out.extend(roots.into_iter().filter(|(h, _)| !ring.is_constant(h)));
     Ok(Some(out))
 }
+
+/// The roots `Hᵢ` of the lifted factors `Gᵢ = Hᵢ^eᵢ` (primitive), when
+/// they pass the verification of [`squarefree_by_lifting`]: `Π Hᵢ^eᵢ`
+/// equals `g` up to a constant, and the images `Hᵢ(x, a)` are squarefree
+/// and pairwise coprime; `None` otherwise.
+fn roots_checked<Q: RationalField>(
+    ring: &PolyRing<Q>,
+    g: &Poly<Q::Elem>,
+    x: usize,
+    point: &[Q::Elem],
+    lifted: &[Poly<Q::Elem>],
+    exps: &[u32],
+) -> Option<Parts<Q::Elem>> {
+    let k = ring.coeff();
+    let mut roots = Vec::with_capacity(exps.len());
+    for (gi, e) in lifted.iter().zip(exps) {
+        let h = root_in(ring, gi, *e, x)?;
+        roots.push((ring.primitive_part(&h), *e));
+    }
+    let prod = roots.iter().fold(ring.one(), |acc, (h, e)| ring.mul(&acc, &ring.pow(h, *e as u64)));
+    if ring.primitive_part(&prod) != *g {
+        return None;
+    }
+    let imgs: Vec<Vec<Q::Elem>> = roots.iter().map(|(h, _)| image(ring, h, x, point)).collect();
+    for (i, a) in imgs.iter().enumerate() {
+        if dense::gcd(k, a, &dense::derivative(k, a)).len() != 1 {
+            return None;
+        }
+        if imgs[i + 1..].iter().any(|b| dense::gcd(k, a, b).len() != 1) {
+            return None;
+        }
+    }
+    Some(roots)
+}
+
+/// The prime of the images taken modulo a prime in [`squarefree_parts`]
+/// and [`squarefree_by_lifting`]: the first prime below 2^31, as in
+/// [`squarefree_degree_mod_p`].
+const IMAGE_PRIME: u64 = 2_147_483_647;
 
 /// A lower bound for the degree of the squarefree part of the primitive
 /// integer polynomial `z` (degree ≥ 1): `deg z − deg gcd(z, z')` modulo a
@@ -983,6 +1050,43 @@ mod tests {
         // content: the method does not apply (Yun's algorithm runs).
         let p = parse(&r, "(x*y + 1)^2*(x*z + y)").unwrap();
         assert!(squarefree_by_lifting(&r, &p, &Meter::unlimited()).unwrap().is_none());
+    }
+
+    /// The modular lifting of the squarefree decomposition: with a prime
+    /// near 2^62 its candidates are the true parts; with a prime too small
+    /// for the coefficients (negative control) candidates come out wrong
+    /// and the exact check rejects them; and with coefficients beyond
+    /// 2^61 [`factor`] still returns the right factors (over Q after the
+    /// check rejects the modular ones), whose product is the input.
+    #[test]
+    fn modular_squarefree_lifting_is_checked() {
+        use crate::poly::zp::{primes_below, Zp};
+        let r = PolyRing::new(QMal, &["x", "y", "z"], Order::Grevlex).unwrap();
+        let a = parse(&r, "x^2 + 1000*y*z + 7*y - 3").unwrap();
+        let b = parse(&r, "x + 5*y - z^2 + 2").unwrap();
+        let g = r.primitive_part(&r.mul(&r.pow(&a, 3), &b));
+        let point = vec![QMal.zero(), QMal.from_i64(1), QMal.from_i64(-2)];
+        let mono = |h: &Poly<_>| dense::monic(&QMal, &image(&r, h, 0, &point));
+        let a0 = mono(&a);
+        let imgs = vec![dense::mul(&QMal, &dense::mul(&QMal, &a0, &a0), &a0), mono(&b)];
+        let big = Zp::new(primes_below(1 << 62).next().unwrap());
+        let l = super::super::modlift::lift_coprime_mod(&r, &big, &g, 0, &[1, 2], &point, &imgs).unwrap();
+        let roots = roots_checked(&r, &g, 0, &point, &l, &[3, 1]).unwrap();
+        assert_eq!(roots, vec![(a.clone(), 3), (r.primitive_part(&b), 1)]);
+        let small = Zp::new(101);
+        let bad = super::super::modlift::lift_coprime_mod(&r, &small, &g, 0, &[1, 2], &point, &imgs).unwrap();
+        assert_ne!(bad[0], l[0]);
+        assert!(roots_checked(&r, &g, 0, &point, &bad, &[3, 1]).is_none());
+        // Coefficients beyond 2^61: the modular candidates fail the check.
+        let a = parse(&r, "x^2 + 1000000000000000000000000000000*y*z + y - 3").unwrap();
+        let g = r.mul(&r.pow(&a, 3), &b);
+        let f = factor(&r, &g).unwrap();
+        assert_eq!(f.expand(&r), g);
+        let mut got: Vec<(String, u32)> = f.factors.iter().map(|(h, e)| (r.fmt_elem(h), *e)).collect();
+        got.sort();
+        let mut want = vec![(r.fmt_elem(&a), 3), (r.fmt_elem(&r.primitive_part(&b)), 1)];
+        want.sort();
+        assert_eq!(got, want);
     }
 
     /// Roots by Miller's recurrence, and the negative control: for a
