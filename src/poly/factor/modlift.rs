@@ -86,7 +86,10 @@ pub(super) fn image_mod(lay: &Layout, zp: &Zp, f: &TermsP, x: usize, point: &[u6
 }
 
 /// The Taylor shift `f(y + a)` (or `f(y − a)` when `back`) modulo `p` in
-/// the variables `others`, by binomial expansion of each term.
+/// the variables `others`, one variable `yᵢ` at a time: the terms are
+/// grouped by their monomial without `yᵢ`, and each group, a dense
+/// polynomial in `yᵢ`, is shifted by the binomial expansion (the groups'
+/// results are distinct monomials, so nothing is merged or sorted after).
 fn shift_mod(lay: &Layout, zp: &Zp, f: &TermsP, others: &[usize], point: &[u64], back: bool) -> TermsP {
     let mut terms = f.clone();
     for &i in others {
@@ -96,6 +99,7 @@ fn shift_mod(lay: &Layout, zp: &Zp, f: &TermsP, others: &[usize], point: &[u64],
         let a = if back { zp.subm(0, point[i]) } else { point[i] };
         let deg = terms.iter().map(|(m, _)| lay.exp(*m, i)).max().unwrap_or(0) as usize;
         let apow: Vec<u64> = std::iter::successors(Some(1u64), |&q| Some(zp.mulm(q, a))).take(deg + 1).collect();
+        // w[e][j] = binomial(e, j) · a^(e − j).
         let mut binom: Vec<Vec<u64>> = vec![vec![1]];
         for e in 1..=deg {
             let prev = &binom[e - 1];
@@ -107,22 +111,40 @@ fn shift_mod(lay: &Layout, zp: &Zp, f: &TermsP, others: &[usize], point: &[u64],
                 .collect();
             binom.push(row);
         }
-        let mut acc: Vec<(Mono, u64)> = Vec::with_capacity(terms.len() * 2);
-        for &(m, c) in &terms {
-            let e = lay.exp(m, i) as usize;
-            for j in 0..=e {
-                acc.push((lay.with_exp(m, i, j as u32), zp.mulm(c, zp.mulm(binom[e][j], apow[e - j]))));
+        let w: Vec<Vec<u64>> = binom
+            .iter()
+            .enumerate()
+            .map(|(e, row)| row.iter().enumerate().map(|(j, &b)| zp.mulm(b, apow[e - j])).collect())
+            .collect();
+        terms.sort_unstable_by_key(|&(m, _)| lay.with_exp(m, i, 0));
+        let mut out: TermsP = Vec::with_capacity(terms.len() * 2);
+        let mut dense = vec![0u64; deg + 1];
+        let mut start = 0;
+        while start < terms.len() {
+            let key = lay.with_exp(terms[start].0, i, 0);
+            let mut end = start;
+            let mut top = 0;
+            while end < terms.len() && lay.with_exp(terms[end].0, i, 0) == key {
+                let e = lay.exp(terms[end].0, i) as usize;
+                dense[e] = zp.addm(dense[e], terms[end].1);
+                top = top.max(e);
+                end += 1;
             }
-        }
-        acc.sort_unstable_by_key(|t| t.0);
-        terms = Vec::with_capacity(acc.len());
-        for (m, c) in acc {
-            match terms.last_mut() {
-                Some((lm, lc)) if *lm == m => *lc = zp.addm(*lc, c),
-                _ => terms.push((m, c)),
+            for j in 0..=top {
+                let mut s = 0u64;
+                for (e, &c) in dense.iter().enumerate().take(top + 1).skip(j) {
+                    if c != 0 {
+                        s = zp.addm(s, zp.mulm(c, w[e][j]));
+                    }
+                }
+                if s != 0 {
+                    out.push((lay.with_exp(key, i, j as u32), s));
+                }
             }
+            dense[..=top].fill(0);
+            start = end;
         }
-        terms.retain(|t| t.1 != 0);
+        terms = out;
     }
     terms
 }

@@ -473,8 +473,18 @@ fn root_in<Q: RationalField>(ring: &PolyRing<Q>, g: &Poly<Q::Elem>, e: u32, x: u
 }
 
 /// The coefficient of the highest power of variable `x` in `f`.
+/// Only the terms of the top degree in `x` are read (the ring's order is
+/// compatible with dividing every term by the same power of `x`).
 fn lc_in<Q: RationalField>(ring: &PolyRing<Q>, f: &Poly<Q::Elem>, x: usize) -> Poly<Q::Elem> {
-    ring.coefficients_in(f, x).pop().map(|(_, c)| c).unwrap_or_else(Poly::zero)
+    let lay = ring.layout();
+    let Some(top) = f.terms().iter().map(|(m, _)| lay.exp(*m, x)).max() else { return Poly::zero() };
+    ring.from_packed(
+        f.terms()
+            .iter()
+            .filter(|(m, _)| lay.exp(*m, x) == top)
+            .map(|(m, c)| (lay.with_exp(*m, x, 0), c.clone()))
+            .collect(),
+    )
 }
 
 /// The irreducible factors (primitive, positive leading coefficient) of a
