@@ -131,12 +131,11 @@ fn shift_mod(lay: &Layout, zp: &Zp, f: &TermsP, others: &[usize], point: &[u64],
                 end += 1;
             }
             for j in 0..=top {
-                let mut s = 0u64;
-                for (e, &c) in dense.iter().enumerate().take(top + 1).skip(j) {
-                    if c != 0 {
-                        s = zp.addm(s, zp.mulm(c, w[e][j]));
-                    }
-                }
+                let s = dense[j..=top]
+                    .iter()
+                    .zip(&w[j..=top])
+                    .filter(|(c, _)| **c != 0)
+                    .fold(0u64, |s, (&c, row)| zp.addm(s, zp.mulm(c, row[j])));
                 if s != 0 {
                     out.push((lay.with_exp(key, i, j as u32), s));
                 }
