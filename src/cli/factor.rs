@@ -124,13 +124,18 @@ pub fn factor_line_bounded(line: &str, budget: &FactorBudget, max_terms: u64) ->
     if e.term_bound(e.names().len() as u64) > max_terms {
         return Err(crate::Error::BudgetExceeded { what: BudgetKind::Terms, limit: max_terms });
     }
-    factor_line(line, budget)
+    factor_expr(&e, budget)
 }
 
 /// The factorisation of one line, as text: the variables are the names
 /// met, in order of first appearance.
 pub fn factor_line(line: &str, budget: &FactorBudget) -> crate::Result<String> {
-    let e = Expr::parse(line)?;
+    factor_expr(&Expr::parse(line)?, budget)
+}
+
+/// The factorisation of a parsed line (so [`factor_line_bounded`] parses
+/// once), as [`factor_line`] describes.
+fn factor_expr(e: &Expr, budget: &FactorBudget) -> crate::Result<String> {
     let vars = e.names();
     if let Some(c) = e.calls().first() {
         return Err(crate::Error::Parse { at: c.at, expected: "a variable, a number or an operator".into() });
