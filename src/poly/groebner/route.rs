@@ -21,9 +21,9 @@
 //! [`Field`] gets F4 over Q without a bound of its own.
 //!
 //! [`Algorithm::Auto`] over Q in grevlex first gives Buchberger a few
-//! critical pairs (the pipeline's many small ideals finish there, before
-//! F4 would have run its first prime); an ideal that needs more goes to
-//! F4. In lex it runs F4 at once: there a few pairs can already cost
+//! critical pairs (16, `QUICK_PAIRS`: the pipeline's many small ideals
+//! finish there, before F4 would have run its first prime); an ideal that
+//! needs more goes to F4. In lex it runs F4 at once: there a few pairs can already cost
 //! Buchberger minutes (katsura-4's coefficients grow past 60 s within
 //! its first 64 pairs). In a block order it runs Buchberger: measured on
 //! `box-claims` (whose block-order ideals are the pipeline's largest),
@@ -98,8 +98,13 @@ pub fn groebner_with<F: Field>(
 }
 
 /// Pairs that Buchberger may reduce under [`Algorithm::Auto`] over Q before
-/// F4 takes over.
-const QUICK_PAIRS: u64 = 64;
+/// F4 takes over. Sixteen, not more: on katsura-6 (`examples/groebner`)
+/// Buchberger's first 16 pairs cost about 3 ms on a quiet machine and its
+/// first 64 about 90 ms, where F4 computes the whole basis in about 50 ms;
+/// on the pipeline (`verify`, `box-claims`, `parallelepiped-claims`) 16 and
+/// 64 gave the same outputs and the same times within the noise
+/// (BENCHMARKS.md, "Issue 26 goal 1: the quick start").
+const QUICK_PAIRS: u64 = 16;
 
 /// Under [`Algorithm::Auto`]: Buchberger's result (basis or error) when it
 /// finishes within [`QUICK_PAIRS`] pairs and the options' own budget, or
