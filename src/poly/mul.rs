@@ -108,6 +108,18 @@ trait Kernel<R: Ring> {
     fn is_zero(&self, s: &Self::S) -> bool;
     /// The element in `s`, leaving `s` zero.
     fn take(&self, s: &mut Self::S) -> R::Elem;
+    /// The product of two runs of consecutive inner offsets, added into
+    /// `dst` (of length `a.len() + b.len() - 1`): `dst[i + j] += a[i]·b[j]`,
+    /// row by row (contiguous slices: no offset table, no index check per
+    /// product, and the updates of a row independent of one another).
+    #[inline]
+    fn convolve(&self, dst: &mut [Self::S], a: &[Self::C], b: &[Self::C]) {
+        for (i, c) in a.iter().enumerate() {
+            for (s, d) in dst[i..].iter_mut().zip(b) {
+                self.fma(s, c, d);
+            }
+        }
+    }
 }
 
 /// Exact `i128` accumulation of products of `i64` coefficients.
@@ -164,10 +176,32 @@ impl<R: Ring> Kernel<R> for GenKernel<'_, R> {
 /// dense kernel reads two arrays in step and no index table).
 struct Group<C> {
     outer: u128,
+    /// Inner offsets, ascending.
     offs: Vec<u32>,
     coefs: Vec<C>,
     min: u32,
     max: u32,
+    /// Maximal runs of consecutive offsets: (first index, length).
+    runs: Vec<(u32, u32)>,
+}
+
+impl<C> Group<C> {
+    /// Sort the terms by offset and find the runs of consecutive offsets.
+    fn finish(&mut self) {
+        if !self.offs.windows(2).all(|w| w[0] < w[1]) {
+            let mut both: Vec<(u32, C)> = self.offs.drain(..).zip(self.coefs.drain(..)).collect();
+            both.sort_unstable_by_key(|x| x.0);
+            (self.offs, self.coefs) = both.into_iter().unzip();
+        }
+        self.runs.clear();
+        let mut start = 0;
+        for j in 1..=self.offs.len() {
+            if j == self.offs.len() || self.offs[j] != self.offs[j - 1] + 1 {
+                self.runs.push((start as u32, (j - start) as u32));
+                start = j;
+            }
+        }
+    }
 }
 
 /// The split of the variables into outer and inner ones, and the Kronecker
@@ -250,8 +284,13 @@ impl Split {
                     g.min = g.min.min(off);
                     g.max = g.max.max(off);
                 }
-                _ => groups.push(Group { outer, offs: vec![off], coefs: vec![c], min: off, max: off }),
+                _ => {
+                    groups.push(Group { outer, offs: vec![off], coefs: vec![c], min: off, max: off, runs: Vec::new() })
+                }
             }
+        }
+        for g in &mut groups {
+            g.finish();
         }
         groups
     }
@@ -313,19 +352,38 @@ fn dense_kernel<R: Ring, K: Kernel<R>>(
     let mut out = Vec::with_capacity(
         ga.iter().map(|g| g.offs.len()).sum::<usize>() + gb.iter().map(|g| g.offs.len()).sum::<usize>(),
     );
+    // Runs pay when they are long on both sides (Fateman's groups are
+    // triangles of the inner box: rows of consecutive offsets).
+    let runs = |g: &[Group<K::C>]| {
+        g.iter().map(|x| x.runs.len()).sum::<usize>() * 2 <= g.iter().map(|x| x.offs.len()).sum::<usize>()
+    };
+    let by_runs = runs(ga) && runs(gb);
     let mut start = 0;
     while start < pairs.len() {
         let key = pairs[start].0;
         let mut end = start;
         let (mut lo, mut hi) = (u32::MAX, 0u32);
         while end < pairs.len() && pairs[end].0 == key {
-            let (x, y) = (&ga[pairs[end].1 as usize], &gb[pairs[end].2 as usize]);
+            let (x, jy) = (&ga[pairs[end].1 as usize], pairs[end].2 as usize);
+            let y = &gb[jy];
             lo = lo.min(x.min + y.min);
             hi = hi.max(x.max + y.max);
-            for (&oa, c) in x.offs.iter().zip(&x.coefs) {
-                let row = &mut buf[oa as usize..];
-                for (&ob, d) in y.offs.iter().zip(&y.coefs) {
-                    kern.fma(&mut row[ob as usize], c, d);
+            if by_runs {
+                for &(ia, la) in &x.runs {
+                    let (ia, la) = (ia as usize, la as usize);
+                    let ca = &x.coefs[ia..ia + la];
+                    for &(ib, lb) in &y.runs {
+                        let (ib, lb) = (ib as usize, lb as usize);
+                        let base = (x.offs[ia] + y.offs[ib]) as usize;
+                        kern.convolve(&mut buf[base..base + la + lb - 1], ca, &y.coefs[ib..ib + lb]);
+                    }
+                }
+            } else {
+                for (&oa, c) in x.offs.iter().zip(&x.coefs) {
+                    let row = &mut buf[oa as usize..];
+                    for (&ob, d) in y.offs.iter().zip(&y.coefs) {
+                        kern.fma(&mut row[ob as usize], c, d);
+                    }
                 }
             }
             end += 1;
