@@ -21,5 +21,6 @@ mod numfield;
 mod parse;
 mod poly_div;
 mod poly_mul;
+mod quadratic;
 mod ratfun;
 mod smoke;

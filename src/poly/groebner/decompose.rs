@@ -109,6 +109,44 @@ pub trait CoefficientDomain<Q: RationalField> {
     fn note_remainder(&self, _ring: &PolyRing<Q>, _r: &P<Q>, _conditions: &mut Basis<Q>) -> Result<()> {
         Ok(())
     }
+    /// The alternative generator sets of a split of V(basis) by its
+    /// element `basis[i]`, or `None` when that element does not split:
+    /// by default, the factors over the domain of its factorisation over
+    /// Q in all variables ([`Self::main_factors`]), each replacing the
+    /// element (sound: V(g) = ∪ V(fi) for g = ∏ fi^ei). A number field
+    /// also splits elements irreducible over Q by their norms
+    /// ([`super::quadratic::Quadratic`]).
+    fn split_element(
+        &self,
+        ring: &PolyRing<Q>,
+        basis: &[P<Q>],
+        i: usize,
+        factor: Factorer<'_, Q>,
+        conditions: &mut Basis<Q>,
+    ) -> Splits<Q> {
+        let fs = self.main_factors(ring, factor(ring, &basis[i])?, conditions);
+        if fs.len() > 1 || fs.iter().any(|(_, e)| *e > 1) {
+            let parts = fs
+                .iter()
+                .map(|(fi, _)| {
+                    let mut next = basis.to_vec();
+                    next[i] = fi.clone();
+                    next
+                })
+                .collect();
+            return Ok(Some(parts));
+        }
+        Ok(None)
+    }
+    /// Whether a reduced basis with two or more nonlinear elements is
+    /// proved prime over the domain: by default Kummer theory over Q(a)
+    /// ([`certify_kummer`], the parameters as [`Params`]) and, over Q,
+    /// a double cover of a plane curve ([`super::double_cover`]).
+    fn certify_several(&self, ring: &PolyRing<Q>, basis: &[P<Q>], factor: Factorer<'_, Q>) -> Result<bool> {
+        Ok(certify_kummer(ring, Params { nx: self.main_vars(ring) }, basis, factor)?
+            || (self.main_vars(ring) == ring.nvars()
+                && super::double_cover::certify_double_cover(ring, basis, factor)?))
+    }
     /// The factors over the domain of a factorisation `f` over Q in all
     /// variables (over Q(a) its factors in Q[a] are units, pushed to
     /// `conditions`); over Q all of them.
@@ -129,7 +167,7 @@ pub trait CoefficientDomain<Q: RationalField> {
     /// Whether `f` (the one nonlinear element of a reduced basis) is
     /// irreducible over the domain by the domain's own tests: `Some` when
     /// decided, `None` to ask the factorisation.
-    fn irreducible(&self, ring: &PolyRing<Q>, f: &P<Q>) -> Result<Option<bool>>;
+    fn irreducible(&self, ring: &PolyRing<Q>, f: &P<Q>, factor: Factorer<'_, Q>) -> Result<Option<bool>>;
 }
 
 /// The rationals as the coefficient domain: no parameters, every variable
@@ -164,7 +202,7 @@ impl<Q: RationalField> CoefficientDomain<Q> for Rationals {
     fn dimension_of(&self, ring: &PolyRing<Q>, basis: &[P<Q>], opts: &Options) -> Result<usize> {
         Ok(Ideal::with_options(ring, basis, opts)?.dimension().unwrap_or(0))
     }
-    fn irreducible(&self, ring: &PolyRing<Q>, f: &P<Q>) -> Result<Option<bool>> {
+    fn irreducible(&self, ring: &PolyRing<Q>, f: &P<Q>, _factor: Factorer<'_, Q>) -> Result<Option<bool>> {
         Ok(certify_irreducible(ring, f)?.then_some(true))
     }
 }
@@ -293,11 +331,8 @@ fn split<Q: RationalField, D: CoefficientDomain<Q>>(
     let mut order: Vec<usize> = (0..basis.len()).collect();
     order.sort_by_key(|&i| (domain.main_degree(ring, &basis[i]), basis[i].nterms()));
     for i in order {
-        let fs = domain.main_factors(ring, factor(ring, &basis[i])?, conditions);
-        if fs.len() > 1 || fs.iter().any(|(_, e)| *e > 1) {
-            for (fi, _) in &fs {
-                let mut next = basis.clone();
-                next[i] = fi.clone();
+        if let Some(parts) = domain.split_element(ring, &basis, i, factor, conditions)? {
+            for next in parts {
                 split(domain, ring, &next, factor, opts, depth + 1, out, conditions)?;
             }
             return Ok(());
@@ -459,7 +494,7 @@ pub fn certify_prime_over<Q: RationalField, D: CoefficientDomain<Q>>(
     match nonlinear.as_slice() {
         [] => Ok(true),
         [f] => {
-            if let Some(decided) = domain.irreducible(ring, f)? {
+            if let Some(decided) = domain.irreducible(ring, f, factor)? {
                 return Ok(decided);
             }
             let fz = factor(ring, f)?;
@@ -468,9 +503,7 @@ pub fn certify_prime_over<Q: RationalField, D: CoefficientDomain<Q>>(
         // Several quadrics c_i·u_i² − f_i (a box's genus-1 curve); over Q
         // also a double cover u² = g of an irreducible plane curve f = 0
         // (a right prism's curve on a quadric and a quartic).
-        _ => Ok(certify_kummer(ring, Params { nx: domain.main_vars(ring) }, basis, factor)?
-            || (domain.main_vars(ring) == ring.nvars()
-                && super::double_cover::certify_double_cover(ring, basis, factor)?)),
+        _ => domain.certify_several(ring, basis, factor),
     }
 }
 
@@ -965,7 +998,7 @@ impl<Q: RationalField> CoefficientDomain<Q> for Params {
     }
     /// A content over Q[a] makes `f` reducible over Q[a] (not proved
     /// prime); a quadratic form of rank ≥ 3 is irreducible.
-    fn irreducible(&self, ring: &PolyRing<Q>, f: &P<Q>) -> Result<Option<bool>> {
+    fn irreducible(&self, ring: &PolyRing<Q>, f: &P<Q>, _factor: Factorer<'_, Q>) -> Result<Option<bool>> {
         if !ring.is_constant(&self.content(ring, f)?) {
             return Ok(Some(false));
         }
@@ -989,6 +1022,28 @@ pub fn certify_kummer<Q: RationalField>(
     params: Params,
     basis: &[Poly<Q::Elem>],
     factor: Factorer<'_, Q>,
+) -> Result<bool> {
+    // ∏ f_i/c_i is a square in K(rest) iff ∏ f_i·c_i is (times the squares
+    // c_i²): in the UFD Q[rest, a], iff every irreducible factor has an
+    // even exponent and the rational content is a square.
+    let may_be_square = |prod: &Poly<Q::Elem>| -> Result<bool> {
+        let fz = factor(ring, prod)?;
+        let odd = fz.factors.iter().any(|(_, e)| e % 2 == 1);
+        Ok(!odd && rational_square(ring.coeff(), &fz.content))
+    };
+    kummer_with(ring, params, basis, &may_be_square)
+}
+
+/// The Kummer test of [`certify_kummer`] with the square test over the
+/// domain given: `may_be_square(∏ f_i·c_i)` is `false` only when that
+/// product is proved not a square in K(rest) (K = Q(a) for
+/// [`certify_kummer`], a number field for
+/// [`super::quadratic::Quadratic`]).
+pub fn kummer_with<Q: RationalField>(
+    ring: &PolyRing<Q>,
+    params: Params,
+    basis: &[Poly<Q::Elem>],
+    may_be_square: &dyn Fn(&Poly<Q::Elem>) -> Result<bool>,
 ) -> Result<bool> {
     let nx = params.nx;
     let mut us = Vec::new();
@@ -1031,18 +1086,13 @@ pub fn certify_kummer<Q: RationalField>(
         }
     }
     for mask in 1u32..(1 << fs.len()) {
-        // ∏ f_i/c_i is a square in K(rest) iff ∏ f_i·c_i is (times the
-        // squares c_i²): in the UFD Q[rest, a], iff every irreducible
-        // factor has an even exponent and the rational content is a square.
         let mut prod = ring.one();
         for (i, (f, c)) in fs.iter().zip(&cs).enumerate() {
             if mask & (1 << i) != 0 {
                 prod = ring.mul(&prod, &ring.mul(f, c));
             }
         }
-        let fz = factor(ring, &prod)?;
-        let odd = fz.factors.iter().any(|(_, e)| e % 2 == 1);
-        if !odd && rational_square(ring.coeff(), &fz.content) {
+        if may_be_square(&prod)? {
             return Ok(false);
         }
     }

@@ -30,6 +30,7 @@ pub mod double_cover;
 pub mod f4;
 pub mod hilbert;
 pub mod ideal;
+pub mod quadratic;
 pub mod route;
 pub mod saturate;
 pub mod systems;
