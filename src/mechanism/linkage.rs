@@ -85,6 +85,12 @@ pub enum Defect {
     /// The edge vectors u, v, t of a parallelepiped are linearly dependent.
     #[error("the edge vectors u, v, t are linearly dependent (det[u, v, t] = 0): the parallelepiped is flat")]
     FlatParallelepiped,
+    /// Coordinates that do not lie in one real quadratic field Q(√d).
+    #[error("{what}")]
+    Field {
+        /// What is wrong.
+        what: String,
+    },
     /// A box with a size that is not positive.
     #[error("the box size {size} is not positive")]
     NonPositiveSize {
@@ -127,6 +133,71 @@ fn det(a: &RatPoint, b: &RatPoint, c: &RatPoint) -> Rational {
         + &a[2] * (&b[0] * &c[1] - &b[1] * &c[0])
 }
 
+/// The checks of [`Mechanism::new`] on frames with coordinates of any
+/// exact type `C` (rationals, or elements of a number field for
+/// [`crate::mechanism::field_mechanism`]): each frame has at least two
+/// vertices, there is at least one pair, every index names a vertex, no
+/// paired edge is degenerate, no pair is listed twice, and every pair is
+/// coplanar at the start pose (`coplanarity(Pr, Ps, Qt, Qu)` is the text
+/// of det[Ps − Pr, Qt − Pr, Qu − Pr] when it is not zero). The pairs
+/// sorted into canonical order without repeats, and every defect found.
+pub fn frame_defects<C: PartialEq>(
+    p: &[[C; 3]],
+    q: &[[C; 3]],
+    pairs: &[EdgePair],
+    coplanarity: &dyn Fn(&[C; 3], &[C; 3], &[C; 3], &[C; 3]) -> Option<String>,
+) -> (Vec<EdgePair>, Vec<Defect>) {
+    let mut defects = Vec::new();
+    for (frame, count) in [(Frame::P, p.len()), (Frame::Q, q.len())] {
+        if count < 2 {
+            defects.push(Defect::TooFewVertices { frame, count });
+        }
+    }
+    if pairs.is_empty() {
+        defects.push(Defect::NoPairs);
+    }
+    let mut sorted: Vec<EdgePair> = pairs
+        .iter()
+        .map(|e| EdgePair { r: e.r.min(e.s), s: e.r.max(e.s), t: e.t.min(e.u), u: e.t.max(e.u) })
+        .collect();
+    sorted.sort();
+    for w in sorted.windows(2) {
+        if w[0] == w[1] {
+            defects.push(Defect::DuplicatePair { pair: w[0].name() });
+        }
+    }
+    sorted.dedup();
+    for e in &sorted {
+        let mut ok = true;
+        for (frame, count, idx) in [(Frame::P, p.len(), [e.r, e.s]), (Frame::Q, q.len(), [e.t, e.u])] {
+            for index in idx {
+                if index == 0 || index > count {
+                    ok = false;
+                    defects.push(Defect::NoSuchVertex { pair: e.name(), frame, index, count });
+                }
+            }
+        }
+        if !ok {
+            continue;
+        }
+        let (pr, ps, qt, qu) = (&p[e.r - 1], &p[e.s - 1], &q[e.t - 1], &q[e.u - 1]);
+        let mut degenerate = false;
+        for (frame, a, b) in [(Frame::P, pr, ps), (Frame::Q, qt, qu)] {
+            if a == b {
+                degenerate = true;
+                defects.push(Defect::DegenerateEdge { pair: e.name(), frame });
+            }
+        }
+        if degenerate {
+            continue;
+        }
+        if let Some(det) = coplanarity(pr, ps, qt, qu) {
+            defects.push(Defect::NotCoplanar { pair: e.name(), det });
+        }
+    }
+    (sorted, defects)
+}
+
 /// The complement pairing of four vertices: PrPs with QtQu, {t, u} =
 /// {1, 2, 3, 4} ∖ {r, s}, in canonical order.
 fn complement_pairs() -> Vec<EdgePair> {
@@ -148,55 +219,11 @@ impl Mechanism {
     /// edge is degenerate, no pair is listed twice, and every pair is
     /// coplanar at the start pose. `Err` lists every defect found.
     pub fn new(p: Vec<RatPoint>, q: Vec<RatPoint>, pairs: Vec<EdgePair>) -> Result<Mechanism, Vec<Defect>> {
-        let mut defects = Vec::new();
-        for (frame, v) in [(Frame::P, &p), (Frame::Q, &q)] {
-            if v.len() < 2 {
-                defects.push(Defect::TooFewVertices { frame, count: v.len() });
-            }
-        }
-        if pairs.is_empty() {
-            defects.push(Defect::NoPairs);
-        }
-        let mut sorted: Vec<EdgePair> = pairs
-            .iter()
-            .map(|e| EdgePair { r: e.r.min(e.s), s: e.r.max(e.s), t: e.t.min(e.u), u: e.t.max(e.u) })
-            .collect();
-        sorted.sort();
-        for w in sorted.windows(2) {
-            if w[0] == w[1] {
-                defects.push(Defect::DuplicatePair { pair: w[0].name() });
-            }
-        }
-        sorted.dedup();
-        for e in &sorted {
-            let mut ok = true;
-            for (frame, v, idx) in [(Frame::P, &p, [e.r, e.s]), (Frame::Q, &q, [e.t, e.u])] {
-                for index in idx {
-                    if index == 0 || index > v.len() {
-                        ok = false;
-                        defects.push(Defect::NoSuchVertex { pair: e.name(), frame, index, count: v.len() });
-                    }
-                }
-            }
-            if !ok {
-                continue;
-            }
-            let (pr, ps, qt, qu) = (&p[e.r - 1], &p[e.s - 1], &q[e.t - 1], &q[e.u - 1]);
-            let mut degenerate = false;
-            for (frame, a, b) in [(Frame::P, pr, ps), (Frame::Q, qt, qu)] {
-                if a == b {
-                    degenerate = true;
-                    defects.push(Defect::DegenerateEdge { pair: e.name(), frame });
-                }
-            }
-            if degenerate {
-                continue;
-            }
+        let coplanarity = |pr: &RatPoint, ps: &RatPoint, qt: &RatPoint, qu: &RatPoint| {
             let d = det(&sub(ps, pr), &sub(qt, pr), &sub(qu, pr));
-            if d != 0 {
-                defects.push(Defect::NotCoplanar { pair: e.name(), det: d.to_string() });
-            }
-        }
+            (d != 0).then(|| d.to_string())
+        };
+        let (sorted, defects) = frame_defects(&p, &q, &pairs, &coplanarity);
         if !defects.is_empty() {
             return Err(defects);
         }

@@ -15,6 +15,7 @@ pub mod actuation;
 pub mod boxed;
 pub mod check;
 pub mod constraints;
+pub mod field_mechanism;
 pub mod file;
 pub mod frames;
 pub mod labels;

@@ -8,6 +8,7 @@ mod boxed;
 mod boxed_curve;
 mod boxed_descent;
 mod boxed_least;
+mod boxed_over_field;
 mod boxed_single;
 mod boxed_special;
 mod browser;

@@ -17,6 +17,7 @@
 pub mod curve;
 pub mod descent;
 pub mod function_field;
+pub mod over_field;
 pub mod geometry;
 pub mod least;
 pub mod least_params;

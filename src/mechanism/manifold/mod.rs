@@ -20,6 +20,7 @@
 pub mod certificate;
 pub mod components;
 pub mod minors;
+pub mod number_field;
 pub mod reality;
 pub mod sampling;
 pub mod strata;

@@ -526,7 +526,7 @@ fn point_algebraic<Q: RationalField>(
 
 /// The point `pt` of K⁴ (K a real field holding Q) with its exact ranks;
 /// `field` names K for the report.
-pub(super) fn point_in<Q: RationalField, K: Field>(
+pub(crate) fn point_in<Q: RationalField, K: Field>(
     model: &LinearModel<Q>,
     kf: &K,
     lift: impl Fn(&Q::Elem) -> K::Elem,

@@ -397,7 +397,7 @@ pub type P<Q> = Poly<<Q as Ring>::Elem>;
 /// elements of its ideal. At the box 1 × 1 × 2 the candidate
 /// [w² − 9/7·z², y² − 1/7·z², x − y] contains w² − 9·y² = (w − 3y)(w + 3y)
 /// (its elimination ideal onto {w, y}), so it is not prime.
-fn split_by_elimination<Q: RationalField>(
+pub(super) fn split_by_elimination<Q: RationalField>(
     ring: &PolyRing<Q>,
     basis: &[Poly<Q::Elem>],
     factor: Factorer<'_, Q>,

@@ -28,7 +28,7 @@
 //! conjugate ideal, not of this one.
 
 use super::decompose::{
-    kummer_with, rational_square, Basis, CoefficientDomain, Factorer, Gens, Params, Splits, P,
+    kummer_with, split_by_elimination, rational_square, Basis, CoefficientDomain, Factorer, Gens, Params, Splits, P,
 };
 use super::{groebner_with, normal_form, Ideal, Options};
 use crate::error::{Error, Result};
@@ -244,6 +244,12 @@ impl<Q: RationalField> CoefficientDomain<Q> for Quadratic {
             parts.push(next);
         }
         Ok(Some(parts))
+    }
+    /// The elimination ideals onto sets of free variables, as over Q
+    /// (sound for J in Q[x, s]: a factor of an element of J ∩ Q[S] splits
+    /// V(J)).
+    fn split_further(&self, ring: &PolyRing<Q>, basis: &[P<Q>], factor: Factorer<'_, Q>, opts: &Options) -> Splits<Q> {
+        split_by_elimination(ring, basis, factor, opts)
     }
     /// Kummer theory over K (the products tested by [`Quadratic::not_square`]);
     /// s² − d itself (main degree 0) is not one of the quadrics.
