@@ -28,7 +28,9 @@ pub struct ComponentsArgs {
     /// `.toml` in any case, else by the content: `{` first is JSON), at
     /// most 1 MiB: a table `vertices` with P1..Pn, Q1..Qm, each a list of
     /// three coordinates (integers or strings of exact expressions, "1/2",
-    /// "0.5"; no floats), and `pairs`, strings "PrPs|QtQu" (or a table
+    /// "0.5"; no floats; or in one field Q(sqrt(d)), "sqrt(2)", "1 +
+    /// sqrt(2)", analysed over that field, e.g.
+    /// data/mechanisms/box_sqrt2_sqrt2_1.json), and `pairs`, strings "PrPs|QtQu" (or a table
     /// `parallelepiped` of the edge vectors u, v, t); for example
     /// data/mechanisms/cube.json, cube_rotated.json, box_2_2_3.toml.
     /// Every defect is listed at once (exit 2).
@@ -76,6 +78,16 @@ pub fn run(a: &ComponentsArgs) -> Output {
     }
     if let (Some(sweep), Some(family)) = (&a.sweep, &a.parallelepiped) {
         return super::sweep::run(family, sweep, a.format);
+    }
+    if let Some(path) = &a.mechanism {
+        let over = super::mechanism_file::read_datum(path)
+            .and_then(|d| crate::mechanism::file::validate_over_field(&d))
+            .map_err(|e| format!("--mechanism {path}: {e}"));
+        match over {
+            Ok(Some(f)) => return run_over_field(path, &f, a.format),
+            Ok(None) => {}
+            Err(e) => return fail(e),
+        }
     }
     let given = match super::mechanism_file::mechanism_arg(a.mechanism.as_deref(), a.parallelepiped.as_deref()) {
         Ok(g) => g,
@@ -503,4 +515,82 @@ fn render_proofs(v: &mut serde_json::Value) {
 /// The text answer of a symbolic box.
 pub fn symbolic_text(s: &SymbolicAnalysis) -> String {
     s.text(&symbolic_verdict(s), &verdict_of)
+}
+
+/// `components` on a mechanism over Q(√d) (a file with `sqrt(…)`
+/// coordinates, issue #23 item 2): the case analysis by rank over K of
+/// [`crate::mechanism::boxed::over_field`], in the file's coordinates.
+/// Ideals are printed in Q[w, x, y, z, s] with s = +√d and s² − d in each
+/// basis (the canonical form of a prime over K); the JSON carries the same.
+fn run_over_field(path: &str, f: &crate::mechanism::file::FieldMechanismFile, format: Format) -> Output {
+    use crate::mechanism::boxed::over_field::analyse_field_mechanism;
+    let label = f.name.clone().unwrap_or_else(|| path.to_string());
+    let an = match analyse_field_mechanism(QMal, &f.mechanism, &label, &ManifoldBudget::default()) {
+        Ok(an) => an,
+        Err(e) => return Output::error("tetrapair components", &e.to_string(), format),
+    };
+    let decided = match an.decided() {
+        Ok(d) => d,
+        Err(e) => return Output::error("tetrapair components", &e.to_string(), format),
+    };
+    let m = &f.mechanism;
+    let pt = |v: &crate::mechanism::field_mechanism::FieldPoint| v.iter().map(|c| m.coord_text(c)).collect::<Vec<_>>();
+    let verdict = crate::proof::decide(decided.then_some(true), false).verdict().to_string();
+    match format {
+        Format::Json => {
+            let r = &an.model.ring;
+            let comps: Vec<serde_json::Value> = an
+                .cases
+                .components
+                .iter()
+                .map(|c| {
+                    let p = &c.piece.prime;
+                    serde_json::json!({
+                        "rank": c.rank,
+                        "ideal": p.basis.iter().map(|g| r.fmt_elem(g)).collect::<Vec<_>>(),
+                        "dimension": p.dimension.saturating_sub(1) + 3 - c.rank,
+                        "rotation_dimension": p.dimension.saturating_sub(1),
+                        "translation_dimension": 3 - c.rank,
+                        "certified": p.certified && c.holes.iter().all(|h| h.prime.certified),
+                        "holes": c.holes.len(),
+                        "real": c.piece.reality_text(),
+                    })
+                })
+                .collect();
+            let v = serde_json::json!({
+                "mechanism": {
+                    "label": label,
+                    "P": (1..=m.p_count()).map(|i| pt(m.p(i))).collect::<Vec<_>>(),
+                    "Q": (1..=m.q_count()).map(|i| pt(m.q(i))).collect::<Vec<_>>(),
+                    "pairs": m.edge_pairs().iter().map(|e| e.name()).collect::<Vec<_>>(),
+                },
+                "field": format!("Q(sqrt({}))", an.field.d()),
+                "root": format!("s = +sqrt({})", an.field.d()),
+                "verdict": verdict,
+                "decided": decided,
+                "components": comps,
+                "discarded": an.cases.discarded.len(),
+            });
+            Output::new(json_text(&v), 0)
+        }
+        Format::Text => match an.text() {
+            Ok(t) => {
+                let mut out = format!("mechanism: {label}\n");
+                let frame = |n: usize, name: &str, get: &dyn Fn(usize) -> Vec<String>| {
+                    (1..=n).map(|i| format!("{name}{i} = ({})", get(i).join(", "))).collect::<Vec<_>>().join(", ")
+                };
+                out += &format!("  P: {}\n", frame(m.p_count(), "P", &|i| pt(m.p(i))));
+                out += &format!("  Q: {}\n", frame(m.q_count(), "Q", &|i| pt(m.q(i))));
+                out += &format!(
+                    "  {} pairs: {}\n",
+                    m.edge_pairs().len(),
+                    m.edge_pairs().iter().map(|e| e.name()).collect::<Vec<_>>().join(", ")
+                );
+                out += &t;
+                out += &format!("verdict: {verdict}\n");
+                Output::new(out, 0)
+            }
+            Err(e) => Output::error("tetrapair components", &e.to_string(), format),
+        },
+    }
 }

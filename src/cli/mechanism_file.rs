@@ -40,6 +40,12 @@ pub fn format_of(path: &str, text: &str) -> (FileFormat, &'static str) {
 
 /// Read and validate the file at `path` (at most [`MAX_FILE_BYTES`]).
 pub fn load(path: &str) -> Result<MechanismFile, MechanismFileError> {
+    validate(&read_datum(path)?)
+}
+
+/// Read the file at `path` (at most [`MAX_FILE_BYTES`]) into its plain
+/// data, JSON or TOML by [`format_of`], without validating it.
+pub fn read_datum(path: &str) -> Result<Datum, MechanismFileError> {
     let io = |e: std::io::Error| MechanismFileError::Io { path: path.into(), error: e.to_string() };
     let mut bytes = Vec::new();
     std::fs::File::open(path).and_then(|f| f.take(MAX_FILE_BYTES + 1).read_to_end(&mut bytes)).map_err(io)?;
@@ -61,24 +67,34 @@ pub fn load(path: &str) -> Result<MechanismFile, MechanismFileError> {
         e => e,
     };
     match format {
-        FileFormat::Toml => parse_toml(&text).map_err(hint),
-        FileFormat::Json => parse_json(&text).map_err(hint),
+        FileFormat::Toml => toml_text_datum(&text).map_err(hint),
+        FileFormat::Json => json_text_datum(&text).map_err(hint),
     }
 }
 
 /// Parse and validate a JSON mechanism.
 pub fn parse_json(text: &str) -> Result<MechanismFile, MechanismFileError> {
-    let v: serde_json::Value =
-        serde_json::from_str(text).map_err(|e| MechanismFileError::Syntax { format: "JSON", error: e.to_string() })?;
-    validate(&json_datum(&v))
+    validate(&json_text_datum(text)?)
 }
 
 /// Parse and validate a TOML mechanism (read with `toml_edit`).
 pub fn parse_toml(text: &str) -> Result<MechanismFile, MechanismFileError> {
+    validate(&toml_text_datum(text)?)
+}
+
+/// JSON text as plain data.
+fn json_text_datum(text: &str) -> Result<Datum, MechanismFileError> {
+    let v: serde_json::Value =
+        serde_json::from_str(text).map_err(|e| MechanismFileError::Syntax { format: "JSON", error: e.to_string() })?;
+    Ok(json_datum(&v))
+}
+
+/// TOML text as plain data.
+fn toml_text_datum(text: &str) -> Result<Datum, MechanismFileError> {
     let doc: toml_edit::DocumentMut = text
         .parse()
         .map_err(|e: toml_edit::TomlError| MechanismFileError::Syntax { format: "TOML", error: e.to_string() })?;
-    validate(&table_datum(doc.as_table()))
+    Ok(table_datum(doc.as_table()))
 }
 
 fn json_datum(v: &serde_json::Value) -> Datum {

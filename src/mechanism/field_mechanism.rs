@@ -38,7 +38,12 @@ fn lift(kf: &NumberField<QMal>, [p, r]: &FieldCoord) -> Vec<Rational> {
 }
 
 /// det[a, b, c] (columns) in K.
-fn det(kf: &NumberField<QMal>, a: &[Vec<Rational>; 3], b: &[Vec<Rational>; 3], c: &[Vec<Rational>; 3]) -> Vec<Rational> {
+fn det(
+    kf: &NumberField<QMal>,
+    a: &[Vec<Rational>; 3],
+    b: &[Vec<Rational>; 3],
+    c: &[Vec<Rational>; 3],
+) -> Vec<Rational> {
     let minor = |i: usize, j: usize| kf.sub(&kf.mul(&b[i], &c[j]), &kf.mul(&b[j], &c[i]));
     kf.add(&kf.sub(&kf.mul(&a[0], &minor(1, 2)), &kf.mul(&a[1], &minor(0, 2))), &kf.mul(&a[2], &minor(0, 1)))
 }

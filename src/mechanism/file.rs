@@ -23,8 +23,13 @@
 //! numbered from 1 without gaps (n, m ≥ 2); `pairs` lists k ≥ 1 edge pairs
 //! `PrPs|QtQu` whose lines must stay coplanar. Coordinates are exact
 //! expressions of the engine's syntax (`"1/2"`, `"3*2^-1"`) or integers;
-//! names and function calls (`"sqrt(2)"`) are refused with a message: the
-//! pipeline is over Q. The file is validated at the start pose (q = (1, 0,
+//! names and functions other than `sqrt` are refused with a message. A
+//! file whose coordinates call `sqrt(n)` (`"sqrt(2)"`, `"1/2*sqrt(8)"`,
+//! `"1 + sqrt(2)"`; n a positive integer, `sqrt(4)` = 2) is a mechanism
+//! over one real quadratic field Q(√d) ([`validate_over_field`], a
+//! [`FieldMechanism`] validated exactly in K; two different square roots
+//! in one file are a defect), analysed by `components` only; [`validate`]
+//! refuses it with a message saying so. The file is validated at the start pose (q = (1, 0,
 //! 0, 0), b = 0) by [`Mechanism::new`]: every pair coplanar, no paired edge
 //! degenerate, no pair twice, every named vertex present; **every** defect
 //! of the file is reported at once ([`MechanismFileError::Defects`], exit
@@ -35,10 +40,12 @@
 //! Canonical form: the [`MechanismFile`] holds the validated
 //! [`Mechanism`] (vertices in index order, pairs sorted).
 
+use super::field_mechanism::{FieldCoord, FieldMechanism, FieldPoint};
 use super::frames::EdgePair;
 use super::linkage::{Defect, RatPoint};
 use super::Mechanism;
-use crate::field::{Field, QMal};
+use crate::field::biquad::square_split;
+use crate::field::{Field, NumberField, QMal, Ring};
 use crate::poly::parse::Expr;
 use crate::poly::{Order, PolyRing};
 use malachite_q::Rational;
@@ -233,7 +240,11 @@ fn coordinate(vertex: &str, index: usize, v: &Datum, binding: Binding<'_>) -> Re
     if let Some(c) = expr.calls().first() {
         return Err(err(
             text.clone(),
-            format!("`{}(…)` is not supported: coordinates must be rational (the pipeline works over Q)", c.name),
+            if c.name == "sqrt" {
+                "`sqrt(…)` makes this a mechanism over a number field Q(sqrt(d)); only `tetrapair components --mechanism` analyses one".to_string()
+            } else {
+                format!("`{}(…)` is not supported: coordinates are rational or in one field Q(sqrt(d))", c.name)
+            },
         ));
     }
     if let Some(n) = expr.names().iter().find(|n| binding.is_none_or(|(b, _)| b != n.as_str())) {
@@ -313,6 +324,41 @@ fn point(name: &str, v: &Datum, binding: Binding<'_>, defects: &mut Vec<FileDefe
     out.try_into().ok()
 }
 
+/// The vertices of one frame by index (1-based, from `(i, point)` in any
+/// order), a [`FileDefect::MissingVertex`] pushed for every gap.
+fn numbered<T: Clone>(letter: char, mut v: Vec<(usize, Option<T>)>, defects: &mut Vec<FileDefect>) -> Vec<Option<T>> {
+    v.sort_by_key(|(i, _)| *i);
+    let n = v.last().map_or(0, |(i, _)| *i);
+    let mut out: Vec<Option<T>> = vec![None; n];
+    let mut given = vec![false; n];
+    for (i, pt) in v {
+        given[i - 1] = true;
+        out[i - 1] = pt;
+    }
+    for (i, g) in given.iter().enumerate() {
+        if !g {
+            defects.push(FileDefect::MissingVertex { name: format!("{letter}{}", i + 1) });
+        }
+    }
+    out
+}
+
+/// The edge pairs of a `pairs` list, a defect pushed for every entry that
+/// is not `PrPs|QtQu`.
+fn pairs_of(list: &[Datum], defects: &mut Vec<FileDefect>) -> Vec<EdgePair> {
+    let mut pairs = Vec::new();
+    for x in list {
+        match x {
+            Datum::Str(t) => match pair(t) {
+                Ok(e) => pairs.push(e),
+                Err(e) => defects.push(e),
+            },
+            other => defects.push(FileDefect::PairText { text: other.text() }),
+        }
+    }
+    pairs
+}
+
 /// Validate the contents of a mechanism file (see the module
 /// documentation): every defect is collected, and the file is refused
 /// with all of them.
@@ -383,34 +429,9 @@ pub fn validate(v: &Datum) -> Result<MechanismFile, MechanismFileError> {
             None => defects.push(FileDefect::UnknownVertex { name: k.clone() }),
         }
     }
-    let mut frame = |letter: char, mut v: Vec<(usize, Option<RatPoint>)>| -> Vec<Option<RatPoint>> {
-        v.sort_by_key(|(i, _)| *i);
-        let n = v.last().map_or(0, |(i, _)| *i);
-        let mut out: Vec<Option<RatPoint>> = vec![None; n];
-        let mut given = vec![false; n];
-        for (i, pt) in v {
-            given[i - 1] = true;
-            out[i - 1] = pt;
-        }
-        for (i, g) in given.iter().enumerate() {
-            if !g {
-                defects.push(FileDefect::MissingVertex { name: format!("{letter}{}", i + 1) });
-            }
-        }
-        out
-    };
-    let p = frame('P', p);
-    let q = frame('Q', q);
-    let mut pairs = Vec::new();
-    for x in list {
-        match x {
-            Datum::Str(t) => match pair(t) {
-                Ok(e) => pairs.push(e),
-                Err(e) => defects.push(e),
-            },
-            other => defects.push(FileDefect::PairText { text: other.text() }),
-        }
-    }
+    let p = numbered('P', p, &mut defects);
+    let q = numbered('Q', q, &mut defects);
+    let pairs = pairs_of(list, &mut defects);
     let all = |v: Vec<Option<RatPoint>>| -> Option<Vec<RatPoint>> { v.into_iter().collect() };
     match (all(p), all(q)) {
         (Some(p), Some(q)) if defects.is_empty() => match Mechanism::new(p, q, pairs) {
@@ -461,4 +482,164 @@ pub fn parallelepiped_at(text: &str, binding: Binding<'_>) -> Result<Mechanism, 
     };
     Mechanism::parallelepiped(&u, &v, &t)
         .map_err(|d| MechanismFileError::Defects(d.into_iter().map(FileDefect::Mechanism).collect()))
+}
+
+// ---------------------------------------------------------------------------
+// Coordinates in a real quadratic field Q(√d) (issue #23 item 1).
+// ---------------------------------------------------------------------------
+
+/// A validated mechanism file whose coordinates lie in Q(√d).
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct FieldMechanismFile {
+    /// The file's `name`, if it has one.
+    pub name: Option<String>,
+    /// The mechanism over Q(√d).
+    pub mechanism: FieldMechanism,
+}
+
+/// One coordinate in Q(√d): `(p + r·√d, d)`, d = 1 when it is rational.
+/// `sqrt(n)` takes a positive integer literal n (below 2^40); n = m²·d
+/// with d squarefree gives m·√d (`sqrt(4)` is 2, `sqrt(8)` is 2·√2). Two
+/// different square roots in one coordinate are a defect, as are names
+/// and other functions.
+fn field_coordinate(vertex: &str, index: usize, v: &Datum) -> Result<(FieldCoord, u64), FileDefect> {
+    let err = |text: String, error: String| FileDefect::Coordinate { vertex: vertex.into(), index, text, error };
+    let text = match v {
+        Datum::Str(s) => s.clone(),
+        Datum::Int(n) => n.to_string(),
+        other => return coordinate(vertex, index, other, None).map(|c| ([c, Rational::from(0)], 1)),
+    };
+    let expr = Expr::parse(&text).map_err(|e| err(text.clone(), e.to_string()))?;
+    if let Some(n) = expr.names().first() {
+        return Err(err(text.clone(), format!("the name `{n}`: coordinates must be numbers")));
+    }
+    let radicands = expr.sqrt_radicands().map_err(|e| err(text.clone(), e.to_string()))?;
+    let mut fields: Vec<u64> = radicands.iter().map(|&n| square_split(n).1).filter(|&d| d != 1).collect();
+    fields.dedup();
+    fields.sort_unstable();
+    fields.dedup();
+    let d = match fields.as_slice() {
+        [] => 1,
+        [d] => *d,
+        _ => {
+            return Err(err(
+                text.clone(),
+                "two different square roots: a file's coordinates lie in one field Q(sqrt(d))".into(),
+            ))
+        }
+    };
+    let radicand =
+        i64::try_from(if d == 1 { 2 } else { d }).map_err(|_| err(text.clone(), "radicand too large".into()))?;
+    let kf = NumberField::sqrt(QMal, radicand).map_err(|e| err(text.clone(), e.to_string()))?;
+    let ring = PolyRing::new(kf.clone(), &["t"], Order::Grevlex).map_err(|e| err(text.clone(), e.to_string()))?;
+    let value = |name: &str, arg: Option<&str>| -> Option<crate::error::Result<Vec<Rational>>> {
+        let n: u64 = arg?.trim().parse().ok()?;
+        let (m, f) = square_split(n);
+        (name == "sqrt").then(|| {
+            let m = kf.from_base(Rational::from(m));
+            Ok(if f == 1 { m } else { kf.mul(&m, &kf.gen()) })
+        })
+    };
+    let frac = expr.eval_fraction_with(&ring, &value).map_err(|e| err(text.clone(), e.to_string()))?;
+    let (Some(n), Some(den)) = (ring.as_constant(&frac.num), ring.as_constant(&frac.den)) else {
+        return Err(err(text.clone(), "not a number".into()));
+    };
+    let c = kf.div(&n, &den).map_err(|e| err(text.clone(), e.to_string()))?;
+    let part = |i: usize| c.get(i).cloned().unwrap_or_else(|| Rational::from(0));
+    Ok(([part(0), part(1)], d))
+}
+
+/// Whether some coordinate of the file's `vertices` calls `sqrt`.
+fn has_sqrt(v: &Datum) -> bool {
+    match v {
+        Datum::Str(s) => s.contains("sqrt"),
+        Datum::List(l) => l.iter().any(has_sqrt),
+        Datum::Table(t) => t.iter().any(|(_, x)| has_sqrt(x)),
+        _ => false,
+    }
+}
+
+/// A mechanism file over Q(√d): `None` when no coordinate of its
+/// `vertices` calls `sqrt` (then [`validate`] reads it over Q). The
+/// format is the one of [`validate`] (`vertices`, `pairs`, `name`,
+/// `description`); every defect is collected — a coordinate that is not
+/// in Q(√d), square roots of two fields in one file
+/// ([`Defect::Field`]), the start-pose checks of [`FieldMechanism::new`]
+/// exact in K — and the file refused with all of them.
+pub fn validate_over_field(v: &Datum) -> Result<Option<FieldMechanismFile>, MechanismFileError> {
+    let Some(obj) = v.table() else { return Ok(None) };
+    let Some(verts) = Datum::get(obj, "vertices").and_then(Datum::table) else { return Ok(None) };
+    if !verts.iter().any(|(_, x)| has_sqrt(x)) {
+        return Ok(None);
+    }
+    let name = match Datum::get(obj, "name") {
+        Some(Datum::Str(s)) => Some(s.clone()),
+        _ => None,
+    };
+    let list = Datum::get(obj, "pairs")
+        .and_then(Datum::list)
+        .ok_or_else(|| shape("`pairs` must be a list of \"PrPs|QtQu\""))?;
+    let mut defects = Vec::new();
+    let mut fields: Vec<(u64, String)> = Vec::new();
+    let mut p: Vec<(usize, Option<FieldPoint>)> = Vec::new();
+    let mut q: Vec<(usize, Option<FieldPoint>)> = Vec::new();
+    for (k, x) in verts {
+        let Some((f, i)) = vertex_name(k) else {
+            defects.push(FileDefect::UnknownVertex { name: k.clone() });
+            continue;
+        };
+        let pt = match x.list() {
+            Some(arr) if arr.len() == 3 => {
+                let mut out = Vec::new();
+                for (j, c) in arr.iter().enumerate() {
+                    match field_coordinate(k, j + 1, c) {
+                        Ok((v, d)) => {
+                            if d != 1 && !fields.iter().any(|(e, _)| *e == d) {
+                                fields.push((d, format!("{k} coordinate {}", j + 1)));
+                            }
+                            out.push(v);
+                        }
+                        Err(e) => defects.push(e),
+                    }
+                }
+                out.try_into().ok()
+            }
+            _ => {
+                defects.push(FileDefect::VertexShape {
+                    name: k.clone(),
+                    what: "must be a list of three coordinates".into(),
+                });
+                None
+            }
+        };
+        if f == 'P' {
+            p.push((i, pt))
+        } else {
+            q.push((i, pt))
+        }
+    }
+    if fields.len() > 1 {
+        let list: Vec<String> = fields.iter().map(|(d, at)| format!("sqrt({d}) at {at}")).collect();
+        defects.push(FileDefect::Mechanism(Defect::Field {
+            what: format!(
+                "square roots of two fields in one file ({}): the coordinates must lie in one field Q(sqrt(d))",
+                list.join(", ")
+            ),
+        }));
+    }
+    let p = numbered('P', p, &mut defects);
+    let q = numbered('Q', q, &mut defects);
+    let pairs = pairs_of(list, &mut defects);
+    let d = i64::try_from(fields.first().map_or(2, |(d, _)| *d)).unwrap_or(2);
+    let all = |v: Vec<Option<FieldPoint>>| -> Option<Vec<FieldPoint>> { v.into_iter().collect() };
+    if let (Some(p), Some(q)) = (all(p), all(q)) {
+        if fields.len() <= 1 {
+            match FieldMechanism::new(d, p, q, pairs) {
+                Ok(mechanism) if defects.is_empty() => return Ok(Some(FieldMechanismFile { name, mechanism })),
+                Ok(_) => {}
+                Err(ds) => defects.extend(ds.into_iter().map(FileDefect::Mechanism)),
+            }
+        }
+    }
+    Err(MechanismFileError::Defects(defects))
 }

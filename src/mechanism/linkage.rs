@@ -156,10 +156,8 @@ pub fn frame_defects<C: PartialEq>(
     if pairs.is_empty() {
         defects.push(Defect::NoPairs);
     }
-    let mut sorted: Vec<EdgePair> = pairs
-        .iter()
-        .map(|e| EdgePair { r: e.r.min(e.s), s: e.r.max(e.s), t: e.t.min(e.u), u: e.t.max(e.u) })
-        .collect();
+    let mut sorted: Vec<EdgePair> =
+        pairs.iter().map(|e| EdgePair { r: e.r.min(e.s), s: e.r.max(e.s), t: e.t.min(e.u), u: e.t.max(e.u) }).collect();
     sorted.sort();
     for w in sorted.windows(2) {
         if w[0] == w[1] {

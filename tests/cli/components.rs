@@ -192,7 +192,7 @@ fn bad_mechanism_files_exit_2() {
         (
             "sqrt.json",
             cube.replace(r#""P1": ["1", "-1", "-1"]"#, r#""P1": ["sqrt(2)", "-1", "-1"]"#),
-            "`sqrt(…)` is not supported",
+            "not coplanar at the start pose",
         ),
         ("name.json", cube.replace(r#""P1": ["1", "-1", "-1"]"#, r#""P1": ["a", "-1", "-1"]"#), "the name `a`"),
         ("float.json", cube.replace(r#""P1": ["1", "-1", "-1"]"#, r#""P1": [0.5, "-1", "-1"]"#), "inexact"),
@@ -637,4 +637,72 @@ fn parallelepiped_family_sweep() {
     }
     let (code, _, _) = tetrapair(&["components", "--sweep", "s = 1"]);
     assert_eq!(code, 2, "--sweep needs --parallelepiped");
+}
+
+const SQRT2_BOX: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/data/mechanisms/box_sqrt2_sqrt2_1.json");
+
+/// The box (√2, √2, 1) as a file over Q(√2) (issue #23 item 2): twelve
+/// components with their ideals over K in the file's coordinates, the
+/// JSON carrying what the text says; `1/2*sqrt(8)` and `sqrt(4) - 1` are
+/// the same numbers as `sqrt(2)` and 1.
+#[test]
+fn a_sqrt2_box_file_is_a_mechanism_over_q_sqrt2() {
+    let (code, text, err) = tetrapair(&["components", "--mechanism", SQRT2_BOX]);
+    assert_eq!(code, 0, "{err}");
+    assert!(text.contains("12 components:"), "{text}");
+    assert!(text.contains("[w^2 - 2*y^2 + 3*z^2, x + y, s^2 - 2]"), "{text}");
+    assert!(text.contains("[w + y*s, x + y, z, s^2 - 2]"), "{text}");
+    assert!(text.contains("verdict: proved"), "{text}");
+    let (code, json, _) = tetrapair(&["components", "--mechanism", SQRT2_BOX, "--format", "json"]);
+    assert_eq!(code, 0);
+    let v: serde_json::Value = serde_json::from_str(&json).unwrap();
+    assert_eq!(v["field"], "Q(sqrt(2))");
+    assert_eq!(v["verdict"], "proved");
+    let comps = v["components"].as_array().unwrap();
+    assert_eq!(comps.len(), 12);
+    for c in comps {
+        let ideal: Vec<&str> = c["ideal"].as_array().unwrap().iter().map(|g| g.as_str().unwrap()).collect();
+        assert!(text.contains(&format!("[{}]", ideal.join(", "))), "{ideal:?} not in the text");
+        assert_eq!(c["certified"], true);
+    }
+    let same = std::fs::read_to_string(SQRT2_BOX)
+        .unwrap()
+        .replace(r#""P4": ["sqrt(2)", "sqrt(2)", "1"]"#, r#""P4": ["1/2*sqrt(8)", "sqrt(2)", "sqrt(4) - 1"]"#);
+    let path = temp_file("sqrt2_same.json", &same);
+    let (code, again, _) = tetrapair(&["components", "--mechanism", &path]);
+    assert_eq!(code, 0);
+    assert_eq!(again.lines().skip(1).collect::<Vec<_>>(), text.lines().skip(1).collect::<Vec<_>>());
+}
+
+/// Files over Q(√d) with defects exit 2 with every defect: a wrong
+/// coordinate (a pair not coplanar at the start pose, exact in K), two
+/// different square roots, sqrt(-1), sqrt(0), sqrt(1/2).
+#[test]
+fn bad_sqrt_files_exit_2() {
+    let good = std::fs::read_to_string(SQRT2_BOX).unwrap();
+    let p4 = r#""P4": ["sqrt(2)", "sqrt(2)", "1"]"#;
+    let cases = [
+        (
+            "sqrt_wrong.json",
+            r#""P4": ["sqrt(2)", "sqrt(2)", "2"]"#,
+            vec!["P3P4|Q1Q2: the paired edges are not coplanar"],
+        ),
+        ("sqrt_two.json", r#""P4": ["sqrt(3)", "sqrt(2)", "1"]"#, vec!["square roots of two fields in one file"]),
+        (
+            "sqrt_bad.json",
+            r#""P4": ["sqrt(-1)", "sqrt(0)", "sqrt(1/2)"]"#,
+            vec!["P4 coordinate 1 (`sqrt(-1)`)", "P4 coordinate 2 (`sqrt(0)`)", "P4 coordinate 3 (`sqrt(1/2)`)"],
+        ),
+    ];
+    for (name, p4_new, msgs) in cases {
+        let path = temp_file(name, &good.replace(p4, p4_new));
+        let (code, out, err) = tetrapair(&["components", "--mechanism", &path]);
+        assert_eq!(code, 2, "{name}: {out}");
+        for m in msgs {
+            assert!(err.contains(m), "{name}: {err}");
+        }
+        let (code, out, _) = tetrapair(&["components", "--mechanism", &path, "--format", "json"]);
+        assert_eq!(code, 2);
+        assert!(out.contains("\"error\""), "{name}");
+    }
 }

@@ -41,7 +41,8 @@ fn x2_minus_2y2_splits_over_q_sqrt2_only() {
     // Over Q, one prime.
     let r = PolyRing::new(QMal, &["x", "y"], tetrapair::poly::Order::Grevlex).unwrap();
     let g = parse(&r, "x^2 - 2*y^2").unwrap();
-    let dec = tetrapair::mechanism::manifold::with_factorer(|f| minimal_primes(&r, &[g], f, &Options::default())).unwrap();
+    let dec =
+        tetrapair::mechanism::manifold::with_factorer(|f| minimal_primes(&r, &[g], f, &Options::default())).unwrap();
     assert_eq!(dec.primes.len(), 1);
 }
 
@@ -84,7 +85,11 @@ fn negative_controls_are_rejected() {
     let two = [parse(&r, "x^2 - y^2 - z^2").unwrap(), parse(&r, "y^2 - 2*z^2").unwrap(), k.relation(&r)];
     let basis = tetrapair::poly::groebner::groebner(&r, &two).unwrap();
     let ok = tetrapair::mechanism::manifold::with_factorer(|f| certify_prime_over(&k, &r, &basis, f)).unwrap();
-    assert!(!ok, "y^2 - 2z^2 splits over Q(sqrt2): {}", basis.iter().map(|g| r.fmt_elem(g)).collect::<Vec<_>>().join(", "));
+    assert!(
+        !ok,
+        "y^2 - 2z^2 splits over Q(sqrt2): {}",
+        basis.iter().map(|g| r.fmt_elem(g)).collect::<Vec<_>>().join(", ")
+    );
 }
 
 /// malachite and num give the same decompositions, to the byte.

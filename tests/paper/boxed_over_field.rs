@@ -5,8 +5,9 @@
 //! backends; negative controls (a tampered prime, a tampered reality, a
 //! wrong coordinate at the start pose).
 
+use malachite_q::Rational;
 use tetrapair::field::{QMal, QNum, RationalField};
-use tetrapair::mechanism::boxed::over_field::{analyse_field_box, FieldBoxAnalysis};
+use tetrapair::mechanism::boxed::over_field::{analyse_field_box, OverFieldAnalysis};
 use tetrapair::mechanism::field_mechanism::FieldMechanism;
 use tetrapair::mechanism::frames::EdgePair;
 use tetrapair::mechanism::linkage::Defect;
@@ -14,16 +15,15 @@ use tetrapair::mechanism::manifold::number_field::holds_relation;
 use tetrapair::mechanism::manifold::strata::Reality;
 use tetrapair::mechanism::manifold::ManifoldBudget;
 use tetrapair::poly::groebner::quadratic::Quadratic;
-use malachite_q::Rational;
 
 /// The box with half-size 1 on `axis` and √2 on the other two, over Q(√2).
-fn sqrt2_box<Q: RationalField>(k: Q, axis: usize) -> FieldBoxAnalysis<Q> {
+fn sqrt2_box<Q: RationalField>(k: Q, axis: usize) -> OverFieldAnalysis<Q> {
     let half = std::array::from_fn(|j| if j == axis { [k.one(), k.zero()] } else { [k.zero(), k.one()] });
     analyse_field_box(k, Quadratic::new(2).unwrap(), &half, &ManifoldBudget::default()).unwrap()
 }
 
 /// The primes of the kept components, as text.
-fn primes<Q: RationalField>(an: &FieldBoxAnalysis<Q>) -> Vec<String> {
+fn primes<Q: RationalField>(an: &OverFieldAnalysis<Q>) -> Vec<String> {
     an.cases.components.iter().map(|c| format!("rank {}: {}", c.rank, c.piece.prime.to_text(&an.model.ring))).collect()
 }
 
@@ -99,7 +99,8 @@ fn tampered_analyses_are_rejected() {
         )
     })
     .unwrap();
-    let wrong: Vec<String> = ff.components.iter().map(|c| format!("rank {}: {}", c.rank, c.piece.prime.to_text(r))).collect();
+    let wrong: Vec<String> =
+        ff.components.iter().map(|c| format!("rank {}: {}", c.rank, c.piece.prime.to_text(r))).collect();
     assert_ne!(wrong, primes(&an), "the flipped model gives the same list");
 }
 
@@ -130,7 +131,8 @@ fn a_wrong_coordinate_is_refused_at_the_start_pose() {
     bad[3][2] = c(2, 0);
     let err = FieldMechanism::new(2, bad, q.clone(), pairs.clone()).unwrap_err();
     assert!(
-        err.iter().any(|d| matches!(d, Defect::NotCoplanar { pair, .. } if pair.starts_with("P1P4") || pair.contains("P4"))),
+        err.iter()
+            .any(|d| matches!(d, Defect::NotCoplanar { pair, .. } if pair.starts_with("P1P4") || pair.contains("P4"))),
         "{err:?}"
     );
     assert!(FieldMechanism::new(4, p, q, pairs).is_err(), "sqrt(4) is no field");

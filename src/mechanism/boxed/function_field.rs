@@ -1092,7 +1092,12 @@ impl<Q: RationalField> CoefficientDomain<Q> for Remembering<Q::Elem> {
     fn dimension_of(&self, ring: &PolyRing<Q>, basis: &[Poly<Q::Elem>], opts: &Options) -> Result<usize> {
         self.params.dimension_of(ring, basis, opts)
     }
-    fn irreducible(&self, ring: &PolyRing<Q>, f: &Poly<Q::Elem>, factor: crate::poly::groebner::decompose::Factorer<'_, Q>) -> Result<Option<bool>> {
+    fn irreducible(
+        &self,
+        ring: &PolyRing<Q>,
+        f: &Poly<Q::Elem>,
+        factor: crate::poly::groebner::decompose::Factorer<'_, Q>,
+    ) -> Result<Option<bool>> {
         CoefficientDomain::<Q>::irreducible(&self.params, ring, f, factor)
     }
 }

@@ -17,10 +17,10 @@
 pub mod curve;
 pub mod descent;
 pub mod function_field;
-pub mod over_field;
 pub mod geometry;
 pub mod least;
 pub mod least_params;
+pub mod over_field;
 pub mod physical;
 pub mod poses;
 pub mod proofs;

@@ -10,14 +10,14 @@
 //! its reduced basis in Q[w, x, y, z, s] (block order, s = +√d, s² − d
 //! last).
 
-use super::geometry::linear_rows;
+use super::geometry::{frame_rows, Frames};
 use crate::error::{Error, Result};
 use crate::field::{RationalField, Ring};
-use crate::mechanism::manifold::components::shape_name;
+use crate::mechanism::field_mechanism::FieldMechanism;
 use crate::mechanism::manifold::number_field::{case_analysis_over, model_over};
 use crate::mechanism::manifold::strata::{CaseAnalysis, Reality};
 use crate::mechanism::manifold::{LinearModel, ManifoldBudget};
-use crate::mechanism::{Mechanism, Vec3};
+use crate::mechanism::Vec3;
 use crate::poly::factor;
 use crate::poly::groebner::quadratic::Quadratic;
 use crate::poly::Poly;
@@ -26,13 +26,15 @@ use std::cmp::Ordering;
 /// A half-size p + r·√d (p, r rational): `[p, r]`.
 pub type FieldSize<E> = [E; 2];
 
-/// The analysis over K of a box with half-sizes in K.
+/// The analysis over K of a mechanism with coordinates in K (a box with
+/// half-sizes in K, or any [`FieldMechanism`]).
 #[derive(Clone, Debug)]
-pub struct FieldBoxAnalysis<Q: RationalField> {
+pub struct OverFieldAnalysis<Q: RationalField> {
     /// The field Q(√d).
     pub field: Quadratic,
-    /// The half-sizes.
-    pub half: [FieldSize<Q::Elem>; 3],
+    /// What was analysed, as text (`box with half-sizes (…)`, or a file's
+    /// label).
+    pub label: String,
     /// The linear model over K, in (w, x, y, z, s).
     pub model: LinearModel<Q>,
     /// The case analysis by rank over K.
@@ -71,7 +73,7 @@ pub fn analyse_field_box<Q: RationalField>(
     field: Quadratic,
     half: &[FieldSize<Q::Elem>; 3],
     budget: &ManifoldBudget,
-) -> Result<FieldBoxAnalysis<Q>> {
+) -> Result<OverFieldAnalysis<Q>> {
     let k = coeff.clone();
     if field.d() < 0 {
         return Err(Error::Unsupported { what: format!("a box over Q(sqrt({})): not a real field", field.d()) });
@@ -83,20 +85,65 @@ pub fn analyse_field_box<Q: RationalField>(
             });
         }
     }
+    let label = format!(
+        "box with half-sizes ({})",
+        half.iter().map(|h| size_text(&k, field.d(), h)).collect::<Vec<_>>().join(", ")
+    );
+    analyse_frames(coeff, field, label, budget, |ring| {
+        let s = ring.gen(4);
+        let h: Vec3<Q::Elem> =
+            std::array::from_fn(|j| ring.add(&ring.constant(half[j][0].clone()), &ring.scale(&s, &half[j][1])));
+        Frames::of_box(ring, &h)
+    })
+}
+
+/// A mechanism over Q(√d) (a validated [`FieldMechanism`], e.g. from a
+/// file) analysed over K within `budget`; `label` names it.
+pub fn analyse_field_mechanism<Q: RationalField>(
+    coeff: Q,
+    m: &FieldMechanism,
+    label: &str,
+    budget: &ManifoldBudget,
+) -> Result<OverFieldAnalysis<Q>> {
+    analyse_frames(coeff, m.field(), label.to_string(), budget, |ring| {
+        let k = ring.coeff();
+        let s = ring.gen(4);
+        let c = |v: &crate::mechanism::field_mechanism::FieldPoint| -> Vec3<Q::Elem> {
+            std::array::from_fn(|i| {
+                ring.add(&ring.constant(k.from_rational(&v[i][0])), &ring.scale(&s, &k.from_rational(&v[i][1])))
+            })
+        };
+        Frames {
+            p: (1..=m.p_count()).map(|i| c(m.p(i))).collect(),
+            q: (1..=m.q_count()).map(|i| c(m.q(i))).collect(),
+            pairs: m.edge_pairs().to_vec(),
+        }
+    })
+}
+
+/// The one analysis over K of the frames `frames_in` builds in the ring
+/// Q[w, x, y, z, s] of [`Quadratic::ring`]: their rows ([`frame_rows`]),
+/// the model over K ([`model_over`]) and the case analysis by rank over K.
+fn analyse_frames<Q: RationalField>(
+    coeff: Q,
+    field: Quadratic,
+    label: String,
+    budget: &ManifoldBudget,
+    frames_in: impl FnOnce(&crate::poly::PolyRing<Q>) -> Frames<Q::Elem>,
+) -> Result<OverFieldAnalysis<Q>> {
     let ring = field.ring(coeff, &["w", "x", "y", "z"], "s")?;
-    let s = ring.gen(4);
-    let h: Vec3<Q::Elem> = std::array::from_fn(|j| ring.add(&ring.constant(half[j][0].clone()), &ring.scale(&s, &half[j][1])));
+    let frames = frames_in(&ring);
     let q: [Poly<Q::Elem>; 4] = std::array::from_fn(|i| ring.gen(i));
-    let names: Vec<String> = Mechanism::cube().edge_pairs().iter().map(|p| p.name()).collect();
-    let rows = linear_rows(&ring, &h, &q).into_iter().zip(names).map(|((a, c), n)| (n, a, c)).collect();
+    let names: Vec<String> = frames.pairs.iter().map(|p| p.name()).collect();
+    let rows = frame_rows(&ring, &frames, &q).into_iter().zip(names).map(|((a, c), n)| (n, a, c)).collect();
     let model = model_over(&field, ring, rows)?;
     let fb = budget.factor();
     let f = |r: &crate::poly::PolyRing<Q>, p: &Poly<Q::Elem>| factor::factor_with(r, p, &fb);
     let cases = case_analysis_over(&field, &model, &f, &budget.groebner())?;
-    Ok(FieldBoxAnalysis { field, half: half.clone(), model, cases })
+    Ok(OverFieldAnalysis { field, label, model, cases })
 }
 
-impl<Q: RationalField> FieldBoxAnalysis<Q> {
+impl<Q: RationalField> OverFieldAnalysis<Q> {
     /// Whether every kept component and hole is certified prime over K and
     /// reality is decided everywhere (an exact real point at s = +√d on
     /// every kept component, a checked certificate or n2 on every
@@ -104,31 +151,23 @@ impl<Q: RationalField> FieldBoxAnalysis<Q> {
     pub fn decided(&self) -> Result<bool> {
         Ok(self.cases.certified && self.cases.reality_decided(&self.model)?)
     }
-    /// The half-sizes as text `(a1, a2, a3)`.
-    pub fn box_text(&self) -> String {
-        let k = self.model.ring.coeff();
-        let t: Vec<String> = self.half.iter().map(|h| size_text(k, self.field.d(), h)).collect();
-        format!("({})", t.join(", "))
-    }
     /// The analysis as text: one line per component (shape, prime over K,
     /// dimension, rank, certification, real point, holes), then what was
     /// set aside.
     pub fn text(&self) -> Result<String> {
         let r = &self.model.ring;
         let mut out = format!(
-            "box with half-sizes {} over K = Q(sqrt({d})), s = +sqrt({d}), ideals in Q[w, x, y, z, s] with s^2 - {d}\n",
-            self.box_text(),
+            "{} over K = Q(sqrt({d})), s = +sqrt({d}), ideals in Q[w, x, y, z, s] with s^2 - {d}\n",
+            self.label,
             d = self.field.d()
         );
         out += &format!("{} components:\n", self.cases.components.len());
         for (i, c) in self.cases.components.iter().enumerate() {
             let p = &c.piece.prime;
-            let rel = self.field.relation(r);
-            let main: Vec<Poly<Q::Elem>> = p.basis.iter().filter(|g| **g != rel).cloned().collect();
             out += &format!(
                 "{}. {}: {} (dim {} = {} + {}, rank {}, certified prime over K: {}, holes: {})\n   real: {}\n",
                 i + 1,
-                shape_name(r, &main, p.dimension, c.rank),
+                kind(p.dimension),
                 p.to_text(r),
                 p.dimension.saturating_sub(1) + 3 - c.rank,
                 p.dimension.saturating_sub(1),
@@ -148,5 +187,16 @@ impl<Q: RationalField> FieldBoxAnalysis<Q> {
         out += "\n";
         out += &format!("decided (primes certified over K, reality decided): {}\n", self.decided()?);
         Ok(out)
+    }
+}
+
+/// The kind of a component by the dimension of its rotations: `curve of
+/// rotations` (its ideal, printed beside it, says which).
+fn kind(dimension: usize) -> String {
+    match dimension.saturating_sub(1) {
+        0 => "point of rotations".to_string(),
+        1 => "curve of rotations".into(),
+        2 => "surface of rotations".into(),
+        d => format!("{d}-fold of rotations"),
     }
 }

@@ -22,17 +22,17 @@
 
 use super::strata::{self, by_rank, CaseAnalysis, RankCases, RealPoint, Reality};
 use super::{eval_in, LinearModel};
-use crate::field::NumberField;
-use crate::poly::groebner::decompose::Params;
-use crate::poly::groebner::normal_form;
 use crate::error::Result;
+use crate::field::NumberField;
 use crate::field::{RationalField, Ring};
 use crate::mechanism::translation::Row;
+use crate::mechanism::Vec3;
+use crate::poly::groebner::decompose::Params;
 use crate::poly::groebner::decompose::{CoefficientDomain, Factorer, Prime};
+use crate::poly::groebner::normal_form;
 use crate::poly::groebner::quadratic::Quadratic;
 use crate::poly::groebner::Options;
 use crate::poly::{Poly, PolyRing};
-use crate::mechanism::Vec3;
 
 /// The linear model over K of rows (name, A row, c) computed in a ring of
 /// [`Quadratic::ring`] over (w, x, y, z): each entry reduced modulo
@@ -170,7 +170,11 @@ pub fn case_analysis_over<Q: RationalField>(
 
 /// Whether the basis of a prime over K holds s² − d (a prime of
 /// [`case_analysis_over`] always does: the check of a tampered one).
-pub fn holds_relation<Q: RationalField>(field: &Quadratic, ring: &PolyRing<Q>, basis: &[Poly<Q::Elem>]) -> Result<bool> {
+pub fn holds_relation<Q: RationalField>(
+    field: &Quadratic,
+    ring: &PolyRing<Q>,
+    basis: &[Poly<Q::Elem>],
+) -> Result<bool> {
     let rel = field.relation(ring);
     Ok(CoefficientDomain::<Q>::reduce(field, ring, &rel, basis)?.is_zero())
 }

@@ -28,7 +28,7 @@
 //! conjugate ideal, not of this one.
 
 use super::decompose::{
-    kummer_with, split_by_elimination, rational_square, Basis, CoefficientDomain, Factorer, Gens, Params, Splits, P,
+    kummer_with, rational_square, split_by_elimination, Basis, CoefficientDomain, Factorer, Gens, Params, Splits, P,
 };
 use super::{groebner_with, normal_form, Ideal, Options};
 use crate::error::{Error, Result};
@@ -54,7 +54,9 @@ impl Quadratic {
         if q.is_valid() {
             Ok(q)
         } else {
-            Err(Error::Unsupported { what: format!("Q(sqrt({d})): the radicand must be a squarefree integer other than 0 and 1") })
+            Err(Error::Unsupported {
+                what: format!("Q(sqrt({d})): the radicand must be a squarefree integer other than 0 and 1"),
+            })
         }
     }
     /// Whether d is squarefree and not 0 or 1.
@@ -103,9 +105,16 @@ impl Quadratic {
     /// The change of coordinates x_j ↦ x_j + c·s (and its inverse for −c).
     fn shift<Q: RationalField>(&self, ring: &PolyRing<Q>, p: &P<Q>, j: usize, c: i64) -> Result<P<Q>> {
         let s = ring.gen(self.s(ring));
-        let images: Vec<P<Q>> = (0..ring.nvars())
-            .map(|i| if i == j { ring.add(&ring.gen(i), &ring.scale(&s, &ring.coeff().from_i64(c))) } else { ring.gen(i) })
-            .collect();
+        let images: Vec<P<Q>> =
+            (0..ring.nvars())
+                .map(|i| {
+                    if i == j {
+                        ring.add(&ring.gen(i), &ring.scale(&s, &ring.coeff().from_i64(c)))
+                    } else {
+                        ring.gen(i)
+                    }
+                })
+                .collect();
         self.reduce_s(ring, &ring.substitute(p, ring, &images)?)
     }
     /// The main variables of `p` (those other than s that occur).
@@ -255,11 +264,8 @@ impl<Q: RationalField> CoefficientDomain<Q> for Quadratic {
     /// s² − d itself (main degree 0) is not one of the quadrics.
     fn certify_several(&self, ring: &PolyRing<Q>, basis: &[P<Q>], factor: Factorer<'_, Q>) -> Result<bool> {
         let may_be_square = |h: &P<Q>| -> Result<bool> { Ok(!self.not_square(ring, h, factor)?) };
-        let main: Basis<Q> = basis
-            .iter()
-            .filter(|g| CoefficientDomain::<Q>::main_degree(self, ring, g) > 0)
-            .cloned()
-            .collect();
+        let main: Basis<Q> =
+            basis.iter().filter(|g| CoefficientDomain::<Q>::main_degree(self, ring, g) > 0).cloned().collect();
         kummer_with(ring, Params { nx: ring.nvars() - 1 }, &main, &may_be_square)
     }
     fn dimension_of(&self, ring: &PolyRing<Q>, basis: &[P<Q>], opts: &Options) -> Result<usize> {
