@@ -133,6 +133,10 @@ fn det(a: &RatPoint, b: &RatPoint, c: &RatPoint) -> Rational {
         + &a[2] * (&b[0] * &c[1] - &b[1] * &c[0])
 }
 
+/// det[Ps − Pr, Qt − Pr, Qu − Pr] of (Pr, Ps, Qt, Qu) as text when it is
+/// not zero ([`frame_defects`]).
+pub type Coplanarity<'a, C> = dyn Fn(&[C; 3], &[C; 3], &[C; 3], &[C; 3]) -> Option<String> + 'a;
+
 /// The checks of [`Mechanism::new`] on frames with coordinates of any
 /// exact type `C` (rationals, or elements of a number field for
 /// [`crate::mechanism::field_mechanism`]): each frame has at least two
@@ -145,7 +149,7 @@ pub fn frame_defects<C: PartialEq>(
     p: &[[C; 3]],
     q: &[[C; 3]],
     pairs: &[EdgePair],
-    coplanarity: &dyn Fn(&[C; 3], &[C; 3], &[C; 3], &[C; 3]) -> Option<String>,
+    coplanarity: &Coplanarity<'_, C>,
 ) -> (Vec<EdgePair>, Vec<Defect>) {
     let mut defects = Vec::new();
     for (frame, count) in [(Frame::P, p.len()), (Frame::Q, q.len())] {

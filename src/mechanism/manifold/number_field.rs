@@ -34,6 +34,9 @@ use crate::poly::groebner::quadratic::Quadratic;
 use crate::poly::groebner::Options;
 use crate::poly::{Poly, PolyRing};
 
+/// One row before normalisation: the edge pair's name, the A row, c.
+pub type NamedRow<E> = (String, Vec3<E>, Poly<E>);
+
 /// The linear model over K of rows (name, A row, c) computed in a ring of
 /// [`Quadratic::ring`] over (w, x, y, z): each entry reduced modulo
 /// s² − d, the row divided by n2 while n2 divides all four entries (as
@@ -41,7 +44,7 @@ use crate::poly::{Poly, PolyRing};
 pub fn model_over<Q: RationalField>(
     field: &Quadratic,
     ring: PolyRing<Q>,
-    rows: Vec<(String, Vec3<Q::Elem>, Poly<Q::Elem>)>,
+    rows: Vec<NamedRow<Q::Elem>>,
 ) -> Result<LinearModel<Q>> {
     let q: [Poly<Q::Elem>; 4] = std::array::from_fn(|i| ring.gen(i));
     let n2 = (0..4).fold(ring.zero(), |s, i| ring.add(&s, &ring.mul(&q[i], &q[i])));

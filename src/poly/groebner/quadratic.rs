@@ -62,7 +62,7 @@ impl Quadratic {
     /// Whether d is squarefree and not 0 or 1.
     pub fn is_valid(&self) -> bool {
         let d = self.d.unsigned_abs();
-        self.d != 0 && self.d != 1 && (2..).take_while(|p: &u64| p * p <= d).all(|p| d % (p * p) != 0)
+        self.d != 0 && self.d != 1 && (2..).take_while(|p: &u64| p * p <= d).all(|p| !d.is_multiple_of(p * p))
     }
     /// The radicand d.
     pub fn d(&self) -> i64 {
