@@ -125,18 +125,7 @@ pub trait CoefficientDomain<Q: RationalField> {
         conditions: &mut Basis<Q>,
     ) -> Splits<Q> {
         let fs = self.main_factors(ring, factor(ring, &basis[i])?, conditions);
-        if fs.len() > 1 || fs.iter().any(|(_, e)| *e > 1) {
-            let parts = fs
-                .iter()
-                .map(|(fi, _)| {
-                    let mut next = basis.to_vec();
-                    next[i] = fi.clone();
-                    next
-                })
-                .collect();
-            return Ok(Some(parts));
-        }
-        Ok(None)
+        Ok(replace_by_factors::<Q>(basis, i, &fs))
     }
     /// Whether a reduced basis with two or more nonlinear elements is
     /// proved prime over the domain: by default Kummer theory over Q(a)
@@ -168,6 +157,24 @@ pub trait CoefficientDomain<Q: RationalField> {
     /// irreducible over the domain by the domain's own tests: `Some` when
     /// decided, `None` to ask the factorisation.
     fn irreducible(&self, ring: &PolyRing<Q>, f: &P<Q>, factor: Factorer<'_, Q>) -> Result<Option<bool>>;
+}
+
+/// The generator sets of a split of V(basis) by the factors `fs` of its
+/// element `basis[i]` (each factor replacing the element), or `None` when
+/// `fs` is a single factor of multiplicity 1 (no split).
+pub(super) fn replace_by_factors<Q: RationalField>(basis: &[P<Q>], i: usize, fs: &Factors<Q>) -> Option<Vec<Basis<Q>>> {
+    if fs.len() < 2 && fs.iter().all(|(_, e)| *e == 1) {
+        return None;
+    }
+    let parts = fs
+        .iter()
+        .map(|(fi, _)| {
+            let mut next = basis.to_vec();
+            next[i] = fi.clone();
+            next
+        })
+        .collect();
+    Some(parts)
 }
 
 /// The rationals as the coefficient domain: no parameters, every variable

@@ -28,7 +28,8 @@
 //! conjugate ideal, not of this one.
 
 use super::decompose::{
-    kummer_with, rational_square, split_by_elimination, Basis, CoefficientDomain, Factorer, Gens, Params, Splits, P,
+    kummer_with, rational_square, replace_by_factors, split_by_elimination, Basis, CoefficientDomain, Factorer, Gens,
+    Params, Splits, P,
 };
 use super::{groebner_with, normal_form, Ideal, Options};
 use crate::error::{Error, Result};
@@ -221,16 +222,7 @@ impl<Q: RationalField> CoefficientDomain<Q> for Quadratic {
         conditions: &mut Basis<Q>,
     ) -> Splits<Q> {
         let fz = factor(ring, &basis[i])?;
-        if fz.factors.len() > 1 || fz.factors.iter().any(|(_, e)| *e > 1) {
-            let parts = fz
-                .factors
-                .iter()
-                .map(|(fi, _)| {
-                    let mut next = basis.to_vec();
-                    next[i] = fi.clone();
-                    next
-                })
-                .collect();
+        if let Some(parts) = replace_by_factors::<Q>(basis, i, &fz.factors) {
             return Ok(Some(parts));
         }
         let _ = conditions;
