@@ -137,3 +137,35 @@ fn a_wrong_coordinate_is_refused_at_the_start_pose() {
     );
     assert!(FieldMechanism::new(4, p, q, pairs).is_err(), "sqrt(4) is no field");
 }
+
+/// The two paths agree, for each axis: every component of the descent to
+/// Q (its generators in the original coordinates, sqrt2 = s) generates,
+/// with s² − 2, exactly the prime over K of a component of the same rank
+/// of the analysis over Q(√2) (equal reduced Gröbner bases), and the
+/// lists have the same length (the cross-check the replacement of the
+/// descent rests on).
+#[test]
+fn the_descent_and_the_number_field_agree() {
+    use tetrapair::mechanism::boxed::descent::analyse_sqrt2_box;
+    use tetrapair::poly::groebner::groebner;
+    use tetrapair::poly::parse::parse;
+    let field = Quadratic::new(2).unwrap();
+    for axis in 0..3 {
+        let an = sqrt2_box(QMal, axis);
+        let d = analyse_sqrt2_box(axis, QMal, &ManifoldBudget::default()).unwrap();
+        let r = &an.model.ring;
+        let ours: Vec<_> = an.cases.components.iter().map(|c| (c.rank, c.piece.prime.basis.clone())).collect();
+        assert_eq!(ours.len(), d.components.len(), "axis {axis}");
+        for c in &d.components {
+            let mut gens: Vec<_> =
+                c.rotations_original.iter().map(|g| parse(r, &g.replace("sqrt2", "s")).unwrap()).collect();
+            gens.push(field.relation(r));
+            let basis = groebner(r, &gens).unwrap();
+            assert!(
+                ours.contains(&(c.rank, basis)),
+                "axis {axis}: {:?} is not a component over K",
+                c.rotations_original
+            );
+        }
+    }
+}
