@@ -20,6 +20,7 @@ pub mod function_field;
 pub mod geometry;
 pub mod least;
 pub mod least_params;
+pub mod over_field;
 pub mod physical;
 pub mod poses;
 pub mod proofs;
