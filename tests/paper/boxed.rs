@@ -389,7 +389,8 @@ fn function_field_square_face_and_cube() {
 
 #[test]
 fn boxed_family_decides_b01_to_b04() {
-    use tetrapair::proof::families::boxed::{run, run_in, Input};
+    use tetrapair::proof::families::boxed::{run, run_on, Input};
+    use tetrapair::proof::Backend;
     let out = run().unwrap();
     let v: Vec<(String, String)> = out.claims.iter().map(|c| (c.id().to_string(), c.verdict().to_string())).collect();
     assert_eq!(
@@ -406,13 +407,13 @@ fn boxed_family_decides_b01_to_b04() {
     let mut bad = Input::paper();
     bad.curves = false;
     bad.only = vec!["B03".into()];
-    let out = run_in(QMal, &bad).unwrap();
+    let out = run_on(Backend::Malachite, &bad).unwrap();
     assert_eq!(out.claims[0].verdict().to_string(), "open");
     // Mutation: claiming 7 cube components turns B02 against the count.
     let mut bad = Input::paper();
     bad.cube_components = 7;
     bad.only = vec!["B02".into()];
-    let out = run_in(tetrapair::field::QNum, &bad).unwrap();
+    let out = run_on(Backend::Num, &bad).unwrap();
     assert_eq!(out.claims.len(), 1);
     assert_eq!(out.claims[0].id(), "B02");
     assert_ne!(out.claims[0].verdict().to_string(), "proved");

@@ -198,13 +198,12 @@ fn convexity_catches_a_flipped_rotation_sign() {
 fn boxed_catches_a_wrong_box_given_as_the_cube() {
     use malachite_q::Rational;
     use tetrapair::mechanism::linkage::Mechanism;
-    use tetrapair::proof::families::boxed;
+    use tetrapair::proof::{families::boxed, Backend};
     let only = vec!["B02".to_string()];
     let paper =
-        boxed::run_in(tetrapair::field::QMal, &boxed::Input { only: only.clone(), ..boxed::Input::paper() }).unwrap();
+        boxed::run_on(Backend::Malachite, &boxed::Input { only: only.clone(), ..boxed::Input::paper() }).unwrap();
     let wrong = Mechanism::boxed(Rational::from(2), Rational::from(2), Rational::from(3)).expect("positive sizes");
-    let bad =
-        boxed::run_in(tetrapair::field::QMal, &boxed::Input { cube: wrong, only, ..boxed::Input::paper() }).unwrap();
+    let bad = boxed::run_on(Backend::Malachite, &boxed::Input { cube: wrong, only, ..boxed::Input::paper() }).unwrap();
     let b02 = bad.claims.iter().find(|c| c.id() == "B02").expect("B02");
     assert!(
         b02.obligations().iter().any(|o| !o.checked() && o.statement().contains("components of the box 2 × 2 × 2")),

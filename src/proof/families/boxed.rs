@@ -75,6 +75,16 @@ pub fn run() -> Result<FamilyOutcome> {
     run_in(QMal, &Input::paper())
 }
 
+/// The family on `input` over the backend's rational field: [`run_in`]
+/// compiled once in the library for both backends, so that a caller (the
+/// binary, a test) does not compile the box claims' analyses again.
+pub fn run_on(backend: crate::proof::Backend, input: &Input) -> Result<FamilyOutcome> {
+    match backend {
+        crate::proof::Backend::Malachite => run_in(QMal, input),
+        crate::proof::Backend::Num => run_in(crate::field::QNum, input),
+    }
+}
+
 /// The family on `input` over the rational field `coeff`.
 pub fn run_in<Q: RationalField>(coeff: Q, input: &Input) -> Result<FamilyOutcome> {
     let budget = ManifoldBudget::default();
@@ -554,11 +564,5 @@ pub const CLAIMS: SideClaims = SideClaims {
 /// (open claims included), 1 when one failed, 2 on a bad argument or an
 /// internal error.
 pub fn main_with_args(args: &[String]) -> i32 {
-    CLAIMS.main(args, &|backend, only| {
-        let input = Input { only, ..Input::paper() };
-        match backend {
-            crate::proof::Backend::Malachite => run_in(QMal, &input),
-            crate::proof::Backend::Num => run_in(crate::field::QNum, &input),
-        }
-    })
+    CLAIMS.main(args, &|backend, only| run_on(backend, &Input { only, ..Input::paper() }))
 }
