@@ -407,8 +407,9 @@ fn symbolic_box_curve_proved_over_the_function_field() {
     // with its derived translation; named from its computed properties.
     // In process: the front end the binary calls (`cli::components::run`,
     // all but clap's parsing and the printing), so the analysis is the one
-    // the paper tests of this binary compute (remembered per process); the
-    // text report below runs the binary end to end.
+    // the paper tests of this binary compute (remembered per process). The
+    // binary's own path (clap, `Output::emit`) is run end to end on the
+    // other boxes above.
     use tetrapair::cli::components::{run, ComponentsArgs};
     let args = ComponentsArgs {
         box_: Some("a, b, c".into()),
@@ -496,11 +497,21 @@ fn symbolic_box_same_on_one_and_two_threads() {
     assert!(err.contains("--threads"), "{err}");
 }
 
-/// The text form of the same analysis as the test above (a test of its own,
-/// so that the two runs of the generic box go on side by side).
+/// The text form of the same analysis as the test above, in process like
+/// it (the binary's `main` prints this `Output` as it is), so that the
+/// generic box is analysed once in the suite, not again in a child process.
 #[test]
 fn symbolic_box_curve_in_the_text_report() {
-    let (code, text, err) = tetrapair(&["components", "--box", "a, b, c"]);
+    use tetrapair::cli::components::{run, ComponentsArgs};
+    let args = ComponentsArgs {
+        box_: Some("a, b, c".into()),
+        mechanism: None,
+        parallelepiped: None,
+        sweep: None,
+        format: tetrapair::cli::Format::Text,
+        threads: None,
+    };
+    let tetrapair::cli::Output { stdout: text, stderr: err, code } = run(&args);
     assert_eq!(code, 0, "{err}");
     assert!(text.contains("verdict: proved ("), "{text}");
     assert!(!text.contains("closed form holding: false"), "{text}");
