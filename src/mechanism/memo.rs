@@ -6,10 +6,15 @@
 //! the first result, which is what a recomputation gives: the analyses
 //! kept here are functions of their keys, and their canonical forms do not
 //! depend on the number of threads. Only finished results are kept (an
-//! error, which may come from a time budget, is never remembered), and no
-//! lock is held while a result is computed: the analyses run on rayon's
-//! pool, whose workers may start another one, so two requests at the same
-//! moment may both compute it.
+//! error, which may come from a time budget, is never remembered).
+//!
+//! Two requests for one key at the same moment: a thread outside rayon's
+//! pool (a test thread, the main thread) waits while another computes that
+//! key, then takes its result; a worker of the pool never waits, it
+//! computes. **Invariant:** only threads outside the pool wait, and a
+//! computing thread waits only on the pool's jobs, so no cycle of waits can
+//! form (the analyses run on the pool, whose workers may start another
+//! one while a job of theirs is pending).
 
 use std::any::Any;
 use std::sync::{Arc, Mutex};
@@ -17,12 +22,25 @@ use std::sync::{Arc, Mutex};
 /// A process-wide table from keys `K` to results of any type.
 pub struct Memo<K> {
     done: Mutex<Vec<(K, Arc<dyn Any + Send + Sync>)>>,
+    /// A gate per key being computed, for the threads that wait.
+    gates: Mutex<Vec<(K, Arc<Mutex<()>>)>>,
 }
 
-impl<K: PartialEq> Memo<K> {
+impl<K: PartialEq + Clone> Memo<K> {
     /// An empty table (for a `static`).
     pub const fn new() -> Memo<K> {
-        Memo { done: Mutex::new(Vec::new()) }
+        Memo { done: Mutex::new(Vec::new()), gates: Mutex::new(Vec::new()) }
+    }
+
+    /// The gate of `key` (made on first use).
+    fn gate(&self, key: &K) -> Arc<Mutex<()>> {
+        let mut gates = self.gates.lock().unwrap_or_else(|e| e.into_inner());
+        if let Some((_, g)) = gates.iter().find(|(k, _)| k == key) {
+            return g.clone();
+        }
+        let g = Arc::new(Mutex::new(()));
+        gates.push((key.clone(), g.clone()));
+        g
     }
 
     /// A clone of the result remembered for `key`, if there is one of type `T`.
@@ -48,13 +66,25 @@ impl<K: PartialEq> Memo<K> {
         if let Some(hit) = self.recall::<T>(&key) {
             return Ok(hit);
         }
+        if rayon::current_thread_index().is_some() {
+            let value = compute()?;
+            self.remember(key, &value);
+            return Ok(value);
+        }
+        // Outside the pool: one computes, the others wait at the gate and
+        // then find its result (or, after an error, compute in turn).
+        let gate = self.gate(&key);
+        let _turn = gate.lock().unwrap_or_else(|e| e.into_inner());
+        if let Some(hit) = self.recall::<T>(&key) {
+            return Ok(hit);
+        }
         let value = compute()?;
         self.remember(key, &value);
         Ok(value)
     }
 }
 
-impl<K: PartialEq> Default for Memo<K> {
+impl<K: PartialEq + Clone> Default for Memo<K> {
     fn default() -> Memo<K> {
         Memo::new()
     }
@@ -86,5 +116,28 @@ mod tests {
         let c: Result<String, ()> = memo.get_or_compute(2, || Ok("two".to_string()));
         let d: Result<u8, ()> = memo.get_or_compute(1, || Ok(7));
         assert_eq!((c, d), (Ok("two".to_string()), Ok(7)));
+    }
+
+    #[test]
+    fn threads_outside_the_pool_wait_for_one_computation() {
+        use std::sync::atomic::{AtomicUsize, Ordering};
+        let memo: Memo<u32> = Memo::new();
+        let calls = AtomicUsize::new(0);
+        let results: Vec<Result<u64, ()>> = std::thread::scope(|s| {
+            let handles: Vec<_> = (0..4)
+                .map(|_| {
+                    s.spawn(|| {
+                        memo.get_or_compute(9, || {
+                            calls.fetch_add(1, Ordering::SeqCst);
+                            std::thread::sleep(std::time::Duration::from_millis(50));
+                            Ok(81)
+                        })
+                    })
+                })
+                .collect();
+            handles.into_iter().map(|h| h.join().expect("no panic")).collect()
+        });
+        assert_eq!(results, vec![Ok(81); 4]);
+        assert_eq!(calls.load(Ordering::SeqCst), 1);
     }
 }
