@@ -124,8 +124,7 @@ pub trait CoefficientDomain<Q: RationalField> {
         factor: Factorer<'_, Q>,
         conditions: &mut Basis<Q>,
     ) -> Splits<Q> {
-        let fs = self.main_factors(ring, factor(ring, &basis[i])?, conditions);
-        Ok(replace_by_factors::<Q>(basis, i, &fs))
+        split_by_factors(self, ring, basis, i, factor, conditions)
     }
     /// Whether a reduced basis with two or more nonlinear elements is
     /// proved prime over the domain: by default Kummer theory over Q(a)
@@ -157,6 +156,22 @@ pub trait CoefficientDomain<Q: RationalField> {
     /// irreducible over the domain by the domain's own tests: `Some` when
     /// decided, `None` to ask the factorisation.
     fn irreducible(&self, ring: &PolyRing<Q>, f: &P<Q>, factor: Factorer<'_, Q>) -> Result<Option<bool>>;
+}
+
+/// The default split of [`CoefficientDomain::split_element`]: the factors
+/// over the domain of `basis[i]`'s factorisation over Q in all variables
+/// ([`CoefficientDomain::main_factors`]), each replacing the element, or
+/// `None` when it does not factor. Q(√d) tries it before its norm split.
+pub(super) fn split_by_factors<Q: RationalField, D: CoefficientDomain<Q> + ?Sized>(
+    domain: &D,
+    ring: &PolyRing<Q>,
+    basis: &[P<Q>],
+    i: usize,
+    factor: Factorer<'_, Q>,
+    conditions: &mut Basis<Q>,
+) -> Splits<Q> {
+    let fs = domain.main_factors(ring, factor(ring, &basis[i])?, conditions);
+    Ok(replace_by_factors::<Q>(basis, i, &fs))
 }
 
 /// The generator sets of a split of V(basis) by the factors `fs` of its

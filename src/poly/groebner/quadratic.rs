@@ -28,7 +28,7 @@
 //! conjugate ideal, not of this one.
 
 use super::decompose::{
-    kummer_with, rational_square, replace_by_factors, split_by_elimination, Basis, CoefficientDomain, Factorer, Gens,
+    kummer_with, rational_square, split_by_elimination, split_by_factors, Basis, CoefficientDomain, Factorer, Gens,
     Params, Splits, P,
 };
 use super::{groebner_with, normal_form, Ideal, Options};
@@ -221,11 +221,9 @@ impl<Q: RationalField> CoefficientDomain<Q> for Quadratic {
         factor: Factorer<'_, Q>,
         conditions: &mut Basis<Q>,
     ) -> Splits<Q> {
-        let fz = factor(ring, &basis[i])?;
-        if let Some(parts) = replace_by_factors::<Q>(basis, i, &fz.factors) {
+        if let Some(parts) = split_by_factors(self, ring, basis, i, factor, conditions)? {
             return Ok(Some(parts));
         }
-        let _ = conditions;
         if CoefficientDomain::<Q>::main_degree(self, ring, &basis[i]) < 2 {
             return Ok(None);
         }
