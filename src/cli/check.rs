@@ -5,7 +5,7 @@
 use super::{joined_or_none, json_text, list, Format, Output};
 use crate::error::{BudgetKind, Error};
 use crate::mechanism::check::{
-    check_for, Backend, CheckInput, CheckOutcome, CheckReport, Method, RotationInput, DEGREE_BUDGET,
+    check_for, check_for_field, Backend, CheckInput, CheckOutcome, CheckReport, Method, RotationInput, DEGREE_BUDGET,
 };
 
 /// Arguments of `check`.
@@ -32,7 +32,9 @@ pub struct CheckArgs {
     #[arg(long = "box", allow_hyphen_values = true, conflicts_with_all = ["mechanism", "parallelepiped"])]
     pub box_: Option<String>,
     /// A mechanism file (see `components --mechanism`): any two rigid
-    /// frames with their edge pairs; the motion moves its frame Q.
+    /// frames with their edge pairs, coordinates rational or in one field
+    /// Q(sqrt(d)) (then the residuals are computed in Q(sqrt(d)), and the
+    /// candidate may use sqrt(d)); the motion moves its frame Q.
     #[arg(long, conflicts_with = "parallelepiped")]
     pub mechanism: Option<String>,
     /// The parallelepiped "u1,u2,u3; v1,v2,v3; t1,t2,t3" (see `components
@@ -75,6 +77,14 @@ pub fn run(a: &CheckArgs) -> Output {
         Err(e) => return fail(e),
     };
     let backend = a.backend;
+    let over_field = match super::mechanism_file::field_mechanism_arg(a.mechanism.as_deref()) {
+        Ok(f) => f,
+        Err(e) => return fail(e),
+    };
+    let input = CheckInput { rotation, translation };
+    if let Some((_, m)) = over_field {
+        return answer(check_for_field(&m, &input, backend), a.format);
+    }
     let given = match super::mechanism_file::mechanism_arg(a.mechanism.as_deref(), a.parallelepiped.as_deref()) {
         Ok(g) => g,
         Err(e) => return fail(e),
@@ -89,7 +99,14 @@ pub fn run(a: &CheckArgs) -> Output {
             Err(e) => return fail(e),
         },
     };
-    let report = match check_for(&mechanism, &CheckInput { rotation, translation }, backend) {
+    answer(check_for(&mechanism, &input, backend), a.format)
+}
+
+/// The output of a check's result: its report as text or JSON with exit
+/// status 0 (proved) or 1 (refuted), or the message of exit status 2.
+fn answer(result: crate::error::Result<CheckReport>, format: Format) -> Output {
+    let fail = |msg: String| Output::error("tetrapair check", &msg, format);
+    let report = match result {
         Ok(r) => r,
         Err(e @ Error::BudgetExceeded { what: BudgetKind::Degree, .. }) => {
             return fail(format!(
@@ -105,7 +122,7 @@ pub fn run(a: &CheckArgs) -> Output {
         CheckOutcome::Identity => 0,
         CheckOutcome::Fails(_) => 1,
     };
-    let text = match a.format {
+    let text = match format {
         Format::Json => json_text(&to_json(&report)),
         Format::Text => to_text(&report),
     };

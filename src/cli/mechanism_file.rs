@@ -134,15 +134,38 @@ fn value_datum(v: &toml_edit::Value) -> Datum {
     }
 }
 
-/// The mechanism of `--mechanism FILE` or `--parallelepiped "u; v; t"`
-/// (at most one is given; clap enforces it): `Ok(None)` when neither is,
-/// else the mechanism with a label for the output (the file's `name`, else
-/// its path; the flag's text). The error is the message of exit status 2.
+/// The mechanism over Q(√d) of `--mechanism FILE` when the file's
+/// coordinates call `sqrt` ([`crate::mechanism::file::validate_over_field`]):
+/// `Ok(None)` when no path is given or the file is rational (then
+/// [`mechanism_arg`] reads it over Q). The error is the message of exit
+/// status 2 (a file that cannot be read, or any defect of a file over K).
+pub fn field_mechanism_arg(
+    mechanism: Option<&str>,
+) -> Result<Option<(String, crate::mechanism::field_mechanism::FieldMechanism)>, String> {
+    let Some(path) = mechanism else { return Ok(None) };
+    let over = read_datum(path)
+        .and_then(|d| crate::mechanism::file::validate_over_field(&d))
+        .map_err(|e| format!("--mechanism {path}: {e}"))?;
+    Ok(over.map(|f| (f.name.clone().unwrap_or_else(|| path.to_string()), f.mechanism)))
+}
+
+/// The mechanism over Q of `--mechanism FILE` or `--parallelepiped "u; v;
+/// t"` (at most one is given; clap enforces it): `Ok(None)` when neither
+/// is, else the mechanism with a label for the output (the file's `name`,
+/// else its path; the flag's text). The error is the message of exit
+/// status 2; a valid file over Q(√d) ([`field_mechanism_arg`]) gets one
+/// message naming its field and the commands that take it.
 pub fn mechanism_arg(
     mechanism: Option<&str>,
     parallelepiped: Option<&str>,
 ) -> Result<Option<(String, crate::mechanism::Mechanism)>, String> {
     if let Some(path) = mechanism {
+        if let Some((_, m)) = field_mechanism_arg(Some(path))? {
+            return Err(format!(
+                "--mechanism {path}: its coordinates lie in Q(sqrt({})); this command takes a mechanism over Q (`tetrapair components --mechanism` and `tetrapair check --mechanism` take one over Q(sqrt(d)))",
+                m.field().d()
+            ));
+        }
         let f = load(path).map_err(|e| format!("--mechanism {path}: {e}"))?;
         return Ok(Some((f.name.clone().unwrap_or_else(|| path.to_string()), f.mechanism)));
     }

@@ -20,8 +20,11 @@
 //!
 //! One square root per check: `sqrt(n)` for one squarefree n > 1 (powers
 //! of squares fold, `sqrt(8) = 2*sqrt(2)`); the coefficients then lie in
-//! Q(√n), a [`NumberField`] with an exact real embedding.
+//! Q(√n), a [`NumberField`] with an exact real embedding. A mechanism
+//! whose coordinates lie in Q(√d) ([`check_for_field`]) fixes that field:
+//! the candidate may use `sqrt(d)` and no other root.
 
+use super::field_mechanism::FieldMechanism;
 use super::linkage::Mechanism;
 use super::rotation::quaternion_matrix;
 use crate::error::BudgetKind;
@@ -216,10 +219,22 @@ pub fn check(input: &CheckInput, backend: Backend) -> Result<CheckReport> {
 /// lengths. Errors as [`check`], and [`Error::Unsupported`] when a vertex
 /// coordinate's numerator or denominator does not fit in 64 bits.
 pub fn check_for(mechanism: &Mechanism, input: &CheckInput, backend: Backend) -> Result<CheckReport> {
-    let geometry = Geometry::of(mechanism)?;
+    check_geometry(&Geometry::of(mechanism)?, input, backend)
+}
+
+/// [`check_for`] against a mechanism over Q(√d) (issue #23 item 5: a file
+/// with `sqrt(…)` coordinates, [`FieldMechanism`]): the residuals are
+/// computed in Q(√d)[parameters], so the candidate may use `sqrt(d)` (the
+/// same d) and no other square root ([`Error::Unsupported`] names both).
+pub fn check_for_field(mechanism: &FieldMechanism, input: &CheckInput, backend: Backend) -> Result<CheckReport> {
+    check_geometry(&Geometry::of_field(mechanism)?, input, backend)
+}
+
+/// The check of `input` against the mechanism `geometry` (see [`check`]).
+fn check_geometry(geometry: &Geometry, input: &CheckInput, backend: Backend) -> Result<CheckReport> {
     let ents = entries(input)?;
     let mut params: Vec<String> = Vec::new();
-    let mut radicands: Vec<u64> = Vec::new();
+    let mut radicands: Vec<u64> = geometry.radicand.into_iter().collect();
     let mut bound = 0u64;
     for (what, e) in &ents {
         for n in e.names() {
@@ -239,14 +254,20 @@ pub fn check_for(mechanism: &Mechanism, input: &CheckInput, backend: Backend) ->
     }
     if radicands.len() > 1 {
         return Err(Error::Unsupported {
-            what: format!(
-                "more than one square root in one check (sqrt({}) and sqrt({})); one squarefree radicand per check",
-                radicands[0], radicands[1]
-            ),
+            what: match geometry.radicand {
+                Some(d) => format!(
+                    "the mechanism's coordinates lie in Q(sqrt({d})) and the candidate uses sqrt({}); one squarefree radicand per check",
+                    radicands[1]
+                ),
+                None => format!(
+                    "more than one square root in one check (sqrt({}) and sqrt({})); one squarefree radicand per check",
+                    radicands[0], radicands[1]
+                ),
+            },
         });
     }
     let names: Vec<&str> = params.iter().map(|s| s.as_str()).collect();
-    let job = Job { names: &names, ents: &ents, input, bound, geometry: &geometry };
+    let job = Job { names: &names, ents: &ents, input, bound, geometry };
     match (radicands.first(), backend) {
         (None, Backend::Malachite) => job.run(QMal, "Q".into(), None),
         (None, Backend::Num) => job.run(QNum, "Q".into(), None),
@@ -286,41 +307,75 @@ struct Job<'a> {
     geometry: &'a Geometry,
 }
 
-/// The geometry of the checked mechanism as small ratios (every field
-/// embeds them with [`Field::from_ratio`]).
+/// A ratio n/d of 64-bit integers (every field embeds it with
+/// [`Field::from_ratio`]).
+type Ratio = (i64, i64);
+
+/// A coordinate p + r·√d of the checked mechanism: `(p, r)`, r = (0, 1)
+/// for a rational mechanism.
+type Coord = (Ratio, Ratio);
+
+/// The geometry of the checked mechanism as small ratios, its coordinates
+/// in Q or in Q(√d) (`radicand` = Some(d)).
 struct Geometry {
-    /// Pi and Qi (1-based in `p[i - 1]`), each coordinate (num, den).
-    p: Vec<[(i64, i64); 3]>,
-    q: Vec<[(i64, i64); 3]>,
+    /// Pi and Qi (1-based in `p[i - 1]`).
+    p: Vec<[Coord; 3]>,
+    q: Vec<[Coord; 3]>,
     /// The paired edges of the mechanism.
     pairs: Vec<crate::mechanism::frames::EdgePair>,
     /// The edges of Q ([`Mechanism::edges`]).
     edges: Vec<(usize, usize)>,
-    /// |Qt − Qu|² for the edges in that order.
-    lengths: Vec<(i64, i64)>,
+    /// The squarefree d of the field of the coordinates, `None` for Q.
+    radicand: Option<u64>,
+}
+
+/// A rational as a 64-bit ratio, or [`Error::Unsupported`].
+fn ratio(r: &malachite_q::Rational) -> Result<Ratio> {
+    let n = i64::try_from(r.numerator_ref()).ok().map(|n| if *r < 0 { -n } else { n });
+    let d = i64::try_from(r.denominator_ref()).ok();
+    match (n, d) {
+        (Some(n), Some(d)) => Ok((n, d)),
+        _ => Err(Error::Unsupported {
+            what: format!("a vertex coordinate {r} beyond 64-bit numerators and denominators"),
+        }),
+    }
 }
 
 impl Geometry {
     fn of(m: &Mechanism) -> Result<Geometry> {
-        let ratio = |r: &malachite_q::Rational| -> Result<(i64, i64)> {
-            let n = i64::try_from(r.numerator_ref()).ok().map(|n| if *r < 0 { -n } else { n });
-            let d = i64::try_from(r.denominator_ref()).ok();
-            match (n, d) {
-                (Some(n), Some(d)) => Ok((n, d)),
-                _ => Err(Error::Unsupported {
-                    what: format!("a vertex coordinate {r} beyond 64-bit numerators and denominators"),
-                }),
-            }
-        };
-        let point = |v: &crate::mechanism::linkage::RatPoint| -> Result<[(i64, i64); 3]> {
-            Ok([ratio(&v[0])?, ratio(&v[1])?, ratio(&v[2])?])
+        let point = |v: &crate::mechanism::linkage::RatPoint| -> Result<[Coord; 3]> {
+            Ok([(ratio(&v[0])?, (0, 1)), (ratio(&v[1])?, (0, 1)), (ratio(&v[2])?, (0, 1))])
         };
         let p = (1..=m.p_count()).map(|i| point(m.p(i))).collect::<Result<_>>()?;
         let q = (1..=m.q_count()).map(|i| point(m.q(i))).collect::<Result<_>>()?;
-        let edges = m.edges();
-        let lengths = edges.iter().map(|&(t, u)| ratio(&m.edge_length_squared(t, u))).collect::<Result<_>>()?;
-        Ok(Geometry { p, q, pairs: m.edge_pairs().to_vec(), edges, lengths })
+        Ok(Geometry { p, q, pairs: m.edge_pairs().to_vec(), edges: m.edges(), radicand: None })
     }
+
+    fn of_field(m: &FieldMechanism) -> Result<Geometry> {
+        let point = |v: &crate::mechanism::field_mechanism::FieldPoint| -> Result<[Coord; 3]> {
+            let c = |i: usize| -> Result<Coord> { Ok((ratio(&v[i][0])?, ratio(&v[i][1])?)) };
+            Ok([c(0)?, c(1)?, c(2)?])
+        };
+        let p = (1..=m.p_count()).map(|i| point(m.p(i))).collect::<Result<_>>()?;
+        let q = (1..=m.q_count()).map(|i| point(m.q(i))).collect::<Result<_>>()?;
+        let edges = (1..=m.q_count()).flat_map(|t| (t + 1..=m.q_count()).map(move |u| (t, u))).collect();
+        let d = u64::try_from(m.field().d())
+            .map_err(|_| Error::Unsupported { what: format!("a mechanism over Q(sqrt({}))", m.field().d()) })?;
+        Ok(Geometry { p, q, pairs: m.edge_pairs().to_vec(), edges, radicand: Some(d) })
+    }
+}
+
+/// The coordinate (p, r) as p + r·g in `k` (g = √d, the field's root;
+/// [`Error::Unsupported`] when r ≠ 0 and the field has no root).
+fn embed<F: Field>(k: &F, root: &Option<(u64, F::Elem)>, &((pn, pd), (rn, rd)): &Coord) -> Result<F::Elem> {
+    let p = k.from_ratio(pn, pd)?;
+    if rn == 0 {
+        return Ok(p);
+    }
+    let Some((_, g)) = root else {
+        return Err(Error::Unsupported { what: "a coordinate with a square root over Q".into() });
+    };
+    Ok(k.add(&p, &k.mul(&k.from_ratio(rn, rd)?, g)))
 }
 
 impl Job<'_> {
@@ -527,8 +582,8 @@ fn residuals<F: Field>(
             let mut out = Vec::with_capacity(3);
             for r in 0..3 {
                 let mut acc = Poly::zero();
-                for (c, &(vn, vd)) in v.iter().enumerate() {
-                    acc = ring.add(&acc, &ring.scale(&rn[r][c], &ring.coeff().from_ratio(vn, vd)?));
+                for (c, x) in v.iter().enumerate() {
+                    acc = ring.add(&acc, &ring.scale(&rn[r][c], &embed(&k, root, x)?));
                 }
                 out.push(ring.add(&ring.try_mul(&acc, &bd)?, &ring.try_mul(&rd, &bn[r])?));
             }
@@ -539,8 +594,8 @@ fn residuals<F: Field>(
     for pair in &geometry.pairs {
         let k = ring.coeff();
         let (pr, ps) = (geometry.p[pair.r - 1], geometry.p[pair.s - 1]);
-        let prk: Vec<F::Elem> = pr.iter().map(|&(n, d)| k.from_ratio(n, d)).collect::<Result<_>>()?;
-        let psk: Vec<F::Elem> = ps.iter().map(|&(n, d)| k.from_ratio(n, d)).collect::<Result<_>>()?;
+        let prk: Vec<F::Elem> = pr.iter().map(|x| embed(k, root, x)).collect::<Result<_>>()?;
+        let psk: Vec<F::Elem> = ps.iter().map(|x| embed(k, root, x)).collect::<Result<_>>()?;
         let col = |q: &[Poly<F::Elem>; 3]| -> Vec<Poly<F::Elem>> {
             (0..3).map(|c| ring.sub(&q[c], &ring.scale(&den, &prk[c]))).collect()
         };
@@ -550,9 +605,15 @@ fn residuals<F: Field>(
         let m = Matrix::from_fn(3, 3, |r, c| [&a, &t, &u][c][r].clone());
         residuals.push((pair.name(), det3(ring, &m)?));
     }
-    for (&(t, u), &(ln, ld)) in geometry.edges.iter().zip(&geometry.lengths) {
+    for &(t, u) in &geometry.edges {
         afford(most(&moved[t - 1]).max(den.nterms()), most(&moved[u - 1]).max(den.nterms()))?;
-        let mut acc = ring.neg(&ring.scale(&ring.try_mul(&den, &den)?, &ring.coeff().from_ratio(ln, ld)?));
+        // |Qt − Qu|² at the start pose, in the field.
+        let mut length = k.zero();
+        for (a, b) in geometry.q[t - 1].iter().zip(&geometry.q[u - 1]) {
+            let e = k.sub(&embed(&k, root, a)?, &embed(&k, root, b)?);
+            length = k.add(&length, &k.mul(&e, &e));
+        }
+        let mut acc = ring.neg(&ring.scale(&ring.try_mul(&den, &den)?, &length));
         for (a, b) in moved[t - 1].iter().zip(&moved[u - 1]) {
             let d = ring.sub(a, b);
             acc = ring.add(&acc, &ring.try_mul(&d, &d)?);

@@ -28,7 +28,7 @@
 //! `"1 + sqrt(2)"`; n a positive integer, `sqrt(4)` = 2) is a mechanism
 //! over one real quadratic field Q(√d) ([`validate_over_field`], a
 //! [`FieldMechanism`] validated exactly in K; two different square roots
-//! in one file are a defect), analysed by `components` only; [`validate`]
+//! in one file are a defect), analysed by `components` and `check` only; [`validate`]
 //! refuses it with a message saying so. The file is validated at the start pose (q = (1, 0,
 //! 0, 0), b = 0) by [`Mechanism::new`]: every pair coplanar, no paired edge
 //! degenerate, no pair twice, every named vertex present; **every** defect
@@ -241,7 +241,7 @@ fn coordinate(vertex: &str, index: usize, v: &Datum, binding: Binding<'_>) -> Re
         return Err(err(
             text.clone(),
             if c.name == "sqrt" {
-                "`sqrt(…)` makes this a mechanism over a number field Q(sqrt(d)); only `tetrapair components --mechanism` analyses one".to_string()
+                "`sqrt(…)` makes this a mechanism over a number field Q(sqrt(d)); only `tetrapair components --mechanism` and `tetrapair check --mechanism` take one".to_string()
             } else {
                 format!("`{}(…)` is not supported: coordinates are rational or in one field Q(sqrt(d))", c.name)
             },

@@ -105,3 +105,49 @@ fn bad_input_is_exit_2_with_a_message() {
         assert!(v["error"].is_string(), "JSON mode reports the error as JSON too");
     }
 }
+
+const SQRT2_BOX: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/data/mechanisms/box_sqrt2_sqrt2_1.json");
+
+/// A mechanism file over Q(√2) (the box (√2, √2, 1) of claim B03): the
+/// residuals are computed in Q(√2). The half-turn about z keeps a plane
+/// of translations; the rotation q = (−√2, −1, 1, 0) of a component of
+/// rank 2 keeps the line b = (−u − √2, u, 1), and its conjugate
+/// b = (−u + √2, u, 1) is refuted with a witness; a candidate in another
+/// field is refused, and so is the file by `limit`, `poses`, `report`.
+#[test]
+fn a_mechanism_over_q_sqrt2_is_checked_in_that_field() {
+    for backend in ["malachite", "num"] {
+        let (code, v, err) = check(&[
+            "--mechanism",
+            SQRT2_BOX,
+            "--quaternion",
+            "0,0,0,1",
+            "--translation",
+            "u,v,0",
+            "--backend",
+            backend,
+        ]);
+        assert_eq!(
+            (code, v["verdict"].as_str(), v["field"].as_str()),
+            (0, Some("proved"), Some("Q(sqrt(2))")),
+            "{err}"
+        );
+        let line = ["--mechanism", SQRT2_BOX, "--quaternion", "-sqrt(2),-1,1,0", "--backend", backend];
+        let (code, v, err) = check(&[&line[..], &["--translation", "-u - sqrt(2), u, 1"]].concat());
+        assert_eq!((code, v["verdict"].as_str()), (0, Some("proved")), "{err}");
+        assert!(v["constraints"].as_array().unwrap().iter().all(|c| c["zero"] == true));
+        let (code, v, _) = check(&[&line[..], &["--translation", "-u + sqrt(2), u, 1"]].concat());
+        assert_eq!((code, v["verdict"].as_str()), (1, Some("refuted")));
+        assert!(v["witness"]["value"].is_string() && v["witness"]["value"] != "0");
+    }
+    let (code, _, err) = check(&["--mechanism", SQRT2_BOX, "--quaternion", "1,0,0,sqrt(3)", "--translation", "0,0,0"]);
+    assert_eq!(code, 2);
+    assert!(err.contains("Q(sqrt(2))") && err.contains("sqrt(3)"), "{err}");
+    // The commands over Q only refuse the file with one message.
+    for args in [&["limit", "--axis", "0,0,1"][..], &["poses"], &["report", "--out", "unused-dir"]] {
+        let (code, out, err) = tetrapair(&[args, &["--mechanism", SQRT2_BOX]].concat());
+        assert_eq!(code, 2, "{args:?}: {out}");
+        assert_eq!(err.matches("lie in Q(sqrt(2))").count(), 1, "one message, not one per coordinate: {args:?}: {err}");
+        assert!(err.contains("this command takes a mechanism over Q"), "{args:?}: {err}");
+    }
+}
