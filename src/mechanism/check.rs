@@ -19,7 +19,8 @@
 //! [`Error::BudgetExceeded`] naming it.
 //!
 //! One square root per check: `sqrt(n)` for one squarefree n > 1 (powers
-//! of squares fold, `sqrt(8) = 2*sqrt(2)`); the coefficients then lie in
+//! of squares fold, `sqrt(8) = 2*sqrt(2)`; a fraction is read as
+//! √(p/q) = √(p·q)/q, `sqrt(1/2) = sqrt(2)/2`); the coefficients then lie in
 //! Q(√n), a [`NumberField`] with an exact real embedding. A mechanism
 //! whose coordinates lie in Q(√d) ([`check_for_field`]) fixes that field:
 //! the candidate may use `sqrt(d)` and no other root.
@@ -535,14 +536,18 @@ fn residuals<F: Field>(
         if name != "sqrt" {
             return None;
         }
-        // The radicands were checked by `Expr::sqrt_radicands`.
-        let n: u64 = arg.trim().parse().ok()?;
-        let (m, sq) = square_split(n);
-        let m = k.from_i64(m as i64);
+        // The radicands were checked by `Expr::sqrt_radicands`:
+        // sqrt(p/q) = m·√sq / q with p·q = m²·sq.
+        let (p, q) = crate::poly::parse::sqrt_argument(arg)?;
+        let (m, sq) = square_split(p * q);
+        let m = match k.from_ratio(m as i64, q as i64) {
+            Ok(m) => m,
+            Err(e) => return Some(Err(e)),
+        };
         Some(match (root, sq) {
             (_, 1) => Ok(m),
             (Some((r, g)), s) if *r == s => Ok(k.mul(&m, g)),
-            _ => Err(Error::Unsupported { what: format!("sqrt({n}) outside the field") }),
+            _ => Err(Error::Unsupported { what: format!("sqrt({}) outside the field", arg.trim()) }),
         })
     };
     let mut fr: Vec<Frac<F::Elem>> = Vec::new();

@@ -25,7 +25,8 @@
 //! expressions of the engine's syntax (`"1/2"`, `"3*2^-1"`) or integers;
 //! names and functions other than `sqrt` are refused with a message. A
 //! file whose coordinates call `sqrt(n)` (`"sqrt(2)"`, `"1/2*sqrt(8)"`,
-//! `"1 + sqrt(2)"`; n a positive integer, `sqrt(4)` = 2) is a mechanism
+//! `"1 + sqrt(2)"`, `"sqrt(1/2)"`; n a positive integer or a fraction p/q,
+//! `sqrt(4)` = 2, `sqrt(1/2)` = √2/2) is a mechanism
 //! over one real quadratic field Q(√d) ([`validate_over_field`], a
 //! [`FieldMechanism`] validated exactly in K; two different square roots
 //! in one file are a defect), analysed by `components` and `check` only; [`validate`]
@@ -498,7 +499,9 @@ pub struct FieldMechanismFile {
 }
 
 /// One coordinate in Q(√d): `(p + r·√d, d)`, d = 1 when it is rational.
-/// `sqrt(n)` takes a positive integer literal n (below 2^40); n = m²·d
+/// `sqrt(n)` takes a positive integer literal n, or a fraction p/q of
+/// them (read as √(p·q)/q; [`crate::poly::parse::sqrt_argument`]), below
+/// 2^40; n = m²·d
 /// with d squarefree gives m·√d (`sqrt(4)` is 2, `sqrt(8)` is 2·√2). Two
 /// different square roots in one coordinate are a defect, as are names
 /// and other functions.
@@ -533,10 +536,11 @@ fn field_coordinate(vertex: &str, index: usize, v: &Datum) -> Result<(FieldCoord
     let kf = NumberField::sqrt(QMal, radicand).map_err(|e| err(text.clone(), e.to_string()))?;
     let ring = PolyRing::new(kf.clone(), &["t"], Order::Grevlex).map_err(|e| err(text.clone(), e.to_string()))?;
     let value = |name: &str, arg: Option<&str>| -> Option<crate::error::Result<Vec<Rational>>> {
-        let n: u64 = arg?.trim().parse().ok()?;
-        let (m, f) = square_split(n);
+        // sqrt(p/q) = m·√f / q with p·q = m²·f.
+        let (p, q) = crate::poly::parse::sqrt_argument(arg?)?;
+        let (m, f) = square_split(p * q);
         (name == "sqrt").then(|| {
-            let m = kf.from_base(Rational::from(m));
+            let m = kf.from_base(Rational::from(m) / Rational::from(q));
             Ok(if f == 1 { m } else { kf.mul(&m, &kf.gen()) })
         })
     };

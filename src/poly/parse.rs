@@ -336,8 +336,27 @@ pub struct Call<'a> {
     pub arg_at: usize,
 }
 
-/// The largest radicand [`Expr::sqrt_radicands`] accepts (exclusive).
+/// The largest radicand [`Expr::sqrt_radicands`] accepts (exclusive; for
+/// `sqrt(p/q)` the bound is on p·q).
 pub const MAX_RADICAND: u64 = 1 << 40;
+
+/// The argument of a call `sqrt(a)` as `(p, q)` with a = p/q: a positive
+/// integer literal n gives (n, 1), a fraction `p/q` of positive integer
+/// literals (digits only, spaces around `/` allowed) gives (p, q); `None`
+/// when a is neither or p·q is not below [`MAX_RADICAND`]. Then
+/// √a = √(p·q)/q: every front end evaluates a root as the root of the
+/// integer p·q over q, so `sqrt(1/2)` is √2/2 in Q(√2).
+pub fn sqrt_argument(arg: &str) -> Option<(u64, u64)> {
+    let int = |t: &str| -> Option<u64> {
+        let t = t.trim();
+        (!t.is_empty() && t.bytes().all(|b| b.is_ascii_digit())).then(|| t.parse().ok()).flatten()
+    };
+    let (p, q) = match arg.split_once('/') {
+        Some((p, q)) => (int(p)?, int(q)?),
+        None => (int(arg)?, 1),
+    };
+    (p > 0 && q > 0 && p.checked_mul(q)? < MAX_RADICAND).then_some((p, q))
+}
 
 impl Expr {
     /// Parse `text` into a syntax tree. Errors: [`Error::Parse`] for
@@ -394,21 +413,26 @@ impl Expr {
         out
     }
 
-    /// The radicands n of the calls `sqrt(n)`, left to right, under the one
-    /// rule every command uses: n is a positive integer literal below
-    /// [`MAX_RADICAND`]. A call of any other function is an
-    /// [`Error::Parse`] at its name; a bad radicand one at its argument.
+    /// The radicands of the calls `sqrt(a)`, left to right, under the one
+    /// rule every command uses ([`sqrt_argument`]): a is a positive
+    /// integer literal n, or a fraction p/q of positive integer literals,
+    /// with n (or p·q) below [`MAX_RADICAND`]; the radicand reported is n
+    /// (or p·q, since √(p/q) = √(p·q)/q lies in the same field). A call of
+    /// any other function is an [`Error::Parse`] at its name; a bad
+    /// radicand one at its argument.
     pub fn sqrt_radicands(&self) -> Result<Vec<u64>> {
         let mut out = Vec::new();
         for c in self.calls() {
             if c.name != "sqrt" {
                 return perr(c.at, "a variable or sqrt(n)");
             }
-            let t = c.arg.trim();
             let lead = c.arg.chars().take_while(|ch| ch.is_whitespace()).count();
-            match t.parse::<u64>() {
-                Ok(n) if n > 0 && n < MAX_RADICAND && t.bytes().all(|b| b.is_ascii_digit()) => out.push(n),
-                _ => return perr(c.arg_at + lead, "a positive integer (below 2^40) inside sqrt(...)"),
+            match sqrt_argument(c.arg) {
+                Some((p, q)) => out.push(p * q),
+                None => return perr(
+                    c.arg_at + lead,
+                    "a positive integer or a fraction p/q of positive integers (n or p*q below 2^40) inside sqrt(...)",
+                ),
             }
         }
         Ok(out)

@@ -151,3 +151,33 @@ fn a_mechanism_over_q_sqrt2_is_checked_in_that_field() {
         assert!(err.contains("this command takes a mechanism over Q"), "{args:?}: {err}");
     }
 }
+
+/// `sqrt(p/q)` is read as √(p·q)/q everywhere (`sqrt(1/2)` = √2/2): in a
+/// candidate, and in a mechanism file, where `2*sqrt(1/2)` is the same
+/// coordinate as `sqrt(2)`; a wrong fraction (`sqrt(2/9)`, a third of
+/// √2) is refuted.
+#[test]
+fn a_fraction_under_sqrt_is_its_root() {
+    for t in ["1/2", "1"] {
+        let a = check(&["--quaternion", "1, 2*sqrt(1/3), 0, 0", "--translation", &format!("{t}, 0, 0")]);
+        let b = check(&["--quaternion", "1, 2/3*sqrt(3), 0, 0", "--translation", &format!("{t}, 0, 0")]);
+        assert_eq!(a.1["field"], "Q(sqrt(3))", "{}", a.2);
+        assert_eq!((a.0, &a.1), (b.0, &b.1), "the same candidate, the same answer");
+    }
+    let same = std::fs::read_to_string(SQRT2_BOX)
+        .unwrap()
+        .replace(r#""P4": ["sqrt(2)", "sqrt(2)", "1"]"#, r#""P4": ["2*sqrt(1/2)", "sqrt(8/4)", "1"]"#);
+    let path = std::env::temp_dir().join(format!("tetrapair-check-{}-sqrt-fraction.json", std::process::id()));
+    std::fs::write(&path, same).unwrap();
+    let path = path.to_str().unwrap();
+    let line = ["--mechanism", path, "--quaternion", "-sqrt(2),-1,1,0"];
+    let (code, v, err) = check(&[&line[..], &["--translation", "-u - 2*sqrt(1/2), u, 1"]].concat());
+    assert_eq!((code, v["verdict"].as_str()), (0, Some("proved")), "{err}");
+    let (code, v, _) = check(&[&line[..], &["--translation", "-u - 3*sqrt(2/9), u, 1"]].concat());
+    assert_eq!((code, v["verdict"].as_str()), (0, Some("proved")));
+    let (code, v, _) = check(&[&line[..], &["--translation", "-u - sqrt(2/9), u, 1"]].concat());
+    assert_eq!((code, v["verdict"].as_str()), (1, Some("refuted")));
+    let (code, _, err) = check(&["--quaternion", "sqrt(1/0), 0, 0, 0", "--translation", "0,0,0"]);
+    assert_eq!(code, 2);
+    assert!(err.contains("positive integer"), "{err}");
+}

@@ -687,7 +687,7 @@ fn a_sqrt2_box_file_is_a_mechanism_over_q_sqrt2() {
 
 /// Files over Q(√d) with defects exit 2 with every defect: a wrong
 /// coordinate (a pair not coplanar at the start pose, exact in K), two
-/// different square roots, sqrt(-1), sqrt(0), sqrt(1/2).
+/// different square roots, sqrt(-1), sqrt(0), sqrt(1/0).
 #[test]
 fn bad_sqrt_files_exit_2() {
     let good = std::fs::read_to_string(SQRT2_BOX).unwrap();
@@ -701,8 +701,8 @@ fn bad_sqrt_files_exit_2() {
         ("sqrt_two.json", r#""P4": ["sqrt(3)", "sqrt(2)", "1"]"#, vec!["square roots of two fields in one file"]),
         (
             "sqrt_bad.json",
-            r#""P4": ["sqrt(-1)", "sqrt(0)", "sqrt(1/2)"]"#,
-            vec!["P4 coordinate 1 (`sqrt(-1)`)", "P4 coordinate 2 (`sqrt(0)`)", "P4 coordinate 3 (`sqrt(1/2)`)"],
+            r#""P4": ["sqrt(-1)", "sqrt(0)", "sqrt(1/0)"]"#,
+            vec!["P4 coordinate 1 (`sqrt(-1)`)", "P4 coordinate 2 (`sqrt(0)`)", "P4 coordinate 3 (`sqrt(1/0)`)"],
         ),
     ];
     for (name, p4_new, msgs) in cases {

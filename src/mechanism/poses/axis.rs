@@ -98,8 +98,11 @@ pub(crate) fn constant<Q: RationalField>(f: &Biquad<Q>, what: &str, e: &Expr) ->
         if name != "sqrt" {
             return None;
         }
-        let n: u64 = arg?.trim().parse().ok()?;
-        Some(f.sqrt_int(n).ok_or(Error::Unsupported { what: format!("sqrt({n}) outside the field") }))
+        // sqrt(p/q) = sqrt(p·q)/q (the radicands were checked by `Expr::sqrt_radicands`).
+        let arg = arg?;
+        let (p, q) = crate::poly::parse::sqrt_argument(arg)?;
+        let outside = || Error::Unsupported { what: format!("sqrt({}) outside the field", arg.trim()) };
+        Some(f.sqrt_int(p * q).ok_or_else(outside).and_then(|r| f.div(&r, &f.from_i64(q as i64))))
     };
     let p = e.eval_with(&ring, &hook).map_err(|e| Error::Entry { entry: what.into(), error: Box::new(e) })?;
     ring.eval(&p, &[])
