@@ -521,7 +521,11 @@ pub fn symbolic_text(s: &SymbolicAnalysis) -> String {
 /// coordinates, issue #23 item 2): the case analysis by rank over K of
 /// [`crate::mechanism::boxed::over_field`], in the file's coordinates.
 /// Ideals are printed in Q[w, x, y, z, s] with s = +√d and s² − d in each
-/// basis (the canonical form of a prime over K); the JSON carries the same.
+/// basis (the canonical form of a prime over K); each kept component
+/// carries its translation over K and its proof (the twelve residuals
+/// modulo its prime). The verdict is `proved` when the analysis is decided
+/// and every proof holds, `refuted` (exit 1) when a proof fails, else
+/// `open`; the JSON carries the same.
 fn run_over_field(path: &str, f: &crate::mechanism::file::FieldMechanismFile, format: Format) -> Output {
     use crate::mechanism::boxed::over_field::analyse_field_mechanism;
     let label = f.name.clone().unwrap_or_else(|| path.to_string());
@@ -533,9 +537,12 @@ fn run_over_field(path: &str, f: &crate::mechanism::file::FieldMechanismFile, fo
         Ok(d) => d,
         Err(e) => return Output::error("tetrapair components", &e.to_string(), format),
     };
+    let proved = decided && an.components_proved();
+    let code = if an.failed() { 1 } else { 0 };
     let m = &f.mechanism;
     let pt = |v: &crate::mechanism::field_mechanism::FieldPoint| v.iter().map(|c| m.coord_text(c)).collect::<Vec<_>>();
-    let verdict = crate::proof::decide(decided.then_some(true), false).verdict().to_string();
+    let verdict = if an.failed() { Some(false) } else { proved.then_some(true) };
+    let verdict = crate::proof::decide(verdict, false).verdict().to_string();
     match format {
         Format::Json => {
             let r = &an.model.ring;
@@ -543,17 +550,23 @@ fn run_over_field(path: &str, f: &crate::mechanism::file::FieldMechanismFile, fo
                 .cases
                 .components
                 .iter()
-                .map(|c| {
+                .zip(&an.components)
+                .map(|(c, fc)| {
                     let p = &c.piece.prime;
                     serde_json::json!({
+                        "name": fc.name,
                         "rank": c.rank,
                         "ideal": p.basis.iter().map(|g| r.fmt_elem(g)).collect::<Vec<_>>(),
-                        "dimension": p.dimension.saturating_sub(1) + 3 - c.rank,
-                        "rotation_dimension": p.dimension.saturating_sub(1),
-                        "translation_dimension": 3 - c.rank,
+                        "dimension": fc.dimension,
+                        "rotation_dimension": fc.rotation_dimension,
+                        "translation_dimension": fc.translation_dimension,
+                        "through_bp": fc.through_bp,
                         "certified": p.certified && c.holes.iter().all(|h| h.prime.certified),
                         "holes": c.holes.len(),
                         "real": c.piece.reality_text(),
+                        "translation": fc.proof.translation_text(),
+                        "proved": fc.proved(),
+                        "proof": fc.proof_text(),
                     })
                 })
                 .collect();
@@ -568,10 +581,11 @@ fn run_over_field(path: &str, f: &crate::mechanism::file::FieldMechanismFile, fo
                 "root": format!("s = +sqrt({})", an.field.d()),
                 "verdict": verdict,
                 "decided": decided,
+                "proved": proved,
                 "components": comps,
                 "discarded": an.cases.discarded.len(),
             });
-            Output::new(json_text(&v), 0)
+            Output::new(json_text(&v), code)
         }
         Format::Text => match an.text() {
             Ok(t) => {
@@ -588,7 +602,7 @@ fn run_over_field(path: &str, f: &crate::mechanism::file::FieldMechanismFile, fo
                 );
                 out += &t;
                 out += &format!("verdict: {verdict}\n");
-                Output::new(out, 0)
+                Output::new(out, code)
             }
             Err(e) => Output::error("tetrapair components", &e.to_string(), format),
         },

@@ -669,9 +669,12 @@ fn a_sqrt2_box_file_is_a_mechanism_over_q_sqrt2() {
     let v: serde_json::Value = serde_json::from_str(&json).unwrap();
     assert_eq!(v["field"], "Q(sqrt(2))");
     assert_eq!(v["verdict"], "proved");
+    assert_eq!(v["proved"], true);
     let comps = v["components"].as_array().unwrap();
     assert_eq!(comps.len(), 12);
     for c in comps {
+        assert_eq!(c["proved"], true, "{c}");
+        assert!(text.contains(c["translation"].as_str().unwrap()), "{c}");
         let ideal: Vec<&str> = c["ideal"].as_array().unwrap().iter().map(|g| g.as_str().unwrap()).collect();
         assert!(text.contains(&format!("[{}]", ideal.join(", "))), "{ideal:?} not in the text");
         assert_eq!(c["certified"], true);

@@ -1,12 +1,13 @@
 //! The box (√2, √2, 1) as a mechanism over K = Q(√2) (issue #23 item 2):
 //! the one case analysis by rank over the number field, in the original
-//! coordinates, against the twelve components the descent to Q found
-//! (and an independent Singular recomputation agreed with); both
-//! backends; negative controls (a tampered prime, a tampered reality, a
-//! wrong coordinate at the start pose).
+//! coordinates, against the twelve components the retired descent to Q
+//! found (and an independent Singular recomputation agreed with); every
+//! component's translation over K proved; both backends; negative
+//! controls (a tampered prime, a tampered reality, a wrong coordinate at
+//! the start pose, a wrong half-size, a flipped translation).
 
 use malachite_q::Rational;
-use tetrapair::field::{QMal, QNum, RationalField};
+use tetrapair::field::{QMal, QNum, RationalField, Ring};
 use tetrapair::mechanism::boxed::over_field::{analyse_field_box, OverFieldAnalysis};
 use tetrapair::mechanism::field_mechanism::FieldMechanism;
 use tetrapair::mechanism::frames::EdgePair;
@@ -138,34 +139,79 @@ fn a_wrong_coordinate_is_refused_at_the_start_pose() {
     assert!(FieldMechanism::new(4, p, q, pairs).is_err(), "sqrt(4) is no field");
 }
 
-/// The two paths agree, for each axis: every component of the descent to
-/// Q (its generators in the original coordinates, sqrt2 = s) generates,
-/// with s² − 2, exactly the prime over K of a component of the same rank
-/// of the analysis over Q(√2) (equal reduced Gröbner bases), and the
-/// lists have the same length (the cross-check the replacement of the
-/// descent rests on).
+/// Every kept component of each box carries a translation over K, proved
+/// (the twelve residuals zero modulo its prime), with the dimension split
+/// and BP the descent to Q found before it was retired: three surfaces
+/// through BP (2 + 0, rank 3), two curves (1 + 0, rank 3), four single
+/// rotations with a line of translations (0 + 1, rank 2), three with a
+/// plane (0 + 2, rank 1); the same for each axis.
 #[test]
-fn the_descent_and_the_number_field_agree() {
-    use tetrapair::mechanism::boxed::descent::analyse_sqrt2_box;
-    use tetrapair::poly::groebner::groebner;
-    use tetrapair::poly::parse::parse;
-    let field = Quadratic::new(2).unwrap();
+fn every_component_has_a_proved_translation_over_k() {
+    let expected = [(3, (2, 0, 3, true)), (2, (1, 0, 3, false)), (4, (0, 1, 2, false)), (3, (0, 2, 1, false))];
     for axis in 0..3 {
         let an = sqrt2_box(QMal, axis);
-        let d = analyse_sqrt2_box(axis, QMal, &ManifoldBudget::default()).unwrap();
-        let r = &an.model.ring;
-        let ours: Vec<_> = an.cases.components.iter().map(|c| (c.rank, c.piece.prime.basis.clone())).collect();
-        assert_eq!(ours.len(), d.components.len(), "axis {axis}");
-        for c in &d.components {
-            let mut gens: Vec<_> =
-                c.rotations_original.iter().map(|g| parse(r, &g.replace("sqrt2", "s")).unwrap()).collect();
-            gens.push(field.relation(r));
-            let basis = groebner(r, &gens).unwrap();
-            assert!(
-                ours.contains(&(c.rank, basis)),
-                "axis {axis}: {:?} is not a component over K",
-                c.rotations_original
-            );
+        assert!(an.proved().unwrap(), "{}", an.text().unwrap());
+        assert_eq!(an.components.len(), 12);
+        let mut groups: Vec<(usize, (usize, usize, usize, bool))> = Vec::new();
+        for c in &an.components {
+            assert!(c.proved(), "axis {axis}: {}: {}", c.name, c.proof_text());
+            assert_eq!(c.dimension, c.rotation_dimension + c.translation_dimension);
+            let key = (c.rotation_dimension, c.translation_dimension, c.rank, c.through_bp);
+            match groups.iter_mut().find(|(_, k)| *k == key) {
+                Some((n, _)) => *n += 1,
+                None => groups.push((1, key)),
+            }
+        }
+        assert_eq!(groups, expected, "axis {axis}");
+    }
+    let an = sqrt2_box(QMal, 2);
+    assert_eq!(an.components[0].name, "surface of rotations on x = 0, rank 3");
+    assert_eq!(an.components[5].name, "point of rotations on w + y*s = 0 and x + y = 0 and z = 0, rank 2");
+    assert_eq!(an.components[3].name, "curve of rotations on x + y = 0 and a quadric, rank 3");
+}
+
+/// Negative controls of the proofs: the components of (√2, √2, 1) proved
+/// against the frames of (√2, √2, 2) (a wrong half-size) are not all
+/// proved, and the failing ones name their nonzero residuals; a
+/// unique translation (rank 3) with its first coordinate's sign flipped
+/// leaves a nonzero residual on every component where that coordinate is
+/// not zero (at rank < 3 a free coordinate may flip within the family).
+#[test]
+fn a_wrong_half_size_or_translation_is_rejected() {
+    use tetrapair::mechanism::boxed::geometry::Frames;
+    use tetrapair::mechanism::boxed::proofs::residuals_on;
+    let an = sqrt2_box(QMal, 2);
+    let r = &an.model.ring;
+    let s = r.gen(4);
+    let wrong = Frames::of_box(r, &[s.clone(), s.clone(), r.int(2)]);
+    let proofs = an.prove_on(&wrong).unwrap();
+    let failed: Vec<_> = proofs.iter().filter(|c| !c.proved()).collect();
+    assert!(!failed.is_empty(), "every component is proved for the wrong box");
+    for c in &failed {
+        let t = c.proof_text();
+        assert!(t.contains("does not hold"), "{t}");
+        for (name, _) in c.proof.residuals.iter().filter(|(_, r)| !r.is_zero()) {
+            assert!(t.contains(&format!("{name}: ")), "{name} not named in {t}");
         }
     }
+    assert!(
+        failed.iter().any(|c| c.proof.residuals.iter().any(|(_, r)| !r.is_zero())),
+        "no nonzero residual (a counterexample) among the failures"
+    );
+    let mut tampered = an.clone();
+    tampered.components = proofs;
+    assert!(!tampered.proved().unwrap() && tampered.failed());
+    let mut flipped = 0;
+    for c in an.components.iter().filter(|c| c.translation_dimension == 0) {
+        let p = &c.proof;
+        if p.num[0].is_zero() {
+            continue;
+        }
+        let mut num = p.num.clone();
+        num[0] = p.chart.ring.neg(&num[0]);
+        let res = residuals_on(&p.chart, &num, &p.den).unwrap();
+        assert!(res.iter().any(|(_, r)| !r.is_zero()), "{}: a flipped b1 passes", c.name);
+        flipped += 1;
+    }
+    assert!(flipped >= 3, "{flipped}");
 }

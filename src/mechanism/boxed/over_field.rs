@@ -5,22 +5,39 @@
 //! analysis by rank over K, in the original coordinates (w, x, y, z) —
 //! no descent, no scaling.
 //!
+//! **The proofs.** On every kept component a normal-form chart over K
+//! ([`chart_over`]: S = Q[w, x, y, z, t…, s], q = (w, x, y, z), the ideal
+//! the component's prime, which holds s² − d): the translation derived by
+//! Cramer's rule on the frames' rows over K ([`super::proofs::prove`],
+//! the box pipeline's one proof), reduced modulo the prime, and the twelve
+//! residual numerators of [`super::geometry::frame_residuals`] (the
+//! frames with coordinates p + r·s) reduced to zero modulo the prime's
+//! basis; every (rank + 1)-minor of A reduces to zero there and the
+//! chosen rank-minor (in the denominator) does not. The prime is a Gröbner basis of the ideal over K, so
+//! its normal form decides membership: a residual that reduces to zero is
+//! zero on the component over K, at s = +√d in particular. A wrong frame
+//! (a wrong half-size) leaves a nonzero residual, named
+//! ([`FieldComponent::proof_text`]).
+//!
 //! Canonical form: the components in the order of the case analysis
 //! (rank descending, dimension descending, text); each prime printed as
 //! its reduced basis in Q[w, x, y, z, s] (block order, s = +√d, s² − d
 //! last).
 
 use super::geometry::{frame_rows, Frames};
+use super::proofs::{prove, Chart, ComponentProof};
 use crate::error::{Error, Result};
 use crate::field::{RationalField, Ring};
 use crate::mechanism::field_mechanism::FieldMechanism;
+use crate::mechanism::manifold::components::shape_name_by;
 use crate::mechanism::manifold::number_field::{case_analysis_over, model_over};
-use crate::mechanism::manifold::strata::{CaseAnalysis, Reality};
+use crate::mechanism::manifold::strata::{CaseAnalysis, Reality, StratumComponent};
 use crate::mechanism::manifold::{LinearModel, ManifoldBudget};
 use crate::mechanism::Vec3;
 use crate::poly::factor;
+use crate::poly::groebner::decompose::Params;
 use crate::poly::groebner::quadratic::Quadratic;
-use crate::poly::Poly;
+use crate::poly::{Poly, PolyRing};
 use std::cmp::Ordering;
 
 /// A half-size p + r·√d (p, r rational): `[p, r]`.
@@ -39,6 +56,120 @@ pub struct OverFieldAnalysis<Q: RationalField> {
     pub model: LinearModel<Q>,
     /// The case analysis by rank over K.
     pub cases: CaseAnalysis<Q::Elem>,
+    /// The frames (P, Q and the pairs) with coordinates p + r·s in the
+    /// model's ring: what the proofs substitute into.
+    pub frames: Frames<Q::Elem>,
+    /// The kept components of `cases`, in its order, each with its
+    /// translation over K and its proof ([`OverFieldAnalysis::prove_on`]
+    /// on `frames`).
+    pub components: Vec<FieldComponent<Q>>,
+}
+
+/// One kept component of an analysis over K: its computed shape, the
+/// dimension split, the rank, whether it passes through BP, and the
+/// translation derived over K with its proof (see the module
+/// documentation).
+#[derive(Clone, Debug)]
+pub struct FieldComponent<Q: RationalField> {
+    /// A name from its computed shape ([`shape_name_by`], degrees in
+    /// w, x, y, z; s a constant of K, s² − d left out).
+    pub name: String,
+    /// The dimension of its set of rotations (projective).
+    pub rotation_dimension: usize,
+    /// The dimension of the translations at a generic rotation (3 − rank).
+    pub translation_dimension: usize,
+    /// rotation_dimension + translation_dimension.
+    pub dimension: usize,
+    /// The generic rank of A.
+    pub rank: usize,
+    /// Whether its rotations contain the identity q = (1, 0, 0, 0) at
+    /// s = +√d (BP): every generator vanishes there, exactly in K.
+    pub through_bp: bool,
+    /// The translation over K and the twelve residuals modulo the prime.
+    pub proof: ComponentProof<Q>,
+}
+
+impl<Q: RationalField> FieldComponent<Q> {
+    /// Whether the proof holds: rank exact, the denominator nonzero and
+    /// all twelve residuals zero modulo the prime.
+    pub fn proved(&self) -> bool {
+        self.proof.holds()
+    }
+    /// One sentence on the proof: that it holds, or what fails (the
+    /// nonzero residuals by name: the counterexample).
+    pub fn proof_text(&self) -> String {
+        let p = &self.proof;
+        if p.holds() {
+            return "the twelve residuals of b reduce to zero modulo the prime (rank exact, denominator nonzero modulo the prime)".into();
+        }
+        let bad: Vec<String> = p
+            .residuals
+            .iter()
+            .filter(|(_, r)| !r.is_zero())
+            .map(|(n, r)| format!("{n}: {}", p.chart.ring.fmt_elem(r)))
+            .collect();
+        format!(
+            "the proof does not hold (rank exact: {}, denominator nonzero: {}, nonzero residuals modulo the prime: [{}])",
+            p.rank_exact,
+            !p.den.is_zero(),
+            bad.join("; ")
+        )
+    }
+}
+
+/// The names of the free translation coordinates of a chart over K
+/// (s is the root's).
+const FREE_NAMES: [&str; 3] = ["t1", "t2", "t3"];
+
+/// The normal-form chart over K of the kept component `c` of a model over
+/// K: S = Q[w, x, y, z, t1…, s] ([`Quadratic::ring`], block order with s
+/// last; t1… the 3 − rank free coordinates of B), q = (w, x, y, z), the
+/// ideal the component's prime (its basis stays a Gröbner basis in S: no
+/// element has a t, and the order restricted to the monomials without t
+/// is the model's), `frames` mapped into S.
+pub fn chart_over<Q: RationalField>(
+    field: &Quadratic,
+    model: &LinearModel<Q>,
+    frames: &Frames<Q::Elem>,
+    c: &StratumComponent<Q::Elem>,
+) -> Result<Chart<Q>> {
+    let r = &model.ring;
+    let n = r.nvars();
+    let nfree = 3 - c.rank;
+    let mut names: Vec<&str> = r.vars()[..n - 1].iter().map(|v| v.as_str()).collect();
+    names.extend(&FREE_NAMES[..nfree]);
+    let ring = field.ring(r.coeff().clone(), &names, &r.vars()[n - 1])?;
+    let m = ring.nvars();
+    let images: Vec<Poly<Q::Elem>> = (0..n - 1).map(|i| ring.gen(i)).chain([ring.gen(m - 1)]).collect();
+    let up = |p: &Poly<Q::Elem>| r.substitute(p, &ring, &images);
+    let ideal = c.piece.prime.basis.iter().map(up).collect::<Result<Vec<_>>>()?;
+    let frames = frames.map(up)?;
+    let q = std::array::from_fn(|i| ring.gen(i));
+    Ok(Chart { q, frames, ideal, free: (n - 1..n - 1 + nfree).collect(), rank: c.rank, conic: None, ring })
+}
+
+/// Whether the prime with basis `basis` (in Q[w, x, y, z, s]) holds BP at
+/// s = +√d: every generator at q = (1, 0, 0, 0), reduced modulo s² − d,
+/// is zero (a + b·s = 0 in K iff a = b = 0).
+fn through_bp<Q: RationalField>(field: &Quadratic, r: &PolyRing<Q>, basis: &[Poly<Q::Elem>]) -> Result<bool> {
+    let n = r.nvars();
+    let images: Vec<Poly<Q::Elem>> = (0..n)
+        .map(|i| {
+            if i == 0 {
+                r.one()
+            } else if i == n - 1 {
+                r.gen(i)
+            } else {
+                r.zero()
+            }
+        })
+        .collect();
+    for g in basis {
+        if !field.reduce_s(r, &r.substitute(g, r, &images)?)?.is_zero() {
+            return Ok(false);
+        }
+    }
+    Ok(true)
 }
 
 /// Whether p + r·√d > 0 (d > 0): compare p² with d·r² when the signs differ.
@@ -140,7 +271,9 @@ fn analyse_frames<Q: RationalField>(
     let fb = budget.factor();
     let f = |r: &crate::poly::PolyRing<Q>, p: &Poly<Q::Elem>| factor::factor_with(r, p, &fb);
     let cases = case_analysis_over(&field, &model, &f, &budget.groebner())?;
-    Ok(OverFieldAnalysis { field, label, model, cases })
+    let mut an = OverFieldAnalysis { field, label, model, cases, frames, components: Vec::new() };
+    an.components = an.prove_on(&an.frames)?;
+    Ok(an)
 }
 
 impl<Q: RationalField> OverFieldAnalysis<Q> {
@@ -150,6 +283,48 @@ impl<Q: RationalField> OverFieldAnalysis<Q> {
     /// discarded one).
     pub fn decided(&self) -> Result<bool> {
         Ok(self.cases.certified && self.cases.reality_decided(&self.model)?)
+    }
+    /// The kept components of the case analysis with their translations
+    /// over K, each proved against `frames` (the analysis's own, or — in
+    /// the negative controls — wrong ones, which a proof rejects).
+    pub fn prove_on(&self, frames: &Frames<Q::Elem>) -> Result<Vec<FieldComponent<Q>>> {
+        let r = &self.model.ring;
+        let nx = Params { nx: r.nvars() - 1 };
+        let rel = self.field.relation(r);
+        self.cases
+            .components
+            .iter()
+            .map(|c| {
+                let p = &c.piece.prime;
+                let main: Vec<Poly<Q::Elem>> = p.basis.iter().filter(|g| **g != rel).cloned().collect();
+                let name = shape_name_by(r, &main, p.dimension, c.rank, |g| Some(u64::from(nx.x_degree(r, g))));
+                let rotation_dimension = p.dimension.saturating_sub(1);
+                Ok(FieldComponent {
+                    name,
+                    rotation_dimension,
+                    translation_dimension: 3 - c.rank,
+                    dimension: rotation_dimension + 3 - c.rank,
+                    rank: c.rank,
+                    through_bp: through_bp(&self.field, r, &p.basis)?,
+                    proof: prove(&chart_over(&self.field, &self.model, frames, c)?)?,
+                })
+            })
+            .collect()
+    }
+    /// Whether every kept component's proof holds (one proof per kept
+    /// component).
+    pub fn components_proved(&self) -> bool {
+        self.components.len() == self.cases.components.len() && self.components.iter().all(|c| c.proved())
+    }
+    /// Whether some component's proof fails (a refuted translation; the
+    /// front ends exit 1).
+    pub fn failed(&self) -> bool {
+        self.components.iter().any(|c| !c.proved())
+    }
+    /// Whether everything is proved: [`Self::decided`] and
+    /// [`Self::components_proved`].
+    pub fn proved(&self) -> Result<bool> {
+        Ok(self.decided()? && self.components_proved())
     }
     /// The analysis as text: one line per component (shape, prime over K,
     /// dimension, rank, certification, real point, holes), then what was
@@ -162,20 +337,23 @@ impl<Q: RationalField> OverFieldAnalysis<Q> {
             d = self.field.d()
         );
         out += &format!("{} components:\n", self.cases.components.len());
-        for (i, c) in self.cases.components.iter().enumerate() {
+        for (i, (c, fc)) in self.cases.components.iter().zip(&self.components).enumerate() {
             let p = &c.piece.prime;
             out += &format!(
-                "{}. {}: {} (dim {} = {} + {}, rank {}, certified prime over K: {}, holes: {})\n   real: {}\n",
+                "{}. {}: {} (dim {} = {} + {}, rank {}, through BP: {}, certified prime over K: {}, holes: {})\n   real: {}\n   translation over K (Cramer, modulo the prime): {}\n   proof: {}\n",
                 i + 1,
-                kind(p.dimension),
+                fc.name,
                 p.to_text(r),
-                p.dimension.saturating_sub(1) + 3 - c.rank,
-                p.dimension.saturating_sub(1),
-                3 - c.rank,
-                c.rank,
+                fc.dimension,
+                fc.rotation_dimension,
+                fc.translation_dimension,
+                fc.rank,
+                if fc.through_bp { "yes" } else { "no" },
                 p.certified && c.holes.iter().all(|h| h.prime.certified),
                 c.holes.len(),
-                c.piece.reality_text()
+                c.piece.reality_text(),
+                fc.proof.translation_text(),
+                fc.proof_text()
             );
         }
         let only = self.cases.discarded.iter().filter(|(_, p)| p.reality == Reality::OnlyOrigin).count();
@@ -186,17 +364,10 @@ impl<Q: RationalField> OverFieldAnalysis<Q> {
         }
         out += "\n";
         out += &format!("decided (primes certified over K, reality decided): {}\n", self.decided()?);
+        out += &format!(
+            "every component proved (the twelve residuals zero modulo its prime): {}\n",
+            self.components_proved()
+        );
         Ok(out)
-    }
-}
-
-/// The kind of a component by the dimension of its rotations: `curve of
-/// rotations` (its ideal, printed beside it, says which).
-fn kind(dimension: usize) -> String {
-    match dimension.saturating_sub(1) {
-        0 => "point of rotations".to_string(),
-        1 => "curve of rotations".into(),
-        2 => "surface of rotations".into(),
-        d => format!("{d}-fold of rotations"),
     }
 }

@@ -174,6 +174,20 @@ pub struct Meeting {
 /// x + y = 0 and a quadric, rank 3` (the names of the symbolic box's
 /// components over Q(a) read the same way).
 pub fn shape_name<Q: RationalField>(r: &PolyRing<Q>, basis: &[Poly<Q::Elem>], dimension: usize, rank: usize) -> String {
+    shape_name_by(r, basis, dimension, rank, |g| r.degree(g))
+}
+
+/// [`shape_name`] with the degree of a generator given by `degree`: over
+/// a number field K = Q(√d) held in Q[w, x, y, z, s] the degree in the
+/// quaternion coordinates only (s is a constant of K), the relation
+/// s² − d left out of `basis` by the caller.
+pub fn shape_name_by<Q: RationalField>(
+    r: &PolyRing<Q>,
+    basis: &[Poly<Q::Elem>],
+    dimension: usize,
+    rank: usize,
+    degree: impl Fn(&Poly<Q::Elem>) -> Option<u64>,
+) -> String {
     let kind = match dimension.saturating_sub(1) {
         0 => "point of rotations".to_string(),
         1 => "curve of rotations".into(),
@@ -181,8 +195,8 @@ pub fn shape_name<Q: RationalField>(r: &PolyRing<Q>, basis: &[Poly<Q::Elem>], di
         d => format!("{d}-fold of rotations"),
     };
     let mut parts: Vec<String> =
-        basis.iter().filter(|g| r.degree(g) == Some(1)).map(|g| format!("{} = 0", r.fmt_elem(g))).collect();
-    let mut degrees: Vec<u64> = basis.iter().filter_map(|g| r.degree(g)).filter(|d| *d > 1).collect();
+        basis.iter().filter(|g| degree(g) == Some(1)).map(|g| format!("{} = 0", r.fmt_elem(g))).collect();
+    let mut degrees: Vec<u64> = basis.iter().filter_map(&degree).filter(|d| *d > 1).collect();
     degrees.sort_unstable();
     let mut i = 0;
     while i < degrees.len() {
