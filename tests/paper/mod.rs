@@ -6,7 +6,6 @@
 mod box_range;
 mod boxed;
 mod boxed_curve;
-mod boxed_descent;
 mod boxed_least;
 mod boxed_over_field;
 mod boxed_single;

@@ -920,19 +920,37 @@ impl<Q: RationalField> FieldAnalysis<Q> {
 
 /// The names of the three single boxes with irrational sizes that the
 /// analysis over Q(a) leaves as special points, by the axis whose
-/// half-size is 1 ([`super::descent::analyse_sqrt2_box`]).
+/// half-size is 1 ([`sqrt_box`]).
 pub const SQRT2_BOXES: [&str; 3] = ["(1, sqrt2, sqrt2)", "(sqrt2, 1, sqrt2)", "(sqrt2, sqrt2, 1)"];
+
+/// The box with half-size 1 on `axis` and √d on the other two, as a
+/// mechanism over K = Q(√d), analysed over K within `budget`
+/// ([`super::over_field::analyse_field_box`]: the case analysis by rank
+/// over K, every kept component with its translation over K proved).
+pub fn sqrt_box<Q: RationalField>(
+    coeff: Q,
+    axis: usize,
+    d: i64,
+    budget: &crate::mechanism::manifold::ManifoldBudget,
+) -> Result<super::over_field::OverFieldAnalysis<Q>> {
+    if axis > 2 {
+        return Err(crate::error::Error::Unsupported { what: format!("axis {axis} (the axis is 0, 1 or 2)") });
+    }
+    let half =
+        std::array::from_fn(|j| if j == axis { [coeff.one(), coeff.zero()] } else { [coeff.zero(), coeff.one()] });
+    super::over_field::analyse_field_box(coeff, crate::poly::groebner::quadratic::Quadratic::new(d)?, &half, budget)
+}
 
 /// The special points of an analysis ([`FieldAnalysis::special_points`])
 /// matched against the single boxes of [`SQRT2_BOXES`], and those boxes
-/// analysed over Q(√2) by descent.
+/// analysed over Q(√2) as mechanisms over the number field ([`sqrt_box`]).
 #[derive(Clone, Debug)]
 pub struct SpecialBoxes<Q: RationalField> {
     /// Each special point and the index (into `boxes`) of the box it is up
     /// to scale (equal ideals of size ratios), if any.
     pub points: Vec<(SpecialPoint, Option<usize>)>,
     /// The three boxes: their ideals of size ratios and their analyses.
-    pub boxes: Vec<(Vec<String>, super::descent::DescentAnalysis<Q>)>,
+    pub boxes: Vec<(Vec<String>, super::over_field::OverFieldAnalysis<Q>)>,
     /// Negative control: the ratios of the box (√3, √3, 1), equal to no
     /// special point's.
     pub control: Vec<String>,
@@ -940,9 +958,10 @@ pub struct SpecialBoxes<Q: RationalField> {
 
 impl<Q: RationalField> SpecialBoxes<Q> {
     /// Whether every special point is one of the boxes and every box is
-    /// proved.
+    /// proved ([`super::over_field::OverFieldAnalysis::proved`]: primes
+    /// certified over K, reality decided, every component proved).
     pub fn covered(&self) -> bool {
-        self.points.iter().all(|(_, b)| b.is_some()) && self.boxes.iter().all(|(_, a)| a.proved())
+        self.points.iter().all(|(_, b)| b.is_some()) && self.boxes.iter().all(|(_, a)| a.proved().unwrap_or(false))
     }
     /// Whether the negative control holds: (√3, √3, 1) is no special point.
     pub fn control_holds(&self) -> bool {
@@ -963,8 +982,8 @@ pub fn sqrt_box_ratios<Q: RationalField>(coeff: Q, axis: usize, d: i64, opts: &O
 }
 
 /// The special points of `field`, matched by their ideals of size ratios
-/// with the boxes of [`SQRT2_BOXES`], each box analysed by descent within
-/// `budget` (see [`SpecialBoxes`]).
+/// with the boxes of [`SQRT2_BOXES`], each box analysed over Q(√2) within
+/// `budget` ([`sqrt_box`]; see [`SpecialBoxes`]).
 pub fn special_boxes<Q: RationalField>(
     field: &FieldAnalysis<Q>,
     coeff: Q,
@@ -974,7 +993,7 @@ pub fn special_boxes<Q: RationalField>(
     let mut boxes = Vec::new();
     for axis in 0..3 {
         let ratios = sqrt_box_ratios(coeff.clone(), axis, 2, &opts)?;
-        boxes.push((ratios, super::descent::analyse_sqrt2_box(axis, coeff.clone(), budget)?));
+        boxes.push((ratios, sqrt_box(coeff.clone(), axis, 2, budget)?));
     }
     let points = field
         .special_points(&opts)?

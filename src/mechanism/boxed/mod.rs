@@ -15,7 +15,6 @@
 //! case analysis (rank descending, then dimension descending, then text).
 
 pub mod curve;
-pub mod descent;
 pub mod function_field;
 pub mod geometry;
 pub mod least;
@@ -442,8 +441,7 @@ fn ring_degree<Q: RationalField>(r: &PolyRing<Q>, m: crate::poly::Mono) -> u32 {
     r.exps(m).iter().sum()
 }
 
-/// The seeded random points of a sampled check (this module's and the
-/// descent's): 32 points of `n` rational coordinates u/d, u ∈ [−5, 5],
+/// The seeded random points of a sampled check (this module's): 32 points of `n` rational coordinates u/d, u ∈ [−5, 5],
 /// d ∈ [1, 4], from [`SplitMix64`] (the same points on every backend);
 /// a check takes the first that avoids its zero denominators.
 pub fn sample_points<Q: RationalField>(k: &Q, n: usize, seed: u64) -> impl Iterator<Item = Vec<Q::Elem>> + '_ {

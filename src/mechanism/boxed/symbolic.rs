@@ -466,7 +466,7 @@ impl SymbolicAnalysis {
         let Some(sb) = &self.special else { return Vec::new() };
         sb.points
             .iter()
-            .filter(|(_, hit)| hit.is_some_and(|i| sb.boxes[i].1.proved()))
+            .filter(|(_, hit)| hit.is_some_and(|i| sb.boxes[i].1.proved().unwrap_or(false)))
             .map(|(p, _)| format!("{} = 0 at half-sizes ({})", p.condition, p.at.join(", ")))
             .collect()
     }
@@ -481,10 +481,10 @@ impl SymbolicAnalysis {
                     Some(i) => {
                         let an = &sb.boxes[*i].1;
                         format!(
-                            "the box {} up to scale, analysed over Q(sqrt2) by descent: {} components, every obligation holds: {}",
+                            "the box {} up to scale, analysed over Q(sqrt2): {} components, every obligation holds: {}",
                             function_field::SQRT2_BOXES[*i],
                             an.components.len(),
-                            yes(an.proved())
+                            yes(an.proved().unwrap_or(false))
                         )
                     }
                     None => "not a box analysed over Q(sqrt2)".to_string(),
@@ -970,7 +970,8 @@ fn analyse_afresh(spec: &BoxSpec, budget: &ManifoldBudget) -> Result<SymbolicAna
     }
     // The list over Q(a), cross-checked against the numeric lists.
     let field = field?;
-    // The single boxes left as special points, over Q(√2) by descent.
+    // The single boxes left as special points, over Q(√2) as mechanisms
+    // over the number field.
     let special = if !field.proved() && field.proved_except_points() {
         Some(function_field::special_boxes(&field, QMal, budget)?)
     } else {

@@ -371,18 +371,31 @@ fn special_points<Q: RationalField>(
         ),
         sb.control_holds(),
     ));
-    // Each of the three boxes over Q(√2), by descent (boxed::descent).
+    // Each of the three boxes as a mechanism over K = Q(√2)
+    // (boxed::over_field): the case analysis by rank over K, a translation
+    // over K on every kept component, proved.
     for (axis, (_, an)) in sb.boxes.iter().enumerate() {
         let name = names[axis];
+        let unproved: Vec<String> =
+            an.components.iter().filter(|c| !c.proved()).map(|c| format!("{}: {}", c.name, c.proof_text())).collect();
         obligations.push(Obligation::check(
-            format!("the box {name} over Q(sqrt2), descended to Q: {}", an.descent.check.text()),
-            an.descent_holds(),
+            format!(
+                "the box {name} over K = Q(sqrt2): every one of its {} components proved (the translation derived over K by Cramer's rule, the twelve residuals zero modulo its prime, which holds s^2 - 2){}",
+                an.cases.components.len(),
+                if unproved.is_empty() { String::new() } else { format!("; not proved: {}", unproved.join("; ")) }
+            ),
+            an.components_proved(),
+        ));
+        obligations.push(Obligation::check(
+            format!("the box {name}: every kept prime and hole certified prime over K"),
+            an.cases.certified,
         ));
         obligations.push(Obligation::check(
             format!(
-                "the box {name}: every component proved (the twelve original residuals zero modulo its prime and s^2 - 2), minors and primes certified, every discarded piece without real rotations"
+                "the box {name}: reality decided (an exact real point at s = +sqrt2 on every kept component; n2 in the prime or a checked certificate on each of the {} discarded pieces)",
+                an.cases.discarded.len()
             ),
-            an.proved(),
+            an.cases.reality_decided(&an.model)?,
         ));
         facts.push(Fact::new(
             format!("components of the box {name}"),
