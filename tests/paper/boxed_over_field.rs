@@ -28,13 +28,42 @@ fn primes<Q: RationalField>(an: &OverFieldAnalysis<Q>) -> Vec<String> {
     an.cases.components.iter().map(|c| format!("rank {}: {}", c.rank, c.piece.prime.to_text(&an.model.ring))).collect()
 }
 
+/// Every kept component of a box carries a translation over K, proved
+/// (the twelve residuals zero modulo its prime), with the dimension split
+/// and BP the descent to Q found before it was retired: three surfaces
+/// through BP (2 + 0, rank 3), two curves (1 + 0, rank 3), four single
+/// rotations with a line of translations (0 + 1, rank 2), three with a
+/// plane (0 + 2, rank 1).
+fn assert_proved_with_the_descents_split<Q: RationalField>(an: &OverFieldAnalysis<Q>, axis: usize) {
+    let expected = [(3, (2, 0, 3, true)), (2, (1, 0, 3, false)), (4, (0, 1, 2, false)), (3, (0, 2, 1, false))];
+    assert!(an.proved().unwrap(), "{}", an.text().unwrap());
+    assert_eq!(an.components.len(), 12);
+    let mut groups: Vec<(usize, (usize, usize, usize, bool))> = Vec::new();
+    for c in &an.components {
+        assert!(c.proved(), "axis {axis}: {}: {}", c.name, c.proof_text());
+        assert_eq!(c.dimension, c.rotation_dimension + c.translation_dimension);
+        let key = (c.rotation_dimension, c.translation_dimension, c.rank, c.through_bp);
+        match groups.iter_mut().find(|(_, k)| *k == key) {
+            Some((n, _)) => *n += 1,
+            None => groups.push((1, key)),
+        }
+    }
+    assert_eq!(groups, expected, "axis {axis}");
+}
+
 /// The twelve components of (√2, √2, 1), in the original coordinates: the
 /// descent's list (its "rotations (original)", with y*sqrt2 = y*s), every
 /// prime certified over K and every one with an exact real point at
-/// s = +√2; decided. The other two axes have twelve as well.
+/// s = +√2; decided; every component's translation over K proved, with
+/// the descent's dimensions, ranks and BP, and named by its shape. The
+/// other two axes have twelve as well, proved the same way.
 #[test]
 fn the_sqrt2_box_has_the_twelve_components_over_q_sqrt2() {
     let an = sqrt2_box(QMal, 2);
+    assert_proved_with_the_descents_split(&an, 2);
+    assert_eq!(an.components[0].name, "surface of rotations on x = 0, rank 3");
+    assert_eq!(an.components[3].name, "curve of rotations on x + y = 0 and a quadric, rank 3");
+    assert_eq!(an.components[5].name, "point of rotations on w + y*s = 0 and x + y = 0 and z = 0, rank 2");
     let expected = [
         "rank 3: [x, s^2 - 2]",
         "rank 3: [y, s^2 - 2]",
@@ -64,7 +93,7 @@ fn the_sqrt2_box_has_the_twelve_components_over_q_sqrt2() {
     for axis in 0..2 {
         let other = sqrt2_box(QMal, axis);
         assert_eq!(other.cases.components.len(), 12, "axis {axis}");
-        assert!(other.decided().unwrap());
+        assert_proved_with_the_descents_split(&other, axis);
     }
 }
 
@@ -137,37 +166,6 @@ fn a_wrong_coordinate_is_refused_at_the_start_pose() {
         "{err:?}"
     );
     assert!(FieldMechanism::new(4, p, q, pairs).is_err(), "sqrt(4) is no field");
-}
-
-/// Every kept component of each box carries a translation over K, proved
-/// (the twelve residuals zero modulo its prime), with the dimension split
-/// and BP the descent to Q found before it was retired: three surfaces
-/// through BP (2 + 0, rank 3), two curves (1 + 0, rank 3), four single
-/// rotations with a line of translations (0 + 1, rank 2), three with a
-/// plane (0 + 2, rank 1); the same for each axis.
-#[test]
-fn every_component_has_a_proved_translation_over_k() {
-    let expected = [(3, (2, 0, 3, true)), (2, (1, 0, 3, false)), (4, (0, 1, 2, false)), (3, (0, 2, 1, false))];
-    for axis in 0..3 {
-        let an = sqrt2_box(QMal, axis);
-        assert!(an.proved().unwrap(), "{}", an.text().unwrap());
-        assert_eq!(an.components.len(), 12);
-        let mut groups: Vec<(usize, (usize, usize, usize, bool))> = Vec::new();
-        for c in &an.components {
-            assert!(c.proved(), "axis {axis}: {}: {}", c.name, c.proof_text());
-            assert_eq!(c.dimension, c.rotation_dimension + c.translation_dimension);
-            let key = (c.rotation_dimension, c.translation_dimension, c.rank, c.through_bp);
-            match groups.iter_mut().find(|(_, k)| *k == key) {
-                Some((n, _)) => *n += 1,
-                None => groups.push((1, key)),
-            }
-        }
-        assert_eq!(groups, expected, "axis {axis}");
-    }
-    let an = sqrt2_box(QMal, 2);
-    assert_eq!(an.components[0].name, "surface of rotations on x = 0, rank 3");
-    assert_eq!(an.components[5].name, "point of rotations on w + y*s = 0 and x + y = 0 and z = 0, rank 2");
-    assert_eq!(an.components[3].name, "curve of rotations on x + y = 0 and a quadric, rank 3");
 }
 
 /// Negative controls of the proofs: the components of (√2, √2, 1) proved
