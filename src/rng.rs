@@ -27,17 +27,3 @@ impl SplitMix64 {
         (self.next_u64() >> 11) as f64 / (1u64 << 53) as f64 * 2.0 - 1.0
     }
 }
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    /// The reference outputs of splitmix64 for seed 0 (from the published
-    /// C implementation).
-    #[test]
-    fn known_answers() {
-        let mut r = SplitMix64::new(0);
-        assert_eq!(r.next_u64(), 0xe220_a839_7b1d_cdaf);
-        assert_eq!(r.next_u64(), 0x6e78_9e6a_a1b9_65f4);
-    }
-}

@@ -88,23 +88,3 @@ impl Meter {
         check(BudgetKind::BasisSize, self.limits.basis, size as u64)
     }
 }
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn each_limit_trips_just_past_its_value() {
-        let l =
-            Limits { terms: Some(3), degree: Some(2), subsets: Some(1), pairs: Some(2), basis: Some(4), time: None };
-        let mut m = Meter::new(l);
-        assert!(m.terms(3).is_ok() && m.terms(4).is_err());
-        assert!(m.degree(2).is_ok() && m.degree(3).is_err());
-        assert!(m.basis(4).is_ok() && m.basis(5).is_err());
-        assert!(m.subset().is_ok() && m.subset().is_err());
-        assert!(m.pair().is_ok() && m.pair().is_ok() && m.pair().is_err());
-        let t = Meter::new(Limits { time: Some(Duration::ZERO), ..Limits::default() });
-        assert!(matches!(t.time(), Err(Error::BudgetExceeded { what: BudgetKind::Time, limit: 0 })));
-        assert!(Meter::unlimited().time().is_ok());
-    }
-}

@@ -384,26 +384,3 @@ pub fn errata(r: &VerifyReport) -> Vec<Entry> {
         })
         .collect()
 }
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn every_label_defined_once() {
-        let d = defining_blocks();
-        for l in all_labels() {
-            let n = d.iter().filter(|(_, ls)| ls.contains(&l)).count();
-            assert_eq!(n, 1, "label ({l}) defined {n} times: {d:#?}");
-        }
-    }
-
-    #[test]
-    fn ranges_and_labels() {
-        let v: Vec<String> = labels_in("Edge lengths (1g)–(1l) x; (2) y (1 + c)").into_iter().map(|x| x.1).collect();
-        assert_eq!(v, ["1g", "1h", "1i", "1j", "1k", "1l", "2"]);
-        assert_eq!(claim_of("1m"), None);
-        assert_eq!(claim_of("20"), None);
-        assert_eq!(claim_of("12"), Some("C09"));
-    }
-}

@@ -191,25 +191,3 @@ impl Parser {
         }
     }
 }
-
-#[cfg(test)]
-mod tests {
-    use super::to_mathml;
-
-    #[test]
-    fn known_answers() {
-        assert_eq!(
-            to_mathml("\\frac{1}{w^{3}}"),
-            "<math display=\"block\"><mrow><mfrac><mrow><mn>1</mn></mrow><mrow><msup><mi>w</mi><mrow><mn>3</mn></mrow></msup></mrow></mfrac></mrow></math>"
-        );
-        assert_eq!(
-            to_mathml("2 z_{3} - x"),
-            "<math display=\"block\"><mrow><mn>2</mn><msub><mi>z</mi><mrow><mn>3</mn></mrow></msub><mo>−</mo><mi>x</mi></mrow></math>"
-        );
-        assert!(to_mathml("\\sqrt{2} < \\evil")
-            .contains("<msqrt><mrow><mn>2</mn></mrow></msqrt><mo>&lt;</mo><mtext>\\evil</mtext>"));
-        // Unbalanced input still gives a closed element.
-        assert!(to_mathml("\\frac{1").ends_with("</mfrac></mrow></math>"));
-        assert!(to_mathml("}^").starts_with("<math"));
-    }
-}

@@ -279,3 +279,97 @@ fn over_quadratic_fields() {
         assert_eq!(got, exp, "{p:?} over Q(sqrt({d}))");
     }
 }
+
+/// Yun's squarefree decomposition over Z (the univariate path of
+/// [`factor_univariate`] for a non-squarefree input): a known answer with
+/// three multiplicities.
+#[test]
+fn univariate_yun_known_answer() {
+    let q = QMal;
+    // (t + 1)^3 (t - 2)^2 t.
+    let f = [[1, 1], [1, 1], [1, 1], [-2, 1], [-2, 1], [0, 1]]
+        .iter()
+        .fold(vec![q.one()], |acc, g| dense::mul(&q, &acc, &dense::from_i64s(&q, g)));
+    let (c, fs) = factor_univariate(&q, &f).unwrap();
+    assert_eq!(c, q.one());
+    let text: Vec<(String, u32)> = fs.iter().map(|(g, e)| (dense::to_text(&q, g, "t"), *e)).collect();
+    assert_eq!(text, [("t".to_string(), 1), ("t - 2".to_string(), 2), ("t + 1".to_string(), 3)]);
+}
+
+/// Yun's decomposition by Euclid's gcds over Q (the naive reference):
+/// monic squarefree parts `aᵢ` with `f = c Π aᵢ^i`, the constant ones
+/// included.
+fn yun_over_q<Q: RationalField>(q: &Q, f: &[Q::Elem]) -> Vec<Vec<Q::Elem>> {
+    let div = |a: &[Q::Elem], b: &[Q::Elem]| dense::exact_div(q, a, b).expect("a divisor");
+    let df = dense::derivative(q, f);
+    let g = dense::gcd(q, f, &df);
+    let mut b = div(f, &g);
+    let mut d = dense::sub(q, &div(&df, &g), &dense::derivative(q, &b));
+    let mut out = Vec::new();
+    while b.len() > 1 {
+        let a = dense::gcd(q, &b, &d);
+        b = div(&b, &a);
+        d = dense::sub(q, &div(&d, &a), &dense::derivative(q, &b));
+        out.push(dense::monic(q, &a));
+    }
+    out
+}
+
+/// The modular gcds over Z inside Yun's algorithm (fast) against Euclid's
+/// gcds over Q (naive), on seeded random `g² a³ b`: the factors of each
+/// multiplicity multiply to the naive part of that multiplicity, and the
+/// num backend, on its own integers, factors the same.
+#[test]
+fn univariate_squarefree_parts_agree_with_euclid_over_q_on_both_backends() {
+    use tetrapair::rng::SplitMix64;
+    let q = QMal;
+    let mut rng = SplitMix64::new(42);
+    for _ in 0..30 {
+        let mut rand = |n: usize| -> Vec<i64> {
+            let mut v: Vec<i64> = (0..n).map(|_| (rng.next_u64() % 21) as i64 - 10).collect();
+            v.push(1 + (rng.next_u64() % 3) as i64);
+            v
+        };
+        let (g, a, b) = (rand(3), rand(4), rand(5));
+        let pow =
+            |p: &[i64], e: usize| (0..e).fold(vec![q.one()], |acc, _| dense::mul(&q, &acc, &dense::from_i64s(&q, p)));
+        let f = dense::mul(&q, &dense::mul(&q, &pow(&g, 2), &pow(&a, 3)), &pow(&b, 1));
+        let (_, fs) = factor_univariate(&q, &f).unwrap();
+        let naive = yun_over_q(&q, &f);
+        assert!(fs.iter().all(|(_, e)| (*e as usize) <= naive.len()), "{f:?}");
+        for (i, want) in naive.iter().enumerate() {
+            let got = fs
+                .iter()
+                .filter(|(_, e)| *e as usize == i + 1)
+                .fold(vec![q.one()], |acc, (h, _)| dense::mul(&q, &acc, h));
+            assert_eq!(dense::monic(&q, &got), *want, "multiplicity {} of {f:?}", i + 1);
+        }
+        let to_num = |p: &[<QMal as Ring>::Elem]| -> Vec<<QNum as Ring>::Elem> {
+            p.iter().map(|c| QNum.from_rational(&q.to_rational(c))).collect()
+        };
+        let (_, fs_num) = factor_univariate(&QNum, &to_num(&f)).unwrap();
+        let text = |v: Vec<String>| v.join(" * ");
+        assert_eq!(
+            text(fs_num.iter().map(|(h, e)| format!("({})^{e}", dense::to_text(&QNum, h, "t"))).collect()),
+            text(fs.iter().map(|(h, e)| format!("({})^{e}", dense::to_text(&q, h, "t"))).collect())
+        );
+    }
+}
+
+/// The univariate factoriser works modulo a small odd prime:
+/// distinct-degree then equal-degree (Cantor–Zassenhaus) splitting, then
+/// Hensel lifting (extended Euclid modulo the prime) and recombination.
+/// A product of irreducibles of degrees 1, 1, 2 and 3, distinct degrees in
+/// one input, comes back as exactly those factors; a wrong modular split
+/// would fail the lifting or the product check.
+#[test]
+fn univariate_factors_of_mixed_degrees_come_back() {
+    let q = QMal;
+    let parts: [&[i64]; 4] = [&[1, 1], &[2, 1], &[3, 0, 1], &[1, 1, 0, 1]];
+    let f = parts.iter().fold(vec![q.one()], |acc, g| dense::mul(&q, &acc, &dense::from_i64s(&q, g)));
+    let (c, fs) = factor_univariate(&q, &f).unwrap();
+    assert_eq!(c, q.one());
+    let text: Vec<(String, u32)> = fs.iter().map(|(g, e)| (dense::to_text(&q, g, "t"), *e)).collect();
+    let want = [("t + 1", 1), ("t + 2", 1), ("t^2 + 3", 1), ("t^3 + t + 1", 1)];
+    assert_eq!(text, want.iter().map(|(s, e)| (s.to_string(), *e)).collect::<Vec<_>>());
+}

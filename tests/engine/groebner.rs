@@ -340,3 +340,34 @@ proptest! {
         prop_assert!(radical_contains(&r, &g, &f, &Options::default()).unwrap());
     }
 }
+
+/// Saturation by a variable (Bayer's method, grevlex with the variable
+/// last): (x·y, x·z) : x^∞ = (y, z), (x²·y, y²) : x^∞ = (y), and a variety
+/// inside z = 0 saturates to the unit ideal; an inhomogeneous generator
+/// and a variable out of range are refused.
+#[test]
+fn bayer_saturation() {
+    use tetrapair::poly::groebner::saturate::saturate_by_var;
+    let r = PolyRing::new(QMal, &["x", "y", "z"], Order::Grevlex).unwrap();
+    let p = |s: &str| tetrapair::poly::parse(&r, s).unwrap();
+    let o = Options::default();
+    assert_eq!(saturate_by_var(&r, &[p("x*y"), p("x*z")], 0, &o).unwrap(), vec![p("y"), p("z")]);
+    assert_eq!(saturate_by_var(&r, &[p("x^2*y"), p("y^2")], 0, &o).unwrap(), vec![p("y")]);
+    // V(xy − z², yz) is two lines inside z = 0: the saturation is the
+    // unit ideal (y ∈ I : z, then z² ∈ I : z^∞).
+    assert_eq!(saturate_by_var(&r, &[p("x*y - z^2"), p("z*y")], 2, &o).unwrap(), vec![p("1")]);
+    assert!(saturate_by_var(&r, &[p("x*y - 1")], 0, &o).is_err());
+    assert!(saturate_by_var(&r, &[p("x*y")], 3, &o).is_err());
+}
+
+/// The library's benchmark systems are the textbook ones: cyclic-3 and
+/// katsura-1 written out.
+#[test]
+fn cyclic3_and_katsura1_are_the_textbook_systems() {
+    let (r, g) = cyclic(QMal, 3, Order::Grevlex);
+    let t: Vec<String> = g.iter().map(|p| to_text(&r, p)).collect();
+    assert_eq!(t, ["x0 + x1 + x2", "x0*x1 + x0*x2 + x1*x2", "x0*x1*x2 - 1"]);
+    let (r, g) = katsura(QMal, 1, Order::Grevlex);
+    let t: Vec<String> = g.iter().map(|p| to_text(&r, p)).collect();
+    assert_eq!(t, ["u0^2 + 2*u1^2 - u0", "u0 + 2*u1 - 1"]);
+}

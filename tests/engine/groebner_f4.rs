@@ -93,6 +93,36 @@ fn an_unlucky_first_prime_does_not_change_the_basis() {
     assert_eq!(f4_checked(&r, &g), f4_checked(&rn, &gn), "malachite and num differ");
 }
 
+/// The lift of F4's modular bases (Chinese remaindering and rational
+/// reconstruction, on each backend's own integers): bases whose
+/// coefficients are small fractions (−5/3, −22/15, 12345/6788, −1/10^6)
+/// and one beyond what one or two primes below 2^31 determine
+/// (3000000001/1000000007, about 2^62 squared in the bound), where the
+/// first candidates reconstruct to wrong small fractions. Every candidate
+/// is accepted only after the exact check (reduced, homogeneous with the
+/// images' leading monomials, the inputs reduce to zero, every surviving
+/// pair reduces to zero): the basis is Buchberger's on both backends.
+#[test]
+fn f4_lifts_fractions_that_need_several_primes_on_both_backends() {
+    let r = PolyRing::new(QMal, &["x", "y", "z"], Order::Grevlex).unwrap();
+    let rn = PolyRing::new(QNum, &["x", "y", "z"], Order::Grevlex).unwrap();
+    let systems: [&[&str]; 3] = [
+        &["x + 5/3*y", "y^2 - 22/15*x*z + 12345/6788*z^2"],
+        &["x^2 - 1/1000000*y*z", "y^2 - 12345/6788*x*z", "x*y - 22/15*z^2"],
+        &["x^2 - 3000000001/1000000007*y*z", "y^2 + 22/15*x*z", "x*z - 5/3*y^2 + z^2"],
+    ];
+    for inputs in systems {
+        let g: Vec<P<QMal>> = inputs.iter().map(|t| parse(&r, t).unwrap()).collect();
+        let gn: Vec<P<QNum>> = inputs.iter().map(|t| parse(&rn, t).unwrap()).collect();
+        let t = f4_fully_checked(&r, &g);
+        assert_eq!(f4_fully_checked(&rn, &gn), t, "malachite and num differ on {inputs:?}");
+    }
+    // The first system's basis is known: the quadric with x eliminated
+    // by x = −5/3 y, and the linear form (leading monomials descending).
+    let g: Vec<P<QMal>> = systems[0].iter().map(|t| parse(&r, t).unwrap()).collect();
+    assert_eq!(f4_checked(&r, &g), ["y^2 + 22/9*y*z + 12345/6788*z^2", "x + 5/3*y"]);
+}
+
 #[test]
 fn zero_and_unit_ideals() {
     let r = PolyRing::new(QMal, &["x", "y"], Order::Grevlex).unwrap();

@@ -252,6 +252,64 @@ fn mathml_of_every_formula_is_well_formed() {
 }
 
 #[test]
+fn mathml_known_answers() {
+    assert_eq!(
+        mathml::to_mathml("\\frac{1}{w^{3}}"),
+        "<math display=\"block\"><mrow><mfrac><mrow><mn>1</mn></mrow><mrow><msup><mi>w</mi><mrow><mn>3</mn></mrow></msup></mrow></mfrac></mrow></math>"
+    );
+    assert_eq!(
+        mathml::to_mathml("2 z_{3} - x"),
+        "<math display=\"block\"><mrow><mn>2</mn><msub><mi>z</mi><mrow><mn>3</mn></mrow></msub><mo>−</mo><mi>x</mi></mrow></math>"
+    );
+    assert!(mathml::to_mathml("\\sqrt{2} < \\evil")
+        .contains("<msqrt><mrow><mn>2</mn></mrow></msqrt><mo>&lt;</mo><mtext>\\evil</mtext>"));
+    // Unbalanced input still gives a closed element.
+    assert!(mathml::to_mathml("\\frac{1").ends_with("</mfrac></mrow></math>"));
+    assert!(mathml::to_mathml("}^").starts_with("<math"));
+}
+
+/// The labels of the errata rows: a range "(1g)–(1l)" in EQUATIONS.md is
+/// the six labels it spans (one row, the edge lengths), a parenthesis that
+/// is not an equation label ("(1 + c)", "(1m)", "(20)") is none, and every
+/// label belongs to its claim.
+#[test]
+fn errata_labels_ranges_and_claims() {
+    assert_eq!(errata::claim_of("1m"), None);
+    assert_eq!(errata::claim_of("20"), None);
+    assert_eq!(errata::claim_of("12"), Some("C09"));
+    assert_eq!(errata::claim_of("1g"), Some("C02"));
+    assert_eq!(errata::claim_of("1a"), Some("C01"));
+    let e = errata::errata(report());
+    let row = e.iter().find(|x| x.labels.contains(&"1g".to_string())).expect("a row of (1g)");
+    assert_eq!(row.labels, ["1g", "1h", "1i", "1j", "1k", "1l"]);
+    assert!(row.printed.contains("(1g)–(1l)"), "{}", row.printed);
+    let all = errata::all_labels();
+    for r in &e {
+        assert!(!r.labels.is_empty());
+        assert!(r.labels.iter().all(|l| all.contains(l)), "{:?}", r.labels);
+    }
+}
+
+/// The frames figure's type 1 motion at its last parameter, t = 1, is the
+/// quarter turn about z with b = 0 (the pose CP): Q1 = (−1, 1, 1) goes to
+/// (−1, −1, 1), exactly; and the figures print coordinates with two
+/// decimals, never "-0.00".
+#[test]
+fn frames_type1_at_cp_is_a_quarter_turn() {
+    use tetrapair::field::{Field, QMal, Ring};
+    use tetrapair::mechanism::{constraints::derive, labels::Axis, motions::type_1};
+    let sys = derive(QMal).unwrap();
+    let (m, _) = type_1(&sys, Axis::Z).unwrap();
+    let (pts, den) = m.moved();
+    let at = [QMal.one(), QMal.one()];
+    let d = m.ring.eval(&den, &at).unwrap();
+    let q1: Vec<_> = (0..3).map(|c| QMal.div(&m.ring.eval(&pts[0][c], &at).unwrap(), &d).unwrap()).collect();
+    assert_eq!(q1, [-1, -1, 1].map(|c| QMal.from_i64(c)));
+    assert_eq!(svg::num(-0.0001), "0.00");
+    assert!(svg::frames::frame_figures().unwrap().iter().any(|f| f.name == "frames.svg"));
+}
+
+#[test]
 fn report_cli_writes_the_bundle() {
     let dir = std::env::temp_dir().join(format!("tetrapair-report-cli-{}", std::process::id()));
     let _ = std::fs::remove_dir_all(&dir);

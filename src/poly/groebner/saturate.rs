@@ -86,29 +86,3 @@ pub(crate) fn is_homogeneous<F: Field>(ring: &PolyRing<F>, g: &Poly<F::Elem>) ->
         Some(d) => it.all(|e| e == d),
     }
 }
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-    use crate::field::QMal;
-    use crate::poly::parse::parse;
-
-    /// (x·y, x·z) : x^∞ = (y, z), (x²·y, y²) : x^∞ = (y), and a variety
-    /// inside z = 0 saturates to the unit ideal; an inhomogeneous generator
-    /// and a variable out of range are refused.
-    #[test]
-    fn bayer_saturation() {
-        let r = PolyRing::new(QMal, &["x", "y", "z"], Order::Grevlex).unwrap();
-        let p = |s: &str| parse(&r, s).unwrap();
-        let s = saturate_by_var(&r, &[p("x*y"), p("x*z")], 0, &Options::default()).unwrap();
-        assert_eq!(s, vec![p("y"), p("z")]);
-        let s = saturate_by_var(&r, &[p("x^2*y"), p("y^2")], 0, &Options::default()).unwrap();
-        assert_eq!(s, vec![p("y")]);
-        // V(xy − z², yz) is two lines inside z = 0: the saturation is the
-        // unit ideal (y ∈ I : z, then z² ∈ I : z^∞).
-        let s = saturate_by_var(&r, &[p("x*y - z^2"), p("z*y")], 2, &Options::default()).unwrap();
-        assert_eq!(s, vec![p("1")]);
-        assert!(saturate_by_var(&r, &[p("x*y - 1")], 0, &Options::default()).is_err());
-        assert!(saturate_by_var(&r, &[p("x*y")], 3, &Options::default()).is_err());
-    }
-}

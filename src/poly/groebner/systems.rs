@@ -73,20 +73,3 @@ pub fn katsura<F: Field>(k: F, n: usize, order: Order) -> Result<System<F>> {
     gens.push(lin);
     Ok((ring, gens))
 }
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-    use crate::field::QMal;
-    use crate::poly::print::to_text;
-
-    #[test]
-    fn cyclic3_and_katsura1_are_the_textbook_systems() {
-        let (r, g) = cyclic(QMal, 3, Order::Grevlex).unwrap();
-        let t: Vec<String> = g.iter().map(|p| to_text(&r, p)).collect();
-        assert_eq!(t, ["x0 + x1 + x2", "x0*x1 + x0*x2 + x1*x2", "x0*x1*x2 - 1"]);
-        let (r, g) = katsura(QMal, 1, Order::Grevlex).unwrap();
-        let t: Vec<String> = g.iter().map(|p| to_text(&r, p)).collect();
-        assert_eq!(t, ["u0^2 + 2*u1^2 - u0", "u0 + 2*u1 - 1"]);
-    }
-}

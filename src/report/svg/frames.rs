@@ -240,22 +240,3 @@ fn animated(s: &Sampled) -> Result<Figure> {
         svg: d.finish(&format!("Animation: {}", s.title)),
     })
 }
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn type1_at_cp_is_quarter_turn() {
-        // At t = 1 the type 1 motion about z is a quarter turn with b = 0:
-        // Q1 = (−1, 1, 1) goes to (−1, −1, 1).
-        let sys = derive(QMal).unwrap();
-        let (m, _) = type_1(&sys, Axis::Z).unwrap();
-        let q = pose(&m, &[QMal.one(), QMal.one()]).unwrap();
-        let want = [-1.0, -1.0, 1.0];
-        for c in 0..3 {
-            assert!((q[0][c] - want[c]).abs() < 1e-12, "{q:?}");
-        }
-        assert_eq!(super::super::num(-0.0001), "0.00");
-    }
-}

@@ -169,13 +169,8 @@ impl<I: BigInteger> Bound<I> {
 }
 
 /// The rational `r / s` with `r ≡ s·u (mod m)`, `2r² < m`, `0 < s`,
-/// `2s² < m` and `gcd(r, s) = 1`, if there is one; `u` in `[0, m)`.
-#[cfg(test)]
-pub(super) fn ratrecon<I: BigInteger>(u: &I, m: &I) -> Option<Frac<I>> {
-    ratrecon_within(u, m, &Bound::new(m))
-}
-
-/// The reconstruction of `u` modulo `m` (see `ratrecon`) with the bound of `m` computed once.
+/// `2s² < m` and `gcd(r, s) = 1`, if there is one (`u` in `[0, m)`), with
+/// the bound of `m` computed once.
 fn ratrecon_within<I: BigInteger>(u: &I, m: &I, bound: &Bound<I>) -> Option<Frac<I>> {
     let fits = |x: &I| bound.fits(x);
     if fits(u) {
@@ -210,72 +205,5 @@ fn ratrecon_within<I: BigInteger>(u: &I, m: &I, bound: &Bound<I>) -> Option<Frac
         Some((r1.neg(), s1.neg()))
     } else {
         Some((r1, s1))
-    }
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-    use crate::field::{QMal, QNum, RationalField};
-
-    type IMal = <QMal as RationalField>::Int;
-    type INum = <QNum as RationalField>::Int;
-
-    /// `n / d mod m` for `gcd(d, m) = 1`.
-    fn image<I: BigInteger>(n: i64, d: i64, m: &I) -> I {
-        let dinv = I::from_i64(d).mod_inverse(m).expect("d is a unit");
-        I::from_i64(n).mul(&dinv).modulo(m)
-    }
-
-    fn roundtrip<I: BigInteger>() {
-        let m = I::from_u64(2_147_483_647).mul(&I::from_u64(2_147_483_629));
-        for (n, d) in [(0, 1), (1, 1), (-1, 1), (3, 7), (-22, 15), (12_345, 6_788), (-1, 1_000_000)] {
-            let u = image(n, d, &m);
-            let want = if n == 0 { None } else { Some((I::from_i64(n), I::from_i64(d))) };
-            let got = if n == 0 { None } else { ratrecon(&u, &m) };
-            assert_eq!(got, want, "{n}/{d}");
-        }
-        // Beyond the bound: whatever comes back satisfies the contract
-        // (congruent, within the bound, lowest terms, positive denominator).
-        let u = image(3_000_000_001, 1_000_000_007, &m);
-        assert_ne!(ratrecon(&u, &m), Some((I::from_i64(3_000_000_001), I::from_i64(1_000_000_007))));
-        if let Some((r, s)) = ratrecon(&u, &m) {
-            assert_eq!(r.modulo(&m), s.mul(&u).modulo(&m));
-            assert!(r.abs().mul(&r.abs()).shl(1) < m && s.mul(&s).shl(1) < m);
-            assert!(!s.is_negative() && !s.is_zero() && r.gcd(&s) == I::one());
-        }
-    }
-
-    #[test]
-    fn ratrecon_recovers_small_fractions_on_both_backends() {
-        roundtrip::<IMal>();
-        roundtrip::<INum>();
-    }
-
-    #[test]
-    fn lift_combines_two_primes_identically_on_both_backends() {
-        let (p, q) = (2_147_483_647u64, 2_147_483_629u64);
-        // -5/3 modulo p and q, on a single monomial.
-        let img = |p: u64| {
-            let inv3 = inv_mod(3, p);
-            vec![vec![(Mono(1), (p - 5) * inv3 % p)]]
-        };
-        let mut a: Lift<IMal> = Lift::new(&img(p), p);
-        a.add(&img(q), q);
-        let mut b: Lift<INum> = Lift::new(&img(p), p);
-        b.add(&img(q), q);
-        let text = |r: Vec<Vec<(Mono, (String, String))>>| format!("{r:?}");
-        let ra = a.reconstruct().expect("reconstructs");
-        let rb = b.reconstruct().expect("reconstructs");
-        assert_eq!(ra[0][0].1, (IMal::from_i64(-5), IMal::from_i64(3)));
-        let sa = ra
-            .into_iter()
-            .map(|g| g.into_iter().map(|(m, (r, s))| (m, (r.to_string(), s.to_string()))).collect())
-            .collect();
-        let sb = rb
-            .into_iter()
-            .map(|g| g.into_iter().map(|(m, (r, s))| (m, (r.to_string(), s.to_string()))).collect())
-            .collect();
-        assert_eq!(text(sa), text(sb));
     }
 }
