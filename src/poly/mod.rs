@@ -18,7 +18,7 @@ pub mod parse;
 pub mod print;
 pub mod ratfun;
 mod ring;
-pub(crate) mod zp;
+pub mod zp;
 
 pub use mono::{Mono, Order, MAX_VARS};
 pub use parse::{parse, parse_fraction_with, parse_ratfun, parse_ratfun_with, parse_with, ConstFn};

@@ -23,7 +23,7 @@ use crate::rng::SplitMix64;
 /// `u64` and a product fits a `u128`). Not a [`crate::field::Field`]:
 /// tetrapair's fields have characteristic zero.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub(crate) struct Zp {
+pub struct Zp {
     p: u64,
     /// Barrett's constant for `p ≥ 2^32`: ⌊2^(2k) / p⌋ with `k` the bit
     /// length of `p` (0 for smaller primes, which reduce in a `u64`).
@@ -170,7 +170,7 @@ fn pow_mod(mut a: u64, mut e: u64, n: u64) -> u64 {
 
 /// Whether `n` is prime: Miller–Rabin with the first twelve prime bases,
 /// which is deterministic for every `n < 3.3 · 10^24`, so for all `u64`.
-pub(crate) fn is_prime(n: u64) -> bool {
+pub fn is_prime(n: u64) -> bool {
     const BASES: [u64; 12] = [2, 3, 5, 7, 11, 13, 17, 19, 23, 29, 31, 37];
     if n < 2 {
         return false;
@@ -206,7 +206,7 @@ pub(crate) fn is_prime(n: u64) -> bool {
 
 /// The primes below `start`, descending (an endless supply for the
 /// Chinese remaindering: there are about 2^56 of them below 2^62).
-pub(crate) fn primes_below(start: u64) -> impl Iterator<Item = u64> {
+pub fn primes_below(start: u64) -> impl Iterator<Item = u64> {
     // The first primes below 2^62 (the modular gcd's start) are found
     // once per process: every gcd asks for them again, and each costs
     // Miller–Rabin tests of the composites above it.
@@ -223,35 +223,35 @@ pub(crate) fn primes_below(start: u64) -> impl Iterator<Item = u64> {
 
 /// The odd primes in increasing order from 3 (the factoriser's primes:
 /// Cantor–Zassenhaus needs `p` odd).
-pub(crate) fn odd_primes() -> impl Iterator<Item = u64> {
+pub fn odd_primes() -> impl Iterator<Item = u64> {
     (3u64..1 << 62).step_by(2).filter(|&n| is_prime(n))
 }
 
 /// Remove trailing zeros (canonical form).
-pub(crate) fn trim(a: &mut Vec<u64>) {
+pub fn trim(a: &mut Vec<u64>) {
     while a.last() == Some(&0) {
         a.pop();
     }
 }
 
 /// `a` without trailing zeros.
-pub(crate) fn trimmed(mut a: Vec<u64>) -> Vec<u64> {
+pub fn trimmed(mut a: Vec<u64>) -> Vec<u64> {
     trim(&mut a);
     a
 }
 
 /// The value of `a` at `x`, by Horner's rule.
-pub(crate) fn eval(k: &Zp, a: &[u64], x: u64) -> u64 {
+pub fn eval(k: &Zp, a: &[u64], x: u64) -> u64 {
     a.iter().rev().fold(0, |acc, &c| k.addm(k.mulm(acc, x), c))
 }
 
 /// `c * a`.
-pub(crate) fn scale(k: &Zp, a: &[u64], c: u64) -> Vec<u64> {
+pub fn scale(k: &Zp, a: &[u64], c: u64) -> Vec<u64> {
     trimmed(a.iter().map(|&x| k.mulm(x, c)).collect())
 }
 
 /// `a` made monic (zero stays zero).
-pub(crate) fn monic(k: &Zp, a: &[u64]) -> Vec<u64> {
+pub fn monic(k: &Zp, a: &[u64]) -> Vec<u64> {
     match a.last() {
         None | Some(1) => a.to_vec(),
         Some(&l) => scale(k, a, k.invm(l)),
@@ -259,13 +259,13 @@ pub(crate) fn monic(k: &Zp, a: &[u64]) -> Vec<u64> {
 }
 
 /// `a - b`.
-pub(crate) fn sub(k: &Zp, a: &[u64], b: &[u64]) -> Vec<u64> {
+pub fn sub(k: &Zp, a: &[u64], b: &[u64]) -> Vec<u64> {
     let n = a.len().max(b.len());
     trimmed((0..n).map(|i| k.subm(*a.get(i).unwrap_or(&0), *b.get(i).unwrap_or(&0))).collect())
 }
 
 /// `a * b` (schoolbook).
-pub(crate) fn mul(k: &Zp, a: &[u64], b: &[u64]) -> Vec<u64> {
+pub fn mul(k: &Zp, a: &[u64], b: &[u64]) -> Vec<u64> {
     if a.is_empty() || b.is_empty() {
         return Vec::new();
     }
@@ -282,7 +282,7 @@ pub(crate) fn mul(k: &Zp, a: &[u64], b: &[u64]) -> Vec<u64> {
 }
 
 /// The remainder of `a` by a nonzero `b`.
-pub(crate) fn rem(k: &Zp, a: &[u64], b: &[u64]) -> Vec<u64> {
+pub fn rem(k: &Zp, a: &[u64], b: &[u64]) -> Vec<u64> {
     let mut a = a.to_vec();
     let db = b.len() - 1;
     let inv = k.invm(b[db]);
@@ -302,7 +302,7 @@ pub(crate) fn rem(k: &Zp, a: &[u64], b: &[u64]) -> Vec<u64> {
 }
 
 /// Quotient and remainder of `a` by a nonzero `b`.
-pub(crate) fn divrem(k: &Zp, a: &[u64], b: &[u64]) -> (Vec<u64>, Vec<u64>) {
+pub fn divrem(k: &Zp, a: &[u64], b: &[u64]) -> (Vec<u64>, Vec<u64>) {
     let db = b.len() - 1;
     if a.len() < b.len() {
         return (Vec::new(), a.to_vec());
@@ -326,12 +326,12 @@ pub(crate) fn divrem(k: &Zp, a: &[u64], b: &[u64]) -> (Vec<u64>, Vec<u64>) {
 
 /// The quotient `a / b` for a nonzero `b` dividing `a` (the remainder is
 /// dropped: callers divide by known divisors).
-pub(crate) fn div_exact(k: &Zp, a: &[u64], b: &[u64]) -> Vec<u64> {
+pub fn div_exact(k: &Zp, a: &[u64], b: &[u64]) -> Vec<u64> {
     divrem(k, a, b).0
 }
 
 /// The monic gcd of `a` and `b` (zero only when both are zero), by Euclid.
-pub(crate) fn gcd(k: &Zp, a: &[u64], b: &[u64]) -> Vec<u64> {
+pub fn gcd(k: &Zp, a: &[u64], b: &[u64]) -> Vec<u64> {
     let (mut x, mut y) = (a.to_vec(), b.to_vec());
     if x.len() < y.len() {
         std::mem::swap(&mut x, &mut y);
@@ -349,7 +349,7 @@ pub(crate) fn gcd(k: &Zp, a: &[u64], b: &[u64]) -> Vec<u64> {
 
 /// Extended Euclid: `(g, s, t)` with `s a + t b = g`, `g` monic (`a`, `b`
 /// not both zero).
-pub(crate) fn ext_gcd(k: &Zp, a: &[u64], b: &[u64]) -> (Vec<u64>, Vec<u64>, Vec<u64>) {
+pub fn ext_gcd(k: &Zp, a: &[u64], b: &[u64]) -> (Vec<u64>, Vec<u64>, Vec<u64>) {
     let (mut r0, mut r1) = (a.to_vec(), b.to_vec());
     let (mut s0, mut s1) = (vec![1], Vec::new());
     let (mut t0, mut t1) = (Vec::new(), vec![1]);
@@ -366,12 +366,12 @@ pub(crate) fn ext_gcd(k: &Zp, a: &[u64], b: &[u64]) -> (Vec<u64>, Vec<u64>, Vec<
 }
 
 /// The derivative.
-pub(crate) fn derivative(k: &Zp, a: &[u64]) -> Vec<u64> {
+pub fn derivative(k: &Zp, a: &[u64]) -> Vec<u64> {
     trimmed(a.iter().enumerate().skip(1).map(|(i, &c)| k.mulm(c, i as u64 % k.p)).collect())
 }
 
 /// `a^e mod m` for a nonconstant `m`.
-pub(crate) fn powmod(k: &Zp, a: &[u64], mut e: u64, m: &[u64]) -> Vec<u64> {
+pub fn powmod(k: &Zp, a: &[u64], mut e: u64, m: &[u64]) -> Vec<u64> {
     let mut base = rem(k, a, m);
     let mut r = rem(k, &[1], m);
     while e > 0 {
@@ -389,7 +389,7 @@ pub(crate) fn powmod(k: &Zp, a: &[u64], mut e: u64, m: &[u64]) -> Vec<u64> {
 /// Distinct-degree factorisation of a monic squarefree `f`: pairs `(g, d)`
 /// with `g` the product of all irreducible factors of degree `d` (the
 /// factors of `x^(p^d) - x`, Gauss).
-pub(crate) fn distinct_degree(k: &Zp, f: &[u64]) -> Vec<(Vec<u64>, usize)> {
+pub fn distinct_degree(k: &Zp, f: &[u64]) -> Vec<(Vec<u64>, usize)> {
     let mut out = Vec::new();
     let mut f = f.to_vec();
     let x = vec![0, 1];
@@ -448,7 +448,7 @@ fn equal_degree(k: &Zp, g: &[u64], d: usize, rng: &mut SplitMix64, out: &mut Vec
 /// The monic irreducible factors of a monic squarefree `f` (`p` odd),
 /// sorted by degree, then coefficients from the top, so the result is
 /// deterministic.
-pub(crate) fn factor_squarefree(k: &Zp, f: &[u64]) -> Vec<Vec<u64>> {
+pub fn factor_squarefree(k: &Zp, f: &[u64]) -> Vec<Vec<u64>> {
     let mut rng = SplitMix64::new(0x7e7a_9a12 ^ k.p);
     let mut out = Vec::new();
     for (g, d) in distinct_degree(k, f) {

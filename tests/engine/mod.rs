@@ -28,3 +28,4 @@ mod quadratic;
 mod ratfun;
 mod rng;
 mod smoke;
+mod zp;
