@@ -29,7 +29,7 @@ fn box_2_4_6_curve_translation_has_degree_4_over_4() {
     let c = curve("2, 4, 6", QMal);
     let l = least(&c);
     assert!(l.holds());
-    assert_eq!((l.degree, l.cramer_degree), (4, 8));
+    assert_eq!((l.degree, l.cramer_degree), (4, 6));
     let r = &l.ring;
     let expected = parse(r, "6*(2*y - 3*z)*(2*y + 3*z)*(41*y^2 - 31*z^2)").unwrap();
     assert_eq!(l.den, expected);
@@ -49,7 +49,7 @@ fn box_2_4_6_curve_translation_has_degree_4_over_4() {
         let diff = r.sub(&r.mul(&l.den, &p.num[i]), &r.mul(&l.num[i], &p.den));
         assert!(normal_form(r, &diff, &p.chart.ideal).unwrap().is_zero(), "coordinate {i}");
     }
-    assert!(p.translation_text().len() > 10 * l.text().len());
+    assert!(p.translation_text().len() > 2 * l.text().len(), "the least degree form is the short one");
 }
 
 #[test]

@@ -1,7 +1,7 @@
 //! The translation of least degree modulo a component's prime (issue #25
 //! §1): on a normal-form chart ([`super::proofs`], S = Q[w, x, y, z], G the
 //! reduced Gröbner basis of the prime P of the rotations, A of rank 3), the
-//! derived translation b = num/den (a Cramer quotient, degree 8 over 8 on
+//! derived translation b = num/den (a Cramer quotient, its common factor cancelled: degree 6 over 6 on
 //! the genus-1 curve of a generic box) is one function on the component
 //! among many quotients N/D of polynomials: every (N, D) with
 //! D·num − N·den ∈ P and D ∉ P is the same function there (S/P is a

@@ -182,8 +182,10 @@ pub(crate) fn cramer<Q: RationalField>(
     Ok(bnum)
 }
 
-/// Divide `num` and `den` by the gcd of all four (on a rational chart,
-/// where the translation is a quotient of polynomials).
+/// Divide `num` and `den` by the gcd of all four as polynomials (on a
+/// rational chart the translation is their quotient; on a normal-form
+/// chart the gcd of the normal forms divides den, so it is nonzero where
+/// den is nonzero on the component).
 pub(crate) fn cancel_gcd<Q: RationalField>(
     r: &PolyRing<Q>,
     num: &mut Vec3<Q::Elem>,
@@ -197,6 +199,35 @@ pub(crate) fn cancel_gcd<Q: RationalField>(
             *p = r.exact_div(p, &gcd).ok_or(crate::error::Error::NotDivisible)?;
         }
         *den = r.exact_div(den, &gcd).ok_or(crate::error::Error::NotDivisible)?;
+    }
+    Ok(())
+}
+
+/// Scale `num` and `den` by one rational so that den's leading
+/// coefficient is positive and every coefficient an integer with the least
+/// common denominator cleared (the printed translation's canonical form);
+/// nothing when den is zero.
+fn normalise<Q: RationalField>(r: &PolyRing<Q>, num: &mut Vec3<Q::Elem>, den: &mut Poly<Q::Elem>) -> Result<()> {
+    let k = r.coeff();
+    let lc = r.leading_coeff(den);
+    if k.is_zero(&k.numer_denom(&lc).0) {
+        return Ok(());
+    }
+    let inv = k.inv(&lc)?;
+    *den = r.scale(den, &inv);
+    for p in num.iter_mut() {
+        *p = r.scale(p, &inv);
+    }
+    // Clear the denominators of the coefficients again.
+    let mut l = k.one();
+    for p in num.iter().chain(std::iter::once(&*den)) {
+        for (_, c) in p.terms() {
+            l = k.lcm_int(&l, &k.numer_denom(c).1);
+        }
+    }
+    *den = r.scale(den, &l);
+    for p in num.iter_mut() {
+        *p = r.scale(p, &l);
     }
     Ok(())
 }
@@ -292,37 +323,17 @@ pub fn prove<Q: RationalField>(chart: &Chart<Q>) -> Result<ComponentProof<Q>> {
     // b = B/n2 = bnum/(m·n2).
     let mut den = r.mul(&m, &rot.n2);
     let mut num = bnum;
-    if g.is_empty() {
-        cancel_gcd(r, &mut num, &mut den)?;
-        // Normalise: positive leading coefficient of den, primitive.
-        let lc = r.leading_coeff(&den);
-        let k = r.coeff();
-        let (ln, ld) = k.numer_denom(&lc);
-        let _ = ld;
-        if !k.is_zero(&ln) {
-            let inv = k.inv(&lc)?;
-            den = r.scale(&den, &inv);
-            for p in num.iter_mut() {
-                *p = r.scale(p, &inv);
-            }
-            // Clear the denominators of the coefficients again.
-            let mut l = k.one();
-            for p in num.iter().chain(std::iter::once(&den)) {
-                for (_, c) in p.terms() {
-                    l = k.lcm_int(&l, &k.numer_denom(c).1);
-                }
-            }
-            den = r.scale(&den, &l);
-            for p in num.iter_mut() {
-                *p = r.scale(p, &l);
-            }
-        }
-    } else {
+    if !g.is_empty() {
         for p in num.iter_mut() {
             *p = normal_form(r, p, g)?;
         }
         den = normal_form(r, &den, g)?;
     }
+    // The common factor of the four polynomials divides den, so where den
+    // is nonzero on V(G) (checked below) so is the factor, and b keeps its
+    // values there; the residuals below are those of the shorter b.
+    cancel_gcd(r, &mut num, &mut den)?;
+    normalise(r, &mut num, &mut den)?;
     let mut res = Vec::new();
     for (name, p) in residuals(r, &chart.frames, &chart.q, &num, &den) {
         res.push((name, reduce(r, &p, g)?));
