@@ -160,13 +160,17 @@ pub fn mechanism_arg(
     parallelepiped: Option<&str>,
 ) -> Result<Option<(String, crate::mechanism::Mechanism)>, String> {
     if let Some(path) = mechanism {
-        if let Some((_, m)) = field_mechanism_arg(Some(path))? {
+        let msg = |e: MechanismFileError| format!("--mechanism {path}: {e}");
+        // One read: the file over Q(√d) is refused with one message, else
+        // the same data is validated over Q.
+        let datum = read_datum(path).map_err(msg)?;
+        if let Some(f) = crate::mechanism::file::validate_over_field(&datum).map_err(msg)? {
             return Err(format!(
                 "--mechanism {path}: its coordinates lie in Q(sqrt({})); this command takes a mechanism over Q (`tetrapair components --mechanism` and `tetrapair check --mechanism` take one over Q(sqrt(d)))",
-                m.field().d()
+                f.mechanism.field().d()
             ));
         }
-        let f = load(path).map_err(|e| format!("--mechanism {path}: {e}"))?;
+        let f = validate(&datum).map_err(msg)?;
         return Ok(Some((f.name.clone().unwrap_or_else(|| path.to_string()), f.mechanism)));
     }
     if let Some(text) = parallelepiped {
